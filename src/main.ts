@@ -1,0 +1,1 @@
+// Deck entry point (wired up as the shell lands).

@@ -1,0 +1,105 @@
+import { describe, expect, it } from 'vitest';
+import { markSteps, parseChapter, parseDeck, renderDeck, splitSlides } from '../../src/build/slides';
+import { readSlideSources } from '../../src/build/slides';
+import { fileURLToPath } from 'node:url';
+
+const chapter = (body: string, file = 'slides/99-test.md') => parseChapter({ file, text: `<!-- chapter: 테스트 -->\n${body}` });
+
+describe('splitSlides', () => {
+  it('splits at lines holding only ---, not inside code fences', () => {
+    const parts = splitSlides('# a\nNote: n\n---\n## b\n```\n---\n```\nNote: m\n---\n## c\nNote: o');
+    expect(parts.map((p) => p[0].text)).toEqual(['# a', '## b', '## c']);
+    expect(parts[1].map((l) => l.text)).toContain('---');
+    expect(parts[2][0].n).toBe(10);
+  });
+});
+
+describe('parseChapter', () => {
+  it('reads title, level, chapter, notes and renders math', () => {
+    const [s] = chapter('# 제목 $\\theta$\n\n본문 $x_1$\n\nNote:\n노트 *강조*');
+    expect(s.title).toBe('제목 theta');
+    expect(s.level).toBe(1);
+    expect(s.chapter).toBe('테스트');
+    expect(s.html).toContain('class="katex"');
+    expect(s.html).toContain('<annotation encoding="application/x-tex">x_1</annotation>');
+    expect(s.notesHtml).toContain('<em>강조</em>');
+    expect(s.html).not.toContain('Note:');
+  });
+
+  it('leaves $ inside code spans and fences alone', () => {
+    const [s] = chapter('## t\n\n`a $ b`\n\n```cpp\nint $x = 1;\n```\n\nNote: n');
+    expect(s.html).toContain('<code>a $ b</code>');
+    expect(s.html).toContain('$x');
+    expect(s.html).toContain('class="hljs"');
+  });
+
+  it('highlights C++ at build time', () => {
+    const [s] = chapter('## t\n\n```cpp\nfloat x = acos(d); // 주석\n```\n\nNote: n');
+    expect(s.html).toMatch(/<span class="hljs-type">float<\/span>/);
+    expect(s.html).toContain('<span class="hljs-comment">// 주석</span>');
+  });
+
+  it('places a scene with its params and lays it beside the text', () => {
+    const [s] = chapter('## t\n\n::: scene slerp-movers {"t": 0.25}\n\nNote: n');
+    expect(s.scene).toEqual({ id: 'slerp-movers', params: { t: 0.25 } });
+    const html = renderDeck([s]);
+    expect(html).toContain('class="slide has-scene"');
+    expect(html).toContain('data-scene="slerp-movers"');
+    expect(html).toContain('data-params="{&quot;t&quot;:0.25}"');
+  });
+
+  it('marks top-level list items of a steps block', () => {
+    const [s] = chapter('## t\n\n::: steps\n- a\n  - inner\n- b\n:::\n\n::: steps\n1. c\n:::\n\nNote: n');
+    expect(s.steps).toBe(3);
+    expect((s.html.match(/class="step"/g) ?? []).length).toBe(3);
+    expect(s.html).toContain('data-step="3"');
+    expect(s.html).toContain('<li>inner</li>');
+  });
+
+  it('renders erratum boxes and exercise cards', () => {
+    const [s] = chapter('## t\n\n::: erratum\n인쇄된 식 $x$\n:::\n\n::: exercise quat-basics\n\nNote: n');
+    expect(s.html).toContain('<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>');
+    expect(s.html).toContain('<div class="exercise" data-exercise="quat-basics"></div>');
+    expect(s.html).not.toMatch(/<p>\s*<div/);
+    expect(s.exercises).toEqual(['quat-basics']);
+  });
+});
+
+describe('build errors name the file and line', () => {
+  const fails = (body: string, re: RegExp) => expect(() => chapter(body)).toThrow(re);
+  it('unknown scene', () => fails('## t\n\n::: scene nope {}\n\nNote: n', /slides\/99-test\.md:4: scene "nope": unknown scene/));
+  it('bad scene params', () => fails('## t\n\n::: scene slerp-movers {"t": 2}\n\nNote: n', /:4: .*"t" must be in \[0, 1\]/));
+  it('unknown scene param', () => fails('## t\n::: scene slerp-movers {"speed": 2}\nNote: n', /:3: .*unknown parameter "speed"/));
+  it('invalid JSON', () => fails('## t\n\n::: scene slerp-movers {t: 1}\n\nNote: n', /:4: .*not valid JSON/));
+  it('two scenes on one slide', () => fails('## t\n::: scene angle-2d\n::: scene slerp-movers\nNote: n', /:4: a slide holds at most one scene/));
+  it('unknown exercise', () => fails('## t\n::: exercise nope\nNote: n', /:3: unknown exercise "nope"/));
+  it('unknown directive', () => fails('## t\n::: video x\nNote: n', /:3: unknown directive/));
+  it('unclosed container', () => fails('## t\n::: steps\n- a\nNote: n', /:3: "::: steps" is never closed/));
+  it('missing notes', () => fails('## t\n\ntext', /:2: slide has no speaker notes/));
+  it('missing title', () => fails('text\n\nNote: n', /:2: slide has no "#" or "##" title/));
+  it('bad KaTeX', () => fails('## t\n\nline\n\n$\\frac{1}$\n\nNote: n', /:6: KaTeX:/));
+  it('unclosed math', () => fails('## t\n\n$x + y\n\nNote: n', /:4: unclosed \$ math|spans a blank line/));
+  it('script tags', () => fails('## t\n<script>alert(1)</script>\nNote: n', /:3: scripts and inline event handlers/));
+  it('event handlers', () => fails('## t\n<img src=x onerror="alert(1)">\nNote: n', /:3: scripts/));
+  it('missing chapter line', () => expect(() => parseChapter({ file: 'slides/x.md', text: '## t\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
+});
+
+describe('markSteps', () => {
+  it('numbers only the outermost items', () => {
+    const { html, count } = markSteps('<ul><li>a<ul><li>b</li></ul></li><li>c</li></ul>', 2);
+    expect(count).toBe(2);
+    expect(html).toBe('<ul><li class="step" data-step="3">a<ul><li>b</li></ul></li><li class="step" data-step="4">c</li></ul>');
+  });
+});
+
+describe('the lecture in slides/', () => {
+  it('builds without error, every slide titled and with notes', () => {
+    const dir = fileURLToPath(new URL('../../slides', import.meta.url));
+    const slides = parseDeck(readSlideSources(dir));
+    expect(slides.length).toBeGreaterThan(0);
+    for (const s of slides) {
+      expect(s.title.length, `${s.file}:${s.line}`).toBeGreaterThan(0);
+      expect(s.notesHtml.length, `${s.file}:${s.line}`).toBeGreaterThan(0);
+    }
+  });
+});

@@ -1,0 +1,13 @@
+import { defineConfig } from 'vite';
+import { fileURLToPath } from 'node:url';
+import { slidesPlugin } from './src/build/slides';
+
+// `base: './'` makes dist/ work from any sub-path of a plain static server.
+export default defineConfig({
+  base: './',
+  plugins: [slidesPlugin(fileURLToPath(new URL('./slides', import.meta.url)))],
+  build: {
+    target: 'es2022',
+    chunkSizeWarningLimit: 800,
+  },
+});
