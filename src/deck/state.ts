@@ -1,0 +1,105 @@
+// The deck's state, kept apart from the DOM: which slide (0-based index) and how many of its
+// step-reveal items are shown. Every move is a pure function from one state to the next.
+
+export interface DeckState {
+  /** 0-based slide index. */
+  readonly index: number;
+  /** Step-reveal items shown on the current slide (0 … steps[index]). */
+  readonly step: number;
+}
+
+export interface DeckShape {
+  /** Step-reveal item count of each slide; its length is the slide count. */
+  readonly steps: readonly number[];
+}
+
+const clamp = (x: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, x));
+
+/** Slide `index` (clamped into range), with `step` items shown (clamped; 'all' shows every one). */
+export function goTo(shape: DeckShape, index: number, step: number | 'all' = 0): DeckState {
+  const i = clamp(Math.trunc(Number.isFinite(index) ? index : 0), 0, Math.max(0, shape.steps.length - 1));
+  const max = shape.steps[i] ?? 0;
+  return { index: i, step: step === 'all' ? max : clamp(Math.trunc(step), 0, max) };
+}
+
+/** Next step-reveal item, else the next slide; stays put on the last. */
+export function next(shape: DeckShape, s: DeckState): DeckState {
+  if (s.step < (shape.steps[s.index] ?? 0)) return { index: s.index, step: s.step + 1 };
+  return s.index + 1 < shape.steps.length ? goTo(shape, s.index + 1, 0) : s;
+}
+
+/** Previous step, else the previous slide fully revealed (as reveal.js does); stays put on the first. */
+export function prev(shape: DeckShape, s: DeckState): DeckState {
+  if (s.step > 0) return { index: s.index, step: s.step - 1 };
+  return s.index > 0 ? goTo(shape, s.index - 1, 'all') : s;
+}
+
+/** Next slide, skipping remaining steps. */
+export function nextSlide(shape: DeckShape, s: DeckState): DeckState {
+  return goTo(shape, s.index + 1, 0);
+}
+
+/** Previous slide, skipping steps. */
+export function prevSlide(shape: DeckShape, s: DeckState): DeckState {
+  return goTo(shape, s.index - 1, 'all');
+}
+
+export interface ParsedHash {
+  /** 0-based slide index, always valid for the deck. */
+  readonly index: number;
+  /** Scene state from `?key=value&…` after the slide number (raw strings; the scene validates them). */
+  readonly query: Readonly<Record<string, string>>;
+  /** False when the hash was not a well-formed `#/N` for this deck (it was corrected). */
+  readonly valid: boolean;
+}
+
+const MAX_QUERY_KEYS = 16;
+const MAX_VALUE_LENGTH = 200;
+
+/**
+ * Parses `#/N` or `#/N?k=v&…` (N 1-based) for a deck of `count` slides. Anything else — empty,
+ * `#/0`, `#/9999`, `#/abc`, markup — lands on the nearest valid slide: numbers clamp, garbage
+ * goes to slide 1. Only plain strings come out, so nothing here can execute.
+ */
+export function parseHash(hash: string, count: number): ParsedHash {
+  const last = Math.max(0, count - 1);
+  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
+  const qAt = raw.indexOf('?');
+  let path: string;
+  try {
+    path = decodeURIComponent(qAt < 0 ? raw : raw.slice(0, qAt));
+  } catch {
+    return { index: 0, query: {}, valid: false };
+  }
+  const m = /^\/(-?\d{1,12})$/.exec(path);
+  if (!m) return { index: 0, query: {}, valid: path === '' || path === '/' };
+  const n = Number(m[1]);
+  const index = Math.min(last, Math.max(0, n - 1));
+  return { index, query: qAt < 0 ? {} : parseQuery(raw.slice(qAt + 1)), valid: n >= 1 && n <= count };
+}
+
+/** `a=1&b=x` → { a: '1', b: 'x' }, bounded in size; malformed pieces are dropped. */
+export function parseQuery(q: string): Record<string, string> {
+  const out: Record<string, string> = Object.create(null);
+  for (const part of q.split('&').slice(0, MAX_QUERY_KEYS)) {
+    const eq = part.indexOf('=');
+    if (eq <= 0) continue;
+    const key = part.slice(0, eq);
+    let value: string;
+    try {
+      value = decodeURIComponent(part.slice(eq + 1));
+    } catch {
+      continue;
+    }
+    if (/^[a-zA-Z][a-zA-Z0-9]{0,31}$/.test(key) && value.length <= MAX_VALUE_LENGTH) out[key] = value;
+  }
+  return out;
+}
+
+/** `#/N` for 0-based `index`, with an optional scene query. */
+export function formatHash(index: number, query: Readonly<Record<string, string>> = {}): string {
+  const q = Object.entries(query)
+    .map(([k, v]) => `${k}=${encodeURIComponent(v)}`)
+    .join('&');
+  return `#/${index + 1}${q ? `?${q}` : ''}`;
+}

@@ -1,0 +1,73 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { formatHash, goTo, next, nextSlide, parseHash, prev, prevSlide, type DeckShape } from '../../src/deck/state';
+
+const shape: DeckShape = { steps: [0, 2, 0, 3] };
+
+describe('navigation', () => {
+  it('walks steps before slides, forward and back', () => {
+    let s = goTo(shape, 0);
+    const seen: string[] = [];
+    for (let i = 0; i < 9; i++) {
+      seen.push(`${s.index}.${s.step}`);
+      s = next(shape, s);
+    }
+    expect(seen).toEqual(['0.0', '1.0', '1.1', '1.2', '2.0', '3.0', '3.1', '3.2', '3.3']);
+    expect(next(shape, s)).toEqual({ index: 3, step: 3 });
+    expect(prev(shape, goTo(shape, 2))).toEqual({ index: 1, step: 2 });
+    expect(prev(shape, { index: 1, step: 1 })).toEqual({ index: 1, step: 0 });
+    expect(prev(shape, goTo(shape, 0))).toEqual({ index: 0, step: 0 });
+  });
+  it('skips steps with nextSlide/prevSlide and clamps goTo', () => {
+    expect(nextSlide(shape, { index: 1, step: 0 })).toEqual({ index: 2, step: 0 });
+    expect(prevSlide(shape, { index: 2, step: 0 })).toEqual({ index: 1, step: 2 });
+    expect(goTo(shape, 99)).toEqual({ index: 3, step: 0 });
+    expect(goTo(shape, -5)).toEqual({ index: 0, step: 0 });
+    expect(goTo(shape, NaN)).toEqual({ index: 0, step: 0 });
+    expect(goTo(shape, 3, 'all')).toEqual({ index: 3, step: 3 });
+    expect(goTo(shape, 1, 7)).toEqual({ index: 1, step: 2 });
+  });
+  it('never leaves the deck (property)', () => {
+    fc.assert(
+      fc.property(fc.array(fc.constantFrom('n', 'p', 'N', 'P')), fc.integer({ min: -3, max: 10 }), (moves, start) => {
+        let s = goTo(shape, start);
+        for (const m of moves) s = m === 'n' ? next(shape, s) : m === 'p' ? prev(shape, s) : m === 'N' ? nextSlide(shape, s) : prevSlide(shape, s);
+        return s.index >= 0 && s.index < 4 && s.step >= 0 && s.step <= shape.steps[s.index];
+      }),
+    );
+  });
+});
+
+describe('parseHash', () => {
+  it('reads #/N (1-based) and its scene query', () => {
+    expect(parseHash('#/3', 10)).toEqual({ index: 2, query: {}, valid: true });
+    expect(parseHash('#/3?t=0.5&mode=slerp', 10)).toEqual({ index: 2, query: { t: '0.5', mode: 'slerp' }, valid: true });
+    expect(parseHash('#/3?axis=1%2C0%2C0', 10).query).toEqual({ axis: '1,0,0' });
+  });
+  it('lands anything invalid on the nearest valid slide', () => {
+    expect(parseHash('#/0', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/-4', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/9999', 10)).toMatchObject({ index: 9, valid: false });
+    expect(parseHash('#/99999999999999999999', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/abc', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/<script>alert(1)</script>', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('#/%E0%A4%A', 10)).toMatchObject({ index: 0, valid: false });
+    expect(parseHash('', 10)).toEqual({ index: 0, query: {}, valid: true });
+    expect(parseHash('#/2.5', 10)).toMatchObject({ index: 0, valid: false });
+  });
+  it('drops malformed or hostile query pieces', () => {
+    const q = parseHash('#/2?__proto__=1&constructor=2&t=%ZZ&ok=1&=3&x', 10).query;
+    expect(Object.keys(q)).toEqual(['constructor', 'ok']);
+    expect(Object.getPrototypeOf(q)).toBeNull();
+    expect(parseHash(`#/2?t=${'9'.repeat(500)}`, 10).query).toEqual({});
+  });
+  it('round-trips formatHash', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 49 }), fc.dictionary(fc.stringMatching(/^[a-z][a-z0-9]{0,6}$/), fc.string({ maxLength: 20 }), { maxKeys: 5 }), (i, q) => {
+        const p = parseHash(formatHash(i, q), 50);
+        return p.index === i && p.valid && JSON.stringify({ ...p.query }) === JSON.stringify(q);
+      }),
+    );
+  });
+});
