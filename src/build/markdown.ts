@@ -9,7 +9,7 @@ import { SourceError } from './errors';
 
 hljs.registerLanguage('cpp', cpp);
 
-const md: MarkdownIt = new MarkdownIt({
+const md: InstanceType<typeof MarkdownIt> = new MarkdownIt({
   html: true,
   linkify: false,
   typographer: false,
@@ -23,7 +23,7 @@ const md: MarkdownIt = new MarkdownIt({
 // External links open in a new tab, so a student never loses the deck.
 const defaultLinkOpen = md.renderer.rules.link_open ?? ((tokens, idx, options, _env, self) => self.renderToken(tokens, idx, options));
 md.renderer.rules.link_open = (tokens, idx, options, env, self) => {
-  const href = tokens[idx].attrGet('href') ?? '';
+  const href = String(tokens[idx].attrGet('href') ?? '');
   if (/^https?:/i.test(href)) {
     tokens[idx].attrSet('target', '_blank');
     tokens[idx].attrSet('rel', 'noopener noreferrer');

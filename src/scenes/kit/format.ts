@@ -1,0 +1,25 @@
+// Number formatting for readouts: fixed digits, no "-0.000", never "NaN" on screen.
+import type { Quat, Vec3 } from '../../math';
+
+/** `x` with `digits` decimals; −0 shows as 0 and a non-finite value as "—". */
+export function fmt(x: number, digits = 3): string {
+  if (!Number.isFinite(x)) return '—';
+  const s = x.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+}
+
+/** Degrees with one decimal and a degree sign. */
+export const fmtDeg = (deg: number, digits = 1): string => `${fmt(deg, digits)}°`;
+
+/** "(x, y, z)". */
+export const fmtVec = (v: Vec3 | readonly number[], digits = 3): string => `(${v.map((c) => fmt(c, digits)).join(', ')})`;
+
+/** "(w, x, y, z)". */
+export const fmtQuat = (q: Quat, digits = 3): string => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, digits)).join(', ')})`;
+
+/** A row-major n×n matrix as a KaTeX bmatrix. */
+export function texMatrix(m: readonly number[], n: number, digits = 3): string {
+  const rows: string[] = [];
+  for (let r = 0; r < n; r++) rows.push(Array.from({ length: n }, (_, c) => fmt(m[r * n + c], digits)).join(' & '));
+  return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+}

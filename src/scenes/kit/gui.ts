@@ -1,0 +1,15 @@
+// lil-gui inside the scene's panel, with the deck's conventions: degrees in the UI, a Reset button.
+import GUI from 'lil-gui';
+import type { SceneHost } from '../types';
+
+/** A lil-gui placed in `host.controls` (never over the slide text). Dispose with `gui.destroy()`. */
+export function createGui(host: SceneHost, title = '조작'): GUI {
+  const gui = new GUI({ container: host.controls, title, width: 260 });
+  gui.domElement.classList.add('scene-gui');
+  return gui;
+}
+
+/** Adds the "초기화" (Reset) button every scene has. */
+export function addReset(gui: GUI, reset: () => void): void {
+  gui.add({ reset }, 'reset').name('초기화 (Reset)');
+}

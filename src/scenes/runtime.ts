@@ -1,0 +1,279 @@
+// The scene runtime: one WebGLRenderer for the whole deck, lent to whichever scene is active.
+// Its canvas moves into the active scene's viewport; frames are drawn only on request (render on
+// demand) or while an animation or damping asks for more. Loaded lazily with the first scene.
+import { WebGLRenderer } from 'three';
+import type { SceneId, SceneParams } from './catalog';
+import { SCENES } from './catalog';
+import { loadScene } from './registry';
+import type { SceneColors, SceneHandle, SceneHost } from './types';
+
+/** Device pixels per CSS pixel are capped, and so is the canvas's pixel count (software GL). */
+const MAX_PIXEL_RATIO = 2;
+const MAX_PIXELS = 1_400_000;
+
+export const NO_WEBGL_MESSAGE =
+  '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.';
+
+/** A scene mounted in its host element. */
+export class MountedScene implements SceneHost {
+  readonly viewport: HTMLElement;
+  readonly controls: HTMLElement;
+  readonly readout: HTMLElement;
+  readonly reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
+  handle: SceneHandle | null = null;
+  dirty = true;
+  drawn = false;
+  private readonly animations = new Set<(dt: number) => boolean>();
+
+  constructor(
+    readonly id: SceneId,
+    readonly element: HTMLElement,
+    private readonly runtime: SceneRuntime,
+    private readonly onState: (state: SceneParams) => void,
+  ) {
+    this.viewport = document.createElement('div');
+    this.viewport.className = 'scene-viewport';
+    const panel = document.createElement('div');
+    panel.className = 'scene-panel';
+    this.readout = document.createElement('div');
+    this.readout.className = 'scene-readout';
+    this.controls = document.createElement('div');
+    this.controls.className = 'scene-controls';
+    panel.append(this.readout, this.controls);
+    element.replaceChildren(this.viewport, panel);
+  }
+
+  colors(): SceneColors {
+    const cs = getComputedStyle(this.element);
+    const v = (name: string, fallback: string) => cs.getPropertyValue(name).trim() || fallback;
+    return { background: v('--scene-bg', '#ffffff'), foreground: v('--scene-fg', '#1b1f24'), grid: v('--scene-grid', '#d0d7de'), muted: v('--scene-muted', '#6e7781') };
+  }
+
+  requestRender(): void {
+    this.dirty = true;
+    this.runtime.wake(this);
+  }
+
+  animate(step: (dt: number) => boolean): () => void {
+    this.animations.add(step);
+    this.runtime.wake(this);
+    return () => this.animations.delete(step);
+  }
+
+  saveState(state: SceneParams): void {
+    this.onState(state);
+  }
+
+  /** Advances running animations; true while any is still running. */
+  step(dt: number): boolean {
+    for (const a of this.animations) if (!a(dt)) this.animations.delete(a);
+    return this.animations.size > 0;
+  }
+
+  dispose(): void {
+    this.animations.clear();
+    this.handle?.dispose();
+    this.handle = null;
+    this.element.replaceChildren();
+    delete this.element.dataset.ready;
+  }
+}
+
+export class SceneRuntime {
+  private renderer: WebGLRenderer | null | undefined;
+  private active: MountedScene | null = null;
+  private readonly mounted = new Set<MountedScene>();
+  private frame = 0;
+  private last = 0;
+  private readonly resizeObserver = new ResizeObserver(() => this.active?.requestRender());
+  private readonly onResize = () => this.active?.requestRender();
+  private readonly onTheme = () => {
+    for (const m of this.mounted) {
+      m.handle?.onThemeChange?.();
+      m.dirty = true;
+    }
+    if (this.active) this.wake(this.active);
+  };
+  private readonly media = matchMedia('(prefers-color-scheme: dark)');
+
+  constructor() {
+    window.addEventListener('resize', this.onResize);
+    document.addEventListener('themechange', this.onTheme);
+    this.media.addEventListener('change', this.onTheme);
+  }
+
+  /** The shared renderer, created on first use; null when WebGL is unavailable. */
+  private getRenderer(): WebGLRenderer | null {
+    if (this.renderer !== undefined) return this.renderer;
+    this.renderer = createRenderer();
+    return this.renderer;
+  }
+
+  /** Mounts scene `id` into `element` (not drawn until activated). Null when it shows the fallback. */
+  async mount(element: HTMLElement, id: SceneId, params: SceneParams, onState: (s: SceneParams) => void): Promise<MountedScene | null> {
+    const renderer = this.getRenderer();
+    if (!renderer) {
+      showFallback(element, NO_WEBGL_MESSAGE);
+      return null;
+    }
+    const module = await loadScene(id);
+    if (!module) {
+      showFallback(element, `장면 "${SCENES[id].title}" 을(를) 불러오지 못했습니다.`);
+      return null;
+    }
+    const m = new MountedScene(id, element, this, onState);
+    m.handle = module.mount(m, params);
+    this.mounted.add(m);
+    return m;
+  }
+
+  /** Gives the canvas to `m` and draws it. */
+  activate(m: MountedScene): void {
+    const renderer = this.renderer;
+    if (!renderer || !this.mounted.has(m)) return;
+    if (this.active && this.active !== m) this.resizeObserver.unobserve(this.active.viewport);
+    this.active = m;
+    m.viewport.querySelector('img.scene-snapshot')?.remove();
+    m.viewport.prepend(renderer.domElement);
+    this.resizeObserver.observe(m.viewport);
+    m.requestRender();
+  }
+
+  /** Takes the canvas back from `m`; with `snapshot`, leaves a picture of its last frame. */
+  deactivate(m: MountedScene, snapshot = false): void {
+    if (snapshot) {
+      const url = this.snapshot(m);
+      if (url) {
+        const img = Object.assign(document.createElement('img'), { src: url, alt: '', className: 'scene-snapshot' });
+        m.viewport.querySelector('img.scene-snapshot')?.remove();
+        m.viewport.prepend(img);
+      }
+    }
+    if (this.active === m) {
+      this.resizeObserver.unobserve(m.viewport);
+      this.renderer?.domElement.remove();
+      this.active = null;
+    }
+  }
+
+  /** Draws `m` now and returns its frame as a PNG data URL. */
+  snapshot(m: MountedScene): string | null {
+    const renderer = this.renderer;
+    if (!renderer || !m.handle) return null;
+    if (this.active !== m) m.viewport.prepend(renderer.domElement);
+    this.draw(m);
+    const url = renderer.domElement.toDataURL('image/png');
+    if (this.active !== m) renderer.domElement.remove();
+    if (this.active) this.active.viewport.prepend(renderer.domElement);
+    return url;
+  }
+
+  unmount(m: MountedScene): void {
+    if (this.active === m) this.deactivate(m);
+    this.mounted.delete(m);
+    m.dispose();
+  }
+
+  /** Schedules a frame if `m` is the active scene. */
+  wake(m: MountedScene): void {
+    if (m === this.active && !this.frame) {
+      this.frame = requestAnimationFrame(this.tick);
+    }
+  }
+
+  private readonly tick = (now: number) => {
+    this.frame = 0;
+    const m = this.active;
+    if (!m) return;
+    const dt = this.last ? Math.min(0.1, Math.max(0, (now - this.last) / 1000)) : 1 / 60;
+    const animating = m.step(dt);
+    let more = animating;
+    if (m.dirty || animating) {
+      m.dirty = false;
+      more = this.draw(m) || animating;
+    }
+    this.last = more ? now : 0;
+    if (more && !this.frame) this.frame = requestAnimationFrame(this.tick);
+  };
+
+  /** Sizes the canvas to `m`'s viewport in device pixels and draws one frame; true if more are wanted. */
+  private draw(m: MountedScene): boolean {
+    const renderer = this.renderer;
+    if (!renderer || !m.handle) return false;
+    const cssW = m.viewport.clientWidth;
+    const cssH = m.viewport.clientHeight;
+    if (cssW < 2 || cssH < 2) return false;
+    const rect = m.viewport.getBoundingClientRect();
+    const zoom = rect.width > 0 ? rect.width / cssW : 1; // the slide's CSS scale
+    let ratio = Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1) * zoom;
+    ratio = Math.min(ratio, Math.sqrt(MAX_PIXELS / (cssW * cssH)));
+    if (renderer.getPixelRatio() !== ratio) renderer.setPixelRatio(ratio);
+    const size = renderer.domElement;
+    if (size.width !== Math.floor(cssW * ratio) || size.height !== Math.floor(cssH * ratio) || size.style.width !== `${cssW}px`) {
+      renderer.setSize(cssW, cssH, true);
+    }
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, cssW, cssH);
+    const more = m.handle.render(renderer, cssW, cssH) === true;
+    if (!m.drawn) {
+      m.drawn = true;
+      m.element.dataset.ready = 'true';
+    }
+    return more;
+  }
+
+  /** three.js's resource counters, for the memory tests and the benchmark. */
+  stats(): { geometries: number; textures: number; programs: number; calls: number; mounted: number } {
+    const info = this.renderer?.info;
+    return {
+      geometries: info?.memory.geometries ?? 0,
+      textures: info?.memory.textures ?? 0,
+      programs: info?.programs?.length ?? 0,
+      calls: info?.render.calls ?? 0,
+      mounted: this.mounted.size,
+    };
+  }
+
+  destroy(): void {
+    for (const m of [...this.mounted]) this.unmount(m);
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.resizeObserver.disconnect();
+    window.removeEventListener('resize', this.onResize);
+    document.removeEventListener('themechange', this.onTheme);
+    this.media.removeEventListener('change', this.onTheme);
+    this.renderer?.dispose();
+    this.renderer = undefined;
+  }
+}
+
+/** Replaces the panel's content with a message (no WebGL, or a scene that failed to load). */
+function showFallback(element: HTMLElement, message: string): void {
+  const p = document.createElement('p');
+  p.className = 'scene-fallback-message';
+  p.setAttribute('role', 'status');
+  p.textContent = message;
+  element.replaceChildren(p);
+  element.dataset.fallback = 'true';
+}
+
+/** Asks for WebGL2 ourselves first, so a browser without it gets a message, not an exception. */
+function createRenderer(): WebGLRenderer | null {
+  const attrs: WebGLContextAttributes = { alpha: false, antialias: false, depth: true, stencil: false, powerPreference: 'high-performance' };
+  let canvas = document.createElement('canvas');
+  let gl = canvas.getContext('webgl2', attrs);
+  if (!gl) return null;
+  // Software GL (SwiftShader, llvmpipe) cannot afford MSAA; a real GPU gets antialiasing.
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+  if (!/swiftshader|llvmpipe|software/i.test(name)) {
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    canvas = document.createElement('canvas');
+    gl = canvas.getContext('webgl2', { ...attrs, antialias: true });
+    if (!gl) return null;
+  }
+  canvas.className = 'scene-canvas';
+  canvas.setAttribute('aria-hidden', 'true');
+  const renderer = new WebGLRenderer({ canvas, context: gl });
+  renderer.setClearColor(0xffffff, 1);
+  return renderer;
+}
