@@ -1,0 +1,110 @@
+// Presenter view (the window S opens): current and next slide as text-only previews, the speaker
+// notes, an elapsed timer and the clock. It drives the same Deck state, synced to the audience
+// window; it never mounts a scene (no extra WebGL context).
+import type { Deck } from './deck';
+import { slideThumbnail } from './thumbnail';
+
+const pad = (n: number): string => String(n).padStart(2, '0');
+
+export class PresenterView {
+  private readonly root: HTMLElement;
+  private readonly current: HTMLElement;
+  private readonly upcoming: HTMLElement;
+  private readonly notes: HTMLElement;
+  private readonly counter: HTMLElement;
+  private readonly timer: HTMLElement;
+  private readonly clock: HTMLElement;
+  private readonly pauseBtn: HTMLButtonElement;
+  private started = performance.now();
+  private pausedAt: number | null = null;
+  private readonly tick: number;
+  private readonly off: () => void;
+  private readonly onClick = (e: MouseEvent) => {
+    const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
+    if (action === 'prev') this.deck.prev('ui');
+    else if (action === 'next') this.deck.next('ui');
+    else if (action === 'pause') this.togglePause();
+    else if (action === 'reset') this.resetTimer();
+  };
+
+  constructor(private readonly deck: Deck) {
+    document.body.classList.add('mode-presenter');
+    document.title = `발표자 보기 — ${document.title}`;
+    this.root = document.createElement('div');
+    this.root.className = 'presenter';
+    this.root.innerHTML = `
+      <header class="presenter-bar">
+        <span class="presenter-counter" aria-live="polite"></span>
+        <span class="presenter-timer" role="timer" aria-label="경과 시간">00:00:00</span>
+        <button type="button" class="btn" data-action="pause">일시정지</button>
+        <button type="button" class="btn" data-action="reset">타이머 초기화</button>
+        <span class="presenter-clock" aria-label="현재 시각"></span>
+        <button type="button" class="btn" data-action="prev" aria-label="이전">◀</button>
+        <button type="button" class="btn" data-action="next" aria-label="다음">▶</button>
+      </header>
+      <section class="presenter-current" aria-label="현재 슬라이드"><h2 class="presenter-label">현재</h2><div class="presenter-frame"></div></section>
+      <section class="presenter-next" aria-label="다음 슬라이드"><h2 class="presenter-label">다음</h2><div class="presenter-frame"></div></section>
+      <section class="presenter-notes" aria-label="발표자 노트"><h2 class="presenter-label">노트</h2><div class="presenter-notes-body"></div></section>`;
+    const q = <T extends HTMLElement>(s: string) => this.root.querySelector<T>(s)!;
+    this.current = q('.presenter-current .presenter-frame');
+    this.upcoming = q('.presenter-next .presenter-frame');
+    this.notes = q('.presenter-notes-body');
+    this.counter = q('.presenter-counter');
+    this.timer = q('.presenter-timer');
+    this.clock = q('.presenter-clock');
+    this.pauseBtn = q<HTMLButtonElement>('[data-action="pause"]');
+    this.root.addEventListener('click', this.onClick);
+    document.body.append(this.root);
+    this.off = deck.onChange(() => this.render());
+    this.render();
+    this.tick = window.setInterval(() => this.updateClock(), 500);
+    this.updateClock();
+  }
+
+  private render(): void {
+    const { index, step } = this.deck.state;
+    const total = this.deck.count;
+    this.counter.textContent = `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
+    const cur = slideThumbnail(this.deck.sections[index]);
+    cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
+    this.current.replaceChildren(cur);
+    this.upcoming.replaceChildren(index + 1 < total ? slideThumbnail(this.deck.sections[index + 1]) : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }));
+    const notes = this.deck.sections[index].querySelector('aside.notes');
+    this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
+  }
+
+  private elapsed(): number {
+    return (this.pausedAt ?? performance.now()) - this.started;
+  }
+
+  private updateClock(): void {
+    const s = Math.floor(this.elapsed() / 1000);
+    this.timer.textContent = `${pad(Math.floor(s / 3600))}:${pad(Math.floor(s / 60) % 60)}:${pad(s % 60)}`;
+    const now = new Date();
+    this.clock.textContent = `${pad(now.getHours())}:${pad(now.getMinutes())}`;
+  }
+
+  private togglePause(): void {
+    if (this.pausedAt === null) this.pausedAt = performance.now();
+    else {
+      this.started += performance.now() - this.pausedAt;
+      this.pausedAt = null;
+    }
+    this.pauseBtn.textContent = this.pausedAt === null ? '일시정지' : '계속';
+    this.updateClock();
+  }
+
+  private resetTimer(): void {
+    this.started = performance.now();
+    if (this.pausedAt !== null) this.pausedAt = this.started;
+    this.updateClock();
+  }
+
+  destroy(): void {
+    this.off();
+    window.clearInterval(this.tick);
+    this.root.removeEventListener('click', this.onClick);
+    this.root.remove();
+    document.body.classList.remove('mode-presenter');
+  }
+}

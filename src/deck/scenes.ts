@@ -1,0 +1,131 @@
+// Scene controller: mounts the live scene of the slide being entered (and pre-warms the next
+// slide's), gives it the canvas, and unmounts whatever is left behind so its GPU memory is freed.
+// The scene runtime (and three.js with it) loads only when the first scene slide is reached.
+import type { Deck } from './deck';
+import type { HashController } from './hash';
+import type { MountedScene, SceneRuntime } from '../scenes/runtime';
+import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
+
+type RuntimeModule = typeof import('../scenes/runtime');
+type UrlStateModule = typeof import('../scenes/url-state');
+
+interface Slot {
+  mounted: MountedScene | null;
+  ready: Promise<MountedScene | null>;
+  base: SceneParams;
+}
+
+export class SceneController {
+  private runtime: SceneRuntime | null = null;
+  private loading: Promise<{ runtime: SceneRuntime; url: UrlStateModule }> | null = null;
+  private readonly slots = new Map<HTMLElement, Slot>();
+  private readonly off: () => void;
+  private saveTimer = 0;
+
+  constructor(
+    private readonly deck: Deck,
+    private readonly hash: HashController | null,
+    /** Leave a snapshot behind when a scene is left (reading layout, where it stays in view). */
+    private readonly keepSnapshots: () => boolean,
+  ) {
+    this.off = deck.onChange((c) => {
+      if (c.previous?.index !== c.state.index) void this.sync();
+    });
+    void this.sync();
+  }
+
+  private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
+    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(([rt, url]: [RuntimeModule, UrlStateModule]) => {
+      this.runtime = new rt.SceneRuntime();
+      (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
+      return { runtime: this.runtime, url };
+    });
+    return this.loading;
+  }
+
+  private hosts(index: number): HTMLElement[] {
+    const s = this.deck.sections[index];
+    return s ? Array.from(s.querySelectorAll<HTMLElement>('[data-scene]')) : [];
+  }
+
+  /** Mounts current + next, activates current, unmounts the rest. */
+  private async sync(): Promise<void> {
+    const index = this.deck.state.index;
+    const current = this.hosts(index);
+    const wanted = new Set([...current, ...this.hosts(index + 1)]);
+    if (wanted.size === 0 && this.slots.size === 0) return;
+    const { runtime, url } = await this.load();
+    if (this.deck.state.index !== index) return; // moved on while loading
+    for (const [el, slot] of this.slots) {
+      if (wanted.has(el)) continue;
+      this.slots.delete(el);
+      void slot.ready.then((m) => {
+        if (!m) return;
+        if (this.keepSnapshots() && m.drawn) runtime.deactivate(m, true);
+        runtime.unmount(m);
+        if (this.keepSnapshots() && !el.querySelector('.scene-snapshot')) el.replaceChildren();
+      });
+    }
+    for (const el of wanted) {
+      if (this.slots.has(el)) continue;
+      const id = el.dataset.scene ?? '';
+      if (!isSceneId(id)) continue;
+      const base = this.baseParams(el, id, url);
+      const query = current.includes(el) ? this.hash?.takeQuery(index) ?? null : null;
+      const params = url.paramsFromQuery(id, base, query);
+      const slot: Slot = { mounted: null, base, ready: Promise.resolve(null) };
+      slot.ready = runtime.mount(el, id, params, (state) => this.saveState(el, id, state, url)).then((m) => (slot.mounted = m));
+      this.slots.set(el, slot);
+    }
+    for (const el of current) {
+      const m = await this.slots.get(el)?.ready;
+      if (m && this.deck.state.index === index) runtime.activate(m);
+    }
+  }
+
+  private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {
+    let given: unknown = {};
+    try {
+      given = JSON.parse(el.dataset.params ?? '{}');
+    } catch {
+      /* the build validated it; a hand-edited page falls back to defaults */
+    }
+    return url.paramsFromQuery(id, given, null);
+  }
+
+  private saveState(el: HTMLElement, id: SceneId, state: SceneParams, url: UrlStateModule): void {
+    const slot = this.slots.get(el);
+    if (!slot || !this.hash || !this.hosts(this.deck.state.index).includes(el)) return;
+    window.clearTimeout(this.saveTimer);
+    this.saveTimer = window.setTimeout(() => this.hash?.setQuery(url.queryFromParams(id, state, slot.base)), 250);
+  }
+
+  /** Replaces every scene in the deck by a snapshot of its first frame (for print). */
+  async snapshotAll(): Promise<void> {
+    const { runtime, url } = await this.load();
+    for (const section of this.deck.sections) {
+      for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) {
+        if (el.querySelector('img.print-snapshot')) continue;
+        const id = el.dataset.scene ?? '';
+        if (!isSceneId(id)) continue;
+        const slot = this.slots.get(el);
+        const live = slot ? await slot.ready : null;
+        const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
+        if (!m) continue;
+        const src = runtime.snapshot(m);
+        if (!live) runtime.unmount(m);
+        if (src) {
+          el.querySelector('img.print-snapshot')?.remove();
+          el.append(Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }));
+        }
+      }
+    }
+  }
+
+  destroy(): void {
+    this.off();
+    window.clearTimeout(this.saveTimer);
+    this.runtime?.destroy();
+    this.slots.clear();
+  }
+}

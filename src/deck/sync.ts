@@ -1,0 +1,52 @@
+// Sync controller: the audience window and the presenter window follow each other, both ways,
+// over a BroadcastChannel. A window that (re)loads says hello and is told where the deck is.
+import type { Deck } from './deck';
+
+type Message = { type: 'state'; index: number; step: number; from: string } | { type: 'hello'; from: string };
+
+export type Role = 'audience' | 'presenter';
+
+export class SyncController {
+  private readonly channel: BroadcastChannel | null;
+  private readonly id = Math.random().toString(36).slice(2);
+  private readonly off: () => void;
+  private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
+
+  constructor(private readonly deck: Deck, private readonly role: Role) {
+    this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
+    this.channel?.addEventListener('message', this.onMessage);
+    this.off = deck.onChange((c) => {
+      if (c.source !== 'remote') this.post(this.stateMessage());
+    });
+    this.post(role === 'presenter' ? { type: 'hello', from: this.id } : this.stateMessage());
+  }
+
+  private stateMessage(): Message {
+    return { type: 'state', index: this.deck.state.index, step: this.deck.state.step, from: this.id };
+  }
+
+  private post(m: Message): void {
+    this.channel?.postMessage(m);
+  }
+
+  private receive(m: Message): void {
+    if (!m || typeof m !== 'object' || m.from === this.id) return;
+    if (m.type === 'hello') {
+      if (this.role === 'audience') this.post(this.stateMessage());
+    } else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step)) {
+      this.deck.show({ index: m.index, step: m.step }, 'remote');
+    }
+  }
+
+  destroy(): void {
+    this.off();
+    this.channel?.removeEventListener('message', this.onMessage);
+    this.channel?.close();
+  }
+}
+
+/** Opens (or focuses) the presenter window for this deck. */
+export function openPresenter(): Window | null {
+  const url = `${location.pathname}?presenter${location.hash}`;
+  return window.open(url, 'orientation-presenter', 'popup,width=1280,height=800');
+}

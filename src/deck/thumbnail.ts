@@ -1,0 +1,29 @@
+// A text-only copy of a slide for the overview and the presenter view: scenes become a labelled
+// placeholder (or their last snapshot), exercises and ids are stripped so nothing is duplicated.
+
+/** A static clone of `section`'s content with every step shown; mounts nothing. */
+export function slideThumbnail(section: HTMLElement): HTMLElement {
+  const box = document.createElement('div');
+  box.className = `thumb ${section.className.replace(/\bis-current\b/, '')}`;
+  const body = section.querySelector('.slide-body')!.cloneNode(true) as HTMLElement;
+  body.querySelectorAll('[id]').forEach((el) => el.removeAttribute('id'));
+  body.querySelectorAll('.step').forEach((el) => el.classList.add('is-shown'));
+  body.querySelectorAll<HTMLElement>('[data-scene]').forEach((host) => {
+    const ph = document.createElement('div');
+    ph.className = 'scene-placeholder';
+    const snap = host.querySelector<HTMLImageElement>('img.scene-snapshot');
+    if (snap) ph.append(Object.assign(document.createElement('img'), { src: snap.src, alt: '' }));
+    else ph.textContent = host.getAttribute('aria-label') ?? '라이브 장면';
+    host.replaceWith(ph);
+  });
+  body.querySelectorAll('[data-exercise]').forEach((el) => {
+    const ph = document.createElement('div');
+    ph.className = 'exercise-placeholder';
+    ph.textContent = '연습 문제';
+    el.replaceWith(ph);
+  });
+  body.setAttribute('aria-hidden', 'true');
+  body.inert = true;
+  box.append(body);
+  return box;
+}

@@ -1,0 +1,34 @@
+// Touch controller: a horizontal swipe moves one step. Drags that start inside a scene, an
+// exercise or a form control belong to them, not to the deck.
+import type { Deck } from './deck';
+
+const MIN_DISTANCE = 50;
+const NO_SWIPE = '.scene-host, .exercise, input, textarea, select, button, .lil-gui, pre';
+
+export class TouchController {
+  private start: { x: number; y: number; t: number } | null = null;
+  private readonly onStart = (e: TouchEvent) => {
+    const target = e.target instanceof Element ? e.target : null;
+    this.start = e.touches.length === 1 && !target?.closest(NO_SWIPE) ? { x: e.touches[0].clientX, y: e.touches[0].clientY, t: e.timeStamp } : null;
+  };
+  private readonly onEnd = (e: TouchEvent) => {
+    const s = this.start;
+    this.start = null;
+    if (!s || e.changedTouches.length !== 1) return;
+    const dx = e.changedTouches[0].clientX - s.x;
+    const dy = e.changedTouches[0].clientY - s.y;
+    if (Math.abs(dx) < MIN_DISTANCE || Math.abs(dx) < 1.5 * Math.abs(dy) || e.timeStamp - s.t > 1000) return;
+    if (dx < 0) this.deck.next('touch');
+    else this.deck.prev('touch');
+  };
+
+  constructor(private readonly deck: Deck, private readonly root: HTMLElement) {
+    root.addEventListener('touchstart', this.onStart, { passive: true });
+    root.addEventListener('touchend', this.onEnd, { passive: true });
+  }
+
+  destroy(): void {
+    this.root.removeEventListener('touchstart', this.onStart);
+    this.root.removeEventListener('touchend', this.onEnd);
+  }
+}
