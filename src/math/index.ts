@@ -20,4 +20,12 @@
 export * from './types';
 export * from './epsilon';
 export * as vec from './vec';
+export * as angle2d from './angle2d';
+export * as mat2 from './mat2';
+export * as mat3 from './mat3';
+export * as mat4 from './mat4';
+export * as euler from './euler';
+export * as axisAngle from './axis-angle';
+export * as complex from './complex';
 export * as quat from './quat';
+export * as spline from './spline';

@@ -1,0 +1,51 @@
+// 2D angles (slides "2D angle", "2D Angle: Concatenation / Interpolation / Rotation"). Radians.
+import type { Vec2 } from './types';
+
+const TAU = 2 * Math.PI;
+
+/** Slide "2D Angle: Concatenation": θ then φ is θ + φ (commutative in 2D). */
+export function concat(theta: number, phi: number): number {
+  return theta + phi;
+}
+
+/**
+ * Slide "2D Angle: Interpolation" (제약: [0, 2π)): θ wrapped into [0, 2π); 30° = 390° = −330°.
+ * Tiny negative inputs that would round to 2π give 0.
+ */
+export function wrap(theta: number): number {
+  const r = theta - TAU * Math.floor(theta / TAU);
+  return r >= TAU || r < 0 ? 0 : r;
+}
+
+/** θ wrapped into (−π, π]. */
+export function wrapSigned(theta: number): number {
+  const r = wrap(theta);
+  return r > Math.PI ? r - TAU : r;
+}
+
+/**
+ * Slide "2D Angle: 보간(Interpolation)": the naive (1 − t)θ + tφ the slides warn about —
+ * from 30° to 390° it sweeps a full turn although both are one orientation.
+ */
+export function lerp(a: number, b: number, t: number): number {
+  return (b - a) * t + a;
+}
+
+/** Signed shortest turn from a to b, in (−π, π]: wrapSigned(b − a). 30° → 390° gives 0. */
+export function shortestDelta(a: number, b: number): number {
+  return wrapSigned(b - a);
+}
+
+/**
+ * Interpolation along the shorter arc: a + t·shortestDelta(a, b) (not wrapped; apply wrap for
+ * display). For 30° and 390° it stays at 30° for every t. Opposite angles (Δ = π) turn counter-clockwise.
+ */
+export function lerpShortest(a: number, b: number, t: number): number {
+  return a + t * shortestDelta(a, b);
+}
+
+/** Slide "2D Angle: Rotation": R(x, y, θ) = (x cos θ − y sin θ, x sin θ + y cos θ). */
+export function rotate(v: Vec2, theta: number): Vec2 {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  return [v[0] * c - v[1] * s, v[0] * s + v[1] * c];
+}

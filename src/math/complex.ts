@@ -1,0 +1,128 @@
+// Complex numbers z = re + im·i (slides "2D: 복소수(Complex Number)" … "복소수의 half-angle 폼").
+import type { Complex, Vec2 } from './types';
+
+/** Builds re + im·i. */
+export function create(re: number, im: number): Complex {
+  return { re, im };
+}
+
+/** Slide "복소수 성질": the unit complex number e^{iθ} = cos θ + i sin θ (the slide's "cos θ − i sin θ" is corrected). */
+export function fromAngle(theta: number): Complex {
+  return { re: Math.cos(theta), im: Math.sin(theta) };
+}
+
+/** Slide "2D: 복소수": (a + bi)(c + di) = (ac − bd) + (bc + ad)i — a product (rotation + scaling), not a dot product. */
+export function mul(a: Complex, b: Complex): Complex {
+  return { re: a.re * b.re - a.im * b.im, im: a.im * b.re + a.re * b.im };
+}
+
+/** Slide "복소수 성질": conjugate z* = x − yi = r e^{−iθ}. */
+export function conjugate(z: Complex): Complex {
+  return { re: z.re, im: -z.im };
+}
+
+/** Slide "복소수 성질": inverse z⁻¹ = z* / r² = (1/r) e^{−iθ} (= z* when r = 1). Zero gives 1 (the identity rotation). */
+export function inverse(z: Complex): Complex {
+  const r2 = z.re * z.re + z.im * z.im;
+  if (r2 === 0) return { re: 1, im: 0 };
+  if (!(r2 > 1e-290 && r2 < 1e290)) {
+    const r = Math.hypot(z.re, z.im);
+    return { re: z.re / r / r, im: -z.im / r / r };
+  }
+  return { re: z.re / r2, im: -z.im / r2 };
+}
+
+/** Slide "복소수 성질": r = |z| = √(x² + y²) (the slide's "r = x² + y²" is corrected). */
+export function abs(z: Complex): number {
+  return Math.hypot(z.re, z.im);
+}
+
+/** Slide "복소수 성질": θ = arg z = atan2(y, x), in (−π, π]; arg 0 = 0. */
+export function arg(z: Complex): number {
+  return Math.atan2(z.im, z.re);
+}
+
+/** z/|z| (slide "2D: 복소수": 길이를 1로 제한). Zero gives 1. */
+export function normalize(z: Complex): Complex {
+  const r = Math.hypot(z.re, z.im);
+  return r === 0 ? { re: 1, im: 0 } : { re: z.re / r, im: z.im / r };
+}
+
+/** Slide "2D: 복소수 Complex Numbers 보간" (α via 내적): the real dot product (a, b)·(c, d) = ac + bd = cos α for unit inputs. */
+export function dot(a: Complex, b: Complex): number {
+  return a.re * b.re + a.im * b.im;
+}
+
+/** Slide "2D: 복소수 Complex Numbers 보간": rotating p by unit q: (x + yi)(cos θ + i sin θ). Same as mul. */
+export function rotate(q: Complex, p: Vec2): Vec2 {
+  return [p[0] * q.re - p[1] * q.im, p[0] * q.im + p[1] * q.re];
+}
+
+/**
+ * Slides "2D: 복소수 Complex Numbers 보간" and "직각 축 구하기", corrected: the unit q1' ⟂ q0 in
+ * the plane of q0, q1: q1' = (q1 − cos α q0)/sin α (not / sin²α) = ±i·q0 (sign of q0 × q1), exactly.
+ * Degenerate (q1 ∥ q0, sin α = 0): q0 turned by +90°, i·q0 (the slide's hint "q0 를 90도로 회전하면?").
+ */
+export function orthogonal(q0: Complex, q1: Complex): Complex {
+  // In 2D the unit vector ⟂ q0 towards q1 is exactly ±i·q0/|q0|, the sign being that of q0 × q1.
+  const cr = q0.re * q1.im - q0.im * q1.re;
+  const n = Math.hypot(q0.re, q0.im) || 1;
+  const sg = cr < 0 ? -1 : 1;
+  return { re: (-sg * q0.im) / n, im: (sg * q0.re) / n };
+}
+
+/** Slide "직각 축 구하기" exactly as printed: q1' = (q1 − cos α q0)/sin²α — not unit length (erratum demo only). sin α = 0 gives q1 − cos α q0. */
+export function orthogonalPrinted(q0: Complex, q1: Complex): Complex {
+  const c = Math.max(-1, Math.min(1, q0.re * q1.re + q0.im * q1.im));
+  const s2 = 1 - c * c;
+  const x = q1.re - c * q0.re, y = q1.im - c * q0.im;
+  return s2 === 0 ? { re: x, im: y } : { re: x / s2, im: y / s2 };
+}
+
+/**
+ * Slide "2D: 복소수 Complex Numbers 보간" (SLERP): q_t = cos(tα) q0 + sin(tα) q1'
+ * = sin((1 − t)α)/sin α q0 + sin(tα)/sin α q1, α = angle between q0 and q1 in [0, π]
+ * (atan2 of cross and dot: no acos to clamp). In 2D q1' = ±i q0 exactly; for opposite inputs
+ * (α = π) it turns counter-clockwise. Unit inputs; t = 0 gives q0, t = 1 gives q1.
+ */
+export function slerp(a: Complex, b: Complex, t: number): Complex {
+  const cr = a.re * b.im - a.im * b.re; // sin α (signed)
+  const d = a.re * b.re + a.im * b.im; // cos α
+  const alpha = Math.atan2(Math.abs(cr), d);
+  const sg = cr < 0 ? -1 : 1;
+  const c = Math.cos(t * alpha), s = sg * Math.sin(t * alpha);
+  // cos(tα) q0 + sin(tα)·(sg · i q0)
+  return { re: c * a.re - s * a.im, im: c * a.im + s * a.re };
+}
+
+/** Normalized lerp: normalize((1 − t) q0 + t q1) — the chord, not the arc. A zero chord point gives 1. */
+export function nlerp(a: Complex, b: Complex, t: number): Complex {
+  return normalize({ re: a.re + (b.re - a.re) * t, im: a.im + (b.im - a.im) * t });
+}
+
+/** z^t for a unit z = e^{iθ}: e^{itθ}, θ = arg z in (−π, π] (slide "q_t = q0 (q0⁻¹ q1)^t"). Non-unit z: |z|^t e^{itθ}. */
+export function pow(z: Complex, t: number): Complex {
+  const r = Math.pow(Math.hypot(z.re, z.im), t), th = t * Math.atan2(z.im, z.re);
+  return { re: r * Math.cos(th), im: r * Math.sin(th) };
+}
+
+/** Slide "복소수의 half-angle 폼": q = cos(θ/2) + sin(θ/2) i. */
+export function halfAngle(theta: number): Complex {
+  return fromAngle(theta / 2);
+}
+
+/** Slide "복소수의 half-angle 폼": Rot(p, θ) = q p q with the half-angle q — two half turns. */
+export function rotateHalfAngle(p: Complex, theta: number): Complex {
+  const q = halfAngle(theta);
+  return mul(mul(q, p), q);
+}
+
+/** Slide "복소수의 half-angle 품의 특징": −q is the same rotation as q in half-angle form (q p q = (−q) p (−q)). */
+export function negate(z: Complex): Complex {
+  return { re: -z.re, im: -z.im };
+}
+
+/** Componentwise equality within eps. */
+export function approxEqual(a: Complex, b: Complex, eps = 1e-9): boolean {
+  return Math.abs(a.re - b.re) <= eps && Math.abs(a.im - b.im) <= eps;
+}

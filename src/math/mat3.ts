@@ -1,0 +1,116 @@
+// 3×3 matrices: flat, row-major (m[r * 3 + c] = M_rc), acting on column vectors (v' = M v).
+import type { Mat3, Vec3 } from './types';
+import * as quat from './quat';
+
+/** The identity matrix I. */
+export function identity(): Mat3 {
+  return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+}
+
+/** Slide "3D 행렬": the product a·b (apply b first, then a; 곱해지는 순서가 중요). */
+export function mul(a: Mat3, b: Mat3): Mat3 {
+  const a00 = a[0], a01 = a[1], a02 = a[2], a10 = a[3], a11 = a[4], a12 = a[5], a20 = a[6], a21 = a[7], a22 = a[8];
+  const b00 = b[0], b01 = b[1], b02 = b[2], b10 = b[3], b11 = b[4], b12 = b[5], b20 = b[6], b21 = b[7], b22 = b[8];
+  return [
+    a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22,
+    a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22,
+    a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22,
+  ];
+}
+
+/** Slide "3D 회전" (회전 행렬의 특징): the transpose Mᵀ, which is R⁻¹ for a rotation R. */
+export function transpose(m: Mat3): Mat3 {
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
+}
+
+/** Determinant det M (1 for a rotation). */
+export function det(m: Mat3): number {
+  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+}
+
+/** General inverse M⁻¹ by the adjugate. Degenerate: a singular matrix (det = 0) gives null. */
+export function invert(m: Mat3): Mat3 | null {
+  const a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7], i = m[8];
+  const A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+  const D = a * A + b * B + c * C;
+  if (D === 0 || !Number.isFinite(1 / D)) return null;
+  const k = 1 / D;
+  return [
+    A * k, -(b * i - c * h) * k, (b * f - c * e) * k,
+    B * k, (a * i - c * g) * k, -(a * f - c * d) * k,
+    C * k, -(a * h - b * g) * k, (a * e - b * d) * k,
+  ];
+}
+
+/** Slide "3D 행렬": rotating a vector is 3D rotation matrix × vector, v' = M v. */
+export function apply(m: Mat3, v: Vec3): Vec3 {
+  return [m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2], m[6] * v[0] + m[7] * v[1] + m[8] * v[2]];
+}
+
+/** Elementary rotation R_x(θ) = [1, 0, 0; 0, cos, −sin; 0, sin, cos]. */
+export function rotationX(theta: number): Mat3 {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  return [1, 0, 0, 0, c, -s, 0, s, c];
+}
+
+/** Elementary rotation R_y(θ) = [cos, 0, sin; 0, 1, 0; −sin, 0, cos]. */
+export function rotationY(theta: number): Mat3 {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  return [c, 0, s, 0, 1, 0, -s, 0, c];
+}
+
+/** Elementary rotation R_z(θ) = [cos, −sin, 0; sin, cos, 0; 0, 0, 1] (the slides' 2D R in the xy-plane). */
+export function rotationZ(theta: number): Mat3 {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  return [c, -s, 0, s, c, 0, 0, 0, 1];
+}
+
+/**
+ * Slide "Axis angle" (회전 법칙) as a matrix: R = cos θ I + (1 − cos θ) r̂ r̂ᵀ + sin θ [r̂]×,
+ * so R p = cos θ p + (1 − cos θ)(p·r̂) r̂ + sin θ r̂ × p. A zero axis gives the identity.
+ */
+export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
+  const l = Math.hypot(axis[0], axis[1], axis[2]);
+  if (l === 0) return identity();
+  const x = axis[0] / l, y = axis[1] / l, z = axis[2] / l;
+  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
+  return [
+    c + t * x * x, t * x * y - s * z, t * x * z + s * y,
+    t * x * y + s * z, c + t * y * y, t * y * z - s * x,
+    t * x * z - s * y, t * y * z + s * x, c + t * z * z,
+  ];
+}
+
+/**
+ * Slide "3D 회전" (basis 벡터: unit 길이, 서로 끼리 내적은 0, R⁻¹ = Rᵀ): the orthonormality
+ * error max |(MᵀM − I)_ij|. 0 for an exact rotation (or reflection).
+ */
+export function orthonormalityError(m: Mat3): number {
+  const p = mul(transpose(m), m);
+  let e = 0;
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs(p[r * 3 + c] - (r === c ? 1 : 0)));
+  return e;
+}
+
+/** True when M is a rotation within eps: MᵀM = I and det M = 1. */
+export function isRotation(m: Mat3, eps = 1e-9): boolean {
+  return orthonormalityError(m) <= eps && Math.abs(det(m) - 1) <= eps;
+}
+
+/** Slide "2D Matrix: 보간(Interpolation)" in 3D: naive entrywise lerp (1 − t)M0 + tM1 — not a rotation in general. */
+export function lerp(a: Mat3, b: Mat3, t: number): Mat3 {
+  const out = new Array<number>(9);
+  for (let i = 0; i < 9; i++) out[i] = a[i] + (b[i] - a[i]) * t;
+  return out;
+}
+
+/** Slide "2D Matrix: 보간(Interpolation)" in 3D: slerp (M1 M0⁻¹)^t M0 of rotations, via unit quaternions (shortest path). */
+export function slerp(m0: Mat3, m1: Mat3, t: number): Mat3 {
+  return quat.toMat3(quat.slerp(quat.fromMat3(m0), quat.fromMat3(m1), t));
+}
+
+/** Componentwise equality within eps. */
+export function approxEqual(a: Mat3, b: Mat3, eps = 1e-9): boolean {
+  for (let i = 0; i < 9; i++) if (!(Math.abs(a[i] - b[i]) <= eps)) return false;
+  return true;
+}
