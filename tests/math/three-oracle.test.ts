@@ -2,12 +2,12 @@
 // Each check runs over N ≥ 1000 seeded random cases and asserts agreement to 1e-12 (or better)
 // where the problem is well conditioned.
 import { describe, expect, it } from 'vitest';
-import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
+import { Euler, Matrix4, Quaternion, Vector3, type EulerOrder as ThreeOrder } from 'three';
 import { euler, mat3, quat, type EulerOrder, type Mat3, type Quat, type Vec3 } from '../../src/math';
 import { expectClose, expectQuatClose, expectSameRotation, gauss, q4, randomQuat, randomUnitVec, randomVec, rng } from './helpers';
 
 const N = 1000;
-const TB: readonly EulerOrder[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+const TB: readonly (EulerOrder & ThreeOrder)[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
 
 const toThree = (q: Quat) => new Quaternion(q.x, q.y, q.z, q.w); // three's constructor order is (x, y, z, w)
 const fromThree = (q: Quaternion): Quat => ({ w: q.w, x: q.x, y: q.y, z: q.z });
@@ -17,7 +17,7 @@ const upper3 = (m: Matrix4): Mat3 => {
   return [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]];
 };
 /** Our angles[i] turns about order[i]; three's Euler holds one angle per axis (x, y, z) plus the order. */
-const threeEuler = (a: Vec3, order: EulerOrder): Euler => {
+const threeEuler = (a: Vec3, order: EulerOrder & ThreeOrder): Euler => {
   const per = [0, 0, 0];
   for (let i = 0; i < 3; i++) per['XYZ'.indexOf(order[i])] = a[i];
   return new Euler(per[0], per[1], per[2], order);
