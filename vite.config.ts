@@ -1,6 +1,6 @@
 import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
-import { slidesPlugin } from './src/build/slides';
+import { slidesPlugin } from './src/build/slides.ts';
 
 // `base: './'` makes dist/ work from any sub-path of a plain static server.
 export default defineConfig({

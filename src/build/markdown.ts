@@ -5,7 +5,7 @@ import MarkdownIt from 'markdown-it';
 import katex from 'katex';
 import hljs from 'highlight.js/lib/core';
 import cpp from 'highlight.js/lib/languages/cpp';
-import { SourceError } from './errors';
+import { SourceError } from './errors.ts';
 
 hljs.registerLanguage('cpp', cpp);
 

@@ -4,10 +4,10 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import type { Plugin } from 'vite';
-import { SourceError } from './errors';
-import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown';
-import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog';
-import { isExerciseId } from '../exercises/catalog';
+import { SourceError } from './errors.ts';
+import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
+import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
+import { isExerciseId } from '../exercises/catalog.ts';
 
 export interface SlideSource {
   readonly file: string;
@@ -141,7 +141,7 @@ function renderContainer(name: Container, rest: string, inner: string, b: SlideB
     case 'erratum':
       return `<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>${inner}</aside>`;
     case 'figure':
-      return `<figure class="figure"${rest ? ` aria-label="${escapeHtml(rest)}"` : ''}>${inner}</figure>`;
+      return `<figure class="figure">${inner}${rest ? `<figcaption>${escapeHtml(rest)}</figcaption>` : ''}</figure>`;
   }
 }
 
@@ -196,7 +196,9 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
   if (!heading) throw new SourceError(file, first.n, 'slide has no "#" or "##" title');
   const b: SlideBuild = { file, blocks: [], scene: null, exercises: [], steps: 0 };
   const markdown = processLines(body, b);
-  const html = fillPlaceholders(renderRich(markdown, file, body[0]?.n ?? first.n), 'block', b.blocks);
+  // Blocks may hold blocks (an erratum inside steps): fill until none is left.
+  let html = renderRich(markdown, file, body[0]?.n ?? first.n);
+  for (let depth = 0; depth < 8 && html.includes('<!--block:'); depth++) html = fillPlaceholders(html, 'block', b.blocks);
   return {
     file,
     line: first.n,

@@ -1,0 +1,58 @@
+// The cyclone practice's "Mover": a 3×3×3 box with its own axis lines, placed by a 4×4 matrix
+// from src/math, and its shadow drawn the way the cyclone code does it: the same box squashed
+// flat onto the ground plane (no shadow map: cheap on any GPU).
+import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation } from 'three';
+import type { Mat4 } from '../../math';
+import { mat4 } from '../../math';
+import { Arrow } from './arrow';
+import { AXIS_COLORS } from './colors';
+import { disposeObject } from './dispose';
+
+const FLATTEN = new Matrix4().makeScale(1, 0, 1).setPosition(0, 0.01, 0);
+
+export class Mover {
+  /** Holds the box and its axes; its matrix is set from a row-major Mat4. */
+  readonly body = new Group();
+  readonly shadow: Mesh;
+  readonly box: Mesh;
+  private readonly scratch = new Matrix4();
+
+  constructor(color: ColorRepresentation = '#e5534b', size = 3, axisLength = 3.2, opacity = 1) {
+    const geometry = new BoxGeometry(size, size, size);
+    this.box = new Mesh(geometry, new MeshLambertMaterial({ color, transparent: opacity < 1, opacity }));
+    this.body.add(this.box);
+    AXIS_COLORS.forEach((c, i) => {
+      const a = new Arrow(c, 0.05, 0.3);
+      a.setXYZ(0, 0, 0, i === 0 ? axisLength : 0, i === 1 ? axisLength : 0, i === 2 ? axisLength : 0);
+      this.body.add(a);
+    });
+    this.body.matrixAutoUpdate = false;
+    this.shadow = new Mesh(geometry, new MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.22, depthWrite: false }));
+    this.shadow.matrixAutoUpdate = false;
+  }
+
+  /** Adds box and shadow to `parent`. */
+  addTo(parent: Group): this {
+    parent.add(this.body, this.shadow);
+    return this;
+  }
+
+  /** Places the mover by the row-major transform `m` (v' = M v), as cyclone's transformMatrix. */
+  setMatrix(m: Mat4): void {
+    this.scratch.fromArray(mat4.toColumnMajor(m));
+    this.body.matrix.copy(this.scratch);
+    this.body.matrixWorldNeedsUpdate = true;
+    this.shadow.matrix.multiplyMatrices(FLATTEN, this.scratch);
+    this.shadow.matrixWorldNeedsUpdate = true;
+  }
+
+  set visible(v: boolean) {
+    this.body.visible = v;
+    this.shadow.visible = v;
+  }
+
+  dispose(): void {
+    disposeObject(this.body);
+    disposeObject(this.shadow);
+  }
+}
