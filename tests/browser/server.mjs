@@ -44,5 +44,6 @@ export function serve(root, base = '/course/orientation/', port = 0) {
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const port = Number(process.argv[2] ?? 4173);
-  serve(path.resolve('dist'), '/course/orientation/', port).then(({ url }) => console.log(`serving dist at ${url}`));
+  const root = path.resolve(process.argv[3] ?? 'dist');
+  serve(root, '/course/orientation/', port).then(({ url }) => console.log(`serving ${root} at ${url}`));
 }
