@@ -1,0 +1,167 @@
+import { describe, expect, it } from 'vitest';
+import { angleDiffDeg, checkField, checkGroup, TOLERANCE, TOLERANCE_DEG, type AnswerGroup } from '../../src/exercises/check';
+
+const H = Math.SQRT1_2;
+
+const scalar = (expected: number, extra: Partial<AnswerGroup> = {}): AnswerGroup => ({
+  id: 's',
+  legend: 'x',
+  kind: 'scalar',
+  labels: [''],
+  expected: [expected],
+  tolerance: TOLERANCE,
+  ...extra,
+});
+
+const rotation: AnswerGroup = {
+  id: 'q',
+  legend: 'q',
+  kind: 'quat',
+  labels: ['w', 'x', 'y', 'z'],
+  expected: [H, 0, 0, H], // 90° about z
+  tolerance: TOLERANCE,
+  signFree: true,
+  unit: true,
+};
+
+describe('checkField: tolerance', () => {
+  it('accepts a hand calculation to three decimals and exact expressions', () => {
+    const g = scalar(Math.sqrt(3) / 2);
+    for (const s of ['0.866', '0.8660', '√3/2', 'sqrt(3)/2', 'cos(30)', 'sin(60°)', 'sin(pi/3)']) {
+      expect(checkField(g, s, g.expected[0]).status, s).toBe('correct');
+    }
+  });
+
+  it('calls a two-decimal rounding "close" and a real error "wrong"', () => {
+    const g = scalar(Math.sqrt(3) / 2);
+    const close = checkField(g, '0.87', g.expected[0]);
+    expect(close.status).toBe('close');
+    expect(close.message).toMatch(/거의/);
+    expect(checkField(g, '0.5', g.expected[0]).status).toBe('wrong');
+    expect(checkField(g, '-0.866', g.expected[0]).status).toBe('wrong');
+  });
+
+  it('is empty for blank input and invalid (with the parser message) for bad input', () => {
+    const g = scalar(1);
+    expect(checkField(g, '  ', 1).status).toBe('empty');
+    const bad = checkField(g, 'abc', 1);
+    expect(bad.status).toBe('invalid');
+    expect(bad.message).toMatch(/알 수 없는 이름/);
+    expect(checkField(g, '1//2', 1).status).toBe('invalid');
+    expect(checkField(g, '1/0', 1).message).toMatch(/0으로 나눌 수 없/);
+  });
+
+  it('boundary: exactly at the tolerance is accepted, just beyond it is not', () => {
+    const g = scalar(0.5);
+    expect(checkField(g, String(0.5 + TOLERANCE * 0.999), 0.5).status).toBe('correct');
+    expect(checkField(g, String(0.5 + TOLERANCE * 1.01), 0.5).status).toBe('close');
+  });
+});
+
+describe('checkField: angles', () => {
+  const angle = (deg: number, periodic: boolean): AnswerGroup => ({
+    id: 'a',
+    legend: 'θ',
+    kind: 'angle',
+    labels: [''],
+    expected: [deg],
+    tolerance: TOLERANCE_DEG,
+    periodic,
+  });
+
+  it('reads π-expressions as radians and everything else as degrees', () => {
+    const g = angle(60, false);
+    for (const s of ['60', '60°', 'pi/3', 'π/3', 'acos(0.5)', '180/3']) expect(checkField(g, s, 60).status, s).toBe('correct');
+  });
+
+  it('hints when a number looks like radians', () => {
+    const r = checkField(angle(60, false), '1.0472', 60);
+    expect(r.status).toBe('wrong');
+    expect(r.message).toMatch(/라디안/);
+  });
+
+  it('periodic angles accept any multiple of 360°, others do not', () => {
+    expect(checkField(angle(210, true), '-150', 210).status).toBe('correct');
+    expect(checkField(angle(210, true), '570', 210).status).toBe('correct');
+    expect(checkField(angle(30, false), '390', 30).status).toBe('wrong');
+    expect(checkField(angle(0, true), '359.99', 0).status).toBe('correct');
+  });
+
+  it('angleDiffDeg wraps into (−180, 180]', () => {
+    expect(angleDiffDeg(390, 30)).toBeCloseTo(0, 12);
+    expect(angleDiffDeg(10, 350)).toBeCloseTo(20, 12);
+    expect(angleDiffDeg(350, 10)).toBeCloseTo(-20, 12);
+    expect(angleDiffDeg(180, 0)).toBeCloseTo(180, 12);
+  });
+});
+
+describe('checkGroup: quaternions up to sign', () => {
+  it('accepts q and −q for a rotation, and says why for −q', () => {
+    const plus = checkGroup(rotation, ['√2/2', '0', '0', '√2/2']);
+    expect(plus.status).toBe('correct');
+    expect(plus.negated).toBe(false);
+    const minus = checkGroup(rotation, ['-√2/2', '0', '0', '-0.7071']);
+    expect(minus.status).toBe('correct');
+    expect(minus.negated).toBe(true);
+    expect(minus.message).toMatch(/같은 회전/);
+  });
+
+  it('does not accept a mix of signs', () => {
+    const r = checkGroup(rotation, ['0.7071', '0', '0', '-0.7071']);
+    expect(r.status).toBe('wrong');
+    expect(r.fields.filter((f) => f.status === 'correct')).toHaveLength(3);
+  });
+
+  it('judges a partial answer against the sign the student started with', () => {
+    const r = checkGroup(rotation, ['-0.7071', '', '', '']);
+    expect(r.status).toBe('partial');
+    expect(r.negated).toBe(true);
+    expect(r.fields[0].status).toBe('correct');
+    expect(checkGroup(rotation, ['', '', '', '']).status).toBe('empty');
+  });
+
+  it('is strict about sign when the answer is an algebraic quantity, not a rotation', () => {
+    const strict: AnswerGroup = {
+      ...rotation,
+      signFree: false,
+      mistakes: [{ values: [-H, 0, 0, -H], message: '부호를 그대로 두세요' }],
+    };
+    const r = checkGroup(strict, ['-0.7071', '0', '0', '-0.7071']);
+    expect(r.status).toBe('wrong');
+    expect(r.message).toBe('부호를 그대로 두세요');
+  });
+
+  it('spots a right direction with the wrong length', () => {
+    const r = checkGroup(rotation, ['1', '0', '0', '1']);
+    expect(r.status).toBe('wrong');
+    expect(r.message).toMatch(/단위 사원수가 아닙니다/);
+    const neg = checkGroup(rotation, ['-2', '0', '0', '-2']);
+    expect(neg.message).toMatch(/단위 사원수가 아닙니다/);
+  });
+
+  it('reports the first parse error of the group', () => {
+    const r = checkGroup(rotation, ['0.7071', 'abc', '0', '0.7071']);
+    expect(r.status).toBe('invalid');
+    expect(r.fields[1].status).toBe('invalid');
+    expect(r.message).toMatch(/알 수 없는 이름/);
+  });
+
+  it('names a known mistake once every field is filled', () => {
+    const g: AnswerGroup = { ...rotation, mistakes: [{ values: [0, 0, 0, 1], message: '반각을 쓰세요' }] };
+    expect(checkGroup(g, ['0', '0', '0', '1']).message).toBe('반각을 쓰세요');
+    expect(checkGroup(g, ['0', '0', '0', '-1']).message).toBe('반각을 쓰세요'); // sign-free: −mistake too
+    expect(checkGroup(g, ['0', '0', '', '1']).message).not.toBe('반각을 쓰세요');
+  });
+});
+
+describe('checkGroup: vectors per component', () => {
+  const v: AnswerGroup = { id: 'v', legend: 'p′', kind: 'vector', labels: ['x', 'y', 'z'], expected: [1.1124, -0.7247, 1.1124], tolerance: 5e-3 };
+  it('marks each component on its own', () => {
+    const r = checkGroup(v, ['1.112', '0.7247', '1.11']);
+    expect(r.fields.map((f) => f.status)).toEqual(['correct', 'wrong', 'correct']);
+    expect(r.status).toBe('wrong');
+  });
+  it('never accepts −v for a vector', () => {
+    expect(checkGroup(v, ['-1.1124', '0.7247', '-1.1124']).status).toBe('wrong');
+  });
+});
