@@ -3,6 +3,7 @@
 import type { Mat3, Quat, Vec3 } from './types';
 import * as quat from './quat';
 import { fromAxisAngle as mat3FromAxisAngle } from './mat3';
+import { normalize } from './vec';
 
 /** A rotation as an axis (any non-zero length) and an angle in radians. */
 export interface AxisAngle {
@@ -11,8 +12,8 @@ export interface AxisAngle {
 }
 
 function unit(axis: Vec3): Vec3 | null {
-  const l = Math.hypot(axis[0], axis[1], axis[2]);
-  return l === 0 ? null : [axis[0] / l, axis[1] / l, axis[2] / l];
+  const u = normalize(axis);
+  return u[0] === 0 && u[1] === 0 && u[2] === 0 ? null : u;
 }
 
 /**

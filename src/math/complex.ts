@@ -44,8 +44,10 @@ export function arg(z: Complex): number {
 
 /** z/|z| (slide "2D: 복소수": 길이를 1로 제한). Zero gives 1. */
 export function normalize(z: Complex): Complex {
-  const r = Math.hypot(z.re, z.im);
-  return r === 0 ? { re: 1, im: 0 } : { re: z.re / r, im: z.im / r };
+  const m = Math.max(Math.abs(z.re), Math.abs(z.im));
+  if (m === 0) return { re: 1, im: 0 };
+  const x = z.re / m, y = z.im / m, r = Math.sqrt(x * x + y * y); // scaled: no under/overflow
+  return { re: x / r, im: y / r };
 }
 
 /** Slide "2D: 복소수 Complex Numbers 보간" (α via 내적): the real dot product (a, b)·(c, d) = ac + bd = cos α for unit inputs. */

@@ -1,6 +1,7 @@
 // 3×3 matrices: flat, row-major (m[r * 3 + c] = M_rc), acting on column vectors (v' = M v).
 import type { Mat3, Vec3 } from './types';
 import * as quat from './quat';
+import { normalize } from './vec';
 
 /** The identity matrix I. */
 export function identity(): Mat3 {
@@ -70,9 +71,8 @@ export function rotationZ(theta: number): Mat3 {
  * so R p = cos θ p + (1 − cos θ)(p·r̂) r̂ + sin θ r̂ × p. A zero axis gives the identity.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
-  const l = Math.hypot(axis[0], axis[1], axis[2]);
-  if (l === 0) return identity();
-  const x = axis[0] / l, y = axis[1] / l, z = axis[2] / l;
+  const [x, y, z] = normalize(axis);
+  if (x === 0 && y === 0 && z === 0) return identity();
   const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
   return [
     c + t * x * x, t * x * y - s * z, t * x * z + s * y,

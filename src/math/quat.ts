@@ -2,7 +2,7 @@
 // Small pure functions, gl-matrix style; each returns a new readonly value (one allocation).
 // Rotation quaternions are unit quaternions; q and −q are the same rotation.
 import type { Mat3, Mat4, Quat, Vec3 } from './types';
-import { orthogonal } from './vec';
+import { normalize as normalize3, orthogonal } from './vec';
 
 /** Slide "Identity and Inverse": the identity quaternion (1, 0, 0, 0), no rotation. */
 export function identity(): Quat {
@@ -19,12 +19,17 @@ export function create(w: number, x: number, y: number, z: number): Quat {
  * (θ outside [−π, π] gives w < 0). The axis is normalized here; a zero axis gives the identity.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
-  const ax = axis[0], ay = axis[1], az = axis[2];
-  let l = Math.sqrt(ax * ax + ay * ay + az * az);
-  if (!(l > 1e-145 && l < 1e145)) l = Math.hypot(ax, ay, az); // squares under/overflowed
-  if (l === 0) return { w: 1, x: 0, y: 0, z: 0 };
+  let ax = axis[0], ay = axis[1], az = axis[2];
+  let l2 = ax * ax + ay * ay + az * az;
+  if (!(l2 > 1e-290 && l2 < 1e290)) {
+    // squares under/overflow: normalize by way of the largest component
+    const n = normalize3(axis);
+    ax = n[0]; ay = n[1]; az = n[2];
+    l2 = ax * ax + ay * ay + az * az;
+    if (l2 === 0) return { w: 1, x: 0, y: 0, z: 0 };
+  }
   const h = 0.5 * angle;
-  const s = Math.sin(h) / l;
+  const s = Math.sin(h) / Math.sqrt(l2);
   return { w: Math.cos(h), x: ax * s, y: ay * s, z: az * s };
 }
 
@@ -40,9 +45,10 @@ export interface AxisAngleValue {
  * gives axis [1, 0, 0], angle 0 (or 2π for w < 0); the zero quaternion is treated as identity.
  */
 export function toAxisAngle(q: Quat): AxisAngleValue {
+  const axis = normalize3([q.x, q.y, q.z]);
+  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) return { axis: [1, 0, 0], angle: q.w < 0 ? 2 * Math.PI : 0 };
   const vl = Math.hypot(q.x, q.y, q.z);
-  if (vl === 0) return { axis: [1, 0, 0], angle: q.w < 0 ? 2 * Math.PI : 0 };
-  return { axis: [q.x / vl, q.y / vl, q.z / vl], angle: 2 * Math.atan2(vl, q.w) };
+  return { axis, angle: 2 * Math.atan2(vl, q.w) };
 }
 
 /**
@@ -84,29 +90,41 @@ export function normSq(q: Quat): number {
   return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
 }
 
-/** Slide "Identity and Inverse": |q| = √(q q*) = √(w² + x² + y² + z²). */
+/** Slide "Identity and Inverse": |q| = √(q q*) = √(w² + x² + y² + z²) (extreme q scaled, no spurious under/overflow). */
 export function norm(q: Quat): number {
   const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 > 1e-290 && n2 < 1e290) return Math.sqrt(n2);
-  return Math.hypot(q.w, q.x, q.y, q.z);
+  const m = maxAbs(q);
+  if (m === 0) return 0;
+  const w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
+  return Math.sqrt(w * w + x * x + y * y + z * z) * m;
+}
+
+function maxAbs(q: Quat): number {
+  return Math.max(Math.abs(q.w), Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
 }
 
 /** Slide "Identity and Inverse": q⁻¹ = q* / |q|² (= q* for a unit q). The zero quaternion gives the identity. */
 export function inverse(q: Quat): Quat {
   const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-  if (n2 === 0) return { w: 1, x: 0, y: 0, z: 0 };
-  if (!(n2 > 1e-290 && n2 < 1e290)) {
-    const n = norm(q); // avoid under/overflow of |q|²: q* / |q|² = (q* / |q|)/|q|
-    return { w: q.w / n / n, x: -q.x / n / n, y: -q.y / n / n, z: -q.z / n / n };
-  }
-  return { w: q.w / n2, x: -q.x / n2, y: -q.y / n2, z: -q.z / n2 };
+  if (n2 > 1e-290 && n2 < 1e290) return { w: q.w / n2, x: -q.x / n2, y: -q.y / n2, z: -q.z / n2 };
+  const n = norm(q); // avoid under/overflow of |q|²: q* / |q|² = (q* / |q|) / |q|
+  if (n === 0) return { w: 1, x: 0, y: 0, z: 0 };
+  return { w: q.w / n / n, x: -q.x / n / n, y: -q.y / n / n, z: -q.z / n / n };
 }
 
 /** Slide "사원 수 회전이란?": divide by the length to get a unit quaternion. The zero quaternion gives the identity. */
 export function normalize(q: Quat): Quat {
-  const n = norm(q);
-  if (n === 0) return { w: 1, x: 0, y: 0, z: 0 };
-  return { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
+  let w = q.w, x = q.x, y = q.y, z = q.z;
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    const m = maxAbs(q); // scale first: no under/overflow of the squares
+    if (m === 0) return { w: 1, x: 0, y: 0, z: 0 };
+    w /= m; x /= m; y /= m; z /= m;
+    n2 = w * w + x * x + y * y + z * z;
+  }
+  const n = Math.sqrt(n2);
+  return { w: w / n, x: x / n, y: y / n, z: z / n };
 }
 
 /** 4D dot product a·b = w_a w_b + x_a x_b + y_a y_b + z_a z_b (the slerp listing's dotProd). */
@@ -140,10 +158,14 @@ export function scale(q: Quat, s: number): Quat {
  * (a non-unit q rotates by q/|q|). The zero quaternion leaves p unchanged.
  */
 export function rotate(q: Quat, p: Vec3): Vec3 {
-  const w = q.w, x = q.x, y = q.y, z = q.z;
+  let w = q.w, x = q.x, y = q.y, z = q.z;
   const px = p[0], py = p[1], pz = p[2];
-  const n2 = w * w + x * x + y * y + z * z;
-  if (n2 === 0) return [px, py, pz];
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    if (maxAbs(q) === 0) return [px, py, pz];
+    const u = normalize(q);
+    w = u.w; x = u.x; y = u.y; z = u.z; n2 = 1;
+  }
   const k = 2 / n2;
   // t = v × p
   const tx = y * pz - z * py, ty = z * px - x * pz, tz = x * py - y * px;
@@ -185,9 +207,13 @@ export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
  * The factor 2 is 2/|q|², so a non-unit q gives the rotation of q/|q|; zero gives the identity.
  */
 export function toMat3(q: Quat): Mat3 {
-  const w = q.w, x = q.x, y = q.y, z = q.z;
-  const n2 = w * w + x * x + y * y + z * z;
-  if (n2 === 0) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  let w = q.w, x = q.x, y = q.y, z = q.z;
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    if (maxAbs(q) === 0) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+    const u = normalize(q);
+    w = u.w; x = u.x; y = u.y; z = u.z; n2 = 1;
+  }
   const s = 2 / n2;
   const xs = x * s, ys = y * s, zs = z * s;
   const wx = w * xs, wy = w * ys, wz = w * zs;
@@ -241,8 +267,8 @@ export function fromMat3(m: Mat3): Quat {
 }
 
 function unit3(v: Vec3): Vec3 | null {
-  const l = Math.hypot(v[0], v[1], v[2]);
-  return l === 0 ? null : [v[0] / l, v[1] / l, v[2] / l];
+  const u = normalize3(v);
+  return u[0] === 0 && u[1] === 0 && u[2] === 0 ? null : u;
 }
 
 /**
@@ -263,16 +289,14 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
   const sinHalf = Math.hypot(dx, dy, dz); // 2 sin(θ/2)
   // a × b = a × (b − a) = a × (b + a): use the shorter of the two difference vectors.
   const ux = sinHalf <= cosHalf ? dx : sx, uy = sinHalf <= cosHalf ? dy : sy, uz = sinHalf <= cosHalf ? dz : sz;
-  let cx = ay * uz - az * uy, cy = az * ux - ax * uz, cz = ax * uy - ay * ux;
-  let cl = Math.hypot(cx, cy, cz);
-  if (cl === 0) {
+  let axis = normalize3([ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux]);
+  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) {
     if (sinHalf <= cosHalf) return { w: 1, x: 0, y: 0, z: 0 }; // parallel
-    const o = orthogonal(ua); // antiparallel: any axis ⟂ a
-    cx = o[0]; cy = o[1]; cz = o[2]; cl = 1;
+    axis = orthogonal(ua); // antiparallel: any axis ⟂ a
   }
   const n = Math.hypot(cosHalf, sinHalf); // = 2 for exactly unit inputs
-  const k = sinHalf / (n * cl);
-  return { w: cosHalf / n, x: cx * k, y: cy * k, z: cz * k };
+  const k = sinHalf / n;
+  return { w: cosHalf / n, x: axis[0] * k, y: axis[1] * k, z: axis[2] * k };
 }
 
 /**

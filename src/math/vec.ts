@@ -41,19 +41,31 @@ export function lengthSq(v: Vec3): number {
   return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 }
 
-/** Euclidean length |v| (no overflow/underflow for extreme components). */
+/** Euclidean length |v| (no spurious under/overflow: extreme vectors are scaled by their largest component). */
 export function length(v: Vec3): number {
   const l2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  // Fall back to hypot only when the plain sum of squares under- or overflowed.
   if (l2 > 1e-290 && l2 < 1e290) return Math.sqrt(l2);
-  return Math.hypot(v[0], v[1], v[2]);
+  const m = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
+  if (m === 0) return 0;
+  const x = v[0] / m, y = v[1] / m, z = v[2] / m;
+  return Math.sqrt(x * x + y * y + z * z) * m; // Infinity only if the true length exceeds the double range
 }
 
-/** v / |v|. Degenerate: the zero vector (and only it) gives [0, 0, 0]. */
+/**
+ * v / |v|, for any finite non-zero v (also tiny or huge components). Degenerate: the zero vector
+ * (and only it) gives [0, 0, 0].
+ */
 export function normalize(v: Vec3): Vec3 {
-  const l = length(v);
-  if (l === 0) return [0, 0, 0];
-  return [v[0] / l, v[1] / l, v[2] / l];
+  let x = v[0], y = v[1], z = v[2];
+  let l2 = x * x + y * y + z * z;
+  if (!(l2 > 1e-290 && l2 < 1e290)) {
+    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+    if (m === 0) return [0, 0, 0];
+    x /= m; y /= m; z /= m;
+    l2 = x * x + y * y + z * z;
+  }
+  const l = Math.sqrt(l2);
+  return [x / l, y / l, z / l];
 }
 
 /** Slide "LERP (Linear Interpolation)": (x1 − x0)t + x0, componentwise. */
