@@ -1,0 +1,266 @@
+// The generators' expected answers and worked solutions, checked against independent
+// re-implementations (written out here, not taken from src/math) over many seeds.
+import katex from 'katex';
+import { describe, expect, it } from 'vitest';
+import { EXERCISES, type ExerciseId } from '../../src/exercises/catalog';
+import { checkGroup, type AnswerGroup } from '../../src/exercises/check';
+import { makeProblem, type Problem, type ProblemData } from '../../src/exercises/problems';
+
+type Q = [number, number, number, number]; // w, x, y, z
+type V = [number, number, number];
+
+const IDS = Object.keys(EXERCISES) as ExerciseId[];
+const SEEDS = Array.from({ length: 300 }, (_, i) => (i * 2654435761 + 12345) >>> 0 || 1);
+const rad = (d: number) => (d * Math.PI) / 180;
+
+// --- independent reference math -------------------------------------------------------------
+const dot = (a: readonly number[], b: readonly number[]) => a.reduce((s, x, i) => s + x * b[i], 0);
+const len = (a: readonly number[]) => Math.sqrt(dot(a, a));
+const cross = (a: readonly number[], b: readonly number[]): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const unit = (a: readonly number[]) => a.map((x) => x / len(a));
+/** Hamilton product written from i² = j² = k² = ijk = −1. */
+function ham(a: Q, b: Q): Q {
+  const [a0, a1, a2, a3] = a, [b0, b1, b2, b3] = b;
+  return [
+    a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+    a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+    a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+    a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+  ];
+}
+const conj = (q: Q): Q => [q[0], -q[1], -q[2], -q[3]];
+const axisAngle = (axis: readonly number[], deg: number): Q => {
+  const u = unit(axis), h = rad(deg) / 2;
+  return [Math.cos(h), Math.sin(h) * u[0], Math.sin(h) * u[1], Math.sin(h) * u[2]];
+};
+/** q p q⁻¹ by two Hamilton products. */
+const sandwich = (q: Q, p: readonly number[]): V => {
+  const r = ham(ham(q, [0, p[0], p[1], p[2]]), conj(q).map((x) => x / dot(q, q)) as Q);
+  expect(Math.abs(r[0])).toBeLessThan(1e-12);
+  return [r[1], r[2], r[3]];
+};
+/** Rodrigues: p cos θ + (k×p) sin θ + k (k·p)(1 − cos θ). */
+const rodrigues = (axis: readonly number[], deg: number, p: readonly number[]): V => {
+  const k = unit(axis), c = Math.cos(rad(deg)), s = Math.sin(rad(deg));
+  const kxp = cross(k, p), kp = dot(k, p);
+  return [0, 1, 2].map((i) => p[i] * c + kxp[i] * s + k[i] * kp * (1 - c)) as V;
+};
+
+function close(a: readonly number[], b: readonly number[], eps = 1e-9): boolean {
+  return a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= eps);
+}
+function closeUpToSign(a: readonly number[], b: readonly number[], eps = 1e-9): boolean {
+  return close(a, b, eps) || close(a, b.map((x) => -x), eps);
+}
+const group = (p: Problem, id: string): AnswerGroup => {
+  const g = p.groups.find((x) => x.id === id);
+  if (!g) throw new Error(`no group ${id} in ${p.id}`);
+  return g;
+};
+const wrap360 = (d: number) => ((d % 360) + 360) % 360;
+
+/** Recomputes every expected answer of a problem from its data, independently of src/math. */
+function verify(p: Problem): void {
+  const d: ProblemData = p.data;
+  switch (d.id) {
+    case 'quat-basics': {
+      const q: Q = [d.q.w, d.q.x, d.q.y, d.q.z];
+      const n = len(q);
+      const qn = q.map((x) => x / n) as Q;
+      expect(group(p, 'norm').expected[0]).toBeCloseTo(n, 12);
+      expect(close(group(p, 'normalized').expected, qn)).toBe(true);
+      expect(close(group(p, 'conjugate').expected, conj(qn))).toBe(true);
+      const inv = group(p, 'inverse').expected as Q;
+      expect(close(ham(qn, inv), [1, 0, 0, 0])).toBe(true);
+      expect(close(ham(inv, qn), [1, 0, 0, 0])).toBe(true);
+      expect(close(group(p, 'product').expected, [1, 0, 0, 0])).toBe(true);
+      break;
+    }
+    case 'quat-rotate-vector': {
+      const q = axisAngle(d.axis, d.angleDeg);
+      const g = group(p, 'q');
+      expect(g.signFree).toBe(true);
+      expect(closeUpToSign(g.expected, q)).toBe(true);
+      const byQ = sandwich(q, d.p);
+      const byR = rodrigues(d.axis, d.angleDeg, d.p);
+      expect(close(byQ, byR, 1e-12)).toBe(true);
+      // the corrected closed formula, written out here
+      const w = q[0], v = q.slice(1), vp = dot(v, d.p), vxp = cross(v, d.p);
+      const closed = [0, 1, 2].map((i) => (w * w - dot(v, v)) * d.p[i] + 2 * vp * v[i] + 2 * w * vxp[i]);
+      expect(close(closed, byR, 1e-12)).toBe(true);
+      expect(close(group(p, 'rotated').expected, byR, 1e-12)).toBe(true);
+      expect(len(group(p, 'rotated').expected)).toBeCloseTo(len(d.p), 12);
+      break;
+    }
+    case 'quat-from-axis-angle': {
+      d.items.forEach((t, i) => {
+        const g = group(p, `q${i + 1}`);
+        expect(closeUpToSign(g.expected, axisAngle(t.axis, t.angleDeg))).toBe(true);
+        // and the quaternion really turns a vector ⟂ the axis by the angle
+        const perp = len(cross(t.axis, [1, 0, 0])) > 0.5 ? cross(t.axis, [1, 0, 0]) : cross(t.axis, [0, 1, 0]);
+        expect(close(sandwich(g.expected as Q, perp), rodrigues(t.axis, t.angleDeg, perp), 1e-12)).toBe(true);
+      });
+      break;
+    }
+    case 'quat-compose': {
+      const q1 = axisAngle(d.first.axis, d.first.angleDeg);
+      const q2 = axisAngle(d.second.axis, d.second.angleDeg);
+      expect(closeUpToSign(group(p, 'first').expected, q1)).toBe(true);
+      expect(closeUpToSign(group(p, 'second').expected, q2)).toBe(true);
+      const q = group(p, 'composed').expected as Q;
+      expect(closeUpToSign(q, ham(q2, q1))).toBe(true);
+      // "first, then second" on an actual vector, by Rodrigues twice
+      const p0: V = [0.3, -1.2, 2.1];
+      const twice = rodrigues(d.second.axis, d.second.angleDeg, rodrigues(d.first.axis, d.first.angleDeg, p0));
+      expect(close(sandwich(q, p0), twice, 1e-12)).toBe(true);
+      break;
+    }
+    case 'angle-lerp': {
+      const naive = (1 - d.t) * d.thetaDeg + d.t * d.phiDeg;
+      expect(group(p, 'naive').expected[0]).toBeCloseTo(naive, 9);
+      const wrapped = wrap360(d.phiDeg);
+      expect(group(p, 'wrapped').expected[0]).toBeCloseTo(wrapped, 9);
+      expect(group(p, 'wrapped').expected[0]).toBeGreaterThanOrEqual(0);
+      expect(group(p, 'wrapped').expected[0]).toBeLessThan(360);
+      let delta = wrap360(d.phiDeg - d.thetaDeg);
+      if (delta > 180) delta -= 360;
+      const right = d.thetaDeg + d.t * delta;
+      expect(Math.abs(wrap360(group(p, 'right').expected[0] - right + 180) - 180)).toBeLessThan(1e-9);
+      // the variant is built so that "reduce to [0°, 360°), then lerp" is the shortest way too
+      expect(Math.abs(wrap360((1 - d.t) * d.thetaDeg + d.t * wrapped - right + 180) - 180)).toBeLessThan(1e-9);
+      // and the naive lerp really is a different direction
+      expect(Math.abs(wrap360(naive - right + 180) - 180)).toBeGreaterThan(1);
+      break;
+    }
+    case 'quat-two-vectors': {
+      const u1 = unit(d.v1), u2 = unit(d.v2);
+      const c = dot(u1, u2);
+      expect(group(p, 'cos').expected[0]).toBeCloseTo(c, 12);
+      expect(group(p, 'theta').expected[0]).toBeCloseTo((Math.acos(c) * 180) / Math.PI, 9);
+      const axis = group(p, 'axis').expected;
+      expect(close(axis, unit(cross(d.v1, d.v2)), 1e-12)).toBe(true);
+      const q = group(p, 'q').expected as Q;
+      expect(len(q)).toBeCloseTo(1, 12);
+      expect(close(sandwich(q, u1), u2, 1e-12)).toBe(true); // q v̂1 q⁻¹ = v̂2
+      expect(closeUpToSign(q, axisAngle(cross(d.v1, d.v2), (Math.acos(c) * 180) / Math.PI), 1e-12)).toBe(true);
+      break;
+    }
+  }
+}
+
+/** The typed form of a number a student might enter, rounded to `digits` decimals. */
+const typed = (x: number, digits: number) => x.toFixed(digits);
+
+function assertWellFormed(p: Problem): void {
+  expect(p.prompt.length).toBeGreaterThan(10);
+  expect(p.groups.length).toBeGreaterThan(0);
+  expect(p.steps.length).toBeGreaterThan(0);
+  for (const g of p.groups) {
+    expect(g.expected.length).toBe(g.labels.length);
+    for (const x of g.expected) expect(Number.isFinite(x)).toBe(true);
+    // the exact answer, a 3-decimal hand calculation, and (for rotations) −q are all accepted
+    expect(checkGroup(g, g.expected.map((x) => typed(x, 8))).status, `${p.id}/${p.seed}/${g.id}`).toBe('correct');
+    expect(checkGroup(g, g.expected.map((x) => typed(x, 3))).status, `${p.id}/${p.seed}/${g.id} 3dp`).toBe('correct');
+    if (g.signFree) {
+      const r = checkGroup(g, g.expected.map((x) => typed(-x, 4)));
+      expect(r.status).toBe('correct');
+    }
+    // every known mistake is really wrong, and is reported as itself
+    for (const m of g.mistakes ?? []) {
+      const r = checkGroup(g, m.values.map((x) => typed(x, 6)));
+      expect(r.status, `${p.id}/${p.seed}/${g.id}: ${m.message}`).toBe('wrong');
+    }
+  }
+  // all TeX compiles
+  for (const s of p.steps) if (s.tex) expect(() => katex.renderToString(s.tex as string, { throwOnError: true, displayMode: true })).not.toThrow();
+  for (const m of p.prompt.matchAll(/\$([^$]+)\$/g)) expect(() => katex.renderToString(m[1], { throwOnError: true })).not.toThrow();
+  expect(p.prompt.split('$').length % 2).toBe(1); // balanced $…$
+}
+
+describe('slide problems (variant 0) have the slides\' numbers', () => {
+  it('quat-basics: q = (2, 2, 0, 1)', () => {
+    const p = makeProblem('quat-basics', 0);
+    expect(group(p, 'norm').expected[0]).toBeCloseTo(3, 12);
+    expect(close(group(p, 'normalized').expected, [2 / 3, 2 / 3, 0, 1 / 3])).toBe(true);
+    expect(close(group(p, 'conjugate').expected, [2 / 3, -2 / 3, 0, -1 / 3])).toBe(true);
+    expect(close(group(p, 'inverse').expected, [2 / 3, -2 / 3, 0, -1 / 3])).toBe(true);
+    expect(close(group(p, 'product').expected, [1, 0, 0, 0])).toBe(true);
+    expect(checkGroup(group(p, 'normalized'), ['2/3', '2/3', '0', '1/3']).status).toBe('correct');
+    expect(checkGroup(group(p, 'normalized'), ['-2/3', '-2/3', '0', '-1/3']).message).toMatch(/부호/);
+    expect(checkGroup(group(p, 'normalized'), ['2', '2', '0', '1']).message).toMatch(/단위 사원수가 아닙니다/);
+    expect(checkGroup(group(p, 'inverse'), ['2/9', '-2/9', '0', '-1/9']).message).toMatch(/정규화하기 전/);
+  });
+
+  it('quat-rotate-vector: p = (1, 1, 1) about (1, 0, −1) by 60°', () => {
+    const p = makeProblem('quat-rotate-vector', 0);
+    const s2 = Math.SQRT2, s6 = Math.sqrt(6);
+    expect(closeUpToSign(group(p, 'q').expected, [Math.sqrt(3) / 2, s2 / 4, 0, -s2 / 4])).toBe(true);
+    expect(close(group(p, 'rotated').expected, [0.5 + s6 / 4, 0.5 - s6 / 2, 0.5 + s6 / 4])).toBe(true);
+    expect(checkGroup(group(p, 'q'), ['√3/2', '√2/4', '0', '-√2/4']).status).toBe('correct');
+    expect(checkGroup(group(p, 'q'), ['-√3/2', '-√2/4', '0', '√2/4']).status).toBe('correct');
+    expect(checkGroup(group(p, 'q'), ['√3/2', '1/2', '0', '-1/2']).message).toMatch(/정규화/);
+    expect(checkGroup(group(p, 'q'), ['1/2', '√3/2/√2', '0', '-√3/2/√2']).message).toMatch(/반각/);
+    expect(checkGroup(group(p, 'rotated'), ['1/2 + √6/4', '1/2 - √6/2', '1/2 + √6/4']).status).toBe('correct');
+    expect(checkGroup(group(p, 'rotated'), ['1.112', '-0.725', '1.112']).status).toBe('correct');
+    // the printed (1 − w²) formula's result is recognised
+    const printed = [0.25 + Math.sqrt(6) / 4, 0.25 - Math.sqrt(6) / 2, 0.25 + Math.sqrt(6) / 4].map((x) => x.toFixed(4));
+    expect(checkGroup(group(p, 'rotated'), printed).message).toMatch(/1 − w²/);
+  });
+
+  it('quat-from-axis-angle: 90° about z, 60° about y, 45° about y', () => {
+    const p = makeProblem('quat-from-axis-angle', 0);
+    const h = Math.SQRT1_2;
+    expect(close(group(p, 'q1').expected, [h, 0, 0, h])).toBe(true);
+    expect(close(group(p, 'q2').expected, [Math.sqrt(3) / 2, 0, 0.5, 0])).toBe(true);
+    expect(close(group(p, 'q3').expected, [Math.cos(Math.PI / 8), 0, Math.sin(Math.PI / 8), 0])).toBe(true);
+    expect(checkGroup(group(p, 'q3'), ['cos(22.5)', '0', 'sin(22.5)', '0']).status).toBe('correct');
+    expect(checkGroup(group(p, 'q1'), ['0', '0', '0', '1']).message).toMatch(/반각/);
+  });
+
+  it('quat-compose: Y 45° then X 90° is q_x q_y', () => {
+    const p = makeProblem('quat-compose', 0);
+    const c = Math.cos(Math.PI / 8), s = Math.sin(Math.PI / 8), h = Math.SQRT1_2;
+    expect(close(group(p, 'composed').expected, [h * c, h * c, h * s, h * s])).toBe(true);
+    expect(checkGroup(group(p, 'composed'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
+    // q_y q_x (the wrong order) differs in the sign of z, and is named as such
+    expect(checkGroup(group(p, 'composed'), ['0.653', '0.653', '0.271', '-0.271']).message).toMatch(/순서가 반대/);
+  });
+
+  it('angle-lerp: θ = 30°, φ = 390°', () => {
+    const p = makeProblem('angle-lerp', 0);
+    expect(group(p, 'naive').expected[0]).toBeCloseTo(210, 9);
+    expect(group(p, 'wrapped').expected[0]).toBeCloseTo(30, 9);
+    expect(group(p, 'right').expected[0]).toBeCloseTo(30, 9);
+    expect(checkGroup(group(p, 'right'), ['210']).message).toMatch(/단순 선형 보간/);
+    expect(checkGroup(group(p, 'wrapped'), ['390']).message).toMatch(/360° 미만/);
+    expect(checkGroup(group(p, 'right'), ['390']).status).toBe('correct'); // the same direction
+  });
+
+  it('quat-two-vectors: (1, 0, 0) onto (0, 1, 1)', () => {
+    const p = makeProblem('quat-two-vectors', 0);
+    expect(group(p, 'cos').expected[0]).toBeCloseTo(0, 12);
+    expect(group(p, 'theta').expected[0]).toBeCloseTo(90, 9);
+    expect(close(group(p, 'axis').expected, [0, -Math.SQRT1_2, Math.SQRT1_2])).toBe(true);
+    expect(closeUpToSign(group(p, 'q').expected, [Math.SQRT1_2, 0, -0.5, 0.5])).toBe(true);
+    expect(checkGroup(group(p, 'axis'), ['0', '√2/2', '-√2/2']).message).toMatch(/외적 순서/);
+    expect(checkGroup(group(p, 'axis'), ['0', '-1', '1']).message).toMatch(/정규화/);
+  });
+});
+
+describe.each(IDS)('%s: generated variants', (id) => {
+  it('variant 0 and every seeded variant agree with an independent computation', () => {
+    verify(makeProblem(id, 0));
+    for (const seed of SEEDS) verify(makeProblem(id, seed));
+  });
+
+  it('every variant is well formed: accepted answers, real mistakes, compiling TeX', () => {
+    assertWellFormed(makeProblem(id, 0));
+    for (const seed of SEEDS.slice(0, 80)) assertWellFormed(makeProblem(id, seed));
+  });
+
+  it('a seed always gives the same problem, and seeds give a variety', () => {
+    expect(makeProblem(id, 1234)).toEqual(makeProblem(id, 1234));
+    const distinct = new Set(SEEDS.slice(0, 60).map((s) => JSON.stringify(makeProblem(id, s).data)));
+    expect(distinct.size).toBeGreaterThan(5);
+  });
+});
