@@ -416,8 +416,10 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
 export function exp(q: Quat): Quat {
   const vl = Math.hypot(q.x, q.y, q.z);
   const ew = Math.exp(q.w);
-  const k = vl < 1e-4 ? ew * (1 - (vl * vl) / 6) : (ew * Math.sin(vl)) / vl; // e^w sin|v|/|v|
-  return { w: ew * Math.cos(vl), x: q.x * k, y: q.y * k, z: q.z * k };
+  const sinc = vl < 1e-4 ? 1 - (vl * vl) / 6 : Math.sin(vl) / vl; // sin|v|/|v|
+  // e^w may overflow to Infinity: then 0 components stay 0 instead of Infinity·0 = NaN
+  const m = (a: number) => (a === 0 ? 0 : ew * a);
+  return { w: m(Math.cos(vl)), x: m(q.x * sinc), y: m(q.y * sinc), z: m(q.z * sinc) };
 }
 
 /**
@@ -426,28 +428,30 @@ export function exp(q: Quat): Quat {
  * The zero quaternion gives (−Infinity, 0, 0, 0), i.e. ln 0.
  */
 export function log(q: Quat): Quat {
-  const vl = Math.hypot(q.x, q.y, q.z);
-  const n = Math.hypot(q.w, vl);
-  const lw = Math.log(n);
-  if (vl === 0) return q.w < 0 ? { w: lw, x: Math.PI, y: 0, z: 0 } : { w: lw, x: 0, y: 0, z: 0 };
-  const k = Math.atan2(vl, q.w) / vl;
-  return { w: lw, x: q.x * k, y: q.y * k, z: q.z * k };
+  const axis = normalize3([q.x, q.y, q.z]);
+  const lw = Math.log(norm(q));
+  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) return q.w < 0 ? { w: lw, x: Math.PI, y: 0, z: 0 } : { w: lw, x: 0, y: 0, z: 0 };
+  const phi = Math.atan2(Math.hypot(q.x, q.y, q.z), q.w);
+  return { w: lw, x: axis[0] * phi, y: axis[1] * phi, z: axis[2] * phi };
 }
 
 /**
  * Power q^t = exp(t log q), slide "2D Matrix: 보간 Interpolation" ((M1 M0⁻¹)^t M0) for quaternions:
  * for a unit q = (cos φ, sin φ r̂) it is (cos tφ, sin tφ r̂), i.e. t times the rotation angle.
  * Non-unit q: |q|^t times that. The zero quaternion gives zero for t > 0 and the identity for t = 0.
+ * No rotation axis (v = 0) and w < 0: axis x is used, as in log.
  */
 export function pow(q: Quat, t: number): Quat {
-  const vl = Math.hypot(q.x, q.y, q.z);
-  const n = Math.hypot(q.w, vl);
+  const n = norm(q);
   if (n === 0) return t === 0 ? { w: 1, x: 0, y: 0, z: 0 } : { w: 0, x: 0, y: 0, z: 0 };
-  const phi = Math.atan2(vl, q.w);
+  let axis = normalize3([q.x, q.y, q.z]);
+  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) axis = [1, 0, 0];
+  const phi = Math.atan2(Math.hypot(q.x, q.y, q.z), q.w);
   const r = Math.pow(n, t);
-  const c = r * Math.cos(t * phi), s = r * Math.sin(t * phi);
-  if (vl === 0) return { w: c, x: s, y: 0, z: 0 }; // axis x when there is none (only matters for w < 0)
-  return { w: c, x: (q.x / vl) * s, y: (q.y / vl) * s, z: (q.z / vl) * s };
+  // r may overflow to Infinity: keep exact zeros zero instead of Infinity·0 = NaN
+  const m = (a: number) => (a === 0 ? 0 : r * a);
+  const c = Math.cos(t * phi), sn = Math.sin(t * phi);
+  return { w: m(c), x: m(sn * axis[0]), y: m(sn * axis[1]), z: m(sn * axis[2]) };
 }
 
 /**
