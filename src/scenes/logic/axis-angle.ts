@@ -1,0 +1,111 @@
+// State → what the `axis-angle` scene draws (slides "Axis angle" and "Axis angle를 이용한 벡터
+// 회전"): p split into a (along r̂) and b (across), the circle b sweeps in the plane ⟂ r̂, the
+// rotated result, and the three terms of Rodrigues' formula. Pure: numbers only from src/math.
+import { axisAngle, toDegrees, toRadians, vec, type Vec3 } from '../../math';
+
+export interface AxisAngleState {
+  /** Degrees, counter-clockwise about the axis (right-hand rule). */
+  readonly theta: number;
+  /** Any length; normalized here. Zero means "no axis". */
+  readonly axis: Vec3;
+  readonly p: Vec3;
+}
+
+export interface AxisAngleModel {
+  /** Unit axis r̂; (0, 0, 0) when the given axis has zero length. */
+  readonly r: Vec3;
+  readonly zeroAxis: boolean;
+  readonly p: Vec3;
+  /** a = (p·r̂) r̂ (stays), b = p − a (turns in the plane ⟂ r̂). */
+  readonly a: Vec3;
+  readonly b: Vec3;
+  /** r̂ × b (= r̂ × p): the second axis of the plane, 90° ahead of b. */
+  readonly rxb: Vec3;
+  /** b turned by θ in its plane: cos θ b + sin θ (r̂ × b). */
+  readonly bRot: Vec3;
+  /** The rotated point: Rodrigues R(p, r̂, θ). */
+  readonly pRot: Vec3;
+  /** The same, from the decomposition a + cos θ b + sin θ (r̂ × b). */
+  readonly pRotByParts: Vec3;
+  /** Rodrigues' three terms: cos θ·p, (1 − cos θ)(p·r̂)·r̂, sin θ·(r̂ × p), and their coefficients. */
+  readonly cos: number;
+  readonly sin: number;
+  readonly pDotR: number;
+  readonly rxp: Vec3;
+  /** |b|: the radius of the circle b sweeps. */
+  readonly radius: number;
+  /** A Korean note for a degenerate case, or ''. */
+  readonly note: string;
+}
+
+export function axisAngleModel(s: AxisAngleState): AxisAngleModel {
+  const th = toRadians(s.theta);
+  const zeroAxis = vec.length(s.axis) === 0;
+  const r: Vec3 = zeroAxis ? [0, 0, 0] : vec.normalize(s.axis);
+  const { along: a, across: b } = axisAngle.decompose(s.p, s.axis);
+  const cos = Math.cos(th);
+  const sin = Math.sin(th);
+  const rxb = vec.cross(r, b);
+  const rxp = vec.cross(r, s.p);
+  const bRot = vec.add(vec.scale(b, cos), vec.scale(rxb, sin));
+  const radius = vec.length(b);
+  let note = '';
+  if (zeroAxis) note = '축의 길이가 0 입니다: 회전축이 없으므로 p 는 그대로 남습니다.';
+  else if (vec.length(s.p) === 0) note = 'p = 0: 원점은 어떤 축으로 돌려도 그대로입니다.';
+  else if (radius < 1e-9 * Math.max(1, vec.length(s.p))) note = 'p 가 축과 평행합니다: b = 0 이라 회전해도 p 는 그대로입니다.';
+  return {
+    r,
+    zeroAxis,
+    p: s.p,
+    a,
+    b,
+    rxb,
+    bRot,
+    pRot: axisAngle.rotate(s.p, s.axis, th),
+    pRotByParts: axisAngle.rotateByDecomposition(s.p, s.axis, th),
+    cos,
+    sin,
+    pDotR: vec.dot(s.p, r),
+    rxp,
+    radius,
+    note,
+  };
+}
+
+/**
+ * Points of the circle b sweeps (center a, radius |b|, in the plane ⟂ r̂), from angle `from` to
+ * `to` (degrees) in `n` + 1 points: a + cos φ b + sin φ (r̂ × b). Empty when b = 0.
+ */
+export function sweepPoints(m: AxisAngleModel, from: number, to: number, n: number): Vec3[] {
+  if (m.radius === 0 || n < 1) return [];
+  const out: Vec3[] = [];
+  for (let i = 0; i <= n; i++) {
+    const phi = toRadians(from + ((to - from) * i) / n);
+    out.push(vec.add(m.a, vec.add(vec.scale(m.b, Math.cos(phi)), vec.scale(m.rxb, Math.sin(phi)))));
+  }
+  return out;
+}
+
+/**
+ * Directions as two slider angles, shared with the `two-vectors` scene. y is up (the 3D stage):
+ * azimuth φ about +y measured from +x toward −z, elevation ε above the xz plane (degrees).
+ * v = (cos ε cos φ, sin ε, −cos ε sin φ).
+ */
+export function fromAzEl(azimuth: number, elevation: number): Vec3 {
+  const a = toRadians(azimuth);
+  const e = toRadians(elevation);
+  const x = Math.cos(e) * Math.cos(a), y = Math.sin(e), z = -Math.cos(e) * Math.sin(a);
+  // Exact zeros at the poles and on the axes (no 6e-17 residues in readouts).
+  const clean = (c: number) => (Math.abs(c) < 1e-15 ? 0 : c);
+  return [clean(x), clean(y), clean(z)];
+}
+
+/** The slider angles of direction v (any length); at a pole the azimuth is `keepAzimuth`. Zero v → (keepAzimuth, 0). */
+export function toAzEl(v: Vec3, keepAzimuth = 0): { azimuth: number; elevation: number } {
+  const len = vec.length(v);
+  if (len === 0) return { azimuth: keepAzimuth, elevation: 0 };
+  const h = Math.hypot(v[0], v[2]);
+  const elevation = toDegrees(Math.atan2(v[1], h));
+  const azimuth = h < 1e-12 * len ? keepAzimuth : toDegrees(Math.atan2(-v[2], v[0]));
+  return { azimuth: azimuth + 0, elevation: elevation + 0 };
+}
