@@ -3,16 +3,11 @@
  * Every live scene and every exercise reads its numbers from here.
  *
  * Conventions (stated once, here):
- * - Angles are in radians. `Vec2 = readonly [number, number]`, `Vec3 = readonly [number, number, number]`.
- * - `Quat = { readonly w: number; readonly x: number; readonly y: number; readonly z: number }`
- *   (the slides' (w, v) order); `Complex = { readonly re: number; readonly im: number }`.
- * - Matrices are flat, row-major, readonly number arrays (Mat2: 4, Mat3: 9, Mat4: 16) acting on
- *   column vectors (v' = M v), so `m[r * n + c]` reads like the slides' M_rc.
- * - `quat.mul(a, b)` is the Hamilton product a⊗b: the rotation that applies b first, then a
- *   (the slides' right-to-left rule).
- * - Euler `kind: 'euler'` = intrinsic (moving axes): R = R_o0(a0)·R_o1(a1)·R_o2(a2);
- *   `kind: 'fixed'` = extrinsic (fixed axes): R = R_o2(a2)·R_o1(a1)·R_o0(a0), where `angles[i]`
- *   turns about axis `order[i]`. All 12 orders: XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ.
+ * - radians; `Vec2 = readonly [number, number]`, `Vec3 = readonly [number, number, number]`;
+ * - `Quat = { readonly w: number; readonly x: number; readonly y: number; readonly z: number }` (the slides' (w, v) order); `Complex = { readonly re: number; readonly im: number }`;
+ * - matrices are flat, row-major, readonly number arrays (Mat2: 4, Mat3: 9, Mat4: 16) acting on column vectors (v' = M v), so `m[r * n + c]` reads like the slides' M_rc;
+ * - `quat.mul(a, b)` is the Hamilton product a⊗b: the rotation that applies b first, then a (the slides' right-to-left rule);
+ * - Euler `kind: 'euler'` = intrinsic (moving axes): R = R_o0(a0)·R_o1(a1)·R_o2(a2); `kind: 'fixed'` = extrinsic (fixed axes): R = R_o2(a2)·R_o1(a1)·R_o0(a0), where `angles[i]` turns about axis `order[i]`. All 12 orders: XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ.
  *
  * Functions are small and pure (gl-matrix style, but returning new values); degenerate input has a
  * defined, documented result and finite input never gives NaN.

@@ -60,14 +60,26 @@ export function anglePrinted(m: Mat2): number {
   return Math.atan2(m[1], m[0]);
 }
 
+/** Slide "2D Matrix: 보간(Interpolation)": (M_θ)^t = M_tθ for a rotation M_θ (θ = angle(m) in (−π, π]). */
+export function pow(m: Mat2, t: number): Mat2 {
+  return rotation(t * angle(m));
+}
+
+/**
+ * Slide "2D 회전 행렬" (row-vector form): [x y]·M, e.g. [x y]·[cos θ, sin θ; −sin θ, cos θ]
+ * = [x cos θ − y sin θ, x sin θ + y cos θ]. The row-vector M is the transpose of the column-vector R.
+ */
+export function applyRow(v: Vec2, m: Mat2): Vec2 {
+  return [v[0] * m[0] + v[1] * m[2], v[0] * m[1] + v[1] * m[3]];
+}
+
 /**
  * Slide "2D Matrix: 보간(Interpolation)": slerp = (M1 M0⁻¹)^t M0, with (M_θ)^t = M_tθ.
  * 1. M = M1 M0⁻¹ (M0⁻¹ = M0ᵀ for a rotation), 2. θ = atan2(M10, M00) in (−π, π] (the shorter way),
  * 3. M_tθ M0. Inputs should be rotations.
  */
 export function slerp(m0: Mat2, m1: Mat2, t: number): Mat2 {
-  const m = mul(m1, transpose(m0));
-  return mul(rotation(t * angle(m)), m0);
+  return mul(pow(mul(m1, transpose(m0)), t), m0);
 }
 
 /** Componentwise equality within eps. */

@@ -61,6 +61,22 @@ export function mul(a: Mat4, b: Mat4): Mat4 {
   return out;
 }
 
+/**
+ * Slide "특정 점을 중심으로 회전 하려면?": rotation by q about a pivot point P, T(P)·R(q)·T(−P)
+ * (the pivot stays put). The slide's m2 * m = R·T(1.5, 0, 1.5) instead moves the pivot to the origin first.
+ */
+export function rotationAboutPoint(q: Quat, pivot: Vec3): Mat4 {
+  const r = quat.toMat3(q);
+  const [px, py, pz] = pivot;
+  // T(P) R T(−P) = [R, P − R P; 0, 1]
+  return [
+    r[0], r[1], r[2], px - (r[0] * px + r[1] * py + r[2] * pz),
+    r[3], r[4], r[5], py - (r[3] * px + r[4] * py + r[5] * pz),
+    r[6], r[7], r[8], pz - (r[6] * px + r[7] * py + r[8] * pz),
+    0, 0, 0, 1,
+  ];
+}
+
 /** The transpose Mᵀ. */
 export function transpose(m: Mat4): Mat4 {
   return [m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14], m[3], m[7], m[11], m[15]];

@@ -50,6 +50,18 @@ describe('mat2 (slides "2D Matrix: …")', () => {
     expectClose(mat2.transpose(mat2.rotation(0.3)), mat2.inverse(mat2.rotation(0.3)) as number[], 1e-15);
     expect(mat2.inverse([1, 2, 2, 4])).toBeNull();
   });
+
+  it('(M_θ)^t = M_tθ; the row-vector form [x y]·Rᵀ gives the same point as R·(x, y)', () => {
+    expectClose(mat2.pow(mat2.rotation(deg(80)), 0.25), mat2.rotation(deg(20)), 1e-15);
+    const th = deg(30);
+    // slide "2D 회전 행렬": [x y] [cos θ, sin θ; −sin θ, cos θ] = [x cos θ − y sin θ, x sin θ + y cos θ]
+    const rowM = [Math.cos(th), Math.sin(th), -Math.sin(th), Math.cos(th)];
+    expectClose(mat2.applyRow([2, 1], rowM), [2 * Math.cos(th) - Math.sin(th), 2 * Math.sin(th) + Math.cos(th)], 1e-15);
+    expectClose(mat2.applyRow([2, 1], rowM), mat2.apply(mat2.rotation(th), [2, 1]), 1e-15);
+    // and the slide's row-vector composition gives cos(θ + φ), sin(θ + φ)
+    const rowR = (a: number) => mat2.transpose(mat2.rotation(a));
+    expectClose(mat2.mul(rowR(0.3), rowR(0.5)), rowR(0.8), 1e-15);
+  });
 });
 
 describe('complex (slides "2D: 복소수 …")', () => {
@@ -136,6 +148,8 @@ describe('mat4 (slides "위치이동 행렬", "cyclone", "특정 점을 중심�
     const P: Vec3 = [1, 2, 3];
     const aboutP = mat4.mul(mat4.mul(mat4.translation(P), mat4.fromQuat(c)), mat4.translation(vec.negate(P)));
     expectClose(mat4.transformPoint(aboutP, P), P, 1e-15);
+    expectClose(mat4.rotationAboutPoint(c, P), aboutP, 1e-15);
+    expectClose(mat4.transformPoint(mat4.rotationAboutPoint(c, P), vec.add(P, [1, 0, 0])), vec.add(P, quat.rotate(c, [1, 0, 0])), 1e-15);
   });
 
   it('invert, transpose, det, column-major round trip; singular → null', () => {

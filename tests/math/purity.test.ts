@@ -1,0 +1,44 @@
+// The math module stays pure and documented: no three.js / DOM in src/math, and every exported
+// function carries a doc comment (naming the slide it mirrors, or saying what it is).
+import { describe, expect, it } from 'vitest';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import * as math from '../../src/math';
+
+const dir = join(__dirname, '../../src/math');
+const files = readdirSync(dir).filter((f) => f.endsWith('.ts'));
+
+describe('src/math purity', () => {
+  it('has one file per representation plus types, epsilon, index', () => {
+    expect(files.sort()).toEqual(['angle2d.ts', 'axis-angle.ts', 'complex.ts', 'epsilon.ts', 'euler.ts', 'index.ts', 'mat2.ts', 'mat3.ts', 'mat4.ts', 'quat.ts', 'spline.ts', 'types.ts', 'vec.ts']);
+  });
+
+  it('imports nothing but its own files, and touches no DOM', () => {
+    for (const f of files) {
+      const src = readFileSync(join(dir, f), 'utf8');
+      for (const m of src.matchAll(/from\s+'([^']+)'/g)) expect(m[1].startsWith('./'), `${f} imports ${m[1]}`).toBe(true);
+      expect(/\b(window|document|navigator|HTMLElement|requestAnimationFrame)\b/.test(src), `${f} uses the DOM`).toBe(false);
+    }
+  });
+
+  it('every exported function has a doc comment right above it', () => {
+    let count = 0;
+    for (const f of files) {
+      const lines = readFileSync(join(dir, f), 'utf8').split('\n');
+      lines.forEach((line, i) => {
+        if (!/^export (function|const)/.test(line)) return;
+        count++;
+        expect(lines[i - 1]?.trim().endsWith('*/'), `${f}:${i + 1} ${line.slice(0, 60)} lacks a doc comment`).toBe(true);
+      });
+    }
+    expect(count).toBeGreaterThan(150);
+  });
+
+  it('index re-exports the namespaces of the contract', () => {
+    expect(Object.keys(math).filter((k) => typeof (math as Record<string, unknown>)[k] === 'object').sort()).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'mat2', 'mat3', 'mat4', 'quat', 'spline', 'vec']);
+    for (const name of ['fromAxisAngle', 'mul', 'conjugate', 'inverse', 'norm', 'normalize', 'dot', 'rotate', 'toMat3', 'fromMat3', 'fromUnitVectors', 'slerp', 'pow', 'exp', 'log', 'squad']) expect(typeof (math.quat as Record<string, unknown>)[name]).toBe('function');
+    for (const name of ['toMat3', 'toQuat', 'fromMat3', 'fromQuat']) expect(typeof (math.euler as Record<string, unknown>)[name]).toBe('function');
+    for (const name of ['fromOrientationAndPos', 'translation', 'mul', 'invert', 'transformPoint', 'transformDirection']) expect(typeof (math.mat4 as Record<string, unknown>)[name]).toBe('function');
+    expect(math.EPSILON).toBe(1e-9);
+  });
+});
