@@ -52,13 +52,23 @@ function leftRotate(m: number[], axis: number, theta: number): void {
  */
 export function toMat3(angles: Vec3, order: EulerOrder, kind: EulerKind): Mat3 {
   const i = AXIS[order[0] as 'X'], j = AXIS[order[1] as 'X'], k = AXIS[order[2] as 'X'];
-  const m = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  // Start from the rightmost factor, then left-multiply the other two.
   if (kind === 'euler') {
-    leftRotate(m, k, angles[2]); leftRotate(m, j, angles[1]); leftRotate(m, i, angles[0]);
-  } else {
-    leftRotate(m, i, angles[0]); leftRotate(m, j, angles[1]); leftRotate(m, k, angles[2]);
+    const m = elementary(k, angles[2]);
+    leftRotate(m, j, angles[1]); leftRotate(m, i, angles[0]);
+    return m;
   }
+  const m = elementary(i, angles[0]);
+  leftRotate(m, j, angles[1]); leftRotate(m, k, angles[2]);
   return m;
+}
+
+/** R_axis(θ) as a fresh row-major array (0 = x, 1 = y, 2 = z). */
+function elementary(axis: number, theta: number): number[] {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  if (axis === 0) return [1, 0, 0, 0, c, -s, 0, s, c];
+  if (axis === 1) return [c, 0, s, 0, 1, 0, -s, 0, c];
+  return [c, -s, 0, s, c, 0, 0, 0, 1];
 }
 
 function axisQuat(axis: number, theta: number): Quat {

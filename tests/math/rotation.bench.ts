@@ -25,13 +25,17 @@ const gdeg = angles.map((a) => a.map((x) => (x * 180) / Math.PI));
 const tq = new Quaternion(), tvo = new Vector3(), tm = new Matrix4();
 const gq = new Float64Array(4), gvo = new Float64Array(3), gm = new Float64Array(9);
 
+// Functions are read once here, so no task pays for namespace/interop property lookups in its loop.
+const qmul = quat.mul, qrotate = quat.rotate, qslerp = quat.slerp, eToMat3 = euler.toMat3;
+const gmultiply = gquat.multiply, gtransformQuat = gvec3.transformQuat, gslerp = gquat.slerp, gfromEuler = gquat.fromEuler, gfromQuat = gmat3.fromQuat;
+
 let sink = 0;
-const opts = { time: 400, warmupTime: 100 };
+const opts = { time: 1000, warmupTime: 200 };
 
 describe('quat.mul (×1024)', () => {
   bench('orientation quat.mul', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += quat.mul(qa[i], qb[i]).w;
+    for (let i = 0; i < N; i++) s += qmul(qa[i], qb[i]).w;
     sink += s;
   }, opts);
   bench('three.js Quaternion.multiplyQuaternions', () => {
@@ -41,7 +45,7 @@ describe('quat.mul (×1024)', () => {
   }, opts);
   bench('gl-matrix quat.multiply', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gquat.multiply(gq, ga[i], gb[i])[3];
+    for (let i = 0; i < N; i++) s += gmultiply(gq, ga[i], gb[i])[3];
     sink += s;
   }, opts);
 });
@@ -49,7 +53,7 @@ describe('quat.mul (×1024)', () => {
 describe('quat.rotate (×1024)', () => {
   bench('orientation quat.rotate', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += quat.rotate(qa[i], vs[i])[0];
+    for (let i = 0; i < N; i++) s += qrotate(qa[i], vs[i])[0];
     sink += s;
   }, opts);
   bench('three.js Vector3.applyQuaternion', () => {
@@ -59,7 +63,7 @@ describe('quat.rotate (×1024)', () => {
   }, opts);
   bench('gl-matrix vec3.transformQuat', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gvec3.transformQuat(gvo, gv[i], ga[i])[0];
+    for (let i = 0; i < N; i++) s += gtransformQuat(gvo, gv[i], ga[i])[0];
     sink += s;
   }, opts);
 });
@@ -67,7 +71,7 @@ describe('quat.rotate (×1024)', () => {
 describe('quat.slerp (×1024)', () => {
   bench('orientation quat.slerp', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += quat.slerp(qa[i], qb[i], ts[i]).w;
+    for (let i = 0; i < N; i++) s += qslerp(qa[i], qb[i], ts[i]).w;
     sink += s;
   }, opts);
   bench('three.js Quaternion.slerpQuaternions', () => {
@@ -77,7 +81,7 @@ describe('quat.slerp (×1024)', () => {
   }, opts);
   bench('gl-matrix quat.slerp', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gquat.slerp(gq, ga[i], gb[i], ts[i])[3];
+    for (let i = 0; i < N; i++) s += gslerp(gq, ga[i], gb[i], ts[i])[3];
     sink += s;
   }, opts);
 });
@@ -85,7 +89,7 @@ describe('quat.slerp (×1024)', () => {
 describe('euler.toMat3 (×1024)', () => {
   bench('orientation euler.toMat3 (XYZ euler)', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += euler.toMat3(angles[i], 'XYZ', 'euler')[0];
+    for (let i = 0; i < N; i++) s += eToMat3(angles[i], 'XYZ', 'euler')[0];
     sink += s;
   }, opts);
   bench('three.js Matrix4.makeRotationFromEuler', () => {
@@ -97,7 +101,7 @@ describe('euler.toMat3 (×1024)', () => {
     let s = 0;
     for (let i = 0; i < N; i++) {
       const d = gdeg[i];
-      s += gmat3.fromQuat(gm, gquat.fromEuler(gq, d[0], d[1], d[2], 'xyz'))[0];
+      s += gfromQuat(gm, gfromEuler(gq, d[0], d[1], d[2], 'xyz'))[0];
     }
     sink += s;
   }, opts);
