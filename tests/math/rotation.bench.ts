@@ -1,6 +1,6 @@
 // `npm run bench`: src/math against three.js and gl-matrix in the same run.
 // Each task processes the same 1024 pre-generated inputs per call (ops/s below = calls of 1024
-// operations), and folds the results into a sink so nothing is optimized away. Ours returns a new
+// operations), and folds every component of every result into a sink so nothing is optimized away. Ours returns a new
 // value per operation (the API); three.js and gl-matrix write into a reused target (their idiom).
 import { bench, describe } from 'vitest';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
@@ -35,17 +35,17 @@ const opts = { time: 1000, warmupTime: 200 };
 describe('quat.mul (×1024)', () => {
   bench('orientation quat.mul', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += qmul(qa[i], qb[i]).w;
+    for (let i = 0; i < N; i++) { const q = qmul(qa[i], qb[i]); s += q.w + q.x + q.y + q.z; }
     sink += s;
   }, opts);
   bench('three.js Quaternion.multiplyQuaternions', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += tq.multiplyQuaternions(ta[i], tb[i]).w;
+    for (let i = 0; i < N; i++) { const q = tq.multiplyQuaternions(ta[i], tb[i]); s += q.w + q.x + q.y + q.z; }
     sink += s;
   }, opts);
   bench('gl-matrix quat.multiply', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gmultiply(gq, ga[i], gb[i])[3];
+    for (let i = 0; i < N; i++) { const q = gmultiply(gq, ga[i], gb[i]); s += q[3] + q[0] + q[1] + q[2]; }
     sink += s;
   }, opts);
 });
@@ -53,17 +53,17 @@ describe('quat.mul (×1024)', () => {
 describe('quat.rotate (×1024)', () => {
   bench('orientation quat.rotate', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += qrotate(qa[i], vs[i])[0];
+    for (let i = 0; i < N; i++) { const v = qrotate(qa[i], vs[i]); s += v[0] + v[1] + v[2]; }
     sink += s;
   }, opts);
   bench('three.js Vector3.applyQuaternion', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += tvo.copy(tv[i]).applyQuaternion(ta[i]).x;
+    for (let i = 0; i < N; i++) { const v = tvo.copy(tv[i]).applyQuaternion(ta[i]); s += v.x + v.y + v.z; }
     sink += s;
   }, opts);
   bench('gl-matrix vec3.transformQuat', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gtransformQuat(gvo, gv[i], ga[i])[0];
+    for (let i = 0; i < N; i++) { const v = gtransformQuat(gvo, gv[i], ga[i]); s += v[0] + v[1] + v[2]; }
     sink += s;
   }, opts);
 });
@@ -71,17 +71,17 @@ describe('quat.rotate (×1024)', () => {
 describe('quat.slerp (×1024)', () => {
   bench('orientation quat.slerp', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += qslerp(qa[i], qb[i], ts[i]).w;
+    for (let i = 0; i < N; i++) { const q = qslerp(qa[i], qb[i], ts[i]); s += q.w + q.x + q.y + q.z; }
     sink += s;
   }, opts);
   bench('three.js Quaternion.slerpQuaternions', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += tq.slerpQuaternions(ta[i], tb[i], ts[i]).w;
+    for (let i = 0; i < N; i++) { const q = tq.slerpQuaternions(ta[i], tb[i], ts[i]); s += q.w + q.x + q.y + q.z; }
     sink += s;
   }, opts);
   bench('gl-matrix quat.slerp', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += gslerp(gq, ga[i], gb[i], ts[i])[3];
+    for (let i = 0; i < N; i++) { const q = gslerp(gq, ga[i], gb[i], ts[i]); s += q[3] + q[0] + q[1] + q[2]; }
     sink += s;
   }, opts);
 });
@@ -89,19 +89,20 @@ describe('quat.slerp (×1024)', () => {
 describe('euler.toMat3 (×1024)', () => {
   bench('orientation euler.toMat3 (XYZ euler)', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += eToMat3(angles[i], 'XYZ', 'euler')[0];
+    for (let i = 0; i < N; i++) { const m = eToMat3(angles[i], 'XYZ', 'euler'); s += m[0] + m[4] + m[8] + m[1]; }
     sink += s;
   }, opts);
   bench('three.js Matrix4.makeRotationFromEuler', () => {
     let s = 0;
-    for (let i = 0; i < N; i++) s += tm.makeRotationFromEuler(te[i]).elements[0];
+    for (let i = 0; i < N; i++) { const m = tm.makeRotationFromEuler(te[i]).elements; s += m[0] + m[5] + m[10] + m[4]; }
     sink += s;
   }, opts);
   bench('gl-matrix quat.fromEuler + mat3.fromQuat', () => {
     let s = 0;
     for (let i = 0; i < N; i++) {
       const d = gdeg[i];
-      s += gfromQuat(gm, gfromEuler(gq, d[0], d[1], d[2], 'xyz'))[0];
+      const m = gfromQuat(gm, gfromEuler(gq, d[0], d[1], d[2], 'xyz'));
+      s += m[0] + m[4] + m[8] + m[3];
     }
     sink += s;
   }, opts);
