@@ -34,7 +34,7 @@ export const SCENES = {
   'quaternion-box': { title: '단위 사원수로 회전한 박스', params: { angle: deg(-360, 360, 90), axis: vec3([0, 0, 1]), negate: { type: 'boolean', default: false } } },
   'quaternion-compose': { title: '사원수 결합: 순서가 중요', params: { step: { type: 'integer', min: 0, max: 2, default: 2 } } },
   'rotate-about-point': { title: '특정 점을 중심으로 회전', params: { angle: deg(-180, 180, -45), mode: oneOf(['composed', 'at-once', 'both'], 'both') } },
-  'slerp-movers': { title: 'Slerp 연습: A, B, C', params: { t: unit(0.5), mode: oneOf(['slerp', 'nlerp', 'matrix-lerp', 'euler-lerp']), flip: { type: 'boolean', default: true } } },
+  'slerp-movers': { title: 'Slerp 연습: A, B, C', params: { t: unit(0.5), mode: oneOf(['slerp', 'nlerp', 'matrix-lerp', 'euler-lerp']), flip: { type: 'boolean', default: true }, negate: { type: 'boolean', default: false } } },
   'two-vectors': { title: '두 벡터 사이의 사원수', params: { v1: vec3([1, 0, 0]), v2: vec3([0, 1, 0]), formula: oneOf(['basic', 'stable', 'robust']) } },
   'spline-paths': { title: '스플라인 경로', params: { curve: oneOf(['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'], 'catmull-rom'), orient: oneOf(['slerp', 'squad']), t: unit(0) } },
   'homogeneous': { title: '동차 좌표: 점과 벡터', params: { angle: deg(-180, 180, 45), translate: vec3([2, 0, 1]) } },
