@@ -25,10 +25,10 @@ const vec3 = (d: readonly [number, number, number], min = -10, max = 10): ParamS
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
 
 export const SCENES = {
-  'angle-2d': { title: '2D 각도: 결합과 보간', params: { theta: deg(-720, 720, 30), phi: deg(-720, 720, 390), t: unit(0), mode: oneOf(['concat', 'lerp']) } },
-  'rotation-2d': { title: '2D 회전과 회전 행렬', params: { theta: deg(-360, 360, 30), x: { type: 'number', min: -2, max: 2, default: 1 }, y: { type: 'number', min: -2, max: 2, default: 0.5 } } },
-  'circle-lerp-slerp': { title: '행렬 lerp 과 slerp', params: { t: unit(0.5), n: { type: 'integer', min: 2, max: 12, default: 4 }, mode: oneOf(['lerp', 'slerp', 'steps']) } },
-  'complex-plane': { title: '복소 평면의 단위 복소수', params: { theta: deg(-360, 360, 30), phi: deg(-360, 360, 60), t: unit(0.5), view: oneOf(['multiply', 'conjugate', 'slerp', 'half-angle']) } },
+  'angle-2d': { title: '2D 각도: 결합과 보간', params: { theta: deg(-720, 720, 30), phi: deg(-720, 720, 390), t: unit(0), mode: oneOf(['concat', 'lerp']), shortest: { type: 'boolean', default: false } } },
+  'rotation-2d': { title: '2D 회전과 회전 행렬', params: { theta: deg(-360, 360, 30), x: { type: 'number', min: -1.5, max: 1.5, default: 1 }, y: { type: 'number', min: -1.5, max: 1.5, default: 0.5 } } },
+  'circle-lerp-slerp': { title: '행렬 lerp 과 slerp', params: { t: unit(0.5), n: { type: 'integer', min: 2, max: 12, default: 4 }, mode: oneOf(['lerp', 'chord', 'slerp', 'steps']), a0: deg(-180, 180, -45), a1: deg(-180, 180, 90) } },
+  'complex-plane': { title: '복소 평면의 단위 복소수', params: { theta: deg(-360, 360, 30), phi: deg(-360, 360, 60), t: unit(0.5), view: oneOf(['multiply', 'conjugate', 'slerp', 'half-angle']), r: { type: 'number', min: 0.5, max: 2, default: 1 } } },
   'euler-gimbal': { title: 'Euler angle 과 gimbal lock', params: { order: oneOf(EULER_ORDERS), kind: oneOf(['euler', 'fixed']), a0: deg(-180, 180, 0), a1: deg(-180, 180, 0), a2: deg(-180, 180, 0), demo: oneOf(['none', 'lock', 'equivalence', 'ghost']) } },
   'axis-angle': { title: 'Axis-angle: Rodrigues 회전', params: { theta: deg(-360, 360, 60), axis: vec3([0, 1, 0]), p: vec3([1, 1, 0]) } },
   'quaternion-box': { title: '단위 사원수로 회전한 박스', params: { angle: deg(-360, 360, 90), axis: vec3([0, 0, 1]), negate: { type: 'boolean', default: false } } },

@@ -1,0 +1,88 @@
+import { describe, expect, it } from 'vitest';
+import { MathUtils, Vector2 } from 'three';
+import { angle2dModel, concatPath, frameAxes } from '../../src/scenes/logic/angle-2d';
+import { dragAngleDeg, fmtAngle } from '../../src/scenes/kit/stage2d';
+
+const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
+
+describe('angle-2d scene model', () => {
+  it('concatenation: 30° then 60° is 90°, and 60° then 30° too (slide "Concatenation")', () => {
+    const m = angle2dModel({ ...base, mode: 'concat', theta: 30, phi: 60 });
+    expect(m.thetaThenPhi).toBeCloseTo(90, 12);
+    expect(m.phiThenTheta).toBeCloseTo(90, 12);
+    expect(m.concatWrapped).toBeCloseTo(90, 12);
+    const big = angle2dModel({ ...base, mode: 'concat', theta: 300, phi: 150 });
+    expect(big.thetaThenPhi).toBeCloseTo(450, 12);
+    expect(big.concatWrapped).toBeCloseTo(90, 12);
+  });
+
+  it('the played path: θ first then φ, and the other order, meet at the end', () => {
+    expect(concatPath(30, 60, 0)).toEqual([0, 0]);
+    const [a, b] = concatPath(30, 60, 1);
+    expect(a).toBeCloseTo(30, 12);
+    expect(b).toBeCloseTo(60, 12);
+    const [c, d] = concatPath(30, 60, 2);
+    expect(c).toBeCloseTo(90, 12);
+    expect(d).toBeCloseTo(90, 12);
+    const [e] = concatPath(30, 60, 1.5);
+    expect(e).toBeCloseTo(60, 12);
+  });
+
+  it('lerp from 30° to 90° at t = 0.5 is 60° (slide "Interpolation"), all three ways agree', () => {
+    const m = angle2dModel({ ...base, phi: 90 });
+    expect(m.naive).toBeCloseTo(60, 12);
+    expect(m.wrapped).toBeCloseTo(60, 12);
+    expect(m.shortest).toBeCloseTo(60, 12);
+    expect(m.wrapChanges).toBe(false);
+    expect(m.sameOrientation).toBe(false);
+  });
+
+  it('30° → 390°: the naive lerp is at 210° at t = 0.5 and a whole turn at t = 1; wrapped and shortest stay at 30°', () => {
+    const m = angle2dModel(base);
+    expect(m.naive).toBeCloseTo(210, 12);
+    expect(m.wrapFrom).toBeCloseTo(30, 12);
+    expect(m.wrapTo).toBeCloseTo(30, 10);
+    expect(m.wrapped).toBeCloseTo(30, 10);
+    expect(m.shortest).toBeCloseTo(30, 10);
+    expect(m.sameOrientation).toBe(true);
+    expect(m.wrapChanges).toBe(true);
+    expect(angle2dModel({ ...base, t: 1 }).naive - 30).toBeCloseTo(360, 12);
+    // three.js as the oracle for the naive lerp and the wrap.
+    for (const t of [0, 0.1, 0.25, 0.5, 0.9, 1]) {
+      const mt = angle2dModel({ ...base, theta: -330, phi: 390, t });
+      expect(mt.naive).toBeCloseTo(MathUtils.lerp(-330, 390, t), 10);
+      expect(mt.wrapFrom).toBeCloseTo(MathUtils.euclideanModulo(-330, 360), 10);
+    }
+  });
+
+  it('350° → 10°: [0, 360) still goes the long way (180° at t = 0.5), the shortest way is 0°/360°', () => {
+    const m = angle2dModel({ ...base, theta: 350, phi: 10 });
+    expect(m.wrapped).toBeCloseTo(180, 12);
+    expect(m.delta).toBeCloseTo(20, 10);
+    expect(m.shortest).toBeCloseTo(360, 10);
+  });
+
+  it('the frame axes are the columns of R(θ): x = (cos θ, sin θ), y = (−sin θ, cos θ)', () => {
+    const f = frameAxes(30);
+    const x = new Vector2(1, 0).rotateAround(new Vector2(), MathUtils.degToRad(30));
+    const y = new Vector2(0, 1).rotateAround(new Vector2(), MathUtils.degToRad(30));
+    expect(f.x[0]).toBeCloseTo(x.x, 12);
+    expect(f.x[1]).toBeCloseTo(x.y, 12);
+    expect(f.y[0]).toBeCloseTo(y.x, 12);
+    expect(f.y[1]).toBeCloseTo(y.y, 12);
+  });
+
+  it('dragging round accumulates whole turns and clamps; the origin keeps the angle', () => {
+    expect(dragAngleDeg(350, Math.cos(MathUtils.degToRad(10)), Math.sin(MathUtils.degToRad(10)))).toBeCloseTo(370, 10);
+    // From 30° the pointer at 180.006° (= −179.994°) is 150° ahead, not 210° behind.
+    expect(dragAngleDeg(30, -1, -0.0001)).toBeCloseTo(180.00573, 4);
+    expect(dragAngleDeg(710, 1, 0.5, -720, 720)).toBe(720);
+    expect(dragAngleDeg(42, 0, 0)).toBe(42);
+  });
+
+  it('labels never show −0 or NaN', () => {
+    expect(fmtAngle(-0.01)).toBe('0°');
+    expect(fmtAngle(22.5)).toBe('22.5°');
+    expect(fmtAngle(NaN)).toBe('—');
+  });
+});
