@@ -153,5 +153,5 @@ function lockNote(s: GimbalState, rings: readonly Ring[], d: number, lock: LockL
   const i0 = `a${rings[0].slider}`, i2 = `a${rings[2].slider}`;
   const combo = sign > 0 ? `${i0} + ${i2}` : `${i0} − ${i2}`;
   if (lock === 'near') return `gimbal lock 근접 (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 거의 겹칩니다.`;
-  return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹쳐 ${i0} 와 ${i2} 가 같은 축으로 돌립니다. ${combo} 만 의미가 있고 자유도 하나를 잃었습니다.`;
+  return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → ${i0}, ${i2} 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`;
 }
