@@ -23,6 +23,7 @@ import { ExerciseController } from './deck/exercises';
 import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
+import { FitController } from './deck/fit';
 import type { ActionName } from './deck/shortcuts';
 
 function start(): void {
@@ -74,7 +75,8 @@ function start(): void {
   new SyncController(deck, 'audience');
   const scenes = new SceneController(deck, hash, () => layout.reading);
   const exercises = new ExerciseController(deck);
-  new PrintController(scenes, exercises, params.has('print'));
+  const fit = new FitController(deck, () => !layout.reading || params.has('print'));
+  new PrintController(scenes, exercises, fit, params.has('print'));
   new Toolbar(run);
   document.body.classList.add('deck-ready');
 }

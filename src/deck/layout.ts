@@ -39,7 +39,8 @@ export class LayoutController {
         const hit = entries.find((e) => e.isIntersecting);
         if (hit) this.deck.goTo(this.deck.sections.indexOf(hit.target as HTMLElement), 'scroll', 'all');
       },
-      { rootMargin: '-45% 0px -50% 0px' },
+      // A thin band near the top: the slide being read is the one at the top of the screen.
+      { rootMargin: '-12% 0px -87% 0px' },
     );
     this.deck.sections.forEach((s) => this.observer!.observe(s));
   }

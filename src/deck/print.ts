@@ -3,6 +3,7 @@
 // Ctrl+P still gets the layout; scenes not yet snapshotted print as their labelled panel.
 import type { SceneController } from './scenes';
 import type { ExerciseController } from './exercises';
+import type { FitController } from './fit';
 
 export class PrintController {
   private readonly onKey = (e: KeyboardEvent) => {
@@ -11,7 +12,10 @@ export class PrintController {
       void this.print();
     }
   };
-  private readonly onBefore = () => document.body.classList.add('mode-print');
+  private readonly onBefore = () => {
+    document.body.classList.add('mode-print');
+    this.fit.fitAll();
+  };
   private readonly onAfter = () => {
     if (!this.printMode) document.body.classList.remove('mode-print');
   };
@@ -19,6 +23,7 @@ export class PrintController {
   constructor(
     private readonly scenes: SceneController,
     private readonly exercises: ExerciseController,
+    private readonly fit: FitController,
     private readonly printMode: boolean,
   ) {
     window.addEventListener('keydown', this.onKey);
@@ -30,6 +35,8 @@ export class PrintController {
   /** Print layout, every card mounted, every scene snapshotted. */
   async prepare(): Promise<void> {
     document.body.classList.add('mode-print');
+    await document.fonts.ready;
+    this.fit.fitAll();
     await this.exercises.mountCurrent(true);
     await this.scenes.snapshotAll();
     await document.fonts.ready;

@@ -65,6 +65,19 @@ describe('parseChapter', () => {
   });
 });
 
+describe('nesting and captions', () => {
+  it('fills blocks nested in blocks', () => {
+    const [s] = chapter('## t\n\n::: steps\n- a\n\n  ::: erratum\n  틀림 $x$\n  :::\n- b\n:::\n\nNote: n');
+    expect(s.html).not.toContain('<!--block:');
+    expect(s.html).toContain('class="erratum"');
+    expect(s.steps).toBe(2);
+  });
+  it('shows a figure caption', () => {
+    const [s] = chapter('## t\n\n::: figure 빨간 축은 -45°\n<svg viewBox="0 0 1 1"></svg>\n:::\n\nNote: n');
+    expect(s.html).toContain('<figcaption>빨간 축은 -45°</figcaption>');
+  });
+});
+
 describe('build errors name the file and line', () => {
   const fails = (body: string, re: RegExp) => expect(() => chapter(body)).toThrow(re);
   it('unknown scene', () => fails('## t\n\n::: scene nope {}\n\nNote: n', /slides\/99-test\.md:4: scene "nope": unknown scene/));

@@ -1,0 +1,49 @@
+// Fit controller: a slide whose text is taller than the 16:9 frame gets its type scaled down
+// (to 70 % at most) instead of a scrollbar; whatever still overflows (a wide formula, a long
+// listing) becomes a keyboard-focusable scroll region. The frame has one logical size, so each
+// slide is measured once.
+import type { Deck } from './deck';
+
+const MIN_FIT = 0.7;
+const SCROLLABLE = '.slide-text, .katex-display, pre.code';
+
+export class FitController {
+  private readonly fitted = new WeakSet<HTMLElement>();
+  private readonly off: () => void;
+
+  constructor(private readonly deck: Deck, private readonly enabled: () => boolean) {
+    this.off = deck.onChange(() => this.fit(deck.section));
+    void document.fonts.ready.then(() => this.fit(deck.section));
+  }
+
+  /** Fits `section` if it is laid out as a slide (not in the phone reading layout). */
+  fit(section: HTMLElement): void {
+    if (!this.enabled() || this.fitted.has(section) || getComputedStyle(section).display === 'none') return;
+    const text = section.querySelector<HTMLElement>('.slide-text');
+    if (!text) return;
+    const over = () => text.scrollHeight > text.clientHeight + 1;
+    let fit = 1;
+    while (over() && fit > MIN_FIT + 1e-9) {
+      fit = Math.max(MIN_FIT, fit - 0.05);
+      section.style.setProperty('--fit', fit.toFixed(2));
+    }
+    section.querySelectorAll<HTMLElement>(SCROLLABLE).forEach((el) => {
+      const scrolls = el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
+      if (scrolls && !el.hasAttribute('tabindex')) {
+        el.tabIndex = 0;
+        el.setAttribute('role', 'region');
+        el.setAttribute('aria-label', '스크롤 영역');
+      }
+    });
+    this.fitted.add(section);
+  }
+
+  /** Fits every slide (print layout shows them all at once). */
+  fitAll(): void {
+    this.deck.sections.forEach((s) => this.fit(s));
+  }
+
+  destroy(): void {
+    this.off();
+  }
+}

@@ -1,0 +1,164 @@
+// Shared by the browser tests: launching Debian's Chromium, opening the deck, and collecting every
+// console error or warning, page error, failed request and foreign request as a "problem".
+import fs from 'node:fs';
+import { inject, describe, it } from 'vitest';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+export const IN_CI = process.env.CI === 'true';
+
+/** Chromium's own warnings under SwiftShader, and nothing else, are not the deck's problems. */
+const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;
+
+export const FLAGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+/** `describe` when Chromium is here; otherwise a skip that says why — and a failure in CI. */
+export function describeBrowser(name: string, fn: () => void): void {
+  if (fs.existsSync(CHROMIUM)) {
+    describe(name, fn);
+    return;
+  }
+  if (IN_CI) {
+    describe(name, () => {
+      it('needs Chromium', () => {
+        throw new Error(`Chromium not found at ${CHROMIUM}: install it (apt-get install -y chromium); CI=true makes this a failure`);
+      });
+    });
+    return;
+  }
+  console.warn(`[browser tests] SKIPPED "${name}": Chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
+  describe.skip(name, fn);
+}
+
+/** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does). */
+export function launch(extraArgs: string[] = []): Promise<Browser> {
+  return chromium.launch({ executablePath: CHROMIUM, args: [...FLAGS, ...extraArgs] });
+}
+
+/** The deck's URL under its sub-path, e.g. http://127.0.0.1:PORT/course/orientation/. */
+export function baseUrl(): string {
+  return inject('baseUrl');
+}
+
+export interface DeckPage {
+  readonly page: Page;
+  readonly context: BrowserContext;
+  /** Problems seen so far (console errors/warnings, page errors, failed or foreign requests, dialogs). */
+  readonly problems: string[];
+}
+
+/** Collects the problems of `page` into `problems`. */
+export function watch(page: Page, problems: string[]): void {
+  const origin = new URL(baseUrl()).origin;
+  page.on('console', (m) => {
+    if ((m.type() === 'error' || m.type() === 'warning') && !BROWSER_NOISE.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`));
+  page.on('request', (r) => {
+    const u = r.url();
+    if (!u.startsWith('data:') && !u.startsWith('blob:') && !u.startsWith(origin)) problems.push(`foreign request: ${u}`);
+  });
+  page.on('dialog', (d) => {
+    problems.push(`dialog opened: ${d.type()} ${d.message()}`);
+    void d.dismiss();
+  });
+}
+
+/** A new context + page on the deck at `hash` (e.g. '#/3'), with problems collected. */
+export async function openDeck(browser: Browser, hash = '', options: BrowserContextOptions & { query?: string; init?: () => void } = {}): Promise<DeckPage> {
+  const { query = '', init, ...ctxOptions } = options;
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
+  const page = await context.newPage();
+  if (init) await page.addInitScript(init);
+  const problems: string[] = [];
+  watch(page, problems);
+  await page.goto(`${baseUrl()}${query}${hash}`, { waitUntil: 'load' });
+  await page.waitForFunction(() => document.body.classList.contains('deck-ready') || document.body.classList.contains('mode-presenter'));
+  return { page, context, problems };
+}
+
+/** The 1-based number of the slide shown. */
+export function currentSlide(page: Page): Promise<number> {
+  return page.evaluate(() => Number(document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') ?? 0));
+}
+
+/** The number of slides in the deck. */
+export function slideCount(page: Page): Promise<number> {
+  return page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
+}
+
+/** Slide numbers holding a scene, with the scene id. */
+export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
+  return page.evaluate(() =>
+    Array.from(document.querySelectorAll('section[data-slide]'))
+      .map((s) => ({ slide: Number(s.getAttribute('data-slide')), id: s.querySelector('[data-scene]')?.getAttribute('data-scene') ?? '' }))
+      .filter((s) => s.id),
+  );
+}
+
+/** Waits until the current slide's scene has drawn its first frame. */
+export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
+  await page.waitForFunction(() => {
+    const host = document.querySelector('section[aria-current="page"] [data-scene]');
+    return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
+  }, undefined, { timeout });
+}
+
+/**
+ * Standard deviation of the luminance of a screenshot of `selector` (0 = one flat colour). The PNG
+ * is decoded in the page itself, so no image library is needed.
+ */
+export async function pixelSpread(page: Page, selector: string): Promise<number> {
+  const png = await page.locator(selector).first().screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let sum = 0;
+    let sq = 0;
+    const n = d.length / 4;
+    for (let i = 0; i < d.length; i += 4) {
+      const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
+      sum += y;
+      sq += y * y;
+    }
+    const mean = sum / n;
+    return Math.sqrt(Math.max(0, sq / n - mean * mean));
+  }, png.toString('base64'));
+}
+
+/** Installs counters of WebGL contexts and draw calls (run before any page script). */
+export function instrumentWebGL(): void {
+  const w = window as unknown as { __gl: { contexts: number; lost: number; draws: number } };
+  w.__gl = { contexts: 0, lost: 0, draws: 0 };
+  const orig = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    const ctx = (orig as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    if (ctx && (type === 'webgl' || type === 'webgl2') && !(this as unknown as { __counted?: boolean }).__counted) {
+      (this as unknown as { __counted?: boolean }).__counted = true;
+      w.__gl.contexts++;
+      this.addEventListener('webglcontextlost', () => w.__gl.lost++);
+    }
+    return ctx;
+  } as typeof orig;
+  for (const proto of [WebGLRenderingContext.prototype, WebGL2RenderingContext.prototype] as unknown as Record<string, (...a: unknown[]) => unknown>[]) {
+    for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+      const f = proto[name];
+      if (typeof f !== 'function') continue;
+      proto[name] = function (this: unknown, ...args: unknown[]) {
+        w.__gl.draws++;
+        return f.apply(this, args);
+      };
+    }
+  }
+}

@@ -1,0 +1,125 @@
+// Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
+import { afterAll, beforeAll, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { baseUrl, currentSlide, describeBrowser, launch, openDeck, slideCount } from './harness';
+
+const hashNumber = (page: Page) => page.evaluate(() => location.hash);
+
+describeBrowser('navigation', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launch();
+  });
+  afterAll(async () => browser?.close());
+
+  it('moves with → PageDown Space ← PageUp Home End and number+Enter, the hash following', async () => {
+    const { page, context, problems } = await openDeck(browser, '#/1');
+    const count = await slideCount(page);
+    // Slide 1 has no steps: each "next" key moves one slide.
+    const steps = await page.evaluate(() => Array.from(document.querySelectorAll('section[data-slide]')).map((s) => Number(s.getAttribute('data-steps'))));
+    const firstPlain = steps.findIndex((s, i) => s === 0 && steps[i + 1] === 0 && steps[i + 2] === 0 && steps[i + 3] === 0) + 1;
+    await page.keyboard.press('Home');
+    for (let i = 1; i < firstPlain; i++) await page.keyboard.press('ArrowRight');
+    expect(await currentSlide(page)).toBe(Math.min(firstPlain, count));
+    const start = await currentSlide(page);
+    await page.keyboard.press('ArrowRight');
+    expect(await currentSlide(page)).toBe(start + 1);
+    await page.keyboard.press('PageDown');
+    expect(await currentSlide(page)).toBe(start + 2);
+    await page.keyboard.press(' ');
+    expect(await currentSlide(page)).toBe(start + 3);
+    expect(await hashNumber(page)).toBe(`#/${start + 3}`);
+    await page.keyboard.press('ArrowLeft');
+    expect(await currentSlide(page)).toBe(start + 2);
+    await page.keyboard.press('PageUp');
+    expect(await currentSlide(page)).toBe(start + 1);
+    await page.keyboard.press('End');
+    expect(await currentSlide(page)).toBe(count);
+    expect(await hashNumber(page)).toBe(`#/${count}`);
+    await page.keyboard.press('Home');
+    expect(await currentSlide(page)).toBe(1);
+    await page.keyboard.type('12');
+    await page.keyboard.press('Enter');
+    expect(await currentSlide(page)).toBe(12);
+    expect(await hashNumber(page)).toBe('#/12');
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('walks step reveals before leaving a slide', async () => {
+    const { page, context } = await openDeck(browser, '#/1');
+    const target = await page.evaluate(() => Number(document.querySelector('section[data-steps]:not([data-steps="0"])')?.getAttribute('data-slide') ?? 0));
+    expect(target).toBeGreaterThan(0);
+    const steps = await page.evaluate((n) => Number(document.querySelector(`section[data-slide="${n}"]`)!.getAttribute('data-steps')), target);
+    await page.evaluate((n) => (location.hash = `#/${n}`), target);
+    await page.waitForFunction((n) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(n), target);
+    const shown = () => page.evaluate(() => document.querySelectorAll('section[aria-current="page"] .step.is-shown').length);
+    expect(await shown()).toBe(0);
+    for (let i = 1; i <= steps; i++) {
+      await page.keyboard.press('ArrowRight');
+      expect(await shown()).toBe(i);
+      expect(await currentSlide(page)).toBe(target);
+    }
+    await page.keyboard.press('ArrowRight');
+    expect(await currentSlide(page)).toBe(target + 1);
+    await page.keyboard.press('ArrowLeft');
+    expect(await currentSlide(page)).toBe(target);
+    expect(await shown()).toBe(steps); // coming back shows the slide whole
+    await context.close();
+  });
+
+  it('honours back, forward and reload', async () => {
+    const { page, context } = await openDeck(browser, '#/3');
+    await page.keyboard.press('End');
+    const count = await currentSlide(page);
+    await page.goBack();
+    await page.waitForFunction(() => location.hash === '#/3');
+    expect(await currentSlide(page)).toBe(3);
+    await page.goForward();
+    await page.waitForFunction((n) => location.hash === `#/${n}`, count);
+    expect(await currentSlide(page)).toBe(count);
+    await page.evaluate(() => (location.hash = '#/7'));
+    await page.waitForFunction(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === '7');
+    await page.reload();
+    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    expect(await currentSlide(page)).toBe(7);
+    await context.close();
+  });
+
+  it('lands bad hashes on a valid slide and executes nothing', async () => {
+    for (const [hash, expected] of [
+      ['#/0', 1],
+      ['#/99999', -1],
+      ['#/abc', 1],
+      ['#/-3', 1],
+      ['#/%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E', 1],
+      ['#/<script>alert(1)</script>', 1],
+      ['#/5?t=%3Cscript%3E&__proto__=1', 5],
+    ] as const) {
+      const { page, context, problems } = await openDeck(browser, hash, { init: () => ((window as unknown as { __pwned: boolean }).__pwned = false) });
+      const count = await slideCount(page);
+      expect(await currentSlide(page), hash).toBe(expected === -1 ? count : expected);
+      expect(await page.evaluate(() => (window as unknown as { __pwned: boolean }).__pwned)).toBe(false);
+      expect(await page.evaluate(() => document.querySelectorAll('img[src="x"], script:not([type="module"])').length)).toBe(0);
+      expect(await page.evaluate(() => location.hash), hash).toMatch(/^#\/\d+(\?.*)?$/);
+      await page.waitForTimeout(200);
+      expect(problems, hash).toEqual([]);
+      await context.close();
+    }
+  });
+
+  it('does not take keys typed into a control as navigation', async () => {
+    const { page, context } = await openDeck(browser, '#/2');
+    await page.evaluate(() => {
+      const input = document.createElement('input');
+      input.id = 'probe';
+      document.querySelector('section[aria-current="page"] .slide-text')!.append(input);
+    });
+    await page.focus('#probe');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.type('5 ');
+    await page.keyboard.press('End');
+    expect(await currentSlide(page)).toBe(2);
+    await context.close();
+  });
+});

@@ -1,0 +1,90 @@
+// Scene lifecycle in a real browser: the WebGL fallback, the memory and context budget across
+// walks of the whole deck, and render-on-demand (no draw call while idle).
+import { afterAll, beforeAll, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { describeBrowser, instrumentWebGL, launch, openDeck, sceneSlides, slideCount, waitSceneReady } from './harness';
+
+type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
+const stats = (page: Page) => page.evaluate(() => (globalThis as unknown as { __orientation?: { stats(): Stats } }).__orientation?.stats() ?? null);
+const gl = (page: Page) => page.evaluate(() => (window as unknown as { __gl: { contexts: number; lost: number; draws: number } }).__gl);
+
+async function walk(page: Page, count: number): Promise<void> {
+  await page.keyboard.press('Home');
+  for (let n = 1; n < count; n++) {
+    await page.evaluate((k) => (location.hash = `#/${k}`), n + 1);
+    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n + 1);
+    await waitSceneReady(page);
+  }
+  // Leave the deck on a slide without a scene so every scene is unmounted.
+  await page.evaluate(() => (location.hash = '#/1'));
+  await page.waitForFunction(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === '1');
+  await page.waitForTimeout(300);
+}
+
+describeBrowser('scenes', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launch();
+  });
+  afterAll(async () => browser?.close());
+
+  it('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async () => {
+    const { page, context, problems } = await openDeck(browser, '#/1', { init: instrumentWebGL });
+    const count = await slideCount(page);
+    await walk(page, count);
+    const first = await stats(page);
+    expect(first).not.toBeNull();
+    expect(first!.mounted).toBe(0);
+    await walk(page, count);
+    await walk(page, count);
+    const third = await stats(page);
+    const g = await gl(page);
+    expect(g.contexts - g.lost).toBeLessThanOrEqual(2);
+    expect(third!.geometries).toBe(first!.geometries);
+    expect(third!.textures).toBe(first!.textures);
+    expect(third!.mounted).toBe(0);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('draws nothing while idle on a scene slide', async () => {
+    const { page, context } = await openDeck(browser, '#/1', { init: instrumentWebGL });
+    const slides = await sceneSlides(page);
+    expect(slides.length).toBeGreaterThan(0);
+    const idle: string[] = [];
+    for (const { slide, id } of slides.filter((_, i) => i % 3 === 0)) {
+      await page.evaluate((k) => (location.hash = `#/${k}`), slide);
+      await waitSceneReady(page);
+      await page.waitForTimeout(800); // let damping and the first frames settle
+      const before = (await gl(page)).draws;
+      await page.waitForTimeout(2000);
+      const after = (await gl(page)).draws;
+      if (after !== before) idle.push(`#/${slide} ${id}: ${after - before} draw calls in 2 s without input`);
+    }
+    expect(idle).toEqual([]);
+    await context.close();
+  });
+});
+
+describeBrowser('without WebGL', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launch(['--disable-webgl', '--disable-webgl2']);
+  });
+  afterAll(async () => browser?.close());
+
+  it('every scene panel says so in Korean; the text stays; no uncaught error', async () => {
+    const { page, context, problems } = await openDeck(browser, '#/1');
+    const slides = await sceneSlides(page);
+    for (const { slide } of slides) {
+      await page.evaluate((k) => (location.hash = `#/${k}`), slide);
+      const host = page.locator('section[aria-current="page"] [data-scene]');
+      await host.locator('.scene-fallback-message').waitFor({ timeout: 10_000 });
+      expect(await host.locator('.scene-fallback-message').innerText()).toContain('WebGL');
+      expect((await page.locator('section[aria-current="page"] .slide-text').innerText()).length).toBeGreaterThan(5);
+    }
+    expect(problems.filter((p) => p.startsWith('pageerror'))).toEqual([]);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+});

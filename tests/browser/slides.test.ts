@@ -1,0 +1,44 @@
+// Every slide, deep-linked by #/N: clean console, no failed or foreign request, its scene ready and
+// drawn (not a blank canvas).
+import { afterAll, beforeAll, expect, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { baseUrl, currentSlide, describeBrowser, launch, openDeck, pixelSpread, slideCount, waitSceneReady } from './harness';
+
+describeBrowser('every slide, deep-linked', () => {
+  let browser: Browser;
+  beforeAll(async () => {
+    browser = await launch();
+  });
+  afterAll(async () => browser?.close());
+
+  it('loads each #/N clean, with its scene ready and not blank', async () => {
+    const { context, page, problems } = await openDeck(browser, '#/1');
+    const count = await slideCount(page);
+    expect(count).toBeGreaterThan(50);
+    const failures: string[] = [];
+    let scenes = 0;
+    for (let n = 1; n <= count; n++) {
+      problems.length = 0;
+      await page.goto('about:blank');
+      await page.goto(`${baseUrl()}#/${n}`, { waitUntil: 'load' });
+      await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+      if ((await currentSlide(page)) !== n) failures.push(`#/${n}: shows slide ${await currentSlide(page)}`);
+      await waitSceneReady(page);
+      const scene = page.locator('section[aria-current="page"] [data-scene]');
+      if (await scene.count()) {
+        scenes++;
+        const id = await scene.getAttribute('data-scene');
+        if ((await scene.getAttribute('data-ready')) !== 'true') failures.push(`#/${n}: scene ${id} never drew a frame`);
+        else {
+          const spread = await pixelSpread(page, 'section[aria-current="page"] .scene-viewport');
+          if (spread < 4) failures.push(`#/${n}: scene ${id} looks blank (luminance spread ${spread.toFixed(2)})`);
+        }
+      }
+      await page.waitForTimeout(50);
+      for (const p of problems) failures.push(`#/${n}: ${p}`);
+    }
+    await context.close();
+    expect(scenes).toBeGreaterThan(10);
+    expect(failures).toEqual([]);
+  });
+});

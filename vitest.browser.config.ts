@@ -1,0 +1,16 @@
+import { defineConfig } from 'vitest/config';
+
+// The real-browser suite: the production build (dist/, built by `npm run test:browser`) served
+// under a sub-path, driven in Debian's Chromium by playwright-core. Files run one at a time:
+// this machine has 2 cores and WebGL is software-rendered.
+export default defineConfig({
+  test: {
+    include: ['tests/browser/**/*.test.ts'],
+    environment: 'node',
+    globalSetup: ['tests/browser/global-setup.ts'],
+    fileParallelism: false,
+    testTimeout: 180_000,
+    hookTimeout: 120_000,
+    reporters: ['default'],
+  },
+});
