@@ -1,14 +1,25 @@
 // Toolbar: the deck's actions as buttons, for mouse, touch and screen-reader users.
 import type { ActionName } from './shortcuts';
 
-const BUTTONS: readonly { action: ActionName; icon: string; label: string }[] = [
-  { action: 'prev', icon: '◀', label: '이전 (←)' },
-  { action: 'next', icon: '▶', label: '다음 (→)' },
-  { action: 'overview', icon: '▦', label: '전체 보기 (O)' },
-  { action: 'presenter', icon: '🗒', label: '발표자 창 (S)' },
-  { action: 'theme', icon: '◐', label: '테마 전환 (T)' },
-  { action: 'fullscreen', icon: '⛶', label: '전체 화면 (F)' },
-  { action: 'help', icon: '?', label: '단축키 도움말 (?)' },
+// 20×20 line icons (no icon font, no emoji: they must render with the bundled fonts alone).
+const ICONS: Record<string, string> = {
+  prev: '<path d="M13 4 7 10l6 6"/>',
+  next: '<path d="m7 4 6 6-6 6"/>',
+  overview: '<rect x="3" y="3" width="6" height="6"/><rect x="11" y="3" width="6" height="6"/><rect x="3" y="11" width="6" height="6"/><rect x="11" y="11" width="6" height="6"/>',
+  presenter: '<rect x="2" y="3" width="16" height="10" rx="1"/><path d="M10 13v4M6 17h8"/>',
+  theme: '<circle cx="10" cy="10" r="7"/><path d="M10 3a7 7 0 0 1 0 14z" fill="currentColor"/>',
+  fullscreen: '<path d="M3 8V3h5M12 3h5v5M17 12v5h-5M8 17H3v-5"/>',
+  help: '<circle cx="10" cy="10" r="7.5"/><path d="M7.8 7.6a2.3 2.3 0 1 1 3.3 2.1c-.7.4-1.1.9-1.1 1.7v.4"/><circle cx="10" cy="14.6" r=".6" fill="currentColor"/>',
+};
+
+const BUTTONS: readonly { action: ActionName; label: string }[] = [
+  { action: 'prev', label: '이전 (←)' },
+  { action: 'next', label: '다음 (→)' },
+  { action: 'overview', label: '전체 보기 (O)' },
+  { action: 'presenter', label: '발표자 창 (S)' },
+  { action: 'theme', label: '테마 전환 (T)' },
+  { action: 'fullscreen', label: '전체 화면 (F)' },
+  { action: 'help', label: '단축키 도움말 (?)' },
 ];
 
 export class Toolbar {
@@ -29,7 +40,7 @@ export class Toolbar {
       btn.dataset.action = b.action;
       btn.title = b.label;
       btn.setAttribute('aria-label', b.label);
-      btn.textContent = b.icon;
+      btn.innerHTML = `<svg viewBox="0 0 20 20" width="18" height="18" fill="none" stroke="currentColor" stroke-width="1.8" stroke-linecap="round" stroke-linejoin="round" aria-hidden="true">${ICONS[b.action]}</svg>`;
       this.nav.append(btn);
     }
     this.nav.addEventListener('click', this.onClick);

@@ -37,6 +37,10 @@ export class MountedScene implements SceneHost {
     panel.className = 'scene-panel';
     this.readout = document.createElement('div');
     this.readout.className = 'scene-readout';
+    // It may scroll when formulas are tall: keyboard users must reach it too.
+    this.readout.tabIndex = 0;
+    this.readout.setAttribute('role', 'region');
+    this.readout.setAttribute('aria-label', '실시간 수치와 수식');
     this.controls = document.createElement('div');
     this.controls.className = 'scene-controls';
     panel.append(this.readout, this.controls);
