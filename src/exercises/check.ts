@@ -171,5 +171,6 @@ function diagnose(group: AnswerGroup, values: readonly (number | undefined)[], f
   if (fields.some((f) => f.status === 'close') && !fields.some((f) => f.status === 'wrong')) return MSG_CLOSE;
   const radians = fields.find((f) => f.message === MSG_RADIANS);
   if (radians) return MSG_RADIANS;
+  if (group.expected.length === 1) return MSG_WRONG;
   return complete ? '틀린 성분이 있습니다: 표시된 칸을 다시 계산해 보세요' : '표시된 칸을 다시 계산해 보세요';
 }
