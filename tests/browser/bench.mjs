@@ -1,0 +1,227 @@
+// Browser benchmark (`npm run bench:browser`): measured in one run, headless Chromium at 1280×720
+// on SwiftShader. Prints a table and writes it to bench-results/browser.md. Not a test: budgets
+// are printed beside the figures (✓ / ✗), nothing fails.
+//
+//  1. per scene: frames per second while a control is dragged, beside an empty three.js canvas of
+//     the same size in the same run (the ceiling on this renderer);
+//  2. slide change: key press → next slide painted, and key press → next scene's first frame;
+//  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
+//  4. idle: draw calls per second on scene slides without input.
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import http from 'node:http';
+import { serve } from './server.mjs';
+
+const require = createRequire(import.meta.url);
+const { chromium } = require('playwright-core');
+const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
+const DIST = path.join(ROOT, 'dist');
+const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const SECONDS = Number(process.env.BENCH_SECONDS ?? 3);
+
+const pct = (xs, p) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))] : NaN;
+};
+const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+const gz = (file) => zlib.gzipSync(fs.readFileSync(file), { level: 9 }).length;
+
+/** Counts animation frames, and those in which WebGL drew something. */
+function frameCounter() {
+  const w = window;
+  w.__bench = { frames: 0, drawnFrames: 0, draws: 0, keyAt: 0, paintedAt: 0, sceneAt: 0 };
+  let drew = false;
+  for (const proto of [WebGLRenderingContext.prototype, WebGL2RenderingContext.prototype]) {
+    for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'clear']) {
+      const f = proto[name];
+      if (typeof f !== 'function') continue;
+      proto[name] = function (...args) {
+        if (name !== 'clear') w.__bench.draws++;
+        drew = true;
+        return f.apply(this, args);
+      };
+    }
+  }
+  const tick = () => {
+    w.__bench.frames++;
+    if (drew) w.__bench.drawnFrames++;
+    drew = false;
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+  // Slide-change timing: key press → aria-current moves (then the next paint) → scene's first frame.
+  addEventListener('keydown', () => {
+    w.__bench.keyAt = performance.now();
+    w.__bench.paintedAt = 0;
+    w.__bench.sceneAt = 0;
+  }, true);
+  new MutationObserver((records) => {
+    for (const r of records) {
+      const el = r.target;
+      if (r.attributeName === 'aria-current' && el.getAttribute('aria-current') === 'page' && w.__bench.keyAt && !w.__bench.paintedAt) {
+        requestAnimationFrame(() => setTimeout(() => (w.__bench.paintedAt = performance.now()), 0));
+      }
+      if (r.attributeName === 'data-ready' && el.closest('section[aria-current="page"]') && w.__bench.keyAt && !w.__bench.sceneAt) {
+        requestAnimationFrame(() => setTimeout(() => (w.__bench.sceneAt = performance.now()), 0));
+      }
+    }
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['aria-current', 'data-ready'] });
+}
+
+async function emptyCanvasFps(browser, width, height) {
+  // A page with nothing but three.js rendering an empty scene every frame, at the scene's size.
+  const threeDir = path.join(ROOT, 'node_modules/three/build');
+  const server = http.createServer((req, res) => {
+    const file = req.url === '/' ? null : path.join(threeDir, path.basename(req.url));
+    if (!file) {
+      res.writeHead(200, { 'content-type': 'text/html' }).end(`<!doctype html><body style="margin:0"><canvas id="c" style="width:${width}px;height:${height}px"></canvas>
+<script type="module">import * as THREE from '/three.module.js';
+const r = new THREE.WebGLRenderer({ canvas: document.getElementById('c') }); r.setSize(${width}, ${height}, false);
+const s = new THREE.Scene(); s.background = new THREE.Color(0xffffff); const cam = new THREE.PerspectiveCamera();
+let frames = 0; const loop = () => { r.render(s, cam); frames++; requestAnimationFrame(loop); }; loop(); window.__frames = () => frames;</script>`);
+      return;
+    }
+    fs.readFile(file, (err, data) => (err ? res.writeHead(404).end() : res.writeHead(200, { 'content-type': 'text/javascript' }).end(data)));
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await page.goto(`http://127.0.0.1:${server.address().port}/`);
+  await page.waitForFunction(() => typeof window.__frames === 'function');
+  await page.waitForTimeout(500);
+  const f0 = await page.evaluate(() => window.__frames());
+  const t0 = Date.now();
+  await page.waitForTimeout(SECONDS * 1000);
+  const fps = ((await page.evaluate(() => window.__frames())) - f0) / ((Date.now() - t0) / 1000);
+  await page.close();
+  server.close();
+  return fps;
+}
+
+async function main() {
+  if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
+  const { url, close } = await serve(DIST, '/course/orientation/');
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(frameCounter);
+  const page = await context.newPage();
+  const js = [];
+  page.on('response', (r) => {
+    const u = new URL(r.url());
+    if (/\.(js|css)$/.test(u.pathname)) js.push(u.pathname.slice('/course/orientation/'.length));
+  });
+  await page.goto(`${url}#/1`, { waitUntil: 'networkidle' });
+  const slide1Files = [...new Set(js)];
+  const slide1Bytes = slide1Files.reduce((s, f) => s + gz(path.join(DIST, f)), 0);
+
+  const bench = () => page.evaluate(() => ({ ...window.__bench }));
+  const sceneSlides = await page.evaluate(() =>
+    Array.from(document.querySelectorAll('section[data-slide]'))
+      .map((s) => ({ slide: Number(s.dataset.slide), id: s.querySelector('[data-scene]')?.dataset.scene }))
+      .filter((s) => s.id));
+  const count = await page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
+  const waitReady = () => page.waitForFunction(() => {
+    const h = document.querySelector('section[aria-current="page"] [data-scene]');
+    return !h || h.dataset.ready === 'true' || h.dataset.fallback === 'true';
+  }, undefined, { timeout: 30_000 });
+
+  // 2. Slide change latency over the whole deck (steps skipped: we time slide changes).
+  const paint = [];
+  const sceneFirst = [];
+  await page.keyboard.press('Home');
+  for (let n = 1; n < count; n++) {
+    await page.evaluate((k) => { location.hash = `#/${k}`; }, n); // jump without a key press
+    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), n);
+    await waitReady();
+    await page.waitForTimeout(150);
+    const target = n + 1;
+    const steps = await page.evaluate(() => Number(document.querySelector('section[aria-current="page"]').dataset.steps));
+    for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k) && window.__bench.paintedAt > 0, target);
+    const hasScene = await page.evaluate(() => !!document.querySelector('section[aria-current="page"] [data-scene]'));
+    if (hasScene) {
+      await page.waitForFunction(() => window.__bench.sceneAt > 0 || document.querySelector('section[aria-current="page"] [data-fallback]'), undefined, { timeout: 30_000 });
+    }
+    const b = await bench();
+    paint.push(b.paintedAt - b.keyAt);
+    if (hasScene && b.sceneAt) sceneFirst.push(b.sceneAt - b.keyAt);
+  }
+
+  // 1 + 4. Per scene: idle draw calls, then fps while dragging across the viewport.
+  const rows = [];
+  const seen = new Set();
+  let viewportSize = { width: 620, height: 400 };
+  for (const { slide, id } of sceneSlides) {
+    if (seen.has(id)) continue;
+    seen.add(id);
+    await page.evaluate((k) => { location.hash = `#/${k}`; }, slide);
+    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), slide);
+    await waitReady();
+    await page.waitForTimeout(1000);
+    const i0 = await bench();
+    await page.waitForTimeout(2000);
+    const i1 = await bench();
+    const idle = (i1.draws - i0.draws) / 2;
+    const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
+    viewportSize = { width: Math.round(vbox.width), height: Math.round(vbox.height) };
+    // Drag the scene's first lil-gui slider back and forth (every scene has one); else orbit the view.
+    const slider = page.locator('section[aria-current="page"] .lil-gui .slider').first();
+    const box = (await slider.count()) ? await slider.boundingBox() : vbox;
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    const d0 = await bench();
+    const t0 = Date.now();
+    let k = 0;
+    while (Date.now() - t0 < SECONDS * 1000) {
+      k++;
+      await page.mouse.move(cx + Math.cos(k / 10) * box.width * 0.45, cy + Math.sin(k / 7) * box.height * 0.3);
+    }
+    const d1 = await bench();
+    await page.mouse.up();
+    const secs = (Date.now() - t0) / 1000;
+    rows.push({ id, slide, fps: (d1.drawnFrames - d0.drawnFrames) / secs, raf: (d1.frames - d0.frames) / secs, idle });
+  }
+  const ceiling = await emptyCanvasFps(browser, viewportSize.width, viewportSize.height);
+
+  // 3. Sizes.
+  const files = [];
+  const walk = (dir) => fs.readdirSync(dir, { withFileTypes: true }).forEach((e) => (e.isDirectory() ? walk(path.join(dir, e.name)) : files.push(path.join(dir, e.name))));
+  walk(DIST);
+  const total = files.reduce((s, f) => s + fs.statSync(f).size, 0);
+  const chunks = files.filter((f) => /\.(js|css)$/.test(f)).map((f) => ({ f: path.relative(DIST, f), raw: fs.statSync(f).size, gz: gz(f) })).sort((a, b) => b.gz - a.gz);
+  const htmlGz = gz(path.join(DIST, 'index.html'));
+
+  await browser.close();
+  await close();
+
+  const ok = (cond) => (cond ? '✓' : '✗');
+  const lines = [];
+  lines.push(`# Browser benchmark — ${new Date().toISOString()}`, '', `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`, '');
+  lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
+  lines.push(`| scene | slide | fps dragging | rAF/s | idle draws/s | budget |`, '| --- | ---: | ---: | ---: | ---: | :---: |');
+  lines.push(`| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — |`);
+  for (const r of rows) lines.push(`| ${r.id} | ${r.slide} | ${r.fps.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(r.fps >= 30 && r.idle === 0)} |`);
+  lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
+  lines.push(`| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`);
+  lines.push(`| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`);
+  lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
+  lines.push(`| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`);
+  lines.push(`| index.html (gzip; holds every slide's text and formulas) | ${kb(htmlGz)} | — |`);
+  lines.push(`| dist/ total (${files.length} files, fonts included) | ${kb(total)} | — |`);
+  lines.push('', '| largest chunks | raw | gzip |', '| --- | ---: | ---: |');
+  for (const c of chunks.slice(0, 6)) lines.push(`| ${c.f} | ${kb(c.raw)} | ${kb(c.gz)} |`);
+  const text = lines.join('\n') + '\n';
+  console.log(text);
+  fs.mkdirSync(path.join(ROOT, 'bench-results'), { recursive: true });
+  fs.writeFileSync(path.join(ROOT, 'bench-results/browser.md'), text);
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
