@@ -155,7 +155,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       texR,
       `R = ${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)} = ${col(m.pRot)}`,
     );
-    renderTex(texD, `\\theta = ${fmt(shownTheta, 0)}^\\circ,\\ \\hat r = ${tuple(r)},\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}`);
+    renderTex(texD, `\\theta = ${fmt(shownTheta, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}`);
     note.textContent = m.note;
     note.hidden = !m.note;
     host.requestRender();
@@ -178,8 +178,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     axis = fromAzEl(state.az, state.el);
     update();
   };
-  gui.add(state, 'az', -180, 180, 1).name('축 방위각 (°)').onChange(onDir);
-  gui.add(state, 'el', -90, 90, 1).name('축 고도 (°)').onChange(onDir);
+  gui.add(state, 'az', -180, 180, 1).name('축 방위각 (°)').decimals(1).onChange(onDir);
+  gui.add(state, 'el', -90, 90, 1).name('축 고도 (°)').decimals(1).onChange(onDir);
   gui.add(state, 'px', -2, 2, 0.05).name('p_x').onChange(() => update());
   gui.add(state, 'py', -2, 2, 0.05).name('p_y').onChange(() => update());
   gui.add(state, 'pz', -2, 2, 0.05).name('p_z').onChange(() => update());

@@ -21,7 +21,9 @@ import { addReset, createGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';
-import { euler, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../math';
+import { euler, toRadians, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../math';
+
+const rad = (v: Vec3): Vec3 => [toRadians(v[0]), toRadians(v[1]), toRadians(v[2])];
 
 const CENTER: Vec3 = [0, 2.5, 0];
 const RADII = [2.25, 1.9, 1.55] as const;
@@ -232,7 +234,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     if (model.ghost) {
       const g = model.ghost;
       const ga = ghostDrawn ?? g.angles;
-      placeMatrix(scratch, euler.toMat3([(ga[0] * Math.PI) / 180, (ga[1] * Math.PI) / 180, (ga[2] * Math.PI) / 180], g.order, g.kind), 1.08);
+      placeMatrix(scratch, euler.toMat3(rad(ga), g.order, g.kind), 1.08);
       ghost.matrix.copy(scratch);
       ghost.matrixWorldNeedsUpdate = true;
       labels.set('ghost', `ghost: ${g.order} ${g.kind === 'euler' ? 'Euler' : 'Fixed'} (${ga.map((x) => fmt(x, 0)).join(', ')})`);
@@ -241,7 +243,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     host.requestRender();
   }
 
-  function readout(a: Vec3): void {
+  /** Readout for the drawn angles `a` (and the ghost's drawn angles `ga` during the step-through). */
+  function readout(a: Vec3, ga: Vec3 | null = null): void {
     const m = gimbalModel({ order: state.order, kind: state.kind, angles: a, demo: state.demo });
     captionR.textContent = `${state.order} ${state.kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: R = ${productText(state.order, state.kind, a)}`;
     renderTex(texR, `R = ${texMatrix(m.R, 3, 3)}`);
@@ -250,20 +253,25 @@ export function mount(host: SceneHost, params: SceneParams) {
     status.style.fontWeight = m.lock === 'locked' ? '700' : '';
     const g = model.ghost;
     ghostBlock.hidden = !g;
-    if (g) {
-      const ga = g.angles;
-      const kindName = (k: EulerKind) => (k === 'euler' ? 'Euler' : 'Fixed');
-      if (state.demo === 'equivalence') {
-        captionG.textContent = g.same
-          ? `${state.order} ${kindName(state.kind)}: 두 각도가 같은 orientation (최대 차이 ${fmt(g.difference, 3)}) ✓`
-          : `${state.order} ${kindName(state.kind)}: 다른 orientation (최대 차이 ${fmt(g.difference, 3)}). 성립하는 것은 ZYX Euler = XYZ Fixed (R = R_z R_y R_x)`;
-      } else {
-        captionG.textContent = `ghost = ${g.order} ${kindName(g.kind)} (${ga.map((x) => fmt(x, 0)).join(', ')}): ${g.same ? '같은 행렬 ✓' : `다름 (최대 차이 ${fmt(g.difference, 3)})`}`;
-      }
-      const rel = g.same ? '=' : '\\neq';
-      const side = (o: EulerOrder, k: EulerKind, v: Vec3) => `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => fmt(x, 0) + '^\\circ').join(',')})`;
-      renderTex(texG, `${side(state.order, state.kind, a)} ${rel} ${side(g.order, g.kind, ga)}`);
+    if (!g) return;
+    const kindName = (k: EulerKind) => (k === 'euler' ? 'Euler' : 'Fixed');
+    const gAngles = ga ?? g.angles;
+    // Compare what is drawn now (both sides partial during the step-through).
+    const Rg = euler.toMat3(rad(gAngles), g.order, g.kind);
+    let diff = 0;
+    for (let i = 0; i < 9; i++) diff = Math.max(diff, Math.abs(m.R[i] - Rg[i]));
+    const same = diff <= 1e-9;
+    const playing = ga !== null;
+    if (state.demo === 'equivalence' && !playing) {
+      captionG.textContent = same
+        ? `${state.order} ${kindName(state.kind)}: 두 각도가 같은 orientation (최대 차이 ${fmt(diff, 3)}) ✓`
+        : `${state.order} ${kindName(state.kind)}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). 성립하는 것은 ZYX Euler = XYZ Fixed (R = Rz Ry Rx)`;
+    } else {
+      const verdict = same ? '같은 행렬 ✓' : `아직 다름 (최대 차이 ${fmt(diff, 3)})`;
+      captionG.textContent = `ghost = ${g.order} ${kindName(g.kind)} (${g.angles.map((x) => fmt(x, 0)).join(', ')})${playing ? ', 단계별 재생 중' : ''}: ${verdict}`;
     }
+    const side = (o: EulerOrder, k: EulerKind, v: Vec3) => `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => fmt(x, 0) + '^\\circ').join(',')})`;
+    renderTex(texG, `${side(state.order, state.kind, a)} ${same ? '=' : '\\neq'} ${side(g.order, g.kind, gAngles)}`);
   }
 
   function update(save = true): void {
@@ -285,17 +293,27 @@ export function mount(host: SceneHost, params: SceneParams) {
     const target = angles();
     const gTarget = model.ghost?.angles ?? null;
     let t = 0;
+    let sinceReadout = 0;
     const step = () => {
       drawn = partialAngles(target, t);
       ghostDrawn = gTarget ? partialAngles(gTarget, t) : null;
       drawGeometry();
-      readout(drawn);
+      // The numbers follow at ~12 Hz: re-laying out KaTeX every frame costs frames on software GL.
+      if (sinceReadout === 0 || sinceReadout > 0.08) {
+        readout(drawn, ghostDrawn);
+        sinceReadout = 0;
+      }
     };
     step();
     stopPlay = host.animate((dt) => {
       t = Math.min(3, t + dt / STEP_SECONDS);
+      sinceReadout += dt;
       step();
-      if (t >= 3) stopPlay = null;
+      if (t >= 3) {
+        stopPlay = null;
+        ghostDrawn = null;
+        readout(drawn);
+      }
       return t < 3;
     });
   }

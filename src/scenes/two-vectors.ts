@@ -41,7 +41,7 @@ function sci(x: number, tex = false): string {
   return tex ? `${m} \\times 10^{${exp}}` : `${m}×10${[...exp].map((c) => SUP[c] ?? c).join('')}`;
 }
 /** v1·v2 with enough digits to see how close to ±1 it is. */
-const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).replace(/0+$/, '') : fmt(d, 4));
+const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).replace(/\.?0+$/, '') : fmt(d, 4));
 
 const FORMULA_LABELS: Record<string, TwoVectorsFormula> = {
   'basic: r̂, θ = acos(v₁·v₂)': 'basic',
@@ -159,8 +159,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       captionQ.textContent = 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)';
       renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`);
     } else if (ui.formula === 'stable') {
-      captionQ.textContent = 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂';
-      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)},\\ r = ${tuple(m.cross)}`);
+      captionQ.textContent = 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)';
+      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)}`);
     } else {
       captionQ.textContent = 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)';
       renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`);
