@@ -5,7 +5,7 @@
 // stays as a ghost; arcs show what swings where.
 import {
   BoxGeometry, BufferAttribute, BufferGeometry, CylinderGeometry, EdgesGeometry, Group, Line, LineBasicMaterial, LineSegments, Mesh, MeshBasicMaterial,
-  MeshLambertMaterial, type WebGLRenderer,
+  MeshLambertMaterial, type PerspectiveCamera, type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -46,6 +46,17 @@ function polyline(count: number, color: string): { line: Line; set(points: reado
 
 const texPlain = (v: Vec3) => `(${v.map((x) => fmt(x, 2)).join(', ')})`;
 const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
+
+/** Narrow panels (phone) widen the vertical field of view so the scene's width (60° across) still fits. */
+function fitWidth(camera: PerspectiveCamera, aspect: number): void {
+  const fov = Math.min(80, Math.max(45, (2 * Math.atan(Math.tan((HFOV * Math.PI) / 360) / aspect) * 180) / Math.PI));
+  if (camera.fov !== fov || camera.aspect !== aspect) {
+    camera.fov = fov;
+    camera.aspect = aspect;
+    camera.updateProjectionMatrix();
+  }
+}
+const HFOV = 60;
 
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { angle: params.angle as number, mode: params.mode as Mode };
@@ -211,6 +222,7 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   return {
     render(renderer: WebGLRenderer, w: number, h: number) {
+      fitWidth(stage.camera, w / h);
       const more = stage.render(renderer, w, h);
       const cam = stage.camera;
       const g = model.centerGhost, rt = model.centerComposed, tr = model.centerAtOnce;

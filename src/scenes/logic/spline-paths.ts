@@ -1,0 +1,187 @@
+// State → what the `spline-paths` scene draws: slide "위치 lerp 이 best 일까?". Keyframe positions
+// joined by a polyline (linear), a Hermite spline (explicit tangents), one Bézier curve over all
+// control points, a uniform cubic B-spline and a Catmull-Rom spline (math/spline), with a box moving
+// along at global t ∈ [0, 1], oriented by piecewise slerp or by squad of the keyframe orientations.
+// Speed |dp/dt| comes from the math module's derivatives, angular speed from the orientation curve,
+// so the plots show linear interpolation's (and piecewise slerp's) kinks. Pure: tested without a browser.
+import { euler, mat4, quat, spline, toDegrees, toRadians, vec, type Mat4, type Quat, type Vec3 } from '../../math';
+
+export type CurveKind = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'catmull-rom';
+export const CURVES: readonly CurveKind[] = ['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'];
+export type OrientKind = 'slerp' | 'squad';
+
+/** Five keyframe positions (uneven segments, zig-zag: the polyline's kinks and speed jumps show). */
+export const DEFAULT_POINTS: readonly Vec3[] = [
+  [-6, 1.5, 1.5],
+  [-3.5, 1.5, -2.5],
+  [0.5, 1.5, 2],
+  [2.5, 1.5, -1.5],
+  [6, 1.5, 1],
+];
+/** Hermite tangents (d p/du per segment), set by hand: all along +x, so the curve differs from Catmull-Rom's automatic ones. */
+export const DEFAULT_TANGENTS: readonly Vec3[] = DEFAULT_POINTS.map(() => [5, 0, 0] as Vec3);
+/** Keyframe orientations as x-y-z Euler angles (degrees): a turn about y with some tilt. */
+export const KEY_EULER_DEG: readonly Vec3[] = [
+  [0, 0, 0],
+  [0, 80, 0],
+  [50, 140, 0],
+  [0, 200, -40],
+  [0, 270, 0],
+];
+export const KEY_QUATS: readonly Quat[] = KEY_EULER_DEG.map((e) => euler.toQuat([toRadians(e[0]), toRadians(e[1]), toRadians(e[2])], 'XYZ', 'euler'));
+
+/** Bounds for dragged points (world units). */
+export const BOUNDS = { x: [-8, 8], y: [0.6, 5], z: [-5, 5] } as const;
+export const CURVE_SAMPLES = 160;
+export const PLOT_SAMPLES = 200;
+
+const clamp = (x: number, lo: number, hi: number) => (Number.isFinite(x) ? Math.min(hi, Math.max(lo, x)) : (lo + hi) / 2);
+const clamp01 = (x: number) => clamp(x, 0, 1);
+
+/** A dragged point kept inside BOUNDS (non-finite components go to the middle). */
+export function clampPoint(p: Vec3): Vec3 {
+  return [clamp(p[0], BOUNDS.x[0], BOUNDS.x[1]), clamp(p[1], BOUNDS.y[0], BOUNDS.y[1]), clamp(p[2], BOUNDS.z[0], BOUNDS.z[1])];
+}
+
+/** Hermite spline through the points with explicit tangents, global t over points.length − 1 segments. */
+export function hermiteCurve(points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
+  if (points.length === 0) return [0, 0, 0];
+  if (points.length === 1) return points[0];
+  const { index: i, u } = spline.segmentAt(points.length - 1, t);
+  return spline.hermite(points[i], tangents[i], points[i + 1], tangents[i + 1], u);
+}
+
+/** d/dt of hermiteCurve (the segment's d/du times the number of segments). */
+export function hermiteCurveDerivative(points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
+  if (points.length < 2) return [0, 0, 0];
+  const n = points.length - 1;
+  const { index: i, u } = spline.segmentAt(n, t);
+  return vec.scale(spline.hermiteTangent(points[i], tangents[i], points[i + 1], tangents[i + 1], u), n);
+}
+
+/** Position on the chosen curve at global t ∈ [0, 1]. */
+export function position(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
+  const tc = clamp01(t);
+  switch (kind) {
+    case 'linear': return spline.linear(points, tc);
+    case 'hermite': return hermiteCurve(points, tangents, tc);
+    case 'bezier': return spline.bezier(points, tc);
+    case 'bspline': return spline.bsplineUniform(points, tc);
+    case 'catmull-rom': return spline.catmullRom(points, tc);
+  }
+}
+
+/** Velocity dp/dt on the chosen curve (from the math module's derivatives). */
+export function velocity(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
+  const tc = clamp01(t);
+  switch (kind) {
+    case 'linear': return spline.linearDerivative(points, tc);
+    case 'hermite': return hermiteCurveDerivative(points, tangents, tc);
+    case 'bezier': return spline.bezierDerivative(points, tc);
+    case 'bspline': return spline.bsplineUniformDerivative(points, tc);
+    case 'catmull-rom': return spline.catmullRomDerivative(points, tc);
+  }
+}
+
+/** Global t of the joints between polynomial pieces (where kinks can be): none for the single Bézier. */
+export function joints(kind: CurveKind, count: number): number[] {
+  const segments = kind === 'bezier' ? 1 : kind === 'bspline' ? Math.max(1, count - 3) : Math.max(1, count - 1);
+  const out: number[] = [];
+  for (let i = 1; i < segments; i++) out.push(i / segments);
+  return out;
+}
+
+/** Orientation at global t: piecewise slerp or squad through the keyframe orientations. */
+export function orientation(kind: OrientKind, keys: readonly Quat[], t: number): Quat {
+  return kind === 'squad' ? quat.squadCurve(keys, clamp01(t)) : quat.slerpCurve(keys, clamp01(t));
+}
+
+const H = 1e-4;
+
+/** Angular speed |ω| in degrees per unit t, by a central difference of the orientation curve (one-sided at the ends). */
+export function angularSpeed(kind: OrientKind, keys: readonly Quat[], t: number): number {
+  const a = Math.max(0, Math.min(1 - H, clamp01(t) - H / 2));
+  return toDegrees(quat.angleBetween(orientation(kind, keys, a), orientation(kind, keys, a + H))) / H;
+}
+
+export interface JointKink {
+  readonly t: number;
+  /** Angle between the velocity just before and just after the joint (degrees). */
+  readonly turnDeg: number;
+  /** |v⁺| − |v⁻|. */
+  readonly speedJump: number;
+}
+
+/** Velocity direction and speed jumps at the joints (0 for C¹ curves). */
+export function kinks(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[]): JointKink[] {
+  const e = 1e-7;
+  return joints(kind, points.length).map((t) => {
+    const before = velocity(kind, points, tangents, t - e);
+    const after = velocity(kind, points, tangents, t + e);
+    return { t, turnDeg: toDegrees(vec.angleBetween(before, after)), speedJump: vec.length(after) - vec.length(before) };
+  });
+}
+
+/** Kinks at the orientation keys for piecewise slerp vs squad: the jump in angular speed at each inner key (deg per unit t). */
+export function angularSpeedJumps(kind: OrientKind, keys: readonly Quat[]): number[] {
+  const out: number[] = [];
+  const n = keys.length - 1;
+  for (let i = 1; i < n; i++) {
+    const tk = i / n;
+    const before = toDegrees(quat.angleBetween(orientation(kind, keys, tk - 2 * H), orientation(kind, keys, tk - H))) / H;
+    const after = toDegrees(quat.angleBetween(orientation(kind, keys, tk + H), orientation(kind, keys, tk + 2 * H))) / H;
+    out.push(after - before);
+  }
+  return out;
+}
+
+/** The curve sampled for drawing: CURVE_SAMPLES + 1 points. */
+export function sampleCurve(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], samples = CURVE_SAMPLES): Vec3[] {
+  const out: Vec3[] = [];
+  for (let i = 0; i <= samples; i++) out.push(position(kind, points, tangents, i / samples));
+  return out;
+}
+
+export interface SpeedProfile {
+  /** |dp/dt| at t = i / PLOT_SAMPLES. */
+  readonly speed: readonly number[];
+  readonly maxSpeed: number;
+  /** |ω| (degrees per unit t) at the same t. */
+  readonly angular: readonly number[];
+  readonly maxAngular: number;
+}
+
+export function speedProfile(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], orient: OrientKind, keys: readonly Quat[] = KEY_QUATS, samples = PLOT_SAMPLES): SpeedProfile {
+  const speed: number[] = [];
+  const angular: number[] = [];
+  for (let i = 0; i <= samples; i++) {
+    const t = i / samples;
+    speed.push(vec.length(velocity(kind, points, tangents, t)));
+    angular.push(angularSpeed(orient, keys, t));
+  }
+  return { speed, maxSpeed: Math.max(...speed), angular, maxAngular: Math.max(...angular) };
+}
+
+export interface Pose {
+  readonly t: number;
+  readonly position: Vec3;
+  readonly velocity: Vec3;
+  readonly speed: number;
+  readonly orientation: Quat;
+  readonly angularSpeed: number;
+  readonly matrix: Mat4;
+}
+
+/** The moving box at global t. */
+export function pose(kind: CurveKind, orient: OrientKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number, keys: readonly Quat[] = KEY_QUATS): Pose {
+  const tc = clamp01(t);
+  const p = position(kind, points, tangents, tc);
+  const v = velocity(kind, points, tangents, tc);
+  const q = orientation(orient, keys, tc);
+  return { t: tc, position: p, velocity: v, speed: vec.length(v), orientation: q, angularSpeed: angularSpeed(orient, keys, tc), matrix: mat4.fromOrientationAndPos(q, p) };
+}
+
+/** Whether the curve passes through the keyframe positions (Hermite, Catmull-Rom, linear) or only near them. */
+export function interpolates(kind: CurveKind): boolean {
+  return kind === 'linear' || kind === 'hermite' || kind === 'catmull-rom';
+}
