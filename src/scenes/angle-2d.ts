@@ -6,7 +6,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { angle2dModel, concatPath, frameAxes, turns, type Angle2DMode, type Angle2DModel } from './logic/angle-2d';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, type DragHandle } from './kit/stage2d';
+import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -51,17 +51,51 @@ export function mount(host: SceneHost, params: SceneParams) {
   aim(refX, 0, 0, 1, 0, 0);
   aim(refY, 0, 0, 0, 1, 0);
 
-  const L = stage.labels;
-  L.set('ref', '기준 0°', 'var(--scene-muted)');
-  L.set('theta', '', ACCENT);
-  L.set('phi', '', PURPLE);
-  L.set('final', '', 'var(--scene-fg)');
-  L.set('x', 'x', AXIS_X);
-  L.set('y', 'y', AXIS_Y);
-  L.set('wrap', '', PURPLE);
-  L.set('short', '', TEAL);
-  L.set('t1', 'θ 다음 φ', 'var(--scene-muted)');
-  L.set('t2', 'φ 다음 θ', 'var(--scene-muted)');
+  stage.label('ref', '기준 0°', 'var(--scene-muted)');
+  stage.label('theta', '', ACCENT);
+  stage.label('phi', '', PURPLE);
+  stage.label('final', '', ACCENT);
+  stage.label('x', 'x', AXIS_X);
+  stage.label('y', 'y', AXIS_Y);
+  stage.label('wrap', '', PURPLE);
+  stage.label('short', '', TEAL);
+  stage.label('t1', 'θ 다음 φ', 'var(--scene-muted)');
+  stage.label('t2', 'φ 다음 θ', 'var(--scene-muted)');
+  // Label order = priority when two would overlap.
+  const spots: LabelSpot[] = ['x', 'y', 'final', 'wrap', 'short', 'theta', 'phi', 't1', 't2', 'ref'].map((key) => ({ key, x: 0, y: 0 }));
+  const spotOf = new Map(spots.map((sp) => [sp.key, sp]));
+  /** Label `key` outside the circle of radius r at angle `deg` (pushed out along that direction). */
+  const setAt = (key: string, deg: number, r: number, push = 4) => {
+    const sp = spotOf.get(key)!;
+    sp.x = sp.ux = r * Math.cos(deg * RAD);
+    sp.y = sp.uy = r * Math.sin(deg * RAD);
+    sp.push = push;
+  };
+  setAt('ref', 0, 1.02, 8);
+
+  // The angle against t: naive lerp vs wrapped vs shortest (lerp mode), beside the circle.
+  const plot = new Plot(host.viewport, '각도와 t', 't', '', [
+    { key: 'naive', color: ACCENT, label: 'lerp (1−t)θ + tφ' },
+    { key: 'wrap', color: PURPLE, label: '[0°, 360°) 로 감싼 lerp', dash: '6 3' },
+    { key: 'short', color: TEAL, label: '짧은 쪽 (−180°, 180°]', dash: '2 3' },
+  ]);
+  const plotRect: Rect = { x: 0, y: 0, w: 0, h: 0 };
+  let plotKey = '';
+  const SAMPLES = 33;
+  const ys = [new Float64Array(SAMPLES), new Float64Array(SAMPLES), new Float64Array(SAMPLES)];
+  stage.region = (w, h, out) => {
+    out.x = 0; out.y = 0; out.w = w; out.h = h;
+    if (state.mode !== 'lerp') return;
+    if (w / h >= 1.25) {
+      const pw = Math.min(270, Math.max(190, w * 0.4));
+      out.w = w - pw;
+      plotRect.x = w - pw; plotRect.y = 6; plotRect.w = pw - 6; plotRect.h = h - 12;
+    } else {
+      const fh = Math.round(h * 0.62);
+      out.h = fh;
+      plotRect.x = 6; plotRect.y = fh; plotRect.w = w - 12; plotRect.h = h - fh - 4;
+    }
+  };
 
   const texA = texBlock(host.readout);
   const texB = texBlock(host.readout);
@@ -75,20 +109,14 @@ export function mount(host: SceneHost, params: SceneParams) {
   let s = 2;
   let stopPlay: (() => void) | null = null;
   let lastReadout = 0;
-  let phiDy = 0;
   // Label anchors (world), filled by update(), placed in render().
-  const at = { theta: [0, 0], phi: [0, 0], final: [0, 0], x: [0, 0], y: [0, 0], wrap: [0, 0], short: [0, 0], t1: [0, 0], t2: [0, 0] };
-  const setAt = (k: keyof typeof at, deg: number, r: number) => {
-    at[k][0] = r * Math.cos(deg * RAD);
-    at[k][1] = r * Math.sin(deg * RAD);
-  };
 
   function drawFrame(deg: number): void {
     const f = frameAxes(deg);
     aim(frameX, 0, 0, f.x[0], f.x[1], 0.6);
     aim(frameY, 0, 0, f.y[0], f.y[1], 0.6);
-    setAt('x', deg, 1.12);
-    setAt('y', deg + 90, 1.12);
+    setAt('x', deg, 1.0);
+    setAt('y', deg + 90, 1.0);
     knobFinal.at(f.x[0], f.x[1]);
   }
 
@@ -114,9 +142,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     wrapArrow.visible = !concat && model.wrapChanges;
     shortArrow.visible = !concat && state.shortest;
     knobFinal.visible = concat;
-    for (const k of ['t1', 't2'] as const) L.show(k, concat && phi !== 0);
-    L.show('wrap', wrapArrow.visible);
-    L.show('short', shortArrow.visible);
+    for (const k of ['t1', 't2']) stage.showLabel(k, concat && phi !== 0);
+    stage.showLabel('wrap', !concat && model.wrapChanges);
+    stage.showLabel('short', !concat && state.shortest);
+    plot.show(!concat);
     if (concat) {
       const [p1, p2] = concatPath(theta, phi, s);
       drawFrame(p1);
@@ -133,17 +162,16 @@ export function mount(host: SceneHost, params: SceneParams) {
       knobTheta.at(Math.cos(theta * RAD), Math.sin(theta * RAD));
       knobPhi.visible = two;
       knobPhi.at(Math.cos(phi * RAD), Math.sin(phi * RAD));
-      L.set('theta', `θ = ${fmtAngle(theta)}`);
-      L.set('phi', `φ = ${fmtAngle(phi)}`);
-      L.show('phi', two);
-      phiDy = 0;
-      setAt('theta', theta, 1.3);
-      setAt('phi', phi, 1.3);
-      L.show('final', false);
+      stage.label('theta', `θ = ${fmtAngle(theta)}`);
+      stage.label('phi', `φ = ${fmtAngle(phi)}`);
+      stage.showLabel('phi', two);
+      setAt('theta', theta, 1.0, 10);
+      setAt('phi', phi, 1.0, 10);
+      stage.showLabel('final', false);
       // Track names where the tracks start, on the far side of their first turn.
       const side = (first: number) => (first >= 0 ? -1 : 1);
-      setAt('t1', 14 * side(theta), TRACK1 + 0.02);
-      setAt('t2', 14 * side(phi), TRACK2 + 0.04);
+      setAt('t1', 12 * side(theta), TRACK1, 0);
+      setAt('t2', 8 * side(phi), TRACK2, 0);
     } else {
       drawFrame(model.naive);
       trail(trailNaive, theta, model.naive - theta, LERP_NAIVE);
@@ -153,26 +181,27 @@ export function mount(host: SceneHost, params: SceneParams) {
       trailShort.visible = trailShort.visible && state.shortest;
       aim(wrapArrow, 0, 0, 0.82 * Math.cos(model.wrapped * RAD), 0.82 * Math.sin(model.wrapped * RAD), 0.5);
       aim(shortArrow, 0, 0, 0.7 * Math.cos(model.shortest * RAD), 0.7 * Math.sin(model.shortest * RAD), 0.45);
+      // aim() shows an arrow again: decide visibility after it.
+      wrapArrow.visible = model.wrapChanges;
+      shortArrow.visible = state.shortest;
       ghost(ghostA, theta, true);
       ghost(ghostB, phi, true);
       knobTheta.at(Math.cos(theta * RAD), Math.sin(theta * RAD));
       knobPhi.visible = true;
       knobPhi.at(Math.cos(phi * RAD), Math.sin(phi * RAD));
-      L.set('theta', `θ = ${fmtAngle(theta)} (t=0)`);
-      L.set('phi', `φ = ${fmtAngle(phi)} (t=1)`);
-      L.show('phi', true);
-      setAt('theta', theta, 1.3);
-      setAt('phi', phi, 1.3);
-      // θ and φ close together (30° and 390°): stack the two labels.
-      const close = Math.abs(model.delta) < 25;
-      phiDy = close ? (Math.sin(phi * RAD) >= 0 ? -18 : 18) : 0;
-      L.show('final', true);
-      L.set('final', `lerp ${fmtAngle(model.naive)}`, ACCENT);
-      setAt('final', model.naive - 16, 0.62);
-      L.set('wrap', `wrap ${fmtAngle(model.wrapped)}`);
-      setAt('wrap', model.wrapped - 12, 0.92);
-      L.set('short', `짧은 쪽 ${fmtAngle(model.shortest)}`);
-      setAt('short', model.shortest + 14, 0.8);
+      stage.label('theta', `θ = ${fmtAngle(theta)} (t=0)`);
+      stage.label('phi', `φ = ${fmtAngle(phi)} (t=1)`);
+      stage.showLabel('phi', true);
+      setAt('theta', theta, 1.0, 10);
+      setAt('phi', phi, 1.0, 10);
+      stage.showLabel('final', true);
+      stage.label('final', `lerp ${fmtAngle(model.naive)}`);
+      setAt('final', model.naive - 18, 0.66, 0);
+      stage.label('wrap', `wrap ${fmtAngle(model.wrapped)}`);
+      setAt('wrap', model.wrapped, 0.82, 6);
+      stage.label('short', `짧은 쪽 ${fmtAngle(model.shortest)}`);
+      setAt('short', model.shortest, 0.7, 6);
+      updatePlot();
     }
     const now = performance.now();
     if (!stopPlay || now - lastReadout > 90) {
@@ -181,6 +210,31 @@ export function mount(host: SceneHost, params: SceneParams) {
     }
     if (save) host.saveState({ theta: state.theta, phi: state.phi, t: state.t, mode: state.mode, shortest: state.shortest });
     host.requestRender();
+  }
+
+  function updatePlot(): void {
+    const key = `${state.theta}|${state.phi}`;
+    if (key !== plotKey) {
+      plotKey = key;
+      let lo = Infinity, hi = -Infinity;
+      for (let k = 0; k < SAMPLES; k++) {
+        const mk = angle2dModel({ ...state, t: k / (SAMPLES - 1) });
+        ys[0][k] = mk.naive;
+        ys[1][k] = mk.wrapped;
+        ys[2][k] = mk.shortest;
+        lo = Math.min(lo, mk.naive, mk.wrapped, mk.shortest);
+        hi = Math.max(hi, mk.naive, mk.wrapped, mk.shortest);
+      }
+      const pad = Math.max(10, (hi - lo) * 0.06);
+      const ticks = [{ value: state.phi, label: fmtAngle(state.phi) }, { value: state.theta, label: fmtAngle(state.theta) }];
+      if (Math.abs(model.wrapTo - state.phi) > 1 && Math.abs(model.wrapTo - state.theta) > 1) ticks.push({ value: model.wrapTo, label: fmtAngle(model.wrapTo) });
+      plot.setY(lo - pad, hi + pad, ticks);
+      plot.setSeries('naive', ys[0], SAMPLES);
+      plot.setSeries('wrap', ys[1], SAMPLES);
+      plot.setSeries('short', ys[2], SAMPLES);
+    }
+    plot.setMarker(state.t, state.shortest ? { naive: model.naive, wrap: model.wrapped, short: model.shortest } : { naive: model.naive, wrap: model.wrapped });
+    plot.setSeriesVisible('short', state.shortest);
   }
 
   function readout(): void {
@@ -305,8 +359,8 @@ export function mount(host: SceneHost, params: SceneParams) {
   return {
     render(renderer: WebGLRenderer, w: number, h: number) {
       stage.fit(w, h);
-      stage.place('ref', 1.02, -0.1, 18, 0);
-      for (const k of Object.keys(at) as (keyof typeof at)[]) stage.place(k, at[k][0], at[k][1], 0, k === 'phi' ? phiDy : 0);
+      plot.setRect(plotRect);
+      stage.placeLabels(spots);
       stage.render(renderer, w, h);
     },
     onThemeChange() {
@@ -317,6 +371,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       stop();
       dragger.dispose();
       gui.destroy();
+      plot.dispose();
       stage.dispose();
     },
   };

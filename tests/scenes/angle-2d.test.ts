@@ -81,7 +81,8 @@ describe('angle-2d scene model', () => {
   });
 
   it('labels never show −0 or NaN', () => {
-    expect(fmtAngle(-0.01)).toBe('0°');
+    expect(fmtAngle(-0.001)).toBe('0°');
+    expect(fmtAngle(33.75)).toBe('33.75°');
     expect(fmtAngle(22.5)).toBe('22.5°');
     expect(fmtAngle(NaN)).toBe('—');
   });

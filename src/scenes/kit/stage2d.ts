@@ -145,6 +145,9 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
   let grid: Stroke | null = null;
   const gridPts: number[] = [];
   let axisX: Stroke | null = null, axisY: Stroke | null = null;
+  /** The axes span the figure region (not the plot beside it): redrawn when the region moves. */
+  let axesKey = '';
+  const axisEnds = { x0: 0, x1: 0, y0: 0, y1: 0 };
   if (opts.grid) {
     const g = opts.grid;
     const half = opts.gridExtent ?? Math.ceil(Math.max(extent.hw, extent.hh) * 2.5);
@@ -172,10 +175,7 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
   }
   const drawDecor = () => {
     grid?.setSegments(gridPts, gridPts.length / 4);
-    if (opts.axes) {
-      axisX?.setLine(-opts.axes, 0, opts.axes, 0);
-      axisY?.setLine(0, -opts.axes, 0, opts.axes);
-    }
+    axesKey = '';
     circle?.setArc(0, 0, 1, 0, 2 * Math.PI, 128);
   };
   drawDecor();
@@ -278,13 +278,25 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
         camera.bottom = bottom;
         camera.updateProjectionMatrix();
       }
+      if (opts.axes) {
+        const a = opts.axes;
+        axisEnds.x0 = Math.max(-a, left + (figure.x + 4) / scale);
+        axisEnds.x1 = Math.min(a, left + (figure.x + figure.w - 4) / scale);
+        axisEnds.y1 = Math.min(a, top - (figure.y + 4) / scale);
+        axisEnds.y0 = Math.max(-a, top - (figure.y + figure.h - 4) / scale);
+        const key = `${axisEnds.x0}|${axisEnds.x1}|${axisEnds.y0}|${axisEnds.y1}|${zoom.k}`;
+        if (key !== axesKey) {
+          axesKey = key;
+          axisX?.setLine(axisEnds.x0, 0, axisEnds.x1, 0);
+          axisY?.setLine(0, axisEnds.y0, 0, axisEnds.y1);
+        }
+      }
     },
     render(renderer, width, height) {
       stage.fit(width, height);
       if (opts.axes) {
-        const a = opts.axes;
-        stage.place('__ax', a, 0, -8, -12);
-        stage.place('__ay', 0, a, 12, 8);
+        stage.place('__ax', axisEnds.x1, 0, -12, -12);
+        stage.place('__ay', 0, axisEnds.y1, 14, 8);
       }
       renderer.render(scene, camera);
     },
@@ -340,7 +352,7 @@ export interface StrokeOptions {
 
 const scratchPts: number[] = [];
 
-/** A thick polyline (or separate segments) in the z = 0 plane, optionally dashed; updated in place. */
+/** A thick polyline (or separate segments) in the z = 0 plane, optionally dashed; updated in place. Setting points never changes `visible`. */
 export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly pos: Float32Array;
   private readonly maxQuads: number;
@@ -395,7 +407,6 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private end(): void {
     this.geometry.setDrawRange(0, this.quads * 6);
     (this.geometry.attributes.position as BufferAttribute).needsUpdate = true;
-    this.visible = this.quads > 0;
   }
 
   /** The polyline through `count` points (flat x, y pairs). */
@@ -494,9 +505,8 @@ export class Sector extends Mesh<BufferGeometry, MeshBasicMaterial> {
       p[i++] = cx + r1 * c1; p[i++] = cy + r1 * s1; p[i++] = z;
       p[i++] = cx + r0 * c1; p[i++] = cy + r0 * s1; p[i++] = z;
     }
-    this.geometry.setDrawRange(0, n * 6);
+    this.geometry.setDrawRange(0, Math.abs(a1 - a0) > 1e-12 && r1 > r0 ? n * 6 : 0);
     (this.geometry.attributes.position as BufferAttribute).needsUpdate = true;
-    this.visible = Math.abs(a1 - a0) > 1e-9 && r1 > r0;
     return this;
   }
 
@@ -693,78 +703,70 @@ export interface PlotSeries {
   readonly dash?: string;
 }
 
-/** A line plot (x in [0, 1]) with a title, axis names, series, and a marker at the current x. */
+/**
+ * A line plot (x in [0, 1]) with a title, axis names, up to a few series and a marker at the
+ * current x. Its SVG coordinates follow the rectangle's aspect (text stays the same size).
+ */
 export class Plot {
   readonly svg: SVGSVGElement;
-  private readonly lines = new Map<string, SVGPolylineElement>();
-  private readonly dots = new Map<string, SVGCircleElement>();
+  private readonly frame: SVGRectElement;
+  private readonly title: SVGTextElement;
+  private readonly yName: SVGTextElement;
+  private readonly xTicks: SVGTextElement[] = [];
+  private readonly xName: SVGTextElement;
   private readonly marker: SVGLineElement;
   private readonly yTickTexts: SVGTextElement[] = [];
   private readonly yTickLines: SVGLineElement[] = [];
+  private readonly lines = new Map<string, SVGPolylineElement>();
+  private readonly dots = new Map<string, SVGCircleElement>();
+  private readonly legends = new Map<string, { line: SVGLineElement; text: SVGTextElement }>();
+  private readonly data = new Map<string, { ys: Float64Array; count: number }>();
+  private readonly keys: string[];
   private readonly rect: Rect = { x: -1, y: -1, w: -1, h: -1 };
+  private ticks: readonly { value: number; label: string }[] = [];
+  private markerX = 0;
+  private markerValues: Readonly<Record<string, number>> = {};
   private ymin = 0;
   private ymax = 1;
-  // Plot box inside the SVG's own coordinates.
   private readonly W = 240;
-  private readonly H = 190;
+  private H = 200;
   private readonly L = 40;
-  private readonly R = 8;
-  private readonly T = 24;
-  private readonly B = 52;
+  private readonly R = 10;
+  private readonly T = 26;
+  private B = 56;
 
   constructor(viewport: HTMLElement, title: string, xName: string, yName: string, series: readonly PlotSeries[]) {
-    const { W, H, L, R, T, B } = this;
-    this.svg = svgEl('svg', { viewBox: `0 0 ${W} ${H}`, class: 'scene-plot', 'aria-hidden': 'true', preserveAspectRatio: 'xMidYMid meet' });
+    this.svg = svgEl('svg', { class: 'scene-plot', 'aria-hidden': 'true', preserveAspectRatio: 'xMidYMid meet' });
     Object.assign(this.svg.style, { position: 'absolute', pointerEvents: 'none', overflow: 'visible', fontFamily: 'inherit' });
-    svgEl('rect', { x: L, y: T, width: W - L - R, height: H - T - B, fill: 'none', stroke: 'var(--scene-grid)', 'stroke-width': 1 }, this.svg);
-    const t = svgEl('text', { x: L, y: 14, 'font-size': 12, 'font-weight': 700, fill: 'var(--scene-fg)' }, this.svg);
-    t.textContent = title;
+    this.frame = svgEl('rect', { fill: 'none', stroke: 'var(--scene-grid)', 'stroke-width': 1 }, this.svg);
+    this.title = svgEl('text', { x: 4, y: 14, 'font-size': 12.5, 'font-weight': 700, fill: 'var(--scene-fg)' }, this.svg);
+    this.title.textContent = title;
+    this.yName = svgEl('text', { x: 4, 'font-size': 10.5, fill: 'var(--scene-muted)' }, this.svg);
+    this.yName.textContent = yName;
     for (let k = 0; k < 3; k++) {
-      this.yTickLines.push(svgEl('line', { x1: L, x2: W - R, stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '3 3' }, this.svg));
-      this.yTickTexts.push(svgEl('text', { x: L - 4, 'font-size': 10, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg));
+      this.yTickLines.push(svgEl('line', { stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '3 3' }, this.svg));
+      this.yTickTexts.push(svgEl('text', { 'font-size': 10.5, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg));
     }
-    for (const [x, label] of [[0, '0'], [0.5, '0.5'], [1, '1']] as const) {
-      const e = svgEl('text', { x: L + x * (W - L - R), y: H - B + 12, 'font-size': 10, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
+    for (const label of ['0', '0.5', '1']) {
+      const e = svgEl('text', { 'font-size': 10.5, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
       e.textContent = label;
+      this.xTicks.push(e);
     }
-    const xn = svgEl('text', { x: W - R, y: H - B + 12, 'font-size': 11, 'text-anchor': 'end', 'font-style': 'italic', fill: 'var(--scene-muted)' }, this.svg);
-    xn.textContent = xName;
-    const yn = svgEl('text', { x: 2, y: T - 4, 'font-size': 10, fill: 'var(--scene-muted)' }, this.svg);
-    yn.textContent = yName;
-    this.marker = svgEl('line', { y1: T, y2: H - B, stroke: 'var(--scene-muted)', 'stroke-width': 1 }, this.svg);
-    series.forEach((s, i) => {
-      this.lines.set(s.key, svgEl('polyline', { fill: 'none', stroke: s.color, 'stroke-width': 2, 'stroke-dasharray': s.dash ?? 'none', 'stroke-linejoin': 'round' }, this.svg));
-      this.dots.set(s.key, svgEl('circle', { r: 3.5, fill: s.color }, this.svg));
-      const ly = H - B + 26 + i * 13;
-      svgEl('line', { x1: L, x2: L + 18, y1: ly - 3, y2: ly - 3, stroke: s.color, 'stroke-width': 2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
-      const lt = svgEl('text', { x: L + 24, y: ly, 'font-size': 11, fill: 'var(--scene-fg)' }, this.svg);
-      lt.textContent = s.label;
-    });
+    this.xName = svgEl('text', { 'font-size': 11.5, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' }, this.svg);
+    this.xName.textContent = xName;
+    this.marker = svgEl('line', { stroke: 'var(--scene-muted)', 'stroke-width': 1 }, this.svg);
+    this.keys = series.map((s) => s.key);
+    for (const s of series) {
+      this.lines.set(s.key, svgEl('polyline', { fill: 'none', stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none', 'stroke-linejoin': 'round' }, this.svg));
+      this.dots.set(s.key, svgEl('circle', { r: 3.8, fill: s.color }, this.svg));
+      const line = svgEl('line', { stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
+      const text = svgEl('text', { 'font-size': 11.5, fill: 'var(--scene-fg)' }, this.svg);
+      text.textContent = s.label;
+      this.legends.set(s.key, { line, text });
+    }
+    this.B = 34 + 15 * series.length;
+    this.layout();
     viewport.append(this.svg);
-  }
-
-  /** Places the plot over the viewport rectangle `r` (CSS px). */
-  setRect(r: Rect): void {
-    if (r.x === this.rect.x && r.y === this.rect.y && r.w === this.rect.w && r.h === this.rect.h) return;
-    Object.assign(this.rect, r);
-    Object.assign(this.svg.style, { left: `${r.x}px`, top: `${r.y}px`, width: `${r.w}px`, height: `${r.h}px` });
-  }
-
-  /** The y range and up to three labelled reference lines. */
-  setY(min: number, max: number, ticks: readonly { value: number; label: string }[]): void {
-    this.ymin = min;
-    this.ymax = max === min ? min + 1 : max;
-    this.yTickLines.forEach((l, k) => {
-      const tick = ticks[k];
-      l.style.display = tick ? '' : 'none';
-      this.yTickTexts[k].style.display = tick ? '' : 'none';
-      if (!tick) return;
-      const y = this.py(tick.value);
-      l.setAttribute('y1', String(y));
-      l.setAttribute('y2', String(y));
-      this.yTickTexts[k].setAttribute('y', String(y));
-      if (this.yTickTexts[k].textContent !== tick.label) this.yTickTexts[k].textContent = tick.label;
-    });
   }
 
   private px(x: number): number {
@@ -774,8 +776,84 @@ export class Plot {
     return this.T + ((this.ymax - y) / (this.ymax - this.ymin)) * (this.H - this.T - this.B);
   }
 
-  /** Series `key` through `count` samples y[k] at x = k / (count − 1). */
-  setSeries(key: string, ys: ArrayLike<number>, count: number): void {
+  /** Everything that depends on the SVG's height. */
+  private layout(): void {
+    const { W, H, L, R, T, B } = this;
+    const set = (e: Element, attrs: Record<string, number>) => {
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v.toFixed(1));
+    };
+    this.svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+    set(this.frame, { x: L, y: T, width: W - L - R, height: H - T - B });
+    set(this.yName, { y: T - 6 });
+    [0, 0.5, 1].forEach((x, i) => set(this.xTicks[i], { x: this.px(x), y: H - B + 13 }));
+    set(this.xName, { x: this.px(0.75), y: H - B + 14 });
+    set(this.marker, { y1: T, y2: H - B });
+    this.keys.forEach((key, i) => {
+      const lg = this.legends.get(key)!;
+      const ly = H - B + 31 + i * 15;
+      set(lg.line, { x1: 6, x2: 26, y1: ly - 4, y2: ly - 4 });
+      set(lg.text, { x: 32, y: ly });
+    });
+    this.setY(this.ymin, this.ymax, this.ticks);
+    for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count);
+    this.setMarker(this.markerX, this.markerValues);
+  }
+
+  /** Shows or hides one series (its line, dot and legend). */
+  setSeriesVisible(key: string, on: boolean): void {
+    const d = on ? '' : 'none';
+    const line = this.lines.get(key), dot = this.dots.get(key), lg = this.legends.get(key);
+    if (line) line.style.display = d;
+    if (dot && !on) dot.style.display = d;
+    if (lg) {
+      lg.line.style.display = d;
+      lg.text.style.display = d;
+    }
+  }
+
+  setTitle(text: string): void {
+    if (this.title.textContent !== text) this.title.textContent = text;
+  }
+
+  setLegend(key: string, text: string): void {
+    const e = this.legends.get(key)?.text;
+    if (e && e.textContent !== text) e.textContent = text;
+  }
+
+  /** Places the plot over the viewport rectangle `r` (CSS px). */
+  setRect(r: Rect): void {
+    if (r.x === this.rect.x && r.y === this.rect.y && r.w === this.rect.w && r.h === this.rect.h) return;
+    Object.assign(this.rect, r);
+    Object.assign(this.svg.style, { left: `${r.x}px`, top: `${r.y}px`, width: `${r.w}px`, height: `${r.h}px` });
+    const H = Math.round(Math.min(340, Math.max(150, (this.W * r.h) / Math.max(1, r.w))));
+    if (H !== this.H) {
+      this.H = H;
+      this.layout();
+    }
+  }
+
+  /** The y range and up to three labelled reference lines. */
+  setY(min: number, max: number, ticks: readonly { value: number; label: string }[]): void {
+    this.ymin = min;
+    this.ymax = max === min ? min + 1 : max;
+    this.ticks = ticks;
+    this.yTickLines.forEach((l, k) => {
+      const tick = ticks[k];
+      l.style.display = tick ? '' : 'none';
+      this.yTickTexts[k].style.display = tick ? '' : 'none';
+      if (!tick) return;
+      const y = this.py(tick.value).toFixed(1);
+      l.setAttribute('x1', String(this.L));
+      l.setAttribute('x2', String(this.W - this.R));
+      l.setAttribute('y1', y);
+      l.setAttribute('y2', y);
+      this.yTickTexts[k].setAttribute('x', String(this.L - 4));
+      this.yTickTexts[k].setAttribute('y', y);
+      if (this.yTickTexts[k].textContent !== tick.label) this.yTickTexts[k].textContent = tick.label;
+    });
+  }
+
+  private drawSeries(key: string, ys: ArrayLike<number>, count: number): void {
     const line = this.lines.get(key);
     if (!line) return;
     const parts: string[] = [];
@@ -783,8 +861,22 @@ export class Plot {
     line.setAttribute('points', parts.join(' '));
   }
 
+  /** Series `key` through `count` samples y[k] at x = k / (count − 1) (call setY first). */
+  setSeries(key: string, ys: ArrayLike<number>, count: number): void {
+    let d = this.data.get(key);
+    if (!d || d.ys.length < count) {
+      d = { ys: new Float64Array(count), count };
+      this.data.set(key, d);
+    }
+    for (let k = 0; k < count; k++) d.ys[k] = ys[k];
+    d.count = count;
+    this.drawSeries(key, d.ys, count);
+  }
+
   /** The marker at x, and each series' dot at its value there. */
   setMarker(x: number, values: Readonly<Record<string, number>>): void {
+    this.markerX = x;
+    this.markerValues = values;
     const X = this.px(x).toFixed(1);
     this.marker.setAttribute('x1', X);
     this.marker.setAttribute('x2', X);
@@ -817,12 +909,12 @@ export class Plot {
   }
 }
 
-/** An angle in degrees for labels: "30°", "22.5°" (one decimal only when needed; never "-0°"). */
+/** An angle in degrees for labels: "30°", "22.5°", "33.75°" (at most two decimals, no trailing zeros; never "-0°"). */
 export function fmtAngle(deg: number): string {
   if (!Number.isFinite(deg)) return '—';
-  const d = Math.round(deg * 10) / 10;
-  const s = Number.isInteger(d) ? d.toFixed(0) : d.toFixed(1);
-  return `${s === '-0' || s === '-0.0' ? s.slice(1) : s}°`;
+  const d = Math.round(deg * 100) / 100;
+  const s = String(d === 0 ? 0 : d);
+  return `${s}°`;
 }
 
 /** The same for TeX: "30^\circ". */

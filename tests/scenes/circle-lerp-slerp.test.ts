@@ -1,0 +1,91 @@
+import { describe, expect, it } from 'vitest';
+import { MathUtils, Vector2 } from 'three';
+import { circleModel, tOnArc, tOnChord } from '../../src/scenes/logic/circle-lerp-slerp';
+
+const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
+const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
+
+describe('circle-lerp-slerp scene model', () => {
+  it('lerp of R(−45°) and R(90°) at t = 0.5: the basis shrinks to cos 67.5° = 0.383, still at right angles', () => {
+    const m = circleModel(slide);
+    expect(m.lenX).toBeCloseTo(Math.cos(MathUtils.degToRad(67.5)), 12);
+    expect(m.lenX).toBeCloseTo(0.3826834, 6);
+    expect(m.lenY).toBeCloseTo(m.lenX, 12);
+    expect(m.angleXY).toBeCloseTo(90, 10);
+    expect(m.dirX).toBeCloseTo(22.5, 10);
+    expect(m.mt[0]).toBeCloseTo(0.5 * Math.SQRT1_2, 12);
+    expect(m.mt[2]).toBeCloseTo(0.5 - 0.5 * Math.SQRT1_2, 12);
+    // The slide's 0.5·I + 0.5·R90 example: length √0.5.
+    const e = circleModel({ ...slide, a0: 0, a1: 90 });
+    expect(e.lenX).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(e.mt.map((x) => Math.round(x * 1e12) / 1e12)).toEqual([0.5, -0.5, 0.5, 0.5]);
+  });
+
+  it('the chord cut into 4 equal parts gives unequal angles 17.14°, 50.36°, 50.36°, 17.14° (three.js Vector2 lerp as oracle)', () => {
+    const m = circleModel({ ...slide, mode: 'chord' });
+    const expected = [17.13927, 50.36073, 50.36073, 17.13927];
+    m.chordParts.forEach((p, k) => expect(p).toBeCloseTo(expected[k], 4));
+    const a = new Vector2(Math.SQRT1_2, -Math.SQRT1_2), b = new Vector2(0, 1);
+    for (let k = 0; k <= 4; k++) {
+      const v = a.clone().lerp(b, k / 4);
+      expect(m.chord[k][0]).toBeCloseTo(v.x, 12);
+      expect(m.chord[k][1]).toBeCloseTo(v.y, 12);
+    }
+    expect(m.chordParts.reduce((s, x) => s + x, 0)).toBeCloseTo(135, 10);
+  });
+
+  it('slerp cuts the arc into equal angles 135°/4 = 33.75°, for every n', () => {
+    for (let n = 2; n <= 12; n++) {
+      const m = circleModel({ ...slide, n, mode: 'slerp' });
+      expect(m.arcParts).toHaveLength(n);
+      m.arcParts.forEach((p) => expect(p).toBeCloseTo(135 / n, 10));
+      m.arc.forEach((p, k) => expect(deg(new Vector2(p[0], p[1]))).toBeCloseTo(-45 + (135 * k) / n, 10));
+    }
+  });
+
+  it('the SLERP steps: M1 M0⁻¹ = R(135°), θ = atan2(M10, M00) = 135°, the printed atan2(M01, M00) = −135°, result R(22.5°)', () => {
+    const m = circleModel({ ...slide, mode: 'steps' });
+    expect(m.diff[0]).toBeCloseTo(-Math.SQRT1_2, 12);
+    expect(m.diff[2]).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(m.theta).toBeCloseTo(135, 10);
+    expect(m.thetaPrinted).toBeCloseTo(-135, 10);
+    const r = MathUtils.degToRad(22.5);
+    expect(m.result[0]).toBeCloseTo(Math.cos(r), 12);
+    expect(m.result[2]).toBeCloseTo(Math.sin(r), 12);
+    m.result.forEach((x, i) => expect(x).toBeCloseTo(m.slerp[i], 12));
+    expect(m.slerpTurn).toBeCloseTo(67.5, 10);
+  });
+
+  it('normalized chord point vs slerp: equal at t = 0.5, the chord ahead of the arc after (angle against t)', () => {
+    const m = circleModel({ ...slide, t: 0.5 });
+    expect(m.chordTurn).toBeCloseTo(67.5, 10);
+    const late = circleModel({ ...slide, t: 0.7 });
+    expect(late.chordTurn).toBeGreaterThan(late.slerpTurn);
+    const early = circleModel({ ...slide, t: 0.2 });
+    expect(early.chordTurn).toBeLessThan(early.slerpTurn);
+  });
+
+  it('degenerate frames: opposite (lerp collapses to 0 at t = 0.5) and equal frames stay finite', () => {
+    const o = circleModel({ ...slide, a0: 0, a1: 180 });
+    expect(o.collapsed).toBe(true);
+    expect(o.opposite).toBe(true);
+    expect(Number.isFinite(o.chordTurn) && Number.isFinite(o.angleXY) && Number.isFinite(o.dirX)).toBe(true);
+    const same = circleModel({ ...slide, a0: 30, a1: 30, mode: 'chord' });
+    expect(same.theta).toBe(0);
+    same.chordParts.forEach((p) => expect(p).toBeCloseTo(0, 12));
+    same.arcParts.forEach((p) => expect(Number.isFinite(p)).toBe(true));
+    expect(tOnArc(same, 1, 1)).toBe(0);
+  });
+
+  it('dragging: the pointer projects to t on the chord and on the arc', () => {
+    const m = circleModel(slide);
+    const mid = m.chord[2];
+    expect(tOnChord(m, mid[0], mid[1])).toBeCloseTo(0.5, 12);
+    expect(tOnChord(m, 5, 5)).toBeLessThanOrEqual(1);
+    const r = MathUtils.degToRad(-45 + 135 * 0.25);
+    expect(tOnArc(m, Math.cos(r), Math.sin(r))).toBeCloseTo(0.25, 10);
+    // Outside the arc (pointing at −90°, near M0's end): the nearer end, t = 0.
+    expect(tOnArc(m, 0, -1)).toBe(0);
+    expect(tOnArc(m, -1, 0.2)).toBe(1);
+  });
+});

@@ -1,0 +1,116 @@
+import { describe, expect, it } from 'vitest';
+import { MathUtils, Quaternion, Vector2, Vector3 } from 'three';
+import { complexModel, turnCurves, tOnSlerpArc } from '../../src/scenes/logic/complex-plane';
+
+const base = { theta: 30, phi: 60, t: 0.5, r: 1, view: 'multiply' as const };
+const rad = MathUtils.degToRad;
+
+describe('complex-plane scene model', () => {
+  it('multiply: e^{i30°}·e^{i60°} = i (angles add, length 1); the dot product is a scalar ac + bd', () => {
+    const m = complexModel(base);
+    expect(m.prod.re).toBeCloseTo(0, 14);
+    expect(m.prod.im).toBeCloseTo(1, 14);
+    expect(m.prodAngle).toBeCloseTo(90, 12);
+    expect(m.prodAbs).toBeCloseTo(1, 14);
+    expect(m.dot12).toBeCloseTo(Math.cos(rad(30)), 14); // cos(60° − 30°)
+    // The product rotates like R(φ) applied to (cos θ, sin θ) (three.js Vector2 as oracle).
+    const v = new Vector2(Math.cos(rad(30)), Math.sin(rad(30))).rotateAround(new Vector2(), rad(60));
+    expect(m.prod.re).toBeCloseTo(v.x, 14);
+    expect(m.prod.im).toBeCloseTo(v.y, 14);
+  });
+
+  it('conjugate and inverse: equal for r = 1; z⁻¹ = z*/r² otherwise; z z* = r², z z⁻¹ = 1', () => {
+    const u = complexModel({ ...base, view: 'conjugate', theta: 40 });
+    expect(u.zinv.re).toBeCloseTo(u.zc.re, 14);
+    expect(u.zinv.im).toBeCloseTo(u.zc.im, 14);
+    // The slide's question: z = 3 + 4i has r = 5 — here r = 2 at 53.13°: z z* = 4.
+    const m = complexModel({ ...base, view: 'conjugate', theta: MathUtils.radToDeg(Math.atan2(4, 3)), r: 2 });
+    expect(m.z.re).toBeCloseTo(1.2, 12);
+    expect(m.z.im).toBeCloseTo(1.6, 12);
+    expect(m.zzc.re).toBeCloseTo(4, 12);
+    expect(m.zzc.im).toBeCloseTo(0, 12);
+    expect(m.zinv.re).toBeCloseTo(m.zc.re / 4, 12);
+    expect(m.zzinv.re).toBeCloseTo(1, 12);
+    expect(m.zzinv.im).toBeCloseTo(0, 12);
+  });
+
+  it('slerp (θ = 20°, φ = 80°): α = 60°, q1′ ⟂ q0 of unit length, q_t three ways agree, at 50°', () => {
+    const m = complexModel({ ...base, view: 'slerp', theta: 20, phi: 80 });
+    expect(m.alpha).toBeCloseTo(60, 12);
+    expect(m.cosAlpha).toBeCloseTo(0.5, 14);
+    expect(Math.hypot(m.q1p.re, m.q1p.im)).toBeCloseTo(1, 14);
+    expect(m.q1p.re * m.q0.re + m.q1p.im * m.q0.im).toBeCloseTo(0, 14);
+    // q1′ is q0 turned by +90° (the slide's hint).
+    expect(m.q1p.re).toBeCloseTo(Math.cos(rad(110)), 14);
+    // The printed / sin²α version is longer than 1: 1 / sin α.
+    expect(Math.hypot(m.q1pPrinted.re, m.q1pPrinted.im)).toBeCloseTo(1 / Math.sin(rad(60)), 12);
+    for (const q of [m.qt, m.qtBasis, m.qtPow]) {
+      expect(q.re).toBeCloseTo(Math.cos(rad(50)), 12);
+      expect(q.im).toBeCloseTo(Math.sin(rad(50)), 12);
+    }
+    expect(m.slerpTurn).toBeCloseTo(30, 12);
+    expect(m.perp.re * m.q0.re + m.perp.im * m.q0.im).toBeCloseTo(0, 14);
+  });
+
+  it('slerp agrees with three.js Quaternion.slerp of z rotations (the 2D case of the quaternion slerp)', () => {
+    for (const [theta, phi] of [[0, 120], [20, 80], [-150, 170], [10, 300], [45, -90]]) {
+      for (const t of [0, 0.25, 0.5, 0.8, 1]) {
+        const m = complexModel({ ...base, view: 'slerp', theta, phi, t });
+        // A unit complex e^{iα} ↔ rotation about z by α; the quaternion uses half angles.
+        const qa = new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), rad(theta));
+        const qb = new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), rad(phi));
+        const q = qa.clone().slerp(qb, t);
+        const angle = 2 * Math.atan2(q.z, q.w);
+        expect(m.qt.re).toBeCloseTo(Math.cos(angle), 10);
+        expect(m.qt.im).toBeCloseTo(Math.sin(angle), 10);
+      }
+    }
+  });
+
+  it('the plot (θ = 0°, φ = 120°): slerp is a straight line, normalized lerp an S curve that meets it at t = 0.5', () => {
+    const n = 65;
+    const sl = new Float64Array(n), nl = new Float64Array(n);
+    turnCurves({ ...base, view: 'slerp', theta: 0, phi: 120 }, n, sl, nl);
+    for (let k = 0; k < n; k++) expect(sl[k]).toBeCloseTo((120 * k) / (n - 1), 9);
+    expect(nl[0]).toBeCloseTo(0, 12);
+    expect(nl[n - 1]).toBeCloseTo(120, 10);
+    expect(nl[32]).toBeCloseTo(60, 10);
+    // Slower than slerp at the ends, faster in the middle.
+    expect(nl[8]).toBeLessThan(sl[8]);
+    expect(nl[40] - nl[24]).toBeGreaterThan(sl[40] - sl[24]);
+  });
+
+  it('degenerate: q0 = q1 (α = 0) and opposite (α = 180°) stay finite and are flagged', () => {
+    const s = complexModel({ ...base, view: 'slerp', theta: 50, phi: 50 });
+    expect(s.same).toBe(true);
+    expect(s.q1p.re).toBeCloseTo(Math.cos(rad(140)), 14); // q0 turned by +90°
+    expect(s.qt.re).toBeCloseTo(s.q0.re, 14);
+    const o = complexModel({ ...base, view: 'slerp', theta: 0, phi: 180, t: 0.5 });
+    expect(o.opposite).toBe(true);
+    expect(Number.isFinite(o.nlerpTurn)).toBe(true);
+    expect(Math.hypot(o.qt.re, o.qt.im)).toBeCloseTo(1, 14);
+    expect(tOnSlerpArc(s, 1, 0)).toBe(0);
+  });
+
+  it('half-angle (θ = 60°): q = e^{i30°}, −q = e^{i210°}, q p q = (−q) p (−q) = p e^{i60°}', () => {
+    const m = complexModel({ ...base, view: 'half-angle', theta: 60 });
+    expect(m.q.re).toBeCloseTo(Math.cos(rad(30)), 14);
+    expect(m.negq.re).toBeCloseTo(Math.cos(rad(210)), 14);
+    for (const z of [m.qpq, m.nqpnq]) {
+      expect(z.re).toBeCloseTo(0.75 * 0.5, 14);
+      expect(z.im).toBeCloseTo(0.75 * Math.sin(rad(60)), 14);
+    }
+    expect(m.nqp.re).toBeCloseTo(-m.qp.re, 14);
+    // θ and θ + 360° give opposite q but the same rotation (double cover).
+    const w = complexModel({ ...base, view: 'half-angle', theta: 60 - 360 });
+    expect(w.q.re).toBeCloseTo(-m.q.re, 12);
+    expect(w.qpq.re).toBeCloseTo(m.qpq.re, 12);
+    expect(w.qpq.im).toBeCloseTo(m.qpq.im, 12);
+  });
+
+  it('dragging q_t: the pointer direction projects to t on the arc', () => {
+    const m = complexModel({ ...base, view: 'slerp', theta: 0, phi: 120 });
+    expect(tOnSlerpArc(m, Math.cos(rad(30)), Math.sin(rad(30)))).toBeCloseTo(0.25, 10);
+    expect(tOnSlerpArc(m, Math.cos(rad(-20)), Math.sin(rad(-20)))).toBe(0);
+  });
+});
