@@ -3,6 +3,7 @@
 import 'katex/dist/katex.min.css';
 import '@fontsource/noto-sans-kr/400.css';
 import '@fontsource/noto-sans-kr/700.css';
+import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
 import './styles/code.css';
 import './styles/scene.css';
