@@ -366,14 +366,48 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
       list.append(li);
     }
     solution.replaceChildren(heading, list);
+    markScrollable();
     revealBelow(solution);
   }
+
+  /** A formula wider than the card scrolls sideways; such a region must be reachable by keyboard. */
+  function markScrollable(): void {
+    if (disposed || solution.hidden) return;
+    solution.querySelectorAll<HTMLElement>('.ex-step-math').forEach((m) => {
+      if (m.scrollWidth > m.clientWidth + 1) {
+        m.tabIndex = 0;
+        m.setAttribute('role', 'group');
+        m.setAttribute('aria-label', '풀이 식 (좌우로 스크롤)');
+      } else {
+        m.removeAttribute('tabindex');
+        m.removeAttribute('role');
+        m.removeAttribute('aria-label');
+      }
+    });
+  }
+  let resizeTimer = 0;
+  window.addEventListener(
+    'resize',
+    () => {
+      window.clearTimeout(resizeTimer);
+      timers.delete(resizeTimer);
+      resizeTimer = window.setTimeout(() => {
+        timers.delete(resizeTimer);
+        markScrollable();
+      }, 150);
+      timers.add(resizeTimer);
+    },
+    { signal },
+  );
 
   function setSolution(open: boolean): void {
     solution.hidden = !open;
     solutionBtn.setAttribute('aria-expanded', String(open));
     solutionBtn.textContent = open ? '풀이 숨기기' : '풀이 보기';
-    if (open) void showSolution();
+    if (open) {
+      if (solutionRendered) markScrollable();
+      void showSolution();
+    }
   }
 
   function setProblem(seed: number): void {

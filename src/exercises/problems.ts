@@ -203,7 +203,7 @@ function buildBasics(q: Quat): Built {
       },
       {
         text: '곱: 해밀턴 곱 (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁×v₂). v × (−v) = 0 이고 w² + v·v = |q′|² = 1 이므로 항등 사원수가 됩니다.',
-        tex: `q'\\,q'^{-1} = \\left(w^2 + \\mathbf v\\cdot\\mathbf v,\\ -w\\mathbf v + w\\mathbf v - \\mathbf v \\times \\mathbf v\\right) = ${texTuple(quatValues(prod))}`,
+        tex: `q'\\,q'^{-1} = (w^2 + \\mathbf v\\cdot\\mathbf v,\\ -w\\mathbf v + w\\mathbf v - \\mathbf v \\times \\mathbf v) = ${texTuple(quatValues(prod))}`,
       },
       {
         text: '참고: 정규화하지 않은 q 의 역은 q* / |q|² 입니다.',

@@ -3,6 +3,7 @@
 // progress kept across a reload; typing never moves the deck.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
+import { AxeBuilder } from '@axe-core/playwright';
 import { currentSlide, describeBrowser, launch, openDeck } from './harness';
 
 /** The slide number holding exercise `id`. */
@@ -111,4 +112,27 @@ describeBrowser('exercise cards', () => {
     expect(problems).toEqual([]);
     await context.close();
   });
+
+  for (const scheme of ['light', 'dark'] as const) {
+    it(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async () => {
+      const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
+      const { page, context, problems } = await openDeck(browser, '#/1', phone);
+      const n = await slideOf(page, 'quat-basics');
+      await page.evaluate((k) => document.querySelector(`#slide-${k}`)?.scrollIntoView(), n);
+      const card = page.locator('[data-exercise="quat-basics"] .ex-card');
+      const inputs = card.locator('input');
+      await inputs.first().waitFor();
+      const typed = ['3', 'abc', '2/3', '-2/3', '1//2'];
+      for (let i = 0; i < typed.length; i++) await inputs.nth(i).fill(typed[i]);
+      await inputs.nth(typed.length - 1).press('Enter');
+      await inputs.nth(1).press('Enter');
+      await card.getByRole('button', { name: '풀이 보기' }).click();
+      await card.locator('.ex-solution .katex').first().waitFor();
+      const res = await new AxeBuilder({ page }).include('[data-exercise="quat-basics"]').analyze();
+      expect(res.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 2).map((x) => x.target.join(' ')).join(' | ')}`)).toEqual([]);
+      expect(await page.evaluate(() => document.scrollingElement!.scrollWidth - window.innerWidth)).toBeLessThanOrEqual(0);
+      expect(problems).toEqual([]);
+      await context.close();
+    });
+  }
 });
