@@ -85,6 +85,14 @@ interface GroupView {
   last: GroupCheck | null;
 }
 
+const FIELD_TEXT: Record<FieldCheck['status'], string> = {
+  empty: '',
+  invalid: '식 오류',
+  correct: '정답',
+  close: '거의 맞음',
+  wrong: '틀림',
+};
+
 const FIELD_MARK: Record<FieldCheck['status'], string> = {
   empty: '',
   invalid: '⚠',
@@ -291,14 +299,6 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
     }
     updateProgress();
   }
-
-  const FIELD_TEXT: Record<FieldCheck['status'], string> = {
-    empty: '',
-    invalid: '식 오류',
-    correct: '정답',
-    close: '거의 맞음',
-    wrong: '틀림',
-  };
 
   /** `detailed`: show the full message (a lone field), not just the verdict word. */
   function paintField(f: FieldView, fc: FieldCheck, detailed: boolean): void {
