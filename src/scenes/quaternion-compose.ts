@@ -153,7 +153,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       labels.set(`arc${i}`, a ? `${a.axis.toUpperCase()}축 ${fmtDeg(a.deg, a.deg % 1 ? 1 : 0)}` : '', a?.axis === 'x' ? AXIS_X : AXIS_Y);
       if (a) {
         const mid = stepArc(a.axis, a.deg / 2).points[ARC_POINTS - 1];
-        arcAnchors[i].set(mid[0] * 1.12, mid[1] + (a.axis === 'y' ? 0.45 : 0.1), mid[2] * 1.12);
+        arcAnchors[i].set(mid[0] * 1.22, mid[1] + (a.axis === 'y' ? 0.7 : 0.1), mid[2] * 1.22);
       }
     });
     renderTex(texL, `${texProduct(model.yThenX)} = ${texQuat(model.yThenX.q)}`);

@@ -44,7 +44,6 @@ function polyline(count: number, color: string): { line: Line; set(points: reado
   };
 }
 
-const texPlain = (v: Vec3) => `(${v.map((x) => fmt(x, 2)).join(', ')})`;
 const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
 
 /** Narrow panels (phone) widen the vertical field of view so the scene's width (60° across) still fits. */
@@ -155,16 +154,17 @@ export function mount(host: SceneHost, params: SceneParams) {
     const caption =
       state.mode === 'composed' ? 'm2 * m = R·T: 먼저 T (꼭지점 → 원점), 그다음 원점 기준 R'
       : state.mode === 'at-once' ? 'setOrientationAndPos(c, t) = [R | t] = T·R: 먼저 R (박스 중심), 그다음 T'
-      : '회전 부분 R 은 같고, 이동 열만 다름: R t 대 t';
+      : '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R t 대 t';
     if (captionMain.textContent !== caption) captionMain.textContent = caption;
     if (state.mode === 'composed') renderTex(texMain, `m_2\\,m = R\\,T = ${texMatrix(model.composed, 4, 2)}`);
     else if (state.mode === 'at-once') renderTex(texMain, `[R \\mid \\mathbf t] = T\\,R = ${texMatrix(model.atOnce, 4, 2)}`);
     else {
-      renderTex(texMain, `\\begin{aligned} R\\,T &= [R \\mid R\\mathbf t], & R\\mathbf t &= ${texVec(model.rotatedT)} \\\\ T\\,R &= [R \\mid \\mathbf t], & \\mathbf t &= ${texVec(mat4.getTranslation(model.atOnce))} \\end{aligned}`);
+      // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
+      renderTex(texMain, `R = ${texMatrix(mat4.getMat3(model.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf t] \\\\ T\\,R &= [R \\mid \\mathbf t] \\end{aligned} \\\\ R\\mathbf t = ${texVec(model.rotatedT)},\\ \\ \\mathbf t = ${texVec(mat4.getTranslation(model.atOnce))}`);
     }
     const text = model.same
       ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
-      : `R·T 는 꼭지점이 원점에, T·R 은 중심이 t 에 남아 서로 다릅니다. 한 번에 하려면 setOrientationAndPos(c, R t), R t = ${texPlain(model.rotatedT)}.`;
+      : 'R·T 는 꼭지점이 원점에, T·R 은 중심이 t 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R t 를 넣으세요: setOrientationAndPos(c, R t).';
     if (note.textContent !== text) note.textContent = text;
     host.requestRender();
   }

@@ -286,13 +286,13 @@ export function mount(host: SceneHost, params: SceneParams) {
   });
 
   // Keyboard equivalents of dragging: pick a point, move it with sliders.
-  const edit = { index: 1, x: points[0][0], y: points[0][1], z: points[0][2], mx: tangents[0][0], mz: tangents[0][2] };
+  const edit = { index: 0, x: points[0][0], y: points[0][1], z: points[0][2], mx: tangents[0][0], mz: tangents[0][2] };
   const folder = gui.addFolder('제어점 (키보드로 이동)');
   // lil-gui re-declares its default (dark-theme) variables on every nested .lil-gui; inherit the deck's.
   for (const v of GUI_VARS) folder.domElement.style.setProperty(v, 'inherit');
   folder.close();
   const syncEdit = () => {
-    const i = edit.index - 1;
+    const i = edit.index;
     edit.x = points[i][0];
     edit.y = points[i][1];
     edit.z = points[i][2];
@@ -301,15 +301,15 @@ export function mount(host: SceneHost, params: SceneParams) {
     folder.controllersRecursive().forEach((c) => c.updateDisplay());
   };
   const fromEdit = () => {
-    const i = edit.index - 1;
+    const i = edit.index;
     points[i] = clampPoint([edit.x, edit.y, edit.z]) as V3;
     tangents[i] = [edit.mx, tangents[i][1], edit.mz];
     selected = i;
     rebuild();
     place();
   };
-  folder.add(edit, 'index', 1, n, 1).name('점 번호 (p₀ = 1)').onChange(() => {
-    selected = edit.index - 1;
+  folder.add(edit, 'index', 0, n - 1, 1).name('점 p_i 의 i').onChange(() => {
+    selected = edit.index;
     syncEdit();
     rebuild();
     host.requestRender();
@@ -326,7 +326,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     points = DEFAULT_POINTS.map((p) => [p[0], p[1], p[2]]);
     tangents = DEFAULT_TANGENTS.map((m) => [m[0], m[1], m[2]]);
     selected = 0;
-    edit.index = 1;
+    edit.index = 0;
     syncEdit();
     gui.controllersRecursive().forEach((c) => c.updateDisplay());
     stage.orbit.reset();
@@ -343,7 +343,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     surface: () => HORIZONTAL,
     onStart: (i) => {
       selected = i % n;
-      edit.index = selected + 1;
+      edit.index = selected;
     },
     onDrag: (i, p) => {
       if (i < n) {
