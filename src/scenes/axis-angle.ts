@@ -16,7 +16,7 @@ import { addReset, createGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
-import { createDrag } from './kit/drag';
+import { createDrag, throttleTrailing } from './kit/drag';
 import type { Vec3 } from '../math';
 
 /** b and the circle it sweeps. */
@@ -149,6 +149,13 @@ export function mount(host: SceneHost, params: SceneParams) {
       }
       sectorPos.needsUpdate = true;
     }
+    readoutSoon();
+    host.requestRender();
+  }
+
+  /** The formula readout for the current model (throttled while dragging or playing). */
+  function readout(): void {
+    const m = model;
     const r = m.r;
     const coef2 = (1 - m.cos) * m.pDotR;
     renderTex(
@@ -158,8 +165,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     renderTex(texD, `\\theta = ${fmt(shownTheta, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}`);
     note.textContent = m.note;
     note.hidden = !m.note;
-    host.requestRender();
   }
+  const readoutSoon = throttleTrailing(readout);
 
   function update(save = true): void {
     if (stopPlay) {
@@ -265,6 +272,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     },
     dispose() {
       stopPlay?.();
+      readoutSoon.cancel();
       drag.dispose();
       gui.destroy();
       labels.dispose();

@@ -33,10 +33,10 @@ const AXIS_NAMES = ['x', 'y', 'z'];
 const DEMO_LABELS: Record<string, GimbalDemo> = {
   '없음': 'none',
   'gimbal lock 자세': 'lock',
-  '(90, 90, 90) = (0, 90, 0)': 'equivalence',
-  'ghost: 반대 종류로 같은 회전': 'ghost',
+  '90,90,90 = 0,90,0': 'equivalence',
+  'ghost (반대 종류)': 'ghost',
 };
-const KIND_LABELS: Record<string, EulerKind> = { 'Euler (moving axes)': 'euler', 'Fixed (고정 축)': 'fixed' };
+const KIND_LABELS: Record<string, EulerKind> = { 'Euler (moving)': 'euler', 'Fixed (고정 축)': 'fixed' };
 
 /** Rotation of a ring's "aligned" group that takes local z (the torus normal) onto axis 0/1/2. */
 const ALIGN: readonly [number, number, number][] = [
@@ -320,7 +320,15 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   const gui = createGui(host);
   const refresh = () => gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
-  gui.add(state, 'order', euler.ORDERS as EulerOrder[]).name('순서 (order)').onChange(() => update());
+  gui
+    .add(state, 'order', euler.ORDERS as EulerOrder[])
+    .name('순서 (order)')
+    .onChange(() => {
+      // In the lock demo, keep the pose locked: 90° for Tait-Bryan, 0° for proper orders.
+      if (state.demo === 'lock') [state.a0, state.a1, state.a2] = lockPose(state.order, angles());
+      refresh();
+      update();
+    });
   gui.add(state, 'kind', KIND_LABELS).name('종류').onChange(() => update());
   const sliders = (['a0', 'a1', 'a2'] as const).map((key, i) => gui.add(state, key, -180, 180, 1).name(sliderName(state.order, state.kind, i)).onChange(() => update()));
   gui

@@ -14,6 +14,7 @@ import { addReset, createGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtDeg, texMatrix } from './kit/format';
+import { throttleTrailing } from './kit/drag';
 
 /** Up to 3 decimals without trailing zeros (0.500 → 0.5, 1.000 → 1). */
 const short = (x: number, d = 3): string => {
@@ -79,23 +80,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     return { angle: state.angle, axis: [state.ax, state.ay, state.az] as Vec3, negate: state.negate };
   }
 
-  function update(save = true): void {
-    model = quaternionBoxModel(toState());
-    mover.setMatrix(model.m);
-    c.set(bx, by, bz);
-    const [rx, ry, rz] = model.rHat;
-    axisLine.visible = !model.zeroAxis;
-    if (!model.zeroAxis) {
-      dir.set(rx, ry, rz);
-      axisLine.position.copy(c);
-      axisLine.quaternion.copy(q3.setFromUnitVectors(UP, dir));
-      axisLine.scale.set(1, 9, 1);
-      if (state.negate) dir.negate(); // −q = rotation by 2π − θ about −r̂
-      rArrow.set(tip.copy(c).addScaledVector(dir, 2.2), dir.multiplyScalar(4.2).add(c));
-    } else rArrow.visible = false;
-    pBefore.set(c, tip.set(bx + model.p[0], by + model.p[1], bz + model.p[2]));
-    pAfter.set(c, tip.set(bx + model.pRot[0], by + model.pRot[1], bz + model.pRot[2]));
-
+  /** The readout for the current model (throttled while a slider is dragged). */
+  function readout(): void {
     const q = model.shown;
     const name = state.negate ? '(-q)' : 'q';
     if (captionQ) {
@@ -114,6 +100,27 @@ export function mount(host: SceneHost, params: SceneParams) {
     setLabelColors();
     note.textContent = model.note;
     note.hidden = !model.note;
+  }
+  const readoutSoon = throttleTrailing(readout);
+
+  function update(save = true): void {
+    model = quaternionBoxModel(toState());
+    mover.setMatrix(model.m);
+    c.set(bx, by, bz);
+    const [rx, ry, rz] = model.rHat;
+    axisLine.visible = !model.zeroAxis;
+    if (!model.zeroAxis) {
+      dir.set(rx, ry, rz);
+      axisLine.position.copy(c);
+      axisLine.quaternion.copy(q3.setFromUnitVectors(UP, dir));
+      axisLine.scale.set(1, 9, 1);
+      if (state.negate) dir.negate(); // −q = rotation by 2π − θ about −r̂
+      rArrow.set(tip.copy(c).addScaledVector(dir, 2.2), dir.multiplyScalar(4.2).add(c));
+    } else rArrow.visible = false;
+    pBefore.set(c, tip.set(bx + model.p[0], by + model.p[1], bz + model.p[2]));
+    pAfter.set(c, tip.set(bx + model.pRot[0], by + model.pRot[1], bz + model.pRot[2]));
+
+    readoutSoon();
     if (save) host.saveState({ angle: state.angle, axis: [state.ax, state.ay, state.az], negate: state.negate });
     host.requestRender();
   }
@@ -161,6 +168,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       setLabelColors();
     },
     dispose() {
+      readoutSoon.cancel();
       gui.destroy();
       labels.dispose();
       mover.dispose();

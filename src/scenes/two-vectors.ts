@@ -18,7 +18,7 @@ import { addReset, createGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
-import { createDrag } from './kit/drag';
+import { createDrag, throttleTrailing } from './kit/drag';
 import { axisAngle, type Vec3 } from '../math';
 
 const GOLD = '#bf8700';
@@ -44,9 +44,9 @@ function sci(x: number, tex = false): string {
 const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).replace(/\.?0+$/, '') : fmt(d, 4));
 
 const FORMULA_LABELS: Record<string, TwoVectorsFormula> = {
-  'basic: r̂, θ = acos(v₁·v₂)': 'basic',
-  'stable: (s/2, r/s)': 'stable',
-  'robust: fromUnitVectors': 'robust',
+  'basic (acos)': 'basic',
+  'stable (s/2, r/s)': 'stable',
+  'robust (fromUnitVectors)': 'robust',
 };
 
 const PRESETS: Record<string, { v1: Vec3; v2: Vec3 }> = {
@@ -129,6 +129,29 @@ export function mount(host: SceneHost, params: SceneParams) {
   const q3 = new Quaternion();
   let model: TwoVectorsModel = twoVectorsModel({ v1, v2, formula: ui.formula });
 
+  /** The readout for the current model (throttled while dragging). */
+  function readout(): void {
+    const m = model;
+    const q = m.q;
+    const qText = tuple([q.w, q.x, q.y, q.z], 4);
+    if (ui.formula === 'basic') {
+      captionQ.textContent = 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)';
+      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`);
+    } else if (ui.formula === 'stable') {
+      captionQ.textContent = 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)';
+      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)}`);
+    } else {
+      captionQ.textContent = 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)';
+      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`);
+    }
+    renderTex(texQ2, `q = ${qText},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}`);
+    const r = m.results;
+    check.textContent = `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`;
+    note.textContent = m.note;
+    note.hidden = !m.note;
+  }
+  const readoutSoon = throttleTrailing(readout);
+
   function update(save = true): void {
     model = twoVectorsModel({ v1, v2, formula: ui.formula });
     const m = model;
@@ -153,23 +176,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       arcPos.needsUpdate = true;
     }
 
-    const q = m.q;
-    const qText = tuple([q.w, q.x, q.y, q.z], 4);
-    if (ui.formula === 'basic') {
-      captionQ.textContent = 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)';
-      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`);
-    } else if (ui.formula === 'stable') {
-      captionQ.textContent = 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)';
-      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)}`);
-    } else {
-      captionQ.textContent = 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)';
-      renderTex(texQ, `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`);
-    }
-    renderTex(texQ2, `q = ${qText},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}`);
-    const r = m.results;
-    check.textContent = `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`;
-    note.textContent = m.note;
-    note.hidden = !m.note;
+    readoutSoon();
     if (save) host.saveState({ v1: round(v1), v2: round(v2), formula: ui.formula });
     host.requestRender();
   }
@@ -241,6 +248,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       setTheme();
     },
     dispose() {
+      readoutSoon.cancel();
       drag.dispose();
       gui.destroy();
       labels.dispose();

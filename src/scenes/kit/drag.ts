@@ -215,3 +215,30 @@ export function createDrag(host: SceneHost, opts: DragOptions): Drag {
     },
   };
 }
+
+/**
+ * `fn` at most once per `ms`, always with a trailing call, so the last state is shown: for
+ * readouts (KaTeX re-layout) updated from drag callbacks or animations while the geometry follows
+ * every frame. The first call runs at once. `cancel()` drops a pending call (call it in dispose).
+ */
+export function throttleTrailing(fn: () => void, ms = 80): { (): void; cancel(): void } {
+  let last = -Infinity;
+  let timer = 0;
+  const run = () => {
+    timer = 0;
+    last = performance.now();
+    fn();
+  };
+  const call = () => {
+    const wait = ms - (performance.now() - last);
+    if (wait <= 0) {
+      if (timer) window.clearTimeout(timer);
+      run();
+    } else if (!timer) timer = window.setTimeout(run, wait);
+  };
+  call.cancel = () => {
+    if (timer) window.clearTimeout(timer);
+    timer = 0;
+  };
+  return call;
+}
