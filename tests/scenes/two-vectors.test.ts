@@ -88,6 +88,7 @@ describe('two-vectors scene model', () => {
     expect(z.case).toBe('zero');
     close(q4(z.q), [1, 0, 0, 0]);
     expect(z.note).toContain('길이가 0');
+    expect(z.thetaDeg).toBe(0); // no direction, no angle (not acos(0) = 90°)
     for (const m of [p, z]) [...q4(m.q), ...m.landed, m.thetaDeg, m.s, ...m.rHat, m.chosen.error].forEach((x) => expect(Number.isFinite(x)).toBe(true));
   });
 });

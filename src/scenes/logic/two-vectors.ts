@@ -66,7 +66,7 @@ export function twoVectorsModel(s: TwoVectorsState): TwoVectorsModel {
   const cross = vec.cross(u1, u2);
   const crossLength = vec.length(cross);
   const rHat: Vec3 = crossLength === 0 ? [0, 0, 0] : vec.normalize(cross);
-  const theta = Math.acos(Math.min(1, Math.max(-1, dot)));
+  const theta = zero ? 0 : Math.acos(Math.min(1, Math.max(-1, dot)));
   const results = {
     basic: evaluate('basic', u1, u2),
     stable: evaluate('stable', u1, u2),
