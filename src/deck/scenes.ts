@@ -21,6 +21,8 @@ export class SceneController {
   private readonly slots = new Map<HTMLElement, Slot>();
   private readonly off: () => void;
   private saveTimer = 0;
+  private frame = 0;
+  private timer = 0;
 
   constructor(
     private readonly deck: Deck,
@@ -29,9 +31,18 @@ export class SceneController {
     private readonly keepSnapshots: () => boolean,
   ) {
     this.off = deck.onChange((c) => {
-      if (c.previous?.index !== c.state.index) void this.sync();
+      if (c.previous?.index !== c.state.index) this.schedule();
     });
-    void this.sync();
+    this.schedule();
+  }
+
+  /** Mounting waits until the new slide has been painted, so a slide change is never held up by a scene. */
+  private schedule(): void {
+    cancelAnimationFrame(this.frame);
+    this.frame = requestAnimationFrame(() => {
+      window.clearTimeout(this.timer);
+      this.timer = window.setTimeout(() => void this.sync(), 0);
+    });
   }
 
   private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
@@ -48,11 +59,12 @@ export class SceneController {
     return s ? Array.from(s.querySelectorAll<HTMLElement>('[data-scene]')) : [];
   }
 
-  /** Mounts current + next, activates current, unmounts the rest. */
+  /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
   private async sync(): Promise<void> {
     const index = this.deck.state.index;
     const current = this.hosts(index);
-    const wanted = new Set([...current, ...this.hosts(index + 1)]);
+    const next = this.hosts(index + 1);
+    const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
     const { runtime, url } = await this.load();
     if (this.deck.state.index !== index) return; // moved on while loading
@@ -66,21 +78,32 @@ export class SceneController {
         if (this.keepSnapshots() && !el.querySelector('.scene-snapshot')) el.replaceChildren();
       });
     }
-    for (const el of wanted) {
-      if (this.slots.has(el)) continue;
-      const id = el.dataset.scene ?? '';
-      if (!isSceneId(id)) continue;
-      const base = this.baseParams(el, id, url);
-      const query = current.includes(el) ? this.hash?.takeQuery(index) ?? null : null;
-      const params = url.paramsFromQuery(id, base, query);
-      const slot: Slot = { mounted: null, base, ready: Promise.resolve(null) };
-      slot.ready = runtime.mount(el, id, params, (state) => this.saveState(el, id, state, url)).then((m) => (slot.mounted = m));
-      this.slots.set(el, slot);
-    }
     for (const el of current) {
-      const m = await this.slots.get(el)?.ready;
+      const m = await this.slot(el, index, true, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.activate(m);
     }
+    if (!next.length) return;
+    // Pre-warm: once the current scene has drawn, build the next slide's scene and compile its shaders.
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    if (this.deck.state.index !== index) return;
+    for (const el of next) {
+      const m = await this.slot(el, index + 1, false, runtime, url).ready;
+      if (m && this.deck.state.index === index) runtime.warm(m);
+    }
+  }
+
+  /** The slot of `el`, mounting its scene if needed. */
+  private slot(el: HTMLElement, index: number, current: boolean, runtime: SceneRuntime, url: UrlStateModule): Slot {
+    const existing = this.slots.get(el);
+    if (existing) return existing;
+    const id = el.dataset.scene ?? '';
+    const slot: Slot = { mounted: null, base: {}, ready: Promise.resolve(null) };
+    this.slots.set(el, slot);
+    if (!isSceneId(id)) return slot;
+    slot.base = this.baseParams(el, id, url);
+    const query = current ? this.hash?.takeQuery(index) ?? null : null;
+    slot.ready = runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)).then((m) => (slot.mounted = m));
+    return slot;
   }
 
   private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {
@@ -124,6 +147,8 @@ export class SceneController {
 
   destroy(): void {
     this.off();
+    cancelAnimationFrame(this.frame);
+    window.clearTimeout(this.timer);
     window.clearTimeout(this.saveTimer);
     this.runtime?.destroy();
     this.slots.clear();

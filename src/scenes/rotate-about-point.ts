@@ -5,7 +5,7 @@
 // stays as a ghost; arcs show what swings where.
 import {
   BoxGeometry, BufferAttribute, BufferGeometry, CylinderGeometry, EdgesGeometry, Group, Line, LineBasicMaterial, LineSegments, Mesh, MeshBasicMaterial,
-  MeshLambertMaterial, type PerspectiveCamera, type WebGLRenderer,
+  MeshLambertMaterial, type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -46,21 +46,10 @@ function polyline(count: number, color: string): { line: Line; set(points: reado
 
 const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
 
-/** Narrow panels (phone) widen the vertical field of view so the scene's width (60° across) still fits. */
-function fitWidth(camera: PerspectiveCamera, aspect: number): void {
-  const fov = Math.min(80, Math.max(45, (2 * Math.atan(Math.tan((HFOV * Math.PI) / 360) / aspect) * 180) / Math.PI));
-  if (camera.fov !== fov || camera.aspect !== aspect) {
-    camera.fov = fov;
-    camera.aspect = aspect;
-    camera.updateProjectionMatrix();
-  }
-}
-const HFOV = 60;
-
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { angle: params.angle as number, mode: params.mode as Mode };
   const state = { ...initial };
-  const stage = createStage3D(host, { eye: [3.6, 9.6, 8.4], target: [0.7, -0.4, 1.2], axes: 4.8, grid: 12, minDistance: 5, maxDistance: 40 });
+  const stage = createStage3D(host, { eye: [3.6, 9.6, 8.4], target: [0.7, -0.4, 1.2], axes: 4.8, grid: 12, minDistance: 5, maxDistance: 40, minHorizontalFov: 60 });
   const { root } = stage;
 
   // Shared corner-edge marker (the "왼쪽 아래 꼭지점" as seen from above: the vertical edge at x = z = −1.5).
@@ -222,7 +211,6 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   return {
     render(renderer: WebGLRenderer, w: number, h: number) {
-      fitWidth(stage.camera, w / h);
       const more = stage.render(renderer, w, h);
       const cam = stage.camera;
       const g = model.centerGhost, rt = model.centerComposed, tr = model.centerAtOnce;

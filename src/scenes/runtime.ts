@@ -143,6 +143,22 @@ export class SceneRuntime {
     m.requestRender();
   }
 
+  /**
+   * Pre-warms `m` (not active): draws it once at the active scene's size, so its shaders are
+   * compiled before its slide is entered, then redraws the active scene in the same task — the
+   * screen never shows the warm-up frame.
+   */
+  warm(m: MountedScene): void {
+    const renderer = this.renderer;
+    const a = this.active;
+    if (!renderer || !m.handle || !a || a === m || !this.mounted.has(m)) return;
+    const w = a.viewport.clientWidth;
+    const h = a.viewport.clientHeight;
+    if (w < 2 || h < 2) return;
+    m.handle.render(renderer, w, h);
+    this.draw(a);
+  }
+
   /** Takes the canvas back from `m`; with `snapshot`, leaves a picture of its last frame. */
   deactivate(m: MountedScene, snapshot = false): void {
     if (snapshot) {

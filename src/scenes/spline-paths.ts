@@ -5,7 +5,7 @@
 // plot under the scene shows |dp/dt| and |ω| over t: the polyline's speed jumps at every key, and
 // piecewise slerp's angular speed jumps too; the splines and squad are continuous.
 import {
-  BufferAttribute, BufferGeometry, Line, LineBasicMaterial, LineDashedMaterial, Mesh, MeshLambertMaterial, SphereGeometry, Vector3, type PerspectiveCamera, type WebGLRenderer,
+  BufferAttribute, BufferGeometry, Line, LineBasicMaterial, LineDashedMaterial, Mesh, MeshLambertMaterial, SphereGeometry, Vector3, type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -40,8 +40,6 @@ const FORMULAS: Record<CurveKind, string> = {
   bspline: 'p(u) = \\tfrac16\\big[(1-u)^3p_i + \\dots + u^3p_{i+3}\\big]',
   'catmull-rom': 'm_i = \\tfrac12(p_{i+1} - p_{i-1})',
 };
-const GUI_VARS = ['--background-color', '--text-color', '--title-background-color', '--title-text-color', '--widget-color', '--hover-color', '--focus-color',
-  '--number-color', '--string-color', '--font-size', '--input-font-size', '--font-family', '--widget-height', '--name-width'];
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const PLOT_W = 320;
 const PLOT_H = 74;
@@ -75,17 +73,6 @@ function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string,
   return el;
 }
 
-/** Narrow panels (phone) widen the vertical field of view so the scene's width (72° across) still fits. */
-function fitWidth(camera: PerspectiveCamera, aspect: number): void {
-  const fov = Math.min(80, Math.max(45, (2 * Math.atan(Math.tan((HFOV * Math.PI) / 360) / aspect) * 180) / Math.PI));
-  if (camera.fov !== fov || camera.aspect !== aspect) {
-    camera.fov = fov;
-    camera.aspect = aspect;
-    camera.updateProjectionMatrix();
-  }
-}
-const HFOV = 72;
-
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { curve: params.curve as CurveKind, orient: params.orient as OrientKind, t: params.t as number };
   const state = { ...initial, others: false };
@@ -93,7 +80,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   let tangents: V3[] = DEFAULT_TANGENTS.map((m) => [m[0], m[1], m[2]]);
   const n = points.length;
 
-  const stage = createStage3D(host, { eye: [0.6, 9.2, 9.6], target: [0, 0.4, 0.4], axes: 1.2, grid: 16, minDistance: 5, maxDistance: 50 });
+  const stage = createStage3D(host, { eye: [0.6, 9.2, 9.6], target: [0, 0.4, 0.4], axes: 1.2, grid: 16, minDistance: 5, maxDistance: 50, minHorizontalFov: 72 });
   const { root, camera } = stage;
 
   // Curves: the chosen one in accent, the others (optional) faint.
@@ -288,8 +275,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   // Keyboard equivalents of dragging: pick a point, move it with sliders.
   const edit = { index: 0, x: points[0][0], y: points[0][1], z: points[0][2], mx: tangents[0][0], mz: tangents[0][2] };
   const folder = gui.addFolder('제어점 (키보드로 이동)');
-  // lil-gui re-declares its default (dark-theme) variables on every nested .lil-gui; inherit the deck's.
-  for (const v of GUI_VARS) folder.domElement.style.setProperty(v, 'inherit');
   folder.close();
   const syncEdit = () => {
     const i = edit.index;
@@ -364,7 +349,6 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   return {
     render(renderer: WebGLRenderer, w: number, h: number) {
-      fitWidth(stage.camera, w / h);
       const more = stage.render(renderer, w, h);
       points.forEach((p, i) => labels.place(`p${i}`, p[0], p[1] + 0.6, p[2], camera, w, h));
       return more;

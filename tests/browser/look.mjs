@@ -24,6 +24,7 @@ page.on('console', (m) => { if ((m.type() === 'error' || m.type() === 'warning')
 page.on('pageerror', (e) => console.log(`pageerror: ${e.message}`));
 page.on('requestfailed', (r) => console.log(`failed request: ${r.url()}`));
 for (const n of slides) {
+  await page.goto('about:blank'); // a fresh document per shot, so `#/N?query` takes effect
   await page.goto(`${base}#/${n}`, { waitUntil: 'load' });
   await page.waitForTimeout(Number(process.env.WAIT ?? 1200));
   const file = path.join(out, `${phone ? 'phone' : 'desk'}-${n}.png`);

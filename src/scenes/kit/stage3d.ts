@@ -29,11 +29,15 @@ export interface Stage3DOptions {
   readonly axes?: number;
   readonly minDistance?: number;
   readonly maxDistance?: number;
+  /** Narrow panels (phones) widen the vertical field of view so this many degrees across stay in view (45°–80° vertical). */
+  readonly minHorizontalFov?: number;
 }
+
+const BASE_FOV = 45;
 
 export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage3D {
   const scene = new Scene();
-  const camera = new PerspectiveCamera(45, 1, 0.1, 500);
+  const camera = new PerspectiveCamera(BASE_FOV, 1, 0.1, 500);
   const [ex, ey, ez] = opts.eye ?? [6, 5, 8];
   const [tx, ty, tz] = opts.target ?? [0, 0, 0];
   camera.position.set(ex, ey, ez);
@@ -81,8 +85,11 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     root,
     render(renderer, width, height) {
       const aspect = width / height;
-      if (camera.aspect !== aspect) {
+      const hfov = opts.minHorizontalFov;
+      const fov = hfov ? Math.min(80, Math.max(BASE_FOV, (2 * Math.atan(Math.tan((hfov * Math.PI) / 360) / aspect) * 180) / Math.PI)) : BASE_FOV;
+      if (camera.aspect !== aspect || camera.fov !== fov) {
         camera.aspect = aspect;
+        camera.fov = fov;
         camera.updateProjectionMatrix();
       }
       const moving = orbit.update();
