@@ -20,7 +20,6 @@ import { mat4, type Mat4, type Quat } from '../math';
 
 const AXIS_LEN = 4.2;
 const BOX_COLORS = ['#f3b27a', '#c4b0f0'] as const;
-const CAPTION_COLORS = [ACCENT, PURPLE] as const;
 const UP = new Vector3(0, 1, 0);
 
 interface SideView {

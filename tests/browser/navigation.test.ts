@@ -1,7 +1,7 @@
 // Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { baseUrl, currentSlide, describeBrowser, launch, openDeck, slideCount } from './harness';
+import { currentSlide, describeBrowser, launch, openDeck, slideCount } from './harness';
 
 const hashNumber = (page: Page) => page.evaluate(() => location.hash);
 
