@@ -10,7 +10,6 @@ type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
 
 interface Slot {
-  mounted: MountedScene | null;
   ready: Promise<MountedScene | null>;
   base: SceneParams;
 }
@@ -94,15 +93,18 @@ export class SceneController {
 
   /** The slot of `el`, mounting its scene if needed. */
   private slot(el: HTMLElement, index: number, current: boolean, runtime: SceneRuntime, url: UrlStateModule): Slot {
+    const query = current ? this.hash?.takeQuery(index) ?? null : null;
     const existing = this.slots.get(el);
-    if (existing) return existing;
+    if (existing && !query) return existing;
     const id = el.dataset.scene ?? '';
-    const slot: Slot = { mounted: null, base: {}, ready: Promise.resolve(null) };
+    const slot: Slot = { base: {}, ready: Promise.resolve(null) };
     this.slots.set(el, slot);
     if (!isSceneId(id)) return slot;
     slot.base = this.baseParams(el, id, url);
-    const query = current ? this.hash?.takeQuery(index) ?? null : null;
-    slot.ready = runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)).then((m) => (slot.mounted = m));
+    // A link carrying scene state for a scene already pre-warmed: remount it with that state.
+    const before = existing ? existing.ready.then((m) => m && runtime.unmount(m)) : Promise.resolve();
+    slot.ready = before
+      .then(() => runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)));
     return slot;
   }
 
