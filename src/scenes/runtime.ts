@@ -98,12 +98,10 @@ export class SceneRuntime {
     }
     if (this.active) this.wake(this.active);
   };
-  private readonly media = matchMedia('(prefers-color-scheme: dark)');
 
   constructor() {
     window.addEventListener('resize', this.onResize);
     document.addEventListener('themechange', this.onTheme);
-    this.media.addEventListener('change', this.onTheme);
   }
 
   /** The shared renderer, created on first use; null when WebGL is unavailable. */
@@ -260,7 +258,6 @@ export class SceneRuntime {
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onResize);
     document.removeEventListener('themechange', this.onTheme);
-    this.media.removeEventListener('change', this.onTheme);
     this.renderer?.dispose();
     this.renderer = undefined;
   }

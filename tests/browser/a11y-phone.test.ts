@@ -1,15 +1,11 @@
 // Accessibility (axe-core on every slide) and the phone reading layout.
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { currentSlide, describeBrowser, launch, openDeck, sceneSlides, waitSceneReady } from './harness';
+import { currentSlide, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 describeBrowser('accessibility', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[], where: string) =>
     violations
@@ -20,7 +16,7 @@ describeBrowser('accessibility', () => {
   // it checks every slide's text, formulas, listings, figures and exercise cards at once.
   for (const scheme of ['light', 'dark'] as const) {
     it(`axe finds no serious or critical violation on any slide (${scheme})`, async () => {
-      const { page, context } = await openDeck(browser, '', { colorScheme: scheme, query: '?print' });
+      const { page, context } = await openDeck(browser(), '', { colorScheme: scheme, query: '?print' });
       await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
       expect(await page.evaluate(() => document.documentElement.lang)).toBe('ko');
       const res = await new AxeBuilder({ page }).analyze();
@@ -30,7 +26,7 @@ describeBrowser('accessibility', () => {
   }
 
   it('axe finds no serious or critical violation in any live scene panel', async () => {
-    const { page, context } = await openDeck(browser, '#/1');
+    const { page, context } = await openDeck(browser(), '#/1');
     const seen = new Set<string>();
     const found: string[] = [];
     for (const { slide, id } of await sceneSlides(page)) {
@@ -47,7 +43,7 @@ describeBrowser('accessibility', () => {
   });
 
   it('announces slide changes in an aria-live region', async () => {
-    const { page, context } = await openDeck(browser, '#/1');
+    const { page, context } = await openDeck(browser(), '#/1');
     await page.keyboard.press('ArrowRight');
     const live = page.locator('#announcer[aria-live="polite"]');
     await expect.poll(() => live.innerText()).toMatch(/^슬라이드 2 \/ \d+: .+/);
@@ -67,14 +63,10 @@ async function swipe(page: Page, fromX: number, toX: number, y = 420): Promise<v
 }
 
 describeBrowser('phone (390 × 844, touch)', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('reads as one scrolling page with no horizontal scroll and text ≥ 16 px', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1', phone);
+    const { page, context, problems } = await openDeck(browser(), '#/1', phone);
     expect(await page.evaluate(() => document.body.classList.contains('mode-read'))).toBe(true);
     const overflow = await page.evaluate(() => document.scrollingElement!.scrollWidth - window.innerWidth);
     expect(overflow).toBeLessThanOrEqual(0);
@@ -95,7 +87,7 @@ describeBrowser('phone (390 × 844, touch)', () => {
   });
 
   it('swipes to the next and previous slide', async () => {
-    const { page, context } = await openDeck(browser, '#/3', phone);
+    const { page, context } = await openDeck(browser(), '#/3', phone);
     await page.waitForTimeout(800);
     expect(await currentSlide(page)).toBe(3);
     await swipe(page, 320, 60);

@@ -165,6 +165,10 @@ async function main() {
     await page.waitForTimeout(2000);
     const i1 = await bench();
     const idle = (i1.draws - i0.draws) / 2;
+    if (!(await page.locator('section[aria-current="page"] .scene-viewport').count())) {
+      rows.push({ id, slide, fps: NaN, raf: NaN, idle: NaN, note: 'no scene drawn (fallback)' });
+      continue;
+    }
     const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
     viewportSize = { width: Math.round(vbox.width), height: Math.round(vbox.height) };
     // Drag the scene's first lil-gui slider back and forth (every scene has one); else orbit the view.
@@ -205,7 +209,9 @@ async function main() {
   lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
   lines.push(`| scene | slide | fps dragging | rAF/s | idle draws/s | budget |`, '| --- | ---: | ---: | ---: | ---: | :---: |');
   lines.push(`| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — |`);
-  for (const r of rows) lines.push(`| ${r.id} | ${r.slide} | ${r.fps.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(r.fps >= 30 && r.idle === 0)} |`);
+  for (const r of rows) {
+    lines.push(r.note ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | ✗ |` : `| ${r.id} | ${r.slide} | ${r.fps.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(r.fps >= 30 && r.idle === 0)} |`);
+  }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
   lines.push(`| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`);
   lines.push(`| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`);

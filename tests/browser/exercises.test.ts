@@ -1,10 +1,10 @@
 // Exercise cards in the production build: type a wrong answer, see the Korean hint and
 // aria-invalid; type a right one, see it accepted; −q accepted; worked solution; new variant;
 // progress kept across a reload; typing never moves the deck.
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { currentSlide, describeBrowser, launch, openDeck } from './harness';
+import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
 
 /** The slide number holding exercise `id`. */
 function slideOf(page: Page, id: string): Promise<number> {
@@ -20,14 +20,10 @@ async function openExercise(page: Page, id: string): Promise<number> {
 }
 
 describeBrowser('exercise cards', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('quat-basics: a wrong answer gets a Korean hint and aria-invalid, a right one is accepted', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1');
+    const { page, context, problems } = await openDeck(browser(), '#/1');
     const n = await openExercise(page, 'quat-basics');
     const card = page.locator(`section[data-slide="${n}"] [data-exercise="quat-basics"]`);
     const norm = card.getByLabel('|q| (크기)');
@@ -74,7 +70,7 @@ describeBrowser('exercise cards', () => {
   });
 
   it('quat-rotate-vector: −q is accepted and the card says why; the worked solution renders with KaTeX', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1');
+    const { page, context, problems } = await openDeck(browser(), '#/1');
     const n = await openExercise(page, 'quat-rotate-vector');
     const card = page.locator(`section[data-slide="${n}"] [data-exercise="quat-rotate-vector"]`);
     const q = card.locator('fieldset[data-group="q"] input');
@@ -116,7 +112,7 @@ describeBrowser('exercise cards', () => {
   for (const scheme of ['light', 'dark'] as const) {
     it(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async () => {
       const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
-      const { page, context, problems } = await openDeck(browser, '#/1', phone);
+      const { page, context, problems } = await openDeck(browser(), '#/1', phone);
       const n = await slideOf(page, 'quat-basics');
       await page.evaluate((k) => document.querySelector(`#slide-${k}`)?.scrollIntoView(), n);
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');

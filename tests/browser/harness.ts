@@ -1,7 +1,7 @@
 // Shared by the browser tests: launching Debian's Chromium, opening the deck, and collecting every
 // console error or warning, page error, failed request and foreign request as a "problem".
 import fs from 'node:fs';
-import { inject, describe, it } from 'vitest';
+import { afterAll, beforeAll, describe, inject, it } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -31,6 +31,19 @@ export function describeBrowser(name: string, fn: () => void): void {
   }
   console.warn(`[browser tests] SKIPPED "${name}": Chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
   describe.skip(name, fn);
+}
+
+/** One Chromium for the enclosing describe block (launched before its tests, closed after); call the result to get it. */
+export function useBrowser(extraArgs: string[] = []): () => Browser {
+  let browser: Browser | null = null;
+  beforeAll(async () => {
+    browser = await launch(extraArgs);
+  });
+  afterAll(async () => browser?.close());
+  return () => {
+    if (!browser) throw new Error('the browser is not launched yet');
+    return browser;
+  };
 }
 
 /** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does). */

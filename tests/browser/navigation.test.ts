@@ -1,19 +1,15 @@
 // Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { currentSlide, describeBrowser, launch, openDeck, slideCount } from './harness';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { currentSlide, describeBrowser, openDeck, slideCount, useBrowser } from './harness';
 
 const hashNumber = (page: Page) => page.evaluate(() => location.hash);
 
 describeBrowser('navigation', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('moves with → PageDown Space ← PageUp Home End and number+Enter, the hash following', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1');
+    const { page, context, problems } = await openDeck(browser(), '#/1');
     const count = await slideCount(page);
     // Slide 1 has no steps: each "next" key moves one slide.
     const steps = await page.evaluate(() => Array.from(document.querySelectorAll('section[data-slide]')).map((s) => Number(s.getAttribute('data-steps'))));
@@ -47,7 +43,7 @@ describeBrowser('navigation', () => {
   });
 
   it('walks step reveals before leaving a slide', async () => {
-    const { page, context } = await openDeck(browser, '#/1');
+    const { page, context } = await openDeck(browser(), '#/1');
     const target = await page.evaluate(() => Number(document.querySelector('section[data-steps]:not([data-steps="0"])')?.getAttribute('data-slide') ?? 0));
     expect(target).toBeGreaterThan(0);
     const steps = await page.evaluate((n) => Number(document.querySelector(`section[data-slide="${n}"]`)!.getAttribute('data-steps')), target);
@@ -69,7 +65,7 @@ describeBrowser('navigation', () => {
   });
 
   it('honours back, forward and reload', async () => {
-    const { page, context } = await openDeck(browser, '#/3');
+    const { page, context } = await openDeck(browser(), '#/3');
     await page.keyboard.press('End');
     const count = await currentSlide(page);
     await page.goBack();
@@ -96,7 +92,7 @@ describeBrowser('navigation', () => {
       ['#/<script>alert(1)</script>', 1],
       ['#/5?t=%3Cscript%3E&__proto__=1', 5],
     ] as const) {
-      const { page, context, problems } = await openDeck(browser, hash, { init: () => ((window as unknown as { __pwned: boolean }).__pwned = false) });
+      const { page, context, problems } = await openDeck(browser(), hash, { init: () => ((window as unknown as { __pwned: boolean }).__pwned = false) });
       const count = await slideCount(page);
       expect(await currentSlide(page), hash).toBe(expected === -1 ? count : expected);
       expect(await page.evaluate(() => (window as unknown as { __pwned: boolean }).__pwned)).toBe(false);
@@ -109,7 +105,7 @@ describeBrowser('navigation', () => {
   });
 
   it('does not take keys typed into a control as navigation', async () => {
-    const { page, context } = await openDeck(browser, '#/2');
+    const { page, context } = await openDeck(browser(), '#/2');
     await page.evaluate(() => {
       const input = document.createElement('input');
       input.id = 'probe';

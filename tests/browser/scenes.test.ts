@@ -1,8 +1,8 @@
 // Scene lifecycle in a real browser: the WebGL fallback, the memory and context budget across
 // walks of the whole deck, and render-on-demand (no draw call while idle).
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { describeBrowser, instrumentWebGL, launch, openDeck, sceneSlides, slideCount, waitSceneReady } from './harness';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describeBrowser, instrumentWebGL, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
 const stats = (page: Page) => page.evaluate(() => (globalThis as unknown as { __orientation?: { stats(): Stats } }).__orientation?.stats() ?? null);
@@ -22,14 +22,10 @@ async function walk(page: Page, count: number): Promise<void> {
 }
 
 describeBrowser('scenes', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1', { init: instrumentWebGL });
+    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
     const count = await slideCount(page);
     await walk(page, count);
     const first = await stats(page);
@@ -48,7 +44,7 @@ describeBrowser('scenes', () => {
   });
 
   it('draws nothing while idle on a scene slide', async () => {
-    const { page, context } = await openDeck(browser, '#/1', { init: instrumentWebGL });
+    const { page, context } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
     const slides = await sceneSlides(page);
     expect(slides.length).toBeGreaterThan(0);
     const idle: string[] = [];
@@ -67,14 +63,10 @@ describeBrowser('scenes', () => {
 });
 
 describeBrowser('without WebGL', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch(['--disable-webgl', '--disable-webgl2']);
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser(['--disable-webgl', '--disable-webgl2']);
 
   it('every scene panel says so in Korean; the text stays; no uncaught error', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/1');
+    const { page, context, problems } = await openDeck(browser(), '#/1');
     const slides = await sceneSlides(page);
     for (const { slide } of slides) {
       await page.evaluate((k) => (location.hash = `#/${k}`), slide);

@@ -1,18 +1,13 @@
 // Every slide, deep-linked by #/N: clean console, no failed or foreign request, its scene ready and
 // drawn (not a blank canvas).
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
-import { baseUrl, currentSlide, describeBrowser, launch, openDeck, pixelSpread, slideCount, waitSceneReady } from './harness';
+import { expect, it } from 'vitest';
+import { baseUrl, currentSlide, describeBrowser, openDeck, pixelSpread, slideCount, useBrowser, waitSceneReady } from './harness';
 
 describeBrowser('every slide, deep-linked', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('loads each #/N clean, with its scene ready and not blank', async () => {
-    const { context, page, problems } = await openDeck(browser, '#/1');
+    const { context, page, problems } = await openDeck(browser(), '#/1');
     const count = await slideCount(page);
     expect(count).toBeGreaterThan(50);
     const failures: string[] = [];

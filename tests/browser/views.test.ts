@@ -1,20 +1,16 @@
 // Overview, presenter window, print/PDF, theme and blackout.
-import { afterAll, beforeAll, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import { currentSlide, describeBrowser, launch, openDeck, slideCount, watch } from './harness';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { currentSlide, describeBrowser, openDeck, slideCount, useBrowser, watch } from './harness';
 
 const waitSlide = (page: Page, n: number) =>
   page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n, { timeout: 10_000 });
 
 describeBrowser('views', () => {
-  let browser: Browser;
-  beforeAll(async () => {
-    browser = await launch();
-  });
-  afterAll(async () => browser?.close());
+  const browser = useBrowser();
 
   it('overview shows every slide as a text-only thumbnail and jumps', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/4');
+    const { page, context, problems } = await openDeck(browser(), '#/4');
     const count = await slideCount(page);
     const scenesBefore = await page.locator('[data-scene]').count();
     await page.keyboard.press('o');
@@ -36,7 +32,7 @@ describeBrowser('views', () => {
   });
 
   it('presenter window and audience window follow each other both ways', async () => {
-    const { page, context, problems } = await openDeck(browser, '#/2');
+    const { page, context, problems } = await openDeck(browser(), '#/2');
     const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
     const pProblems: string[] = [];
     watch(presenter, pProblems);
@@ -71,7 +67,7 @@ describeBrowser('views', () => {
   });
 
   it('prints exactly one page per slide, scenes as snapshots', async () => {
-    const { page, context, problems } = await openDeck(browser, '', { query: '?print' });
+    const { page, context, problems } = await openDeck(browser(), '', { query: '?print' });
     await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
     const count = await slideCount(page);
     const snapshots = await page.locator('img.print-snapshot').count();
@@ -87,7 +83,7 @@ describeBrowser('views', () => {
   });
 
   it('toggles theme (T) and blackout (B)', async () => {
-    const { page, context } = await openDeck(browser, '#/3', { colorScheme: 'light' });
+    const { page, context } = await openDeck(browser(), '#/3', { colorScheme: 'light' });
     const bg = () => page.evaluate(() => getComputedStyle(document.body).backgroundColor);
     const light = await bg();
     await page.keyboard.press('t');

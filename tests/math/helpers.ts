@@ -2,17 +2,8 @@
 import { expect } from 'vitest';
 import type { Mat3, Quat, Vec3 } from '../../src/math';
 
-/** mulberry32: a small seeded PRNG returning numbers in [0, 1). */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** mulberry32: a small seeded PRNG returning numbers in [0, 1) (the exercises' generator). */
+export { mulberry32 as rng } from '../../src/exercises/rng';
 
 /** Standard normal sample (Box–Muller). */
 export function gauss(r: () => number): number {
