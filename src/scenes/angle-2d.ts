@@ -6,7 +6,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { angle2dModel, concatPath, frameAxes, turns, type Angle2DMode, type Angle2DModel } from './logic/angle-2d';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -108,7 +108,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   /** Concat play progress s ∈ [0, 2] (2 = done). */
   let s = 2;
   let stopPlay: (() => void) | null = null;
-  let lastReadout = 0;
+  const refreshReadout = throttled(() => readout(), 90);
   // Label anchors (world), filled by update(), placed in render().
 
   function drawFrame(deg: number): void {
@@ -133,7 +133,9 @@ export function mount(host: SceneHost, params: SceneParams) {
     return r1;
   }
 
+  let disposed = false;
   function update(save = true): void {
+    if (disposed) return;
     model = angle2dModel(state);
     const concat = state.mode === 'concat';
     const { theta, phi } = state;
@@ -171,7 +173,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       // Track names where the tracks start, on the far side of their first turn.
       const side = (first: number) => (first >= 0 ? -1 : 1);
       setAt('t1', 12 * side(theta), TRACK1, 0);
-      setAt('t2', 8 * side(phi), TRACK2, 0);
+      setAt('t2', 8 * side(phi), TRACK2 - 0.06, 0);
     } else {
       drawFrame(model.naive);
       trail(trailNaive, theta, model.naive - theta, LERP_NAIVE);
@@ -203,11 +205,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       setAt('short', model.shortest, 0.7, 6);
       updatePlot();
     }
-    const now = performance.now();
-    if (!stopPlay || now - lastReadout > 90) {
-      lastReadout = now;
-      readout();
-    }
+    refreshReadout();
     if (save) host.saveState({ theta: state.theta, phi: state.phi, t: state.t, mode: state.mode, shortest: state.shortest });
     host.requestRender();
   }
@@ -246,7 +244,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       texC.parentElement!.hidden = true;
       note.textContent = phi === 0
         ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'
-        : '두 순서가 같은 자리에 옵니다: 2D 회전은 교환 법칙이 성립 (θ + φ = φ + θ). 손잡이: θ(주황), φ(보라), 끝 프레임(빨강).';
+        : '안쪽 호: θ 다음 φ, 바깥 호: φ 다음 θ. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: θ(주황), φ(보라), 끝 프레임(빨강).';
     } else {
       renderTex(texA, `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${texAngle(theta)} + ${fmt(t, 2)}\\cdot ${texAngle(phi)} = \\color{${ACCENT}}{${texAngle(model.naive)}}`);
       if (model.wrapChanges) {
@@ -256,8 +254,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       if (state.shortest) renderTex(texC, `\\theta + t\\Delta,\\ \\Delta = ${texAngle(model.delta)} \\in (-180^\\circ, 180^\\circ] \\Rightarrow \\color{${TEAL}}{${texAngle(model.shortest)}}`);
       note.textContent = model.sameOrientation && Math.abs(phi - theta) > 1e-9
         ? `${fmtAngle(theta)} 와 ${fmtAngle(phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(phi - theta))} 를 돕니다 (재생해 보세요).`
-        : model.wrapChanges && Math.abs(model.wrapTo - model.wrapFrom) > 180
-          ? '[0°, 360°) 로 감싸도 먼 쪽으로 돕니다: 차이를 (−180°, 180°] 로 맞춰야 짧은 쪽.'
+        : Math.abs(model.wrapTo - model.wrapFrom) > 180
+          ? `[0°, 360°) 로 감싸도 먼 쪽(${fmtAngle(Math.abs(model.wrapTo - model.wrapFrom))})으로 돕니다. 차이를 (−180°, 180°] 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(model.delta))}.`
           : 't 를 끌거나 재생: 프레임이 θ 에서 φ 로 돕니다. 손잡이로 θ, φ 를 바꿀 수 있습니다.';
     }
   }
@@ -368,6 +366,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       for (const k of [knobTheta, knobPhi, knobFinal]) k.setBackground(stage.colors.background);
     },
     dispose() {
+      disposed = true;
+      refreshReadout.cancel();
       stop();
       dragger.dispose();
       gui.destroy();

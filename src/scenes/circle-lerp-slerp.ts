@@ -8,7 +8,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { circleModel, tOnArc, tOnChord, type CircleMode, type CircleModel } from './logic/circle-lerp-slerp';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -25,7 +25,7 @@ const COL1 = AXIS_Z; // M1, "파란 축"
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { t: params.t as number, n: params.n as number, mode: params.mode as CircleMode, a0: params.a0 as number, a1: params.a1 as number, printed: false };
   const state = { ...initial };
-  const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.22, hh: 1.22 }, unitCircle: true, margin: 10 });
+  const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.22, hh: 1.22 }, unitCircle: true, margin: 16 });
   const u = stage.u;
   const bg = stage.colors.background;
 
@@ -114,7 +114,7 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   let model: CircleModel = circleModel(state);
   let stopPlay: (() => void) | null = null;
-  let lastReadout = 0;
+  const refreshReadout = throttled(() => readout(model), 90);
   const ys = new Float64Array(SAMPLES), ys2 = new Float64Array(SAMPLES);
 
   const frame = (ax: Arrow, ay: Arrow | null, m: Mat2, z: number, len = 1) => {
@@ -122,7 +122,9 @@ export function mount(host: SceneHost, params: SceneParams) {
     if (ay) aim(ay, 0, 0, m[1] * len, m[3] * len, z - 0.02);
   };
 
+  let disposed = false;
   function update(save = true): void {
+    if (disposed) return;
     const m = (model = circleModel(state));
     const mode = state.mode;
     const n = Math.round(state.n);
@@ -250,11 +252,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     ghost.visible = steps && state.printed;
 
     updatePlot(m);
-    const now = performance.now();
-    if (!stopPlay || now - lastReadout > 90) {
-      lastReadout = now;
-      readout(m);
-    }
+    refreshReadout();
     if (save) host.saveState({ t: state.t, n: state.n, mode: state.mode, a0: state.a0, a1: state.a1 });
     host.requestRender();
   }
@@ -335,7 +333,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   const gui = createGui(host);
   const refresh = () => gui.controllersRecursive().forEach((c) => c.updateDisplay());
   const ctrls = {
-    mode: gui.add(state, 'mode', { '행렬 lerp': 'lerp', '현(chord) 나누기': 'chord', '호(arc) slerp': 'slerp', 'slerp 단계': 'steps' }).name('보기').onChange(() => {
+    mode: gui.add(state, 'mode', { '행렬 lerp': 'lerp', '현 나누기 (lerp)': 'chord', '호 나누기 (slerp)': 'slerp', 'slerp 단계': 'steps' }).name('보기').onChange(() => {
       plotMode = '';
       showControls();
       update();
@@ -449,6 +447,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       for (const k of [knob0, knob1, knobT]) k.setBackground(stage.colors.background);
     },
     dispose() {
+      disposed = true;
+      refreshReadout.cancel();
       stop();
       dragger.dispose();
       gui.destroy();

@@ -6,7 +6,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { complexModel, turnCurves, tOnSlerpArc, type ComplexModel, type ComplexView } from './logic/complex-plane';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Dot, Knob, Plot, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -22,7 +22,7 @@ const BASE = 1.3;
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { theta: params.theta as number, phi: params.phi as number, t: params.t as number, r: params.r as number, view: params.view as ComplexView };
   const state = { ...initial };
-  const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: BASE, hh: BASE }, axes: 2.6, axisNames: ['Re', 'Im'], unitCircle: true, margin: 12 });
+  const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: BASE, hh: BASE }, axes: 2.6, axisNames: ['Re', 'Im'], unitCircle: true, margin: 22 });
   const u = stage.u, zoom = stage.zoom, bg = stage.colors.background;
 
   const arrow = (color: string, w = 2.2) => new Arrow(color, u * w, u * (w > 2 ? 14 : 12));
@@ -102,7 +102,7 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   let model: ComplexModel = complexModel(state);
   let stopPlay: (() => void) | null = null;
-  let lastReadout = 0;
+  const refreshReadout = throttled(() => readout(model), 90);
   let draggingZ = false;
 
   const to = (ar: Arrow, z: Complex, layer = 0.5) => aim(ar, 0, 0, z.re, z.im, layer, zoom);
@@ -111,12 +111,15 @@ export function mount(host: SceneHost, params: SceneParams) {
   const tcx = (z: Complex, d = 3) => cx(z, d);
 
   function setZoom(): void {
-    const need = state.view === 'conjugate' && !draggingZ ? Math.max(state.r, 1 / state.r) + 0.35 : BASE;
-    const hh = Math.max(BASE, Math.ceil(need * 4) / 4);
+    if (draggingZ) return; // keep the view still under the pointer
+    const need = state.view === 'conjugate' ? Math.max(state.r, 1 / state.r) + 0.35 : 0;
+    const hh = need > BASE ? Math.ceil(need * 4) / 4 : BASE;
     if (Math.abs(hh - zoom.k * BASE) > 1e-9) stage.setExtent({ cx: 0, cy: 0, hw: hh, hh });
   }
 
+  let disposed = false;
   function update(save = true): void {
+    if (disposed) return;
     const m = (model = complexModel(state));
     const v = state.view;
     setZoom();
@@ -175,7 +178,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       label('a', `q_t (t=${fmt(t, 2)})`, ACCENT, m.qt);
       label('b', 'q₀', PURPLE, m.q0);
       label('c', 'q₁', TEAL, m.q1);
-      label('d', 'q₁′ ⟂ q₀', PURPLE, m.q1p);
+      // q1′ = ±i·q0: the sign is the turning direction from q0 to q1 (the slide's question).
+      label('d', `q₁′ = ${m.alphaSigned < 0 ? '−' : ''}i·q₀ ⟂ q₀`, PURPLE, m.q1p);
       label('e', '정규화 lerp', 'var(--scene-muted)', m.same ? null : m.nlerp, 6);
       const mid = (theta + m.alphaSigned / 2) * RAD;
       label('f', `α = ${fmtAngle(m.alpha)}`, TEAL, m.same ? null : { re: 0.24 * Math.cos(mid), im: 0.24 * Math.sin(mid) }, 4);
@@ -206,11 +210,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       label('f', '(−q)p', PURPLE, m.nqp, 4);
       label('g', 'θ: 0°→360° 일 때 q 의 반원', ACCENT, { re: Math.cos(2.1), im: Math.sin(2.1) }, 6);
     }
-    const now = performance.now();
-    if (!stopPlay || now - lastReadout > 90) {
-      lastReadout = now;
-      readout(m);
-    }
+    refreshReadout();
     if (save) host.saveState({ theta: state.theta, phi: state.phi, t: state.t, r: state.r, view: state.view });
     host.requestRender();
   }
@@ -239,7 +239,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       note.textContent = '길이 1 인 복소수를 곱하면 각도가 더해지고 길이는 1 그대로입니다. 점을 끌어 보세요 (z₁z₂ 를 끌면 φ 가 바뀝니다).';
     } else if (v === 'conjugate') {
       line(0, '', `z = ${tcx(m.z)},\\ z^* = ${tcx(m.zc)}`);
-      line(1, '', `z^{-1} = \\frac{z^*}{r^2} = ${tcx(m.zinv)},\\ r = |z| = \\sqrt{x^2 + y^2} = ${fmt(m.absZ, 3)}`);
+      line(1, 'r = |z| = √(x² + y²)', `z^{-1} = \\frac{z^*}{r^2} = ${tcx(m.zinv)},\\quad r = ${fmt(m.absZ, 3)}`);
       line(2, '', `z z^* = r^2 = ${fmt(m.zzc.re, 3)},\\quad z z^{-1} = ${tcx(m.zzinv, 3)}`);
       note.textContent = Math.abs(m.absZ - 1) < 1e-9
         ? 'r = 1 이면 z* = z⁻¹ (역회전). r 을 바꾸면 z⁻¹ 은 길이 1/r 로 갈라집니다.'
@@ -419,6 +419,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       for (const k of Object.values(K)) k.setBackground(stage.colors.background);
     },
     dispose() {
+      disposed = true;
+      refreshReadout.cancel();
       stop();
       dragger.dispose();
       gui.destroy();

@@ -6,7 +6,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { rotation2dModel, type Rotation2DModel } from './logic/rotation-2d';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, aim, Stroke, Knob, type DragHandle, type LabelSpot } from './kit/stage2d';
+import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, aim, Stroke, Knob, throttled, type DragHandle, type LabelSpot } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -54,6 +54,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   stage.label('q', '', ACCENT);
   stage.label('th', '', ACCENT);
   let draggingP = false;
+  const refreshReadout = throttled(() => readout(), 90);
 
   const texR = texBlock(host.readout);
   const texInv = texBlock(host.readout);
@@ -70,7 +71,9 @@ export function mount(host: SceneHost, params: SceneParams) {
     at[k][2] = push;
   };
 
+  let disposed = false;
   function update(save = true): void {
+    if (disposed) return;
     model = rotation2dModel(state);
     const m = model;
     if (!draggingP) {
@@ -118,6 +121,13 @@ export function mount(host: SceneHost, params: SceneParams) {
     stage.showLabel('p', !m.atOrigin);
     stage.showLabel('q', !m.atOrigin);
 
+    refreshReadout();
+    if (save) host.saveState({ theta: state.theta, x: state.x, y: state.y });
+    host.requestRender();
+  }
+
+  function readout(): void {
+    const m = model;
     const c = (v: number) => fmt(v, 3);
     const r = m.r;
     renderTex(texR, `R(${texAngle(state.theta)})\\,p = \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} = \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}}`);
@@ -126,8 +136,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     note.textContent = m.atOrigin
       ? 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.'
       : `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(state.x, 2)}·x′ + ${fmt(state.y, 2)}·y′ (점선). 점·축 끝을 끌어 보세요.`;
-    if (save) host.saveState({ theta: state.theta, x: state.x, y: state.y });
-    host.requestRender();
   }
 
   const gui = createGui(host);
@@ -199,6 +207,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       for (const k of [knobP, knobQ, knobX, knobY]) k.setBackground(stage.colors.background);
     },
     dispose() {
+      disposed = true;
+      refreshReadout.cancel();
       dragger.dispose();
       gui.destroy();
       stage.dispose();

@@ -183,6 +183,17 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
   const sizes = new Map<string, { text: string; w: number; h: number }>();
   const placed: number[] = [];
   const lp = [0, 0];
+  let measureCtx: CanvasRenderingContext2D | null = null;
+  const measure = (el: HTMLElement, text: string): number => {
+    if (!measureCtx) {
+      measureCtx = document.createElement('canvas').getContext('2d');
+      if (measureCtx) {
+        const cs = getComputedStyle(el);
+        measureCtx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+      }
+    }
+    return measureCtx ? Math.ceil(measureCtx.measureText(text).width) : text.length * 8;
+  };
 
   const figure: Rect = { x: 0, y: 0, w: 1, h: 1 };
   const size = { w: 1, h: 1 };
@@ -215,7 +226,9 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
         let sz = sizes.get(e.key);
         const text = el.textContent ?? '';
         if (!sz || sz.text !== text) {
-          sz = { text, w: el.offsetWidth, h: el.offsetHeight };
+          // Measured on a canvas, not with offsetWidth: reading layout while labels change every
+          // frame would force a layout of the whole deck each frame.
+          sz = { text, w: measure(el, text), h: 18 };
           sizes.set(e.key, sz);
         }
         stage.toPixels(e.x, e.y, lp);
@@ -963,4 +976,29 @@ export function aim(
   const k = zoom?.k ?? 1;
   arrow.scale.setScalar(k);
   arrow.setXYZ(x0, y0, z, x0 + (x1 - x0) / k, y0 + (y1 - y0) / k, z);
+}
+
+/**
+ * Runs `fn` at most every `ms` milliseconds: at once when it has been quiet long enough, else once
+ * more at the end (trailing), so the last state is always shown. For KaTeX readouts while dragging
+ * or playing (typesetting every frame would cost more than drawing the frame).
+ */
+export function throttled(fn: () => void, ms = 100): { (): void; cancel(): void } {
+  let last = -Infinity;
+  let timer = 0;
+  const run = () => {
+    timer = 0;
+    last = performance.now();
+    fn();
+  };
+  const call = () => {
+    const wait = last + ms - performance.now();
+    if (wait <= 0 && !timer) run();
+    else if (!timer) timer = window.setTimeout(run, Math.max(0, wait));
+  };
+  call.cancel = () => {
+    if (timer) window.clearTimeout(timer);
+    timer = 0;
+  };
+  return call;
 }
