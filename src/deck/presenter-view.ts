@@ -18,6 +18,10 @@ export class PresenterView {
   private started = performance.now();
   private pausedAt: number | null = null;
   private readonly tick: number;
+  /** Scales the 1280×720 previews to their frames. */
+  private readonly sizer = new ResizeObserver((entries) => {
+    for (const e of entries) (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
+  });
   private readonly off: () => void;
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
@@ -55,6 +59,8 @@ export class PresenterView {
     this.pauseBtn = q<HTMLButtonElement>('[data-action="pause"]');
     this.root.addEventListener('click', this.onClick);
     document.body.append(this.root);
+    this.sizer.observe(this.current);
+    this.sizer.observe(this.upcoming);
     this.off = deck.onChange(() => this.render());
     this.render();
     this.tick = window.setInterval(() => this.updateClock(), 500);
@@ -103,6 +109,7 @@ export class PresenterView {
   destroy(): void {
     this.off();
     window.clearInterval(this.tick);
+    this.sizer.disconnect();
     this.root.removeEventListener('click', this.onClick);
     this.root.remove();
     document.body.classList.remove('mode-presenter');
