@@ -246,7 +246,7 @@ export function mount(host: SceneHost, params: SceneParams) {
         : `r = ${fmt(m.absZ, 2)}: z* 는 길이 r, z⁻¹ 은 같은 방향에 길이 1/r = ${fmt(1 / m.absZ, 2)}.`;
     } else if (v === 'slerp') {
       line(0, 'α: 두 복소수 사이 각 (내적)', `\\alpha = \\operatorname{acos}(q_0 \\cdot q_1) = \\operatorname{acos}(${fmt(m.cosAlpha, 3)}) = ${texAngle(m.alpha)}`);
-      line(1, 'q₀ 에 직각인 축 (q₀ 를 90° 돌린 것)', m.same ? `q_1' = i\\,q_0 = ${tcx(m.q1p)}` : `q_1' = \\frac{q_1 - \\cos\\alpha\\, q_0}{\\sin\\alpha} = ${tcx(m.q1p)}`);
+      line(1, 'q₀ 에 직각인 축 (q₀ 를 ±90° 돌린 것)', m.same ? `q_1' = i\\,q_0 = ${tcx(m.q1p)}` : `q_1' = \\frac{q_1 - \\cos\\alpha\\, q_0}{\\sin\\alpha} = ${tcx(m.q1p)}`);
       line(2, '', `q_t = \\cos(t\\alpha)q_0 + \\sin(t\\alpha)q_1' = ${tcx(m.qt)}`);
       note.textContent = m.same
         ? 'α = 0: sin α 로 나눌 수 없어 q₁′ 는 q₀ 를 +90° 돌린 것으로 정합니다. q_t 는 q₀ 에 머뭅니다.'
