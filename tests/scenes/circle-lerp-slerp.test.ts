@@ -89,3 +89,16 @@ describe('circle-lerp-slerp scene model', () => {
     expect(tOnArc(m, -1, 0.2)).toBe(1);
   });
 });
+
+describe('circle-lerp-slerp steps against the rotation by tθ', () => {
+  it('(M1 M0⁻¹)^t is the rotation by tθ for many t and frame pairs', () => {
+    for (const [a0, a1] of [[-45, 90], [10, -170], [0, 0], [120, -100]]) {
+      for (const t of [0, 0.3, 0.5, 1]) {
+        const m = circleModel({ a0, a1, t, n: 4, mode: 'steps' });
+        const r = MathUtils.degToRad(t * m.theta);
+        expect(m.mTheta[0]).toBeCloseTo(Math.cos(r), 12);
+        expect(m.mTheta[2]).toBeCloseTo(Math.sin(r), 12);
+      }
+    }
+  });
+});

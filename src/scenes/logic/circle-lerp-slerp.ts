@@ -44,7 +44,7 @@ export interface CircleModel {
   readonly slerpTurn: number;
   /** The slerped frame at t. */
   readonly slerp: Mat2;
-  /** SLERP process: M0⁻¹ = M0ᵀ, M = M1 M0⁻¹, θ = atan2(M10, M00) (and the printed atan2(M01, M00)), M_tθ, M_tθ M0. */
+  /** SLERP process: M0⁻¹ = M0ᵀ, M = M1 M0⁻¹, θ = atan2(M10, M00) (and the printed atan2(M01, M00)), M^t = M_tθ, M_tθ M0. */
   readonly m0inv: Mat2;
   readonly diff: Mat2;
   readonly theta: number;
@@ -79,7 +79,7 @@ export function circleModel(s: CircleState): CircleModel {
   const m0inv = mat2.transpose(m0);
   const diff = mat2.mul(m1, m0inv);
   const theta = mat2.angle(diff);
-  const mTheta = mat2.rotation(s.t * theta);
+  const mTheta = mat2.pow(diff, s.t); // (M1 M0⁻¹)^t = M_tθ
   const slerp = mat2.slerp(m0, m1, s.t);
   return {
     m0,
