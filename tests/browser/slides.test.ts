@@ -29,7 +29,7 @@ describeBrowser('every slide, deep-linked', () => {
           if (spread < 4) failures.push(`#/${n}: scene ${id} looks blank (luminance spread ${spread.toFixed(2)})`);
         }
       }
-      await page.waitForTimeout(50);
+      await page.evaluate(() => document.fonts.ready); // leave only once the slide's fonts are in
       for (const p of problems) failures.push(`#/${n}: ${p}`);
     }
     await context.close();
