@@ -30,7 +30,9 @@ export class SceneController {
     private readonly keepSnapshots: () => boolean,
   ) {
     this.off = deck.onChange((c) => {
-      if (c.previous?.index !== c.state.index) this.schedule();
+      if (c.previous?.index === c.state.index) return;
+      window.clearTimeout(this.saveTimer);
+      this.schedule();
     });
     this.schedule();
   }
@@ -120,9 +122,13 @@ export class SceneController {
 
   private saveState(el: HTMLElement, id: SceneId, state: SceneParams, url: UrlStateModule): void {
     const slot = this.slots.get(el);
-    if (!slot || !this.hash || !this.hosts(this.deck.state.index).includes(el)) return;
+    const index = this.deck.state.index;
+    if (!slot || !this.hash || !this.hosts(index).includes(el)) return;
     window.clearTimeout(this.saveTimer);
-    this.saveTimer = window.setTimeout(() => this.hash?.setQuery(url.queryFromParams(id, state, slot.base)), 250);
+    // Debounced; dropped if the deck has moved on meanwhile (the state belongs to this slide's URL only).
+    this.saveTimer = window.setTimeout(() => {
+      if (this.deck.state.index === index) this.hash?.setQuery(url.queryFromParams(id, state, slot.base));
+    }, 250);
   }
 
   /** Replaces every scene in the deck by a snapshot of its first frame (for print). */

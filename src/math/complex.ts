@@ -97,9 +97,29 @@ export function slerp(a: Complex, b: Complex, t: number): Complex {
   return { re: c * a.re - s * a.im, im: c * a.im + s * a.re };
 }
 
+/** a + b. */
+export function add(a: Complex, b: Complex): Complex {
+  return { re: a.re + b.re, im: a.im + b.im };
+}
+
+/** a − b (slide "직각 축 구하기": q1 − (q0·q1) q0). */
+export function sub(a: Complex, b: Complex): Complex {
+  return { re: a.re - b.re, im: a.im - b.im };
+}
+
+/** s·z for a real s. */
+export function scale(z: Complex, s: number): Complex {
+  return { re: z.re * s, im: z.im * s };
+}
+
+/** Linear interpolation (1 − t) a + t b: a point on the chord, not on the unit circle. */
+export function lerp(a: Complex, b: Complex, t: number): Complex {
+  return { re: a.re + (b.re - a.re) * t, im: a.im + (b.im - a.im) * t };
+}
+
 /** Normalized lerp: normalize((1 − t) q0 + t q1) — the chord, not the arc. A zero chord point gives 1. */
 export function nlerp(a: Complex, b: Complex, t: number): Complex {
-  return normalize({ re: a.re + (b.re - a.re) * t, im: a.im + (b.im - a.im) * t });
+  return normalize(lerp(a, b, t));
 }
 
 /** z^t for a unit z = e^{iθ}: e^{itθ}, θ = arg z in (−π, π] (slide "q_t = q0 (q0⁻¹ q1)^t"). Non-unit z: |z|^t e^{itθ}. */

@@ -149,7 +149,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     stage.showLabel('short', !concat && state.shortest);
     plot.show(!concat);
     if (concat) {
-      const [p1, p2] = concatPath(theta, phi, s);
+      const [p1] = concatPath(theta, phi, s);
       drawFrame(p1);
       const a = Math.min(1, s), b = Math.max(0, s - 1);
       // Track 1: θ then φ. Track 2: φ then θ (hidden when φ = 0: nothing to compare).

@@ -156,7 +156,7 @@ export function mount(host: SceneHost, params: SceneParams) {
       A.a.visible = A.b.visible = A.c.visible = A.e.visible = true;
       // The basis construction: q_t = cos(tα)·q0 + sin(tα)·q1′ (dashed parallelogram sides).
       const ta = m.alpha * t * RAD;
-      const c = Math.cos(ta), s = Math.sin(ta);
+      const c = Math.cos(ta);
       S.l3.setLine(0, 0, c * m.q0.re, c * m.q0.im);
       S.l4.setLine(c * m.q0.re, c * m.q0.im, m.qtBasis.re, m.qtBasis.im);
       S.l3.visible = S.l4.visible = true;

@@ -245,3 +245,22 @@ describe('spline (slide "위치 lerp 이 best 일까?")', () => {
     expect(spline.segmentAt(4, -1)).toEqual({ index: 0, u: 0 });
   });
 });
+
+describe('complex arithmetic used by the slerp construction', () => {
+  it('add, sub, scale and lerp', () => {
+    const a = complex.create(1, 2);
+    const b = complex.create(-3, 0.5);
+    expect(complex.add(a, b)).toEqual({ re: -2, im: 2.5 });
+    expect(complex.sub(a, b)).toEqual({ re: 4, im: 1.5 });
+    expect(complex.scale(a, -2)).toEqual({ re: -2, im: -4 });
+    expect(complex.lerp(a, b, 0.25)).toEqual({ re: 0, im: 1.625 });
+    // q1' = (q1 − cos α q0) / sin α is the unit vector ⟂ q0 (slide "직각 축 구하기", corrected).
+    const q0 = complex.fromAngle(0.3);
+    const q1 = complex.fromAngle(1.2);
+    const cos = complex.dot(q0, q1);
+    const q1p = complex.scale(complex.sub(q1, complex.scale(q0, cos)), 1 / Math.sin(0.9));
+    expect(complex.abs(q1p)).toBeCloseTo(1, 12);
+    expect(complex.dot(q0, q1p)).toBeCloseTo(0, 12);
+    expect(complex.approxEqual(q1p, complex.orthogonal(q0, q1))).toBe(true);
+  });
+});

@@ -160,7 +160,6 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
     decor.add(grid);
   }
   if (opts.axes) {
-    const a = opts.axes;
     axisX = new Stroke(2, AXIS_X, u * 1.6, { z: -1.5, zoom });
     axisY = new Stroke(2, AXIS_Y, u * 1.6, { z: -1.5, zoom });
     decor.add(axisX, axisY);

@@ -97,8 +97,8 @@ export function complexModel(s: ComplexState): ComplexModel {
   const cosAlpha = complex.dot(q0, q1);
   const alphaSigned = toDegrees(angle2d.shortestDelta(th, ph));
   const alpha = Math.abs(alphaSigned);
-  const proj = complex.create(cosAlpha * q0.re, cosAlpha * q0.im);
-  const chord = complex.create(q0.re + (q1.re - q0.re) * s.t, q0.im + (q1.im - q0.im) * s.t);
+  const proj = complex.scale(q0, cosAlpha);
+  const chord = complex.lerp(q0, q1, s.t);
   const qt = complex.slerp(q0, q1, s.t);
   const q1p = complex.orthogonal(q0, q1);
   const ta = toRadians(alpha) * s.t;
@@ -131,9 +131,9 @@ export function complexModel(s: ComplexState): ComplexModel {
     q1p,
     q1pPrinted: complex.orthogonalPrinted(q0, q1),
     proj,
-    perp: complex.create(q1.re - proj.re, q1.im - proj.im),
+    perp: complex.sub(q1, proj),
     qt,
-    qtBasis: complex.create(Math.cos(ta) * q0.re + Math.sin(ta) * q1p.re, Math.cos(ta) * q0.im + Math.sin(ta) * q1p.im),
+    qtBasis: complex.add(complex.scale(q0, Math.cos(ta)), complex.scale(q1p, Math.sin(ta))),
     qtPow: complex.mul(q0, complex.pow(complex.mul(complex.inverse(q0), q1), s.t)),
     chord,
     nlerp: nl,
