@@ -74,9 +74,10 @@ export class SceneController {
       this.slots.delete(el);
       void slot.ready.then((m) => {
         if (!m) return;
-        if (this.keepSnapshots() && m.drawn) runtime.deactivate(m, true);
+        // In the reading layout the panel stays in view: leave a picture of its last frame.
+        const picture = this.keepSnapshots() && m.drawn ? runtime.snapshot(m) : null;
         runtime.unmount(m);
-        if (this.keepSnapshots() && !el.querySelector('.scene-snapshot')) el.replaceChildren();
+        if (picture) el.append(Object.assign(document.createElement('img'), { src: picture, alt: '', className: 'scene-snapshot' }));
       });
     }
     for (const el of current) {

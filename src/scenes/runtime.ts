@@ -135,7 +135,6 @@ export class SceneRuntime {
     if (!renderer || !this.mounted.has(m)) return;
     if (this.active && this.active !== m) this.resizeObserver.unobserve(this.active.viewport);
     this.active = m;
-    m.viewport.querySelector('img.scene-snapshot')?.remove();
     m.viewport.prepend(renderer.domElement);
     this.resizeObserver.observe(m.viewport);
     m.requestRender();
@@ -157,21 +156,12 @@ export class SceneRuntime {
     this.draw(a);
   }
 
-  /** Takes the canvas back from `m`; with `snapshot`, leaves a picture of its last frame. */
-  deactivate(m: MountedScene, snapshot = false): void {
-    if (snapshot) {
-      const url = this.snapshot(m);
-      if (url) {
-        const img = Object.assign(document.createElement('img'), { src: url, alt: '', className: 'scene-snapshot' });
-        m.viewport.querySelector('img.scene-snapshot')?.remove();
-        m.viewport.prepend(img);
-      }
-    }
-    if (this.active === m) {
-      this.resizeObserver.unobserve(m.viewport);
-      this.renderer?.domElement.remove();
-      this.active = null;
-    }
+  /** Takes the canvas back from `m`. */
+  deactivate(m: MountedScene): void {
+    if (this.active !== m) return;
+    this.resizeObserver.unobserve(m.viewport);
+    this.renderer?.domElement.remove();
+    this.active = null;
   }
 
   /** Draws `m` now and returns its frame as a PNG data URL. */
