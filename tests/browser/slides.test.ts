@@ -8,6 +8,12 @@ describeBrowser('every slide, deep-linked', () => {
 
   it('loads each #/N clean, with its scene ready and not blank', async () => {
     const { context, page, problems } = await openDeck(browser(), '#/1');
+    // Requests still in flight (a pre-warmed scene's chunk) must finish before we leave the slide,
+    // or leaving would abort them and count as failures the student never sees.
+    const inflight = new Set<unknown>();
+    page.on('request', (r) => inflight.add(r));
+    page.on('requestfinished', (r) => inflight.delete(r));
+    page.on('requestfailed', (r) => inflight.delete(r));
     const count = await slideCount(page);
     expect(count).toBeGreaterThan(50);
     const failures: string[] = [];
@@ -30,6 +36,7 @@ describeBrowser('every slide, deep-linked', () => {
         }
       }
       await page.evaluate(() => document.fonts.ready); // leave only once the slide's fonts are in
+      for (let i = 0; i < 100 && inflight.size > 0; i++) await page.waitForTimeout(20);
       for (const p of problems) failures.push(`#/${n}: ${p}`);
     }
     await context.close();
