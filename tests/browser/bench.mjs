@@ -172,7 +172,7 @@ async function main() {
     const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
     viewportSize = { width: Math.round(vbox.width), height: Math.round(vbox.height) };
     // Drag the scene's first lil-gui slider back and forth (every scene has one); else orbit the view.
-    const slider = page.locator('section[aria-current="page"] .lil-gui .slider').first();
+    const slider = page.locator('section[aria-current="page"] .lil-gui .lil-slider').first();
     const box = (await slider.count()) ? await slider.boundingBox() : vbox;
     const cx = box.x + box.width / 2;
     const cy = box.y + box.height / 2;
