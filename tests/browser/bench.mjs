@@ -166,29 +166,36 @@ async function main() {
     const i1 = await bench();
     const idle = (i1.draws - i0.draws) / 2;
     if (!(await page.locator('section[aria-current="page"] .scene-viewport').count())) {
-      rows.push({ id, slide, fps: NaN, raf: NaN, idle: NaN, note: 'no scene drawn (fallback)' });
+      rows.push({ id, slide, note: 'no scene drawn (fallback)' });
       continue;
     }
     const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
     viewportSize = { width: Math.round(vbox.width), height: Math.round(vbox.height) };
-    // Drag the scene's first lil-gui slider back and forth (every scene has one); else orbit the view.
+    // Two inputs, each for SECONDS: the first lil-gui slider dragged back and forth (every scene has
+    // one), and a drag across the view (orbits a 3D scene, moves a 2D scene's handle if one is hit).
+    // A frame counts only if WebGL drew in it: render on demand draws only when something changed.
+    const drag = async (box) => {
+      const cx = box.x + box.width / 2;
+      const cy = box.y + box.height / 2;
+      await page.mouse.move(cx, cy);
+      await page.mouse.down();
+      const d0 = await bench();
+      const t0 = Date.now();
+      let k = 0;
+      while (Date.now() - t0 < SECONDS * 1000) {
+        k++;
+        await page.mouse.move(cx + Math.cos(k / 10) * box.width * 0.45, cy + Math.sin(k / 7) * box.height * 0.3);
+      }
+      const d1 = await bench();
+      await page.mouse.up();
+      const secs = (Date.now() - t0) / 1000;
+      return { fps: (d1.drawnFrames - d0.drawnFrames) / secs, raf: (d1.frames - d0.frames) / secs };
+    };
     const slider = page.locator('section[aria-current="page"] .lil-gui .lil-slider').first();
-    const box = (await slider.count()) ? await slider.boundingBox() : vbox;
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await page.mouse.move(cx, cy);
-    await page.mouse.down();
-    const d0 = await bench();
-    const t0 = Date.now();
-    let k = 0;
-    while (Date.now() - t0 < SECONDS * 1000) {
-      k++;
-      await page.mouse.move(cx + Math.cos(k / 10) * box.width * 0.45, cy + Math.sin(k / 7) * box.height * 0.3);
-    }
-    const d1 = await bench();
-    await page.mouse.up();
-    const secs = (Date.now() - t0) / 1000;
-    rows.push({ id, slide, fps: (d1.drawnFrames - d0.drawnFrames) / secs, raf: (d1.frames - d0.frames) / secs, idle });
+    const bySlider = (await slider.count()) ? await drag(await slider.boundingBox()) : { fps: NaN, raf: NaN };
+    await page.waitForTimeout(500);
+    const byView = await drag(vbox);
+    rows.push({ id, slide, slider: bySlider.fps, view: byView.fps, raf: Math.min(bySlider.raf, byView.raf), idle });
   }
   const ceiling = await emptyCanvasFps(browser, viewportSize.width, viewportSize.height);
 
@@ -207,10 +214,12 @@ async function main() {
   const lines = [];
   lines.push(`# Browser benchmark — ${new Date().toISOString()}`, '', `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`, '');
   lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
-  lines.push(`| scene | slide | fps dragging | rAF/s | idle draws/s | budget |`, '| --- | ---: | ---: | ---: | ---: | :---: |');
-  lines.push(`| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — |`);
+  lines.push(`| scene | slide | fps, slider drag | fps, view drag | rAF/s | idle draws/s | budget |`, '| --- | ---: | ---: | ---: | ---: | ---: | :---: |');
+  lines.push(`| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — | — |`);
   for (const r of rows) {
-    lines.push(r.note ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | ✗ |` : `| ${r.id} | ${r.slide} | ${r.fps.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(r.fps >= 30 && r.idle === 0)} |`);
+    // The budget holds for the input that changes the figure continuously (the faster of the two).
+    const best = Math.max(r.slider || 0, r.view || 0);
+    lines.push(r.note ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | — | ✗ |` : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`);
   }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
   lines.push(`| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`);
