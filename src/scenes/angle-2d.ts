@@ -6,7 +6,7 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { angle2dModel, concatPath, frameAxes, turns, type Angle2DMode, type Angle2DModel } from './logic/angle-2d';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -86,15 +86,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   stage.region = (w, h, out) => {
     out.x = 0; out.y = 0; out.w = w; out.h = h;
     if (state.mode !== 'lerp') return;
-    if (w / h >= 1.25) {
-      const pw = Math.min(270, Math.max(190, w * 0.4));
-      out.w = w - pw;
-      plotRect.x = w - pw; plotRect.y = 6; plotRect.w = pw - 6; plotRect.h = h - 12;
-    } else {
-      const fh = Math.round(h * 0.62);
-      out.h = fh;
-      plotRect.x = 6; plotRect.y = fh; plotRect.w = w - 12; plotRect.h = h - fh - 4;
-    }
+    splitForPlot(w, h, out, plotRect, 0.4, 270);
   };
 
   const texA = texBlock(host.readout);

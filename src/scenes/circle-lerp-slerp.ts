@@ -8,11 +8,11 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { circleModel, tOnArc, tOnChord, type CircleMode, type CircleModel } from './logic/circle-lerp-slerp';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
-import { renderTex } from './kit/tex';
+import { texLines } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';
 import type { Mat2 } from '../math';
 
@@ -80,37 +80,11 @@ export function mount(host: SceneHost, params: SceneParams) {
       out.x = 0; out.y = 0; out.w = w; out.h = h;
       return;
     }
-    if (w / h >= 1.25) {
-      const pw = Math.min(280, Math.max(190, w * 0.42));
-      out.x = 0; out.y = 0; out.w = w - pw; out.h = h;
-      plotRect.x = w - pw; plotRect.y = 6; plotRect.w = pw - 6; plotRect.h = h - 12;
-    } else {
-      const fh = Math.round(h * 0.62);
-      out.x = 0; out.y = 0; out.w = w; out.h = fh;
-      plotRect.x = 6; plotRect.y = fh; plotRect.w = w - 12; plotRect.h = h - fh - 4;
-    }
+    splitForPlot(w, h, out, plotRect);
   };
 
   // Readout: three formula lines with captions, and a note.
-  const blocks = [0, 1, 2].map(() => {
-    const wrap = document.createElement('div');
-    wrap.className = 'readout-block';
-    const cap = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-    const tex = Object.assign(document.createElement('div'), { className: 'readout-tex' });
-    wrap.append(cap, tex);
-    host.readout.append(wrap);
-    return { wrap, cap, tex };
-  });
-  const note = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-  host.readout.append(note);
-  const line = (i: number, caption: string, tex: string | null) => {
-    const b = blocks[i];
-    b.wrap.hidden = tex === null;
-    if (tex === null) return;
-    if (b.cap.textContent !== caption) b.cap.textContent = caption;
-    b.cap.hidden = caption === '';
-    renderTex(b.tex, tex);
-  };
+  const { line, note } = texLines(host.readout, 3);
 
   let model: CircleModel = circleModel(state);
   let stopPlay: (() => void) | null = null;

@@ -6,11 +6,11 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { complexModel, turnCurves, tOnSlerpArc, type ComplexModel, type ComplexView } from './logic/complex-plane';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
-import { renderTex } from './kit/tex';
+import { texLines } from './kit/tex';
 import { fmt } from './kit/format';
 import type { Complex } from '../math';
 
@@ -69,36 +69,11 @@ export function mount(host: SceneHost, params: SceneParams) {
   stage.region = (w, h, out) => {
     out.x = 0; out.y = 0; out.w = w; out.h = h;
     if (state.view !== 'slerp') return;
-    if (w / h >= 1.25) {
-      const pw = Math.min(280, Math.max(190, w * 0.42));
-      out.w = w - pw;
-      plotRect.x = w - pw; plotRect.y = 6; plotRect.w = pw - 6; plotRect.h = h - 12;
-    } else {
-      const fh = Math.round(h * 0.62);
-      out.h = fh;
-      plotRect.x = 6; plotRect.y = fh; plotRect.w = w - 12; plotRect.h = h - fh - 4;
-    }
+    splitForPlot(w, h, out, plotRect);
   };
 
   // Readout lines (caption + formula) and a note.
-  const blocks = [0, 1, 2].map(() => {
-    const wrap = Object.assign(document.createElement('div'), { className: 'readout-block' });
-    const cap = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-    const tex = Object.assign(document.createElement('div'), { className: 'readout-tex' });
-    wrap.append(cap, tex);
-    host.readout.append(wrap);
-    return { wrap, cap, tex };
-  });
-  const note = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-  host.readout.append(note);
-  const line = (i: number, caption: string, tex: string | null) => {
-    const b = blocks[i];
-    b.wrap.hidden = tex === null;
-    if (tex === null) return;
-    if (b.cap.textContent !== caption) b.cap.textContent = caption;
-    b.cap.hidden = caption === '';
-    renderTex(b.tex, tex);
-  };
+  const { line, note } = texLines(host.readout, 3);
 
   let model: ComplexModel = complexModel(state);
   let stopPlay: (() => void) | null = null;

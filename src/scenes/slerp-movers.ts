@@ -11,6 +11,7 @@ import { createStage3D } from './kit/stage3d';
 import { Mover } from './kit/mover';
 import { ACCENT } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
+import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtDeg } from './kit/format';
@@ -160,25 +161,14 @@ export function mount(host: SceneHost, params: SceneParams) {
   });
   gui.add({ play: () => {
     stop();
-    if (host.reducedMotion) {
-      state.t = 1;
+    const frame = (p: number) => {
+      state.t = p;
       tCtl.updateDisplay();
       update();
+    };
+    stopPlay = playFor(host, 3, frame, () => {
+      stopPlay = null;
       save();
-      return;
-    }
-    state.t = 0;
-    update();
-    stopPlay = host.animate((dt) => {
-      state.t = Math.min(1, state.t + dt / 3);
-      tCtl.updateDisplay();
-      update();
-      if (state.t >= 1) {
-        stopPlay = null;
-        save();
-        return false;
-      }
-      return true;
     });
   } }, 'play').name('▶ 재생 (v: 0 → 1)');
   addReset(gui, () => {

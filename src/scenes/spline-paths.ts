@@ -18,6 +18,7 @@ import { Mover } from './kit/mover';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_COLORS, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
+import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';
 import { createDrag } from './kit/drag';
 import { renderTex, texBlock } from './kit/tex';
@@ -72,6 +73,8 @@ function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string,
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
   return el;
 }
+
+const PLAY_SECONDS = 5;
 
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { curve: params.curve as CurveKind, orient: params.orient as OrientKind, t: params.t as number };
@@ -246,25 +249,15 @@ export function mount(host: SceneHost, params: SceneParams) {
   });
   gui.add({ play: () => {
     stop();
-    if (host.reducedMotion) {
-      state.t = 1;
+    const frame = (p: number) => {
+      const dt = (p - state.t) * PLAY_SECONDS;
+      state.t = p;
       tCtl.updateDisplay();
-      place();
+      place(dt > 0 ? dt : Infinity);
+    };
+    stopPlay = playFor(host, PLAY_SECONDS, frame, () => {
+      stopPlay = null;
       save();
-      return;
-    }
-    state.t = 0;
-    place();
-    stopPlay = host.animate((dt) => {
-      state.t = Math.min(1, state.t + dt / 5);
-      tCtl.updateDisplay();
-      place(dt);
-      if (state.t >= 1) {
-        stopPlay = null;
-        save();
-        return false;
-      }
-      return true;
     });
   } }, 'play').name('▶ 재생 (t: 0 → 1)');
   gui.add(state, 'others').name('다른 곡선도 흐리게').onChange(() => {

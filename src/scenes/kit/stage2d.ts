@@ -24,11 +24,33 @@ import { LabelLayer } from './labels';
 import type { SceneHost } from '../types';
 
 /** A rectangle in the viewport's CSS pixels (x right, y down from the top-left corner). */
+export { playFor } from './play';
+
 export interface Rect {
   x: number;
   y: number;
   w: number;
   h: number;
+}
+
+/**
+ * Splits a w × h viewport between the figure (`figure`) and a plot (`plot`): the plot stands
+ * beside the figure on a wide panel (`width` of it, 190–`maxPlot` px) and under it on a narrow one.
+ */
+export function splitForPlot(w: number, h: number, figure: Rect, plot: Rect, share = 0.42, maxPlot = 280): void {
+  figure.x = 0;
+  figure.y = 0;
+  if (w / h >= 1.25) {
+    const pw = Math.min(maxPlot, Math.max(190, w * share));
+    figure.w = w - pw;
+    figure.h = h;
+    plot.x = w - pw; plot.y = 6; plot.w = pw - 6; plot.h = h - 12;
+  } else {
+    const fh = Math.round(h * 0.62);
+    figure.w = w;
+    figure.h = fh;
+    plot.x = 6; plot.y = fh; plot.w = w - 12; plot.h = h - fh - 4;
+  }
 }
 
 /** The world rectangle that must be visible: centre and half sizes. */
@@ -932,38 +954,6 @@ export function fmtAngle(deg: number): string {
 /** The same for TeX: "30^\circ". */
 export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\\circ');
 
-/**
- * A play animation of `duration` seconds: `frame(p)` with p going 0 → 1, then `end()`; it stops by
- * itself. With reduced motion it jumps straight to p = 1. Returns a function that stops it early.
- */
-export function playFor(host: SceneHost, duration: number, frame: (p: number) => void, end: () => void): () => void {
-  if (host.reducedMotion) {
-    frame(1);
-    end();
-    return () => {};
-  }
-  let elapsed = 0;
-  let running = true;
-  frame(0);
-  const stop = host.animate((dt) => {
-    if (!running) return false;
-    elapsed += dt;
-    const p = Math.min(1, elapsed / duration);
-    frame(p);
-    if (p >= 1) {
-      running = false;
-      end();
-      return false;
-    }
-    return true;
-  });
-  return () => {
-    if (!running) return;
-    running = false;
-    stop();
-    end();
-  };
-}
 
 /** Aims `arrow` (kit/arrow.ts) in the plane from (x0, y0) to (x1, y1) at layer z. */
 export function aim(

@@ -21,3 +21,29 @@ export function texBlock(parent: HTMLElement, caption?: string): HTMLElement {
   parent.append(wrap);
   return f;
 }
+
+/** `count` caption + formula lines and a closing note under them, appended to `parent`. */
+export function texLines(parent: HTMLElement, count: number): { line(i: number, caption: string, tex: string | null): void; note: HTMLElement } {
+  const blocks = Array.from({ length: count }, () => {
+    const wrap = Object.assign(document.createElement('div'), { className: 'readout-block' });
+    const cap = Object.assign(document.createElement('p'), { className: 'readout-caption' });
+    const tex = Object.assign(document.createElement('div'), { className: 'readout-tex' });
+    wrap.append(cap, tex);
+    parent.append(wrap);
+    return { wrap, cap, tex };
+  });
+  const note = Object.assign(document.createElement('p'), { className: 'readout-caption' });
+  parent.append(note);
+  return {
+    note,
+    /** Shows line `i` with its caption (hidden when empty) and formula; `tex` null hides the line. */
+    line(i, caption, tex) {
+      const b = blocks[i];
+      b.wrap.hidden = tex === null;
+      if (tex === null) return;
+      if (b.cap.textContent !== caption) b.cap.textContent = caption;
+      b.cap.hidden = caption === '';
+      renderTex(b.tex, tex);
+    },
+  };
+}
