@@ -304,7 +304,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     stop();
     Object.assign(state, initial);
     s = 2;
-    gui.controllersRecursive().forEach((c) => c.updateDisplay());
     showControls();
     update();
   });

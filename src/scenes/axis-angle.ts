@@ -12,7 +12,7 @@ import { axisAngleModel, fromAzEl, toAzEl, type AxisAngleModel } from './logic/a
 import { createStage3D } from './kit/stage3d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, GREY, PURPLE } from './kit/colors';
-import { addReset, createGui } from './kit/gui';
+import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
@@ -179,7 +179,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   }
 
   const gui = createGui(host);
-  const refresh = () => gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
+  const refresh = () => refreshGui(gui);
   gui.add(state, 'theta', -360, 360, 1).name('회전각 θ (°)').onChange(() => update());
   const onDir = () => {
     axis = fromAzEl(state.az, state.el);

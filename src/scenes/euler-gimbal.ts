@@ -17,7 +17,7 @@ import type { SceneHost } from './types';
 import { gimbalModel, lockPose, partialAngles, ringsOf, type GimbalDemo, type GimbalModel } from './logic/euler-gimbal';
 import { createStage3D } from './kit/stage3d';
 import { ACCENT, AXIS_COLORS, PURPLE } from './kit/colors';
-import { addReset, createGui } from './kit/gui';
+import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';
@@ -319,7 +319,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   }
 
   const gui = createGui(host);
-  const refresh = () => gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
+  const refresh = () => refreshGui(gui);
   gui
     .add(state, 'order', euler.ORDERS as EulerOrder[])
     .name('순서 (order)')

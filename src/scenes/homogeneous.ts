@@ -68,7 +68,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   gui.add(state, 'tz', -4, 4, 0.1).name('이동 t_z').onChange(update);
   addReset(gui, () => {
     Object.assign(state, initial);
-    gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
     stage.orbit.reset();
     update();
   });

@@ -10,7 +10,7 @@ import { createStage3D } from './kit/stage3d';
 import { Mover } from './kit/mover';
 import { Arrow } from './kit/arrow';
 import { ACCENT, GREY, PURPLE } from './kit/colors';
-import { addReset, createGui } from './kit/gui';
+import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtDeg, texMatrix } from './kit/format';
@@ -126,7 +126,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   }
 
   const gui = createGui(host);
-  const refresh = () => gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
+  const refresh = () => refreshGui(gui);
   gui.add(state, 'angle', -360, 360, 1).name('각도 θ (°)').onChange(() => update());
   gui.add(state, 'ax', -1, 1, 0.01).name('축 r_x').onChange(() => update());
   gui.add(state, 'ay', -1, 1, 0.01).name('축 r_y').onChange(() => update());

@@ -202,7 +202,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     stop();
     Object.assign(state, initial);
     shownAngle = state.angle;
-    gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
     stage.orbit.reset();
     update();
     save();

@@ -174,7 +174,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   addReset(gui, () => {
     stop();
     Object.assign(state, initial);
-    gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
     stage.orbit.reset();
     update();
     save();

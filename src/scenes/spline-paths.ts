@@ -17,7 +17,7 @@ import { createStage3D } from './kit/stage3d';
 import { Mover } from './kit/mover';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_COLORS, PURPLE } from './kit/colors';
-import { createGui, addReset } from './kit/gui';
+import { addReset, createGui, refreshGui } from './kit/gui';
 import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';
 import { createDrag } from './kit/drag';
@@ -276,7 +276,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     edit.z = points[i][2];
     edit.mx = tangents[i][0];
     edit.mz = tangents[i][2];
-    folder.controllersRecursive().forEach((c) => c.updateDisplay());
+    refreshGui(folder);
   };
   const fromEdit = () => {
     const i = edit.index;
@@ -306,7 +306,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     selected = 0;
     edit.index = 0;
     syncEdit();
-    gui.controllersRecursive().forEach((c) => c.updateDisplay());
     stage.orbit.reset();
     rebuild();
     place();

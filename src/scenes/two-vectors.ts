@@ -14,7 +14,7 @@ import { fromAzEl, toAzEl } from './logic/axis-angle';
 import { createStage3D } from './kit/stage3d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, PURPLE } from './kit/colors';
-import { addReset, createGui } from './kit/gui';
+import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
@@ -183,7 +183,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   const round = (v: Vec3): Vec3 => [Math.round(v[0] * 1e4) / 1e4, Math.round(v[1] * 1e4) / 1e4, Math.round(v[2] * 1e4) / 1e4];
 
   const gui = createGui(host);
-  const refresh = () => gui.controllersRecursive().forEach((ctl) => ctl.updateDisplay());
+  const refresh = () => refreshGui(gui);
   const syncSliders = () => {
     const a1 = toAzEl(v1, ui.az1), a2 = toAzEl(v2, ui.az2);
     // (the vectors keep full precision; only the sliders show rounded angles)

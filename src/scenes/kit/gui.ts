@@ -9,7 +9,15 @@ export function createGui(host: SceneHost, title = '조작'): GUI {
   return gui;
 }
 
-/** Adds the "초기화" (Reset) button every scene has. */
+/** Shows the state's current values in every control of `gui` (after the state changed elsewhere). */
+export function refreshGui(gui: GUI): void {
+  gui.controllersRecursive().forEach((c) => c.updateDisplay());
+}
+
+/** Adds the "초기화" (Reset) button every scene has; the controls show the reset values afterwards. */
 export function addReset(gui: GUI, reset: () => void): void {
-  gui.add({ reset }, 'reset').name('초기화 (Reset)');
+  gui.add({ reset: () => {
+    reset();
+    refreshGui(gui);
+  } }, 'reset').name('초기화 (Reset)');
 }
