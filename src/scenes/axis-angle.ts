@@ -15,7 +15,7 @@ import { ACCENT, GREY, PURPLE } from './kit/colors';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
-import { fmt } from './kit/format';
+import { fmt, fmtShort } from './kit/format';
 import { createDrag, throttleTrailing } from './kit/drag';
 import type { Vec3 } from '../math';
 
@@ -28,11 +28,7 @@ const HANDLE_R = 1.6;
 const AXIS_LEN = 2.2;
 const PLAY_SECONDS = 2.5;
 
-/** Up to `d` decimals without trailing zeros (0.50 → 0.5, 1.00 → 1). */
-const short = (x: number, d = 2): string => {
-  const s = fmt(x, d);
-  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
-};
+const short = (x: number, d = 2): string => fmtShort(x, d);
 const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
 const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
 const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;

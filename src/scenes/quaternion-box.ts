@@ -13,14 +13,10 @@ import { ACCENT, GREY, PURPLE } from './kit/colors';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
-import { fmt, fmtDeg, texMatrix } from './kit/format';
+import { fmtDeg, fmtShort, texMatrix } from './kit/format';
 import { throttleTrailing } from './kit/drag';
 
-/** Up to 3 decimals without trailing zeros (0.500 → 0.5, 1.000 → 1). */
-const short = (x: number, d = 3): string => {
-  const s = fmt(x, d);
-  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
-};
+const short = (x: number, d = 3): string => fmtShort(x, d);
 import type { Vec3 } from '../math';
 
 /** Examples from the slides (axis, angle). */

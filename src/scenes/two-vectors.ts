@@ -17,7 +17,7 @@ import { ACCENT, PURPLE } from './kit/colors';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
-import { fmt } from './kit/format';
+import { fmt, fmtShort } from './kit/format';
 import { createDrag, throttleTrailing } from './kit/drag';
 import { axisAngle, type Vec3 } from '../math';
 
@@ -25,10 +25,7 @@ const GOLD = '#bf8700';
 const ARC_POINTS = 64;
 const UP = new Vector3(0, 1, 0);
 
-const short = (x: number, d = 3): string => {
-  const s = fmt(x, d);
-  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
-};
+const short = (x: number, d = 3): string => fmtShort(x, d);
 /** For KaTeX: a tuple whose tiny non-zero entries show in scientific notation instead of as 0. */
 const tuple = (v: readonly number[], d = 3) => `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? sci(x, true) : short(x, d))).join(',\\ ')})`;
 const SUP: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };

@@ -8,6 +8,12 @@ export function fmt(x: number, digits = 3): string {
   return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
 }
 
+/** Up to `digits` decimals without trailing zeros (0.500 → 0.5, 1.000 → 1); same guarantees as fmt. */
+export function fmtShort(x: number, digits = 3): string {
+  const s = fmt(x, digits);
+  return s.includes('.') ? s.replace(/\.?0+$/, '') : s;
+}
+
 /** Degrees with one decimal and a degree sign. */
 export const fmtDeg = (deg: number, digits = 1): string => `${fmt(deg, digits)}°`;
 
