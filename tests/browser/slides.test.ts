@@ -10,6 +10,7 @@ describeBrowser('every slide, deep-linked', () => {
     const { context, page, problems } = await openDeck(browser(), '#/1');
     // Requests still in flight (a pre-warmed scene's chunk) must finish before we leave the slide,
     // or leaving would abort them and count as failures the student never sees.
+    await page.waitForLoadState('networkidle'); // the first load's requests (favicon…) started before we listened
     const inflight = new Set<unknown>();
     page.on('request', (r) => inflight.add(r));
     page.on('requestfinished', (r) => inflight.delete(r));
