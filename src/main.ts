@@ -61,8 +61,9 @@ function start(): void {
   const keyboard = new KeyboardController(deck, run);
   if (params.has('presenter')) {
     deck.show({ index: 0, step: 0 }, 'init');
-    new PresenterView(deck);
-    new SyncController(deck, 'presenter');
+    const view = new PresenterView(deck);
+    const sync = new SyncController(deck, 'presenter');
+    sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
     new Toolbar(run, ['presenter', 'overview', 'fullscreen']);
     return;
   }
@@ -73,8 +74,12 @@ function start(): void {
   new TouchController(deck, root);
   overview = new OverviewController(deck, keyboard);
   blackout = new BlackoutController();
-  new SyncController(deck, 'audience');
-  const scenes = new SceneController(deck, hash, () => layout.reading);
+  const sync = new SyncController(deck, 'audience');
+  const scenes = new SceneController(deck, hash, () => layout.reading, {
+    wanted: () => sync.presenterConnected,
+    publish: (index, src) => sync.postSnapshot(index, src),
+  });
+  sync.onPresenter = () => scenes.feedSoon();
   const exercises = new ExerciseController(deck);
   const fit = new FitController(deck, () => !layout.reading || params.has('print'));
   new PrintController(scenes, exercises, fit, params.has('print'));

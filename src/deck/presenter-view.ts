@@ -23,6 +23,8 @@ export class PresenterView {
     for (const e of entries) (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
   });
   private readonly off: () => void;
+  /** The audience window's latest picture of each slide's live scene. */
+  private readonly snapshots = new Map<number, string>();
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
     if (action === 'prev') this.deck.prev('ui');
@@ -71,12 +73,19 @@ export class PresenterView {
     const { index, step } = this.deck.state;
     const total = this.deck.count;
     this.counter.textContent = `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
-    const cur = slideThumbnail(this.deck.sections[index]);
+    const cur = slideThumbnail(this.deck.sections[index], this.snapshots.get(index));
     cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
     this.current.replaceChildren(cur);
-    this.upcoming.replaceChildren(index + 1 < total ? slideThumbnail(this.deck.sections[index + 1]) : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }));
+    this.upcoming.replaceChildren(index + 1 < total ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1)) : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }));
     const notes = this.deck.sections[index].querySelector('aside.notes');
     this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
+  }
+
+  /** Shows the audience window's picture of slide `index`'s scene. */
+  setSnapshot(index: number, src: string): void {
+    this.snapshots.set(index, src);
+    const i = this.deck.state.index;
+    if (index === i || index === i + 1) this.render();
   }
 
   private elapsed(): number {

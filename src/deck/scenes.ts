@@ -9,6 +9,14 @@ import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
 
+/** Where pictures of the live scene go (the presenter window), and whether anyone wants them. */
+export interface SceneFeed {
+  wanted(): boolean;
+  publish(index: number, src: string): void;
+}
+
+const FEED_DELAY_MS = 600;
+
 interface Slot {
   ready: Promise<MountedScene | null>;
   base: SceneParams;
@@ -22,12 +30,14 @@ export class SceneController {
   private saveTimer = 0;
   private frame = 0;
   private timer = 0;
+  private feedTimer = 0;
 
   constructor(
     private readonly deck: Deck,
     private readonly hash: HashController | null,
     /** Leave a snapshot behind when a scene is left (reading layout, where it stays in view). */
     private readonly keepSnapshots: () => boolean,
+    private readonly feed: SceneFeed | null = null,
   ) {
     this.off = deck.onChange((c) => {
       if (c.previous?.index === c.state.index) return;
@@ -49,10 +59,24 @@ export class SceneController {
   private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(([rt, url]: [RuntimeModule, UrlStateModule]) => {
       this.runtime = new rt.SceneRuntime();
+      this.runtime.onDrawn = () => this.feedSoon();
       (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
       return { runtime: this.runtime, url };
     });
     return this.loading;
+  }
+
+  /** Sends the feed a picture of the current slide's scene once it has been still for a moment. */
+  feedSoon(): void {
+    if (!this.feed?.wanted()) return;
+    window.clearTimeout(this.feedTimer);
+    const index = this.deck.state.index;
+    this.feedTimer = window.setTimeout(async () => {
+      const el = this.hosts(index)[0];
+      const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
+      const src = m && this.runtime?.snapshot(m, 'image/jpeg');
+      if (src) this.feed?.publish(index, src);
+    }, FEED_DELAY_MS);
   }
 
   private hosts(index: number): HTMLElement[] {
@@ -158,6 +182,7 @@ export class SceneController {
     this.off();
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);
+    window.clearTimeout(this.feedTimer);
     window.clearTimeout(this.saveTimer);
     this.runtime?.destroy();
     this.slots.clear();

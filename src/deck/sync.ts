@@ -2,7 +2,10 @@
 // over a BroadcastChannel. A window that (re)loads says hello and is told where the deck is.
 import type { Deck } from './deck';
 
-type Message = { type: 'state'; index: number; step: number; from: string } | { type: 'hello'; from: string };
+type Message =
+  | { type: 'state'; index: number; step: number; from: string }
+  | { type: 'hello'; from: string }
+  | { type: 'snapshot'; index: number; src: string; from: string };
 
 export type Role = 'audience' | 'presenter';
 
@@ -11,6 +14,11 @@ export class SyncController {
   private readonly id = Math.random().toString(36).slice(2);
   private readonly off: () => void;
   private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
+  private presenterSeen = false;
+  /** Audience: a presenter window said hello (so it wants scene snapshots). */
+  onPresenter: (() => void) | null = null;
+  /** Presenter: a picture of the live scene on slide `index` arrived. */
+  onSnapshot: ((index: number, src: string) => void) | null = null;
 
   constructor(private readonly deck: Deck, private readonly role: Role) {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
@@ -19,6 +27,16 @@ export class SyncController {
       if (c.source !== 'remote') this.post(this.stateMessage());
     });
     this.post(role === 'presenter' ? { type: 'hello', from: this.id } : this.stateMessage());
+  }
+
+  /** True once a presenter window has connected to this audience window. */
+  get presenterConnected(): boolean {
+    return this.presenterSeen;
+  }
+
+  /** Sends the presenter a picture of the live scene on slide `index`. */
+  postSnapshot(index: number, src: string): void {
+    this.post({ type: 'snapshot', index, src, from: this.id });
   }
 
   private stateMessage(): Message {
@@ -32,7 +50,12 @@ export class SyncController {
   private receive(m: Message): void {
     if (!m || typeof m !== 'object' || m.from === this.id) return;
     if (m.type === 'hello') {
-      if (this.role === 'audience') this.post(this.stateMessage());
+      if (this.role !== 'audience') return;
+      this.presenterSeen = true;
+      this.post(this.stateMessage());
+      this.onPresenter?.();
+    } else if (m.type === 'snapshot') {
+      if (this.role === 'presenter' && Number.isInteger(m.index) && typeof m.src === 'string' && m.src.startsWith('data:image/')) this.onSnapshot?.(m.index, m.src);
     } else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step)) {
       this.deck.show({ index: m.index, step: m.step }, 'remote');
     }

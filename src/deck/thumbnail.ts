@@ -1,8 +1,8 @@
 // A text-only copy of a slide for the overview and the presenter view: scenes become a labelled
 // placeholder (or their last snapshot), exercises and ids are stripped so nothing is duplicated.
 
-/** A static clone of `section`'s content with every step shown; mounts nothing. */
-export function slideThumbnail(section: HTMLElement): HTMLElement {
+/** A static clone of `section`'s content with every step shown; mounts nothing. `snapshot`: a picture of its scene. */
+export function slideThumbnail(section: HTMLElement, snapshot?: string): HTMLElement {
   const box = document.createElement('div');
   box.className = `thumb ${section.className.replace(/\bis-current\b/, '')}`;
   const body = section.querySelector('.slide-body')!.cloneNode(true) as HTMLElement;
@@ -11,8 +11,8 @@ export function slideThumbnail(section: HTMLElement): HTMLElement {
   body.querySelectorAll<HTMLElement>('[data-scene]').forEach((host) => {
     const ph = document.createElement('div');
     ph.className = 'scene-placeholder';
-    const snap = host.querySelector<HTMLImageElement>('img.scene-snapshot');
-    if (snap) ph.append(Object.assign(document.createElement('img'), { src: snap.src, alt: '' }));
+    const src = snapshot ?? host.querySelector<HTMLImageElement>('img.scene-snapshot')?.src;
+    if (src) ph.append(Object.assign(document.createElement('img'), { src, alt: '' }));
     else ph.textContent = host.getAttribute('aria-label') ?? '라이브 장면';
     host.replaceWith(ph);
   });

@@ -153,7 +153,7 @@ export class SceneRuntime {
     const h = a.viewport.clientHeight;
     if (w < 2 || h < 2) return;
     m.handle.render(renderer, w, h);
-    this.draw(a);
+    this.draw(a, false);
   }
 
   /** Takes the canvas back from `m`. */
@@ -165,12 +165,12 @@ export class SceneRuntime {
   }
 
   /** Draws `m` now and returns its frame as a PNG data URL. */
-  snapshot(m: MountedScene): string | null {
+  snapshot(m: MountedScene, type: 'image/png' | 'image/jpeg' = 'image/png'): string | null {
     const renderer = this.renderer;
     if (!renderer || !m.handle) return null;
     if (this.active !== m) m.viewport.prepend(renderer.domElement);
-    this.draw(m);
-    const url = renderer.domElement.toDataURL('image/png');
+    this.draw(m, false);
+    const url = renderer.domElement.toDataURL(type, 0.85);
     if (this.active !== m) renderer.domElement.remove();
     if (this.active) this.active.viewport.prepend(renderer.domElement);
     return url;
@@ -205,7 +205,10 @@ export class SceneRuntime {
   };
 
   /** Sizes the canvas to `m`'s viewport in device pixels and draws one frame; true if more are wanted. */
-  private draw(m: MountedScene): boolean {
+  /** Called after each frame the active scene draws (not for snapshots or warm-ups). */
+  onDrawn: ((m: MountedScene) => void) | null = null;
+
+  private draw(m: MountedScene, notify = true): boolean {
     const renderer = this.renderer;
     if (!renderer || !m.handle) return false;
     const cssW = m.viewport.clientWidth;
@@ -227,6 +230,7 @@ export class SceneRuntime {
       m.drawn = true;
       m.element.dataset.ready = 'true';
     }
+    if (notify) this.onDrawn?.(m);
     return more;
   }
 

@@ -1,7 +1,7 @@
 // Overview, presenter window, print/PDF, theme and blackout.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, slideCount, useBrowser, watch } from './harness';
+import { currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, watch } from './harness';
 
 const waitSlide = (page: Page, n: number) =>
   page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n, { timeout: 10_000 });
@@ -61,6 +61,11 @@ describeBrowser('views', () => {
     const now = await currentSlide(page);
     await presenter.reload();
     await presenter.waitForFunction((n) => document.querySelector('.presenter-counter')?.textContent?.startsWith(`${n} /`), now);
+    // On a scene slide the presenter sees a picture of the audience's live scene (no WebGL of its own).
+    const [first] = await sceneSlides(page);
+    await page.evaluate((k) => (location.hash = `#/${k}`), first.slide);
+    await presenter.locator('.presenter-current .scene-placeholder img[src^="data:image/jpeg"]').waitFor({ timeout: 20_000 });
+    expect(await presenter.locator('canvas').count()).toBe(0);
     expect(problems).toEqual([]);
     expect(pProblems).toEqual([]);
     await context.close();
