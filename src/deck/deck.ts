@@ -66,14 +66,6 @@ export class Deck {
     this.show((this.useSteps ? nav.prev : nav.prevSlide)(this.shape, this.state), source);
   }
 
-  nextSlide(source: MoveSource): void {
-    this.show(nav.nextSlide(this.shape, this.state), source);
-  }
-
-  prevSlide(source: MoveSource): void {
-    this.show(nav.prevSlide(this.shape, this.state), source);
-  }
-
   /** Slide `index` (0-based), fully revealed when coming back from a later slide. */
   goTo(index: number, source: MoveSource, step: number | 'all' = 0): void {
     this.show(nav.goTo(this.shape, index, step), source);
