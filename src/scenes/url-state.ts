@@ -1,6 +1,6 @@
 // Scene state in the URL: `#/N?t=0.5&mode=slerp&axis=1,0,0`. Values are encoded by their schema
 // in the catalog; anything that does not fit is dropped quietly (the defaults stand).
-import { SCENES, resolveSceneParams, type ParamSpec, type ParamValue, type SceneId, type SceneParams } from './catalog';
+import { SCENES, resolveSceneParams, validateSceneParams, type ParamSpec, type ParamValue, type SceneId, type SceneParams } from './catalog';
 
 /** Parses one raw query value by its schema, or undefined. */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
@@ -29,7 +29,8 @@ export function paramsFromQuery(id: SceneId, base: unknown, query: Readonly<Reco
   for (const [k, raw] of Object.entries(query ?? {})) {
     const spec = specs[k];
     const v = spec ? decodeValue(spec, raw) : undefined;
-    if (v !== undefined) merged[k] = v;
+    // A value out of range or of the wrong kind leaves the slide's own value in place.
+    if (v !== undefined && validateSceneParams(id, { [k]: v }).length === 0) merged[k] = v;
   }
   return resolveSceneParams(id, merged);
 }

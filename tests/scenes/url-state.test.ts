@@ -1,0 +1,45 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
+import { SCENES, resolveSceneParams, validateSceneParams, type SceneId } from '../../src/scenes/catalog';
+
+const IDS = Object.keys(SCENES) as SceneId[];
+
+describe('scene state in the URL', () => {
+  it('reads typed values over the slide directive', () => {
+    const p = paramsFromQuery('slerp-movers', { t: 0.25 }, { t: '0.75', mode: 'nlerp', flip: 'false' });
+    expect(p).toMatchObject({ t: 0.75, mode: 'nlerp', flip: false });
+    const q = paramsFromQuery('quaternion-box', {}, { axis: '1,0,-1', angle: '60', negate: '1' });
+    expect(q).toMatchObject({ axis: [1, 0, -1], angle: 60, negate: true });
+  });
+
+  it('ignores garbage quietly: the directive (or the default) stands', () => {
+    const base = { t: 0.25 };
+    const garbage = { t: 'abc', mode: '<script>', flip: 'yes', negate: '2', unknown: '1', constructor: 'x' };
+    const p = paramsFromQuery('slerp-movers', base, garbage);
+    expect(p).toEqual(resolveSceneParams('slerp-movers', base));
+    expect(paramsFromQuery('slerp-movers', base, { t: '5' }).t).toBe(0.25); // out of range
+    expect(paramsFromQuery('slerp-movers', base, { t: 'NaN' }).t).toBe(0.25);
+    expect(paramsFromQuery('slerp-movers', base, { t: '1e400' }).t).toBe(0.25); // Infinity
+    expect(paramsFromQuery('quaternion-box', {}, { axis: '1,2' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
+    expect(paramsFromQuery('quaternion-box', {}, { axis: '1,x,3' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
+  });
+
+  it('writes only what differs from the slide, and reads back what it wrote', () => {
+    const base = resolveSceneParams('slerp-movers', { t: 0.5 });
+    expect(queryFromParams('slerp-movers', base, base)).toEqual({});
+    const state = { ...base, t: 0.123456789, mode: 'euler-lerp' };
+    const query = queryFromParams('slerp-movers', state, base);
+    expect(query).toEqual({ t: '0.1235', mode: 'euler-lerp' });
+    expect(paramsFromQuery('slerp-movers', base, query)).toEqual({ ...state, t: 0.1235 });
+  });
+
+  it('always yields valid params for every scene, whatever the query (property)', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...IDS), fc.dictionary(fc.string({ maxLength: 8 }), fc.string({ maxLength: 12 }), { maxKeys: 6 }), (id, query) => {
+        const p = paramsFromQuery(id, {}, query);
+        return validateSceneParams(id, p).length === 0 && Object.keys(p).length === Object.keys(SCENES[id].params).length;
+      }),
+    );
+  });
+});
