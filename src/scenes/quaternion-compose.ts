@@ -10,13 +10,13 @@ import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { ARC_POINTS, CENTER, composeModel, stepArc, type ComposeModel, type ComposeSide } from './logic/quaternion-compose';
 import { createStage3D } from './kit/stage3d';
-import { Mover } from './kit/mover';
+import { Mover, setObjectMatrix } from './kit/mover';
 import { ACCENT, AXIS_COLORS, AXIS_X, AXIS_Y, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtDeg } from './kit/format';
-import { mat4, type Mat4, type Quat } from '../math';
+import type { Quat } from '../math';
 
 const AXIS_LEN = 4.2;
 const BOX_COLORS = ['#f3b27a', '#c4b0f0'] as const;
@@ -133,14 +133,6 @@ export function mount(host: SceneHost, params: SceneParams) {
       view.head.position.set(end[0], end[1], end[2]);
       view.head.quaternion.copy(qScratch.setFromUnitVectors(UP, v0.set(...arc.endTangent).normalize()));
     }
-  }
-
-  const colMajor = new Array<number>(16);
-  function setObjectMatrix(o: LineSegments, m: Mat4): void {
-    const c = mat4.toColumnMajor(m);
-    for (let i = 0; i < 16; i++) colMajor[i] = c[i];
-    o.matrix.fromArray(colMajor);
-    o.matrixWorldNeedsUpdate = true;
   }
 
   function update(): void {

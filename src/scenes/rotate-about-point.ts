@@ -11,13 +11,13 @@ import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { ARC_POINTS, CORNER_LOCAL, HALF, rotateAboutPointModel, type RotateAboutPointModel } from './logic/rotate-about-point';
 import { createStage3D } from './kit/stage3d';
-import { Mover } from './kit/mover';
+import { Mover, setObjectMatrix } from './kit/mover';
 import { ACCENT, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';
-import { mat4, type Mat4, type Vec3 } from '../math';
+import { mat4, type Vec3 } from '../math';
 
 type Mode = 'composed' | 'at-once' | 'both';
 const MODE_NAMES: Record<string, Mode> = { '나눠서: m2 · m = R·T': 'composed', '한꺼번에: [R | t] = T·R': 'at-once', '둘 다 겹쳐 보기': 'both' };
@@ -112,13 +112,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   let model: RotateAboutPointModel = rotateAboutPointModel(state.angle);
   let shownAngle = state.angle;
-  const colMajor = new Array<number>(16);
-  const setGroupMatrix = (g: Group, m: Mat4) => {
-    const c = mat4.toColumnMajor(m);
-    for (let i = 0; i < 16; i++) colMajor[i] = c[i];
-    g.matrix.fromArray(colMajor);
-    g.matrixWorldNeedsUpdate = true;
-  };
 
   function update(): void {
     model = rotateAboutPointModel(shownAngle);
@@ -128,7 +121,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     atOnce.setMatrix(model.atOnce);
     composed.body.visible = showRT;
     atOnce.body.visible = showTR;
-    setGroupMatrix(ghost, model.m);
+    setObjectMatrix(ghost, model.m);
     arcComposed.set(lift(model.arcComposed, arcTop1));
     arcAtOnce.set(lift(model.arcAtOnce, arcTop2));
     arcComposed.line.visible = pivotComposed.line.visible = showRT;

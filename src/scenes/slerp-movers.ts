@@ -8,14 +8,14 @@ import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { A_POS, C_POS, slerpMoversModel, type SlerpMode, type SlerpMoversModel } from './logic/slerp-movers';
 import { createStage3D } from './kit/stage3d';
-import { Mover } from './kit/mover';
+import { Mover, setObjectMatrix } from './kit/mover';
 import { ACCENT } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
 import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtDeg } from './kit/format';
-import { mat4, quat, type Mat4, type Quat } from '../math';
+import { quat, type Quat } from '../math';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
@@ -66,13 +66,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   host.readout.append(note);
 
   let model: SlerpMoversModel = slerpMoversModel(state);
-  const colMajor = new Array<number>(16);
-  const setMatrix = (o: LineSegments, m: Mat4) => {
-    const cm = mat4.toColumnMajor(m);
-    for (let i = 0; i < 16; i++) colMajor[i] = cm[i];
-    o.matrix.fromArray(colMajor);
-    o.matrixWorldNeedsUpdate = true;
-  };
 
   function update(): void {
     model = slerpMoversModel(state);
@@ -80,7 +73,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     c.setMatrix(model.cMatrix);
     b.setMatrix(model.bMatrix);
     const ref = slerpMoversModel({ ...state, mode: 'slerp', flip: true });
-    setMatrix(outline, ref.bMatrix);
+    setObjectMatrix(outline, ref.bMatrix);
     outline.visible = state.mode !== 'slerp' || (state.negate && !state.flip);
 
     const cName = state.negate ? '(-C)' : 'C';

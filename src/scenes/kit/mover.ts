@@ -1,7 +1,7 @@
 // The cyclone practice's "Mover": a 3×3×3 box with its own axis lines, placed by a 4×4 matrix
 // from src/math, and its shadow drawn the way the cyclone code does it: the same box squashed
 // flat onto the ground plane (no shadow map: cheap on any GPU).
-import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation } from 'three';
+import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation, type Object3D } from 'three';
 import type { Mat4 } from '../../math';
 import { mat4 } from '../../math';
 import { Arrow } from './arrow';
@@ -10,12 +10,18 @@ import { disposeObject } from './dispose';
 
 const FLATTEN = new Matrix4().makeScale(1, 0, 1).setPosition(0, 0.01, 0);
 
+/** Places `obj` by the row-major transform `m` (v' = M v) from src/math, as cyclone's transformMatrix. */
+export function setObjectMatrix(obj: Object3D, m: Mat4): void {
+  obj.matrixAutoUpdate = false;
+  obj.matrix.fromArray(mat4.toColumnMajor(m));
+  obj.matrixWorldNeedsUpdate = true;
+}
+
 export class Mover {
   /** Holds the box and its axes; its matrix is set from a row-major Mat4. */
   readonly body = new Group();
   readonly shadow: Mesh;
   readonly box: Mesh;
-  private readonly scratch = new Matrix4();
 
   constructor(color: ColorRepresentation = '#e5534b', size = 3, axisLength = 3.2, opacity = 1) {
     const geometry = new BoxGeometry(size, size, size);
@@ -39,10 +45,8 @@ export class Mover {
 
   /** Places the mover by the row-major transform `m` (v' = M v), as cyclone's transformMatrix. */
   setMatrix(m: Mat4): void {
-    this.scratch.fromArray(mat4.toColumnMajor(m));
-    this.body.matrix.copy(this.scratch);
-    this.body.matrixWorldNeedsUpdate = true;
-    this.shadow.matrix.multiplyMatrices(FLATTEN, this.scratch);
+    setObjectMatrix(this.body, m);
+    this.shadow.matrix.multiplyMatrices(FLATTEN, this.body.matrix);
     this.shadow.matrixWorldNeedsUpdate = true;
   }
 
