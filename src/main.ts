@@ -85,6 +85,15 @@ function start(): void {
   new PrintController(scenes, exercises, fit, params.has('print'));
   new Toolbar(run);
   document.body.classList.add('deck-ready');
+  registerOffline(params);
+}
+
+/** The built deck keeps working offline once opened (src/build/offline.ts); `?nosw` opts out. */
+function registerOffline(params: URLSearchParams): void {
+  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return;
+  const register = () => navigator.serviceWorker.register('./sw.js').catch(() => undefined);
+  if (document.readyState === 'complete') void register();
+  else window.addEventListener('load', () => void register(), { once: true });
 }
 
 start();

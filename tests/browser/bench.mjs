@@ -104,7 +104,8 @@ async function main() {
   if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
   const { url, close } = await serve(DIST, '/course/orientation/');
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  // The offline service worker's one-time background precache is left out of these timings.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
   await context.addInitScript(frameCounter);
   const page = await context.newPage();
   const js = [];

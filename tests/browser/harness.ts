@@ -84,7 +84,9 @@ export function watch(page: Page, problems: string[]): void {
 /** A new context + page on the deck at `hash` (e.g. '#/3'), with problems collected. */
 export async function openDeck(browser: Browser, hash = '', options: BrowserContextOptions & { query?: string; init?: () => void } = {}): Promise<DeckPage> {
   const { query = '', init, ...ctxOptions } = options;
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
+  // The offline service worker is tested on its own (offline.test.ts); elsewhere it would only add
+  // a 2.4 MB background precache to every fresh context.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block', ...ctxOptions });
   const page = await context.newPage();
   if (init) await page.addInitScript(init);
   const problems: string[] = [];

@@ -1,0 +1,43 @@
+// Offline: once the deck has been opened, it loads again without a network, scenes included.
+import { expect, it } from 'vitest';
+import { baseUrl, currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
+
+describeBrowser('offline', () => {
+  const browser = useBrowser();
+
+  it('reloads and runs a scene with the network off after one visit', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1', { serviceWorkers: 'allow' });
+    const count = await slideCount(page);
+    await page.evaluate(async () => {
+      await navigator.serviceWorker.ready;
+      // Installed and controlling this page.
+      if (!navigator.serviceWorker.controller) await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
+    });
+    expect(problems).toEqual([]);
+    const [scene] = await sceneSlides(page);
+    await context.setOffline(true);
+    await page.goto('about:blank');
+    await page.goto(`${baseUrl()}#/${scene.slide}`);
+    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    expect(await slideCount(page)).toBe(count);
+    expect(await currentSlide(page)).toBe(scene.slide);
+    await waitSceneReady(page);
+    expect(await page.locator('section[aria-current="page"] [data-scene]').getAttribute('data-ready')).toBe('true');
+    // Every slide's text, formulas and fonts (the Korean subsets the deck uses included) come from the cache.
+    for (let n = 1; n <= count; n++) {
+      await page.evaluate((k) => (location.hash = `#/${k}`), n);
+      await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n);
+      await page.evaluate(() => document.fonts.ready);
+    }
+    expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('can be opted out with ?nosw', async () => {
+    const { page, context } = await openDeck(browser(), '#/1', { query: '?nosw', serviceWorkers: 'allow' });
+    await page.waitForTimeout(500);
+    expect(await page.evaluate(() => navigator.serviceWorker.getRegistrations().then((r) => r.length))).toBe(0);
+    await context.close();
+  });
+});
