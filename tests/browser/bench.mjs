@@ -104,8 +104,7 @@ async function main() {
   if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
   const { url, close } = await serve(DIST, '/course/orientation/');
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
-  // The offline service worker's one-time background precache is left out of these timings.
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block' });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   await context.addInitScript(frameCounter);
   const page = await context.newPage();
   const js = [];
@@ -113,7 +112,8 @@ async function main() {
     const u = new URL(r.url());
     if (/\.(js|css)$/.test(u.pathname)) js.push(u.pathname.slice('/course/orientation/'.length));
   });
-  await page.goto(`${url}#/1`, { waitUntil: 'networkidle' });
+  // ?nosw: the offline service worker's one-time background precache is left out of these timings.
+  await page.goto(`${url}?nosw#/1`, { waitUntil: 'networkidle' });
   const slide1Files = [...new Set(js)];
   const slide1Bytes = slide1Files.reduce((s, f) => s + gz(path.join(DIST, f)), 0);
 

@@ -82,16 +82,30 @@ export function watch(page: Page, problems: string[]): void {
 }
 
 /** A new context + page on the deck at `hash` (e.g. '#/3'), with problems collected. */
-export async function openDeck(browser: Browser, hash = '', options: BrowserContextOptions & { query?: string; init?: () => void } = {}): Promise<DeckPage> {
-  const { query = '', init, ...ctxOptions } = options;
-  // The offline service worker is tested on its own (offline.test.ts); elsewhere it would only add
-  // a 2.4 MB background precache to every fresh context.
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, serviceWorkers: 'block', ...ctxOptions });
+/**
+ * The deck's URL with `query` (e.g. '?print') and `hash`. The offline service worker is tested on
+ * its own (offline.test.ts, `offline`); elsewhere `?nosw` keeps it from adding a 2.4 MB background
+ * precache to every fresh context.
+ */
+export function deckUrl(hash = '', query = '', offline = false): string {
+  const q = new URLSearchParams(query.replace(/^\?/, ''));
+  if (!offline) q.set('nosw', '');
+  const search = q.toString().replace(/=(?=&|$)/g, '');
+  return `${baseUrl()}${search ? `?${search}` : ''}${hash}`;
+}
+
+export async function openDeck(
+  browser: Browser,
+  hash = '',
+  options: BrowserContextOptions & { query?: string; init?: () => void; offline?: boolean } = {},
+): Promise<DeckPage> {
+  const { query = '', init, offline = false, ...ctxOptions } = options;
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
   const page = await context.newPage();
   if (init) await page.addInitScript(init);
   const problems: string[] = [];
   watch(page, problems);
-  await page.goto(`${baseUrl()}${query}${hash}`, { waitUntil: 'load' });
+  await page.goto(deckUrl(hash, query, offline), { waitUntil: 'load' });
   await page.waitForFunction(() => document.body.classList.contains('deck-ready') || document.body.classList.contains('mode-presenter'));
   return { page, context, problems };
 }

@@ -1,12 +1,12 @@
 // Offline: once the deck has been opened, it loads again without a network, scenes included.
 import { expect, it } from 'vitest';
-import { baseUrl, currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
+import { currentSlide, deckUrl, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
 
 describeBrowser('offline', () => {
   const browser = useBrowser();
 
   it('reloads and runs a scene with the network off after one visit', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { serviceWorkers: 'allow' });
+    const { page, context, problems } = await openDeck(browser(), '#/1', { offline: true });
     const count = await slideCount(page);
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
@@ -17,7 +17,7 @@ describeBrowser('offline', () => {
     const [scene] = await sceneSlides(page);
     await context.setOffline(true);
     await page.goto('about:blank');
-    await page.goto(`${baseUrl()}#/${scene.slide}`);
+    await page.goto(deckUrl(`#/${scene.slide}`, '', true));
     await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
     expect(await slideCount(page)).toBe(count);
     expect(await currentSlide(page)).toBe(scene.slide);
@@ -35,7 +35,7 @@ describeBrowser('offline', () => {
   });
 
   it('can be opted out with ?nosw', async () => {
-    const { page, context } = await openDeck(browser(), '#/1', { query: '?nosw', serviceWorkers: 'allow' });
+    const { page, context } = await openDeck(browser(), '#/1', { query: '?nosw', offline: true });
     await page.waitForTimeout(500);
     expect(await page.evaluate(() => navigator.serviceWorker.getRegistrations().then((r) => r.length))).toBe(0);
     await context.close();

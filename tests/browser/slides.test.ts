@@ -1,7 +1,7 @@
 // Every slide, deep-linked by #/N: clean console, no failed or foreign request, its scene ready and
 // drawn (not a blank canvas).
 import { expect, it } from 'vitest';
-import { baseUrl, currentSlide, describeBrowser, openDeck, pixelSpread, slideCount, useBrowser, waitSceneReady } from './harness';
+import { deckUrl, currentSlide, describeBrowser, openDeck, pixelSpread, slideCount, useBrowser, waitSceneReady } from './harness';
 
 describeBrowser('every slide, deep-linked', () => {
   const browser = useBrowser();
@@ -22,7 +22,7 @@ describeBrowser('every slide, deep-linked', () => {
     for (let n = 1; n <= count; n++) {
       problems.length = 0;
       await page.goto('about:blank');
-      await page.goto(`${baseUrl()}#/${n}`, { waitUntil: 'load' });
+      await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
       await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
       if ((await currentSlide(page)) !== n) failures.push(`#/${n}: shows slide ${await currentSlide(page)}`);
       await waitSceneReady(page);
