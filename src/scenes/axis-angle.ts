@@ -211,7 +211,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   addReset(gui, () => {
     Object.assign(state, initial);
     axis = axis0;
-    refresh();
     stage.orbit.reset();
     update();
   });

@@ -11,7 +11,7 @@ import { circleModel, tOnArc, tOnChord, type CircleMode, type CircleModel } from
 import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/colors';
-import { addReset, createGui, refreshGui } from './kit/gui';
+import { addReset, createGui } from './kit/gui';
 import { texLines } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';
 import type { Mat2 } from '../math';
@@ -305,7 +305,6 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   // Controls.
   const gui = createGui(host);
-  const refresh = () => refreshGui(gui);
   const ctrls = {
     mode: gui.add(state, 'mode', { '행렬 lerp': 'lerp', '현 나누기 (lerp)': 'chord', '호 나누기 (slerp)': 'slerp', 'slerp 단계': 'steps' }).name('보기').onChange(() => {
       plotMode = '';
@@ -352,7 +351,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     stop();
     Object.assign(state, initial);
     plotMode = '';
-    refresh();
     showControls();
     update();
   });

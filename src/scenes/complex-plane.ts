@@ -9,7 +9,7 @@ import { complexModel, turnCurves, tOnSlerpArc, type ComplexModel, type ComplexV
 import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, GREY, PURPLE } from './kit/colors';
-import { addReset, createGui, refreshGui } from './kit/gui';
+import { addReset, createGui } from './kit/gui';
 import { texLines } from './kit/tex';
 import { fmt } from './kit/format';
 import type { Complex } from '../math';
@@ -239,7 +239,6 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   // Controls.
   const gui = createGui(host);
-  const refresh = () => refreshGui(gui);
   const ctrls = {
     view: gui.add(state, 'view', { '곱셈 = 회전': 'multiply', '켤레와 역': 'conjugate', 'slerp 구성': 'slerp', 'half-angle': 'half-angle' }).name('보기').onChange(() => {
       stop();
@@ -295,7 +294,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   addReset(gui, () => {
     stop();
     Object.assign(state, initial);
-    refresh();
     showControls();
     update();
   });

@@ -357,7 +357,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     .name('ZYX (90, 90, 90) = (0, 90, 0) 보기');
   addReset(gui, () => {
     Object.assign(state, initial);
-    refresh();
     stage.orbit.reset();
     update();
   });

@@ -141,7 +141,6 @@ export function mount(host: SceneHost, params: SceneParams) {
     });
   addReset(gui, () => {
     Object.assign(state, initial);
-    refresh();
     stage.orbit.reset();
     update();
   });

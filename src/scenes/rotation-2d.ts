@@ -147,7 +147,6 @@ export function mount(host: SceneHost, params: SceneParams) {
   const refresh = () => ctrls.forEach((c) => c.updateDisplay());
   addReset(gui, () => {
     Object.assign(state, initial);
-    refresh();
     update();
   });
 
