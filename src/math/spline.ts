@@ -102,7 +102,10 @@ export function bsplineSegmentDerivative(p0: Vec3, p1: Vec3, p2: Vec3, p3: Vec3,
 function padded(points: readonly Vec3[]): readonly Vec3[] {
   if (points.length >= 4 || points.length === 0) return points;
   const p = points.slice();
-  while (p.length < 4) p.length % 2 === 0 ? p.push(p[p.length - 1]) : p.unshift(p[0]);
+  while (p.length < 4) {
+    if (p.length % 2 === 0) p.push(p[p.length - 1]);
+    else p.unshift(p[0]);
+  }
   return p;
 }
 

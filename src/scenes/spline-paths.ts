@@ -249,13 +249,13 @@ export function mount(host: SceneHost, params: SceneParams) {
   });
   gui.add({ play: () => {
     stop();
-    const frame = (p: number) => {
+    const step = (p: number) => {
       const dt = (p - state.t) * PLAY_SECONDS;
       state.t = p;
       tCtl.updateDisplay();
       place(dt > 0 ? dt : Infinity);
     };
-    stopPlay = playFor(host, PLAY_SECONDS, frame, () => {
+    stopPlay = playFor(host, PLAY_SECONDS, step, () => {
       stopPlay = null;
       save();
     });

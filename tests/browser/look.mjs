@@ -3,7 +3,6 @@
 //   env: W, H (viewport, default 1280×720), PHONE=1 (390×844 touch), DARK=1, WAIT (ms)
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');

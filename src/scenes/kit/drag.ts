@@ -153,7 +153,8 @@ export function createDrag(host: SceneHost, opts: DragOptions): Drag {
       plane.setFromNormalAndCoplanarPoint(n, surface.point ?? hit);
       // Keep the distance between the grabbed point and the handle's origin.
       handles()[i].getWorldPosition(offset);
-      ray.intersectPlane(plane, out) ? offset.sub(out) : offset.set(0, 0, 0);
+      if (ray.intersectPlane(plane, out)) offset.sub(out);
+      else offset.set(0, 0, 0);
       if (surface.point) offset.set(0, 0, 0);
     }
     if (opts.orbit) {

@@ -434,7 +434,7 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
     p[i++] = bx + nx; p[i++] = by + ny; p[i++] = z;
     p[i++] = bx + nx; p[i++] = by + ny; p[i++] = z;
     p[i++] = ax - nx; p[i++] = ay - ny; p[i++] = z;
-    p[i++] = bx - nx; p[i++] = by - ny; p[i++] = z;
+    p[i++] = bx - nx; p[i++] = by - ny; p[i] = z;
     this.quads++;
   }
 
@@ -449,11 +449,11 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
     if (!this.dash) {
       for (let k = 0; k + 1 < count; k++) this.quad(pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3]);
     } else {
-      const k = this.zoom?.k ?? 1;
-      const on = this.dash[0] * k, period = (this.dash[0] + this.dash[1]) * k;
+      const zoom = this.zoom?.k ?? 1;
+      const on = this.dash[0] * zoom, period = (this.dash[0] + this.dash[1]) * zoom;
       let s = 0; // arc length at the segment start
-      for (let k = 0; k + 1 < count; k++) {
-        const x0 = pts[2 * k], y0 = pts[2 * k + 1], x1 = pts[2 * k + 2], y1 = pts[2 * k + 3];
+      for (let seg = 0; seg + 1 < count; seg++) {
+        const x0 = pts[2 * seg], y0 = pts[2 * seg + 1], x1 = pts[2 * seg + 2], y1 = pts[2 * seg + 3];
         const len = Math.hypot(x1 - x0, y1 - y0);
         if (len < 1e-12) continue;
         // Dashes k cover arc length [k·period, k·period + on]; cut each with [s, s + len].
