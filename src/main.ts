@@ -41,20 +41,30 @@ function start(): void {
   const run = (action: ActionName): void => {
     if (blackout?.active && action !== 'blackout') blackout.toggle(false);
     switch (action) {
-      case 'next': return deck.next('key');
-      case 'prev': return deck.prev('key');
-      case 'first': return deck.first('key');
-      case 'last': return deck.last('key');
-      case 'overview': return overview?.toggle();
-      case 'escape': return help.open ? undefined : overview?.toggle();
-      case 'presenter': return void openPresenter();
+      case 'next':
+        return deck.next('key');
+      case 'prev':
+        return deck.prev('key');
+      case 'first':
+        return deck.first('key');
+      case 'last':
+        return deck.last('key');
+      case 'overview':
+        return overview?.toggle();
+      case 'escape':
+        return help.open ? undefined : overview?.toggle();
+      case 'presenter':
+        return void openPresenter();
       case 'fullscreen':
         if (document.fullscreenElement) void document.exitFullscreen();
         else void document.documentElement.requestFullscreen?.().catch(() => undefined);
         return;
-      case 'blackout': return blackout?.toggle();
-      case 'theme': return theme.toggle();
-      case 'help': return help.toggle();
+      case 'blackout':
+        return blackout?.toggle();
+      case 'theme':
+        return theme.toggle();
+      case 'help':
+        return help.toggle();
     }
   };
 

@@ -107,7 +107,10 @@ export function extractMath(text: string, file: string, line0: number): { text: 
 /** Index of the closing delimiter (not escaped), or −1. */
 function findClosing(text: string, from: number, delim: string): number {
   for (let j = from; j < text.length; j++) {
-    if (text[j] === '\\') { j++; continue; }
+    if (text[j] === '\\') {
+      j++;
+      continue;
+    }
     if (text.startsWith(delim, j)) return j;
   }
   return -1;

@@ -7,7 +7,9 @@ import type { Plugin } from 'vite';
 
 /** Build outputs the service worker installs up front: scripts, styles, woff2 fonts (no woff/ttf fallbacks). */
 export function precacheList(fileNames: readonly string[], neededFonts: ReadonlySet<string>): string[] {
-  return fileNames.filter((f) => /\.(js|css|svg)$/.test(f) || (/\.woff2$/.test(f) && (!/noto-sans-kr/.test(f) || neededFonts.has(f)))).sort();
+  return fileNames
+    .filter((f) => /\.(js|css|svg)$/.test(f) || (/\.woff2$/.test(f) && (!/noto-sans-kr/.test(f) || neededFonts.has(f))))
+    .sort();
 }
 
 /** woff2 files (by base name) of @font-face rules in `css` whose unicode-range holds a code point of `text`. */
@@ -20,7 +22,11 @@ export function fontFilesFor(css: string, text: string): Set<string> {
     const ranges = /unicode-range:\s*([^;}]+)/.exec(rule)?.[1];
     if (!file || !ranges) continue;
     const hit = ranges.split(',').some((r) => {
-      const [lo, hi] = r.trim().replace(/^U\+/i, '').split('-').map((x) => parseInt(x, 16));
+      const [lo, hi] = r
+        .trim()
+        .replace(/^U\+/i, '')
+        .split('-')
+        .map((x) => parseInt(x, 16));
       for (const p of points) if (p >= lo && p <= (hi ?? lo)) return true;
       return false;
     });

@@ -43,11 +43,14 @@ const isFence = (s: string): boolean => /^\s*(```|~~~)/.test(s);
 export function splitSlides(text: string): Line[][] {
   const slides: Line[][] = [[]];
   let inFence = false;
-  text.replace(/\r\n?/g, '\n').split('\n').forEach((t, i) => {
-    if (isFence(t)) inFence = !inFence;
-    if (!inFence && /^---\s*$/.test(t)) slides.push([]);
-    else slides[slides.length - 1].push({ text: t, n: i + 1 });
-  });
+  text
+    .replace(/\r\n?/g, '\n')
+    .split('\n')
+    .forEach((t, i) => {
+      if (isFence(t)) inFence = !inFence;
+      if (!inFence && /^---\s*$/.test(t)) slides.push([]);
+      else slides[slides.length - 1].push({ text: t, n: i + 1 });
+    });
   return slides.filter((s) => s.some((l) => l.text.trim() !== '' && !/^<!--\s*chapter:.*-->\s*$/.test(l.text)));
 }
 
@@ -189,7 +192,10 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
   if (noteAt < 0) throw new SourceError(file, first.n, 'slide has no speaker notes (add a "Note:" block)');
   const body = lines.slice(0, noteAt);
   const noteLines = [{ text: lines[noteAt].text.replace(/^Note:\s*/, ''), n: lines[noteAt].n }, ...lines.slice(noteAt + 1)];
-  const notesText = noteLines.map((l) => l.text).join('\n').trim();
+  const notesText = noteLines
+    .map((l) => l.text)
+    .join('\n')
+    .trim();
   if (!notesText) throw new SourceError(file, lines[noteAt].n, 'the "Note:" block is empty');
 
   const heading = body.find((l) => /^#{1,2}\s+\S/.test(l.text));

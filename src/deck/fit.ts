@@ -11,7 +11,10 @@ export class FitController {
   private readonly fitted = new WeakSet<HTMLElement>();
   private readonly off: () => void;
 
-  constructor(private readonly deck: Deck, private readonly enabled: () => boolean) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly enabled: () => boolean,
+  ) {
     this.off = deck.onChange(() => this.fit(deck.section));
     void document.fonts.ready.then(() => this.fit(deck.section));
   }

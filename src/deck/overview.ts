@@ -13,7 +13,10 @@ export class OverviewController {
     if (btn) this.pick(Number(btn.dataset.index));
   };
 
-  constructor(private readonly deck: Deck, private readonly keyboard: KeyboardController) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly keyboard: KeyboardController,
+  ) {
     this.layer = document.createElement('div');
     this.layer.className = 'overview';
     this.layer.hidden = true;

@@ -20,7 +20,8 @@ export class PresenterView {
   private readonly tick: number;
   /** Scales the 1280×720 previews to their frames. */
   private readonly sizer = new ResizeObserver((entries) => {
-    for (const e of entries) (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
+    for (const e of entries)
+      (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
   });
   private readonly off: () => void;
   /** The audience window's latest picture of each slide's live scene. */
@@ -72,11 +73,16 @@ export class PresenterView {
   private render(): void {
     const { index, step } = this.deck.state;
     const total = this.deck.count;
-    this.counter.textContent = `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
+    this.counter.textContent =
+      `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
     const cur = slideThumbnail(this.deck.sections[index], this.snapshots.get(index));
     cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
     this.current.replaceChildren(cur);
-    this.upcoming.replaceChildren(index + 1 < total ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1)) : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }));
+    this.upcoming.replaceChildren(
+      index + 1 < total
+        ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1))
+        : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }),
+    );
     const notes = this.deck.sections[index].querySelector('aside.notes');
     this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
   }

@@ -9,7 +9,10 @@ export class ProgressController {
   private readonly counter: HTMLElement;
   private readonly off: () => void;
 
-  constructor(private readonly deck: Deck, private readonly announcer: HTMLElement) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly announcer: HTMLElement,
+  ) {
     this.footer = document.createElement('div');
     this.footer.className = 'deck-footer';
     this.footer.innerHTML =

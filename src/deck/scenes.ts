@@ -57,12 +57,14 @@ export class SceneController {
   }
 
   private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
-    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(([rt, url]: [RuntimeModule, UrlStateModule]) => {
-      this.runtime = new rt.SceneRuntime();
-      this.runtime.onDrawn = () => this.feedSoon();
-      (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
-      return { runtime: this.runtime, url };
-    });
+    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
+      ([rt, url]: [RuntimeModule, UrlStateModule]) => {
+        this.runtime = new rt.SceneRuntime();
+        this.runtime.onDrawn = () => this.feedSoon();
+        (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
+        return { runtime: this.runtime, url };
+      },
+    );
     return this.loading;
   }
 
@@ -120,7 +122,7 @@ export class SceneController {
 
   /** The slot of `el`, mounting its scene if needed. */
   private slot(el: HTMLElement, index: number, current: boolean, runtime: SceneRuntime, url: UrlStateModule): Slot {
-    const query = current ? this.hash?.takeQuery(index) ?? null : null;
+    const query = current ? (this.hash?.takeQuery(index) ?? null) : null;
     const existing = this.slots.get(el);
     if (existing && !query) return existing;
     const id = el.dataset.scene ?? '';
@@ -130,8 +132,9 @@ export class SceneController {
     slot.base = this.baseParams(el, id, url);
     // A link carrying scene state for a scene already pre-warmed: remount it with that state.
     const before = existing ? existing.ready.then((m) => m && runtime.unmount(m)) : Promise.resolve();
-    slot.ready = before
-      .then(() => runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)));
+    slot.ready = before.then(() =>
+      runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)),
+    );
     return slot;
   }
 
@@ -172,7 +175,9 @@ export class SceneController {
         if (!live) runtime.unmount(m);
         if (src) {
           el.querySelector('img.print-snapshot')?.remove();
-          el.append(Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }));
+          el.append(
+            Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
+          );
         }
       }
     }

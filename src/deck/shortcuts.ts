@@ -2,8 +2,7 @@
 // overlay lists it. Keys are KeyboardEvent.key values.
 
 export type ActionName =
-  | 'next' | 'prev' | 'first' | 'last' | 'escape' | 'overview'
-  | 'presenter' | 'fullscreen' | 'blackout' | 'theme' | 'help';
+  'next' | 'prev' | 'first' | 'last' | 'escape' | 'overview' | 'presenter' | 'fullscreen' | 'blackout' | 'theme' | 'help';
 
 export interface Shortcut {
   readonly keys: readonly string[];

@@ -20,7 +20,10 @@ export class SyncController {
   /** Presenter: a picture of the live scene on slide `index` arrived. */
   onSnapshot: ((index: number, src: string) => void) | null = null;
 
-  constructor(private readonly deck: Deck, private readonly role: Role) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly role: Role,
+  ) {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
     this.off = deck.onChange((c) => {
@@ -55,7 +58,8 @@ export class SyncController {
       this.post(this.stateMessage());
       this.onPresenter?.();
     } else if (m.type === 'snapshot') {
-      if (this.role === 'presenter' && Number.isInteger(m.index) && typeof m.src === 'string' && m.src.startsWith('data:image/')) this.onSnapshot?.(m.index, m.src);
+      if (this.role === 'presenter' && Number.isInteger(m.index) && typeof m.src === 'string' && m.src.startsWith('data:image/'))
+        this.onSnapshot?.(m.index, m.src);
     } else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step)) {
       this.deck.show({ index: m.index, step: m.step }, 'remote');
     }

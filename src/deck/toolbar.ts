@@ -5,7 +5,8 @@ import type { ActionName } from './shortcuts';
 const ICONS: Record<string, string> = {
   prev: '<path d="M13 4 7 10l6 6"/>',
   next: '<path d="m7 4 6 6-6 6"/>',
-  overview: '<rect x="3" y="3" width="6" height="6"/><rect x="11" y="3" width="6" height="6"/><rect x="3" y="11" width="6" height="6"/><rect x="11" y="11" width="6" height="6"/>',
+  overview:
+    '<rect x="3" y="3" width="6" height="6"/><rect x="11" y="3" width="6" height="6"/><rect x="3" y="11" width="6" height="6"/><rect x="11" y="11" width="6" height="6"/>',
   presenter: '<rect x="2" y="3" width="16" height="10" rx="1"/><path d="M10 13v4M6 17h8"/>',
   theme: '<circle cx="10" cy="10" r="7"/><path d="M10 3a7 7 0 0 1 0 14z" fill="currentColor"/>',
   fullscreen: '<path d="M3 8V3h5M12 3h5v5M17 12v5h-5M8 17H3v-5"/>',
@@ -29,7 +30,10 @@ export class Toolbar {
     if (btn) this.run(btn.dataset.action as ActionName);
   };
 
-  constructor(private readonly run: (action: ActionName) => void, omit: readonly ActionName[] = []) {
+  constructor(
+    private readonly run: (action: ActionName) => void,
+    omit: readonly ActionName[] = [],
+  ) {
     this.nav = document.createElement('nav');
     this.nav.className = 'toolbar';
     this.nav.setAttribute('aria-label', '슬라이드 조작');

@@ -9,7 +9,8 @@ export class TouchController {
   private start: { x: number; y: number; t: number } | null = null;
   private readonly onStart = (e: TouchEvent) => {
     const target = e.target instanceof Element ? e.target : null;
-    this.start = e.touches.length === 1 && !target?.closest(NO_SWIPE) ? { x: e.touches[0].clientX, y: e.touches[0].clientY, t: e.timeStamp } : null;
+    this.start =
+      e.touches.length === 1 && !target?.closest(NO_SWIPE) ? { x: e.touches[0].clientX, y: e.touches[0].clientY, t: e.timeStamp } : null;
   };
   private readonly onEnd = (e: TouchEvent) => {
     const s = this.start;
@@ -22,7 +23,10 @@ export class TouchController {
     else this.deck.prev('touch');
   };
 
-  constructor(private readonly deck: Deck, private readonly root: HTMLElement) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly root: HTMLElement,
+  ) {
     root.addEventListener('touchstart', this.onStart, { passive: true });
     root.addEventListener('touchend', this.onEnd, { passive: true });
   }

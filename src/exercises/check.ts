@@ -75,7 +75,10 @@ export function angleDiffDeg(a: number, b: number): number {
 }
 
 /** Reads one field: the expression's value, in degrees for angle groups ("pi/3" reads as 60°). */
-export function readField(input: string, kind: AnswerGroup['kind']): { ok: true; value: number } | { ok: false; empty: boolean; message: string; position: number } {
+export function readField(
+  input: string,
+  kind: AnswerGroup['kind'],
+): { ok: true; value: number } | { ok: false; empty: boolean; message: string; position: number } {
   if (input.trim() === '') return { ok: false, empty: true, message: '', position: 0 };
   const r = evaluate(input);
   if (!r.ok) return { ok: false, empty: false, message: r.message, position: r.position };
@@ -155,14 +158,31 @@ function diagnose(group: AnswerGroup, values: readonly (number | undefined)[], f
   const complete = values.every((v) => v !== undefined);
   if (complete) {
     for (const m of group.mistakes ?? []) {
-      if (matchesAll(group, values, m.values) || (group.signFree && matchesAll(group, values, m.values.map((x) => -x)))) return m.message;
+      if (
+        matchesAll(group, values, m.values) ||
+        (group.signFree &&
+          matchesAll(
+            group,
+            values,
+            m.values.map((x) => -x),
+          ))
+      )
+        return m.message;
     }
     if (group.unit && group.kind === 'quat') {
       const v = values as number[];
       const len = Math.hypot(...v);
       if (len > 1e-9 && Math.abs(len - 1) > group.tolerance) {
         const scaled = v.map((x) => x / len);
-        if (matchesAll(group, scaled, group.expected) || (group.signFree && matchesAll(group, scaled, group.expected.map((x) => -x)))) {
+        if (
+          matchesAll(group, scaled, group.expected) ||
+          (group.signFree &&
+            matchesAll(
+              group,
+              scaled,
+              group.expected.map((x) => -x),
+            ))
+        ) {
           return `방향은 맞지만 단위 사원수가 아닙니다 (|q| ≈ ${len.toFixed(3)}): 크기로 나누어 |q| = 1 로 만드세요`;
         }
       }

@@ -184,7 +184,10 @@ function tokenize(src: string): Token[] {
       }
       if (s[i] === '.') throw new ExprError('syntax', '소수점이 두 번 있습니다', i);
       // Exponent: only when digits follow, so "2e" stays a (bad) name rather than a half number.
-      if ((s[i] === 'e' || s[i] === 'E') && (isDigit(s[i + 1] ?? '') || ((s[i + 1] === '+' || s[i + 1] === '-') && isDigit(s[i + 2] ?? '')))) {
+      if (
+        (s[i] === 'e' || s[i] === 'E') &&
+        (isDigit(s[i + 1] ?? '') || ((s[i + 1] === '+' || s[i + 1] === '-') && isDigit(s[i + 2] ?? '')))
+      ) {
         i += 2;
         while (isDigit(s[i] ?? '')) i++;
       }

@@ -286,7 +286,8 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
     res.fields.forEach((fc, i) => paintField(view.fields[i], fc, single));
     // A parse error is shown next to its field, and a lone field's plain verdict too: the group
     // line says only what the fields do not.
-    const repeats = res.status === 'invalid' || (single && res.message === res.fields[0].message) || (single && res.status === 'correct' && !res.negated);
+    const repeats =
+      res.status === 'invalid' || (single && res.message === res.fields[0].message) || (single && res.status === 'correct' && !res.negated);
     view.message.textContent = repeats ? '' : res.status === 'correct' ? `✓ ${res.message}` : res.message;
     view.message.dataset.status = res.status;
 

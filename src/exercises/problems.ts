@@ -61,7 +61,12 @@ const P = (v: Vec3): Quat => ({ w: 0, x: v[0], y: v[1], z: v[2] });
 const neg = (xs: readonly number[]): number[] => xs.map((x) => -x);
 const same = (a: readonly number[], b: readonly number[], eps = 1e-9): boolean => a.every((x, i) => Math.abs(x - b[i]) <= eps);
 
-function quatGroup(id: string, legend: string, q: Quat, opts: { signFree: boolean; tolerance?: number; mistakes?: Mistake[] }): AnswerGroup {
+function quatGroup(
+  id: string,
+  legend: string,
+  q: Quat,
+  opts: { signFree: boolean; tolerance?: number; mistakes?: Mistake[] },
+): AnswerGroup {
   return {
     id,
     legend,
@@ -165,7 +170,9 @@ function buildBasics(q: Quat): Built {
   const prod = quat.mul(qn, inv);
   const invRaw = quat.inverse(q);
   const qs = texInts(quatValues(q));
-  const sq = quatValues(q).map((c) => (c < 0 ? `(${decimal(c)})^2` : `${decimal(c)}^2`)).join(' + ');
+  const sq = quatValues(q)
+    .map((c) => (c < 0 ? `(${decimal(c)})^2` : `${decimal(c)}^2`))
+    .join(' + ');
   return {
     title: '사원수의 크기, 정규화, 켤레, 역',
     prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역 사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
@@ -267,7 +274,10 @@ function buildRotateVector(axis: Vec3, angleDeg: number, p: Vec3): Built {
     ],
     steps: [
       ...axisAngleSteps(turn, 'q'),
-      { text: 'p 를 순수 사원수 (0, p) 로 놓고, 먼저 q p 를 계산합니다 (해밀턴 곱).', tex: `q\\,p = q \\otimes ${texInts([0, ...p])} ${eqQuat(qp)}` },
+      {
+        text: 'p 를 순수 사원수 (0, p) 로 놓고, 먼저 q p 를 계산합니다 (해밀턴 곱).',
+        tex: `q\\,p = q \\otimes ${texInts([0, ...p])} ${eqQuat(qp)}`,
+      },
       { text: '단위 사원수의 역은 켤레입니다: q⁻¹ = q*.', tex: `q^{-1} ${eqQuat(qinv)}` },
       { text: '(q p) q⁻¹ 의 스칼라 부분은 0 이고, 벡터 부분이 p′ 입니다.', tex: `(q\\,p)\\,q^{-1} ${eqQuat(qpq)}` },
       {
@@ -276,7 +286,13 @@ function buildRotateVector(axis: Vec3, angleDeg: number, p: Vec3): Built {
       },
       {
         text: '합치면 같은 답이 나옵니다.',
-        tex: `p' = ${texLinear([[c, 'p'], [2 * vp, '\\mathbf v'], [2 * q.w, '(\\mathbf v\\times p)']].filter(([k]) => Math.abs(k as number) > 1e-12) as [number, string][])} ${eqVec(closed)}`,
+        tex: `p' = ${texLinear(
+          [
+            [c, 'p'],
+            [2 * vp, '\\mathbf v'],
+            [2 * q.w, '(\\mathbf v\\times p)'],
+          ].filter(([k]) => Math.abs(k as number) > 1e-12) as [number, string][],
+        )} ${eqVec(closed)}`,
       },
       {
         text: `검산: 회전은 길이를 바꾸지 않습니다 (|p| = |p′| = ${decimal(vec.length(p), 4)}). 슬라이드에 인쇄된 (1 − w²)p 식은 ${plain3(printed)} 을 주어 길이가 ${decimal(vec.length(printed), 3)} 로 바뀝니다.`,
@@ -300,7 +316,12 @@ function buildFromAxisAngle(items: readonly Turn[]): Built {
     const legend = `(${i + 1}) ${axisPlain(t)} ${decimal(t.angleDeg)}° 의 q`;
     return quatGroup(`q${i + 1}`, legend, q, { signFree: true, mistakes: distinct(quatValues(q), true, axisAngleMistakes(t)) });
   });
-  const steps: Step[] = [{ text: '공식: 단위 회전축 r̂ 과 각 θ 로', tex: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat{\\mathbf r}\\right)` }];
+  const steps: Step[] = [
+    {
+      text: '공식: 단위 회전축 r̂ 과 각 θ 로',
+      tex: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat{\\mathbf r}\\right)`,
+    },
+  ];
   items.forEach((t, i) => {
     const sub = axisAngleSteps(t, `q_{${i + 1}}`);
     steps.push({ text: `(${i + 1}) ${axisPlain(t)}, θ = ${decimal(t.angleDeg)}°` }, ...sub);
@@ -322,17 +343,27 @@ function buildCompose(first: Turn, second: Turn): Built {
   const q2 = quat.fromAxisAngle(second.axis, toRadians(second.angleDeg));
   const q = quat.mul(q2, q1);
   const wrong = quat.mul(q1, q2);
-  const n1 = first.name ?? '1', n2 = second.name ?? '2';
-  const s1 = `q_{${n1}}`, s2 = `q_{${n2}}`; // KaTeX
-  const p1 = `q_${n1}`, p2 = `q_${n2}`; // plain text
-  const v1: Vec3 = [q1.x, q1.y, q1.z], v2: Vec3 = [q2.x, q2.y, q2.z];
+  const n1 = first.name ?? '1',
+    n2 = second.name ?? '2';
+  const s1 = `q_{${n1}}`,
+    s2 = `q_{${n2}}`; // KaTeX
+  const p1 = `q_${n1}`,
+    p2 = `q_${n2}`; // plain text
+  const v1: Vec3 = [q1.x, q1.y, q1.z],
+    v2: Vec3 = [q2.x, q2.y, q2.z];
   return {
     title: '두 회전의 결합',
     prompt: `${axisText(first, true)}으로 $${texDeg(first.angleDeg)}$ 회전한 후에 ${axisText(second, true)}으로 $${texDeg(second.angleDeg)}$ 회전한다. 두 회전의 사원수 $${s1}$, $${s2}$ 와, 두 회전을 결합한 하나의 사원수 $q$ 를 구하시오 (곱하는 순서에 주의).`,
     note: SIGN_NOTE_SHORT,
     groups: [
-      quatGroup('first', `먼저 하는 회전 ${p1}`, q1, { signFree: true, mistakes: distinct(quatValues(q1), true, axisAngleMistakes(first)) }),
-      quatGroup('second', `나중에 하는 회전 ${p2}`, q2, { signFree: true, mistakes: distinct(quatValues(q2), true, axisAngleMistakes(second)) }),
+      quatGroup('first', `먼저 하는 회전 ${p1}`, q1, {
+        signFree: true,
+        mistakes: distinct(quatValues(q1), true, axisAngleMistakes(first)),
+      }),
+      quatGroup('second', `나중에 하는 회전 ${p2}`, q2, {
+        signFree: true,
+        mistakes: distinct(quatValues(q2), true, axisAngleMistakes(second)),
+      }),
       quatGroup('composed', '결합한 사원수 q', q, {
         signFree: true,
         tolerance: TOLERANCE_DERIVED,
@@ -365,7 +396,8 @@ function buildCompose(first: Turn, second: Turn): Built {
 // angle-lerp: θ = 30°, φ = 390°, t = 0.5
 
 function buildAngleLerp(thetaDeg: number, phiDeg: number, t: number): Built {
-  const a = toRadians(thetaDeg), b = toRadians(phiDeg);
+  const a = toRadians(thetaDeg),
+    b = toRadians(phiDeg);
   const naive = toDegrees(angle2d.lerp(a, b, t));
   const wrapped = toDegrees(angle2d.wrap(b));
   const right = toDegrees(angle2d.lerpShortest(a, b, t));
@@ -413,7 +445,8 @@ function buildAngleLerp(thetaDeg: number, phiDeg: number, t: number): Built {
 // quat-two-vectors: the quaternion that turns v1 onto v2
 
 function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
-  const u1 = vec.normalize(v1), u2 = vec.normalize(v2);
+  const u1 = vec.normalize(v1),
+    u2 = vec.normalize(v2);
   const cos = vec.dot(u1, u2);
   const theta = toDegrees(Math.acos(Math.min(1, Math.max(-1, cos))));
   const r = vec.cross(u1, u2);
@@ -424,15 +457,21 @@ function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
   const sh = Math.sin(toRadians(theta / 2));
   const rawAxisQ: Quat = { w: Math.cos(toRadians(theta / 2)), x: sh * r[0], y: sh * r[1], z: sh * r[2] };
   const check = quat.rotate(q, u1);
-  const len1 = vec.length(v1), len2 = vec.length(v2);
+  const len1 = vec.length(v1),
+    len2 = vec.length(v2);
   return {
     title: '두 벡터 사이의 사원수',
     prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
     note: SIGN_NOTE_SHORT,
     groups: [
-      scalarGroup('cos', 'cos θ = v̂₁ · v̂₂', cos, [
-        { values: [vec.dot(v1, v2)], message: '두 벡터를 먼저 정규화하세요: cos θ = (v₁ · v₂) / (|v₁| |v₂|)' },
-      ].filter((m) => Math.abs(m.values[0] - cos) > 1e-6)),
+      scalarGroup(
+        'cos',
+        'cos θ = v̂₁ · v̂₂',
+        cos,
+        [{ values: [vec.dot(v1, v2)], message: '두 벡터를 먼저 정규화하세요: cos θ = (v₁ · v₂) / (|v₁| |v₂|)' }].filter(
+          (m) => Math.abs(m.values[0] - cos) > 1e-6,
+        ),
+      ),
       angleGroup('theta', '각 θ (°)', theta, false),
       vecGroup(
         'axis',
@@ -459,7 +498,10 @@ function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
         text: '두 벡터를 정규화합니다.',
         tex: `\\hat v_1 = ${Math.abs(len1 - 1) < 1e-12 ? texInts(v1) : `\\frac{${texInts(v1)}}{${tex(len1)}}`},\\quad \\hat v_2 = ${Math.abs(len2 - 1) < 1e-12 ? texInts(v2) : `\\frac{${texInts(v2)}}{${tex(len2)}}`}`,
       },
-      { text: '내적으로 각을 구합니다.', tex: `\\cos\\theta = \\hat v_1\\cdot\\hat v_2 ${eq(cos)},\\quad \\theta = \\arccos(${tex(cos)}) = ${texDeg(Math.round(theta * 1e4) / 1e4)}` },
+      {
+        text: '내적으로 각을 구합니다.',
+        tex: `\\cos\\theta = \\hat v_1\\cdot\\hat v_2 ${eq(cos)},\\quad \\theta = \\arccos(${tex(cos)}) = ${texDeg(Math.round(theta * 1e4) / 1e4)}`,
+      },
       {
         text: '외적으로 축을 구하고 정규화합니다 (단위 벡터끼리의 외적은 길이가 sin θ).',
         tex: `\\hat v_1\\times\\hat v_2 ${eqVec(r)},\\quad \\hat{\\mathbf r} ${eqVec(rhat)}`,
@@ -552,7 +594,14 @@ const RANDOM: { readonly [K in ExerciseId]: (rng: Rng) => Extract<ProblemData, {
   'quat-from-axis-angle': (rng) => {
     const a = namedTurn(rng, [...ANGLES, -90, -45]);
     const b = namedTurn(rng, ANGLES, a.name);
-    const diagonals: Vec3[] = [[1, 1, 0], [0, 1, 1], [1, 0, 1], [1, -1, 0], [1, 1, 1], [0, 1, -1]];
+    const diagonals: Vec3[] = [
+      [1, 1, 0],
+      [0, 1, 1],
+      [1, 0, 1],
+      [1, -1, 0],
+      [1, 1, 1],
+      [0, 1, -1],
+    ];
     const c: Turn = { axis: pick(rng, diagonals), angleDeg: pick(rng, [60, 90, 120, 180]) };
     return { id: 'quat-from-axis-angle', items: [a, b, c] };
   },

@@ -30,5 +30,5 @@ export function freshSeed(avoid = 0, source: () => number = Math.random): number
     const s = (Math.floor(source() * 0xffffffff) + 1) >>> 0;
     if (s !== 0 && s !== avoid) return s;
   }
-  return ((avoid + 1) >>> 0) || 1;
+  return (avoid + 1) >>> 0 || 1;
 }

@@ -46,6 +46,7 @@ export function lerpShortest(a: number, b: number, t: number): number {
 
 /** Slide "2D Angle: Rotation": R(x, y, θ) = (x cos θ − y sin θ, x sin θ + y cos θ). */
 export function rotate(v: Vec2, theta: number): Vec2 {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   return [v[0] * c - v[1] * s, v[0] * s + v[1] * c];
 }

@@ -23,9 +23,12 @@ function unit(axis: Vec3): Vec3 | null {
 export function rotate(p: Vec3, axis: Vec3, angle: number): Vec3 {
   const r = unit(axis);
   if (r === null) return [p[0], p[1], p[2]];
-  const c = Math.cos(angle), s = Math.sin(angle);
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
   const d = (1 - c) * (p[0] * r[0] + p[1] * r[1] + p[2] * r[2]);
-  const cx = r[1] * p[2] - r[2] * p[1], cy = r[2] * p[0] - r[0] * p[2], cz = r[0] * p[1] - r[1] * p[0];
+  const cx = r[1] * p[2] - r[2] * p[1],
+    cy = r[2] * p[0] - r[0] * p[2],
+    cz = r[0] * p[1] - r[1] * p[0];
   return [c * p[0] + d * r[0] + s * cx, c * p[1] + d * r[1] + s * cy, c * p[2] + d * r[2] + s * cz];
 }
 
@@ -49,8 +52,11 @@ export function rotateByDecomposition(p: Vec3, axis: Vec3, angle: number): Vec3 
   const r = unit(axis);
   if (r === null) return [p[0], p[1], p[2]];
   const { along: a, across: b } = decompose(p, r);
-  const c = Math.cos(angle), s = Math.sin(angle);
-  const x = r[1] * b[2] - r[2] * b[1], y = r[2] * b[0] - r[0] * b[2], z = r[0] * b[1] - r[1] * b[0];
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
+  const x = r[1] * b[2] - r[2] * b[1],
+    y = r[2] * b[0] - r[0] * b[2],
+    z = r[0] * b[1] - r[1] * b[0];
   return [a[0] + c * b[0] + s * x, a[1] + c * b[1] + s * y, a[2] + c * b[2] + s * z];
 }
 

@@ -46,7 +46,9 @@ export function arg(z: Complex): number {
 export function normalize(z: Complex): Complex {
   const m = Math.max(Math.abs(z.re), Math.abs(z.im));
   if (m === 0) return { re: 1, im: 0 };
-  const x = z.re / m, y = z.im / m, r = Math.sqrt(x * x + y * y); // scaled: no under/overflow
+  const x = z.re / m,
+    y = z.im / m,
+    r = Math.sqrt(x * x + y * y); // scaled: no under/overflow
   return { re: x / r, im: y / r };
 }
 
@@ -77,7 +79,8 @@ export function orthogonal(q0: Complex, q1: Complex): Complex {
 export function orthogonalPrinted(q0: Complex, q1: Complex): Complex {
   const c = Math.max(-1, Math.min(1, q0.re * q1.re + q0.im * q1.im));
   const s2 = 1 - c * c;
-  const x = q1.re - c * q0.re, y = q1.im - c * q0.im;
+  const x = q1.re - c * q0.re,
+    y = q1.im - c * q0.im;
   return s2 === 0 ? { re: x, im: y } : { re: x / s2, im: y / s2 };
 }
 
@@ -92,7 +95,8 @@ export function slerp(a: Complex, b: Complex, t: number): Complex {
   const d = a.re * b.re + a.im * b.im; // cos α
   const alpha = Math.atan2(Math.abs(cr), d);
   const sg = cr < 0 ? -1 : 1;
-  const c = Math.cos(t * alpha), s = sg * Math.sin(t * alpha);
+  const c = Math.cos(t * alpha),
+    s = sg * Math.sin(t * alpha);
   // cos(tα) q0 + sin(tα)·(sg · i q0)
   return { re: c * a.re - s * a.im, im: c * a.im + s * a.re };
 }
@@ -124,7 +128,8 @@ export function nlerp(a: Complex, b: Complex, t: number): Complex {
 
 /** z^t for a unit z = e^{iθ}: e^{itθ}, θ = arg z in (−π, π] (slide "q_t = q0 (q0⁻¹ q1)^t"). Non-unit z: |z|^t e^{itθ}. */
 export function pow(z: Complex, t: number): Complex {
-  const r = Math.pow(Math.hypot(z.re, z.im), t), th = t * Math.atan2(z.im, z.re);
+  const r = Math.pow(Math.hypot(z.re, z.im), t),
+    th = t * Math.atan2(z.im, z.re);
   return { re: r * Math.cos(th), im: r * Math.sin(th) };
 }
 

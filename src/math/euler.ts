@@ -37,13 +37,23 @@ export function convertKind(angles: Vec3, order: EulerOrder, kind: EulerKind): {
 
 /** Left-multiplies the row-major 3×3 `m` (in place) by the elementary rotation R_axis(θ). */
 function leftRotate(m: number[], axis: number, theta: number): void {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   // R_axis mixes rows u and w (cyclic successors of axis): row_u' = c·row_u − s·row_w, row_w' = s·row_u + c·row_w.
   const u = axis === 0 ? 3 : axis === 1 ? 6 : 0;
   const w = axis === 0 ? 6 : axis === 1 ? 0 : 3;
-  const u0 = m[u], u1 = m[u + 1], u2 = m[u + 2], w0 = m[w], w1 = m[w + 1], w2 = m[w + 2];
-  m[u] = c * u0 - s * w0; m[u + 1] = c * u1 - s * w1; m[u + 2] = c * u2 - s * w2;
-  m[w] = s * u0 + c * w0; m[w + 1] = s * u1 + c * w1; m[w + 2] = s * u2 + c * w2;
+  const u0 = m[u],
+    u1 = m[u + 1],
+    u2 = m[u + 2],
+    w0 = m[w],
+    w1 = m[w + 1],
+    w2 = m[w + 2];
+  m[u] = c * u0 - s * w0;
+  m[u + 1] = c * u1 - s * w1;
+  m[u + 2] = c * u2 - s * w2;
+  m[w] = s * u0 + c * w0;
+  m[w + 1] = s * u1 + c * w1;
+  m[w + 2] = s * u2 + c * w2;
 }
 
 /**
@@ -51,35 +61,44 @@ function leftRotate(m: number[], axis: number, theta: number): void {
  * Euler/fixed angles (radians). 'euler': R = R_o0(a0) R_o1(a1) R_o2(a2); 'fixed': R_o2(a2) R_o1(a1) R_o0(a0).
  */
 export function toMat3(angles: Vec3, order: EulerOrder, kind: EulerKind): Mat3 {
-  const i = AXIS[order[0] as 'X'], j = AXIS[order[1] as 'X'], k = AXIS[order[2] as 'X'];
+  const i = AXIS[order[0] as 'X'],
+    j = AXIS[order[1] as 'X'],
+    k = AXIS[order[2] as 'X'];
   // Start from the rightmost factor, then left-multiply the other two.
   if (kind === 'euler') {
     const m = elementary(k, angles[2]);
-    leftRotate(m, j, angles[1]); leftRotate(m, i, angles[0]);
+    leftRotate(m, j, angles[1]);
+    leftRotate(m, i, angles[0]);
     return m;
   }
   const m = elementary(i, angles[0]);
-  leftRotate(m, j, angles[1]); leftRotate(m, k, angles[2]);
+  leftRotate(m, j, angles[1]);
+  leftRotate(m, k, angles[2]);
   return m;
 }
 
 /** R_axis(θ) as a fresh row-major array (0 = x, 1 = y, 2 = z). */
 function elementary(axis: number, theta: number): number[] {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   if (axis === 0) return [1, 0, 0, 0, c, -s, 0, s, c];
   if (axis === 1) return [c, 0, s, 0, 1, 0, -s, 0, c];
   return [c, -s, 0, s, c, 0, 0, 0, 1];
 }
 
 function axisQuat(axis: number, theta: number): Quat {
-  const h = 0.5 * theta, c = Math.cos(h), s = Math.sin(h);
+  const h = 0.5 * theta,
+    c = Math.cos(h),
+    s = Math.sin(h);
   return axis === 0 ? { w: c, x: s, y: 0, z: 0 } : axis === 1 ? { w: c, x: 0, y: s, z: 0 } : { w: c, x: 0, y: 0, z: s };
 }
 
 /** The unit quaternion of Euler/fixed angles: q_o0 ⊗ q_o1 ⊗ q_o2 ('euler') or q_o2 ⊗ q_o1 ⊗ q_o0 ('fixed'). */
 export function toQuat(angles: Vec3, order: EulerOrder, kind: EulerKind): Quat {
   const [i, j, k] = axes(order);
-  const q0 = axisQuat(i, angles[0]), q1 = axisQuat(j, angles[1]), q2 = axisQuat(k, angles[2]);
+  const q0 = axisQuat(i, angles[0]),
+    q1 = axisQuat(j, angles[1]),
+    q2 = axisQuat(k, angles[2]);
   return kind === 'euler' ? quat.mul(quat.mul(q0, q1), q2) : quat.mul(quat.mul(q2, q1), q0);
 }
 
@@ -91,26 +110,30 @@ export const LOCK_EPS = 1e-14;
 
 /** Intrinsic angles for R = R_x(a) R_y(b) R_z(c) from the entries m(r, c). b in [−π/2, π/2]. */
 function xyz(m: (r: number, c: number) => number): [number, number, number, boolean] {
-  const m12 = m(1, 2), m22 = m(2, 2);
+  const m12 = m(1, 2),
+    m22 = m(2, 2);
   const cb = Math.hypot(m(0, 0), m(0, 1));
   const b = Math.atan2(m(0, 2), cb);
   const locked = Math.hypot(m12, m22) < LOCK_EPS;
   const a = locked ? 0 : Math.atan2(-m12, m22);
   // With a known, R_x(−a) R = R_y(b) R_z(c), whose middle row is (sin c, cos c, 0): exact also at lock.
-  const ca = Math.cos(a), sa = Math.sin(a);
+  const ca = Math.cos(a),
+    sa = Math.sin(a);
   const c = Math.atan2(ca * m(1, 0) + sa * m(2, 0), ca * m(1, 1) + sa * m(2, 1));
   return [a, b, c, locked];
 }
 
 /** Intrinsic angles for R = R_x(a) R_y(b) R_x(c) from the entries m(r, c). b in [0, π]. */
 function xyx(m: (r: number, c: number) => number): [number, number, number, boolean] {
-  const m10 = m(1, 0), m20 = m(2, 0);
+  const m10 = m(1, 0),
+    m20 = m(2, 0);
   const sb = Math.hypot(m(0, 1), m(0, 2));
   const b = Math.atan2(sb, m(0, 0));
   const locked = Math.hypot(m10, m20) < LOCK_EPS;
   const a = locked ? 0 : Math.atan2(m10, -m20);
   // R_x(−a) R = R_y(b) R_x(c), whose middle row is (0, cos c, −sin c).
-  const ca = Math.cos(a), sa = Math.sin(a);
+  const ca = Math.cos(a),
+    sa = Math.sin(a);
   const c = Math.atan2(-(ca * m(1, 2) + sa * m(2, 2)), ca * m(1, 1) + sa * m(2, 1));
   return [a, b, c, locked];
 }
@@ -125,10 +148,12 @@ function xyx(m: (r: number, c: number) => number): [number, number, number, bool
  */
 export function fromMat3(m: Mat3, order: EulerOrder, kind: EulerKind): Vec3 {
   const ord = kind === 'euler' ? order : reverseOrder(order);
-  const i = AXIS[ord[0] as 'X'], j = AXIS[ord[1] as 'X'];
+  const i = AXIS[ord[0] as 'X'],
+    j = AXIS[ord[1] as 'X'];
   const k = 3 - i - j; // the axis not in {i, j}
   const odd = (j - i + 3) % 3 !== 1; // parity of (i, j, k): det P = −1
-  const rows = [i * 3, j * 3, k * 3], cols = [i, j, k];
+  const rows = [i * 3, j * 3, k * 3],
+    cols = [i, j, k];
   const entry = (r: number, c: number) => m[rows[r] + cols[c]];
   let r: [number, number, number];
   if (ord[0] !== ord[2]) {

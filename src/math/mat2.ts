@@ -8,7 +8,8 @@ export function identity(): Mat2 {
 
 /** Slide "행렬 표현": R = [cos θ, −sin θ; sin θ, cos θ] (the columns are the turned axes). */
 export function rotation(theta: number): Mat2 {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   return [c, -s, s, c];
 }
 

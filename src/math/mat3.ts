@@ -10,12 +10,34 @@ export function identity(): Mat3 {
 
 /** Slide "3D 행렬": the product a·b (apply b first, then a; 곱해지는 순서가 중요). */
 export function mul(a: Mat3, b: Mat3): Mat3 {
-  const a00 = a[0], a01 = a[1], a02 = a[2], a10 = a[3], a11 = a[4], a12 = a[5], a20 = a[6], a21 = a[7], a22 = a[8];
-  const b00 = b[0], b01 = b[1], b02 = b[2], b10 = b[3], b11 = b[4], b12 = b[5], b20 = b[6], b21 = b[7], b22 = b[8];
+  const a00 = a[0],
+    a01 = a[1],
+    a02 = a[2],
+    a10 = a[3],
+    a11 = a[4],
+    a12 = a[5],
+    a20 = a[6],
+    a21 = a[7],
+    a22 = a[8];
+  const b00 = b[0],
+    b01 = b[1],
+    b02 = b[2],
+    b10 = b[3],
+    b11 = b[4],
+    b12 = b[5],
+    b20 = b[6],
+    b21 = b[7],
+    b22 = b[8];
   return [
-    a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22,
-    a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22,
-    a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22,
+    a00 * b00 + a01 * b10 + a02 * b20,
+    a00 * b01 + a01 * b11 + a02 * b21,
+    a00 * b02 + a01 * b12 + a02 * b22,
+    a10 * b00 + a11 * b10 + a12 * b20,
+    a10 * b01 + a11 * b11 + a12 * b21,
+    a10 * b02 + a11 * b12 + a12 * b22,
+    a20 * b00 + a21 * b10 + a22 * b20,
+    a20 * b01 + a21 * b11 + a22 * b21,
+    a20 * b02 + a21 * b12 + a22 * b22,
   ];
 }
 
@@ -31,15 +53,31 @@ export function det(m: Mat3): number {
 
 /** General inverse M⁻¹ by the adjugate. Degenerate: a singular matrix (det = 0) gives null. */
 export function invert(m: Mat3): Mat3 | null {
-  const a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7], i = m[8];
-  const A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+  const a = m[0],
+    b = m[1],
+    c = m[2],
+    d = m[3],
+    e = m[4],
+    f = m[5],
+    g = m[6],
+    h = m[7],
+    i = m[8];
+  const A = e * i - f * h,
+    B = -(d * i - f * g),
+    C = d * h - e * g;
   const D = a * A + b * B + c * C;
   if (D === 0 || !Number.isFinite(1 / D)) return null;
   const k = 1 / D;
   return [
-    A * k, -(b * i - c * h) * k, (b * f - c * e) * k,
-    B * k, (a * i - c * g) * k, -(a * f - c * d) * k,
-    C * k, -(a * h - b * g) * k, (a * e - b * d) * k,
+    A * k,
+    -(b * i - c * h) * k,
+    (b * f - c * e) * k,
+    B * k,
+    (a * i - c * g) * k,
+    -(a * f - c * d) * k,
+    C * k,
+    -(a * h - b * g) * k,
+    (a * e - b * d) * k,
   ];
 }
 
@@ -50,19 +88,22 @@ export function apply(m: Mat3, v: Vec3): Vec3 {
 
 /** Elementary rotation R_x(θ) = [1, 0, 0; 0, cos, −sin; 0, sin, cos]. */
 export function rotationX(theta: number): Mat3 {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   return [1, 0, 0, 0, c, -s, 0, s, c];
 }
 
 /** Elementary rotation R_y(θ) = [cos, 0, sin; 0, 1, 0; −sin, 0, cos]. */
 export function rotationY(theta: number): Mat3 {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   return [c, 0, s, 0, 1, 0, -s, 0, c];
 }
 
 /** Elementary rotation R_z(θ) = [cos, −sin, 0; sin, cos, 0; 0, 0, 1] (the slides' 2D R in the xy-plane). */
 export function rotationZ(theta: number): Mat3 {
-  const c = Math.cos(theta), s = Math.sin(theta);
+  const c = Math.cos(theta),
+    s = Math.sin(theta);
   return [c, -s, 0, s, c, 0, 0, 0, 1];
 }
 
@@ -73,11 +114,19 @@ export function rotationZ(theta: number): Mat3 {
 export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
   const [x, y, z] = normalize(axis);
   if (x === 0 && y === 0 && z === 0) return identity();
-  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
+  const c = Math.cos(angle),
+    s = Math.sin(angle),
+    t = 1 - c;
   return [
-    c + t * x * x, t * x * y - s * z, t * x * z + s * y,
-    t * x * y + s * z, c + t * y * y, t * y * z - s * x,
-    t * x * z - s * y, t * y * z + s * x, c + t * z * z,
+    c + t * x * x,
+    t * x * y - s * z,
+    t * x * z + s * y,
+    t * x * y + s * z,
+    c + t * y * y,
+    t * y * z - s * x,
+    t * x * z - s * y,
+    t * y * z + s * x,
+    c + t * z * z,
   ];
 }
 

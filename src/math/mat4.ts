@@ -39,12 +39,27 @@ export function fromOrientationAndPos(q: Quat, p: Vec3): Mat4 {
  * as in cyclone). For the erratum demo only; use fromOrientationAndPos.
  */
 export function cycloneSetOrientationAndPos(q: Quat, p: Vec3): Mat4 {
-  const r = q.w, i = q.x, j = q.y, k = q.z;
+  const r = q.w,
+    i = q.x,
+    j = q.y,
+    k = q.z;
   return [
-    1 - (2 * j * j + 2 * k * k), 2 * i * j + 2 * k * r, 2 * i * k - 2 * j * r, p[0],
-    2 * i * j - 2 * k * r, 1 - (2 * i * i + 2 * k * k), 2 * j * k + 2 * i * r, p[1],
-    2 * i * k + 2 * j * r, 2 * j * k - 2 * i * r, 1 - (2 * i * i + 2 * j * j), p[2],
-    0, 0, 0, 1,
+    1 - (2 * j * j + 2 * k * k),
+    2 * i * j + 2 * k * r,
+    2 * i * k - 2 * j * r,
+    p[0],
+    2 * i * j - 2 * k * r,
+    1 - (2 * i * i + 2 * k * k),
+    2 * j * k + 2 * i * r,
+    p[1],
+    2 * i * k + 2 * j * r,
+    2 * j * k - 2 * i * r,
+    1 - (2 * i * i + 2 * j * j),
+    p[2],
+    0,
+    0,
+    0,
+    1,
   ];
 }
 
@@ -52,7 +67,10 @@ export function cycloneSetOrientationAndPos(q: Quat, p: Vec3): Mat4 {
 export function mul(a: Mat4, b: Mat4): Mat4 {
   const out = new Array<number>(16);
   for (let r = 0; r < 4; r++) {
-    const a0 = a[r * 4], a1 = a[r * 4 + 1], a2 = a[r * 4 + 2], a3 = a[r * 4 + 3];
+    const a0 = a[r * 4],
+      a1 = a[r * 4 + 1],
+      a2 = a[r * 4 + 2],
+      a3 = a[r * 4 + 3];
     out[r * 4] = a0 * b[0] + a1 * b[4] + a2 * b[8] + a3 * b[12];
     out[r * 4 + 1] = a0 * b[1] + a1 * b[5] + a2 * b[9] + a3 * b[13];
     out[r * 4 + 2] = a0 * b[2] + a1 * b[6] + a2 * b[10] + a3 * b[14];
@@ -70,10 +88,22 @@ export function rotationAboutPoint(q: Quat, pivot: Vec3): Mat4 {
   const [px, py, pz] = pivot;
   // T(P) R T(−P) = [R, P − R P; 0, 1]
   return [
-    r[0], r[1], r[2], px - (r[0] * px + r[1] * py + r[2] * pz),
-    r[3], r[4], r[5], py - (r[3] * px + r[4] * py + r[5] * pz),
-    r[6], r[7], r[8], pz - (r[6] * px + r[7] * py + r[8] * pz),
-    0, 0, 0, 1,
+    r[0],
+    r[1],
+    r[2],
+    px - (r[0] * px + r[1] * py + r[2] * pz),
+    r[3],
+    r[4],
+    r[5],
+    py - (r[3] * px + r[4] * py + r[5] * pz),
+    r[6],
+    r[7],
+    r[8],
+    pz - (r[6] * px + r[7] * py + r[8] * pz),
+    0,
+    0,
+    0,
+    1,
   ];
 }
 
@@ -85,10 +115,18 @@ export function transpose(m: Mat4): Mat4 {
 /** Determinant of M. */
 export function det(m: Mat4): number {
   const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
-  const b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10, b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11, b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
+  const b00 = a00 * a11 - a01 * a10,
+    b01 = a00 * a12 - a02 * a10,
+    b02 = a00 * a13 - a03 * a10;
+  const b03 = a01 * a12 - a02 * a11,
+    b04 = a01 * a13 - a03 * a11,
+    b05 = a02 * a13 - a03 * a12;
+  const b06 = a20 * a31 - a21 * a30,
+    b07 = a20 * a32 - a22 * a30,
+    b08 = a20 * a33 - a23 * a30;
+  const b09 = a21 * a32 - a22 * a31,
+    b10 = a21 * a33 - a23 * a31,
+    b11 = a22 * a33 - a23 * a32;
   return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
 }
 
@@ -98,19 +136,39 @@ export function det(m: Mat4): number {
  */
 export function invert(m: Mat4): Mat4 | null {
   const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
-  const b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10, b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11, b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
+  const b00 = a00 * a11 - a01 * a10,
+    b01 = a00 * a12 - a02 * a10,
+    b02 = a00 * a13 - a03 * a10;
+  const b03 = a01 * a12 - a02 * a11,
+    b04 = a01 * a13 - a03 * a11,
+    b05 = a02 * a13 - a03 * a12;
+  const b06 = a20 * a31 - a21 * a30,
+    b07 = a20 * a32 - a22 * a30,
+    b08 = a20 * a33 - a23 * a30;
+  const b09 = a21 * a32 - a22 * a31,
+    b10 = a21 * a33 - a23 * a31,
+    b11 = a22 * a33 - a23 * a32;
   const d = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
   if (d === 0) return null;
   const k = 1 / d;
   if (!Number.isFinite(k)) return null;
   return [
-    (a11 * b11 - a12 * b10 + a13 * b09) * k, (a02 * b10 - a01 * b11 - a03 * b09) * k, (a31 * b05 - a32 * b04 + a33 * b03) * k, (a22 * b04 - a21 * b05 - a23 * b03) * k,
-    (a12 * b08 - a10 * b11 - a13 * b07) * k, (a00 * b11 - a02 * b08 + a03 * b07) * k, (a32 * b02 - a30 * b05 - a33 * b01) * k, (a20 * b05 - a22 * b02 + a23 * b01) * k,
-    (a10 * b10 - a11 * b08 + a13 * b06) * k, (a01 * b08 - a00 * b10 - a03 * b06) * k, (a30 * b04 - a31 * b02 + a33 * b00) * k, (a21 * b02 - a20 * b04 - a23 * b00) * k,
-    (a11 * b07 - a10 * b09 - a12 * b06) * k, (a00 * b09 - a01 * b07 + a02 * b06) * k, (a31 * b01 - a30 * b03 - a32 * b00) * k, (a20 * b03 - a21 * b01 + a22 * b00) * k,
+    (a11 * b11 - a12 * b10 + a13 * b09) * k,
+    (a02 * b10 - a01 * b11 - a03 * b09) * k,
+    (a31 * b05 - a32 * b04 + a33 * b03) * k,
+    (a22 * b04 - a21 * b05 - a23 * b03) * k,
+    (a12 * b08 - a10 * b11 - a13 * b07) * k,
+    (a00 * b11 - a02 * b08 + a03 * b07) * k,
+    (a32 * b02 - a30 * b05 - a33 * b01) * k,
+    (a20 * b05 - a22 * b02 + a23 * b01) * k,
+    (a10 * b10 - a11 * b08 + a13 * b06) * k,
+    (a01 * b08 - a00 * b10 - a03 * b06) * k,
+    (a30 * b04 - a31 * b02 + a33 * b00) * k,
+    (a21 * b02 - a20 * b04 - a23 * b00) * k,
+    (a11 * b07 - a10 * b09 - a12 * b06) * k,
+    (a00 * b09 - a01 * b07 + a02 * b06) * k,
+    (a31 * b01 - a30 * b03 - a32 * b00) * k,
+    (a20 * b03 - a21 * b01 + a22 * b00) * k,
   ];
 }
 
@@ -119,7 +177,9 @@ export function invert(m: Mat4): Mat4 | null {
  * resulting w when it is neither 1 nor 0 (w = 1 for every affine M; w = 0 returns x, y, z as is).
  */
 export function transformPoint(m: Mat4, p: Vec3): Vec3 {
-  const x = p[0], y = p[1], z = p[2];
+  const x = p[0],
+    y = p[1],
+    z = p[2];
   const rx = m[0] * x + m[1] * y + m[2] * z + m[3];
   const ry = m[4] * x + m[5] * y + m[6] * z + m[7];
   const rz = m[8] * x + m[9] * y + m[10] * z + m[11];
@@ -130,7 +190,9 @@ export function transformPoint(m: Mat4, p: Vec3): Vec3 {
 
 /** Slide "cyclone을 이용한 quaternion 연습": a direction (x, y, z, 0) → M·(x, y, z, 0): rotated, never translated. */
 export function transformDirection(m: Mat4, v: Vec3): Vec3 {
-  const x = v[0], y = v[1], z = v[2];
+  const x = v[0],
+    y = v[1],
+    z = v[2];
   return [m[0] * x + m[1] * y + m[2] * z, m[4] * x + m[5] * y + m[6] * z, m[8] * x + m[9] * y + m[10] * z];
 }
 

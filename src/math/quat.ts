@@ -19,12 +19,16 @@ export function create(w: number, x: number, y: number, z: number): Quat {
  * (θ outside [−π, π] gives w < 0). The axis is normalized here; a zero axis gives the identity.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
-  let ax = axis[0], ay = axis[1], az = axis[2];
+  let ax = axis[0],
+    ay = axis[1],
+    az = axis[2];
   let l2 = ax * ax + ay * ay + az * az;
   if (!(l2 > 1e-290 && l2 < 1e290)) {
     // squares under/overflow: normalize by way of the largest component
     const n = normalize3(axis);
-    ax = n[0]; ay = n[1]; az = n[2];
+    ax = n[0];
+    ay = n[1];
+    az = n[2];
     l2 = ax * ax + ay * ay + az * az;
     if (l2 === 0) return { w: 1, x: 0, y: 0, z: 0 };
   }
@@ -57,8 +61,14 @@ export function toAxisAngle(q: Quat): AxisAngleValue {
  * (The slide's "q0 q1 = (w1w0 − v1·v0, w1v0 + w0v1 + v1×v0)" is q1⊗q0 in this convention.)
  */
 export function mul(a: Quat, b: Quat): Quat {
-  const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-  const bw = b.w, bx = b.x, by = b.y, bz = b.z;
+  const aw = a.w,
+    ax = a.x,
+    ay = a.y,
+    az = a.z;
+  const bw = b.w,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
   return {
     w: aw * bw - ax * bx - ay * by - az * bz,
     x: aw * bx + ax * bw + ay * bz - az * by,
@@ -96,7 +106,10 @@ export function norm(q: Quat): number {
   if (n2 > 1e-290 && n2 < 1e290) return Math.sqrt(n2);
   const m = maxAbs(q);
   if (m === 0) return 0;
-  const w = q.w / m, x = q.x / m, y = q.y / m, z = q.z / m;
+  const w = q.w / m,
+    x = q.x / m,
+    y = q.y / m,
+    z = q.z / m;
   return Math.sqrt(w * w + x * x + y * y + z * z) * m;
 }
 
@@ -115,12 +128,18 @@ export function inverse(q: Quat): Quat {
 
 /** Slide "사원 수 회전이란?": divide by the length to get a unit quaternion. The zero quaternion gives the identity. */
 export function normalize(q: Quat): Quat {
-  let w = q.w, x = q.x, y = q.y, z = q.z;
+  let w = q.w,
+    x = q.x,
+    y = q.y,
+    z = q.z;
   let n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-290 && n2 < 1e290)) {
     const m = maxAbs(q); // scale first: no under/overflow of the squares
     if (m === 0) return { w: 1, x: 0, y: 0, z: 0 };
-    w /= m; x /= m; y /= m; z /= m;
+    w /= m;
+    x /= m;
+    y /= m;
+    z /= m;
     n2 = w * w + x * x + y * y + z * z;
   }
   const n = Math.sqrt(n2);
@@ -158,23 +177,30 @@ export function scale(q: Quat, s: number): Quat {
  * (a non-unit q rotates by q/|q|). The zero quaternion leaves p unchanged.
  */
 export function rotate(q: Quat, p: Vec3): Vec3 {
-  let w = q.w, x = q.x, y = q.y, z = q.z;
-  const px = p[0], py = p[1], pz = p[2];
+  let w = q.w,
+    x = q.x,
+    y = q.y,
+    z = q.z;
+  const px = p[0],
+    py = p[1],
+    pz = p[2];
   let n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-290 && n2 < 1e290)) {
     if (maxAbs(q) === 0) return [px, py, pz];
     const u = normalize(q);
-    w = u.w; x = u.x; y = u.y; z = u.z; n2 = 1;
+    w = u.w;
+    x = u.x;
+    y = u.y;
+    z = u.z;
+    n2 = 1;
   }
   const k = 2 / n2;
   // t = v × p
-  const tx = y * pz - z * py, ty = z * px - x * pz, tz = x * py - y * px;
+  const tx = y * pz - z * py,
+    ty = z * px - x * pz,
+    tz = x * py - y * px;
   // w t + v × t
-  return [
-    px + k * (w * tx + y * tz - z * ty),
-    py + k * (w * ty + z * tx - x * tz),
-    pz + k * (w * tz + x * ty - y * tx),
-  ];
+  return [px + k * (w * tx + y * tz - z * ty), py + k * (w * ty + z * tx - x * tz), pz + k * (w * tz + x * ty - y * tx)];
 }
 
 /**
@@ -185,7 +211,9 @@ export function rotateClosedForm(q: Quat, p: Vec3): Vec3 {
   const { w, x, y, z } = q;
   const c = w * w - (x * x + y * y + z * z);
   const d = 2 * (x * p[0] + y * p[1] + z * p[2]);
-  const cx = y * p[2] - z * p[1], cy = z * p[0] - x * p[2], cz = x * p[1] - y * p[0];
+  const cx = y * p[2] - z * p[1],
+    cy = z * p[0] - x * p[2],
+    cz = x * p[1] - y * p[0];
   return [c * p[0] + d * x + 2 * w * cx, c * p[1] + d * y + 2 * w * cy, c * p[2] + d * z + 2 * w * cz];
 }
 
@@ -197,7 +225,9 @@ export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
   const { w, x, y, z } = q;
   const c = 1 - w * w;
   const d = 2 * (x * p[0] + y * p[1] + z * p[2]);
-  const cx = y * p[2] - z * p[1], cy = z * p[0] - x * p[2], cz = x * p[1] - y * p[0];
+  const cx = y * p[2] - z * p[1],
+    cy = z * p[0] - x * p[2],
+    cz = x * p[1] - y * p[0];
   return [c * p[0] + d * x + 2 * w * cx, c * p[1] + d * y + 2 * w * cy, c * p[2] + d * z + 2 * w * cz];
 }
 
@@ -207,23 +237,34 @@ export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
  * The factor 2 is 2/|q|², so a non-unit q gives the rotation of q/|q|; zero gives the identity.
  */
 export function toMat3(q: Quat): Mat3 {
-  let w = q.w, x = q.x, y = q.y, z = q.z;
+  let w = q.w,
+    x = q.x,
+    y = q.y,
+    z = q.z;
   let n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-290 && n2 < 1e290)) {
     if (maxAbs(q) === 0) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
     const u = normalize(q);
-    w = u.w; x = u.x; y = u.y; z = u.z; n2 = 1;
+    w = u.w;
+    x = u.x;
+    y = u.y;
+    z = u.z;
+    n2 = 1;
   }
   const s = 2 / n2;
-  const xs = x * s, ys = y * s, zs = z * s;
-  const wx = w * xs, wy = w * ys, wz = w * zs;
-  const xx = x * xs, xy = x * ys, xz = x * zs;
-  const yy = y * ys, yz = y * zs, zz = z * zs;
-  return [
-    1 - (yy + zz), xy - wz, xz + wy,
-    xy + wz, 1 - (xx + zz), yz - wx,
-    xz - wy, yz + wx, 1 - (xx + yy),
-  ];
+  const xs = x * s,
+    ys = y * s,
+    zs = z * s;
+  const wx = w * xs,
+    wy = w * ys,
+    wz = w * zs;
+  const xx = x * xs,
+    xy = x * ys,
+    xz = x * zs;
+  const yy = y * ys,
+    yz = y * zs,
+    zz = z * zs;
+  return [1 - (yy + zz), xy - wz, xz + wy, xy + wz, 1 - (xx + zz), yz - wx, xz - wy, yz + wx, 1 - (xx + yy)];
 }
 
 /** Slide "회전 행렬 (만일 사원수에서 행렬로 바꾸었다면)": the 4×4 homogeneous R_q (no translation). */
@@ -239,26 +280,44 @@ export function toMat4(q: Quat): Mat4 {
  * never NaN for finite input.
  */
 export function fromMat3(m: Mat3): Quat {
-  const m00 = m[0], m01 = m[1], m02 = m[2];
-  const m10 = m[3], m11 = m[4], m12 = m[5];
-  const m20 = m[6], m21 = m[7], m22 = m[8];
+  const m00 = m[0],
+    m01 = m[1],
+    m02 = m[2];
+  const m10 = m[3],
+    m11 = m[4],
+    m12 = m[5];
+  const m20 = m[6],
+    m21 = m[7],
+    m22 = m[8];
   const tr = m00 + m11 + m22;
   let w: number, x: number, y: number, z: number;
   if (tr > 0) {
     const s = 2 * Math.sqrt(tr + 1); // s = 4w
-    w = 0.25 * s; x = (m21 - m12) / s; y = (m02 - m20) / s; z = (m10 - m01) / s;
+    w = 0.25 * s;
+    x = (m21 - m12) / s;
+    y = (m02 - m20) / s;
+    z = (m10 - m01) / s;
   } else if (m00 >= m11 && m00 >= m22) {
     const s = 2 * Math.sqrt(Math.max(0, 1 + m00 - m11 - m22)); // s = 4x
     if (s === 0) return { w: 1, x: 0, y: 0, z: 0 };
-    w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+    w = (m21 - m12) / s;
+    x = 0.25 * s;
+    y = (m01 + m10) / s;
+    z = (m02 + m20) / s;
   } else if (m11 >= m22) {
     const s = 2 * Math.sqrt(Math.max(0, 1 + m11 - m00 - m22)); // s = 4y
     if (s === 0) return { w: 1, x: 0, y: 0, z: 0 };
-    w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
+    w = (m02 - m20) / s;
+    x = (m01 + m10) / s;
+    y = 0.25 * s;
+    z = (m12 + m21) / s;
   } else {
     const s = 2 * Math.sqrt(Math.max(0, 1 + m22 - m00 - m11)); // s = 4z
     if (s === 0) return { w: 1, x: 0, y: 0, z: 0 };
-    w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
+    w = (m10 - m01) / s;
+    x = (m02 + m20) / s;
+    y = (m12 + m21) / s;
+    z = 0.25 * s;
   }
   let n = Math.sqrt(w * w + x * x + y * y + z * z);
   if (n === 0) return { w: 1, x: 0, y: 0, z: 0 };
@@ -279,16 +338,27 @@ function unit3(v: Vec3): Vec3 | null {
  * vector is computed without cancellation. Exactly antiparallel: 180° about an axis ⟂ a.
  */
 export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
-  const ua = unit3(a), ub = unit3(b);
+  const ua = unit3(a),
+    ub = unit3(b);
   if (ua === null || ub === null) return { w: 1, x: 0, y: 0, z: 0 };
-  const ax = ua[0], ay = ua[1], az = ua[2];
-  const bx = ub[0], by = ub[1], bz = ub[2];
-  const sx = ax + bx, sy = ay + by, sz = az + bz; // a + b
-  const dx = bx - ax, dy = by - ay, dz = bz - az; // b − a
+  const ax = ua[0],
+    ay = ua[1],
+    az = ua[2];
+  const bx = ub[0],
+    by = ub[1],
+    bz = ub[2];
+  const sx = ax + bx,
+    sy = ay + by,
+    sz = az + bz; // a + b
+  const dx = bx - ax,
+    dy = by - ay,
+    dz = bz - az; // b − a
   const cosHalf = Math.hypot(sx, sy, sz); // 2 cos(θ/2)
   const sinHalf = Math.hypot(dx, dy, dz); // 2 sin(θ/2)
   // a × b = a × (b − a) = a × (b + a): use the shorter of the two difference vectors.
-  const ux = sinHalf <= cosHalf ? dx : sx, uy = sinHalf <= cosHalf ? dy : sy, uz = sinHalf <= cosHalf ? dz : sz;
+  const ux = sinHalf <= cosHalf ? dx : sx,
+    uy = sinHalf <= cosHalf ? dy : sy,
+    uz = sinHalf <= cosHalf ? dz : sz;
   let axis = normalize3([ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux]);
   if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) {
     if (sinHalf <= cosHalf) return { w: 1, x: 0, y: 0, z: 0 }; // parallel
@@ -305,7 +375,8 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
  * parallel or antiparallel inputs (r = 0) give the identity, which is wrong for antiparallel ones.
  */
 export function fromUnitVectorsBasic(a: Vec3, b: Vec3): Quat {
-  const ua = unit3(a), ub = unit3(b);
+  const ua = unit3(a),
+    ub = unit3(b);
   if (ua === null || ub === null) return { w: 1, x: 0, y: 0, z: 0 };
   const d = Math.min(1, Math.max(-1, ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2]));
   const r = unit3([ua[1] * ub[2] - ua[2] * ub[1], ua[2] * ub[0] - ua[0] * ub[2], ua[0] * ub[1] - ua[1] * ub[0]]);
@@ -321,7 +392,8 @@ export function fromUnitVectorsBasic(a: Vec3, b: Vec3): Quat {
  * antiparallel (s = 0) gives 180° about an axis ⟂ v1. Not renormalized, so the drift is visible.
  */
 export function fromUnitVectorsStable(a: Vec3, b: Vec3): Quat {
-  const ua = unit3(a), ub = unit3(b);
+  const ua = unit3(a),
+    ub = unit3(b);
   if (ua === null || ub === null) return { w: 1, x: 0, y: 0, z: 0 };
   const d = ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2];
   const s = Math.sqrt(Math.max(0, 2 * (1 + d)));
@@ -342,7 +414,8 @@ export function fromUnitVectorsStable(a: Vec3, b: Vec3): Quat {
  * normalized, not the rotation from v1 to v2; kept only for the erratum demo. s = 0 gives identity.
  */
 export function fromUnitVectorsPrinted(a: Vec3, b: Vec3): Quat {
-  const ua = unit3(a), ub = unit3(b);
+  const ua = unit3(a),
+    ub = unit3(b);
   if (ua === null || ub === null) return { w: 1, x: 0, y: 0, z: 0 };
   const d = ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2];
   const s = Math.sqrt(Math.max(0, 2 * (1 + d)));
@@ -364,12 +437,27 @@ export function fromUnitVectorsPrinted(a: Vec3, b: Vec3): Quat {
  * Inputs should be unit quaternions; t outside [0, 1] extrapolates along the same great circle.
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
-  const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-  let bw = b.w, bx = b.x, by = b.y, bz = b.z;
+  const aw = a.w,
+    ax = a.x,
+    ay = a.y,
+    az = a.z;
+  let bw = b.w,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
   let d = aw * bw + ax * bx + ay * by + az * bz;
-  if (d < 0) { bw = -bw; bx = -bx; by = -by; bz = -bz; d = -d; }
+  if (d < 0) {
+    bw = -bw;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    d = -d;
+  }
   // Part of b orthogonal to a: |o| = sin α for unit inputs.
-  const ow = bw - d * aw, ox = bx - d * ax, oy = by - d * ay, oz = bz - d * az;
+  const ow = bw - d * aw,
+    ox = bx - d * ax,
+    oy = by - d * ay,
+    oz = bz - d * az;
   const s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
   const alpha = Math.atan2(s, d);
   const c = Math.cos(t * alpha);
@@ -383,12 +471,24 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
  * it then turns through (−x, w, −z, y), the 4D direction ⟂ q0 (a full 360° turn about x).
  */
 export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
-  const aw = a.w, ax = a.x, ay = a.y, az = a.z;
+  const aw = a.w,
+    ax = a.x,
+    ay = a.y,
+    az = a.z;
   const d = aw * b.w + ax * b.x + ay * b.y + az * b.z;
-  let ow = b.w - d * aw, ox = b.x - d * ax, oy = b.y - d * ay, oz = b.z - d * az;
+  let ow = b.w - d * aw,
+    ox = b.x - d * ax,
+    oy = b.y - d * ay,
+    oz = b.z - d * az;
   let s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
   const alpha = Math.atan2(s, d);
-  if (s === 0 && d < 0) { ow = -ax; ox = aw; oy = -az; oz = ay; s = Math.sqrt(aw * aw + ax * ax + ay * ay + az * az); }
+  if (s === 0 && d < 0) {
+    ow = -ax;
+    ox = aw;
+    oy = -az;
+    oz = ay;
+    s = Math.sqrt(aw * aw + ax * ax + ay * ay + az * az);
+  }
   const c = Math.cos(t * alpha);
   const k = s > 0 ? Math.sin(t * alpha) / s : 0;
   return { w: c * aw + k * ow, x: c * ax + k * ox, y: c * ay + k * oy, z: c * az + k * oz };
@@ -405,7 +505,8 @@ export function lerp(a: Quat, b: Quat, t: number): Quat {
  */
 export function nlerp(a: Quat, b: Quat, t: number): Quat {
   const sgn = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
-  const u = 1 - t, v = sgn * t;
+  const u = 1 - t,
+    v = sgn * t;
   return normalize({ w: u * a.w + v * b.w, x: u * a.x + v * b.x, y: u * a.y + v * b.y, z: u * a.z + v * b.z });
 }
 
@@ -450,7 +551,8 @@ export function pow(q: Quat, t: number): Quat {
   const r = Math.pow(n, t);
   // r may overflow to Infinity: keep exact zeros zero instead of Infinity·0 = NaN
   const m = (a: number) => (a === 0 ? 0 : r * a);
-  const c = Math.cos(t * phi), sn = Math.sin(t * phi);
+  const c = Math.cos(t * phi),
+    sn = Math.sin(t * phi);
   return { w: m(c), x: m(sn * axis[0]), y: m(sn * axis[1]), z: m(sn * axis[2]) };
 }
 
@@ -471,7 +573,8 @@ export function squadControlPoint(qPrev: Quat, q: Quat, qNext: Quat): Quat {
   const qi = inverse(q);
   const p = dot(q, qPrev) < 0 ? negate(qPrev) : qPrev;
   const n = dot(q, qNext) < 0 ? negate(qNext) : qNext;
-  const l1 = log(mul(qi, n)), l0 = log(mul(qi, p));
+  const l1 = log(mul(qi, n)),
+    l0 = log(mul(qi, p));
   return mul(q, exp({ w: -(l1.w + l0.w) / 4, x: -(l1.x + l0.x) / 4, y: -(l1.y + l0.y) / 4, z: -(l1.z + l0.z) / 4 }));
 }
 
@@ -519,8 +622,14 @@ export function squadCurve(keys: readonly Quat[], t: number): Quat {
  */
 export function angleBetween(a: Quat, b: Quat): number {
   const sg = dot(a, b) < 0 ? -1 : 1;
-  const dw = a.w - sg * b.w, dx = a.x - sg * b.x, dy = a.y - sg * b.y, dz = a.z - sg * b.z;
-  const sw = a.w + sg * b.w, sx = a.x + sg * b.x, sy = a.y + sg * b.y, sz = a.z + sg * b.z;
+  const dw = a.w - sg * b.w,
+    dx = a.x - sg * b.x,
+    dy = a.y - sg * b.y,
+    dz = a.z - sg * b.z;
+  const sw = a.w + sg * b.w,
+    sx = a.x + sg * b.x,
+    sy = a.y + sg * b.y,
+    sz = a.z + sg * b.z;
   return 4 * Math.atan2(Math.hypot(dw, dx, dy, dz), Math.hypot(sw, sx, sy, sz));
 }
 
@@ -531,5 +640,8 @@ export function approxEqual(a: Quat, b: Quat, eps = 1e-9): boolean {
 
 /** Slide "Negating 사원수": same rotation, i.e. a ≈ b or a ≈ −b componentwise within eps. */
 export function approxEqualRotation(a: Quat, b: Quat, eps = 1e-9): boolean {
-  return approxEqual(a, b, eps) || (Math.abs(a.w + b.w) <= eps && Math.abs(a.x + b.x) <= eps && Math.abs(a.y + b.y) <= eps && Math.abs(a.z + b.z) <= eps);
+  return (
+    approxEqual(a, b, eps) ||
+    (Math.abs(a.w + b.w) <= eps && Math.abs(a.x + b.x) <= eps && Math.abs(a.y + b.y) <= eps && Math.abs(a.z + b.z) <= eps)
+  );
 }

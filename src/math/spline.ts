@@ -26,7 +26,8 @@ export function linear(points: readonly Vec3[], t: number): Vec3 {
   if (points.length === 0) return ZERO;
   if (points.length === 1) return points[0];
   const { index: i, u } = segmentAt(points.length - 1, t);
-  const a = points[i], b = points[i + 1];
+  const a = points[i],
+    b = points[i + 1];
   return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + (b[2] - a[2]) * u];
 }
 
@@ -35,7 +36,8 @@ export function linearDerivative(points: readonly Vec3[], t: number): Vec3 {
   if (points.length < 2) return ZERO;
   const n = points.length - 1;
   const { index: i } = segmentAt(n, t);
-  const a = points[i], b = points[i + 1];
+  const a = points[i],
+    b = points[i + 1];
   return [(b[0] - a[0]) * n, (b[1] - a[1]) * n, (b[2] - a[2]) * n];
 }
 
@@ -44,7 +46,8 @@ export function linearDerivative(points: readonly Vec3[], t: number): Vec3 {
  * h00 p0 + h10 m0 + h01 p1 + h11 m1 with h00 = 2u³ − 3u² + 1, h10 = u³ − 2u² + u, h01 = −2u³ + 3u², h11 = u³ − u².
  */
 export function hermite(p0: Vec3, m0: Vec3, p1: Vec3, m1: Vec3, u: number): Vec3 {
-  const u2 = u * u, u3 = u2 * u;
+  const u2 = u * u,
+    u3 = u2 * u;
   return comb(p0, 2 * u3 - 3 * u2 + 1, m0, u3 - 2 * u2 + u, p1, -2 * u3 + 3 * u2, m1, u3 - u2);
 }
 
@@ -58,8 +61,14 @@ export function hermiteTangent(p0: Vec3, m0: Vec3, p1: Vec3, m1: Vec3, u: number
 export function bezier(points: readonly Vec3[], t: number): Vec3 {
   const n = points.length;
   if (n === 0) return ZERO;
-  const xs = new Float64Array(n), ys = new Float64Array(n), zs = new Float64Array(n);
-  for (let i = 0; i < n; i++) { xs[i] = points[i][0]; ys[i] = points[i][1]; zs[i] = points[i][2]; }
+  const xs = new Float64Array(n),
+    ys = new Float64Array(n),
+    zs = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    xs[i] = points[i][0];
+    ys[i] = points[i][1];
+    zs[i] = points[i][2];
+  }
   const s = 1 - t;
   for (let r = n - 1; r > 0; r--) {
     for (let i = 0; i < r; i++) {
@@ -77,7 +86,8 @@ export function bezierDerivative(points: readonly Vec3[], t: number): Vec3 {
   if (n < 1) return ZERO;
   const diff: Vec3[] = [];
   for (let i = 0; i < n; i++) {
-    const a = points[i], b = points[i + 1];
+    const a = points[i],
+      b = points[i + 1];
     diff.push([(b[0] - a[0]) * n, (b[1] - a[1]) * n, (b[2] - a[2]) * n]);
   }
   return bezier(diff, t);
@@ -88,13 +98,16 @@ export function bezierDerivative(points: readonly Vec3[], t: number): Vec3 {
  * (1/6)[(1 − u)³ p0 + (3u³ − 6u² + 4) p1 + (−3u³ + 3u² + 3u + 1) p2 + u³ p3]. Does not pass through the points.
  */
 export function bsplineSegment(p0: Vec3, p1: Vec3, p2: Vec3, p3: Vec3, u: number): Vec3 {
-  const u2 = u * u, u3 = u2 * u, s = 1 - u;
+  const u2 = u * u,
+    u3 = u2 * u,
+    s = 1 - u;
   return comb(p0, (s * s * s) / 6, p1, (3 * u3 - 6 * u2 + 4) / 6, p2, (-3 * u3 + 3 * u2 + 3 * u + 1) / 6, p3, u3 / 6);
 }
 
 /** d/du of bsplineSegment: (1/6)[−3(1 − u)² p0 + (9u² − 12u) p1 + (−9u² + 6u + 3) p2 + 3u² p3]. */
 export function bsplineSegmentDerivative(p0: Vec3, p1: Vec3, p2: Vec3, p3: Vec3, u: number): Vec3 {
-  const u2 = u * u, s = 1 - u;
+  const u2 = u * u,
+    s = 1 - u;
   return comb(p0, (-3 * s * s) / 6, p1, (9 * u2 - 12 * u) / 6, p2, (-9 * u2 + 6 * u + 3) / 6, p3, (3 * u2) / 6);
 }
 
@@ -133,7 +146,8 @@ export function bsplineUniformDerivative(points: readonly Vec3[], t: number): Ve
 /** Catmull-Rom tangents m_i = tension·(p_{i+1} − p_{i−1}); the ends use one-sided differences 2·tension·(p1 − p0). */
 function crTangent(points: readonly Vec3[], i: number, tension: number): Vec3 {
   const n = points.length;
-  const a = points[Math.max(0, i - 1)], b = points[Math.min(n - 1, i + 1)];
+  const a = points[Math.max(0, i - 1)],
+    b = points[Math.min(n - 1, i + 1)];
   const k = i === 0 || i === n - 1 ? 2 * tension : tension;
   return [(b[0] - a[0]) * k, (b[1] - a[1]) * k, (b[2] - a[2]) * k];
 }

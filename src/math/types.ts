@@ -15,8 +15,6 @@ export type Mat3 = readonly number[];
 /** 4×4 matrix, row-major: m[r * 4 + c]. */
 export type Mat4 = readonly number[];
 /** Axis order of an Euler/fixed-angle triple: Tait-Bryan or proper Euler. */
-export type EulerOrder =
-  | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'
-  | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
+export type EulerOrder = 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX' | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
 /** 'euler' = intrinsic (moving axes), 'fixed' = extrinsic (fixed axes). */
 export type EulerKind = 'euler' | 'fixed';

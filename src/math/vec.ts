@@ -47,7 +47,9 @@ export function length(v: Vec3): number {
   if (l2 > 1e-290 && l2 < 1e290) return Math.sqrt(l2);
   const m = Math.max(Math.abs(v[0]), Math.abs(v[1]), Math.abs(v[2]));
   if (m === 0) return 0;
-  const x = v[0] / m, y = v[1] / m, z = v[2] / m;
+  const x = v[0] / m,
+    y = v[1] / m,
+    z = v[2] / m;
   return Math.sqrt(x * x + y * y + z * z) * m; // Infinity only if the true length exceeds the double range
 }
 
@@ -56,12 +58,16 @@ export function length(v: Vec3): number {
  * (and only it) gives [0, 0, 0].
  */
 export function normalize(v: Vec3): Vec3 {
-  let x = v[0], y = v[1], z = v[2];
+  let x = v[0],
+    y = v[1],
+    z = v[2];
   let l2 = x * x + y * y + z * z;
   if (!(l2 > 1e-290 && l2 < 1e290)) {
     const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
     if (m === 0) return [0, 0, 0];
-    x /= m; y /= m; z /= m;
+    x /= m;
+    y /= m;
+    z /= m;
     l2 = x * x + y * y + z * z;
   }
   const l = Math.sqrt(l2);
@@ -92,10 +98,14 @@ export function angleBetween(a: Vec3, b: Vec3): number {
  * Crosses v with the basis vector along its smallest component. Zero v gives [1, 0, 0].
  */
 export function orthogonal(v: Vec3): Vec3 {
-  const ax = Math.abs(v[0]), ay = Math.abs(v[1]), az = Math.abs(v[2]);
+  const ax = Math.abs(v[0]),
+    ay = Math.abs(v[1]),
+    az = Math.abs(v[2]);
   let c: Vec3;
-  if (ax <= ay && ax <= az) c = [0, -v[2], v[1]]; // e_x × v
-  else if (ay <= az) c = [v[2], 0, -v[0]]; // e_y × v
+  if (ax <= ay && ax <= az)
+    c = [0, -v[2], v[1]]; // e_x × v
+  else if (ay <= az)
+    c = [v[2], 0, -v[0]]; // e_y × v
   else c = [-v[1], v[0], 0]; // e_z × v
   const n = normalize(c);
   return n[0] === 0 && n[1] === 0 && n[2] === 0 ? [1, 0, 0] : n;

@@ -6,7 +6,23 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { angle2dModel, concatPath, frameAxes, turns, type Angle2DMode, type Angle2DModel } from './logic/angle-2d';
-import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import {
+  createStage2D,
+  createDragger,
+  splitForPlot,
+  dragAngleDeg,
+  fmtAngle,
+  texAngle,
+  playFor,
+  aim,
+  Stroke,
+  Knob,
+  Plot,
+  throttled,
+  type DragHandle,
+  type LabelSpot,
+  type Rect,
+} from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -16,10 +32,21 @@ import { fmt } from './kit/format';
 const TEAL = '#1b7c83';
 const RAD = Math.PI / 180;
 /** Radii of the trails (start radius; growth per turn). */
-const TRACK1 = 0.36, TRACK2 = 0.7, LERP_NAIVE = 0.3, LERP_WRAP = 0.56, LERP_SHORT = 0.8, GROW = 0.07;
+const TRACK1 = 0.36,
+  TRACK2 = 0.7,
+  LERP_NAIVE = 0.3,
+  LERP_WRAP = 0.56,
+  LERP_SHORT = 0.8,
+  GROW = 0.07;
 
 export function mount(host: SceneHost, params: SceneParams) {
-  const initial = { theta: params.theta as number, phi: params.phi as number, t: params.t as number, mode: params.mode as Angle2DMode, shortest: params.shortest === true };
+  const initial = {
+    theta: params.theta as number,
+    phi: params.phi as number,
+    t: params.t as number,
+    mode: params.mode as Angle2DMode,
+    shortest: params.shortest === true,
+  };
   const state = { ...initial };
   const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.4, hh: 1.4 }, unitCircle: true });
   const u = stage.u;
@@ -47,7 +74,26 @@ export function mount(host: SceneHost, params: SceneParams) {
   const knobTheta = new Knob(u * 6.5, ACCENT, bg);
   const knobPhi = new Knob(u * 6.5, PURPLE, bg);
   const knobFinal = new Knob(u * 6.5, AXIS_X, bg);
-  stage.root.add(refX, refY, frameX, frameY, wrapArrow, shortArrow, ghostA, ghostB, t1a, t1b, t2a, t2b, trailNaive, trailWrap, trailShort, knobTheta, knobPhi, knobFinal);
+  stage.root.add(
+    refX,
+    refY,
+    frameX,
+    frameY,
+    wrapArrow,
+    shortArrow,
+    ghostA,
+    ghostB,
+    t1a,
+    t1b,
+    t2a,
+    t2b,
+    trailNaive,
+    trailWrap,
+    trailShort,
+    knobTheta,
+    knobPhi,
+    knobFinal,
+  );
   aim(refX, 0, 0, 1, 0, 0);
   aim(refY, 0, 0, 0, 1, 0);
 
@@ -84,7 +130,10 @@ export function mount(host: SceneHost, params: SceneParams) {
   const SAMPLES = 33;
   const ys = [new Float64Array(SAMPLES), new Float64Array(SAMPLES), new Float64Array(SAMPLES)];
   stage.region = (w, h, out) => {
-    out.x = 0; out.y = 0; out.w = w; out.h = h;
+    out.x = 0;
+    out.y = 0;
+    out.w = w;
+    out.h = h;
     if (state.mode !== 'lerp') return;
     splitForPlot(w, h, out, plotRect, 0.4, 270);
   };
@@ -143,7 +192,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     if (concat) {
       const [p1] = concatPath(theta, phi, s);
       drawFrame(p1);
-      const a = Math.min(1, s), b = Math.max(0, s - 1);
+      const a = Math.min(1, s),
+        b = Math.max(0, s - 1);
       // Track 1: θ then φ. Track 2: φ then θ (hidden when φ = 0: nothing to compare).
       const r1 = trail(t1a, 0, theta * a, TRACK1);
       trail(t1b, theta, phi * b, r1);
@@ -206,7 +256,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     const key = `${state.theta}|${state.phi}`;
     if (key !== plotKey) {
       plotKey = key;
-      let lo = Infinity, hi = -Infinity;
+      let lo = Infinity,
+        hi = -Infinity;
       for (let k = 0; k < SAMPLES; k++) {
         const mk = angle2dModel({ ...state, t: k / (SAMPLES - 1) });
         ys[0][k] = mk.naive;
@@ -216,14 +267,21 @@ export function mount(host: SceneHost, params: SceneParams) {
         hi = Math.max(hi, mk.naive, mk.wrapped, mk.shortest);
       }
       const pad = Math.max(10, (hi - lo) * 0.06);
-      const ticks = [{ value: state.phi, label: fmtAngle(state.phi) }, { value: state.theta, label: fmtAngle(state.theta) }];
-      if (Math.abs(model.wrapTo - state.phi) > 1 && Math.abs(model.wrapTo - state.theta) > 1) ticks.push({ value: model.wrapTo, label: fmtAngle(model.wrapTo) });
+      const ticks = [
+        { value: state.phi, label: fmtAngle(state.phi) },
+        { value: state.theta, label: fmtAngle(state.theta) },
+      ];
+      if (Math.abs(model.wrapTo - state.phi) > 1 && Math.abs(model.wrapTo - state.theta) > 1)
+        ticks.push({ value: model.wrapTo, label: fmtAngle(model.wrapTo) });
       plot.setY(lo - pad, hi + pad, ticks);
       plot.setSeries('naive', ys[0], SAMPLES);
       plot.setSeries('wrap', ys[1], SAMPLES);
       plot.setSeries('short', ys[2], SAMPLES);
     }
-    plot.setMarker(state.t, state.shortest ? { naive: model.naive, wrap: model.wrapped, short: model.shortest } : { naive: model.naive, wrap: model.wrapped });
+    plot.setMarker(
+      state.t,
+      state.shortest ? { naive: model.naive, wrap: model.wrapped, short: model.shortest } : { naive: model.naive, wrap: model.wrapped },
+    );
     plot.setSeriesVisible('short', state.shortest);
   }
 
@@ -231,40 +289,71 @@ export function mount(host: SceneHost, params: SceneParams) {
     const { theta, phi, t } = state;
     if (state.mode === 'concat') {
       const wrapNote = (d: number) => (d >= 360 || d < 0 ? ` \\equiv ${texAngle(model.concatWrapped)}` : '');
-      renderTex(texA, `\\theta + \\phi = ${texAngle(theta)} + ${texAngle(phi)} = ${texAngle(model.thetaThenPhi)}${wrapNote(model.thetaThenPhi)}`);
+      renderTex(
+        texA,
+        `\\theta + \\phi = ${texAngle(theta)} + ${texAngle(phi)} = ${texAngle(model.thetaThenPhi)}${wrapNote(model.thetaThenPhi)}`,
+      );
       renderTex(texB, `\\phi + \\theta = ${texAngle(phi)} + ${texAngle(theta)} = ${texAngle(model.phiThenTheta)}`);
       texC.parentElement!.hidden = true;
-      note.textContent = phi === 0
-        ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'
-        : '안쪽 호: θ 다음 φ, 바깥 호: φ 다음 θ. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: θ(주황), φ(보라), 끝 프레임(빨강).';
+      note.textContent =
+        phi === 0
+          ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'
+          : '안쪽 호: θ 다음 φ, 바깥 호: φ 다음 θ. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: θ(주황), φ(보라), 끝 프레임(빨강).';
     } else {
-      renderTex(texA, `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${texAngle(theta)} + ${fmt(t, 2)}\\cdot ${texAngle(phi)} = \\color{${ACCENT}}{${texAngle(model.naive)}}`);
+      renderTex(
+        texA,
+        `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${texAngle(theta)} + ${fmt(t, 2)}\\cdot ${texAngle(phi)} = \\color{${ACCENT}}{${texAngle(model.naive)}}`,
+      );
       if (model.wrapChanges) {
-        renderTex(texB, `[0^\\circ, 360^\\circ)\\text{: } ${texAngle(model.wrapFrom)} \\to ${texAngle(model.wrapTo)},\\ \\text{lerp} = \\color{${PURPLE}}{${texAngle(model.wrapped)}}`);
-      } else renderTex(texB, `\\theta, \\phi \\in [0^\\circ, 360^\\circ) \\Rightarrow \\text{wrap} = \\text{lerp} = ${texAngle(model.wrapped)}`);
+        renderTex(
+          texB,
+          `[0^\\circ, 360^\\circ)\\text{: } ${texAngle(model.wrapFrom)} \\to ${texAngle(model.wrapTo)},\\ \\text{lerp} = \\color{${PURPLE}}{${texAngle(model.wrapped)}}`,
+        );
+      } else
+        renderTex(texB, `\\theta, \\phi \\in [0^\\circ, 360^\\circ) \\Rightarrow \\text{wrap} = \\text{lerp} = ${texAngle(model.wrapped)}`);
       texC.parentElement!.hidden = !state.shortest;
-      if (state.shortest) renderTex(texC, `\\theta + t\\Delta,\\ \\Delta = ${texAngle(model.delta)} \\in (-180^\\circ, 180^\\circ] \\Rightarrow \\color{${TEAL}}{${texAngle(model.shortest)}}`);
-      note.textContent = model.sameOrientation && Math.abs(phi - theta) > 1e-9
-        ? `${fmtAngle(theta)} 와 ${fmtAngle(phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(phi - theta))} 를 돕니다 (재생해 보세요).`
-        : Math.abs(model.wrapTo - model.wrapFrom) > 180
-          ? `[0°, 360°) 로 감싸도 먼 쪽(${fmtAngle(Math.abs(model.wrapTo - model.wrapFrom))})으로 돕니다. 차이를 (−180°, 180°] 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(model.delta))}.`
-          : 't 를 끌거나 재생: 프레임이 θ 에서 φ 로 돕니다. 손잡이로 θ, φ 를 바꿀 수 있습니다.';
+      if (state.shortest)
+        renderTex(
+          texC,
+          `\\theta + t\\Delta,\\ \\Delta = ${texAngle(model.delta)} \\in (-180^\\circ, 180^\\circ] \\Rightarrow \\color{${TEAL}}{${texAngle(model.shortest)}}`,
+        );
+      note.textContent =
+        model.sameOrientation && Math.abs(phi - theta) > 1e-9
+          ? `${fmtAngle(theta)} 와 ${fmtAngle(phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(phi - theta))} 를 돕니다 (재생해 보세요).`
+          : Math.abs(model.wrapTo - model.wrapFrom) > 180
+            ? `[0°, 360°) 로 감싸도 먼 쪽(${fmtAngle(Math.abs(model.wrapTo - model.wrapFrom))})으로 돕니다. 차이를 (−180°, 180°] 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(model.delta))}.`
+            : 't 를 끌거나 재생: 프레임이 θ 에서 φ 로 돕니다. 손잡이로 θ, φ 를 바꿀 수 있습니다.';
     }
   }
 
   // Controls.
   const gui = createGui(host);
   const ctrls = {
-    mode: gui.add(state, 'mode', { '결합: θ 다음 φ': 'concat', '보간: lerp': 'lerp' }).name('보기').onChange(() => {
-      stop();
-      s = 2;
-      showControls();
-      update();
-    }),
-    theta: gui.add(state, 'theta', -720, 720, 1).name('θ (°)').onChange(() => update()),
-    phi: gui.add(state, 'phi', -720, 720, 1).name('φ (°)').onChange(() => update()),
-    t: gui.add(state, 't', 0, 1, 0.01).name('t').onChange(() => update()),
-    shortest: gui.add(state, 'shortest').name('짧은 쪽 보간도').onChange(() => update()),
+    mode: gui
+      .add(state, 'mode', { '결합: θ 다음 φ': 'concat', '보간: lerp': 'lerp' })
+      .name('보기')
+      .onChange(() => {
+        stop();
+        s = 2;
+        showControls();
+        update();
+      }),
+    theta: gui
+      .add(state, 'theta', -720, 720, 1)
+      .name('θ (°)')
+      .onChange(() => update()),
+    phi: gui
+      .add(state, 'phi', -720, 720, 1)
+      .name('φ (°)')
+      .onChange(() => update()),
+    t: gui
+      .add(state, 't', 0, 1, 0.01)
+      .name('t')
+      .onChange(() => update()),
+    shortest: gui
+      .add(state, 'shortest')
+      .name('짧은 쪽 보간도')
+      .onChange(() => update()),
   };
   const actions = {
     play: () => {
@@ -277,17 +366,22 @@ export function mount(host: SceneHost, params: SceneParams) {
       const t0 = concat ? 0 : state.t;
       const dur = concat ? 2.4 : Math.max(1.6, Math.min(4, 1.2 + turns(state.phi - state.theta) * 2)) * (1 - t0);
       playBtn.name('■ 정지');
-      stopPlay = playFor(host, Math.max(0.2, dur), (p) => {
-        if (concat) s = 2 * p;
-        else state.t = Math.round((t0 + (1 - t0) * p) * 1e4) / 1e4;
-        ctrls.t.updateDisplay();
-        update(false);
-      }, () => {
-        stopPlay = null;
-        playBtn.name('▶ 재생');
-        s = 2;
-        update();
-      });
+      stopPlay = playFor(
+        host,
+        Math.max(0.2, dur),
+        (p) => {
+          if (concat) s = 2 * p;
+          else state.t = Math.round((t0 + (1 - t0) * p) * 1e4) / 1e4;
+          ctrls.t.updateDisplay();
+          update(false);
+        },
+        () => {
+          stopPlay = null;
+          playBtn.name('▶ 재생');
+          s = 2;
+          update();
+        },
+      );
     },
   };
   const playBtn = gui.add(actions, 'play').name('▶ 재생');
@@ -312,7 +406,10 @@ export function mount(host: SceneHost, params: SceneParams) {
   // Direct manipulation: θ and φ knobs (accumulating turns), the end frame's x tip (sets φ in concat).
   const handles: DragHandle[] = [
     {
-      pos: (o) => { o[0] = Math.cos(state.theta * RAD); o[1] = Math.sin(state.theta * RAD); },
+      pos: (o) => {
+        o[0] = Math.cos(state.theta * RAD);
+        o[1] = Math.sin(state.theta * RAD);
+      },
       drag: (x, y) => {
         state.theta = Math.round(dragAngleDeg(state.theta, x, y, -720, 720));
         ctrls.theta.updateDisplay();
@@ -321,7 +418,10 @@ export function mount(host: SceneHost, params: SceneParams) {
       start: stop,
     },
     {
-      pos: (o) => { o[0] = Math.cos(state.phi * RAD); o[1] = Math.sin(state.phi * RAD); },
+      pos: (o) => {
+        o[0] = Math.cos(state.phi * RAD);
+        o[1] = Math.sin(state.phi * RAD);
+      },
       enabled: () => state.mode === 'lerp' || state.phi !== 0,
       drag: (x, y) => {
         state.phi = Math.round(dragAngleDeg(state.phi, x, y, -720, 720));
@@ -331,7 +431,10 @@ export function mount(host: SceneHost, params: SceneParams) {
       start: stop,
     },
     {
-      pos: (o) => { o[0] = Math.cos(model.thetaThenPhi * RAD); o[1] = Math.sin(model.thetaThenPhi * RAD); },
+      pos: (o) => {
+        o[0] = Math.cos(model.thetaThenPhi * RAD);
+        o[1] = Math.sin(model.thetaThenPhi * RAD);
+      },
       enabled: () => state.mode === 'concat',
       drag: (x, y) => {
         const total = dragAngleDeg(model.thetaThenPhi, x, y);

@@ -3,7 +3,16 @@
 // the rotated p′, and R(p, r̂, θ) = cos θ p + (1 − cos θ)(p·r̂) r̂ + sin θ (r̂ × p) with live numbers.
 // The axis tip and p's tip can be dragged; sliders do the same from the keyboard.
 import {
-  BufferAttribute, BufferGeometry, DoubleSide, LineBasicMaterial, LineLoop, Mesh, MeshBasicMaterial, MeshLambertMaterial, SphereGeometry, Vector3,
+  BufferAttribute,
+  BufferGeometry,
+  DoubleSide,
+  LineBasicMaterial,
+  LineLoop,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  SphereGeometry,
+  Vector3,
   type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
@@ -44,7 +53,14 @@ export function mount(host: SceneHost, params: SceneParams) {
   let shownTheta = state.theta;
   let stopPlay: (() => void) | null = null;
 
-  const stage = createStage3D(host, { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 });
+  const stage = createStage3D(host, {
+    eye: [2.3, 2.1, 3.2],
+    target: [0.25, 0.6, 0],
+    grid: 4,
+    axes: 0.7,
+    minDistance: 1.5,
+    maxDistance: 14,
+  });
   const root = stage.root;
 
   const axisArrow = new Arrow(PURPLE, 0.014, 0.14);
@@ -129,19 +145,32 @@ export function mount(host: SceneHost, params: SceneParams) {
     circle.visible = show;
     sector.visible = show && Math.abs(shownTheta) > 1e-9;
     if (show) {
-      const [ax, ay, az] = m.a, [bx, by, bz] = m.b, [cx, cy, cz] = m.rxb;
+      const [ax, ay, az] = m.a,
+        [bx, by, bz] = m.b,
+        [cx, cy, cz] = m.rxb;
       const cp = circlePos.array as Float32Array;
       for (let i = 0; i < CIRCLE_POINTS; i++) {
-        const phi = (2 * Math.PI * i) / CIRCLE_POINTS, c = Math.cos(phi), s = Math.sin(phi);
-        cp[i * 3] = ax + c * bx + s * cx; cp[i * 3 + 1] = ay + c * by + s * cy; cp[i * 3 + 2] = az + c * bz + s * cz;
+        const phi = (2 * Math.PI * i) / CIRCLE_POINTS,
+          c = Math.cos(phi),
+          s = Math.sin(phi);
+        cp[i * 3] = ax + c * bx + s * cx;
+        cp[i * 3 + 1] = ay + c * by + s * cy;
+        cp[i * 3 + 2] = az + c * bz + s * cz;
       }
       circlePos.needsUpdate = true;
       const sp = sectorPos.array as Float32Array;
-      sp[0] = ax; sp[1] = ay; sp[2] = az;
+      sp[0] = ax;
+      sp[1] = ay;
+      sp[2] = az;
       const th = (shownTheta * Math.PI) / 180;
       for (let i = 0; i <= SECTOR_POINTS; i++) {
-        const phi = (th * i) / SECTOR_POINTS, c = Math.cos(phi), s = Math.sin(phi), k = (i + 1) * 3;
-        sp[k] = ax + c * bx + s * cx; sp[k + 1] = ay + c * by + s * cy; sp[k + 2] = az + c * bz + s * cz;
+        const phi = (th * i) / SECTOR_POINTS,
+          c = Math.cos(phi),
+          s = Math.sin(phi),
+          k = (i + 1) * 3;
+        sp[k] = ax + c * bx + s * cx;
+        sp[k + 1] = ay + c * by + s * cy;
+        sp[k + 2] = az + c * bz + s * cz;
       }
       sectorPos.needsUpdate = true;
     }
@@ -171,21 +200,38 @@ export function mount(host: SceneHost, params: SceneParams) {
     }
     shownTheta = state.theta;
     draw();
-    if (save) host.saveState({ theta: state.theta, axis: axis.map((x) => Math.round(x * 1e4) / 1e4) as unknown as Vec3, p: [state.px, state.py, state.pz] });
+    if (save)
+      host.saveState({
+        theta: state.theta,
+        axis: axis.map((x) => Math.round(x * 1e4) / 1e4) as unknown as Vec3,
+        p: [state.px, state.py, state.pz],
+      });
   }
 
   const gui = createGui(host);
   const refresh = () => refreshGui(gui);
-  gui.add(state, 'theta', -360, 360, 1).name('회전각 θ (°)').onChange(() => update());
+  gui
+    .add(state, 'theta', -360, 360, 1)
+    .name('회전각 θ (°)')
+    .onChange(() => update());
   const onDir = () => {
     axis = fromAzEl(state.az, state.el);
     update();
   };
   gui.add(state, 'az', -180, 180, 1).name('축 방위각 (°)').decimals(1).onChange(onDir);
   gui.add(state, 'el', -90, 90, 1).name('축 고도 (°)').decimals(1).onChange(onDir);
-  gui.add(state, 'px', -2, 2, 0.05).name('p_x').onChange(() => update());
-  gui.add(state, 'py', -2, 2, 0.05).name('p_y').onChange(() => update());
-  gui.add(state, 'pz', -2, 2, 0.05).name('p_z').onChange(() => update());
+  gui
+    .add(state, 'px', -2, 2, 0.05)
+    .name('p_x')
+    .onChange(() => update());
+  gui
+    .add(state, 'py', -2, 2, 0.05)
+    .name('p_y')
+    .onChange(() => update());
+  gui
+    .add(state, 'pz', -2, 2, 0.05)
+    .name('p_z')
+    .onChange(() => update());
   gui
     .add(
       {
@@ -251,7 +297,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       place('rxb', m.a[0] + m.rxb[0] * 1.12, m.a[1] + m.rxb[1] * 1.12, m.a[2] + m.rxb[2] * 1.12);
       place('pp', m.pRot[0] * 1.1, m.pRot[1] * 1.1 + 0.1, m.pRot[2] * 1.1);
       const half = ((shownTheta / 2) * Math.PI) / 180;
-      const c = Math.cos(half) * 0.45, s = Math.sin(half) * 0.45;
+      const c = Math.cos(half) * 0.45,
+        s = Math.sin(half) * 0.45;
       place('th', m.a[0] + c * m.b[0] + s * m.rxb[0], m.a[1] + c * m.b[1] + s * m.rxb[1], m.a[2] + c * m.b[2] + s * m.rxb[2]);
       const visible = m.radius > 1e-9;
       labels.show('b', visible);

@@ -25,19 +25,87 @@ const vec3 = (d: readonly [number, number, number], min = -10, max = 10): ParamS
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
 
 export const SCENES = {
-  'angle-2d': { title: '2D 각도: 결합과 보간', params: { theta: deg(-720, 720, 30), phi: deg(-720, 720, 390), t: unit(0), mode: oneOf(['concat', 'lerp']), shortest: { type: 'boolean', default: false } } },
-  'rotation-2d': { title: '2D 회전과 회전 행렬', params: { theta: deg(-360, 360, 30), x: { type: 'number', min: -1.5, max: 1.5, default: 1 }, y: { type: 'number', min: -1.5, max: 1.5, default: 0.5 } } },
-  'circle-lerp-slerp': { title: '행렬 lerp 과 slerp', params: { t: unit(0.5), n: { type: 'integer', min: 2, max: 12, default: 4 }, mode: oneOf(['lerp', 'chord', 'slerp', 'steps']), a0: deg(-180, 180, -45), a1: deg(-180, 180, 90) } },
-  'complex-plane': { title: '복소 평면의 단위 복소수', params: { theta: deg(-360, 360, 30), phi: deg(-360, 360, 60), t: unit(0.5), view: oneOf(['multiply', 'conjugate', 'slerp', 'half-angle']), r: { type: 'number', min: 0.5, max: 2, default: 1 } } },
-  'euler-gimbal': { title: 'Euler angle 과 gimbal lock', params: { order: oneOf(EULER_ORDERS), kind: oneOf(['euler', 'fixed']), a0: deg(-180, 180, 0), a1: deg(-180, 180, 0), a2: deg(-180, 180, 0), demo: oneOf(['none', 'lock', 'equivalence', 'ghost']) } },
+  'angle-2d': {
+    title: '2D 각도: 결합과 보간',
+    params: {
+      theta: deg(-720, 720, 30),
+      phi: deg(-720, 720, 390),
+      t: unit(0),
+      mode: oneOf(['concat', 'lerp']),
+      shortest: { type: 'boolean', default: false },
+    },
+  },
+  'rotation-2d': {
+    title: '2D 회전과 회전 행렬',
+    params: {
+      theta: deg(-360, 360, 30),
+      x: { type: 'number', min: -1.5, max: 1.5, default: 1 },
+      y: { type: 'number', min: -1.5, max: 1.5, default: 0.5 },
+    },
+  },
+  'circle-lerp-slerp': {
+    title: '행렬 lerp 과 slerp',
+    params: {
+      t: unit(0.5),
+      n: { type: 'integer', min: 2, max: 12, default: 4 },
+      mode: oneOf(['lerp', 'chord', 'slerp', 'steps']),
+      a0: deg(-180, 180, -45),
+      a1: deg(-180, 180, 90),
+    },
+  },
+  'complex-plane': {
+    title: '복소 평면의 단위 복소수',
+    params: {
+      theta: deg(-360, 360, 30),
+      phi: deg(-360, 360, 60),
+      t: unit(0.5),
+      view: oneOf(['multiply', 'conjugate', 'slerp', 'half-angle']),
+      r: { type: 'number', min: 0.5, max: 2, default: 1 },
+    },
+  },
+  'euler-gimbal': {
+    title: 'Euler angle 과 gimbal lock',
+    params: {
+      order: oneOf(EULER_ORDERS),
+      kind: oneOf(['euler', 'fixed']),
+      a0: deg(-180, 180, 0),
+      a1: deg(-180, 180, 0),
+      a2: deg(-180, 180, 0),
+      demo: oneOf(['none', 'lock', 'equivalence', 'ghost']),
+    },
+  },
   'axis-angle': { title: 'Axis-angle: Rodrigues 회전', params: { theta: deg(-360, 360, 60), axis: vec3([0, 1, 0]), p: vec3([1, 1, 0]) } },
-  'quaternion-box': { title: '단위 사원수로 회전한 박스', params: { angle: deg(-360, 360, 90), axis: vec3([0, 0, 1]), negate: { type: 'boolean', default: false } } },
+  'quaternion-box': {
+    title: '단위 사원수로 회전한 박스',
+    params: { angle: deg(-360, 360, 90), axis: vec3([0, 0, 1]), negate: { type: 'boolean', default: false } },
+  },
   'quaternion-compose': { title: '사원수 결합: 순서가 중요', params: { step: { type: 'integer', min: 0, max: 2, default: 2 } } },
-  'rotate-about-point': { title: '특정 점을 중심으로 회전', params: { angle: deg(-180, 180, -45), mode: oneOf(['composed', 'at-once', 'both'], 'both') } },
-  'slerp-movers': { title: 'Slerp 연습: A, B, C', params: { t: unit(0.5), mode: oneOf(['slerp', 'nlerp', 'matrix-lerp', 'euler-lerp']), flip: { type: 'boolean', default: true }, negate: { type: 'boolean', default: false } } },
-  'two-vectors': { title: '두 벡터 사이의 사원수', params: { v1: vec3([1, 0, 0]), v2: vec3([0, 1, 0]), formula: oneOf(['basic', 'stable', 'robust']) } },
-  'spline-paths': { title: '스플라인 경로', params: { curve: oneOf(['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'], 'catmull-rom'), orient: oneOf(['slerp', 'squad']), t: unit(0) } },
-  'homogeneous': { title: '동차 좌표: 점과 벡터', params: { angle: deg(-180, 180, 45), translate: vec3([2, 0, 1]) } },
+  'rotate-about-point': {
+    title: '특정 점을 중심으로 회전',
+    params: { angle: deg(-180, 180, -45), mode: oneOf(['composed', 'at-once', 'both'], 'both') },
+  },
+  'slerp-movers': {
+    title: 'Slerp 연습: A, B, C',
+    params: {
+      t: unit(0.5),
+      mode: oneOf(['slerp', 'nlerp', 'matrix-lerp', 'euler-lerp']),
+      flip: { type: 'boolean', default: true },
+      negate: { type: 'boolean', default: false },
+    },
+  },
+  'two-vectors': {
+    title: '두 벡터 사이의 사원수',
+    params: { v1: vec3([1, 0, 0]), v2: vec3([0, 1, 0]), formula: oneOf(['basic', 'stable', 'robust']) },
+  },
+  'spline-paths': {
+    title: '스플라인 경로',
+    params: {
+      curve: oneOf(['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'], 'catmull-rom'),
+      orient: oneOf(['slerp', 'squad']),
+      t: unit(0),
+    },
+  },
+  homogeneous: { title: '동차 좌표: 점과 벡터', params: { angle: deg(-180, 180, 45), translate: vec3([2, 0, 1]) } },
 } as const satisfies Record<string, SceneInfo>;
 
 export type SceneId = keyof typeof SCENES;

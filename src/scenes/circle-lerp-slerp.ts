@@ -8,7 +8,25 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { circleModel, tOnArc, tOnChord, type CircleMode, type CircleModel } from './logic/circle-lerp-slerp';
-import { createStage2D, createDragger, splitForPlot, dragAngleDeg, fmtAngle, texAngle, playFor, aim, Stroke, Sector, Dot, Knob, Plot, throttled, type DragHandle, type LabelSpot, type Rect } from './kit/stage2d';
+import {
+  createStage2D,
+  createDragger,
+  splitForPlot,
+  dragAngleDeg,
+  fmtAngle,
+  texAngle,
+  playFor,
+  aim,
+  Stroke,
+  Sector,
+  Dot,
+  Knob,
+  Plot,
+  throttled,
+  type DragHandle,
+  type LabelSpot,
+  type Rect,
+} from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/colors';
 import { addReset, createGui } from './kit/gui';
@@ -23,15 +41,25 @@ const COL0 = AXIS_X; // M0, "빨간 축"
 const COL1 = AXIS_Z; // M1, "파란 축"
 
 export function mount(host: SceneHost, params: SceneParams) {
-  const initial = { t: params.t as number, n: params.n as number, mode: params.mode as CircleMode, a0: params.a0 as number, a1: params.a1 as number, printed: false };
+  const initial = {
+    t: params.t as number,
+    n: params.n as number,
+    mode: params.mode as CircleMode,
+    a0: params.a0 as number,
+    a1: params.a1 as number,
+    printed: false,
+  };
   const state = { ...initial };
   const stage = createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.22, hh: 1.22 }, unitCircle: true, margin: 16 });
   const u = stage.u;
   const bg = stage.colors.background;
 
-  const x0 = new Arrow(COL0, u * 2.2, u * 14), y0 = new Arrow(COL0, u * 1.4, u * 11);
-  const x1 = new Arrow(COL1, u * 2.2, u * 14), y1 = new Arrow(COL1, u * 1.4, u * 11);
-  const xt = new Arrow(ACCENT, u * 2.4, u * 14), yt = new Arrow(ACCENT, u * 1.6, u * 12);
+  const x0 = new Arrow(COL0, u * 2.2, u * 14),
+    y0 = new Arrow(COL0, u * 1.4, u * 11);
+  const x1 = new Arrow(COL1, u * 2.2, u * 14),
+    y1 = new Arrow(COL1, u * 1.4, u * 11);
+  const xt = new Arrow(ACCENT, u * 2.4, u * 14),
+    yt = new Arrow(ACCENT, u * 1.6, u * 12);
   const ghost = new Arrow(GREY, u * 1.4, u * 11);
   const chordX = new Stroke(2, GREY, u * 1.5, { z: 0.1 });
   const chordY = new Stroke(2, GREY, u * 1.2, { dash: [u * 5, u * 4], maxQuads: 80, z: 0.1 });
@@ -48,9 +76,44 @@ export function mount(host: SceneHost, params: SceneParams) {
   const knob0 = new Knob(u * 6.5, COL0, bg);
   const knob1 = new Knob(u * 6.5, COL1, bg);
   const knobT = new Knob(u * 6.5, ACCENT, bg, 0.9);
-  stage.root.add(x0, y0, x1, y1, xt, yt, ghost, chordX, chordY, shortfall, rightAngle, rays, ghostRays, arcTheta, arcT, arcPrinted, ...sectors, ...ticks, onCircle, knob0, knob1, knobT);
+  stage.root.add(
+    x0,
+    y0,
+    x1,
+    y1,
+    xt,
+    yt,
+    ghost,
+    chordX,
+    chordY,
+    shortfall,
+    rightAngle,
+    rays,
+    ghostRays,
+    arcTheta,
+    arcT,
+    arcPrinted,
+    ...sectors,
+    ...ticks,
+    onCircle,
+    knob0,
+    knob1,
+    knobT,
+  );
 
-  const labelKeys = ['xt', 'yt', 'x0', 'x1', 'y0', 'y1', 'ang', 'ttheta', 'theta', 'printed', ...Array.from({ length: MAX_N }, (_, k) => `p${k}`)];
+  const labelKeys = [
+    'xt',
+    'yt',
+    'x0',
+    'x1',
+    'y0',
+    'y1',
+    'ang',
+    'ttheta',
+    'theta',
+    'printed',
+    ...Array.from({ length: MAX_N }, (_, k) => `p${k}`),
+  ];
   for (const k of labelKeys) stage.label(k, '');
   const spots: LabelSpot[] = labelKeys.map((key) => ({ key, x: 0, y: 0 }));
   const spot = (key: string) => spots[labelKeys.indexOf(key)];
@@ -77,7 +140,10 @@ export function mount(host: SceneHost, params: SceneParams) {
   stage.region = (w, h, out) => {
     const side = state.mode !== 'steps';
     if (!side) {
-      out.x = 0; out.y = 0; out.w = w; out.h = h;
+      out.x = 0;
+      out.y = 0;
+      out.w = w;
+      out.h = h;
       return;
     }
     splitForPlot(w, h, out, plotRect);
@@ -89,7 +155,8 @@ export function mount(host: SceneHost, params: SceneParams) {
   let model: CircleModel = circleModel(state);
   let stopPlay: (() => void) | null = null;
   const refreshReadout = throttled(() => readout(model), 90);
-  const ys = new Float64Array(SAMPLES), ys2 = new Float64Array(SAMPLES);
+  const ys = new Float64Array(SAMPLES),
+    ys2 = new Float64Array(SAMPLES);
 
   const frame = (ax: Arrow, ay: Arrow | null, m: Mat2, z: number, len = 1) => {
     aim(ax, 0, 0, m[0] * len, m[2] * len, z);
@@ -102,7 +169,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     const m = (model = circleModel(state));
     const mode = state.mode;
     const n = Math.round(state.n);
-    const lerp = mode === 'lerp', chord = mode === 'chord', slerp = mode === 'slerp', steps = mode === 'steps';
+    const lerp = mode === 'lerp',
+      chord = mode === 'chord',
+      slerp = mode === 'slerp',
+      steps = mode === 'steps';
     frame(x0, y0, m.m0, 0.45);
     frame(x1, y1, m.m1, 0.45);
     knob0.at(m.m0[0], m.m0[2]);
@@ -131,7 +201,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     shortfall.visible = (lerp || chord) && !m.collapsed;
     frame(xt, yt, m.mt, 0.6);
     if (!m.collapsed) {
-      const ux = m.xt[0] / m.lenX, uy = m.xt[1] / m.lenX, vx = m.yt[0] / m.lenY, vy = m.yt[1] / m.lenY;
+      const ux = m.xt[0] / m.lenX,
+        uy = m.xt[1] / m.lenX,
+        vx = m.yt[0] / m.lenY,
+        vy = m.yt[1] / m.lenY;
       const r = Math.min(0.12, m.lenX * 0.4);
       rightAngle.setPoints([ux * r, uy * r, ux * r + vx * r, uy * r + vy * r, vx * r, vy * r], 3);
       shortfall.setLine(m.xt[0], m.xt[1], ux, uy);
@@ -174,7 +247,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       sectors[k].visible = on;
       stage.showLabel(`p${k}`, on && Math.abs(parts[k] ?? 0) > 1e-6);
       if (!on) continue;
-      const a = acc, b = acc + parts[k];
+      const a = acc,
+        b = acc + parts[k];
       acc = b;
       sectors[k].set(0, 0, 0, 0.98, a * RAD, b * RAD);
       const mid = ((a + b) / 2) * RAD;
@@ -210,7 +284,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     }
     stage.label('theta', `θ = ${fmtAngle(m.theta)}`, 'var(--scene-muted)');
     stage.label('ttheta', `tθ = ${fmtAngle(state.t * m.theta)}`, ACCENT);
-    const aTheta = (state.a0 + m.theta * 0.85) * RAD, aT = (state.a0 + (state.t * m.theta) / 2) * RAD;
+    const aTheta = (state.a0 + m.theta * 0.85) * RAD,
+      aT = (state.a0 + (state.t * m.theta) / 2) * RAD;
     centre('theta', 0.56 * Math.cos(aTheta), 0.56 * Math.sin(aTheta));
     centre('ttheta', 0.26 * Math.cos(aT), 0.26 * Math.sin(aT));
     stage.showLabel('theta', steps && Math.abs(m.theta) > 1e-9);
@@ -245,7 +320,11 @@ export function mount(host: SceneHost, params: SceneParams) {
           ys[k] = mk.lenX;
           ys2[k] = 1;
         }
-        plot.setY(0, 1.05, [{ value: 1, label: '1' }, { value: 0.5, label: '0.5' }, { value: 0, label: '0' }]);
+        plot.setY(0, 1.05, [
+          { value: 1, label: '1' },
+          { value: 0.5, label: '0.5' },
+          { value: 0, label: '0' },
+        ]);
         plot.setSeries('a', ys, SAMPLES);
         plot.setSeries('b', ys2, SAMPLES);
         plot.setLegend('a', 'lerp: |x_t| (줄어듦)');
@@ -257,8 +336,13 @@ export function mount(host: SceneHost, params: SceneParams) {
           ys[k] = mk.chordTurn;
           ys2[k] = mk.slerpTurn;
         }
-        const lo = Math.min(0, m.theta), hi = Math.max(0, m.theta);
-        plot.setY(lo, hi === lo ? lo + 1 : hi, [{ value: m.theta, label: fmtAngle(m.theta) }, { value: m.theta / 2, label: fmtAngle(m.theta / 2) }, { value: 0, label: '0°' }]);
+        const lo = Math.min(0, m.theta),
+          hi = Math.max(0, m.theta);
+        plot.setY(lo, hi === lo ? lo + 1 : hi, [
+          { value: m.theta, label: fmtAngle(m.theta) },
+          { value: m.theta / 2, label: fmtAngle(m.theta / 2) },
+          { value: 0, label: '0°' },
+        ]);
         plot.setSeries('a', ys, SAMPLES);
         plot.setSeries('b', ys2, SAMPLES);
         plot.setLegend('a', '현(lerp) 정규화: 가운데 빠름');
@@ -280,7 +364,9 @@ export function mount(host: SceneHost, params: SceneParams) {
         ? 'M_t = 0: 정반대 프레임의 중간에서 축이 사라집니다 (회전 행렬이 아님).'
         : m.lenX < 1 - 1e-9
           ? `basis 가 ${fmt(m.lenX, 2)} 로 짧아져 회전 행렬이 아닙니다. 2D 에서는 두 축이 계속 직각(회전 × 크기)이고 길이만 줄어듭니다.`
-          : same ? '두 프레임이 같습니다.' : 't = 0 또는 1: 원래 프레임. t 를 끌거나 재생해 보세요.';
+          : same
+            ? '두 프레임이 같습니다.'
+            : 't = 0 또는 1: 원래 프레임. t 를 끌거나 재생해 보세요.';
     } else if (mode === 'chord' || mode === 'slerp') {
       const n = Math.round(state.n);
       line(0, `현(chord)을 ${n} 등분한 각도`, `${list(m.chordParts)}`);
@@ -295,7 +381,11 @@ export function mount(host: SceneHost, params: SceneParams) {
             : '호를 나누면 각도가 모두 같습니다: 일정한 각속도. (점선: 현을 나눈 경우)';
     } else {
       line(0, '① 곱셈 M = M₁M₀⁻¹ (M₀⁻¹ = M₀ᵀ)', `M = M_1 M_0^T = ${texMatrix(m.diff, 2, 3)}`);
-      line(1, '② 각도 θ = atan2(M₁₀, M₀₀)', `\\theta = \\operatorname{atan2}(${fmt(m.diff[2], 3)}, ${fmt(m.diff[0], 3)}) = ${texAngle(m.theta)}`);
+      line(
+        1,
+        '② 각도 θ = atan2(M₁₀, M₀₀)',
+        `\\theta = \\operatorname{atan2}(${fmt(m.diff[2], 3)}, ${fmt(m.diff[0], 3)}) = ${texAngle(m.theta)}`,
+      );
       line(2, `③ t = ${fmt(state.t, 2)}: M_tθ M₀`, `M_{${texAngle(state.t * m.theta)}}M_0 = ${texMatrix(m.result, 2, 3)}`);
       note.textContent = m.opposite
         ? 'θ = ±180°: 두 방향이 똑같이 짧아 atan2 가 한쪽을 고릅니다.'
@@ -306,16 +396,40 @@ export function mount(host: SceneHost, params: SceneParams) {
   // Controls.
   const gui = createGui(host);
   const ctrls = {
-    mode: gui.add(state, 'mode', { '행렬 lerp': 'lerp', '현 나누기 (lerp)': 'chord', '호 나누기 (slerp)': 'slerp', 'slerp 단계': 'steps' }).name('보기').onChange(() => {
-      plotMode = '';
-      showControls();
-      update();
-    }),
-    t: gui.add(state, 't', 0, 1, 0.01).name('t').onChange(() => update()),
-    n: gui.add(state, 'n', 2, MAX_N, 1).name('n (등분)').onChange(() => update()),
-    a0: gui.add(state, 'a0', -180, 180, 1).name('M₀ 각도 (°)').onChange(() => { plotMode = ''; update(); }),
-    a1: gui.add(state, 'a1', -180, 180, 1).name('M₁ 각도 (°)').onChange(() => { plotMode = ''; update(); }),
-    printed: gui.add(state, 'printed').name('인쇄된 atan2 보기').onChange(() => update()),
+    mode: gui
+      .add(state, 'mode', { '행렬 lerp': 'lerp', '현 나누기 (lerp)': 'chord', '호 나누기 (slerp)': 'slerp', 'slerp 단계': 'steps' })
+      .name('보기')
+      .onChange(() => {
+        plotMode = '';
+        showControls();
+        update();
+      }),
+    t: gui
+      .add(state, 't', 0, 1, 0.01)
+      .name('t')
+      .onChange(() => update()),
+    n: gui
+      .add(state, 'n', 2, MAX_N, 1)
+      .name('n (등분)')
+      .onChange(() => update()),
+    a0: gui
+      .add(state, 'a0', -180, 180, 1)
+      .name('M₀ 각도 (°)')
+      .onChange(() => {
+        plotMode = '';
+        update();
+      }),
+    a1: gui
+      .add(state, 'a1', -180, 180, 1)
+      .name('M₁ 각도 (°)')
+      .onChange(() => {
+        plotMode = '';
+        update();
+      }),
+    printed: gui
+      .add(state, 'printed')
+      .name('인쇄된 atan2 보기')
+      .onChange(() => update()),
   };
   const actions = {
     play: () => {
@@ -326,15 +440,20 @@ export function mount(host: SceneHost, params: SceneParams) {
       if (state.t >= 1) state.t = 0;
       const t0 = state.t;
       playBtn.name('■ 정지');
-      stopPlay = playFor(host, Math.max(0.3, 2.6 * (1 - t0)), (p) => {
-        state.t = Math.round((t0 + (1 - t0) * p) * 1e4) / 1e4;
-        ctrls.t.updateDisplay();
-        update(false);
-      }, () => {
-        stopPlay = null;
-        playBtn.name('▶ 재생');
-        update();
-      });
+      stopPlay = playFor(
+        host,
+        Math.max(0.3, 2.6 * (1 - t0)),
+        (p) => {
+          state.t = Math.round((t0 + (1 - t0) * p) * 1e4) / 1e4;
+          ctrls.t.updateDisplay();
+          update(false);
+        },
+        () => {
+          stopPlay = null;
+          playBtn.name('▶ 재생');
+          update();
+        },
+      );
     },
   };
   const playBtn = gui.add(actions, 'play').name('▶ 재생');
@@ -363,19 +482,28 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   const handles: DragHandle[] = [
     {
-      pos: (o) => { o[0] = model.mt[0]; o[1] = model.mt[2]; },
+      pos: (o) => {
+        o[0] = model.mt[0];
+        o[1] = model.mt[2];
+      },
       enabled: () => state.mode === 'lerp' || state.mode === 'chord',
       drag: (x, y) => setT(tOnChord(model, x, y)),
       start: stop,
     },
     {
-      pos: (o) => { o[0] = state.mode === 'steps' ? model.result[0] : model.slerp[0]; o[1] = state.mode === 'steps' ? model.result[2] : model.slerp[2]; },
+      pos: (o) => {
+        o[0] = state.mode === 'steps' ? model.result[0] : model.slerp[0];
+        o[1] = state.mode === 'steps' ? model.result[2] : model.slerp[2];
+      },
       enabled: () => state.mode === 'slerp' || state.mode === 'steps',
       drag: (x, y) => setT(tOnArc(model, x, y)),
       start: stop,
     },
     {
-      pos: (o) => { o[0] = model.m0[0]; o[1] = model.m0[2]; },
+      pos: (o) => {
+        o[0] = model.m0[0];
+        o[1] = model.m0[2];
+      },
       drag: (x, y) => {
         state.a0 = Math.round(dragAngleDeg(state.a0, x, y, -180, 180));
         plotMode = '';
@@ -385,7 +513,10 @@ export function mount(host: SceneHost, params: SceneParams) {
       start: stop,
     },
     {
-      pos: (o) => { o[0] = model.m1[0]; o[1] = model.m1[2]; },
+      pos: (o) => {
+        o[0] = model.m1[0];
+        o[1] = model.m1[2];
+      },
       drag: (x, y) => {
         state.a1 = Math.round(dragAngleDeg(state.a1, x, y, -180, 180));
         plotMode = '';

@@ -8,7 +8,18 @@
 // the matrix equality), 'ghost' (x-y-z Euler == z-y-x Fixed: a ghost copy driven by the
 // converted angles). "단계별 재생" plays the turns one at a time (the ghost by its own sequence).
 import {
-  BoxGeometry, ConeGeometry, CylinderGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, Object3D, SphereGeometry, TorusGeometry, Vector3,
+  BoxGeometry,
+  ConeGeometry,
+  CylinderGeometry,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  Object3D,
+  SphereGeometry,
+  TorusGeometry,
+  Vector3,
   type Material,
   type WebGLRenderer,
 } from 'three';
@@ -31,7 +42,7 @@ const TUBE = 0.05;
 const STEP_SECONDS = 1.1;
 const AXIS_NAMES = ['x', 'y', 'z'];
 const DEMO_LABELS: Record<string, GimbalDemo> = {
-  '없음': 'none',
+  없음: 'none',
   'gimbal lock 자세': 'lock',
   '90,90,90 = 0,90,0': 'equivalence',
   'ghost (반대 종류)': 'ghost',
@@ -47,7 +58,24 @@ const ALIGN: readonly [number, number, number][] = [
 
 /** Sets a three.js Matrix4 to translate(CENTER)·R·scale(s) from a row-major Mat3. */
 function placeMatrix(target: Matrix4, R: Mat3, s = 1): void {
-  target.set(R[0] * s, R[1] * s, R[2] * s, CENTER[0], R[3] * s, R[4] * s, R[5] * s, CENTER[1], R[6] * s, R[7] * s, R[8] * s, CENTER[2], 0, 0, 0, 1);
+  target.set(
+    R[0] * s,
+    R[1] * s,
+    R[2] * s,
+    CENTER[0],
+    R[3] * s,
+    R[4] * s,
+    R[5] * s,
+    CENTER[1],
+    R[6] * s,
+    R[7] * s,
+    R[8] * s,
+    CENTER[2],
+    0,
+    0,
+    0,
+    1,
+  );
 }
 
 /** Axis label of slider i: moving axes get primes (x, y′, z″), fixed axes are capitals. */
@@ -68,7 +96,9 @@ export function mount(host: SceneHost, params: SceneParams) {
   const initial = {
     order: params.order as EulerOrder,
     kind: params.kind as EulerKind,
-    a0: start[0], a1: start[1], a2: start[2],
+    a0: start[0],
+    a1: start[1],
+    a2: start[2],
     demo: initialDemo,
   };
   if (initialDemo === 'lock') [initial.a0, initial.a1, initial.a2] = lockPose(initial.order, start);
@@ -219,11 +249,18 @@ export function mount(host: SceneHost, params: SceneParams) {
       const [ax, ay, az] = m.rings[0].axisWorld;
       const len = 7;
       // Columns: p ⟂ axis, axis·len, p × axis (a right-handed completion).
-      const ux = Math.abs(ax) < 0.9 ? 1 : 0, uy = Math.abs(ax) < 0.9 ? 0 : 1;
-      let px = uy * az - 0 * ay, py = 0 * ax - ux * az, pz = ux * ay - uy * ax;
+      const ux = Math.abs(ax) < 0.9 ? 1 : 0,
+        uy = Math.abs(ax) < 0.9 ? 0 : 1;
+      let px = uy * az - 0 * ay,
+        py = 0 * ax - ux * az,
+        pz = ux * ay - uy * ax;
       const pl = Math.hypot(px, py, pz);
-      px /= pl; py /= pl; pz /= pl;
-      const qx = py * az - pz * ay, qy = pz * ax - px * az, qz = px * ay - py * ax; // p × axis: det > 0
+      px /= pl;
+      py /= pl;
+      pz /= pl;
+      const qx = py * az - pz * ay,
+        qy = pz * ax - px * az,
+        qz = px * ay - py * ax; // p × axis: det > 0
       rodMatrix.set(px, ax * len, qx, CENTER[0], py, ay * len, qy, CENTER[1], pz, az * len, qz, CENTER[2], 0, 0, 0, 1);
       lockAxis.matrix.copy(rodMatrix);
       lockAxis.matrixWorldNeedsUpdate = true;
@@ -270,7 +307,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       const verdict = same ? '같은 행렬 ✓' : `아직 다름 (최대 차이 ${fmt(diff, 3)})`;
       captionG.textContent = `ghost = ${g.order} ${kindName(g.kind)} (${g.angles.map((x) => fmt(x, 0)).join(', ')})${playing ? ', 단계별 재생 중' : ''}: ${verdict}`;
     }
-    const side = (o: EulerOrder, k: EulerKind, v: Vec3) => `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => fmt(x, 0) + '^\\circ').join(',')})`;
+    const side = (o: EulerOrder, k: EulerKind, v: Vec3) =>
+      `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => fmt(x, 0) + '^\\circ').join(',')})`;
     renderTex(texG, `${side(state.order, state.kind, a)} ${same ? '=' : '\\neq'} ${side(g.order, g.kind, gAngles)}`);
   }
 
@@ -329,8 +367,16 @@ export function mount(host: SceneHost, params: SceneParams) {
       refresh();
       update();
     });
-  gui.add(state, 'kind', KIND_LABELS).name('종류').onChange(() => update());
-  const sliders = (['a0', 'a1', 'a2'] as const).map((key, i) => gui.add(state, key, -180, 180, 1).name(sliderName(state.order, state.kind, i)).onChange(() => update()));
+  gui
+    .add(state, 'kind', KIND_LABELS)
+    .name('종류')
+    .onChange(() => update());
+  const sliders = (['a0', 'a1', 'a2'] as const).map((key, i) =>
+    gui
+      .add(state, key, -180, 180, 1)
+      .name(sliderName(state.order, state.kind, i))
+      .onChange(() => update()),
+  );
   gui
     .add(state, 'demo', DEMO_LABELS)
     .name('보기')

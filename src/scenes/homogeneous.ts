@@ -14,7 +14,12 @@ import { fmt, texMatrix } from './kit/format';
 import type { Vec3 } from '../math';
 
 export function mount(host: SceneHost, params: SceneParams) {
-  const initial = { angle: params.angle as number, tx: (params.translate as Vec3)[0], ty: (params.translate as Vec3)[1], tz: (params.translate as Vec3)[2] };
+  const initial = {
+    angle: params.angle as number,
+    tx: (params.translate as Vec3)[0],
+    ty: (params.translate as Vec3)[1],
+    tz: (params.translate as Vec3)[2],
+  };
   const state = { ...initial };
   const stage = createStage3D(host, { eye: [3.2, 3.6, 5.6], target: [1.2, 0.3, 0], axes: 1.2 });
 
@@ -30,7 +35,7 @@ export function mount(host: SceneHost, params: SceneParams) {
   const labels = new LabelLayer(host.viewport);
   const c = host.colors();
   labels.set('p', 'p (w=1)', c.muted);
-  labels.set('pp', "Mp: 이동 + 회전", ACCENT);
+  labels.set('pp', 'Mp: 이동 + 회전', ACCENT);
   labels.set('v', 'v (w=0)', c.muted);
   labels.set('vv', 'Mv: 회전만', PURPLE);
 
@@ -55,8 +60,14 @@ export function mount(host: SceneHost, params: SceneParams) {
     renderTex(texM, `M = ${texMatrix(model.m, 4, 2)}`);
     const p = model.point;
     const v = model.vector;
-    renderTex(texP, `M\\begin{bmatrix}${p.map((x) => fmt(x, 0)).join('\\\\')}\\\\ 1\\end{bmatrix} = \\begin{bmatrix}${model.pointOut.map((x) => fmt(x, 2)).join('\\\\')}\\\\ 1\\end{bmatrix}`);
-    renderTex(texV, `M\\begin{bmatrix}${v.map((x) => fmt(x, 0)).join('\\\\')}\\\\ 0\\end{bmatrix} = \\begin{bmatrix}${model.vectorOut.map((x) => fmt(x, 2)).join('\\\\')}\\\\ 0\\end{bmatrix}`);
+    renderTex(
+      texP,
+      `M\\begin{bmatrix}${p.map((x) => fmt(x, 0)).join('\\\\')}\\\\ 1\\end{bmatrix} = \\begin{bmatrix}${model.pointOut.map((x) => fmt(x, 2)).join('\\\\')}\\\\ 1\\end{bmatrix}`,
+    );
+    renderTex(
+      texV,
+      `M\\begin{bmatrix}${v.map((x) => fmt(x, 0)).join('\\\\')}\\\\ 0\\end{bmatrix} = \\begin{bmatrix}${model.vectorOut.map((x) => fmt(x, 2)).join('\\\\')}\\\\ 0\\end{bmatrix}`,
+    );
     host.saveState({ angle: state.angle, translate: [state.tx, state.ty, state.tz] });
     host.requestRender();
   }

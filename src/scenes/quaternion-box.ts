@@ -123,11 +123,26 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   const gui = createGui(host);
   const refresh = () => refreshGui(gui);
-  gui.add(state, 'angle', -360, 360, 1).name('각도 θ (°)').onChange(() => update());
-  gui.add(state, 'ax', -1, 1, 0.01).name('축 r_x').onChange(() => update());
-  gui.add(state, 'ay', -1, 1, 0.01).name('축 r_y').onChange(() => update());
-  gui.add(state, 'az', -1, 1, 0.01).name('축 r_z').onChange(() => update());
-  gui.add(state, 'negate').name('−q 사용 (q ↔ −q)').onChange(() => update());
+  gui
+    .add(state, 'angle', -360, 360, 1)
+    .name('각도 θ (°)')
+    .onChange(() => update());
+  gui
+    .add(state, 'ax', -1, 1, 0.01)
+    .name('축 r_x')
+    .onChange(() => update());
+  gui
+    .add(state, 'ay', -1, 1, 0.01)
+    .name('축 r_y')
+    .onChange(() => update());
+  gui
+    .add(state, 'az', -1, 1, 0.01)
+    .name('축 r_z')
+    .onChange(() => update());
+  gui
+    .add(state, 'negate')
+    .name('−q 사용 (q ↔ −q)')
+    .onChange(() => update());
   gui
     .add(state, 'preset', ['', ...Object.keys(PRESETS)])
     .name('슬라이드 예제')

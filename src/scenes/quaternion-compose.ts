@@ -3,8 +3,21 @@
 // the left, q_y q_x (X first) on the right. Step 0 → 1 → 2 applies one rotation at a time about the
 // fixed world axes (drawn through the box centre), with the previous state as a ghost.
 import {
-  BufferAttribute, BufferGeometry, Color, ConeGeometry, EdgesGeometry, BoxGeometry, Float32BufferAttribute, Line, LineBasicMaterial, LineSegments, Mesh,
-  MeshBasicMaterial, Quaternion, Vector3, type WebGLRenderer,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  EdgesGeometry,
+  BoxGeometry,
+  Float32BufferAttribute,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  Quaternion,
+  Vector3,
+  type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -46,7 +59,14 @@ export function mount(host: SceneHost, params: SceneParams) {
   const initialStep = Math.round(params.step as number);
   const state = { step: initialStep };
   let progress = initialStep;
-  const stage = createStage3D(host, { eye: [11, 9.2, 14.3], target: [CENTER[0], CENTER[1] - 0.3, CENTER[2]], axes: 0, grid: 10, minDistance: 6, maxDistance: 40 });
+  const stage = createStage3D(host, {
+    eye: [11, 9.2, 14.3],
+    target: [CENTER[0], CENTER[1] - 0.3, CENTER[2]],
+    axes: 0,
+    grid: 10,
+    minDistance: 6,
+    maxDistance: 40,
+  });
   const { root, camera } = stage;
 
   // The fixed world axes through the box centre (thin lines, x red / y green / z blue).
@@ -152,8 +172,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     let text: string;
     if (model.progress === 0) text = '단계 0: 두 박스 모두 항등 사원수 (1, 0, 0, 0), 아직 회전 없음.';
     else if (model.progress <= 1) text = `단계 1: 첫 번째 회전만 적용 (왼쪽 q_y, 오른쪽 q_x). 두 박스 차이 ${fmtDeg(model.differenceDeg)}.`;
-    else if (model.progress < 2) text = `단계 2 진행 중: 두 번째 회전을 왼쪽에 곱함 (먼저 적용한 것이 오른쪽). 차이 ${fmtDeg(model.differenceDeg)}.`;
-    else text = `q_x q_y ≠ q_y q_x: z 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${fmtDeg(model.differenceDeg)}). cyclone: q = qx; q *= qy;`;
+    else if (model.progress < 2)
+      text = `단계 2 진행 중: 두 번째 회전을 왼쪽에 곱함 (먼저 적용한 것이 오른쪽). 차이 ${fmtDeg(model.differenceDeg)}.`;
+    else
+      text = `q_x q_y ≠ q_y q_x: z 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${fmtDeg(model.differenceDeg)}). cyclone: q = qx; q *= qy;`;
     if (note.textContent !== text) note.textContent = text;
     host.requestRender();
   }
@@ -165,45 +187,62 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   const save = () => host.saveState({ step: state.step });
   const gui = createGui(host);
-  const stepCtl = gui.add(state, 'step', 0, 2, 1).name('단계 step (0·1·2)').onChange(() => {
-    stop();
-    progress = state.step;
-    update();
-    save();
-  });
-  gui.add({ next: () => {
-    stop();
-    state.step = (Math.floor(progress) + 1) % 3;
-    progress = state.step;
-    stepCtl.updateDisplay();
-    update();
-    save();
-  } }, 'next').name('다음 단계 ▸');
-  gui.add({ play: () => {
-    stop();
-    state.step = 2;
-    stepCtl.updateDisplay();
-    save();
-    if (host.reducedMotion) {
-      progress = 2;
+  const stepCtl = gui
+    .add(state, 'step', 0, 2, 1)
+    .name('단계 step (0·1·2)')
+    .onChange(() => {
+      stop();
+      progress = state.step;
       update();
-      return;
-    }
-    // 0 → 1 (1.6 s), hold 0.5 s, 1 → 2 (1.6 s).
-    let time = 0;
-    progress = 0;
-    update();
-    stopPlay = host.animate((dt) => {
-      time += dt;
-      progress = time < 1.6 ? time / 1.6 : time < 2.1 ? 1 : Math.min(2, 1 + (time - 2.1) / 1.6);
-      update();
-      if (progress >= 2) {
-        stopPlay = null;
-        return false;
-      }
-      return true;
+      save();
     });
-  } }, 'play').name('▶ 재생 (0 → 1 → 2)');
+  gui
+    .add(
+      {
+        next: () => {
+          stop();
+          state.step = (Math.floor(progress) + 1) % 3;
+          progress = state.step;
+          stepCtl.updateDisplay();
+          update();
+          save();
+        },
+      },
+      'next',
+    )
+    .name('다음 단계 ▸');
+  gui
+    .add(
+      {
+        play: () => {
+          stop();
+          state.step = 2;
+          stepCtl.updateDisplay();
+          save();
+          if (host.reducedMotion) {
+            progress = 2;
+            update();
+            return;
+          }
+          // 0 → 1 (1.6 s), hold 0.5 s, 1 → 2 (1.6 s).
+          let time = 0;
+          progress = 0;
+          update();
+          stopPlay = host.animate((dt) => {
+            time += dt;
+            progress = time < 1.6 ? time / 1.6 : time < 2.1 ? 1 : Math.min(2, 1 + (time - 2.1) / 1.6);
+            update();
+            if (progress >= 2) {
+              stopPlay = null;
+              return false;
+            }
+            return true;
+          });
+        },
+      },
+      'play',
+    )
+    .name('▶ 재생 (0 → 1 → 2)');
   addReset(gui, () => {
     stop();
     state.step = initialStep;
@@ -266,7 +305,8 @@ export function mount(host: SceneHost, params: SceneParams) {
           v1.setComponent(k, v1.getComponent(k) + AXIS_LEN + 0.35);
           place(axisLabels[i][k], v1.x, v1.y, v1.z, ox, oyCss, widthI, heightI);
         });
-        if ((i === 0 ? model.yThenX : model.xThenY).active) place(arcLabels[i], arcAnchors[i].x, arcAnchors[i].y, arcAnchors[i].z, ox, oyCss, widthI, heightI);
+        if ((i === 0 ? model.yThenX : model.xThenY).active)
+          place(arcLabels[i], arcAnchors[i].x, arcAnchors[i].y, arcAnchors[i].z, ox, oyCss, widthI, heightI);
         else arcLabels[i].style.display = 'none';
       }
       renderer.setScissorTest(false);

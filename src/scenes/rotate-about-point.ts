@@ -4,8 +4,19 @@
 // [R | t] = T·R "at once" (rotate about the box's own centre, then translate). The unrotated box m
 // stays as a ghost; arcs show what swings where.
 import {
-  BoxGeometry, BufferAttribute, BufferGeometry, CylinderGeometry, EdgesGeometry, Group, Line, LineBasicMaterial, LineSegments, Mesh, MeshBasicMaterial,
-  MeshLambertMaterial, type WebGLRenderer,
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  CylinderGeometry,
+  EdgesGeometry,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -20,7 +31,11 @@ import { fmt, texMatrix } from './kit/format';
 import { mat4, type Vec3 } from '../math';
 
 type Mode = 'composed' | 'at-once' | 'both';
-const MODE_NAMES: Record<string, Mode> = { '나눠서: m2 · m = R·T': 'composed', '한꺼번에: [R | t] = T·R': 'at-once', '둘 다 겹쳐 보기': 'both' };
+const MODE_NAMES: Record<string, Mode> = {
+  '나눠서: m2 · m = R·T': 'composed',
+  '한꺼번에: [R | t] = T·R': 'at-once',
+  '둘 다 겹쳐 보기': 'both',
+};
 const COMPOSED_BOX = '#f3b27a';
 const AT_ONCE_BOX = '#c4b0f0';
 const CORNER_COLOR = '#24292f';
@@ -49,7 +64,15 @@ const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
 export function mount(host: SceneHost, params: SceneParams) {
   const initial = { angle: params.angle as number, mode: params.mode as Mode };
   const state = { ...initial };
-  const stage = createStage3D(host, { eye: [3.6, 9.6, 8.4], target: [0.7, -0.4, 1.2], axes: 4.8, grid: 12, minDistance: 5, maxDistance: 40, minHorizontalFov: 60 });
+  const stage = createStage3D(host, {
+    eye: [3.6, 9.6, 8.4],
+    target: [0.7, -0.4, 1.2],
+    axes: 4.8,
+    grid: 12,
+    minDistance: 5,
+    maxDistance: 40,
+    minHorizontalFov: 60,
+  });
   const { root } = stage;
 
   // Shared corner-edge marker (the "왼쪽 아래 꼭지점" as seen from above: the vertical edge at x = z = −1.5).
@@ -107,7 +130,11 @@ export function mount(host: SceneHost, params: SceneParams) {
   const arcTop1: [number, number, number][] = Array.from({ length: ARC_POINTS }, () => [0, 0, 0]);
   const arcTop2: [number, number, number][] = Array.from({ length: ARC_POINTS }, () => [0, 0, 0]);
   const lift = (src: readonly Vec3[], dst: [number, number, number][]) => {
-    src.forEach((p, i) => { dst[i][0] = p[0]; dst[i][1] = HALF + 0.04; dst[i][2] = p[2]; });
+    src.forEach((p, i) => {
+      dst[i][0] = p[0];
+      dst[i][1] = HALF + 0.04;
+      dst[i][2] = p[2];
+    });
     return dst;
   };
   let model: RotateAboutPointModel = rotateAboutPointModel(state.angle);
@@ -126,23 +153,34 @@ export function mount(host: SceneHost, params: SceneParams) {
     arcAtOnce.set(lift(model.arcAtOnce, arcTop2));
     arcComposed.line.visible = pivotComposed.line.visible = showRT;
     arcAtOnce.line.visible = pivotAtOnce.line.visible = showTR;
-    pivotComposed.set([[0, -2, 0], [0, 2.8, 0]]);
+    pivotComposed.set([
+      [0, -2, 0],
+      [0, 2.8, 0],
+    ]);
     const c = model.centerAtOnce;
-    pivotAtOnce.set([[c[0], -2, c[2]], [c[0], 2.8, c[2]]]);
+    pivotAtOnce.set([
+      [c[0], -2, c[2]],
+      [c[0], 2.8, c[2]],
+    ]);
     labels.show('rt', showRT);
     labels.show('pivot', showRT);
     labels.show('tr', showTR);
 
     const caption =
-      state.mode === 'composed' ? 'm2 * m = R·T: 먼저 T (꼭지점 → 원점), 그다음 원점 기준 R'
-      : state.mode === 'at-once' ? 'setOrientationAndPos(c, t) = [R | t] = T·R: 먼저 R (박스 중심), 그다음 T'
-      : '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R t 대 t';
+      state.mode === 'composed'
+        ? 'm2 * m = R·T: 먼저 T (꼭지점 → 원점), 그다음 원점 기준 R'
+        : state.mode === 'at-once'
+          ? 'setOrientationAndPos(c, t) = [R | t] = T·R: 먼저 R (박스 중심), 그다음 T'
+          : '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R t 대 t';
     if (captionMain.textContent !== caption) captionMain.textContent = caption;
     if (state.mode === 'composed') renderTex(texMain, `m_2\\,m = R\\,T = ${texMatrix(model.composed, 4, 2)}`);
     else if (state.mode === 'at-once') renderTex(texMain, `[R \\mid \\mathbf t] = T\\,R = ${texMatrix(model.atOnce, 4, 2)}`);
     else {
       // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
-      renderTex(texMain, `R = ${texMatrix(mat4.getMat3(model.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf t] \\\\ T\\,R &= [R \\mid \\mathbf t] \\end{aligned} \\\\ R\\mathbf t = ${texVec(model.rotatedT)},\\ \\ \\mathbf t = ${texVec(mat4.getTranslation(model.atOnce))}`);
+      renderTex(
+        texMain,
+        `R = ${texMatrix(mat4.getMat3(model.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf t] \\\\ T\\,R &= [R \\mid \\mathbf t] \\end{aligned} \\\\ R\\mathbf t = ${texVec(model.rotatedT)},\\ \\ \\mathbf t = ${texVec(mat4.getTranslation(model.atOnce))}`,
+      );
     }
     const text = model.same
       ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
@@ -158,39 +196,52 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   const save = () => host.saveState({ angle: state.angle, mode: state.mode });
   const gui = createGui(host);
-  gui.add(state, 'angle', -180, 180, 1).name('y축 회전 θ (°)').onChange(() => {
-    stop();
-    shownAngle = state.angle;
-    update();
-    save();
-  });
-  gui.add(state, 'mode', MODE_NAMES).name('보기').onChange(() => {
-    update();
-    save();
-  });
-  gui.add({ play: () => {
-    stop();
-    if (host.reducedMotion) {
+  gui
+    .add(state, 'angle', -180, 180, 1)
+    .name('y축 회전 θ (°)')
+    .onChange(() => {
+      stop();
       shownAngle = state.angle;
       update();
-      return;
-    }
-    let time = 0;
-    const target = state.angle;
-    shownAngle = 0;
-    update();
-    stopPlay = host.animate((dt) => {
-      time += dt;
-      const u = Math.min(1, time / 2);
-      shownAngle = target * (u * u * (3 - 2 * u));
-      update();
-      if (u >= 1) {
-        stopPlay = null;
-        return false;
-      }
-      return true;
+      save();
     });
-  } }, 'play').name('▶ 재생 (0° → θ)');
+  gui
+    .add(state, 'mode', MODE_NAMES)
+    .name('보기')
+    .onChange(() => {
+      update();
+      save();
+    });
+  gui
+    .add(
+      {
+        play: () => {
+          stop();
+          if (host.reducedMotion) {
+            shownAngle = state.angle;
+            update();
+            return;
+          }
+          let time = 0;
+          const target = state.angle;
+          shownAngle = 0;
+          update();
+          stopPlay = host.animate((dt) => {
+            time += dt;
+            const u = Math.min(1, time / 2);
+            shownAngle = target * (u * u * (3 - 2 * u));
+            update();
+            if (u >= 1) {
+              stopPlay = null;
+              return false;
+            }
+            return true;
+          });
+        },
+      },
+      'play',
+    )
+    .name('▶ 재생 (0° → θ)');
   addReset(gui, () => {
     stop();
     Object.assign(state, initial);
@@ -205,7 +256,9 @@ export function mount(host: SceneHost, params: SceneParams) {
     render(renderer: WebGLRenderer, w: number, h: number) {
       const more = stage.render(renderer, w, h);
       const cam = stage.camera;
-      const g = model.centerGhost, rt = model.centerComposed, tr = model.centerAtOnce;
+      const g = model.centerGhost,
+        rt = model.centerComposed,
+        tr = model.centerAtOnce;
       labels.place('ghost', g[0] + 0.3, g[1] + 2.1, g[2] + 1.4, cam, w, h);
       labels.place('rt', rt[0], rt[1] + 2.5, rt[2], cam, w, h);
       labels.place('tr', tr[0] + 0.6, tr[1] + 2.5, tr[2] - 0.6, cam, w, h);

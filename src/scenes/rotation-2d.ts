@@ -6,7 +6,19 @@ import type { WebGLRenderer } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { rotation2dModel, type Rotation2DModel } from './logic/rotation-2d';
-import { createStage2D, createDragger, dragAngleDeg, fmtAngle, texAngle, aim, Stroke, Knob, throttled, type DragHandle, type LabelSpot } from './kit/stage2d';
+import {
+  createStage2D,
+  createDragger,
+  dragAngleDeg,
+  fmtAngle,
+  texAngle,
+  aim,
+  Stroke,
+  Knob,
+  throttled,
+  type DragHandle,
+  type LabelSpot,
+} from './kit/stage2d';
 import { Arrow } from './kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY } from './kit/colors';
 import { createGui, addReset } from './kit/gui';
@@ -63,7 +75,13 @@ export function mount(host: SceneHost, params: SceneParams) {
   host.readout.append(note);
 
   let model: Rotation2DModel = rotation2dModel(state);
-  const at: Record<'ex' | 'ey' | 'p' | 'q' | 'th', [number, number, number]> = { ex: [0, 0, 0], ey: [0, 0, 0], p: [0, 0, 0], q: [0, 0, 0], th: [0, 0, 0] };
+  const at: Record<'ex' | 'ey' | 'p' | 'q' | 'th', [number, number, number]> = {
+    ex: [0, 0, 0],
+    ey: [0, 0, 0],
+    p: [0, 0, 0],
+    q: [0, 0, 0],
+    th: [0, 0, 0],
+  };
   /** A label just beyond the tip (x, y), pushed outward by `push` px. */
   const tipLabel = (k: keyof typeof at, x: number, y: number, push = 10) => {
     at[k][0] = x;
@@ -87,7 +105,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     aim(pArrow, 0, 0, m.p[0], m.p[1], 0.4, zoom);
     aim(qArrow, 0, 0, m.pOut[0], m.pOut[1], 0.5, zoom);
     // R p = x·x′ + y·y′: along x′ by x (red), then along y′ by y (green).
-    const mx = state.x * m.ex[0], my = state.x * m.ex[1];
+    const mx = state.x * m.ex[0],
+      my = state.x * m.ex[1];
     partX.setLine(0, 0, mx, my);
     partY.setLine(mx, my, m.pOut[0], m.pOut[1]);
     partX.visible = Math.abs(state.x) > 1e-9 && Math.abs(state.y) > 1e-9;
@@ -101,7 +120,8 @@ export function mount(host: SceneHost, params: SceneParams) {
     knobY.at(m.ey[0], m.ey[1]);
     // Coinciding tips share one label: Rp = x′ when p = (1, 0), p = (1, 0) itself, …
     const near = (a: readonly number[], x: number, y: number) => Math.hypot(a[0] - x, a[1] - y) < 0.06;
-    const qIsX = near(m.pOut, m.ex[0], m.ex[1]), qIsY = near(m.pOut, m.ey[0], m.ey[1]);
+    const qIsX = near(m.pOut, m.ex[0], m.ex[1]),
+      qIsY = near(m.pOut, m.ey[0], m.ey[1]);
     const xy = (v: readonly number[]) => `(${fmt(v[0], 2)}, ${fmt(v[1], 2)})`;
     stage.label('ex', `x′ = ${xy(m.ex)}`);
     stage.label('ey', `y′ = ${xy(m.ey)}`);
@@ -130,9 +150,16 @@ export function mount(host: SceneHost, params: SceneParams) {
     const m = model;
     const c = (v: number) => fmt(v, 3);
     const r = m.r;
-    renderTex(texR, `R(${texAngle(state.theta)})\\,p = \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} = \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}}`);
-    const rt = m.rt, rtr = m.rtr;
-    renderTex(texInv, `R^{-1} = R^T = \\begin{bmatrix} ${c(rt[0])} & ${c(rt[1])} \\\\ ${c(rt[2])} & ${c(rt[3])} \\end{bmatrix},\\ R^TR = \\begin{bmatrix} ${fmt(rtr[0], 0)} & ${fmt(rtr[1], 0)} \\\\ ${fmt(rtr[2], 0)} & ${fmt(rtr[3], 0)} \\end{bmatrix}`);
+    renderTex(
+      texR,
+      `R(${texAngle(state.theta)})\\,p = \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} = \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}}`,
+    );
+    const rt = m.rt,
+      rtr = m.rtr;
+    renderTex(
+      texInv,
+      `R^{-1} = R^T = \\begin{bmatrix} ${c(rt[0])} & ${c(rt[1])} \\\\ ${c(rt[2])} & ${c(rt[3])} \\end{bmatrix},\\ R^TR = \\begin{bmatrix} ${fmt(rtr[0], 0)} & ${fmt(rtr[1], 0)} \\\\ ${fmt(rtr[2], 0)} & ${fmt(rtr[3], 0)} \\end{bmatrix}`,
+    );
     note.textContent = m.atOrigin
       ? 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.'
       : `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(state.x, 2)}·x′ + ${fmt(state.y, 2)}·y′ (점선). 점·축 끝을 끌어 보세요.`;
@@ -140,9 +167,18 @@ export function mount(host: SceneHost, params: SceneParams) {
 
   const gui = createGui(host);
   const ctrls = [
-    gui.add(state, 'theta', -360, 360, 1).name('θ (°)').onChange(() => update()),
-    gui.add(state, 'x', -LIMIT, LIMIT, 0.01).name('p 의 x').onChange(() => update()),
-    gui.add(state, 'y', -LIMIT, LIMIT, 0.01).name('p 의 y').onChange(() => update()),
+    gui
+      .add(state, 'theta', -360, 360, 1)
+      .name('θ (°)')
+      .onChange(() => update()),
+    gui
+      .add(state, 'x', -LIMIT, LIMIT, 0.01)
+      .name('p 의 x')
+      .onChange(() => update()),
+    gui
+      .add(state, 'y', -LIMIT, LIMIT, 0.01)
+      .name('p 의 y')
+      .onChange(() => update()),
   ];
   const refresh = () => ctrls.forEach((c) => c.updateDisplay());
   addReset(gui, () => {
@@ -158,32 +194,57 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   const handles: DragHandle[] = [
     {
-      pos: (o) => { o[0] = state.x; o[1] = state.y; },
+      pos: (o) => {
+        o[0] = state.x;
+        o[1] = state.y;
+      },
       drag: (x, y) => {
         state.x = clampP(x);
         state.y = clampP(y);
         refresh();
         update();
       },
-      start: () => { draggingP = true; },
+      start: () => {
+        draggingP = true;
+      },
       end: () => {
         draggingP = false;
         update();
       },
     },
     {
-      pos: (o) => { o[0] = model.pOut[0]; o[1] = model.pOut[1]; },
+      pos: (o) => {
+        o[0] = model.pOut[0];
+        o[1] = model.pOut[1];
+      },
       enabled: () => !model.atOrigin,
       drag: (x, y) => setTheta(dragAngleDeg(state.theta + model.pAngle, x, y) - model.pAngle),
     },
-    { pos: (o) => { o[0] = model.ex[0]; o[1] = model.ex[1]; }, drag: (x, y) => setTheta(dragAngleDeg(state.theta, x, y)) },
-    { pos: (o) => { o[0] = model.ey[0]; o[1] = model.ey[1]; }, drag: (x, y) => setTheta(dragAngleDeg(state.theta + 90, x, y) - 90) },
+    {
+      pos: (o) => {
+        o[0] = model.ex[0];
+        o[1] = model.ex[1];
+      },
+      drag: (x, y) => setTheta(dragAngleDeg(state.theta, x, y)),
+    },
+    {
+      pos: (o) => {
+        o[0] = model.ey[0];
+        o[1] = model.ey[1];
+      },
+      drag: (x, y) => setTheta(dragAngleDeg(state.theta + 90, x, y) - 90),
+    },
   ];
   const dragger = createDragger(host, stage, handles);
   // Label order = priority when they would overlap.
   const spots: LabelSpot[] = [
-    { key: 'q', x: 0, y: 0 }, { key: 'ex', x: 0, y: 0 }, { key: 'ey', x: 0, y: 0 }, { key: 'p', x: 0, y: 0 }, { key: 'th', x: 0, y: 0 },
-    { key: 'bx', x: 1, y: 0, dx: 16, dy: 12 }, { key: 'by', x: 0, y: 1, dx: -24, dy: -8 },
+    { key: 'q', x: 0, y: 0 },
+    { key: 'ex', x: 0, y: 0 },
+    { key: 'ey', x: 0, y: 0 },
+    { key: 'p', x: 0, y: 0 },
+    { key: 'th', x: 0, y: 0 },
+    { key: 'bx', x: 1, y: 0, dx: 16, dy: 12 },
+    { key: 'by', x: 0, y: 1, dx: -24, dy: -8 },
   ];
   update(false);
 

@@ -50,7 +50,12 @@ export class MountedScene implements SceneHost {
   colors(): SceneColors {
     const cs = getComputedStyle(this.element);
     const v = (name: string, fallback: string) => cs.getPropertyValue(name).trim() || fallback;
-    return { background: v('--scene-bg', '#ffffff'), foreground: v('--scene-fg', '#1b1f24'), grid: v('--scene-grid', '#d0d7de'), muted: v('--scene-muted', '#6e7781') };
+    return {
+      background: v('--scene-bg', '#ffffff'),
+      foreground: v('--scene-fg', '#1b1f24'),
+      grid: v('--scene-grid', '#d0d7de'),
+      muted: v('--scene-muted', '#6e7781'),
+    };
   }
 
   requestRender(): void {
@@ -269,7 +274,13 @@ function showFallback(element: HTMLElement, message: string): void {
 
 /** Asks for WebGL2 ourselves first, so a browser without it gets a message, not an exception. */
 function createRenderer(): WebGLRenderer | null {
-  const attrs: WebGLContextAttributes = { alpha: false, antialias: false, depth: true, stencil: false, powerPreference: 'high-performance' };
+  const attrs: WebGLContextAttributes = {
+    alpha: false,
+    antialias: false,
+    depth: true,
+    stencil: false,
+    powerPreference: 'high-performance',
+  };
   let canvas = document.createElement('canvas');
   let gl = canvas.getContext('webgl2', attrs);
   if (!gl) return null;

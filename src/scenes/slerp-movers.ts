@@ -3,7 +3,17 @@
 // Compare modes: slerp, normalized lerp, entrywise matrix lerp (not a rotation: the box shrinks and
 // skews) and Euler-angle lerp; a grey outline keeps slerp's B for comparison. The flip toggle drops
 // the "A·C < 0 → −C" rule; since A·C = 0.75 here, "−C" offers the same orientation with dot < 0.
-import { BoxGeometry, BufferAttribute, BufferGeometry, EdgesGeometry, Group, Line, LineBasicMaterial, LineSegments, type WebGLRenderer } from 'three';
+import {
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  EdgesGeometry,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
+  type WebGLRenderer,
+} from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { A_POS, C_POS, slerpMoversModel, type SlerpMode, type SlerpMoversModel } from './logic/slerp-movers';
@@ -19,14 +29,24 @@ import { quat, type Quat } from '../math';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
-const MODE_NAMES: Record<string, SlerpMode> = { 'slerp (구면 선형)': 'slerp', 'nlerp (lerp 후 정규화)': 'nlerp', '행렬 lerp': 'matrix-lerp', 'Euler 각 lerp (x-y-z)': 'euler-lerp' };
+const MODE_NAMES: Record<string, SlerpMode> = {
+  'slerp (구면 선형)': 'slerp',
+  'nlerp (lerp 후 정규화)': 'nlerp',
+  '행렬 lerp': 'matrix-lerp',
+  'Euler 각 lerp (x-y-z)': 'euler-lerp',
+};
 const LABEL_OFFSET = 2.4;
 
 const texQuat = (q: Quat, d = 3) => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, d)).join(',\\ ')})`;
 const texDeg3 = (v: readonly number[]) => `(${v.map((c) => `${fmt(c, 1)}^\\circ`).join(',\\ ')})`;
 
 export function mount(host: SceneHost, params: SceneParams) {
-  const initial = { t: params.t as number, mode: params.mode as SlerpMode, flip: params.flip as boolean, negate: (params.negate as boolean | undefined) ?? false };
+  const initial = {
+    t: params.t as number,
+    mode: params.mode as SlerpMode,
+    flip: params.flip as boolean,
+    negate: (params.negate as boolean | undefined) ?? false,
+  };
   const state = { ...initial };
   const stage = createStage3D(host, { eye: [14.5, 10.8, 14.5], target: [0, 6.0, 0], axes: 2, grid: 12, minDistance: 8, maxDistance: 60 });
   const { root } = stage;
@@ -83,7 +103,7 @@ export function mount(host: SceneHost, params: SceneParams) {
     switch (state.mode) {
       case 'slerp':
         caption = 'slerp: 두 사원수 사이의 호를 같은 각속도로';
-        main = `q_B = \\tfrac{\\sin(1-t)\\alpha}{\\sin\\alpha}A + \\tfrac{\\sin t\\alpha}{\\sin\\alpha}${cUsed},\\ \\ \\alpha = ${fmt(model.alpha * 180 / Math.PI, 1)}^\\circ`;
+        main = `q_B = \\tfrac{\\sin(1-t)\\alpha}{\\sin\\alpha}A + \\tfrac{\\sin t\\alpha}{\\sin\\alpha}${cUsed},\\ \\ \\alpha = ${fmt((model.alpha * 180) / Math.PI, 1)}^\\circ`;
         break;
       case 'nlerp':
         caption = 'nlerp: 직선으로 섞은 뒤 길이를 1로 (같은 길, 속도는 일정하지 않음)';
@@ -102,7 +122,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     const pos = `p_B = C\\,t + A(1-t) = (${model.bPos.map((x) => fmt(x, 2)).join(',\\ ')})`;
     if (state.mode === 'matrix-lerp') {
       const l = model.columnLengths;
-      renderTex(texValues, `t = ${fmt(model.t, 2)}:\\ \\det M_B = ${fmt(model.det, 3)},\\ \\angle(x', y') = ${fmt(model.xyAngleDeg, 1)}^\\circ \\\\ (|x'|, |y'|, |z'|) = (${l.map((x) => fmt(x, 2)).join(',\\ ')}) \\\\ ${pos}`);
+      renderTex(
+        texValues,
+        `t = ${fmt(model.t, 2)}:\\ \\det M_B = ${fmt(model.det, 3)},\\ \\angle(x', y') = ${fmt(model.xyAngleDeg, 1)}^\\circ \\\\ (|x'|, |y'|, |z'|) = (${l.map((x) => fmt(x, 2)).join(',\\ ')}) \\\\ ${pos}`,
+      );
     } else {
       renderTex(texValues, `t = ${fmt(model.t, 2)}:\\ q_B = ${texQuat(model.bQuat ?? quat.identity())} \\\\ ${pos}`);
     }
@@ -135,35 +158,54 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
   const save = () => host.saveState({ t: state.t, mode: state.mode, flip: state.flip, negate: state.negate });
   const gui = createGui(host);
-  const tCtl = gui.add(state, 't', 0, 1, 0.01).name('v (testValue)').onChange(() => {
-    stop();
-    update();
-    save();
-  });
-  gui.add(state, 'mode', MODE_NAMES).name('보간 방법').onChange(() => {
-    update();
-    save();
-  });
-  gui.add(state, 'flip').name('내적 < 0 이면 −q (flip)').onChange(() => {
-    update();
-    save();
-  });
-  gui.add(state, 'negate').name('C 대신 −C (같은 방향)').onChange(() => {
-    update();
-    save();
-  });
-  gui.add({ play: () => {
-    stop();
-    const frame = (p: number) => {
-      state.t = p;
-      tCtl.updateDisplay();
+  const tCtl = gui
+    .add(state, 't', 0, 1, 0.01)
+    .name('v (testValue)')
+    .onChange(() => {
+      stop();
       update();
-    };
-    stopPlay = playFor(host, 3, frame, () => {
-      stopPlay = null;
       save();
     });
-  } }, 'play').name('▶ 재생 (v: 0 → 1)');
+  gui
+    .add(state, 'mode', MODE_NAMES)
+    .name('보간 방법')
+    .onChange(() => {
+      update();
+      save();
+    });
+  gui
+    .add(state, 'flip')
+    .name('내적 < 0 이면 −q (flip)')
+    .onChange(() => {
+      update();
+      save();
+    });
+  gui
+    .add(state, 'negate')
+    .name('C 대신 −C (같은 방향)')
+    .onChange(() => {
+      update();
+      save();
+    });
+  gui
+    .add(
+      {
+        play: () => {
+          stop();
+          const frame = (p: number) => {
+            state.t = p;
+            tCtl.updateDisplay();
+            update();
+          };
+          stopPlay = playFor(host, 3, frame, () => {
+            stopPlay = null;
+            save();
+          });
+        },
+      },
+      'play',
+    )
+    .name('▶ 재생 (v: 0 → 1)');
   addReset(gui, () => {
     stop();
     Object.assign(state, initial);

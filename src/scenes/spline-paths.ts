@@ -5,13 +5,39 @@
 // plot under the scene shows |dp/dt| and |ω| over t: the polyline's speed jumps at every key, and
 // piecewise slerp's angular speed jumps too; the splines and squad are continuous.
 import {
-  BufferAttribute, BufferGeometry, Line, LineBasicMaterial, LineDashedMaterial, Mesh, MeshLambertMaterial, SphereGeometry, Vector3, type WebGLRenderer,
+  BufferAttribute,
+  BufferGeometry,
+  Line,
+  LineBasicMaterial,
+  LineDashedMaterial,
+  Mesh,
+  MeshLambertMaterial,
+  SphereGeometry,
+  Vector3,
+  type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import {
-  BOUNDS, CURVES, CURVE_SAMPLES, DEFAULT_POINTS, DEFAULT_TANGENTS, KEY_QUATS, PLOT_SAMPLES, angularSpeedJumps, clampPoint, interpolates, joints, kinks, pose,
-  sampleCurve, speedProfile, type CurveKind, type OrientKind, type Pose, type SpeedProfile,
+  BOUNDS,
+  CURVES,
+  CURVE_SAMPLES,
+  DEFAULT_POINTS,
+  DEFAULT_TANGENTS,
+  KEY_QUATS,
+  PLOT_SAMPLES,
+  angularSpeedJumps,
+  clampPoint,
+  interpolates,
+  joints,
+  kinks,
+  pose,
+  sampleCurve,
+  speedProfile,
+  type CurveKind,
+  type OrientKind,
+  type Pose,
+  type SpeedProfile,
 } from './logic/spline-paths';
 import { createStage3D } from './kit/stage3d';
 import { Mover } from './kit/mover';
@@ -25,7 +51,13 @@ import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
 import { quat, type Vec3 } from '../math';
 
-const CURVE_NAMES: Record<string, CurveKind> = { 'linear (lerp)': 'linear', Hermite: 'hermite', 'Bézier (4차)': 'bezier', '균일 3차 B-spline': 'bspline', 'Catmull-Rom': 'catmull-rom' };
+const CURVE_NAMES: Record<string, CurveKind> = {
+  'linear (lerp)': 'linear',
+  Hermite: 'hermite',
+  'Bézier (4차)': 'bezier',
+  '균일 3차 B-spline': 'bspline',
+  'Catmull-Rom': 'catmull-rom',
+};
 const ORIENT_NAMES: Record<string, OrientKind> = { '구간별 slerp': 'slerp', squad: 'squad' };
 const CAPTIONS: Record<CurveKind, string> = {
   linear: 'linear: 키프레임을 직선으로 잇기 (B = C·t + A(1 − t) 를 구간마다)',
@@ -83,7 +115,15 @@ export function mount(host: SceneHost, params: SceneParams) {
   let tangents: V3[] = DEFAULT_TANGENTS.map((m) => [m[0], m[1], m[2]]);
   const n = points.length;
 
-  const stage = createStage3D(host, { eye: [0.6, 9.2, 9.6], target: [0, 0.4, 0.4], axes: 1.2, grid: 16, minDistance: 5, maxDistance: 50, minHorizontalFov: 72 });
+  const stage = createStage3D(host, {
+    eye: [0.6, 9.2, 9.6],
+    target: [0, 0.4, 0.4],
+    axes: 1.2,
+    grid: 16,
+    minDistance: 5,
+    maxDistance: 50,
+    minHorizontalFov: 72,
+  });
   const { root, camera } = stage;
 
   // Curves: the chosen one in accent, the others (optional) faint.
@@ -195,12 +235,16 @@ export function mount(host: SceneHost, params: SceneParams) {
     const maxTurn = Math.max(0, ...ks.map((k) => k.turnDeg));
     const maxJump = Math.max(0, ...ks.map((k) => Math.abs(k.speedJump)));
     const aj = Math.max(0, ...angularSpeedJumps(state.orient, KEY_QUATS).map(Math.abs));
-    const posText = state.curve === 'bezier'
-      ? 'Bézier 는 한 조각이라 이음매가 없음.'
-      : maxTurn > 0.5 || maxJump > 0.01
-        ? `키프레임에서 진행 방향이 최대 ${fmt(maxTurn, 1)}° 꺾이고 속도가 ${fmt(maxJump, 2)} 만큼 튐.`
-        : `이음매에서 방향·속도 연속${interpolates(state.curve) ? ' (키프레임을 지남)' : ' (키프레임을 지나지 않음)'}.`;
-    const oriText = state.orient === 'slerp' ? ` 구간별 slerp: 키에서 각속도가 최대 ${fmt(aj, 0)}°/t 튐 → squad 로 바꿔 보세요.` : ' squad: 각속도도 연속.';
+    const posText =
+      state.curve === 'bezier'
+        ? 'Bézier 는 한 조각이라 이음매가 없음.'
+        : maxTurn > 0.5 || maxJump > 0.01
+          ? `키프레임에서 진행 방향이 최대 ${fmt(maxTurn, 1)}° 꺾이고 속도가 ${fmt(maxJump, 2)} 만큼 튐.`
+          : `이음매에서 방향·속도 연속${interpolates(state.curve) ? ' (키프레임을 지남)' : ' (키프레임을 지나지 않음)'}.`;
+    const oriText =
+      state.orient === 'slerp'
+        ? ` 구간별 slerp: 키에서 각속도가 최대 ${fmt(aj, 0)}°/t 튐 → squad 로 바꿔 보세요.`
+        : ' squad: 각속도도 연속.';
     const text = posText + oriText;
     if (note.textContent !== text) note.textContent = text;
   }
@@ -219,7 +263,10 @@ export function mount(host: SceneHost, params: SceneParams) {
     texAge += dt;
     if (texAge >= 0.1 || current.t >= 1) {
       texAge = 0;
-      renderTex(texValues, `t = ${fmt(current.t, 2)}:\\ p = (${p.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${fmt(current.speed, 2)},\\ \\ |\\omega| = ${fmt(current.angularSpeed, 0)}^\\circ/t`);
+      renderTex(
+        texValues,
+        `t = ${fmt(current.t, 2)}:\\ p = (${p.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${fmt(current.speed, 2)},\\ \\ |\\omega| = ${fmt(current.angularSpeed, 0)}^\\circ/t`,
+      );
     }
     host.requestRender();
   }
@@ -232,38 +279,57 @@ export function mount(host: SceneHost, params: SceneParams) {
   };
 
   const gui = createGui(host);
-  gui.add(state, 'curve', CURVE_NAMES).name('위치 곡선').onChange(() => {
-    rebuild();
-    place();
-    save();
-  });
-  gui.add(state, 'orient', ORIENT_NAMES).name('오리엔테이션').onChange(() => {
-    rebuild();
-    place();
-    save();
-  });
-  const tCtl = gui.add(state, 't', 0, 1, 0.005).name('t').onChange(() => {
-    stop();
-    place();
-    save();
-  });
-  gui.add({ play: () => {
-    stop();
-    const step = (p: number) => {
-      const dt = (p - state.t) * PLAY_SECONDS;
-      state.t = p;
-      tCtl.updateDisplay();
-      place(dt > 0 ? dt : Infinity);
-    };
-    stopPlay = playFor(host, PLAY_SECONDS, step, () => {
-      stopPlay = null;
+  gui
+    .add(state, 'curve', CURVE_NAMES)
+    .name('위치 곡선')
+    .onChange(() => {
+      rebuild();
+      place();
       save();
     });
-  } }, 'play').name('▶ 재생 (t: 0 → 1)');
-  gui.add(state, 'others').name('다른 곡선도 흐리게').onChange(() => {
-    rebuild();
-    host.requestRender();
-  });
+  gui
+    .add(state, 'orient', ORIENT_NAMES)
+    .name('오리엔테이션')
+    .onChange(() => {
+      rebuild();
+      place();
+      save();
+    });
+  const tCtl = gui
+    .add(state, 't', 0, 1, 0.005)
+    .name('t')
+    .onChange(() => {
+      stop();
+      place();
+      save();
+    });
+  gui
+    .add(
+      {
+        play: () => {
+          stop();
+          const step = (p: number) => {
+            const dt = (p - state.t) * PLAY_SECONDS;
+            state.t = p;
+            tCtl.updateDisplay();
+            place(dt > 0 ? dt : Infinity);
+          };
+          stopPlay = playFor(host, PLAY_SECONDS, step, () => {
+            stopPlay = null;
+            save();
+          });
+        },
+      },
+      'play',
+    )
+    .name('▶ 재생 (t: 0 → 1)');
+  gui
+    .add(state, 'others')
+    .name('다른 곡선도 흐리게')
+    .onChange(() => {
+      rebuild();
+      host.requestRender();
+    });
 
   // Keyboard equivalents of dragging: pick a point, move it with sliders.
   const edit = { index: 0, x: points[0][0], y: points[0][1], z: points[0][2], mx: tangents[0][0], mz: tangents[0][2] };
@@ -286,12 +352,15 @@ export function mount(host: SceneHost, params: SceneParams) {
     rebuild();
     place();
   };
-  folder.add(edit, 'index', 0, n - 1, 1).name('점 p_i 의 i').onChange(() => {
-    selected = edit.index;
-    syncEdit();
-    rebuild();
-    host.requestRender();
-  });
+  folder
+    .add(edit, 'index', 0, n - 1, 1)
+    .name('점 p_i 의 i')
+    .onChange(() => {
+      selected = edit.index;
+      syncEdit();
+      rebuild();
+      host.requestRender();
+    });
   folder.add(edit, 'x', BOUNDS.x[0], BOUNDS.x[1], 0.1).name('x').onChange(fromEdit);
   folder.add(edit, 'y', BOUNDS.y[0], BOUNDS.y[1], 0.1).name('y (높이)').onChange(fromEdit);
   folder.add(edit, 'z', BOUNDS.z[0], BOUNDS.z[1], 0.1).name('z').onChange(fromEdit);

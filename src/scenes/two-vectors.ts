@@ -4,8 +4,19 @@
 // robust: quat.fromUnitVectors) and how far q v1 q⁻¹ lands from v2 for all three. Presets show the
 // nearly parallel and the (nearly) antiparallel cases, where the formulas differ.
 import {
-  BufferAttribute, BufferGeometry, CylinderGeometry, Line, LineBasicMaterial, LineLoop, Mesh, MeshBasicMaterial, MeshLambertMaterial, Quaternion,
-  SphereGeometry, Vector3, type WebGLRenderer,
+  BufferAttribute,
+  BufferGeometry,
+  CylinderGeometry,
+  Line,
+  LineBasicMaterial,
+  LineLoop,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  Quaternion,
+  SphereGeometry,
+  Vector3,
+  type WebGLRenderer,
 } from 'three';
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
@@ -27,8 +38,21 @@ const UP = new Vector3(0, 1, 0);
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
 /** For KaTeX: a tuple whose tiny non-zero entries show in scientific notation instead of as 0. */
-const tuple = (v: readonly number[], d = 3) => `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? sci(x, true) : short(x, d))).join(',\\ ')})`;
-const SUP: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+const tuple = (v: readonly number[], d = 3) =>
+  `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? sci(x, true) : short(x, d))).join(',\\ ')})`;
+const SUP: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
 /** Tiny errors in scientific notation (2.2×10⁻¹⁶), exact zeros as 0; `tex` for KaTeX. */
 function sci(x: number, tex = false): string {
   if (x === 0 || !Number.isFinite(x)) return fmt(x, 0);
@@ -56,7 +80,8 @@ export function mount(host: SceneHost, params: SceneParams) {
   const initial = { v1: params.v1 as Vec3, v2: params.v2 as Vec3, formula: params.formula as TwoVectorsFormula };
   let v1: Vec3 = initial.v1;
   let v2: Vec3 = initial.v2;
-  const d1 = toAzEl(v1), d2 = toAzEl(v2);
+  const d1 = toAzEl(v1),
+    d2 = toAzEl(v2);
   const ui = { az1: d1.azimuth, el1: d1.elevation, az2: d2.azimuth, el2: d2.elevation, formula: initial.formula };
 
   const stage = createStage3D(host, { eye: [2.2, 1.9, 3.1], target: [0, 0.15, 0], grid: 4, axes: 0, minDistance: 1.8, maxDistance: 12 });
@@ -182,16 +207,39 @@ export function mount(host: SceneHost, params: SceneParams) {
   const gui = createGui(host);
   const refresh = () => refreshGui(gui);
   const syncSliders = () => {
-    const a1 = toAzEl(v1, ui.az1), a2 = toAzEl(v2, ui.az2);
+    const a1 = toAzEl(v1, ui.az1),
+      a2 = toAzEl(v2, ui.az2);
     // (the vectors keep full precision; only the sliders show rounded angles)
-    ui.az1 = a1.azimuth; ui.el1 = a1.elevation; ui.az2 = a2.azimuth; ui.el2 = a2.elevation;
+    ui.az1 = a1.azimuth;
+    ui.el1 = a1.elevation;
+    ui.az2 = a2.azimuth;
+    ui.el2 = a2.elevation;
     refresh();
   };
-  gui.add(ui, 'formula', FORMULA_LABELS).name('공식').onChange(() => update());
-  gui.add(ui, 'az1', -180, 180, 0.5).name('v₁ 방위각 (°)').decimals(1).onChange(() => ((v1 = fromAzEl(ui.az1, ui.el1)), update()));
-  gui.add(ui, 'el1', -90, 90, 0.5).name('v₁ 고도 (°)').decimals(1).onChange(() => ((v1 = fromAzEl(ui.az1, ui.el1)), update()));
-  gui.add(ui, 'az2', -180, 180, 0.5).name('v₂ 방위각 (°)').decimals(1).onChange(() => ((v2 = fromAzEl(ui.az2, ui.el2)), update()));
-  gui.add(ui, 'el2', -90, 90, 0.5).name('v₂ 고도 (°)').decimals(1).onChange(() => ((v2 = fromAzEl(ui.az2, ui.el2)), update()));
+  gui
+    .add(ui, 'formula', FORMULA_LABELS)
+    .name('공식')
+    .onChange(() => update());
+  gui
+    .add(ui, 'az1', -180, 180, 0.5)
+    .name('v₁ 방위각 (°)')
+    .decimals(1)
+    .onChange(() => ((v1 = fromAzEl(ui.az1, ui.el1)), update()));
+  gui
+    .add(ui, 'el1', -90, 90, 0.5)
+    .name('v₁ 고도 (°)')
+    .decimals(1)
+    .onChange(() => ((v1 = fromAzEl(ui.az1, ui.el1)), update()));
+  gui
+    .add(ui, 'az2', -180, 180, 0.5)
+    .name('v₂ 방위각 (°)')
+    .decimals(1)
+    .onChange(() => ((v2 = fromAzEl(ui.az2, ui.el2)), update()));
+  gui
+    .add(ui, 'el2', -90, 90, 0.5)
+    .name('v₂ 고도 (°)')
+    .decimals(1)
+    .onChange(() => ((v2 = fromAzEl(ui.az2, ui.el2)), update()));
   const preset = (key: keyof typeof PRESETS) => () => {
     ({ v1, v2 } = PRESETS[key]);
     syncSliders();
@@ -229,7 +277,8 @@ export function mount(host: SceneHost, params: SceneParams) {
       const more = stage.render(renderer, width, height);
       const cam = stage.camera;
       const m = model;
-      const place = (key: string, v: readonly number[], k: number, dy = 0) => labels.place(key, v[0] * k, v[1] * k + dy, v[2] * k, cam, width, height);
+      const place = (key: string, v: readonly number[], k: number, dy = 0) =>
+        labels.place(key, v[0] * k, v[1] * k + dy, v[2] * k, cam, width, height);
       place('v1', m.u1, 1.18);
       place('v2', m.u2, 1.18);
       place('land', m.landed, 0.6, -0.08);
@@ -256,4 +305,3 @@ export function mount(host: SceneHost, params: SceneParams) {
     },
   };
 }
-

@@ -1,6 +1,14 @@
 // Scene state in the URL: `#/N?t=0.5&mode=slerp&axis=1,0,0`. Values are encoded by their schema
 // in the catalog; anything that does not fit is dropped quietly (the defaults stand).
-import { SCENES, resolveSceneParams, validateSceneParams, type ParamSpec, type ParamValue, type SceneId, type SceneParams } from './catalog';
+import {
+  SCENES,
+  resolveSceneParams,
+  validateSceneParams,
+  type ParamSpec,
+  type ParamValue,
+  type SceneId,
+  type SceneParams,
+} from './catalog';
 
 /** Parses one raw query value by its schema, or undefined. */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {

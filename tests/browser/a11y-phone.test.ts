@@ -10,7 +10,13 @@ describeBrowser('accessibility', () => {
   const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[], where: string) =>
     violations
       .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-      .map((v) => `${where} ${v.id} (${v.impact}): ${v.nodes.slice(0, 4).map((x) => x.target.join(' ')).join(' | ')}`);
+      .map(
+        (v) =>
+          `${where} ${v.id} (${v.impact}): ${v.nodes
+            .slice(0, 4)
+            .map((x) => x.target.join(' '))
+            .join(' | ')}`,
+      );
 
   // The print layout shows every slide at slide size with every step revealed: one axe pass over
   // it checks every slide's text, formulas, listings, figures and exercise cards at once.
@@ -57,7 +63,8 @@ async function swipe(page: Page, fromX: number, toX: number, y = 420): Promise<v
   const cdp = await page.context().newCDPSession(page);
   const point = (x: number) => [{ x, y, id: 1 }];
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: point(fromX) });
-  for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: point(fromX + ((toX - fromX) * i) / 6) });
+  for (let i = 1; i <= 6; i++)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: point(fromX + ((toX - fromX) * i) / 6) });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await cdp.detach();
 }
@@ -77,7 +84,9 @@ describeBrowser('phone (390 × 844, touch)', () => {
     );
     expect(wide).toEqual([]);
     const small = await page.evaluate(() =>
-      Array.from(document.querySelectorAll('.slide-text p, .slide-text li, .slide-text td, .slide-text th, .erratum, .slide-text figcaption'))
+      Array.from(
+        document.querySelectorAll('.slide-text p, .slide-text li, .slide-text td, .slide-text th, .erratum, .slide-text figcaption'),
+      )
         .filter((el) => parseFloat(getComputedStyle(el).fontSize) < 16)
         .map((el) => `${el.closest('section')?.getAttribute('data-slide')}: ${el.tagName} ${getComputedStyle(el).fontSize}`),
     );

@@ -18,8 +18,16 @@ const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 const DIST = path.join(ROOT, 'dist');
-const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const FLAGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 3);
 
 const pct = (xs, p) => {
@@ -53,11 +61,15 @@ function frameCounter() {
   };
   requestAnimationFrame(tick);
   // Slide-change timing: key press → aria-current moves (then the next paint) → scene's first frame.
-  addEventListener('keydown', () => {
-    w.__bench.keyAt = performance.now();
-    w.__bench.paintedAt = 0;
-    w.__bench.sceneAt = 0;
-  }, true);
+  addEventListener(
+    'keydown',
+    () => {
+      w.__bench.keyAt = performance.now();
+      w.__bench.paintedAt = 0;
+      w.__bench.sceneAt = 0;
+    },
+    true,
+  );
   new MutationObserver((records) => {
     for (const r of records) {
       const el = r.target;
@@ -77,14 +89,17 @@ async function emptyCanvasFps(browser, width, height) {
   const server = http.createServer((req, res) => {
     const file = req.url === '/' ? null : path.join(threeDir, path.basename(req.url));
     if (!file) {
-      res.writeHead(200, { 'content-type': 'text/html' }).end(`<!doctype html><body style="margin:0"><canvas id="c" style="width:${width}px;height:${height}px"></canvas>
+      res.writeHead(200, { 'content-type': 'text/html' })
+        .end(`<!doctype html><body style="margin:0"><canvas id="c" style="width:${width}px;height:${height}px"></canvas>
 <script type="module">import * as THREE from '/three.module.js';
 const r = new THREE.WebGLRenderer({ canvas: document.getElementById('c') }); r.setSize(${width}, ${height}, false);
 const s = new THREE.Scene(); s.background = new THREE.Color(0xffffff); const cam = new THREE.PerspectiveCamera();
 let frames = 0; const loop = () => { r.render(s, cam); frames++; requestAnimationFrame(loop); }; loop(); window.__frames = () => frames;</script>`);
       return;
     }
-    fs.readFile(file, (err, data) => (err ? res.writeHead(404).end() : res.writeHead(200, { 'content-type': 'text/javascript' }).end(data)));
+    fs.readFile(file, (err, data) =>
+      err ? res.writeHead(404).end() : res.writeHead(200, { 'content-type': 'text/javascript' }).end(data),
+    );
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
@@ -121,19 +136,27 @@ async function main() {
   const sceneSlides = await page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]'))
       .map((s) => ({ slide: Number(s.dataset.slide), id: s.querySelector('[data-scene]')?.dataset.scene }))
-      .filter((s) => s.id));
+      .filter((s) => s.id),
+  );
   const count = await page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
-  const waitReady = () => page.waitForFunction(() => {
-    const h = document.querySelector('section[aria-current="page"] [data-scene]');
-    return !h || h.dataset.ready === 'true' || h.dataset.fallback === 'true';
-  }, undefined, { timeout: 30_000 });
+  const waitReady = () =>
+    page.waitForFunction(
+      () => {
+        const h = document.querySelector('section[aria-current="page"] [data-scene]');
+        return !h || h.dataset.ready === 'true' || h.dataset.fallback === 'true';
+      },
+      undefined,
+      { timeout: 30_000 },
+    );
 
   // 2. Slide change latency over the whole deck (steps skipped: we time slide changes).
   const paint = [];
   const sceneFirst = [];
   await page.keyboard.press('Home');
   for (let n = 1; n < count; n++) {
-    await page.evaluate((k) => { location.hash = `#/${k}`; }, n); // jump without a key press
+    await page.evaluate((k) => {
+      location.hash = `#/${k}`;
+    }, n); // jump without a key press
     await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), n);
     await waitReady();
     await page.waitForTimeout(150);
@@ -141,10 +164,17 @@ async function main() {
     const steps = await page.evaluate(() => Number(document.querySelector('section[aria-current="page"]').dataset.steps));
     for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
-    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k) && window.__bench.paintedAt > 0, target);
+    await page.waitForFunction(
+      (k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k) && window.__bench.paintedAt > 0,
+      target,
+    );
     const hasScene = await page.evaluate(() => !!document.querySelector('section[aria-current="page"] [data-scene]'));
     if (hasScene) {
-      await page.waitForFunction(() => window.__bench.sceneAt > 0 || document.querySelector('section[aria-current="page"] [data-fallback]'), undefined, { timeout: 30_000 });
+      await page.waitForFunction(
+        () => window.__bench.sceneAt > 0 || document.querySelector('section[aria-current="page"] [data-fallback]'),
+        undefined,
+        { timeout: 30_000 },
+      );
     }
     const b = await bench();
     paint.push(b.paintedAt - b.keyAt);
@@ -158,7 +188,9 @@ async function main() {
   for (const { slide, id } of sceneSlides) {
     if (seen.has(id)) continue;
     seen.add(id);
-    await page.evaluate((k) => { location.hash = `#/${k}`; }, slide);
+    await page.evaluate((k) => {
+      location.hash = `#/${k}`;
+    }, slide);
     await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), slide);
     await waitReady();
     await page.waitForTimeout(1000);
@@ -202,10 +234,16 @@ async function main() {
 
   // 3. Sizes.
   const files = [];
-  const walk = (dir) => fs.readdirSync(dir, { withFileTypes: true }).forEach((e) => (e.isDirectory() ? walk(path.join(dir, e.name)) : files.push(path.join(dir, e.name))));
+  const walk = (dir) =>
+    fs
+      .readdirSync(dir, { withFileTypes: true })
+      .forEach((e) => (e.isDirectory() ? walk(path.join(dir, e.name)) : files.push(path.join(dir, e.name))));
   walk(DIST);
   const total = files.reduce((s, f) => s + fs.statSync(f).size, 0);
-  const chunks = files.filter((f) => /\.(js|css)$/.test(f)).map((f) => ({ f: path.relative(DIST, f), raw: fs.statSync(f).size, gz: gz(f) })).sort((a, b) => b.gz - a.gz);
+  const chunks = files
+    .filter((f) => /\.(js|css)$/.test(f))
+    .map((f) => ({ f: path.relative(DIST, f), raw: fs.statSync(f).size, gz: gz(f) }))
+    .sort((a, b) => b.gz - a.gz);
   const htmlGz = gz(path.join(DIST, 'index.html'));
 
   await browser.close();
@@ -213,20 +251,40 @@ async function main() {
 
   const ok = (cond) => (cond ? '✓' : '✗');
   const lines = [];
-  lines.push(`# Browser benchmark — ${new Date().toISOString()}`, '', `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`, '');
+  lines.push(
+    `# Browser benchmark — ${new Date().toISOString()}`,
+    '',
+    `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`,
+    '',
+  );
   lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
-  lines.push(`| scene | slide | fps, slider drag | fps, view drag | rAF/s | idle draws/s | budget |`, '| --- | ---: | ---: | ---: | ---: | ---: | :---: |');
-  lines.push(`| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — | — |`);
+  lines.push(
+    `| scene | slide | fps, slider drag | fps, view drag | rAF/s | idle draws/s | budget |`,
+    '| --- | ---: | ---: | ---: | ---: | ---: | :---: |',
+  );
+  lines.push(
+    `| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — | — |`,
+  );
   for (const r of rows) {
     // The budget holds for the input that changes the figure continuously (the faster of the two).
     const best = Math.max(r.slider || 0, r.view || 0);
-    lines.push(r.note ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | — | ✗ |` : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`);
+    lines.push(
+      r.note
+        ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | — | ✗ |`
+        : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`,
+    );
   }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
-  lines.push(`| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`);
-  lines.push(`| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`);
+  lines.push(
+    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`,
+  );
+  lines.push(
+    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`,
+  );
   lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
-  lines.push(`| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`);
+  lines.push(
+    `| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`,
+  );
   lines.push(`| index.html (gzip; holds every slide's text and formulas) | ${kb(htmlGz)} | — |`);
   lines.push(`| dist/ total (${files.length} files, fonts included) | ${kb(total)} | — |`);
   lines.push('', '| largest chunks | raw | gzip |', '| --- | ---: | ---: |');

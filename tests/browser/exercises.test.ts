@@ -8,7 +8,10 @@ import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
 
 /** The slide number holding exercise `id`. */
 function slideOf(page: Page, id: string): Promise<number> {
-  return page.evaluate((x) => Number(document.querySelector(`section[data-slide]:has([data-exercise="${x}"])`)?.getAttribute('data-slide') ?? 0), id);
+  return page.evaluate(
+    (x) => Number(document.querySelector(`section[data-slide]:has([data-exercise="${x}"])`)?.getAttribute('data-slide') ?? 0),
+    id,
+  );
 }
 
 async function openExercise(page: Page, id: string): Promise<number> {
@@ -125,7 +128,15 @@ describeBrowser('exercise cards', () => {
       await card.getByRole('button', { name: '풀이 보기' }).click();
       await card.locator('.ex-solution .katex').first().waitFor();
       const res = await new AxeBuilder({ page }).include('[data-exercise="quat-basics"]').analyze();
-      expect(res.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 2).map((x) => x.target.join(' ')).join(' | ')}`)).toEqual([]);
+      expect(
+        res.violations.map(
+          (v) =>
+            `${v.id} (${v.impact}): ${v.nodes
+              .slice(0, 2)
+              .map((x) => x.target.join(' '))
+              .join(' | ')}`,
+        ),
+      ).toEqual([]);
       expect(await page.evaluate(() => document.scrollingElement!.scrollWidth - window.innerWidth)).toBeLessThanOrEqual(0);
       expect(problems).toEqual([]);
       await context.close();

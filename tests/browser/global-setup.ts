@@ -13,7 +13,8 @@ declare module 'vitest' {
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   const dist = path.resolve('dist');
-  if (!fs.existsSync(path.join(dist, 'index.html'))) throw new Error('dist/index.html is missing: run `npm run build` (npm run test:browser does)');
+  if (!fs.existsSync(path.join(dist, 'index.html')))
+    throw new Error('dist/index.html is missing: run `npm run build` (npm run test:browser does)');
   const server = (await serve(dist, '/course/orientation/')) as { url: string; close: () => Promise<void> };
   project.provide('baseUrl', server.url);
   return () => server.close();

@@ -11,8 +11,14 @@ export const IN_CI = process.env.CI === 'true';
 const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;
 
 export const FLAGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
 ];
 
 /** `describe` when Chromium is here; otherwise a skip that says why — and a failure in CI. */
@@ -67,7 +73,8 @@ export interface DeckPage {
 export function watch(page: Page, problems: string[]): void {
   const origin = new URL(baseUrl()).origin;
   page.on('console', (m) => {
-    if ((m.type() === 'error' || m.type() === 'warning') && !BROWSER_NOISE.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
+    if ((m.type() === 'error' || m.type() === 'warning') && !BROWSER_NOISE.test(m.text()))
+      problems.push(`console ${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`));
@@ -131,10 +138,14 @@ export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]
 
 /** Waits until the current slide's scene has drawn its first frame. */
 export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
-  await page.waitForFunction(() => {
-    const host = document.querySelector('section[aria-current="page"] [data-scene]');
-    return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
-  }, undefined, { timeout });
+  await page.waitForFunction(
+    () => {
+      const host = document.querySelector('section[aria-current="page"] [data-scene]');
+      return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
+    },
+    undefined,
+    { timeout },
+  );
 }
 
 /**
@@ -180,7 +191,10 @@ export function instrumentWebGL(): void {
     }
     return ctx;
   } as typeof orig;
-  for (const proto of [WebGLRenderingContext.prototype, WebGL2RenderingContext.prototype] as unknown as Record<string, (...a: unknown[]) => unknown>[]) {
+  for (const proto of [WebGLRenderingContext.prototype, WebGL2RenderingContext.prototype] as unknown as Record<
+    string,
+    (...a: unknown[]) => unknown
+  >[]) {
     for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
       const f = proto[name];
       if (typeof f !== 'function') continue;

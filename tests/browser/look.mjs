@@ -12,14 +12,36 @@ fs.mkdirSync(out, { recursive: true });
 const phone = process.env.PHONE === '1';
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync'], // playwright gives each launch a fresh user-data-dir
+  args: [
+    '--headless',
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+  ], // playwright gives each launch a fresh user-data-dir
 });
-const ctx = await browser.newContext(phone
-  ? { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2, colorScheme: process.env.DARK ? 'dark' : 'light' }
-  : { viewport: { width: Number(process.env.W ?? 1280), height: Number(process.env.H ?? 720) }, colorScheme: process.env.DARK ? 'dark' : 'light' });
+const ctx = await browser.newContext(
+  phone
+    ? {
+        viewport: { width: 390, height: 844 },
+        isMobile: true,
+        hasTouch: true,
+        deviceScaleFactor: 2,
+        colorScheme: process.env.DARK ? 'dark' : 'light',
+      }
+    : {
+        viewport: { width: Number(process.env.W ?? 1280), height: Number(process.env.H ?? 720) },
+        colorScheme: process.env.DARK ? 'dark' : 'light',
+      },
+);
 const page = await ctx.newPage();
-page.on('console', (m) => { if ((m.type() === 'error' || m.type() === 'warning') && !/GL Driver Message/.test(m.text())) console.log(`console ${m.type()}: ${m.text()}`); });
+page.on('console', (m) => {
+  if ((m.type() === 'error' || m.type() === 'warning') && !/GL Driver Message/.test(m.text()))
+    console.log(`console ${m.type()}: ${m.text()}`);
+});
 page.on('pageerror', (e) => console.log(`pageerror: ${e.message}`));
 page.on('requestfailed', (r) => console.log(`failed request: ${r.url()}`));
 for (const n of slides) {

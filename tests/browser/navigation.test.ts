@@ -12,7 +12,9 @@ describeBrowser('navigation', () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
     const count = await slideCount(page);
     // Slide 1 has no steps: each "next" key moves one slide.
-    const steps = await page.evaluate(() => Array.from(document.querySelectorAll('section[data-slide]')).map((s) => Number(s.getAttribute('data-steps'))));
+    const steps = await page.evaluate(() =>
+      Array.from(document.querySelectorAll('section[data-slide]')).map((s) => Number(s.getAttribute('data-steps'))),
+    );
     const firstPlain = steps.findIndex((s, i) => s === 0 && steps[i + 1] === 0 && steps[i + 2] === 0 && steps[i + 3] === 0) + 1;
     await page.keyboard.press('Home');
     for (let i = 1; i < firstPlain; i++) await page.keyboard.press('ArrowRight');
@@ -44,11 +46,19 @@ describeBrowser('navigation', () => {
 
   it('walks step reveals before leaving a slide', async () => {
     const { page, context } = await openDeck(browser(), '#/1');
-    const target = await page.evaluate(() => Number(document.querySelector('section[data-steps]:not([data-steps="0"])')?.getAttribute('data-slide') ?? 0));
+    const target = await page.evaluate(() =>
+      Number(document.querySelector('section[data-steps]:not([data-steps="0"])')?.getAttribute('data-slide') ?? 0),
+    );
     expect(target).toBeGreaterThan(0);
-    const steps = await page.evaluate((n) => Number(document.querySelector(`section[data-slide="${n}"]`)!.getAttribute('data-steps')), target);
+    const steps = await page.evaluate(
+      (n) => Number(document.querySelector(`section[data-slide="${n}"]`)!.getAttribute('data-steps')),
+      target,
+    );
     await page.evaluate((n) => (location.hash = `#/${n}`), target);
-    await page.waitForFunction((n) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(n), target);
+    await page.waitForFunction(
+      (n) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(n),
+      target,
+    );
     const shown = () => page.evaluate(() => document.querySelectorAll('section[aria-current="page"] .step.is-shown').length);
     expect(await shown()).toBe(0);
     for (let i = 1; i <= steps; i++) {
@@ -92,7 +102,9 @@ describeBrowser('navigation', () => {
       ['#/<script>alert(1)</script>', 1],
       ['#/5?t=%3Cscript%3E&__proto__=1', 5],
     ] as const) {
-      const { page, context, problems } = await openDeck(browser(), hash, { init: () => ((window as unknown as { __pwned: boolean }).__pwned = false) });
+      const { page, context, problems } = await openDeck(browser(), hash, {
+        init: () => ((window as unknown as { __pwned: boolean }).__pwned = false),
+      });
       const count = await slideCount(page);
       expect(await currentSlide(page), hash).toBe(expected === -1 ? count : expected);
       expect(await page.evaluate(() => (window as unknown as { __pwned: boolean }).__pwned)).toBe(false);

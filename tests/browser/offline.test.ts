@@ -11,7 +11,8 @@ describeBrowser('offline', () => {
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
       // Installed and controlling this page.
-      if (!navigator.serviceWorker.controller) await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
+      if (!navigator.serviceWorker.controller)
+        await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
     });
     expect(problems).toEqual([]);
     const [scene] = await sceneSlides(page);
@@ -26,7 +27,10 @@ describeBrowser('offline', () => {
     // Every slide's text, formulas and fonts (the Korean subsets the deck uses included) come from the cache.
     for (let n = 1; n <= count; n++) {
       await page.evaluate((k) => (location.hash = `#/${k}`), n);
-      await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n);
+      await page.waitForFunction(
+        (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
+        n,
+      );
       await page.evaluate(() => document.fonts.ready);
     }
     expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);

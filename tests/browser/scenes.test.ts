@@ -5,14 +5,18 @@ import type { Page } from 'playwright-core';
 import { describeBrowser, instrumentWebGL, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
-const stats = (page: Page) => page.evaluate(() => (globalThis as unknown as { __orientation?: { stats(): Stats } }).__orientation?.stats() ?? null);
+const stats = (page: Page) =>
+  page.evaluate(() => (globalThis as unknown as { __orientation?: { stats(): Stats } }).__orientation?.stats() ?? null);
 const gl = (page: Page) => page.evaluate(() => (window as unknown as { __gl: { contexts: number; lost: number; draws: number } }).__gl);
 
 async function walk(page: Page, count: number): Promise<void> {
   await page.keyboard.press('Home');
   for (let n = 1; n < count; n++) {
     await page.evaluate((k) => (location.hash = `#/${k}`), n + 1);
-    await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n + 1);
+    await page.waitForFunction(
+      (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
+      n + 1,
+    );
     await waitSceneReady(page);
   }
   // Leave the deck on a slide without a scene so every scene is unmounted.

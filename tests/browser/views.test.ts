@@ -4,7 +4,9 @@ import type { Page } from 'playwright-core';
 import { currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, watch } from './harness';
 
 const waitSlide = (page: Page, n: number) =>
-  page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n, { timeout: 10_000 });
+  page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n, {
+    timeout: 10_000,
+  });
 
 describeBrowser('views', () => {
   const browser = useBrowser();
@@ -78,7 +80,13 @@ describeBrowser('views', () => {
     const snapshots = await page.locator('img.print-snapshot').count();
     const scenes = await page.locator('[data-scene]').count();
     expect(snapshots).toBe(scenes);
-    expect(await page.evaluate(() => document.querySelectorAll('.step:not(.is-shown)').length === 0 || getComputedStyle(document.querySelector('.step')!).visibility === 'visible')).toBe(true);
+    expect(
+      await page.evaluate(
+        () =>
+          document.querySelectorAll('.step:not(.is-shown)').length === 0 ||
+          getComputedStyle(document.querySelector('.step')!).visibility === 'visible',
+      ),
+    ).toBe(true);
     await page.emulateMedia({ media: 'print' });
     const pdf = await page.pdf({ preferCSSPageSize: true, printBackground: true });
     const pages = (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? []).length;

@@ -17,10 +17,21 @@ describe('offline precache', () => {
   });
 
   it('precaches scripts, styles and woff2 fonts, but only the needed Korean subsets and no woff/ttf', () => {
-    const files = ['assets/a.js', 'assets/b.css', 'assets/KaTeX_Main-X.woff2', 'assets/KaTeX_Main-X.woff', 'assets/KaTeX_Main-X.ttf',
-      'assets/noto-sans-kr-1-400-normal-A.woff2', 'assets/noto-sans-kr-2-400-normal-B.woff2', 'index.html'];
+    const files = [
+      'assets/a.js',
+      'assets/b.css',
+      'assets/KaTeX_Main-X.woff2',
+      'assets/KaTeX_Main-X.woff',
+      'assets/KaTeX_Main-X.ttf',
+      'assets/noto-sans-kr-1-400-normal-A.woff2',
+      'assets/noto-sans-kr-2-400-normal-B.woff2',
+      'index.html',
+    ];
     expect(precacheList(files, new Set(['assets/noto-sans-kr-1-400-normal-A.woff2']))).toEqual([
-      'assets/KaTeX_Main-X.woff2', 'assets/a.js', 'assets/b.css', 'assets/noto-sans-kr-1-400-normal-A.woff2',
+      'assets/KaTeX_Main-X.woff2',
+      'assets/a.js',
+      'assets/b.css',
+      'assets/noto-sans-kr-1-400-normal-A.woff2',
     ]);
   });
 

@@ -84,7 +84,8 @@ describe('build errors name the file and line', () => {
   it('bad scene params', () => fails('## t\n\n::: scene slerp-movers {"t": 2}\n\nNote: n', /:4: .*"t" must be in \[0, 1\]/));
   it('unknown scene param', () => fails('## t\n::: scene slerp-movers {"speed": 2}\nNote: n', /:3: .*unknown parameter "speed"/));
   it('invalid JSON', () => fails('## t\n\n::: scene slerp-movers {t: 1}\n\nNote: n', /:4: .*not valid JSON/));
-  it('two scenes on one slide', () => fails('## t\n::: scene angle-2d\n::: scene slerp-movers\nNote: n', /:4: a slide holds at most one scene/));
+  it('two scenes on one slide', () =>
+    fails('## t\n::: scene angle-2d\n::: scene slerp-movers\nNote: n', /:4: a slide holds at most one scene/));
   it('unknown exercise', () => fails('## t\n::: exercise nope\nNote: n', /:3: unknown exercise "nope"/));
   it('unknown directive', () => fails('## t\n::: video x\nNote: n', /:3: unknown directive/));
   it('unclosed container', () => fails('## t\n::: steps\n- a\nNote: n', /:3: "::: steps" is never closed/));
@@ -94,7 +95,8 @@ describe('build errors name the file and line', () => {
   it('unclosed math', () => fails('## t\n\n$x + y\n\nNote: n', /:4: unclosed \$ math|spans a blank line/));
   it('script tags', () => fails('## t\n<script>alert(1)</script>\nNote: n', /:3: scripts and inline event handlers/));
   it('event handlers', () => fails('## t\n<img src=x onerror="alert(1)">\nNote: n', /:3: scripts/));
-  it('missing chapter line', () => expect(() => parseChapter({ file: 'slides/x.md', text: '## t\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
+  it('missing chapter line', () =>
+    expect(() => parseChapter({ file: 'slides/x.md', text: '## t\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
 });
 
 describe('markSteps', () => {

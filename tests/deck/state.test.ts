@@ -31,7 +31,8 @@ describe('navigation', () => {
     fc.assert(
       fc.property(fc.array(fc.constantFrom('n', 'p', 'N', 'P')), fc.integer({ min: -3, max: 10 }), (moves, start) => {
         let s = goTo(shape, start);
-        for (const m of moves) s = m === 'n' ? next(shape, s) : m === 'p' ? prev(shape, s) : m === 'N' ? nextSlide(shape, s) : prevSlide(shape, s);
+        for (const m of moves)
+          s = m === 'n' ? next(shape, s) : m === 'p' ? prev(shape, s) : m === 'N' ? nextSlide(shape, s) : prevSlide(shape, s);
         return s.index >= 0 && s.index < 4 && s.step >= 0 && s.step <= shape.steps[s.index];
       }),
     );
@@ -64,10 +65,14 @@ describe('parseHash', () => {
   });
   it('round-trips formatHash', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 49 }), fc.dictionary(fc.stringMatching(/^[a-z][a-z0-9]{0,6}$/), fc.string({ maxLength: 20 }), { maxKeys: 5 }), (i, q) => {
-        const p = parseHash(formatHash(i, q), 50);
-        return p.index === i && p.valid && JSON.stringify({ ...p.query }) === JSON.stringify(q);
-      }),
+      fc.property(
+        fc.integer({ min: 0, max: 49 }),
+        fc.dictionary(fc.stringMatching(/^[a-z][a-z0-9]{0,6}$/), fc.string({ maxLength: 20 }), { maxKeys: 5 }),
+        (i, q) => {
+          const p = parseHash(formatHash(i, q), 50);
+          return p.index === i && p.valid && JSON.stringify({ ...p.query }) === JSON.stringify(q);
+        },
+      ),
     );
   });
 });

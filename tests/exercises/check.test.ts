@@ -155,7 +155,14 @@ describe('checkGroup: quaternions up to sign', () => {
 });
 
 describe('checkGroup: vectors per component', () => {
-  const v: AnswerGroup = { id: 'v', legend: 'p′', kind: 'vector', labels: ['x', 'y', 'z'], expected: [1.1124, -0.7247, 1.1124], tolerance: 5e-3 };
+  const v: AnswerGroup = {
+    id: 'v',
+    legend: 'p′',
+    kind: 'vector',
+    labels: ['x', 'y', 'z'],
+    expected: [1.1124, -0.7247, 1.1124],
+    tolerance: 5e-3,
+  };
   it('marks each component on its own', () => {
     const r = checkGroup(v, ['1.112', '0.7247', '1.11']);
     expect(r.fields.map((f) => f.status)).toEqual(['correct', 'wrong', 'correct']);

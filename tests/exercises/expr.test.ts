@@ -230,17 +230,23 @@ describe('evaluate: hostile input is only an error', () => {
   it('never throws, never hangs and never returns a non-finite value on arbitrary strings', () => {
     const alphabet = '0123456789.+-*/^()√π°eE abcdegiloqrstnpx²,[]−×·÷'.split('');
     fc.assert(
-      fc.property(fc.oneof(fc.string({ maxLength: 260 }), fc.array(fc.constantFrom(...alphabet), { maxLength: 220 }).map((a) => a.join(''))), (s) => {
-        const t0 = performance.now();
-        const r = evaluate(s);
-        expect(performance.now() - t0).toBeLessThan(50);
-        if (r.ok) expect(Number.isFinite(r.value)).toBe(true);
-        else {
-          expect(r.message.length).toBeGreaterThan(0);
-          expect(r.position).toBeGreaterThanOrEqual(0);
-          expect(r.position).toBeLessThanOrEqual(Math.max(s.length, MAX_INPUT_LENGTH));
-        }
-      }),
+      fc.property(
+        fc.oneof(
+          fc.string({ maxLength: 260 }),
+          fc.array(fc.constantFrom(...alphabet), { maxLength: 220 }).map((a) => a.join('')),
+        ),
+        (s) => {
+          const t0 = performance.now();
+          const r = evaluate(s);
+          expect(performance.now() - t0).toBeLessThan(50);
+          if (r.ok) expect(Number.isFinite(r.value)).toBe(true);
+          else {
+            expect(r.message.length).toBeGreaterThan(0);
+            expect(r.position).toBeGreaterThanOrEqual(0);
+            expect(r.position).toBeLessThanOrEqual(Math.max(s.length, MAX_INPUT_LENGTH));
+          }
+        },
+      ),
       { numRuns: 3000 },
     );
   });

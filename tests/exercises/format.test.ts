@@ -31,7 +31,13 @@ describe('format: exact forms for the worked solutions', () => {
   });
 
   it('folds signs into linear combinations', () => {
-    expect(texLinear([[0.5, 'p'], [-1, 'v'], [Math.sqrt(3), 'w']])).toBe('\\tfrac{1}{2}\\,p - v + \\sqrt{3}\\,w');
+    expect(
+      texLinear([
+        [0.5, 'p'],
+        [-1, 'v'],
+        [Math.sqrt(3), 'w'],
+      ]),
+    ).toBe('\\tfrac{1}{2}\\,p - v + \\sqrt{3}\\,w');
     expect(texLinear([[-2, 'p']])).toBe('-2\\,p');
     expect(texLinear([])).toBe('0');
   });
@@ -39,7 +45,8 @@ describe('format: exact forms for the worked solutions', () => {
 
 describe('rng', () => {
   it('is deterministic per seed and spread over [0, 1)', () => {
-    const a = mulberry32(42), b = mulberry32(42);
+    const a = mulberry32(42),
+      b = mulberry32(42);
     const xs = Array.from({ length: 1000 }, () => a());
     expect(Array.from({ length: 1000 }, () => b())).toEqual(xs);
     expect(Math.min(...xs)).toBeGreaterThanOrEqual(0);

@@ -16,11 +16,16 @@ const rad = (d: number) => (d * Math.PI) / 180;
 // --- independent reference math -------------------------------------------------------------
 const dot = (a: readonly number[], b: readonly number[]) => a.reduce((s, x, i) => s + x * b[i], 0);
 const len = (a: readonly number[]) => Math.sqrt(dot(a, a));
-const cross = (a: readonly number[], b: readonly number[]): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: readonly number[], b: readonly number[]): V => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const unit = (a: readonly number[]) => a.map((x) => x / len(a));
 /** Hamilton product written from i² = j² = k² = ijk = −1. */
 function ham(a: Q, b: Q): Q {
-  const [a0, a1, a2, a3] = a, [b0, b1, b2, b3] = b;
+  const [a0, a1, a2, a3] = a,
+    [b0, b1, b2, b3] = b;
   return [
     a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
     a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
@@ -30,7 +35,8 @@ function ham(a: Q, b: Q): Q {
 }
 const conj = (q: Q): Q => [q[0], -q[1], -q[2], -q[3]];
 const axisAngle = (axis: readonly number[], deg: number): Q => {
-  const u = unit(axis), h = rad(deg) / 2;
+  const u = unit(axis),
+    h = rad(deg) / 2;
   return [Math.cos(h), Math.sin(h) * u[0], Math.sin(h) * u[1], Math.sin(h) * u[2]];
 };
 /** q p q⁻¹ by two Hamilton products. */
@@ -41,8 +47,11 @@ const sandwich = (q: Q, p: readonly number[]): V => {
 };
 /** Rodrigues: p cos θ + (k×p) sin θ + k (k·p)(1 − cos θ). */
 const rodrigues = (axis: readonly number[], deg: number, p: readonly number[]): V => {
-  const k = unit(axis), c = Math.cos(rad(deg)), s = Math.sin(rad(deg));
-  const kxp = cross(k, p), kp = dot(k, p);
+  const k = unit(axis),
+    c = Math.cos(rad(deg)),
+    s = Math.sin(rad(deg));
+  const kxp = cross(k, p),
+    kp = dot(k, p);
   return [0, 1, 2].map((i) => p[i] * c + kxp[i] * s + k[i] * kp * (1 - c)) as V;
 };
 
@@ -50,7 +59,14 @@ function close(a: readonly number[], b: readonly number[], eps = 1e-9): boolean 
   return a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= eps);
 }
 function closeUpToSign(a: readonly number[], b: readonly number[], eps = 1e-9): boolean {
-  return close(a, b, eps) || close(a, b.map((x) => -x), eps);
+  return (
+    close(a, b, eps) ||
+    close(
+      a,
+      b.map((x) => -x),
+      eps,
+    )
+  );
 }
 const group = (p: Problem, id: string): AnswerGroup => {
   const g = p.groups.find((x) => x.id === id);
@@ -85,7 +101,10 @@ function verify(p: Problem): void {
       const byR = rodrigues(d.axis, d.angleDeg, d.p);
       expect(close(byQ, byR, 1e-12)).toBe(true);
       // the corrected closed formula, written out here
-      const w = q[0], v = q.slice(1), vp = dot(v, d.p), vxp = cross(v, d.p);
+      const w = q[0],
+        v = q.slice(1),
+        vp = dot(v, d.p),
+        vxp = cross(v, d.p);
       const closed = [0, 1, 2].map((i) => (w * w - dot(v, v)) * d.p[i] + 2 * vp * v[i] + 2 * w * vxp[i]);
       expect(close(closed, byR, 1e-12)).toBe(true);
       expect(close(group(p, 'rotated').expected, byR, 1e-12)).toBe(true);
@@ -133,7 +152,8 @@ function verify(p: Problem): void {
       break;
     }
     case 'quat-two-vectors': {
-      const u1 = unit(d.v1), u2 = unit(d.v2);
+      const u1 = unit(d.v1),
+        u2 = unit(d.v2);
       const c = dot(u1, u2);
       expect(group(p, 'cos').expected[0]).toBeCloseTo(c, 12);
       expect(group(p, 'theta').expected[0]).toBeCloseTo((Math.acos(c) * 180) / Math.PI, 9);
@@ -159,25 +179,44 @@ function assertWellFormed(p: Problem): void {
     expect(g.expected.length).toBe(g.labels.length);
     for (const x of g.expected) expect(Number.isFinite(x)).toBe(true);
     // the exact answer, a 3-decimal hand calculation, and (for rotations) −q are all accepted
-    expect(checkGroup(g, g.expected.map((x) => typed(x, 8))).status, `${p.id}/${p.seed}/${g.id}`).toBe('correct');
-    expect(checkGroup(g, g.expected.map((x) => typed(x, 3))).status, `${p.id}/${p.seed}/${g.id} 3dp`).toBe('correct');
+    expect(
+      checkGroup(
+        g,
+        g.expected.map((x) => typed(x, 8)),
+      ).status,
+      `${p.id}/${p.seed}/${g.id}`,
+    ).toBe('correct');
+    expect(
+      checkGroup(
+        g,
+        g.expected.map((x) => typed(x, 3)),
+      ).status,
+      `${p.id}/${p.seed}/${g.id} 3dp`,
+    ).toBe('correct');
     if (g.signFree) {
-      const r = checkGroup(g, g.expected.map((x) => typed(-x, 4)));
+      const r = checkGroup(
+        g,
+        g.expected.map((x) => typed(-x, 4)),
+      );
       expect(r.status).toBe('correct');
     }
     // every known mistake is really wrong, and is reported as itself
     for (const m of g.mistakes ?? []) {
-      const r = checkGroup(g, m.values.map((x) => typed(x, 6)));
+      const r = checkGroup(
+        g,
+        m.values.map((x) => typed(x, 6)),
+      );
       expect(r.status, `${p.id}/${p.seed}/${g.id}: ${m.message}`).toBe('wrong');
     }
   }
   // all TeX compiles
-  for (const s of p.steps) if (s.tex) expect(() => katex.renderToString(s.tex as string, { throwOnError: true, displayMode: true })).not.toThrow();
+  for (const s of p.steps)
+    if (s.tex) expect(() => katex.renderToString(s.tex as string, { throwOnError: true, displayMode: true })).not.toThrow();
   for (const m of p.prompt.matchAll(/\$([^$]+)\$/g)) expect(() => katex.renderToString(m[1], { throwOnError: true })).not.toThrow();
   expect(p.prompt.split('$').length % 2).toBe(1); // balanced $…$
 }
 
-describe('slide problems (variant 0) have the slides\' numbers', () => {
+describe("slide problems (variant 0) have the slides' numbers", () => {
   it('quat-basics: q = (2, 2, 0, 1)', () => {
     const p = makeProblem('quat-basics', 0);
     expect(group(p, 'norm').expected[0]).toBeCloseTo(3, 12);
@@ -193,7 +232,8 @@ describe('slide problems (variant 0) have the slides\' numbers', () => {
 
   it('quat-rotate-vector: p = (1, 1, 1) about (1, 0, −1) by 60°', () => {
     const p = makeProblem('quat-rotate-vector', 0);
-    const s2 = Math.SQRT2, s6 = Math.sqrt(6);
+    const s2 = Math.SQRT2,
+      s6 = Math.sqrt(6);
     expect(closeUpToSign(group(p, 'q').expected, [Math.sqrt(3) / 2, s2 / 4, 0, -s2 / 4])).toBe(true);
     expect(close(group(p, 'rotated').expected, [0.5 + s6 / 4, 0.5 - s6 / 2, 0.5 + s6 / 4])).toBe(true);
     expect(checkGroup(group(p, 'q'), ['√3/2', '√2/4', '0', '-√2/4']).status).toBe('correct');
@@ -219,7 +259,9 @@ describe('slide problems (variant 0) have the slides\' numbers', () => {
 
   it('quat-compose: Y 45° then X 90° is q_x q_y', () => {
     const p = makeProblem('quat-compose', 0);
-    const c = Math.cos(Math.PI / 8), s = Math.sin(Math.PI / 8), h = Math.SQRT1_2;
+    const c = Math.cos(Math.PI / 8),
+      s = Math.sin(Math.PI / 8),
+      h = Math.SQRT1_2;
     expect(close(group(p, 'composed').expected, [h * c, h * c, h * s, h * s])).toBe(true);
     expect(checkGroup(group(p, 'composed'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
     // q_y q_x (the wrong order) differs in the sign of z, and is named as such

@@ -45,7 +45,15 @@ describe('progress', () => {
     };
     expect(loadProgress(throwing)).toEqual({});
     expect(() => record(throwing, 'quat-basics', 1, false)).not.toThrow();
-    for (const junk of ['{', '[]', 'null', '42', '{"quat-basics": 5}', '{"__proto__": {"x": 1}}', '{"quat-basics": {"attempted": ["a", -1, 2.5, 7], "solved": {}}}']) {
+    for (const junk of [
+      '{',
+      '[]',
+      'null',
+      '42',
+      '{"quat-basics": 5}',
+      '{"__proto__": {"x": 1}}',
+      '{"quat-basics": {"attempted": ["a", -1, 2.5, 7], "solved": {}}}',
+    ]) {
       const s = new MemoryStorage();
       s.setItem(STORAGE_KEY, junk);
       const p = loadProgress(s);

@@ -15,7 +15,8 @@ describe('errata listed in issue 2', () => {
       z: q1.w * q0.z + q1.z * q0.w + (q1.x * q0.y - q1.y * q0.x),
     });
     for (let n = 0; n < 100; n++) {
-      const q0 = randomQuat(r), q1 = randomQuat(r);
+      const q0 = randomQuat(r),
+        q1 = randomQuat(r);
       expectQuatClose(listingFixed(q0, q1), quat.mul(q1, q0), 1e-15);
       const printed = quat.mulAsPrinted(q0, q1);
       // x, y, z agree; w is off by q0_y² − q1_y q0_y = q0_y (q0_y − q1_y)
@@ -23,18 +24,21 @@ describe('errata listed in issue 2', () => {
       expect(printed.w - quat.mul(q1, q0).w).toBeCloseTo(-(q0.y * q0.y - q1.y * q0.y), 14);
     }
     // concrete: Y 45° composed with Y 60° must be Y 105°; the printed listing is not even unit length
-    const a = quat.fromAxisAngle([0, 1, 0], deg(45)), b = quat.fromAxisAngle([0, 1, 0], deg(60));
+    const a = quat.fromAxisAngle([0, 1, 0], deg(45)),
+      b = quat.fromAxisAngle([0, 1, 0], deg(60));
     expectQuatClose(listingFixed(a, b), quat.fromAxisAngle([0, 1, 0], deg(105)), 1e-15);
     expect(Math.abs(quat.norm(quat.mulAsPrinted(a, b)) - 1)).toBeGreaterThan(0.01);
   });
 
   it('"벡터를 사원수를 이용해 회전시키기": p\' = (w² − v·v)p + 2(v·p)v + 2w(v×p), not (1 − w²)p + …', () => {
     for (let n = 0; n < 100; n++) {
-      const q = randomQuat(r), p = randomUnitVec(r);
+      const q = randomQuat(r),
+        p = randomUnitVec(r);
       const exact = quat.rotate(q, p); // q p q⁻¹
       expectClose(quat.rotateClosedForm(q, p), exact, 1e-14);
       // for a unit q, w² − v·v = 2w² − 1
-      const w = q.w, v: Vec3 = [q.x, q.y, q.z];
+      const w = q.w,
+        v: Vec3 = [q.x, q.y, q.z];
       const alt = vec.add(vec.add(vec.scale(p, 2 * w * w - 1), vec.scale(v, 2 * vec.dot(v, p))), vec.scale(vec.cross(v, p), 2 * w));
       expectClose(alt, exact, 1e-14);
       // printed differs by (1 − w²) − (2w² − 1) = 2 − 3w² times p, zero only when w² = 2/3
@@ -48,23 +52,27 @@ describe('errata listed in issue 2', () => {
 
   it('"Quaternion multiplication (결합)": (w1w0 − v1·v0, w1v0 + w0v1 + v1×v0) is q1⊗q0, not q0⊗q1', () => {
     const slideFormula = (q0: Quat, q1: Quat): Quat => {
-      const v0: Vec3 = [q0.x, q0.y, q0.z], v1: Vec3 = [q1.x, q1.y, q1.z];
+      const v0: Vec3 = [q0.x, q0.y, q0.z],
+        v1: Vec3 = [q1.x, q1.y, q1.z];
       const v = vec.add(vec.add(vec.scale(v0, q1.w), vec.scale(v1, q0.w)), vec.cross(v1, v0));
       return { w: q1.w * q0.w - vec.dot(v1, v0), x: v[0], y: v[1], z: v[2] };
     };
     for (let n = 0; n < 100; n++) {
-      const q0 = randomQuat(r), q1 = randomQuat(r);
+      const q0 = randomQuat(r),
+        q1 = randomQuat(r);
       expectQuatClose(slideFormula(q0, q1), quat.mul(q1, q0), 1e-15);
       expect(quat.approxEqualRotation(slideFormula(q0, q1), quat.mul(q0, q1), 1e-3)).toBe(false);
     }
     // one convention everywhere: "q0 first, then q1" (slide "벡터를 연속적으로 회전하려면") is mul(q1, q0)
-    const q0 = quat.fromAxisAngle([0, 1, 0], deg(45)), q1 = quat.fromAxisAngle([1, 0, 0], deg(90));
+    const q0 = quat.fromAxisAngle([0, 1, 0], deg(45)),
+      q1 = quat.fromAxisAngle([1, 0, 0], deg(90));
     expectClose(quat.rotate(quat.mul(q1, q0), [1, 0, 0]), quat.rotate(q1, quat.rotate(q0, [1, 0, 0])), 1e-15);
   });
 
   it('"Special cases": q = (s/2, r/s), not (2s, r/s); and (s/2, r/s) is itself unstable near antiparallel', () => {
     for (let n = 0; n < 100; n++) {
-      const a = randomUnitVec(r), b = randomUnitVec(r);
+      const a = randomUnitVec(r),
+        b = randomUnitVec(r);
       if (vec.dot(a, b) < -0.9) continue;
       const fixed = quat.fromUnitVectorsStable(a, b);
       expect(quat.norm(fixed)).toBeCloseTo(1, 14);
@@ -79,8 +87,10 @@ describe('errata listed in issue 2', () => {
     }
     // 1e-7 rad from antiparallel: (s/2, r/s) loses most digits (1 + a·b cancels); fromUnitVectors does not
     const e = 1e-7;
-    const a: Vec3 = [1, 0, 0], b: Vec3 = [-Math.cos(e), Math.sin(e), 0];
-    const unstable = quat.fromUnitVectorsStable(a, b), robust = quat.fromUnitVectors(a, b);
+    const a: Vec3 = [1, 0, 0],
+      b: Vec3 = [-Math.cos(e), Math.sin(e), 0];
+    const unstable = quat.fromUnitVectorsStable(a, b),
+      robust = quat.fromUnitVectors(a, b);
     expect(Math.abs(quat.norm(unstable) - 1)).toBeGreaterThan(1e-4);
     expect(Math.abs(quat.norm(robust) - 1)).toBeLessThan(1e-15);
     expectClose(quat.rotate(robust, a), b, 1e-15);
@@ -89,7 +99,8 @@ describe('errata listed in issue 2', () => {
   });
 
   it('"2D: 복소수": (a, b)·(c, d) = (ac − bd, bc + ad) is the complex product, not a dot product; cos θ + i sin θ; r = √(x² + y²)', () => {
-    const z = complex.create(3, 4), w = complex.create(-1, 2);
+    const z = complex.create(3, 4),
+      w = complex.create(-1, 2);
     expect(complex.mul(z, w)).toEqual({ re: 3 * -1 - 4 * 2, im: 4 * -1 + 3 * 2 }); // (ac − bd, bc + ad)
     expect(complex.dot(z, w)).toBe(3 * -1 + 4 * 2); // the real dot product ac + bd (= |z||w| cos α)
     expect(complex.dot(z, w)).toBeCloseTo(complex.abs(z) * complex.abs(w) * Math.cos(complex.arg(w) - complex.arg(z)), 13);
@@ -113,7 +124,8 @@ describe('errata listed in issue 2', () => {
       const c = Math.cos(alpha);
       expect(Math.sqrt(1 + c * c - 2 * c * c)).toBeCloseTo(Math.sin(alpha), 14);
       expect(Math.abs(Math.sqrt((1 - c) ** 2) - Math.sin(alpha))).toBeGreaterThan(1e-3);
-      const q0 = complex.fromAngle(6 * r()), q1 = complex.mul(q0, complex.fromAngle(alpha));
+      const q0 = complex.fromAngle(6 * r()),
+        q1 = complex.mul(q0, complex.fromAngle(alpha));
       const fixed = complex.orthogonal(q0, q1);
       const byFormula = { re: (q1.re - c * q0.re) / Math.sin(alpha), im: (q1.im - c * q0.im) / Math.sin(alpha) };
       expectClose([fixed.re, fixed.im], [byFormula.re, byFormula.im], 1e-13);
@@ -123,8 +135,12 @@ describe('errata listed in issue 2', () => {
       expect(Math.abs(complex.abs(printed) - 1)).toBeGreaterThan(1e-3);
       // and the slerp that the corrected axis gives: cos(tα) q0 + sin(tα) q1' = the sin-ratio formula
       const t = r();
-      const viaAxis = { re: Math.cos(t * alpha) * q0.re + Math.sin(t * alpha) * fixed.re, im: Math.cos(t * alpha) * q0.im + Math.sin(t * alpha) * fixed.im };
-      const k0 = Math.sin((1 - t) * alpha) / Math.sin(alpha), k1 = Math.sin(t * alpha) / Math.sin(alpha);
+      const viaAxis = {
+        re: Math.cos(t * alpha) * q0.re + Math.sin(t * alpha) * fixed.re,
+        im: Math.cos(t * alpha) * q0.im + Math.sin(t * alpha) * fixed.im,
+      };
+      const k0 = Math.sin((1 - t) * alpha) / Math.sin(alpha),
+        k1 = Math.sin(t * alpha) / Math.sin(alpha);
       expectClose([viaAxis.re, viaAxis.im], [k0 * q0.re + k1 * q1.re, k0 * q0.im + k1 * q1.im], 1e-13);
       const s = complex.slerp(q0, q1, t);
       expectClose([s.re, s.im], [viaAxis.re, viaAxis.im], 1e-14);
@@ -138,7 +154,8 @@ describe('errata listed in issue 2', () => {
       expect(mat2.anglePrinted(m)).toBeCloseTo(-th, 15);
     }
     // consequence: slerp with the printed angle walks away from M1
-    const m0 = mat2.rotation(deg(-45)), m1 = mat2.rotation(deg(90));
+    const m0 = mat2.rotation(deg(-45)),
+      m1 = mat2.rotation(deg(90));
     expectClose(mat2.slerp(m0, m1, 1), m1, 1e-15);
     const wrongStep = mat2.mul(mat2.rotation(1 * mat2.anglePrinted(mat2.mul(m1, mat2.transpose(m0)))), m0);
     expect(mat2.approxEqual(wrongStep, m1, 1e-3)).toBe(false);
@@ -155,8 +172,10 @@ describe('errata listed in issue 2', () => {
 
   it('cyclone Matrix4::setOrientationAndPos writes R(q)ᵀ; fromOrientationAndPos writes R(q)', () => {
     for (let n = 0; n < 50; n++) {
-      const q = randomQuat(r), p = randomUnitVec(r);
-      const good = mat4.fromOrientationAndPos(q, p), cyc = mat4.cycloneSetOrientationAndPos(q, p);
+      const q = randomQuat(r),
+        p = randomUnitVec(r);
+      const good = mat4.fromOrientationAndPos(q, p),
+        cyc = mat4.cycloneSetOrientationAndPos(q, p);
       expectClose(mat4.getMat3(good), quat.toMat3(q), 1e-15);
       expectClose(mat4.getMat3(cyc), mat3.transpose(quat.toMat3(q)), 1e-14); // cyclone uses 2, we use 2/|q|²
       expectClose(cyc, mat4.fromOrientationAndPos(quat.conjugate(q), p), 1e-14); // i.e. it rotates by q⁻¹
@@ -178,13 +197,15 @@ describe('errata listed in issue 2', () => {
       const theta = dot < 0 ? Math.acos(-dot) : Math.acos(dot);
       const sinTheta = Math.sin(theta);
       if (Math.abs(sinTheta) < TRIG_ANGLE_TOL) return q1;
-      const c1 = Math.sin((1 - u) * theta) / sinTheta, c2 = Math.sin(u * theta) / sinTheta;
+      const c1 = Math.sin((1 - u) * theta) / sinTheta,
+        c2 = Math.sin(u * theta) / sinTheta;
       const s = dot < 0 ? -1 : 1;
       return { w: s * c1 * q1.w + c2 * q2.w, x: s * c1 * q1.x + c2 * q2.x, y: s * c1 * q1.y + c2 * q2.y, z: s * c1 * q1.z + c2 * q2.z };
     };
     const a = quat.fromAxisAngle([0, 0, 1], 0.3);
     // two targets just above and just below the tolerance: the listing's u = 1 result jumps back to a
-    const above = quat.mul(quat.fromAxisAngle([0, 0, 1], 2 * 1.1e-3), a), below = quat.mul(quat.fromAxisAngle([0, 0, 1], 2 * 0.9e-3), a);
+    const above = quat.mul(quat.fromAxisAngle([0, 0, 1], 2 * 1.1e-3), a),
+      below = quat.mul(quat.fromAxisAngle([0, 0, 1], 2 * 0.9e-3), a);
     expectQuatClose(listing(a, above, 1), above, 1e-12);
     expectQuatClose(listing(a, below, 1), a, 0); // stuck at the start: a visible jump of ~0.9e-3 rad
     expectQuatClose(quat.slerp(a, below, 1), below, 1e-15);
@@ -205,13 +226,15 @@ describe('errata listed in issue 2', () => {
 
 describe('further errata found while checking the slides', () => {
   it('"Issues": 로테이션1 → 로테이션2 is R2·R1 (q2 q1) under the right-to-left rule, not 로테이션1 * 로테이션2', () => {
-    const q1 = quat.fromAxisAngle([0, 0, 1], deg(90)), q2 = quat.fromAxisAngle([1, 0, 0], deg(90));
+    const q1 = quat.fromAxisAngle([0, 0, 1], deg(90)),
+      q2 = quat.fromAxisAngle([1, 0, 0], deg(90));
     const p: Vec3 = [1, 0, 0];
     const stepwise = quat.rotate(q2, quat.rotate(q1, p)); // first rotation 1, then rotation 2
     expectClose(stepwise, [0, 0, 1], 1e-15);
     expectClose(quat.rotate(quat.mul(q2, q1), p), stepwise, 1e-15);
     expectClose(quat.rotate(quat.mul(q1, q2), p), [0, 1, 0], 1e-15); // "rotation1 * rotation2" is a different result
-    const m1 = quat.toMat3(q1), m2 = quat.toMat3(q2);
+    const m1 = quat.toMat3(q1),
+      m2 = quat.toMat3(q2);
     expectClose(mat3.apply(mat3.mul(m2, m1), p), stepwise, 1e-15);
   });
 
@@ -228,8 +251,10 @@ describe('further errata found while checking the slides', () => {
   });
 
   it('"Example) Creating Rotation Quaternion": r = v1 × v2 must be normalized (|v1 × v2| = sin θ)', () => {
-    const v1: Vec3 = [1, 0, 0], v2: Vec3 = vec.normalize([1, 1, 0]); // θ = 45°
-    const rr = vec.cross(v1, v2), th = Math.acos(vec.dot(v1, v2));
+    const v1: Vec3 = [1, 0, 0],
+      v2: Vec3 = vec.normalize([1, 1, 0]); // θ = 45°
+    const rr = vec.cross(v1, v2),
+      th = Math.acos(vec.dot(v1, v2));
     const unnormalized = quat.create(Math.cos(th / 2), ...(vec.scale(rr, Math.sin(th / 2)) as [number, number, number]));
     expect(Math.abs(quat.norm(unnormalized) - 1)).toBeGreaterThan(0.01);
     const q = quat.fromUnitVectorsBasic(v1, v2);
@@ -240,11 +265,13 @@ describe('further errata found while checking the slides', () => {
 
   it('"복소수의 half-angle 품의 특징": cos(θ + 180°) + i sin(θ + 180°) = −(cos θ + i sin θ), not equal to it; q p q = (−q) p (−q)', () => {
     const th = deg(50);
-    const q = complex.fromAngle(th), q180 = complex.fromAngle(th + Math.PI);
+    const q = complex.fromAngle(th),
+      q180 = complex.fromAngle(th + Math.PI);
     expect(complex.approxEqual(q180, q, 1e-3)).toBe(false);
     expect(complex.approxEqual(q180, complex.negate(q), 1e-15)).toBe(true);
     const p = complex.create(0.3, -2);
-    const a = complex.mul(complex.mul(q, p), q), b = complex.mul(complex.mul(complex.negate(q), p), complex.negate(q));
+    const a = complex.mul(complex.mul(q, p), q),
+      b = complex.mul(complex.mul(complex.negate(q), p), complex.negate(q));
     expect(complex.approxEqual(a, b, 1e-15)).toBe(true);
     // and the half-angle rotation by θ is the full-angle product e^{iθ} p
     const full = complex.mul(complex.fromAngle(2 * th), p);

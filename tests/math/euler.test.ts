@@ -7,19 +7,23 @@ const R = [mat3.rotationX, mat3.rotationY, mat3.rotationZ];
 /** Reference: the product of the three elementary matrices, spelled out per the conventions. */
 function reference(a: Vec3, order: EulerOrder, kind: EulerKind): Mat3 {
   const [i, j, k] = euler.axes(order);
-  const m0 = R[i](a[0]), m1 = R[j](a[1]), m2 = R[k](a[2]);
+  const m0 = R[i](a[0]),
+    m1 = R[j](a[1]),
+    m2 = R[k](a[2]);
   return kind === 'euler' ? mat3.mul(mat3.mul(m0, m1), m2) : mat3.mul(mat3.mul(m2, m1), m0);
 }
 
 describe('euler.toMat3 / toQuat', () => {
   it('match the elementary-matrix products for all 12 orders × 2 kinds', () => {
     const r = rng(1);
-    for (const order of euler.ORDERS) for (const kind of euler.KINDS) for (let n = 0; n < 100; n++) {
-      const a: Vec3 = [(2 * r() - 1) * 4, (2 * r() - 1) * 4, (2 * r() - 1) * 4];
-      const m = euler.toMat3(a, order, kind);
-      expectClose(m, reference(a, order, kind), 1e-15);
-      expectClose(quat.toMat3(euler.toQuat(a, order, kind)), m, 1e-15);
-    }
+    for (const order of euler.ORDERS)
+      for (const kind of euler.KINDS)
+        for (let n = 0; n < 100; n++) {
+          const a: Vec3 = [(2 * r() - 1) * 4, (2 * r() - 1) * 4, (2 * r() - 1) * 4];
+          const m = euler.toMat3(a, order, kind);
+          expectClose(m, reference(a, order, kind), 1e-15);
+          expectClose(quat.toMat3(euler.toQuat(a, order, kind)), m, 1e-15);
+        }
   });
 
   it('intrinsic = extrinsic with the order reversed (slide: x-y-z Euler == z-y-x Fixed)', () => {
@@ -28,8 +32,16 @@ describe('euler.toMat3 / toQuat', () => {
     // but not with the same angle list in the same slots
     expect(mat3.approxEqual(euler.toMat3(a, 'XYZ', 'euler'), euler.toMat3(a, 'ZYX', 'fixed'), 1e-3)).toBe(false);
     // intrinsic XYZ is R_x R_y R_z; extrinsic XYZ is R_z R_y R_x
-    expectClose(euler.toMat3(a, 'XYZ', 'euler'), mat3.mul(mat3.mul(mat3.rotationX(a[0]), mat3.rotationY(a[1])), mat3.rotationZ(a[2])), 1e-15);
-    expectClose(euler.toMat3(a, 'XYZ', 'fixed'), mat3.mul(mat3.mul(mat3.rotationZ(a[2]), mat3.rotationY(a[1])), mat3.rotationX(a[0])), 1e-15);
+    expectClose(
+      euler.toMat3(a, 'XYZ', 'euler'),
+      mat3.mul(mat3.mul(mat3.rotationX(a[0]), mat3.rotationY(a[1])), mat3.rotationZ(a[2])),
+      1e-15,
+    );
+    expectClose(
+      euler.toMat3(a, 'XYZ', 'fixed'),
+      mat3.mul(mat3.mul(mat3.rotationZ(a[2]), mat3.rotationY(a[1])), mat3.rotationX(a[0])),
+      1e-15,
+    );
   });
 });
 
@@ -49,7 +61,8 @@ describe('slide "Gimbal Lock": (90, 90, 90) = (0, 90, 0)', () => {
     expectClose(euler.toMat3([a, a, a], 'XYZ', 'fixed'), euler.toMat3([0, a, 0], 'XYZ', 'fixed'), 1e-15);
     expectClose(m1, mat3.rotationY(a), 1e-15);
     // the slides' "z-y-x fixed" (our ZYX fixed: R = R_x R_y R_z) — not the same orientation
-    const f1 = euler.toMat3([a, a, a], 'ZYX', 'fixed'), f0 = euler.toMat3([0, a, 0], 'ZYX', 'fixed');
+    const f1 = euler.toMat3([a, a, a], 'ZYX', 'fixed'),
+      f0 = euler.toMat3([0, a, 0], 'ZYX', 'fixed');
     expect(mat3.approxEqual(f1, f0, 1e-3)).toBe(false);
     expectClose(f1, mat3.mul(mat3.mul(mat3.rotationX(a), mat3.rotationY(a)), mat3.rotationZ(a)), 1e-15);
     // and fromMat3 at the lock recovers exactly (0, 90°, 0) from the (90, 90, 90) matrix
@@ -59,9 +72,11 @@ describe('slide "Gimbal Lock": (90, 90, 90) = (0, 90, 0)', () => {
   it('complete list over 12 orders × 2 kinds: exactly XZY/YXZ/ZYX euler and XYZ/YZX/ZXY fixed', () => {
     const a = deg(90);
     const found: string[] = [];
-    for (const order of euler.ORDERS) for (const kind of euler.KINDS) {
-      if (mat3.approxEqual(euler.toMat3([a, a, a], order, kind), euler.toMat3([0, a, 0], order, kind), 1e-12)) found.push(`${order} ${kind}`);
-    }
+    for (const order of euler.ORDERS)
+      for (const kind of euler.KINDS) {
+        if (mat3.approxEqual(euler.toMat3([a, a, a], order, kind), euler.toMat3([0, a, 0], order, kind), 1e-12))
+          found.push(`${order} ${kind}`);
+      }
     expect(found.sort()).toEqual(['XYZ fixed', 'XZY euler', 'YXZ euler', 'YZX fixed', 'ZXY fixed', 'ZYX euler']);
   });
 
@@ -91,47 +106,56 @@ describe('euler.fromMat3 / fromQuat round trips', () => {
 
   it('random angles: the matrix is reproduced to 1e-14, and in-range angles come back unchanged', () => {
     const r = rng(2);
-    for (const order of euler.ORDERS) for (const kind of kinds) for (let n = 0; n < 200; n++) {
-      const proper = euler.isProper(order);
-      const a: Vec3 = [(2 * r() - 1) * Math.PI, proper ? r() * Math.PI : (2 * r() - 1) * (Math.PI / 2), (2 * r() - 1) * Math.PI];
-      const back = check(a, order, kind, 1e-14);
-      if (euler.lockDistance(a, order) > 1e-3) expectClose(back, a, 1e-11);
-    }
+    for (const order of euler.ORDERS)
+      for (const kind of kinds)
+        for (let n = 0; n < 200; n++) {
+          const proper = euler.isProper(order);
+          const a: Vec3 = [(2 * r() - 1) * Math.PI, proper ? r() * Math.PI : (2 * r() - 1) * (Math.PI / 2), (2 * r() - 1) * Math.PI];
+          const back = check(a, order, kind, 1e-14);
+          if (euler.lockDistance(a, order) > 1e-3) expectClose(back, a, 1e-11);
+        }
   });
 
   it('exactly at gimbal lock and 1e-7 rad from it, for all 12 orders × 2 kinds: matrix to 1e-9 (actually 1e-14)', () => {
     const r = rng(3);
-    for (const order of euler.ORDERS) for (const kind of kinds) {
-      for (const lock of euler.lockAngles(order)) for (const off of [0, 1e-7, -1e-7, 1e-12, -1e-12]) for (let n = 0; n < 20; n++) {
-        const a: Vec3 = [(2 * r() - 1) * Math.PI, lock + off, (2 * r() - 1) * Math.PI];
-        check(a, order, kind, 1e-14);
+    for (const order of euler.ORDERS)
+      for (const kind of kinds) {
+        for (const lock of euler.lockAngles(order))
+          for (const off of [0, 1e-7, -1e-7, 1e-12, -1e-12])
+            for (let n = 0; n < 20; n++) {
+              const a: Vec3 = [(2 * r() - 1) * Math.PI, lock + off, (2 * r() - 1) * Math.PI];
+              check(a, order, kind, 1e-14);
+            }
+        // exactly locked: the first angle (second for 'fixed') is set to 0, the other carries the sum
+        const lock = euler.lockAngles(order)[1];
+        const back = euler.fromMat3(euler.toMat3([0.5, lock, 0.25], order, kind), order, kind);
+        expect(back[kind === 'euler' ? 0 : 2]).toBe(0);
       }
-      // exactly locked: the first angle (second for 'fixed') is set to 0, the other carries the sum
-      const lock = euler.lockAngles(order)[1];
-      const back = euler.fromMat3(euler.toMat3([0.5, lock, 0.25], order, kind), order, kind);
-      expect(back[kind === 'euler' ? 0 : 2]).toBe(0);
-    }
   });
 
   it('angles stay in the documented ranges', () => {
     const r = rng(4);
-    for (const order of euler.ORDERS) for (const kind of kinds) for (let n = 0; n < 200; n++) {
-      const a: Vec3 = [(2 * r() - 1) * 10, (2 * r() - 1) * 10, (2 * r() - 1) * 10];
-      const back = check(a, order, kind, 1e-13);
-      expect(Math.abs(back[0])).toBeLessThanOrEqual(Math.PI);
-      expect(Math.abs(back[2])).toBeLessThanOrEqual(Math.PI);
-      if (euler.isProper(order)) {
-        expect(back[1]).toBeGreaterThanOrEqual(0);
-        expect(back[1]).toBeLessThanOrEqual(Math.PI);
-      } else expect(Math.abs(back[1])).toBeLessThanOrEqual(Math.PI / 2);
-    }
+    for (const order of euler.ORDERS)
+      for (const kind of kinds)
+        for (let n = 0; n < 200; n++) {
+          const a: Vec3 = [(2 * r() - 1) * 10, (2 * r() - 1) * 10, (2 * r() - 1) * 10];
+          const back = check(a, order, kind, 1e-13);
+          expect(Math.abs(back[0])).toBeLessThanOrEqual(Math.PI);
+          expect(Math.abs(back[2])).toBeLessThanOrEqual(Math.PI);
+          if (euler.isProper(order)) {
+            expect(back[1]).toBeGreaterThanOrEqual(0);
+            expect(back[1]).toBeLessThanOrEqual(Math.PI);
+          } else expect(Math.abs(back[1])).toBeLessThanOrEqual(Math.PI / 2);
+        }
   });
 
   it('fromQuat(q) gives a rotation equal to q', () => {
     const r = rng(5);
-    for (const order of euler.ORDERS) for (const kind of kinds) for (let n = 0; n < 50; n++) {
-      const q = quat.fromAxisAngle([r() - 0.5, r() - 0.5, r() - 0.5], 6 * r());
-      expectSameRotation(euler.toQuat(euler.fromQuat(q, order, kind), order, kind), q, 1e-13);
-    }
+    for (const order of euler.ORDERS)
+      for (const kind of kinds)
+        for (let n = 0; n < 50; n++) {
+          const q = quat.fromAxisAngle([r() - 0.5, r() - 0.5, r() - 0.5], 6 * r());
+          expectSameRotation(euler.toQuat(euler.fromQuat(q, order, kind), order, kind), q, 1e-13);
+        }
   });
 });

@@ -13,14 +13,19 @@ export function gauss(r: () => number): number {
 
 /** Uniformly random unit quaternion. */
 export function randomQuat(r: () => number): Quat {
-  const w = gauss(r), x = gauss(r), y = gauss(r), z = gauss(r);
+  const w = gauss(r),
+    x = gauss(r),
+    y = gauss(r),
+    z = gauss(r);
   const n = Math.hypot(w, x, y, z);
   return { w: w / n, x: x / n, y: y / n, z: z / n };
 }
 
 /** Uniformly random unit vector. */
 export function randomUnitVec(r: () => number): Vec3 {
-  const x = gauss(r), y = gauss(r), z = gauss(r);
+  const x = gauss(r),
+    y = gauss(r),
+    z = gauss(r);
   const n = Math.hypot(x, y, z);
   return [x / n, y / n, z / n];
 }
@@ -52,7 +57,11 @@ export function expectQuatClose(a: Quat, b: Quat, eps: number): void {
 /** Same rotation: a ≈ b or a ≈ −b. */
 export function expectSameRotation(a: Quat, b: Quat, eps: number): void {
   const s = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -1 : 1;
-  expectClose(q4(a), q4(b).map((c) => s * c), eps);
+  expectClose(
+    q4(a),
+    q4(b).map((c) => s * c),
+    eps,
+  );
 }
 
 export function expectMatClose(a: Mat3, b: Mat3, eps: number): void {

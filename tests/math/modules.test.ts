@@ -5,7 +5,8 @@ import { deg, expectClose } from './helpers';
 
 describe('angle2d (slides "2D Angle: …")', () => {
   it('"2D Angle: 보간": 30° vs 390° — one orientation, but the naive lerp sweeps a full turn', () => {
-    const a = deg(30), b = deg(390);
+    const a = deg(30),
+      b = deg(390);
     expect(angle2d.wrap(b)).toBeCloseTo(a, 14);
     expect(angle2d.wrap(deg(-330))).toBeCloseTo(a, 14);
     expect(angle2d.lerp(a, b, 0.5)).toBeCloseTo(deg(210), 14); // the wrong midpoint
@@ -36,8 +37,9 @@ describe('mat2 (slides "2D Matrix: …")', () => {
     expectClose(s, mat2.rotation(deg(45)), 1e-15);
   });
 
-  it('slides\' −45° → 90° frames: lerp of the x axis gives unequal angle steps, slerp equal ones', () => {
-    const m0 = mat2.rotation(deg(-45)), m1 = mat2.rotation(deg(90));
+  it("slides' −45° → 90° frames: lerp of the x axis gives unequal angle steps, slerp equal ones", () => {
+    const m0 = mat2.rotation(deg(-45)),
+      m1 = mat2.rotation(deg(90));
     const angles = [0, 0.25, 0.5, 0.75, 1].map((t) => Math.atan2(mat2.lerp(m0, m1, t)[2], mat2.lerp(m0, m1, t)[0]));
     const steps = angles.slice(1).map((a, i) => a - angles[i]);
     expect(Math.max(...steps) - Math.min(...steps)).toBeGreaterThan(deg(5));
@@ -79,7 +81,8 @@ describe('complex (slides "2D: 복소수 …")', () => {
   });
 
   it('slerp: endpoints, midpoint, opposite inputs turn counter-clockwise, q0 (q0⁻¹ q1)^t form', () => {
-    const a = complex.fromAngle(deg(10)), b = complex.fromAngle(deg(70));
+    const a = complex.fromAngle(deg(10)),
+      b = complex.fromAngle(deg(70));
     const m = complex.slerp(a, b, 0.5);
     expectClose([m.re, m.im], [Math.cos(deg(40)), Math.sin(deg(40))], 1e-15);
     const e = complex.slerp(a, b, 1);
@@ -162,14 +165,18 @@ describe('mat4 (slides "위치이동 행렬", "cyclone", "특정 점을 중심�
     expect(mat4.invert([1, 2, 3, 4, 2, 4, 6, 8, 0, 0, 1, 0, 0, 0, 0, 1])).toBeNull();
     expectClose(mat4.fromColumnMajor(mat4.toColumnMajor(general)), general, 0);
     expectClose(mat4.transpose(general), mat4.toColumnMajor(general), 0);
-    expectClose(mat4.fromMat3(mat3.rotationZ(1), [1, 2, 3]), mat4.mul(mat4.translation([1, 2, 3]), mat4.fromMat3(mat3.rotationZ(1))), 1e-16);
+    expectClose(
+      mat4.fromMat3(mat3.rotationZ(1), [1, 2, 3]),
+      mat4.mul(mat4.translation([1, 2, 3]), mat4.fromMat3(mat3.rotationZ(1))),
+      1e-16,
+    );
     // projective w: divided
     expectClose(mat4.transformPoint([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2], [2, 4, 6]), [1, 2, 3], 0);
   });
 });
 
 describe('axisAngle (slides "Axis angle", "Axis angle를 이용한 벡터 회전")', () => {
-  it('Rodrigues on the slides\' example and the decomposition into along/across parts', () => {
+  it("Rodrigues on the slides' example and the decomposition into along/across parts", () => {
     const p: Vec3 = [1, 1, 1];
     const r6 = Math.sqrt(6);
     expectClose(axisAngle.rotate(p, [1, 0, -1], deg(60)), [0.5 + r6 / 4, 0.5 - r6 / 2, 0.5 + r6 / 4], 1e-15);
@@ -189,12 +196,19 @@ describe('axisAngle (slides "Axis angle", "Axis angle를 이용한 벡터 회전
 });
 
 describe('spline (slide "위치 lerp 이 best 일까?")', () => {
-  const pts: Vec3[] = [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 0, 2], [6, 1, 0]];
+  const pts: Vec3[] = [
+    [0, 0, 0],
+    [1, 2, 0],
+    [3, 3, 1],
+    [4, 0, 2],
+    [6, 1, 0],
+  ];
   /** central finite difference of a curve */
   const fd = (f: (t: number) => Vec3, t: number, h = 1e-6): Vec3 => vec.scale(vec.sub(f(t + h), f(t - h)), 1 / (2 * h));
 
-  it('linear: through the points, piecewise constant speed; the slide\'s B = C t + A (1 − t)', () => {
-    const A: Vec3 = [0, 1.5, 0], C: Vec3 = [0, 10.5, 0];
+  it("linear: through the points, piecewise constant speed; the slide's B = C t + A (1 − t)", () => {
+    const A: Vec3 = [0, 1.5, 0],
+      C: Vec3 = [0, 10.5, 0];
     expectClose(spline.linear([A, C], 0.25), vec.add(vec.scale(C, 0.25), vec.scale(A, 0.75)), 1e-15);
     for (let i = 0; i < pts.length; i++) expectClose(spline.linear(pts, i / 4), pts[i], 1e-15);
     expectClose(spline.linearDerivative(pts, 0.1), vec.scale(vec.sub(pts[1], pts[0]), 4), 1e-15);
@@ -202,23 +216,38 @@ describe('spline (slide "위치 lerp 이 best 일까?")', () => {
   });
 
   it('hermite: endpoints and end tangents; tangent = derivative', () => {
-    const p0: Vec3 = [0, 0, 0], m0: Vec3 = [1, 0, 0], p1: Vec3 = [1, 1, 0], m1: Vec3 = [0, 3, 0];
+    const p0: Vec3 = [0, 0, 0],
+      m0: Vec3 = [1, 0, 0],
+      p1: Vec3 = [1, 1, 0],
+      m1: Vec3 = [0, 3, 0];
     expectClose(spline.hermite(p0, m0, p1, m1, 0), p0, 0);
     expectClose(spline.hermite(p0, m0, p1, m1, 1), p1, 1e-16);
     expectClose(spline.hermiteTangent(p0, m0, p1, m1, 0), m0, 0);
     expectClose(spline.hermiteTangent(p0, m0, p1, m1, 1), m1, 1e-15);
-    expectClose(spline.hermiteTangent(p0, m0, p1, m1, 0.37), fd((u) => spline.hermite(p0, m0, p1, m1, u), 0.37), 1e-8);
+    expectClose(
+      spline.hermiteTangent(p0, m0, p1, m1, 0.37),
+      fd((u) => spline.hermite(p0, m0, p1, m1, u), 0.37),
+      1e-8,
+    );
   });
 
   it('bezier (de Casteljau, any degree): endpoints, cubic Bernstein form, derivative', () => {
     const c = pts.slice(0, 4);
     expectClose(spline.bezier(c, 0), c[0], 0);
     expectClose(spline.bezier(c, 1), c[3], 0);
-    const t = 0.3, s = 1 - t;
-    const bern = vec.add(vec.add(vec.scale(c[0], s ** 3), vec.scale(c[1], 3 * s * s * t)), vec.add(vec.scale(c[2], 3 * s * t * t), vec.scale(c[3], t ** 3)));
+    const t = 0.3,
+      s = 1 - t;
+    const bern = vec.add(
+      vec.add(vec.scale(c[0], s ** 3), vec.scale(c[1], 3 * s * s * t)),
+      vec.add(vec.scale(c[2], 3 * s * t * t), vec.scale(c[3], t ** 3)),
+    );
     expectClose(spline.bezier(c, t), bern, 1e-15);
     expectClose(spline.bezierDerivative(c, 0), vec.scale(vec.sub(c[1], c[0]), 3), 1e-15);
-    expectClose(spline.bezierDerivative(pts, 0.6), fd((u) => spline.bezier(pts, u), 0.6), 1e-8);
+    expectClose(
+      spline.bezierDerivative(pts, 0.6),
+      fd((u) => spline.bezier(pts, u), 0.6),
+      1e-8,
+    );
     expectClose(spline.bezier([[1, 2, 3]], 0.4), [1, 2, 3], 0);
     expectClose(spline.bezier(pts.slice(0, 2), 0.25), spline.linear(pts.slice(0, 2), 0.25), 1e-15);
   });
@@ -228,8 +257,16 @@ describe('spline (slide "위치 lerp 이 best 일까?")', () => {
     expectClose(spline.bsplineUniform(pts, 1), vec.scale(vec.add(vec.add(pts[2], vec.scale(pts[3], 4)), pts[4]), 1 / 6), 1e-15);
     // the knot between the two segments: both sides agree in value and first derivative
     expectClose(spline.bsplineSegment(pts[0], pts[1], pts[2], pts[3], 1), spline.bsplineSegment(pts[1], pts[2], pts[3], pts[4], 0), 1e-15);
-    expectClose(spline.bsplineSegmentDerivative(pts[0], pts[1], pts[2], pts[3], 1), spline.bsplineSegmentDerivative(pts[1], pts[2], pts[3], pts[4], 0), 1e-15);
-    expectClose(spline.bsplineUniformDerivative(pts, 0.3), fd((u) => spline.bsplineUniform(pts, u), 0.3), 1e-8);
+    expectClose(
+      spline.bsplineSegmentDerivative(pts[0], pts[1], pts[2], pts[3], 1),
+      spline.bsplineSegmentDerivative(pts[1], pts[2], pts[3], pts[4], 0),
+      1e-15,
+    );
+    expectClose(
+      spline.bsplineUniformDerivative(pts, 0.3),
+      fd((u) => spline.bsplineUniform(pts, u), 0.3),
+      1e-8,
+    );
     // fewer than 4 points still give a curve; one point is constant
     expectClose(spline.bsplineUniform([[1, 1, 1]], 0.5), [1, 1, 1], 1e-15);
     expect(spline.bsplineUniform([], 0.5)).toEqual([0, 0, 0]);
@@ -240,7 +277,11 @@ describe('spline (slide "위치 lerp 이 best 일까?")', () => {
     // inner tangent (p2 − p0)/2 · segment count
     expectClose(spline.catmullRomDerivative(pts, 0.25), vec.scale(vec.sub(pts[2], pts[0]), 0.5 * 4), 1e-14);
     expectClose(spline.catmullRomDerivative(pts, 0.25 - 1e-12), spline.catmullRomDerivative(pts, 0.25 + 1e-12), 1e-9);
-    expectClose(spline.catmullRomDerivative(pts, 0.6), fd((u) => spline.catmullRom(pts, u), 0.6), 1e-8);
+    expectClose(
+      spline.catmullRomDerivative(pts, 0.6),
+      fd((u) => spline.catmullRom(pts, u), 0.6),
+      1e-8,
+    );
     expect(spline.segmentAt(4, 1)).toEqual({ index: 3, u: 1 });
     expect(spline.segmentAt(4, -1)).toEqual({ index: 0, u: 0 });
   });

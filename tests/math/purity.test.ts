@@ -10,7 +10,21 @@ const files = readdirSync(dir).filter((f) => f.endsWith('.ts'));
 
 describe('src/math purity', () => {
   it('has one file per representation plus types, epsilon, index', () => {
-    expect(files.sort()).toEqual(['angle2d.ts', 'axis-angle.ts', 'complex.ts', 'epsilon.ts', 'euler.ts', 'index.ts', 'mat2.ts', 'mat3.ts', 'mat4.ts', 'quat.ts', 'spline.ts', 'types.ts', 'vec.ts']);
+    expect(files.sort()).toEqual([
+      'angle2d.ts',
+      'axis-angle.ts',
+      'complex.ts',
+      'epsilon.ts',
+      'euler.ts',
+      'index.ts',
+      'mat2.ts',
+      'mat3.ts',
+      'mat4.ts',
+      'quat.ts',
+      'spline.ts',
+      'types.ts',
+      'vec.ts',
+    ]);
   });
 
   it('imports nothing but its own files, and touches no DOM', () => {
@@ -35,10 +49,34 @@ describe('src/math purity', () => {
   });
 
   it('index re-exports the namespaces of the contract', () => {
-    expect(Object.keys(math).filter((k) => typeof (math as Record<string, unknown>)[k] === 'object').sort()).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'mat2', 'mat3', 'mat4', 'quat', 'spline', 'vec']);
-    for (const name of ['fromAxisAngle', 'mul', 'conjugate', 'inverse', 'norm', 'normalize', 'dot', 'rotate', 'toMat3', 'fromMat3', 'fromUnitVectors', 'slerp', 'pow', 'exp', 'log', 'squad']) expect(typeof (math.quat as Record<string, unknown>)[name]).toBe('function');
-    for (const name of ['toMat3', 'toQuat', 'fromMat3', 'fromQuat']) expect(typeof (math.euler as Record<string, unknown>)[name]).toBe('function');
-    for (const name of ['fromOrientationAndPos', 'translation', 'mul', 'invert', 'transformPoint', 'transformDirection']) expect(typeof (math.mat4 as Record<string, unknown>)[name]).toBe('function');
+    expect(
+      Object.keys(math)
+        .filter((k) => typeof (math as Record<string, unknown>)[k] === 'object')
+        .sort(),
+    ).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'mat2', 'mat3', 'mat4', 'quat', 'spline', 'vec']);
+    for (const name of [
+      'fromAxisAngle',
+      'mul',
+      'conjugate',
+      'inverse',
+      'norm',
+      'normalize',
+      'dot',
+      'rotate',
+      'toMat3',
+      'fromMat3',
+      'fromUnitVectors',
+      'slerp',
+      'pow',
+      'exp',
+      'log',
+      'squad',
+    ])
+      expect(typeof (math.quat as Record<string, unknown>)[name]).toBe('function');
+    for (const name of ['toMat3', 'toQuat', 'fromMat3', 'fromQuat'])
+      expect(typeof (math.euler as Record<string, unknown>)[name]).toBe('function');
+    for (const name of ['fromOrientationAndPos', 'translation', 'mul', 'invert', 'transformPoint', 'transformDirection'])
+      expect(typeof (math.mat4 as Record<string, unknown>)[name]).toBe('function');
     expect(math.EPSILON).toBe(1e-9);
   });
 });

@@ -49,7 +49,8 @@ describe('worked examples (slides)', () => {
     const qy = quat.fromAxisAngle([0, 1, 0], deg(45));
     const qx = quat.fromAxisAngle([1, 0, 0], deg(90));
     const q = quat.mul(qx, qy); // right-to-left: y first, then x
-    const c = Math.cos(Math.PI / 8), s = Math.sin(Math.PI / 8);
+    const c = Math.cos(Math.PI / 8),
+      s = Math.sin(Math.PI / 8);
     expectQuatClose(q, { w: S2 * c, x: S2 * c, y: S2 * s, z: S2 * s }, 1e-15);
     expectClose(q4(q), [0.6532814824381883, 0.6532814824381883, 0.27059805007309845, 0.27059805007309845], 1e-15);
     // x → (by Y 45°) (√2/2, 0, −√2/2) → (by X 90°) (√2/2, √2/2, 0)
@@ -62,7 +63,9 @@ describe('worked examples (slides)', () => {
   it('"벡터를 연속적으로 회전하려면..": q1 (q0 p q0⁻¹) q1⁻¹ = (q1 q0) p (q1 q0)⁻¹', () => {
     const r = rng(7);
     for (let i = 0; i < 100; i++) {
-      const q0 = randomQuat(r), q1 = randomQuat(r), p = randomUnitVec(r);
+      const q0 = randomQuat(r),
+        q1 = randomQuat(r),
+        p = randomUnitVec(r);
       expectClose(quat.rotate(q1, quat.rotate(q0, p)), quat.rotate(quat.mul(q1, q0), p), 1e-14);
     }
   });
@@ -110,7 +113,9 @@ describe('quat basics', () => {
   });
 
   it('mul is the Hamilton product: i j = k, j i = −k, i² = −1', () => {
-    const i = quat.create(0, 1, 0, 0), j = quat.create(0, 0, 1, 0), k = quat.create(0, 0, 0, 1);
+    const i = quat.create(0, 1, 0, 0),
+      j = quat.create(0, 0, 1, 0),
+      k = quat.create(0, 0, 0, 1);
     expectClose(q4(quat.mul(i, j)), [0, 0, 0, 1], 0);
     expectClose(q4(quat.mul(j, i)), [0, 0, 0, -1], 0);
     expectClose(q4(quat.mul(i, i)), [-1, 0, 0, 0], 0);
@@ -130,7 +135,13 @@ describe('quat basics', () => {
   });
 
   it('fromMat3 returns w ≥ 0 and reproduces the matrix, including 180° turns', () => {
-    for (const [axis, ang] of [[[1, 0, 0], Math.PI], [[0, 1, 0], Math.PI], [[0, 0, 1], Math.PI], [[1, 1, 0], Math.PI], [[1, -2, 3], 3.14159]] as const) {
+    for (const [axis, ang] of [
+      [[1, 0, 0], Math.PI],
+      [[0, 1, 0], Math.PI],
+      [[0, 0, 1], Math.PI],
+      [[1, 1, 0], Math.PI],
+      [[1, -2, 3], 3.14159],
+    ] as const) {
       const q = quat.fromAxisAngle(axis, ang);
       const back = quat.fromMat3(quat.toMat3(q));
       expect(back.w).toBeGreaterThanOrEqual(0);
@@ -158,7 +169,13 @@ describe('fromUnitVectors', () => {
   });
 
   it('antiparallel: 180° about an axis ⟂ a', () => {
-    for (const a of [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 3], [-3, 0.1, 2]] as const) {
+    for (const a of [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+      [1, 2, 3],
+      [-3, 0.1, 2],
+    ] as const) {
       const q = check(a, vec.negate(a));
       expect(Math.abs(q.w)).toBeLessThan(1e-16);
       expect(vec.dot([q.x, q.y, q.z], a)).toBeCloseTo(0, 15);
@@ -190,7 +207,8 @@ describe('fromUnitVectors', () => {
 
 describe('slerp', () => {
   it('hits its endpoints and the midpoint of a 90° turn', () => {
-    const a = quat.identity(), b = quat.fromAxisAngle([0, 0, 1], deg(90));
+    const a = quat.identity(),
+      b = quat.fromAxisAngle([0, 0, 1], deg(90));
     expectQuatClose(quat.slerp(a, b, 0), a, 1e-16);
     expectQuatClose(quat.slerp(a, b, 1), b, 1e-15);
     expectQuatClose(quat.slerp(a, b, 0.5), quat.fromAxisAngle([0, 0, 1], deg(45)), 1e-15);
@@ -226,8 +244,10 @@ describe('slerp', () => {
   });
 
   it('nlerp follows the same path as slerp (same rotation axis) but not at constant speed', () => {
-    const a = quat.identity(), b = quat.fromAxisAngle([0, 0, 1], deg(170));
-    const n = quat.nlerp(a, b, 0.25), s = quat.slerp(a, b, 0.25);
+    const a = quat.identity(),
+      b = quat.fromAxisAngle([0, 0, 1], deg(170));
+    const n = quat.nlerp(a, b, 0.25),
+      s = quat.slerp(a, b, 0.25);
     expect(quat.norm(n)).toBeCloseTo(1, 15);
     expect(n.x).toBe(0);
     expect(quat.toAxisAngle(s).angle).toBeCloseTo(deg(42.5), 14);
@@ -265,7 +285,8 @@ describe('exp, log, pow, squad', () => {
     const keys = [quat.identity(), quat.fromAxisAngle([0, 0, 1], 1), quat.fromAxisAngle([1, 1, 0], 2), quat.fromAxisAngle([0, 1, 0], 0.5)];
     for (let i = 0; i < keys.length; i++) expectSameRotation(quat.squadCurve(keys, i / 3), keys[i], 1e-14);
     // angular velocity just before and after key 1 (t = 1/3) agrees
-    const h = 1e-7, t1 = 1 / 3;
+    const h = 1e-7,
+      t1 = 1 / 3;
     const vel = (ta: number, tb: number) => {
       const d = quat.mul(quat.squadCurve(keys, tb), quat.inverse(quat.squadCurve(keys, ta)));
       const { axis, angle } = quat.toAxisAngle(quat.dot(d, quat.identity()) < 0 ? quat.negate(d) : d);
@@ -282,7 +303,8 @@ describe('exp, log, pow, squad', () => {
   });
 
   it('angleBetween is the rotation angle of a⁻¹b in [0, π], ignoring the sign', () => {
-    const a = quat.fromAxisAngle([0, 0, 1], 0.2), b = quat.fromAxisAngle([0, 0, 1], 0.2 + 1e-10);
+    const a = quat.fromAxisAngle([0, 0, 1], 0.2),
+      b = quat.fromAxisAngle([0, 0, 1], 0.2 + 1e-10);
     const exact = 0.2 + 1e-10 - 0.2; // the representable difference of the two angles
     expect(Math.abs(quat.angleBetween(a, b) - exact) / exact).toBeLessThan(1e-6);
     expect(Math.abs(quat.angleBetween(a, quat.negate(b)) - exact) / exact).toBeLessThan(1e-6);

@@ -32,7 +32,8 @@ describe('three.js oracle', () => {
   it('Quaternion.multiply = quat.mul (Hamilton a⊗b), 1000 random pairs', () => {
     const r = rng(101);
     for (let n = 0; n < N; n++) {
-      const a = quat.scale(randomQuat(r), 0.5 + r()), b = randomQuat(r);
+      const a = quat.scale(randomQuat(r), 0.5 + r()),
+        b = randomQuat(r);
       expectQuatClose(quat.mul(a, b), fromThree(toThree(a).multiply(toThree(b))), 1e-15);
     }
   });
@@ -69,7 +70,10 @@ describe('three.js oracle', () => {
         const ours = euler.fromMat3(m, order, 'euler');
         expectClose(ours, a, 1e-12); // unique angles in range: we recover the input
         if (Math.abs(Math.cos(a[1])) < 1e-2) continue; // three's asin branch is ill-conditioned near lock
-        const theirs = ourAngles(new Euler().setFromRotationMatrix(new Matrix4().makeRotationFromEuler(threeEuler(a, order)), order), order);
+        const theirs = ourAngles(
+          new Euler().setFromRotationMatrix(new Matrix4().makeRotationFromEuler(threeEuler(a, order)), order),
+          order,
+        );
         expectClose(ours, theirs, 1e-12);
         compared++;
       }
@@ -85,7 +89,8 @@ describe('three.js oracle', () => {
       expectClose(quat.toMat3(q), upper3(m), 1e-14); // ours scales by 2/|q|², three by 2
       // and the 4×4 layout: row-major ours vs column-major theirs
       const ours = quat.toMat4(q);
-      for (let row = 0; row < 4; row++) for (let col = 0; col < 4; col++) expect(Math.abs(ours[row * 4 + col] - m.elements[col * 4 + row])).toBeLessThan(1e-14);
+      for (let row = 0; row < 4; row++)
+        for (let col = 0; col < 4; col++) expect(Math.abs(ours[row * 4 + col] - m.elements[col * 4 + row])).toBeLessThan(1e-14);
     }
   });
 
@@ -101,7 +106,8 @@ describe('three.js oracle', () => {
   it('Quaternion.setFromAxisAngle = quat.fromAxisAngle; Vector3.applyQuaternion = quat.rotate, 1000 random', () => {
     const r = rng(402);
     for (let n = 0; n < N; n++) {
-      const axis = randomUnitVec(r), angle = (2 * r() - 1) * 2 * Math.PI;
+      const axis = randomUnitVec(r),
+        angle = (2 * r() - 1) * 2 * Math.PI;
       const q = quat.fromAxisAngle(axis, angle);
       expectQuatClose(q, fromThree(new Quaternion().setFromAxisAngle(new Vector3(...axis), angle)), 1e-15);
       const p = randomVec(r, 10);
@@ -114,9 +120,14 @@ describe('three.js oracle', () => {
     const r = rng(403);
     let compared = 0;
     while (compared < N) {
-      const a = randomUnitVec(r), b = randomUnitVec(r);
+      const a = randomUnitVec(r),
+        b = randomUnitVec(r);
       if (1 + (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) <= 1e-2) continue;
-      expectQuatClose(quat.fromUnitVectors(a, b), fromThree(new Quaternion().setFromUnitVectors(new Vector3(...a), new Vector3(...b))), 1e-12);
+      expectQuatClose(
+        quat.fromUnitVectors(a, b),
+        fromThree(new Quaternion().setFromUnitVectors(new Vector3(...a), new Vector3(...b))),
+        1e-12,
+      );
       compared++;
     }
     expect(compared).toBe(N);
@@ -126,7 +137,9 @@ describe('three.js oracle', () => {
     const r = rng(404);
     let compared = 0;
     while (compared < N) {
-      const a = randomQuat(r), b = randomQuat(r), t = r();
+      const a = randomQuat(r),
+        b = randomQuat(r),
+        t = r();
       if (Math.abs(quat.dot(a, b)) >= 0.9995 || t === 0) continue;
       expectQuatClose(quat.slerp(a, b, t), fromThree(toThree(a).slerp(toThree(b), t)), 1e-12);
       compared++;

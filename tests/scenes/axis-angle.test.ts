@@ -80,7 +80,11 @@ describe('axis-angle scene model', () => {
     close(fromAzEl(0, 90), [0, 1, 0]);
     close(fromAzEl(90, 0), [0, 0, -1]);
     expect(fromAzEl(0, 90)).toEqual([0, 1, 0]); // exact zeros, no 6e-17
-    for (const [a, e] of [[30, 20], [-150, -60], [179, 89]]) {
+    for (const [a, e] of [
+      [30, 20],
+      [-150, -60],
+      [179, 89],
+    ]) {
       const v = fromAzEl(a, e);
       const back = toAzEl(v);
       expect(back.azimuth).toBeCloseTo(a, 10);

@@ -25,7 +25,8 @@ describe('circle-lerp-slerp scene model', () => {
     const m = circleModel({ ...slide, mode: 'chord' });
     const expected = [17.13927, 50.36073, 50.36073, 17.13927];
     m.chordParts.forEach((p, k) => expect(p).toBeCloseTo(expected[k], 4));
-    const a = new Vector2(Math.SQRT1_2, -Math.SQRT1_2), b = new Vector2(0, 1);
+    const a = new Vector2(Math.SQRT1_2, -Math.SQRT1_2),
+      b = new Vector2(0, 1);
     for (let k = 0; k <= 4; k++) {
       const v = a.clone().lerp(b, k / 4);
       expect(m.chord[k][0]).toBeCloseTo(v.x, 12);
@@ -92,7 +93,12 @@ describe('circle-lerp-slerp scene model', () => {
 
 describe('circle-lerp-slerp steps against the rotation by tθ', () => {
   it('(M1 M0⁻¹)^t is the rotation by tθ for many t and frame pairs', () => {
-    for (const [a0, a1] of [[-45, 90], [10, -170], [0, 0], [120, -100]]) {
+    for (const [a0, a1] of [
+      [-45, 90],
+      [10, -170],
+      [0, 0],
+      [120, -100],
+    ]) {
       for (const t of [0, 0.3, 0.5, 1]) {
         const m = circleModel({ a0, a1, t, n: 4, mode: 'steps' });
         const r = MathUtils.degToRad(t * m.theta);

@@ -53,7 +53,13 @@ describe('complex-plane scene model', () => {
   });
 
   it('slerp agrees with three.js Quaternion.slerp of z rotations (the 2D case of the quaternion slerp)', () => {
-    for (const [theta, phi] of [[0, 120], [20, 80], [-150, 170], [10, 300], [45, -90]]) {
+    for (const [theta, phi] of [
+      [0, 120],
+      [20, 80],
+      [-150, 170],
+      [10, 300],
+      [45, -90],
+    ]) {
       for (const t of [0, 0.25, 0.5, 0.8, 1]) {
         const m = complexModel({ ...base, view: 'slerp', theta, phi, t });
         // A unit complex e^{iα} ↔ rotation about z by α; the quaternion uses half angles.
@@ -69,7 +75,8 @@ describe('complex-plane scene model', () => {
 
   it('the plot (θ = 0°, φ = 120°): slerp is a straight line, normalized lerp an S curve that meets it at t = 0.5', () => {
     const n = 65;
-    const sl = new Float64Array(n), nl = new Float64Array(n);
+    const sl = new Float64Array(n),
+      nl = new Float64Array(n);
     turnCurves({ ...base, view: 'slerp', theta: 0, phi: 120 }, n, sl, nl);
     for (let k = 0; k < n; k++) expect(sl[k]).toBeCloseTo((120 * k) / (n - 1), 9);
     expect(nl[0]).toBeCloseTo(0, 12);

@@ -99,12 +99,18 @@ describe('euler-gimbal scene model', () => {
           expect(m.lock).toBe('locked');
           expect(m.outerInnerAngle).toBeLessThan(1e-6);
           // Turning the outer ring's slider by δ equals turning the inner ring's by lockSign·δ.
-          const outer = m.rings[0].slider, inner = m.rings[2].slider;
+          const outer = m.rings[0].slider,
+            inner = m.rings[2].slider;
           const b = [...a] as [number, number, number];
           const c = [...a] as [number, number, number];
           b[outer] += 17;
           c[inner] += m.lockSign * 17;
-          expect(maxDiff(euler.toMat3(b.map((x) => x * d2r) as unknown as Vec3, order, kind), euler.toMat3(c.map((x) => x * d2r) as unknown as Vec3, order, kind))).toBeLessThan(1e-12);
+          expect(
+            maxDiff(
+              euler.toMat3(b.map((x) => x * d2r) as unknown as Vec3, order, kind),
+              euler.toMat3(c.map((x) => x * d2r) as unknown as Vec3, order, kind),
+            ),
+          ).toBeLessThan(1e-12);
           // …and away from lock they do not.
           const f = [...a] as [number, number, number];
           f[1] = mid + 40;
@@ -112,7 +118,12 @@ describe('euler-gimbal scene model', () => {
           const h = [...f] as [number, number, number];
           g[outer] += 17;
           h[inner] += m.lockSign * 17;
-          expect(maxDiff(euler.toMat3(g.map((x) => x * d2r) as unknown as Vec3, order, kind), euler.toMat3(h.map((x) => x * d2r) as unknown as Vec3, order, kind))).toBeGreaterThan(1e-3);
+          expect(
+            maxDiff(
+              euler.toMat3(g.map((x) => x * d2r) as unknown as Vec3, order, kind),
+              euler.toMat3(h.map((x) => x * d2r) as unknown as Vec3, order, kind),
+            ),
+          ).toBeGreaterThan(1e-3);
         }
   });
 
@@ -129,7 +140,8 @@ describe('euler-gimbal scene model', () => {
   it('lock pose: 90° for Tait-Bryan, 0° for proper Euler orders', () => {
     expect(lockPose('ZYX', [45, 30, 20])).toEqual([45, 90, 20]);
     expect(lockPose('ZXZ', [45, 30, 20])).toEqual([45, 0, 20]);
-    for (const order of ORDERS) expect(gimbalModel({ order, kind: 'euler', angles: lockPose(order, [12, 34, 56]), demo: 'lock' }).lock).toBe('locked');
+    for (const order of ORDERS)
+      expect(gimbalModel({ order, kind: 'euler', angles: lockPose(order, [12, 34, 56]), demo: 'lock' }).lock).toBe('locked');
   });
 
   it('step-through: angle i moves during t in [i, i + 1]', () => {
@@ -148,7 +160,9 @@ describe('euler-gimbal scene model', () => {
   it('never NaN', () => {
     for (const order of ORDERS as readonly EulerOrder[]) {
       const m = gimbalModel({ order, kind: 'fixed', angles: [180, -180, 180], demo: 'ghost' });
-      [...m.R, m.lockDistance, m.outerInnerAngle, ...m.rings.flatMap((r) => [...r.axisWorld])].forEach((x) => expect(Number.isFinite(x)).toBe(true));
+      [...m.R, m.lockDistance, m.outerInnerAngle, ...m.rings.flatMap((r) => [...r.axisWorld])].forEach((x) =>
+        expect(Number.isFinite(x)).toBe(true),
+      );
     }
   });
 });

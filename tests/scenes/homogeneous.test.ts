@@ -16,7 +16,11 @@ describe('homogeneous scene model', () => {
     for (const angle of [-170, -45, 0, 30, 123]) {
       const t: [number, number, number] = [1.5, -0.5, 2.25];
       const m = homogeneousModel({ angle, translate: t });
-      const three = new Matrix4().compose(new Vector3(...t), new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), (angle * Math.PI) / 180), new Vector3(1, 1, 1));
+      const three = new Matrix4().compose(
+        new Vector3(...t),
+        new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), (angle * Math.PI) / 180),
+        new Vector3(1, 1, 1),
+      );
       const p = new Vector4(...m.point, 1).applyMatrix4(three);
       const v = new Vector4(...m.vector, 0).applyMatrix4(three);
       [p.x, p.y, p.z].forEach((x, i) => expect(m.pointOut[i]).toBeCloseTo(x, 12));

@@ -9,7 +9,9 @@ const close = (q: { w: number; x: number; y: number; z: number }, w: number, x: 
   expect(q.y).toBeCloseTo(y, d);
   expect(q.z).toBeCloseTo(z, d);
 };
-const c = Math.cos(Math.PI / 8), s = Math.sin(Math.PI / 8), h = Math.SQRT1_2;
+const c = Math.cos(Math.PI / 8),
+  s = Math.sin(Math.PI / 8),
+  h = Math.SQRT1_2;
 
 describe('quaternion-compose scene model', () => {
   it("builds the slide's two quaternions: q_y = Y 45°, q_x = X 90°", () => {

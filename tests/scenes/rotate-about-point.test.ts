@@ -7,7 +7,7 @@ const h = Math.SQRT1_2;
 const expectMat = (m: readonly number[], e: readonly number[]) => e.forEach((v, i) => expect(m[i]).toBeCloseTo(v, 12));
 
 describe('rotate-about-point scene model', () => {
-  it("m2·m (θ = −45° about y after T(1.5, 0, 1.5)) = R·T: translation column R t = (0, 0, 2.121)", () => {
+  it('m2·m (θ = −45° about y after T(1.5, 0, 1.5)) = R·T: translation column R t = (0, 0, 2.121)', () => {
     const r = rotateAboutPointModel(-45);
     expectMat(r.composed, [h, 0, -h, 0, 0, 1, 0, 0, h, 0, h, 3 * h, 0, 0, 0, 1]);
     expectMat(r.rotatedT, [0, 0, 1.5 * Math.SQRT2]);
@@ -49,7 +49,11 @@ describe('rotate-about-point scene model', () => {
       const r = rotateAboutPointModel(deg);
       const rt = new Matrix4().makeRotationY(toRadians(deg)).multiply(new Matrix4().makeTranslation(1.5, 0, 1.5));
       expectMat(r.composed, mat4.fromColumnMajor(rt.elements));
-      const tr = new Matrix4().compose(new Vector3(1.5, 0, 1.5), new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), toRadians(deg)), new Vector3(1, 1, 1));
+      const tr = new Matrix4().compose(
+        new Vector3(1.5, 0, 1.5),
+        new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), toRadians(deg)),
+        new Vector3(1, 1, 1),
+      );
       expectMat(r.atOnce, mat4.fromColumnMajor(tr.elements));
     }
   });

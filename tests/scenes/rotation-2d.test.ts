@@ -17,7 +17,8 @@ describe('rotation-2d scene model', () => {
 
   it('rotates (1, 0.5) by 30° to (0.616, 0.933), and the slide formula agrees with R p', () => {
     const m = rotation2dModel({ theta: 30, x: 1, y: 0.5 });
-    const c = Math.cos(Math.PI / 6), s = 0.5;
+    const c = Math.cos(Math.PI / 6),
+      s = 0.5;
     expect(m.pOut[0]).toBeCloseTo(c - 0.5 * s, 14);
     expect(m.pOut[1]).toBeCloseTo(s + 0.5 * c, 14);
     expect(m.pOut[0]).toBeCloseTo(0.6160254, 6);
@@ -33,7 +34,8 @@ describe('rotation-2d scene model', () => {
   it('R⁻¹ = Rᵀ and RᵀR = I, det R = 1, against three.js Matrix3 and Vector2 for many angles', () => {
     for (let k = 0; k < 200; k++) {
       const theta = -360 + (720 * k) / 199;
-      const x = Math.sin(k) * 1.5, y = Math.cos(3 * k) * 1.5;
+      const x = Math.sin(k) * 1.5,
+        y = Math.cos(3 * k) * 1.5;
       const m = rotation2dModel({ theta, x, y });
       for (let i = 0; i < 4; i++) {
         expect(m.rt[i]).toBeCloseTo(m.inverse[i], 12);

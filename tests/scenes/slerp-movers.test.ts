@@ -10,9 +10,10 @@ const close = (q: { w: number; x: number; y: number; z: number }, e: { w: number
   expect(q.y).toBeCloseTo(e.y, d);
   expect(q.z).toBeCloseTo(e.z, d);
 };
-const c8 = Math.cos(Math.PI / 8), s8 = Math.sin(Math.PI / 8);
+const c8 = Math.cos(Math.PI / 8),
+  s8 = Math.sin(Math.PI / 8);
 
-describe('slerp-movers scene model: the slides\' initial values', () => {
+describe("slerp-movers scene model: the slides' initial values", () => {
   it('A = −45° about x at (0, 1.5, 0); C = 45° about (1, 1, 0) at (0, 10.5, 0)', () => {
     close(A_Q, { w: c8, x: -s8, y: 0, z: 0 });
     close(C_Q, { w: c8, x: s8 / Math.SQRT2, y: s8 / Math.SQRT2, z: 0 });
@@ -87,13 +88,15 @@ describe('slerp-movers scene model: the slides\' initial values', () => {
     e.eulerA.forEach((v, i) => expect(v).toBeCloseTo([-45, 0, 0][i], 9));
   });
   it('every mode is finite, hits A at 0 and C at 1, and clamps t', () => {
-    for (const mode of MODES) for (const flip of [true, false]) for (const negate of [true, false]) {
-      const m0 = slerpMoversModel({ t: 0, mode, flip, negate });
-      const m1 = slerpMoversModel({ t: 1, mode, flip, negate });
-      expect(mat4.approxEqual(m0.bMatrix, m0.aMatrix, 1e-9)).toBe(true);
-      expect(mat4.approxEqual(m1.bMatrix, m1.cMatrix, 1e-9)).toBe(true);
-      slerpMoversModel({ t: NaN, mode, flip, negate }).bMatrix.forEach((v) => expect(Number.isFinite(v)).toBe(true));
-    }
+    for (const mode of MODES)
+      for (const flip of [true, false])
+        for (const negate of [true, false]) {
+          const m0 = slerpMoversModel({ t: 0, mode, flip, negate });
+          const m1 = slerpMoversModel({ t: 1, mode, flip, negate });
+          expect(mat4.approxEqual(m0.bMatrix, m0.aMatrix, 1e-9)).toBe(true);
+          expect(mat4.approxEqual(m1.bMatrix, m1.cMatrix, 1e-9)).toBe(true);
+          slerpMoversModel({ t: NaN, mode, flip, negate }).bMatrix.forEach((v) => expect(Number.isFinite(v)).toBe(true));
+        }
     expect(slerpMoversModel(st(7)).t).toBe(1);
   });
 });

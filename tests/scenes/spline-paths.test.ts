@@ -1,7 +1,21 @@
 import { describe, expect, it } from 'vitest';
 import { CatmullRomCurve3, CubicBezierCurve3, Vector3 } from 'three';
 import {
-  CURVES, DEFAULT_POINTS, DEFAULT_TANGENTS, KEY_QUATS, angularSpeedJumps, clampPoint, hermiteCurve, interpolates, joints, kinks, pose, position, sampleCurve, speedProfile, velocity,
+  CURVES,
+  DEFAULT_POINTS,
+  DEFAULT_TANGENTS,
+  KEY_QUATS,
+  angularSpeedJumps,
+  clampPoint,
+  hermiteCurve,
+  interpolates,
+  joints,
+  kinks,
+  pose,
+  position,
+  sampleCurve,
+  speedProfile,
+  velocity,
 } from '../../src/scenes/logic/spline-paths';
 import { quat, spline, vec, type Vec3 } from '../../src/math';
 
@@ -39,11 +53,12 @@ describe('spline-paths scene model', () => {
     expect(joints('bspline', 5)).toEqual([0.5]);
   });
   it('speed |dp/dt| from the math derivatives matches a finite difference of the position', () => {
-    for (const c of CURVES) for (const t of [0.1, 0.37, 0.62, 0.9]) {
-      const h = 1e-6;
-      const fd = vec.scale(vec.sub(position(c, P, M, t + h), position(c, P, M, t - h)), 1 / (2 * h));
-      expectVec(velocity(c, P, M, t), fd, 4);
-    }
+    for (const c of CURVES)
+      for (const t of [0.1, 0.37, 0.62, 0.9]) {
+        const h = 1e-6;
+        const fd = vec.scale(vec.sub(position(c, P, M, t + h), position(c, P, M, t - h)), 1 / (2 * h));
+        expectVec(velocity(c, P, M, t), fd, 4);
+      }
     const prof = speedProfile('linear', P, M, 'slerp');
     // The polyline's speed is piecewise constant: 4·|p_{i+1} − p_i| on segment i.
     expect(prof.speed[10]).toBeCloseTo(4 * vec.distance(P[0], P[1]), 9);
@@ -51,7 +66,12 @@ describe('spline-paths scene model', () => {
     expect(prof.maxSpeed).toBeCloseTo(Math.max(...[0, 1, 2, 3].map((i) => 4 * vec.distance(P[i], P[i + 1]))), 9);
   });
   it('agrees with three.js: CatmullRomCurve3 (uniform) inside, CubicBezierCurve3 for a 4-point Bézier', () => {
-    const curve = new CatmullRomCurve3(P.map((p) => new Vector3(...p)), false, 'catmullrom', 0.5);
+    const curve = new CatmullRomCurve3(
+      P.map((p) => new Vector3(...p)),
+      false,
+      'catmullrom',
+      0.5,
+    );
     // getPoint(t) uses the uniform parameter (getPointAt would be arc length); its ends extrapolate p₋₁ = 2p₀ − p₁ as ours do.
     for (const t of [0.3, 0.5, 0.6]) {
       const e = curve.getPoint(t);
@@ -73,7 +93,8 @@ describe('spline-paths scene model', () => {
     expectVec(hermiteCurve(P, M, 0.125), spline.hermite(P[0], M[0], P[1], M[1], 0.5), 12);
   });
   it('orientation: keys at t = i/4 for slerp and squad; squad has no angular-speed jumps, slerp does', () => {
-    for (const o of ['slerp', 'squad'] as const) KEY_QUATS.forEach((k, i) => expect(quat.approxEqualRotation(pose('linear', o, P, M, i / 4).orientation, k, 1e-9)).toBe(true));
+    for (const o of ['slerp', 'squad'] as const)
+      KEY_QUATS.forEach((k, i) => expect(quat.approxEqualRotation(pose('linear', o, P, M, i / 4).orientation, k, 1e-9)).toBe(true));
     const js = angularSpeedJumps('slerp', KEY_QUATS);
     const jq = angularSpeedJumps('squad', KEY_QUATS);
     expect(Math.max(...js.map(Math.abs))).toBeGreaterThan(10);
@@ -94,9 +115,22 @@ describe('spline-paths scene model', () => {
       p.matrix.forEach((v) => expect(Number.isFinite(v)).toBe(true));
     }
     // All points on top of each other: no NaN, speed 0.
-    const same: Vec3[] = [[1, 1, 1], [1, 1, 1], [1, 1, 1], [1, 1, 1], [1, 1, 1]];
+    const same: Vec3[] = [
+      [1, 1, 1],
+      [1, 1, 1],
+      [1, 1, 1],
+      [1, 1, 1],
+      [1, 1, 1],
+    ];
     for (const c of CURVES) {
-      expect(speedProfile(c, same, M.map(() => [0, 0, 0] as Vec3), 'squad').maxSpeed).toBeCloseTo(0, 12);
+      expect(
+        speedProfile(
+          c,
+          same,
+          M.map(() => [0, 0, 0] as Vec3),
+          'squad',
+        ).maxSpeed,
+      ).toBeCloseTo(0, 12);
     }
   });
 });

@@ -67,7 +67,9 @@ describe('two-vectors scene model', () => {
     const robust = twoVectorsModel({ v1, v2, formula: 'robust' });
     expect(stable.case).toBe('near-antiparallel');
     expect(robust.chosen.error).toBeLessThan(1e-15);
-    expect(stable.chosen.error + Math.abs(stable.chosen.normError)).toBeGreaterThan(100 * (robust.chosen.error + Math.abs(robust.chosen.normError) + 1e-18));
+    expect(stable.chosen.error + Math.abs(stable.chosen.normError)).toBeGreaterThan(
+      100 * (robust.chosen.error + Math.abs(robust.chosen.normError) + 1e-18),
+    );
     expect(stable.note).toContain('자릿수');
   });
 
@@ -89,6 +91,7 @@ describe('two-vectors scene model', () => {
     close(q4(z.q), [1, 0, 0, 0]);
     expect(z.note).toContain('길이가 0');
     expect(z.thetaDeg).toBe(0); // no direction, no angle (not acos(0) = 90°)
-    for (const m of [p, z]) [...q4(m.q), ...m.landed, m.thetaDeg, m.s, ...m.rHat, m.chosen.error].forEach((x) => expect(Number.isFinite(x)).toBe(true));
+    for (const m of [p, z])
+      [...q4(m.q), ...m.landed, m.thetaDeg, m.s, ...m.rHat, m.chosen.error].forEach((x) => expect(Number.isFinite(x)).toBe(true));
   });
 });

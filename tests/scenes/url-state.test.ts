@@ -36,10 +36,14 @@ describe('scene state in the URL', () => {
 
   it('always yields valid params for every scene, whatever the query (property)', () => {
     fc.assert(
-      fc.property(fc.constantFrom(...IDS), fc.dictionary(fc.string({ maxLength: 8 }), fc.string({ maxLength: 12 }), { maxKeys: 6 }), (id, query) => {
-        const p = paramsFromQuery(id, {}, query);
-        return validateSceneParams(id, p).length === 0 && Object.keys(p).length === Object.keys(SCENES[id].params).length;
-      }),
+      fc.property(
+        fc.constantFrom(...IDS),
+        fc.dictionary(fc.string({ maxLength: 8 }), fc.string({ maxLength: 12 }), { maxKeys: 6 }),
+        (id, query) => {
+          const p = paramsFromQuery(id, {}, query);
+          return validateSceneParams(id, p).length === 0 && Object.keys(p).length === Object.keys(SCENES[id].params).length;
+        },
+      ),
     );
   });
 });

@@ -11,7 +11,11 @@ export class Arrow extends Group {
   private readonly head: Mesh;
   readonly material: MeshBasicMaterial;
 
-  constructor(color: ColorRepresentation, radius = 0.035, private readonly headLength = 0.22) {
+  constructor(
+    color: ColorRepresentation,
+    radius = 0.035,
+    private readonly headLength = 0.22,
+  ) {
     super();
     this.material = new MeshBasicMaterial({ color });
     this.shaft = new Mesh(new CylinderGeometry(radius, radius, 1, 12), this.material);

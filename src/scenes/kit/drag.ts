@@ -104,7 +104,9 @@ export function createDrag(host: SceneHost, opts: DragOptions): Drag {
     list.forEach((h, i) => {
       if (!visibleInWorld(h)) return;
       h.getWorldPosition(tmp);
-      const wx = tmp.x, wy = tmp.y, wz = tmp.z;
+      const wx = tmp.x,
+        wy = tmp.y,
+        wz = tmp.z;
       tmp.project(opts.camera);
       if (tmp.z < -1 || tmp.z > 1) return;
       const px = r.left + ((tmp.x + 1) / 2) * r.width;

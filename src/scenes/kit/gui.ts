@@ -16,8 +16,15 @@ export function refreshGui(gui: GUI): void {
 
 /** Adds the "초기화" (Reset) button every scene has; the controls show the reset values afterwards. */
 export function addReset(gui: GUI, reset: () => void): void {
-  gui.add({ reset: () => {
-    reset();
-    refreshGui(gui);
-  } }, 'reset').name('초기화 (Reset)');
+  gui
+    .add(
+      {
+        reset: () => {
+          reset();
+          refreshGui(gui);
+        },
+      },
+      'reset',
+    )
+    .name('초기화 (Reset)');
 }

@@ -44,12 +44,18 @@ export function splitForPlot(w: number, h: number, figure: Rect, plot: Rect, sha
     const pw = Math.min(maxPlot, Math.max(190, w * share));
     figure.w = w - pw;
     figure.h = h;
-    plot.x = w - pw; plot.y = 6; plot.w = pw - 6; plot.h = h - 12;
+    plot.x = w - pw;
+    plot.y = 6;
+    plot.w = pw - 6;
+    plot.h = h - 12;
   } else {
     const fh = Math.round(h * 0.62);
     figure.w = w;
     figure.h = fh;
-    plot.x = 6; plot.y = fh; plot.w = w - 12; plot.h = h - fh - 4;
+    plot.x = 6;
+    plot.y = fh;
+    plot.w = w - 12;
+    plot.h = h - fh - 4;
   }
 }
 
@@ -166,7 +172,8 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
   // Decor: grid, axes, unit circle.
   let grid: Stroke | null = null;
   const gridPts: number[] = [];
-  let axisX: Stroke | null = null, axisY: Stroke | null = null;
+  let axisX: Stroke | null = null,
+    axisY: Stroke | null = null;
   /** The axes span the figure region (not the plot beside it): redrawn when the region moves. */
   let axesKey = '';
   const axisEnds = { x0: 0, x1: 0, y0: 0, y1: 0 };
@@ -219,7 +226,8 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
   const figure: Rect = { x: 0, y: 0, w: 1, h: 1 };
   const size = { w: 1, h: 1 };
   let scale = 1;
-  let left = -1, top = 1;
+  let left = -1,
+    top = 1;
 
   const stage: Stage2D = {
     scene,
@@ -253,12 +261,15 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
           sizes.set(e.key, sz);
         }
         stage.toPixels(e.x, e.y, lp);
-        let cx = lp[0] + (e.dx ?? 0), cy0 = lp[1] + (e.dy ?? 0);
-        const hw = sz.w / 2 + 2, hh = sz.h / 2;
+        let cx = lp[0] + (e.dx ?? 0),
+          cy0 = lp[1] + (e.dy ?? 0);
+        const hw = sz.w / 2 + 2,
+          hh = sz.h / 2;
         if (e.push !== undefined) {
           const len = Math.hypot(e.ux ?? 0, e.uy ?? 0);
           if (len > 1e-12) {
-            const ux = (e.ux ?? 0) / len, uy = -(e.uy ?? 0) / len;
+            const ux = (e.ux ?? 0) / len,
+              uy = -(e.uy ?? 0) / len;
             // Distance from the centre to the box edge along (ux, uy), plus the push.
             const reach = Math.min(Math.abs(ux) > 1e-6 ? hw / Math.abs(ux) : Infinity, Math.abs(uy) > 1e-6 ? hh / Math.abs(uy) : Infinity);
             cx += ux * (reach + e.push);
@@ -299,12 +310,15 @@ export function createStage2D(host: SceneHost, opts: Stage2DOptions): Stage2D {
       size.w = w;
       size.h = h;
       stage.region(w, h, figure);
-      const fw = Math.max(1, figure.w - 2 * margin), fh = Math.max(1, figure.h - 2 * margin);
+      const fw = Math.max(1, figure.w - 2 * margin),
+        fh = Math.max(1, figure.h - 2 * margin);
       scale = Math.min(fw / (2 * extent.hw), fh / (2 * extent.hh));
-      const cxp = figure.x + figure.w / 2, cyp = figure.y + figure.h / 2;
+      const cxp = figure.x + figure.w / 2,
+        cyp = figure.y + figure.h / 2;
       left = extent.cx - cxp / scale;
       top = extent.cy + cyp / scale;
-      const right = left + w / scale, bottom = top - h / scale;
+      const right = left + w / scale,
+        bottom = top - h / scale;
       if (camera.left !== left || camera.right !== right || camera.top !== top || camera.bottom !== bottom) {
         camera.left = left;
         camera.right = right;
@@ -395,7 +409,12 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly layer: number;
   private readonly zoom: Zoom | null;
 
-  constructor(maxPoints: number, color: ColorRepresentation, public width: number, opts: StrokeOptions = {}) {
+  constructor(
+    maxPoints: number,
+    color: ColorRepresentation,
+    public width: number,
+    opts: StrokeOptions = {},
+  ) {
     const maxQuads = opts.maxQuads ?? Math.max(1, maxPoints);
     const pos = new Float32Array(maxQuads * 18);
     const geometry = new BufferGeometry();
@@ -417,24 +436,42 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
 
   private quad(x0: number, y0: number, x1: number, y1: number): void {
     if (this.quads >= this.maxQuads) return;
-    const dx = x1 - x0, dy = y1 - y0;
+    const dx = x1 - x0,
+      dy = y1 - y0;
     const len = Math.hypot(dx, dy);
     if (len < 1e-12) return;
     const h = (this.width * (this.zoom?.k ?? 1)) / 2;
     // Extend both ends by half the width (square caps) so joints close when opaque.
     const ext = this.material.transparent ? 0 : h;
-    const ux = dx / len, uy = dy / len;
-    const ax = x0 - ux * ext, ay = y0 - uy * ext, bx = x1 + ux * ext, by = y1 + uy * ext;
-    const nx = -uy * h, ny = ux * h;
+    const ux = dx / len,
+      uy = dy / len;
+    const ax = x0 - ux * ext,
+      ay = y0 - uy * ext,
+      bx = x1 + ux * ext,
+      by = y1 + uy * ext;
+    const nx = -uy * h,
+      ny = ux * h;
     const z = this.layer;
     const p = this.pos;
     let i = this.quads * 18;
-    p[i++] = ax + nx; p[i++] = ay + ny; p[i++] = z;
-    p[i++] = ax - nx; p[i++] = ay - ny; p[i++] = z;
-    p[i++] = bx + nx; p[i++] = by + ny; p[i++] = z;
-    p[i++] = bx + nx; p[i++] = by + ny; p[i++] = z;
-    p[i++] = ax - nx; p[i++] = ay - ny; p[i++] = z;
-    p[i++] = bx - nx; p[i++] = by - ny; p[i] = z;
+    p[i++] = ax + nx;
+    p[i++] = ay + ny;
+    p[i++] = z;
+    p[i++] = ax - nx;
+    p[i++] = ay - ny;
+    p[i++] = z;
+    p[i++] = bx + nx;
+    p[i++] = by + ny;
+    p[i++] = z;
+    p[i++] = bx + nx;
+    p[i++] = by + ny;
+    p[i++] = z;
+    p[i++] = ax - nx;
+    p[i++] = ay - ny;
+    p[i++] = z;
+    p[i++] = bx - nx;
+    p[i++] = by - ny;
+    p[i] = z;
     this.quads++;
   }
 
@@ -450,16 +487,22 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
       for (let k = 0; k + 1 < count; k++) this.quad(pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3]);
     } else {
       const zoom = this.zoom?.k ?? 1;
-      const on = this.dash[0] * zoom, period = (this.dash[0] + this.dash[1]) * zoom;
+      const on = this.dash[0] * zoom,
+        period = (this.dash[0] + this.dash[1]) * zoom;
       let s = 0; // arc length at the segment start
       for (let seg = 0; seg + 1 < count; seg++) {
-        const x0 = pts[2 * seg], y0 = pts[2 * seg + 1], x1 = pts[2 * seg + 2], y1 = pts[2 * seg + 3];
+        const x0 = pts[2 * seg],
+          y0 = pts[2 * seg + 1],
+          x1 = pts[2 * seg + 2],
+          y1 = pts[2 * seg + 3];
         const len = Math.hypot(x1 - x0, y1 - y0);
         if (len < 1e-12) continue;
         // Dashes k cover arc length [k·period, k·period + on]; cut each with [s, s + len].
         for (let k = Math.floor(s / period); k * period < s + len && this.quads < this.maxQuads; k++) {
-          const a = Math.max(0, k * period - s), b = Math.min(len, k * period + on - s);
-          if (b > a) this.quad(x0 + ((x1 - x0) * a) / len, y0 + ((y1 - y0) * a) / len, x0 + ((x1 - x0) * b) / len, y0 + ((y1 - y0) * b) / len);
+          const a = Math.max(0, k * period - s),
+            b = Math.min(len, k * period + on - s);
+          if (b > a)
+            this.quad(x0 + ((x1 - x0) * a) / len, y0 + ((y1 - y0) * a) / len, x0 + ((x1 - x0) * b) / len, y0 + ((y1 - y0) * b) / len);
         }
         s += len;
       }
@@ -479,7 +522,10 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
   /** One segment. */
   setLine(x0: number, y0: number, x1: number, y1: number): this {
     scratchPts.length = 4;
-    scratchPts[0] = x0; scratchPts[1] = y0; scratchPts[2] = x1; scratchPts[3] = y1;
+    scratchPts[0] = x0;
+    scratchPts[1] = y0;
+    scratchPts[2] = x1;
+    scratchPts[3] = y1;
     return this.setPoints(scratchPts, 2);
   }
 
@@ -500,7 +546,9 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
     const n = Math.max(1, Math.min(segments, Math.ceil((Math.abs(a1 - a0) / (2 * Math.PI)) * 64)));
     scratchPts.length = 2 * (n + 1);
     for (let k = 0; k <= n; k++) {
-      const s = k / n, a = a0 + (a1 - a0) * s, r = r0 + (r1 - r0) * s;
+      const s = k / n,
+        a = a0 + (a1 - a0) * s,
+        r = r0 + (r1 - r0) * s;
       scratchPts[2 * k] = r * Math.cos(a);
       scratchPts[2 * k + 1] = r * Math.sin(a);
     }
@@ -515,7 +563,12 @@ export class Stroke extends Mesh<BufferGeometry, MeshBasicMaterial> {
 /** A filled ring sector (r0 = 0: a pie slice) from angle a0 to a1, updated in place. */
 export class Sector extends Mesh<BufferGeometry, MeshBasicMaterial> {
   private readonly pos: Float32Array;
-  constructor(private readonly maxSegments: number, color: ColorRepresentation, opacity = 0.18, private readonly layer = -0.5) {
+  constructor(
+    private readonly maxSegments: number,
+    color: ColorRepresentation,
+    opacity = 0.18,
+    private readonly layer = -0.5,
+  ) {
     const pos = new Float32Array(maxSegments * 18);
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(pos, 3));
@@ -527,17 +580,34 @@ export class Sector extends Mesh<BufferGeometry, MeshBasicMaterial> {
 
   set(cx: number, cy: number, r0: number, r1: number, a0: number, a1: number): this {
     const n = Math.max(1, Math.min(this.maxSegments, Math.ceil((Math.abs(a1 - a0) / (2 * Math.PI)) * 96)));
-    const p = this.pos, z = this.layer;
+    const p = this.pos,
+      z = this.layer;
     let i = 0;
     for (let k = 0; k < n; k++) {
-      const b0 = a0 + ((a1 - a0) * k) / n, b1 = a0 + ((a1 - a0) * (k + 1)) / n;
-      const c0 = Math.cos(b0), s0 = Math.sin(b0), c1 = Math.cos(b1), s1 = Math.sin(b1);
-      p[i++] = cx + r0 * c0; p[i++] = cy + r0 * s0; p[i++] = z;
-      p[i++] = cx + r1 * c0; p[i++] = cy + r1 * s0; p[i++] = z;
-      p[i++] = cx + r1 * c1; p[i++] = cy + r1 * s1; p[i++] = z;
-      p[i++] = cx + r0 * c0; p[i++] = cy + r0 * s0; p[i++] = z;
-      p[i++] = cx + r1 * c1; p[i++] = cy + r1 * s1; p[i++] = z;
-      p[i++] = cx + r0 * c1; p[i++] = cy + r0 * s1; p[i++] = z;
+      const b0 = a0 + ((a1 - a0) * k) / n,
+        b1 = a0 + ((a1 - a0) * (k + 1)) / n;
+      const c0 = Math.cos(b0),
+        s0 = Math.sin(b0),
+        c1 = Math.cos(b1),
+        s1 = Math.sin(b1);
+      p[i++] = cx + r0 * c0;
+      p[i++] = cy + r0 * s0;
+      p[i++] = z;
+      p[i++] = cx + r1 * c0;
+      p[i++] = cy + r1 * s0;
+      p[i++] = z;
+      p[i++] = cx + r1 * c1;
+      p[i++] = cy + r1 * s1;
+      p[i++] = z;
+      p[i++] = cx + r0 * c0;
+      p[i++] = cy + r0 * s0;
+      p[i++] = z;
+      p[i++] = cx + r1 * c1;
+      p[i++] = cy + r1 * s1;
+      p[i++] = z;
+      p[i++] = cx + r0 * c1;
+      p[i++] = cy + r0 * s1;
+      p[i++] = z;
     }
     this.geometry.setDrawRange(0, Math.abs(a1 - a0) > 1e-12 && r1 > r0 ? n * 6 : 0);
     (this.geometry.attributes.position as BufferAttribute).needsUpdate = true;
@@ -551,7 +621,13 @@ export class Sector extends Mesh<BufferGeometry, MeshBasicMaterial> {
 
 /** A filled dot of radius r (world units). */
 export class Dot extends Mesh<CircleGeometry, MeshBasicMaterial> {
-  constructor(r: number, color: ColorRepresentation, z = 0.5, opacity = 1, private readonly zoom: Zoom | null = null) {
+  constructor(
+    r: number,
+    color: ColorRepresentation,
+    z = 0.5,
+    opacity = 1,
+    private readonly zoom: Zoom | null = null,
+  ) {
     super(new CircleGeometry(r, 24), new MeshBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 }));
     this.position.z = z;
   }
@@ -624,7 +700,9 @@ export function createDragger(
   opts: { reach?: number; background?: (vx: number, vy: number, first: boolean) => boolean; end?: () => void } = {},
 ): Dragger {
   const el = host.viewport;
-  const w = [0, 0], hp = [0, 0], v = [0, 0];
+  const w = [0, 0],
+    hp = [0, 0],
+    v = [0, 0];
   let held: DragHandle | null = null;
   let bg = false;
   let pointer = -1;
@@ -723,7 +801,11 @@ export function dragAngleDeg(prevDeg: number, x: number, y: number, min = -Infin
 // A small SVG plot over the viewport (crisp text, themed by CSS variables, nothing to dispose in GL).
 
 const SVG = 'http://www.w3.org/2000/svg';
-const svgEl = <K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string, string | number>, parent?: Element): SVGElementTagNameMap[K] => {
+const svgEl = <K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string | number>,
+  parent?: Element,
+): SVGElementTagNameMap[K] => {
   const e = document.createElementNS(SVG, tag);
   for (const [k, val] of Object.entries(attrs)) e.setAttribute(k, String(val));
   parent?.append(e);
@@ -779,19 +861,32 @@ export class Plot {
     this.yName.textContent = yName;
     for (let k = 0; k < 3; k++) {
       this.yTickLines.push(svgEl('line', { stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '3 3' }, this.svg));
-      this.yTickTexts.push(svgEl('text', { 'font-size': 10.5, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg));
+      this.yTickTexts.push(
+        svgEl('text', { 'font-size': 10.5, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg),
+      );
     }
     for (const label of ['0', '0.5', '1']) {
       const e = svgEl('text', { 'font-size': 10.5, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
       e.textContent = label;
       this.xTicks.push(e);
     }
-    this.xName = svgEl('text', { 'font-size': 11.5, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' }, this.svg);
+    this.xName = svgEl(
+      'text',
+      { 'font-size': 11.5, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' },
+      this.svg,
+    );
     this.xName.textContent = xName;
     this.marker = svgEl('line', { stroke: 'var(--scene-muted)', 'stroke-width': 1 }, this.svg);
     this.keys = series.map((s) => s.key);
     for (const s of series) {
-      this.lines.set(s.key, svgEl('polyline', { fill: 'none', stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none', 'stroke-linejoin': 'round' }, this.svg));
+      this.lines.set(
+        s.key,
+        svgEl(
+          'polyline',
+          { fill: 'none', stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none', 'stroke-linejoin': 'round' },
+          this.svg,
+        ),
+      );
       this.dots.set(s.key, svgEl('circle', { r: 3.8, fill: s.color }, this.svg));
       const line = svgEl('line', { stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
       const text = svgEl('text', { 'font-size': 11.5, fill: 'var(--scene-fg)' }, this.svg);
@@ -836,7 +931,9 @@ export class Plot {
   /** Shows or hides one series (its line, dot and legend). */
   setSeriesVisible(key: string, on: boolean): void {
     const d = on ? '' : 'none';
-    const line = this.lines.get(key), dot = this.dots.get(key), lg = this.legends.get(key);
+    const line = this.lines.get(key),
+      dot = this.dots.get(key),
+      lg = this.legends.get(key);
     if (line) line.style.display = d;
     if (dot && !on) dot.style.display = d;
     if (lg) {
@@ -954,11 +1051,18 @@ export function fmtAngle(deg: number): string {
 /** The same for TeX: "30^\circ". */
 export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\\circ');
 
-
 /** Aims `arrow` (kit/arrow.ts) in the plane from (x0, y0) to (x1, y1) at layer z. */
 export function aim(
-  arrow: { setXYZ(fx: number, fy: number, fz: number, tx: number, ty: number, tz: number): unknown; scale: { setScalar(k: number): unknown } },
-  x0: number, y0: number, x1: number, y1: number, z = 0.5, zoom: Zoom | null = null,
+  arrow: {
+    setXYZ(fx: number, fy: number, fz: number, tx: number, ty: number, tz: number): unknown;
+    scale: { setScalar(k: number): unknown };
+  },
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  z = 0.5,
+  zoom: Zoom | null = null,
 ): void {
   // With a zoom k the arrow is drawn k times larger (radius and head keep their pixel size), so
   // its local length is the world length / k.

@@ -86,7 +86,9 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     render(renderer, width, height) {
       const aspect = width / height;
       const hfov = opts.minHorizontalFov;
-      const fov = hfov ? Math.min(80, Math.max(BASE_FOV, (2 * Math.atan(Math.tan((hfov * Math.PI) / 360) / aspect) * 180) / Math.PI)) : BASE_FOV;
+      const fov = hfov
+        ? Math.min(80, Math.max(BASE_FOV, (2 * Math.atan(Math.tan((hfov * Math.PI) / 360) / aspect) * 180) / Math.PI))
+        : BASE_FOV;
       if (camera.aspect !== aspect || camera.fov !== fov) {
         camera.aspect = aspect;
         camera.fov = fov;

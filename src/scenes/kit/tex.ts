@@ -23,7 +23,10 @@ export function texBlock(parent: HTMLElement, caption?: string): HTMLElement {
 }
 
 /** `count` caption + formula lines and a closing note under them, appended to `parent`. */
-export function texLines(parent: HTMLElement, count: number): { line(i: number, caption: string, tex: string | null): void; note: HTMLElement } {
+export function texLines(
+  parent: HTMLElement,
+  count: number,
+): { line(i: number, caption: string, tex: string | null): void; note: HTMLElement } {
   const blocks = Array.from({ length: count }, () => {
     const wrap = Object.assign(document.createElement('div'), { className: 'readout-block' });
     const cap = Object.assign(document.createElement('p'), { className: 'readout-caption' });

@@ -42,9 +42,12 @@ const EPS = 1e-9;
 const wrapDeg = (d: number): number => toDegrees(angle2d.wrap(toRadians(d)));
 
 export function angle2dModel(s: Angle2DState): Angle2DModel {
-  const th = toRadians(s.theta), ph = toRadians(s.phi);
-  const wf = angle2d.wrap(th), wt = angle2d.wrap(ph);
-  const wrapFrom = toDegrees(wf), wrapTo = toDegrees(wt);
+  const th = toRadians(s.theta),
+    ph = toRadians(s.phi);
+  const wf = angle2d.wrap(th),
+    wt = angle2d.wrap(ph);
+  const wrapFrom = toDegrees(wf),
+    wrapTo = toDegrees(wt);
   const sameOrientation = Math.abs(angle2d.shortestDelta(th, ph)) < EPS;
   return {
     thetaThenPhi: toDegrees(angle2d.concat(th, ph)),
@@ -72,8 +75,10 @@ export function frameAxes(deg: number): { readonly x: Vec2; readonly y: Vec2 } {
  * then s ∈ [1, 2] by the second. Returns the angle (degrees) reached by "θ then φ" and by "φ then θ".
  */
 export function concatPath(theta: number, phi: number, s: number): readonly [number, number] {
-  const a = Math.min(1, Math.max(0, s)), b = Math.min(1, Math.max(0, s - 1));
-  const th = toRadians(theta), ph = toRadians(phi);
+  const a = Math.min(1, Math.max(0, s)),
+    b = Math.min(1, Math.max(0, s - 1));
+  const th = toRadians(theta),
+    ph = toRadians(phi);
   return [toDegrees(angle2d.concat(th * a, ph * b)), toDegrees(angle2d.concat(ph * a, th * b))];
 }
 

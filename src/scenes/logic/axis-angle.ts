@@ -94,7 +94,9 @@ export function sweepPoints(m: AxisAngleModel, from: number, to: number, n: numb
 export function fromAzEl(azimuth: number, elevation: number): Vec3 {
   const a = toRadians(azimuth);
   const e = toRadians(elevation);
-  const x = Math.cos(e) * Math.cos(a), y = Math.sin(e), z = -Math.cos(e) * Math.sin(a);
+  const x = Math.cos(e) * Math.cos(a),
+    y = Math.sin(e),
+    z = -Math.cos(e) * Math.sin(a);
   // Exact zeros at the poles and on the axes (no 6e-17 residues in readouts).
   const clean = (c: number) => (Math.abs(c) < 1e-15 ? 0 : c);
   return [clean(x), clean(y), clean(z)];

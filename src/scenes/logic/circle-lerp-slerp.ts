@@ -65,11 +65,14 @@ export function circleModel(s: CircleState): CircleModel {
   const m0 = mat2.rotation(toRadians(s.a0));
   const m1 = mat2.rotation(toRadians(s.a1));
   const mt = mat2.lerp(m0, m1, s.t);
-  const xt = col0(mt), yt = col1(mt);
-  const lenX = complex.abs(z(xt)), lenY = complex.abs(z(yt));
+  const xt = col0(mt),
+    yt = col1(mt);
+  const lenX = complex.abs(z(xt)),
+    lenY = complex.abs(z(yt));
   const collapsed = lenX < 1e-9;
   const n = Math.max(1, Math.round(s.n));
-  const chord: Vec2[] = [], arc: Vec2[] = [];
+  const chord: Vec2[] = [],
+    arc: Vec2[] = [];
   for (let k = 0; k <= n; k++) {
     chord.push(col0(mat2.lerp(m0, m1, k / n)));
     arc.push(col0(mat2.slerp(m0, m1, k / n)));
@@ -122,8 +125,10 @@ export function tOnArc(m: CircleModel, x: number, y: number): number {
 
 /** The t whose chord point is nearest to (x, y) (projection onto the chord), in [0, 1]. */
 export function tOnChord(m: CircleModel, x: number, y: number): number {
-  const a = m.chord[0], b = m.chord[m.chord.length - 1];
-  const dx = b[0] - a[0], dy = b[1] - a[1];
+  const a = m.chord[0],
+    b = m.chord[m.chord.length - 1];
+  const dx = b[0] - a[0],
+    dy = b[1] - a[1];
   const d2 = dx * dx + dy * dy;
   if (d2 === 0) return 0;
   return Math.min(1, Math.max(0, ((x - a[0]) * dx + (y - a[1]) * dy) / d2));

@@ -85,15 +85,19 @@ const deg = (z: Complex): number => toDegrees(complex.arg(z));
 export const turnBetween = (a: Complex, b: Complex): number => deg(complex.mul(complex.conjugate(a), b));
 
 export function complexModel(s: ComplexState): ComplexModel {
-  const th = toRadians(s.theta), ph = toRadians(s.phi);
+  const th = toRadians(s.theta),
+    ph = toRadians(s.phi);
   // multiply
-  const z1 = complex.fromAngle(th), z2 = complex.fromAngle(ph);
+  const z1 = complex.fromAngle(th),
+    z2 = complex.fromAngle(ph);
   const prod = complex.mul(z1, z2);
   // conjugate
   const z = complex.create(s.r * Math.cos(th), s.r * Math.sin(th));
-  const zc = complex.conjugate(z), zinv = complex.inverse(z);
+  const zc = complex.conjugate(z),
+    zinv = complex.inverse(z);
   // slerp
-  const q0 = z1, q1 = z2;
+  const q0 = z1,
+    q1 = z2;
   const cosAlpha = complex.dot(q0, q1);
   const alphaSigned = toDegrees(angle2d.shortestDelta(th, ph));
   const alpha = Math.abs(alphaSigned);
@@ -106,9 +110,11 @@ export function complexModel(s: ComplexState): ComplexModel {
   const opposite = Math.abs(alpha - 180) < 1e-9;
   const chordZero = complex.abs(chord) < 1e-12;
   // half-angle
-  const q = complex.halfAngle(th), negq = complex.negate(q);
+  const q = complex.halfAngle(th),
+    negq = complex.negate(q);
   const p = HALF_P;
-  const qp = complex.mul(q, p), nqp = complex.mul(negq, p);
+  const qp = complex.mul(q, p),
+    nqp = complex.mul(negq, p);
   return {
     z1,
     z2,

@@ -74,7 +74,11 @@ const BASIS: readonly Vec3[] = [
 const AXIS_NAMES = ['x', 'y', 'z'];
 
 /** The gimbal's order and angle (degrees) per ring, outer → inner, with the slider of each. */
-export function gimbalSequence(order: EulerOrder, kind: EulerKind, angles: Vec3): { order: EulerOrder; angles: Vec3; sliders: readonly [number, number, number] } {
+export function gimbalSequence(
+  order: EulerOrder,
+  kind: EulerKind,
+  angles: Vec3,
+): { order: EulerOrder; angles: Vec3; sliders: readonly [number, number, number] } {
   if (kind === 'euler') return { order, angles, sliders: [0, 1, 2] };
   const c = euler.convertKind(angles, order, kind);
   return { order: c.order, angles: c.angles, sliders: [2, 1, 0] };
@@ -102,7 +106,11 @@ export function ringsOf(order: EulerOrder, kind: EulerKind, angles: Vec3): [Ring
   const g = gimbalSequence(order, kind, angles);
   const ax = euler.axes(g.order);
   const a = rad(g.angles);
-  const frames: Mat3[] = [euler.toMat3([a[0], 0, 0], g.order, 'euler'), euler.toMat3([a[0], a[1], 0], g.order, 'euler'), euler.toMat3(a, g.order, 'euler')];
+  const frames: Mat3[] = [
+    euler.toMat3([a[0], 0, 0], g.order, 'euler'),
+    euler.toMat3([a[0], a[1], 0], g.order, 'euler'),
+    euler.toMat3(a, g.order, 'euler'),
+  ];
   const parent = (k: number): Mat3 => (k === 0 ? mat3.identity() : frames[k - 1]);
   return [0, 1, 2].map((k) => ({
     axis: ax[k],
@@ -150,7 +158,8 @@ function lockNote(s: GimbalState, rings: readonly Ring[], d: number, lock: LockL
   if (lock === 'free') return `gimbal lock 아님 (${measure}; lock 은 ${singular}).`;
   const outer = AXIS_NAMES[rings[0].axis];
   const inner = AXIS_NAMES[rings[2].axis];
-  const i0 = `a${rings[0].slider}`, i2 = `a${rings[2].slider}`;
+  const i0 = `a${rings[0].slider}`,
+    i2 = `a${rings[2].slider}`;
   const combo = sign > 0 ? `${i0} + ${i2}` : `${i0} − ${i2}`;
   if (lock === 'near') return `gimbal lock 근접 (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 거의 겹칩니다.`;
   return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → ${i0}, ${i2} 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`;

@@ -69,14 +69,29 @@ function side(order: readonly [Axis, Axis], progress: number): ComposeSide {
   // The ghost: the state when the current step began.
   const before = p <= 1 ? quat.identity() : first.q;
   const active = p === 0 ? null : p <= 1 ? first : second;
-  return { order, q, matrix: mat4.fromOrientationAndPos(q, CENTER), before, beforeMatrix: mat4.fromOrientationAndPos(before, CENTER), first, second, active };
+  return {
+    order,
+    q,
+    matrix: mat4.fromOrientationAndPos(q, CENTER),
+    before,
+    beforeMatrix: mat4.fromOrientationAndPos(before, CENTER),
+    first,
+    second,
+    active,
+  };
 }
 
 export function composeModel(progress: number): ComposeModel {
   const yThenX = side(['y', 'x'], progress);
   const xThenY = side(['x', 'y'], progress);
   const differenceDeg = toDegrees(quat.angleBetween(yThenX.q, xThenY.q));
-  return { progress: Math.min(2, Math.max(0, Number.isFinite(progress) ? progress : 0)), yThenX, xThenY, differenceDeg, same: differenceDeg < 1e-6 };
+  return {
+    progress: Math.min(2, Math.max(0, Number.isFinite(progress) ? progress : 0)),
+    yThenX,
+    xThenY,
+    differenceDeg,
+    same: differenceDeg < 1e-6,
+  };
 }
 
 /** The full products of the slide: q_x q_y (Y first) and q_y q_x (X first). */

@@ -126,9 +126,10 @@ export function slerpMoversModel(s: SlerpState): SlerpMoversModel {
     pathDeg,
     longWay: pathDeg > 180 + 1e-9,
     fromADeg: toDegrees(quat.angleBetween(a, qForAngles)),
-    travelledDeg: s.mode === 'slerp' || s.mode === 'nlerp'
-      ? toDegrees(2 * Math.acos(Math.min(1, Math.max(-1, quat.dot(a, qForAngles)))))
-      : toDegrees(quat.angleBetween(a, qForAngles)),
+    travelledDeg:
+      s.mode === 'slerp' || s.mode === 'nlerp'
+        ? toDegrees(2 * Math.acos(Math.min(1, Math.max(-1, quat.dot(a, qForAngles)))))
+        : toDegrees(quat.angleBetween(a, qForAngles)),
     vsSlerpDeg: toDegrees(quat.angleBetween(slerpB, qForAngles)),
     det: mat3.det(bRot),
     columnLengths: [vec.length(cols[0]), vec.length(cols[1]), vec.length(cols[2])],

@@ -28,7 +28,9 @@ export const KEY_EULER_DEG: readonly Vec3[] = [
   [0, 200, -40],
   [0, 270, 0],
 ];
-export const KEY_QUATS: readonly Quat[] = KEY_EULER_DEG.map((e) => euler.toQuat([toRadians(e[0]), toRadians(e[1]), toRadians(e[2])], 'XYZ', 'euler'));
+export const KEY_QUATS: readonly Quat[] = KEY_EULER_DEG.map((e) =>
+  euler.toQuat([toRadians(e[0]), toRadians(e[1]), toRadians(e[2])], 'XYZ', 'euler'),
+);
 
 /** Bounds for dragged points (world units). */
 export const BOUNDS = { x: [-8, 8], y: [0.6, 5], z: [-5, 5] } as const;
@@ -63,11 +65,16 @@ export function hermiteCurveDerivative(points: readonly Vec3[], tangents: readon
 export function position(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
   const tc = clamp01(t);
   switch (kind) {
-    case 'linear': return spline.linear(points, tc);
-    case 'hermite': return hermiteCurve(points, tangents, tc);
-    case 'bezier': return spline.bezier(points, tc);
-    case 'bspline': return spline.bsplineUniform(points, tc);
-    case 'catmull-rom': return spline.catmullRom(points, tc);
+    case 'linear':
+      return spline.linear(points, tc);
+    case 'hermite':
+      return hermiteCurve(points, tangents, tc);
+    case 'bezier':
+      return spline.bezier(points, tc);
+    case 'bspline':
+      return spline.bsplineUniform(points, tc);
+    case 'catmull-rom':
+      return spline.catmullRom(points, tc);
   }
 }
 
@@ -75,11 +82,16 @@ export function position(kind: CurveKind, points: readonly Vec3[], tangents: rea
 export function velocity(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
   const tc = clamp01(t);
   switch (kind) {
-    case 'linear': return spline.linearDerivative(points, tc);
-    case 'hermite': return hermiteCurveDerivative(points, tangents, tc);
-    case 'bezier': return spline.bezierDerivative(points, tc);
-    case 'bspline': return spline.bsplineUniformDerivative(points, tc);
-    case 'catmull-rom': return spline.catmullRomDerivative(points, tc);
+    case 'linear':
+      return spline.linearDerivative(points, tc);
+    case 'hermite':
+      return hermiteCurveDerivative(points, tangents, tc);
+    case 'bezier':
+      return spline.bezierDerivative(points, tc);
+    case 'bspline':
+      return spline.bsplineUniformDerivative(points, tc);
+    case 'catmull-rom':
+      return spline.catmullRomDerivative(points, tc);
   }
 }
 
@@ -151,7 +163,14 @@ export interface SpeedProfile {
   readonly maxAngular: number;
 }
 
-export function speedProfile(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], orient: OrientKind, keys: readonly Quat[] = KEY_QUATS, samples = PLOT_SAMPLES): SpeedProfile {
+export function speedProfile(
+  kind: CurveKind,
+  points: readonly Vec3[],
+  tangents: readonly Vec3[],
+  orient: OrientKind,
+  keys: readonly Quat[] = KEY_QUATS,
+  samples = PLOT_SAMPLES,
+): SpeedProfile {
   const speed: number[] = [];
   const angular: number[] = [];
   for (let i = 0; i <= samples; i++) {
@@ -173,12 +192,27 @@ export interface Pose {
 }
 
 /** The moving box at global t. */
-export function pose(kind: CurveKind, orient: OrientKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number, keys: readonly Quat[] = KEY_QUATS): Pose {
+export function pose(
+  kind: CurveKind,
+  orient: OrientKind,
+  points: readonly Vec3[],
+  tangents: readonly Vec3[],
+  t: number,
+  keys: readonly Quat[] = KEY_QUATS,
+): Pose {
   const tc = clamp01(t);
   const p = position(kind, points, tangents, tc);
   const v = velocity(kind, points, tangents, tc);
   const q = orientation(orient, keys, tc);
-  return { t: tc, position: p, velocity: v, speed: vec.length(v), orientation: q, angularSpeed: angularSpeed(orient, keys, tc), matrix: mat4.fromOrientationAndPos(q, p) };
+  return {
+    t: tc,
+    position: p,
+    velocity: v,
+    speed: vec.length(v),
+    orientation: q,
+    angularSpeed: angularSpeed(orient, keys, tc),
+    matrix: mat4.fromOrientationAndPos(q, p),
+  };
 }
 
 /** Whether the curve passes through the keyframe positions (Hermite, Catmull-Rom, linear) or only near them. */

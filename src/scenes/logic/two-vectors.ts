@@ -54,7 +54,8 @@ export interface TwoVectorsModel {
 export const NEAR = (5 * Math.PI) / 180;
 
 function evaluate(f: TwoVectorsFormula, u1: Vec3, u2: Vec3): FormulaResult {
-  const q = f === 'basic' ? quat.fromUnitVectorsBasic(u1, u2) : f === 'stable' ? quat.fromUnitVectorsStable(u1, u2) : quat.fromUnitVectors(u1, u2);
+  const q =
+    f === 'basic' ? quat.fromUnitVectorsBasic(u1, u2) : f === 'stable' ? quat.fromUnitVectorsStable(u1, u2) : quat.fromUnitVectors(u1, u2);
   return { q, error: vec.distance(quat.rotate(q, u1), u2), normError: quat.norm(q) - 1 };
 }
 
@@ -116,14 +117,17 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
     case 'parallel':
       return '두 벡터가 같은 방향: v₁ × v₂ = 0, 돌릴 필요가 없으므로 항등 사원수입니다.';
     case 'antiparallel':
-      if (f === 'basic') return '정반대 방향: v₁ × v₂ = 0 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 v₁ 이 그대로 남습니다 (틀림).';
+      if (f === 'basic')
+        return '정반대 방향: v₁ × v₂ = 0 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 v₁ 이 그대로 남습니다 (틀림).';
       if (f === 'stable') return '정반대 방향: s = 0 이라 r/s 를 계산할 수 없어, v₁ 에 직각인 축으로 180° 회전 q = (0, â) 를 고릅니다.';
       return '정반대 방향: 180° 회전축은 v₁ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.';
     case 'near-parallel':
-      if (f === 'basic') return '거의 평행: v₁·v₂ 가 1 에 가까워 acos 가 자릿수를 잃습니다 (θ 의 오차 ≈ 반올림 / sin θ). stable 공식 (s/2, r/s) 은 acos 를 쓰지 않습니다.';
+      if (f === 'basic')
+        return '거의 평행: v₁·v₂ 가 1 에 가까워 acos 가 자릿수를 잃습니다 (θ 의 오차 ≈ 반올림 / sin θ). stable 공식 (s/2, r/s) 은 acos 를 쓰지 않습니다.';
       return '거의 평행: s = √(2(1 + v₁·v₂)) ≈ 2 라 나눗셈이 안정적이고, acos 가 필요 없습니다.';
     case 'near-antiparallel':
-      if (f === 'stable') return `거의 반대 방향: s → 0 이라 1 + v₁·v₂ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 v₂ 에서 벗어남)' : ''}. fromUnitVectors 는 |v₁ − v₂|, |v₁ + v₂| 로 정확하게 계산합니다.`;
+      if (f === 'stable')
+        return `거의 반대 방향: s → 0 이라 1 + v₁·v₂ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 v₂ 에서 벗어남)' : ''}. fromUnitVectors 는 |v₁ − v₂|, |v₁ + v₂| 로 정확하게 계산합니다.`;
       if (f === 'basic') return '거의 반대 방향: v₁·v₂ ≈ −1 에서 acos 가 자릿수를 잃고, 작은 외적을 정규화합니다.';
       return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 cos(θ/2), sin(θ/2) 를 구해 정확합니다.';
     case 'general':
