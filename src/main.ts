@@ -85,7 +85,7 @@ function start(): void {
   overview = new OverviewController(deck, keyboard);
   blackout = new BlackoutController();
   const sync = new SyncController(deck, 'audience');
-  const scenes = new SceneController(deck, hash, () => layout.reading, {
+  const scenes = new SceneController(deck, hash, () => layout.reading, theme.onChange, {
     wanted: () => sync.presenterConnected,
     publish: (index, src) => sync.postSnapshot(index, src),
   });

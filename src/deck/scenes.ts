@@ -3,7 +3,7 @@
 // The scene runtime (and three.js with it) loads only when the first scene slide is reached.
 import type { Deck } from './deck';
 import type { HashController } from './hash';
-import type { MountedScene, SceneRuntime } from '../scenes/runtime';
+import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 
 type RuntimeModule = typeof import('../scenes/runtime');
@@ -37,6 +37,8 @@ export class SceneController {
     private readonly hash: HashController | null,
     /** Leave a snapshot behind when a scene is left (reading layout, where it stays in view). */
     private readonly keepSnapshots: () => boolean,
+    /** The theme subscription the runtime redraws its scenes on. */
+    private readonly onThemeChange: OnThemeChange,
     private readonly feed: SceneFeed | null = null,
   ) {
     this.off = deck.onChange((c) => {
@@ -59,7 +61,7 @@ export class SceneController {
   private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
       ([rt, url]: [RuntimeModule, UrlStateModule]) => {
-        this.runtime = new rt.SceneRuntime();
+        this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
         (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
         return { runtime: this.runtime, url };

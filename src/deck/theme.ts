@@ -1,8 +1,12 @@
 // Theme controller: `data-theme` on <html> is always 'light' or 'dark' (index.html sets it before
 // the first paint). It follows prefers-color-scheme until the user toggles; the choice is kept.
+// Whoever draws with the theme's colours (the scene runtime) subscribes with `onChange`.
 const KEY = 'orientation:theme';
 
 export type Theme = 'light' | 'dark';
+
+/** A subscription to theme changes: `subscribe(fn)` returns the function that unsubscribes. */
+export type ThemeSubscribe = (listener: (theme: Theme) => void) => () => void;
 
 function stored(): Theme | null {
   try {
@@ -15,6 +19,7 @@ function stored(): Theme | null {
 
 export class ThemeController {
   private readonly media = matchMedia('(prefers-color-scheme: dark)');
+  private readonly listeners = new Set<(theme: Theme) => void>();
   private readonly onSystem = () => {
     if (!stored()) this.apply(this.media.matches ? 'dark' : 'light');
   };
@@ -29,6 +34,12 @@ export class ThemeController {
     return document.documentElement.dataset.theme === 'dark' ? 'dark' : 'light';
   }
 
+  /** Calls `listener` after each change of theme; returns the function that unsubscribes. */
+  readonly onChange: ThemeSubscribe = (listener) => {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  };
+
   toggle(): void {
     const t: Theme = this.theme === 'dark' ? 'light' : 'dark';
     try {
@@ -42,10 +53,11 @@ export class ThemeController {
   private apply(t: Theme): void {
     if (document.documentElement.dataset.theme === t) return;
     document.documentElement.dataset.theme = t;
-    document.dispatchEvent(new CustomEvent('themechange', { detail: t }));
+    for (const l of this.listeners) l(t);
   }
 
   destroy(): void {
     this.media.removeEventListener('change', this.onSystem);
+    this.listeners.clear();
   }
 }

@@ -7,6 +7,9 @@ import { SCENES } from './catalog';
 import { loadScene } from './registry';
 import type { SceneColors, SceneHandle, SceneHost } from './types';
 
+/** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
+export type OnThemeChange = (listener: () => void) => () => void;
+
 /** Device pixels per CSS pixel are capped, and so is the canvas's pixel count (software GL). */
 const MAX_PIXEL_RATIO = 2;
 const MAX_PIXELS = 1_400_000;
@@ -104,9 +107,11 @@ export class SceneRuntime {
     if (this.active) this.wake(this.active);
   };
 
-  constructor() {
+  private readonly offTheme: () => void;
+
+  constructor(onThemeChange: OnThemeChange) {
     window.addEventListener('resize', this.onResize);
-    document.addEventListener('themechange', this.onTheme);
+    this.offTheme = onThemeChange(this.onTheme);
   }
 
   /** The shared renderer, created on first use; null when WebGL is unavailable. */
@@ -256,7 +261,7 @@ export class SceneRuntime {
     if (this.frame) cancelAnimationFrame(this.frame);
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onResize);
-    document.removeEventListener('themechange', this.onTheme);
+    this.offTheme();
     this.renderer?.dispose();
     this.renderer = undefined;
   }
