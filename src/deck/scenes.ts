@@ -5,6 +5,7 @@ import type { Deck } from './deck';
 import type { HashController } from './hash';
 import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
+import { exposeForTests } from './test-hook';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -63,7 +64,7 @@ export class SceneController {
       ([rt, url]: [RuntimeModule, UrlStateModule]) => {
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
-        (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
+        exposeForTests({ stats: () => this.runtime?.stats() ?? null });
         return { runtime: this.runtime, url };
       },
     );
