@@ -25,34 +25,51 @@ import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
+import { exposeForTests } from './deck/test-hook';
 import type { ActionName } from './deck/shortcuts';
 
-function start(): void {
-  const root = document.getElementById('deck');
-  const announcer = document.getElementById('announcer');
-  if (!root || !announcer) throw new Error('index.html lacks #deck or #announcer');
-  const params = new URLSearchParams(location.search);
-  const deck = new Deck(root);
-  const theme = new ThemeController();
-  const help = new HelpController();
-  let overview: OverviewController | null = null;
-  let blackout: BlackoutController | null = null;
+/** Anything that adds listeners or DOM and takes them away again. */
+interface Destroyable {
+  destroy(): void;
+}
 
-  const run = (action: ActionName): void => {
-    if (blackout?.active && action !== 'blackout') blackout.toggle(false);
+/** The running deck. */
+export interface DeckHandle {
+  readonly deck: Deck;
+  /**
+   * Destroys every controller, the last created first (as reveal.js's `destroy` does): their
+   * listeners, timers and observers are removed and their DOM changes undone, so the page is the
+   * build's static slides again.
+   */
+  destroy(): void;
+}
+
+/** What the shortcut actions reach; controllers that only some windows have are optional. */
+interface Actions {
+  readonly deck: Deck;
+  readonly theme: ThemeController;
+  readonly help: HelpController;
+  overview?: OverviewController;
+  blackout?: BlackoutController;
+}
+
+/** The one dispatcher of the shortcut table's actions (keyboard and toolbar alike). */
+function runner(a: Actions): (action: ActionName) => void {
+  return (action) => {
+    if (a.blackout?.active && action !== 'blackout') a.blackout.toggle(false);
     switch (action) {
       case 'next':
-        return deck.next('key');
+        return a.deck.next('key');
       case 'prev':
-        return deck.prev('key');
+        return a.deck.prev('key');
       case 'first':
-        return deck.first('key');
+        return a.deck.first('key');
       case 'last':
-        return deck.last('key');
+        return a.deck.last('key');
       case 'overview':
-        return overview?.toggle();
+        return a.overview?.toggle();
       case 'escape':
-        return help.open ? undefined : overview?.toggle();
+        return a.help.open ? undefined : a.overview?.toggle();
       case 'presenter':
         return void openPresenter();
       case 'fullscreen':
@@ -60,50 +77,100 @@ function start(): void {
         else void document.documentElement.requestFullscreen?.().catch(() => undefined);
         return;
       case 'blackout':
-        return blackout?.toggle();
+        return a.blackout?.toggle();
       case 'theme':
-        return theme.toggle();
+        return a.theme.toggle();
       case 'help':
-        return help.toggle();
+        return a.help.toggle();
     }
   };
+}
 
-  const keyboard = new KeyboardController(deck, run);
-  if (params.has('presenter')) {
-    deck.show({ index: 0, step: 0 }, 'init');
-    const view = new PresenterView(deck);
-    const sync = new SyncController(deck, 'presenter');
-    sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
-    new Toolbar(run, ['presenter', 'overview', 'fullscreen']);
-    return;
-  }
-  const hash = new HashController(deck);
-  const layout = new LayoutController(deck);
-  new ScaleController(root);
-  new ProgressController(deck, announcer);
-  new TouchController(deck, root);
-  overview = new OverviewController(deck, keyboard);
-  blackout = new BlackoutController();
-  const sync = new SyncController(deck, 'audience');
-  const scenes = new SceneController(deck, hash, () => layout.reading, theme.onChange, {
-    wanted: () => sync.presenterConnected,
-    publish: (index, src) => sync.postSnapshot(index, src),
-  });
+/** What every window's controllers are wired from. */
+interface Wiring {
+  readonly root: HTMLElement;
+  readonly announcer: HTMLElement;
+  readonly params: URLSearchParams;
+  readonly actions: Actions;
+  readonly keyboard: KeyboardController;
+  readonly run: (action: ActionName) => void;
+  /** Registers a controller for the handle's `destroy()`; returns it. */
+  readonly own: <T extends Destroyable>(c: T) => T;
+}
+
+/** Starts the deck on the page's `#deck`: the audience view, or the presenter view with `?presenter`. */
+export function startDeck(): DeckHandle {
+  const root = document.getElementById('deck');
+  const announcer = document.getElementById('announcer');
+  if (!root || !announcer) throw new Error('index.html lacks #deck or #announcer');
+  const owned: Destroyable[] = [];
+  const own = <T extends Destroyable>(c: T): T => {
+    owned.push(c);
+    return c;
+  };
+  const deck = own(new Deck(root));
+  const actions: Actions = { deck, theme: own(new ThemeController()), help: own(new HelpController()) };
+  const run = runner(actions);
+  const keyboard = own(new KeyboardController(deck, run));
+  const w: Wiring = { root, announcer, params: new URLSearchParams(location.search), actions, keyboard, run, own };
+  if (w.params.has('presenter')) startPresenter(w);
+  else startAudience(w);
+  return {
+    deck,
+    destroy() {
+      for (const c of owned.splice(0).reverse()) c.destroy();
+    },
+  };
+}
+
+function startPresenter({ actions: { deck }, run, own }: Wiring): void {
+  deck.show({ index: 0, step: 0 }, 'init');
+  const view = own(new PresenterView(deck));
+  const sync = own(new SyncController(deck, 'presenter'));
+  sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
+  own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
+}
+
+function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
+  const { deck } = actions;
+  const hash = own(new HashController(deck));
+  const layout = own(new LayoutController(deck));
+  own(new ScaleController(root));
+  own(new ProgressController(deck, announcer));
+  own(new TouchController(deck, root));
+  actions.overview = own(new OverviewController(deck, keyboard));
+  actions.blackout = own(new BlackoutController());
+  const sync = own(new SyncController(deck, 'audience'));
+  const scenes = own(
+    new SceneController(deck, hash, () => layout.reading, actions.theme.onChange, {
+      wanted: () => sync.presenterConnected,
+      publish: (index, src) => sync.postSnapshot(index, src),
+    }),
+  );
   sync.onPresenter = () => scenes.feedSoon();
-  const exercises = new ExerciseController(deck);
-  const fit = new FitController(deck, () => !layout.reading || params.has('print'));
-  new PrintController(scenes, exercises, fit, params.has('print'));
-  new Toolbar(run);
+  const exercises = own(new ExerciseController(deck));
+  const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
+  own(new PrintController(scenes, exercises, fit, params.has('print')));
+  own(new Toolbar(run));
+  own(readyMark());
+  own(registerOffline(params));
+}
+
+/** `deck-ready` on <body> while the deck runs (the stylesheet shows slide 1 until then). */
+function readyMark(): Destroyable {
   document.body.classList.add('deck-ready');
-  registerOffline(params);
+  return { destroy: () => document.body.classList.remove('deck-ready') };
 }
 
 /** The built deck keeps working offline once opened (src/build/offline.ts); `?nosw` opts out. */
-function registerOffline(params: URLSearchParams): void {
-  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return;
-  const register = () => navigator.serviceWorker.register('./sw.js').catch(() => undefined);
-  if (document.readyState === 'complete') void register();
-  else window.addEventListener('load', () => void register(), { once: true });
+function registerOffline(params: URLSearchParams): Destroyable {
+  const none = { destroy: () => undefined };
+  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return none;
+  const register = () => void navigator.serviceWorker.register('./sw.js').catch(() => undefined);
+  if (document.readyState === 'complete') register();
+  else window.addEventListener('load', register, { once: true });
+  return { destroy: () => window.removeEventListener('load', register) };
 }
 
-start();
+const handle = startDeck();
+exposeForTests({ destroy: () => handle.destroy() });

@@ -84,6 +84,17 @@ export class Deck {
     return this.sections[index]?.dataset.title ?? '';
   }
 
+  /** Forgets every listener and un-marks the current slide and its steps. */
+  destroy(): void {
+    this.listeners.clear();
+    for (const s of this.sections) {
+      s.removeAttribute('aria-current');
+      s.classList.remove('is-current');
+      s.querySelectorAll('.step').forEach((el) => el.classList.remove('is-shown', 'is-latest'));
+    }
+    this.current = null;
+  }
+
   private render(previous: DeckState | null, s: DeckState): void {
     if (!previous || previous.index !== s.index) {
       const old = previous ? this.sections[previous.index] : null;

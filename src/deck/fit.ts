@@ -8,7 +8,9 @@ const MIN_FIT = 0.7;
 const SCROLLABLE = '.slide-text, .katex-display, pre.code';
 
 export class FitController {
-  private readonly fitted = new WeakSet<HTMLElement>();
+  private readonly fitted = new Set<HTMLElement>();
+  /** Scroll regions this controller made focusable (destroy makes them plain again). */
+  private readonly regions = new Set<HTMLElement>();
   private readonly off: () => void;
 
   constructor(
@@ -36,6 +38,7 @@ export class FitController {
         el.tabIndex = 0;
         el.setAttribute('role', 'region');
         el.setAttribute('aria-label', '스크롤 영역');
+        this.regions.add(el);
       }
     });
     this.fitted.add(section);
@@ -48,5 +51,13 @@ export class FitController {
 
   destroy(): void {
     this.off();
+    for (const s of this.fitted) s.style.removeProperty('--fit');
+    for (const el of this.regions) {
+      el.removeAttribute('tabindex');
+      el.removeAttribute('role');
+      el.removeAttribute('aria-label');
+    }
+    this.fitted.clear();
+    this.regions.clear();
   }
 }

@@ -3,6 +3,7 @@
 // window; it never mounts a scene (no extra WebGL context).
 import type { Deck } from './deck';
 import { slideThumbnail } from './thumbnail';
+import { SLIDE_WIDTH } from './scale';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
 
@@ -18,10 +19,10 @@ export class PresenterView {
   private started = performance.now();
   private pausedAt: number | null = null;
   private readonly tick: number;
-  /** Scales the 1280×720 previews to their frames. */
+  /** Scales the slide-sized previews to their frames. */
   private readonly sizer = new ResizeObserver((entries) => {
     for (const e of entries)
-      (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
+      (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / SLIDE_WIDTH));
   });
   private readonly off: () => void;
   /** The audience window's latest picture of each slide's live scene. */
@@ -33,6 +34,8 @@ export class PresenterView {
     else if (action === 'pause') this.togglePause();
     else if (action === 'reset') this.resetTimer();
   };
+
+  private readonly title = document.title;
 
   constructor(private readonly deck: Deck) {
     document.body.classList.add('mode-presenter');
@@ -128,5 +131,6 @@ export class PresenterView {
     this.root.removeEventListener('click', this.onClick);
     this.root.remove();
     document.body.classList.remove('mode-presenter');
+    document.title = this.title;
   }
 }

@@ -52,5 +52,6 @@ export class PrintController {
     window.removeEventListener('beforeprint', this.onBefore);
     window.removeEventListener('afterprint', this.onAfter);
     document.body.classList.remove('mode-print');
+    delete document.body.dataset.printReady;
   }
 }

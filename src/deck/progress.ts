@@ -41,5 +41,6 @@ export class ProgressController {
   destroy(): void {
     this.off();
     this.footer.remove();
+    this.announcer.textContent = '';
   }
 }

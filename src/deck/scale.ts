@@ -19,5 +19,6 @@ export class ScaleController {
   destroy(): void {
     window.removeEventListener('resize', this.onResize);
     this.root.style.removeProperty('--slide-scale');
+    if (!this.root.style.length) this.root.removeAttribute('style');
   }
 }

@@ -18,6 +18,11 @@ export interface SceneFeed {
 
 const FEED_DELAY_MS = 600;
 
+interface Loaded {
+  runtime: SceneRuntime;
+  url: UrlStateModule;
+}
+
 interface Slot {
   ready: Promise<MountedScene | null>;
   base: SceneParams;
@@ -25,13 +30,14 @@ interface Slot {
 
 export class SceneController {
   private runtime: SceneRuntime | null = null;
-  private loading: Promise<{ runtime: SceneRuntime; url: UrlStateModule }> | null = null;
+  private loading: Promise<Loaded | null> | null = null;
   private readonly slots = new Map<HTMLElement, Slot>();
   private readonly off: () => void;
   private saveTimer = 0;
   private frame = 0;
   private timer = 0;
   private feedTimer = 0;
+  private destroyed = false;
 
   constructor(
     private readonly deck: Deck,
@@ -59,9 +65,11 @@ export class SceneController {
     });
   }
 
-  private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
+  /** The runtime and URL-state modules, loaded once; null once the controller is destroyed. */
+  private load(): Promise<Loaded | null> {
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
       ([rt, url]: [RuntimeModule, UrlStateModule]) => {
+        if (this.destroyed) return null;
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
         exposeForTests({ stats: () => this.runtime?.stats() ?? null });
@@ -96,8 +104,9 @@ export class SceneController {
     const next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
-    const { runtime, url } = await this.load();
-    if (this.deck.state.index !== index) return; // moved on while loading
+    const loaded = await this.load();
+    if (!loaded || this.deck.state.index !== index) return; // destroyed, or moved on while loading
+    const { runtime, url } = loaded;
     for (const [el, slot] of this.slots) {
       if (wanted.has(el)) continue;
       this.slots.delete(el);
@@ -164,7 +173,9 @@ export class SceneController {
 
   /** Replaces every scene in the deck by a snapshot of its first frame (for print). */
   async snapshotAll(): Promise<void> {
-    const { runtime, url } = await this.load();
+    const loaded = await this.load();
+    if (!loaded) return;
+    const { runtime, url } = loaded;
     for (const section of this.deck.sections) {
       for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) {
         if (el.querySelector('img.print-snapshot')) continue;
@@ -192,7 +203,10 @@ export class SceneController {
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);
     window.clearTimeout(this.saveTimer);
+    this.destroyed = true;
     this.runtime?.destroy();
+    this.runtime = null;
     this.slots.clear();
+    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot').forEach((img) => img.remove());
   }
 }

@@ -9,6 +9,8 @@ export const TEST_BUILD = import.meta.env.MODE === 'test';
 export interface TestHook {
   /** The scene renderer's resource counters (SceneRuntime.stats). */
   stats: () => unknown;
+  /** Tears the running deck down (startDeck's handle). */
+  destroy: () => void;
 }
 
 /** Adds `part` to the test hook (test builds only). */
