@@ -5,8 +5,6 @@ import '@fontsource/noto-sans-kr/400.css';
 import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
-import './styles/code.css';
-import './styles/scene.css';
 import { Deck } from './deck/deck';
 import { KeyboardController } from './deck/keyboard';
 import { HashController } from './deck/hash';
