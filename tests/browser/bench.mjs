@@ -6,18 +6,26 @@
 //     the same size in the same run (the ceiling on this renderer);
 //  2. slide change: key press → next slide painted, and key press → next scene's first frame;
 //  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
-//  4. idle: draw calls per second on scene slides without input.
+//  4. idle: draw calls per second on scene slides without input;
+//  5. a first visit (bench-load.mjs): Lighthouse mobile for #/1 and #/35, elements processed at
+//     load, CSS before the first paint — issue 14's table, with the slide-change p95s of 2.
+// The deck is served with gzip under /course/orientation/. BENCH_DIST measures another build
+// (e.g. an older one, for a before/after) and BENCH_OUT writes its table elsewhere;
+// BENCH_LIGHTHOUSE_RUNS sets the Lighthouse runs (3).
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import http from 'node:http';
 import { serve } from './server.mjs';
+import { loadFigures, loadTable } from './bench-load.mjs';
 
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
-const DIST = path.join(ROOT, 'dist');
+const DIST = process.env.BENCH_DIST ? path.resolve(process.env.BENCH_DIST) : path.join(ROOT, 'dist');
+const LIGHTHOUSE_RUNS = Number(process.env.BENCH_LIGHTHOUSE_RUNS ?? 3);
 const FLAGS = [
   '--headless',
   '--no-sandbox',
@@ -117,7 +125,7 @@ let frames = 0; const loop = () => { r.render(s, cam); frames++; requestAnimatio
 
 async function main() {
   if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
-  const { url, close } = await serve(DIST, '/course/orientation/');
+  const { url, close } = await serve(DIST, '/course/orientation/', 0, { gzip: true });
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   await context.addInitScript(frameCounter);
@@ -245,16 +253,19 @@ async function main() {
     .map((f) => ({ f: path.relative(DIST, f), raw: fs.statSync(f).size, gz: gz(f) }))
     .sort((a, b) => b.gz - a.gz);
   const htmlGz = gz(path.join(DIST, 'index.html'));
-
-  await browser.close();
   await close();
+  const load = await loadFigures(browser, DIST, LIGHTHOUSE_RUNS);
+  await browser.close();
 
   const ok = (cond) => (cond ? '✓' : '✗');
   const lines = [];
   lines.push(
     `# Browser benchmark — ${new Date().toISOString()}`,
     '',
-    `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`,
+    `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run; build: ${path.relative(ROOT, DIST) || DIST}; load average ${os
+      .loadavg()
+      .map((x) => x.toFixed(1))
+      .join(' ')} (2 cores, shared).`,
     '',
   );
   lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
@@ -276,23 +287,25 @@ async function main() {
   }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
   lines.push(
-    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`,
+    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 50)} (p95 ≤ 50 ms) |`,
   );
   lines.push(
-    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`,
+    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 250)} (p95 ≤ 250 ms) |`,
   );
   lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
   lines.push(
     `| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`,
   );
-  lines.push(`| index.html (gzip; holds every slide's text and formulas) | ${kb(htmlGz)} | — |`);
+  lines.push(`| index.html (gzip; every slide's section, the first chapter's content) | ${kb(htmlGz)} | — |`);
   lines.push(`| dist/ total (${files.length} files, fonts included) | ${kb(total)} | — |`);
   lines.push('', '| largest chunks | raw | gzip |', '| --- | ---: | ---: |');
   for (const c of chunks.slice(0, 6)) lines.push(`| ${c.f} | ${kb(c.raw)} | ${kb(c.gz)} |`);
+  lines.push('', ...loadTable(load, { paint: pct(paint, 95), scene: pct(sceneFirst, 95) }));
   const text = lines.join('\n') + '\n';
   console.log(text);
-  fs.mkdirSync(path.join(ROOT, 'bench-results'), { recursive: true });
-  fs.writeFileSync(path.join(ROOT, 'bench-results/browser.md'), text);
+  const out = path.resolve(ROOT, process.env.BENCH_OUT ?? 'bench-results/browser.md');
+  fs.mkdirSync(path.dirname(out), { recursive: true });
+  fs.writeFileSync(out, text);
 }
 
 main().catch((e) => {

@@ -1,8 +1,10 @@
 // A plain static server for dist/, mounted under a sub-path (as on a course web server), so the
 // browser tests and the benchmark see exactly what a student gets. No caching tricks, no SPA fallback.
+// With `gzip`, text files go out gzip-compressed to clients that accept it, as GitHub Pages serves them.
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
+import zlib from 'node:zlib';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -18,8 +20,12 @@ const TYPES = {
   '.webmanifest': 'application/manifest+json',
 };
 
-/** Serves `root` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. */
-export function serve(root, base = '/course/orientation/', port = 0) {
+/** Types a static host compresses (fonts and images are compressed already). */
+const COMPRESSIBLE = /^(text\/|application\/(json|manifest\+json)|image\/svg)/;
+
+/** Serves `root` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. `gzip`: compress text responses. */
+export function serve(dir, base = '/course/orientation/', port = 0, { gzip = false } = {}) {
+  const root = path.resolve(dir);
   const server = http.createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
     if (!url.pathname.startsWith(base)) {
@@ -38,7 +44,13 @@ export function serve(root, base = '/course/orientation/', port = 0) {
         res.writeHead(404).end('not found');
         return;
       }
-      res.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
+      const type = TYPES[path.extname(file)] ?? 'application/octet-stream';
+      if (gzip && COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+        res.writeHead(200, { 'content-type': type, 'content-encoding': 'gzip', vary: 'Accept-Encoding' });
+        res.end(zlib.gzipSync(data, { level: 6 }));
+        return;
+      }
+      res.writeHead(200, { 'content-type': type });
       res.end(data);
     });
   });
@@ -50,8 +62,11 @@ export function serve(root, base = '/course/orientation/', port = 0) {
   });
 }
 
+// node tests/browser/server.mjs [port] [dir] [--gzip]
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const port = Number(process.argv[2] ?? 4173);
-  const root = path.resolve(process.argv[3] ?? 'dist');
-  serve(root, '/course/orientation/', port).then(({ url }) => console.log(`serving ${root} at ${url}`));
+  const args = process.argv.slice(2).filter((a) => a !== '--gzip');
+  const gzip = process.argv.includes('--gzip');
+  const port = Number(args[0] ?? 4173);
+  const root = path.resolve(args[1] ?? 'dist');
+  serve(root, '/course/orientation/', port, { gzip }).then(({ url }) => console.log(`serving ${root} at ${url}${gzip ? ' (gzip)' : ''}`));
 }
