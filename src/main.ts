@@ -1,11 +1,11 @@
 // Entry point: builds the deck over the slides the build step put in the page and wires the
 // controllers around it. `?presenter` opens the presenter view; `?print` the print layout.
-import 'katex/dist/katex.min.css';
 import '@fontsource/noto-sans-kr/400.css';
 import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
 import { Deck } from './deck/deck';
+import { chunkContent } from './deck/chunks';
 import { KeyboardController } from './deck/keyboard';
 import { HashController } from './deck/hash';
 import { TouchController } from './deck/touch';
@@ -23,6 +23,8 @@ import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
+import { BackgroundContent } from './deck/background';
+import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
 import type { ActionName } from './deck/shortcuts';
 
@@ -106,7 +108,7 @@ export function startDeck(): DeckHandle {
     owned.push(c);
     return c;
   };
-  const deck = own(new Deck(root));
+  const deck = own(new Deck(root, chunkContent()));
   const actions: Actions = { deck, theme: own(new ThemeController()), help: own(new HelpController()) };
   const run = runner(actions);
   const keyboard = own(new KeyboardController(deck, run));
@@ -131,8 +133,9 @@ function startPresenter({ actions: { deck }, run, own }: Wiring): void {
 
 function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
   const { deck } = actions;
+  const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
-  const layout = own(new LayoutController(deck));
+  const layout = own(new LayoutController(deck, interaction));
   own(new ScaleController(root));
   own(new ProgressController(deck, announcer));
   own(new TouchController(deck, root));
@@ -141,15 +144,16 @@ function startAudience({ root, announcer, params, actions, keyboard, run, own }:
   const sync = own(new SyncController(deck, 'audience'));
   const scenes = own(
     new SceneController(deck, hash, () => layout.reading, actions.theme.onChange, {
-      wanted: () => sync.presenterConnected,
-      publish: (index, src) => sync.postSnapshot(index, src),
+      feed: { wanted: () => sync.presenterConnected, publish: (index, src) => sync.postSnapshot(index, src) },
+      waitFor: () => (layout.reading && !params.has('print') ? interaction : null),
     }),
   );
   sync.onPresenter = () => scenes.feedSoon();
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
-  own(new PrintController(scenes, exercises, fit, params.has('print')));
+  own(new PrintController(deck, scenes, exercises, fit, params.has('print')));
   own(new Toolbar(run));
+  own(new BackgroundContent(deck, interaction));
   own(readyMark());
   own(registerOffline(params));
 }
@@ -171,4 +175,4 @@ function registerOffline(params: URLSearchParams): Destroyable {
 }
 
 const handle = startDeck();
-exposeForTests({ destroy: () => handle.destroy() });
+exposeForTests({ destroy: () => handle.destroy(), ensureAll: () => handle.deck.ensureAll() });

@@ -1,13 +1,15 @@
 // The slides' build step: `slides/*.md` → static `<section>` HTML (format: slides/README.md).
-// Pure functions (parseChapter, renderDeck) plus the Vite plugin that injects the result into
-// index.html, so the client ships no Markdown parser and the text is there before any script runs.
+// Pure functions (parseChapter, renderDeck) plus the Vite plugin that puts the result into
+// index.html and the content chunks, so the client ships no Markdown parser.
 import fs from 'node:fs';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
 import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
+import { CONTENT_INDEX, contentIndexSource, isPartId, partId, partSource, splitParts } from './content.ts';
 
 export interface SlideSource {
   readonly file: string;
@@ -224,25 +226,32 @@ export function parseDeck(sources: readonly SlideSource[]): Slide[] {
   return sources.flatMap(parseChapter);
 }
 
-/** The `<section>` of slide number `n` (1-based) of `total`. */
-export function renderSection(s: Slide, n: number, total: number): string {
+/** The content of a slide's section: its body (text, scene panel) and its speaker notes. */
+export function renderContent(s: Slide): string {
   const scene = s.scene
     ? `<div class="slide-scene"><div class="scene-host" data-scene="${s.scene.id}" data-params="${escapeHtml(JSON.stringify(s.scene.params))}" role="group" aria-label="${escapeHtml(`라이브 장면: ${SCENES[s.scene.id].title}`)}"></div></div>`
     : '';
+  return `<div class="slide-body"><div class="slide-text">${s.html}</div>${scene}</div><aside class="notes" hidden>${s.notesHtml}</aside>`;
+}
+
+/**
+ * The `<section>` of slide number `n` (1-based) of `total`, holding `content` (the slide's own by
+ * default; '' for a shell whose content the deck loads later, src/build/content.ts).
+ */
+export function renderSection(s: Slide, n: number, total: number, content = renderContent(s)): string {
   const cls = ['slide', s.level === 1 ? 'slide-chapter' : '', s.scene ? 'has-scene' : '', s.exercises.length ? 'has-exercise' : '']
     .filter(Boolean)
     .join(' ');
   return (
     `<section class="${cls}" id="slide-${n}" data-slide="${n}" data-chapter="${escapeHtml(s.chapter)}" data-title="${escapeHtml(s.title)}"` +
     ` data-steps="${s.steps}" aria-roledescription="슬라이드" aria-label="${escapeHtml(`${n} / ${total}: ${s.title}`)}">` +
-    `<div class="slide-body"><div class="slide-text">${s.html}</div>${scene}</div>` +
-    `<aside class="notes" hidden>${s.notesHtml}</aside></section>`
+    `${content}</section>`
   );
 }
 
-/** The whole deck's HTML. */
-export function renderDeck(slides: readonly Slide[]): string {
-  return slides.map((s, i) => renderSection(s, i + 1, slides.length)).join('\n');
+/** The whole deck's HTML: the first `inline` slides with their content, the others as empty shells. */
+export function renderDeck(slides: readonly Slide[], inline = slides.length): string {
+  return slides.map((s, i) => renderSection(s, i + 1, slides.length, i < inline ? renderContent(s) : '')).join('\n');
 }
 
 /** Reads `dir/*.md` (not README.md) in file-name order. */
@@ -254,22 +263,48 @@ export function readSlideSources(dir: string): SlideSource[] {
     .map((f) => ({ file: path.posix.join('slides', f), text: fs.readFileSync(path.join(dir, f), 'utf8') }));
 }
 
-/** Vite plugin: replaces `<!--slides-->` in index.html with the rendered deck. */
+/**
+ * Vite plugin: replaces `<!--slides-->` in index.html with the deck (every slide's section, the
+ * first chapter's content inline) and serves the later chapters' content as lazily imported
+ * chunks (src/build/content.ts).
+ */
 export function slidesPlugin(dir: string): Plugin {
+  let deck: Slide[] | null = null;
+  const slides = (): Slide[] => (deck ??= parseDeck(readSlideSources(dir)));
+  const stylesheet = fileURLToPath(new URL('../styles/content.ts', import.meta.url));
   return {
     name: 'orientation-slides',
+    resolveId(id) {
+      return id === CONTENT_INDEX || isPartId(id) ? `\0${id}` : null;
+    },
+    load(id) {
+      if (!id.startsWith('\0')) return null;
+      const { inline, parts } = splitParts(slides());
+      if (id === `\0${CONTENT_INDEX}`) {
+        // Inline slides that show formulas or code need the content stylesheet before the first paint.
+        const inlineNeedsCss = slides()
+          .slice(0, inline)
+          .some((s) => /class="(katex|code)\b/.test(s.html));
+        return contentIndexSource(parts, inlineNeedsCss ? stylesheet : null);
+      }
+      const part = parts.find((p) => `\0${partId(p)}` === id);
+      if (!part) return null;
+      return partSource(slides().slice(part.from, part.to).map(renderContent), stylesheet);
+    },
     transformIndexHtml: {
       order: 'pre',
       handler(html) {
-        const slides = parseDeck(readSlideSources(dir));
         if (!html.includes('<!--slides-->')) throw new Error('index.html has no <!--slides--> marker');
-        return html.replace('<!--slides-->', () => renderDeck(slides));
+        return html.replace('<!--slides-->', () => renderDeck(slides(), splitParts(slides()).inline));
       },
     },
     configureServer(server) {
       server.watcher.add(dir);
       server.watcher.on('change', (f) => {
-        if (f.startsWith(dir) && f.endsWith('.md')) server.ws.send({ type: 'full-reload' });
+        if (!f.startsWith(dir) || !f.endsWith('.md')) return;
+        deck = null;
+        server.moduleGraph.invalidateAll();
+        server.ws.send({ type: 'full-reload' });
       });
     },
   };

@@ -14,12 +14,15 @@ export class ExerciseController {
     void this.mountCurrent();
   }
 
-  /** Mounts the cards of the current slide (and of every slide, with `all`). */
+  /** Mounts the cards of the current slide (and of every slide, with `all`), once their content is in. */
   async mountCurrent(all = false): Promise<void> {
-    const scope = all ? this.deck.root : this.deck.section;
+    const section = this.deck.section;
+    await (all ? this.deck.ensureAll() : this.deck.ensureContent(this.deck.state.index));
+    const scope = all ? this.deck.root : section;
     const cards = Array.from(scope.querySelectorAll<HTMLElement>('[data-exercise]')).filter((el) => !this.mounted.has(el));
     if (!cards.length) return;
-    this.module ??= import('../exercises');
+    // Solutions show formulas: the content stylesheet (KaTeX) comes with the cards.
+    this.module ??= Promise.all([import('../exercises'), import('../styles/content')]).then(([m]) => m);
     const { mountExercise } = await this.module;
     for (const el of cards) if (!this.mounted.has(el)) this.mounted.set(el, mountExercise(el));
   }

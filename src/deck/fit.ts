@@ -11,21 +11,40 @@ export class FitController {
   private readonly fitted = new Set<HTMLElement>();
   /** Scroll regions this controller made focusable (destroy makes them plain again). */
   private readonly regions = new Set<HTMLElement>();
-  private readonly off: () => void;
+  private readonly offs: (() => void)[];
+  private idle = 0;
 
   constructor(
     private readonly deck: Deck,
     private readonly enabled: () => boolean,
   ) {
-    this.off = deck.onChange(() => this.fit(deck.section));
+    this.offs = [
+      deck.onChange((c) => {
+        this.fit(deck.section);
+        if (c.previous?.index !== c.state.index) this.fitNeighboursSoon();
+      }),
+      deck.onContent((i) => i === deck.state.index && this.fit(deck.section)),
+    ];
     void document.fonts.ready.then(() => this.fit(deck.section));
   }
 
-  /** Fits `section` if it is laid out as a slide (not in the phone reading layout). */
+  /** While the browser is idle, fits the slides beside the current one (laid out ahead by the deck), so a move never waits for it. */
+  private fitNeighboursSoon(): void {
+    const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 100));
+    window.cancelIdleCallback?.(this.idle);
+    this.idle = idle(() => {
+      this.idle = idle(() => {
+        const i = this.deck.state.index;
+        for (const s of [this.deck.sections[i - 1], this.deck.sections[i + 1]]) if (s) this.fit(s);
+      });
+    });
+  }
+
+  /** Fits `section` if it is laid out as a slide (not off stage, not in the phone reading layout). */
   fit(section: HTMLElement): void {
-    if (!this.enabled() || this.fitted.has(section) || getComputedStyle(section).display === 'none') return;
+    if (!this.enabled() || this.fitted.has(section)) return;
     const text = section.querySelector<HTMLElement>('.slide-text');
-    if (!text) return;
+    if (!text || !text.checkVisibility()) return;
     const over = () => text.scrollHeight > text.clientHeight + 1;
     let fit = 1;
     while (over() && fit > MIN_FIT + 1e-9) {
@@ -50,7 +69,8 @@ export class FitController {
   }
 
   destroy(): void {
-    this.off();
+    for (const off of this.offs) off();
+    window.cancelIdleCallback?.(this.idle);
     for (const s of this.fitted) s.style.removeProperty('--fit');
     for (const el of this.regions) {
       el.removeAttribute('tabindex');

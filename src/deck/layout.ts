@@ -1,25 +1,55 @@
 // Reading layout for phones (≤ 600 px wide): the slides become one scrolling page, text then
-// scene. The slide crossing the middle of the screen is the current one (so its scene mounts),
-// and deck moves (keys, swipes, links) scroll to their slide.
+// scene. The slide at the top of the screen is the current one (so its scene mounts), and deck
+// moves (keys, swipes, links) scroll to their slide. Content is put in ahead of the reader.
+//
+// A slide the deck moved to is *pinned*: it is kept at the top while the page above it changes
+// height (content, fonts and scenes arriving), until the reader scrolls (or anything else —
+// find-in-page, a link — scrolls the page without the page changing height). So a deep link, or
+// a phone turned across the 600 px width, stays on its slide. Content beyond the slides on screen
+// is put in ahead of the reader from the first interaction on.
 import type { Deck } from './deck';
+import type { FirstInteraction } from './interaction';
 
 export const READING_QUERY = '(max-width: 600px)';
 
+/** Input that means the reader scrolls by hand (the pin lets go). */
+const USER_INPUT = ['wheel', 'touchstart', 'pointerdown', 'keydown'] as const;
+
 export class LayoutController {
   private readonly media = matchMedia(READING_QUERY);
-  private observer: IntersectionObserver | null = null;
+  /** Which slide is at the top of the screen. */
+  private band: IntersectionObserver | null = null;
+  /** Which slides are a screen or two away (their content is put in). */
+  private ahead: IntersectionObserver | null = null;
+  private pinned: number | null = null;
+  /** The page height when the pin was last held: a scroll without a height change is someone else's. */
+  private height = 0;
+  /** Until then, scroll events come from our own smooth scroll. */
+  private ownScrollUntil = 0;
+  private readonly heights = new ResizeObserver(() => this.holdPin());
+  private readonly onScroll = () => {
+    const s = this.pinned === null ? null : this.deck.sections[this.pinned];
+    if (!s || performance.now() < this.ownScrollUntil || document.documentElement.scrollHeight !== this.height) return;
+    if (Math.abs(s.getBoundingClientRect().top) > 2) this.pinned = null;
+  };
   private readonly off: () => void;
   private readonly onMedia = () => this.apply();
-  private scrolling = 0;
+  private readonly letGo = () => {
+    this.pinned = null;
+  };
 
-  constructor(private readonly deck: Deck) {
+  constructor(
+    private readonly deck: Deck,
+    private readonly interaction: FirstInteraction,
+  ) {
     this.media.addEventListener('change', this.onMedia);
     this.off = deck.onChange((c) => {
       if (!this.reading || c.source === 'scroll' || c.previous?.index === c.state.index) return;
-      this.scrollTo(c.state.index);
+      void this.pin(c.state.index, c.source === 'init' || c.source === 'hash' ? 'auto' : 'smooth');
     });
+    for (const type of USER_INPUT) window.addEventListener(type, this.letGo, { capture: true, passive: true });
+    window.addEventListener('scroll', this.onScroll, { passive: true });
     this.apply();
-    if (this.reading && deck.state.index > 0) this.scrollTo(deck.state.index);
   }
 
   get reading(): boolean {
@@ -30,34 +60,63 @@ export class LayoutController {
     const on = this.reading;
     document.body.classList.toggle('mode-read', on);
     this.deck.useSteps = !on;
-    this.observer?.disconnect();
-    this.observer = null;
+    this.band?.disconnect();
+    this.ahead?.disconnect();
+    this.heights.disconnect();
+    this.band = this.ahead = null;
+    this.pinned = null;
     if (!on) return;
-    this.observer = new IntersectionObserver(
+    this.band = new IntersectionObserver(
       (entries) => {
-        if (this.scrolling) return;
+        if (this.pinned !== null) return;
         const hit = entries.find((e) => e.isIntersecting);
         if (hit) this.deck.goTo(this.deck.sections.indexOf(hit.target as HTMLElement), 'scroll', 'all');
       },
       // A thin band near the top: the slide being read is the one at the top of the screen.
       { rootMargin: '-12% 0px -87% 0px' },
     );
-    this.deck.sections.forEach((s) => this.observer!.observe(s));
+    this.ahead = new IntersectionObserver(
+      (entries) => {
+        for (const e of entries) if (e.isIntersecting) void this.deck.ensureContent(this.deck.sections.indexOf(e.target as HTMLElement));
+      },
+      { rootMargin: '150% 0px' },
+    );
+    for (const s of this.deck.sections) this.band.observe(s);
+    const ahead = this.ahead;
+    void this.interaction.happened.then(() => {
+      if (this.ahead === ahead) for (const s of this.deck.sections) ahead.observe(s);
+    });
+    this.heights.observe(this.deck.root);
+    void this.pin(this.deck.state.index, 'auto');
   }
 
-  private scrollTo(index: number): void {
+  /** Scrolls slide `index` to the top (once its content and its neighbours' are in) and keeps it there. */
+  private async pin(index: number, behavior: ScrollBehavior): Promise<void> {
+    this.pinned = index;
     const reduce = matchMedia('(prefers-reduced-motion: reduce)').matches;
-    // Ignore the observer while a programmatic scroll passes other slides.
-    window.clearTimeout(this.scrolling);
-    this.scrolling = window.setTimeout(() => (this.scrolling = 0), reduce ? 50 : 700);
-    this.deck.sections[index]?.scrollIntoView({ behavior: reduce ? 'auto' : 'smooth', block: 'start' });
+    await Promise.all([index - 1, index, index + 1].map((i) => this.deck.ensureContent(i)));
+    if (this.pinned !== index || !this.reading) return;
+    const smooth = behavior === 'smooth' && !reduce;
+    this.ownScrollUntil = smooth ? performance.now() + 1000 : 0;
+    this.height = document.documentElement.scrollHeight;
+    this.deck.sections[index]?.scrollIntoView({ behavior: smooth ? 'smooth' : 'auto', block: 'start' });
+  }
+
+  /** The page changed height: the pinned slide goes back to the top. */
+  private holdPin(): void {
+    const s = this.pinned === null ? null : this.deck.sections[this.pinned];
+    this.height = document.documentElement.scrollHeight;
+    if (s && performance.now() >= this.ownScrollUntil && Math.abs(s.getBoundingClientRect().top) > 1) s.scrollIntoView({ block: 'start' });
   }
 
   destroy(): void {
     this.off();
-    this.observer?.disconnect();
+    this.band?.disconnect();
+    this.ahead?.disconnect();
+    this.heights.disconnect();
     this.media.removeEventListener('change', this.onMedia);
-    window.clearTimeout(this.scrolling);
+    for (const type of USER_INPUT) window.removeEventListener(type, this.letGo, { capture: true });
+    window.removeEventListener('scroll', this.onScroll);
     document.body.classList.remove('mode-read');
     this.deck.useSteps = true;
   }

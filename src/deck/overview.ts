@@ -70,6 +70,8 @@ export class OverviewController {
       const frame = document.createElement('div');
       frame.className = 'overview-frame';
       frame.append(slideThumbnail(section));
+      // A slide whose content is not in yet shows its title until the deck has it.
+      if (!this.deck.hasContent(i)) void this.deck.ensureContent(i).then((ok) => ok && frame.replaceChildren(slideThumbnail(section)));
       btn.append(frame, num);
       this.grid.append(btn);
     });

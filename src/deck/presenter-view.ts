@@ -25,6 +25,7 @@ export class PresenterView {
       (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / SLIDE_WIDTH));
   });
   private readonly off: () => void;
+  private readonly offContent: () => void;
   /** The audience window's latest picture of each slide's live scene. */
   private readonly snapshots = new Map<number, string>();
   private readonly onClick = (e: MouseEvent) => {
@@ -68,6 +69,8 @@ export class PresenterView {
     this.sizer.observe(this.current);
     this.sizer.observe(this.upcoming);
     this.off = deck.onChange(() => this.render());
+    // Previews and notes of slides whose content arrives later are drawn again when it does.
+    this.offContent = deck.onContent((i) => (i === deck.state.index || i === deck.state.index + 1) && this.render());
     this.render();
     this.tick = window.setInterval(() => this.updateClock(), 500);
     this.updateClock();
@@ -75,6 +78,8 @@ export class PresenterView {
 
   private render(): void {
     const { index, step } = this.deck.state;
+    void this.deck.ensureContent(index);
+    void this.deck.ensureContent(index + 1);
     const total = this.deck.count;
     this.counter.textContent =
       `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
@@ -87,7 +92,7 @@ export class PresenterView {
         : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }),
     );
     const notes = this.deck.sections[index].querySelector('aside.notes');
-    this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
+    this.notes.innerHTML = notes ? notes.innerHTML : this.deck.hasContent(index) ? '<p>노트 없음</p>' : '';
   }
 
   /** Shows the audience window's picture of slide `index`'s scene. */
@@ -126,6 +131,7 @@ export class PresenterView {
 
   destroy(): void {
     this.off();
+    this.offContent();
     window.clearInterval(this.tick);
     this.sizer.disconnect();
     this.root.removeEventListener('click', this.onClick);

@@ -1,6 +1,7 @@
 // Print controller: `?print` or Ctrl+P lays out one page per slide at slide size, every step
 // shown, each scene replaced by a snapshot of its canvas. Printing from the browser menu without
 // Ctrl+P still gets the layout; scenes not yet snapshotted print as their labelled panel.
+import type { Deck } from './deck';
 import type { SceneController } from './scenes';
 import type { ExerciseController } from './exercises';
 import type { FitController } from './fit';
@@ -21,6 +22,7 @@ export class PrintController {
   };
 
   constructor(
+    private readonly deck: Deck,
     private readonly scenes: SceneController,
     private readonly exercises: ExerciseController,
     private readonly fit: FitController,
@@ -32,9 +34,10 @@ export class PrintController {
     if (printMode) void this.prepare().then(() => (document.body.dataset.printReady = 'true'));
   }
 
-  /** Print layout, every card mounted, every scene snapshotted. */
+  /** Print layout, every slide's content in, every card mounted, every scene snapshotted. */
   async prepare(): Promise<void> {
     document.body.classList.add('mode-print');
+    await this.deck.ensureAll();
     await document.fonts.ready;
     this.fit.fitAll();
     await this.exercises.mountCurrent(true);

@@ -6,6 +6,7 @@ import type { HashController } from './hash';
 import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 import { exposeForTests } from './test-hook';
+import type { FirstInteraction } from './interaction';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -14,6 +15,17 @@ type UrlStateModule = typeof import('../scenes/url-state');
 export interface SceneFeed {
   wanted(): boolean;
   publish(index: number, src: string): void;
+}
+
+export interface SceneOptions {
+  /** Where pictures of the live scene go (the presenter window). */
+  feed?: SceneFeed;
+  /**
+   * An interaction to wait for before any scene starts, or null to start at once. On a phone's
+   * reading layout the first scene (three.js, its shaders) waits for the reader's first touch, so
+   * the page is usable first; the panel offers a start button meanwhile.
+   */
+  waitFor?: () => FirstInteraction | null;
 }
 
 const FEED_DELAY_MS = 600;
@@ -46,7 +58,7 @@ export class SceneController {
     private readonly keepSnapshots: () => boolean,
     /** The theme subscription the runtime redraws its scenes on. */
     private readonly onThemeChange: OnThemeChange,
-    private readonly feed: SceneFeed | null = null,
+    private readonly options: SceneOptions = {},
   ) {
     this.off = deck.onChange((c) => {
       if (c.previous?.index === c.state.index) return;
@@ -67,8 +79,9 @@ export class SceneController {
 
   /** The runtime and URL-state modules, loaded once; null once the controller is destroyed. */
   private load(): Promise<Loaded | null> {
-    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
-      ([rt, url]: [RuntimeModule, UrlStateModule]) => {
+    // Readouts show formulas: the content stylesheet (KaTeX) comes with the runtime.
+    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state'), import('../styles/content')]).then(
+      ([rt, url]: [RuntimeModule, UrlStateModule, unknown]) => {
         if (this.destroyed) return null;
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
@@ -81,14 +94,14 @@ export class SceneController {
 
   /** Sends the feed a picture of the current slide's scene once it has been still for a moment. */
   feedSoon(): void {
-    if (!this.feed?.wanted()) return;
+    if (!this.options.feed?.wanted()) return;
     window.clearTimeout(this.feedTimer);
     const index = this.deck.state.index;
     this.feedTimer = window.setTimeout(async () => {
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
       const src = m && this.runtime?.snapshot(m, 'image/jpeg');
-      if (src) this.feed?.publish(index, src);
+      if (src) this.options.feed?.publish(index, src);
     }, FEED_DELAY_MS);
   }
 
@@ -100,8 +113,14 @@ export class SceneController {
   /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
   private async sync(): Promise<void> {
     const index = this.deck.state.index;
+    if (!(await this.deck.ensureContent(index)) || this.deck.state.index !== index) return;
     const current = this.hosts(index);
-    const next = this.hosts(index + 1);
+    const gate = this.options.waitFor?.();
+    if (gate && !gate.interacted) {
+      if (current.length) this.offerStart(current, gate);
+      return;
+    }
+    let next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
     const loaded = await this.load();
@@ -122,14 +141,30 @@ export class SceneController {
       const m = await this.slot(el, index, true, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.activate(m);
     }
-    if (!next.length) return;
     // Pre-warm: once the current scene has drawn, build the next slide's scene and compile its shaders.
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-    if (this.deck.state.index !== index) return;
+    if (!(await this.deck.ensureContent(index + 1)) || this.deck.state.index !== index) return;
+    next = this.hosts(index + 1);
+    if (!next.length) return;
     for (const el of next) {
       const m = await this.slot(el, index + 1, false, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.warm(m);
     }
+  }
+
+  /** Start buttons in the scene panels of the current slide; the first interaction (or a press) starts them. */
+  private offerStart(hosts: readonly HTMLElement[], gate: FirstInteraction): void {
+    for (const el of hosts) {
+      if (el.childElementCount) continue;
+      const btn = Object.assign(document.createElement('button'), {
+        type: 'button',
+        className: 'btn scene-start',
+        textContent: '▶ 장면 시작',
+      });
+      btn.addEventListener('click', () => gate.fire());
+      el.append(btn);
+    }
+    void gate.happened.then(() => this.schedule());
   }
 
   /** The slot of `el`, mounting its scene if needed. */
@@ -171,30 +206,37 @@ export class SceneController {
     }, 250);
   }
 
-  /** Replaces every scene in the deck by a snapshot of its first frame (for print). */
+  /**
+   * Puts a picture of every scene of the deck into its panel, for print: the current slide's scene
+   * as it is now, every other one with its slide's parameters, each drawn at the size of the whole
+   * panel (print shows the picture alone in it).
+   */
   async snapshotAll(): Promise<void> {
+    await this.deck.ensureAll();
     const loaded = await this.load();
     if (!loaded) return;
-    const { runtime, url } = loaded;
-    for (const section of this.deck.sections) {
-      for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) {
-        if (el.querySelector('img.print-snapshot')) continue;
-        const id = el.dataset.scene ?? '';
-        if (!isSceneId(id)) continue;
-        const slot = this.slots.get(el);
-        const live = slot ? await slot.ready : null;
-        const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
-        if (!m) continue;
-        const src = runtime.snapshot(m);
-        if (!live) runtime.unmount(m);
-        if (src) {
-          el.querySelector('img.print-snapshot')?.remove();
-          el.append(
-            Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
-          );
-        }
-      }
-    }
+    for (const section of this.deck.sections)
+      for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) await this.printSnapshot(el, loaded);
+  }
+
+  private async printSnapshot(el: HTMLElement, { runtime, url }: Loaded): Promise<void> {
+    const id = el.dataset.scene ?? '';
+    const slot = this.slots.get(el);
+    const live = slot ? await slot.ready : null;
+    // A scene not on screen keeps the picture it has: its slide's parameters do not change.
+    if (!isSceneId(id) || (!live && el.querySelector('img.print-snapshot'))) return;
+    const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
+    if (!m) return;
+    // The print layout hides the panel's parts; its drawing area is shown, alone and panel-sized, for the picture.
+    el.classList.add('is-snapshotting');
+    const src = runtime.snapshot(m);
+    el.classList.remove('is-snapshotting');
+    if (!live) runtime.unmount(m);
+    el.querySelector('img.print-snapshot')?.remove();
+    if (src)
+      el.append(
+        Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
+      );
   }
 
   destroy(): void {
@@ -207,6 +249,6 @@ export class SceneController {
     this.runtime?.destroy();
     this.runtime = null;
     this.slots.clear();
-    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot').forEach((img) => img.remove());
+    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot, .scene-start').forEach((el) => el.remove());
   }
 }

@@ -11,6 +11,8 @@ export interface TestHook {
   stats: () => unknown;
   /** Tears the running deck down (startDeck's handle). */
   destroy: () => void;
+  /** Puts every slide's content in (Deck.ensureAll), so a test can read any slide. */
+  ensureAll: () => Promise<boolean>;
 }
 
 /** Adds `part` to the test hook (test builds only). */

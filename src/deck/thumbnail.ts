@@ -4,8 +4,14 @@
 /** A static clone of `section`'s content with every step shown; mounts nothing. `snapshot`: a picture of its scene. */
 export function slideThumbnail(section: HTMLElement, snapshot?: string): HTMLElement {
   const box = document.createElement('div');
-  box.className = `thumb ${section.className.replace(/\bis-current\b/, '')}`;
-  const body = section.querySelector('.slide-body')!.cloneNode(true) as HTMLElement;
+  box.className = `thumb ${section.className.replace(/\bis-(current|near)\b/g, '')}`;
+  const content = section.querySelector(':scope > .slide-body');
+  if (!content) {
+    // Content not in yet (the caller asks the deck for it and draws again): the slide's title meanwhile.
+    box.append(Object.assign(document.createElement('p'), { className: 'thumb-title', textContent: section.dataset.title ?? '' }));
+    return box;
+  }
+  const body = content.cloneNode(true) as HTMLElement;
   body.querySelectorAll('[id]').forEach((el) => el.removeAttribute('id'));
   body.querySelectorAll('.step').forEach((el) => el.classList.add('is-shown'));
   body.querySelectorAll<HTMLElement>('[data-scene]').forEach((host) => {

@@ -4,7 +4,7 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
+import { allContent, currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
 
 /** The slide number holding exercise `id`. */
 function slideOf(page: Page, id: string): Promise<number> {
@@ -15,6 +15,7 @@ function slideOf(page: Page, id: string): Promise<number> {
 }
 
 async function openExercise(page: Page, id: string): Promise<number> {
+  await allContent(page);
   const n = await slideOf(page, id);
   expect(n, `a slide holds ${id}`).toBeGreaterThan(0);
   await page.evaluate((k) => (location.hash = `#/${k}`), n);
@@ -116,6 +117,7 @@ describeBrowser('exercise cards', () => {
     it(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async () => {
       const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
       const { page, context, problems } = await openDeck(browser(), '#/1', phone);
+      await allContent(page);
       const n = await slideOf(page, 'quat-basics');
       await page.evaluate((k) => document.querySelector(`#slide-${k}`)?.scrollIntoView(), n);
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');

@@ -127,8 +127,17 @@ export function slideCount(page: Page): Promise<number> {
   return page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
 }
 
+/**
+ * Asks the deck for every slide's content (the test build's hook), so a test can read any slide:
+ * the page carries the first chapter's content only, the others arrive on approach.
+ */
+export async function allContent(page: Page): Promise<void> {
+  await page.evaluate(() => (globalThis as unknown as { __orientation: { ensureAll(): Promise<boolean> } }).__orientation.ensureAll());
+}
+
 /** Slide numbers holding a scene, with the scene id. */
-export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
+export async function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
+  await allContent(page);
   return page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]'))
       .map((s) => ({ slide: Number(s.getAttribute('data-slide')), id: s.querySelector('[data-scene]')?.getAttribute('data-scene') ?? '' }))
@@ -136,10 +145,11 @@ export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]
   );
 }
 
-/** Waits until the current slide's scene has drawn its first frame. */
+/** Waits until the current slide's content is in and its scene (if any) has drawn its first frame. */
 export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(
     () => {
+      if (!document.querySelector('section[aria-current="page"] > .slide-body')) return false;
       const host = document.querySelector('section[aria-current="page"] [data-scene]');
       return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
     },

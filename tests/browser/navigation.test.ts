@@ -55,10 +55,7 @@ describeBrowser('navigation', () => {
       target,
     );
     await page.evaluate((n) => (location.hash = `#/${n}`), target);
-    await page.waitForFunction(
-      (n) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(n),
-      target,
-    );
+    await page.waitForFunction((n) => document.querySelector(`section[aria-current="page"][data-slide="${n}"] > .slide-body`), target);
     const shown = () => page.evaluate(() => document.querySelectorAll('section[aria-current="page"] .step.is-shown').length);
     expect(await shown()).toBe(0);
     for (let i = 1; i <= steps; i++) {

@@ -1,7 +1,7 @@
 // Overview, presenter window, print/PDF, theme and blackout.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, watch } from './harness';
+import { allContent, currentSlide, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, watch } from './harness';
 
 const waitSlide = (page: Page, n: number) =>
   page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k), n, {
@@ -14,6 +14,7 @@ describeBrowser('views', () => {
   it('overview shows every slide as a text-only thumbnail and jumps', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/4');
     const count = await slideCount(page);
+    await allContent(page); // so that the scene count below is the whole deck's
     const scenesBefore = await page.locator('[data-scene]').count();
     await page.keyboard.press('o');
     await page.locator('.overview:not([hidden])').waitFor();
