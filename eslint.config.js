@@ -20,4 +20,21 @@ export default tseslint.config(
       'prefer-const': 'error',
     },
   },
+  {
+    // A scene module's `mount` must be declared as a MountScene, so the compiler checks the contract.
+    files: ['src/scenes/*/index.ts'],
+    rules: {
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: 'ExportNamedDeclaration > VariableDeclaration > VariableDeclarator[id.name="mount"]:not([id.typeAnnotation])',
+          message: 'Declare it as `export const mount: MountScene = defineScene(…)`.',
+        },
+        {
+          selector: 'ExportNamedDeclaration > FunctionDeclaration[id.name="mount"]',
+          message: 'A scene is `export const mount: MountScene = defineScene(…)` (src/scenes/README.md).',
+        },
+      ],
+    },
+  },
 );

@@ -18,14 +18,14 @@ import {
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { axisAngleModel, fromAzEl, toAzEl, type AxisAngleModel } from './logic/axis-angle';
-import { createStage3D } from './kit/stage3d';
+import { createStage3D } from './kit/3d/stage';
 import { Arrow } from './kit/arrow';
-import { ACCENT, GREY, PURPLE } from './kit/colors';
+import { ACCENT, GREY, PURPLE } from './kit/constants';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtShort } from './kit/format';
-import { createDrag, throttleTrailing } from './kit/drag';
+import { createDrag, throttleTrailing } from './kit/3d/drag';
 import type { Vec3 } from '../math';
 
 /** b and the circle it sweeps. */

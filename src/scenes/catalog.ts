@@ -1,15 +1,40 @@
-// The scenes' ids and parameter schemas: pure data, shared by the build step (which validates the
-// slides' `::: scene` directives) and by the runtime (which validates URL state).
+// The scenes' ids and their parameter table: pure data, the one source of truth for a scene's
+// state. The build step validates the slides' `::: scene` directives against it, the runtime
+// validates URL state against it, and the scene skeleton (kit/scene.ts) builds each parameter's
+// control from it: the same label, range and step everywhere.
 
-/** One parameter's schema. Angles are given in degrees, as on the slides. */
+type Vec3 = readonly [number, number, number];
+
+/** One parameter: its type, range, default and the label of its control. Angles are in degrees, as on the slides. */
 export type ParamSpec =
-  | { readonly type: 'number'; readonly min: number; readonly max: number; readonly default: number }
-  | { readonly type: 'integer'; readonly min: number; readonly max: number; readonly default: number }
-  | { readonly type: 'boolean'; readonly default: boolean }
-  | { readonly type: 'enum'; readonly values: readonly string[]; readonly default: string }
-  | { readonly type: 'vec3'; readonly min: number; readonly max: number; readonly default: readonly [number, number, number] };
+  | {
+      readonly type: 'number' | 'integer';
+      readonly min: number;
+      readonly max: number;
+      readonly step: number;
+      readonly default: number;
+      readonly label: string;
+    }
+  | { readonly type: 'boolean'; readonly default: boolean; readonly label: string }
+  | {
+      readonly type: 'enum';
+      readonly values: readonly string[];
+      /** The dropdown's text for each value. */
+      readonly labels: Readonly<Record<string, string>>;
+      readonly default: string;
+      readonly label: string;
+    }
+  | {
+      readonly type: 'vec3';
+      /** Per-component range: a slider per component stops at these ends. */
+      readonly min: Vec3;
+      readonly max: Vec3;
+      readonly step: number;
+      readonly default: Vec3;
+      readonly labels: readonly [string, string, string];
+    };
 
-export type ParamValue = number | boolean | string | readonly [number, number, number];
+export type ParamValue = number | boolean | string | Vec3;
 export type SceneParams = Record<string, ParamValue>;
 
 export interface SceneInfo {
@@ -18,97 +43,161 @@ export interface SceneInfo {
   readonly params: Readonly<Record<string, ParamSpec>>;
 }
 
-const deg = (min: number, max: number, d: number): ParamSpec => ({ type: 'number', min, max, default: d });
-const unit = (d: number): ParamSpec => ({ type: 'number', min: 0, max: 1, default: d });
-const oneOf = (values: readonly string[], d = values[0]): ParamSpec => ({ type: 'enum', values, default: d });
-const vec3 = (d: readonly [number, number, number], min = -10, max = 10): ParamSpec => ({ type: 'vec3', min, max, default: d });
+const num = (label: string, min: number, max: number, step: number, d: number) =>
+  ({ type: 'number', label, min, max, step, default: d }) as const;
+const int = (label: string, min: number, max: number, d: number) => ({ type: 'integer', label, min, max, step: 1, default: d }) as const;
+const deg = (label: string, min: number, max: number, d: number) => num(label, min, max, 1, d);
+const unit = (label: string, d: number, step = 0.01) => num(label, 0, 1, step, d);
+const flag = (label: string, d = false) => ({ type: 'boolean', label, default: d }) as const;
+/** An enum from `{ value: dropdown text }` (in dropdown order). */
+const choice = <const V extends string>(label: string, labels: Readonly<Record<V, string>>, d: NoInfer<V>) =>
+  ({ type: 'enum', label, values: Object.keys(labels) as V[], labels, default: d }) as const;
+const vec3 = (labels: readonly [string, string, string], d: Vec3, min: number | Vec3, max: number | Vec3, step: number) => {
+  const all = (x: number | Vec3): Vec3 => (typeof x === 'number' ? [x, x, x] : x);
+  return { type: 'vec3', labels, default: d, min: all(min), max: all(max), step } as const;
+};
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
+const same = <const V extends string>(values: readonly V[]) => Object.fromEntries(values.map((v) => [v, v])) as Record<V, V>;
 
 export const SCENES = {
   'angle-2d': {
     title: '2D 각도: 결합과 보간',
     params: {
-      theta: deg(-720, 720, 30),
-      phi: deg(-720, 720, 390),
-      t: unit(0),
-      mode: oneOf(['concat', 'lerp']),
-      shortest: { type: 'boolean', default: false },
+      mode: choice('보기', { concat: '결합: θ 다음 φ', lerp: '보간: lerp' }, 'concat'),
+      theta: deg('θ (°)', -720, 720, 30),
+      phi: deg('φ (°)', -720, 720, 390),
+      t: unit('t', 0),
+      shortest: flag('짧은 쪽 보간도'),
     },
   },
   'rotation-2d': {
     title: '2D 회전과 회전 행렬',
-    params: {
-      theta: deg(-360, 360, 30),
-      x: { type: 'number', min: -1.5, max: 1.5, default: 1 },
-      y: { type: 'number', min: -1.5, max: 1.5, default: 0.5 },
-    },
+    params: { theta: deg('θ (°)', -360, 360, 30), x: num('p 의 x', -1.5, 1.5, 0.01, 1), y: num('p 의 y', -1.5, 1.5, 0.01, 0.5) },
   },
   'circle-lerp-slerp': {
     title: '행렬 lerp 과 slerp',
     params: {
-      t: unit(0.5),
-      n: { type: 'integer', min: 2, max: 12, default: 4 },
-      mode: oneOf(['lerp', 'chord', 'slerp', 'steps']),
-      a0: deg(-180, 180, -45),
-      a1: deg(-180, 180, 90),
+      mode: choice('보기', { lerp: '행렬 lerp', chord: '현 나누기 (lerp)', slerp: '호 나누기 (slerp)', steps: 'slerp 단계' }, 'lerp'),
+      t: unit('t', 0.5),
+      n: int('n (등분)', 2, 12, 4),
+      a0: deg('M₀ 각도 (°)', -180, 180, -45),
+      a1: deg('M₁ 각도 (°)', -180, 180, 90),
     },
   },
   'complex-plane': {
     title: '복소 평면의 단위 복소수',
     params: {
-      theta: deg(-360, 360, 30),
-      phi: deg(-360, 360, 60),
-      t: unit(0.5),
-      view: oneOf(['multiply', 'conjugate', 'slerp', 'half-angle']),
-      r: { type: 'number', min: 0.5, max: 2, default: 1 },
+      view: choice(
+        '보기',
+        { multiply: '곱셈 = 회전', conjugate: '켤레와 역', slerp: 'slerp 구성', 'half-angle': 'half-angle' },
+        'multiply',
+      ),
+      theta: deg('θ (°)', -360, 360, 30),
+      phi: deg('φ (°)', -360, 360, 60),
+      r: num('r = |z|', 0.5, 2, 0.01, 1),
+      t: unit('t', 0.5),
     },
   },
   'euler-gimbal': {
     title: 'Euler angle 과 gimbal lock',
     params: {
-      order: oneOf(EULER_ORDERS),
-      kind: oneOf(['euler', 'fixed']),
-      a0: deg(-180, 180, 0),
-      a1: deg(-180, 180, 0),
-      a2: deg(-180, 180, 0),
-      demo: oneOf(['none', 'lock', 'equivalence', 'ghost']),
+      order: choice('순서 (order)', same(EULER_ORDERS), 'XYZ'),
+      kind: choice('종류', { euler: 'Euler (moving)', fixed: 'Fixed (고정 축)' }, 'euler'),
+      a0: deg('a₀ (°)', -180, 180, 0),
+      a1: deg('a₁ (°)', -180, 180, 0),
+      a2: deg('a₂ (°)', -180, 180, 0),
+      demo: choice(
+        '보기',
+        { none: '없음', lock: 'gimbal lock 자세', equivalence: '90,90,90 = 0,90,0', ghost: 'ghost (반대 종류)' },
+        'none',
+      ),
     },
   },
-  'axis-angle': { title: 'Axis-angle: Rodrigues 회전', params: { theta: deg(-360, 360, 60), axis: vec3([0, 1, 0]), p: vec3([1, 1, 0]) } },
+  'axis-angle': {
+    title: 'Axis-angle: Rodrigues 회전',
+    params: {
+      theta: deg('회전각 θ (°)', -360, 360, 60),
+      // The axis is set by azimuth and elevation (a direction); any length in range is normalised.
+      axis: vec3(['축 x', '축 y', '축 z'], [0, 1, 0], -10, 10, 0.01),
+      p: vec3(['p_x', 'p_y', 'p_z'], [1, 1, 0], -2, 2, 0.05),
+    },
+  },
   'quaternion-box': {
     title: '단위 사원수로 회전한 박스',
-    params: { angle: deg(-360, 360, 90), axis: vec3([0, 0, 1]), negate: { type: 'boolean', default: false } },
+    params: {
+      angle: deg('각도 θ (°)', -360, 360, 90),
+      axis: vec3(['축 r_x', '축 r_y', '축 r_z'], [0, 0, 1], -1, 1, 0.01),
+      negate: flag('−q 사용 (q ↔ −q)'),
+    },
   },
-  'quaternion-compose': { title: '사원수 결합: 순서가 중요', params: { step: { type: 'integer', min: 0, max: 2, default: 2 } } },
+  'quaternion-compose': { title: '사원수 결합: 순서가 중요', params: { step: int('단계 step (0·1·2)', 0, 2, 2) } },
   'rotate-about-point': {
     title: '특정 점을 중심으로 회전',
-    params: { angle: deg(-180, 180, -45), mode: oneOf(['composed', 'at-once', 'both'], 'both') },
+    params: {
+      angle: deg('y축 회전 θ (°)', -180, 180, -45),
+      mode: choice('보기', { composed: '나눠서: m2 · m = R·T', 'at-once': '한꺼번에: [R | t] = T·R', both: '둘 다 겹쳐 보기' }, 'both'),
+    },
   },
   'slerp-movers': {
     title: 'Slerp 연습: A, B, C',
     params: {
-      t: unit(0.5),
-      mode: oneOf(['slerp', 'nlerp', 'matrix-lerp', 'euler-lerp']),
-      flip: { type: 'boolean', default: true },
-      negate: { type: 'boolean', default: false },
+      t: unit('v (testValue)', 0.5),
+      mode: choice(
+        '보간 방법',
+        { slerp: 'slerp (구면 선형)', nlerp: 'nlerp (lerp 후 정규화)', 'matrix-lerp': '행렬 lerp', 'euler-lerp': 'Euler 각 lerp (x-y-z)' },
+        'slerp',
+      ),
+      flip: flag('내적 < 0 이면 −q (flip)', true),
+      negate: flag('C 대신 −C (같은 방향)'),
     },
   },
   'two-vectors': {
     title: '두 벡터 사이의 사원수',
-    params: { v1: vec3([1, 0, 0]), v2: vec3([0, 1, 0]), formula: oneOf(['basic', 'stable', 'robust']) },
+    params: {
+      // Directions, set by azimuth and elevation in the scene; any length in range is normalised.
+      v1: vec3(['v₁ x', 'v₁ y', 'v₁ z'], [1, 0, 0], -10, 10, 0.01),
+      v2: vec3(['v₂ x', 'v₂ y', 'v₂ z'], [0, 1, 0], -10, 10, 0.01),
+      formula: choice('공식', { basic: 'basic (acos)', stable: 'stable (s/2, r/s)', robust: 'robust (fromUnitVectors)' }, 'basic'),
+    },
   },
   'spline-paths': {
     title: '스플라인 경로',
     params: {
-      curve: oneOf(['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'], 'catmull-rom'),
-      orient: oneOf(['slerp', 'squad']),
-      t: unit(0),
+      curve: choice(
+        '위치 곡선',
+        { linear: 'linear (lerp)', hermite: 'Hermite', bezier: 'Bézier (4차)', bspline: '균일 3차 B-spline', 'catmull-rom': 'Catmull-Rom' },
+        'catmull-rom',
+      ),
+      orient: choice('오리엔테이션', { slerp: '구간별 slerp', squad: 'squad' }, 'slerp'),
+      t: unit('t', 0, 0.005),
     },
   },
-  homogeneous: { title: '동차 좌표: 점과 벡터', params: { angle: deg(-180, 180, 45), translate: vec3([2, 0, 1]) } },
+  homogeneous: {
+    title: '동차 좌표: 점과 벡터',
+    params: {
+      angle: deg('y축 회전 θ (°)', -180, 180, 45),
+      translate: vec3(['이동 t_x', '이동 t_y', '이동 t_z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
+    },
+  },
 } as const satisfies Record<string, SceneInfo>;
 
 export type SceneId = keyof typeof SCENES;
+
+/** The value a parameter spec describes (vec3 as a mutable triple: the scene's live state). */
+type ValueOf<S> = S extends { type: 'number' | 'integer' }
+  ? number
+  : S extends { type: 'boolean' }
+    ? boolean
+    : S extends { type: 'enum'; values: readonly (infer V)[] }
+      ? V
+      : S extends { type: 'vec3' }
+        ? [number, number, number]
+        : never;
+
+/** Scene `Id`'s live state: one entry per catalog parameter. */
+export type SceneState<Id extends SceneId> = {
+  -readonly [K in keyof (typeof SCENES)[Id]['params']]: ValueOf<(typeof SCENES)[Id]['params'][K]>;
+};
 
 /** True if `id` names a scene. */
 export function isSceneId(id: string): id is SceneId {
@@ -131,7 +220,9 @@ function checkValue(name: string, spec: ParamSpec, v: unknown): string | null {
       return typeof v === 'string' && spec.values.includes(v) ? null : `"${name}" must be one of ${spec.values.join(', ')}`;
     case 'vec3':
       if (!Array.isArray(v) || v.length !== 3 || !v.every(finite)) return `"${name}" must be [x, y, z]`;
-      return v.every((c) => c >= spec.min && c <= spec.max) ? null : `"${name}" components must be in [${spec.min}, ${spec.max}]`;
+      return v.every((c, i) => c >= spec.min[i] && c <= spec.max[i])
+        ? null
+        : `"${name}" components must be in [${spec.min.join(', ')}] … [${spec.max.join(', ')}]`;
   }
 }
 

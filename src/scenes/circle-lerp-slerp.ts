@@ -28,7 +28,7 @@ import {
   type Rect,
 } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
-import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/colors';
+import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE } from './kit/constants';
 import { addReset, createGui } from './kit/gui';
 import { texLines } from './kit/tex';
 import { fmt, texMatrix } from './kit/format';

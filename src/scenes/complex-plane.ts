@@ -25,7 +25,7 @@ import {
   type Rect,
 } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
-import { ACCENT, GREY, PURPLE } from './kit/colors';
+import { ACCENT, GREY, PURPLE } from './kit/constants';
 import { addReset, createGui } from './kit/gui';
 import { texLines } from './kit/tex';
 import { fmt } from './kit/format';

@@ -26,8 +26,8 @@ import {
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { gimbalModel, lockPose, partialAngles, ringsOf, type GimbalDemo, type GimbalModel } from './logic/euler-gimbal';
-import { createStage3D } from './kit/stage3d';
-import { ACCENT, AXIS_COLORS, PURPLE } from './kit/colors';
+import { createStage3D } from './kit/3d/stage';
+import { ACCENT, AXIS_COLORS, PURPLE } from './kit/constants';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';

@@ -6,15 +6,15 @@ import { CylinderGeometry, Mesh, MeshBasicMaterial, Quaternion, Vector3, type We
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { BOX_POSITION, quaternionBoxModel, type QuaternionBoxModel } from './logic/quaternion-box';
-import { createStage3D } from './kit/stage3d';
-import { Mover } from './kit/mover';
+import { createStage3D } from './kit/3d/stage';
+import { Mover } from './kit/3d/mover';
 import { Arrow } from './kit/arrow';
-import { ACCENT, GREY, PURPLE } from './kit/colors';
+import { ACCENT, GREY, PURPLE } from './kit/constants';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmtDeg, fmtShort, texMatrix } from './kit/format';
-import { throttleTrailing } from './kit/drag';
+import { throttleTrailing } from './kit/3d/drag';
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
 import type { Vec3 } from '../math';

@@ -22,9 +22,9 @@ import {
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { ARC_POINTS, CENTER, composeModel, stepArc, type ComposeModel, type ComposeSide } from './logic/quaternion-compose';
-import { createStage3D } from './kit/stage3d';
-import { Mover, setObjectMatrix } from './kit/mover';
-import { ACCENT, AXIS_COLORS, AXIS_X, AXIS_Y, PURPLE } from './kit/colors';
+import { createStage3D } from './kit/3d/stage';
+import { Mover, setObjectMatrix } from './kit/3d/mover';
+import { ACCENT, AXIS_COLORS, AXIS_X, AXIS_Y, PURPLE } from './kit/constants';
 import { createGui, addReset } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';

@@ -1,8 +1,12 @@
-// Scene modules by id: every `src/scenes/<id>.ts` becomes its own lazily loaded chunk.
+// Scene modules by id: every `src/scenes/<id>/index.ts` becomes its own lazily loaded chunk.
+// (The cast is checked where it matters: each index.ts declares `export const mount: MountScene`,
+// which the lint requires and the compiler then checks.)
 import type { SceneId } from './catalog';
 import type { SceneModule } from './types';
 
-const modules = import.meta.glob<SceneModule>([
+const folders = import.meta.glob<SceneModule>('./*/index.ts');
+// Scenes not yet moved into their folder (transition): `./<id>.ts`.
+const flat = import.meta.glob<SceneModule>([
   './*.ts',
   '!./catalog.ts',
   '!./registry.ts',
@@ -13,6 +17,6 @@ const modules = import.meta.glob<SceneModule>([
 
 /** Loads scene `id`'s module, or null if there is none. */
 export function loadScene(id: SceneId): Promise<SceneModule> | null {
-  const load = modules[`./${id}.ts`];
+  const load = folders[`./${id}/index.ts`] ?? flat[`./${id}.ts`];
   return load ? load() : null;
 }

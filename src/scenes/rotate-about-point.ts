@@ -21,9 +21,9 @@ import {
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { ARC_POINTS, CORNER_LOCAL, HALF, rotateAboutPointModel, type RotateAboutPointModel } from './logic/rotate-about-point';
-import { createStage3D } from './kit/stage3d';
-import { Mover, setObjectMatrix } from './kit/mover';
-import { ACCENT, PURPLE } from './kit/colors';
+import { createStage3D } from './kit/3d/stage';
+import { Mover, setObjectMatrix } from './kit/3d/mover';
+import { ACCENT, PURPLE } from './kit/constants';
 import { createGui, addReset } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';

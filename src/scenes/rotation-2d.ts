@@ -20,7 +20,7 @@ import {
   type LabelSpot,
 } from './kit/stage2d';
 import { Arrow } from './kit/arrow';
-import { ACCENT, AXIS_X, AXIS_Y, GREY } from './kit/colors';
+import { ACCENT, AXIS_X, AXIS_Y, GREY } from './kit/constants';
 import { createGui, addReset } from './kit/gui';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';

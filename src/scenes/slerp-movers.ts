@@ -17,9 +17,9 @@ import {
 import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { A_POS, C_POS, slerpMoversModel, type SlerpMode, type SlerpMoversModel } from './logic/slerp-movers';
-import { createStage3D } from './kit/stage3d';
-import { Mover, setObjectMatrix } from './kit/mover';
-import { ACCENT } from './kit/colors';
+import { createStage3D } from './kit/3d/stage';
+import { Mover, setObjectMatrix } from './kit/3d/mover';
+import { ACCENT } from './kit/constants';
 import { createGui, addReset } from './kit/gui';
 import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';

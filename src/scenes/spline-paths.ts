@@ -39,14 +39,14 @@ import {
   type Pose,
   type SpeedProfile,
 } from './logic/spline-paths';
-import { createStage3D } from './kit/stage3d';
-import { Mover } from './kit/mover';
+import { createStage3D } from './kit/3d/stage';
+import { Mover } from './kit/3d/mover';
 import { Arrow } from './kit/arrow';
-import { ACCENT, AXIS_COLORS, PURPLE } from './kit/colors';
+import { ACCENT, AXIS_COLORS, PURPLE } from './kit/constants';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { playFor } from './kit/play';
 import { LabelLayer } from './kit/labels';
-import { createDrag } from './kit/drag';
+import { createDrag } from './kit/3d/drag';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt } from './kit/format';
 import { quat, type Vec3 } from '../math';

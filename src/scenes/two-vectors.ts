@@ -22,14 +22,14 @@ import type { SceneParams } from './catalog';
 import type { SceneHost } from './types';
 import { twoVectorsModel, type TwoVectorsFormula, type TwoVectorsModel } from './logic/two-vectors';
 import { fromAzEl, toAzEl } from './logic/axis-angle';
-import { createStage3D } from './kit/stage3d';
+import { createStage3D } from './kit/3d/stage';
 import { Arrow } from './kit/arrow';
-import { ACCENT, PURPLE } from './kit/colors';
+import { ACCENT, PURPLE } from './kit/constants';
 import { addReset, createGui, refreshGui } from './kit/gui';
 import { LabelLayer } from './kit/labels';
 import { renderTex, texBlock } from './kit/tex';
 import { fmt, fmtShort } from './kit/format';
-import { createDrag, throttleTrailing } from './kit/drag';
+import { createDrag, throttleTrailing } from './kit/3d/drag';
 import { axisAngle, type Vec3 } from '../math';
 
 const GOLD = '#bf8700';

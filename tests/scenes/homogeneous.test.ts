@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { homogeneousModel } from '../../src/scenes/logic/homogeneous';
+import { homogeneousModel } from '../../src/scenes/homogeneous/logic';
 import { Matrix4, Quaternion, Vector3, Vector4 } from 'three';
 
 describe('homogeneous scene model', () => {

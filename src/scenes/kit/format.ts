@@ -29,3 +29,13 @@ export function texMatrix(m: readonly number[], n: number, digits = 3): string {
   for (let r = 0; r < n; r++) rows.push(Array.from({ length: n }, (_, c) => fmt(m[r * n + c], digits)).join(' & '));
   return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
 }
+/** An angle in degrees for labels: "30°", "22.5°", "33.75°" (at most two decimals, no trailing zeros; never "-0°"). */
+export function fmtAngle(deg: number): string {
+  if (!Number.isFinite(deg)) return '—';
+  const d = Math.round(deg * 100) / 100;
+  const s = String(d === 0 ? 0 : d);
+  return `${s}°`;
+}
+
+/** The same for TeX: "30^\circ". */
+export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\\circ');

@@ -1,11 +1,11 @@
 // A 3D stage shared by the 3D scenes: y-up world, a ground grid, world axes (x red, y green,
 // z blue), cheap lighting (Lambert-friendly), a perspective camera with OrbitControls.
 import { AmbientLight, Color, DirectionalLight, GridHelper, Group, PerspectiveCamera, Scene, type WebGLRenderer } from 'three';
-import { Arrow } from './arrow';
-import { AXIS_COLORS } from './colors';
-import { disposeObject } from './dispose';
+import { Arrow } from '../arrow';
+import { AXIS_COLORS } from '../constants';
+import { disposeObject } from '../dispose';
 import { createOrbit, type Orbit } from './orbit';
-import type { SceneHost } from '../types';
+import type { SceneHost } from '../../types';
 
 export interface Stage3D {
   readonly scene: Scene;
@@ -17,6 +17,8 @@ export interface Stage3D {
   render(renderer: WebGLRenderer, width: number, height: number): boolean;
   /** Re-reads the theme's colours. */
   applyTheme(): void;
+  /** Back to the initial view (the Reset button calls it on an owned stage). */
+  reset(): void;
   dispose(): void;
 }
 
@@ -99,6 +101,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
       return moving;
     },
     applyTheme,
+    reset: () => orbit.reset(),
     dispose() {
       orbit.dispose();
       if (grid) disposeObject(grid);

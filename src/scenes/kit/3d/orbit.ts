@@ -2,7 +2,7 @@
 // (the shared canvas moves between scenes), and it asks for frames only while moving.
 import type { PerspectiveCamera } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { SceneHost } from '../types';
+import type { SceneHost } from '../../types';
 
 export interface Orbit {
   readonly controls: OrbitControls;

@@ -2,11 +2,11 @@
 // from src/math, and its shadow drawn the way the cyclone code does it: the same box squashed
 // flat onto the ground plane (no shadow map: cheap on any GPU).
 import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation, type Object3D } from 'three';
-import type { Mat4 } from '../../math';
-import { mat4 } from '../../math';
-import { Arrow } from './arrow';
-import { AXIS_COLORS } from './colors';
-import { disposeObject } from './dispose';
+import type { Mat4 } from '../../../math';
+import { mat4 } from '../../../math';
+import { Arrow } from '../arrow';
+import { AXIS_COLORS } from '../constants';
+import { disposeObject } from '../dispose';
 
 const FLATTEN = new Matrix4().makeScale(1, 0, 1).setPosition(0, 0.01, 0);
 

@@ -1,0 +1,63 @@
+// Scene `angle-2d`: one angle is a 2D orientation. Two views, one per kind of slide:
+// "결합" (concat.ts) — the frame turned by θ then φ lands where φ then θ lands; "보간" (lerp.ts)
+// — the naive lerp from 30° to 390° spins a whole turn although both are one orientation.
+// Both share the figure (figure.ts): the reference and turned frames and the θ, φ knobs,
+// which can be dragged round and round (turns accumulate).
+import type { MountScene } from '../types';
+import { defineScene, PLAY } from '../kit/scene';
+import { createStage2D } from '../kit/2d/stage';
+import { createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { RAD } from '../kit/constants';
+import { Views } from '../kit/views';
+import { angle2dModel } from './logic';
+import { Figure } from './figure';
+import { ConcatView } from './concat';
+import { LerpView } from './lerp';
+
+export const mount: MountScene = defineScene('angle-2d', (kit) => {
+  const { host, state } = kit;
+  const stage = kit.own(createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.4, hh: 1.4 }, unitCircle: true }));
+  const fig = new Figure(kit, stage);
+  const lerp = new LerpView(fig);
+  const views = new Views(
+    () => state.mode,
+    { concat: new ConcatView(fig), lerp },
+    (k) => kit.controllersOf(k),
+  );
+  stage.region = (w, h, out) => (state.mode === 'lerp' ? lerp.region(w, h, out) : Object.assign(out, { x: 0, y: 0, w, h }));
+
+  kit.control('mode', { before: () => kit.stop() });
+  kit.controls('theta', 'phi', 't', 'shortest');
+  kit.playButton(PLAY, () => views.play());
+
+  /** A knob on the unit circle for angle `key`, dragged round and round (turns accumulate). */
+  const angleHandle = (key: 'theta' | 'phi', enabled?: () => boolean): DragHandle => ({
+    pos: (o) => {
+      o[0] = Math.cos(state[key] * RAD);
+      o[1] = Math.sin(state[key] * RAD);
+    },
+    drag: (x, y) => {
+      state[key] = Math.round(dragAngleDeg(state[key], x, y, -720, 720));
+      kit.changed();
+    },
+    enabled,
+    start: () => kit.stop(),
+  });
+  const handles = [angleHandle('theta'), angleHandle('phi', () => state.mode === 'lerp' || state.phi !== 0), ...views.handles()];
+  kit.own(createDragger(host, stage, handles));
+
+  return {
+    update() {
+      fig.model = angle2dModel(state);
+      views.update();
+    },
+    readout: () => views.readout(),
+    render(renderer, w, h) {
+      stage.fit(w, h);
+      lerp.placePlot();
+      stage.placeLabels(fig.spots);
+      stage.render(renderer, w, h);
+    },
+    theme: () => fig.theme(),
+  };
+});

@@ -1,0 +1,210 @@
+// A 2D stage for the planar scenes (angles, 2×2 matrices, the complex plane): an orthographic
+// camera looking down −z at the z = 0 plane, fitted to a world extent inside a region of the
+// viewport (the rest can hold a plot, kit/plot.ts), with the decor (kit/2d/decor.ts) under the
+// figure and HTML labels over it (kit/2d/label-layout.ts). The pieces drawn on it are in
+// kit/2d/shapes.ts, dragging in kit/2d/drag.ts.
+import { Color, Group, OrthographicCamera, Scene, type WebGLRenderer } from 'three';
+import { disposeObject } from '../dispose';
+import { LabelLayer } from '../labels';
+import type { Rect } from '../plot';
+import type { SceneHost } from '../../types';
+import { Decor, type DecorOptions } from './decor';
+import { LabelLayout, type LabelSpot } from './label-layout';
+import type { Zoom } from './shapes';
+
+/** The world rectangle that must be visible: centre and half sizes. */
+export interface Extent {
+  readonly cx: number;
+  readonly cy: number;
+  readonly hw: number;
+  readonly hh: number;
+}
+
+export interface Stage2DOptions extends DecorOptions {
+  readonly extent: Extent;
+  /** Padding around the extent, CSS px. */
+  readonly margin?: number;
+}
+
+/** The theme's colours as three.js colours (updated in place by applyTheme). */
+export interface StageColors {
+  readonly background: Color;
+  readonly foreground: Color;
+  readonly grid: Color;
+  readonly muted: Color;
+}
+
+const scratch = [0, 0];
+
+export class Stage2D {
+  readonly scene = new Scene();
+  readonly camera = new OrthographicCamera(-1, 1, 1, -1, -50, 50);
+  /** Objects added here are disposed with the stage. */
+  readonly root = new Group();
+  readonly labels: LabelLayer;
+  /** World units per nominal pixel at the design size (a 300 px tall figure): for line widths. */
+  readonly u: number;
+  /** Zoom against the initial extent; strokes, knobs and aim() keep their pixel size. */
+  readonly zoom: Zoom = { k: 1 };
+  readonly colors: StageColors = { background: new Color(), foreground: new Color(), grid: new Color(), muted: new Color() };
+  /** The figure's region in the viewport for a w × h viewport (default: all of it). */
+  region: (w: number, h: number, out: Rect) => void = (w, h, out) => {
+    out.x = 0;
+    out.y = 0;
+    out.w = w;
+    out.h = h;
+  };
+  /** The region of the last frame, and the viewport size then. */
+  readonly figure: Rect = { x: 0, y: 0, w: 1, h: 1 };
+  readonly size = { w: 1, h: 1 };
+  /** Pixels per world unit in the last frame. */
+  scale = 1;
+  private extent: Extent;
+  private left = -1;
+  private top = 1;
+  private readonly margin: number;
+  private readonly decor: Decor;
+  private readonly layout = new LabelLayout();
+  private readonly labelEls = new Map<string, HTMLElement>();
+
+  constructor(
+    private readonly host: SceneHost,
+    private readonly opts: Stage2DOptions,
+  ) {
+    this.camera.position.set(0, 0, 10);
+    this.camera.lookAt(0, 0, 0);
+    this.labels = new LabelLayer(host.viewport);
+    this.extent = opts.extent;
+    this.u = (2 * opts.extent.hh) / 300;
+    this.margin = opts.margin ?? 14;
+    this.decor = new Decor(opts, Math.max(opts.extent.hw, opts.extent.hh), this.u, this.zoom, this.labels);
+    this.scene.add(this.decor.group, this.root);
+    this.decor.draw();
+    this.applyTheme();
+  }
+
+  /** Shows another world extent (redraw strokes afterwards: their widths follow the zoom). */
+  setExtent(e: Extent): void {
+    this.extent = e;
+    this.zoom.k = e.hh / this.opts.extent.hh;
+    this.decor.draw();
+  }
+
+  /** Sets label `key` (kit/labels.ts) and remembers it for placeLabels. */
+  label(key: string, text: string, color?: string): void {
+    this.labelEls.set(key, this.labels.set(key, text, color));
+  }
+
+  /** Shows or hides a label. */
+  showLabel(key: string, on: boolean): void {
+    this.labels.show(key, on);
+  }
+
+  /** Places labels in priority order at world anchors; one that would overlap an earlier one moves until clear. */
+  placeLabels(entries: readonly LabelSpot[]): void {
+    this.layout.begin();
+    for (const e of entries) {
+      const el = this.labelEls.get(e.key);
+      if (!el || el.hidden) continue;
+      this.toPixels(e.x, e.y, scratch);
+      this.layout.place(el, e, scratch[0], scratch[1], scratch);
+      this.labels.place(
+        e.key,
+        this.left + scratch[0] / this.scale,
+        this.top - scratch[1] / this.scale,
+        0,
+        this.camera,
+        this.size.w,
+        this.size.h,
+      );
+    }
+  }
+
+  /** Fits the camera for a w × h viewport (render does this; call it to convert before the first frame). */
+  fit(w: number, h: number): void {
+    const { figure, extent, margin } = this;
+    this.size.w = w;
+    this.size.h = h;
+    this.region(w, h, figure);
+    const fw = Math.max(1, figure.w - 2 * margin);
+    const fh = Math.max(1, figure.h - 2 * margin);
+    this.scale = Math.min(fw / (2 * extent.hw), fh / (2 * extent.hh));
+    this.left = extent.cx - (figure.x + figure.w / 2) / this.scale;
+    this.top = extent.cy + (figure.y + figure.h / 2) / this.scale;
+    this.setCamera(this.left, this.left + w / this.scale, this.top, this.top - h / this.scale);
+    const s = this.scale;
+    this.decor.clip(
+      this.left + (figure.x + 4) / s,
+      this.left + (figure.x + figure.w - 4) / s,
+      this.top - (figure.y + figure.h - 4) / s,
+      this.top - (figure.y + 4) / s,
+      this.zoom.k,
+    );
+  }
+
+  private setCamera(left: number, right: number, top: number, bottom: number): void {
+    const c = this.camera;
+    if (c.left === left && c.right === right && c.top === top && c.bottom === bottom) return;
+    c.left = left;
+    c.right = right;
+    c.top = top;
+    c.bottom = bottom;
+    c.updateProjectionMatrix();
+  }
+
+  render(renderer: WebGLRenderer, width: number, height: number): void {
+    this.fit(width, height);
+    if (this.decor.hasAxes) {
+      this.place('__ax', this.decor.ends.x1, 0, -12, -12);
+      this.place('__ay', 0, this.decor.ends.y1, 14, 8);
+    }
+    renderer.render(this.scene, this.camera);
+  }
+
+  /** Client coordinates → viewport CSS pixels into `out`. */
+  toViewport(clientX: number, clientY: number, out: number[]): void {
+    const rect = this.host.viewport.getBoundingClientRect();
+    const k = rect.width > 0 ? this.host.viewport.clientWidth / rect.width : 1;
+    out[0] = (clientX - rect.left) * k;
+    out[1] = (clientY - rect.top) * k;
+  }
+
+  /** Client (pointer) coordinates → world (x, y) into `out`. */
+  toWorld(clientX: number, clientY: number, out: number[]): void {
+    this.toViewport(clientX, clientY, out);
+    out[0] = this.left + out[0] / this.scale;
+    out[1] = this.top - out[1] / this.scale;
+  }
+
+  /** World → viewport CSS pixels into `out`. */
+  toPixels(x: number, y: number, out: number[]): void {
+    out[0] = (x - this.left) * this.scale;
+    out[1] = (this.top - y) * this.scale;
+  }
+
+  /** Places label `key` at world (x, y), nudged by (dx, dy) CSS px. */
+  place(key: string, x: number, y: number, dx = 0, dy = 0): void {
+    this.labels.place(key, x + dx / this.scale, y - dy / this.scale, 0, this.camera, this.size.w, this.size.h);
+  }
+
+  /** Re-reads the theme's colours (grid, circle, background). */
+  applyTheme(): void {
+    const c = this.host.colors();
+    this.colors.background.set(c.background);
+    this.colors.foreground.set(c.foreground);
+    this.colors.grid.set(c.grid);
+    this.colors.muted.set(c.muted);
+    this.scene.background = this.colors.background;
+    this.decor.applyTheme(this.colors.grid, this.colors.muted);
+  }
+
+  dispose(): void {
+    this.labels.dispose();
+    disposeObject(this.decor.group);
+    disposeObject(this.root);
+    this.scene.clear();
+  }
+}
+
+/** A stage in `host` showing `opts.extent` (the class's constructor, for symmetry with createStage3D). */
+export const createStage2D = (host: SceneHost, opts: Stage2DOptions): Stage2D => new Stage2D(host, opts);

@@ -1,0 +1,276 @@
+// A small SVG line plot over a scene's viewport (crisp text, themed by CSS variables, nothing to
+// dispose in GL), and the split of a viewport between a figure and a plot beside or under it.
+
+/** A rectangle in the viewport's CSS pixels (x right, y down from the top-left corner). */
+export interface Rect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/**
+ * Splits a w × h viewport between the figure (`figure`) and a plot (`plot`): the plot stands
+ * beside the figure on a wide panel (`width` of it, 190–`maxPlot` px) and under it on a narrow one.
+ */
+export function splitForPlot(w: number, h: number, figure: Rect, plot: Rect, share = 0.42, maxPlot = 280): void {
+  figure.x = 0;
+  figure.y = 0;
+  if (w / h >= 1.25) {
+    const pw = Math.min(maxPlot, Math.max(190, w * share));
+    figure.w = w - pw;
+    figure.h = h;
+    plot.x = w - pw;
+    plot.y = 6;
+    plot.w = pw - 6;
+    plot.h = h - 12;
+  } else {
+    const fh = Math.round(h * 0.62);
+    figure.w = w;
+    figure.h = fh;
+    plot.x = 6;
+    plot.y = fh;
+    plot.w = w - 12;
+    plot.h = h - fh - 4;
+  }
+}
+
+const SVG = 'http://www.w3.org/2000/svg';
+const svgEl = <K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string | number>,
+  parent?: Element,
+): SVGElementTagNameMap[K] => {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, val] of Object.entries(attrs)) e.setAttribute(k, String(val));
+  parent?.append(e);
+  return e;
+};
+
+export interface PlotSeries {
+  readonly key: string;
+  readonly color: string;
+  readonly label: string;
+  readonly dash?: string;
+}
+
+/**
+ * A line plot (x in [0, 1]) with a title, axis names, up to a few series and a marker at the
+ * current x. Its SVG coordinates follow the rectangle's aspect (text stays the same size).
+ */
+export class Plot {
+  readonly svg: SVGSVGElement;
+  private readonly frame: SVGRectElement;
+  private readonly title: SVGTextElement;
+  private readonly yName: SVGTextElement;
+  private readonly xTicks: SVGTextElement[] = [];
+  private readonly xName: SVGTextElement;
+  private readonly marker: SVGLineElement;
+  private readonly yTickTexts: SVGTextElement[] = [];
+  private readonly yTickLines: SVGLineElement[] = [];
+  private readonly lines = new Map<string, SVGPolylineElement>();
+  private readonly dots = new Map<string, SVGCircleElement>();
+  private readonly legends = new Map<string, { line: SVGLineElement; text: SVGTextElement }>();
+  private readonly data = new Map<string, { ys: Float64Array; count: number }>();
+  private readonly keys: string[];
+  private readonly rect: Rect = { x: -1, y: -1, w: -1, h: -1 };
+  private ticks: readonly { value: number; label: string }[] = [];
+  private markerX = 0;
+  private markerValues: Readonly<Record<string, number>> = {};
+  private ymin = 0;
+  private ymax = 1;
+  private readonly W = 240;
+  private H = 200;
+  private readonly L = 40;
+  private readonly R = 10;
+  private readonly T = 26;
+  private B = 56;
+
+  constructor(viewport: HTMLElement, title: string, xName: string, yName: string, series: readonly PlotSeries[]) {
+    this.svg = svgEl('svg', { class: 'scene-plot', 'aria-hidden': 'true', preserveAspectRatio: 'xMidYMid meet' });
+    Object.assign(this.svg.style, { position: 'absolute', pointerEvents: 'none', overflow: 'visible', fontFamily: 'inherit' });
+    this.frame = svgEl('rect', { fill: 'none', stroke: 'var(--scene-grid)', 'stroke-width': 1 }, this.svg);
+    this.title = svgEl('text', { x: 4, y: 14, 'font-size': 12.5, 'font-weight': 700, fill: 'var(--scene-fg)' }, this.svg);
+    this.title.textContent = title;
+    this.yName = svgEl('text', { x: 4, 'font-size': 10.5, fill: 'var(--scene-muted)' }, this.svg);
+    this.yName.textContent = yName;
+    for (let k = 0; k < 3; k++) {
+      this.yTickLines.push(svgEl('line', { stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '3 3' }, this.svg));
+      this.yTickTexts.push(
+        svgEl('text', { 'font-size': 10.5, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg),
+      );
+    }
+    for (const label of ['0', '0.5', '1']) {
+      const e = svgEl('text', { 'font-size': 10.5, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
+      e.textContent = label;
+      this.xTicks.push(e);
+    }
+    this.xName = svgEl(
+      'text',
+      { 'font-size': 11.5, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' },
+      this.svg,
+    );
+    this.xName.textContent = xName;
+    this.marker = svgEl('line', { stroke: 'var(--scene-muted)', 'stroke-width': 1 }, this.svg);
+    this.keys = series.map((s) => s.key);
+    for (const s of series) {
+      this.lines.set(
+        s.key,
+        svgEl(
+          'polyline',
+          { fill: 'none', stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none', 'stroke-linejoin': 'round' },
+          this.svg,
+        ),
+      );
+      this.dots.set(s.key, svgEl('circle', { r: 3.8, fill: s.color }, this.svg));
+      const line = svgEl('line', { stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
+      const text = svgEl('text', { 'font-size': 11.5, fill: 'var(--scene-fg)' }, this.svg);
+      text.textContent = s.label;
+      this.legends.set(s.key, { line, text });
+    }
+    this.B = 34 + 15 * series.length;
+    this.layout();
+    viewport.append(this.svg);
+  }
+
+  private px(x: number): number {
+    return this.L + x * (this.W - this.L - this.R);
+  }
+  private py(y: number): number {
+    return this.T + ((this.ymax - y) / (this.ymax - this.ymin)) * (this.H - this.T - this.B);
+  }
+
+  /** Everything that depends on the SVG's height. */
+  private layout(): void {
+    const { W, H, L, R, T, B } = this;
+    const set = (e: Element, attrs: Record<string, number>) => {
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v.toFixed(1));
+    };
+    this.svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+    set(this.frame, { x: L, y: T, width: W - L - R, height: H - T - B });
+    set(this.yName, { y: T - 6 });
+    [0, 0.5, 1].forEach((x, i) => set(this.xTicks[i], { x: this.px(x), y: H - B + 13 }));
+    set(this.xName, { x: this.px(0.75), y: H - B + 14 });
+    set(this.marker, { y1: T, y2: H - B });
+    this.keys.forEach((key, i) => {
+      const lg = this.legends.get(key)!;
+      const ly = H - B + 31 + i * 15;
+      set(lg.line, { x1: 6, x2: 26, y1: ly - 4, y2: ly - 4 });
+      set(lg.text, { x: 32, y: ly });
+    });
+    this.setY(this.ymin, this.ymax, this.ticks);
+    for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count);
+    this.setMarker(this.markerX, this.markerValues);
+  }
+
+  /** Shows or hides one series (its line, dot and legend). */
+  setSeriesVisible(key: string, on: boolean): void {
+    const d = on ? '' : 'none';
+    const line = this.lines.get(key),
+      dot = this.dots.get(key),
+      lg = this.legends.get(key);
+    if (line) line.style.display = d;
+    if (dot && !on) dot.style.display = d;
+    if (lg) {
+      lg.line.style.display = d;
+      lg.text.style.display = d;
+    }
+  }
+
+  setTitle(text: string): void {
+    if (this.title.textContent !== text) this.title.textContent = text;
+  }
+
+  setLegend(key: string, text: string): void {
+    const e = this.legends.get(key)?.text;
+    if (e && e.textContent !== text) e.textContent = text;
+  }
+
+  /** Places the plot over the viewport rectangle `r` (CSS px). */
+  setRect(r: Rect): void {
+    if (r.x === this.rect.x && r.y === this.rect.y && r.w === this.rect.w && r.h === this.rect.h) return;
+    Object.assign(this.rect, r);
+    Object.assign(this.svg.style, { left: `${r.x}px`, top: `${r.y}px`, width: `${r.w}px`, height: `${r.h}px` });
+    const H = Math.round(Math.min(340, Math.max(150, (this.W * r.h) / Math.max(1, r.w))));
+    if (H !== this.H) {
+      this.H = H;
+      this.layout();
+    }
+  }
+
+  /** The y range and up to three labelled reference lines. */
+  setY(min: number, max: number, ticks: readonly { value: number; label: string }[]): void {
+    this.ymin = min;
+    this.ymax = max === min ? min + 1 : max;
+    this.ticks = ticks;
+    this.yTickLines.forEach((l, k) => {
+      const tick = ticks[k];
+      l.style.display = tick ? '' : 'none';
+      this.yTickTexts[k].style.display = tick ? '' : 'none';
+      if (!tick) return;
+      const y = this.py(tick.value).toFixed(1);
+      l.setAttribute('x1', String(this.L));
+      l.setAttribute('x2', String(this.W - this.R));
+      l.setAttribute('y1', y);
+      l.setAttribute('y2', y);
+      this.yTickTexts[k].setAttribute('x', String(this.L - 4));
+      this.yTickTexts[k].setAttribute('y', y);
+      if (this.yTickTexts[k].textContent !== tick.label) this.yTickTexts[k].textContent = tick.label;
+    });
+  }
+
+  private drawSeries(key: string, ys: ArrayLike<number>, count: number): void {
+    const line = this.lines.get(key);
+    if (!line) return;
+    const parts: string[] = [];
+    for (let k = 0; k < count; k++) parts.push(`${this.px(k / (count - 1)).toFixed(1)},${this.py(ys[k]).toFixed(1)}`);
+    line.setAttribute('points', parts.join(' '));
+  }
+
+  /** Series `key` through `count` samples y[k] at x = k / (count − 1) (call setY first). */
+  setSeries(key: string, ys: ArrayLike<number>, count: number): void {
+    let d = this.data.get(key);
+    if (!d || d.ys.length < count) {
+      d = { ys: new Float64Array(count), count };
+      this.data.set(key, d);
+    }
+    for (let k = 0; k < count; k++) d.ys[k] = ys[k];
+    d.count = count;
+    this.drawSeries(key, d.ys, count);
+  }
+
+  /** The marker at x, and each series' dot at its value there. */
+  setMarker(x: number, values: Readonly<Record<string, number>>): void {
+    this.markerX = x;
+    this.markerValues = values;
+    const X = this.px(x).toFixed(1);
+    this.marker.setAttribute('x1', X);
+    this.marker.setAttribute('x2', X);
+    for (const [key, dot] of this.dots) {
+      const v = values[key];
+      dot.style.display = v === undefined ? 'none' : '';
+      if (v === undefined) continue;
+      dot.setAttribute('cx', X);
+      dot.setAttribute('cy', this.py(v).toFixed(1));
+    }
+  }
+
+  /** Viewport px → the plot's x in [0, 1] (clamped), or null when outside the plot's rectangle. */
+  xAt(vx: number, vy: number): number | null {
+    const r = this.rect;
+    if (this.svg.style.display === 'none' || vx < r.x || vx > r.x + r.w || vy < r.y || vy > r.y + r.h) return null;
+    // The SVG keeps its aspect ratio (meet): map through the scaled box.
+    const s = Math.min(r.w / this.W, r.h / this.H);
+    const ox = r.x + (r.w - this.W * s) / 2;
+    const sx = (vx - ox) / s;
+    return Math.min(1, Math.max(0, (sx - this.L) / (this.W - this.L - this.R)));
+  }
+
+  show(on: boolean): void {
+    this.svg.style.display = on ? '' : 'none';
+  }
+
+  dispose(): void {
+    this.svg.remove();
+  }
+}
