@@ -4,7 +4,9 @@ import path from 'node:path';
 import { SCENES } from '../../src/scenes/catalog';
 
 const dir = path.resolve('src/scenes');
-const folders = fs.readdirSync(dir, { withFileTypes: true }).filter((e) => e.isDirectory() && e.name !== 'kit');
+// `logic/` holds the logic of scenes not yet moved into their folder (transition): drop it from here when it is gone.
+const NOT_SCENES = ['kit', 'logic'];
+const folders = fs.readdirSync(dir, { withFileTypes: true }).filter((e) => e.isDirectory() && !NOT_SCENES.includes(e.name));
 
 describe('scene folders', () => {
   it('every scene folder is a catalog id with an index.ts declaring its mount as a MountScene', () => {
@@ -14,6 +16,13 @@ describe('scene folders', () => {
       const index = fs.readFileSync(path.join(dir, f.name, 'index.ts'), 'utf8');
       expect(index, `${f.name}/index.ts`).toMatch(/export const mount: MountScene = defineScene\('([a-z0-9-]+)'/);
       expect(index.match(/defineScene\('([a-z0-9-]+)'/)?.[1], `${f.name}/index.ts names its own id`).toBe(f.name);
+    }
+  });
+
+  it('every catalog id has its scene module', () => {
+    // Transition: a scene not yet in its folder is still `./<id>.ts`.
+    for (const id of Object.keys(SCENES)) {
+      expect(fs.existsSync(path.join(dir, id, 'index.ts')) || fs.existsSync(path.join(dir, `${id}.ts`)), id).toBe(true);
     }
   });
 });
