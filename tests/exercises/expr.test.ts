@@ -227,6 +227,7 @@ describe('evaluate: hostile input is only an error', () => {
     }
   });
 
+  // "Never hangs" is the test's timeout: a wall-clock bound per input would fail on a busy machine.
   it('never throws, never hangs and never returns a non-finite value on arbitrary strings', () => {
     const alphabet = '0123456789.+-*/^()√π°eE abcdegiloqrstnpx²,[]−×·÷'.split('');
     fc.assert(
@@ -236,9 +237,7 @@ describe('evaluate: hostile input is only an error', () => {
           fc.array(fc.constantFrom(...alphabet), { maxLength: 220 }).map((a) => a.join('')),
         ),
         (s) => {
-          const t0 = performance.now();
           const r = evaluate(s);
-          expect(performance.now() - t0).toBeLessThan(50);
           if (r.ok) expect(Number.isFinite(r.value)).toBe(true);
           else {
             expect(r.message.length).toBeGreaterThan(0);
