@@ -43,5 +43,5 @@ describeBrowser('every slide, deep-linked', () => {
     await context.close();
     expect(scenes).toBeGreaterThan(10);
     expect(failures).toEqual([]);
-  });
+  }, 600_000); // 99 slides: about 2 minutes alone, much more on a busy machine
 });
