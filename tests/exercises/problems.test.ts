@@ -126,12 +126,17 @@ function verify(p: Problem): void {
       const q2 = axisAngle(d.second.axis, d.second.angleDeg);
       expect(closeUpToSign(group(p, 'first').expected, q1)).toBe(true);
       expect(closeUpToSign(group(p, 'second').expected, q2)).toBe(true);
-      const q = group(p, 'composed').expected as Q;
+      const q = group(p, 'world').expected as Q;
       expect(closeUpToSign(q, ham(q2, q1))).toBe(true);
-      // "first, then second" on an actual vector, by Rodrigues twice
+      // "first, then second about the world axis" on an actual vector, by Rodrigues twice
       const p0: V = [0.3, -1.2, 2.1];
-      const twice = rodrigues(d.second.axis, d.second.angleDeg, rodrigues(d.first.axis, d.first.angleDeg, p0));
-      expect(close(sandwich(q, p0), twice, 1e-12)).toBe(true);
+      const onFirst = rodrigues(d.first.axis, d.first.angleDeg, p0);
+      expect(close(sandwich(q, p0), rodrigues(d.second.axis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
+      // "second about the box's own axis": the world axis turned by the first rotation
+      const turnedAxis = rodrigues(d.first.axis, d.first.angleDeg, d.second.axis);
+      const ql = group(p, 'local').expected as Q;
+      expect(closeUpToSign(ql, ham(q1, q2))).toBe(true);
+      expect(close(sandwich(ql, p0), rodrigues(turnedAxis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
       break;
     }
     case 'angle-lerp': {
@@ -257,15 +262,27 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(checkGroup(group(p, 'q1'), ['0', '0', '0', '1']).message).toMatch(/반각/);
   });
 
-  it('quat-compose: Y 45° then X 90° is q_x q_y', () => {
+  it("quat-compose: Y 45° then X 90° is q_x q_y about the world x axis, q_y q_x about the box's own", () => {
     const p = makeProblem('quat-compose', 0);
     const c = Math.cos(Math.PI / 8),
       s = Math.sin(Math.PI / 8),
       h = Math.SQRT1_2;
-    expect(close(group(p, 'composed').expected, [h * c, h * c, h * s, h * s])).toBe(true);
-    expect(checkGroup(group(p, 'composed'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
-    // q_y q_x (the wrong order) differs in the sign of z, and is named as such
-    expect(checkGroup(group(p, 'composed'), ['0.653', '0.653', '0.271', '-0.271']).message).toMatch(/순서가 반대/);
+    expect(close(group(p, 'world').expected, [h * c, h * c, h * s, h * s])).toBe(true);
+    expect(close(group(p, 'local').expected, [h * c, h * c, h * s, -h * s])).toBe(true);
+    expect(checkGroup(group(p, 'world'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
+    expect(checkGroup(group(p, 'local'), ['0.653', '0.653', '0.271', '-0.271']).status).toBe('correct');
+    // Each reading's answer typed into the other's fields is named, not just marked wrong.
+    expect(checkGroup(group(p, 'world'), ['0.653', '0.653', '0.271', '-0.271']).message).toMatch(/\(b\) 로컬 축 해석/);
+    expect(checkGroup(group(p, 'local'), ['0.653', '0.653', '0.271', '0.271']).message).toMatch(/\(a\) 월드 축 해석/);
+    expect(p.prompt).toMatch(/월드/);
+    expect(p.prompt).toMatch(/로컬/);
+    expect(p.extra).toBe(false);
+  });
+
+  it('"추가 연습": variants and exercises with numbers not from the lecture are marked extra', () => {
+    for (const id of IDS) expect(makeProblem(id, 77).extra).toBe(true);
+    expect(makeProblem('quat-two-vectors', 0).extra).toBe(true);
+    expect(IDS.filter((id) => !makeProblem(id, 0).extra)).toEqual(IDS.filter((id) => id !== 'quat-two-vectors'));
   });
 
   it('angle-lerp: θ = 30°, φ = 390°', () => {

@@ -1,0 +1,266 @@
+// The quaternion exercises: |q| and friends, rotating a vector, axis-angle to quaternion, and
+// composing two turns (about the world axis and about the box's own).
+import { quat, toRadians, vec, type Quat, type Vec3 } from '../math';
+import { TOLERANCE_DERIVED } from './check';
+import { decimal, eq, eqQuat, eqVec, quatValues, tex, texInts, texLinear, texTuple } from './format';
+import {
+  P,
+  SIGN_NOTE_SHORT,
+  axisAngleMistakes,
+  axisAngleSteps,
+  axisPlain,
+  axisText,
+  distinct,
+  neg,
+  plain3,
+  quatGroup,
+  scalarGroup,
+  texDeg,
+  vecGroup,
+} from './problem-parts';
+import type { Built, Step, Turn } from './problem-types';
+
+// ---------------------------------------------------------------------------------------------
+// quat-basics: q = (2, 2, 0, 1): |q|, q', q'*, q'^-1, q' q'^-1
+
+export function buildBasics(q: Quat): Built {
+  const n = quat.norm(q);
+  const qn = quat.normalize(q);
+  const conj = quat.conjugate(qn);
+  const inv = quat.inverse(qn);
+  const prod = quat.mul(qn, inv);
+  const invRaw = quat.inverse(q);
+  const qs = texInts(quatValues(q));
+  const sq = quatValues(q)
+    .map((c) => (c < 0 ? `(${decimal(c)})^2` : `${decimal(c)}^2`))
+    .join(' + ');
+  return {
+    title: '사원수의 크기, 정규화, 켤레, 역',
+    prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역 사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
+    groups: [
+      scalarGroup('norm', '|q| (크기)', n, [{ values: [n * n], message: '제곱근을 씌우세요: |q| = √(w² + x² + y² + z²)' }]),
+      quatGroup('normalized', 'q′ = q / |q| (정규화)', qn, {
+        signFree: false,
+        mistakes: distinct(quatValues(qn), false, [
+          { values: neg(quatValues(qn)), message: '−q′ 는 같은 회전이지만, 여기서는 q / |q| 그 자체를 구합니다: 부호를 그대로 두세요' },
+        ]),
+      }),
+      quatGroup('conjugate', 'q′* (켤레)', conj, {
+        signFree: false,
+        mistakes: distinct(quatValues(conj), false, [
+          { values: quatValues(qn), message: '켤레는 벡터 부분의 부호를 바꿉니다: q* = (w, −v)' },
+          { values: neg(quatValues(qn)), message: 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q* = (w, −v)' },
+        ]),
+      }),
+      quatGroup('inverse', 'q′⁻¹ (역 사원수)', inv, {
+        signFree: false,
+        mistakes: distinct(quatValues(inv), false, [
+          { values: quatValues(invRaw), message: '그것은 정규화하기 전 q 의 역 q*/|q|² 입니다: q′ 의 역을 구하세요' },
+          { values: quatValues(qn), message: '역 사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다' },
+        ]),
+      }),
+      quatGroup('product', 'q′ q′⁻¹', prod, { signFree: false }),
+    ],
+    steps: [
+      { text: '크기: 네 성분의 제곱의 합의 제곱근.', tex: `|q| = \\sqrt{${sq}} = \\sqrt{${tex(n * n)}} ${eq(n)}` },
+      { text: '정규화: 각 성분을 |q| 로 나눕니다.', tex: `q' = \\frac{q}{|q|} ${eqQuat(qn)}` },
+      { text: '켤레: 벡터 부분의 부호만 바꿉니다.', tex: `q'^* = (w, -\\mathbf v) ${eqQuat(conj)}` },
+      {
+        text: `역: q′* / |q′|². q′ 는 단위 사원수 (|q′| = ${decimal(quat.norm(qn))}) 이므로 역은 켤레와 같습니다.`,
+        tex: `q'^{-1} = \\frac{q'^*}{|q'|^2} = q'^* ${eqQuat(inv)}`,
+      },
+      {
+        text: '곱: 해밀턴 곱 (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁×v₂). v × (−v) = 0 이고 w² + v·v = |q′|² = 1 이므로 항등 사원수가 됩니다.',
+        tex: `q'\\,q'^{-1} = (w^2 + \\mathbf v\\cdot\\mathbf v,\\ -w\\mathbf v + w\\mathbf v - \\mathbf v \\times \\mathbf v) = ${texTuple(quatValues(prod))}`,
+      },
+      {
+        text: '참고: 정규화하지 않은 q 의 역은 q* / |q|² 입니다.',
+        tex: `q^{-1} = \\frac{q^*}{${tex(n * n)}} ${eqQuat(invRaw)}`,
+      },
+    ],
+  };
+}
+
+let integerNormQuats: Quat[] | null = null;
+/** Quaternions with small integer components, at least two of them non-zero, and an integer norm. */
+export function integerNormQuatList(): Quat[] {
+  if (integerNormQuats) return integerNormQuats;
+  const out: Quat[] = [];
+  for (let w = -4; w <= 4; w++)
+    for (let x = -4; x <= 4; x++)
+      for (let y = -4; y <= 4; y++)
+        for (let z = -4; z <= 4; z++) {
+          const n2 = w * w + x * x + y * y + z * z;
+          const n = Math.round(Math.sqrt(n2));
+          const nonzero = [w, x, y, z].filter((c) => c !== 0).length;
+          if (w > 0 && nonzero >= 2 && n * n === n2 && n > 1) out.push({ w, x, y, z });
+        }
+  integerNormQuats = out;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// quat-rotate-vector: p = (1, 1, 1) about (1, 0, −1) by 60°
+
+export function buildRotateVector(axis: Vec3, angleDeg: number, p: Vec3): Built {
+  const turn: Turn = { axis, angleDeg };
+  const q = quat.fromAxisAngle(axis, toRadians(angleDeg));
+  const qinv = quat.inverse(q);
+  const qp = quat.mul(q, P(p));
+  const qpq = quat.mul(qp, qinv);
+  const pr = quat.rotate(q, p);
+  const closed = quat.rotateClosedForm(q, p);
+  const printed = quat.rotatePrinted(q, p);
+  const backwards = quat.rotate(qinv, p);
+  const v: Vec3 = [q.x, q.y, q.z];
+  const c = q.w * q.w - vec.dot(v, v);
+  const vp = vec.dot(v, p);
+  const vxp = vec.cross(v, p);
+  return {
+    title: '사원수로 벡터 회전하기',
+    prompt: `벡터 $p = ${texInts(p)}$ 를 회전축 $r = ${texInts(axis)}$ 에 대해 $${texDeg(angleDeg)}$ 만큼 회전한다. 먼저 단위 사원수 $q$ 를 구하고, 회전 후 벡터 $p' = q\\,p\\,q^{-1}$ 을 계산하시오. 닫힌 식 $p' = (w^2 - \\mathbf v\\cdot\\mathbf v)\\,p + 2(\\mathbf v\\cdot p)\\,\\mathbf v + 2w(\\mathbf v\\times p)$ 로 검산해 보세요.`,
+    note: SIGN_NOTE_SHORT,
+    groups: [
+      quatGroup('q', '단위 사원수 q', q, { signFree: true, mistakes: distinct(quatValues(q), true, axisAngleMistakes(turn)) }),
+      vecGroup(
+        'rotated',
+        '회전된 벡터 p′',
+        pr,
+        TOLERANCE_DERIVED,
+        distinct([...pr], false, [
+          { values: [...printed], message: '슬라이드에 인쇄된 (1 − w²)p 식을 쓴 것 같습니다: p 의 계수는 w² − v·v (= 2w² − 1) 입니다' },
+          { values: [...backwards], message: '반대 방향으로 돌렸습니다: p′ = q p q⁻¹ 입니다 (q⁻¹ p q 가 아님)' },
+        ]),
+      ),
+    ],
+    steps: [
+      ...axisAngleSteps(turn, 'q'),
+      {
+        text: 'p 를 순수 사원수 (0, p) 로 놓고, 먼저 q p 를 계산합니다 (해밀턴 곱).',
+        tex: `q\\,p = q \\otimes ${texInts([0, ...p])} ${eqQuat(qp)}`,
+      },
+      { text: '단위 사원수의 역은 켤레입니다: q⁻¹ = q*.', tex: `q^{-1} ${eqQuat(qinv)}` },
+      { text: '(q p) q⁻¹ 의 스칼라 부분은 0 이고, 벡터 부분이 p′ 입니다.', tex: `(q\\,p)\\,q^{-1} ${eqQuat(qpq)}` },
+      {
+        text: '닫힌 식으로 검산: 계수를 하나씩 구합니다.',
+        tex: `w^2 - \\mathbf v\\cdot\\mathbf v ${eq(c)},\\quad \\mathbf v\\cdot p ${eq(vp)},\\quad \\mathbf v\\times p ${eqVec(vxp)}`,
+      },
+      {
+        text: '합치면 같은 답이 나옵니다.',
+        tex: `p' = ${texLinear(
+          [
+            [c, 'p'],
+            [2 * vp, '\\mathbf v'],
+            [2 * q.w, '(\\mathbf v\\times p)'],
+          ].filter(([k]) => Math.abs(k as number) > 1e-12) as [number, string][],
+        )} ${eqVec(closed)}`,
+      },
+      {
+        text: `검산: 회전은 길이를 바꾸지 않습니다 (|p| = |p′| = ${decimal(vec.length(p), 4)}). 슬라이드에 인쇄된 (1 − w²)p 식은 ${plain3(printed)} 을 주어 길이가 ${decimal(vec.length(printed), 3)} 로 바뀝니다.`,
+      },
+    ],
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// quat-from-axis-angle: 90° about z, 60° about y, 45° about y
+
+export function buildFromAxisAngle(items: readonly Turn[]): Built {
+  const texts = items.map((t, i) => `(${i + 1}) ${axisText(t)}으로 $${texDeg(t.angleDeg)}$`);
+  const groups = items.map((t, i) => {
+    const q = quat.fromAxisAngle(t.axis, toRadians(t.angleDeg));
+    const legend = `(${i + 1}) ${axisPlain(t)} ${decimal(t.angleDeg)}° 의 q`;
+    return quatGroup(`q${i + 1}`, legend, q, { signFree: true, mistakes: distinct(quatValues(q), true, axisAngleMistakes(t)) });
+  });
+  const steps: Step[] = [
+    {
+      text: '공식: 단위 회전축 r̂ 과 각 θ 로',
+      tex: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat{\\mathbf r}\\right)`,
+    },
+  ];
+  items.forEach((t, i) => {
+    const sub = axisAngleSteps(t, `q_{${i + 1}}`);
+    steps.push({ text: `(${i + 1}) ${axisPlain(t)}, θ = ${decimal(t.angleDeg)}°` }, ...sub);
+  });
+  return {
+    title: '회전축과 각으로 사원수 만들기',
+    prompt: `다음 회전을 나타내는 단위 사원수 $q = (w, x, y, z)$ 를 구하시오: ${texts.join(', ')}. (반각에 주의: $w = \\cos(\\theta/2)$)`,
+    note: SIGN_NOTE_SHORT,
+    groups,
+    steps,
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// quat-compose: Y 45° then X 90°, the second turn read about the world axis and about the box's own
+
+export function buildCompose(first: Turn, second: Turn): Built {
+  const q1 = quat.fromAxisAngle(first.axis, toRadians(first.angleDeg));
+  const q2 = quat.fromAxisAngle(second.axis, toRadians(second.angleDeg));
+  const world = quat.mul(q2, q1);
+  const local = quat.mul(q1, q2);
+  const n1 = first.name ?? '1',
+    n2 = second.name ?? '2';
+  const s1 = `q_{${n1}}`,
+    s2 = `q_{${n2}}`; // KaTeX
+  const p1 = `q_${n1}`,
+    p2 = `q_${n2}`; // plain text
+  const v1: Vec3 = [q1.x, q1.y, q1.z],
+    v2: Vec3 = [q2.x, q2.y, q2.z];
+  const second2 = axisPlain(second);
+  return {
+    title: '두 회전의 결합: 월드 축과 로컬 축',
+    prompt: `${axisText(first, true)}으로 $${texDeg(first.angleDeg)}$ 회전한 후에 ${axisText(second, true)}으로 $${texDeg(second.angleDeg)}$ 회전한다. 두 번째 회전의 ${second2}은 (a) 고정된 월드 ${second2}, (b) 첫 회전으로 돌아간 박스의 로컬 ${second2} 두 가지로 읽을 수 있다. 사원수 $${s1}$, $${s2}$ 와, (a), (b) 각각의 결합한 사원수 $q$ 를 구하시오.`,
+    note: SIGN_NOTE_SHORT,
+    groups: [
+      quatGroup('first', `먼저 하는 회전 ${p1}`, q1, {
+        signFree: true,
+        mistakes: distinct(quatValues(q1), true, axisAngleMistakes(first)),
+      }),
+      quatGroup('second', `나중에 하는 회전 ${p2}`, q2, {
+        signFree: true,
+        mistakes: distinct(quatValues(q2), true, axisAngleMistakes(second)),
+      }),
+      quatGroup('world', `(a) 월드 ${second2} 기준의 q`, world, {
+        signFree: true,
+        tolerance: TOLERANCE_DERIVED,
+        mistakes: distinct(quatValues(world), true, [
+          {
+            values: quatValues(local),
+            message: `그것은 (b) 로컬 축 해석의 답 ${p1} ${p2} 입니다: 고정된 월드 축으로 나중에 도는 회전은 왼쪽에 곱합니다, q = ${p2} ${p1}`,
+          },
+        ]),
+      }),
+      quatGroup('local', `(b) 박스의 로컬 ${second2} 기준의 q`, local, {
+        signFree: true,
+        tolerance: TOLERANCE_DERIVED,
+        mistakes: distinct(quatValues(local), true, [
+          {
+            values: quatValues(world),
+            message: `그것은 (a) 월드 축 해석의 답 ${p2} ${p1} 입니다: 박스 자신의 축으로 나중에 도는 회전은 오른쪽에 곱합니다, q = ${p1} ${p2}`,
+          },
+        ]),
+      }),
+    ],
+    steps: [
+      ...axisAngleSteps(first, s1),
+      ...axisAngleSteps(second, s2),
+      {
+        text: `(a) 월드 축: 회전은 오른쪽부터 적용됩니다. ${p1} 가 먼저, ${p2} 가 나중이면 ${p2} (${p1} p ${p1}⁻¹) ${p2}⁻¹ = (${p2} ${p1}) p (${p2} ${p1})⁻¹ 이므로`,
+        tex: `q_{(a)} = ${s2}\\,${s1}`,
+      },
+      {
+        text: '해밀턴 곱 (w₂w₁ − v₂·v₁, w₂v₁ + w₁v₂ + v₂×v₁) 의 각 항:',
+        tex: `w_2 w_1 - \\mathbf v_2\\cdot\\mathbf v_1 ${eq(q2.w * q1.w - vec.dot(v2, v1))},\\quad \\mathbf v_2 \\times \\mathbf v_1 ${eqVec(vec.cross(v2, v1))}`,
+      },
+      { text: '따라서', tex: `q_{(a)} = ${s2}\\,${s1} ${eqQuat(world)}` },
+      {
+        text: `(b) 로컬 축: 첫 회전 뒤 박스의 ${second2}은 월드에서 ${p1} 로 돌아간 축이므로, 그 축으로 도는 회전은 ${p1} ${p2} ${p1}⁻¹ 입니다. 이것을 나중 회전으로 왼쪽에 곱하면 ${p1} 이 오른쪽으로 빠집니다.`,
+        tex: `q_{(b)} = (${s1}\\,${s2}\\,${s1}^{-1})\\,${s1} = ${s1}\\,${s2} ${eqQuat(local)}`,
+      },
+      {
+        text: `두 답은 외적 항의 부호만 다른 다른 회전입니다. cyclone 의 q *= m 은 q ← q m (오른쪽에 곱함) 이므로, q = ${p1}; q *= ${p2}; 는 (b) 로컬 축, q = ${p2}; q *= ${p1}; 는 (a) 월드 축의 답입니다.`,
+      },
+    ],
+  };
+}
