@@ -19,18 +19,9 @@
 // a function (2√3, 2pi, 3(1+1), 2cos(30)); never between two numbers ("2 3" is an error), and not
 // right after a division ("1/2√3" could mean either 1/(2√3) or (1/2)√3, so it asks for parentheses).
 
-export type ExprErrorCode =
-  | 'empty'
-  | 'too-long'
-  | 'syntax'
-  | 'unknown-name'
-  | 'unknown-char'
-  | 'parens'
-  | 'div-zero'
-  | 'domain'
-  | 'overflow'
-  | 'ambiguous'
-  | 'too-deep';
+import { ExprError, MAX_MAGNITUDE, tokenize, type ExprErrorCode, type Token } from './expr-lex';
+
+export type { ExprErrorCode } from './expr-lex';
 
 export type ExprResult =
   | {
@@ -45,26 +36,6 @@ export type ExprResult =
 export const MAX_INPUT_LENGTH = 200;
 /** Deepest nesting of parentheses, roots and function calls. */
 const MAX_DEPTH = 40;
-/** Results beyond this magnitude are reported as too large (a hand calculation never needs them). */
-const MAX_MAGNITUDE = 1e12;
-
-type TokKind = 'num' | 'name' | 'op' | 'lparen' | 'rparen' | 'sqrt' | 'deg' | 'pi' | 'end';
-interface Token {
-  readonly kind: TokKind;
-  readonly text: string;
-  readonly pos: number;
-  readonly value?: number;
-}
-
-class ExprError extends Error {
-  constructor(
-    readonly code: ExprErrorCode,
-    message: string,
-    readonly position: number,
-  ) {
-    super(message);
-  }
-}
 
 /** Value with the angle-unit hints of the sub-expression it came from. */
 interface Val {
@@ -122,140 +93,6 @@ const FUNCTIONS: ReadonlyMap<string, Fn> = new Map<string, Fn>([
 ]);
 /** Functions whose result is an angle in degrees. */
 const RETURNS_DEGREES: ReadonlySet<string> = new Set(['asin', 'acos', 'atan', 'arcsin', 'arccos', 'arctan']);
-const CONSTANTS: ReadonlySet<string> = new Set(['pi', 'π']);
-
-/** Maps one input character to the character the lexer reads (full-width forms, Unicode operators). */
-function normChar(c: string): string {
-  switch (c) {
-    case '−': // minus sign
-    case '–': // en dash
-    case '－':
-      return '-';
-    case '×':
-    case '·':
-    case '⋅':
-    case '∙':
-    case '＊':
-      return '*';
-    case '÷':
-    case '∕':
-      return '/';
-    case '\u3000':
-    case '\u00a0':
-    case '\t':
-    case '\n':
-    case '\r':
-      return ' ';
-    case 'º': // masculine ordinal, often typed for °
-    case '˚':
-      return '°';
-    case '²':
-    case '³':
-      return c;
-    case 'Π':
-      return 'π';
-  }
-  const code = c.charCodeAt(0);
-  // Full-width ASCII (U+FF01..U+FF5E) → ASCII.
-  if (code >= 0xff01 && code <= 0xff5e) return String.fromCharCode(code - 0xfee0);
-  return c;
-}
-
-const isDigit = (c: string): boolean => c >= '0' && c <= '9';
-const isLetter = (c: string): boolean => (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-
-function tokenize(src: string): Token[] {
-  // UTF-16 code units, so positions match the input's indices; anything outside the BMP is an unknown char.
-  const s = src.split('').map(normChar);
-  const toks: Token[] = [];
-  let i = 0;
-  while (i < s.length) {
-    const c = s[i];
-    if (c === ' ') {
-      i++;
-      continue;
-    }
-    if (isDigit(c) || (c === '.' && isDigit(s[i + 1] ?? ''))) {
-      const start = i;
-      while (isDigit(s[i] ?? '')) i++;
-      if (s[i] === '.') {
-        i++;
-        while (isDigit(s[i] ?? '')) i++;
-      }
-      if (s[i] === '.') throw new ExprError('syntax', '소수점이 두 번 있습니다', i);
-      // Exponent: only when digits follow, so "2e" stays a (bad) name rather than a half number.
-      if (
-        (s[i] === 'e' || s[i] === 'E') &&
-        (isDigit(s[i + 1] ?? '') || ((s[i + 1] === '+' || s[i + 1] === '-') && isDigit(s[i + 2] ?? '')))
-      ) {
-        i += 2;
-        while (isDigit(s[i] ?? '')) i++;
-      }
-      const text = s.slice(start, i).join('');
-      const value = Number(text);
-      if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) throw new ExprError('overflow', '값이 너무 큽니다', start);
-      toks.push({ kind: 'num', text, pos: start, value });
-      continue;
-    }
-    if (c === '.') throw new ExprError('syntax', "'.' 뒤에 숫자가 있어야 합니다", i);
-    if (isLetter(c) || c === 'π') {
-      const start = i;
-      if (c === 'π') i++;
-      else while (isLetter(s[i] ?? '')) i++;
-      const text = s.slice(start, i).join('');
-      const lower = text.toLowerCase();
-      if (CONSTANTS.has(lower)) toks.push({ kind: 'pi', text, pos: start });
-      else if (lower === 'deg') toks.push({ kind: 'deg', text, pos: start });
-      else if (FUNCTIONS.has(lower)) toks.push({ kind: 'name', text: lower, pos: start });
-      else if (lower === 'x') throw new ExprError('syntax', '곱하기는 * 또는 × 로 쓰세요', start);
-      else {
-        const shown = text.length > 12 ? `${text.slice(0, 12)}…` : text;
-        throw new ExprError('unknown-name', `알 수 없는 이름: ${shown} (쓸 수 있는 것: sqrt, cos, sin, tan, acos, pi 등)`, start);
-      }
-      continue;
-    }
-    switch (c) {
-      case '+':
-      case '-':
-      case '*':
-      case '/':
-      case '^':
-        toks.push({ kind: 'op', text: c, pos: i });
-        i++;
-        continue;
-      case '²':
-      case '³':
-        toks.push({ kind: 'op', text: '^', pos: i });
-        toks.push({ kind: 'num', text: c, pos: i, value: c === '²' ? 2 : 3 });
-        i++;
-        continue;
-      case '(':
-      case '[':
-        toks.push({ kind: 'lparen', text: '(', pos: i });
-        i++;
-        continue;
-      case ')':
-      case ']':
-        toks.push({ kind: 'rparen', text: ')', pos: i });
-        i++;
-        continue;
-      case '√':
-        toks.push({ kind: 'sqrt', text: c, pos: i });
-        i++;
-        continue;
-      case '°':
-        toks.push({ kind: 'deg', text: c, pos: i });
-        i++;
-        continue;
-      case ',':
-        throw new ExprError('syntax', '쉼표는 쓸 수 없습니다: 소수점은 . 을 쓰고, 성분은 칸마다 따로 입력하세요', i);
-    }
-    const shown = String.fromCodePoint(src.codePointAt(i) ?? 0xfffd);
-    throw new ExprError('unknown-char', `쓸 수 없는 문자: ${shown}`, i);
-  }
-  toks.push({ kind: 'end', text: '', pos: s.length });
-  return toks;
-}
 
 class Parser {
   private i = 0;
@@ -455,7 +292,7 @@ export function evaluate(input: string): ExprResult {
     return fail('too-long', `식이 너무 깁니다 (최대 ${MAX_INPUT_LENGTH}자)`, MAX_INPUT_LENGTH);
   }
   try {
-    const toks = tokenize(input);
+    const toks = tokenize(input, (name) => FUNCTIONS.has(name));
     const v = new Parser(toks).parseAll();
     if (Number.isNaN(v.v)) return fail('domain', '값을 계산할 수 없습니다', 0);
     if (!Number.isFinite(v.v) || Math.abs(v.v) > MAX_MAGNITUDE) return fail('overflow', '값이 너무 큽니다', 0);

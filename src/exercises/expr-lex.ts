@@ -1,0 +1,177 @@
+// The lexer of the answer evaluator (expr.ts): normalizes full-width and Unicode operator
+// characters and cuts the input into tokens, reporting errors with their position.
+
+export type ExprErrorCode =
+  | 'empty'
+  | 'too-long'
+  | 'syntax'
+  | 'unknown-name'
+  | 'unknown-char'
+  | 'parens'
+  | 'div-zero'
+  | 'domain'
+  | 'overflow'
+  | 'ambiguous'
+  | 'too-deep';
+
+/** Results beyond this magnitude are reported as too large (a hand calculation never needs them). */
+export const MAX_MAGNITUDE = 1e12;
+
+export type TokKind = 'num' | 'name' | 'op' | 'lparen' | 'rparen' | 'sqrt' | 'deg' | 'pi' | 'end';
+export interface Token {
+  readonly kind: TokKind;
+  readonly text: string;
+  readonly pos: number;
+  readonly value?: number;
+}
+
+export class ExprError extends Error {
+  constructor(
+    readonly code: ExprErrorCode,
+    message: string,
+    readonly position: number,
+  ) {
+    super(message);
+  }
+}
+
+/** Maps one input character to the character the lexer reads (full-width forms, Unicode operators). */
+function normChar(c: string): string {
+  switch (c) {
+    case '−': // minus sign
+    case '–': // en dash
+    case '－':
+      return '-';
+    case '×':
+    case '·':
+    case '⋅':
+    case '∙':
+    case '＊':
+      return '*';
+    case '÷':
+    case '∕':
+      return '/';
+    case '\u3000':
+    case '\u00a0':
+    case '\t':
+    case '\n':
+    case '\r':
+      return ' ';
+    case 'º': // masculine ordinal, often typed for °
+    case '˚':
+      return '°';
+    case '²':
+    case '³':
+      return c;
+    case 'Π':
+      return 'π';
+  }
+  const code = c.charCodeAt(0);
+  // Full-width ASCII (U+FF01..U+FF5E) → ASCII.
+  if (code >= 0xff01 && code <= 0xff5e) return String.fromCharCode(code - 0xfee0);
+  return c;
+}
+
+const isDigit = (c: string): boolean => c >= '0' && c <= '9';
+const isLetter = (c: string): boolean => (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+
+const CONSTANTS: ReadonlySet<string> = new Set(['pi', 'π']);
+
+/** Reads the number at `i`: digits, one decimal point, an exponent only when digits follow. */
+function readNumber(s: readonly string[], i: number): { tok: Token; end: number } {
+  const start = i;
+  while (isDigit(s[i] ?? '')) i++;
+  if (s[i] === '.') {
+    i++;
+    while (isDigit(s[i] ?? '')) i++;
+  }
+  if (s[i] === '.') throw new ExprError('syntax', '소수점이 두 번 있습니다', i);
+  // Exponent: only when digits follow, so "2e" stays a (bad) name rather than a half number.
+  if ((s[i] === 'e' || s[i] === 'E') && (isDigit(s[i + 1] ?? '') || ((s[i + 1] === '+' || s[i + 1] === '-') && isDigit(s[i + 2] ?? '')))) {
+    i += 2;
+    while (isDigit(s[i] ?? '')) i++;
+  }
+  const text = s.slice(start, i).join('');
+  const value = Number(text);
+  if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) throw new ExprError('overflow', '값이 너무 큽니다', start);
+  return { tok: { kind: 'num', text, pos: start, value }, end: i };
+}
+
+/** Reads the name (or π) at `i`: a constant, `deg`, or a function `isFunction` knows. */
+function readName(s: readonly string[], i: number, isFunction: (name: string) => boolean): { tok: Token; end: number } {
+  const start = i;
+  if (s[i] === 'π') i++;
+  else while (isLetter(s[i] ?? '')) i++;
+  const text = s.slice(start, i).join('');
+  const lower = text.toLowerCase();
+  if (CONSTANTS.has(lower)) return { tok: { kind: 'pi', text, pos: start }, end: i };
+  if (lower === 'deg') return { tok: { kind: 'deg', text, pos: start }, end: i };
+  if (isFunction(lower)) return { tok: { kind: 'name', text: lower, pos: start }, end: i };
+  if (lower === 'x') throw new ExprError('syntax', '곱하기는 * 또는 × 로 쓰세요', start);
+  const shown = text.length > 12 ? `${text.slice(0, 12)}…` : text;
+  throw new ExprError('unknown-name', `알 수 없는 이름: ${shown} (쓸 수 있는 것: sqrt, cos, sin, tan, acos, pi 등)`, start);
+}
+
+/** The tokens of one operator or bracket character at `pos` (², ³ become ^2, ^3); null if none. */
+function symbolTokens(c: string, pos: number): Token[] | null {
+  switch (c) {
+    case '+':
+    case '-':
+    case '*':
+    case '/':
+    case '^':
+      return [{ kind: 'op', text: c, pos }];
+    case '²':
+    case '³':
+      return [
+        { kind: 'op', text: '^', pos },
+        { kind: 'num', text: c, pos, value: c === '²' ? 2 : 3 },
+      ];
+    case '(':
+    case '[':
+      return [{ kind: 'lparen', text: '(', pos }];
+    case ')':
+    case ']':
+      return [{ kind: 'rparen', text: ')', pos }];
+    case '√':
+      return [{ kind: 'sqrt', text: c, pos }];
+    case '°':
+      return [{ kind: 'deg', text: c, pos }];
+    case ',':
+      throw new ExprError('syntax', '쉼표는 쓸 수 없습니다: 소수점은 . 을 쓰고, 성분은 칸마다 따로 입력하세요', pos);
+  }
+  return null;
+}
+
+/** Cuts `src` into tokens, ending with an `end` token. */
+export function tokenize(src: string, isFunction: (name: string) => boolean): Token[] {
+  // UTF-16 code units, so positions match the input's indices; anything outside the BMP is an unknown char.
+  const s = src.split('').map(normChar);
+  const toks: Token[] = [];
+  let i = 0;
+  while (i < s.length) {
+    const c = s[i];
+    if (c === ' ') {
+      i++;
+      continue;
+    }
+    const read =
+      isDigit(c) || (c === '.' && isDigit(s[i + 1] ?? ''))
+        ? readNumber(s, i)
+        : isLetter(c) || c === 'π'
+          ? readName(s, i, isFunction)
+          : null;
+    if (read) {
+      toks.push(read.tok);
+      i = read.end;
+      continue;
+    }
+    if (c === '.') throw new ExprError('syntax', "'.' 뒤에 숫자가 있어야 합니다", i);
+    const sym = symbolTokens(c, i);
+    if (!sym) throw new ExprError('unknown-char', `쓸 수 없는 문자: ${String.fromCodePoint(src.codePointAt(i) ?? 0xfffd)}`, i);
+    toks.push(...sym);
+    i++;
+  }
+  toks.push({ kind: 'end', text: '', pos: s.length });
+  return toks;
+}
