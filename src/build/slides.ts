@@ -6,6 +6,7 @@ import path from 'node:path';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
 import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
+import { formatFindings, lintDeck } from './lint.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
 
@@ -34,7 +35,7 @@ interface Line {
   readonly n: number;
 }
 
-const CONTAINERS = ['steps', 'erratum', 'figure'] as const;
+const CONTAINERS = ['steps', 'erratum', 'added', 'figure'] as const;
 type Container = (typeof CONTAINERS)[number];
 
 const isFence = (s: string): boolean => /^\s*(```|~~~)/.test(s);
@@ -101,7 +102,7 @@ function findContainerEnd(lines: readonly Line[], start: number, file: string): 
     if (isFence(t)) inFence = !inFence;
     if (inFence) continue;
     if (t === ':::') depth--;
-    else if (/^:::\s*(steps|erratum|figure)\b/.test(t)) depth++;
+    else if (/^:::\s*(steps|erratum|added|figure)\b/.test(t)) depth++;
     if (depth === 0) return j;
   }
   throw new SourceError(file, lines[start].n, `"${lines[start].text.trim()}" is never closed by a ":::" line`);
@@ -143,6 +144,8 @@ function renderContainer(name: Container, rest: string, inner: string, b: SlideB
     }
     case 'erratum':
       return `<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>${inner}</aside>`;
+    case 'added':
+      return `<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p>${inner}</aside>`;
     case 'figure':
       return `<figure class="figure">${inner}${rest ? `<figcaption>${escapeHtml(rest)}</figcaption>` : ''}</figure>`;
   }
@@ -261,7 +264,10 @@ export function slidesPlugin(dir: string): Plugin {
     transformIndexHtml: {
       order: 'pre',
       handler(html) {
-        const slides = parseDeck(readSlideSources(dir));
+        const sources = readSlideSources(dir);
+        const findings = lintDeck(sources);
+        if (findings.length) throw new Error(`slide lint: ${findings.length} finding(s)\n${formatFindings(findings)}`);
+        const slides = parseDeck(sources);
         if (!html.includes('<!--slides-->')) throw new Error('index.html has no <!--slides--> marker');
         return html.replace('<!--slides-->', () => renderDeck(slides));
       },

@@ -1,0 +1,94 @@
+// The slide lint: duplicate titles, "사원 수", "->" outside code, the blocklist; each finding with
+// file:line; code, math and comments exempt; and the deck itself passes (as the build requires).
+import { describe, expect, it } from 'vitest';
+import { formatFindings, lintDeck, lintProse, lintTitles, proseLines } from '../../src/build/lint';
+import { BLOCKLIST } from '../../src/build/lint-words';
+import { readSlideSources } from '../../src/build/slides';
+
+const src = (text: string, file = 'slides/99-test.md') => ({ file, text });
+
+describe('slide lint', () => {
+  it('reports a title used twice, at the second one, naming the first', () => {
+    const a = src('<!-- chapter: A -->\n\n# Intro\n\nNote:\nx\n\n---\n\n## 보간\n\nNote:\ny\n', 'slides/01-a.md');
+    const b = src('<!-- chapter: B -->\n\n## 보간\n\nNote:\nz\n', 'slides/02-b.md');
+    expect(lintTitles([a, b])).toEqual([
+      { file: 'slides/02-b.md', line: 3, message: 'duplicate slide title "보간" (first at slides/01-a.md:10)' },
+    ]);
+    // Titles differing only in case or spacing are duplicates too; distinct titles are not.
+    expect(lintTitles([src('## 2D  Matrix\n'), src('## 2d matrix\n', 'x.md')])).toHaveLength(1);
+    expect(lintTitles([src('## 보간 (1/2)\n## 보간 (2/2)\n')])).toEqual([]);
+    // A "#" inside a code fence is not a title.
+    expect(lintTitles([src('## T\n```cpp\n# T\n```\n')])).toEqual([]);
+  });
+
+  it('reports "사원 수" and "->" in prose with their line, not in code, math or comments', () => {
+    const text = [
+      '<!-- chapter: X -->', // 1: "-->" of a comment is no arrow
+      '## 사원 수 회전', // 2
+      '- 로테이션 1 -> 로테이션 2', // 3
+      '- `a->b` 와 $a \\to b$ 는 괜찮음', // 4
+      '```cpp', // 5
+      'p->next; // 사원 수', // 6
+      '```', // 7
+      '$$', // 8
+      'x -> y', // 9
+      '$$', // 10
+      'Note:', // 11
+      '회전 -> 결합', // 12
+    ].join('\n');
+    expect(formatFindings(lintProse(src(text)))).toBe(
+      [
+        'slides/99-test.md:2: "사원 수": write "사원수"',
+        'slides/99-test.md:3: write → instead of "->" outside code',
+        'slides/99-test.md:12: write → instead of "->" outside code',
+      ].join('\n'),
+    );
+  });
+
+  it('reports each blocklisted spacing and particle mistake, and passes the fixed wording', () => {
+    const cases: [string, RegExp][] = [
+      ['## 아직 까지 다루지 않은 부분', /아직까지/],
+      ['- 회전을 고려 하지 않았음', /고려하/],
+      ['- p 를 회전 시키려면..', /회전시키/],
+      ['- 변환된 축에 해당 됨', /해당됨/],
+      ['## Axis angle를 이용한 벡터 회전', /Axis angle을/],
+      ['- Unit quaternion라고 하며', /quaternion이라고/],
+      ['- 3x3 행렬이 아닌 4x4을 사용', /4x4를/],
+      ['- 복소수 slerp과 동일', /slerp와/],
+    ];
+    for (const [line, right] of cases) {
+      const found = lintProse(src(line));
+      expect(found, line).toHaveLength(1);
+      expect(found[0].message).toMatch(right);
+      expect(found[0].line).toBe(1);
+    }
+    const fixed = [
+      '## 아직까지 다루지 않은 부분',
+      '- 회전을 고려하지 않았음',
+      '- 회전시키려면',
+      '- 해당됨',
+      '## Axis angle을 이용한 벡터 회전',
+    ];
+    for (const line of fixed) expect(lintProse(src(line)), line).toEqual([]);
+  });
+
+  it('keeps display math and fenced code out of the prose it checks', () => {
+    const lines = proseLines('a\n$$\nx -> y\n$$\n```\nz\n```\n$$ inline -> $$ b');
+    expect(lines.map((l) => l.n)).toEqual([1, 8]);
+    expect(lines[1].text).not.toContain('->');
+  });
+
+  it('every blocklist entry is fixable: its replacement is not itself blocked', () => {
+    for (const w of BLOCKLIST) {
+      const hit = BLOCKLIST.filter((o) => (typeof o.wrong === 'string' ? w.right.includes(o.wrong) : o.wrong.test(w.right)));
+      expect(
+        hit.map((o) => String(o.wrong)),
+        `replacement "${w.right}"`,
+      ).toEqual([]);
+    }
+  });
+
+  it('the deck passes (the build fails otherwise)', () => {
+    expect(formatFindings(lintDeck(readSlideSources('slides')))).toBe('');
+  });
+});
