@@ -9,7 +9,8 @@ export default defineConfig({
     environment: 'node',
     globalSetup: ['tests/browser/global-setup.ts'],
     fileParallelism: false,
-    testTimeout: 180_000,
+    // Whole-deck walks take 1–2 minutes alone and several times that on a busy machine.
+    testTimeout: 600_000,
     hookTimeout: 120_000,
     reporters: ['default'],
   },

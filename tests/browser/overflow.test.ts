@@ -45,7 +45,8 @@ function measureCurrent(limits: { body: number; read: number }): SlideLayout {
     if (out > 1) findings.push(`${name(part)} sticks out of the 1280×720 frame by ${Math.round(out)} px`);
   }
   const down = text.scrollHeight - text.clientHeight;
-  if (down > 1) findings.push(`the text column overflows by ${down} px (scrolls)`);
+  // Even 1 px makes the column a scroll container (axe: scrollable-region-focusable).
+  if (down > 0) findings.push(`the text column overflows by ${down} px (scrolls)`);
   for (const el of [text, ...text.querySelectorAll('*')]) {
     if (unseen(el)) continue;
     const side = el.scrollWidth - el.clientWidth;
