@@ -131,10 +131,44 @@ export function renderRich(text: string, file: string, line0: number): string {
 export const escapeHtml = (s: string): string => md.utils.escapeHtml(s);
 
 /** Plain text of a Markdown heading's source (for titles and labels): no markup, math as its TeX. */
+const GREEK: Readonly<Record<string, string>> = {
+  alpha: 'α',
+  beta: 'β',
+  gamma: 'γ',
+  delta: 'δ',
+  theta: 'θ',
+  phi: 'φ',
+  varphi: 'φ',
+  psi: 'ψ',
+  omega: 'ω',
+  pi: 'π',
+  Delta: 'Δ',
+};
+const SUB: Readonly<Record<string, string>> = { '0': '₀', '1': '₁', '2': '₂', '3': '₃', t: 'ₜ', i: 'ᵢ', '-': '₋' };
+const SUP: Readonly<Record<string, string>> = { '-': '⁻', '1': '¹', '2': '²', T: 'ᵀ', '*': '*' };
+
+/** Unicode for a short TeX fragment of a title ("q\,p\,q^{-1}" → "q p q⁻¹"), so the overview and the presenter read it. */
+export function texToText(tex: string): string {
+  const script = (map: Readonly<Record<string, string>>, mark: string) => (m: string, body: string) =>
+    [...body].every((c) => map[c]) ? [...body].map((c) => map[c]).join('') : `${mark}${body}`;
+  return tex
+    .replace(/\\([a-zA-Z]+)/g, (_m, name: string) => GREEK[name] ?? (/^(cos|sin|tan|log|exp)$/.test(name) ? ` ${name} ` : ''))
+    .replace(/\\[,;:!]/g, ' ')
+    .replace(/_\{([^}]*)\}|_(\S)/g, (m, a?: string, b?: string) => script(SUB, '_')(m, a ?? b ?? ''))
+    .replace(/\^\{([^}]*)\}|\^(\S)/g, (m, a?: string, b?: string) => script(SUP, '^')(m, a ?? b ?? ''))
+    .replace(/'/g, '′')
+    .replace(/(^|[\s(=])-/g, '$1−')
+    .replace(/[{}]/g, '')
+    .replace(/\s+([)])/g, '$1')
+    .replace(/\s+/g, ' ')
+    .trim();
+}
+
+/** A heading's text as plain text: Markdown marks dropped, inline math as Unicode. */
 export function plainTitle(source: string): string {
   return source
     .replace(/^#+\s*/, '')
-    .replace(/\$+([^$]*)\$+/g, (_m, tex: string) => tex.replace(/\\([a-zA-Z]+)/g, '$1').replace(/[{}]/g, ''))
+    .replace(/\$+([^$]*)\$+/g, (_m, tex: string) => texToText(tex))
     .replace(/[*_`]/g, '')
     .replace(/\s+/g, ' ')
     .trim();

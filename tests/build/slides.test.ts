@@ -17,7 +17,7 @@ describe('splitSlides', () => {
 describe('parseChapter', () => {
   it('reads title, level, chapter, notes and renders math', () => {
     const [s] = chapter('# 제목 $\\theta$\n\n본문 $x_1$\n\nNote:\n노트 *강조*');
-    expect(s.title).toBe('제목 theta');
+    expect(s.title).toBe('제목 θ');
     expect(s.level).toBe(1);
     expect(s.chapter).toBe('테스트');
     expect(s.html).toContain('class="katex"');

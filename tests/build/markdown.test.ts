@@ -1,0 +1,21 @@
+import { describe, expect, it } from 'vitest';
+import { plainTitle } from '../../src/build/markdown';
+
+describe('plainTitle: slide titles as the overview and the presenter show them', () => {
+  it('writes inline math as Unicode text', () => {
+    expect(plainTitle('## 회전 행렬 간 결합: $R_\\phi R_\\theta$ 를 곱해 보자')).toBe('회전 행렬 간 결합: Rφ Rθ 를 곱해 보자');
+    expect(plainTitle('## 복소수 $\\cos\\theta + i\\sin\\theta$')).toBe('복소수 cos θ + i sin θ');
+    expect(plainTitle('## 회전: $q\\,p\\,q^{-1}$')).toBe('회전: q p q⁻¹');
+    expect(plainTitle("## 직각 축 $q'_1$ 로 $q_t$ 만들기")).toBe('직각 축 q′₁ 로 qₜ 만들기');
+    expect(plainTitle('## $q$ 와 $-q$ 는 같은 회전')).toBe('q 와 −q 는 같은 회전');
+    expect(plainTitle('## 축 $(1, 0, -1)$ 로 60° 회전')).toBe('축 (1, 0, −1) 로 60° 회전');
+  });
+
+  it('drops Markdown marks and folds white space', () => {
+    expect(plainTitle('#  **Euler**   angle `x`')).toBe('Euler angle x');
+  });
+
+  it('keeps what it cannot write as text readable, never as TeX commands', () => {
+    expect(plainTitle('## $\\mathbf{v}^{ab}$')).not.toMatch(/\\/);
+  });
+});
