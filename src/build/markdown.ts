@@ -149,7 +149,7 @@ const SUP: Readonly<Record<string, string>> = { '-': '⁻', '1': '¹', '2': '²'
 
 /** Unicode for a short TeX fragment of a title ("q\,p\,q^{-1}" → "q p q⁻¹"), so the overview and the presenter read it. */
 export function texToText(tex: string): string {
-  const script = (map: Readonly<Record<string, string>>, mark: string) => (m: string, body: string) =>
+  const script = (map: Readonly<Record<string, string>>, mark: string) => (_m: string, body: string) =>
     [...body].every((c) => map[c]) ? [...body].map((c) => map[c]).join('') : `${mark}${body}`;
   return tex
     .replace(/\\([a-zA-Z]+)/g, (_m, name: string) => GREEK[name] ?? (/^(cos|sin|tan|log|exp)$/.test(name) ? ` ${name} ` : ''))

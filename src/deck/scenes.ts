@@ -3,8 +3,9 @@
 // The scene runtime (and three.js with it) loads only when the first scene slide is reached.
 import type { Deck } from './deck';
 import type { HashController } from './hash';
-import type { MountedScene, SceneRuntime } from '../scenes/runtime';
+import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
+import { exposeForTests } from './test-hook';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -17,6 +18,11 @@ export interface SceneFeed {
 
 const FEED_DELAY_MS = 600;
 
+interface Loaded {
+  runtime: SceneRuntime;
+  url: UrlStateModule;
+}
+
 interface Slot {
   ready: Promise<MountedScene | null>;
   base: SceneParams;
@@ -24,19 +30,22 @@ interface Slot {
 
 export class SceneController {
   private runtime: SceneRuntime | null = null;
-  private loading: Promise<{ runtime: SceneRuntime; url: UrlStateModule }> | null = null;
+  private loading: Promise<Loaded | null> | null = null;
   private readonly slots = new Map<HTMLElement, Slot>();
   private readonly off: () => void;
   private saveTimer = 0;
   private frame = 0;
   private timer = 0;
   private feedTimer = 0;
+  private destroyed = false;
 
   constructor(
     private readonly deck: Deck,
     private readonly hash: HashController | null,
     /** Leave a snapshot behind when a scene is left (reading layout, where it stays in view). */
     private readonly keepSnapshots: () => boolean,
+    /** The theme subscription the runtime redraws its scenes on. */
+    private readonly onThemeChange: OnThemeChange,
     private readonly feed: SceneFeed | null = null,
   ) {
     this.off = deck.onChange((c) => {
@@ -56,12 +65,14 @@ export class SceneController {
     });
   }
 
-  private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
+  /** The runtime and URL-state modules, loaded once; null once the controller is destroyed. */
+  private load(): Promise<Loaded | null> {
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
       ([rt, url]: [RuntimeModule, UrlStateModule]) => {
-        this.runtime = new rt.SceneRuntime();
+        if (this.destroyed) return null;
+        this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
-        (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
+        exposeForTests({ stats: () => this.runtime?.stats() ?? null });
         return { runtime: this.runtime, url };
       },
     );
@@ -93,8 +104,9 @@ export class SceneController {
     const next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
-    const { runtime, url } = await this.load();
-    if (this.deck.state.index !== index) return; // moved on while loading
+    const loaded = await this.load();
+    if (!loaded || this.deck.state.index !== index) return; // destroyed, or moved on while loading
+    const { runtime, url } = loaded;
     for (const [el, slot] of this.slots) {
       if (wanted.has(el)) continue;
       this.slots.delete(el);
@@ -161,7 +173,9 @@ export class SceneController {
 
   /** Replaces every scene in the deck by a snapshot of its first frame (for print). */
   async snapshotAll(): Promise<void> {
-    const { runtime, url } = await this.load();
+    const loaded = await this.load();
+    if (!loaded) return;
+    const { runtime, url } = loaded;
     for (const section of this.deck.sections) {
       for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) {
         if (el.querySelector('img.print-snapshot')) continue;
@@ -189,7 +203,10 @@ export class SceneController {
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);
     window.clearTimeout(this.saveTimer);
+    this.destroyed = true;
     this.runtime?.destroy();
+    this.runtime = null;
     this.slots.clear();
+    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot').forEach((img) => img.remove());
   }
 }
