@@ -6,6 +6,8 @@ export default defineConfig({
     include: ['tests/**/*.test.ts'],
     exclude: ['tests/browser/**', 'node_modules/**'],
     environment: 'node',
+    // Property tests and whole-deck builds take a few seconds alone; more on a busy shared machine.
+    testTimeout: 30_000,
     benchmark: { include: ['tests/**/*.bench.ts'] },
   },
 });
