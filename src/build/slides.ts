@@ -7,6 +7,7 @@ import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
 import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
+import { formatFindings, lintDeck } from './lint.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
 import { CONTENT_INDEX, contentIndexSource, isPartId, partId, partSource, splitParts } from './content.ts';
@@ -36,7 +37,7 @@ interface Line {
   readonly n: number;
 }
 
-const CONTAINERS = ['steps', 'erratum', 'figure'] as const;
+const CONTAINERS = ['steps', 'erratum', 'added', 'figure'] as const;
 type Container = (typeof CONTAINERS)[number];
 
 const isFence = (s: string): boolean => /^\s*(```|~~~)/.test(s);
@@ -103,7 +104,7 @@ function findContainerEnd(lines: readonly Line[], start: number, file: string): 
     if (isFence(t)) inFence = !inFence;
     if (inFence) continue;
     if (t === ':::') depth--;
-    else if (/^:::\s*(steps|erratum|figure)\b/.test(t)) depth++;
+    else if (/^:::\s*(steps|erratum|added|figure)\b/.test(t)) depth++;
     if (depth === 0) return j;
   }
   throw new SourceError(file, lines[start].n, `"${lines[start].text.trim()}" is never closed by a ":::" line`);
@@ -145,6 +146,8 @@ function renderContainer(name: Container, rest: string, inner: string, b: SlideB
     }
     case 'erratum':
       return `<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>${inner}</aside>`;
+    case 'added':
+      return `<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p>${inner}</aside>`;
     case 'figure':
       return `<figure class="figure">${inner}${rest ? `<figcaption>${escapeHtml(rest)}</figcaption>` : ''}</figure>`;
   }
@@ -263,6 +266,14 @@ export function readSlideSources(dir: string): SlideSource[] {
     .map((f) => ({ file: path.posix.join('slides', f), text: fs.readFileSync(path.join(dir, f), 'utf8') }));
 }
 
+/** The deck in `dir`, parsed once its sources pass the slide lint (a finding fails the build). */
+function lintedDeck(dir: string): Slide[] {
+  const sources = readSlideSources(dir);
+  const findings = lintDeck(sources);
+  if (findings.length) throw new Error(`slide lint: ${findings.length} finding(s)\n${formatFindings(findings)}`);
+  return parseDeck(sources);
+}
+
 /**
  * Vite plugin: replaces `<!--slides-->` in index.html with the deck (every slide's section, the
  * first chapter's content inline) and serves the later chapters' content as lazily imported
@@ -270,7 +281,7 @@ export function readSlideSources(dir: string): SlideSource[] {
  */
 export function slidesPlugin(dir: string): Plugin {
   let deck: Slide[] | null = null;
-  const slides = (): Slide[] => (deck ??= parseDeck(readSlideSources(dir)));
+  const slides = (): Slide[] => (deck ??= lintedDeck(dir));
   const stylesheet = fileURLToPath(new URL('../styles/content.ts', import.meta.url));
   return {
     name: 'orientation-slides',
