@@ -27,10 +27,8 @@ describeBrowser('offline', () => {
     // Every slide's text, formulas and fonts (the Korean subsets the deck uses included) come from the cache.
     for (let n = 1; n <= count; n++) {
       await page.evaluate((k) => (location.hash = `#/${k}`), n);
-      await page.waitForFunction(
-        (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
-        n,
-      );
+      // Its content (a lazily loaded chunk for most slides) comes from the cache too.
+      await page.waitForFunction((k) => document.querySelector(`section[aria-current="page"][data-slide="${k}"] > .slide-body`), n);
       await page.evaluate(() => document.fonts.ready);
     }
     expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);

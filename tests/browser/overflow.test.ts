@@ -108,10 +108,8 @@ describeBrowser('every slide fits its frame, legibly', () => {
     const layouts: SlideLayout[] = [];
     for (let n = 1; n <= count; n++) {
       await page.evaluate((k) => (location.hash = `#/${k}`), n);
-      await page.waitForFunction(
-        (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
-        n,
-      );
+      // The slide is current and its content is in (it may arrive after the move).
+      await page.waitForFunction((k) => document.querySelector(`section[aria-current="page"][data-slide="${k}"] > .slide-body`), n);
       // An exercise card mounts asynchronously; measure it as the audience sees it.
       await page.waitForFunction(() =>
         Array.from(document.querySelectorAll('section[aria-current="page"] [data-exercise]')).every((el) =>
