@@ -141,6 +141,8 @@ async function main() {
   const slide1Bytes = slide1Files.reduce((s, f) => s + gz(path.join(DIST, f)), 0);
 
   const bench = () => page.evaluate(() => ({ ...window.__bench }));
+  // Every slide's content (most arrive on approach), so the scenes can be listed: the test build's hook.
+  await page.evaluate(() => globalThis.__orientation?.ensureAll?.());
   const sceneSlides = await page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]'))
       .map((s) => ({ slide: Number(s.dataset.slide), id: s.querySelector('[data-scene]')?.dataset.scene }))
