@@ -1,7 +1,7 @@
 // Keyboard controller: dispatches the shortcut table, plus "number then Enter" to jump.
 // Keys typed into inputs or a scene's controls are left alone.
 import type { Deck } from './deck';
-import { isTypingTarget, shortcutFor, type ActionName } from './shortcuts';
+import { isTypingTarget, keyName, shortcutFor, type ActionName } from './shortcuts';
 
 /** A handler that may take a key first (an open overlay); returns true when it did. */
 export type KeyInterceptor = (e: KeyboardEvent) => boolean;
@@ -35,7 +35,8 @@ export class KeyboardController {
   }
 
   private handle(e: KeyboardEvent): void {
-    if (e.defaultPrevented || e.altKey || e.metaKey || (e.ctrlKey && e.key !== 'Enter')) return;
+    const combo = (e.ctrlKey || e.metaKey) && e.key !== 'Enter';
+    if (e.defaultPrevented || e.altKey || (combo && !shortcutFor(keyName(e)))) return;
     if (isTypingTarget(e.target)) return;
     for (const fn of this.interceptors) if (fn(e)) return;
     // A focused button or link keeps Space and Enter for itself.
@@ -53,7 +54,7 @@ export class KeyboardController {
       return;
     }
     if (onControl && (e.key === ' ' || e.key === 'Enter')) return;
-    const sc = shortcutFor(e.key);
+    const sc = shortcutFor(combo ? keyName(e) : e.key);
     if (!sc) return;
     e.preventDefault();
     this.clearDigits();

@@ -26,6 +26,8 @@ export class PresenterView {
   private readonly off: () => void;
   /** The audience window's latest picture of each slide's live scene. */
   private readonly snapshots = new Map<number, string>();
+  /** Layers kept over the current-slide preview across re-renders (ink, pointer). */
+  private readonly overlays: Element[] = [];
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
     if (action === 'prev') this.deck.prev('ui');
@@ -77,7 +79,9 @@ export class PresenterView {
       `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
     const cur = slideThumbnail(this.deck.sections[index], this.snapshots.get(index));
     cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
-    this.current.replaceChildren(cur);
+    // The overlays stay attached (a pen drawing on the preview keeps its pointer capture).
+    for (const el of Array.from(this.current.children)) if (!this.overlays.includes(el)) el.remove();
+    this.current.prepend(cur);
     this.upcoming.replaceChildren(
       index + 1 < total
         ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1))
@@ -85,6 +89,21 @@ export class PresenterView {
     );
     const notes = this.deck.sections[index].querySelector('aside.notes');
     this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
+  }
+
+  /** The 16:9 box of the current-slide preview (the instructor's tools map pointers in it). */
+  get currentFrame(): HTMLElement {
+    return this.current;
+  }
+
+  /** Keeps `el` over the current-slide preview (a 16:9 box in slide proportions); returns its removal. */
+  overlayCurrent(el: Element): () => void {
+    this.overlays.push(el);
+    this.current.append(el);
+    return () => {
+      this.overlays.splice(this.overlays.indexOf(el), 1);
+      el.remove();
+    };
   }
 
   /** Shows the audience window's picture of slide `index`'s scene. */

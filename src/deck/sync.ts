@@ -5,7 +5,11 @@ import type { Deck } from './deck';
 type Message =
   | { type: 'state'; index: number; step: number; from: string }
   | { type: 'hello'; from: string }
-  | { type: 'snapshot'; index: number; src: string; from: string };
+  | { type: 'snapshot'; index: number; src: string; from: string }
+  | { type: 'tool'; topic: string; body: unknown; from: string };
+
+/** A tool's (ink, pointer, QR) handler for the messages of its topic. */
+export type ToolListener = (body: unknown) => void;
 
 export type Role = 'audience' | 'presenter';
 
@@ -15,6 +19,7 @@ export class SyncController {
   private readonly off: () => void;
   private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
   private presenterSeen = false;
+  private readonly tools = new Map<string, Set<ToolListener>>();
   /** Audience: a presenter window said hello (so it wants scene snapshots). */
   onPresenter: (() => void) | null = null;
   /** Presenter: a picture of the live scene on slide `index` arrived. */
@@ -42,6 +47,18 @@ export class SyncController {
     this.post({ type: 'snapshot', index, src, from: this.id });
   }
 
+  /** Sends a tool's message (`topic`: 'ink', 'pointer', …) to the other windows of this deck. */
+  send(topic: string, body: unknown): void {
+    this.post({ type: 'tool', topic, body, from: this.id });
+  }
+
+  /** Calls `fn` with every message another window sends on `topic`; returns the unsubscribe. */
+  listen(topic: string, fn: ToolListener): () => void {
+    const set = this.tools.get(topic) ?? new Set<ToolListener>();
+    this.tools.set(topic, set.add(fn));
+    return () => set.delete(fn);
+  }
+
   private stateMessage(): Message {
     return { type: 'state', index: this.deck.state.index, step: this.deck.state.step, from: this.id };
   }
@@ -60,6 +77,8 @@ export class SyncController {
     } else if (m.type === 'snapshot') {
       if (this.role === 'presenter' && Number.isInteger(m.index) && typeof m.src === 'string' && m.src.startsWith('data:image/'))
         this.onSnapshot?.(m.index, m.src);
+    } else if (m.type === 'tool') {
+      this.tools.get(m.topic)?.forEach((fn) => fn(m.body));
     } else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step)) {
       this.deck.show({ index: m.index, step: m.step }, 'remote');
     }
@@ -69,6 +88,7 @@ export class SyncController {
     this.off();
     this.channel?.removeEventListener('message', this.onMessage);
     this.channel?.close();
+    this.tools.clear();
   }
 }
 
