@@ -1,0 +1,178 @@
+// Ink controller: always loaded, and small. A stylus draws on the current slide at once, with no
+// mode switch: its press is taken in the capture phase, before a scene's OrbitControls or drag
+// handles see it, while fingers and the mouse keep orbiting and dragging. In draw mode (D, or the
+// toolbar button; Esc or D leaves) the mouse and fingers draw too. The board — stroke shapes,
+// layers, palette, storage, sync — loads on first use: at start when this deck version has stored
+// ink, else on the first stroke, on D, or on a message from the other window.
+import type { Deck } from '../deck';
+import type { KeyboardController } from '../keyboard';
+import type { SyncController } from '../sync';
+import { framePoint } from '../frame';
+import { deckVersion, hasStoredInk } from './version';
+import { InkTools, NO_PRESSURE, roundPoint, type ToolName } from './tools';
+import type { InkBoard } from './board';
+
+/** Where a press lands: the box that is the slide's 1280×720 frame, and the 1-based slide number. */
+export interface InkTarget {
+  readonly box: Element;
+  readonly slide: number;
+}
+
+export interface InkOptions {
+  /** The slide frame under a press on `target`, or null when it is not on the current slide. */
+  target(target: EventTarget | null): InkTarget | null;
+  /** Presenter window: keeps a layer over the preview of the current slide (returns its removal). */
+  readonly overlay: ((el: Element) => () => void) | null;
+  /** Told when draw mode turns on or off (the toolbar shows it). */
+  onMode?(on: boolean): void;
+}
+
+/** A stroke (or an eraser pass) being drawn; the controller appends points, the board shows them. */
+export interface Gesture {
+  readonly id: string;
+  readonly slide: number;
+  readonly tool: ToolName;
+  readonly pts: number[];
+  done: boolean;
+  cancelled: boolean;
+}
+
+/** The eraser end of a stylus reports button 5 (buttons bit 32). */
+const ERASER_BUTTON = 5;
+
+export class InkController {
+  readonly tools = new InkTools();
+  /** This window's id: stroke ids start with it, and it breaks ties between equal revisions. */
+  readonly by = Math.random().toString(36).slice(2, 10);
+  readonly deckVersion: string;
+  private gesture: { g: Gesture; box: Element; pointerId: number } | null = null;
+  private board: InkBoard | null = null;
+  private loading: Promise<InkBoard> | null = null;
+  private strokes = 0;
+  private destroyed = false;
+  private releaseKeys: (() => void) | null = null;
+  private readonly offSync: () => void;
+  private readonly onDown = (e: PointerEvent) => this.down(e);
+  private readonly onMove = (e: PointerEvent) => this.move(e);
+  private readonly onUp = (e: PointerEvent) => this.up(e, false);
+  private readonly onCancel = (e: PointerEvent) => this.up(e, true);
+
+  constructor(
+    private readonly deck: Deck,
+    private readonly keyboard: KeyboardController,
+    private readonly sync: SyncController,
+    private readonly options: InkOptions,
+  ) {
+    this.deckVersion = deckVersion(deck.sections.map((s) => ({ title: s.dataset.title ?? '', steps: Number(s.dataset.steps) || 0 })));
+    window.addEventListener('pointerdown', this.onDown, true);
+    window.addEventListener('pointermove', this.onMove, true);
+    window.addEventListener('pointerup', this.onUp, true);
+    window.addEventListener('pointercancel', this.onCancel, true);
+    this.offSync = sync.listen('ink', (body) => {
+      if (this.board) this.board.receive(body);
+      else void this.load().then((b) => b.receive(body));
+    });
+    if (hasStoredInk(this.deckVersion)) void this.load();
+  }
+
+  get drawing(): boolean {
+    return document.body.dataset.drawing === 'on';
+  }
+
+  /** Turns draw mode on or off (the mouse and fingers draw; the palette shows). */
+  toggleDraw(on = !this.drawing): void {
+    if (on === this.drawing) return;
+    if (on) document.body.dataset.drawing = 'on';
+    else delete document.body.dataset.drawing;
+    this.releaseKeys?.();
+    this.releaseKeys = on
+      ? this.keyboard.intercept((e) => {
+          if (e.key !== 'Escape') return false;
+          this.toggleDraw(false);
+          return true;
+        })
+      : null;
+    this.options.onMode?.(on);
+    void this.load().then((b) => b.showPalette(this.drawing));
+  }
+
+  /** Takes back the current slide's last ink edit (whoever made it). */
+  undo(): void {
+    void this.load().then((b) => b.undo(this.deck.state.index + 1));
+  }
+
+  /** The board, loaded once. */
+  load(): Promise<InkBoard> {
+    this.loading ??= import('./board').then(({ InkBoard }) => {
+      const board = new InkBoard(this.deck, this.sync, this, this.options.overlay);
+      if (this.destroyed) board.destroy();
+      else this.board = board;
+      return board;
+    });
+    return this.loading;
+  }
+
+  private down(e: PointerEvent): void {
+    if (this.gesture || !(e.pointerType === 'pen' || this.drawing)) return;
+    if (e.button !== 0 && !(e.pointerType === 'pen' && e.button === ERASER_BUTTON)) return;
+    const target = this.options.target(e.target);
+    if (!target || !framePoint(target.box, e.clientX, e.clientY)) return;
+    // The press is the ink's: no scene, drag handle or text selection sees it.
+    e.preventDefault();
+    e.stopPropagation();
+    (target.box as HTMLElement).setPointerCapture?.(e.pointerId);
+    const tool = e.button === ERASER_BUTTON ? 'eraser' : this.tools.tool;
+    const g: Gesture = { id: `${this.by}-${++this.strokes}`, slide: target.slide, tool, pts: [], done: false, cancelled: false };
+    this.gesture = { g, box: target.box, pointerId: e.pointerId };
+    this.addPoints(e);
+    if (this.board) this.board.update(g);
+    else void this.load().then((b) => b.update(g));
+  }
+
+  private move(e: PointerEvent): void {
+    if (!this.gesture || e.pointerId !== this.gesture.pointerId) return;
+    e.stopPropagation();
+    this.addPoints(e);
+    this.board?.update(this.gesture.g);
+  }
+
+  private up(e: PointerEvent, cancelled: boolean): void {
+    const cur = this.gesture;
+    if (!cur || e.pointerId !== cur.pointerId) return;
+    e.stopPropagation();
+    if (!cancelled) this.addPoints(e);
+    this.gesture = null;
+    cur.g.done = true;
+    cur.g.cancelled = cancelled;
+    if ((cur.box as HTMLElement).hasPointerCapture?.(e.pointerId)) (cur.box as HTMLElement).releasePointerCapture(e.pointerId);
+    this.board?.update(cur.g);
+  }
+
+  /** Appends the event's (coalesced) positions, in the slide's frame, skipping repeats. */
+  private addPoints(e: PointerEvent): void {
+    const cur = this.gesture!;
+    const pts = cur.g.pts;
+    const events = e.type === 'pointermove' ? (e.getCoalescedEvents?.() ?? [e]) : [e];
+    for (const ev of events.length ? events : [e]) {
+      const p = framePoint(cur.box, ev.clientX, ev.clientY, true)!;
+      const pressure = ev.pointerType === 'pen' && ev.pressure > 0 ? ev.pressure : NO_PRESSURE;
+      const [x, y, z] = roundPoint(p.x, p.y, pressure);
+      const n = pts.length;
+      if (n && Math.abs(pts[n - 3] - x) < 0.5 && Math.abs(pts[n - 2] - y) < 0.5) continue;
+      pts.push(x, y, z);
+    }
+  }
+
+  destroy(): void {
+    window.removeEventListener('pointerdown', this.onDown, true);
+    window.removeEventListener('pointermove', this.onMove, true);
+    window.removeEventListener('pointerup', this.onUp, true);
+    window.removeEventListener('pointercancel', this.onCancel, true);
+    this.offSync();
+    this.destroyed = true;
+    this.releaseKeys?.();
+    delete document.body.dataset.drawing;
+    this.board?.destroy();
+    this.board = null;
+  }
+}
