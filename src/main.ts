@@ -26,6 +26,7 @@ import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
 import type { ActionName } from './deck/shortcuts';
+import { HallTools } from './deck/hall';
 
 function start(): void {
   const root = document.getElementById('deck');
@@ -37,6 +38,7 @@ function start(): void {
   const help = new HelpController();
   let overview: OverviewController | null = null;
   let blackout: BlackoutController | null = null;
+  let hall: HallTools | null = null;
 
   const run = (action: ActionName): void => {
     if (blackout?.active && action !== 'blackout') blackout.toggle(false);
@@ -65,6 +67,8 @@ function start(): void {
         return theme.toggle();
       case 'help':
         return help.toggle();
+      default: // the hall tools: draw, undo, laser, spotlight, qr
+        return hall?.run(action);
     }
   };
 
@@ -74,7 +78,8 @@ function start(): void {
     const view = new PresenterView(deck);
     const sync = new SyncController(deck, 'presenter');
     sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
-    new Toolbar(run, ['presenter', 'overview', 'fullscreen']);
+    const toolbar = new Toolbar(run, ['presenter', 'overview', 'fullscreen']);
+    hall = new HallTools({ role: 'presenter', deck, keyboard, sync, toolbar, preview: view });
     return;
   }
   const hash = new HashController(deck);
@@ -89,11 +94,15 @@ function start(): void {
     wanted: () => sync.presenterConnected,
     publish: (index, src) => sync.postSnapshot(index, src),
   });
-  sync.onPresenter = () => scenes.feedSoon();
+  sync.onPresenter = () => {
+    scenes.feedSoon();
+    hall?.presenterConnected();
+  };
   const exercises = new ExerciseController(deck);
   const fit = new FitController(deck, () => !layout.reading || params.has('print'));
   new PrintController(scenes, exercises, fit, params.has('print'));
-  new Toolbar(run);
+  const toolbar = new Toolbar(run);
+  hall = new HallTools({ role: 'audience', deck, keyboard, sync, toolbar, preview: null, slideBox: () => !layout.reading });
   document.body.classList.add('deck-ready');
   registerOffline(params);
 }

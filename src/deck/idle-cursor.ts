@@ -1,0 +1,29 @@
+// Idle cursor controller: the mouse cursor hides after 2 s of stillness over the slide, as video
+// players do, and comes back on the next move. Only over the deck: the toolbar and dialogs keep it.
+export const IDLE_MS = 2000;
+
+export class IdleCursorController {
+  private timer = 0;
+  private readonly onMove = (e: PointerEvent) => {
+    if (e.pointerType !== 'mouse') return;
+    this.show();
+    const over = e.target instanceof Node && this.root.contains(e.target);
+    if (over) this.timer = window.setTimeout(() => (document.body.dataset.cursor = 'hidden'), IDLE_MS);
+  };
+
+  constructor(private readonly root: HTMLElement) {
+    window.addEventListener('pointermove', this.onMove, { passive: true });
+    window.addEventListener('pointerdown', this.onMove, { passive: true });
+  }
+
+  private show(): void {
+    window.clearTimeout(this.timer);
+    if (document.body.dataset.cursor) delete document.body.dataset.cursor;
+  }
+
+  destroy(): void {
+    window.removeEventListener('pointermove', this.onMove);
+    window.removeEventListener('pointerdown', this.onMove);
+    this.show();
+  }
+}

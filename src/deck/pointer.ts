@@ -1,0 +1,128 @@
+// Pointer controller: the laser pointer (L) and the spotlight (hold X). Both windows share one
+// pointer: the mouse over the audience's slide, or over the presenter's preview of the current
+// slide, moves it to the same spot of the 1280×720 frame in both (topic 'pointer'). Its pictures
+// (pointer-view.ts) load on first use. Neither is printed, and neither takes a press: scenes under
+// them keep working.
+import type { SyncController } from './sync';
+import { framePoint } from './frame';
+import { SHORTCUTS } from './shortcuts';
+import type { PointerView } from './pointer-view';
+
+export interface PointerState {
+  laser: boolean;
+  spot: boolean;
+  /** Where the pointer is in the current slide's frame, or null when it is off the slide. */
+  pos: { x: number; y: number } | null;
+}
+
+const SPOT_KEYS = SHORTCUTS.find((s) => s.action === 'spotlight')?.keys ?? [];
+
+export class PointerController {
+  private readonly state: PointerState = { laser: false, spot: false, pos: null };
+  private view: PointerView | null = null;
+  private loading: Promise<PointerView> | null = null;
+  private frame = 0;
+  private posDirty = false;
+  private destroyed = false;
+  private readonly offSync: () => void;
+  private readonly onMove = (e: PointerEvent) => this.move(e);
+  private readonly onKeyUp = (e: KeyboardEvent) => {
+    if (SPOT_KEYS.includes(e.key)) this.spotlight(false);
+  };
+  private readonly onBlur = () => this.spotlight(false);
+
+  constructor(
+    private readonly sync: SyncController,
+    /** The current slide's 16:9 box in this window (the section, or the presenter's preview), or null. */
+    private readonly box: () => Element | null,
+    /** Presenter window: keeps an element over the preview (the pointer's echo goes there). */
+    private readonly overlay: ((el: Element) => () => void) | null,
+    /** Told when the laser turns on or off (the toolbar shows it). */
+    private readonly onLaser: (on: boolean) => void = () => {},
+  ) {
+    window.addEventListener('pointermove', this.onMove, { passive: true });
+    window.addEventListener('keyup', this.onKeyUp);
+    window.addEventListener('blur', this.onBlur);
+    this.offSync = sync.listen('pointer', (body) => this.receive(body));
+  }
+
+  get laser(): boolean {
+    return this.state.laser;
+  }
+
+  get spot(): boolean {
+    return this.state.spot;
+  }
+
+  toggleLaser(on = !this.state.laser): void {
+    this.setMode(on, this.state.spot, true);
+  }
+
+  /** The spotlight is on while its key is held (the keyboard controller repeats the press). */
+  spotlight(on: boolean): void {
+    this.setMode(this.state.laser, on, true);
+  }
+
+  private setMode(laser: boolean, spot: boolean, local: boolean): void {
+    if (laser === this.state.laser && spot === this.state.spot) return;
+    const laserChanged = laser !== this.state.laser;
+    this.state.laser = laser;
+    this.state.spot = spot;
+    if (local) this.sync.send('pointer', { op: 'mode', laser, spot });
+    if (laserChanged) this.onLaser(laser);
+    this.show();
+  }
+
+  private move(e: PointerEvent): void {
+    if (!(this.state.laser || this.state.spot) || e.pointerType === 'touch') return;
+    const box = this.box();
+    const pos = box && box.contains(e.target as Node) ? framePoint(box, e.clientX, e.clientY) : null;
+    if (!pos && !this.state.pos) return;
+    this.state.pos = pos;
+    this.posDirty = true;
+    // One message and one picture per frame, however fast the mouse.
+    this.frame ||= requestAnimationFrame(() => {
+      this.frame = 0;
+      if (!this.posDirty) return;
+      this.posDirty = false;
+      this.sync.send('pointer', { op: 'move', pos: this.state.pos });
+      this.show();
+    });
+  }
+
+  private receive(body: unknown): void {
+    const m = (body ?? {}) as { op?: unknown; laser?: unknown; spot?: unknown; pos?: unknown };
+    if (m.op === 'mode' && typeof m.laser === 'boolean' && typeof m.spot === 'boolean') this.setMode(m.laser, m.spot, false);
+    else if (m.op === 'move') {
+      const p = m.pos as { x?: unknown; y?: unknown } | null;
+      const ok = (v: unknown, max: number) => typeof v === 'number' && v >= 0 && v <= max;
+      this.state.pos = p && ok(p.x, 1280) && ok(p.y, 720) ? { x: p.x as number, y: p.y as number } : null;
+      this.show();
+    }
+  }
+
+  /** Draws the state (loading the pictures the first time there is something to draw). */
+  private show(): void {
+    if (this.view) return this.view.render(this.state);
+    if (!this.state.laser && !this.state.spot) return;
+    this.loading ??= import('./pointer-view').then(({ PointerView }) => {
+      const view = new PointerView(this.box, this.overlay);
+      if (this.destroyed) view.destroy();
+      else this.view = view;
+      return view;
+    });
+    void this.loading.then((v) => this.view === v && v.render(this.state));
+  }
+
+  destroy(): void {
+    cancelAnimationFrame(this.frame);
+    window.removeEventListener('pointermove', this.onMove);
+    window.removeEventListener('keyup', this.onKeyUp);
+    window.removeEventListener('blur', this.onBlur);
+    this.offSync();
+    this.destroyed = true;
+    this.view?.destroy();
+    this.view = null;
+    this.loading = null;
+  }
+}
