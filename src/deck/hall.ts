@@ -70,9 +70,11 @@ export class HallTools {
     }
   }
 
-  /** A presenter window connected (the screen should stay on). */
+  /** A presenter window connected: the screen stays on, and it learns which tools are on. */
   presenterConnected(): void {
     this.wake.update();
+    this.pointer.announce();
+    this.qr.announce();
   }
 
   destroy(): void {

@@ -63,6 +63,12 @@ export class PointerController {
     this.setMode(this.state.laser, on, true);
   }
 
+  /** Tells a window that has just connected whether the laser or spotlight is on. */
+  announce(): void {
+    const { laser, spot } = this.state;
+    if (laser || spot) this.sync.send('pointer', { op: 'mode', laser, spot });
+  }
+
   private setMode(laser: boolean, spot: boolean, local: boolean): void {
     if (laser === this.state.laser && spot === this.state.spot) return;
     const laserChanged = laser !== this.state.laser;

@@ -49,6 +49,11 @@ export class QrController {
     });
   }
 
+  /** Tells a window that has just connected whether the code is showing. */
+  announce(): void {
+    if (this.role === 'audience' && this.shown) this.sync.send('qr', { op: 'state', open: true });
+  }
+
   private changed(open: boolean): void {
     this.shown = open;
     if (this.role === 'audience') this.sync.send('qr', { op: 'state', open });

@@ -1,0 +1,240 @@
+// The hall tools other than ink (issue 9, parts 2, 4's presenting aids and 5): the laser pointer
+// driven from the audience window and from the presenter's preview, the spotlight, neither printed
+// nor in a scene's way; the room's QR code (decoded); the wake lock; the idle cursor.
+import { createRequire } from 'node:module';
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describeBrowser, instrumentWebGL, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import { boxOf, drag, path } from './pointer-input';
+
+const require = createRequire(import.meta.url);
+const CUR = 'section[aria-current="page"]';
+
+/** The laser dot's centre, or null while it is hidden. */
+const dot = (page: Page) =>
+  page.evaluate(() => {
+    const el = document.querySelector<HTMLElement>('[data-laser]');
+    if (!el || el.hidden) return null;
+    const r = el.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  });
+
+/** Opaque pixels of the laser's trail canvas. */
+const trailPixels = (page: Page) =>
+  page.evaluate(() => {
+    const c = document.querySelector<HTMLCanvasElement>('.laser-trail');
+    if (!c || !c.width) return 0;
+    // Read a copy: reading the page's own canvas again and again makes Chromium warn.
+    const copy = Object.assign(document.createElement('canvas'), { width: c.width, height: c.height }).getContext('2d')!;
+    copy.drawImage(c, 0, 0);
+    const d = copy.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n++;
+    return n;
+  });
+
+/** Mean luminance of a rectangle of the page (a screenshot, decoded in the page). */
+const luminance = async (page: Page, clip: { x: number; y: number; width: number; height: number }) => {
+  const png = await page.screenshot({ clip });
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let sum = 0;
+    for (let i = 0; i < d.length; i += 4) sum += 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
+    return sum / (d.length / 4);
+  }, png.toString('base64'));
+};
+
+describeBrowser('laser pointer and spotlight', () => {
+  const browser = useBrowser();
+
+  it('L: a dot with a fading trail follows the mouse, and the mouse over the presenter preview moves it to the same spot', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/4');
+    await page.keyboard.press('l');
+    expect(await page.locator('.toolbar [data-action="laser"]').getAttribute('aria-pressed')).toBe('true');
+    const slide = await boxOf(page, CUR);
+    for (const p of path(slide.at(0.3, 0.4), slide.at(0.6, 0.5), 12)) await page.mouse.move(p.x, p.y);
+    await expect.poll(() => dot(page)).not.toBeNull();
+    const end = slide.at(0.6, 0.5);
+    const d = (await dot(page))!;
+    expect(Math.hypot(d.x - end.x, d.y - end.y)).toBeLessThan(2);
+    expect(await trailPixels(page)).toBeGreaterThan(50);
+    await page.waitForTimeout(1300);
+    expect(await trailPixels(page)).toBe(0); // faded within about a second
+    expect(await page.evaluate(() => getComputedStyle(document.querySelector('section[aria-current="page"]')!).cursor)).toBe('none');
+    // The presenter window's preview drives it.
+    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
+    const pProblems: string[] = [];
+    watch(presenter, pProblems);
+    await presenter.locator('.presenter').waitFor();
+    await presenter.bringToFront();
+    const preview = await boxOf(presenter, '.presenter-current .presenter-frame');
+    for (const p of path(preview.at(0.5, 0.5), preview.at(0.25, 0.7), 8)) await presenter.mouse.move(p.x, p.y);
+    const want = slide.at(0.25, 0.7);
+    await expect
+      .poll(async () => {
+        const p = await dot(page);
+        return p ? Math.hypot(p.x - want.x, p.y - want.y) : Infinity;
+      })
+      .toBeLessThan(2);
+    // The presenter sees the dot where it points, on the preview.
+    const echo = await presenter.locator('.pointer-echo .laser-dot').boundingBox();
+    const there = preview.at(0.25, 0.7);
+    expect(Math.hypot(echo!.x + echo!.width / 2 - there.x, echo!.y + echo!.height / 2 - there.y)).toBeLessThan(2);
+    // L in the presenter window turns it off in both.
+    await presenter.keyboard.press('l');
+    await expect.poll(() => dot(page)).toBeNull();
+    expect(await page.locator('.toolbar [data-action="laser"]').getAttribute('aria-pressed')).toBe('false');
+    expect(problems).toEqual([]);
+    expect(pProblems).toEqual([]);
+    await context.close();
+  });
+
+  it('hold X: everything dims but a circle around the pointer, from either window; neither tool takes a scene drag or prints', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+    const scene = (await sceneSlides(page)).find((s) => s.id === 'quaternion-box')!;
+    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
+    await waitSceneReady(page);
+    const slide = await boxOf(page, CUR);
+    const at = slide.at(0.3, 0.4);
+    await page.mouse.move(at.x, at.y);
+    const corner = { x: 1180, y: 20, width: 60, height: 40 };
+    const spot = { x: at.x - 20, y: at.y - 20, width: 40, height: 40 };
+    const [cornerBefore, spotBefore] = [await luminance(page, corner), await luminance(page, spot)];
+    await page.keyboard.down('x');
+    await page.mouse.move(at.x + 1, at.y);
+    await page.locator('.spotlight').waitFor();
+    expect(await luminance(page, corner)).toBeLessThan(cornerBefore * 0.4);
+    expect(Math.abs((await luminance(page, spot)) - spotBefore)).toBeLessThan(spotBefore * 0.1 + 2);
+    // With the spotlight and the laser on, a drag on the scene still orbits it.
+    await page.keyboard.press('l');
+    const view = await boxOf(page, `${CUR} .scene-viewport`);
+    const before = await page.evaluate(() => (window as unknown as { __gl: { draws: number } }).__gl.draws);
+    await drag(context, page, 'mouse', path(view.at(0.3, 0.5), view.at(0.7, 0.6)));
+    await page.waitForTimeout(300);
+    expect(await page.evaluate(() => (window as unknown as { __gl: { draws: number } }).__gl.draws)).toBeGreaterThan(before);
+    // Not printed.
+    await page.emulateMedia({ media: 'print' });
+    const shown = await page.evaluate(() =>
+      ['[data-laser]', '.spotlight', '.laser-trail'].map((s) => getComputedStyle(document.querySelector(s)!).display),
+    );
+    expect(shown).toEqual(['none', 'none', 'none']);
+    await page.emulateMedia({ media: 'screen' });
+    await page.keyboard.up('x');
+    await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(false);
+    // From the presenter window: hold X there.
+    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
+    await presenter.locator('.presenter').waitFor();
+    await presenter.bringToFront();
+    await presenter.keyboard.down('x');
+    await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(true);
+    await presenter.keyboard.up('x');
+    await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(false);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('with prefers-reduced-motion the laser has no trail', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/4', { reducedMotion: 'reduce' });
+    await page.keyboard.press('l');
+    const slide = await boxOf(page, CUR);
+    for (const p of path(slide.at(0.3, 0.4), slide.at(0.6, 0.5), 12)) await page.mouse.move(p.x, p.y);
+    await expect.poll(() => dot(page)).not.toBeNull();
+    await page.waitForTimeout(100);
+    expect(await trailPixels(page)).toBe(0);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+});
+
+describeBrowser('QR code and presenting aids', () => {
+  const browser = useBrowser();
+
+  it('Q shows a QR code whose text is the address, scene state included; Esc closes it; the presenter button opens it', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const scene = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!;
+    await page.evaluate((k) => (location.hash = `#/${k}?t=0.25&mode=nlerp`), scene.slide);
+    await waitSceneReady(page);
+    await page.keyboard.press('q');
+    await page.locator('[data-qr]').waitFor();
+    const href = await page.evaluate(() => location.href);
+    expect(href).toContain('t=0.25');
+    // Decode what is on screen.
+    await page.addScriptTag({ path: require.resolve('jsqr/dist/jsQR.js') });
+    const png = await page.locator('[data-qr] svg').screenshot();
+    const text = await page.evaluate(async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
+      const g = c.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height);
+      type Decoder = (data: Uint8ClampedArray, w: number, h: number) => { data: string } | null;
+      return (window as unknown as { jsQR: Decoder }).jsQR(d.data, d.width, d.height)?.data ?? null;
+    }, png.toString('base64'));
+    expect(text).toBe(href);
+    const size = await page.locator('[data-qr] svg').boundingBox();
+    expect(size!.height).toBeGreaterThan(400);
+    await page.keyboard.press('Escape');
+    await expect.poll(() => page.locator('[data-qr]').isVisible()).toBe(false);
+    expect(await page.locator('.overview').isHidden()).toBe(true);
+    // The presenter window's button shows it on the audience window.
+    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
+    await presenter.locator('.presenter').waitFor();
+    await presenter.bringToFront();
+    await presenter.click('.toolbar [data-action="qr"]');
+    await page.locator('[data-qr]').waitFor();
+    await expect.poll(() => presenter.locator('.toolbar [data-action="qr"]').getAttribute('aria-pressed')).toBe('true');
+    await presenter.keyboard.press('q');
+    await expect.poll(() => page.locator('[data-qr]').isVisible()).toBe(false);
+    await expect.poll(() => presenter.locator('.toolbar [data-action="qr"]').getAttribute('aria-pressed')).toBe('false');
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('holds a screen wake lock while fullscreen or while a presenter is connected; hides the cursor after 2 s of stillness', async () => {
+    const countLocks = () => {
+      const w = window as unknown as { __locks: number };
+      w.__locks = 0;
+      const orig = WakeLock.prototype.request;
+      WakeLock.prototype.request = async function (this: WakeLock, type?: WakeLockType) {
+        const s = await orig.call(this, type);
+        w.__locks++;
+        s.addEventListener('release', () => w.__locks--);
+        return s;
+      };
+    };
+    const { page, context, problems } = await openDeck(browser(), '#/4', { init: countLocks });
+    const locks = (p: Page) => p.evaluate(() => (window as unknown as { __locks: number }).__locks);
+    expect(await locks(page)).toBe(0);
+    await page.keyboard.press('f');
+    await expect.poll(() => locks(page)).toBe(1);
+    await page.keyboard.press('f');
+    await expect.poll(() => locks(page)).toBe(0);
+    await context.addInitScript(countLocks); // for the presenter window too
+    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
+    await presenter.locator('.presenter').waitFor();
+    await expect.poll(() => locks(page)).toBe(1);
+    await expect.poll(() => locks(presenter)).toBe(1);
+    // The idle cursor.
+    await page.bringToFront();
+    const slide = await boxOf(page, CUR);
+    const cursor = () => page.evaluate(() => getComputedStyle(document.querySelector('section[aria-current="page"] .slide-text')!).cursor);
+    await page.mouse.move(slide.at(0.3, 0.5).x, slide.at(0.3, 0.5).y);
+    expect(await cursor()).not.toBe('none');
+    await page.waitForTimeout(1500);
+    expect(await cursor()).not.toBe('none');
+    await page.waitForTimeout(800);
+    expect(await cursor()).toBe('none');
+    await page.mouse.move(slide.at(0.35, 0.5).x, slide.at(0.35, 0.5).y);
+    expect(await cursor()).not.toBe('none');
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+});
