@@ -54,7 +54,7 @@ function start(): void {
       case 'overview':
         return overview?.toggle();
       case 'escape':
-        return help.open ? undefined : overview?.toggle();
+        return help.open ? help.toggle() : overview?.toggle();
       case 'presenter':
         return void openPresenter();
       case 'fullscreen':

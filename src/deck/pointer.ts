@@ -19,6 +19,8 @@ const SPOT_KEYS = SHORTCUTS.find((s) => s.action === 'spotlight')?.keys ?? [];
 
 export class PointerController {
   private readonly state: PointerState = { laser: false, spot: false, pos: null };
+  /** The spotlight is on while its key is held in either window: here, and there. */
+  private readonly held = { here: false, there: false };
   private view: PointerView | null = null;
   private loading: Promise<PointerView> | null = null;
   private frame = 0;
@@ -46,36 +48,29 @@ export class PointerController {
     this.offSync = sync.listen('pointer', (body) => this.receive(body));
   }
 
-  get laser(): boolean {
-    return this.state.laser;
-  }
-
-  get spot(): boolean {
-    return this.state.spot;
-  }
-
   toggleLaser(on = !this.state.laser): void {
-    this.setMode(on, this.state.spot, true);
+    if (on === this.state.laser) return;
+    this.state.laser = on;
+    this.onLaser(on);
+    this.publish();
   }
 
   /** The spotlight is on while its key is held (the keyboard controller repeats the press). */
   spotlight(on: boolean): void {
-    this.setMode(this.state.laser, on, true);
+    if (on === this.held.here) return;
+    this.held.here = on;
+    this.publish();
   }
 
   /** Tells a window that has just connected whether the laser or spotlight is on. */
   announce(): void {
-    const { laser, spot } = this.state;
-    if (laser || spot) this.sync.send('pointer', { op: 'mode', laser, spot });
+    if (this.state.laser || this.held.here) this.publish();
   }
 
-  private setMode(laser: boolean, spot: boolean, local: boolean): void {
-    if (laser === this.state.laser && spot === this.state.spot) return;
-    const laserChanged = laser !== this.state.laser;
-    this.state.laser = laser;
-    this.state.spot = spot;
-    if (local) this.sync.send('pointer', { op: 'mode', laser, spot });
-    if (laserChanged) this.onLaser(laser);
+  /** Sends this window's laser state and spotlight key, and shows the result. */
+  private publish(): void {
+    this.sync.send('pointer', { op: 'mode', laser: this.state.laser, spot: this.held.here });
+    this.state.spot = this.held.here || this.held.there;
     this.show();
   }
 
@@ -98,8 +93,13 @@ export class PointerController {
 
   private receive(body: unknown): void {
     const m = (body ?? {}) as { op?: unknown; laser?: unknown; spot?: unknown; pos?: unknown };
-    if (m.op === 'mode' && typeof m.laser === 'boolean' && typeof m.spot === 'boolean') this.setMode(m.laser, m.spot, false);
-    else if (m.op === 'move') {
+    if (m.op === 'mode' && typeof m.laser === 'boolean' && typeof m.spot === 'boolean') {
+      if (m.laser !== this.state.laser) this.onLaser(m.laser);
+      this.state.laser = m.laser;
+      this.held.there = m.spot;
+      this.state.spot = this.held.here || m.spot;
+      this.show();
+    } else if (m.op === 'move') {
       const p = m.pos as { x?: unknown; y?: unknown } | null;
       const ok = (v: unknown, max: number) => typeof v === 'number' && v >= 0 && v <= max;
       this.state.pos = p && ok(p.x, 1280) && ok(p.y, 720) ? { x: p.x as number, y: p.y as number } : null;

@@ -6,7 +6,9 @@
 //     the same size in the same run (the ceiling on this renderer);
 //  2. slide change: key press → next slide painted, and key press → next scene's first frame;
 //  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
-//  4. idle: draw calls per second on scene slides without input.
+//  4. idle: draw calls per second on scene slides without input;
+//  5. ink: a scene's frames per second while it plays, alone and with a long stylus stroke drawn
+//     over it at the same time (issue 9: scenes keep ≥ 45 fps while ink is drawn).
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -113,6 +115,67 @@ let frames = 0; const loop = () => { r.render(s, cam); frames++; requestAnimatio
   await page.close();
   server.close();
   return fps;
+}
+
+/**
+ * Frames per second of the slerp-movers scene while its 3 s play animation runs, alone and while
+ * a stylus draws one long stroke across the scene (DevTools pen events, as fast as they go).
+ */
+async function inkFps(context, page, bench, sceneSlides, waitReady) {
+  const target = sceneSlides.find((s) => s.id === 'slerp-movers');
+  if (!target) return null;
+  await page.evaluate((k) => {
+    location.hash = `#/${k}`;
+  }, target.slide);
+  await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), target.slide);
+  await waitReady();
+  await page.waitForTimeout(800);
+  const play = page.locator('section[aria-current="page"] .lil-gui button', { hasText: '재생' }).first();
+  const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
+  const cdp = await context.newCDPSession(page);
+  const pen = (type, x, y) =>
+    cdp.send('Input.dispatchMouseEvent', {
+      type,
+      x,
+      y,
+      button: 'left',
+      buttons: type === 'mouseReleased' ? 0 : 1,
+      pointerType: 'pen',
+      force: 0.6,
+    });
+  const span = Math.min(SECONDS, 2.5);
+  const measure = async (drawing) => {
+    await play.click();
+    await page.waitForTimeout(150);
+    const b0 = await bench();
+    const t0 = Date.now();
+    let points = 0;
+    if (drawing) {
+      await pen('mousePressed', vbox.x + 20, vbox.y + vbox.height / 2);
+      // A stylus reports ~120 positions a second whatever the page does: send at that pace
+      // without waiting for each to be handled (the page coalesces them per frame, as it does a pen's).
+      const sent = [];
+      while (Date.now() - t0 < span * 1000) {
+        points++;
+        const k = points / 60;
+        sent.push(
+          pen('mouseMoved', vbox.x + vbox.width * (0.5 + 0.45 * Math.sin(k)), vbox.y + vbox.height * (0.5 + 0.4 * Math.sin(2.3 * k))),
+        );
+        await new Promise((r) => setTimeout(r, 8));
+      }
+      await Promise.all(sent);
+      await pen('mouseReleased', vbox.x + 20, vbox.y + 20);
+    } else await page.waitForTimeout(span * 1000);
+    const b1 = await bench();
+    const secs = (Date.now() - t0) / 1000;
+    await page.waitForTimeout(3500 - span * 1000); // let the play finish
+    return { fps: (b1.drawnFrames - b0.drawnFrames) / secs, raf: (b1.frames - b0.frames) / secs, points, secs };
+  };
+  const alone = await measure(false);
+  const drawing = await measure(true);
+  const strokes = await page.evaluate(() => document.querySelectorAll('section[aria-current="page"] [data-ink] path').length);
+  await cdp.detach();
+  return { slide: target.slide, alone, drawing, strokes };
 }
 
 async function main() {
@@ -230,6 +293,7 @@ async function main() {
     const byView = await drag(vbox);
     rows.push({ id, slide, slider: bySlider.fps, view: byView.fps, raf: Math.min(bySlider.raf, byView.raf), idle });
   }
+  const ink = await inkFps(context, page, bench, sceneSlides, waitReady);
   const ceiling = await emptyCanvasFps(browser, viewportSize.width, viewportSize.height);
 
   // 3. Sizes.
@@ -272,6 +336,16 @@ async function main() {
       r.note
         ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | — | ✗ |`
         : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`,
+    );
+  }
+  lines.push('', '## Ink: a scene playing while a long stylus stroke is drawn over it (budget ≥ 45 fps)', '');
+  if (!ink) lines.push('slerp-movers is on no slide: not measured.');
+  else {
+    lines.push(
+      `| slerp-movers, slide ${ink.slide}, play animation | scene fps | rAF/s | pen points sent | budget |`,
+      '| --- | ---: | ---: | ---: | :---: |',
+      `| alone | ${ink.alone.fps.toFixed(1)} | ${ink.alone.raf.toFixed(1)} | — | — |`,
+      `| while drawing (${ink.strokes} stroke kept; ${((100 * ink.drawing.fps) / ink.alone.fps).toFixed(0)} % of alone) | ${ink.drawing.fps.toFixed(1)} | ${ink.drawing.raf.toFixed(1)} | ${ink.drawing.points} in ${ink.drawing.secs.toFixed(1)} s | ${ok(ink.drawing.fps >= 45)} |`,
     );
   }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');

@@ -198,6 +198,29 @@ describeBrowser('QR code and presenting aids', () => {
     await context.close();
   });
 
+  it('the help overlay lists the hall keys; those keys typed into a field stay in the field', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    await page.keyboard.press('?');
+    const rows = await page.locator('.help-dialog tr').allInnerTexts();
+    for (const key of ['D', 'Ctrl+Z', 'L', 'X', 'Q', '스타일러스'])
+      expect(
+        rows.some((r) => r.startsWith(key)),
+        key,
+      ).toBe(true);
+    await page.keyboard.press('Escape');
+    const n = await page.evaluate(() => Number(document.querySelector<HTMLElement>('section.has-exercise')!.dataset.slide));
+    await page.evaluate((k) => (location.hash = `#/${k}`), n);
+    const field = page.locator(`${CUR} .exercise input`).first();
+    await field.waitFor();
+    await field.pressSequentially('dlqx');
+    expect(await field.inputValue()).toBe('dlqx');
+    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
+    expect(await page.locator('[data-qr]').count()).toBe(0);
+    expect(await page.locator('[data-laser]').count()).toBe(0);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
   it('holds a screen wake lock while fullscreen or while a presenter is connected; hides the cursor after 2 s of stillness', async () => {
     const countLocks = () => {
       const w = window as unknown as { __locks: number };

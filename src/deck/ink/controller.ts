@@ -56,6 +56,17 @@ export class InkController {
   private readonly onMove = (e: PointerEvent) => this.move(e);
   private readonly onUp = (e: PointerEvent) => this.up(e, false);
   private readonly onCancel = (e: PointerEvent) => this.up(e, true);
+  /** Set from a stroke's end until the click the browser sends after it, which is the ink's too. */
+  private swallowClick = 0;
+  private readonly onClick = (e: MouseEvent) => {
+    if (!this.swallowClick) return;
+    e.preventDefault();
+    e.stopPropagation();
+  };
+  /** In draw mode a finger's stroke is ink, not a swipe to the next slide. */
+  private readonly onTouch = (e: TouchEvent) => {
+    if (this.drawing && this.options.target(e.target)) e.stopPropagation();
+  };
 
   constructor(
     private readonly deck: Deck,
@@ -68,6 +79,8 @@ export class InkController {
     window.addEventListener('pointermove', this.onMove, true);
     window.addEventListener('pointerup', this.onUp, true);
     window.addEventListener('pointercancel', this.onCancel, true);
+    window.addEventListener('click', this.onClick, true);
+    window.addEventListener('touchstart', this.onTouch, { capture: true, passive: true });
     this.offSync = sync.listen('ink', (body) => {
       if (this.board) this.board.receive(body);
       else void this.load().then((b) => b.receive(body));
@@ -142,6 +155,8 @@ export class InkController {
     e.stopPropagation();
     if (!cancelled) this.addPoints(e);
     this.gesture = null;
+    window.clearTimeout(this.swallowClick);
+    this.swallowClick = window.setTimeout(() => (this.swallowClick = 0), 0);
     cur.g.done = true;
     cur.g.cancelled = cancelled;
     if ((cur.box as HTMLElement).hasPointerCapture?.(e.pointerId)) (cur.box as HTMLElement).releasePointerCapture(e.pointerId);
@@ -168,6 +183,9 @@ export class InkController {
     window.removeEventListener('pointermove', this.onMove, true);
     window.removeEventListener('pointerup', this.onUp, true);
     window.removeEventListener('pointercancel', this.onCancel, true);
+    window.removeEventListener('click', this.onClick, true);
+    window.removeEventListener('touchstart', this.onTouch, true);
+    window.clearTimeout(this.swallowClick);
     this.offSync();
     this.destroyed = true;
     this.releaseKeys?.();
