@@ -126,7 +126,15 @@ export class InkController {
   }
 
   private down(e: PointerEvent): void {
-    if (this.gesture || !(e.pointerType === 'pen' || this.drawing)) return;
+    if (this.gesture) {
+      // A palm or a second finger on the slide while a stroke is drawn is not the scene's either.
+      if (e.pointerId !== this.gesture.pointerId && this.options.target(e.target)) {
+        e.preventDefault();
+        e.stopPropagation();
+      }
+      return;
+    }
+    if (!(e.pointerType === 'pen' || this.drawing)) return;
     if (e.button !== 0 && !(e.pointerType === 'pen' && e.button === ERASER_BUTTON)) return;
     const target = this.options.target(e.target);
     if (!target || !framePoint(target.box, e.clientX, e.clientY)) return;
