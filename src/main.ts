@@ -27,6 +27,7 @@ import { BackgroundContent } from './deck/background';
 import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
 import type { ActionName } from './deck/shortcuts';
+import { HallTools } from './deck/hall';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -51,6 +52,7 @@ interface Actions {
   readonly help: HelpController;
   overview?: OverviewController;
   blackout?: BlackoutController;
+  hall?: HallTools;
 }
 
 /** The one dispatcher of the shortcut table's actions (keyboard and toolbar alike). */
@@ -69,7 +71,7 @@ function runner(a: Actions): (action: ActionName) => void {
       case 'overview':
         return a.overview?.toggle();
       case 'escape':
-        return a.help.open ? undefined : a.overview?.toggle();
+        return a.help.open ? a.help.toggle() : a.overview?.toggle();
       case 'presenter':
         return void openPresenter();
       case 'fullscreen':
@@ -82,6 +84,8 @@ function runner(a: Actions): (action: ActionName) => void {
         return a.theme.toggle();
       case 'help':
         return a.help.toggle();
+      default: // the hall tools: draw, undo, laser, spotlight, qr
+        return a.hall?.run(action);
     }
   };
 }
@@ -123,12 +127,14 @@ export function startDeck(): DeckHandle {
   };
 }
 
-function startPresenter({ actions: { deck }, run, own }: Wiring): void {
+function startPresenter({ actions, keyboard, run, own }: Wiring): void {
+  const { deck } = actions;
   deck.show({ index: 0, step: 0 }, 'init');
   const view = own(new PresenterView(deck));
   const sync = own(new SyncController(deck, 'presenter'));
   sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
-  own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
+  const toolbar = own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
+  actions.hall = own(new HallTools({ role: 'presenter', deck, keyboard, sync, toolbar, preview: view }));
 }
 
 function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
@@ -148,12 +154,17 @@ function startAudience({ root, announcer, params, actions, keyboard, run, own }:
       waitFor: () => (layout.reading && !params.has('print') ? interaction : null),
     }),
   );
-  sync.onPresenter = () => scenes.feedSoon();
+  sync.onPresenter = () => {
+    scenes.feedSoon();
+    actions.hall?.presenterConnected();
+  };
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
   own(new PrintController(deck, scenes, exercises, fit, params.has('print')));
-  own(new Toolbar(run));
+  const toolbar = own(new Toolbar(run));
   own(new BackgroundContent(deck, interaction));
+  const slideBox = () => !layout.reading;
+  actions.hall = own(new HallTools({ role: 'audience', deck, keyboard, sync, toolbar, preview: null, slideBox }));
   own(readyMark());
   own(registerOffline(params));
 }
