@@ -119,7 +119,7 @@ describeBrowser('exercise cards', () => {
       const { page, context, problems } = await openDeck(browser(), '#/1', phone);
       await allContent(page);
       const n = await slideOf(page, 'quat-basics');
-      await page.evaluate((k) => document.querySelector(`#slide-${k}`)?.scrollIntoView(), n);
+      await page.evaluate((k) => (location.hash = `#/${k}`), n); // a link to the slide, as a student follows one
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');
       const inputs = card.locator('input');
       await inputs.first().waitFor();

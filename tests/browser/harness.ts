@@ -2,7 +2,7 @@
 // console error or warning, page error, failed request and foreign request as a "problem".
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, inject, it } from 'vitest';
-import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const IN_CI = process.env.CI === 'true';
@@ -77,8 +77,23 @@ export function watch(page: Page, problems: string[]): void {
       problems.push(`console ${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`));
+  // A reload or navigation cancels the old document's requests (net::ERR_ABORTED): that is the browser leaving the page, not a fault.
+  // The old document runs on until the new one commits, so its requests up to then are the old page's.
+  let navigations = 0;
+  let committed = true;
+  const issuedAt = new WeakMap<Request, number>();
+  page.on('framenavigated', (f) => {
+    if (f === page.mainFrame()) committed = true;
+  });
+  page.on('requestfailed', (r) => {
+    const left = r.failure()?.errorText === 'net::ERR_ABORTED' && (issuedAt.get(r) ?? navigations) < navigations;
+    if (!left) problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`);
+  });
   page.on('request', (r) => {
+    if (r.isNavigationRequest() && r.frame() === page.mainFrame()) {
+      navigations++;
+      committed = false;
+    } else issuedAt.set(r, committed ? navigations : navigations - 1);
     const u = r.url();
     if (!u.startsWith('data:') && !u.startsWith('blob:') && !u.startsWith(origin)) problems.push(`foreign request: ${u}`);
   });
