@@ -2,11 +2,11 @@
 // walk the deck) and the deck follows the URL on load, back, forward and hand edits.
 // A scene may keep its state in the query part (`#/N?t=0.5`), replaced in place.
 import type { Deck } from './deck';
-import { formatHash, parseHash } from './state';
+import { formatHash, parseHash, type SceneQuery } from './state';
 
 export class HashController {
   /** The scene query the page was opened with, for the slide it was opened on. */
-  private pending: { index: number; query: Record<string, string> } | null = null;
+  private pending: { index: number; query: SceneQuery } | null = null;
   private readonly onPop = () => this.follow();
   private readonly off: () => void;
 
@@ -26,7 +26,7 @@ export class HashController {
   }
 
   /** Takes the scene query meant for slide `index` (once), if the URL carried one. */
-  takeQuery(index: number): Record<string, string> | null {
+  takeQuery(index: number): SceneQuery | null {
     if (!this.pending || this.pending.index !== index) return null;
     const q = this.pending.query;
     this.pending = null;

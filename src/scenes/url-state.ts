@@ -9,6 +9,7 @@ import {
   type SceneId,
   type SceneParams,
 } from './catalog';
+import { queryValues, type SceneQuery } from '../deck/state';
 
 /** Parses one raw query value by its schema, or undefined. */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
@@ -30,15 +31,20 @@ function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
   }
 }
 
-/** Params from `base` (the slide's directive) overridden by valid entries of the URL query. */
-export function paramsFromQuery(id: SceneId, base: unknown, query: Readonly<Record<string, string>> | null): SceneParams {
+/**
+ * Params from `base` (the slide's directive) overridden by valid entries of the URL query; of a
+ * repeated key, the last valid value counts.
+ */
+export function paramsFromQuery(id: SceneId, base: unknown, query: Readonly<SceneQuery> | null): SceneParams {
   const specs: Record<string, ParamSpec> = SCENES[id].params;
   const merged: Record<string, unknown> = { ...resolveSceneParams(id, base) };
-  for (const [k, raw] of Object.entries(query ?? {})) {
+  for (const k of Object.keys(query ?? {})) {
     const spec = specs[k];
-    const v = spec ? decodeValue(spec, raw) : undefined;
-    // A value out of range or of the wrong kind leaves the slide's own value in place.
-    if (v !== undefined && validateSceneParams(id, { [k]: v }).length === 0) merged[k] = v;
+    for (const raw of spec && query ? queryValues(query, k) : []) {
+      const v = decodeValue(spec, raw);
+      // A value out of range or of the wrong kind leaves the slide's own value in place.
+      if (v !== undefined && validateSceneParams(id, { [k]: v }).length === 0) merged[k] = v;
+    }
   }
   return resolveSceneParams(id, merged);
 }

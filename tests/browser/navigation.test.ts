@@ -96,6 +96,7 @@ describeBrowser('navigation', () => {
     for (const [hash, expected] of [
       ['#/0', 1],
       ['#/99999', -1],
+      ['#/9999999999999', -1],
       ['#/abc', 1],
       ['#/-3', 1],
       ['#/%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E', 1],

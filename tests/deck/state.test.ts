@@ -49,7 +49,12 @@ describe('parseHash', () => {
     expect(parseHash('#/0', 10)).toMatchObject({ index: 0, valid: false });
     expect(parseHash('#/-4', 10)).toMatchObject({ index: 0, valid: false });
     expect(parseHash('#/9999', 10)).toMatchObject({ index: 9, valid: false });
-    expect(parseHash('#/99999999999999999999', 10)).toMatchObject({ index: 0, valid: false });
+    // Any number of digits clamps the same way (13 digits used to open slide 1 while 12 clamped).
+    for (const digits of [12, 13, 16, 20, 400]) {
+      expect(parseHash(`#/${'9'.repeat(digits)}`, 10), `${digits} digits`).toMatchObject({ index: 9, valid: false });
+      expect(parseHash(`#/-${'9'.repeat(digits)}`, 10), `-${digits} digits`).toMatchObject({ index: 0, valid: false });
+    }
+    expect(parseHash('#/0000000000000000003', 10)).toMatchObject({ index: 2, valid: true });
     expect(parseHash('#/abc', 10)).toMatchObject({ index: 0, valid: false });
     expect(parseHash('#/%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E', 10)).toMatchObject({ index: 0, valid: false });
     expect(parseHash('#/<script>alert(1)</script>', 10)).toMatchObject({ index: 0, valid: false });
@@ -62,6 +67,11 @@ describe('parseHash', () => {
     expect(Object.keys(q)).toEqual(['constructor', 'ok']);
     expect(Object.getPrototypeOf(q)).toBeNull();
     expect(parseHash(`#/2?t=${'9'.repeat(500)}`, 10).query).toEqual({});
+  });
+  it('keeps every value of a repeated key, in order (the scene picks the last valid one)', () => {
+    expect(parseHash('#/2?t=0.5&t=abc', 10).query).toEqual({ t: ['0.5', 'abc'] });
+    expect(parseHash('#/2?t=1&mode=x&t=2&t=3', 10).query).toEqual({ t: ['1', '2', '3'], mode: 'x' });
+    expect(formatHash(1, parseHash('#/2?t=0.5&t=abc&m=1', 10).query)).toBe('#/2?t=0.5&t=abc&m=1');
   });
   it('round-trips formatHash', () => {
     fc.assert(

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
+import { parseHash } from '../../src/deck/state';
 import { SCENES, resolveSceneParams, validateSceneParams, type SceneId } from '../../src/scenes/catalog';
 
 const IDS = Object.keys(SCENES) as SceneId[];
@@ -23,6 +24,15 @@ describe('scene state in the URL', () => {
     expect(paramsFromQuery('slerp-movers', base, { t: '1e400' }).t).toBe(0.25); // Infinity
     expect(paramsFromQuery('quaternion-box', {}, { axis: '1,2' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
     expect(paramsFromQuery('quaternion-box', {}, { axis: '1,x,3' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
+  });
+
+  it('of a repeated key, keeps the last valid value (a trailing bad one does not wipe a good one)', () => {
+    const base = { t: 0.25 };
+    expect(paramsFromQuery('slerp-movers', base, { t: ['0.75', 'abc'] }).t).toBe(0.75);
+    expect(paramsFromQuery('slerp-movers', base, { t: ['abc', '0.75'] }).t).toBe(0.75);
+    expect(paramsFromQuery('slerp-movers', base, { t: ['0.5', '0.75', '9'] }).t).toBe(0.75);
+    expect(paramsFromQuery('slerp-movers', base, { t: ['x', 'y'] }).t).toBe(0.25);
+    expect(paramsFromQuery('quaternion-box', {}, parseHash('#/3?axis=1,0,0&axis=1,2', 99).query).axis).toEqual([1, 0, 0]);
   });
 
   it('writes only what differs from the slide, and reads back what it wrote', () => {
