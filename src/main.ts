@@ -25,6 +25,7 @@ import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
+import { NoticeController } from './deck/notice';
 import type { ActionName } from './deck/shortcuts';
 
 function start(): void {
@@ -77,6 +78,7 @@ function start(): void {
     new Toolbar(run, ['presenter', 'overview', 'fullscreen']);
     return;
   }
+  new NoticeController();
   const hash = new HashController(deck);
   const layout = new LayoutController(deck);
   new ScaleController(root);

@@ -1,9 +1,17 @@
 // Progress per exercise (which variants were attempted and solved), kept in localStorage on this
 // device only. Storage may be missing, full or blocked: every access is guarded, and the card
 // works without it.
+//
+// Saving never deletes: the stored document is read back and only this exercise's two lists are
+// merged into it, so ids this build does not know (a newer or older deck) and fields it does not
+// know survive. Progress only grows (sets of seeds), so two tabs merge by union: a tab re-saves
+// what it recorded when another tab's save, made at the same moment, dropped it.
 import { isExerciseId, type ExerciseId } from './catalog';
+import { raiseNotice } from '../deck/notice';
 
 export const STORAGE_KEY = 'orientation:exercises:v1';
+/** Said once per visit when a save fails (full or blocked storage). */
+export const PROGRESS_UNSAVED = '진도를 저장할 수 없습니다';
 /** At most this many variant seeds are remembered per exercise and list. */
 const MAX_SEEDS = 200;
 
@@ -22,6 +30,9 @@ export interface StorageLike {
   setItem(key: string, value: string): void;
 }
 
+type List = 'attempted' | 'solved';
+type StoredDocument = Record<string, unknown>;
+
 /** window.localStorage when it can be reached, else null (private mode, sandboxed frames, Node). */
 export function defaultStorage(): StorageLike | null {
   try {
@@ -36,30 +47,40 @@ function seeds(x: unknown): number[] {
   return x.filter((s): s is number => typeof s === 'number' && Number.isInteger(s) && s >= 0 && s <= 0xffffffff).slice(-MAX_SEEDS);
 }
 
-/** Reads the stored progress; anything malformed is ignored. */
-export function loadProgress(storage: StorageLike | null): ProgressStore {
-  if (!storage) return {};
-  let raw: string | null;
-  try {
-    raw = storage.getItem(STORAGE_KEY);
-  } catch {
-    return {};
-  }
+const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
+
+/** The stored JSON document as it is (unknown ids and fields included); {} if absent or malformed. */
+function parseDocument(raw: string | null): StoredDocument {
   if (!raw) return {};
-  let parsed: unknown;
   try {
-    parsed = JSON.parse(raw);
+    const parsed: unknown = JSON.parse(raw);
+    return isRecord(parsed) ? parsed : {};
   } catch {
     return {};
   }
-  if (typeof parsed !== 'object' || parsed === null || Array.isArray(parsed)) return {};
+}
+
+function readDocument(storage: StorageLike): StoredDocument {
+  try {
+    return parseDocument(storage.getItem(STORAGE_KEY));
+  } catch {
+    return {};
+  }
+}
+
+/** The known exercises of a stored document, validated. */
+function storeOf(doc: StoredDocument): ProgressStore {
   const out: ProgressStore = {};
-  for (const [id, v] of Object.entries(parsed as Record<string, unknown>)) {
-    if (!isExerciseId(id) || typeof v !== 'object' || v === null) continue;
-    const r = v as Record<string, unknown>;
-    out[id] = { attempted: seeds(r.attempted), solved: seeds(r.solved) };
+  for (const [id, v] of Object.entries(doc)) {
+    if (!isExerciseId(id) || !isRecord(v)) continue;
+    out[id] = { attempted: seeds(v.attempted), solved: seeds(v.solved) };
   }
   return out;
+}
+
+/** Reads the stored progress; anything malformed is ignored. */
+export function loadProgress(storage: StorageLike | null): ProgressStore {
+  return storage ? storeOf(readDocument(storage)) : {};
 }
 
 /** Progress of one exercise (empty lists if none). */
@@ -67,29 +88,100 @@ export function progressOf(store: ProgressStore, id: ExerciseId): ExerciseProgre
   return store[id] ?? { attempted: [], solved: [] };
 }
 
-function withSeed(list: readonly number[], seed: number): readonly number[] {
-  return list.includes(seed) ? list : [...list, seed].slice(-MAX_SEEDS);
+function withSeeds(list: readonly number[], add: Iterable<number>): readonly number[] {
+  const extra = [...add].filter((s, i, all) => !list.includes(s) && all.indexOf(s) === i);
+  return extra.length ? [...list, ...extra].slice(-MAX_SEEDS) : list;
 }
 
 /**
- * Records that variant `seed` of `id` was attempted (and solved, if `solved`); re-reads storage
- * first so several cards never overwrite each other. Returns the exercise's new progress.
+ * Seeds this page recorded that no other tab's save has been seen to contain yet, per storage:
+ * they are merged into every save, and re-saved if a concurrent save from another tab drops them.
+ */
+const unconfirmed = new WeakMap<StorageLike, Map<ExerciseId, Record<List, Set<number>>>>();
+let warned = false;
+
+function pendingOf(storage: StorageLike, id: ExerciseId): Record<List, Set<number>> {
+  let byId = unconfirmed.get(storage);
+  if (!byId) {
+    unconfirmed.set(storage, (byId = new Map()));
+    if (storage === defaultStorage()) watchOtherTabs(storage);
+  }
+  let p = byId.get(id);
+  if (!p) byId.set(id, (p = { attempted: new Set(), solved: new Set() }));
+  return p;
+}
+
+/** Merges this page's unconfirmed seeds into the stored document and writes it; the merged store. */
+function save(storage: StorageLike): ProgressStore {
+  const doc = readDocument(storage);
+  let changed = false;
+  for (const [id, p] of unconfirmed.get(storage) ?? []) {
+    const entry: Record<string, unknown> = isRecord(doc[id]) ? { ...doc[id] } : {};
+    for (const list of ['attempted', 'solved'] as const) {
+      const before = seeds(entry[list]);
+      const after = withSeeds(before, p[list]);
+      if (after !== before || !Array.isArray(entry[list])) changed = true;
+      entry[list] = after;
+    }
+    doc[id] = entry;
+  }
+  if (changed) write(storage, JSON.stringify(doc));
+  return storeOf(doc);
+}
+
+function write(storage: StorageLike, value: string): void {
+  try {
+    storage.setItem(STORAGE_KEY, value);
+  } catch (e) {
+    // Full or blocked: progress lasts for this page only. Say so once per visit.
+    if (warned) return;
+    warned = true;
+    const full = e instanceof Error && /quota/i.test(`${e.name} ${e.message}`);
+    const why = full ? '브라우저 저장 공간이 가득 찼습니다' : '이 브라우저가 저장을 막았습니다';
+    raiseNotice({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.` });
+  }
+}
+
+/**
+ * Another tab saved: seeds of ours its save contains are confirmed, those it dropped are saved
+ * again (unless its list is full: then the cap, not a race, dropped them).
+ */
+function onOtherTab(storage: StorageLike, newValue: string | null): void {
+  const theirs = storeOf(parseDocument(newValue));
+  let missing = false;
+  for (const [id, p] of unconfirmed.get(storage) ?? []) {
+    const t = progressOf(theirs, id);
+    for (const list of ['attempted', 'solved'] as const)
+      for (const s of p[list]) {
+        if (t[list].includes(s) || t[list].length >= MAX_SEEDS) p[list].delete(s);
+        else missing = true;
+      }
+  }
+  if (missing) save(storage);
+}
+
+function watchOtherTabs(storage: StorageLike): void {
+  if (typeof window === 'undefined') return;
+  window.addEventListener('storage', (e) => {
+    if (e.key === STORAGE_KEY || e.key === null) onOtherTab(storage, e.key === null ? null : e.newValue);
+  });
+}
+
+/**
+ * Records that variant `seed` of `id` was attempted (and solved, if `solved`), merging into what
+ * is stored (other exercises, other tabs, unknown data stay). Returns the exercise's new progress.
  */
 export function record(storage: StorageLike | null, id: ExerciseId, seed: number, solved: boolean): ExerciseProgress {
-  const store = loadProgress(storage);
-  const cur = progressOf(store, id);
-  const next: ExerciseProgress = {
-    attempted: withSeed(cur.attempted, seed),
-    solved: solved ? withSeed(cur.solved, seed) : cur.solved,
-  };
-  if (next.attempted === cur.attempted && next.solved === cur.solved) return cur;
-  store[id] = next;
-  if (storage) {
-    try {
-      storage.setItem(STORAGE_KEY, JSON.stringify(store));
-    } catch {
-      /* full or blocked: progress lasts for this page only */
-    }
-  }
-  return next;
+  if (!storage) return { attempted: [seed], solved: solved ? [seed] : [] };
+  const p = pendingOf(storage, id);
+  remember(p.attempted, seed);
+  if (solved) remember(p.solved, seed);
+  return progressOf(save(storage), id);
+}
+
+/** Adds `seed` as the newest of `set`, forgetting the oldest beyond the cap. */
+function remember(set: Set<number>, seed: number): void {
+  set.delete(seed);
+  set.add(seed);
+  if (set.size > MAX_SEEDS) set.delete(set.values().next().value!);
 }

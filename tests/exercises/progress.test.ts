@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { loadProgress, progressOf, record, STORAGE_KEY, type StorageLike } from '../../src/exercises/progress';
 
 class MemoryStorage implements StorageLike {
@@ -71,6 +71,63 @@ describe('progress', () => {
   it('caps the remembered seeds', () => {
     const s = new MemoryStorage();
     for (let i = 1; i <= 250; i++) record(s, 'quat-compose', i, false);
-    expect(progressOf(loadProgress(s), 'quat-compose').attempted).toHaveLength(200);
+    const kept = Array.from({ length: 200 }, (_, i) => i + 51);
+    expect(progressOf(loadProgress(s), 'quat-compose').attempted).toEqual(kept); // the newest 200
+    record(s, 'quat-compose', 250, true);
+    expect(progressOf(loadProgress(s), 'quat-compose')).toEqual({ attempted: kept, solved: [250] });
+  });
+
+  it('keeps what it does not understand: unknown exercise ids and unknown fields survive a save', () => {
+    const s = new MemoryStorage();
+    const stored = {
+      'quat-from-the-future': { attempted: [4], solved: [4], streak: 3 },
+      'quat-basics': { attempted: [1], solved: [], hintsUsed: 2, lastSeen: '2025-01-01' },
+      settings: { theme: 'dark' },
+    };
+    s.setItem(STORAGE_KEY, JSON.stringify(stored));
+    record(s, 'quat-basics', 5, true);
+    record(s, 'angle-lerp', 0, false);
+    expect(JSON.parse(s.getItem(STORAGE_KEY)!)).toEqual({
+      ...stored,
+      'quat-basics': { ...stored['quat-basics'], attempted: [1, 5], solved: [5] },
+      'angle-lerp': { attempted: [0], solved: [] },
+    });
+  });
+
+  it('merges into what another writer stored meanwhile', () => {
+    const s = new MemoryStorage();
+    record(s, 'quat-basics', 1, false);
+    // Another tab writes its own answer (it did not know ours yet).
+    s.setItem(STORAGE_KEY, JSON.stringify({ 'quat-basics': { attempted: [2], solved: [2] } }));
+    expect(record(s, 'quat-compose', 3, false)).toEqual({ attempted: [3], solved: [] });
+    expect(loadProgress(s)['quat-basics']).toEqual({ attempted: [2, 1], solved: [2] });
+  });
+});
+
+describe('progress when storage is full', () => {
+  afterEach(() => {
+    delete (globalThis as { document?: unknown }).document;
+  });
+
+  it(`says "${'진도를 저장할 수 없습니다'}" once per visit, not on every save`, async () => {
+    vi.resetModules(); // a fresh visit: nothing said yet
+    const { record: rec, PROGRESS_UNSAVED } = await import('../../src/exercises/progress');
+    const doc = new EventTarget();
+    (globalThis as { document?: unknown }).document = doc;
+    const said: string[] = [];
+    doc.addEventListener('deck-notice', (e) => said.push((e as CustomEvent<{ text: string }>).detail.text));
+    const full: StorageLike = {
+      getItem: () => null,
+      setItem: () => {
+        throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+      },
+    };
+    expect(rec(full, 'quat-basics', 1, false)).toEqual({ attempted: [1], solved: [] });
+    rec(full, 'quat-basics', 2, true);
+    rec(full, 'angle-lerp', 0, false);
+    expect(said).toHaveLength(1);
+    expect(said[0]).toContain(PROGRESS_UNSAVED);
+    expect(said[0]).toContain('가득');
+    expect(PROGRESS_UNSAVED).toBe('진도를 저장할 수 없습니다');
   });
 });
