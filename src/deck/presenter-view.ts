@@ -5,6 +5,8 @@ import type { Deck } from './deck';
 import { slideThumbnail } from './thumbnail';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
+/** Scene pictures kept: enough for going back a few slides; each is bounded by the sync controller. */
+const MAX_SNAPSHOTS = 12;
 
 export class PresenterView {
   private readonly root: HTMLElement;
@@ -24,7 +26,7 @@ export class PresenterView {
       (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / 1280));
   });
   private readonly off: () => void;
-  /** The audience window's latest picture of each slide's live scene. */
+  /** The audience window's latest picture of each slide's live scene (the MAX_SNAPSHOTS most recent slides). */
   private readonly snapshots = new Map<number, string>();
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
@@ -89,7 +91,12 @@ export class PresenterView {
 
   /** Shows the audience window's picture of slide `index`'s scene. */
   setSnapshot(index: number, src: string): void {
+    this.snapshots.delete(index); // re-inserted as the most recent
     this.snapshots.set(index, src);
+    for (const old of this.snapshots.keys()) {
+      if (this.snapshots.size <= MAX_SNAPSHOTS) break;
+      this.snapshots.delete(old);
+    }
     const i = this.deck.state.index;
     if (index === i || index === i + 1) this.render();
   }

@@ -74,6 +74,7 @@ export class SceneController {
     window.clearTimeout(this.feedTimer);
     const index = this.deck.state.index;
     this.feedTimer = window.setTimeout(async () => {
+      if (!this.feed?.wanted()) return; // the presenter closed meanwhile
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
       const src = m && this.runtime?.snapshot(m, 'image/jpeg');

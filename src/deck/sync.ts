@@ -1,20 +1,147 @@
 // Sync controller: the audience window and the presenter window follow each other, both ways,
-// over a BroadcastChannel. A window that (re)loads says hello and is told where the deck is.
+// over a BroadcastChannel named after the deck's path.
+//
+// Messages (every one carries `from`, the sending window's random id):
+//   state    {index, step, stamp}  where the deck is; sent after local moves (one per frame)
+//   hello    {}                    a presenter window opened (again every HEARTBEAT_MS while open)
+//   bye      {}                    that presenter window is closing
+//   snapshot {index, src}          audience → presenter: a JPEG of the live scene on slide `index`
+//
+// Two small pieces make concurrent windows safe; other shared state (ink strokes, …) can use them:
+// - `LastWriterWins` orders changes by a stamp {t, from}: t is a hybrid logical clock (wall-clock
+//   ms, but always past every stamp this window has seen), ties broken by window id. Every window
+//   applies a change only if it is newer than all it has seen, so all windows converge on the
+//   last writer's value, however messages cross.
+// - `Coalescer` keeps only the latest of the values pushed before the next frame: a burst of
+//   messages (a key held down, a backlog) becomes one change, not slides flipping by for seconds.
+// A new window has seen no stamp, so it takes the first state it is told (a presenter's hello is
+// answered with the audience's state); a window that reloads stamps its own state afresh, which
+// wins, as the newest move does.
 import type { Deck } from './deck';
 
+/** Orders one change among windows: `t` (ms, hybrid logical clock), then `from` (window id). */
+export interface Stamp {
+  readonly t: number;
+  readonly from: string;
+}
+
+/** A stamp from another window more than this far ahead of our clock is not believed. */
+const MAX_CLOCK_SKEW_MS = 60_000;
+
+/** True if `s` is a well-formed stamp (a message from a same-origin page can hold anything). */
+export function isStamp(s: unknown): s is Stamp {
+  const x = s as Stamp;
+  return (
+    typeof s === 'object' &&
+    s !== null &&
+    Number.isFinite(x.t) &&
+    x.t >= 0 &&
+    x.t <= Date.now() + MAX_CLOCK_SKEW_MS &&
+    typeof x.from === 'string' &&
+    x.from.length <= 64
+  );
+}
+
+/** True if `a` orders after `b` (anything orders after nothing). */
+export function isNewer(a: Stamp, b: Stamp | null): boolean {
+  return !b || a.t > b.t || (a.t === b.t && a.from > b.from);
+}
+
+/** Last-writer-wins ordering of one shared value among windows. */
+export class LastWriterWins {
+  private newest: Stamp | null = null;
+
+  constructor(private readonly id: string) {}
+
+  /** The stamp of the change in effect (null before any). */
+  get current(): Stamp | null {
+    return this.newest;
+  }
+
+  /** Stamps a local change: later than every stamp seen here. */
+  stamp(): Stamp {
+    this.newest = { t: Math.max(Date.now(), (this.newest?.t ?? 0) + 1), from: this.id };
+    return this.newest;
+  }
+
+  /** True (and remembered) if a remote change stamped `s` is the newest seen: apply it. False: drop it. */
+  accept(s: unknown): boolean {
+    if (!isStamp(s) || !isNewer(s, this.newest)) return false;
+    this.newest = s;
+    return true;
+  }
+
+  /** True while `s` is still the change in effect (nothing newer arrived or happened since). */
+  isCurrent(s: Stamp): boolean {
+    return this.newest === s;
+  }
+}
+
+/** Delivers the latest pushed value once per animation frame (or after `fallbackMs` where frames stop, e.g. a hidden tab). */
+export class Coalescer<T> {
+  private pending: { value: T } | null = null;
+  private frame = 0;
+  private timer = 0;
+
+  constructor(
+    private readonly deliver: (value: T) => void,
+    private readonly fallbackMs = 100,
+  ) {}
+
+  push(value: T): void {
+    this.pending = { value };
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(this.flush);
+    this.timer = window.setTimeout(this.flush, this.fallbackMs);
+  }
+
+  readonly flush = (): void => {
+    cancelAnimationFrame(this.frame);
+    window.clearTimeout(this.timer);
+    this.frame = 0;
+    const p = this.pending;
+    this.pending = null;
+    if (p) this.deliver(p.value);
+  };
+
+  cancel(): void {
+    this.pending = null;
+    this.flush();
+  }
+}
+
 type Message =
-  | { type: 'state'; index: number; step: number; from: string }
+  | { type: 'state'; index: number; step: number; stamp: Stamp; from: string }
   | { type: 'hello'; from: string }
+  | { type: 'bye'; from: string }
   | { type: 'snapshot'; index: number; src: string; from: string };
 
 export type Role = 'audience' | 'presenter';
 
+/** A presenter says hello this often while open; the audience forgets one silent for PRESENTER_TIMEOUT_MS. */
+const HEARTBEAT_MS = 10_000;
+const PRESENTER_TIMEOUT_MS = 35_000;
+/** Longest scene picture accepted (a data URL; the audience's are about 50–150 KB). */
+export const MAX_SNAPSHOT_CHARS = 600_000;
+
+interface RemoteState {
+  index: number;
+  step: number;
+  stamp: Stamp;
+}
+
 export class SyncController {
   private readonly channel: BroadcastChannel | null;
   private readonly id = Math.random().toString(36).slice(2);
+  private readonly position = new LastWriterWins(this.id);
+  private readonly incoming = new Coalescer<RemoteState>((s) => this.apply(s));
+  private readonly outgoing = new Coalescer<Stamp>((s) => this.position.isCurrent(s) && this.post(this.stateMessage(s)));
+  /** Audience: presenter windows by id, with when each last said hello. */
+  private readonly presenters = new Map<string, number>();
   private readonly off: () => void;
+  private heartbeat = 0;
   private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
-  private presenterSeen = false;
+  private readonly onPageHide = () => this.post({ type: 'bye', from: this.id });
   /** Audience: a presenter window said hello (so it wants scene snapshots). */
   onPresenter: (() => void) | null = null;
   /** Presenter: a picture of the live scene on slide `index` arrived. */
@@ -27,23 +154,29 @@ export class SyncController {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
     this.off = deck.onChange((c) => {
-      if (c.source !== 'remote') this.post(this.stateMessage());
+      if (c.source !== 'remote') this.outgoing.push(this.position.stamp());
     });
-    this.post(role === 'presenter' ? { type: 'hello', from: this.id } : this.stateMessage());
+    if (role === 'presenter') {
+      this.post({ type: 'hello', from: this.id });
+      this.heartbeat = window.setInterval(() => this.post({ type: 'hello', from: this.id }), HEARTBEAT_MS);
+      window.addEventListener('pagehide', this.onPageHide);
+    } else this.post(this.stateMessage(this.position.stamp()));
   }
 
-  /** True once a presenter window has connected to this audience window. */
+  /** True while a presenter window is open and connected to this audience window. */
   get presenterConnected(): boolean {
-    return this.presenterSeen;
+    const now = Date.now();
+    for (const [id, seen] of this.presenters) if (now - seen > PRESENTER_TIMEOUT_MS) this.presenters.delete(id);
+    return this.presenters.size > 0;
   }
 
   /** Sends the presenter a picture of the live scene on slide `index`. */
   postSnapshot(index: number, src: string): void {
-    this.post({ type: 'snapshot', index, src, from: this.id });
+    if (src.length <= MAX_SNAPSHOT_CHARS) this.post({ type: 'snapshot', index, src, from: this.id });
   }
 
-  private stateMessage(): Message {
-    return { type: 'state', index: this.deck.state.index, step: this.deck.state.step, from: this.id };
+  private stateMessage(stamp: Stamp): Message {
+    return { type: 'state', index: this.deck.state.index, step: this.deck.state.step, stamp, from: this.id };
   }
 
   private post(m: Message): void {
@@ -51,22 +184,43 @@ export class SyncController {
   }
 
   private receive(m: Message): void {
-    if (!m || typeof m !== 'object' || m.from === this.id) return;
-    if (m.type === 'hello') {
-      if (this.role !== 'audience') return;
-      this.presenterSeen = true;
-      this.post(this.stateMessage());
-      this.onPresenter?.();
-    } else if (m.type === 'snapshot') {
-      if (this.role === 'presenter' && Number.isInteger(m.index) && typeof m.src === 'string' && m.src.startsWith('data:image/'))
-        this.onSnapshot?.(m.index, m.src);
-    } else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step)) {
-      this.deck.show({ index: m.index, step: m.step }, 'remote');
-    }
+    if (!m || typeof m !== 'object' || typeof m.from !== 'string' || m.from === this.id) return;
+    if (m.type === 'hello') this.hello(m.from);
+    else if (m.type === 'bye') this.presenters.delete(m.from);
+    else if (m.type === 'snapshot') this.snapshot(m);
+    else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step) && this.position.accept(m.stamp))
+      this.incoming.push({ index: m.index, step: m.step, stamp: m.stamp });
+  }
+
+  /** Audience: a presenter (re)connects; a new one is told where the deck is, with the stamp of that state. */
+  private hello(from: string): void {
+    if (this.role !== 'audience') return;
+    const known = this.presenters.has(from);
+    this.presenters.set(from, Date.now());
+    if (known) return;
+    this.post(this.stateMessage(this.position.current ?? this.position.stamp()));
+    this.onPresenter?.();
+  }
+
+  /** Presenter: a picture for a slide of this deck, of a bounded size; anything else is ignored. */
+  private snapshot(m: { index: number; src: string }): void {
+    if (this.role !== 'presenter' || !Number.isInteger(m.index) || m.index < 0 || m.index >= this.deck.count) return;
+    if (typeof m.src === 'string' && m.src.length <= MAX_SNAPSHOT_CHARS && m.src.startsWith('data:image/'))
+      this.onSnapshot?.(m.index, m.src);
+  }
+
+  /** Shows a remote state unless something newer (a local move) has happened since it arrived. */
+  private apply(s: RemoteState): void {
+    if (this.position.isCurrent(s.stamp)) this.deck.show({ index: s.index, step: s.step }, 'remote');
   }
 
   destroy(): void {
     this.off();
+    this.incoming.cancel();
+    this.outgoing.cancel();
+    window.clearInterval(this.heartbeat);
+    window.removeEventListener('pagehide', this.onPageHide);
+    if (this.role === 'presenter') this.onPageHide();
     this.channel?.removeEventListener('message', this.onMessage);
     this.channel?.close();
   }

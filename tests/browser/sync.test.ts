@@ -1,0 +1,157 @@
+// Presenter and audience windows over BroadcastChannel: they converge when both move at once, a
+// burst of moves does not flip the projector through slides, the presenter's memory stays bounded
+// whatever pictures arrive, and the picture stream stops when the presenter closes.
+import { expect, it } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import { baseUrl, currentSlide, deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+
+const presenterSlide = (p: Page) =>
+  p.evaluate(() => Number(/^(\d+) \//.exec(document.querySelector('.presenter-counter')?.textContent ?? '')?.[1] ?? 0));
+
+async function openPresenter(context: BrowserContext, hash: string): Promise<Page> {
+  const p = await context.newPage();
+  await p.goto(deckUrl(hash, '?presenter'));
+  await p.locator('.presenter').waitFor();
+  return p;
+}
+
+/** A page of the deck's origin that only listens to (and talks on) the deck's channel. */
+async function openSpy(context: BrowserContext): Promise<Page> {
+  const spy = await context.newPage();
+  await spy.goto(`${baseUrl()}favicon.svg`);
+  await spy.evaluate((path) => {
+    const w = window as unknown as { __channel: BroadcastChannel; __snapshots: number };
+    w.__snapshots = 0;
+    w.__channel = new BroadcastChannel(`orientation:${path}`);
+    w.__channel.onmessage = (e) => {
+      if (e.data?.type === 'snapshot') w.__snapshots++;
+    };
+  }, new URL(baseUrl()).pathname);
+  return spy;
+}
+
+/** Presses `key` in `page` at wall-clock time `t0` (both windows share the machine's clock). */
+const pressAt = (page: Page, key: string, t0: number) =>
+  page.evaluate(
+    ([k, t]) => {
+      while (Date.now() < t);
+      window.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true }));
+    },
+    [key, t0] as const,
+  );
+
+describeBrowser('presenter ↔ audience sync', () => {
+  const browser = useBrowser();
+
+  it('both windows end on the same slide when both move at once (20 trials)', async () => {
+    const { page: audience, context, problems } = await openDeck(browser(), '#/40');
+    const presenter = await openPresenter(context, '#/40');
+    await expect.poll(() => presenterSlide(presenter)).toBe(40);
+    const apart: string[] = [];
+    for (let trial = 0; trial < 20; trial++) {
+      const t0 = Date.now() + 150;
+      // The audience steps forward (→ twice: past any step reveal) while the presenter goes back.
+      await Promise.all([pressAt(audience, 'End', t0), pressAt(presenter, trial % 2 ? 'Home' : 'PageUp', t0)]);
+      await audience.waitForTimeout(400);
+      const [a, p] = [await currentSlide(audience), await presenterSlide(presenter)];
+      if (a !== p) apart.push(`trial ${trial}: audience ${a}, presenter ${p}`);
+      // Back to a common start for the next trial.
+      await audience.evaluate(() => (location.hash = '#/40'));
+      await expect.poll(() => presenterSlide(presenter)).toBe(40);
+    }
+    console.log(`[sync] simultaneous moves: ${apart.length} of 20 trials ended apart`);
+    expect(apart).toEqual([]);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('a burst of 60 moves shows as a jump, not 60 slides flipping by', async () => {
+    const { page: audience, context } = await openDeck(browser(), '#/2');
+    const presenter = await openPresenter(context, '#/2');
+    await expect.poll(() => presenterSlide(presenter)).toBe(2);
+    await audience.evaluate(() => {
+      const w = window as unknown as { __shown: string[] };
+      w.__shown = [];
+      new MutationObserver(() => {
+        const n = document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide');
+        if (n && w.__shown.at(-1) !== n) w.__shown.push(n);
+      }).observe(document.getElementById('deck')!, { subtree: true, attributeFilter: ['aria-current'] });
+    });
+    const target = await presenter.evaluate(() => {
+      for (let i = 0; i < 60; i++) window.dispatchEvent(new KeyboardEvent('keydown', { key: 'PageDown', bubbles: true }));
+      return Number(/^(\d+) \//.exec(document.querySelector('.presenter-counter')!.textContent!)![1]);
+    });
+    const t0 = Date.now();
+    await audience.waitForFunction(
+      (n) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(n),
+      target,
+    );
+    const settle = Date.now() - t0;
+    await audience.waitForTimeout(500);
+    const shown = await audience.evaluate(() => (window as unknown as { __shown: string[] }).__shown);
+    console.log(`[sync] burst of 60 moves: the audience showed ${shown.length} slides, settled in ${settle} ms`);
+    expect(shown.at(-1)).toBe(String(target));
+    expect(shown.length).toBeLessThanOrEqual(3);
+    await context.close();
+  });
+
+  it('keeps the presenter’s memory bounded: 200 pictures of 1 MB, slides that do not exist', async () => {
+    const { page: audience, context } = await openDeck(browser(), '#/1');
+    const [scene] = await sceneSlides(audience);
+    await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
+    const presenter = await openPresenter(context, '#/1');
+    await expect.poll(() => presenterSlide(presenter)).toBe(scene.slide);
+    const spy = await openSpy(context);
+    const cdp = await context.newCDPSession(presenter);
+    const heap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      return (await cdp.send('Runtime.getHeapUsage')).usedSize / 2 ** 20;
+    };
+    const before = await heap();
+    const count = await audience.evaluate(() => document.querySelectorAll('section[data-slide]').length);
+    // 200 pictures: big ones on real slides, ones for slides that do not exist, and a few of a plausible size.
+    await spy.evaluate((n) => {
+      const w = window as unknown as { __channel: BroadcastChannel };
+      const big = `data:image/jpeg;base64,${'A'.repeat(1 << 20)}`;
+      const fair = `data:image/jpeg;base64,${'B'.repeat(200_000)}`;
+      for (let i = 0; i < 200; i++) {
+        const index = i % 4 === 0 ? 1000 + i : i % 4 === 1 ? -1 - i : i % n;
+        w.__channel.postMessage({ type: 'snapshot', index, src: i % 4 === 3 ? fair : big, from: `spy${i}` });
+      }
+    }, count);
+    await presenter.waitForTimeout(1500);
+    const after = await heap();
+    console.log(`[sync] presenter heap: ${before.toFixed(1)} MB → ${after.toFixed(1)} MB after 200 pictures`);
+    expect(after - before).toBeLessThan(16);
+    // A picture for the current slide of a plausible size is still shown.
+    await spy.evaluate((index) => {
+      const w = window as unknown as { __channel: BroadcastChannel };
+      w.__channel.postMessage({ type: 'snapshot', index, src: 'data:image/jpeg;base64,/9j/4AAQ', from: 'spy' });
+    }, scene.slide - 1);
+    await presenter
+      .locator('.presenter-current .scene-placeholder img[src="data:image/jpeg;base64,/9j/4AAQ"]')
+      .waitFor({ state: 'attached' });
+    await context.close();
+  });
+
+  it('streams scene pictures only while a presenter is open', async () => {
+    const { page: audience, context, problems } = await openDeck(browser(), '#/1');
+    const spy = await openSpy(context);
+    const [a, b] = await sceneSlides(audience);
+    const snapshots = () => spy.evaluate(() => (window as unknown as { __snapshots: number }).__snapshots);
+    const presenter = await openPresenter(context, '#/1');
+    await audience.evaluate((k) => (location.hash = `#/${k}`), a.slide);
+    await waitSceneReady(audience);
+    await expect.poll(snapshots, { timeout: 20_000 }).toBeGreaterThan(0);
+    await presenter.close();
+    await audience.waitForTimeout(300);
+    const sent = await snapshots();
+    await audience.evaluate((k) => (location.hash = `#/${k}`), b.slide);
+    await waitSceneReady(audience);
+    await audience.waitForTimeout(2500);
+    console.log(`[sync] pictures sent after the presenter closed: ${(await snapshots()) - sent}`);
+    expect(await snapshots()).toBe(sent);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+});
