@@ -1,28 +1,32 @@
 // URL controller: `#/N` follows every slide change (a history entry per slide, so back/forward
-// walk the deck) and the deck follows the URL on load, back, forward and hand edits.
+// walk the deck; a burst of fast moves makes one entry, see ./history) and the deck follows the
+// URL on load, back, forward and hand edits.
 // A scene may keep its state in the query part (`#/N?t=0.5`), replaced in place.
 import type { Deck } from './deck';
+import { HistoryWriter } from './history';
 import { formatHash, parseHash, type SceneQuery } from './state';
 
 export class HashController {
   /** The scene query the page was opened with, for the slide it was opened on. */
   private pending: { index: number; query: SceneQuery } | null = null;
   private readonly onPop = () => this.follow();
+  private readonly onPageHide = () => this.writer.flushNow();
+  private readonly writer = new HistoryWriter();
   private readonly off: () => void;
 
   constructor(private readonly deck: Deck) {
     const parsed = parseHash(location.hash, deck.count);
     this.pending = { index: parsed.index, query: { ...parsed.query } };
     deck.show({ index: parsed.index, step: 0 }, 'init');
-    if (!parsed.valid || location.hash === '') history.replaceState(history.state, '', formatHash(parsed.index, parsed.query));
+    if (!parsed.valid || location.hash === '') this.writer.replace(formatHash(parsed.index, parsed.query));
     this.off = deck.onChange((c) => {
       if (c.source === 'hash' || c.source === 'init') return;
       if (c.previous && c.previous.index === c.state.index) return; // a step, not a slide
-      const hash = formatHash(c.state.index);
-      if (location.hash !== hash) history.pushState(null, '', hash);
+      this.writer.navigate(formatHash(c.state.index));
     });
     window.addEventListener('popstate', this.onPop);
     window.addEventListener('hashchange', this.onPop);
+    window.addEventListener('pagehide', this.onPageHide);
   }
 
   /** Takes the scene query meant for slide `index` (once), if the URL carried one. */
@@ -35,12 +39,13 @@ export class HashController {
 
   /** Writes a scene's state into the current slide's URL without a new history entry. */
   setQuery(query: Record<string, string>): void {
-    history.replaceState(history.state, '', formatHash(this.deck.state.index, query));
+    this.writer.replace(formatHash(this.deck.state.index, query));
   }
 
   private follow(): void {
+    this.writer.cancel();
     const parsed = parseHash(location.hash, this.deck.count);
-    if (!parsed.valid) history.replaceState(history.state, '', formatHash(parsed.index, parsed.query));
+    if (!parsed.valid) this.writer.replace(formatHash(parsed.index, parsed.query));
     if (parsed.index !== this.deck.state.index) {
       this.pending = { index: parsed.index, query: { ...parsed.query } };
       this.deck.goTo(parsed.index, 'hash');
@@ -51,5 +56,7 @@ export class HashController {
     this.off();
     window.removeEventListener('popstate', this.onPop);
     window.removeEventListener('hashchange', this.onPop);
+    window.removeEventListener('pagehide', this.onPageHide);
+    this.writer.destroy();
   }
 }

@@ -1,4 +1,5 @@
 // Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
+// (The URL follows within a moment: writes are spaced, see src/deck/history.ts.)
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { currentSlide, describeBrowser, openDeck, slideCount, useBrowser } from './harness';
@@ -26,20 +27,20 @@ describeBrowser('navigation', () => {
     expect(await currentSlide(page)).toBe(start + 2);
     await page.keyboard.press(' ');
     expect(await currentSlide(page)).toBe(start + 3);
-    expect(await hashNumber(page)).toBe(`#/${start + 3}`);
+    await expect.poll(() => hashNumber(page)).toBe(`#/${start + 3}`);
     await page.keyboard.press('ArrowLeft');
     expect(await currentSlide(page)).toBe(start + 2);
     await page.keyboard.press('PageUp');
     expect(await currentSlide(page)).toBe(start + 1);
     await page.keyboard.press('End');
     expect(await currentSlide(page)).toBe(count);
-    expect(await hashNumber(page)).toBe(`#/${count}`);
+    await expect.poll(() => hashNumber(page)).toBe(`#/${count}`);
     await page.keyboard.press('Home');
     expect(await currentSlide(page)).toBe(1);
     await page.keyboard.type('12');
     await page.keyboard.press('Enter');
     expect(await currentSlide(page)).toBe(12);
-    expect(await hashNumber(page)).toBe('#/12');
+    await expect.poll(() => hashNumber(page)).toBe('#/12');
     expect(problems).toEqual([]);
     await context.close();
   });

@@ -1,0 +1,108 @@
+// The URL under fast navigation: after 500 quick moves the URL names the slide shown, a burst is
+// one history entry (Back leaves it), and the browsers' rate limits on pushState/replaceState
+// (Chrome ignores calls past ~200 in 10 s; Safari throws past 100 in 30 s) never break the deck.
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
+
+/** 500 moves, a few ms apart, back and forth (every move a slide change), ending well inside the deck. */
+function fastMoves(page: Page): Promise<void> {
+  return page.evaluate(async () => {
+    for (let i = 0; i < 500; i++) {
+      const key = i % 2 === 1 && i % 20 !== 19 ? 'PageUp' : 'PageDown';
+      window.dispatchEvent(new KeyboardEvent('keydown', { key, bubbles: true }));
+      await new Promise((r) => setTimeout(r, 2));
+    }
+  });
+}
+
+/**
+ * Counts pushState/replaceState calls in `window.__historyCalls`; with `limit`, emulates Safari,
+ * which throws SecurityError past 100 calls in 30 s.
+ */
+function countCalls(this: void, limit: boolean): void {
+  const w = window as unknown as { __historyCalls: number };
+  w.__historyCalls = 0;
+  const recent: number[] = [];
+  for (const name of ['pushState', 'replaceState'] as const) {
+    const orig = History.prototype[name];
+    History.prototype[name] = function (this: History, ...args: Parameters<History['pushState']>) {
+      w.__historyCalls++;
+      const now = Date.now();
+      while (recent.length && now - recent[0] > 30_000) recent.shift();
+      recent.push(now);
+      if (limit && recent.length > 100)
+        throw new DOMException('Attempt to use history.pushState() more than 100 times per 30 seconds', 'SecurityError');
+      return orig.apply(this, args);
+    };
+  }
+}
+
+const counter = (page: Page) => page.evaluate(() => document.querySelector('.slide-counter')?.textContent ?? '');
+
+describeBrowser('history under fast navigation', () => {
+  const browser = useBrowser();
+
+  for (const [name, limit] of [
+    ['Chromium', false],
+    ['a Safari-like limit', true],
+  ] as const) {
+    it(`500 fast moves: the URL follows the deck and Back leaves the burst (${name})`, async () => {
+      const { page, context, problems } = await openDeck(browser(), '#/1');
+      await page.addInitScript(countCalls, limit);
+      await page.reload();
+      await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+      const length0 = await page.evaluate(() => history.length);
+      await fastMoves(page);
+      const shown = await currentSlide(page);
+      expect(shown).toBeGreaterThan(5);
+      // The URL catches up within a moment (writes are spaced; a scene mounting can hold the timer).
+      await expect.poll(() => page.evaluate(() => location.hash), { timeout: 5000 }).toBe(`#/${shown}`);
+      await page.waitForTimeout(500);
+      const hash = await page.evaluate(() => location.hash);
+      const entries = (await page.evaluate(() => history.length)) - length0;
+      const calls = await page.evaluate(() => (window as unknown as { __historyCalls: number }).__historyCalls);
+      console.log(`[history] ${name}: deck on ${shown}, URL ${hash}, ${calls} History API calls, ${entries} new entries`);
+      expect(hash).toBe(`#/${shown}`);
+      // Well under Safari's 100 calls; about one entry per burst (a main-thread stall over BURST_MS,
+      // as 500 slide changes on software WebGL cause, starts a new one; Chromium keeps 50 at most).
+      expect(calls).toBeLessThan(100);
+      expect(entries).toBeGreaterThanOrEqual(1);
+      expect(entries).toBeLessThan(25);
+      // The rest of the deck followed too (a throwing pushState used to stop the change listeners after it).
+      expect(await counter(page)).toBe(`${shown} / ${await page.evaluate(() => document.querySelectorAll('section[data-slide]').length)}`);
+      // Back walks the entries, the deck following each, to where the burst began.
+      for (let i = 0; i < entries; i++) {
+        await page.goBack();
+        await page.waitForFunction(
+          () => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === /^#\/(\d+)/.exec(location.hash)?.[1],
+        );
+      }
+      expect(await page.evaluate(() => location.hash)).toBe('#/1');
+      expect(await currentSlide(page)).toBe(1);
+      for (let i = 1; i < entries; i++) await page.goForward();
+      await page.goForward();
+      await page.waitForFunction((n) => location.hash === `#/${n}`, shown);
+      expect(await currentSlide(page)).toBe(shown);
+      expect(problems).toEqual([]);
+      await context.close();
+    });
+  }
+
+  it('moves a moment apart still get an entry each', async () => {
+    const { page, context } = await openDeck(browser(), '#/3');
+    for (const key of ['PageDown', 'PageDown', 'PageUp']) {
+      await page.keyboard.press(key);
+      await page.waitForTimeout(900);
+    }
+    expect(await page.evaluate(() => location.hash)).toBe(`#/${await currentSlide(page)}`);
+    const walked: string[] = [];
+    for (let i = 0; i < 3; i++) {
+      await page.goBack();
+      await page.waitForTimeout(150);
+      walked.push(await page.evaluate(() => location.hash));
+    }
+    expect(walked).toEqual(['#/5', '#/4', '#/3']);
+    await context.close();
+  });
+});
