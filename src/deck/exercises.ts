@@ -1,6 +1,8 @@
 // Exercise controller: mounts the exercise cards of a slide when it is first shown. The
-// exercises module (parser, checker, KaTeX solutions) loads only when a card is reached.
+// exercises module (parser, checker, KaTeX solutions) loads only when a card is reached; a failed
+// load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
+import { clearLoadError, showLoadError } from './retry';
 
 type ExercisesModule = typeof import('../exercises');
 
@@ -8,24 +10,39 @@ export class ExerciseController {
   private module: Promise<ExercisesModule> | null = null;
   private readonly mounted = new Map<HTMLElement, { dispose(): void }>();
   private readonly off: () => void;
+  private readonly onOnline = () => void this.mountCurrent();
 
   constructor(private readonly deck: Deck) {
     this.off = deck.onChange(() => void this.mountCurrent());
+    window.addEventListener('online', this.onOnline);
     void this.mountCurrent();
   }
 
   /** Mounts the cards of the current slide (and of every slide, with `all`). */
   async mountCurrent(all = false): Promise<void> {
+    // Formulas a failed KaTeX load left as TeX get another try on every visit.
+    this.module?.then((m) => m.retryTypeset()).catch(() => undefined);
     const scope = all ? this.deck.root : this.deck.section;
     const cards = Array.from(scope.querySelectorAll<HTMLElement>('[data-exercise]')).filter((el) => !this.mounted.has(el));
     if (!cards.length) return;
-    this.module ??= import('../exercises');
-    const { mountExercise } = await this.module;
-    for (const el of cards) if (!this.mounted.has(el)) this.mounted.set(el, mountExercise(el));
+    let mod: ExercisesModule;
+    try {
+      mod = await (this.module ??= import('../exercises'));
+    } catch {
+      this.module = null; // not remembered: the next visit tries again
+      for (const el of cards) showLoadError(el, '연습 문제를', () => void this.mountCurrent(all));
+      return;
+    }
+    for (const el of cards) {
+      if (this.mounted.has(el)) continue;
+      clearLoadError(el);
+      this.mounted.set(el, mod.mountExercise(el));
+    }
   }
 
   destroy(): void {
     this.off();
+    window.removeEventListener('online', this.onOnline);
     for (const m of this.mounted.values()) m.dispose();
     this.mounted.clear();
   }

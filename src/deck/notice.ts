@@ -3,7 +3,7 @@
 // Any module can raise one without importing the deck's controllers: `raiseNotice` dispatches a
 // `deck-notice` event on document, which the NoticeController (created by main.ts) shows. A
 // notice id is shown once at a time; raising it again while it is open changes nothing.
-import './notice.css';
+import './status.css';
 
 export interface Notice {
   /** Identifies the notice: the same id is never shown twice at once. */

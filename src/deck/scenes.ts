@@ -1,13 +1,16 @@
 // Scene controller: mounts the live scene of the slide being entered (and pre-warms the next
 // slide's), gives it the canvas, and unmounts whatever is left behind so its GPU memory is freed.
-// The scene runtime (and three.js with it) loads only when the first scene slide is reached.
+// The scene runtime (and three.js with it) loads only when the first scene slide is reached; a
+// failed load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
+import { clearLoadError, showLoadError } from './retry';
 import type { HashController } from './hash';
 import type { MountedScene, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
+type Loaded = { runtime: SceneRuntime; url: UrlStateModule };
 
 /** Where pictures of the live scene go (the presenter window), and whether anyone wants them. */
 export interface SceneFeed {
@@ -24,13 +27,14 @@ interface Slot {
 
 export class SceneController {
   private runtime: SceneRuntime | null = null;
-  private loading: Promise<{ runtime: SceneRuntime; url: UrlStateModule }> | null = null;
+  private loading: Promise<Loaded> | null = null;
   private readonly slots = new Map<HTMLElement, Slot>();
   private readonly off: () => void;
   private saveTimer = 0;
   private frame = 0;
   private timer = 0;
   private feedTimer = 0;
+  private readonly onOnline = () => this.schedule();
 
   constructor(
     private readonly deck: Deck,
@@ -44,6 +48,7 @@ export class SceneController {
       window.clearTimeout(this.saveTimer);
       this.schedule();
     });
+    window.addEventListener('online', this.onOnline);
     this.schedule();
   }
 
@@ -56,13 +61,17 @@ export class SceneController {
     });
   }
 
-  private load(): Promise<{ runtime: SceneRuntime; url: UrlStateModule }> {
+  private load(): Promise<Loaded> {
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
       ([rt, url]: [RuntimeModule, UrlStateModule]) => {
         this.runtime = new rt.SceneRuntime();
         this.runtime.onDrawn = () => this.feedSoon();
         (globalThis as { __orientation?: unknown }).__orientation = { stats: () => this.runtime?.stats() ?? null };
         return { runtime: this.runtime, url };
+      },
+      (e: unknown) => {
+        this.loading = null; // not remembered: the next visit tries again
+        throw e;
       },
     );
     return this.loading;
@@ -94,7 +103,14 @@ export class SceneController {
     const next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
-    const { runtime, url } = await this.load();
+    let loaded: Loaded;
+    try {
+      loaded = await this.load();
+    } catch {
+      for (const el of current) this.failed(el);
+      return;
+    }
+    const { runtime, url } = loaded;
     if (this.deck.state.index !== index) return; // moved on while loading
     for (const [el, slot] of this.slots) {
       if (wanted.has(el)) continue;
@@ -133,10 +149,20 @@ export class SceneController {
     slot.base = this.baseParams(el, id, url);
     // A link carrying scene state for a scene already pre-warmed: remount it with that state.
     const before = existing ? existing.ready.then((m) => m && runtime.unmount(m)) : Promise.resolve();
-    slot.ready = before.then(() =>
-      runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)),
-    );
+    clearLoadError(el);
+    slot.ready = before
+      .then(() => runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)))
+      .catch(() => {
+        if (this.slots.get(el) === slot) this.slots.delete(el); // mounted afresh on the next try
+        this.failed(el);
+        return null;
+      });
     return slot;
+  }
+
+  /** The scene of `el` could not be loaded: say so, with a retry. */
+  private failed(el: HTMLElement): void {
+    showLoadError(el, '장면을', () => this.schedule());
   }
 
   private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {
@@ -186,6 +212,7 @@ export class SceneController {
 
   destroy(): void {
     this.off();
+    window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);

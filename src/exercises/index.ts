@@ -8,22 +8,16 @@ import { checkGroup, type AnswerGroup, type FieldCheck, type GroupCheck } from '
 import { makeProblem, type Problem } from './problems';
 import { defaultStorage, loadProgress, progressOf, record, type ExerciseProgress, type StorageLike } from './progress';
 import { freshSeed } from './rng';
+import { loadKatex, typeset } from './katex';
 
 export { evaluate } from './expr';
+export { retryTypeset } from './katex';
 export { checkGroup, checkField } from './check';
 export { makeProblem, generate } from './problems';
 export type { Problem } from './problems';
 
 /** Delay between the last keystroke and the check. */
 export const CHECK_DELAY_MS = 300;
-
-type KatexModule = typeof import('katex');
-let katexPromise: Promise<KatexModule | null> | null = null;
-/** KaTeX, loaded once on first use; null if it cannot be loaded (the TeX source stays visible). */
-function loadKatex(): Promise<KatexModule | null> {
-  katexPromise ??= import('katex').catch(() => null);
-  return katexPromise;
-}
 
 let uid = 0;
 
@@ -62,15 +56,6 @@ function fillRich(el: HTMLElement, s: string): HTMLElement[] {
     math.push(span);
   }
   return math;
-}
-
-function renderMath(k: KatexModule, el: HTMLElement, displayMode: boolean): void {
-  const src = el.dataset.tex ?? '';
-  try {
-    k.render(src, el, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
-  } catch {
-    el.textContent = src;
-  }
 }
 
 interface FieldView {
@@ -184,11 +169,7 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
 
   function renderRich(target: HTMLElement, s: string): void {
     const math = fillRich(target, s);
-    if (!math.length) return;
-    void loadKatex().then((k) => {
-      if (!k || disposed) return;
-      for (const m of math) if (m.isConnected) renderMath(k, m, false);
-    });
+    if (math.length) void typeset(math);
   }
 
   function buildBody(): void {
@@ -348,8 +329,9 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
     solutionRendered = true;
     const forProblem = problem;
     solution.replaceChildren(h('p', 'ex-loading', '풀이를 불러오는 중…'));
-    const k = await loadKatex();
+    await loadKatex();
     if (disposed || forProblem !== problem) return;
+    const math: HTMLElement[] = [];
     const heading = h('p', 'ex-solution-title', '풀이');
     const list = h('ol', 'ex-steps');
     for (const step of problem.steps) {
@@ -361,12 +343,13 @@ export function mountExercise(el: HTMLElement): { dispose(): void } {
         // Inline mode with \displaystyle: display-sized, but KaTeX may break the line after
         // "=" or "≈" on a narrow screen instead of overflowing.
         m.dataset.tex = `\\displaystyle ${step.tex}`;
-        if (k) renderMath(k, m, false);
+        math.push(m);
         li.append(m);
       }
       list.append(li);
     }
     solution.replaceChildren(heading, list);
+    void typeset(math).then(markScrollable); // at once: KaTeX was awaited above
     markScrollable();
     revealBelow(solution);
   }
