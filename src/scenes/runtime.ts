@@ -1,15 +1,21 @@
 // The scene runtime: one WebGLRenderer for the whole deck, lent to whichever scene is active.
 // Its canvas moves into the active scene's viewport; frames are drawn only on request (render on
 // demand) or while an animation or damping asks for more. Loaded lazily with the first scene.
+// When the GPU context is lost, every mounted scene is released (its GPU objects are gone; freeing
+// them now, while the context is lost, is silent) and built again from its last state when the
+// context is restored; if it does not come back within CONTEXT_RETURN_MS, panels show the no-WebGL
+// message (and are built again should it still return).
 import { WebGLRenderer } from 'three';
 import type { SceneId, SceneParams } from './catalog';
 import { SCENES } from './catalog';
 import { loadScene } from './registry';
-import type { SceneColors, SceneHandle, SceneHost } from './types';
+import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
 
 /** Device pixels per CSS pixel are capped, and so is the canvas's pixel count (software GL). */
 const MAX_PIXEL_RATIO = 2;
 const MAX_PIXELS = 1_400_000;
+/** How long a lost WebGL context may take to come back before panels say WebGL is unavailable. */
+const CONTEXT_RETURN_MS = 3000;
 
 export const NO_WEBGL_MESSAGE =
   '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.';
@@ -24,16 +30,20 @@ export class MountedScene implements SceneHost {
   dirty = true;
   drawn = false;
   private readonly animations = new Set<(dt: number) => boolean>();
+  private readonly panel: HTMLElement;
 
   constructor(
     readonly id: SceneId,
     readonly element: HTMLElement,
     private readonly runtime: SceneRuntime,
     private readonly onState: (state: SceneParams) => void,
+    private readonly module: SceneModule,
+    /** The scene's state: the params it was mounted with, updated by every saveState. */
+    private params: SceneParams,
   ) {
     this.viewport = document.createElement('div');
     this.viewport.className = 'scene-viewport';
-    const panel = document.createElement('div');
+    const panel = (this.panel = document.createElement('div'));
     panel.className = 'scene-panel';
     this.readout = document.createElement('div');
     this.readout.className = 'scene-readout';
@@ -44,7 +54,26 @@ export class MountedScene implements SceneHost {
     this.controls = document.createElement('div');
     this.controls.className = 'scene-controls';
     panel.append(this.readout, this.controls);
-    element.replaceChildren(this.viewport, panel);
+  }
+
+  /** Builds the scene (again) into its panel from its current state. */
+  build(): void {
+    delete this.element.dataset.fallback;
+    this.element.replaceChildren(this.viewport, this.panel);
+    this.handle = this.module.mount(this, this.params);
+    this.dirty = true;
+  }
+
+  /** Frees the scene but keeps its state, for `build()` (the GPU context was lost). */
+  release(): void {
+    this.animations.clear();
+    this.handle?.dispose();
+    this.handle = null;
+    this.drawn = false;
+    delete this.element.dataset.ready;
+    for (const el of [...this.viewport.children]) if (!(el instanceof HTMLCanvasElement)) el.remove();
+    this.readout.replaceChildren();
+    this.controls.replaceChildren();
   }
 
   colors(): SceneColors {
@@ -70,6 +99,7 @@ export class MountedScene implements SceneHost {
   }
 
   saveState(state: SceneParams): void {
+    this.params = { ...this.params, ...state };
     this.onState(state);
   }
 
@@ -80,11 +110,8 @@ export class MountedScene implements SceneHost {
   }
 
   dispose(): void {
-    this.animations.clear();
-    this.handle?.dispose();
-    this.handle = null;
+    this.release();
     this.element.replaceChildren();
-    delete this.element.dataset.ready;
   }
 }
 
@@ -94,6 +121,25 @@ export class SceneRuntime {
   private readonly mounted = new Set<MountedScene>();
   private frame = 0;
   private last = 0;
+  /** Set while the GPU context is lost; `gone` once it has not come back in time. */
+  private lost = false;
+  private gone = false;
+  private lostTimer = 0;
+  private readonly onContextLost = () => {
+    this.lost = true;
+    for (const m of this.mounted) m.release();
+    window.clearTimeout(this.lostTimer);
+    this.lostTimer = window.setTimeout(() => this.giveUp(), CONTEXT_RETURN_MS);
+  };
+  private readonly onContextRestored = () => {
+    window.clearTimeout(this.lostTimer);
+    this.lost = this.gone = false;
+    for (const m of this.mounted) m.build();
+    if (this.active) {
+      this.active.viewport.prepend(this.renderer!.domElement);
+      this.wake(this.active);
+    }
+  };
   private readonly resizeObserver = new ResizeObserver(() => this.active?.requestRender());
   private readonly onResize = () => this.active?.requestRender();
   private readonly onTheme = () => {
@@ -113,13 +159,22 @@ export class SceneRuntime {
   private getRenderer(): WebGLRenderer | null {
     if (this.renderer !== undefined) return this.renderer;
     this.renderer = createRenderer();
+    // three.js's own listeners (added first) prevent the default, so the browser may restore it.
+    this.renderer?.domElement.addEventListener('webglcontextlost', this.onContextLost);
+    this.renderer?.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
     return this.renderer;
+  }
+
+  /** The context did not come back: every panel says WebGL is unavailable (until it does). */
+  private giveUp(): void {
+    this.gone = true;
+    for (const m of this.mounted) showFallback(m.element, NO_WEBGL_MESSAGE);
   }
 
   /** Mounts scene `id` into `element` (not drawn until activated). Null when it shows the fallback. */
   async mount(element: HTMLElement, id: SceneId, params: SceneParams, onState: (s: SceneParams) => void): Promise<MountedScene | null> {
     const renderer = this.getRenderer();
-    if (!renderer) {
+    if (!renderer || this.gone) {
       showFallback(element, NO_WEBGL_MESSAGE);
       return null;
     }
@@ -128,9 +183,10 @@ export class SceneRuntime {
       showFallback(element, `장면 "${SCENES[id].title}" 을(를) 불러오지 못했습니다.`);
       return null;
     }
-    const m = new MountedScene(id, element, this, onState);
-    m.handle = module.mount(m, params);
+    const m = new MountedScene(id, element, this, onState, module, params);
     this.mounted.add(m);
+    if (this.gone) showFallback(element, NO_WEBGL_MESSAGE);
+    else if (!this.lost) m.build(); // else built when the context is restored
     return m;
   }
 
@@ -254,6 +310,9 @@ export class SceneRuntime {
   destroy(): void {
     for (const m of [...this.mounted]) this.unmount(m);
     if (this.frame) cancelAnimationFrame(this.frame);
+    window.clearTimeout(this.lostTimer);
+    this.renderer?.domElement.removeEventListener('webglcontextlost', this.onContextLost);
+    this.renderer?.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onResize);
     document.removeEventListener('themechange', this.onTheme);
