@@ -26,6 +26,7 @@ import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
 import { NoticeController } from './deck/notice';
+import { registerOffline } from './deck/offline';
 import type { ActionName } from './deck/shortcuts';
 
 function start(): void {
@@ -98,14 +99,6 @@ function start(): void {
   new Toolbar(run);
   document.body.classList.add('deck-ready');
   registerOffline(params);
-}
-
-/** The built deck keeps working offline once opened (src/build/offline.ts); `?nosw` opts out. */
-function registerOffline(params: URLSearchParams): void {
-  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return;
-  const register = () => navigator.serviceWorker.register('./sw.js').catch(() => undefined);
-  if (document.readyState === 'complete') void register();
-  else window.addEventListener('load', () => void register(), { once: true });
 }
 
 start();

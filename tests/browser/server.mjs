@@ -18,8 +18,12 @@ const TYPES = {
   '.webmanifest': 'application/manifest+json',
 };
 
-/** Serves `root` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. */
+/**
+ * Serves `root` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. `root` may be a
+ * function returning the directory to serve now (the deploy test switches builds under a tab).
+ */
 export function serve(root, base = '/course/orientation/', port = 0) {
+  const rootNow = typeof root === 'function' ? root : () => root;
   const server = http.createServer((req, res) => {
     const url = new URL(req.url ?? '/', 'http://x');
     if (!url.pathname.startsWith(base)) {
@@ -28,8 +32,9 @@ export function serve(root, base = '/course/orientation/', port = 0) {
     }
     let rel = decodeURIComponent(url.pathname.slice(base.length)) || 'index.html';
     if (rel.endsWith('/')) rel += 'index.html';
-    const file = path.join(root, path.normalize(rel));
-    if (!file.startsWith(path.resolve(root))) {
+    const dir = rootNow();
+    const file = path.join(dir, path.normalize(rel));
+    if (!file.startsWith(path.resolve(dir))) {
       res.writeHead(403).end();
       return;
     }
