@@ -11,23 +11,32 @@ import { raiseNotice } from './notice';
 /** Longest wait for the current slide's scene before registering anyway. */
 const SETTLE_MAX_MS = 15_000;
 
-export function registerOffline(params: URLSearchParams): void {
-  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return;
-  void firstVisitSettled().then(register);
+/** Registers the worker once the first visit has settled; `destroy()` stops listening (and registering, if not yet). */
+export function registerOffline(params: URLSearchParams): { destroy(): void } {
+  const listening = new AbortController();
+  if (import.meta.env.PROD && !params.has('nosw') && 'serviceWorker' in navigator)
+    void firstVisitSettled().then(() => {
+      if (!listening.signal.aborted) void register(listening.signal);
+    });
+  return { destroy: () => listening.abort() };
 }
 
-async function register(): Promise<void> {
+async function register(signal: AbortSignal): Promise<void> {
   const sw = navigator.serviceWorker;
   const registration = await sw.register('./sw.js').catch(() => null);
-  if (!registration) return;
-  sw.addEventListener('controllerchange', () => void checkVersion());
+  if (!registration || signal.aborted) return;
+  sw.addEventListener('controllerchange', () => void checkVersion(), { signal });
   void checkVersion();
   // A tab left open notices a deploy when it is looked at again or the network comes back.
   const update = () => void registration.update().catch(() => undefined);
-  window.addEventListener('online', update);
-  document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState === 'visible') update();
-  });
+  window.addEventListener('online', update, { signal });
+  document.addEventListener(
+    'visibilitychange',
+    () => {
+      if (document.visibilityState === 'visible') update();
+    },
+    { signal },
+  );
 }
 
 /** Asks the controlling worker whether this page's own script is one of its files; if not, offers the new version. */
