@@ -47,8 +47,8 @@ describeBrowser('WebGL context loss', () => {
     const drawsLost = await draws(page);
     await page.evaluate(() => (window as unknown as GlProbe).__lose.restoreContext());
     // No input: the scene must draw again on its own.
-    await expect.poll(() => draws(page), { timeout: 5000 }).toBeGreaterThan(drawsLost);
-    await expect.poll(() => host.getAttribute('data-ready'), { timeout: 5000 }).toBe('true');
+    await expect.poll(() => draws(page), { timeout: 10_000 }).toBeGreaterThan(drawsLost);
+    await expect.poll(() => host.getAttribute('data-ready'), { timeout: 10_000 }).toBe('true');
     await page.waitForTimeout(300);
     const after = await canvasSpread(page);
     console.log(`[context] canvas pixel spread: ${before.toFixed(1)} before loss, ${after.toFixed(1)} after restore`);

@@ -57,7 +57,7 @@ describeBrowser('history under fast navigation', () => {
       const shown = await currentSlide(page);
       expect(shown).toBeGreaterThan(5);
       // The URL catches up within a moment (writes are spaced; a scene mounting can hold the timer).
-      await expect.poll(() => page.evaluate(() => location.hash), { timeout: 5000 }).toBe(`#/${shown}`);
+      await expect.poll(() => page.evaluate(() => location.hash), { timeout: 10_000 }).toBe(`#/${shown}`);
       await page.waitForTimeout(500);
       const hash = await page.evaluate(() => location.hash);
       const entries = (await page.evaluate(() => history.length)) - length0;

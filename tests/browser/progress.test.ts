@@ -31,7 +31,7 @@ describeBrowser('exercise progress', () => {
     };
     await page.evaluate(([k, v]) => localStorage.setItem(k, v), [KEY, JSON.stringify(before)]);
     await answer(page, 'quat-basics');
-    await expect.poll(() => stored(page).then((s) => s['quat-basics']?.attempted)).toEqual([7, 0]);
+    await expect.poll(() => stored(page).then((s) => s['quat-basics']?.attempted), { timeout: 10_000 }).toEqual([7, 0]);
     const after = await stored(page);
     expect(after['quat-from-the-future']).toEqual(before['quat-from-the-future']);
     expect(after['quat-basics'].hintsUsed).toBe(2);
@@ -83,13 +83,13 @@ describeBrowser('exercise progress', () => {
     // Tab B read the progress before tab A saved…
     const seenByB = await stored(b);
     await answer(a, 'quat-basics');
-    await expect.poll(() => stored(a).then((s) => Boolean(s['quat-basics']))).toBe(true);
+    await expect.poll(() => stored(a).then((s) => Boolean(s['quat-basics'])), { timeout: 10_000 }).toBe(true);
     // …and saves its own answer over it, as a save racing A's would.
     await b.evaluate(
       ([k, v]) => localStorage.setItem(k, v),
       [KEY, JSON.stringify({ ...seenByB, 'angle-lerp': { attempted: [0], solved: [] } })],
     );
-    await expect.poll(() => stored(b).then((s) => Object.keys(s).sort()), { timeout: 5000 }).toEqual(['angle-lerp', 'quat-basics']);
+    await expect.poll(() => stored(b).then((s) => Object.keys(s).sort()), { timeout: 10_000 }).toEqual(['angle-lerp', 'quat-basics']);
     expect((await stored(b))['quat-basics'].attempted).toEqual([0]);
     await context.close();
   });

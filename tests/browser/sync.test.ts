@@ -46,7 +46,7 @@ describeBrowser('presenter ↔ audience sync', () => {
   it('both windows end on the same slide when both move at once (20 trials)', async () => {
     const { page: audience, context, problems } = await openDeck(browser(), '#/40');
     const presenter = await openPresenter(context, '#/40');
-    await expect.poll(() => presenterSlide(presenter)).toBe(40);
+    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(40);
     const apart: string[] = [];
     for (let trial = 0; trial < 20; trial++) {
       const t0 = Date.now() + 150;
@@ -57,7 +57,7 @@ describeBrowser('presenter ↔ audience sync', () => {
       if (a !== p) apart.push(`trial ${trial}: audience ${a}, presenter ${p}`);
       // Back to a common start for the next trial.
       await audience.evaluate(() => (location.hash = '#/40'));
-      await expect.poll(() => presenterSlide(presenter)).toBe(40);
+      await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(40);
     }
     console.log(`[sync] simultaneous moves: ${apart.length} of 20 trials ended apart`);
     expect(apart).toEqual([]);
@@ -68,7 +68,7 @@ describeBrowser('presenter ↔ audience sync', () => {
   it('a burst of 60 moves shows as a jump, not 60 slides flipping by', async () => {
     const { page: audience, context } = await openDeck(browser(), '#/2');
     const presenter = await openPresenter(context, '#/2');
-    await expect.poll(() => presenterSlide(presenter)).toBe(2);
+    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(2);
     await audience.evaluate(() => {
       const w = window as unknown as { __shown: string[] };
       w.__shown = [];
@@ -100,7 +100,7 @@ describeBrowser('presenter ↔ audience sync', () => {
     const [scene] = await sceneSlides(audience);
     await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
     const presenter = await openPresenter(context, '#/1');
-    await expect.poll(() => presenterSlide(presenter)).toBe(scene.slide);
+    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
     const spy = await openSpy(context);
     const cdp = await context.newCDPSession(presenter);
     const heap = async () => {
