@@ -18,16 +18,19 @@ export class ExerciseController {
     void this.mountCurrent();
   }
 
-  /** Mounts the cards of the current slide (and of every slide, with `all`). */
+  /** Mounts the cards of the current slide (and of every slide, with `all`), once their content is in. */
   async mountCurrent(all = false): Promise<void> {
     // Formulas a failed KaTeX load left as TeX get another try on every visit.
     this.module?.then((m) => m.retryTypeset()).catch(() => undefined);
-    const scope = all ? this.deck.root : this.deck.section;
+    const section = this.deck.section;
+    await (all ? this.deck.ensureAll() : this.deck.ensureContent(this.deck.state.index));
+    const scope = all ? this.deck.root : section;
     const cards = Array.from(scope.querySelectorAll<HTMLElement>('[data-exercise]')).filter((el) => !this.mounted.has(el));
     if (!cards.length) return;
     let mod: ExercisesModule;
     try {
-      mod = await (this.module ??= import('../exercises'));
+      // Solutions show formulas: the content stylesheet (KaTeX) comes with the cards.
+      mod = await (this.module ??= Promise.all([import('../exercises'), import('../styles/content')]).then(([m]) => m));
     } catch {
       this.module = null; // not remembered: the next visit tries again
       for (const el of cards) showLoadError(el, '연습 문제를', () => void this.mountCurrent(all));
