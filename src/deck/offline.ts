@@ -1,7 +1,7 @@
 // The page's side of the offline service worker (src/build/offline.ts, service-worker.js).
 // - It registers the worker only once the first visit has settled — the page loaded and painted,
-//   the current slide's scene drawn (or given up), then an idle moment — so precaching the deck
-//   never competes with what the student is waiting for.
+//   the current slide's content in and its scene drawn (or given up), then an idle moment — so
+//   precaching the deck never competes with what the student is waiting for.
 // - When a newer version of the deck takes over while this page is open (a deploy), the page
 //   keeps working (the worker keeps this version's files while it is open) and says so once:
 //   "새 버전이 있습니다" with a 새로 고침 button, which reloads onto the same slide.
@@ -74,8 +74,14 @@ async function firstVisitSettled(): Promise<void> {
   await new Promise((r) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(r, { timeout: 2000 }) : setTimeout(r, 200)));
 }
 
-/** True when the current slide has no scene, or its panel has drawn, fallen back or failed to load. */
+/**
+ * True once the current slide's content is in (or failed) and its scene, if any, has drawn, fallen
+ * back, failed to load, or waits for the reader's first touch (a phone).
+ */
 function sceneSettled(): boolean {
-  const host = document.querySelector('section[aria-current="page"] [data-scene]');
-  return !host || host.matches('[data-ready], [data-fallback], [data-load-error]');
+  const section = document.querySelector('section[aria-current="page"]');
+  if (!section) return true;
+  if (!section.querySelector(':scope > .slide-body, :scope > .slide-status')) return false;
+  const host = section.querySelector('[data-scene]');
+  return !host || host.matches('[data-ready], [data-fallback], [data-load-error]') || !!host.querySelector('.scene-start');
 }
