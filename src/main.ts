@@ -26,6 +26,8 @@ import { FitController } from './deck/fit';
 import { BackgroundContent } from './deck/background';
 import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
+import { NoticeController } from './deck/notice';
+import { registerOffline } from './deck/offline';
 import type { ActionName } from './deck/shortcuts';
 import { HallTools } from './deck/hall';
 
@@ -139,6 +141,7 @@ function startPresenter({ actions, keyboard, run, own }: Wiring): void {
 
 function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
   const { deck } = actions;
+  own(new NoticeController());
   const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
   const layout = own(new LayoutController(deck, interaction));
@@ -173,16 +176,6 @@ function startAudience({ root, announcer, params, actions, keyboard, run, own }:
 function readyMark(): Destroyable {
   document.body.classList.add('deck-ready');
   return { destroy: () => document.body.classList.remove('deck-ready') };
-}
-
-/** The built deck keeps working offline once opened (src/build/offline.ts); `?nosw` opts out. */
-function registerOffline(params: URLSearchParams): Destroyable {
-  const none = { destroy: () => undefined };
-  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return none;
-  const register = () => void navigator.serviceWorker.register('./sw.js').catch(() => undefined);
-  if (document.readyState === 'complete') register();
-  else window.addEventListener('load', register, { once: true });
-  return { destroy: () => window.removeEventListener('load', register) };
 }
 
 const handle = startDeck();

@@ -6,6 +6,8 @@ import { slideThumbnail } from './thumbnail';
 import { SLIDE_WIDTH } from './scale';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
+/** Scene pictures kept: enough for going back a few slides; each is bounded by the sync controller. */
+const MAX_SNAPSHOTS = 12;
 
 export class PresenterView {
   private readonly root: HTMLElement;
@@ -26,7 +28,7 @@ export class PresenterView {
   });
   private readonly off: () => void;
   private readonly offContent: () => void;
-  /** The audience window's latest picture of each slide's live scene. */
+  /** The audience window's latest picture of each slide's live scene (the MAX_SNAPSHOTS most recent slides). */
   private readonly snapshots = new Map<number, string>();
   /** Layers kept over the current-slide preview across re-renders (ink, pointer). */
   private readonly overlays: Element[] = [];
@@ -116,7 +118,12 @@ export class PresenterView {
 
   /** Shows the audience window's picture of slide `index`'s scene. */
   setSnapshot(index: number, src: string): void {
+    this.snapshots.delete(index); // re-inserted as the most recent
     this.snapshots.set(index, src);
+    for (const old of this.snapshots.keys()) {
+      if (this.snapshots.size <= MAX_SNAPSHOTS) break;
+      this.snapshots.delete(old);
+    }
     const i = this.deck.state.index;
     if (index === i || index === i + 1) this.render();
   }

@@ -1,7 +1,9 @@
 // Scene controller: mounts the live scene of the slide being entered (and pre-warms the next
 // slide's), gives it the canvas, and unmounts whatever is left behind so its GPU memory is freed.
-// The scene runtime (and three.js with it) loads only when the first scene slide is reached.
+// The scene runtime (and three.js with it) loads only when the first scene slide is reached; a
+// failed load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
+import { clearLoadError, showLoadError } from './retry';
 import type { HashController } from './hash';
 import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
@@ -50,6 +52,7 @@ export class SceneController {
   private timer = 0;
   private feedTimer = 0;
   private destroyed = false;
+  private readonly onOnline = () => this.schedule();
 
   constructor(
     private readonly deck: Deck,
@@ -65,6 +68,7 @@ export class SceneController {
       window.clearTimeout(this.saveTimer);
       this.schedule();
     });
+    window.addEventListener('online', this.onOnline);
     this.schedule();
   }
 
@@ -77,7 +81,7 @@ export class SceneController {
     });
   }
 
-  /** The runtime and URL-state modules, loaded once; null once the controller is destroyed. */
+  /** The runtime and URL-state modules, loaded once (a failure is not kept); null once the controller is destroyed. */
   private load(): Promise<Loaded | null> {
     // Readouts show formulas: the content stylesheet (KaTeX) comes with the runtime.
     this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state'), import('../styles/content')]).then(
@@ -87,6 +91,10 @@ export class SceneController {
         this.runtime.onDrawn = () => this.feedSoon();
         exposeForTests({ stats: () => this.runtime?.stats() ?? null });
         return { runtime: this.runtime, url };
+      },
+      (e: unknown) => {
+        this.loading = null; // not remembered: the next visit tries again
+        throw e;
       },
     );
     return this.loading;
@@ -98,6 +106,7 @@ export class SceneController {
     window.clearTimeout(this.feedTimer);
     const index = this.deck.state.index;
     this.feedTimer = window.setTimeout(async () => {
+      if (!this.options.feed?.wanted()) return; // the presenter closed meanwhile
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
       const src = m && this.runtime?.snapshot(m, 'image/jpeg');
@@ -123,7 +132,13 @@ export class SceneController {
     let next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
-    const loaded = await this.load();
+    let loaded: Loaded | null;
+    try {
+      loaded = await this.load();
+    } catch {
+      for (const el of current) this.failed(el);
+      return;
+    }
     if (!loaded || this.deck.state.index !== index) return; // destroyed, or moved on while loading
     const { runtime, url } = loaded;
     for (const [el, slot] of this.slots) {
@@ -179,10 +194,20 @@ export class SceneController {
     slot.base = this.baseParams(el, id, url);
     // A link carrying scene state for a scene already pre-warmed: remount it with that state.
     const before = existing ? existing.ready.then((m) => m && runtime.unmount(m)) : Promise.resolve();
-    slot.ready = before.then(() =>
-      runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)),
-    );
+    clearLoadError(el);
+    slot.ready = before
+      .then(() => runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)))
+      .catch(() => {
+        if (this.slots.get(el) === slot) this.slots.delete(el); // mounted afresh on the next try
+        this.failed(el);
+        return null;
+      });
     return slot;
+  }
+
+  /** The scene of `el` could not be loaded: say so, with a retry. */
+  private failed(el: HTMLElement): void {
+    showLoadError(el, '장면을', () => this.schedule());
   }
 
   private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {
@@ -241,6 +266,7 @@ export class SceneController {
 
   destroy(): void {
     this.off();
+    window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);

@@ -23,10 +23,15 @@ const TYPES = {
 /** Types a static host compresses (fonts and images are compressed already). */
 const COMPRESSIBLE = /^(text\/|application\/(json|manifest\+json)|image\/svg)/;
 
-/** Serves `root` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. `gzip`: compress text responses. */
+/**
+ * Serves `dir` at `http://127.0.0.1:<port><base>`; resolves to { url, close }. `gzip`: compress
+ * text responses. `dir` may be a function returning the directory to serve now (the deploy test
+ * switches builds under an open tab).
+ */
 export function serve(dir, base = '/course/orientation/', port = 0, { gzip = false } = {}) {
-  const root = path.resolve(dir);
+  const dirNow = typeof dir === 'function' ? dir : () => dir;
   const server = http.createServer((req, res) => {
+    const root = path.resolve(dirNow());
     const url = new URL(req.url ?? '/', 'http://x');
     if (!url.pathname.startsWith(base)) {
       res.writeHead(404).end('not found');

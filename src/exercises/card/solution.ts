@@ -2,7 +2,7 @@
 import type { Problem } from '../problems';
 import type { CardContext } from './context';
 import { button, h } from './dom';
-import { loadKatex, renderMath } from './math';
+import { loadKatex, typeset } from './math';
 
 /** Scrolls the nearest scrolling ancestor (the slide's text column, or the page) so `el`'s top shows. */
 function revealBelow(el: HTMLElement): void {
@@ -58,7 +58,7 @@ export class SolutionPanel {
     this.rendered = true;
     const forProblem = this.problem();
     this.panel.replaceChildren(h('p', 'ex-loading', '풀이를 불러오는 중…'));
-    const k = await loadKatex();
+    await loadKatex();
     if (this.ctx.isDisposed || forProblem !== this.problem()) return;
     const list = h('ol', 'ex-steps');
     for (const step of forProblem.steps) {
@@ -69,7 +69,7 @@ export class SolutionPanel {
         // Inline mode with \displaystyle: display-sized, but KaTeX may break the line after
         // "=" or "≈" on a narrow screen instead of overflowing.
         m.dataset.tex = `\\displaystyle ${step.tex}`;
-        if (k) renderMath(k, m, false);
+        void typeset([m]); // at once if KaTeX loaded above; else when a later load succeeds
         li.append(m);
       }
       list.append(li);
