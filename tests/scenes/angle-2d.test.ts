@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { angle2dModel, concatPath, frameAxes } from '../../src/scenes/angle-2d/logic';
-import { dragAngleDeg, fmtAngle } from '../../src/scenes/kit/stage2d';
+import { dragAngleDeg } from '../../src/scenes/kit/2d/drag';
+import { fmtAngle } from '../../src/scenes/kit/format';
 
 const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
-import { circleModel, tOnArc, tOnChord } from '../../src/scenes/logic/circle-lerp-slerp';
+import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));

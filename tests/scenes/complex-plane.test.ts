@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Quaternion, Vector2, Vector3 } from 'three';
-import { complexModel, turnCurves, tOnSlerpArc } from '../../src/scenes/logic/complex-plane';
+import { complexModel, turnCurves, tOnSlerpArc } from '../../src/scenes/complex-plane/logic';
 
 const base = { theta: 30, phi: 60, t: 0.5, r: 1, view: 'multiply' as const };
 const rad = MathUtils.degToRad;

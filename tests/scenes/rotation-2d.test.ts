@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Matrix3, Vector2 } from 'three';
-import { rotation2dModel } from '../../src/scenes/logic/rotation-2d';
+import { rotation2dModel } from '../../src/scenes/rotation-2d/logic';
 
 describe('rotation-2d scene model', () => {
   it('turns the basis: (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) (slide "행렬 표현", θ = 45°)', () => {

@@ -1,13 +1,11 @@
 // The "결합" view of `angle-2d` (slide "2D Angle: Concatenation"): the frame turned by θ then
 // by φ (inner track) lands where φ then θ (outer track) lands; play runs both tracks.
-import type { Group } from 'three';
 import { fmtAngle, texAngle } from '../kit/format';
 import { ACCENT, AXIS_X, PURPLE, RAD } from '../kit/constants';
-import { texLines } from '../kit/tex';
 import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { Animation } from '../kit/scene';
-import type { View } from '../kit/views';
+import { View2D } from '../kit/2d/view';
 import { concatPath } from './logic';
 import type { Figure } from './figure';
 
@@ -16,26 +14,21 @@ const TRACK1 = 0.36;
 const TRACK2 = 0.7;
 const PLAY_SECONDS = 2.4;
 
-export class ConcatView implements View {
-  readonly layer: Group;
-  readonly panel: HTMLElement;
+export class ConcatView extends View2D<Figure> {
   readonly handles: readonly DragHandle[];
   /** Track 1 (θ then φ) and track 2 (φ then θ), each in two parts. */
   private readonly tracks: readonly [Stroke, Stroke, Stroke, Stroke];
   private readonly knobEnd: Knob;
-  private readonly lines: ReturnType<typeof texLines>;
   /** Play progress s ∈ [0, 2]: 0 → 1 turns by the first angle, 1 → 2 by the second (2 = done). */
   private s = 2;
 
-  constructor(private readonly f: Figure) {
-    this.layer = f.layer();
+  constructor(f: Figure) {
+    super(f, 2);
     this.tracks = [f.trailStroke(ACCENT), f.trailStroke(PURPLE), f.trailStroke(PURPLE), f.trailStroke(ACCENT)];
     this.knobEnd = f.knob(AXIS_X);
     this.layer.add(...this.tracks, this.knobEnd);
     f.stage.label('t1', 'θ 다음 φ', 'var(--scene-muted)');
     f.stage.label('t2', 'φ 다음 θ', 'var(--scene-muted)');
-    this.panel = f.kit.host.readout.appendChild(document.createElement('div'));
-    this.lines = texLines(this.panel, 2);
     this.handles = [this.endHandle()];
   }
 

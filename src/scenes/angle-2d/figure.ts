@@ -1,12 +1,11 @@
 // What both views of `angle-2d` draw: the reference frame (0°), the turned frame (x red, y
 // green), the θ and φ knobs with their dashed axes, and the label spots (in priority order),
 // plus the trail helpers the views draw with.
-import { Group } from 'three';
 import type { SceneKit } from '../kit/scene';
 import type { Stage2D } from '../kit/2d/stage';
 import { Arrow } from '../kit/arrow';
-import { aim, Knob, Stroke } from '../kit/2d/shapes';
-import type { LabelSpot } from '../kit/2d/label-layout';
+import { aim, type Knob, Stroke } from '../kit/2d/shapes';
+import { LabelSpots } from '../kit/2d/label-layout';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE, RAD } from '../kit/constants';
 import { angle2dModel, frameAxes, turns, type Angle2DModel } from './logic';
 
@@ -20,11 +19,9 @@ export type LabelKey = (typeof LABELS)[number];
 export class Figure {
   /** The numbers of the current state (the scene's update sets it first). */
   model: Angle2DModel;
-  readonly spots: LabelSpot[] = LABELS.map((key) => ({ key, x: 0, y: 0 }));
-  private readonly spotOf = new Map(this.spots.map((sp) => [sp.key, sp]));
+  readonly spots = new LabelSpots(LABELS);
   private readonly frameX: Arrow;
   private readonly frameY: Arrow;
-  private readonly knobs: Knob[] = [];
   private readonly knobTheta: Knob;
   private readonly knobPhi: Knob;
   private readonly ghostTheta: Stroke;
@@ -57,17 +54,7 @@ export class Figure {
 
   /** Label `key` outside the circle of radius r at angle `deg` (pushed out along that direction). */
   setAt(key: LabelKey, deg: number, r: number, push = 4): void {
-    const sp = this.spotOf.get(key)!;
-    sp.x = sp.ux = r * Math.cos(deg * RAD);
-    sp.y = sp.uy = r * Math.sin(deg * RAD);
-    sp.push = push;
-  }
-
-  /** A new layer (a group under the stage's root) for one view's objects. */
-  layer(): Group {
-    const g = new Group();
-    this.stage.root.add(g);
-    return g;
+    this.spots.tip(key, r * Math.cos(deg * RAD), r * Math.sin(deg * RAD), push);
   }
 
   /** A trail stroke in `color`. */
@@ -77,9 +64,7 @@ export class Figure {
 
   /** A knob in `color` (its hole follows the theme). */
   knob(color: string): Knob {
-    const k = new Knob(this.stage.u * 6.5, color, this.stage.colors.background);
-    this.knobs.push(k);
-    return k;
+    return this.stage.knob(this.stage.u * 6.5, color);
   }
 
   /** The turned frame at `deg` (and the x, y labels at its tips). */
@@ -117,10 +102,5 @@ export class Figure {
     stroke.visible = Math.abs(sweep) > 1e-9;
     if (stroke.visible) stroke.setSpiral(a0 * RAD, (a0 + sweep) * RAD, r, r1, CAP - 1);
     return r1;
-  }
-
-  /** Re-reads the knobs' hole colour after a theme change. */
-  theme(): void {
-    for (const k of this.knobs) k.setBackground(this.stage.colors.background);
   }
 }

@@ -5,7 +5,7 @@
 // which can be dragged round and round (turns accumulate).
 import type { MountScene } from '../types';
 import { defineScene, PLAY } from '../kit/scene';
-import { createStage2D } from '../kit/2d/stage';
+import { createStage2D, wholeViewport } from '../kit/2d/stage';
 import { createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { RAD } from '../kit/constants';
 import { Views } from '../kit/views';
@@ -24,7 +24,7 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
     { concat: new ConcatView(fig), lerp },
     (k) => kit.controllersOf(k),
   );
-  stage.region = (w, h, out) => (state.mode === 'lerp' ? lerp.region(w, h, out) : Object.assign(out, { x: 0, y: 0, w, h }));
+  stage.region = (w, h, out) => (state.mode === 'lerp' ? lerp.region(w, h, out) : wholeViewport(w, h, out));
 
   kit.control('mode', { before: () => kit.stop() });
   kit.controls('theta', 'phi', 't', 'shortest');
@@ -52,12 +52,6 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
       views.update();
     },
     readout: () => views.readout(),
-    render(renderer, w, h) {
-      stage.fit(w, h);
-      lerp.placePlot();
-      stage.placeLabels(fig.spots);
-      stage.render(renderer, w, h);
-    },
-    theme: () => fig.theme(),
+    render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
   };
 });

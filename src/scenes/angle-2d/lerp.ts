@@ -1,15 +1,13 @@
 // The "보간" view of `angle-2d` (slides "2D Angle: Interpolation"): the naive (1 − t)θ + tφ from
 // 30° to 390° spins a whole turn, wrapped into [0°, 360°) it stays put, the shortest way turns
 // by Δ in (−180°, 180°]; a plot of the three angles against t beside the circle.
-import type { Group } from 'three';
 import { Arrow } from '../kit/arrow';
 import { fmt, fmtAngle, texAngle } from '../kit/format';
 import { ACCENT, PURPLE, RAD, TEAL } from '../kit/constants';
-import { texLines } from '../kit/tex';
 import { aim, type Stroke } from '../kit/2d/shapes';
 import { Plot, splitForPlot, type Rect } from '../kit/plot';
 import type { Animation } from '../kit/scene';
-import type { View } from '../kit/views';
+import { View2D } from '../kit/2d/view';
 import { angle2dModel, turns } from './logic';
 import type { Figure } from './figure';
 
@@ -19,9 +17,7 @@ const WRAP = 0.56;
 const SHORT = 0.8;
 const SAMPLES = 33;
 
-export class LerpView implements View {
-  readonly layer: Group;
-  readonly panel: HTMLElement;
+export class LerpView extends View2D<Figure> {
   readonly controls = ['t', 'shortest'];
   private readonly trailNaive: Stroke;
   private readonly trailWrap: Stroke;
@@ -32,12 +28,11 @@ export class LerpView implements View {
   private readonly plotRect: Rect = { x: 0, y: 0, w: 0, h: 0 };
   private readonly ys = [new Float64Array(SAMPLES), new Float64Array(SAMPLES), new Float64Array(SAMPLES)];
   private plotKey = '';
-  private readonly lines: ReturnType<typeof texLines>;
 
-  constructor(private readonly f: Figure) {
+  constructor(f: Figure) {
+    super(f);
     const { kit, stage } = f;
     const u = stage.u;
-    this.layer = f.layer();
     this.trailNaive = f.trailStroke(ACCENT);
     this.trailWrap = f.trailStroke(PURPLE);
     this.trailShort = f.trailStroke(TEAL);
@@ -53,8 +48,6 @@ export class LerpView implements View {
         { key: 'short', color: TEAL, label: '짧은 쪽 (−180°, 180°]', dash: '2 3' },
       ]),
     );
-    this.panel = kit.host.readout.appendChild(document.createElement('div'));
-    this.lines = texLines(this.panel, 3);
   }
 
   update(): void {
@@ -180,13 +173,9 @@ export class LerpView implements View {
     return { seconds, frame: (p) => (state.t = Math.round((t0 + (1 - t0) * p) * 1e4) / 1e4) };
   }
 
-  /** The figure's part of a w × h viewport (the plot takes the rest). */
+  /** The figure's part of a w × h viewport; the plot takes the rest. */
   region(w: number, h: number, out: Rect): void {
     splitForPlot(w, h, out, this.plotRect, 0.4, 270);
-  }
-
-  /** Places the plot (in render). */
-  placePlot(): void {
     this.plot.setRect(this.plotRect);
   }
 }

@@ -16,6 +16,37 @@ export interface LabelSpot {
   push?: number;
 }
 
+/** A figure's label spots by key, in priority order (an earlier label wins a place): the list placeLabels takes. */
+export class LabelSpots {
+  readonly list: LabelSpot[];
+  private readonly byKey: Map<string, LabelSpot>;
+
+  constructor(keys: readonly string[]) {
+    this.list = keys.map((key) => ({ key, x: 0, y: 0 }));
+    this.byKey = new Map(this.list.map((s) => [s.key, s]));
+  }
+
+  /** Label `key` just beyond the tip (x, y), pushed out along the direction from the origin by `push` px, then nudged by (dx, dy) px. */
+  tip(key: string, x: number, y: number, push = 6, dx = 0, dy = 0): void {
+    const s = this.byKey.get(key)!;
+    s.x = s.ux = x;
+    s.y = s.uy = y;
+    s.push = push;
+    s.dx = dx;
+    s.dy = dy;
+  }
+
+  /** Label `key` centred at (x, y), nudged by (dx, dy) px. */
+  at(key: string, x: number, y: number, dx = 0, dy = 0): void {
+    const s = this.byKey.get(key)!;
+    s.x = x;
+    s.y = y;
+    s.push = undefined;
+    s.dx = dx;
+    s.dy = dy;
+  }
+}
+
 const LINE_HEIGHT = 18;
 const TRIES = 9;
 

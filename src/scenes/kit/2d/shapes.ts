@@ -268,6 +268,11 @@ export class Knob extends Group {
     this.hole.at(x, y);
     return this;
   }
+  /** Where the knob is (world x, y), into `out`: a drag handle's pos. */
+  pos(out: number[]): void {
+    out[0] = this.ring.position.x;
+    out[1] = this.ring.position.y;
+  }
   setBackground(c: Color): void {
     this.hole.material.color.copy(c);
   }

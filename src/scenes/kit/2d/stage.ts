@@ -3,14 +3,14 @@
 // viewport (the rest can hold a plot, kit/plot.ts), with the decor (kit/2d/decor.ts) under the
 // figure and HTML labels over it (kit/2d/label-layout.ts). The pieces drawn on it are in
 // kit/2d/shapes.ts, dragging in kit/2d/drag.ts.
-import { Color, Group, OrthographicCamera, Scene, type WebGLRenderer } from 'three';
+import { Color, Group, OrthographicCamera, Scene, type ColorRepresentation, type WebGLRenderer } from 'three';
 import { disposeObject } from '../dispose';
 import { LabelLayer } from '../labels';
 import type { Rect } from '../plot';
 import type { SceneHost } from '../../types';
 import { Decor, type DecorOptions } from './decor';
 import { LabelLayout, type LabelSpot } from './label-layout';
-import type { Zoom } from './shapes';
+import { Knob, type Zoom } from './shapes';
 
 /** The world rectangle that must be visible: centre and half sizes. */
 export interface Extent {
@@ -36,6 +36,14 @@ export interface StageColors {
 
 const scratch = [0, 0];
 
+/** The whole w × h viewport as the figure's region (Stage2D.region's default). */
+export function wholeViewport(w: number, h: number, out: Rect): void {
+  out.x = 0;
+  out.y = 0;
+  out.w = w;
+  out.h = h;
+}
+
 export class Stage2D {
   readonly scene = new Scene();
   readonly camera = new OrthographicCamera(-1, 1, 1, -1, -50, 50);
@@ -47,13 +55,8 @@ export class Stage2D {
   /** Zoom against the initial extent; strokes, knobs and aim() keep their pixel size. */
   readonly zoom: Zoom = { k: 1 };
   readonly colors: StageColors = { background: new Color(), foreground: new Color(), grid: new Color(), muted: new Color() };
-  /** The figure's region in the viewport for a w × h viewport (default: all of it). */
-  region: (w: number, h: number, out: Rect) => void = (w, h, out) => {
-    out.x = 0;
-    out.y = 0;
-    out.w = w;
-    out.h = h;
-  };
+  /** The figure's region in the viewport for a w × h viewport (default: all of it); a plot beside it is placed here too. */
+  region: (w: number, h: number, out: Rect) => void = wholeViewport;
   /** The region of the last frame, and the viewport size then. */
   readonly figure: Rect = { x: 0, y: 0, w: 1, h: 1 };
   readonly size = { w: 1, h: 1 };
@@ -66,6 +69,7 @@ export class Stage2D {
   private readonly decor: Decor;
   private readonly layout = new LabelLayout();
   private readonly labelEls = new Map<string, HTMLElement>();
+  private readonly knobs: Knob[] = [];
 
   constructor(
     private readonly host: SceneHost,
@@ -88,6 +92,13 @@ export class Stage2D {
     this.extent = e;
     this.zoom.k = e.hh / this.opts.extent.hh;
     this.decor.draw();
+  }
+
+  /** A drag knob of radius r whose hole follows the theme's background (add it under the root yourself). */
+  knob(r: number, color: ColorRepresentation, z = 0.8, zoom: Zoom | null = null): Knob {
+    const k = new Knob(r, color, this.colors.background, z, zoom);
+    this.knobs.push(k);
+    return k;
   }
 
   /** Sets label `key` (kit/labels.ts) and remembers it for placeLabels. */
@@ -152,8 +163,10 @@ export class Stage2D {
     c.updateProjectionMatrix();
   }
 
-  render(renderer: WebGLRenderer, width: number, height: number): void {
+  /** Draws a frame: fits the camera, places `labels` (in priority order), then renders. */
+  render(renderer: WebGLRenderer, width: number, height: number, labels?: readonly LabelSpot[]): void {
     this.fit(width, height);
+    if (labels) this.placeLabels(labels);
     if (this.decor.hasAxes) {
       this.place('__ax', this.decor.ends.x1, 0, -12, -12);
       this.place('__ay', 0, this.decor.ends.y1, 14, 8);
@@ -196,12 +209,14 @@ export class Stage2D {
     this.colors.muted.set(c.muted);
     this.scene.background = this.colors.background;
     this.decor.applyTheme(this.colors.grid, this.colors.muted);
+    for (const k of this.knobs) k.setBackground(this.colors.background);
   }
 
   dispose(): void {
     this.labels.dispose();
     disposeObject(this.decor.group);
     disposeObject(this.root);
+    this.knobs.length = 0;
     this.scene.clear();
   }
 }

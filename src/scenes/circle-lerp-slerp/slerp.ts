@@ -1,0 +1,55 @@
+// The "호 나누기 (slerp)" view of `circle-lerp-slerp` (slide "2D Matrix: 보간 Interpolation"): the
+// arc from M₀ to M₁ cut by slerp into n equal angles (the chord's cut dashed behind), θ and tθ
+// on the circle; the plot's slerp line is straight. Drag the frame at t along the arc.
+import { fmt, texAngle } from '../kit/format';
+import { View2D } from '../kit/2d/view';
+import type { Vec2 } from '../../math';
+import type { Figure } from './figure';
+
+/** What the chord and the slerp views share: both frames named, the n parts, the point at t on the circle, the angle plot, and the readout of both cuts. */
+export abstract class PartsView extends View2D<Figure> {
+  readonly controls = ['n'];
+  /** The note when the frames are neither equal nor opposite. */
+  protected abstract readonly note: string;
+
+  /** The parts through `pts` (angles `parts`), the other cut's rays through `ghost`, the point `turn` degrees from M₀. */
+  protected drawParts(pts: readonly Vec2[], parts: readonly number[], ghost: readonly Vec2[], turn: number): void {
+    const { f } = this;
+    const { a0, n } = f.kit.state;
+    f.frames.draw(f.model, true, false);
+    f.parts.draw(a0, Math.round(n), pts, parts, ghost);
+    f.parts.point(a0, turn);
+    f.plot.angles(f.model);
+  }
+
+  readout(): void {
+    const m = this.f.model;
+    const n = Math.round(this.f.kit.state.n);
+    const { line, note } = this.lines;
+    const list = (a: readonly number[]) => a.map((d) => texAngle(d)).join(',\\ ');
+    line(0, `현(chord)을 ${n} 등분한 각도`, `${list(m.chordParts)}`);
+    line(1, `호(arc)를 slerp 로 ${n} 등분한 각도`, `${list(m.arcParts)}\\ \\ (${texAngle(m.theta)} / ${n})`);
+    line(2, '', null);
+    note.textContent =
+      Math.abs(m.theta) < 1e-9
+        ? '두 프레임이 같아 나눌 각도가 없습니다.'
+        : m.opposite
+          ? '정반대 프레임: 현이 원점을 지나 가운데 각도가 180° 로 튑니다. slerp 의 방향도 정해지지 않습니다.'
+          : this.note;
+  }
+}
+
+export class SlerpView extends PartsView {
+  protected readonly note = '호를 나누면 각도가 모두 같습니다: 일정한 각속도. (점선: 현을 나눈 경우)';
+
+  update(): void {
+    const { f } = this;
+    const m = f.model;
+    const { a0, t } = f.kit.state;
+    this.drawParts(m.arc, m.arcParts, m.chord, m.slerpTurn);
+    f.chords.draw(m, true, false);
+    f.basis.frame(m.slerp, false, `slerp t=${fmt(t, 2)}`);
+    f.arcs.draw(a0, m.theta, t, 1.0);
+    f.knobAt(m.slerp[0], m.slerp[2]);
+  }
+}

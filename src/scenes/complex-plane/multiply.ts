@@ -1,0 +1,73 @@
+// The "곱셈 = 회전" view of `complex-plane` (slide "복소수의 곱셈"): e^{iθ}·e^{iφ} = e^{i(θ+φ)}, the
+// angles add (arcs θ, then φ, and θ + φ) and the length stays 1; the product's components against
+// the dot product ac + bd. Drag z₁ (θ), z₂ (φ) or z₁z₂ (φ).
+import type { Arrow } from '../kit/arrow';
+import type { Knob, Stroke } from '../kit/2d/shapes';
+import type { DragHandle } from '../kit/2d/drag';
+import { dragAngleDeg } from '../kit/2d/drag';
+import { ACCENT, PURPLE, TEAL } from '../kit/constants';
+import { fmt, fmtAngle, texAngle } from '../kit/format';
+import { View2D } from '../kit/2d/view';
+import type { Figure } from './figure';
+
+export class MultiplyView extends View2D<Figure> {
+  readonly controls = ['phi'];
+  readonly handles: readonly DragHandle[];
+  private readonly arrows: readonly [Arrow, Arrow, Arrow];
+  private readonly arcs: readonly [Stroke, Stroke, Stroke];
+  private readonly knobs: readonly [Knob, Knob, Knob];
+
+  constructor(f: Figure) {
+    super(f);
+    this.arrows = [f.arrow(ACCENT), f.arrow(PURPLE), f.arrow(TEAL)];
+    this.arcs = [f.arcStroke(ACCENT, 3, 0.3), f.arcStroke(PURPLE, 3, 0.3), f.arcStroke(TEAL, 2, 0.25, { dash: true })];
+    this.knobs = [f.knob(ACCENT), f.knob(PURPLE), f.knob(TEAL)];
+    this.layer.add(...this.arrows, ...this.arcs, ...this.knobs);
+    const state = f.kit.state;
+    const [k1, k2, k3] = this.knobs;
+    this.handles = [
+      f.handle(k1, (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
+      f.handle(k2, (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y))),
+      // Dragging the product turns φ: θ + φ follows the pointer.
+      f.handle(k3, (x, y) => f.setAngle('phi', dragAngleDeg(state.theta + state.phi, x, y) - state.theta)),
+    ];
+  }
+
+  update(): void {
+    const { f } = this;
+    const m = f.model;
+    const { theta, phi } = f.kit.state;
+    const [a, b, c] = this.arrows;
+    const [arc1, arc2, arc3] = this.arcs;
+    const [k1, k2, k3] = this.knobs;
+    f.to(a, m.z1);
+    f.to(b, m.z2);
+    f.to(c, m.prod, 0.6);
+    a.visible = b.visible = c.visible = true;
+    f.arc(arc1, 0.28, 0, theta);
+    f.arc(arc2, 0.36, theta, phi);
+    f.arc(arc3, 0.44, 0, m.sumAngle);
+    k1.at(m.z1.re, m.z1.im);
+    k2.at(m.z2.re, m.z2.im);
+    k3.at(m.prod.re, m.prod.im);
+    f.label('a', `z₁: ${fmtAngle(theta)}`, ACCENT, m.z1);
+    f.label('b', `z₂: ${fmtAngle(phi)}`, PURPLE, m.z2);
+    f.label('c', `z₁z₂: ${fmtAngle(theta)} + ${fmtAngle(phi)}`, TEAL, m.prod);
+  }
+
+  readout(): void {
+    const m = this.f.model;
+    const { theta, phi } = this.f.kit.state;
+    const { line, note } = this.lines;
+    const [a, b] = [m.z1.re, m.z1.im];
+    const [c, d] = [m.z2.re, m.z2.im];
+    line(
+      0,
+      '곱셈 (a + bi)(c + di) = (ac − bd) + (bc + ad)i',
+      `z_1 z_2 = (${fmt(a * c - b * d, 3)}) + (${fmt(b * c + a * d, 3)})i = e^{i(${texAngle(theta)} + ${texAngle(phi)})}`,
+    );
+    line(1, '', `|z_1 z_2| = ${fmt(m.prodAbs, 3)},\\quad \\arg(z_1z_2) = ${texAngle(m.prodAngle)}`);
+    line(2, '내적은 스칼라 (곱셈이 아님)', `z_1 \\cdot z_2 = ac + bd = ${fmt(m.dot12, 3)}`);
+    note.textContent = '길이 1 인 복소수를 곱하면 각도가 더해지고 길이는 1 그대로입니다. 점을 끌어 보세요 (z₁z₂ 를 끌면 φ 가 바뀝니다).';
+  }
+}
