@@ -1,4 +1,5 @@
 // 2D angles (slides "2D angle", "2D Angle: Concatenation / Interpolation / Rotation"). Radians.
+import { EPSILON } from './epsilon';
 import type { Vec2 } from './types';
 
 const TAU = 2 * Math.PI;
@@ -29,6 +30,16 @@ export function wrapSigned(theta: number): number {
  */
 export function lerp(a: number, b: number, t: number): number {
   return (b - a) * t + a;
+}
+
+/**
+ * The direction of (x, y): atan2(y, x) in (−π, π], where a y within EPSILON·|x| of 0 on the
+ * negative x side is read as exactly 0, giving +π (counter-clockwise, as shortestDelta does) and
+ * never −π: a rounding residue such as sin π ≈ 1.2e-16 must not pick the side.
+ */
+export function direction(y: number, x: number): number {
+  if (x < 0 && Math.abs(y) <= EPSILON * -x) return Math.PI;
+  return Math.atan2(y, x);
 }
 
 /** Signed shortest turn from a to b, in (−π, π]: wrapSigned(b − a). 30° → 390° gives 0. */

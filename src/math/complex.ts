@@ -1,4 +1,5 @@
 // Complex numbers z = re + im·i (slides "2D: 복소수(Complex Number)" … "복소수의 half-angle 폼").
+import { direction } from './angle2d';
 import type { Complex, Vec2 } from './types';
 
 /** Builds re + im·i. */
@@ -63,15 +64,23 @@ export function rotate(q: Complex, p: Vec2): Vec2 {
 }
 
 /**
+ * The signed turn from a to b in (−π, π]: the direction of conj(a)·b, i.e. atan2(a × b, a · b).
+ * Opposite inputs turn +π (counter-clockwise) even when a × b is a rounding residue of either
+ * sign (angle2d.direction): slerp, orthogonal and the scenes' arcs all follow this one rule.
+ */
+export function turn(a: Complex, b: Complex): number {
+  return direction(a.re * b.im - a.im * b.re, a.re * b.re + a.im * b.im);
+}
+
+/**
  * Slides "2D: 복소수 Complex Numbers 보간" and "직각 축 구하기", corrected: the unit q1' ⟂ q0 in
- * the plane of q0, q1: q1' = (q1 − cos α q0)/sin α (not / sin²α) = ±i·q0 (sign of q0 × q1), exactly.
+ * the plane of q0, q1: q1' = (q1 − cos α q0)/sin α (not / sin²α) = ±i·q0 (the sign of turn(q0, q1)), exactly.
  * Degenerate (q1 ∥ q0, sin α = 0): q0 turned by +90°, i·q0 (the slide's hint "q0 를 90도로 회전하면?").
  */
 export function orthogonal(q0: Complex, q1: Complex): Complex {
-  // In 2D the unit vector ⟂ q0 towards q1 is exactly ±i·q0/|q0|, the sign being that of q0 × q1.
-  const cr = q0.re * q1.im - q0.im * q1.re;
+  // In 2D the unit vector ⟂ q0 towards q1 is exactly ±i·q0/|q0|, turning the way turn() does.
   const n = Math.hypot(q0.re, q0.im) || 1;
-  const sg = cr < 0 ? -1 : 1;
+  const sg = turn(q0, q1) < 0 ? -1 : 1;
   return { re: (-sg * q0.im) / n, im: (sg * q0.re) / n };
 }
 
@@ -86,17 +95,14 @@ export function orthogonalPrinted(q0: Complex, q1: Complex): Complex {
 
 /**
  * Slide "2D: 복소수 Complex Numbers 보간" (SLERP): q_t = cos(tα) q0 + sin(tα) q1'
- * = sin((1 − t)α)/sin α q0 + sin(tα)/sin α q1, α = angle between q0 and q1 in [0, π]
- * (atan2 of cross and dot: no acos to clamp). In 2D q1' = ±i q0 exactly; for opposite inputs
- * (α = π) it turns counter-clockwise. Unit inputs; t = 0 gives q0, t = 1 gives q1.
+ * = sin((1 − t)α)/sin α q0 + sin(tα)/sin α q1, α = turn(q0, q1) (atan2 of cross and dot: no
+ * acos to clamp). In 2D q1' = ±i q0 exactly; opposite inputs (α = π) turn counter-clockwise.
+ * Unit inputs; t = 0 gives q0, t = 1 gives q1.
  */
 export function slerp(a: Complex, b: Complex, t: number): Complex {
-  const cr = a.re * b.im - a.im * b.re; // sin α (signed)
-  const d = a.re * b.re + a.im * b.im; // cos α
-  const alpha = Math.atan2(Math.abs(cr), d);
-  const sg = cr < 0 ? -1 : 1;
+  const alpha = turn(a, b); // signed
   const c = Math.cos(t * alpha),
-    s = sg * Math.sin(t * alpha);
+    s = Math.sin(t * alpha);
   // cos(tα) q0 + sin(tα)·(sg · i q0)
   return { re: c * a.re - s * a.im, im: c * a.im + s * a.re };
 }

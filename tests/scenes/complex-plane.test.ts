@@ -121,3 +121,47 @@ describe('complex-plane scene model', () => {
     expect(tOnSlerpArc(m, Math.cos(rad(-20)), Math.sin(rad(-20)))).toBe(0);
   });
 });
+
+describe('complex-plane slerp view, opposite inputs: one direction for everything drawn', () => {
+  // θ and φ 180° apart: the cross product q0 × q1 is ±1e-16, which must not pick the side.
+  const opposite = [
+    [0, -180],
+    [90, -90],
+    [0, 180],
+    [-90, 90],
+    [30, 210],
+    [-150, 30],
+  ];
+  it.each(opposite)(
+    'θ = %d°, φ = %d°: q_t, the path and α arcs, q₁′ (and its label) and the plot all turn counter-clockwise',
+    (theta, phi) => {
+      const s = { ...base, view: 'slerp' as const, theta, phi };
+      const n = 33;
+      const sl = new Float64Array(n),
+        nl = new Float64Array(n);
+      turnCurves(s, n, sl, nl);
+      for (const t of [0, 0.1, 0.25, 0.5, 0.75, 0.9, 1]) {
+        const m = complexModel({ ...s, t });
+        expect(m.opposite).toBe(true);
+        // The arcs are drawn from θ by alphaSigned (α arc) and by t·alphaSigned (path of q_t).
+        expect(m.alphaSigned).toBe(180);
+        // q_t is q0 turned by t·α counter-clockwise: e^{i(θ + 180° t)}.
+        expect(m.qt.re).toBeCloseTo(Math.cos(rad(theta + 180 * t)), 12);
+        expect(m.qt.im).toBeCloseTo(Math.sin(rad(theta + 180 * t)), 12);
+        // q₁′ = +i·q0, as the label ("q₁′ = i·q₀", no minus for alphaSigned ≥ 0) says.
+        expect(m.q1p.re).toBeCloseTo(-m.q0.im, 14);
+        expect(m.q1p.im).toBeCloseTo(m.q0.re, 14);
+        expect(m.slerpTurn).toBeCloseTo(180 * t, 10);
+      }
+      // The plot's y range is [min(0, α), max(0, α)] = [0°, 180°]: both lines stay inside it.
+      for (let k = 0; k < n; k++) {
+        expect(sl[k]).toBeGreaterThanOrEqual(-1e-9);
+        expect(sl[k]).toBeLessThanOrEqual(180 + 1e-9);
+        expect(nl[k]).toBeGreaterThanOrEqual(-1e-9);
+        expect(nl[k]).toBeLessThanOrEqual(180 + 1e-9);
+      }
+      expect(sl[n - 1]).toBeCloseTo(180, 10);
+      expect(nl[n - 1]).toBeCloseTo(180, 10);
+    },
+  );
+});

@@ -6,7 +6,7 @@
 //   against the normalized lerp (the chord), as angle-against-t curves;
 // - half-angle: q = cos(θ/2) + i sin(θ/2) and −q give one rotation: q p q = (−q) p (−q) = p e^{iθ}.
 // Pure: degrees in, every number from src/math.
-import { angle2d, complex, toDegrees, toRadians, type Complex } from '../../math';
+import { complex, toDegrees, toRadians, type Complex } from '../../math';
 
 export type ComplexView = 'multiply' | 'conjugate' | 'slerp' | 'half-angle';
 
@@ -45,7 +45,7 @@ export interface ComplexModel {
   // slerp
   readonly q0: Complex;
   readonly q1: Complex;
-  /** q0·q1 = cos α, α in [0°, 180°], and the signed turn from q0 to q1 (the shorter way). */
+  /** q0·q1 = cos α, α in [0°, 180°], and the signed turn from q0 to q1 (the shorter way; opposite: +180°, complex.turn). */
   readonly cosAlpha: number;
   readonly alpha: number;
   readonly alphaSigned: number;
@@ -62,7 +62,7 @@ export interface ComplexModel {
   /** The chord point (1 − t) q0 + t q1 and the normalized lerp. */
   readonly chord: Complex;
   readonly nlerp: Complex;
-  /** Angle turned from q0 at t, degrees: slerp and normalized lerp. */
+  /** Angle turned from q0 at t, degrees, in the direction of alphaSigned: slerp (t·α) and normalized lerp. */
   readonly slerpTurn: number;
   readonly nlerpTurn: number;
   /** q0 = q1 (α = 0: q1′ is q0 turned by +90°) or opposite (α = 180°: the chord passes through 0). */
@@ -81,8 +81,8 @@ export interface ComplexModel {
 }
 
 const deg = (z: Complex): number => toDegrees(complex.arg(z));
-/** Signed angle from a to b, degrees in (−180°, 180°]. */
-export const turnBetween = (a: Complex, b: Complex): number => deg(complex.mul(complex.conjugate(a), b));
+/** Signed angle from a to b, degrees in (−180°, 180°] (opposite: +180°, complex.turn). */
+export const turnBetween = (a: Complex, b: Complex): number => toDegrees(complex.turn(a, b));
 
 export function complexModel(s: ComplexState): ComplexModel {
   const th = toRadians(s.theta),
@@ -99,7 +99,8 @@ export function complexModel(s: ComplexState): ComplexModel {
   const q0 = z1,
     q1 = z2;
   const cosAlpha = complex.dot(q0, q1);
-  const alphaSigned = toDegrees(angle2d.shortestDelta(th, ph));
+  // The one direction everything turns in (q_t, q1′, the arcs, the plot): complex.turn's.
+  const alphaSigned = turnBetween(q0, q1);
   const alpha = Math.abs(alphaSigned);
   const proj = complex.scale(q0, cosAlpha);
   const chord = complex.lerp(q0, q1, s.t);
@@ -143,7 +144,7 @@ export function complexModel(s: ComplexState): ComplexModel {
     qtPow: complex.mul(q0, complex.pow(complex.mul(complex.inverse(q0), q1), s.t)),
     chord,
     nlerp: nl,
-    slerpTurn: turnBetween(q0, qt),
+    slerpTurn: alphaSigned * s.t, // slerp turns uniformly: t·α (q_t is q0 turned by it)
     // The chord through 0 (opposite inputs at t = 0.5) has no direction: report the jump's middle.
     nlerpTurn: chordZero ? alphaSigned / 2 : turnBetween(q0, nl),
     same: alpha < 1e-9,
