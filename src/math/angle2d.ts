@@ -1,5 +1,4 @@
 // 2D angles (slides "2D angle", "2D Angle: Concatenation / Interpolation / Rotation"). Radians.
-import { EPSILON } from './epsilon';
 import type { Vec2 } from './types';
 
 const TAU = 2 * Math.PI;
@@ -33,12 +32,18 @@ export function lerp(a: number, b: number, t: number): number {
 }
 
 /**
- * The direction of (x, y): atan2(y, x) in (−π, π], where a y within EPSILON·|x| of 0 on the
- * negative x side is read as exactly 0, giving +π (counter-clockwise, as shortestDelta does) and
- * never −π: a rounding residue such as sin π ≈ 1.2e-16 must not pick the side.
+ * Below this |y|/|x|, y is rounding residue (sin π ≈ 1.2e-16, sin 4π ≈ −4.9e-16 and products of
+ * such), not an angle: direction() reads it as 0.
+ */
+export const RESIDUE = 1e-14;
+
+/**
+ * The direction of (x, y): atan2(y, x) in (−π, π], where a y that is rounding residue next to x
+ * (RESIDUE) is read as exactly 0: the x axis gives 0, its opposite +π (counter-clockwise, as
+ * shortestDelta does) and never −π. A residue's sign must not pick a side.
  */
 export function direction(y: number, x: number): number {
-  if (x < 0 && Math.abs(y) <= EPSILON * -x) return Math.PI;
+  if (Math.abs(y) <= RESIDUE * Math.abs(x)) return x < 0 ? Math.PI : 0;
   return Math.atan2(y, x);
 }
 

@@ -65,8 +65,9 @@ export function rotate(q: Complex, p: Vec2): Vec2 {
 
 /**
  * The signed turn from a to b in (−π, π]: the direction of conj(a)·b, i.e. atan2(a × b, a · b).
- * Opposite inputs turn +π (counter-clockwise) even when a × b is a rounding residue of either
- * sign (angle2d.direction): slerp, orthogonal and the scenes' arcs all follow this one rule.
+ * Equal directions turn 0 and opposite ones +π (counter-clockwise) even when a × b is a rounding
+ * residue of either sign (angle2d.direction): slerp, orthogonal and the scenes' arcs all follow
+ * this one rule, so q1 = q0 after a whole turn gives q1' = +i·q0 as documented below.
  */
 export function turn(a: Complex, b: Complex): number {
   return direction(a.re * b.im - a.im * b.re, a.re * b.re + a.im * b.im);

@@ -165,3 +165,25 @@ describe('complex-plane slerp view, opposite inputs: one direction for everythin
     },
   );
 });
+
+describe('complex-plane slerp view, α = 0 reached by whole turns', () => {
+  // φ = θ ± 360° is q1 = q0 up to sin 2π ≈ −2.4e-16: the note says q₁′ is q₀ turned by +90°.
+  it.each([
+    [0, 360],
+    [0, -360],
+    [90, -270],
+    [-180, 180],
+    [45, 45],
+    [-300, 60],
+  ])('θ = %d°, φ = %d°: α = 0, q₁′ = +i·q₀ and q_t stays at q₀', (theta, phi) => {
+    for (const t of [0, 0.5, 1]) {
+      const m = complexModel({ ...base, view: 'slerp', theta, phi, t });
+      expect(m.same).toBe(true);
+      expect(m.alphaSigned).toBe(0);
+      expect(m.q1p.re).toBeCloseTo(-m.q0.im, 14);
+      expect(m.q1p.im).toBeCloseTo(m.q0.re, 14);
+      expect(m.qt.re).toBeCloseTo(m.q0.re, 12);
+      expect(m.qt.im).toBeCloseTo(m.q0.im, 12);
+    }
+  });
+});
