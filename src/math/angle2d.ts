@@ -3,6 +3,12 @@ import type { Vec2 } from './types';
 
 const TAU = 2 * Math.PI;
 
+/**
+ * Rounding residue, not an angle: sin π ≈ 1.2e-16, sin 4π ≈ −4.9e-16 and products of such.
+ * direction() reads a y below RESIDUE·|x| as 0; wrapSigned() reads an angle that close to π as π.
+ */
+export const RESIDUE = 1e-14;
+
 /** Slide "2D Angle: Concatenation": θ then φ is θ + φ (commutative in 2D). */
 export function concat(theta: number, phi: number): number {
   return theta + phi;
@@ -17,9 +23,13 @@ export function wrap(theta: number): number {
   return r >= TAU || r < 0 ? 0 : r;
 }
 
-/** θ wrapped into (−π, π]. */
+/**
+ * θ wrapped into (−π, π]. An odd multiple of π up to rounding residue (RESIDUE, relative to |θ|)
+ * is exactly +π: opposite angles turn counter-clockwise whatever side the rounding fell on.
+ */
 export function wrapSigned(theta: number): number {
   const r = wrap(theta);
+  if (Math.abs(r - Math.PI) <= RESIDUE * Math.max(TAU, Math.abs(theta))) return Math.PI;
   return r > Math.PI ? r - TAU : r;
 }
 
@@ -30,12 +40,6 @@ export function wrapSigned(theta: number): number {
 export function lerp(a: number, b: number, t: number): number {
   return (b - a) * t + a;
 }
-
-/**
- * Below this |y|/|x|, y is rounding residue (sin π ≈ 1.2e-16, sin 4π ≈ −4.9e-16 and products of
- * such), not an angle: direction() reads it as 0.
- */
-export const RESIDUE = 1e-14;
 
 /**
  * The direction of (x, y): atan2(y, x) in (−π, π], where a y that is rounding residue next to x

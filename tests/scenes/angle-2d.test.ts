@@ -88,3 +88,18 @@ describe('angle-2d scene model', () => {
     expect(fmtAngle(NaN)).toBe('—');
   });
 });
+
+describe('angle-2d shortest way between opposite angles', () => {
+  it('Δ = +180° (counter-clockwise, in (−180°, 180°] as the readout says) for every θ, φ = θ ± 180° (± 360° k) on the sliders', () => {
+    const wrong: string[] = [];
+    for (let theta = -720; theta <= 720; theta++) {
+      for (const d of [-540, -180, 180, 540]) {
+        const phi = theta + d;
+        if (phi < -720 || phi > 720) continue;
+        const m = angle2dModel({ ...base, theta, phi, shortest: true });
+        if (m.delta !== 180 || Math.abs(m.shortest - (theta + 90)) > 1e-9) wrong.push(`${theta}→${phi}: Δ = ${m.delta}`);
+      }
+    }
+    expect(wrong).toEqual([]);
+  });
+});
