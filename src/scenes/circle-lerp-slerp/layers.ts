@@ -154,8 +154,11 @@ export class Chords {
     c.root.add(this.chordX, this.chordY);
   }
 
+  /** Hidden, and opaque again (as every view but slerp draws it: three.js keeps state from a transparent frame otherwise). */
   hide(): void {
     this.chordX.visible = this.chordY.visible = false;
+    this.chordX.material.opacity = 1;
+    this.chordX.material.transparent = false;
   }
 
   draw(m: CircleModel, faded: boolean, withY: boolean): void {
