@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { angle2dModel, concatPath, frameAxes } from '../../src/scenes/angle-2d/logic';
-import { dragAngleDeg } from '../../src/scenes/kit/2d/drag';
+import { dragAngleDeg, pickIndex } from '../../src/scenes/kit/2d/drag';
 import { fmtAngle } from '../../src/scenes/kit/format';
 
 const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
@@ -101,5 +101,40 @@ describe('angle-2d shortest way between opposite angles', () => {
       }
     }
     expect(wrong).toEqual([]);
+  });
+});
+
+describe('picking drag handles drawn on one spot (slide 12: φ = 0 puts the end frame on the θ knob)', () => {
+  // Pixel positions in the angle-2d order: θ knob, φ knob (disabled at φ = 0), end frame.
+  const onTheta = [[200, 100], null, [200, 100]];
+  it('a press takes the first handle of the stack (θ, the one the slide talks about), not the last', () => {
+    expect(pickIndex(onTheta, 203, 102, 16)).toEqual({ index: 0, size: 2 });
+  });
+  it('a click on the stack makes the next press take the next handle, round and round', () => {
+    expect(pickIndex(onTheta, 200, 100, 16, 0).index).toBe(2);
+    expect(pickIndex(onTheta, 200, 100, 16, 2).index).toBe(0);
+  });
+  it('apart, the nearest handle wins; a click elsewhere does not cycle; out of reach or disabled is none', () => {
+    const apart = [
+      [200, 100],
+      [260, 100],
+      [212, 100],
+    ];
+    expect(pickIndex(apart, 209, 100, 16).index).toBe(2);
+    expect(pickIndex(apart, 209, 100, 16, 1).index).toBe(2);
+    expect(pickIndex(apart, 100, 100, 16)).toEqual({ index: -1, size: 0 });
+    expect(pickIndex([null, null], 200, 100, 16).index).toBe(-1);
+    // Equally near but not on one spot: the first in the list.
+    expect(
+      pickIndex(
+        [
+          [190, 100],
+          [210, 100],
+        ],
+        200,
+        100,
+        16,
+      ),
+    ).toEqual({ index: 0, size: 1 });
   });
 });

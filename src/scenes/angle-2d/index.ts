@@ -43,6 +43,8 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
     enabled,
     start: () => kit.stop(),
   });
+  // In priority order: where handles sit on one spot (φ = 0 puts the end frame on θ) the first is
+  // dragged, θ, the one slide 12 talks about; a click on the spot hands the next drag to the next.
   const handles = [angleHandle('theta'), angleHandle('phi', () => state.mode === 'lerp' || state.phi !== 0), ...views.handles()];
   kit.own(createDragger(host, stage, handles));
 

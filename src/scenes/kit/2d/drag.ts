@@ -1,5 +1,8 @@
 // Pointer dragging for the 2D scenes: the nearest enabled handle within reach follows the pointer
-// in world coordinates; presses that hit no handle can go to a background (e.g. a plot).
+// in world coordinates; presses that hit no handle can go to a background (e.g. a plot). Handles
+// drawn on one spot (a stack) are all reachable: a press takes the first in the list (list the
+// one the slide talks about first), and a click (press and release without moving) on the stack
+// makes the next press take the next one.
 import { angle2d, toDegrees, toRadians } from '../../../math';
 import type { SceneHost } from '../../types';
 import type { Stage2D } from './stage';
@@ -13,6 +16,36 @@ export interface DragHandle {
   enabled?(): boolean;
   start?(): void;
   end?(): void;
+}
+
+/** Handles whose pixel positions are this close form a stack (drawn on one spot). */
+const STACK_PX = 3;
+/** A press that moves less than this (px) is a click. */
+const CLICK_PX = 4;
+
+/**
+ * Which handle a press at (px, py) takes, from each handle's pixel position (null: disabled): the
+ * nearest within `reach`; of a stack the first in the list, or the one after `after` when that is
+ * in the stack (a click cycles through it). index −1: none; size: how many handles the stack has.
+ */
+export function pickIndex(
+  pos: readonly (readonly number[] | null)[],
+  px: number,
+  py: number,
+  reach: number,
+  after = -1,
+): { index: number; size: number } {
+  let near = -1;
+  let nearD = reach;
+  pos.forEach((p, i) => {
+    const d = p ? Math.hypot(p[0] - px, p[1] - py) : Infinity;
+    if (d < nearD || (near === -1 && d <= nearD)) [near, nearD] = [i, d];
+  });
+  if (near === -1) return { index: -1, size: 0 };
+  const at = pos[near]!;
+  const stack = pos.flatMap((p, i) => (p && Math.hypot(p[0] - at[0], p[1] - at[1]) <= STACK_PX ? [i] : []));
+  const k = stack.indexOf(after);
+  return { index: stack[k === -1 ? 0 : (k + 1) % stack.length], size: stack.length };
 }
 
 export interface DraggerOptions {
@@ -34,6 +67,13 @@ export class Dragger {
   private bg = false;
   private pointer = -1;
   private readonly prevCursor: string;
+  private readonly prevTitle: string;
+  /** Pixel positions of the handles (null: disabled), refreshed on each pick. */
+  private readonly pos: (number[] | null)[];
+  /** The press point, whether the pointer has moved since, and the handle last clicked (a stack cycles from it). */
+  private readonly downAt = [0, 0];
+  private moved = false;
+  private lastClick: number | null = null;
 
   constructor(
     host: SceneHost,
@@ -42,7 +82,9 @@ export class Dragger {
     private readonly opts: DraggerOptions = {},
   ) {
     this.el = host.viewport;
+    this.pos = handles.map(() => [0, 0]);
     this.prevCursor = this.el.style.cursor;
+    this.prevTitle = this.el.title;
     this.el.style.cursor = 'default';
     this.el.addEventListener('pointerdown', this.down);
     this.el.addEventListener('pointermove', this.move);
@@ -55,30 +97,35 @@ export class Dragger {
     return this.pointer !== -1;
   }
 
-  /** The nearest enabled handle within reach of the pointer, or null. */
-  private pick(e: PointerEvent): DragHandle | null {
+  /** The handle a press at the pointer takes (pickIndex), and how many share its spot. */
+  private pick(e: PointerEvent, after = -1): { index: number; size: number } {
     const { v, hp } = this;
     this.stage.toViewport(e.clientX, e.clientY, v);
-    let best: DragHandle | null = null;
-    let bestD = this.opts.reach ?? (e.pointerType === 'touch' ? 28 : 16);
-    for (const h of this.handles) {
-      if (h.enabled && !h.enabled()) continue;
-      h.pos(hp);
-      this.stage.toPixels(hp[0], hp[1], hp);
-      const d = Math.hypot(hp[0] - v[0], hp[1] - v[1]);
-      if (d <= bestD) {
-        bestD = d;
-        best = h;
+    this.handles.forEach((h, i) => {
+      if (h.enabled && !h.enabled()) {
+        this.pos[i] = null;
+        return;
       }
-    }
-    return best;
+      h.pos(hp);
+      this.stage.toPixels(hp[0], hp[1], (this.pos[i] ??= [0, 0]));
+    });
+    return pickIndex(this.pos, v[0], v[1], this.opts.reach ?? (e.pointerType === 'touch' ? 28 : 16), after);
+  }
+
+  /** The handle a press takes: after a click on a stack, the next one in it. */
+  private pickForPress(e: PointerEvent): DragHandle | null {
+    const { index } = this.pick(e, this.lastClick ?? -1);
+    this.lastClick = index === -1 ? null : index;
+    return index === -1 ? null : this.handles[index];
   }
 
   private readonly down = (e: PointerEvent) => {
     if (this.pointer !== -1 || (e.pointerType === 'mouse' && e.button !== 0)) return;
-    const h = this.pick(e);
+    const h = this.pickForPress(e);
     if (h) {
       this.held = h;
+      this.moved = false;
+      this.stage.toViewport(e.clientX, e.clientY, this.downAt);
       h.start?.();
     } else if (this.opts.background) {
       this.stage.toViewport(e.clientX, e.clientY, this.v);
@@ -93,11 +140,14 @@ export class Dragger {
 
   private readonly move = (e: PointerEvent) => {
     if (this.pointer === -1) {
-      if (e.pointerType === 'mouse') this.el.style.cursor = this.pick(e) ? 'grab' : 'default';
+      if (e.pointerType === 'mouse') this.hover(e);
       return;
     }
     if (e.pointerId !== this.pointer) return;
     if (this.held) {
+      this.stage.toViewport(e.clientX, e.clientY, this.v);
+      this.moved ||= Math.hypot(this.v[0] - this.downAt[0], this.v[1] - this.downAt[1]) > CLICK_PX;
+      if (this.moved) this.lastClick = null; // a drag, not a click: the next press starts the stack again
       this.stage.toWorld(e.clientX, e.clientY, this.w);
       this.held.drag(this.w[0], this.w[1]);
       this.el.style.cursor = 'grabbing';
@@ -106,6 +156,14 @@ export class Dragger {
       this.opts.background(this.v[0], this.v[1], false);
     }
   };
+
+  /** The cursor over a handle, and a hint over a stack of handles. */
+  private hover(e: PointerEvent): void {
+    const { index, size } = this.pick(e);
+    this.el.style.cursor = index === -1 ? 'default' : 'grab';
+    const hint = size > 1 ? `손잡이 ${size}개가 겹쳐 있습니다: 한 번 눌렀다 떼면 다음 손잡이를 잡습니다.` : this.prevTitle;
+    if (this.el.title !== hint) this.el.title = hint;
+  }
 
   private readonly up = (e: PointerEvent) => {
     if (e.pointerId !== this.pointer) return;
@@ -125,6 +183,7 @@ export class Dragger {
     this.el.removeEventListener('pointerup', this.up);
     this.el.removeEventListener('pointercancel', this.up);
     this.el.style.cursor = this.prevCursor;
+    this.el.title = this.prevTitle;
   }
 }
 
