@@ -1,4 +1,5 @@
 // 2×2 matrices: flat, row-major (m[r * 2 + c] = M_rc), acting on column vectors (v' = M v).
+import { direction } from './angle2d';
 import type { Mat2, Vec2 } from './types';
 
 /** The identity matrix I. */
@@ -50,15 +51,16 @@ export function lerp(a: Mat2, b: Mat2, t: number): Mat2 {
 
 /**
  * Slide "2D Matrix: 보간 Interpolation" (SLERP process), corrected step 2: θ = atan2(M10, M00)
- * for M = [cos θ, −sin θ; sin θ, cos θ]. In (−π, π].
+ * for M = [cos θ, −sin θ; sin θ, cos θ]. In (−π, π]: opposite frames (M10 a rounding residue,
+ * printed 0.000) give +π, as atan2(0, −1) does (angle2d.direction), so pow and slerp turn that way.
  */
 export function angle(m: Mat2): number {
-  return Math.atan2(m[2], m[0]);
+  return direction(m[2], m[0]);
 }
 
-/** Slide "2D Matrix: 보간 Interpolation", step 2 exactly as printed: atan2(M01, M00) — gives −θ (erratum demo only). */
+/** Slide "2D Matrix: 보간 Interpolation", step 2 exactly as printed: atan2(M01, M00) — gives −θ (erratum demo only). Same residue rule. */
 export function anglePrinted(m: Mat2): number {
-  return Math.atan2(m[1], m[0]);
+  return direction(m[1], m[0]);
 }
 
 /** Slide "2D Matrix: 보간(Interpolation)": (M_θ)^t = M_tθ for a rotation M_θ (θ = angle(m) in (−π, π]). */

@@ -232,6 +232,20 @@ describe('2D properties', () => {
     );
   });
 
+  it('opposite inputs (b = a + π, + 2πk): mat2.slerp, complex.slerp and angle2d.lerpShortest all turn +π, counter-clockwise', () => {
+    fc.assert(
+      fc.property(angle, fc.integer({ min: -3, max: 3 }), num(0, 1), (a, k, t) => {
+        const b = a + Math.PI + 2 * Math.PI * k;
+        expect(angle2d.shortestDelta(a, b)).toBe(Math.PI);
+        const th = a + t * Math.PI;
+        expectClose(mat2.slerp(mat2.rotation(a), mat2.rotation(b), t), mat2.rotation(th), 1e-12);
+        const z = complex.slerp(complex.fromAngle(a), complex.fromAngle(b), t);
+        expectClose([z.re, z.im], [Math.cos(th), Math.sin(th)], 1e-12);
+      }),
+      RUNS,
+    );
+  });
+
   it('complex multiplication of unit numbers adds angles and equals the 2×2 matrix product', () => {
     fc.assert(
       fc.property(angle, angle, (a, b) => {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
+import { fmt } from '../../src/scenes/kit/format';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
@@ -106,5 +107,39 @@ describe('circle-lerp-slerp steps against the rotation by tθ', () => {
         expect(m.mTheta[2]).toBeCloseTo(Math.sin(r), 12);
       }
     }
+  });
+});
+
+// Frames 180° apart, whichever way round: M = M1 M0ᵀ has M10 = ±1e-16 (printed 0.000).
+const OPPOSITE = [
+  [0, 180],
+  [0, -180],
+  [90, -90],
+  [-90, 90],
+  [-45, 135],
+  [135, -45],
+  [180, 0],
+  [10, -170],
+  [-180, 0],
+];
+
+describe('circle-lerp-slerp, opposite frames: θ = atan2(M10, M00) as printed', () => {
+  it.each(OPPOSITE)('M0 at %d°, M1 at %d°: atan2(0.000, −1.000) = +180°, and slerp turns that way', (a0, a1) => {
+    const m = circleModel({ a0, a1, t: 0.5, n: 4, mode: 'steps' });
+    expect(m.opposite).toBe(true);
+    // The readout prints the arguments rounded: atan2 of those is +180°, and so is θ.
+    expect(fmt(m.diff[2], 3)).toBe('0.000');
+    expect(fmt(m.diff[0], 3)).toBe('-1.000');
+    expect(m.theta).toBe(MathUtils.radToDeg(Math.atan2(0, -1)));
+    // Everything drawn from θ turns counter-clockwise by it: the slerp frame, the result, the arc's parts.
+    for (const t of [0.25, 0.5, 0.75]) {
+      const mt = circleModel({ a0, a1, t, n: 4, mode: 'slerp' });
+      expect(mt.slerpTurn).toBeCloseTo(180 * t, 9);
+      const r = MathUtils.degToRad(a0 + 180 * t);
+      expect(mt.result[0]).toBeCloseTo(Math.cos(r), 12);
+      expect(mt.result[2]).toBeCloseTo(Math.sin(r), 12);
+      expect(mt.slerp[2]).toBeCloseTo(Math.sin(r), 12);
+    }
+    m.arcParts.forEach((p) => expect(p).toBeCloseTo(45, 9));
   });
 });

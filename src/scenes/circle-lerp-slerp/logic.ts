@@ -51,7 +51,7 @@ export interface CircleModel {
   readonly thetaPrinted: number;
   readonly mTheta: Mat2;
   readonly result: Mat2;
-  /** The two frames are opposite (θ = ±180°): the shorter way is not defined. */
+  /** The two frames are opposite (θ = 180°): both ways are equally short; θ = atan2(0, −1) turns counter-clockwise. */
   readonly opposite: boolean;
 }
 

@@ -34,7 +34,7 @@ export class StepsView extends View2D<Figure> {
     );
     line(2, `③ t = ${fmt(t, 2)}: M_tθ M₀`, `M_{${texAngle(t * m.theta)}}M_0 = ${texMatrix(m.result, 2, 3)}`);
     note.textContent = m.opposite
-      ? 'θ = ±180°: 두 방향이 똑같이 짧아 atan2 가 한쪽을 고릅니다.'
+      ? 'θ = 180°: 두 방향이 똑같이 짧습니다. M₁₀ 이 0 (반올림 오차 ±1e−16 도 0) 이라 atan2(0, −1) = +180°, 반시계 방향으로 돕니다.'
       : `인쇄된 atan2(M01, M00) 는 ${fmtAngle(m.thetaPrinted)} (반대 방향): M01 = −sin θ.`;
   }
 }
