@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
 import { fmt } from '../../src/scenes/kit/format';
+import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/lerp';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
@@ -71,7 +72,8 @@ describe('circle-lerp-slerp scene model', () => {
     const o = circleModel({ ...slide, a0: 0, a1: 180 });
     expect(o.collapsed).toBe(true);
     expect(o.opposite).toBe(true);
-    expect(Number.isFinite(o.chordTurn) && Number.isFinite(o.angleXY) && Number.isFinite(o.dirX)).toBe(true);
+    expect(Number.isFinite(o.chordTurn) && Number.isFinite(o.dirX)).toBe(true);
+    expect(o.angleXY).toBeNull(); // zero axes have no angle between them (defined, never NaN)
     const same = circleModel({ ...slide, a0: 30, a1: 30, mode: 'chord' });
     expect(same.theta).toBe(0);
     same.chordParts.forEach((p) => expect(p).toBeCloseTo(0, 12));
@@ -141,5 +143,20 @@ describe('circle-lerp-slerp, opposite frames: θ = atan2(M10, M00) as printed', 
       expect(mt.slerp[2]).toBeCloseTo(Math.sin(r), 12);
     }
     m.arcParts.forEach((p) => expect(p).toBeCloseTo(45, 9));
+  });
+});
+
+describe('circle-lerp-slerp, lerp of opposite frames at t = 0.5: M_t = 0', () => {
+  it.each(OPPOSITE)('M0 at %d°, M1 at %d°: x_t = y_t = 0, so ∠(x_t, y_t) is undefined, and the readout says so', (a0, a1) => {
+    const m = circleModel({ a0, a1, t: 0.5, n: 4, mode: 'lerp' });
+    expect(m.collapsed).toBe(true);
+    expect(m.angleXY).toBeNull();
+    const line = lengthsLine(m);
+    expect(line.caption).toContain('정의되지 않');
+    expect(line.tex).not.toMatch(/\\angle\(x_t, y_t\) =/);
+    // Elsewhere the angle is a number (90° in 2D) and is shown.
+    const ok = circleModel({ a0, a1, t: 0.3, n: 4, mode: 'lerp' });
+    expect(ok.angleXY).toBeCloseTo(90, 9);
+    expect(lengthsLine(ok).tex).toContain('\\angle(x_t, y_t) = 90^\\circ');
   });
 });

@@ -125,8 +125,8 @@ export class Basis {
   /** The lerp's shrunken basis: |x_t|, |y_t| and the right angle between them (hidden when M_t = 0). */
   drawLengths(m: CircleModel): void {
     const { stage, spots } = this.c;
-    this.rightAngle.visible = !m.collapsed;
-    if (m.collapsed) return;
+    this.rightAngle.visible = m.angleXY !== null;
+    if (m.angleXY === null) return;
     const r = Math.min(0.12, m.lenX * 0.4);
     const [ux, uy, vx, vy] = [m.xt[0] / m.lenX, m.xt[1] / m.lenX, m.yt[0] / m.lenY, m.yt[1] / m.lenY];
     const p = this.corner;

@@ -4,6 +4,14 @@
 import { texMatrix, fmt, texAngle } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
+import type { CircleModel } from './logic';
+
+/** Readout line 2: the lengths of x_t, y_t and the angle between them — which M_t = 0 does not have: said so. */
+export function lengthsLine(m: CircleModel): { caption: string; tex: string } {
+  if (m.angleXY === null)
+    return { caption: 'Mₜ = 0: xₜ, yₜ 가 영벡터라 두 축 사이의 각 ∠(xₜ, yₜ) 는 정의되지 않습니다.', tex: '|x_t| = |y_t| = 0' };
+  return { caption: '', tex: `|x_t| = |y_t| = ${fmt(m.lenX, 3)},\\quad \\angle(x_t, y_t) = ${texAngle(m.angleXY)}` };
+}
 
 export class LerpView extends View2D<Figure> {
   update(): void {
@@ -22,7 +30,8 @@ export class LerpView extends View2D<Figure> {
     const m = this.f.model;
     const { line, note } = this.lines;
     line(0, '', `M_t = (1-t)M_0 + tM_1 = ${texMatrix(m.mt, 2, 3)}`);
-    line(1, '', `|x_t| = |y_t| = ${fmt(m.lenX, 3)},\\quad \\angle(x_t, y_t) = ${texAngle(m.angleXY)}`);
+    const lengths = lengthsLine(m);
+    line(1, lengths.caption, lengths.tex);
     line(2, '', null);
     note.textContent = m.collapsed
       ? 'M_t = 0: 정반대 프레임의 중간에서 축이 사라집니다 (회전 행렬이 아님).'

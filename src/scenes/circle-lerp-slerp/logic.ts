@@ -23,13 +23,13 @@ export interface CircleState {
 export interface CircleModel {
   readonly m0: Mat2;
   readonly m1: Mat2;
-  /** The lerped matrix at t, its columns, their lengths, the angle between them and x_t's direction (degrees). */
+  /** The lerped matrix at t, its columns, their lengths, the angle between them (null when M_t = 0: zero vectors have none) and x_t's direction (degrees). */
   readonly mt: Mat2;
   readonly xt: Vec2;
   readonly yt: Vec2;
   readonly lenX: number;
   readonly lenY: number;
-  readonly angleXY: number;
+  readonly angleXY: number | null;
   readonly dirX: number;
   /** The lerp collapsed to (almost) the zero matrix: opposite frames at the chord's middle. */
   readonly collapsed: boolean;
@@ -92,7 +92,7 @@ export function circleModel(s: CircleState): CircleModel {
     yt,
     lenX,
     lenY,
-    angleXY: collapsed ? 0 : angleBetween(xt, yt),
+    angleXY: collapsed ? null : angleBetween(xt, yt),
     dirX: collapsed ? 0 : toDegrees(complex.arg(z(xt))),
     collapsed,
     chord,
