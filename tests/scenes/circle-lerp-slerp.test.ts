@@ -160,3 +160,20 @@ describe('circle-lerp-slerp, lerp of opposite frames at t = 0.5: M_t = 0', () =>
     expect(lengthsLine(ok).tex).toContain('\\angle(x_t, y_t) = 90^\\circ');
   });
 });
+
+describe('circle-lerp-slerp, the chord of opposite frames cut into n parts', () => {
+  it.each(OPPOSITE)(
+    'M0 at %d°, M1 at %d°: the direction flips by +180° in the part that crosses the origin; the others turn 0°',
+    (a0, a1) => {
+      for (let n = 2; n <= 12; n++) {
+        const m = circleModel({ a0, a1, t: 0.5, n, mode: 'chord' });
+        // The origin is a cut point for even n (no direction there: the part after it takes the flip).
+        const flip = Math.floor(n / 2);
+        expect(
+          m.chordParts.map((p) => Math.round(p * 1e9) / 1e9),
+          `n = ${n}`,
+        ).toEqual(Array.from({ length: n }, (_, k) => (k === flip ? 180 : 0)));
+      }
+    },
+  );
+});

@@ -58,8 +58,24 @@ export interface CircleModel {
 const col0 = (m: Mat2): Vec2 => [m[0], m[2]];
 const col1 = (m: Mat2): Vec2 => [m[1], m[3]];
 const z = (v: Vec2): Complex => complex.create(v[0], v[1]);
-/** Signed angle from a to b, degrees in (−180°, 180°]: arg(conj(a)·b). */
-export const angleBetween = (a: Vec2, b: Vec2): number => toDegrees(complex.arg(complex.mul(complex.conjugate(z(a)), z(b))));
+/** Signed angle from a to b, degrees in (−180°, 180°]: arg(conj(a)·b); opposite is +180° (complex.turn). */
+export const angleBetween = (a: Vec2, b: Vec2): number => toDegrees(complex.turn(z(a), z(b)));
+
+/**
+ * The angle of each part between consecutive points (degrees). A point at the origin (opposite
+ * frames: the chord's middle, ±1e-17 after rounding) has no direction: the part up to it turns 0°
+ * and the part after it turns from the last direction (+180°), not two halves of a rounding residue.
+ */
+function partAngles(pts: readonly Vec2[]): number[] {
+  const out: number[] = [];
+  let from = pts[0];
+  for (const p of pts.slice(1)) {
+    const zero = complex.abs(z(p)) < 1e-9;
+    out.push(zero ? 0 : angleBetween(from, p));
+    if (!zero) from = p;
+  }
+  return out;
+}
 
 export function circleModel(s: CircleState): CircleModel {
   const m0 = mat2.rotation(toRadians(s.a0));
@@ -77,7 +93,6 @@ export function circleModel(s: CircleState): CircleModel {
     chord.push(col0(mat2.lerp(m0, m1, k / n)));
     arc.push(col0(mat2.slerp(m0, m1, k / n)));
   }
-  const parts = (pts: readonly Vec2[]) => pts.slice(1).map((p, k) => angleBetween(pts[k], p));
   const x0 = col0(m0);
   const m0inv = mat2.transpose(m0);
   const diff = mat2.mul(m1, m0inv);
@@ -96,9 +111,9 @@ export function circleModel(s: CircleState): CircleModel {
     dirX: collapsed ? 0 : toDegrees(complex.arg(z(xt))),
     collapsed,
     chord,
-    chordParts: parts(chord),
+    chordParts: partAngles(chord),
     arc,
-    arcParts: parts(arc),
+    arcParts: partAngles(arc),
     chordTurn: collapsed ? 0 : angleBetween(x0, xt),
     slerpTurn: angleBetween(x0, col0(slerp)),
     slerp,

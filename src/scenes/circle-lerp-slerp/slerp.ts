@@ -34,7 +34,7 @@ export abstract class PartsView extends View2D<Figure> {
       Math.abs(m.theta) < 1e-9
         ? '두 프레임이 같아 나눌 각도가 없습니다.'
         : m.opposite
-          ? '정반대 프레임: 현이 원점을 지나 가운데 각도가 180° 로 튑니다. slerp 의 방향도 정해지지 않습니다.'
+          ? '정반대 프레임: 현이 원점을 지나, 원점을 넘는 조각에서 방향이 180° 뒤집힙니다 (원점에는 방향이 없어 나머지는 0°). slerp 은 두 길이 똑같이 짧아 반시계 방향(+180°)으로 돕니다.'
           : this.note;
   }
 }
