@@ -82,6 +82,7 @@ export const SCENES = {
       n: int('n (등분)', 2, 12, 4),
       a0: deg('M₀ 각도 (°)', -180, 180, -45),
       a1: deg('M₁ 각도 (°)', -180, 180, 90),
+      printed: flag('인쇄된 atan2 보기'),
     },
   },
   'complex-plane': {

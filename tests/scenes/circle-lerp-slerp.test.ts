@@ -2,6 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
 import { fmt } from '../../src/scenes/kit/format';
+import { SCENES } from '../../src/scenes/catalog';
+import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
 import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/lerp';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
@@ -176,4 +178,15 @@ describe('circle-lerp-slerp, the chord of opposite frames cut into n parts', () 
       }
     },
   );
+});
+
+describe('circle-lerp-slerp state in the URL', () => {
+  it('"인쇄된 atan2 보기" is a catalog parameter: a link keeps it (#/29?printed=true)', () => {
+    const spec = SCENES['circle-lerp-slerp'].params as Record<string, { type: string; label?: string; default?: unknown }>;
+    expect(spec.printed).toMatchObject({ type: 'boolean', label: '인쇄된 atan2 보기', default: false });
+    const directive = { mode: 'steps', t: 0.5 };
+    const state = paramsFromQuery('circle-lerp-slerp', directive, { printed: 'true' });
+    expect(state.printed).toBe(true);
+    expect(queryFromParams('circle-lerp-slerp', state, paramsFromQuery('circle-lerp-slerp', directive, null))).toEqual({ printed: 'true' });
+  });
 });

@@ -20,19 +20,14 @@ export const mount: MountScene = defineScene('circle-lerp-slerp', (kit) => {
   const { host, state } = kit;
   const stage = kit.own(createStage2D(host, { extent: { cx: 0, cy: 0, hw: 1.22, hh: 1.22 }, unitCircle: true, margin: 16 }));
   const fig = new Figure(kit, stage);
-  const steps = new StepsView(fig);
   const views = new Views(
     () => state.mode,
-    { lerp: new LerpView(fig), chord: new ChordView(fig), slerp: new SlerpView(fig), steps },
+    { lerp: new LerpView(fig), chord: new ChordView(fig), slerp: new SlerpView(fig), steps: new StepsView(fig) },
     (k) => kit.controllersOf(k),
   );
   stage.region = (w, h, out) => (state.mode !== 'steps' ? fig.plot.region(w, h, out) : wholeViewport(w, h, out));
 
-  kit.controls('mode', 't', 'n', 'a0', 'a1');
-  const printed = kit.gui
-    .add(steps, 'printed')
-    .name('인쇄된 atan2 보기')
-    .onChange(() => kit.changed());
+  kit.controls('mode', 't', 'n', 'a0', 'a1', 'printed');
   kit.playButton(PLAY, () => {
     if (state.t >= 1) state.t = 0;
     const t0 = state.t;
@@ -49,12 +44,8 @@ export const mount: MountScene = defineScene('circle-lerp-slerp', (kit) => {
       fig.model = circleModel(state);
       fig.hide();
       views.update();
-      printed.show(state.mode === 'steps');
     },
     readout: () => views.readout(),
     render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
-    reset: () => {
-      steps.printed = false;
-    },
   };
 });

@@ -6,8 +6,7 @@ import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 
 export class StepsView extends View2D<Figure> {
-  /** Also show the printed formula's turn (UI-only). */
-  printed = false;
+  readonly controls = ['printed'];
 
   update(): void {
     const { f } = this;
@@ -16,7 +15,7 @@ export class StepsView extends View2D<Figure> {
     f.frames.draw(m, false, true);
     f.basis.frame(m.result, true, 'M_tθ M₀');
     f.arcs.draw(a0, m.theta, t, 0.42);
-    if (this.printed) f.arcs.printed(a0, m.thetaPrinted, t);
+    if (f.kit.state.printed) f.arcs.printed(a0, m.thetaPrinted, t);
     f.arcs.label(a0, m.theta, t);
     f.knobAt(m.slerp[0], m.slerp[2]);
     f.plot.hide();
