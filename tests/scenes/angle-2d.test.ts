@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
 import { angle2dModel, concatPath, frameAxes } from '../../src/scenes/angle-2d/logic';
-import { dragAngleDeg, fmtAngle } from '../../src/scenes/kit/stage2d';
+import { dragAngleDeg, pickIndex } from '../../src/scenes/kit/2d/drag';
+import { fmtAngle } from '../../src/scenes/kit/format';
 
 const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
 
@@ -85,5 +86,55 @@ describe('angle-2d scene model', () => {
     expect(fmtAngle(33.75)).toBe('33.75°');
     expect(fmtAngle(22.5)).toBe('22.5°');
     expect(fmtAngle(NaN)).toBe('—');
+  });
+});
+
+describe('angle-2d shortest way between opposite angles', () => {
+  it('Δ = +180° (counter-clockwise, in (−180°, 180°] as the readout says) for every θ, φ = θ ± 180° (± 360° k) on the sliders', () => {
+    const wrong: string[] = [];
+    for (let theta = -720; theta <= 720; theta++) {
+      for (const d of [-540, -180, 180, 540]) {
+        const phi = theta + d;
+        if (phi < -720 || phi > 720) continue;
+        const m = angle2dModel({ ...base, theta, phi, shortest: true });
+        if (m.delta !== 180 || Math.abs(m.shortest - (theta + 90)) > 1e-9) wrong.push(`${theta}→${phi}: Δ = ${m.delta}`);
+      }
+    }
+    expect(wrong).toEqual([]);
+  });
+});
+
+describe('picking drag handles drawn on one spot (slide 12: φ = 0 puts the end frame on the θ knob)', () => {
+  // Pixel positions in the angle-2d order: θ knob, φ knob (disabled at φ = 0), end frame.
+  const onTheta = [[200, 100], null, [200, 100]];
+  it('a press takes the first handle of the stack (θ, the one the slide talks about), not the last', () => {
+    expect(pickIndex(onTheta, 203, 102, 16)).toEqual({ index: 0, size: 2 });
+  });
+  it('a click on the stack makes the next press take the next handle, round and round', () => {
+    expect(pickIndex(onTheta, 200, 100, 16, 0).index).toBe(2);
+    expect(pickIndex(onTheta, 200, 100, 16, 2).index).toBe(0);
+  });
+  it('apart, the nearest handle wins; a click elsewhere does not cycle; out of reach or disabled is none', () => {
+    const apart = [
+      [200, 100],
+      [260, 100],
+      [212, 100],
+    ];
+    expect(pickIndex(apart, 209, 100, 16).index).toBe(2);
+    expect(pickIndex(apart, 209, 100, 16, 1).index).toBe(2);
+    expect(pickIndex(apart, 100, 100, 16)).toEqual({ index: -1, size: 0 });
+    expect(pickIndex([null, null], 200, 100, 16).index).toBe(-1);
+    // Equally near but not on one spot: the first in the list.
+    expect(
+      pickIndex(
+        [
+          [190, 100],
+          [210, 100],
+        ],
+        200,
+        100,
+        16,
+      ),
+    ).toEqual({ index: 0, size: 1 });
   });
 });

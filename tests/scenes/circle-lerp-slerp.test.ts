@@ -1,6 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
-import { circleModel, tOnArc, tOnChord } from '../../src/scenes/logic/circle-lerp-slerp';
+import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
+import { fmt } from '../../src/scenes/kit/format';
+import { SCENES } from '../../src/scenes/catalog';
+import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
+import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/lerp';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
@@ -70,7 +74,8 @@ describe('circle-lerp-slerp scene model', () => {
     const o = circleModel({ ...slide, a0: 0, a1: 180 });
     expect(o.collapsed).toBe(true);
     expect(o.opposite).toBe(true);
-    expect(Number.isFinite(o.chordTurn) && Number.isFinite(o.angleXY) && Number.isFinite(o.dirX)).toBe(true);
+    expect(Number.isFinite(o.chordTurn) && Number.isFinite(o.dirX)).toBe(true);
+    expect(o.angleXY).toBeNull(); // zero axes have no angle between them (defined, never NaN)
     const same = circleModel({ ...slide, a0: 30, a1: 30, mode: 'chord' });
     expect(same.theta).toBe(0);
     same.chordParts.forEach((p) => expect(p).toBeCloseTo(0, 12));
@@ -106,5 +111,82 @@ describe('circle-lerp-slerp steps against the rotation by tθ', () => {
         expect(m.mTheta[2]).toBeCloseTo(Math.sin(r), 12);
       }
     }
+  });
+});
+
+// Frames 180° apart, whichever way round: M = M1 M0ᵀ has M10 = ±1e-16 (printed 0.000).
+const OPPOSITE = [
+  [0, 180],
+  [0, -180],
+  [90, -90],
+  [-90, 90],
+  [-45, 135],
+  [135, -45],
+  [180, 0],
+  [10, -170],
+  [-180, 0],
+];
+
+describe('circle-lerp-slerp, opposite frames: θ = atan2(M10, M00) as printed', () => {
+  it.each(OPPOSITE)('M0 at %d°, M1 at %d°: atan2(0.000, −1.000) = +180°, and slerp turns that way', (a0, a1) => {
+    const m = circleModel({ a0, a1, t: 0.5, n: 4, mode: 'steps' });
+    expect(m.opposite).toBe(true);
+    // The readout prints the arguments rounded: atan2 of those is +180°, and so is θ.
+    expect(fmt(m.diff[2], 3)).toBe('0.000');
+    expect(fmt(m.diff[0], 3)).toBe('-1.000');
+    expect(m.theta).toBe(MathUtils.radToDeg(Math.atan2(0, -1)));
+    // Everything drawn from θ turns counter-clockwise by it: the slerp frame, the result, the arc's parts.
+    for (const t of [0.25, 0.5, 0.75]) {
+      const mt = circleModel({ a0, a1, t, n: 4, mode: 'slerp' });
+      expect(mt.slerpTurn).toBeCloseTo(180 * t, 9);
+      const r = MathUtils.degToRad(a0 + 180 * t);
+      expect(mt.result[0]).toBeCloseTo(Math.cos(r), 12);
+      expect(mt.result[2]).toBeCloseTo(Math.sin(r), 12);
+      expect(mt.slerp[2]).toBeCloseTo(Math.sin(r), 12);
+    }
+    m.arcParts.forEach((p) => expect(p).toBeCloseTo(45, 9));
+  });
+});
+
+describe('circle-lerp-slerp, lerp of opposite frames at t = 0.5: M_t = 0', () => {
+  it.each(OPPOSITE)('M0 at %d°, M1 at %d°: x_t = y_t = 0, so ∠(x_t, y_t) is undefined, and the readout says so', (a0, a1) => {
+    const m = circleModel({ a0, a1, t: 0.5, n: 4, mode: 'lerp' });
+    expect(m.collapsed).toBe(true);
+    expect(m.angleXY).toBeNull();
+    const line = lengthsLine(m);
+    expect(line.caption).toContain('정의되지 않');
+    expect(line.tex).not.toMatch(/\\angle\(x_t, y_t\) =/);
+    // Elsewhere the angle is a number (90° in 2D) and is shown.
+    const ok = circleModel({ a0, a1, t: 0.3, n: 4, mode: 'lerp' });
+    expect(ok.angleXY).toBeCloseTo(90, 9);
+    expect(lengthsLine(ok).tex).toContain('\\angle(x_t, y_t) = 90^\\circ');
+  });
+});
+
+describe('circle-lerp-slerp, the chord of opposite frames cut into n parts', () => {
+  it.each(OPPOSITE)(
+    'M0 at %d°, M1 at %d°: the direction flips by +180° in the part that crosses the origin; the others turn 0°',
+    (a0, a1) => {
+      for (let n = 2; n <= 12; n++) {
+        const m = circleModel({ a0, a1, t: 0.5, n, mode: 'chord' });
+        // The origin is a cut point for even n (no direction there: the part after it takes the flip).
+        const flip = Math.floor(n / 2);
+        expect(
+          m.chordParts.map((p) => Math.round(p * 1e9) / 1e9),
+          `n = ${n}`,
+        ).toEqual(Array.from({ length: n }, (_, k) => (k === flip ? 180 : 0)));
+      }
+    },
+  );
+});
+
+describe('circle-lerp-slerp state in the URL', () => {
+  it('"인쇄된 atan2 보기" is a catalog parameter: a link keeps it (#/29?printed=true)', () => {
+    const spec = SCENES['circle-lerp-slerp'].params as Record<string, { type: string; label?: string; default?: unknown }>;
+    expect(spec.printed).toMatchObject({ type: 'boolean', label: '인쇄된 atan2 보기', default: false });
+    const directive = { mode: 'steps', t: 0.5 };
+    const state = paramsFromQuery('circle-lerp-slerp', directive, { printed: 'true' });
+    expect(state.printed).toBe(true);
+    expect(queryFromParams('circle-lerp-slerp', state, paramsFromQuery('circle-lerp-slerp', directive, null))).toEqual({ printed: 'true' });
   });
 });
