@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Euler, Matrix4, type EulerOrder as ThreeOrder } from 'three';
 import { euler, mat3, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../../src/math';
-import { gimbalModel, ghostAngles, lockPose, partialAngles, ringsOf, NEAR_LOCK } from '../../src/scenes/logic/euler-gimbal';
+import { gimbalModel, ghostAngles, lockPose, partialAngles, ringsOf, NEAR_LOCK } from '../../src/scenes/euler-gimbal/logic';
 
 const ORDERS = euler.ORDERS;
 const KINDS: EulerKind[] = ['euler', 'fixed'];

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
-import { A_Q, C_Q, MODES, slerpMoversModel, type SlerpState } from '../../src/scenes/logic/slerp-movers';
+import { A_Q, C_Q, MODES, slerpMoversModel, type SlerpState } from '../../src/scenes/slerp-movers/logic';
 import { mat4, quat } from '../../src/math';
 
 const st = (t: number, over: Partial<SlerpState> = {}): SlerpState => ({ t, mode: 'slerp', flip: true, negate: false, ...over });

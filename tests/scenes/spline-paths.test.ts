@@ -16,7 +16,7 @@ import {
   sampleCurve,
   speedProfile,
   velocity,
-} from '../../src/scenes/logic/spline-paths';
+} from '../../src/scenes/spline-paths/logic';
 import { quat, spline, vec, type Vec3 } from '../../src/math';
 
 const P = DEFAULT_POINTS;

@@ -54,6 +54,11 @@ export interface PlotSeries {
   readonly dash?: string;
 }
 
+export interface PlotOptions {
+  /** A small plot in flow under a readout's numbers (placeInline): no title row, no x tick labels, the legend in one row. */
+  readonly compact?: boolean;
+}
+
 /**
  * A line plot (x in [0, 1]) with a title, axis names, up to a few series and a marker at the
  * current x. Its SVG coordinates follow the rectangle's aspect (text stays the same size).
@@ -71,6 +76,8 @@ export class Plot {
   private readonly lines = new Map<string, SVGPolylineElement>();
   private readonly dots = new Map<string, SVGCircleElement>();
   private readonly legends = new Map<string, { line: SVGLineElement; text: SVGTextElement }>();
+  private readonly xMarks: SVGPathElement;
+  private xMarkValues: readonly number[] = [];
   private readonly data = new Map<string, { ys: Float64Array; count: number }>();
   private readonly keys: string[];
   private readonly rect: Rect = { x: -1, y: -1, w: -1, h: -1 };
@@ -81,12 +88,13 @@ export class Plot {
   private ymax = 1;
   private readonly W = 240;
   private H = 200;
-  private readonly L = 40;
+  private L = 40;
   private readonly R = 10;
-  private readonly T = 26;
+  private T = 26;
   private B = 56;
+  private readonly compact: boolean;
 
-  constructor(viewport: HTMLElement, title: string, xName: string, yName: string, series: readonly PlotSeries[]) {
+  constructor(viewport: HTMLElement, title: string, xName: string, yName: string, series: readonly PlotSeries[], opts: PlotOptions = {}) {
     this.svg = svgEl('svg', { class: 'scene-plot', 'aria-hidden': 'true', preserveAspectRatio: 'xMidYMid meet' });
     Object.assign(this.svg.style, { position: 'absolute', pointerEvents: 'none', overflow: 'visible', fontFamily: 'inherit' });
     this.frame = svgEl('rect', { fill: 'none', stroke: 'var(--scene-grid)', 'stroke-width': 1 }, this.svg);
@@ -111,6 +119,7 @@ export class Plot {
       this.svg,
     );
     this.xName.textContent = xName;
+    this.xMarks = svgEl('path', { d: '', stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '2 3' }, this.svg);
     this.marker = svgEl('line', { stroke: 'var(--scene-muted)', 'stroke-width': 1 }, this.svg);
     this.keys = series.map((s) => s.key);
     for (const s of series) {
@@ -129,6 +138,14 @@ export class Plot {
       this.legends.set(s.key, { line, text });
     }
     this.B = 34 + 15 * series.length;
+    this.compact = opts.compact ?? false;
+    if (this.compact) {
+      this.T = 4;
+      this.B = 20;
+      this.L = 6;
+      this.svg.setAttribute('preserveAspectRatio', 'xMinYMin meet');
+      for (const e of [this.title, this.yName, this.xName, ...this.xTicks]) e.style.display = 'none';
+    }
     this.layout();
     viewport.append(this.svg);
   }
@@ -154,11 +171,15 @@ export class Plot {
     set(this.marker, { y1: T, y2: H - B });
     this.keys.forEach((key, i) => {
       const lg = this.legends.get(key)!;
-      const ly = H - B + 31 + i * 15;
-      set(lg.line, { x1: 6, x2: 26, y1: ly - 4, y2: ly - 4 });
-      set(lg.text, { x: 32, y: ly });
+      // One row in a compact plot (the first entry gets a little more room), else one line per series.
+      const lx = this.compact ? 6 + (i * 1.1 * (W - 6)) / this.keys.length : 6;
+      const ly = this.compact ? H - B + 15 : H - B + 31 + i * 15;
+      const len = this.compact ? 14 : 20;
+      set(lg.line, { x1: lx, x2: lx + len, y1: ly - 4, y2: ly - 4 });
+      set(lg.text, { x: lx + len + 5, y: ly });
     });
     this.setY(this.ymin, this.ymax, this.ticks);
+    this.setXMarks(this.xMarkValues);
     for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count);
     this.setMarker(this.markerX, this.markerValues);
   }
@@ -191,11 +212,26 @@ export class Plot {
     if (r.x === this.rect.x && r.y === this.rect.y && r.w === this.rect.w && r.h === this.rect.h) return;
     Object.assign(this.rect, r);
     Object.assign(this.svg.style, { left: `${r.x}px`, top: `${r.y}px`, width: `${r.w}px`, height: `${r.h}px` });
-    const H = Math.round(Math.min(340, Math.max(150, (this.W * r.h) / Math.max(1, r.w))));
+    const H = Math.round(Math.min(340, Math.max(this.compact ? 60 : 150, (this.W * r.h) / Math.max(1, r.w))));
     if (H !== this.H) {
       this.H = H;
       this.layout();
     }
+  }
+
+  /** Lays the plot out in flow (e.g. in a readout, under the numbers) at w × h CSS px, instead of over a viewport. */
+  placeInline(w: number, h: number): void {
+    this.svg.style.position = 'static';
+    this.svg.style.display = this.svg.style.display === 'none' ? 'none' : 'block';
+    this.setRect({ x: 0, y: 0, w, h });
+  }
+
+  /** Dashed vertical lines at these x (e.g. the joints between a curve's pieces). */
+  setXMarks(xs: readonly number[]): void {
+    this.xMarkValues = xs;
+    const y0 = this.T.toFixed(1);
+    const len = (this.H - this.T - this.B).toFixed(1);
+    this.xMarks.setAttribute('d', xs.map((x) => `M${this.px(x).toFixed(1)} ${y0}v${len}`).join(''));
   }
 
   /** The y range and up to three labelled reference lines. */

@@ -61,39 +61,24 @@ export function hermiteCurveDerivative(points: readonly Vec3[], tangents: readon
   return vec.scale(spline.hermiteTangent(points[i], tangents[i], points[i + 1], tangents[i + 1], u), n);
 }
 
-/** Position on the chosen curve at global t ∈ [0, 1]. */
-export function position(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
-  const tc = clamp01(t);
-  switch (kind) {
-    case 'linear':
-      return spline.linear(points, tc);
-    case 'hermite':
-      return hermiteCurve(points, tangents, tc);
-    case 'bezier':
-      return spline.bezier(points, tc);
-    case 'bspline':
-      return spline.bsplineUniform(points, tc);
-    case 'catmull-rom':
-      return spline.catmullRom(points, tc);
-  }
-}
+type CurveFn = (points: readonly Vec3[], tangents: readonly Vec3[], t: number) => Vec3;
 
-/** Velocity dp/dt on the chosen curve (from the math module's derivatives). */
-export function velocity(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
-  const tc = clamp01(t);
-  switch (kind) {
-    case 'linear':
-      return spline.linearDerivative(points, tc);
-    case 'hermite':
-      return hermiteCurveDerivative(points, tangents, tc);
-    case 'bezier':
-      return spline.bezierDerivative(points, tc);
-    case 'bspline':
-      return spline.bsplineUniformDerivative(points, tc);
-    case 'catmull-rom':
-      return spline.catmullRomDerivative(points, tc);
-  }
-}
+/** Each curve's position and velocity dp/dt at global t (velocities from the math module's derivatives). */
+const CURVE_FNS: Record<CurveKind, { readonly at: CurveFn; readonly velocity: CurveFn }> = {
+  linear: { at: (p, _m, t) => spline.linear(p, t), velocity: (p, _m, t) => spline.linearDerivative(p, t) },
+  hermite: { at: hermiteCurve, velocity: hermiteCurveDerivative },
+  bezier: { at: (p, _m, t) => spline.bezier(p, t), velocity: (p, _m, t) => spline.bezierDerivative(p, t) },
+  bspline: { at: (p, _m, t) => spline.bsplineUniform(p, t), velocity: (p, _m, t) => spline.bsplineUniformDerivative(p, t) },
+  'catmull-rom': { at: (p, _m, t) => spline.catmullRom(p, t), velocity: (p, _m, t) => spline.catmullRomDerivative(p, t) },
+};
+
+/** Position on the chosen curve at global t ∈ [0, 1]. */
+export const position = (kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 =>
+  CURVE_FNS[kind].at(points, tangents, clamp01(t));
+
+/** Velocity dp/dt on the chosen curve. */
+export const velocity = (kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 =>
+  CURVE_FNS[kind].velocity(points, tangents, clamp01(t));
 
 /** Global t of the joints between polynomial pieces (where kinks can be): none for the single Bézier. */
 export function joints(kind: CurveKind, count: number): number[] {

@@ -1,0 +1,41 @@
+// The words and formulas of the `spline-paths` readout (numbers from logic.ts).
+import { fmt } from '../kit/format';
+import type { Vec3 } from '../../math';
+import { angularSpeedJumps, interpolates, kinks, KEY_QUATS, type CurveKind, type OrientKind, type Pose } from './logic';
+
+export const CAPTIONS: Record<CurveKind, string> = {
+  linear: 'linear: 키프레임을 직선으로 잇기 (B = C·t + A(1 − t) 를 구간마다)',
+  hermite: 'Hermite: 위치와 접선 m_i 로 (보라색 화살표 끝을 드래그)',
+  bezier: 'Bézier (de Casteljau): 양 끝만 지나고 안쪽 제어점은 끌어당기기만',
+  bspline: '균일 3차 B-spline: 제어점을 지나지 않지만 C² 로 매끄러움',
+  'catmull-rom': 'Catmull-Rom: 이웃 점으로 접선을 자동으로 정한 Hermite (키프레임을 지남)',
+};
+
+export const FORMULAS: Record<CurveKind, string> = {
+  linear: 'p(t) = (1-u)\\,p_i + u\\,p_{i+1}',
+  hermite: 'p = h_{00}\\,p_i + h_{10}\\,m_i + h_{01}\\,p_{i+1} + h_{11}\\,m_{i+1}',
+  bezier: 'p(t) = \\textstyle\\sum_{k=0}^{4} \\binom{4}{k}(1-t)^{4-k}t^k\\,p_k',
+  bspline: 'p(u) = \\tfrac16\\big[(1-u)^3p_i + \\dots + u^3p_{i+3}\\big]',
+  'catmull-rom': 'm_i = \\tfrac12(p_{i+1} - p_{i-1})',
+};
+
+/** The live numbers at the box's pose (TeX). */
+export const texValues = (pose: Pose): string =>
+  `t = ${fmt(pose.t, 2)}:\\ p = (${pose.position.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${fmt(pose.speed, 2)},\\ \\ |\\omega| = ${fmt(pose.angularSpeed, 0)}^\\circ/t`;
+
+/** The note: where the position curve kinks or jumps at its joints, and what the orientation does at the keys. */
+export function seamNote(curve: CurveKind, orient: OrientKind, points: readonly Vec3[], tangents: readonly Vec3[]): string {
+  const ks = kinks(curve, points, tangents);
+  const maxTurn = Math.max(0, ...ks.map((k) => k.turnDeg));
+  const maxJump = Math.max(0, ...ks.map((k) => Math.abs(k.speedJump)));
+  const aj = Math.max(0, ...angularSpeedJumps(orient, KEY_QUATS).map(Math.abs));
+  const posText =
+    curve === 'bezier'
+      ? 'Bézier 는 한 조각이라 이음매가 없음.'
+      : maxTurn > 0.5 || maxJump > 0.01
+        ? `키프레임에서 진행 방향이 최대 ${fmt(maxTurn, 1)}° 꺾이고 속도가 ${fmt(maxJump, 2)} 만큼 튐.`
+        : `이음매에서 방향·속도 연속${interpolates(curve) ? ' (키프레임을 지남)' : ' (키프레임을 지나지 않음)'}.`;
+  const oriText =
+    orient === 'slerp' ? ` 구간별 slerp: 키에서 각속도가 최대 ${fmt(aj, 0)}°/t 튐 → squad 로 바꿔 보세요.` : ' squad: 각속도도 연속.';
+  return posText + oriText;
+}
