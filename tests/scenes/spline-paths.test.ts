@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { CatmullRomCurve3, CubicBezierCurve3, Vector3 } from 'three';
+import { CatmullRomCurve3, CubicBezierCurve3, Quaternion, Vector3 } from 'three';
 import {
   CURVES,
   DEFAULT_POINTS,
   DEFAULT_TANGENTS,
   KEY_QUATS,
+  angularSpeed,
   angularSpeedJumps,
   clampPoint,
   hermiteCurve,
@@ -132,5 +133,51 @@ describe('spline-paths scene model', () => {
         ).maxSpeed,
       ).toBeCloseTo(0, 12);
     }
+  });
+  describe('piecewise slerp at a key: each side on its own, the jump drawn as a jump (issue 11)', () => {
+    // Oracle: three.js's angle between the keys; slerp turns at a constant rate, 4 segments over t ∈ [0, 1].
+    const three = (q: (typeof KEY_QUATS)[number]) => new Quaternion(q.x, q.y, q.z, q.w);
+    const rates = [0, 1, 2, 3].map((i) => ((three(KEY_QUATS[i]).angleTo(three(KEY_QUATS[i + 1])) * 180) / Math.PI) * 4);
+    it("|ω| just before and just after t = 0.25 are the two segments' rates (320°/t and 306°/t), not a blend", () => {
+      expect(rates[0]).toBeCloseTo(320, 0);
+      expect(rates[1]).toBeCloseTo(306, 0);
+      for (let k = 1; k < 4; k++) {
+        expect(angularSpeed('slerp', KEY_QUATS, k / 4, 'before')).toBeCloseTo(rates[k - 1], 3);
+        expect(angularSpeed('slerp', KEY_QUATS, k / 4, 'after')).toBeCloseTo(rates[k], 3);
+      }
+      expect(pose('linear', 'slerp', P, M, 0.25).angularSpeedBefore).toBeCloseTo(rates[0], 3);
+      expect(pose('linear', 'slerp', P, M, 0.25).angularSpeed).toBeCloseTo(rates[1], 3);
+      // Sibling: the polyline's speed at a key, before and after (segment lengths × 4).
+      expect(pose('linear', 'slerp', P, M, 0.25).speedBefore).toBeCloseTo(vec.distance(P[0], P[1]) * 4, 6);
+      expect(pose('linear', 'slerp', P, M, 0.25).speed).toBeCloseTo(vec.distance(P[1], P[2]) * 4, 6);
+      // Near a key (closer than the difference step), still the rate of t's own segment.
+      expect(angularSpeed('slerp', KEY_QUATS, 0.25 - 1e-6)).toBeCloseTo(rates[0], 3);
+      expect(angularSpeed('slerp', KEY_QUATS, 0.25 + 1e-6)).toBeCloseTo(rates[1], 3);
+    });
+    it('the plotted |ω| of piecewise slerp is piecewise constant: no false notch at the keys', () => {
+      const prof = speedProfile('linear', P, M, 'slerp');
+      prof.t.forEach((t, i) => {
+        const seg = Math.min(3, Math.floor(t * 4 + (i + 1 < prof.t.length && prof.t[i + 1] === t ? -1e-9 : 0)));
+        expect(prof.angular[i]).toBeCloseTo(rates[Math.max(0, seg)], 2);
+      });
+      expect(Math.min(...prof.angular)).toBeCloseTo(Math.min(...rates), 2);
+    });
+    it('each key and each joint is sampled twice, before and after, so the plot draws a vertical jump', () => {
+      const prof = speedProfile('linear', P, M, 'slerp');
+      for (const tk of [0.25, 0.5, 0.75]) {
+        const at = prof.t.flatMap((t, i) => (t === tk ? [i] : []));
+        expect(at.length).toBe(2);
+        expect(at[1]).toBe(at[0] + 1);
+        // The polyline's speed jumps there too: before = segment i−1's length·4, after = segment i's.
+        const seg = (i: number) => vec.distance(P[i], P[i + 1]) * 4;
+        expect(prof.speed[at[0]]).toBeCloseTo(seg(tk * 4 - 1), 6);
+        expect(prof.speed[at[1]]).toBeCloseTo(seg(tk * 4), 6);
+      }
+      // t is sorted and covers [0, 1].
+      expect(prof.t[0]).toBe(0);
+      expect(prof.t[prof.t.length - 1]).toBe(1);
+      prof.t.forEach((t, i) => i > 0 && expect(t).toBeGreaterThanOrEqual(prof.t[i - 1]));
+      expect(prof.speed.length).toBe(prof.t.length);
+    });
   });
 });

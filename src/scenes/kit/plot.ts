@@ -78,7 +78,7 @@ export class Plot {
   private readonly legends = new Map<string, { line: SVGLineElement; text: SVGTextElement }>();
   private readonly xMarks: SVGPathElement;
   private xMarkValues: readonly number[] = [];
-  private readonly data = new Map<string, { ys: Float64Array; count: number }>();
+  private readonly data = new Map<string, { ys: Float64Array; count: number; xs: Float64Array | null }>();
   private readonly keys: string[];
   private readonly rect: Rect = { x: -1, y: -1, w: -1, h: -1 };
   private ticks: readonly { value: number; label: string }[] = [];
@@ -180,7 +180,7 @@ export class Plot {
     });
     this.setY(this.ymin, this.ymax, this.ticks);
     this.setXMarks(this.xMarkValues);
-    for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count);
+    for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count, d.xs);
     this.setMarker(this.markerX, this.markerValues);
   }
 
@@ -255,24 +255,28 @@ export class Plot {
     });
   }
 
-  private drawSeries(key: string, ys: ArrayLike<number>, count: number): void {
+  private drawSeries(key: string, ys: ArrayLike<number>, count: number, xs: ArrayLike<number> | null = null): void {
     const line = this.lines.get(key);
     if (!line) return;
     const parts: string[] = [];
-    for (let k = 0; k < count; k++) parts.push(`${this.px(k / (count - 1)).toFixed(1)},${this.py(ys[k]).toFixed(1)}`);
+    for (let k = 0; k < count; k++) parts.push(`${this.px(xs ? xs[k] : k / (count - 1)).toFixed(1)},${this.py(ys[k]).toFixed(1)}`);
     line.setAttribute('points', parts.join(' '));
   }
 
-  /** Series `key` through `count` samples y[k] at x = k / (count − 1) (call setY first). */
-  setSeries(key: string, ys: ArrayLike<number>, count: number): void {
+  /**
+   * Series `key` through `count` samples y[k] at x = k / (count − 1), or at xs[k] when given
+   * (sorted; two samples at one x draw a jump there as a vertical step). Call setY first.
+   */
+  setSeries(key: string, ys: ArrayLike<number>, count: number, xs?: ArrayLike<number>): void {
     let d = this.data.get(key);
     if (!d || d.ys.length < count) {
-      d = { ys: new Float64Array(count), count };
+      d = { ys: new Float64Array(count), count, xs: null };
       this.data.set(key, d);
     }
     for (let k = 0; k < count; k++) d.ys[k] = ys[k];
     d.count = count;
-    this.drawSeries(key, d.ys, count);
+    d.xs = xs ? Float64Array.from({ length: count }, (_, k) => xs[k]) : null;
+    this.drawSeries(key, d.ys, count, d.xs);
   }
 
   /** The marker at x, and each series' dot at its value there. */

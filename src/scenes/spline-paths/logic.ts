@@ -95,9 +95,20 @@ export function orientation(kind: OrientKind, keys: readonly Quat[], t: number):
 
 const H = 1e-4;
 
-/** Angular speed |ω| in degrees per unit t, by a central difference of the orientation curve (one-sided at the ends). */
-export function angularSpeed(kind: OrientKind, keys: readonly Quat[], t: number): number {
-  const a = Math.max(0, Math.min(1 - H, clamp01(t) - H / 2));
+/** Which side of a key (or joint) a value is taken from: piecewise curves have two values there. */
+export type Side = 'before' | 'after';
+
+/**
+ * Angular speed |ω| in degrees per unit t: a difference of the orientation curve over a step that
+ * stays inside one piece between keys — the piece after t (default) or before it. At a key of
+ * piecewise slerp the two sides differ; a step across the key would blend them into a false notch.
+ */
+export function angularSpeed(kind: OrientKind, keys: readonly Quat[], t: number, side: Side = 'after'): number {
+  const n = Math.max(1, keys.length - 1);
+  const tc = clamp01(t);
+  const x = tc * n;
+  const i = Math.min(n - 1, Math.max(0, side === 'before' ? Math.ceil(x) - 1 : Math.floor(x)));
+  const a = Math.min(Math.max(tc - H / 2, i / n), (i + 1) / n - H);
   return toDegrees(quat.angleBetween(orientation(kind, keys, a), orientation(kind, keys, a + H))) / H;
 }
 
@@ -121,15 +132,7 @@ export function kinks(kind: CurveKind, points: readonly Vec3[], tangents: readon
 
 /** Kinks at the orientation keys for piecewise slerp vs squad: the jump in angular speed at each inner key (deg per unit t). */
 export function angularSpeedJumps(kind: OrientKind, keys: readonly Quat[]): number[] {
-  const out: number[] = [];
-  const n = keys.length - 1;
-  for (let i = 1; i < n; i++) {
-    const tk = i / n;
-    const before = toDegrees(quat.angleBetween(orientation(kind, keys, tk - 2 * H), orientation(kind, keys, tk - H))) / H;
-    const after = toDegrees(quat.angleBetween(orientation(kind, keys, tk + H), orientation(kind, keys, tk + 2 * H))) / H;
-    out.push(after - before);
-  }
-  return out;
+  return innerKeys(keys.length).map((tk) => angularSpeed(kind, keys, tk, 'after') - angularSpeed(kind, keys, tk, 'before'));
 }
 
 /** The curve sampled for drawing: CURVE_SAMPLES + 1 points. */
@@ -139,8 +142,19 @@ export function sampleCurve(kind: CurveKind, points: readonly Vec3[], tangents: 
   return out;
 }
 
+/** Global t of the inner keys of `count` keyframes (where piecewise slerp kinks). */
+export const innerKeys = (count: number): number[] => Array.from({ length: Math.max(0, count - 2) }, (_, i) => (i + 1) / (count - 1));
+
+/** dp/dt just before or just after t (they differ at a joint where the curve kinks). */
+function velocityAt(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number, side: Side): Vec3 {
+  const e = 1e-9;
+  return velocity(kind, points, tangents, side === 'before' ? Math.max(0, t - e) : Math.min(1, t + e));
+}
+
 export interface SpeedProfile {
-  /** |dp/dt| at t = i / PLOT_SAMPLES. */
+  /** The sample's t: i / PLOT_SAMPLES, and every joint and key twice (its before and after values), sorted. */
+  readonly t: readonly number[];
+  /** |dp/dt| at each t. */
   readonly speed: readonly number[];
   readonly maxSpeed: number;
   /** |ω| (degrees per unit t) at the same t. */
@@ -156,23 +170,34 @@ export function speedProfile(
   keys: readonly Quat[] = KEY_QUATS,
   samples = PLOT_SAMPLES,
 ): SpeedProfile {
+  const breaks = new Set([...joints(kind, points.length), ...innerKeys(keys.length)]);
+  const ts = [...new Set([...Array.from({ length: samples + 1 }, (_, i) => i / samples), ...breaks])].sort((a, b) => a - b);
+  const t: number[] = [];
   const speed: number[] = [];
   const angular: number[] = [];
-  for (let i = 0; i <= samples; i++) {
-    const t = i / samples;
-    speed.push(vec.length(velocity(kind, points, tangents, t)));
-    angular.push(angularSpeed(orient, keys, t));
+  const push = (x: number, side: Side) => {
+    t.push(x);
+    speed.push(vec.length(velocityAt(kind, points, tangents, x, side)));
+    angular.push(angularSpeed(orient, keys, x, side));
+  };
+  for (const x of ts) {
+    if (breaks.has(x)) push(x, 'before');
+    push(x, x === 1 ? 'before' : 'after');
   }
-  return { speed, maxSpeed: Math.max(...speed), angular, maxAngular: Math.max(...angular) };
+  return { t, speed, maxSpeed: Math.max(...speed), angular, maxAngular: Math.max(...angular) };
 }
 
 export interface Pose {
   readonly t: number;
   readonly position: Vec3;
   readonly velocity: Vec3;
+  /** |dp/dt| at t, and just before t: they differ at a joint where the curve kinks (linear). */
   readonly speed: number;
+  readonly speedBefore: number;
   readonly orientation: Quat;
+  /** |ω| at t (from the piece after t), and from the piece before t: they differ at a key of piecewise slerp. */
   readonly angularSpeed: number;
+  readonly angularSpeedBefore: number;
   readonly matrix: Mat4;
 }
 
@@ -194,8 +219,10 @@ export function pose(
     position: p,
     velocity: v,
     speed: vec.length(v),
+    speedBefore: vec.length(velocityAt(kind, points, tangents, tc, tc === 0 ? 'after' : 'before')),
     orientation: q,
-    angularSpeed: angularSpeed(orient, keys, tc),
+    angularSpeed: angularSpeed(orient, keys, tc, tc === 1 ? 'before' : 'after'),
+    angularSpeedBefore: angularSpeed(orient, keys, tc, tc === 0 ? 'after' : 'before'),
     matrix: mat4.fromOrientationAndPos(q, p),
   };
 }

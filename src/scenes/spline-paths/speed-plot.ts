@@ -4,7 +4,7 @@ import type { SceneKit } from '../kit/scene';
 import { ACCENT, PURPLE } from '../kit/constants';
 import { Plot } from '../kit/plot';
 import { fmt } from '../kit/format';
-import { joints, PLOT_SAMPLES, speedProfile, type Pose, type SpeedProfile } from './logic';
+import { innerKeys, joints, speedProfile, type Pose, type SpeedProfile } from './logic';
 import type { SplineShape } from './figure';
 import type { OrientKind } from './logic';
 
@@ -37,10 +37,10 @@ export class SpeedPlot {
   draw(s: SplineShape, orient: OrientKind): void {
     const p = (this.profile = speedProfile(s.curve, s.points, s.tangents, orient));
     const n = s.points.length;
-    this.plot.setSeries('speed', scaled(p.speed, p.maxSpeed), PLOT_SAMPLES + 1);
-    this.plot.setSeries('angular', scaled(p.angular, p.maxAngular), PLOT_SAMPLES + 1);
-    const keys = Array.from({ length: n - 2 }, (_, i) => (i + 1) / (n - 1));
-    this.plot.setXMarks([...new Set([...joints(s.curve, n), ...keys])]);
+    // Keys and joints are sampled on both sides: a jump is drawn as a jump.
+    this.plot.setSeries('speed', scaled(p.speed, p.maxSpeed), p.t.length, p.t);
+    this.plot.setSeries('angular', scaled(p.angular, p.maxAngular), p.t.length, p.t);
+    this.plot.setXMarks([...new Set([...joints(s.curve, n), ...innerKeys(n)])]);
     this.plot.setLegend('speed', `|dp/dt| 최대 ${fmt(p.maxSpeed, 1)}`);
     this.plot.setLegend('angular', `|ω| 최대 ${fmt(p.maxAngular, 0)}°/t`);
   }

@@ -20,8 +20,14 @@ export const FORMULAS: Record<CurveKind, string> = {
 };
 
 /** The live numbers at the box's pose (TeX). */
-export const texValues = (pose: Pose): string =>
-  `t = ${fmt(pose.t, 2)}:\\ p = (${pose.position.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${fmt(pose.speed, 2)},\\ \\ |\\omega| = ${fmt(pose.angularSpeed, 0)}^\\circ/t`;
+export function texValues(pose: Pose): string {
+  // At a key of piecewise slerp |ω| has two values, and at a kink of the polyline |dp/dt|: before → after.
+  const sides = (before: string, after: string) => (before === after ? after : `${before} \\to ${after}`);
+  const w = (x: number) => `${fmt(x, 0)}^\\circ/t`;
+  const omega = sides(w(pose.angularSpeedBefore), w(pose.angularSpeed));
+  const speed = sides(fmt(pose.speedBefore, 2), fmt(pose.speed, 2));
+  return `t = ${fmt(pose.t, 2)}:\\ p = (${pose.position.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${speed},\\ \\ |\\omega| = ${omega}`;
+}
 
 /** The note: where the position curve kinks or jumps at its joints, and what the orientation does at the keys. */
 export function seamNote(curve: CurveKind, orient: OrientKind, points: readonly Vec3[], tangents: readonly Vec3[]): string {
