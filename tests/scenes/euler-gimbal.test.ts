@@ -1,7 +1,17 @@
 import { describe, expect, it } from 'vitest';
 import { Euler, Matrix4, type EulerOrder as ThreeOrder } from 'three';
 import { euler, mat3, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../../src/math';
-import { gimbalModel, ghostAngles, lockPose, partialAngles, ringsOf, NEAR_LOCK } from '../../src/scenes/euler-gimbal/logic';
+import {
+  demoAngles,
+  gimbalModel,
+  ghostAngles,
+  lockPose,
+  partialAngles,
+  ringsOf,
+  sameOrientationPairs,
+  EQUIVALENCE,
+  NEAR_LOCK,
+} from '../../src/scenes/euler-gimbal/logic';
 
 const ORDERS = euler.ORDERS;
 const KINDS: EulerKind[] = ['euler', 'fixed'];
@@ -164,5 +174,39 @@ describe('euler-gimbal scene model', () => {
         expect(Number.isFinite(x)).toBe(true),
       );
     }
+  });
+  describe('the "90,90,90 = 0,90,0" demo (issue 11)', () => {
+    /** Oracle: three.js rotations multiplied in the kind's order (Euler: R_o0 R_o1 R_o2, Fixed: R_o2 R_o1 R_o0). */
+    const oracle = (a: Vec3, order: EulerOrder, kind: EulerKind): Mat3 => {
+      const rot = (axis: string, deg: number) =>
+        new Matrix4()[axis === 'X' ? 'makeRotationX' : axis === 'Y' ? 'makeRotationY' : 'makeRotationZ'](deg * d2r);
+      const ms = [0, 1, 2].map((i) => rot(order[i], a[i]));
+      const [m0, m1, m2] = kind === 'euler' ? ms : [ms[2], ms[1], ms[0]];
+      return upper3(m0.multiply(m1).multiply(m2));
+    };
+    it('picking it in the menu sets the sliders to (90, 90, 90), as the button does', () => {
+      expect(EQUIVALENCE.from).toEqual([90, 90, 90]);
+      expect(demoAngles('equivalence', 'XYZ', [30, 30, 30])).toEqual([90, 90, 90]);
+      expect(demoAngles('equivalence', 'ZYX', [0, 0, 0])).toEqual([90, 90, 90]);
+      expect(demoAngles('lock', 'ZYX', [30, 45, 20])).toEqual([30, 90, 20]);
+      expect(demoAngles('lock', 'ZXZ', [30, 45, 20])).toEqual([30, 0, 20]);
+      expect(demoAngles('ghost', 'XYZ', [30, 45, 60])).toEqual([30, 45, 60]);
+    });
+    it('the equality holds for exactly the order/kind pairs the hint lists (matrix products of three.js as the oracle)', () => {
+      const pairs = sameOrientationPairs(EQUIVALENCE.from, EQUIVALENCE.to);
+      const expected = ORDERS.flatMap((order) =>
+        KINDS.filter((kind) => maxDiff(oracle(EQUIVALENCE.from, order, kind), oracle(EQUIVALENCE.to, order, kind)) < 1e-9).map((kind) => ({
+          order,
+          kind,
+        })),
+      );
+      expect(pairs).toEqual(expected);
+      // The slide's case and its mirror; not z-y-x fixed (the erratum), and no proper order.
+      expect(pairs).toContainEqual({ order: 'ZYX', kind: 'euler' });
+      expect(pairs).toContainEqual({ order: 'XYZ', kind: 'fixed' });
+      expect(pairs).not.toContainEqual({ order: 'ZYX', kind: 'fixed' });
+      expect(pairs.some((p) => euler.isProper(p.order))).toBe(false);
+      expect(pairs.length).toBe(6);
+    });
   });
 });

@@ -121,11 +121,31 @@ export function ringsOf(order: EulerOrder, kind: EulerKind, angles: Vec3): [Ring
   })) as [Ring, Ring, Ring];
 }
 
-/** The ghost's angles for a demo: ghost = the other kind (converted); equivalence = (0, 90, 0). */
+/** The slide "Gimbal Lock: (90, 90, 90) = (0, 90, 0)": the two angle triples of the equivalence demo (degrees). */
+export const EQUIVALENCE: { readonly from: Vec3; readonly to: Vec3 } = { from: [90, 90, 90], to: [0, 90, 0] };
+
+/** The ghost's angles for a demo: ghost = the other kind (converted); equivalence = EQUIVALENCE.to. */
 export function ghostAngles(s: GimbalState): { angles: Vec3; order: EulerOrder; kind: EulerKind } | null {
   if (s.demo === 'ghost') return euler.convertKind(s.angles, s.order, s.kind);
-  if (s.demo === 'equivalence') return { angles: [0, 90, 0], order: s.order, kind: s.kind };
+  if (s.demo === 'equivalence') return { angles: EQUIVALENCE.to, order: s.order, kind: s.kind };
   return null;
+}
+
+/** The sliders' angles after `demo` is picked: a lock pose for 'lock', EQUIVALENCE.from for 'equivalence', else as they are. */
+export function demoAngles(demo: GimbalDemo, order: EulerOrder, angles: Vec3): Vec3 {
+  if (demo === 'lock') return lockPose(order, angles);
+  if (demo === 'equivalence') return [...EQUIVALENCE.from];
+  return angles;
+}
+
+/** Every order/kind pair (in euler.ORDERS order, Euler before Fixed) for which angles `a` and `b` (degrees) are one orientation. */
+export function sameOrientationPairs(a: Vec3, b: Vec3): { order: EulerOrder; kind: EulerKind }[] {
+  const kinds: EulerKind[] = ['euler', 'fixed'];
+  return euler.ORDERS.flatMap((order) =>
+    kinds
+      .filter((kind) => maxDiff(euler.toMat3(rad(a), order, kind), euler.toMat3(rad(b), order, kind)) <= 1e-9)
+      .map((kind) => ({ order, kind })),
+  );
 }
 
 /** The lock pose of `order`: the middle angle at its singularity (90° Tait-Bryan, 0° proper). */

@@ -7,7 +7,7 @@ import type { SceneKit } from '../kit/scene';
 import { renderTex, texBlock } from '../kit/tex';
 import { fmt } from '../kit/format';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
-import { lockPose, type Ghost } from './logic';
+import { demoAngles, EQUIVALENCE, lockPose, sameOrientationPairs, type Ghost } from './logic';
 import type { GimbalFigure } from './figure';
 import { kindName, texSide } from './text';
 
@@ -42,10 +42,16 @@ export class FreeView implements DemoView {
   readout(): void {}
 }
 
+/** Sets the sliders to what picking `demo` in the menu shows (logic.ts demoAngles). */
+function applyDemoAngles(kit: Kit): void {
+  const s = kit.state;
+  [s.a0, s.a1, s.a2] = demoAngles(s.demo, s.order, [s.a0, s.a1, s.a2]);
+}
+
 /** A lock pose (the scene keeps it locked when the order changes). */
 export class LockView extends FreeView {
   override enter(): void {
-    applyLockPose(this.kit);
+    applyDemoAngles(this.kit);
     this.kit.changed();
   }
 }
@@ -112,15 +118,25 @@ abstract class GhostView extends FreeView {
   }
 }
 
-/** ZYX Euler (90, 90, 90) = (0, 90, 0): the ghost at (0, 90, 0) in the same order and kind. */
+/** The order/kind pairs for which (90, 90, 90) = (0, 90, 0), from the math: "ZYX Euler, XYZ Fixed, …". */
+const EQUIVALENT_IN = sameOrientationPairs(EQUIVALENCE.from, EQUIVALENCE.to)
+  .map((p) => `${p.order} ${kindName(p.kind)}`)
+  .join(', ');
+
+/** ZYX Euler (90, 90, 90) = (0, 90, 0): picking it sets (90, 90, 90); the ghost is (0, 90, 0) in the same order and kind. */
 export class EquivalenceView extends GhostView {
+  override enter(): void {
+    applyDemoAngles(this.kit);
+    super.enter();
+  }
+
   protected captionText(g: Ghost, diff: number, playing: boolean): string {
     if (playing) return this.ghostCaption(g, diff, playing);
     const s = this.kit.state;
     const name = `${s.order} ${kindName(s.kind)}`;
     return diff <= 1e-9
       ? `${name}: 두 각도가 같은 orientation (최대 차이 ${fmt(diff, 3)}) ✓`
-      : `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). 성립하는 것은 ZYX Euler = XYZ Fixed (R = Rz Ry Rx)`;
+      : `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). (90, 90, 90) = (0, 90, 0) 이 성립하는 것: ${EQUIVALENT_IN}`;
   }
 }
 
