@@ -84,11 +84,7 @@ function addControls(kit: Kit, fig: GimbalFigure, current: () => DemoView): Cont
 
 export const mount: MountScene = defineScene('euler-gimbal', (kit) => {
   const { host, state } = kit;
-  // The lock demo shows a lock pose, also after Reset.
-  if (state.demo === 'lock') {
-    applyLockPose(kit);
-    Object.assign(kit.initial, { a0: state.a0, a1: state.a1, a2: state.a2 });
-  }
+  // The state is what the slide and the URL say, exactly (a lock pose is set only when the menu picks it).
   const stage = kit.own(
     createStage3D(host, { eye: [4.3, 4.6, 6.1], target: [0, 2.35, 0], grid: 8, axes: 1.3, minDistance: 4, maxDistance: 30 }),
   );
