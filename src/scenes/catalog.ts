@@ -32,9 +32,20 @@ export type ParamSpec =
       readonly step: number;
       readonly default: Vec3;
       readonly labels: readonly [string, string, string];
+    }
+  | {
+      /** A bounded list of 3D points (a curve's control points): edited in the scene (drag handles), no control of its own. */
+      readonly type: 'points';
+      readonly minCount: number;
+      readonly maxCount: number;
+      /** Per-component range of every point. */
+      readonly min: Vec3;
+      readonly max: Vec3;
+      readonly default: readonly Vec3[];
+      readonly label: string;
     };
 
-export type ParamValue = number | boolean | string | Vec3;
+export type ParamValue = number | boolean | string | Vec3 | readonly Vec3[];
 export type SceneParams = Record<string, ParamValue>;
 
 export interface SceneInfo {
@@ -55,6 +66,11 @@ const choice = <const V extends string>(label: string, labels: Readonly<Record<V
 const vec3 = (labels: readonly [string, string, string], d: Vec3, min: number | Vec3, max: number | Vec3, step: number) => {
   const all = (x: number | Vec3): Vec3 => (typeof x === 'number' ? [x, x, x] : x);
   return { type: 'vec3', labels, default: d, min: all(min), max: all(max), step } as const;
+};
+/** `count` points (a fixed count unless `count` is a [min, max] range), each component in [min[i], max[i]]. */
+const pointList = (label: string, d: readonly Vec3[], min: Vec3, max: Vec3, count: number | readonly [number, number] = d.length) => {
+  const [minCount, maxCount] = typeof count === 'number' ? [count, count] : count;
+  return { type: 'points', label, default: d, min, max, minCount, maxCount } as const;
 };
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
 const same = <const V extends string>(values: readonly V[]) => Object.fromEntries(values.map((v) => [v, v])) as Record<V, V>;
@@ -170,6 +186,27 @@ export const SCENES = {
       ),
       orient: choice('오리엔테이션', { slerp: '구간별 slerp', squad: 'squad' }, 'slerp'),
       t: unit('t', 0, 0.005),
+      // Five keyframe positions (uneven segments, zig-zag: the polyline's kinks and speed jumps show), dragged in the scene.
+      points: pointList(
+        '제어점',
+        [
+          [-6, 1.5, 1.5],
+          [-3.5, 1.5, -2.5],
+          [0.5, 1.5, 2],
+          [2.5, 1.5, -1.5],
+          [6, 1.5, 1],
+        ],
+        [-8, 0.6, -5],
+        [8, 5, 5],
+      ),
+      // Hermite tangents dp/du, set by hand: all along +x, so the curve differs from Catmull-Rom's automatic ones.
+      tangents: pointList(
+        'Hermite 접선',
+        [5, 5, 5, 5, 5].map((x) => [x, 0, 0] as const),
+        [-12, -12, -12],
+        [12, 12, 12],
+      ),
+      others: flag('다른 곡선도 흐리게'),
     },
   },
   homogeneous: {
@@ -192,7 +229,9 @@ type ValueOf<S> = S extends { type: 'number' | 'integer' }
       ? V
       : S extends { type: 'vec3' }
         ? [number, number, number]
-        : never;
+        : S extends { type: 'points' }
+          ? [number, number, number][]
+          : never;
 
 /** Scene `Id`'s live state: one entry per catalog parameter. */
 export type SceneState<Id extends SceneId> = {
@@ -223,6 +262,14 @@ function checkValue(name: string, spec: ParamSpec, v: unknown): string | null {
       return v.every((c, i) => c >= spec.min[i] && c <= spec.max[i])
         ? null
         : `"${name}" components must be in [${spec.min.join(', ')}] … [${spec.max.join(', ')}]`;
+    case 'points': {
+      const { minCount: lo, maxCount: hi } = spec;
+      if (!Array.isArray(v) || v.length < lo || v.length > hi)
+        return `"${name}" must be a list of ${lo === hi ? lo : `${lo}–${hi}`} points`;
+      const inRange = (p: unknown) =>
+        Array.isArray(p) && p.length === 3 && p.every((c, i) => finite(c) && c >= spec.min[i] && c <= spec.max[i]);
+      return v.every(inRange) ? null : `"${name}" points must be [x, y, z] in [${spec.min.join(', ')}] … [${spec.max.join(', ')}]`;
+    }
   }
 }
 

@@ -10,22 +10,32 @@ import {
   type SceneParams,
 } from './catalog';
 
+const NUMBER = /^-?\d*\.?\d+(e-?\d+)?$/i;
+/** "x,y,z" → [x, y, z], or undefined. */
+function decodeTriple(raw: string): [number, number, number] | undefined {
+  const parts = raw.split(',');
+  if (parts.length !== 3 || !parts.every((p) => NUMBER.test(p))) return undefined;
+  return [Number(parts[0]), Number(parts[1]), Number(parts[2])];
+}
+
 /** Parses one raw query value by its schema, or undefined. */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
   switch (spec.type) {
     case 'number':
     case 'integer': {
-      if (!/^-?\d*\.?\d+(e-?\d+)?$/i.test(raw)) return undefined;
+      if (!NUMBER.test(raw)) return undefined;
       return Number(raw);
     }
     case 'boolean':
       return raw === 'true' || raw === '1' ? true : raw === 'false' || raw === '0' ? false : undefined;
     case 'enum':
       return raw;
-    case 'vec3': {
-      const parts = raw.split(',');
-      if (parts.length !== 3 || !parts.every((p) => /^-?\d*\.?\d+(e-?\d+)?$/i.test(p))) return undefined;
-      return [Number(parts[0]), Number(parts[1]), Number(parts[2])];
+    case 'vec3':
+      return decodeTriple(raw);
+    case 'points': {
+      // "x,y,z;x,y,z;…" (count and ranges are checked by the catalog afterwards).
+      const points = raw.split(';').map(decodeTriple);
+      return points.every((p) => p !== undefined) ? (points as [number, number, number][]) : undefined;
     }
   }
 }
@@ -53,6 +63,7 @@ export function queryFromParams(id: SceneId, state: SceneParams, base: ScenePara
     const v = state[k];
     if (v === undefined || JSON.stringify(v) === JSON.stringify(base[k])) continue;
     if (spec.type === 'vec3' && Array.isArray(v)) out[k] = v.map(short).join(',');
+    else if (spec.type === 'points' && Array.isArray(v)) out[k] = (v as number[][]).map((p) => p.map(short).join(',')).join(';');
     else if (typeof v === 'number') out[k] = short(v);
     else out[k] = String(v);
   }

@@ -16,11 +16,13 @@ const slideWith = (page: Page, id: string, params: string) =>
     [id, params] as const,
   );
 
-const readout = (page: Page) => page.locator('section[aria-current="page"] .scene-readout').innerText();
+/** The readout's text, with KaTeX's non-breaking spaces as plain ones. */
+const readout = async (page: Page) => (await page.locator('section[aria-current="page"] .scene-readout').innerText()).replace(/\s+/g, ' ');
 const slider = (page: Page, name: string) =>
   page
     .locator('section[aria-current="page"] .lil-controller')
     .filter({ has: page.locator('.lil-name', { hasText: new RegExp(`^${name}`) }) })
+    .first()
     .locator('input')
     .last();
 
@@ -28,6 +30,7 @@ const slider = (page: Page, name: string) =>
 async function settled(page: Page): Promise<void> {
   await waitSceneReady(page);
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await page.waitForLoadState('networkidle'); // e.g. the favicon: a reload would abort it
 }
 
 describeBrowser('scene URLs', () => {
@@ -47,11 +50,47 @@ describeBrowser('scene URLs', () => {
     await slider(page, 'a0').fill('10');
     await slider(page, 'a0').press('Enter');
     await page.waitForFunction(() => location.hash.includes('a0=10'));
+    await page.waitForLoadState('networkidle');
     await page.reload({ waitUntil: 'load' });
     await settled(page);
     expect(await slider(page, 'a0').inputValue()).toBe('10');
     expect(await slider(page, 'a1').inputValue()).toBe('45');
     expect(await readout(page)).toContain('Rz(10°) Ry(45°)');
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('spline-paths: edited control points, Hermite tangents and "다른 곡선도 흐리게" are in the URL and survive a reload', async () => {
+    const first = await openDeck(browser(), '#/1');
+    const n = await slideWith(first.page, 'spline-paths', '"curve"');
+    await first.context.close();
+    expect(n).toBeGreaterThan(0);
+    const points = '-5,2,1;-3.5,1.5,-2.5;0.5,1.5,2;2.5,1.5,-1.5;6,1.5,1';
+    const { page, context, problems } = await openDeck(
+      browser(),
+      `#/${n}?points=${points}&others=true&curve=hermite&tangents=1,0,0;5,0,0;5,0,0;5,0,0;5,0,0`,
+    );
+    await settled(page);
+    expect(await readout(page)).toContain('p=(−5.00, 2.00, 1.00)');
+    const others = page.locator('section[aria-current="page"] .lil-controller', { hasText: '다른 곡선도 흐리게' }).locator('input');
+    expect(await others.isChecked()).toBe(true);
+    // The keyboard equivalent of a drag: point 0's x → 4 (its folder), then Hermite tangent m_x → −3.
+    await page.locator('section[aria-current="page"] .lil-title', { hasText: '제어점' }).click();
+    await slider(page, 'x').fill('4');
+    await slider(page, 'x').press('Enter');
+    await slider(page, 'Hermite 접선 m').fill('-3');
+    await slider(page, 'Hermite 접선 m').press('Enter');
+    await page.waitForFunction(
+      () => decodeURIComponent(location.hash).includes('points=4,2,1;') && decodeURIComponent(location.hash).includes('tangents=-3,0,0;'),
+    );
+    await page.waitForLoadState('networkidle');
+    await page.reload({ waitUntil: 'load' });
+    await settled(page);
+    expect(await readout(page)).toContain('p=(4.00, 2.00, 1.00)');
+    expect(await others.isChecked()).toBe(true);
+    const hash = decodeURIComponent(new URL(page.url()).hash);
+    expect(hash).toContain('others=true');
+    expect(hash).toContain('tangents=-3,0,0;5,0,0');
     expect(problems).toEqual([]);
     await context.close();
   });

@@ -46,4 +46,68 @@ describe('scene state in the URL', () => {
       ),
     );
   });
+
+  describe('a list of points (spline-paths: edited control points and Hermite tangents, issue 11)', () => {
+    const base = resolveSceneParams('spline-paths', {});
+    type P = [number, number, number][];
+    const edited = {
+      ...base,
+      points: [
+        [-5, 2, 1],
+        [-3.5, 1.5, -2.5],
+        [0.123456, 1.5, 2],
+        [2.5, 1.5, -1.5],
+        [6, 4.5, -5],
+      ] as P,
+      tangents: [
+        [5, 0, 0],
+        [-2, 0, 3.3],
+        [5, 0, 0],
+        [5, 0, 0],
+        [12, 0, -12],
+      ] as P,
+      others: true,
+    };
+
+    it('writes "x,y,z;x,y,z;…" (4 decimals) only for what differs, and reads back what it wrote', () => {
+      expect(queryFromParams('spline-paths', base, base)).toEqual({});
+      const q = queryFromParams('spline-paths', edited, base);
+      expect(q.points).toBe('-5,2,1;-3.5,1.5,-2.5;0.1235,1.5,2;2.5,1.5,-1.5;6,4.5,-5');
+      expect(q.tangents).toBe('5,0,0;-2,0,3.3;5,0,0;5,0,0;12,0,-12');
+      expect(q.others).toBe('true');
+      const back = paramsFromQuery('spline-paths', {}, q);
+      expect(back.points).toEqual(edited.points.map((p) => p.map((c) => Math.round(c * 1e4) / 1e4)));
+      expect(back.tangents).toEqual(edited.tangents);
+      expect(back.others).toBe(true);
+    });
+
+    it('validates count, shape and range: a bad list leaves the slide’s points in place', () => {
+      const bad = [
+        '1,1,1;2,2,2', // too few
+        '-5,2,1;-3.5,1.5,-2.5;0,1.5,2;2.5,1.5,-1.5;6,1.5,1;0,1,0', // too many
+        '-5,2,1;-3.5,1.5,-2.5;0,1.5,2;2.5,1.5,-1.5;60,1.5,1', // x out of [−8, 8]
+        '-5,2,1;-3.5,1.5,-2.5;0,0.1,2;2.5,1.5,-1.5;6,1.5,1', // y under 0.6
+        '-5,2,1;-3.5,1.5;0,1.5,2;2.5,1.5,-1.5;6,1.5,1', // a pair
+        '-5,2,1;-3.5,1.5,x;0,1.5,2;2.5,1.5,-1.5;6,1.5,1',
+        '-5,2,1;;0,1.5,2;2.5,1.5,-1.5;6,1.5,1',
+        '<script>',
+        '',
+      ];
+      for (const raw of bad) expect(paramsFromQuery('spline-paths', {}, { points: raw }).points).toEqual(base.points);
+      expect(validateSceneParams('spline-paths', { points: [[0, 1, 0]] })).toEqual(['"points" must be a list of 5 points']);
+      expect(
+        validateSceneParams('spline-paths', {
+          tangents: [
+            [0, 0, 0],
+            [0, 0, 0],
+            [0, 0, 0],
+            [0, 0, 0],
+            [13, 0, 0],
+          ],
+        })[0],
+      ).toMatch(/"tangents" points must be/);
+      expect(validateSceneParams('spline-paths', { points: 'nope' }).length).toBe(1);
+      expect(validateSceneParams('spline-paths', { points: edited.points, tangents: edited.tangents, others: true })).toEqual([]);
+    });
+  });
 });

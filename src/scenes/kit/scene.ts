@@ -94,10 +94,13 @@ export interface SceneKit<Id extends SceneId> {
 export const PLAY = '▶ 재생';
 const STOP = '■ 정지';
 
-/** A deep copy of a state (vec3 entries are arrays). */
+/** A deep copy of a value: vec3 entries are arrays, point lists arrays of arrays. */
+const copyValue = (v: unknown): unknown => (Array.isArray(v) ? v.map(copyValue) : v);
+
+/** A deep copy of a state. */
 function copyState<S extends object>(s: S): S {
   const out: Record<string, unknown> = {};
-  for (const [k, v] of Object.entries(s)) out[k] = Array.isArray(v) ? [...v] : v;
+  for (const [k, v] of Object.entries(s)) out[k] = copyValue(v);
   return out as S;
 }
 
@@ -113,6 +116,8 @@ function addParamControls(gui: GUI, state: Record<string, unknown>, key: string,
       const options = Object.fromEntries(spec.values.map((v) => [spec.labels[v] ?? v, v]));
       return [gui.add(state, key, options).name(spec.label).onChange(onChange)];
     }
+    case 'points':
+      return []; // edited in the scene, by its drag handles (and its own keyboard controls)
     case 'vec3': {
       const v = state[key] as number[];
       return [0, 1, 2].map((i) =>

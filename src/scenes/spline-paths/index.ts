@@ -11,7 +11,7 @@ import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { createDrag } from '../kit/3d/drag';
 import { refreshGui } from '../kit/gui';
 import { renderTex, texBlock } from '../kit/tex';
-import { BOUNDS, DEFAULT_POINTS, DEFAULT_TANGENTS, clampPoint, pose, type Pose } from './logic';
+import { BOUNDS, clampPoint, pose, type Pose } from './logic';
 import { SplineFigure, type SplineShape } from './figure';
 import { SpeedPlot } from './speed-plot';
 import { CAPTIONS, FORMULAS, seamNote, texValues } from './text';
@@ -23,23 +23,21 @@ const VIEW: Stage3DOptions = { eye: [0.6, 9.2, 9.6], target: [0, 0.4, 0.4], axes
 const HORIZONTAL = { kind: 'plane', normal: new Vector3(0, 1, 0) } as const;
 const TANGENT_MAX = 12;
 
-/** The keyframes being edited (not in the URL): positions, Hermite tangents, the selected one. */
+/** The keyframes as the figure reads them: the state's points, tangents and curve choice, and the selected key. */
 class Keyframes implements SplineShape {
-  points: V3[] = [];
-  tangents: V3[] = [];
   selected = 0;
-  others = false;
-  constructor(private readonly kit: Kit) {
-    this.reset();
-  }
+  constructor(private readonly state: Kit['state']) {}
   get curve() {
-    return this.kit.state.curve;
+    return this.state.curve;
   }
-  reset(): void {
-    this.points = DEFAULT_POINTS.map((p) => [p[0], p[1], p[2]]);
-    this.tangents = DEFAULT_TANGENTS.map((m) => [m[0], m[1], m[2]]);
-    this.selected = 0;
-    this.others = false;
+  get others() {
+    return this.state.others;
+  }
+  get points() {
+    return this.state.points;
+  }
+  get tangents() {
+    return this.state.tangents;
   }
 }
 
@@ -57,7 +55,7 @@ function splineReadout(kit: Kit) {
 
 export const mount: MountScene = defineScene('spline-paths', (kit) => {
   const { host, state } = kit;
-  const keys = new Keyframes(kit);
+  const keys = new Keyframes(state);
   const n = keys.points.length;
   const stage = kit.own(createStage3D(host, { ...VIEW, minDistance: 5, maxDistance: 50, minHorizontalFov: 72 }));
   const fig = new SplineFigure(kit, stage, n);
@@ -91,7 +89,7 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
 
   return {
     update() {
-      const key = `${state.curve}|${state.orient}|${keys.others}|${keys.selected}`;
+      const key = `${state.curve}|${state.orient}|${state.others}|${keys.selected}`;
       if (dirty || key !== drawnFor) {
         fig.draw(keys);
         ro.plot.draw(keys, state.orient);
@@ -117,7 +115,7 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
     },
     theme: () => fig.theme(),
     reset() {
-      keys.reset();
+      keys.selected = 0;
       edit.sync();
       dirty = true;
     },
@@ -141,7 +139,7 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
       kit.state.t = p;
     },
   }));
-  kit.gui.add(keys, 'others').name('다른 곡선도 흐리게').onChange(edited);
+  kit.control('others')[0].onChange(edited);
   const e = { index: 0, x: 0, y: 0, z: 0, mx: 0, mz: 0 };
   const folder = kit.gui.addFolder('제어점 (키보드로 이동)');
   folder.close();

@@ -5,21 +5,17 @@
 // Speed |dp/dt| comes from the math module's derivatives, angular speed from the orientation curve,
 // so the plots show linear interpolation's (and piecewise slerp's) kinks. Pure: tested without a browser.
 import { euler, mat4, quat, spline, toDegrees, toRadians, vec, type Mat4, type Quat, type Vec3 } from '../../math';
+import { SCENES } from '../catalog';
 
 export type CurveKind = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'catmull-rom';
 export const CURVES: readonly CurveKind[] = ['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'];
 export type OrientKind = 'slerp' | 'squad';
 
-/** Five keyframe positions (uneven segments, zig-zag: the polyline's kinks and speed jumps show). */
-export const DEFAULT_POINTS: readonly Vec3[] = [
-  [-6, 1.5, 1.5],
-  [-3.5, 1.5, -2.5],
-  [0.5, 1.5, 2],
-  [2.5, 1.5, -1.5],
-  [6, 1.5, 1],
-];
-/** Hermite tangents (d p/du per segment), set by hand: all along +x, so the curve differs from Catmull-Rom's automatic ones. */
-export const DEFAULT_TANGENTS: readonly Vec3[] = DEFAULT_POINTS.map(() => [5, 0, 0] as Vec3);
+const PARAMS = SCENES['spline-paths'].params;
+/** Five keyframe positions (the catalog's default of `points`): uneven segments, zig-zag, so the polyline's kinks and speed jumps show. */
+export const DEFAULT_POINTS: readonly Vec3[] = PARAMS.points.default;
+/** Hermite tangents (d p/du per segment; the catalog's default of `tangents`): all along +x, unlike Catmull-Rom's automatic ones. */
+export const DEFAULT_TANGENTS: readonly Vec3[] = PARAMS.tangents.default;
 /** Keyframe orientations as x-y-z Euler angles (degrees): a turn about y with some tilt. */
 export const KEY_EULER_DEG: readonly Vec3[] = [
   [0, 0, 0],
@@ -32,8 +28,12 @@ export const KEY_QUATS: readonly Quat[] = KEY_EULER_DEG.map((e) =>
   euler.toQuat([toRadians(e[0]), toRadians(e[1]), toRadians(e[2])], 'XYZ', 'euler'),
 );
 
-/** Bounds for dragged points (world units). */
-export const BOUNDS = { x: [-8, 8], y: [0.6, 5], z: [-5, 5] } as const;
+/** Bounds for dragged points (world units): the catalog's range of `points`. */
+export const BOUNDS = {
+  x: [PARAMS.points.min[0], PARAMS.points.max[0]],
+  y: [PARAMS.points.min[1], PARAMS.points.max[1]],
+  z: [PARAMS.points.min[2], PARAMS.points.max[2]],
+} as const;
 export const CURVE_SAMPLES = 160;
 export const PLOT_SAMPLES = 200;
 
