@@ -22,10 +22,9 @@ import type { SceneKit } from '../kit/scene';
 import type { Stage3D } from '../kit/3d/stage';
 import { ACCENT, AXIS_COLORS, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
-import { fmt } from '../kit/format';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { gimbalModel, ringsOf, type GimbalModel } from './logic';
-import { ringLetter } from './text';
+import { anglesText, kindName, ringLetter } from './text';
 
 export const CENTER: Vec3 = [0, 2.5, 0];
 const RADII = [2.25, 1.9, 1.55] as const;
@@ -221,7 +220,7 @@ export class GimbalFigure {
     const ga = this.ghostDrawn ?? g.angles;
     placeMatrix(this.ghost.matrix, euler.toMat3(rad(ga), g.order, g.kind), 1.08);
     this.ghost.matrixWorldNeedsUpdate = true;
-    this.labels.set('ghost', `ghost: ${g.order} ${g.kind === 'euler' ? 'Euler' : 'Fixed'} (${ga.map((x) => fmt(x, 0)).join(', ')})`);
+    this.labels.set('ghost', `ghost: ${g.order} ${kindName(g.kind)} ${anglesText(ga)}`);
   }
 
   /** Labels at their anchors (world matrices are fresh after the stage rendered). */

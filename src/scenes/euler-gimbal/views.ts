@@ -9,7 +9,7 @@ import { fmt } from '../kit/format';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { demoAngles, EQUIVALENCE, lockPose, sameOrientationPairs, type Ghost } from './logic';
 import type { GimbalFigure } from './figure';
-import { kindName, texSide } from './text';
+import { anglesText, kindName, texSide } from './text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 
@@ -114,7 +114,7 @@ abstract class GhostView extends FreeView {
   /** "ghost = XYZ Fixed (…): 같은 행렬 ✓" (or how far apart they still are). */
   protected ghostCaption(g: Ghost, diff: number, playing: boolean): string {
     const verdict = diff <= 1e-9 ? '같은 행렬 ✓' : `아직 다름 (최대 차이 ${fmt(diff, 3)})`;
-    return `ghost = ${g.order} ${kindName(g.kind)} (${g.angles.map((x) => fmt(x, 0)).join(', ')})${playing ? ', 단계별 재생 중' : ''}: ${verdict}`;
+    return `ghost = ${g.order} ${kindName(g.kind)} ${anglesText(g.angles)}${playing ? ', 단계별 재생 중' : ''}: ${verdict}`;
   }
 }
 

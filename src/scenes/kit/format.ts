@@ -8,6 +8,9 @@ export function fmt(x: number, digits = 3): string {
   return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
 }
 
+/** `fmt` for plain text (captions, notes, labels): a true minus sign (−), as KaTeX prints one. */
+export const fmtText = (x: number, digits = 3): string => fmt(x, digits).replace('-', '−');
+
 /** Up to `digits` decimals without trailing zeros (0.500 → 0.5, 1.000 → 1); same guarantees as fmt. */
 export function fmtShort(x: number, digits = 3): string {
   const s = fmt(x, digits);

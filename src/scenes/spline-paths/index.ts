@@ -162,13 +162,13 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   };
   folder
     .add(e, 'index', 0, keys.points.length - 1, 1)
-    .name('점 p_i 의 i')
+    .name('점 pᵢ 의 i')
     .onChange((i: number) => select(i));
   folder.add(e, 'x', BOUNDS.x[0], BOUNDS.x[1], 0.1).name('x').onChange(fromEdit);
   folder.add(e, 'y', BOUNDS.y[0], BOUNDS.y[1], 0.1).name('y (높이)').onChange(fromEdit);
   folder.add(e, 'z', BOUNDS.z[0], BOUNDS.z[1], 0.1).name('z').onChange(fromEdit);
-  folder.add(e, 'mx', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m_x').onChange(fromEdit);
-  folder.add(e, 'mz', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m_z').onChange(fromEdit);
+  folder.add(e, 'mx', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m 의 x').onChange(fromEdit);
+  folder.add(e, 'mz', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m 의 z').onChange(fromEdit);
   sync();
   return { sync, select };
 }

@@ -5,7 +5,7 @@ import { angularSpeedJumps, interpolates, kinks, KEY_QUATS, type CurveKind, type
 
 export const CAPTIONS: Record<CurveKind, string> = {
   linear: 'linear: 키프레임을 직선으로 잇기 (B = C·t + A(1 − t) 를 구간마다)',
-  hermite: 'Hermite: 위치와 접선 m_i 로 (보라색 화살표 끝을 드래그)',
+  hermite: 'Hermite: 위치와 접선 mᵢ 로 (보라색 화살표 끝을 드래그)',
   bezier: 'Bézier (de Casteljau): 양 끝만 지나고 안쪽 제어점은 끌어당기기만',
   bspline: '균일 3차 B-spline: 제어점을 지나지 않지만 C² 로 매끄러움',
   'catmull-rom': 'Catmull-Rom: 이웃 점으로 접선을 자동으로 정한 Hermite (키프레임을 지남)',
