@@ -5,21 +5,17 @@
 // Speed |dp/dt| comes from the math module's derivatives, angular speed from the orientation curve,
 // so the plots show linear interpolation's (and piecewise slerp's) kinks. Pure: tested without a browser.
 import { euler, mat4, quat, spline, toDegrees, toRadians, vec, type Mat4, type Quat, type Vec3 } from '../../math';
+import { SCENES } from '../catalog';
 
 export type CurveKind = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'catmull-rom';
 export const CURVES: readonly CurveKind[] = ['linear', 'hermite', 'bezier', 'bspline', 'catmull-rom'];
 export type OrientKind = 'slerp' | 'squad';
 
-/** Five keyframe positions (uneven segments, zig-zag: the polyline's kinks and speed jumps show). */
-export const DEFAULT_POINTS: readonly Vec3[] = [
-  [-6, 1.5, 1.5],
-  [-3.5, 1.5, -2.5],
-  [0.5, 1.5, 2],
-  [2.5, 1.5, -1.5],
-  [6, 1.5, 1],
-];
-/** Hermite tangents (d p/du per segment), set by hand: all along +x, so the curve differs from Catmull-Rom's automatic ones. */
-export const DEFAULT_TANGENTS: readonly Vec3[] = DEFAULT_POINTS.map(() => [5, 0, 0] as Vec3);
+const PARAMS = SCENES['spline-paths'].params;
+/** Five keyframe positions (the catalog's default of `points`): uneven segments, zig-zag, so the polyline's kinks and speed jumps show. */
+export const DEFAULT_POINTS: readonly Vec3[] = PARAMS.points.default;
+/** Hermite tangents (d p/du per segment; the catalog's default of `tangents`): all along +x, unlike Catmull-Rom's automatic ones. */
+export const DEFAULT_TANGENTS: readonly Vec3[] = PARAMS.tangents.default;
 /** Keyframe orientations as x-y-z Euler angles (degrees): a turn about y with some tilt. */
 export const KEY_EULER_DEG: readonly Vec3[] = [
   [0, 0, 0],
@@ -32,8 +28,12 @@ export const KEY_QUATS: readonly Quat[] = KEY_EULER_DEG.map((e) =>
   euler.toQuat([toRadians(e[0]), toRadians(e[1]), toRadians(e[2])], 'XYZ', 'euler'),
 );
 
-/** Bounds for dragged points (world units). */
-export const BOUNDS = { x: [-8, 8], y: [0.6, 5], z: [-5, 5] } as const;
+/** Bounds for dragged points (world units): the catalog's range of `points`. */
+export const BOUNDS = {
+  x: [PARAMS.points.min[0], PARAMS.points.max[0]],
+  y: [PARAMS.points.min[1], PARAMS.points.max[1]],
+  z: [PARAMS.points.min[2], PARAMS.points.max[2]],
+} as const;
 export const CURVE_SAMPLES = 160;
 export const PLOT_SAMPLES = 200;
 
@@ -61,39 +61,24 @@ export function hermiteCurveDerivative(points: readonly Vec3[], tangents: readon
   return vec.scale(spline.hermiteTangent(points[i], tangents[i], points[i + 1], tangents[i + 1], u), n);
 }
 
-/** Position on the chosen curve at global t ∈ [0, 1]. */
-export function position(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
-  const tc = clamp01(t);
-  switch (kind) {
-    case 'linear':
-      return spline.linear(points, tc);
-    case 'hermite':
-      return hermiteCurve(points, tangents, tc);
-    case 'bezier':
-      return spline.bezier(points, tc);
-    case 'bspline':
-      return spline.bsplineUniform(points, tc);
-    case 'catmull-rom':
-      return spline.catmullRom(points, tc);
-  }
-}
+type CurveFn = (points: readonly Vec3[], tangents: readonly Vec3[], t: number) => Vec3;
 
-/** Velocity dp/dt on the chosen curve (from the math module's derivatives). */
-export function velocity(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 {
-  const tc = clamp01(t);
-  switch (kind) {
-    case 'linear':
-      return spline.linearDerivative(points, tc);
-    case 'hermite':
-      return hermiteCurveDerivative(points, tangents, tc);
-    case 'bezier':
-      return spline.bezierDerivative(points, tc);
-    case 'bspline':
-      return spline.bsplineUniformDerivative(points, tc);
-    case 'catmull-rom':
-      return spline.catmullRomDerivative(points, tc);
-  }
-}
+/** Each curve's position and velocity dp/dt at global t (velocities from the math module's derivatives). */
+const CURVE_FNS: Record<CurveKind, { readonly at: CurveFn; readonly velocity: CurveFn }> = {
+  linear: { at: (p, _m, t) => spline.linear(p, t), velocity: (p, _m, t) => spline.linearDerivative(p, t) },
+  hermite: { at: hermiteCurve, velocity: hermiteCurveDerivative },
+  bezier: { at: (p, _m, t) => spline.bezier(p, t), velocity: (p, _m, t) => spline.bezierDerivative(p, t) },
+  bspline: { at: (p, _m, t) => spline.bsplineUniform(p, t), velocity: (p, _m, t) => spline.bsplineUniformDerivative(p, t) },
+  'catmull-rom': { at: (p, _m, t) => spline.catmullRom(p, t), velocity: (p, _m, t) => spline.catmullRomDerivative(p, t) },
+};
+
+/** Position on the chosen curve at global t ∈ [0, 1]. */
+export const position = (kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 =>
+  CURVE_FNS[kind].at(points, tangents, clamp01(t));
+
+/** Velocity dp/dt on the chosen curve. */
+export const velocity = (kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number): Vec3 =>
+  CURVE_FNS[kind].velocity(points, tangents, clamp01(t));
 
 /** Global t of the joints between polynomial pieces (where kinks can be): none for the single Bézier. */
 export function joints(kind: CurveKind, count: number): number[] {
@@ -110,9 +95,20 @@ export function orientation(kind: OrientKind, keys: readonly Quat[], t: number):
 
 const H = 1e-4;
 
-/** Angular speed |ω| in degrees per unit t, by a central difference of the orientation curve (one-sided at the ends). */
-export function angularSpeed(kind: OrientKind, keys: readonly Quat[], t: number): number {
-  const a = Math.max(0, Math.min(1 - H, clamp01(t) - H / 2));
+/** Which side of a key (or joint) a value is taken from: piecewise curves have two values there. */
+export type Side = 'before' | 'after';
+
+/**
+ * Angular speed |ω| in degrees per unit t: a difference of the orientation curve over a step that
+ * stays inside one piece between keys — the piece after t (default) or before it. At a key of
+ * piecewise slerp the two sides differ; a step across the key would blend them into a false notch.
+ */
+export function angularSpeed(kind: OrientKind, keys: readonly Quat[], t: number, side: Side = 'after'): number {
+  const n = Math.max(1, keys.length - 1);
+  const tc = clamp01(t);
+  const x = tc * n;
+  const i = Math.min(n - 1, Math.max(0, side === 'before' ? Math.ceil(x) - 1 : Math.floor(x)));
+  const a = Math.min(Math.max(tc - H / 2, i / n), (i + 1) / n - H);
   return toDegrees(quat.angleBetween(orientation(kind, keys, a), orientation(kind, keys, a + H))) / H;
 }
 
@@ -136,15 +132,7 @@ export function kinks(kind: CurveKind, points: readonly Vec3[], tangents: readon
 
 /** Kinks at the orientation keys for piecewise slerp vs squad: the jump in angular speed at each inner key (deg per unit t). */
 export function angularSpeedJumps(kind: OrientKind, keys: readonly Quat[]): number[] {
-  const out: number[] = [];
-  const n = keys.length - 1;
-  for (let i = 1; i < n; i++) {
-    const tk = i / n;
-    const before = toDegrees(quat.angleBetween(orientation(kind, keys, tk - 2 * H), orientation(kind, keys, tk - H))) / H;
-    const after = toDegrees(quat.angleBetween(orientation(kind, keys, tk + H), orientation(kind, keys, tk + 2 * H))) / H;
-    out.push(after - before);
-  }
-  return out;
+  return innerKeys(keys.length).map((tk) => angularSpeed(kind, keys, tk, 'after') - angularSpeed(kind, keys, tk, 'before'));
 }
 
 /** The curve sampled for drawing: CURVE_SAMPLES + 1 points. */
@@ -154,8 +142,19 @@ export function sampleCurve(kind: CurveKind, points: readonly Vec3[], tangents: 
   return out;
 }
 
+/** Global t of the inner keys of `count` keyframes (where piecewise slerp kinks). */
+export const innerKeys = (count: number): number[] => Array.from({ length: Math.max(0, count - 2) }, (_, i) => (i + 1) / (count - 1));
+
+/** dp/dt just before or just after t (they differ at a joint where the curve kinks). */
+function velocityAt(kind: CurveKind, points: readonly Vec3[], tangents: readonly Vec3[], t: number, side: Side): Vec3 {
+  const e = 1e-9;
+  return velocity(kind, points, tangents, side === 'before' ? Math.max(0, t - e) : Math.min(1, t + e));
+}
+
 export interface SpeedProfile {
-  /** |dp/dt| at t = i / PLOT_SAMPLES. */
+  /** The sample's t: i / PLOT_SAMPLES, and every joint and key twice (its before and after values), sorted. */
+  readonly t: readonly number[];
+  /** |dp/dt| at each t. */
   readonly speed: readonly number[];
   readonly maxSpeed: number;
   /** |ω| (degrees per unit t) at the same t. */
@@ -171,23 +170,34 @@ export function speedProfile(
   keys: readonly Quat[] = KEY_QUATS,
   samples = PLOT_SAMPLES,
 ): SpeedProfile {
+  const breaks = new Set([...joints(kind, points.length), ...innerKeys(keys.length)]);
+  const ts = [...new Set([...Array.from({ length: samples + 1 }, (_, i) => i / samples), ...breaks])].sort((a, b) => a - b);
+  const t: number[] = [];
   const speed: number[] = [];
   const angular: number[] = [];
-  for (let i = 0; i <= samples; i++) {
-    const t = i / samples;
-    speed.push(vec.length(velocity(kind, points, tangents, t)));
-    angular.push(angularSpeed(orient, keys, t));
+  const push = (x: number, side: Side) => {
+    t.push(x);
+    speed.push(vec.length(velocityAt(kind, points, tangents, x, side)));
+    angular.push(angularSpeed(orient, keys, x, side));
+  };
+  for (const x of ts) {
+    if (breaks.has(x)) push(x, 'before');
+    push(x, x === 1 ? 'before' : 'after');
   }
-  return { speed, maxSpeed: Math.max(...speed), angular, maxAngular: Math.max(...angular) };
+  return { t, speed, maxSpeed: Math.max(...speed), angular, maxAngular: Math.max(...angular) };
 }
 
 export interface Pose {
   readonly t: number;
   readonly position: Vec3;
   readonly velocity: Vec3;
+  /** |dp/dt| at t, and just before t: they differ at a joint where the curve kinks (linear). */
   readonly speed: number;
+  readonly speedBefore: number;
   readonly orientation: Quat;
+  /** |ω| at t (from the piece after t), and from the piece before t: they differ at a key of piecewise slerp. */
   readonly angularSpeed: number;
+  readonly angularSpeedBefore: number;
   readonly matrix: Mat4;
 }
 
@@ -209,8 +219,10 @@ export function pose(
     position: p,
     velocity: v,
     speed: vec.length(v),
+    speedBefore: vec.length(velocityAt(kind, points, tangents, tc, tc === 0 ? 'after' : 'before')),
     orientation: q,
-    angularSpeed: angularSpeed(orient, keys, tc),
+    angularSpeed: angularSpeed(orient, keys, tc, tc === 1 ? 'before' : 'after'),
+    angularSpeedBefore: angularSpeed(orient, keys, tc, tc === 0 ? 'after' : 'before'),
     matrix: mat4.fromOrientationAndPos(q, p),
   };
 }
