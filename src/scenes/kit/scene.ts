@@ -101,6 +101,16 @@ function copyState<S extends object>(s: S): S {
   return out as S;
 }
 
+/** Copies `from` into `to`, vec3 entries in place: their sliders are bound to those arrays. */
+function assignState<S extends object>(to: S, from: Readonly<S>): void {
+  const t = to as Record<string, unknown>;
+  for (const [k, v] of Object.entries(from)) {
+    const cur = t[k];
+    if (Array.isArray(v) && Array.isArray(cur)) cur.splice(0, cur.length, ...(v as unknown[]));
+    else t[k] = Array.isArray(v) ? [...(v as unknown[])] : v;
+  }
+}
+
 /** Builds the lil-gui controls of one catalog parameter into `gui`. */
 function addParamControls(gui: GUI, state: Record<string, unknown>, key: string, spec: ParamSpec, onChange: () => void): Controller[] {
   switch (spec.type) {
@@ -227,7 +237,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
 
   private reset(): void {
     this.stop();
-    Object.assign(this.state, copyState(this.initial));
+    assignState(this.state, this.initial);
     this.hooks('reset');
     this.parts?.reset?.();
     this.changed();
