@@ -2,6 +2,9 @@
 import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshBasicMaterial, Quaternion, Vector3, type ColorRepresentation } from 'three';
 import { disposeObject } from './dispose';
 
+/** A point as plain numbers, e.g. a Vec3 from src/math. */
+type Point = readonly [number, number, number];
+
 const UP = new Vector3(0, 1, 0);
 const scratchDir = new Vector3();
 const scratchQ = new Quaternion();
@@ -23,8 +26,10 @@ export class Arrow extends Group {
     this.add(this.shaft, this.head);
   }
 
-  /** Points the arrow from `from` to `to` (world units). A zero-length arrow hides. */
-  set(from: Vector3, to: Vector3): this {
+  /** Points the arrow from `from` to `to` (world units; vectors or [x, y, z]). A zero-length arrow hides. */
+  set(from: Vector3 | Point, to: Vector3 | Point): this {
+    if (!(from instanceof Vector3)) from = a.fromArray(from);
+    if (!(to instanceof Vector3)) to = b.fromArray(to);
     scratchDir.subVectors(to, from);
     const len = scratchDir.length();
     this.visible = len > 1e-6;
@@ -45,6 +50,11 @@ export class Arrow extends Group {
     return this.set(a.set(fx, fy, fz), b.set(tx, ty, tz));
   }
 
+  /** From the origin to `to`. */
+  fromOrigin(to: Vector3 | Point): this {
+    return this.set(ORIGIN, to);
+  }
+
   override dispose(): void {
     disposeObject(this);
   }
@@ -52,3 +62,4 @@ export class Arrow extends Group {
 
 const a = new Vector3();
 const b = new Vector3();
+const ORIGIN = new Vector3();
