@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { quat, type Vec3 } from '../../src/math';
-import { twoVectorsModel } from '../../src/scenes/logic/two-vectors';
+import { twoVectorsModel } from '../../src/scenes/two-vectors/logic';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
