@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { Vector3 } from 'three';
 import { vec, type Vec3 } from '../../src/math';
-import { axisAngleModel, fromAzEl, sweepPoints, toAzEl } from '../../src/scenes/logic/axis-angle';
+import { axisAngleModel, sweepPoints } from '../../src/scenes/axis-angle/logic';
+import { fromAzEl, toAzEl } from '../../src/scenes/kit/3d/direction';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 

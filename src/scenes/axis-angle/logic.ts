@@ -1,7 +1,7 @@
 // State → what the `axis-angle` scene draws (slides "Axis angle" and "Axis angle를 이용한 벡터
 // 회전"): p split into a (along r̂) and b (across), the circle b sweeps in the plane ⟂ r̂, the
 // rotated result, and the three terms of Rodrigues' formula. Pure: numbers only from src/math.
-import { axisAngle, toDegrees, toRadians, vec, type Vec3 } from '../../math';
+import { axisAngle, toRadians, vec, type Vec3 } from '../../math';
 
 export interface AxisAngleState {
   /** Degrees, counter-clockwise about the axis (right-hand rule). */
@@ -84,30 +84,4 @@ export function sweepPoints(m: AxisAngleModel, from: number, to: number, n: numb
     out.push(vec.add(m.a, vec.add(vec.scale(m.b, Math.cos(phi)), vec.scale(m.rxb, Math.sin(phi)))));
   }
   return out;
-}
-
-/**
- * Directions as two slider angles, shared with the `two-vectors` scene. y is up (the 3D stage):
- * azimuth φ about +y measured from +x toward −z, elevation ε above the xz plane (degrees).
- * v = (cos ε cos φ, sin ε, −cos ε sin φ).
- */
-export function fromAzEl(azimuth: number, elevation: number): Vec3 {
-  const a = toRadians(azimuth);
-  const e = toRadians(elevation);
-  const x = Math.cos(e) * Math.cos(a),
-    y = Math.sin(e),
-    z = -Math.cos(e) * Math.sin(a);
-  // Exact zeros at the poles and on the axes (no 6e-17 residues in readouts).
-  const clean = (c: number) => (Math.abs(c) < 1e-15 ? 0 : c);
-  return [clean(x), clean(y), clean(z)];
-}
-
-/** The slider angles of direction v (any length); at a pole the azimuth is `keepAzimuth`. Zero v → (keepAzimuth, 0). */
-export function toAzEl(v: Vec3, keepAzimuth = 0): { azimuth: number; elevation: number } {
-  const len = vec.length(v);
-  if (len === 0) return { azimuth: keepAzimuth, elevation: 0 };
-  const h = Math.hypot(v[0], v[2]);
-  const elevation = toDegrees(Math.atan2(v[1], h));
-  const azimuth = h < 1e-12 * len ? keepAzimuth : toDegrees(Math.atan2(-v[2], v[0]));
-  return { azimuth: azimuth + 0, elevation: elevation + 0 };
 }

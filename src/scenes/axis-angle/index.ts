@@ -1,0 +1,113 @@
+// Scene `axis-angle`: Rodrigues' rotation, drawn as the slides decompose it. p = a + b with a
+// along the axis (stays) and b across it (turns by θ in the plane ⟂ r̂, on the circle drawn there),
+// the rotated p′, and R(p, r̂, θ) = cos θ p + (1 − cos θ)(p·r̂) r̂ + sin θ (r̂ × p) with live numbers.
+// The axis tip and p's tip can be dragged; sliders do the same from the keyboard.
+import { Vector3 } from 'three';
+import type { MountScene } from '../types';
+import { defineScene, type SceneKit } from '../kit/scene';
+import { createStage3D, type Stage3D, type Stage3DOptions } from '../kit/3d/stage';
+import { createDrag } from '../kit/3d/drag';
+import { DirectionSliders } from '../kit/3d/direction';
+import { LabelLayer } from '../kit/labels';
+import { texLines } from '../kit/tex';
+import { fmt, fmtShort } from '../kit/format';
+import type { Vec3 } from '../../math';
+import { axisAngleModel, type AxisAngleModel } from './logic';
+import { AxisAngleFigure, HANDLE_R } from './figure';
+
+/** The camera's first view and its limits. */
+const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
+
+const PLAY_SECONDS = 2.5;
+const P_LIMIT = 2;
+
+const short = (x: number, d = 2): string => fmtShort(x, d);
+const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
+const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
+const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
+
+/** The readout: Rodrigues' three terms with numbers, θ with a and b, and a note for degenerate cases. */
+function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: number) => void {
+  const lines = texLines(parent, 2);
+  lines.note.setAttribute('role', 'status');
+  for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.86em';
+  const captionR = 'R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
+  const captionD = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 축에 직각인 평면에서 θ 만큼 회전';
+  return (m, thetaDeg) => {
+    const coef2 = (1 - m.cos) * m.pDotR;
+    const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
+    lines.line(0, captionR, `R = ${terms} = ${col(m.pRot)}`);
+    lines.line(1, captionD, `\\theta = ${fmt(thetaDeg, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}`);
+    lines.note.textContent = m.note;
+    lines.note.hidden = !m.note;
+  };
+}
+
+/** Dragging the axis tip (on a sphere) and p's tip (on a plane facing the camera). */
+function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: DirectionSliders, stage: Stage3D): void {
+  const { state } = kit;
+  const clamp = (x: number) => Math.round(Math.min(P_LIMIT, Math.max(-P_LIMIT, x)) * 100) / 100;
+  const drag = createDrag(kit.host, {
+    camera: stage.camera,
+    orbit: stage.orbit,
+    handles: [fig.axisHandle, fig.pHandle],
+    surface: (i) => (i === 0 ? { kind: 'sphere', center: new Vector3(), radius: HANDLE_R } : { kind: 'plane', normal: 'camera' }),
+    onDrag: (i, pt) => {
+      kit.stop();
+      if (i === 0) {
+        state.axis = [pt.x / HANDLE_R, pt.y / HANDLE_R, pt.z / HANDLE_R];
+        dir.read(state.axis);
+      } else state.p.splice(0, 3, clamp(pt.x), clamp(pt.y), clamp(pt.z));
+      kit.changed();
+    },
+  });
+  kit.own(drag);
+}
+
+export const mount: MountScene = defineScene('axis-angle', (kit) => {
+  const { host, state, initial } = kit;
+  const stage = kit.own(createStage3D(host, VIEW));
+  const labels = kit.own(new LabelLayer(host.viewport));
+  const fig = new AxisAngleFigure(host, stage.root, labels);
+  const readout = axisAngleReadout(host.readout);
+
+  /** θ drawn while the play button runs (null: the slider's θ). */
+  let playing: number | null = null;
+  const theta = () => playing ?? state.theta;
+  const stop = () => kit.stop();
+  kit.control('theta', { before: stop });
+  const dir = new DirectionSliders(
+    kit.gui,
+    ['축 방위각 (°)', '축 고도 (°)'],
+    1,
+    () => state.axis,
+    (d) => {
+      stop();
+      state.axis = [...d];
+      kit.changed();
+    },
+  );
+  kit.control('p', { before: stop });
+  kit.playButton('재생: θ 를 0° 부터', () => {
+    const target = state.theta;
+    return { seconds: PLAY_SECONDS, frame: (p) => (playing = target * p), end: () => (playing = null) };
+  });
+  addDrag(kit, fig, dir, stage);
+
+  let model = axisAngleModel(state);
+  return {
+    update() {
+      model = axisAngleModel({ ...state, theta: theta() });
+      // The axis handle stays where the axis points (or at its sliders' direction when the axis is zero).
+      fig.update(model, theta(), model.zeroAxis ? dir.direction : model.r);
+    },
+    readout: () => readout(model, theta()),
+    render(renderer, w, h) {
+      const more = stage.render(renderer, w, h);
+      fig.placeLabels(model, theta(), stage.camera, w, h);
+      return more;
+    },
+    theme: () => fig.theme(),
+    reset: () => dir.read(initial.axis, 0),
+  };
+});
