@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { BOX_POSITION, P, quaternionBoxModel } from '../../src/scenes/logic/quaternion-box';
+import { BOX_POSITION, P, quaternionBoxModel } from '../../src/scenes/quaternion-box/logic';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];

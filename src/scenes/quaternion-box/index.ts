@@ -1,0 +1,97 @@
+// Scene `quaternion-box`: the cyclone Mover (3×3×3 box, red/green/blue axis lines, flat shadow)
+// oriented by the unit quaternion q = (cos θ/2, sin θ/2·r̂) from axis + angle; its 4×4 matrix
+// (setOrientationAndPos done right) with live numbers; q vs −q (same box, same matrix); and a
+// vector p turned by q p q⁻¹.
+import type { MountScene } from '../types';
+import { defineScene } from '../kit/scene';
+import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
+import { ACCENT, PURPLE } from '../kit/constants';
+import { LabelLayer } from '../kit/labels';
+import { texLines } from '../kit/tex';
+import { fmtDeg, fmtShort, texMatrix } from '../kit/format';
+import type { Vec3 } from '../../math';
+import { quaternionBoxModel, type QuaternionBoxModel } from './logic';
+import { QuaternionBoxFigure } from './figure';
+
+/** The camera's first view and its limits. */
+const VIEW: Stage3DOptions = { eye: [7, 6.2, 9.4], target: [0, 2.4, 0], grid: 12, axes: 1.5, minDistance: 5, maxDistance: 40 };
+
+/** Examples from the slides (axis, angle). */
+const PRESETS: Record<string, { axis: Vec3; angle: number }> = {
+  'z축 90°': { axis: [0, 0, 1], angle: 90 },
+  'y축 45°': { axis: [0, 1, 0], angle: 45 },
+  'y축 60°': { axis: [0, 1, 0], angle: 60 },
+  'z축 120°': { axis: [0, 0, 1], angle: 120 },
+  'x축 180°': { axis: [1, 0, 0], angle: 180 },
+  '(1, 0, −1) 60°': { axis: [1, 0, -1], angle: 60 },
+};
+
+const short = (x: number, d = 3): string => fmtShort(x, d);
+const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(sep);
+
+/** The readout: q (or −q) with its caption, the matrix M, p′ and a note for a zero axis. */
+function boxReadout(parent: HTMLElement): (m: QuaternionBoxModel, s: { angle: number; negate: boolean }) => void {
+  const lines = texLines(parent, 3);
+  lines.note.setAttribute('role', 'status');
+  return (m, { angle, negate }) => {
+    const q = m.shown;
+    const name = negate ? '(-q)' : 'q';
+    const captionQ = negate
+      ? `−q = (cos((2π − θ)/2), sin((2π − θ)/2)·(−r̂)): 축 −r̂ 으로 ${fmtDeg(360 - angle, 0)}, 같은 회전`
+      : `q = (cos θ/2, sin θ/2·r̂), θ/2 = ${fmtDeg(angle / 2)}, r̂ = (${list(m.rHat, ', ')})`;
+    lines.line(0, captionQ, `${negate ? '-q' : 'q'} = (w, x, y, z) = (${list([q.w, q.x, q.y, q.z], ',\\ ')})`);
+    const captionM = negate
+      ? `R(−q) = R(q): 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`
+      : 'M = setOrientationAndPos(q, (0, 3, 0)) = [R_q | 위치]';
+    lines.line(1, captionM, `M = ${texMatrix(m.m, 4, 3)}`);
+    lines.line(2, 'p = (2.5, 2.5, 0): 박스와 함께 돎', `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})`);
+    lines.note.textContent = m.note;
+    lines.note.hidden = !m.note;
+  };
+}
+
+export const mount: MountScene = defineScene('quaternion-box', (kit) => {
+  const { host, state } = kit;
+  const stage = kit.own(createStage3D(host, VIEW));
+  const labels = kit.own(new LabelLayer(host.viewport));
+  const fig = new QuaternionBoxFigure(stage.root, labels);
+  const readout = boxReadout(host.readout);
+  const setLabels = () => {
+    labels.set('r', state.negate ? `−r̂, ${fmtDeg(360 - state.angle, 0)}` : `r̂, ${fmtDeg(state.angle, 0)}`, PURPLE);
+    labels.set('p', 'p', host.colors().muted);
+    labels.set('pp', 'p′ = q p q⁻¹', ACCENT);
+  };
+  setLabels();
+
+  kit.controls('angle', 'axis', 'negate');
+  const ui = { preset: '' };
+  kit.gui
+    .add(ui, 'preset', ['', ...Object.keys(PRESETS)])
+    .name('슬라이드 예제')
+    .onChange((key: string) => {
+      const p = PRESETS[key];
+      if (!p) return;
+      state.axis.splice(0, 3, ...p.axis);
+      state.angle = p.angle;
+      kit.changed();
+    });
+
+  let model = quaternionBoxModel(state);
+  return {
+    update() {
+      model = quaternionBoxModel(state);
+      fig.update(model, state.negate);
+    },
+    readout() {
+      readout(model, state);
+      setLabels();
+    },
+    render(renderer, w, h) {
+      const more = stage.render(renderer, w, h);
+      fig.placeLabels(model, state.negate, stage.camera, w, h);
+      return more;
+    },
+    theme: setLabels,
+    reset: () => (ui.preset = ''),
+  };
+});
