@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
-import { composeModel, Q_X, Q_X_Q_Y, Q_Y, Q_Y_Q_X, CENTER } from '../../src/scenes/logic/quaternion-compose';
+import { composeModel, Q_X, Q_X_Q_Y, Q_Y, Q_Y_Q_X, CENTER } from '../../src/scenes/quaternion-compose/logic';
 import { mat4, quat } from '../../src/math';
 
 const close = (q: { w: number; x: number; y: number; z: number }, w: number, x: number, y: number, z: number, d = 12) => {
