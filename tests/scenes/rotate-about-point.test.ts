@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { rotateAboutPointModel, T } from '../../src/scenes/logic/rotate-about-point';
+import { rotateAboutPointModel, T } from '../../src/scenes/rotate-about-point/logic';
 import { mat4, quat, toRadians } from '../../src/math';
 
 const h = Math.SQRT1_2;

@@ -1,0 +1,129 @@
+// Scene `rotate-about-point`: slides "특정 점을 중심으로 회전 하려면?" / "한꺼번에 하면 안되나요?".
+// The cyclone box turned about its lower-left corner edge by m2·m = R·T (translate so the corner sits
+// on the y axis, then rotate about the origin) against setOrientationAndPos(c, (1.5, 0, 1.5)) =
+// [R | t] = T·R "at once" (rotate about the box's own centre, then translate). The unrotated box m
+// stays as a ghost; arcs show what swings where. The mode shows one way, the other, or both.
+import type { MountScene } from '../types';
+import { defineScene } from '../kit/scene';
+import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
+import { setObjectMatrix } from '../kit/3d/mover';
+import { ACCENT, PURPLE } from '../kit/constants';
+import { LabelLayer } from '../kit/labels';
+import { texLines } from '../kit/tex';
+import { fmt, texMatrix } from '../kit/format';
+import { mat4, type Vec3 } from '../../math';
+import { rotateAboutPointModel, type RotateAboutPointModel } from './logic';
+import { CornerMarker, Way, ghostBox } from './way';
+
+/** The camera's first view and its limits. */
+const VIEW: Stage3DOptions = {
+  eye: [3.6, 9.6, 8.4],
+  target: [0.7, -0.4, 1.2],
+  axes: 4.8,
+  grid: 12,
+  minDistance: 5,
+  maxDistance: 40,
+  minHorizontalFov: 60,
+};
+
+type Mode = 'composed' | 'at-once' | 'both';
+const PLAY_SECONDS = 2;
+
+const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
+
+/** Each mode's caption and formula. */
+const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPointModel): string }>> = {
+  composed: {
+    caption: 'm2 * m = R·T: 먼저 T (꼭지점 → 원점), 그다음 원점 기준 R',
+    tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, 2)}`,
+  },
+  'at-once': {
+    caption: 'setOrientationAndPos(c, t) = [R | t] = T·R: 먼저 R (박스 중심), 그다음 T',
+    tex: (m) => `[R \\mid \\mathbf t] = T\\,R = ${texMatrix(m.atOnce, 4, 2)}`,
+  },
+  both: {
+    caption: '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R t 대 t',
+    // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
+    tex: (m) =>
+      `R = ${texMatrix(mat4.getMat3(m.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf t] \\\\ T\\,R &= [R \\mid \\mathbf t] \\end{aligned} \\\\ R\\mathbf t = ${texVec(m.rotatedT)},\\ \\ \\mathbf t = ${texVec(mat4.getTranslation(m.atOnce))}`,
+  },
+};
+
+/** The readout: the mode's matrix, a note on the difference, and the cyclone erratum. */
+function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mode) => void {
+  const lines = texLines(parent, 1);
+  lines.note.setAttribute('aria-live', 'polite');
+  const cyclone = Object.assign(document.createElement('p'), {
+    className: 'readout-caption',
+    textContent: '※ cyclone 원본 setOrientationAndPos 는 R 대신 Rᵀ 를 써서 반대로 돕니다. 이 장면은 올바른 R_q 를 씁니다.',
+  });
+  parent.append(cyclone);
+  return (m, mode) => {
+    lines.line(0, MODE_LINES[mode].caption, MODE_LINES[mode].tex(m));
+    const text = m.same
+      ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
+      : 'R·T 는 꼭지점이 원점에, T·R 은 중심이 t 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R t 를 넣으세요: setOrientationAndPos(c, R t).';
+    if (lines.note.textContent !== text) lines.note.textContent = text;
+  };
+}
+
+export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
+  const { host, state } = kit;
+  const stage = kit.own(createStage3D(host, VIEW));
+  const labels = kit.own(new LabelLayer(host.viewport));
+  const corner = new CornerMarker();
+  const composed = new Way('#f3b27a', ACCENT, corner, labels, ['rt', 'pivot']);
+  const atOnce = new Way('#c4b0f0', PURPLE, corner, labels, ['tr']);
+  const ghost = ghostBox(corner, host.colors().muted);
+  composed.mover.addTo(stage.root);
+  atOnce.mover.addTo(stage.root);
+  stage.root.add(ghost.group, composed.arc, atOnce.arc, composed.pivot, atOnce.pivot);
+  const setLabels = () => {
+    labels.set('ghost', 'm (이동만)', host.colors().muted);
+    labels.set('rt', 'm2·m = R·T', ACCENT);
+    labels.set('tr', '[R | t] = T·R', PURPLE);
+    labels.set('pivot', '회전축 (원점)', ACCENT);
+  };
+  setLabels();
+  const readout = rotateReadout(host.readout);
+
+  /** θ drawn while the play button runs (null: the slider's θ). */
+  let playing: number | null = null;
+  kit.control('angle', { before: () => kit.stop() });
+  kit.control('mode');
+  kit.playButton('▶ 재생 (0° → θ)', () => {
+    const target = state.angle;
+    return { seconds: PLAY_SECONDS, frame: (u) => (playing = target * (u * u * (3 - 2 * u))), end: () => (playing = null) };
+  });
+
+  let model = rotateAboutPointModel(state.angle);
+  return {
+    update() {
+      model = rotateAboutPointModel(playing ?? state.angle);
+      composed.mover.setMatrix(model.composed);
+      atOnce.mover.setMatrix(model.atOnce);
+      setObjectMatrix(ghost.group, model.m);
+      composed.set(model.arcComposed, 0, 0);
+      atOnce.set(model.arcAtOnce, model.centerAtOnce[0], model.centerAtOnce[2]);
+      composed.show(state.mode !== 'at-once');
+      atOnce.show(state.mode !== 'composed');
+    },
+    readout: () => readout(model, state.mode),
+    render(renderer, w, h) {
+      const more = stage.render(renderer, w, h);
+      labels.frame(stage.camera, w, h);
+      const g = model.centerGhost;
+      const rt = model.centerComposed;
+      const tr = model.centerAtOnce;
+      labels.at('ghost', g[0] + 0.3, g[1] + 2.1, g[2] + 1.4);
+      labels.at('rt', rt[0], rt[1] + 2.5, rt[2]);
+      labels.at('tr', tr[0] + 0.6, tr[1] + 2.5, tr[2] - 0.6);
+      labels.at('pivot', -0.2, 3.1, 0);
+      return more;
+    },
+    theme() {
+      ghost.edges.color.set(host.colors().muted);
+      setLabels();
+    },
+  };
+});
