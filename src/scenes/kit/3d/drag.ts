@@ -239,6 +239,3 @@ function visibleInWorld(o: Object3D): boolean {
 
 /** A Drag3D on `host.viewport` (the class's constructor, as a function). */
 export const createDrag = (host: SceneHost, opts: DragOptions): Drag3D => new Drag3D(host, opts);
-
-/** Transition alias of the kit's one throttle (kit/throttle.ts); scenes moved to the skeleton do not need it. */
-export { throttle as throttleTrailing } from '../throttle';
