@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { Vector3 } from 'three';
 import { vec, type Vec3 } from '../../src/math';
 import { axisAngleModel, sweepPoints } from '../../src/scenes/axis-angle/logic';
+import { axisAngleText } from '../../src/scenes/axis-angle/text';
 import { fromAzEl, toAzEl } from '../../src/scenes/kit/3d/direction';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
@@ -93,5 +94,27 @@ describe('axis-angle scene model', () => {
     }
     expect(toAzEl([0, 2, 0], 33)).toEqual({ azimuth: 33, elevation: 90 });
     expect(toAzEl([0, 0, 0], 12)).toEqual({ azimuth: 12, elevation: 0 });
+  });
+});
+
+describe('axis-angle readout text', () => {
+  it('a zero axis is "회전 없음 (축이 정의되지 않음)": p′ = p, no Rodrigues terms, nothing sweeps', () => {
+    const m = axisAngleModel({ theta: 60, axis: [0, 0, 0], p: [1, 1, 0] });
+    expect(m.radius).toBe(0); // no circle and no θ sector
+    const t = axisAngleText(m, 60);
+    expect(t.lines[0].caption).toBe('회전 없음 (축이 정의되지 않음)');
+    expect(t.lines[0].tex).toBe("p' = p = \\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix}");
+    expect(t.lines[1]).toBeNull();
+    expect(t.note).toContain('축의 길이가 0');
+  });
+
+  it("an axis shows R = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p) with the slide's numbers", () => {
+    const m = axisAngleModel({ theta: 60, axis: [0, 1, 0], p: [1, 1, 0] });
+    const t = axisAngleText(m, 60);
+    expect(t.lines[0].caption).toContain('R(p, r̂, θ)');
+    // 0.5 p + 0.5 r̂ + 0.87 (r̂ × p) = (0.5, 1, −0.87)
+    expect(t.lines[0].tex).toContain('R = 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');
+    expect(t.lines[0].tex).toContain('\\begin{bmatrix}0.5\\\\1\\\\-0.87\\end{bmatrix}');
+    expect(t.lines[1]?.tex).toContain('\\theta = 60^\\circ');
   });
 });

@@ -15,6 +15,8 @@ const GOLD = '#bf8700';
 /** Distance of the axis handle from the origin (the axis is drawn from −AXIS_LEN to +AXIS_LEN). */
 export const HANDLE_R = 1.6;
 const AXIS_LEN = 2.2;
+/** Closer than this (world units), p and p′ share one label. */
+const SAME_SPOT = 0.15;
 
 /** a + i·b + j·(r̂ × b), the points labels sit at. */
 const inPlane = (m: AxisAngleModel, i: number, j: number, k: number): number => m.a[k] + i * m.b[k] + j * m.rxb[k];
@@ -72,6 +74,8 @@ export class AxisAngleFigure {
     this.bArrow.set(m.a, m.p);
     this.rxbArrow.setXYZ(...m.a, m.a[0] + m.rxb[0], m.a[1] + m.rxb[1], m.a[2] + m.rxb[2]);
     this.bRotArrow.setXYZ(...m.a, m.a[0] + m.bRot[0], m.a[1] + m.bRot[1], m.a[2] + m.bRot[2]);
+    // No axis, no decomposition: only p (= p′) stays.
+    if (m.zeroAxis) this.bArrow.visible = this.bRotArrow.visible = false;
     this.pRotArrow.fromOrigin(m.pRot);
     this.pRotDot.position.set(...m.pRot);
     this.sweep.update(m, thetaDeg);
@@ -91,11 +95,15 @@ export class AxisAngleFigure {
     const c = Math.cos(half) * 0.45;
     const s = Math.sin(half) * 0.45;
     labels.at('th', inPlane(m, c, s, 0), inPlane(m, c, s, 1), inPlane(m, c, s, 2));
+    // Where p′ = p (no axis, θ = 0, p on the axis) one label says so instead of two on top of each other.
+    const same = Math.hypot(m.pRot[0] - m.p[0], m.pRot[1] - m.p[1], m.pRot[2] - m.p[2]) < SAME_SPOT;
+    labels.set('pp', same ? 'p′ = p' : 'p′');
+    labels.show('p', !same);
     const visible = m.radius > 1e-9;
     labels.show('b', visible);
     labels.show('rxb', visible);
     labels.show('th', visible && Math.abs(thetaDeg) > 1e-9);
     labels.show('a', Math.hypot(...m.a) > 1e-9);
-    labels.show('r', true);
+    labels.show('r', !m.zeroAxis);
   }
 }

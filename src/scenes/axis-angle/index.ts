@@ -10,10 +10,9 @@ import { createDrag } from '../kit/3d/drag';
 import { DirectionSliders } from '../kit/3d/direction';
 import { LabelLayer } from '../kit/labels';
 import { texLines } from '../kit/tex';
-import { fmt, fmtShort } from '../kit/format';
-import type { Vec3 } from '../../math';
 import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
+import { axisAngleText } from './text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
@@ -21,25 +20,16 @@ const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], gri
 const PLAY_SECONDS = 2.5;
 const P_LIMIT = 2;
 
-const short = (x: number, d = 2): string => fmtShort(x, d);
-const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
-const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
-const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
-
-/** The readout: Rodrigues' three terms with numbers, θ with a and b, and a note for degenerate cases. */
+/** The readout: the formula line, θ with a and b, and a note for degenerate cases (text.ts). */
 function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: number) => void {
   const lines = texLines(parent, 2);
   lines.note.setAttribute('role', 'status');
   for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.86em';
-  const captionR = 'R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
-  const captionD = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 축에 직각인 평면에서 θ 만큼 회전';
   return (m, thetaDeg) => {
-    const coef2 = (1 - m.cos) * m.pDotR;
-    const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
-    lines.line(0, captionR, `R = ${terms} = ${col(m.pRot)}`);
-    lines.line(1, captionD, `\\theta = ${fmt(thetaDeg, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}`);
-    lines.note.textContent = m.note;
-    lines.note.hidden = !m.note;
+    const text = axisAngleText(m, thetaDeg);
+    text.lines.forEach((l, i) => lines.line(i, l?.caption ?? '', l?.tex ?? null));
+    lines.note.textContent = text.note;
+    lines.note.hidden = !text.note;
   };
 }
 

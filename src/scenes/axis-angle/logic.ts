@@ -32,7 +32,7 @@ export interface AxisAngleModel {
   readonly sin: number;
   readonly pDotR: number;
   readonly rxp: Vec3;
-  /** |b|: the radius of the circle b sweeps. */
+  /** |b|: the radius of the circle b sweeps; 0 when nothing sweeps (b = 0, or no axis: no rotation at all). */
   readonly radius: number;
   /** A Korean note for a degenerate case, or ''. */
   readonly note: string;
@@ -48,7 +48,7 @@ export function axisAngleModel(s: AxisAngleState): AxisAngleModel {
   const rxb = vec.cross(r, b);
   const rxp = vec.cross(r, s.p);
   const bRot = vec.add(vec.scale(b, cos), vec.scale(rxb, sin));
-  const radius = vec.length(b);
+  const radius = zeroAxis ? 0 : vec.length(b);
   let note = '';
   if (zeroAxis) note = '축의 길이가 0 입니다: 회전축이 없으므로 p 는 그대로 남습니다.';
   else if (vec.length(s.p) === 0) note = 'p = 0: 원점은 어떤 축으로 돌려도 그대로입니다.';

@@ -1,0 +1,40 @@
+// What the `axis-angle` readout says, as strings (KaTeX and plain text): Rodrigues' three terms
+// with numbers, θ with a and b, and a note for degenerate cases. Pure: tested without a browser.
+import { fmt, fmtShort } from '../kit/format';
+import type { Vec3 } from '../../math';
+import type { AxisAngleModel } from './logic';
+
+/** One readout line: a plain-text caption and a KaTeX formula. */
+export interface ReadoutLine {
+  readonly caption: string;
+  readonly tex: string;
+}
+
+export interface AxisAngleText {
+  /** The formula line, then θ with a and b (null: hidden). */
+  readonly lines: readonly [ReadoutLine, ReadoutLine | null];
+  readonly note: string;
+}
+
+/** The caption of a zero axis: nothing turns, and there is no formula to fill in. */
+export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
+const RODRIGUES = 'R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
+const PARTS = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 축에 직각인 평면에서 θ 만큼 회전';
+
+const short = (x: number, d = 2): string => fmtShort(x, d);
+const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
+const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
+const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
+
+export function axisAngleText(m: AxisAngleModel, thetaDeg: number): AxisAngleText {
+  if (m.zeroAxis) return { lines: [{ caption: NO_AXIS, tex: `p' = p = ${col(m.p)}` }, null], note: m.note };
+  const coef2 = (1 - m.cos) * m.pDotR;
+  const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
+  return {
+    lines: [
+      { caption: RODRIGUES, tex: `R = ${terms} = ${col(m.pRot)}` },
+      { caption: PARTS, tex: `\\theta = ${fmt(thetaDeg, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}` },
+    ],
+    note: m.note,
+  };
+}
