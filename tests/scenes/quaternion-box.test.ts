@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { BOX_POSITION, P, quaternionBoxModel } from '../../src/scenes/quaternion-box/logic';
+import { BOX_POSITION, P, negatedAngle, quaternionBoxModel } from '../../src/scenes/quaternion-box/logic';
+import { boxLabels, boxLines } from '../../src/scenes/quaternion-box/text';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
@@ -56,5 +57,38 @@ describe('quaternion-box scene model', () => {
     close(m.pRot, P);
     expect(m.note).toContain('축의 길이가 0');
     [...m.m, ...m.pRot, ...m.rHat].forEach((x) => expect(Number.isFinite(x)).toBe(true));
+  });
+});
+
+describe('quaternion-box text', () => {
+  const box = (angle: number, negate: boolean) => {
+    const s = { angle, axis: [0, 0, 1] as [number, number, number], negate };
+    return { s, m: quaternionBoxModel(s) };
+  };
+
+  it('−q is the rotation by φ about −r̂: φ = 360° − θ, or −360° − θ for θ < 0 (in the slider range, against three.js)', () => {
+    expect(negatedAngle(120)).toBe(240);
+    expect(negatedAngle(-90)).toBe(-270);
+    expect(negatedAngle(0)).toBe(360);
+    for (let theta = -360; theta <= 360; theta += 15) {
+      const { m } = box(theta, true);
+      expect(Math.abs(m.negAngle)).toBeLessThanOrEqual(360);
+      const t = new Quaternion().setFromAxisAngle(new Vector3(0, 0, -1), (m.negAngle * Math.PI) / 180);
+      close(q4(m.shown), [t.w, t.x, t.y, t.z], 12);
+    }
+  });
+
+  it('in −q mode the labels and the caption speak of −q: p′ = (−q) p (−q)⁻¹, and −270° (not 450°) for θ = −90°', () => {
+    const { s, m } = box(-90, true);
+    const labels = boxLabels(m, s);
+    expect(labels.turned).toBe('p′ = (−q) p (−q)⁻¹');
+    expect(labels.axis).toMatch(/^−r̂, [−-]270°$/);
+    const caption = boxLines(m, s)[0].caption;
+    expect(caption).toContain('−2π − θ');
+    expect(caption).toMatch(/[−-]270°/);
+    expect(caption).not.toContain('450');
+    expect(boxLines(m, s)[2].tex).toContain("p' = (-q)\\,p\\,(-q)^{-1}");
+    const plus = box(90, false);
+    expect(boxLabels(plus.m, plus.s)).toEqual({ axis: 'r̂, 90°', turned: 'p′ = q p q⁻¹' });
   });
 });

@@ -8,9 +8,9 @@ import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { ACCENT, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
 import { texLines } from '../kit/tex';
-import { fmtDeg, fmtShort, texMatrix } from '../kit/format';
 import type { Vec3 } from '../../math';
-import { quaternionBoxModel, type QuaternionBoxModel } from './logic';
+import { quaternionBoxModel, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
+import { boxLabels, boxLines } from './text';
 import { QuaternionBoxFigure } from './figure';
 
 /** The camera's first view and its limits. */
@@ -26,25 +26,12 @@ const PRESETS: Record<string, { axis: Vec3; angle: number }> = {
   '(1, 0, −1) 60°': { axis: [1, 0, -1], angle: 60 },
 };
 
-const short = (x: number, d = 3): string => fmtShort(x, d);
-const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(sep);
-
-/** The readout: q (or −q) with its caption, the matrix M, p′ and a note for a zero axis. */
-function boxReadout(parent: HTMLElement): (m: QuaternionBoxModel, s: { angle: number; negate: boolean }) => void {
+/** The readout: q (or −q), the matrix M, p′ (text.ts), and a note for a zero axis. */
+function boxReadout(parent: HTMLElement): (m: QuaternionBoxModel, s: QuaternionBoxState) => void {
   const lines = texLines(parent, 3);
   lines.note.setAttribute('role', 'status');
-  return (m, { angle, negate }) => {
-    const q = m.shown;
-    const name = negate ? '(-q)' : 'q';
-    const captionQ = negate
-      ? `−q = (cos((2π − θ)/2), sin((2π − θ)/2)·(−r̂)): 축 −r̂ 으로 ${fmtDeg(360 - angle, 0)}, 같은 회전`
-      : `q = (cos θ/2, sin θ/2·r̂), θ/2 = ${fmtDeg(angle / 2)}, r̂ = (${list(m.rHat, ', ')})`;
-    lines.line(0, captionQ, `${negate ? '-q' : 'q'} = (w, x, y, z) = (${list([q.w, q.x, q.y, q.z], ',\\ ')})`);
-    const captionM = negate
-      ? `R(−q) = R(q): 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`
-      : 'M = setOrientationAndPos(q, (0, 3, 0)) = [R_q | 위치]';
-    lines.line(1, captionM, `M = ${texMatrix(m.m, 4, 3)}`);
-    lines.line(2, 'p = (2.5, 2.5, 0): 박스와 함께 돎', `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})`);
+  return (m, s) => {
+    boxLines(m, s).forEach((l, i) => lines.line(i, l.caption, l.tex));
     lines.note.textContent = m.note;
     lines.note.hidden = !m.note;
   };
@@ -56,10 +43,12 @@ export const mount: MountScene = defineScene('quaternion-box', (kit) => {
   const labels = kit.own(new LabelLayer(host.viewport));
   const fig = new QuaternionBoxFigure(stage.root, labels);
   const readout = boxReadout(host.readout);
+  let model = quaternionBoxModel(state);
   const setLabels = () => {
-    labels.set('r', state.negate ? `−r̂, ${fmtDeg(360 - state.angle, 0)}` : `r̂, ${fmtDeg(state.angle, 0)}`, PURPLE);
+    const text = boxLabels(model, state);
+    labels.set('r', text.axis, PURPLE);
     labels.set('p', 'p', host.colors().muted);
-    labels.set('pp', 'p′ = q p q⁻¹', ACCENT);
+    labels.set('pp', text.turned, ACCENT);
   };
   setLabels();
 
@@ -76,7 +65,6 @@ export const mount: MountScene = defineScene('quaternion-box', (kit) => {
       kit.changed();
     });
 
-  let model = quaternionBoxModel(state);
   return {
     update() {
       model = quaternionBoxModel(state);

@@ -22,6 +22,11 @@ export interface QuaternionBoxModel {
   readonly q: Quat;
   /** The quaternion in use: q, or −q when negated. */
   readonly shown: Quat;
+  /**
+   * −q as a rotation about −r̂: −q = (cos φ/2, sin φ/2·(−r̂)) with φ = 2π − θ for θ ≥ 0 and
+   * φ = −2π − θ for θ < 0 (degrees, in the slider's range −360…360; 2π − θ would leave it).
+   */
+  readonly negAngle: number;
   /** Unit axis r̂ ((0, 0, 0) for a zero axis). */
   readonly rHat: Vec3;
   readonly zeroAxis: boolean;
@@ -42,6 +47,11 @@ export interface QuaternionBoxModel {
   readonly note: string;
 }
 
+/** φ of −q about −r̂ for q of angle θ (degrees): 360 − θ, or −360 − θ for a negative θ. */
+export function negatedAngle(theta: number): number {
+  return (theta < 0 ? -360 : 360) - theta;
+}
+
 export function quaternionBoxModel(s: QuaternionBoxState): QuaternionBoxModel {
   const th = toRadians(s.angle);
   const zeroAxis = vec.length(s.axis) === 0;
@@ -54,6 +64,7 @@ export function quaternionBoxModel(s: QuaternionBoxState): QuaternionBoxModel {
   return {
     q,
     shown,
+    negAngle: negatedAngle(s.angle),
     rHat: zeroAxis ? [0, 0, 0] : vec.normalize(s.axis),
     zeroAxis,
     cosHalf: Math.cos(th / 2),
