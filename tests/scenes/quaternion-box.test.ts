@@ -89,6 +89,33 @@ describe('quaternion-box text', () => {
     expect(caption).not.toContain('450');
     expect(boxLines(m, s)[2].tex).toContain("p' = (-q)\\,p\\,(-q)^{-1}");
     const plus = box(90, false);
-    expect(boxLabels(plus.m, plus.s)).toEqual({ axis: 'r̂, 90°', turned: 'p′ = q p q⁻¹' });
+    expect(boxLabels(plus.m, plus.s)).toEqual({ axis: 'r̂, 90°', turned: 'p′ = q p q⁻¹', p: true });
+  });
+});
+
+describe('quaternion-box degenerate inputs', () => {
+  it('a zero axis is "회전 없음 (축이 정의되지 않음)": no q = (cos θ/2, sin θ/2·r̂) filled with r̂ = 0, for q and −q', () => {
+    for (const negate of [false, true]) {
+      const s = { angle: 90, axis: [0, 0, 0] as [number, number, number], negate };
+      const m = quaternionBoxModel(s);
+      const line = boxLines(m, s)[0];
+      expect(line.caption).toContain('회전 없음 (축이 정의되지 않음)');
+      expect(line.caption).not.toContain('θ/2');
+      expect(line.tex).toBe(`${negate ? '-q' : 'q'} = (w, x, y, z) = (${negate ? '-1' : '1'},\\ 0,\\ 0,\\ 0)`);
+    }
+  });
+
+  it('where p′ = p (θ = 0, 360°, a zero axis) one label says p′ = … = p and p has none', () => {
+    const cases = [
+      { angle: 0, axis: [0, 1, 0], negate: false },
+      { angle: 360, axis: [0, 1, 0], negate: true },
+      { angle: 90, axis: [0, 0, 0], negate: false },
+    ] as const;
+    for (const c of cases) {
+      const s = { ...c, axis: [...c.axis] as [number, number, number] };
+      const l = boxLabels(quaternionBoxModel(s), s);
+      expect(l.p).toBe(false);
+      expect(l.turned).toMatch(/ = p$/);
+    }
   });
 });

@@ -3,10 +3,22 @@
 import { fmtDeg, fmtShort, texMatrix } from '../kit/format';
 import type { QuaternionBoxModel, QuaternionBoxState } from './logic';
 
+export interface BoxLabels {
+  readonly axis: string;
+  readonly turned: string;
+  /** False where p′ = p: one label for both. */
+  readonly p: boolean;
+}
+
 export interface ReadoutLine {
   readonly caption: string;
   readonly tex: string;
 }
+
+/** The caption of a zero axis: no rotation (q is the identity). */
+export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
+/** Closer than this (world units), p and p′ share one label. */
+const SAME_SPOT = 0.15;
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
 const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(sep);
@@ -15,6 +27,7 @@ const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(
 function quatLine(m: QuaternionBoxModel, { angle, negate }: QuaternionBoxState): ReadoutLine {
   const q = m.shown;
   const tex = `${negate ? '-q' : 'q'} = (w, x, y, z) = (${list([q.w, q.x, q.y, q.z], ',\\ ')})`;
+  if (m.zeroAxis) return { caption: negate ? `${NO_AXIS}: −q = −1 도 항등과 같은 회전` : `${NO_AXIS}: 항등 사원수 q = 1`, tex };
   const phi = negate ? `φ = ${angle < 0 ? '−2π' : '2π'} − θ` : '';
   const caption = negate
     ? `−q = (cos φ/2, sin φ/2·(−r̂)), ${phi}: 축 −r̂ 으로 ${fmtDeg(m.negAngle, 0)}, 같은 회전`
@@ -37,12 +50,14 @@ export function boxLines(m: QuaternionBoxModel, s: QuaternionBoxState): readonly
   ];
 }
 
-/** The labels: the axis arrow (r̂ and θ, or −r̂ and φ for −q) and p′ (turned by q, or by −q). */
-export function boxLabels(
-  m: QuaternionBoxModel,
-  { angle, negate }: QuaternionBoxState,
-): { readonly axis: string; readonly turned: string } {
-  return negate
-    ? { axis: `−r̂, ${fmtDeg(m.negAngle, 0)}`, turned: 'p′ = (−q) p (−q)⁻¹' }
-    : { axis: `r̂, ${fmtDeg(angle, 0)}`, turned: 'p′ = q p q⁻¹' };
+/**
+ * The labels: the axis arrow (r̂ and θ, or −r̂ and φ for −q) and p′ (turned by q, or by −q);
+ * where p′ = p (θ = 0 or 360°, a zero axis) p′'s label says so and p's is not shown (`p` false).
+ */
+export function boxLabels(m: QuaternionBoxModel, { angle, negate }: QuaternionBoxState): BoxLabels {
+  const axis = negate ? `−r̂, ${fmtDeg(m.negAngle, 0)}` : `r̂, ${fmtDeg(angle, 0)}`;
+  const turned = negate ? 'p′ = (−q) p (−q)⁻¹' : 'p′ = q p q⁻¹';
+  const [x, y, z] = m.pRot;
+  const p = Math.hypot(x - m.p[0], y - m.p[1], z - m.p[2]) >= SAME_SPOT;
+  return { axis, turned: p ? turned : `${turned} = p`, p };
 }
