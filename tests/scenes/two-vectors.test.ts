@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { quat, type Vec3 } from '../../src/math';
-import { twoVectorsModel } from '../../src/scenes/two-vectors/logic';
+import { FORMULAS, twoVectorsModel } from '../../src/scenes/two-vectors/logic';
+import { twoVectorsText } from '../../src/scenes/two-vectors/text';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
@@ -93,5 +94,32 @@ describe('two-vectors scene model', () => {
     expect(z.thetaDeg).toBe(0); // no direction, no angle (not acos(0) = 90°)
     for (const m of [p, z])
       [...q4(m.q), ...m.landed, m.thetaDeg, m.s, ...m.rHat, m.chosen.error].forEach((x) => expect(Number.isFinite(x)).toBe(true));
+  });
+});
+
+describe('two-vectors readout text', () => {
+  it('a zero vector is "회전 없음 (v₁ 의 방향이 정의되지 않음)": no θ = acos(v₁·v₂) = 0° (acos 0 is 90°), no landing check', () => {
+    for (const formula of FORMULAS) {
+      const m = twoVectorsModel({ v1: [0, 0, 0], v2: [0, 1, 0], formula });
+      const t = twoVectorsText(m, formula);
+      expect(t.lines[0].caption).toBe('회전 없음 (v₁ 의 방향이 정의되지 않음)');
+      expect(t.lines[0].tex).toBe('|v_1| = 0');
+      expect(t.lines[1].tex).toContain('q = (1,\\ 0,\\ 0,\\ 0)');
+      expect(t.check).toBe('');
+    }
+    const both = twoVectorsText(twoVectorsModel({ v1: [0, 0, 0], v2: [0, 0, 0], formula: 'basic' }), 'basic');
+    expect(both.lines[0].caption).toBe('회전 없음 (v₁, v₂ 의 방향이 정의되지 않음)');
+    expect(both.lines[0].tex).toBe('|v_1| = |v_2| = 0');
+  });
+
+  it('parallel or opposite: r̂ = r/|r| is 0/0 (no value), not (0, 0, 0); θ is 0° or 180°', () => {
+    const opp = twoVectorsText(twoVectorsModel({ v1: [1, 0, 0], v2: [-1, 0, 0], formula: 'basic' }), 'basic');
+    expect(opp.lines[0].tex).toContain('\\hat r = \\mathbf 0/0');
+    expect(opp.lines[0].tex).toContain('\\theta = 180^\\circ');
+    const par = twoVectorsText(twoVectorsModel({ v1: [1, 0, 0], v2: [2, 0, 0], formula: 'basic' }), 'basic');
+    expect(par.lines[0].tex).toContain('\\hat r = \\mathbf 0/0');
+    const general = twoVectorsText(twoVectorsModel({ v1: [1, 0, 0], v2: [0, 1, 0], formula: 'basic' }), 'basic');
+    expect(general.lines[0].tex).toContain('\\hat r = (0,\\ 0,\\ 1)');
+    expect(general.check).toContain('basic');
   });
 });

@@ -120,6 +120,10 @@ export class TwoVectorsFigure {
     at('axis', m.qAxis, 1.45);
     labels.show('r', m.crossLength > 0.08);
     labels.show('axis', Math.hypot(...m.qAxis) > 0 && m.crossLength <= 0.08);
-    labels.show('land', m.chosen.error > 1e-3);
+    // A zero input has no direction: no label at the origin for it, nor for where it "lands".
+    const none = (u: readonly number[]) => u.every((c) => c === 0);
+    labels.show('v1', !none(m.u1));
+    labels.show('v2', !none(m.u2));
+    labels.show('land', m.chosen.error > 1e-3 && m.case !== 'zero');
   }
 }

@@ -12,7 +12,9 @@ import { LabelLayer } from '../kit/labels';
 import type { Vec3 } from '../../math';
 import { twoVectorsModel } from './logic';
 import { TwoVectorsFigure } from './figure';
-import { twoVectorsReadout } from './readout';
+import { twoVectorsText } from './text';
+import { texLines } from '../kit/tex';
+import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.2, 1.9, 3.1], target: [0, 0.15, 0], grid: 4, axes: 0, minDistance: 1.8, maxDistance: 12 };
@@ -23,6 +25,23 @@ const PRESETS: readonly { name: string; v1: Vec3; v2: Vec3 }[] = [
   { name: '반대 방향', v1: [1, 0, 0], v2: [-1, 0, 0] },
   { name: '거의 반대', v1: [1, 0, 0], v2: [-1, 0.0001, 0] },
 ];
+
+/** The readout in `parent` (text.ts); returns the function that shows model `m` computed by formula `f`. */
+function twoVectorsReadout(parent: HTMLElement): (m: TwoVectorsModel, f: TwoVectorsFormula) => void {
+  const lines = texLines(parent, 2);
+  const check = Object.assign(document.createElement('p'), { className: 'readout-caption' });
+  lines.note.before(check);
+  lines.note.setAttribute('role', 'status');
+  for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.9em';
+  return (m, f) => {
+    const text = twoVectorsText(m, f);
+    text.lines.forEach((l, i) => lines.line(i, l.caption, l.tex));
+    check.textContent = text.check;
+    check.hidden = !text.check;
+    lines.note.textContent = text.note;
+    lines.note.hidden = !text.note;
+  };
+}
 
 export const mount: MountScene = defineScene('two-vectors', (kit) => {
   const { host, state } = kit;

@@ -1,9 +1,21 @@
-// The `two-vectors` readout: the chosen formula with live numbers (basic: r̂ and θ = acos(v1·v2);
-// stable: q = (s/2, r/s); robust: quat.fromUnitVectors), q and |q| − 1, how far q v1 q⁻¹ lands
-// from v2 for all three formulas, and a note for the special cases.
-import { texLines } from '../kit/tex';
+// What the `two-vectors` readout says, as strings: the chosen formula with live numbers (basic: r̂
+// and θ = acos(v1·v2); stable: q = (s/2, r/s); robust: quat.fromUnitVectors), q and |q| − 1, how
+// far q v1 q⁻¹ lands from v2 for all three formulas, and a note for the special cases. Pure.
 import { fmt, fmtShort } from '../kit/format';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
+
+export interface ReadoutLine {
+  readonly caption: string;
+  readonly tex: string;
+}
+
+export interface TwoVectorsText {
+  /** The formula's line, then q. */
+  readonly lines: readonly [ReadoutLine, ReadoutLine];
+  /** |q v₁ q⁻¹ − v₂| for the three formulas ('' when there is nothing to land on). */
+  readonly check: string;
+  readonly note: string;
+}
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
 const SUP: Record<string, string> = {
@@ -40,7 +52,9 @@ const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).r
 const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m: TwoVectorsModel): string }>> = {
   basic: {
     caption: 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)',
-    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
+    // r̂ = r/|r| has no value when r = v₁ × v₂ = 0 (parallel or opposite): 0/0, not (0, 0, 0).
+    tex: (m) =>
+      `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${m.crossLength === 0 ? '\\mathbf 0/0' : tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
   },
   stable: {
     caption: 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)',
@@ -52,20 +66,21 @@ const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m
   },
 };
 
-/** The readout in `parent`; returns the function that shows model `m` computed by formula `f`. */
-export function twoVectorsReadout(parent: HTMLElement): (m: TwoVectorsModel, f: TwoVectorsFormula) => void {
-  const lines = texLines(parent, 2);
-  const check = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-  lines.note.before(check);
-  lines.note.setAttribute('role', 'status');
-  for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.9em';
-  return (m, f) => {
-    const q = m.q;
-    lines.line(0, FORMULA_LINES[f].caption, FORMULA_LINES[f].tex(m));
-    lines.line(1, '', `q = ${tuple([q.w, q.x, q.y, q.z], 4)},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}`);
-    const r = m.results;
-    check.textContent = `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`;
-    lines.note.textContent = m.note;
-    lines.note.hidden = !m.note;
+/** The readout for model `m` computed by formula `f`. */
+export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVectorsText {
+  const q = m.q;
+  const qLine = { caption: '', tex: `q = ${tuple([q.w, q.x, q.y, q.z], 4)},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}` };
+  if (m.case === 'zero') {
+    // Which inputs have no direction (zero length).
+    const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
+    const names = ['v₁', 'v₂'].filter((_, i) => zero[i]).join(', ');
+    const tex = `${['|v_1|', '|v_2|'].filter((_, i) => zero[i]).join(' = ')} = 0`;
+    return { lines: [{ caption: `회전 없음 (${names} 의 방향이 정의되지 않음)`, tex }, qLine], check: '', note: m.note };
+  }
+  const r = m.results;
+  return {
+    lines: [{ caption: FORMULA_LINES[f].caption, tex: FORMULA_LINES[f].tex(m) }, qLine],
+    check: `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`,
+    note: m.note,
   };
 }
