@@ -103,8 +103,9 @@ describe('axis-angle readout text', () => {
     expect(m.radius).toBe(0); // no circle and no θ sector
     const t = axisAngleText(m, 60);
     expect(t.lines[0].caption).toBe('회전 없음 (축이 정의되지 않음)');
-    expect(t.lines[0].tex).toBe("p' = p = \\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix}");
+    expect(t.lines[0].tex).toBe("p' = p = (1,\\,1,\\,0)");
     expect(t.lines[1]).toBeNull();
+    expect(t.lines[2]).toBeNull();
     expect(t.note).toContain('축의 길이가 0');
   });
 
@@ -114,7 +115,8 @@ describe('axis-angle readout text', () => {
     expect(t.lines[0].caption).toContain('R(p, r̂, θ)');
     // 0.5 p + 0.5 r̂ + 0.87 (r̂ × p) = (0.5, 1, −0.87)
     expect(t.lines[0].tex).toContain('R = 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');
-    expect(t.lines[0].tex).toContain('\\begin{bmatrix}0.5\\\\1\\\\-0.87\\end{bmatrix}');
-    expect(t.lines[1]?.tex).toContain('\\theta = 60^\\circ');
+    // The result on a line of its own, so a long formula never cuts it off.
+    expect(t.lines[1]?.tex).toBe("\\theta = 60^\\circ:\\quad p' = (0.5,\\,1,\\,-0.87)");
+    expect(t.lines[2]?.tex).toBe('a = (0,\\,1,\\,0),\\ b = (1,\\,0,\\,0)');
   });
 });

@@ -22,7 +22,7 @@ const P_LIMIT = 2;
 
 /** The readout: the formula line, θ with a and b, and a note for degenerate cases (text.ts). */
 function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: number) => void {
-  const lines = texLines(parent, 2);
+  const lines = texLines(parent, 3);
   lines.note.setAttribute('role', 'status');
   for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.86em';
   return (m, thetaDeg) => {

@@ -11,8 +11,8 @@ export interface ReadoutLine {
 }
 
 export interface AxisAngleText {
-  /** The formula line, then θ with a and b (null: hidden). */
-  readonly lines: readonly [ReadoutLine, ReadoutLine | null];
+  /** Rodrigues' terms, the result p′ on a line of its own (never cut off), then a and b (null: hidden). */
+  readonly lines: readonly [ReadoutLine, ReadoutLine | null, ReadoutLine | null];
   readonly note: string;
 }
 
@@ -27,13 +27,14 @@ const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
 const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
 
 export function axisAngleText(m: AxisAngleModel, thetaDeg: number): AxisAngleText {
-  if (m.zeroAxis) return { lines: [{ caption: NO_AXIS, tex: `p' = p = ${col(m.p)}` }, null], note: m.note };
+  if (m.zeroAxis) return { lines: [{ caption: NO_AXIS, tex: `p' = p = ${tuple(m.p)}` }, null, null], note: m.note };
   const coef2 = (1 - m.cos) * m.pDotR;
   const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
   return {
     lines: [
-      { caption: RODRIGUES, tex: `R = ${terms} = ${col(m.pRot)}` },
-      { caption: PARTS, tex: `\\theta = ${fmt(thetaDeg, 0)}^\\circ,\\ a = ${tuple(m.a)},\\ b = ${tuple(m.b)}` },
+      { caption: RODRIGUES, tex: `R = ${terms}` },
+      { caption: '', tex: `\\theta = ${fmt(thetaDeg, 0)}^\\circ:\\quad p' = ${tuple(m.pRot)}` },
+      { caption: PARTS, tex: `a = ${tuple(m.a)},\\ b = ${tuple(m.b)}` },
     ],
     note: m.note,
   };

@@ -4,7 +4,7 @@
 import { Mesh, MeshLambertMaterial, SphereGeometry, Vector3 } from 'three';
 import type { MountScene } from '../types';
 import { defineScene } from '../kit/scene';
-import { homogeneousModel } from './logic';
+import { homogeneousModel, type HomogeneousModel } from './logic';
 import { createStage3D } from '../kit/3d/stage';
 import { Arrow } from '../kit/arrow';
 import { ACCENT, PURPLE, GREY } from '../kit/constants';
@@ -13,10 +13,16 @@ import { renderTex, texBlock } from '../kit/tex';
 import { fmt, texMatrix } from '../kit/format';
 import type { Vec3 } from '../../math';
 
-/** `M [v; w] = [out; w]` as TeX. */
-const texProduct = (v: Vec3, out: Vec3, w: 0 | 1): string =>
-  `M\\begin{bmatrix}${v.map((x) => fmt(x, 0)).join('\\\\')}\\\\ ${w}\\end{bmatrix} = ` +
-  `\\begin{bmatrix}${out.map((x) => fmt(x, 2)).join('\\\\')}\\\\ ${w}\\end{bmatrix}`;
+/** Two columns, the point's (w = 1) and the vector's (w = 0), as a bmatrix; `color` paints each column. */
+function texColumns(p: Vec3, v: Vec3, digits: number, color?: readonly [string, string]): string {
+  const paint = (x: string, i: number) => (color ? `\\textcolor{${color[i]}}{${x}}` : x);
+  const rows = [0, 1, 2].map((k) => `${paint(fmt(p[k], digits), 0)} & ${paint(fmt(v[k], digits), 1)}`);
+  return `\\begin{bmatrix}${[...rows, `${paint('1', 0)} & ${paint('0', 1)}`].join('\\\\')}\\end{bmatrix}`;
+}
+
+/** M [p v] = [Mp Mv]: both products in one block, so the w = 0 row is never cut off. */
+const texProducts = (m: HomogeneousModel): string =>
+  `M${texColumns(m.point, m.vector, 0)} = ${texColumns(m.pointOut, m.vectorOut, 2, [ACCENT, PURPLE])}`;
 
 export const mount: MountScene = defineScene('homogeneous', (kit) => {
   const { host, state } = kit;
@@ -39,8 +45,7 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
   };
   colorLabels();
   const texM = texBlock(host.readout, 'M = [R | t] (y축 회전 + 이동)');
-  const texP = texBlock(host.readout, '점: w = 1 → t 가 더해짐');
-  const texV = texBlock(host.readout, '벡터: w = 0 → t 가 사라짐');
+  const texPV = texBlock(host.readout, '점 p (w = 1): t 가 더해짐 · 벡터 v (w = 0): t 가 사라짐');
   kit.controls('angle', 'translate');
 
   const o = new Vector3();
@@ -58,8 +63,7 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
     },
     readout() {
       renderTex(texM, `M = ${texMatrix(model.m, 4, 2)}`);
-      renderTex(texP, texProduct(model.point, model.pointOut, 1));
-      renderTex(texV, texProduct(model.vector, model.vectorOut, 0));
+      renderTex(texPV, texProducts(model));
     },
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
