@@ -5,18 +5,9 @@ import type { SceneId } from './catalog';
 import type { SceneModule } from './types';
 
 const folders = import.meta.glob<SceneModule>('./*/index.ts');
-// Scenes not yet moved into their folder (transition): `./<id>.ts`.
-const flat = import.meta.glob<SceneModule>([
-  './*.ts',
-  '!./catalog.ts',
-  '!./registry.ts',
-  '!./runtime.ts',
-  '!./types.ts',
-  '!./url-state.ts',
-]);
 
 /** Loads scene `id`'s module, or null if there is none. */
 export function loadScene(id: SceneId): Promise<SceneModule> | null {
-  const load = folders[`./${id}/index.ts`] ?? flat[`./${id}.ts`];
+  const load = folders[`./${id}/index.ts`];
   return load ? load() : null;
 }

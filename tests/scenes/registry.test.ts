@@ -4,8 +4,8 @@ import path from 'node:path';
 import { SCENES } from '../../src/scenes/catalog';
 
 const dir = path.resolve('src/scenes');
-// `logic/` holds the logic of scenes not yet moved into their folder (transition): drop it from here when it is gone.
-const NOT_SCENES = ['kit', 'logic'];
+// Every folder but the kit is a scene.
+const NOT_SCENES = ['kit'];
 const folders = fs.readdirSync(dir, { withFileTypes: true }).filter((e) => e.isDirectory() && !NOT_SCENES.includes(e.name));
 
 describe('scene folders', () => {
@@ -19,10 +19,14 @@ describe('scene folders', () => {
     }
   });
 
+  it('src/scenes holds scene folders, the kit and the scene runtime only (no scene outside its folder)', () => {
+    const files = fs.readdirSync(dir, { withFileTypes: true }).filter((e) => e.isFile() && e.name.endsWith('.ts'));
+    expect(files.map((f) => f.name).sort()).toEqual(['catalog.ts', 'registry.ts', 'runtime.ts', 'types.ts', 'url-state.ts']);
+  });
+
   it('every catalog id has its scene module', () => {
-    // Transition: a scene not yet in its folder is still `./<id>.ts`.
     for (const id of Object.keys(SCENES)) {
-      expect(fs.existsSync(path.join(dir, id, 'index.ts')) || fs.existsSync(path.join(dir, `${id}.ts`)), id).toBe(true);
+      expect(fs.existsSync(path.join(dir, id, 'index.ts')), id).toBe(true);
     }
   });
 });
