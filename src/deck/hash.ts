@@ -1,14 +1,19 @@
 // URL controller: `#/N` follows every slide change (a history entry per slide, so back/forward
 // walk the deck; a burst of fast moves makes one entry, see ./history) and the deck follows the
 // URL on load, back, forward and hand edits.
-// A scene may keep its state in the query part (`#/N?t=0.5`), replaced in place.
+// A scene may keep its state in the query part (`#/N?t=0.5`), replaced in place; a query edited by
+// hand (or reached by back/forward) on the current slide is handed to the scene again.
 import type { Deck } from './deck';
 import { HistoryWriter } from './history';
 import { formatHash, parseHash, type SceneQuery } from './state';
 
 export class HashController {
   /** The scene query the page was opened with, for the slide it was opened on. */
-  private pending: { index: number; query: SceneQuery } | null = null;
+  private pending: { index: number; query: SceneQuery; edited: boolean } | null = null;
+  /** The query last written or followed: a hashchange to anything else on this slide is an edit. */
+  private shown = '';
+  /** Called when the current slide's query was changed from outside (a hand edit, back/forward). */
+  onQueryEdit: (() => void) | null = null;
   private readonly onPop = () => this.follow();
   private readonly onPageHide = () => this.writer.flushNow();
   private readonly writer = new HistoryWriter();
@@ -16,7 +21,8 @@ export class HashController {
 
   constructor(private readonly deck: Deck) {
     const parsed = parseHash(location.hash, deck.count);
-    this.pending = { index: parsed.index, query: { ...parsed.query } };
+    this.pending = { index: parsed.index, query: { ...parsed.query }, edited: false };
+    this.shown = formatHash(parsed.index, parsed.query);
     deck.show({ index: parsed.index, step: 0 }, 'init');
     if (!parsed.valid || location.hash === '') this.writer.replace(formatHash(parsed.index, parsed.query));
     this.off = deck.onChange((c) => {
@@ -32,24 +38,31 @@ export class HashController {
   /** Takes the scene query meant for slide `index` (once), if the URL carried one. */
   takeQuery(index: number): SceneQuery | null {
     if (!this.pending || this.pending.index !== index) return null;
-    const q = this.pending.query;
+    const { query, edited } = this.pending;
     this.pending = null;
-    return Object.keys(q).length ? q : null;
+    // An edit that removed the query still means "the slide's own values".
+    return Object.keys(query).length || edited ? query : null;
   }
 
   /** Writes a scene's state into the current slide's URL without a new history entry. */
   setQuery(query: Record<string, string>): void {
-    this.writer.replace(formatHash(this.deck.state.index, query));
+    this.shown = formatHash(this.deck.state.index, query);
+    this.writer.replace(this.shown);
   }
 
   private follow(): void {
     this.writer.cancel();
     const parsed = parseHash(location.hash, this.deck.count);
     if (!parsed.valid) this.writer.replace(formatHash(parsed.index, parsed.query));
+    const hash = formatHash(parsed.index, parsed.query);
     if (parsed.index !== this.deck.state.index) {
-      this.pending = { index: parsed.index, query: { ...parsed.query } };
+      this.pending = { index: parsed.index, query: { ...parsed.query }, edited: false };
       this.deck.goTo(parsed.index, 'hash');
+    } else if (hash !== this.shown) {
+      this.pending = { index: parsed.index, query: { ...parsed.query }, edited: true };
+      this.onQueryEdit?.();
     }
+    this.shown = hash;
   }
 
   destroy(): void {

@@ -69,6 +69,12 @@ export class SceneController {
       this.schedule();
     });
     window.addEventListener('online', this.onOnline);
+    // The current slide's query edited by hand (or back/forward): its scene takes that state.
+    if (hash)
+      hash.onQueryEdit = () => {
+        window.clearTimeout(this.saveTimer); // the edit wins over a save still waiting
+        this.schedule();
+      };
     this.schedule();
   }
 
@@ -266,6 +272,7 @@ export class SceneController {
 
   destroy(): void {
     this.off();
+    if (this.hash) this.hash.onQueryEdit = null;
     window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);

@@ -11,32 +11,46 @@ import {
 } from './catalog';
 import { queryValues, type SceneQuery } from '../deck/state';
 
-const NUMBER = /^-?\d*\.?\d+(e-?\d+)?$/i;
+const NUMBER = /^-?\d*\.?\d+(e[+-]?\d+)?$/i;
 /** "x,y,z" → [x, y, z], or undefined. */
 function decodeTriple(raw: string): [number, number, number] | undefined {
   const parts = raw.split(',');
-  if (parts.length !== 3 || !parts.every((p) => NUMBER.test(p))) return undefined;
+  if (parts.length !== 3 || !parts.every((p) => NUMBER.test(p) && Number.isFinite(Number(p)))) return undefined;
   return [Number(parts[0]), Number(parts[1]), Number(parts[2])];
 }
 
-/** Parses one raw query value by its schema, or undefined. */
+const clamp = (x: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, x));
+/** A point with each component clamped to its range. */
+const clampPoint = (p: readonly number[], min: readonly number[], max: readonly number[]): [number, number, number] => [
+  clamp(p[0], min[0], max[0]),
+  clamp(p[1], min[1], max[1]),
+  clamp(p[2], min[2], max[2]),
+];
+
+/**
+ * Parses one raw query value by its schema, or undefined. Numbers outside their range are clamped
+ * to it (the ends the slider shows), integers rounded: a link never puts a slider off its end.
+ */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
   switch (spec.type) {
     case 'number':
     case 'integer': {
       if (!NUMBER.test(raw)) return undefined;
-      return Number(raw);
+      const x = Number(raw);
+      return Number.isFinite(x) ? clamp(spec.type === 'integer' ? Math.round(x) : x, spec.min, spec.max) : undefined;
     }
     case 'boolean':
       return raw === 'true' || raw === '1' ? true : raw === 'false' || raw === '0' ? false : undefined;
     case 'enum':
       return raw;
-    case 'vec3':
-      return decodeTriple(raw);
+    case 'vec3': {
+      const v = decodeTriple(raw);
+      return v && clampPoint(v, spec.min, spec.max);
+    }
     case 'points': {
-      // "x,y,z;x,y,z;…" (count and ranges are checked by the catalog afterwards).
+      // "x,y,z;x,y,z;…" (the count is checked by the catalog afterwards).
       const points = raw.split(';').map(decodeTriple);
-      return points.every((p) => p !== undefined) ? (points as [number, number, number][]) : undefined;
+      return points.every((p) => p !== undefined) ? points.map((p) => clampPoint(p, spec.min, spec.max)) : undefined;
     }
   }
 }
@@ -52,14 +66,15 @@ export function paramsFromQuery(id: SceneId, base: unknown, query: Readonly<Scen
     const spec = specs[k];
     for (const raw of spec && query ? queryValues(query, k) : []) {
       const v = decodeValue(spec, raw);
-      // A value out of range or of the wrong kind leaves the slide's own value in place.
+      // A value of the wrong kind (or count) leaves the slide's own value in place.
       if (v !== undefined && validateSceneParams(id, { [k]: v }).length === 0) merged[k] = v;
     }
   }
   return resolveSceneParams(id, merged);
 }
 
-const short = (x: number): string => String(Math.round(x * 1e4) / 1e4);
+/** The shortest text that reads back as exactly `x` (a reload puts everything where it was). */
+const exact = (x: number): string => String(x);
 
 /** The query for `state`: only catalog keys whose value differs from `base`. */
 export function queryFromParams(id: SceneId, state: SceneParams, base: SceneParams): Record<string, string> {
@@ -68,9 +83,9 @@ export function queryFromParams(id: SceneId, state: SceneParams, base: ScenePara
   for (const [k, spec] of Object.entries(specs)) {
     const v = state[k];
     if (v === undefined || JSON.stringify(v) === JSON.stringify(base[k])) continue;
-    if (spec.type === 'vec3' && Array.isArray(v)) out[k] = v.map(short).join(',');
-    else if (spec.type === 'points' && Array.isArray(v)) out[k] = (v as number[][]).map((p) => p.map(short).join(',')).join(';');
-    else if (typeof v === 'number') out[k] = short(v);
+    if (spec.type === 'vec3' && Array.isArray(v)) out[k] = v.map(exact).join(',');
+    else if (spec.type === 'points' && Array.isArray(v)) out[k] = (v as number[][]).map((p) => p.map(exact).join(',')).join(';');
+    else if (typeof v === 'number') out[k] = exact(v);
     else out[k] = String(v);
   }
   return out;

@@ -19,29 +19,69 @@ describe('scene state in the URL', () => {
     const garbage = { t: 'abc', mode: '<script>', flip: 'yes', negate: '2', unknown: '1', constructor: 'x' };
     const p = paramsFromQuery('slerp-movers', base, garbage);
     expect(p).toEqual(resolveSceneParams('slerp-movers', base));
-    expect(paramsFromQuery('slerp-movers', base, { t: '5' }).t).toBe(0.25); // out of range
     expect(paramsFromQuery('slerp-movers', base, { t: 'NaN' }).t).toBe(0.25);
     expect(paramsFromQuery('slerp-movers', base, { t: '1e400' }).t).toBe(0.25); // Infinity
     expect(paramsFromQuery('quaternion-box', {}, { axis: '1,2' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
     expect(paramsFromQuery('quaternion-box', {}, { axis: '1,x,3' }).axis).toEqual(SCENES['quaternion-box'].params.axis.default);
   });
 
+  it('clamps a value outside its range to the end its slider shows; integers are rounded (issue 11)', () => {
+    const base = { t: 0.25 };
+    expect(paramsFromQuery('slerp-movers', base, { t: '5' }).t).toBe(1);
+    expect(paramsFromQuery('slerp-movers', base, { t: '-0.5' }).t).toBe(0);
+    const axis = SCENES['quaternion-box'].params.axis;
+    expect(paramsFromQuery('quaternion-box', {}, { axis: '9,-9,0.5' }).axis).toEqual([axis.max[0], axis.min[1], 0.5]);
+    expect(paramsFromQuery('quaternion-box', {}, { axis: '1e400,0,0' }).axis).toEqual(axis.default); // Infinity is not a number
+    for (const id of IDS) {
+      for (const [k, spec] of Object.entries(SCENES[id].params)) {
+        if (spec.type !== 'number' && spec.type !== 'integer') continue;
+        expect(paramsFromQuery(id, {}, { [k]: String(spec.max + 1000) })[k], `${id}.${k}`).toBe(spec.max);
+        expect(paramsFromQuery(id, {}, { [k]: String(spec.min - 1000) })[k], `${id}.${k}`).toBe(spec.min);
+        if (spec.type === 'integer') expect(paramsFromQuery(id, {}, { [k]: String(spec.min + 0.6) })[k]).toBe(spec.min + 1);
+      }
+    }
+    const keys = SCENES['spline-paths'].params;
+    const far = '-50,2,1;-3.5,1.5,-2.5;0,0.1,2;2.5,1.5,-1.5;6,1.5,1';
+    expect(paramsFromQuery('spline-paths', {}, { points: far }).points).toEqual([
+      [keys.points.min[0], 2, 1],
+      [-3.5, 1.5, -2.5],
+      [0, keys.points.min[1], 2],
+      [2.5, 1.5, -1.5],
+      [6, 1.5, 1],
+    ]);
+  });
+
   it('of a repeated key, keeps the last valid value (a trailing bad one does not wipe a good one)', () => {
     const base = { t: 0.25 };
     expect(paramsFromQuery('slerp-movers', base, { t: ['0.75', 'abc'] }).t).toBe(0.75);
     expect(paramsFromQuery('slerp-movers', base, { t: ['abc', '0.75'] }).t).toBe(0.75);
-    expect(paramsFromQuery('slerp-movers', base, { t: ['0.5', '0.75', '9'] }).t).toBe(0.75);
+    expect(paramsFromQuery('slerp-movers', base, { t: ['0.5', '0.75', 'nine'] }).t).toBe(0.75);
     expect(paramsFromQuery('slerp-movers', base, { t: ['x', 'y'] }).t).toBe(0.25);
     expect(paramsFromQuery('quaternion-box', {}, parseHash('#/3?axis=1,0,0&axis=1,2', 99).query).axis).toEqual([1, 0, 0]);
   });
 
-  it('writes only what differs from the slide, and reads back what it wrote', () => {
+  it('writes only what differs from the slide, and reads back exactly what it wrote (full precision)', () => {
     const base = resolveSceneParams('slerp-movers', { t: 0.5 });
     expect(queryFromParams('slerp-movers', base, base)).toEqual({});
     const state = { ...base, t: 0.123456789, mode: 'euler-lerp' };
     const query = queryFromParams('slerp-movers', state, base);
-    expect(query).toEqual({ t: '0.1235', mode: 'euler-lerp' });
-    expect(paramsFromQuery('slerp-movers', base, query)).toEqual({ ...state, t: 0.1235 });
+    expect(query).toEqual({ t: '0.123456789', mode: 'euler-lerp' });
+    expect(paramsFromQuery('slerp-movers', base, query)).toEqual(state);
+    // two-vectors keeps normalised vectors: a reload must not move them (4 decimals did).
+    const tv = resolveSceneParams('two-vectors', {});
+    const u: [number, number, number] = [Math.SQRT1_2, 0, -Math.SQRT1_2];
+    expect(paramsFromQuery('two-vectors', tv, queryFromParams('two-vectors', { ...tv, v1: u }, tv)).v1).toEqual(u);
+  });
+
+  it('reads back every in-range state exactly (property)', () => {
+    const spec = SCENES['slerp-movers'].params.t;
+    fc.assert(
+      fc.property(fc.double({ min: spec.min, max: spec.max, noNaN: true }), (t) => {
+        const base = resolveSceneParams('slerp-movers', {});
+        const state = { ...base, t };
+        return Object.is(paramsFromQuery('slerp-movers', base, queryFromParams('slerp-movers', state, base)).t, t === 0 ? 0 : t);
+      }),
+    );
   });
 
   it('always yields valid params for every scene, whatever the query (property)', () => {
@@ -79,24 +119,22 @@ describe('scene state in the URL', () => {
       others: true,
     };
 
-    it('writes "x,y,z;x,y,z;…" (4 decimals) only for what differs, and reads back what it wrote', () => {
+    it('writes "x,y,z;x,y,z;…" only for what differs, and reads back what it wrote', () => {
       expect(queryFromParams('spline-paths', base, base)).toEqual({});
       const q = queryFromParams('spline-paths', edited, base);
-      expect(q.points).toBe('-5,2,1;-3.5,1.5,-2.5;0.1235,1.5,2;2.5,1.5,-1.5;6,4.5,-5');
+      expect(q.points).toBe('-5,2,1;-3.5,1.5,-2.5;0.123456,1.5,2;2.5,1.5,-1.5;6,4.5,-5');
       expect(q.tangents).toBe('5,0,0;-2,0,3.3;5,0,0;5,0,0;12,0,-12');
       expect(q.others).toBe('true');
       const back = paramsFromQuery('spline-paths', {}, q);
-      expect(back.points).toEqual(edited.points.map((p) => p.map((c) => Math.round(c * 1e4) / 1e4)));
+      expect(back.points).toEqual(edited.points);
       expect(back.tangents).toEqual(edited.tangents);
       expect(back.others).toBe(true);
     });
 
-    it('validates count, shape and range: a bad list leaves the slide’s points in place', () => {
+    it('validates count and shape: a bad list leaves the slide’s points in place', () => {
       const bad = [
         '1,1,1;2,2,2', // too few
         '-5,2,1;-3.5,1.5,-2.5;0,1.5,2;2.5,1.5,-1.5;6,1.5,1;0,1,0', // too many
-        '-5,2,1;-3.5,1.5,-2.5;0,1.5,2;2.5,1.5,-1.5;60,1.5,1', // x out of [−8, 8]
-        '-5,2,1;-3.5,1.5,-2.5;0,0.1,2;2.5,1.5,-1.5;6,1.5,1', // y under 0.6
         '-5,2,1;-3.5,1.5;0,1.5,2;2.5,1.5,-1.5;6,1.5,1', // a pair
         '-5,2,1;-3.5,1.5,x;0,1.5,2;2.5,1.5,-1.5;6,1.5,1',
         '-5,2,1;;0,1.5,2;2.5,1.5,-1.5;6,1.5,1',

@@ -1,0 +1,84 @@
+// The scene state in the URL is live: a query edited by hand on the current slide, or back and
+// forward between two states of one slide, moves the scene there (issue 11); values off a
+// slider's end are clamped to it.
+import { expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+
+/** The current slide's control labelled `name` (lil-gui labels its inputs by their names). */
+const control = (page: Page, name: string) => page.locator('section[aria-current="page"]').getByLabel(name, { exact: true }).first();
+/** The value shown in the current slide's slider labelled `name` (lil-gui's number box). */
+const slider = (page: Page, name: string) => control(page, name).inputValue().then(Number);
+/** The option shown by the current slide's dropdown labelled `name`. */
+const option = (page: Page, name: string) =>
+  control(page, name).evaluate((s: HTMLSelectElement) => s.selectedOptions[0]?.textContent ?? '');
+
+/** The current slide's readout text. */
+const readout = (page: Page) => page.locator('section[aria-current="page"] .scene-readout').first().innerText();
+
+describeBrowser('the scene state in a live URL', () => {
+  const browser = useBrowser();
+
+  it('an edited query on the current slide, and back/forward between two of its states, move the scene there', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
+    const go = (q: string) => page.evaluate((h) => (location.hash = h), `#/${slide}${q}`);
+    await go('');
+    await waitSceneReady(page);
+    const t = () => slider(page, 'v (testValue)');
+    const initial = await t();
+    const readAtStart = await readout(page);
+
+    await go('?t=0.9');
+    await expect.poll(t).toBe(0.9);
+    await expect.poll(() => readout(page)).not.toBe(readAtStart);
+    await go('?t=0.2&mode=nlerp');
+    await expect.poll(t).toBe(0.2);
+    expect(await option(page, '보간 방법')).toMatch(/^nlerp/);
+
+    await page.goBack();
+    await expect.poll(t).toBe(0.9);
+    expect(await option(page, '보간 방법')).toMatch(/^slerp/);
+    await page.goForward();
+    await expect.poll(t).toBe(0.2);
+
+    // A query taken away: the slide's own values again.
+    await go('');
+    await expect.poll(t).toBe(initial);
+    await expect.poll(() => readout(page)).toBe(readAtStart);
+
+    // Off the slider's ends: clamped to them, the URL left as typed until the scene is moved.
+    await go('?t=7');
+    await expect.poll(t).toBe(1);
+    await go('?t=-3');
+    await expect.poll(t).toBe(0);
+    expect(await page.evaluate(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide'))).toBe(
+      String(slide),
+    );
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('a state the scene saved itself does not remount it (the URL follows the scene, not the other way)', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
+    await page.evaluate((h) => (location.hash = h), `#/${slide}`);
+    await waitSceneReady(page);
+    // Mark the mounted scene's controls: a remount would build new ones.
+    await page
+      .locator('section[aria-current="page"] .lil-gui')
+      .first()
+      .evaluate((el) => el.setAttribute('data-marker', 'first'));
+    // Type into the slider's box: the scene writes t into the URL.
+    const input = control(page, 'v (testValue)');
+    await input.fill('0.35');
+    await input.press('Enter');
+    await page.waitForFunction(() => location.hash.includes('t=0.35'));
+    await page.waitForTimeout(300);
+    // The same controls (not rebuilt by a remount), still at the value typed.
+    expect(await page.locator('section[aria-current="page"] .lil-gui[data-marker="first"]').count()).toBe(1);
+    expect(await slider(page, 'v (testValue)')).toBe(0.35);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+});
