@@ -136,14 +136,14 @@ export const SCENES = {
       theta: deg('회전각 θ (°)', -360, 360, 60),
       // The axis is set by azimuth and elevation (a direction); any length in range is normalised.
       axis: vec3(['축 x', '축 y', '축 z'], [0, 1, 0], -10, 10, 0.01),
-      p: vec3(['p_x', 'p_y', 'p_z'], [1, 1, 0], -2, 2, 0.05),
+      p: vec3(['p 의 x', 'p 의 y', 'p 의 z'], [1, 1, 0], -2, 2, 0.05),
     },
   },
   'quaternion-box': {
     title: '단위 사원수로 회전한 박스',
     params: {
       angle: deg('각도 θ (°)', -360, 360, 90),
-      axis: vec3(['축 r_x', '축 r_y', '축 r_z'], [0, 0, 1], -1, 1, 0.01),
+      axis: vec3(['축 r 의 x', '축 r 의 y', '축 r 의 z'], [0, 0, 1], -1, 1, 0.01),
       negate: flag('−q 사용 (q ↔ −q)'),
     },
   },
@@ -214,7 +214,7 @@ export const SCENES = {
     title: '동차 좌표: 점과 벡터',
     params: {
       angle: deg('y축 회전 θ (°)', -180, 180, 45),
-      translate: vec3(['이동 t_x', '이동 t_y', '이동 t_z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
+      translate: vec3(['이동 t 의 x', '이동 t 의 y', '이동 t 의 z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
     },
   },
 } as const satisfies Record<string, SceneInfo>;

@@ -24,8 +24,17 @@ describeBrowser('scene controls', () => {
   const browser = useBrowser();
 
   const cases = [
-    { slide: 83, id: 'homogeneous', key: 'translate', name: '이동 t_x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
-    { slide: 58, id: 'quaternion-box', key: 'axis', name: '축 r_x', initial: '0', set: [0.5, -0.25], first: '0.5,0,1', after: '-0.25,0,1' },
+    { slide: 83, id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
+    {
+      slide: 58,
+      id: 'quaternion-box',
+      key: 'axis',
+      name: '축 r 의 x',
+      initial: '0',
+      set: [0.5, -0.25],
+      first: '0.5,0,1',
+      after: '-0.25,0,1',
+    },
   ];
   for (const c of cases) {
     it(`${c.id}: after Reset, a vec3 slider shows the reset value and still moves the scene`, async () => {

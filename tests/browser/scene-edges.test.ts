@@ -1,8 +1,9 @@
 // Scenes at the edges students go to on purpose, as they see them at 1280×720: the readout's
-// results are never cut off at its edge.
+// results are never cut off at its edge — on every scene slide as the slide sets it, and in the
+// states that once ran past the box.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { deckUrl, describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
+import { deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 /** Opens `hash` (slide and query) in a fresh document and waits for its scene's first frame. */
 async function openScene(page: Page, hash: string): Promise<void> {
@@ -16,20 +17,30 @@ async function openScene(page: Page, hash: string): Promise<void> {
 describeBrowser('scene edges', () => {
   const browser = useBrowser();
 
-  /** States whose readout once ran past its box: large or negative p (axis-angle), homogeneous's w = 0 row. */
-  const READOUTS = [
-    '#/38',
-    '#/38?p=-1.55,-1.95,-1.35&axis=0.3,-0.8,-0.5&theta=-137',
-    '#/38?p=-2,-2,-2&axis=1,1,1&theta=-135',
-    '#/38?axis=0,0,0',
-    '#/83',
-    '#/83?translate=-4,-2,-4&angle=-170',
+  /** States whose readout once ran past its box (scene id, query): large or negative p, a zero axis, w = 0, n = 12. */
+  const EDGES: readonly [string, string][] = [
+    ['axis-angle', 'p=-1.55,-1.95,-1.35&axis=0.3,-0.8,-0.5&theta=-137'],
+    ['axis-angle', 'p=-2,-2,-2&axis=1,1,1&theta=-135'],
+    ['axis-angle', 'axis=0,0,0'],
+    ['homogeneous', 'translate=-4,-2,-4&angle=-170'],
+    ['homogeneous', 'translate=-10,10,-10&angle=180'],
+    ['rotation-2d', 'theta=-179&x=-1.5&y=-1.5'],
+    ['two-vectors', 'v1=1,0,0&v2=-1,0,0&formula=stable'],
+    ['quaternion-box', 'axis=-1,-1,-1&angle=-360&negate=true'],
+    ['circle-lerp-slerp', 'mode=steps&n=12&a0=-180&a1=180'],
+    ['circle-lerp-slerp', 'mode=slerp&n=12&a0=-180&a1=0'],
   ];
-
-  it('the readout fits its box: nothing to scroll to, the results in view', async () => {
+  it('the readout fits its box on every scene slide and at the edges: nothing to scroll to, the results in view', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slides = await sceneSlides(page);
+    const first = (id: string) => slides.find((s) => s.id === id)?.slide;
+    const hashes = [
+      ...slides.map((s) => `#/${s.slide}`),
+      ...EDGES.filter(([id]) => first(id) !== undefined).map(([id, q]) => `#/${first(id)}?${q}`),
+    ];
+    expect(hashes.length).toBeGreaterThan(EDGES.length);
     const over: string[] = [];
-    for (const hash of READOUTS) {
+    for (const hash of hashes) {
       await openScene(page, hash);
       // The readout scrolls, and each KaTeX display in it scrolls sideways (deck.css): neither may have
       // anything to scroll to. (A display's few px of vertical overflow are its brackets' overshoot.)
@@ -45,7 +56,10 @@ describeBrowser('scene edges', () => {
           (b) => b.w > 1 || b.h > 1,
         );
       });
-      for (const c of cut) over.push(`${hash}: ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`);
+      for (const c of cut)
+        over.push(
+          `${hash} (${slides.find((x) => hash.startsWith(`#/${x.slide}`) && /^#\/\d+(\?|$)/.test(hash))?.id}): ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`,
+        );
     }
     expect(over).toEqual([]);
     expect(problems).toEqual([]);

@@ -116,7 +116,14 @@ describe('axis-angle readout text', () => {
     // 0.5 p + 0.5 r̂ + 0.87 (r̂ × p) = (0.5, 1, −0.87)
     expect(t.lines[0].tex).toContain('R = 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');
     // The result on a line of its own, so a long formula never cuts it off.
-    expect(t.lines[1]?.tex).toBe("\\theta = 60^\\circ:\\quad p' = (0.5,\\,1,\\,-0.87)");
+    expect(t.lines[1]?.tex).toBe("\\theta = 60^\\circ:\\quad p' = (0.5,\\,1,\\,−0.87)");
     expect(t.lines[2]?.tex).toBe('a = (0,\\,1,\\,0),\\ b = (1,\\,0,\\,0)');
+  });
+
+  it('a negative term is written with a minus sign (θ = −90°: sin θ = −1), one minus sign everywhere', () => {
+    const t = axisAngleText(axisAngleModel({ theta: -90, axis: [0, 1, 0], p: [1, 1, 0] }), -90);
+    expect(t.lines[0].tex).toContain('\\end{bmatrix} − 1\\begin{bmatrix}');
+    expect(t.lines[0].tex).not.toContain('+ −');
+    expect(t.lines[1]?.tex).toBe("\\theta = −90^\\circ:\\quad p' = (0,\\,1,\\,1)");
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Vector2 } from 'three';
-import { circleModel, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
+import { circleModel, runsOf, tOnArc, tOnChord } from '../../src/scenes/circle-lerp-slerp/logic';
 import { fmt } from '../../src/scenes/kit/format';
 import { SCENES } from '../../src/scenes/catalog';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
@@ -133,7 +133,7 @@ describe('circle-lerp-slerp, opposite frames: θ = atan2(M10, M00) as printed', 
     expect(m.opposite).toBe(true);
     // The readout prints the arguments rounded: atan2 of those is +180°, and so is θ.
     expect(fmt(m.diff[2], 3)).toBe('0.000');
-    expect(fmt(m.diff[0], 3)).toBe('-1.000');
+    expect(fmt(m.diff[0], 3)).toBe('−1.000');
     expect(m.theta).toBe(MathUtils.radToDeg(Math.atan2(0, -1)));
     // Everything drawn from θ turns counter-clockwise by it: the slerp frame, the result, the arc's parts.
     for (const t of [0.25, 0.5, 0.75]) {
@@ -188,5 +188,21 @@ describe('circle-lerp-slerp state in the URL', () => {
     const state = paramsFromQuery('circle-lerp-slerp', directive, { printed: 'true' });
     expect(state.printed).toBe(true);
     expect(queryFromParams('circle-lerp-slerp', state, paramsFromQuery('circle-lerp-slerp', directive, null))).toEqual({ printed: 'true' });
+  });
+});
+
+describe('circle-lerp-slerp, the list of parts', () => {
+  it('writes equal parts in a row once with their count (n = 12 fits the panel)', () => {
+    expect(runsOf(Array(12).fill(15))).toEqual([[15, 12]]);
+    expect(runsOf([0, 0, 0, 180, 0, 0])).toEqual([
+      [0, 3],
+      [180, 1],
+      [0, 2],
+    ]);
+    expect(runsOf([22.499999, 22.5, 30])).toEqual([
+      [22.5, 2],
+      [30, 1],
+    ]);
+    expect(runsOf([])).toEqual([]);
   });
 });

@@ -101,7 +101,7 @@ describe('quaternion-box degenerate inputs', () => {
       const line = boxLines(m, s)[0];
       expect(line.caption).toContain('회전 없음 (축이 정의되지 않음)');
       expect(line.caption).not.toContain('θ/2');
-      expect(line.tex).toBe(`${negate ? '-q' : 'q'} = (w, x, y, z) = (${negate ? '-1' : '1'},\\ 0,\\ 0,\\ 0)`);
+      expect(line.tex).toBe(`${negate ? '-q' : 'q'} = (w, x, y, z) = (${negate ? '−1' : '1'},\\ 0,\\ 0,\\ 0)`);
     }
   });
 

@@ -1,6 +1,6 @@
 // The "결합" view of `angle-2d` (slide "2D Angle: Concatenation"): the frame turned by θ then
 // by φ (inner track) lands where φ then θ (outer track) lands; play runs both tracks.
-import { fmtAngle, texAngle } from '../kit/format';
+import { fmtAngle, texAngle, operand } from '../kit/format';
 import { ACCENT, AXIS_X, PURPLE, RAD } from '../kit/constants';
 import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import type { Knob, Stroke } from '../kit/2d/shapes';
@@ -79,8 +79,8 @@ export class ConcatView extends View2D<Figure> {
     const { theta, phi } = this.f.kit.state;
     const m = this.f.model;
     const wrapNote = m.thetaThenPhi >= 360 || m.thetaThenPhi < 0 ? ` \\equiv ${texAngle(m.concatWrapped)}` : '';
-    this.lines.line(0, '', `\\theta + \\phi = ${texAngle(theta)} + ${texAngle(phi)} = ${texAngle(m.thetaThenPhi)}${wrapNote}`);
-    this.lines.line(1, '', `\\phi + \\theta = ${texAngle(phi)} + ${texAngle(theta)} = ${texAngle(m.phiThenTheta)}`);
+    this.lines.line(0, '', `\\theta + \\phi = ${texAngle(theta)} + ${operand(texAngle(phi))} = ${texAngle(m.thetaThenPhi)}${wrapNote}`);
+    this.lines.line(1, '', `\\phi + \\theta = ${texAngle(phi)} + ${operand(texAngle(theta))} = ${texAngle(m.phiThenTheta)}`);
     this.lines.note.textContent =
       phi === 0
         ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'

@@ -2,7 +2,7 @@
 // 30° to 390° spins a whole turn, wrapped into [0°, 360°) it stays put, the shortest way turns
 // by Δ in (−180°, 180°]; a plot of the three angles against t beside the circle.
 import { Arrow } from '../kit/arrow';
-import { fmt, fmtAngle, texAngle } from '../kit/format';
+import { fmt, fmtAngle, texAngle, operand } from '../kit/format';
 import { ACCENT, PURPLE, RAD, TEAL } from '../kit/constants';
 import { aim, type Stroke } from '../kit/2d/shapes';
 import { Plot, splitForPlot, type Rect } from '../kit/plot';
@@ -136,7 +136,7 @@ export class LerpView extends View2D<Figure> {
     lines.line(
       0,
       '',
-      `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${texAngle(theta)} + ${fmt(t, 2)}\\cdot ${texAngle(phi)} = \\color{${ACCENT}}{${texAngle(m.naive)}}`,
+      `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${operand(texAngle(theta))} + ${fmt(t, 2)}\\cdot ${operand(texAngle(phi))} = \\color{${ACCENT}}{${texAngle(m.naive)}}`,
     );
     lines.line(
       1,

@@ -23,7 +23,7 @@ const PARTS = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 축에 직각인 �
 
 const short = (x: number, d = 2): string => fmtShort(x, d);
 const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
-const sign = (x: number) => (fmt(x, 2).startsWith('-') ? '-' : '+');
+const sign = (x: number) => (fmt(x, 2).startsWith('−') ? '−' : '+');
 const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
 
 export function axisAngleText(m: AxisAngleModel, thetaDeg: number): AxisAngleText {

@@ -148,3 +148,16 @@ export function tOnChord(m: CircleModel, x: number, y: number): number {
   if (d2 === 0) return 0;
   return Math.min(1, Math.max(0, ((x - a[0]) * dx + (y - a[1]) * dy) / d2));
 }
+
+/** Runs of equal values in `values` (equal as shown, rounded to `digits` decimals): [value, count] pairs in order. */
+export function runsOf(values: readonly number[], digits = 2): [number, number][] {
+  const runs: [number, number][] = [];
+  const k = 10 ** digits;
+  for (const v of values) {
+    const r = Math.round(v * k) / k;
+    const last = runs[runs.length - 1];
+    if (last && last[0] === r) last[1]++;
+    else runs.push([r, 1]);
+  }
+  return runs;
+}

@@ -5,6 +5,7 @@ import { fmt, texAngle } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Vec2 } from '../../math';
 import type { Figure } from './figure';
+import { runsOf } from './logic';
 
 /** What the chord and the slerp views share: both frames named, the n parts, the point at t on the circle, the angle plot, and the readout of both cuts. */
 export abstract class PartsView extends View2D<Figure> {
@@ -26,7 +27,11 @@ export abstract class PartsView extends View2D<Figure> {
     const m = this.f.model;
     const n = Math.round(this.f.kit.state.n);
     const { line, note } = this.lines;
-    const list = (a: readonly number[]) => a.map((d) => texAngle(d)).join(',\\ ');
+    // Equal parts in a row are written once with their count ("15° × 12"), so n = 12 fits the panel.
+    const list = (a: readonly number[]) =>
+      runsOf(a)
+        .map(([d, k]) => (k > 1 ? `${texAngle(d)} \\times ${k}` : texAngle(d)))
+        .join(',\\ ');
     line(0, `현(chord)을 ${n} 등분한 각도`, `${list(m.chordParts)}`);
     line(1, `호(arc)를 slerp 로 ${n} 등분한 각도`, `${list(m.arcParts)}\\ \\ (${texAngle(m.theta)} / ${n})`);
     line(2, '', null);

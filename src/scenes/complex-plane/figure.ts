@@ -19,7 +19,7 @@ export type LabelKey = (typeof LABELS)[number];
 
 /** "0.766 + 0.643i" (d decimals; no "−0.000"). */
 export const cx = (z: Complex, d = 3): string =>
-  `${fmt(z.re, d)} ${z.im < 0 && fmt(z.im, d) !== fmt(0, d) ? '-' : '+'} ${fmt(Math.abs(z.im), d)}i`;
+  `${fmt(z.re, d)} ${z.im < 0 && fmt(z.im, d) !== fmt(0, d) ? '−' : '+'} ${fmt(Math.abs(z.im), d)}i`;
 
 export class Figure {
   /** The numbers of the current state (the scene's update sets it first). */

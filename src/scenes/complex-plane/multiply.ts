@@ -6,7 +6,7 @@ import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { DragHandle } from '../kit/2d/drag';
 import { dragAngleDeg } from '../kit/2d/drag';
 import { ACCENT, PURPLE, TEAL } from '../kit/constants';
-import { fmt, fmtAngle, texAngle } from '../kit/format';
+import { fmt, fmtAngle, texAngle, operand } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 
@@ -52,7 +52,7 @@ export class MultiplyView extends View2D<Figure> {
     k3.at(m.prod.re, m.prod.im);
     f.label('a', `z₁: ${fmtAngle(theta)}`, ACCENT, m.z1);
     f.label('b', `z₂: ${fmtAngle(phi)}`, PURPLE, m.z2);
-    f.label('c', `z₁z₂: ${fmtAngle(theta)} + ${fmtAngle(phi)}`, TEAL, m.prod);
+    f.label('c', `z₁z₂: ${fmtAngle(theta)} + ${operand(fmtAngle(phi))}`, TEAL, m.prod);
   }
 
   readout(): void {
@@ -64,7 +64,7 @@ export class MultiplyView extends View2D<Figure> {
     line(
       0,
       '곱셈 (a + bi)(c + di) = (ac − bd) + (bc + ad)i',
-      `z_1 z_2 = (${fmt(a * c - b * d, 3)}) + (${fmt(b * c + a * d, 3)})i = e^{i(${texAngle(theta)} + ${texAngle(phi)})}`,
+      `z_1 z_2 = (${fmt(a * c - b * d, 3)}) + (${fmt(b * c + a * d, 3)})i = e^{i(${texAngle(theta)} + ${operand(texAngle(phi))})}`,
     );
     line(1, '', `|z_1 z_2| = ${fmt(m.prodAbs, 3)},\\quad \\arg(z_1z_2) = ${texAngle(m.prodAngle)}`);
     line(2, '내적은 스칼라 (곱셈이 아님)', `z_1 \\cdot z_2 = ac + bd = ${fmt(m.dot12, 3)}`);

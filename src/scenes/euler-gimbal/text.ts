@@ -1,5 +1,5 @@
 // The words and formulas of the `euler-gimbal` readout and labels (numbers from logic.ts).
-import { fmt, fmtText } from '../kit/format';
+import { fmt } from '../kit/format';
 import type { EulerKind, EulerOrder, Vec3 } from '../../math';
 
 const PRIMES = ['', '′', '″'];
@@ -19,13 +19,13 @@ export function sliderName(order: EulerOrder, kind: EulerKind, i: number): strin
 
 /** "XYZ Euler (moving axes): R = Rx(30°) Ry(45°) Rz(60°)", the product in the kind's order. */
 export function productCaption(order: EulerOrder, kind: EulerKind, a: Vec3): string {
-  const f = (i: number) => `R${order[i].toLowerCase()}(${fmtText(a[i], 0)}°)`;
+  const f = (i: number) => `R${order[i].toLowerCase()}(${fmt(a[i], 0)}°)`;
   const product = kind === 'euler' ? `${f(0)} ${f(1)} ${f(2)}` : `${f(2)} ${f(1)} ${f(0)}`;
   return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: R = ${product}`;
 }
 
 /** "(60, −45, 30)" for plain text. */
-export const anglesText = (v: Vec3): string => `(${v.map((x) => fmtText(x, 0)).join(', ')})`;
+export const anglesText = (v: Vec3): string => `(${v.map((x) => fmt(x, 0)).join(', ')})`;
 
 /** One side of the ghost equation as TeX: R^{ZYX}_{Euler}(90°, 90°, 90°). */
 export const texSide = (o: EulerOrder, k: EulerKind, v: Vec3): string =>

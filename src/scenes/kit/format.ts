@@ -1,15 +1,13 @@
-// Number formatting for readouts: fixed digits, no "-0.000", never "NaN" on screen.
+// Number formatting for readouts: fixed digits, no "-0.000", never "NaN" on screen, and one minus
+// sign everywhere: U+2212 (−), in plain text and in TeX alike (KaTeX draws "−" exactly as "-").
 import type { Quat, Vec3 } from '../../math';
 
-/** `x` with `digits` decimals; −0 shows as 0 and a non-finite value as "—". */
+/** `x` with `digits` decimals and a true minus sign; −0 shows as 0 and a non-finite value as "—". */
 export function fmt(x: number, digits = 3): string {
   if (!Number.isFinite(x)) return '—';
   const s = x.toFixed(digits);
-  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s.replace('-', '−');
 }
-
-/** `fmt` for plain text (captions, notes, labels): a true minus sign (−), as KaTeX prints one. */
-export const fmtText = (x: number, digits = 3): string => fmt(x, digits).replace('-', '−');
 
 /** Up to `digits` decimals without trailing zeros (0.500 → 0.5, 1.000 → 1); same guarantees as fmt. */
 export function fmtShort(x: number, digits = 3): string {
@@ -36,9 +34,12 @@ export function texMatrix(m: readonly number[], n: number, digits = 3): string {
 export function fmtAngle(deg: number): string {
   if (!Number.isFinite(deg)) return '—';
   const d = Math.round(deg * 100) / 100;
-  const s = String(d === 0 ? 0 : d);
+  const s = String(d === 0 ? 0 : d).replace('-', '−');
   return `${s}°`;
 }
 
 /** The same for TeX: "30^\circ". */
 export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\\circ');
+
+/** A formatted number written after an operator: a negative one in parentheses ("30° + (−90°)", never "+ −90°"). */
+export const operand = (s: string): string => (s.startsWith('−') ? `(${s})` : s);

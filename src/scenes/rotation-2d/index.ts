@@ -19,7 +19,8 @@ function readout(host: HTMLElement): (kit: SceneKit<'rotation-2d'>, m: Rotation2
   const texR = texBlock(host);
   const texInv = texBlock(host);
   const note = host.appendChild(Object.assign(document.createElement('p'), { className: 'readout-caption' }));
-  const c = (v: number) => fmt(v, 3);
+  // Two decimals: at 3 the product's result column ran past the panel for negative entries.
+  const c = (v: number) => fmt(v, 2);
   return ({ state }, m) => {
     const r = m.r;
     renderTex(

@@ -1,6 +1,6 @@
 // What the `slerp-movers` readout says for each interpolation mode: a caption, the formula (TeX),
 // the live numbers and a note. One small function per mode; the numbers come from logic.ts.
-import { fmt, fmtDeg, fmtText } from '../kit/format';
+import { fmt, fmtDeg } from '../kit/format';
 import { quat, type Quat } from '../../math';
 import type { SlerpMode, SlerpMoversModel, SlerpState } from './logic';
 
@@ -46,16 +46,16 @@ export function note(s: SlerpState, m: SlerpMoversModel): string {
   if (s.mode === 'matrix-lerp') {
     return m.isRotation
       ? '양 끝 (t = 0, 1) 에서는 회전 행렬입니다. t 를 움직이면 박스가 줄어들고 찌그러집니다 (q 와 −q 는 같은 행렬이라 flip 과 무관).'
-      : `회전이 아님: det = ${fmtText(m.det, 2)} ≠ 1, 축 길이 ≠ 1, 축 사이 각 ≠ 90° → 박스가 줄고 찌그러짐. 회색 윤곽은 slerp 의 B.`;
+      : `회전이 아님: det = ${fmt(m.det, 2)} ≠ 1, 축 길이 ≠ 1, 축 사이 각 ≠ 90° → 박스가 줄고 찌그러짐. 회색 윤곽은 slerp 의 B.`;
   }
   if (s.mode === 'euler-lerp')
     return `Euler 각 lerp 는 다른 길로 돕니다: slerp 의 B (회색 윤곽) 와 ${fmtDeg(m.vsSlerpDeg)} 차이. flip 은 사원수에만 해당.`;
   if (s.mode === 'nlerp' && !(s.negate && !s.flip)) {
-    return `nlerp 은 slerp 과 같은 길이지만 속도가 다름: 같은 t 에서 ${fmtDeg(m.vsSlerpDeg, 2)} 차이 (${s.negate ? 'A·(−C)' : 'A·C'} = ${fmtText(m.dot, 3)}).`;
+    return `nlerp 은 slerp 과 같은 길이지만 속도가 다름: 같은 t 에서 ${fmtDeg(m.vsSlerpDeg, 2)} 차이 (${s.negate ? 'A·(−C)' : 'A·C'} = ${fmt(m.dot, 3)}).`;
   }
   if (!s.negate) {
-    return `A·C = ${fmtText(m.dot, 3)} ≥ 0: 뒤집을 필요가 없어 이 값에서는 flip 토글이 차이를 만들지 않습니다. "C 대신 −C" 를 켜 보세요 (같은 방향, 내적 < 0).`;
+    return `A·C = ${fmt(m.dot, 3)} ≥ 0: 뒤집을 필요가 없어 이 값에서는 flip 토글이 차이를 만들지 않습니다. "C 대신 −C" 를 켜 보세요 (같은 방향, 내적 < 0).`;
   }
-  if (m.flipped) return `A·(−C) = ${fmtText(m.dot, 3)} < 0 → −(−C) = C 로 바꿔 짧은 길 (전체 ${fmtDeg(m.pathDeg)}) 로 보간.`;
-  return `A·(−C) = ${fmtText(m.dot, 3)} < 0 인데 뒤집지 않음 → 먼 길: 전체 ${fmtDeg(m.pathDeg)} 중 ${fmtDeg(m.travelledDeg)} 돌았음 (회색 윤곽 = 짧은 길).`;
+  if (m.flipped) return `A·(−C) = ${fmt(m.dot, 3)} < 0 → −(−C) = C 로 바꿔 짧은 길 (전체 ${fmtDeg(m.pathDeg)}) 로 보간.`;
+  return `A·(−C) = ${fmt(m.dot, 3)} < 0 인데 뒤집지 않음 → 먼 길: 전체 ${fmtDeg(m.pathDeg)} 중 ${fmtDeg(m.travelledDeg)} 돌았음 (회색 윤곽 = 짧은 길).`;
 }
