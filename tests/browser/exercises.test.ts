@@ -4,20 +4,10 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { allContent, currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
-
-/** The slide number holding exercise `id`. */
-function slideOf(page: Page, id: string): Promise<number> {
-  return page.evaluate(
-    (x) => Number(document.querySelector(`section[data-slide]:has([data-exercise="${x}"])`)?.getAttribute('data-slide') ?? 0),
-    id,
-  );
-}
+import { currentSlide, describeBrowser, exerciseSlide, openDeck, useBrowser } from './harness';
 
 async function openExercise(page: Page, id: string): Promise<number> {
-  await allContent(page);
-  const n = await slideOf(page, id);
-  expect(n, `a slide holds ${id}`).toBeGreaterThan(0);
+  const n = await exerciseSlide(page, id);
   await page.evaluate((k) => (location.hash = `#/${k}`), n);
   await page.waitForSelector(`section[data-slide="${n}"] [data-exercise="${id}"] .ex-card input`);
   return n;
@@ -117,8 +107,7 @@ describeBrowser('exercise cards', () => {
     it(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async () => {
       const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
       const { page, context, problems } = await openDeck(browser(), '#/1', phone);
-      await allContent(page);
-      const n = await slideOf(page, 'quat-basics');
+      const n = await exerciseSlide(page, 'quat-basics');
       await page.evaluate((k) => (location.hash = `#/${k}`), n); // a link to the slide, as a student follows one
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');
       const inputs = card.locator('input');

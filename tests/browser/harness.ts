@@ -150,6 +150,17 @@ export async function allContent(page: Page): Promise<void> {
   await page.evaluate(() => (globalThis as unknown as { __orientation: { ensureAll(): Promise<boolean> } }).__orientation.ensureAll());
 }
 
+/** The slide number holding exercise `id` (after asking the deck for every slide's content). */
+export async function exerciseSlide(page: Page, id: string): Promise<number> {
+  await allContent(page);
+  const n = await page.evaluate(
+    (x) => Number(document.querySelector(`section[data-slide]:has([data-exercise="${x}"])`)?.getAttribute('data-slide') ?? 0),
+    id,
+  );
+  if (!n) throw new Error(`no slide holds exercise ${id}`);
+  return n;
+}
+
 /** Slide numbers holding a scene, with the scene id. */
 export async function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
   await allContent(page);

@@ -2,16 +2,13 @@
 // said once, and two tabs saving at once both keep their answers.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, useBrowser } from './harness';
+import { describeBrowser, exerciseSlide, openDeck, useBrowser } from './harness';
 
 const KEY = 'orientation:exercises:v1';
 
 /** Opens exercise `id`'s slide and types a (wrong but well-formed) answer into its first field, on Enter. */
 async function answer(page: Page, id: string, value = '1'): Promise<void> {
-  const n = await page.evaluate(
-    (x) => Number(document.querySelector(`section[data-slide]:has([data-exercise="${x}"])`)?.getAttribute('data-slide') ?? 0),
-    id,
-  );
+  const n = await exerciseSlide(page, id);
   await page.evaluate((k) => (location.hash = `#/${k}`), n);
   const input = page.locator(`section[data-slide="${n}"] [data-exercise="${id}"] .ex-card input`).first();
   await input.fill(value);

@@ -30,9 +30,10 @@ export async function typeset(els: readonly HTMLElement[], displayMode = false):
     window.addEventListener('online', retryTypeset, { once: true });
     return;
   }
+  // Detached elements too: a card builds its parts before it puts them on the page.
   for (const [el, mode] of waiting) {
     waiting.delete(el);
-    if (el.isConnected) renderMath(k, el, mode);
+    renderMath(k, el, mode);
   }
 }
 
