@@ -2,13 +2,17 @@
 // calls (with a console warning) past about 200 in 10 s, Safari throws past 100 in 30 s.
 // - A move after a quiet moment pushes a history entry at once. Moves that follow within BURST_MS
 //   update that same entry, so a burst of moves is one entry and Back leaves the burst.
-// - Calls are spaced by MIN_GAP_MS (so a burst of any length stays under BUDGET) and counted over
-//   WINDOW_MS; beyond BUDGET the write waits. A call that throws is retried later. Only the
-//   latest URL is written, so the URL lags a burst by at most MIN_GAP_MS and always lands.
+// - Calls are counted over WINDOW_MS. The first FREE_CALLS in a window are written at once (so the
+//   URL is right the moment after a move: a reload right after ← must land where ← went — the
+//   reload reads the URL before the page hears of it); after those, calls are spaced by MIN_GAP_MS
+//   (so a burst of any length stays under BUDGET); beyond BUDGET the write waits. A call that
+//   throws is retried later. Only the latest URL is written, so the URL always lands.
 
 /** Moves closer together than this belong to one history entry. */
 export const BURST_MS = 700;
 const MIN_GAP_MS = 400;
+/** Calls per WINDOW_MS written without spacing (a lecture's pace of moves never gets past them). */
+export const FREE_CALLS = 24;
 const WINDOW_MS = 30_000;
 /** Calls allowed per WINDOW_MS: under Safari's 100 and Chrome's 200 per 10 s. */
 export const BUDGET = 80;
@@ -65,7 +69,8 @@ export class HistoryWriter {
     }
     const now = Date.now();
     while (this.calls.length && now - this.calls[0] >= WINDOW_MS) this.calls.shift();
-    const gapWait = urgent ? 0 : (this.calls.at(-1) ?? -Infinity) + MIN_GAP_MS - now;
+    const spaced = !urgent && this.calls.length >= FREE_CALLS;
+    const gapWait = spaced ? (this.calls.at(-1) ?? -Infinity) + MIN_GAP_MS - now : 0;
     const budgetWait = this.calls.length >= BUDGET ? this.calls[0] + WINDOW_MS - now : 0;
     const wait = Math.max(gapWait, budgetWait);
     if (wait > 0) return this.later(wait);

@@ -3,15 +3,17 @@
 // visit, on the button, or when the network comes back. Offline is the browser context's offline mode.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { allContent, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 const go = (page: Page, n: number) => page.evaluate((k) => (location.hash = `#/${k}`), n);
 
-/** The slides holding an exercise card. */
-const exerciseSlides = (page: Page) =>
-  page.evaluate(() =>
+/** The slides holding an exercise card (once every slide's content is in). */
+const exerciseSlides = async (page: Page) => {
+  await allContent(page);
+  return page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]:has([data-exercise])')).map((s) => Number(s.getAttribute('data-slide'))),
   );
+};
 
 /** Problems other than the failed requests an offline page is expected to log. */
 const unexpected = (problems: string[]) => problems.filter((p) => !/ERR_INTERNET_DISCONNECTED|ERR_FAILED|net::ERR_|failed request/.test(p));

@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { BUDGET, BURST_MS, HistoryWriter, type HistoryTarget } from '../../src/deck/history';
+import { BUDGET, BURST_MS, FREE_CALLS, HistoryWriter, type HistoryTarget } from '../../src/deck/history';
 
 /** A session history: entries, the current one, and every call made. */
 function fakeWindow(limit = Infinity) {
@@ -46,7 +46,18 @@ describe('HistoryWriter', () => {
     }
     vi.advanceTimersByTime(1000);
     expect(w.entries).toEqual(['#/1', `#/${3 + (499 % 40)}`]);
-    expect(w.calls.length).toBeLessThanOrEqual(10);
+    // The first FREE_CALLS at once, then one per 400 ms: 2.5 s of moves.
+    expect(w.calls.length).toBeLessThanOrEqual(FREE_CALLS + 8);
+  });
+
+  it("writes each move of a lecture's pace at once: → then ← then a reload lands where ← went", () => {
+    const w = fakeWindow();
+    const h = new HistoryWriter(w);
+    h.navigate('#/5');
+    vi.advanceTimersByTime(120);
+    h.navigate('#/4'); // 120 ms later, within a burst: still written before anything else can read the URL
+    expect(w.location.hash).toBe('#/4');
+    expect(w.entries).toEqual(['#/1', '#/4']); // one entry for the burst
   });
 
   it('gives moves a quiet moment apart an entry each', () => {
@@ -85,12 +96,14 @@ describe('HistoryWriter', () => {
   it('drops a pending write when the browser moves (back/forward), and skips writing the URL already shown', () => {
     const w = fakeWindow();
     const h = new HistoryWriter(w);
-    h.navigate('#/2');
-    h.navigate('#/3'); // pending (spacing)
+    for (let i = 0; i < FREE_CALLS; i++) h.navigate(i % 2 ? '#/2' : '#/3');
+    const written = w.calls.length;
+    h.navigate('#/3'); // pending (spacing, past the free calls)
     h.cancel();
     vi.advanceTimersByTime(2000);
     expect(w.entries).toEqual(['#/1', '#/2']);
+    expect(w.calls).toHaveLength(written);
     h.replace('#/2');
-    expect(w.calls).toHaveLength(1);
+    expect(w.calls).toHaveLength(written);
   });
 });
