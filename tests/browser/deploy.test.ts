@@ -10,7 +10,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { build } from 'vite';
 import type { Page } from 'playwright-core';
-import { describeBrowser, useBrowser } from './harness';
+import { allContent, describeBrowser, useBrowser } from './harness';
 // @ts-expect-error plain ESM helper without types
 import { serve } from './server.mjs';
 
@@ -38,6 +38,23 @@ const deckCaches = (page: Page) => page.evaluate(async () => (await caches.keys(
 
 describeBrowser('a new deploy under an open tab', () => {
   const browser = useBrowser();
+
+  /** A scene slide and an exercise slide past the first chapter, found in another window (the old tab must not have reached them). */
+  async function slidesToReach(url: string): Promise<[number, number]> {
+    const scout = await browser().newContext();
+    const page = await scout.newPage();
+    await page.goto(`${url}?nosw#/1`);
+    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await allContent(page);
+    const found = await page.evaluate(() => {
+      const at = (sel: string) =>
+        Array.from(document.querySelectorAll(`section[data-slide]:has(${sel})`)).map((s) => Number(s.getAttribute('data-slide')));
+      return [at('[data-scene]').find((n) => n > 20) ?? 0, at('[data-exercise]')[0] ?? 0] as [number, number];
+    });
+    await scout.close();
+    expect(found.every((n) => n > 0)).toBe(true);
+    return found;
+  }
   let live = DIST_A;
   let server: { url: string; close(): Promise<void> };
 
@@ -72,10 +89,7 @@ describeBrowser('a new deploy under an open tab', () => {
     await old.waitForFunction(() => document.body.classList.contains('deck-ready'));
     await old.waitForFunction(() => navigator.serviceWorker.controller !== null, undefined, { timeout: 30_000 });
     const scriptA = await moduleScript(old);
-    const [sceneSlide, exerciseSlide] = await old.evaluate(() => [
-      Number(document.querySelector('section[data-slide]:has([data-scene])')?.getAttribute('data-slide')),
-      Number(document.querySelector('section[data-slide]:has([data-exercise])')?.getAttribute('data-slide')),
-    ]);
+    const [sceneSlide, exerciseSlide] = await slidesToReach(server.url);
 
     // Deploy: the server now has only version B's files; the old tab finds the new worker.
     live = DIST_B;
