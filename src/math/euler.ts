@@ -200,3 +200,25 @@ export function isNearGimbalLock(angles: Vec3, order: EulerOrder, tol = 1e-6): b
 export function lockAngles(order: EulerOrder): readonly number[] {
   return isProper(order) ? [0, Math.PI] : [-Math.PI / 2, Math.PI / 2];
 }
+
+/** Which combination of the outer angles a rotation at gimbal lock fixes: a0 + sign·a2 = value (radians, in (−π, π]). */
+export interface LockCombination {
+  /** +1: only the sum a0 + a2 is defined; −1: only the difference a0 − a2. */
+  readonly sign: 1 | -1;
+  readonly value: number;
+}
+
+/**
+ * Slide "Gimbal Lock" (두 개의 축이 align): at the lock the first and the last rotation turn about
+ * one line, so R depends on a0 + s·a2 alone. 'euler': R_o0(a0) R_o1(a1) R_o2(a2) =
+ * R_o0(a0 + s a2) R_o1(a1) with s = e_o0 · R_o1(a1) e_o2; 'fixed': R_o2(a2 + s a0) R_o1(a1) with
+ * s = e_o2 · R_o1(a1) e_o0. E.g. XYZ euler at a1 = +90°: the sum, at −90°: the difference; proper
+ * orders: the sum at a1 = 0°, the difference at 180°. Meaningful at (or near) the lock only.
+ */
+export function lockCombination(angles: Vec3, order: EulerOrder, kind: EulerKind): LockCombination {
+  const [i, j, k] = axes(order);
+  const m = elementary(j, angles[1]);
+  const s = kind === 'euler' ? m[i * 3 + k] : m[k * 3 + i];
+  const sign = s < 0 ? -1 : 1;
+  return { sign, value: wrapPi(angles[0] + sign * angles[2]) };
+}

@@ -163,3 +163,52 @@ export function approxEqual(a: Mat3, b: Mat3, eps = 1e-9): boolean {
   for (let i = 0; i < 9; i++) if (!(Math.abs(a[i] - b[i]) <= eps)) return false;
   return true;
 }
+
+/** Reads 9 numbers stored column-major (OpenGL, cyclone's fillGLArray, three.js `elements`): a[c * 3 + r] = M_rc. */
+export function fromColumnMajor(a: readonly number[]): Mat3 {
+  return [a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]];
+}
+
+/** The 9 entries of M column-major (a[c * 3 + r] = M_rc), as OpenGL stores them. */
+export function toColumnMajor(m: Mat3): number[] {
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
+}
+
+/** Frobenius norm ‖M‖_F = √(Σ M_ij²). */
+export function frobenius(m: Mat3): number {
+  let s = 0;
+  for (let i = 0; i < 9; i++) s += m[i] * m[i];
+  return Math.sqrt(s);
+}
+
+/**
+ * The rotation nearest to M in the Frobenius norm: the orthogonal factor U of the polar
+ * decomposition M = U H (H symmetric positive definite; U = V Wᵀ from the SVD M = V Σ Wᵀ),
+ * by Higham's scaled Newton iteration X ← (γX + (γX)⁻ᵀ)/2. Defined when det M > 0; a
+ * reflection (det M < 0), a singular or a non-finite M gives null (no rotation is offered).
+ */
+export function nearestRotation(m: Mat3): Mat3 | null {
+  const d = det(m);
+  const size = frobenius(m);
+  // Singular within rounding (relative to the matrix's scale), a reflection, or NaN/Infinity.
+  if (!(d > 1e-12 * size * size * size) || !Number.isFinite(size)) return null;
+  let x: Mat3 = m;
+  let scaled = true;
+  let last = Infinity;
+  for (let k = 0; k < 100; k++) {
+    const inv = invert(x);
+    if (inv === null) return null;
+    const g = scaled ? Math.sqrt(frobenius(inv) / frobenius(x)) : 1;
+    const next = new Array<number>(9);
+    // (γX + (γX)⁻ᵀ)/2: inv[c * 3 + r] is the (r, c) entry of X⁻ᵀ
+    for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) next[r * 3 + c] = 0.5 * (g * x[r * 3 + c] + inv[c * 3 + r] / g);
+    let step = 0;
+    for (let i = 0; i < 9; i++) step = Math.max(step, Math.abs(next[i] - x[i]));
+    x = next;
+    // Near U plain Newton converges quadratically; it stops once the step no longer shrinks (rounding).
+    if (!scaled && (step <= 1e-16 || step >= last)) break;
+    if (step < 1e-2) scaled = false;
+    last = step;
+  }
+  return x;
+}

@@ -146,6 +146,12 @@ export function normalize(q: Quat): Quat {
   return { w: w / n, x: x / n, y: y / n, z: z / n };
 }
 
+/** Slide "Negating 사원수": of q and −q (the same rotation) the one with w > 0, or, when w = 0, whose first non-zero of x, y, z is > 0. */
+export function canonical(q: Quat): Quat {
+  const lead = q.w !== 0 ? q.w : q.x !== 0 ? q.x : q.y !== 0 ? q.y : q.z;
+  return lead < 0 ? { w: -q.w, x: -q.x, y: -q.y, z: -q.z } : q;
+}
+
 /** 4D dot product a·b = w_a w_b + x_a x_b + y_a y_b + z_a z_b (the slerp listing's dotProd). */
 export function dot(a: Quat, b: Quat): number {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
@@ -429,69 +435,60 @@ export function fromUnitVectorsPrinted(a: Vec3, b: Vec3): Quat {
 }
 
 /**
+ * The point at angle u·α from `base` on the great circle through base and `toward` (both unit,
+ * d = base·toward): cos(uα) base + sin(uα) ô, ô = the unit part of `toward` orthogonal to base,
+ * α = atan2(|toward − d base|, d). `away` is the 4D direction used when toward = −base exactly
+ * (no circle is defined). u = 0 returns base itself, bit for bit.
+ */
+function arc(base: Quat, toward: Quat, d: number, u: number, away: Quat | null): Quat {
+  if (u === 0) return { w: base.w, x: base.x, y: base.y, z: base.z };
+  const bw = base.w,
+    bx = base.x,
+    by = base.y,
+    bz = base.z;
+  let ow = toward.w - d * bw,
+    ox = toward.x - d * bx,
+    oy = toward.y - d * by,
+    oz = toward.z - d * bz;
+  let s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
+  const alpha = Math.atan2(s, d);
+  if (s === 0 && d < 0 && away) {
+    ({ w: ow, x: ox, y: oy, z: oz } = away);
+    s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
+  }
+  const c = Math.cos(u * alpha);
+  const k = s > 0 ? Math.sin(u * alpha) / s : 0;
+  return { w: c * bw + k * ow, x: c * bx + k * ox, y: c * by + k * oy, z: c * bz + k * oz };
+}
+
+/**
  * Slides "Quaternion 보간" and "Interpolation 함수 추가" (fixed): shortest-path slerp
  * q_t = sin((1−t)α)/sin α · q0 + sin(tα)/sin α · q1, with q1 → −q1 when q0·q1 < 0.
  * Evaluated as cos(tα) q0 + sin(tα) q1' with q1' the unit part of q1 orthogonal to q0 and
  * α = atan2(|q1 − (q0·q1) q0|, q0·q1): no acos (nothing to clamp), no division by a tiny sin α,
- * and (nearly) identical inputs move smoothly instead of jumping. t = 0 gives q0 exactly.
+ * and (nearly) identical inputs move smoothly instead of jumping. For t > 1/2 the same circle is
+ * walked back from q1's end, so t = 0 gives q0 and t = 1 gives q1 (or −q1) exactly, bit for bit.
  * Inputs should be unit quaternions; t outside [0, 1] extrapolates along the same great circle.
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
-  const aw = a.w,
-    ax = a.x,
-    ay = a.y,
-    az = a.z;
-  let bw = b.w,
-    bx = b.x,
-    by = b.y,
-    bz = b.z;
-  let d = aw * bw + ax * bx + ay * by + az * bz;
-  if (d < 0) {
-    bw = -bw;
-    bx = -bx;
-    by = -by;
-    bz = -bz;
-    d = -d;
-  }
-  // Part of b orthogonal to a: |o| = sin α for unit inputs.
-  const ow = bw - d * aw,
-    ox = bx - d * ax,
-    oy = by - d * ay,
-    oz = bz - d * az;
-  const s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
-  const alpha = Math.atan2(s, d);
-  const c = Math.cos(t * alpha);
-  const k = s > 0 ? Math.sin(t * alpha) / s : 0;
-  return { w: c * aw + k * ow, x: c * ax + k * ox, y: c * ay + k * oy, z: c * az + k * oz };
+  const d = dot(a, b);
+  const b1 = d < 0 ? negate(b) : b;
+  return t <= 0.5 ? arc(a, b1, Math.abs(d), t, null) : arc(b1, a, Math.abs(d), 1 - t, null);
 }
 
 /**
  * The slerp formula without the q → −q check (for the "long way round" demo): goes through
  * α = angle between q0 and q1 in [0, π]. When q1 = −q0 exactly the great circle is not defined;
  * it then turns through (−x, w, −z, y), the 4D direction ⟂ q0 (a full 360° turn about x).
+ * t = 0 gives q0 and t = 1 gives q1 exactly, bit for bit.
  */
 export function slerpNoFlip(a: Quat, b: Quat, t: number): Quat {
-  const aw = a.w,
-    ax = a.x,
-    ay = a.y,
-    az = a.z;
-  const d = aw * b.w + ax * b.x + ay * b.y + az * b.z;
-  let ow = b.w - d * aw,
-    ox = b.x - d * ax,
-    oy = b.y - d * ay,
-    oz = b.z - d * az;
-  let s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
-  const alpha = Math.atan2(s, d);
-  if (s === 0 && d < 0) {
-    ow = -ax;
-    ox = aw;
-    oy = -az;
-    oz = ay;
-    s = Math.sqrt(aw * aw + ax * ax + ay * ay + az * az);
-  }
-  const c = Math.cos(t * alpha);
-  const k = s > 0 ? Math.sin(t * alpha) / s : 0;
-  return { w: c * aw + k * ow, x: c * ax + k * ox, y: c * ay + k * oy, z: c * az + k * oz };
+  if (t === 1) return { w: b.w, x: b.x, y: b.y, z: b.z };
+  const d = dot(a, b);
+  // q1 − (q0·q1) q0 = 0 with q0·q1 < 0: no circle; walk it from q0's end only (from q1's it would turn the other way).
+  const none = d < 0 && b.w - d * a.w === 0 && b.x - d * a.x === 0 && b.y - d * a.y === 0 && b.z - d * a.z === 0;
+  if (none) return arc(a, b, d, t, { w: -a.x, x: a.w, y: -a.z, z: a.y });
+  return t <= 0.5 ? arc(a, b, d, t, null) : arc(b, a, d, 1 - t, null);
 }
 
 /** Componentwise (1 − t) q0 + t q1 without normalizing (a matrix-lerp-like demo; not a rotation in general). */

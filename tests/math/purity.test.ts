@@ -16,11 +16,13 @@ describe('src/math purity', () => {
       'complex.ts',
       'epsilon.ts',
       'euler.ts',
+      'forms.ts',
       'index.ts',
       'mat2.ts',
       'mat3.ts',
       'mat4.ts',
       'quat.ts',
+      'rotation-vector.ts',
       'spline.ts',
       'types.ts',
       'vec.ts',
@@ -53,7 +55,7 @@ describe('src/math purity', () => {
       Object.keys(math)
         .filter((k) => typeof (math as Record<string, unknown>)[k] === 'object')
         .sort(),
-    ).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'mat2', 'mat3', 'mat4', 'quat', 'spline', 'vec']);
+    ).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'forms', 'mat2', 'mat3', 'mat4', 'quat', 'rotationVector', 'spline', 'vec']);
     for (const name of [
       'fromAxisAngle',
       'mul',

@@ -1,6 +1,6 @@
 // Quaternion unit tests: the slides' worked examples and specific behaviour of src/math/quat.ts.
 import { describe, expect, it } from 'vitest';
-import { quat, vec } from '../../src/math';
+import { quat, vec, type Quat } from '../../src/math';
 import { deg, expectClose, expectQuatClose, expectSameRotation, q4, randomQuat, randomUnitVec, rng } from './helpers';
 
 const S2 = Math.SQRT2 / 2;
@@ -309,5 +309,56 @@ describe('exp, log, pow, squad', () => {
     expect(Math.abs(quat.angleBetween(a, b) - exact) / exact).toBeLessThan(1e-6);
     expect(Math.abs(quat.angleBetween(a, quat.negate(b)) - exact) / exact).toBeLessThan(1e-6);
     expect(quat.angleBetween(quat.identity(), quat.fromAxisAngle([1, 0, 0], deg(270)))).toBeCloseTo(deg(90), 14);
+  });
+});
+
+describe('slerp ends exactly on its keys (three.js guarantees it; before the fix 91.6% of random pairs missed t = 1 by an ulp)', () => {
+  /** Bit for bit, signed zeros included. */
+  const same = (a: Quat, b: Quat) => Object.is(a.w, b.w) && Object.is(a.x, b.x) && Object.is(a.y, b.y) && Object.is(a.z, b.z);
+  const N = 10_000;
+
+  it('slerp(a, b, 1) is b or −b (the sign choice) and slerp(a, b, 0) is a, for 10⁴ random pairs', () => {
+    const r = rng(4242);
+    let miss = 0;
+    for (let n = 0; n < N; n++) {
+      const a = randomQuat(r),
+        b = randomQuat(r);
+      const expected = quat.dot(a, b) < 0 ? quat.negate(b) : b;
+      if (!same(quat.slerp(a, b, 1), expected)) miss++;
+      if (!same(quat.slerp(a, b, 0), a)) miss++;
+    }
+    expect(miss).toBe(0);
+  });
+
+  it('slerpNoFlip(a, b, 1) is b itself, also for b = −a; slerpCurve and squadCurve end on the last key (±)', () => {
+    const r = rng(4343);
+    let miss = 0;
+    for (let n = 0; n < N; n++) {
+      const a = randomQuat(r),
+        b = randomQuat(r),
+        c = randomQuat(r);
+      if (!same(quat.slerpNoFlip(a, b, 1), b) || !same(quat.slerpNoFlip(a, b, 0), a)) miss++;
+      if (!same(quat.slerpNoFlip(a, quat.negate(a), 1), quat.negate(a))) miss++;
+      const last = (k: Quat) => (x: Quat) => same(x, k) || same(x, quat.negate(k));
+      if (!last(c)(quat.slerpCurve([a, b, c], 1)) || !last(c)(quat.squadCurve([a, b, c], 1))) miss++;
+      if (!last(a)(quat.squadCurve([a, b, c], 0)) || !last(b)(quat.squadCurve([a, b, c], 0.5))) miss++;
+    }
+    expect(miss).toBe(0);
+  });
+
+  it('walking the circle back from the far end changes nothing visible: continuous across t = 1/2, constant speed', () => {
+    const r = rng(4444);
+    for (let n = 0; n < 1000; n++) {
+      const a = randomQuat(r),
+        b = randomQuat(r);
+      expectQuatClose(quat.slerp(a, b, 0.5), quat.slerp(a, b, 0.5 + 1e-12), 1e-11);
+      const total = quat.angleBetween(a, b);
+      for (const t of [0.25, 0.5, 0.51, 0.75, 0.999]) expect(quat.angleBetween(a, quat.slerp(a, b, t))).toBeCloseTo(t * total, 12);
+      // extrapolation keeps the same great circle beyond either end
+      expect(quat.angleBetween(quat.slerp(a, b, 1.2), quat.slerp(a, b, 1))).toBeCloseTo(0.2 * total, 12);
+    }
+    // the antipodal no-flip case keeps its one direction (−x, w, −z, y) on both halves
+    const i = quat.identity();
+    expectClose(q4(quat.slerpNoFlip(i, quat.negate(i), 0.75)), [Math.cos(0.75 * Math.PI), Math.sin(0.75 * Math.PI), 0, 0], 1e-15);
   });
 });

@@ -2,9 +2,20 @@
 // Each check runs over N ≥ 1000 seeded random cases and asserts agreement to 1e-12 (or better)
 // where the problem is well conditioned.
 import { describe, expect, it } from 'vitest';
-import { Euler, Matrix4, Quaternion, Vector3, type EulerOrder as ThreeOrder } from 'three';
-import { euler, mat3, quat, type EulerOrder, type Mat3, type Quat, type Vec3 } from '../../src/math';
-import { expectClose, expectQuatClose, expectSameRotation, gauss, q4, randomQuat, randomUnitVec, randomVec, rng } from './helpers';
+import { Euler, Matrix3, Matrix4, Quaternion, Vector3, type EulerOrder as ThreeOrder } from 'three';
+import { euler, forms, mat3, quat, type EulerOrder, type Mat3, type Quat, type Vec3 } from '../../src/math';
+import {
+  expectClose,
+  expectQuatClose,
+  expectSameRotation,
+  gauss,
+  maxAbsDiff,
+  q4,
+  randomQuat,
+  randomUnitVec,
+  randomVec,
+  rng,
+} from './helpers';
 
 const N = 1000;
 const TB: readonly (EulerOrder & ThreeOrder)[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
@@ -151,5 +162,65 @@ describe('three.js oracle', () => {
       expectQuatClose(quat.slerp(a, b, 0.3), fromThree(toThree(a).slerp(toThree(b), 0.3)), 1e-9);
     }
     expect(q4(quat.slerp(quat.identity(), quat.identity(), 0.5))).toEqual([1, 0, 0, 0]);
+  });
+
+  it('Quaternion.slerp ends on ±qb (after its sign choice) at t = 1 bit for bit, and so does quat.slerp, 1000 random', () => {
+    const r = rng(405);
+    for (let n = 0; n < N; n++) {
+      const a = randomQuat(r),
+        b = randomQuat(r);
+      const end = q4(quat.dot(a, b) < 0 ? quat.negate(b) : b);
+      expect(q4(fromThree(toThree(a).slerp(toThree(b), 1)))).toEqual(end);
+      expect(q4(quat.slerp(a, b, 1))).toEqual(end);
+    }
+  });
+});
+
+describe('three.js oracle for the converter forms (src/math/forms.ts)', () => {
+  const col = { order: 'XYZ', kind: 'euler', degrees: false, columnMajor: true } as const;
+
+  it('quat-xyzw = Quaternion.toArray(); column-major mat3 / mat4 = Matrix3 / Matrix4 elements, 1000 random', () => {
+    const r = rng(501);
+    let worst = 0;
+    for (let n = 0; n < N; n++) {
+      const q = randomQuat(r);
+      const m4 = new Matrix4().makeRotationFromQuaternion(toThree(q));
+      worst = Math.max(worst, maxAbsDiff(forms.write(q, 'mat4', col), m4.elements));
+      expectClose(forms.write(q, 'quat-xyzw', col), toThree(q).toArray(), 0);
+      expectClose(forms.write(q, 'mat4', col), m4.elements, 4e-15);
+      expectClose(forms.write(q, 'mat3', col), new Matrix3().setFromMatrix4(m4).elements, 4e-15);
+      // reading three's column-major arrays back gives three's own quaternion (±)
+      expectSameRotation(forms.read(m4.elements, 'mat4', col).q!, fromThree(new Quaternion().setFromRotationMatrix(m4)), 4e-15);
+      expectSameRotation(forms.read(new Matrix3().setFromMatrix4(m4).toArray(), 'mat3', col).q!, q, 4e-15);
+      // Matrix4.fromArray reads the same layout as our column-major toggle
+      expect(mat3.fromColumnMajor(new Matrix3().setFromMatrix4(m4).elements)).toEqual(upper3(new Matrix4().fromArray(m4.elements)));
+    }
+    console.log(`[three oracle] column-major 4×4 vs Matrix4.makeRotationFromQuaternion: worst ${worst.toExponential(2)}`);
+  });
+
+  it('axis-angle (radians) = Quaternion.setFromAxisAngle; Euler in the 6 Tait-Bryan orders (intrinsic) = Euler.setFromQuaternion away from the lock', () => {
+    const r = rng(502);
+    let compared = 0;
+    let worst = 0;
+    for (let n = 0; n < N; n++) {
+      const q = randomQuat(r);
+      const [x, y, z, angle] = forms.write(q, 'axis-angle', col);
+      expectSameRotation(fromThree(new Quaternion().setFromAxisAngle(new Vector3(x, y, z), angle)), q, 1e-14);
+      for (const order of TB) {
+        const ours = forms.write(q, 'euler', { ...col, order });
+        if (Math.abs(Math.cos(ours[1])) < 1e-2) continue; // three's asin branch is ill-conditioned near the lock
+        const theirs = ourAngles(new Euler().setFromQuaternion(toThree(q), order), order);
+        worst = Math.max(worst, maxAbsDiff(ours, theirs));
+        expectClose(ours, theirs, 1e-12);
+        // and the fixed kind with the order reversed: three's 'XYZ' is our XYZ euler = ZYX fixed (angles reversed)
+        const fixed = forms.write(q, 'euler', { ...col, order: euler.reverseOrder(order), kind: 'fixed' });
+        expectClose([...fixed].reverse(), ours, 1e-12);
+        compared++;
+      }
+    }
+    expect(compared).toBeGreaterThan(0.95 * 6 * N);
+    console.log(
+      `[three oracle] Euler (6 Tait-Bryan orders, rad) vs Euler.setFromQuaternion: worst ${worst.toExponential(2)} over ${compared}`,
+    );
   });
 });
