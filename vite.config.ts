@@ -2,13 +2,23 @@ import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';
 import { slidesPlugin } from './src/build/slides.ts';
 import { offlinePlugin } from './src/build/offline.ts';
+import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
 
-// `base: './'` makes dist/ work from any sub-path of a plain static server.
+const slides = fileURLToPath(new URL('./slides', import.meta.url));
+
+// `base: './'` makes dist/ work from any sub-path of a plain static server. Two pages: the deck
+// (index.html) and the standalone rotation converter (converter.html).
 export default defineConfig({
   base: './',
-  plugins: [slidesPlugin(fileURLToPath(new URL('./slides', import.meta.url))), offlinePlugin()],
+  plugins: [slidesPlugin(slides), sceneSlidesPlugin(slides), offlinePlugin()],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,
+    rollupOptions: {
+      input: {
+        index: fileURLToPath(new URL('./index.html', import.meta.url)),
+        converter: fileURLToPath(new URL('./converter.html', import.meta.url)),
+      },
+    },
   },
 });

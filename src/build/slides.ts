@@ -263,7 +263,8 @@ export function slidesPlugin(dir: string): Plugin {
     name: 'orientation-slides',
     transformIndexHtml: {
       order: 'pre',
-      handler(html) {
+      handler(html, ctx) {
+        if (path.basename(ctx.filename) !== 'index.html') return html; // converter.html is a page of its own
         const sources = readSlideSources(dir);
         const findings = lintDeck(sources);
         if (findings.length) throw new Error(`slide lint: ${findings.length} finding(s)\n${formatFindings(findings)}`);

@@ -180,9 +180,9 @@ function readAxisAngle(axis: Vec3, angle: number, typedAngle: number): Reading {
   return { q, issues: [{ code: 'axis-length', length }], corrected: [u[0], u[1], u[2], typedAngle] };
 }
 
-/** A 3×3 block read as a rotation: exact (within EPSILON), else the nearest rotation, else refused. */
+/** A 3×3 block read as a rotation: exact (‖RᵀR − I‖_F and |det − 1| within EPSILON), else the nearest rotation, else refused. */
 function readMatrix(m: Mat3, notes: readonly Issue[], form: RotationForm, s: FormSettings): Reading {
-  const error = mat3.orthonormalityError(m);
+  const error = mat3.orthonormalityNorm(m);
   const det = mat3.det(m);
   if (error <= EPSILON && Math.abs(det - 1) <= EPSILON) {
     const q = quat.fromMat3(m);

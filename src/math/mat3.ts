@@ -141,6 +141,18 @@ export function orthonormalityError(m: Mat3): number {
   return e;
 }
 
+/** The orthonormality error in the Frobenius norm, ‖MᵀM − I‖_F (the converter reports it). 0 for a rotation or a reflection. */
+export function orthonormalityNorm(m: Mat3): number {
+  const p = mul(transpose(m), m);
+  let s = 0;
+  for (let r = 0; r < 3; r++)
+    for (let c = 0; c < 3; c++) {
+      const d = p[r * 3 + c] - (r === c ? 1 : 0);
+      s += d * d;
+    }
+  return Math.sqrt(s);
+}
+
 /** True when M is a rotation within eps: MᵀM = I and det M = 1. */
 export function isRotation(m: Mat3, eps = 1e-9): boolean {
   return orthonormalityError(m) <= eps && Math.abs(det(m) - 1) <= eps;

@@ -25,6 +25,13 @@ export type ParamSpec =
       readonly label: string;
     }
   | {
+      /** Free text (a typed expression such as "√2/2, 0, 0, √2/2"): at most `maxLength` characters, no control characters but newlines. */
+      readonly type: 'text';
+      readonly maxLength: number;
+      readonly default: string;
+      readonly label: string;
+    }
+  | {
       readonly type: 'vec3';
       /** Per-component range: a slider per component stops at these ends. */
       readonly min: Vec3;
@@ -56,6 +63,7 @@ const vec3 = (labels: readonly [string, string, string], d: Vec3, min: number | 
   const all = (x: number | Vec3): Vec3 => (typeof x === 'number' ? [x, x, x] : x);
   return { type: 'vec3', labels, default: d, min: all(min), max: all(max), step } as const;
 };
+const text = (label: string, d: string, maxLength = 200) => ({ type: 'text', label, default: d, maxLength }) as const;
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'] as const;
 const same = <const V extends string>(values: readonly V[]) => Object.fromEntries(values.map((v) => [v, v])) as Record<V, V>;
 
@@ -179,6 +187,52 @@ export const SCENES = {
       translate: vec3(['이동 t_x', '이동 t_y', '이동 t_z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
     },
   },
+  'rotation-converter': {
+    title: '회전 변환기: 한 회전을 모든 표현으로',
+    params: {
+      // The field last typed into and its text: the rest is computed from them (a link reproduces what was typed).
+      form: choice(
+        '입력한 표현',
+        {
+          'quat-wxyz': '사원수 (w, x, y, z)',
+          'quat-xyzw': '사원수 (x, y, z, w)',
+          mat3: '3×3 행렬',
+          mat4: '4×4 행렬',
+          'axis-angle': 'axis-angle',
+          rotvec: '회전 벡터',
+          euler: 'Euler angle',
+        },
+        'quat-wxyz',
+      ),
+      value: text('입력한 값', '1, 0, 0, 0'),
+      order: choice('Euler 순서', same(EULER_ORDERS), 'XYZ'),
+      kind: choice('Euler 종류', { euler: 'Euler (움직이는 축)', fixed: 'Fixed (고정 축)' }, 'euler'),
+      unit: choice('각도 단위', { deg: '도 (°)', rad: '라디안 (rad)' }, 'deg'),
+      layout: choice('행렬 읽는 순서', { row: '행 우선 (row-major)', column: '열 우선 (column-major, OpenGL)' }, 'row'),
+      // Which fields a slide puts first (the rest follow).
+      focus: choice('먼저 보일 칸', { all: '모두', matrix: '사원수와 행렬', euler: 'Euler angle' }, 'all'),
+    },
+  },
+  'sphere-paths': {
+    title: '보간 경로: 축 끝이 단위 구 위에 그리는 길',
+    params: {
+      t: unit('t', 0.5, 0.005),
+      keys: int('키 개수', 2, 4, 2),
+      // Key orientations as rotation vectors in degrees (axis · angle), dragged by their axis tips.
+      k0: vec3(['q₀ x (°)', 'q₀ y (°)', 'q₀ z (°)'], [0, 0, 0], -180, 180, 1),
+      k1: vec3(['q₁ x (°)', 'q₁ y (°)', 'q₁ z (°)'], [0, 90, 90], -180, 180, 1),
+      k2: vec3(['q₂ x (°)', 'q₂ y (°)', 'q₂ z (°)'], [90, 0, 0], -180, 180, 1),
+      k3: vec3(['q₃ x (°)', 'q₃ y (°)', 'q₃ z (°)'], [0, -60, 0], -180, 180, 1),
+      order: choice('Euler lerp 순서', same(EULER_ORDERS), 'XYZ'),
+      long: flag('먼 길 (q₁ → −q₁)'),
+      euler: flag('Euler 각 lerp', true),
+      matrix: flag('행렬 lerp', true),
+      ortho: flag('행렬 lerp + 직교화', false),
+      nlerp: flag('nlerp', true),
+      slerp: flag('slerp', true),
+      squad: flag('squad (스플라인)', false),
+    },
+  },
 } as const satisfies Record<string, SceneInfo>;
 
 export type SceneId = keyof typeof SCENES;
@@ -192,7 +246,9 @@ type ValueOf<S> = S extends { type: 'number' | 'integer' }
       ? V
       : S extends { type: 'vec3' }
         ? [number, number, number]
-        : never;
+        : S extends { type: 'text' }
+          ? string
+          : never;
 
 /** Scene `Id`'s live state: one entry per catalog parameter. */
 export type SceneState<Id extends SceneId> = {
@@ -218,6 +274,11 @@ function checkValue(name: string, spec: ParamSpec, v: unknown): string | null {
       return typeof v === 'boolean' ? null : `"${name}" must be true or false`;
     case 'enum':
       return typeof v === 'string' && spec.values.includes(v) ? null : `"${name}" must be one of ${spec.values.join(', ')}`;
+    case 'text':
+      if (typeof v !== 'string') return `"${name}" must be a string`;
+      if (v.length > spec.maxLength) return `"${name}" must be at most ${spec.maxLength} characters`;
+      // eslint-disable-next-line no-control-regex
+      return /[\u0000-\u0009\u000b-\u001f\u007f]/.test(v) ? `"${name}" must not hold control characters` : null;
     case 'vec3':
       if (!Array.isArray(v) || v.length !== 3 || !v.every(finite)) return `"${name}" must be [x, y, z]`;
       return v.every((c, i) => c >= spec.min[i] && c <= spec.max[i])

@@ -21,6 +21,7 @@ function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
     case 'boolean':
       return raw === 'true' || raw === '1' ? true : raw === 'false' || raw === '0' ? false : undefined;
     case 'enum':
+    case 'text':
       return raw;
     case 'vec3': {
       const parts = raw.split(',');

@@ -194,7 +194,7 @@ describe('hostile input: each gets its defined result', () => {
   it('non-orthonormal matrix (det > 0): ‖RᵀR − I‖ and det reported, the nearest rotation used', () => {
     const m = [2, 0, 0, 0, 2, 0, 0, 0, 2]; // 2I: nearest rotation I
     const r = forms.read(m, 'mat3', s);
-    expect(r.issues).toEqual([{ code: 'not-orthonormal', error: 3, det: 8 }]);
+    expect(r.issues).toEqual([{ code: 'not-orthonormal', error: 3 * Math.sqrt(3), det: 8 }]); // ‖4I − I‖_F
     expect(r.q).toEqual({ w: 1, x: 0, y: 0, z: 0 });
     expectClose(r.corrected!, [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-15);
     // a rotation with one entry typed wrong
@@ -202,7 +202,8 @@ describe('hostile input: each gets its defined result', () => {
     const rb = forms.read(bad, 'mat3', s);
     expect(codes(rb.issues)).toEqual(['not-orthonormal']);
     const i = rb.issues[0] as Extract<Issue, { code: 'not-orthonormal' }>;
-    expect(i.error).toBeCloseTo(mat3.orthonormalityError(bad), 15);
+    expect(i.error).toBeCloseTo(mat3.orthonormalityNorm(bad), 15);
+    expect(i.error).toBeGreaterThanOrEqual(mat3.orthonormalityError(bad)); // the Frobenius norm bounds every entry
     expect(i.det).toBeCloseTo(1, 15);
     expect(mat3.isRotation(quat.toMat3(rb.q!))).toBe(true);
   });
@@ -214,7 +215,7 @@ describe('hostile input: each gets its defined result', () => {
       corrected: null,
     });
     expect(forms.read([-2, 0, 0, 0, 1, 0, 0, 0, 1], 'mat3', s).issues).toEqual([{ code: 'reflection', error: 3, det: -2 }]);
-    expect(forms.read([0, 0, 0, 0, 0, 0, 0, 0, 0], 'mat3', s).issues).toEqual([{ code: 'singular', error: 1, det: 0 }]);
+    expect(forms.read([0, 0, 0, 0, 0, 0, 0, 0, 0], 'mat3', s).issues).toEqual([{ code: 'singular', error: Math.sqrt(3), det: 0 }]);
     expect(forms.read([1, 0, 0, 0, 1, 0, 0, 0, 0], 'mat3', s).issues[0].code).toBe('singular');
     expect(forms.read([1, 2, 3, 4, 5, 6, 7, 8, 9], 'mat3', s).issues[0].code).toBe('singular'); // rank 2 (det rounds to ~1e-15)
   });

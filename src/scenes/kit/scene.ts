@@ -108,6 +108,7 @@ function addParamControls(gui: GUI, state: Record<string, unknown>, key: string,
     case 'integer':
       return [gui.add(state, key, spec.min, spec.max, spec.step).name(spec.label).onChange(onChange)];
     case 'boolean':
+    case 'text':
       return [gui.add(state, key).name(spec.label).onChange(onChange)];
     case 'enum': {
       const options = Object.fromEntries(spec.values.map((v) => [spec.labels[v] ?? v, v]));

@@ -1,0 +1,29 @@
+// converter.html links to scenes of the deck ("이 회전을 장면에서 보기"), but is a page of its own:
+// this Vite plugin writes the deck's first slide of each scene into its `data-scene-slides`.
+import type { Plugin } from 'vite';
+import path from 'node:path';
+import { parseDeck, readSlideSources, type Slide } from './slides.ts';
+
+/** Scene id → the 1-based number of the first slide that shows it. */
+export function firstSlides(slides: readonly Slide[]): Record<string, number> {
+  const out: Record<string, number> = {};
+  slides.forEach((s, i) => {
+    if (s.scene && !(s.scene.id in out)) out[s.scene.id] = i + 1;
+  });
+  return out;
+}
+
+/** Fills `data-scene-slides=""` in every page but the deck's own (which finds its scenes in its slides). */
+export function sceneSlidesPlugin(dir: string): Plugin {
+  return {
+    name: 'orientation-scene-slides',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html, ctx) {
+        if (path.basename(ctx.filename) === 'index.html' || !html.includes('data-scene-slides=""')) return html;
+        const table = JSON.stringify(firstSlides(parseDeck(readSlideSources(dir))));
+        return html.replace('data-scene-slides=""', `data-scene-slides="${table.replace(/"/g, '&quot;')}"`);
+      },
+    },
+  };
+}

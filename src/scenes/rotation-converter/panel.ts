@@ -1,0 +1,281 @@
+// The converter's fields: one editable text field per form (DOM contract: `[data-form]`,
+// `select[data-euler-order]`, `select[data-euler-kind]`, `[data-angle-unit]`), the matrix layout
+// toggle, the paste box, the messages under each field, the copy buttons and the scene link.
+// It knows no math: it reports what was typed (PanelHandlers) and shows a ConverterModel.
+import './converter.css';
+import { euler, forms } from '../../math';
+import type { RotationForm } from '../../math/forms';
+import type { ConverterModel, ConverterState, FieldMessage } from './logic';
+import { FORM_NAMES, unitLabel } from './messages';
+import { el, option } from './dom';
+
+type Setting = 'order' | 'kind' | 'unit' | 'layout';
+
+export interface PanelHandlers {
+  /** Text typed into a form's field: `live` while typing (refusals stay quiet), else Enter or leaving the field. */
+  commit(form: RotationForm, text: string, live: boolean): void;
+  setting(key: Setting, value: string): void;
+  /** The paste box's text, read as `as` or as the form its count of numbers suggests. */
+  paste(text: string, as?: RotationForm): void;
+}
+
+/** The rows in the order a slide asks for: its focus forms, the paste box, then the other forms. */
+export function rowOrder(focus: 'all' | 'matrix' | 'euler'): { readonly first: RotationForm[]; readonly rest: RotationForm[] } {
+  const first: RotationForm[] = focus === 'matrix' ? ['quat-wxyz', 'mat3', 'mat4'] : focus === 'euler' ? ['euler', 'quat-wxyz'] : [];
+  return { first, rest: forms.FORMS.filter((f) => !first.includes(f)) };
+}
+
+let count = 0;
+
+export class ConverterPanel {
+  readonly root: HTMLElement;
+  private readonly fields = new Map<RotationForm, HTMLInputElement | HTMLTextAreaElement>();
+  private readonly notes = new Map<RotationForm, HTMLElement>();
+  private readonly labels = new Map<RotationForm, HTMLLabelElement>();
+  /** What render() last wrote into each field: leaving a field unchanged reads nothing. */
+  private readonly written = new Map<RotationForm, string>();
+  private readonly selects: Record<Setting, HTMLSelectElement | HTMLInputElement>;
+  private readonly pasteField: HTMLInputElement;
+  private readonly pasteNote: HTMLElement;
+  private readonly codes: HTMLElement;
+  private readonly link: HTMLAnchorElement;
+  private readonly id = `cv${++count}`;
+
+  constructor(
+    parent: HTMLElement,
+    private readonly handlers: PanelHandlers,
+    rows: ReturnType<typeof rowOrder>,
+  ) {
+    this.root = el('div', { className: 'converter' });
+    const unit = el('select', { className: 'cv-select' }, [option('deg', '도 (°)'), option('rad', '라디안 (rad)')]);
+    unit.dataset.angleUnit = '';
+    const order = el(
+      'select',
+      { className: 'cv-select' },
+      euler.ORDERS.map((o) => option(o, o)),
+    );
+    order.dataset.eulerOrder = '';
+    const kind = el('select', { className: 'cv-select' }, [option('euler', 'Euler (움직이는 축)'), option('fixed', 'Fixed (고정 축)')]);
+    kind.dataset.eulerKind = '';
+    const layout = el('input', { type: 'checkbox' });
+    layout.dataset.matrixLayout = '';
+    this.selects = { order, kind, unit, layout };
+    this.root.append(this.labelled('각도 단위', unit, 'cv-settings'));
+    for (const f of rows.first) this.root.append(this.row(f));
+    this.pasteField = el('input', {
+      className: 'cv-field',
+      type: 'text',
+      spellcheck: false,
+      autocomplete: 'off',
+      placeholder: '숫자 3, 4, 9, 16개 또는 코드 한 줄',
+    });
+    this.pasteField.dataset.paste = '';
+    this.pasteNote = el('div', { className: 'cv-notes', id: `${this.id}-paste-note` });
+    this.pasteNote.setAttribute('aria-live', 'polite');
+    this.pasteField.setAttribute('aria-describedby', this.pasteNote.id);
+    this.root.append(this.fieldRow(label('붙여넣기 (개수로 판단)'), this.pasteField, this.pasteNote, 'cv-paste'));
+    for (const f of rows.rest) this.root.append(this.row(f));
+    this.codes = el('div', { className: 'cv-code-list' });
+    const details = el('details', { className: 'cv-codes' }, [
+      el('summary', { textContent: '코드로 복사 (cyclone, three.js, glm, SciPy)' }),
+      this.codes,
+    ]);
+    this.link = el('a', { className: 'cv-link', textContent: '이 회전을 장면에서 보기 (quaternion-box)' });
+    this.link.dataset.openScene = '';
+    this.root.append(details, this.link);
+    parent.append(this.root);
+    this.root.addEventListener('keydown', this.onKey);
+    this.root.addEventListener('input', this.onInput);
+    this.root.addEventListener('focusout', this.onLeave);
+    this.root.addEventListener('change', this.onChange);
+    this.root.addEventListener('click', this.onClick);
+  }
+
+  /** A labelled control in a row of its own. */
+  private labelled(text: string, control: HTMLElement, cls: string): HTMLElement {
+    control.id = `${this.id}-${cls}`;
+    return el('div', { className: `cv-row ${cls}` }, [
+      el('label', { className: 'cv-label', htmlFor: control.id, textContent: text }),
+      control,
+    ]);
+  }
+
+  private fieldRow(label: HTMLLabelElement, field: HTMLElement, note: HTMLElement, cls: string, extra: HTMLElement[] = []): HTMLElement {
+    field.id = `${this.id}-${cls}`;
+    label.htmlFor = field.id;
+    const head = el('div', { className: 'cv-head' }, [label, ...extra]);
+    return el('div', { className: `cv-row ${cls}` }, [head, field, note]);
+  }
+
+  /** One form's row: label (with the Euler selects or the layout toggle), its field, its messages. */
+  private row(form: RotationForm): HTMLElement {
+    const multi = form === 'mat3' || form === 'mat4';
+    const field = multi
+      ? el('textarea', { className: 'cv-field', rows: form === 'mat3' ? 3 : 4, spellcheck: false })
+      : el('input', { className: 'cv-field', type: 'text', spellcheck: false, autocomplete: 'off' });
+    field.dataset.form = form;
+    const note = el('div', { className: 'cv-notes', id: `${this.id}-${form}-note` });
+    note.setAttribute('aria-live', 'polite');
+    field.setAttribute('aria-describedby', note.id);
+    this.fields.set(form, field);
+    this.notes.set(form, note);
+    const extra: HTMLElement[] = [];
+    if (form === 'euler') extra.push(this.selects.order, this.selects.kind);
+    if (form === 'mat3') {
+      const toggle = el('label', { className: 'cv-toggle' }, [
+        this.selects.layout,
+        document.createTextNode(' 열 우선으로 읽기 (OpenGL, fillGLArray)'),
+      ]);
+      extra.push(toggle);
+    }
+    const name = label(FORM_NAMES[form]);
+    this.labels.set(form, name);
+    return this.fieldRow(name, field, note, `cv-${form}`, extra);
+  }
+
+  private readonly onKey = (e: KeyboardEvent) => {
+    const t = e.target as HTMLElement;
+    if (e.key !== 'Enter' || e.shiftKey || e.isComposing) return;
+    if (t.dataset.form !== undefined) {
+      e.preventDefault();
+      this.handlers.commit(t.dataset.form as RotationForm, (t as HTMLInputElement).value, false);
+    } else if (t === this.pasteField) {
+      e.preventDefault();
+      this.handlers.paste(this.pasteField.value);
+    }
+  };
+
+  private readonly onInput = (e: Event) => {
+    const t = e.target as HTMLInputElement;
+    if (t.dataset.form !== undefined) this.handlers.commit(t.dataset.form as RotationForm, t.value, true);
+    else if (t === this.pasteField && (e as InputEvent).inputType === 'insertFromPaste') this.handlers.paste(t.value);
+  };
+
+  private readonly onLeave = (e: FocusEvent) => {
+    const t = e.target as HTMLInputElement;
+    const form = t.dataset.form as RotationForm | undefined;
+    if (form && t.value !== this.written.get(form)) this.handlers.commit(form, t.value, false);
+  };
+
+  private readonly onChange = (e: Event) => {
+    const t = e.target as HTMLElement;
+    for (const [key, control] of Object.entries(this.selects) as [Setting, HTMLSelectElement | HTMLInputElement][]) {
+      if (control !== t) continue;
+      const value = key === 'layout' ? ((control as HTMLInputElement).checked ? 'column' : 'row') : control.value;
+      this.handlers.setting(key, value);
+    }
+  };
+
+  private readonly onClick = (e: MouseEvent) => {
+    const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button');
+    if (!b) return;
+    if (b.dataset.fix !== undefined && b.dataset.fixForm) this.handlers.commit(b.dataset.fixForm as RotationForm, b.dataset.fix, false);
+    else if (b.dataset.pasteAs) this.handlers.paste(this.pasteField.value, b.dataset.pasteAs as RotationForm);
+    else if (b.dataset.copy !== undefined) void this.copy(b);
+  };
+
+  private async copy(b: HTMLButtonElement): Promise<void> {
+    const code = b.parentElement?.querySelector('code');
+    const status = b.parentElement?.querySelector<HTMLElement>('.cv-copied');
+    if (!code || !status) return;
+    try {
+      await navigator.clipboard.writeText(code.textContent ?? '');
+      status.textContent = '복사했습니다';
+    } catch {
+      getSelection()?.selectAllChildren(code);
+      status.textContent = '복사하지 못했습니다: 선택된 코드를 Ctrl+C 로 복사하세요';
+    }
+  }
+
+  /** Shows `model` (and the state's settings) in every field that is not being typed into. */
+  render(model: ConverterModel, state: ConverterState, sceneHref: string | null): void {
+    const focused = document.activeElement;
+    for (const [form, field] of this.fields) {
+      const name = `${FORM_NAMES[form]}${unitLabel(form, state.unit === 'deg')}`;
+      const lab = this.labels.get(form);
+      if (lab && lab.textContent !== name) lab.textContent = name;
+      const text = model.texts[form];
+      this.written.set(form, text);
+      if (!(field === focused && form === state.form) && field.value !== text) field.value = text;
+      this.showMessages(form, model.messages[form]);
+    }
+    this.selects.order.value = state.order;
+    this.selects.kind.value = state.kind;
+    this.selects.unit.value = state.unit;
+    (this.selects.layout as HTMLInputElement).checked = state.layout === 'column';
+    this.renderCode(model);
+    if (sceneHref) this.link.href = sceneHref;
+    this.link.hidden = sceneHref === null;
+  }
+
+  /** The messages under `form`'s field (a refused input's, or the model's). */
+  showMessages(form: RotationForm, messages: readonly FieldMessage[]): void {
+    const note = this.notes.get(form);
+    const field = this.fields.get(form);
+    if (!note || !field) return;
+    note.replaceChildren(...messages.map((m) => messageLine(m, form)));
+    field.setAttribute('aria-invalid', String(messages.some((m) => m.level === 'error')));
+  }
+
+  /** What the paste box read and the other readings of the same numbers (buttons). */
+  showPaste(messages: readonly FieldMessage[], alternatives: readonly RotationForm[]): void {
+    const buttons = alternatives.map((f) => {
+      const b = el('button', { type: 'button', className: 'cv-button', textContent: `${FORM_NAMES[f]} 로 읽기` });
+      b.dataset.pasteAs = f;
+      return b;
+    });
+    this.pasteNote.replaceChildren(...messages.map((m) => messageLine(m, null)), ...buttons);
+  }
+
+  private renderCode(model: ConverterModel): void {
+    if (this.codes.childElementCount !== model.code.length) {
+      this.codes.replaceChildren(
+        ...model.code.map(() => {
+          const b = el('button', { type: 'button', className: 'cv-button', textContent: '복사' });
+          b.dataset.copy = '';
+          return el('div', { className: 'cv-code' }, [
+            b,
+            el('span', { className: 'cv-lib' }),
+            el('code'),
+            el('span', { className: 'cv-copied' }),
+            el('p', { className: 'cv-code-note' }),
+          ]);
+        }),
+      );
+    }
+    model.code.forEach((s, i) => {
+      const row = this.codes.children[i] as HTMLElement;
+      row.dataset.code = s.id;
+      const [, lib, code, , note] = Array.from(row.children) as HTMLElement[];
+      lib.textContent = s.label;
+      if (code.textContent !== s.code) {
+        code.textContent = s.code;
+        (row.querySelector('.cv-copied') as HTMLElement).textContent = '';
+      }
+      note.textContent = s.note;
+    });
+  }
+
+  destroy(): void {
+    this.root.removeEventListener('keydown', this.onKey);
+    this.root.removeEventListener('input', this.onInput);
+    this.root.removeEventListener('focusout', this.onLeave);
+    this.root.removeEventListener('change', this.onChange);
+    this.root.removeEventListener('click', this.onClick);
+    this.root.remove();
+  }
+}
+
+const label = (text: string): HTMLLabelElement => el('label', { className: 'cv-label', textContent: text });
+
+/** One message line, with its fix button (which writes the corrected numbers into `form`'s field). */
+function messageLine(m: FieldMessage, form: RotationForm | null): HTMLElement {
+  const p = el('p', { className: `cv-msg cv-${m.level}`, textContent: m.text });
+  if (m.fix && form) {
+    const b = el('button', { type: 'button', className: 'cv-button', textContent: m.fix.label });
+    b.dataset.fix = m.fix.text;
+    b.dataset.fixForm = form;
+    p.append(' ', b);
+  }
+  return p;
+}
