@@ -3,6 +3,7 @@ import { fileURLToPath } from 'node:url';
 import { slidesPlugin } from './src/build/slides.ts';
 import { offlinePlugin } from './src/build/offline.ts';
 import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
+import { fontSubsetsPlugin } from './src/build/fonts.ts';
 
 const slides = fileURLToPath(new URL('./slides', import.meta.url));
 
@@ -10,7 +11,12 @@ const slides = fileURLToPath(new URL('./slides', import.meta.url));
 // (index.html) and the standalone rotation converter (converter.html).
 export default defineConfig({
   base: './',
-  plugins: [slidesPlugin(slides), sceneSlidesPlugin(slides), offlinePlugin()],
+  plugins: [
+    slidesPlugin(slides),
+    sceneSlidesPlugin(slides),
+    fontSubsetsPlugin(fileURLToPath(new URL('.', import.meta.url))),
+    offlinePlugin(),
+  ],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,

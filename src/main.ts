@@ -1,11 +1,11 @@
 // Entry point: builds the deck over the slides the build step put in the page and wires the
 // controllers around it. `?presenter` opens the presenter view; `?print` the print layout.
-import 'katex/dist/katex.min.css';
 import '@fontsource/noto-sans-kr/400.css';
 import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
 import { Deck } from './deck/deck';
+import { chunkContent } from './deck/chunks';
 import { KeyboardController } from './deck/keyboard';
 import { HashController } from './deck/hash';
 import { TouchController } from './deck/touch';
@@ -23,8 +23,13 @@ import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
+import { BackgroundContent } from './deck/background';
+import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
+import { NoticeController } from './deck/notice';
+import { registerOffline } from './deck/offline';
 import type { ActionName } from './deck/shortcuts';
+import { HallTools } from './deck/hall';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -49,6 +54,7 @@ interface Actions {
   readonly help: HelpController;
   overview?: OverviewController;
   blackout?: BlackoutController;
+  hall?: HallTools;
 }
 
 /** The one dispatcher of the shortcut table's actions (keyboard and toolbar alike). */
@@ -67,7 +73,7 @@ function runner(a: Actions): (action: ActionName) => void {
       case 'overview':
         return a.overview?.toggle();
       case 'escape':
-        return a.help.open ? undefined : a.overview?.toggle();
+        return a.help.open ? a.help.toggle() : a.overview?.toggle();
       case 'presenter':
         return void openPresenter();
       case 'fullscreen':
@@ -80,6 +86,8 @@ function runner(a: Actions): (action: ActionName) => void {
         return a.theme.toggle();
       case 'help':
         return a.help.toggle();
+      default: // the hall tools: draw, undo, laser, spotlight, qr
+        return a.hall?.run(action);
     }
   };
 }
@@ -106,7 +114,7 @@ export function startDeck(): DeckHandle {
     owned.push(c);
     return c;
   };
-  const deck = own(new Deck(root));
+  const deck = own(new Deck(root, chunkContent()));
   const actions: Actions = { deck, theme: own(new ThemeController()), help: own(new HelpController()) };
   const run = runner(actions);
   const keyboard = own(new KeyboardController(deck, run));
@@ -121,18 +129,22 @@ export function startDeck(): DeckHandle {
   };
 }
 
-function startPresenter({ actions: { deck }, run, own }: Wiring): void {
+function startPresenter({ actions, keyboard, run, own }: Wiring): void {
+  const { deck } = actions;
   deck.show({ index: 0, step: 0 }, 'init');
   const view = own(new PresenterView(deck));
   const sync = own(new SyncController(deck, 'presenter'));
   sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
-  own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
+  const toolbar = own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
+  actions.hall = own(new HallTools({ role: 'presenter', deck, keyboard, sync, toolbar, preview: view }));
 }
 
 function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
   const { deck } = actions;
+  own(new NoticeController());
+  const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
-  const layout = own(new LayoutController(deck));
+  const layout = own(new LayoutController(deck, interaction));
   own(new ScaleController(root));
   own(new ProgressController(deck, announcer));
   own(new TouchController(deck, root));
@@ -141,15 +153,21 @@ function startAudience({ root, announcer, params, actions, keyboard, run, own }:
   const sync = own(new SyncController(deck, 'audience'));
   const scenes = own(
     new SceneController(deck, hash, () => layout.reading, actions.theme.onChange, {
-      wanted: () => sync.presenterConnected,
-      publish: (index, src) => sync.postSnapshot(index, src),
+      feed: { wanted: () => sync.presenterConnected, publish: (index, src) => sync.postSnapshot(index, src) },
+      waitFor: () => (layout.reading && !params.has('print') ? interaction : null),
     }),
   );
-  sync.onPresenter = () => scenes.feedSoon();
+  sync.onPresenter = () => {
+    scenes.feedSoon();
+    actions.hall?.presenterConnected();
+  };
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
-  own(new PrintController(scenes, exercises, fit, params.has('print')));
-  own(new Toolbar(run));
+  own(new PrintController(deck, scenes, exercises, fit, params.has('print')));
+  const toolbar = own(new Toolbar(run));
+  own(new BackgroundContent(deck, interaction));
+  const slideBox = () => !layout.reading;
+  actions.hall = own(new HallTools({ role: 'audience', deck, keyboard, sync, toolbar, preview: null, slideBox }));
   own(readyMark());
   own(registerOffline(params));
 }
@@ -160,15 +178,5 @@ function readyMark(): Destroyable {
   return { destroy: () => document.body.classList.remove('deck-ready') };
 }
 
-/** The built deck keeps working offline once opened (src/build/offline.ts); `?nosw` opts out. */
-function registerOffline(params: URLSearchParams): Destroyable {
-  const none = { destroy: () => undefined };
-  if (!import.meta.env.PROD || params.has('nosw') || !('serviceWorker' in navigator)) return none;
-  const register = () => void navigator.serviceWorker.register('./sw.js').catch(() => undefined);
-  if (document.readyState === 'complete') register();
-  else window.addEventListener('load', register, { once: true });
-  return { destroy: () => window.removeEventListener('load', register) };
-}
-
 const handle = startDeck();
-exposeForTests({ destroy: () => handle.destroy() });
+exposeForTests({ destroy: () => handle.destroy(), ensureAll: () => handle.deck.ensureAll() });

@@ -6,6 +6,8 @@ import { slideThumbnail } from './thumbnail';
 import { SLIDE_WIDTH } from './scale';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
+/** Scene pictures kept: enough for going back a few slides; each is bounded by the sync controller. */
+const MAX_SNAPSHOTS = 12;
 
 export class PresenterView {
   private readonly root: HTMLElement;
@@ -25,8 +27,11 @@ export class PresenterView {
       (e.target as HTMLElement).style.setProperty('--thumb-scale', String((e.target as HTMLElement).clientWidth / SLIDE_WIDTH));
   });
   private readonly off: () => void;
-  /** The audience window's latest picture of each slide's live scene. */
+  private readonly offContent: () => void;
+  /** The audience window's latest picture of each slide's live scene (the MAX_SNAPSHOTS most recent slides). */
   private readonly snapshots = new Map<number, string>();
+  /** Layers kept over the current-slide preview across re-renders (ink, pointer). */
+  private readonly overlays: Element[] = [];
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
     if (action === 'prev') this.deck.prev('ui');
@@ -68,6 +73,8 @@ export class PresenterView {
     this.sizer.observe(this.current);
     this.sizer.observe(this.upcoming);
     this.off = deck.onChange(() => this.render());
+    // Previews and notes of slides whose content arrives later are drawn again when it does.
+    this.offContent = deck.onContent((i) => (i === deck.state.index || i === deck.state.index + 1) && this.render());
     this.render();
     this.tick = window.setInterval(() => this.updateClock(), 500);
     this.updateClock();
@@ -75,24 +82,48 @@ export class PresenterView {
 
   private render(): void {
     const { index, step } = this.deck.state;
+    void this.deck.ensureContent(index);
+    void this.deck.ensureContent(index + 1);
     const total = this.deck.count;
     this.counter.textContent =
       `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
     const cur = slideThumbnail(this.deck.sections[index], this.snapshots.get(index));
     cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
-    this.current.replaceChildren(cur);
+    // The overlays stay attached (a pen drawing on the preview keeps its pointer capture).
+    for (const el of Array.from(this.current.children)) if (!this.overlays.includes(el)) el.remove();
+    this.current.prepend(cur);
     this.upcoming.replaceChildren(
       index + 1 < total
         ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1))
         : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }),
     );
     const notes = this.deck.sections[index].querySelector('aside.notes');
-    this.notes.innerHTML = notes ? notes.innerHTML : '<p>노트 없음</p>';
+    this.notes.innerHTML = notes ? notes.innerHTML : this.deck.hasContent(index) ? '<p>노트 없음</p>' : '';
+  }
+
+  /** The 16:9 box of the current-slide preview (the instructor's tools map pointers in it). */
+  get currentFrame(): HTMLElement {
+    return this.current;
+  }
+
+  /** Keeps `el` over the current-slide preview (a 16:9 box in slide proportions); returns its removal. */
+  overlayCurrent(el: Element): () => void {
+    this.overlays.push(el);
+    this.current.append(el);
+    return () => {
+      this.overlays.splice(this.overlays.indexOf(el), 1);
+      el.remove();
+    };
   }
 
   /** Shows the audience window's picture of slide `index`'s scene. */
   setSnapshot(index: number, src: string): void {
+    this.snapshots.delete(index); // re-inserted as the most recent
     this.snapshots.set(index, src);
+    for (const old of this.snapshots.keys()) {
+      if (this.snapshots.size <= MAX_SNAPSHOTS) break;
+      this.snapshots.delete(old);
+    }
     const i = this.deck.state.index;
     if (index === i || index === i + 1) this.render();
   }
@@ -126,6 +157,7 @@ export class PresenterView {
 
   destroy(): void {
     this.off();
+    this.offContent();
     window.clearInterval(this.tick);
     this.sizer.disconnect();
     this.root.removeEventListener('click', this.onClick);

@@ -1,11 +1,14 @@
 // Scene controller: mounts the live scene of the slide being entered (and pre-warms the next
 // slide's), gives it the canvas, and unmounts whatever is left behind so its GPU memory is freed.
-// The scene runtime (and three.js with it) loads only when the first scene slide is reached.
+// The scene runtime (and three.js with it) loads only when the first scene slide is reached; a
+// failed load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
+import { clearLoadError, showLoadError } from './retry';
 import type { HashController } from './hash';
 import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 import { exposeForTests } from './test-hook';
+import type { FirstInteraction } from './interaction';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -14,6 +17,17 @@ type UrlStateModule = typeof import('../scenes/url-state');
 export interface SceneFeed {
   wanted(): boolean;
   publish(index: number, src: string): void;
+}
+
+export interface SceneOptions {
+  /** Where pictures of the live scene go (the presenter window). */
+  feed?: SceneFeed;
+  /**
+   * An interaction to wait for before any scene starts, or null to start at once. On a phone's
+   * reading layout the first scene (three.js, its shaders) waits for the reader's first touch, so
+   * the page is usable first; the panel offers a start button meanwhile.
+   */
+  waitFor?: () => FirstInteraction | null;
 }
 
 const FEED_DELAY_MS = 600;
@@ -38,6 +52,7 @@ export class SceneController {
   private timer = 0;
   private feedTimer = 0;
   private destroyed = false;
+  private readonly onOnline = () => this.schedule();
 
   constructor(
     private readonly deck: Deck,
@@ -46,13 +61,14 @@ export class SceneController {
     private readonly keepSnapshots: () => boolean,
     /** The theme subscription the runtime redraws its scenes on. */
     private readonly onThemeChange: OnThemeChange,
-    private readonly feed: SceneFeed | null = null,
+    private readonly options: SceneOptions = {},
   ) {
     this.off = deck.onChange((c) => {
       if (c.previous?.index === c.state.index) return;
       window.clearTimeout(this.saveTimer);
       this.schedule();
     });
+    window.addEventListener('online', this.onOnline);
     this.schedule();
   }
 
@@ -65,15 +81,20 @@ export class SceneController {
     });
   }
 
-  /** The runtime and URL-state modules, loaded once; null once the controller is destroyed. */
+  /** The runtime and URL-state modules, loaded once (a failure is not kept); null once the controller is destroyed. */
   private load(): Promise<Loaded | null> {
-    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state')]).then(
-      ([rt, url]: [RuntimeModule, UrlStateModule]) => {
+    // Readouts show formulas: the content stylesheet (KaTeX) comes with the runtime.
+    this.loading ??= Promise.all([import('../scenes/runtime'), import('../scenes/url-state'), import('../styles/content')]).then(
+      ([rt, url]: [RuntimeModule, UrlStateModule, unknown]) => {
         if (this.destroyed) return null;
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.runtime.onDrawn = () => this.feedSoon();
         exposeForTests({ stats: () => this.runtime?.stats() ?? null });
         return { runtime: this.runtime, url };
+      },
+      (e: unknown) => {
+        this.loading = null; // not remembered: the next visit tries again
+        throw e;
       },
     );
     return this.loading;
@@ -81,14 +102,15 @@ export class SceneController {
 
   /** Sends the feed a picture of the current slide's scene once it has been still for a moment. */
   feedSoon(): void {
-    if (!this.feed?.wanted()) return;
+    if (!this.options.feed?.wanted()) return;
     window.clearTimeout(this.feedTimer);
     const index = this.deck.state.index;
     this.feedTimer = window.setTimeout(async () => {
+      if (!this.options.feed?.wanted()) return; // the presenter closed meanwhile
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
       const src = m && this.runtime?.snapshot(m, 'image/jpeg');
-      if (src) this.feed?.publish(index, src);
+      if (src) this.options.feed?.publish(index, src);
     }, FEED_DELAY_MS);
   }
 
@@ -100,11 +122,23 @@ export class SceneController {
   /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
   private async sync(): Promise<void> {
     const index = this.deck.state.index;
+    if (!(await this.deck.ensureContent(index)) || this.deck.state.index !== index) return;
     const current = this.hosts(index);
-    const next = this.hosts(index + 1);
+    const gate = this.options.waitFor?.();
+    if (gate && !gate.interacted) {
+      if (current.length) this.offerStart(current, gate);
+      return;
+    }
+    let next = this.hosts(index + 1);
     const wanted = new Set([...current, ...next]);
     if (wanted.size === 0 && this.slots.size === 0) return;
-    const loaded = await this.load();
+    let loaded: Loaded | null;
+    try {
+      loaded = await this.load();
+    } catch {
+      for (const el of current) this.failed(el);
+      return;
+    }
     if (!loaded || this.deck.state.index !== index) return; // destroyed, or moved on while loading
     const { runtime, url } = loaded;
     for (const [el, slot] of this.slots) {
@@ -122,14 +156,30 @@ export class SceneController {
       const m = await this.slot(el, index, true, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.activate(m);
     }
-    if (!next.length) return;
     // Pre-warm: once the current scene has drawn, build the next slide's scene and compile its shaders.
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-    if (this.deck.state.index !== index) return;
+    if (!(await this.deck.ensureContent(index + 1)) || this.deck.state.index !== index) return;
+    next = this.hosts(index + 1);
+    if (!next.length) return;
     for (const el of next) {
       const m = await this.slot(el, index + 1, false, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.warm(m);
     }
+  }
+
+  /** Start buttons in the scene panels of the current slide; the first interaction (or a press) starts them. */
+  private offerStart(hosts: readonly HTMLElement[], gate: FirstInteraction): void {
+    for (const el of hosts) {
+      if (el.childElementCount) continue;
+      const btn = Object.assign(document.createElement('button'), {
+        type: 'button',
+        className: 'btn scene-start',
+        textContent: '▶ 장면 시작',
+      });
+      btn.addEventListener('click', () => gate.fire());
+      el.append(btn);
+    }
+    void gate.happened.then(() => this.schedule());
   }
 
   /** The slot of `el`, mounting its scene if needed. */
@@ -144,10 +194,20 @@ export class SceneController {
     slot.base = this.baseParams(el, id, url);
     // A link carrying scene state for a scene already pre-warmed: remount it with that state.
     const before = existing ? existing.ready.then((m) => m && runtime.unmount(m)) : Promise.resolve();
-    slot.ready = before.then(() =>
-      runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)),
-    );
+    clearLoadError(el);
+    slot.ready = before
+      .then(() => runtime.mount(el, id, url.paramsFromQuery(id, slot.base, query), (state) => this.saveState(el, id, state, url)))
+      .catch(() => {
+        if (this.slots.get(el) === slot) this.slots.delete(el); // mounted afresh on the next try
+        this.failed(el);
+        return null;
+      });
     return slot;
+  }
+
+  /** The scene of `el` could not be loaded: say so, with a retry. */
+  private failed(el: HTMLElement): void {
+    showLoadError(el, '장면을', () => this.schedule());
   }
 
   private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {
@@ -171,34 +231,42 @@ export class SceneController {
     }, 250);
   }
 
-  /** Replaces every scene in the deck by a snapshot of its first frame (for print). */
+  /**
+   * Puts a picture of every scene of the deck into its panel, for print: the current slide's scene
+   * as it is now, every other one with its slide's parameters, each drawn at the size of the whole
+   * panel (print shows the picture alone in it).
+   */
   async snapshotAll(): Promise<void> {
+    await this.deck.ensureAll();
     const loaded = await this.load();
     if (!loaded) return;
-    const { runtime, url } = loaded;
-    for (const section of this.deck.sections) {
-      for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) {
-        if (el.querySelector('img.print-snapshot')) continue;
-        const id = el.dataset.scene ?? '';
-        if (!isSceneId(id)) continue;
-        const slot = this.slots.get(el);
-        const live = slot ? await slot.ready : null;
-        const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
-        if (!m) continue;
-        const src = runtime.snapshot(m);
-        if (!live) runtime.unmount(m);
-        if (src) {
-          el.querySelector('img.print-snapshot')?.remove();
-          el.append(
-            Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
-          );
-        }
-      }
-    }
+    for (const section of this.deck.sections)
+      for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) await this.printSnapshot(el, loaded);
+  }
+
+  private async printSnapshot(el: HTMLElement, { runtime, url }: Loaded): Promise<void> {
+    const id = el.dataset.scene ?? '';
+    const slot = this.slots.get(el);
+    const live = slot ? await slot.ready : null;
+    // A scene not on screen keeps the picture it has: its slide's parameters do not change.
+    if (!isSceneId(id) || (!live && el.querySelector('img.print-snapshot'))) return;
+    const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
+    if (!m) return;
+    // The print layout hides the panel's parts; its drawing area is shown, alone and panel-sized, for the picture.
+    el.classList.add('is-snapshotting');
+    const src = runtime.snapshot(m);
+    el.classList.remove('is-snapshotting');
+    if (!live) runtime.unmount(m);
+    el.querySelector('img.print-snapshot')?.remove();
+    if (src)
+      el.append(
+        Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
+      );
   }
 
   destroy(): void {
     this.off();
+    window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);
@@ -207,6 +275,6 @@ export class SceneController {
     this.runtime?.destroy();
     this.runtime = null;
     this.slots.clear();
-    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot').forEach((img) => img.remove());
+    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot, .scene-start').forEach((el) => el.remove());
   }
 }

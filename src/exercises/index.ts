@@ -15,6 +15,7 @@ import { ProgressView } from './card/progress-view';
 import { SolutionPanel } from './card/solution';
 
 export { evaluate } from './expr';
+export { retryTypeset } from './card/math';
 export { checkGroup, checkField } from './check';
 export { makeProblem, generate } from './problems';
 export type { Problem } from './problems';
@@ -89,7 +90,7 @@ class Card {
     this.title.textContent = `${p.extra ? '추가 연습' : '연습'}: ${p.title}`;
     this.slideBtn.hidden = p.seed === 0;
     const prompt = h('p', 'ex-prompt');
-    renderRich(prompt, p.prompt, () => this.ctx.isDisposed);
+    renderRich(prompt, p.prompt);
     this.body.append(prompt);
     if (p.note) this.body.append(h('p', 'ex-note', p.note));
     const hint = h('p', 'ex-hint', HINT);

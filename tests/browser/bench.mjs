@@ -6,18 +6,28 @@
 //     the same size in the same run (the ceiling on this renderer);
 //  2. slide change: key press → next slide painted, and key press → next scene's first frame;
 //  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
-//  4. idle: draw calls per second on scene slides without input.
+//  4. idle: draw calls per second on scene slides without input;
+//  5. ink: a scene's frames per second while it plays, alone and with a long stylus stroke drawn
+//     over it at the same time (issue 9: scenes keep ≥ 45 fps while ink is drawn).
+//  6. a first visit (bench-load.mjs): Lighthouse mobile for #/1 and #/35, elements processed at
+//     load, CSS before the first paint — issue 14's table, with the slide-change p95s of 2.
+// The deck is served with gzip under /course/orientation/. BENCH_DIST measures another build
+// (e.g. an older one, for a before/after) and BENCH_OUT writes its table elsewhere;
+// BENCH_LIGHTHOUSE_RUNS sets the Lighthouse runs (3).
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import http from 'node:http';
 import { serve } from './server.mjs';
+import { loadFigures, loadTable } from './bench-load.mjs';
 
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
-const DIST = path.join(ROOT, 'dist');
+const DIST = process.env.BENCH_DIST ? path.resolve(process.env.BENCH_DIST) : path.join(ROOT, 'dist');
+const LIGHTHOUSE_RUNS = Number(process.env.BENCH_LIGHTHOUSE_RUNS ?? 3);
 const FLAGS = [
   '--headless',
   '--no-sandbox',
@@ -115,9 +125,70 @@ let frames = 0; const loop = () => { r.render(s, cam); frames++; requestAnimatio
   return fps;
 }
 
+/**
+ * Frames per second of the slerp-movers scene while its 3 s play animation runs, alone and while
+ * a stylus draws one long stroke across the scene (DevTools pen events, as fast as they go).
+ */
+async function inkFps(context, page, bench, sceneSlides, waitReady) {
+  const target = sceneSlides.find((s) => s.id === 'slerp-movers');
+  if (!target) return null;
+  await page.evaluate((k) => {
+    location.hash = `#/${k}`;
+  }, target.slide);
+  await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), target.slide);
+  await waitReady();
+  await page.waitForTimeout(800);
+  const play = page.locator('section[aria-current="page"] .lil-gui button', { hasText: '재생' }).first();
+  const vbox = await page.locator('section[aria-current="page"] .scene-viewport').boundingBox();
+  const cdp = await context.newCDPSession(page);
+  const pen = (type, x, y) =>
+    cdp.send('Input.dispatchMouseEvent', {
+      type,
+      x,
+      y,
+      button: 'left',
+      buttons: type === 'mouseReleased' ? 0 : 1,
+      pointerType: 'pen',
+      force: 0.6,
+    });
+  const span = Math.min(SECONDS, 2.5);
+  const measure = async (drawing) => {
+    await play.click();
+    await page.waitForTimeout(150);
+    const b0 = await bench();
+    const t0 = Date.now();
+    let points = 0;
+    if (drawing) {
+      await pen('mousePressed', vbox.x + 20, vbox.y + vbox.height / 2);
+      // A stylus reports ~120 positions a second whatever the page does: send at that pace
+      // without waiting for each to be handled (the page coalesces them per frame, as it does a pen's).
+      const sent = [];
+      while (Date.now() - t0 < span * 1000) {
+        points++;
+        const k = points / 60;
+        sent.push(
+          pen('mouseMoved', vbox.x + vbox.width * (0.5 + 0.45 * Math.sin(k)), vbox.y + vbox.height * (0.5 + 0.4 * Math.sin(2.3 * k))),
+        );
+        await new Promise((r) => setTimeout(r, 8));
+      }
+      await Promise.all(sent);
+      await pen('mouseReleased', vbox.x + 20, vbox.y + 20);
+    } else await page.waitForTimeout(span * 1000);
+    const b1 = await bench();
+    const secs = (Date.now() - t0) / 1000;
+    await page.waitForTimeout(3500 - span * 1000); // let the play finish
+    return { fps: (b1.drawnFrames - b0.drawnFrames) / secs, raf: (b1.frames - b0.frames) / secs, points, secs };
+  };
+  const alone = await measure(false);
+  const drawing = await measure(true);
+  const strokes = await page.evaluate(() => document.querySelectorAll('section[aria-current="page"] [data-ink] path').length);
+  await cdp.detach();
+  return { slide: target.slide, alone, drawing, strokes };
+}
+
 async function main() {
   if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
-  const { url, close } = await serve(DIST, '/course/orientation/');
+  const { url, close } = await serve(DIST, '/course/orientation/', 0, { gzip: true });
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   await context.addInitScript(frameCounter);
@@ -133,6 +204,8 @@ async function main() {
   const slide1Bytes = slide1Files.reduce((s, f) => s + gz(path.join(DIST, f)), 0);
 
   const bench = () => page.evaluate(() => ({ ...window.__bench }));
+  // Every slide's content (most arrive on approach), so the scenes can be listed: the test build's hook.
+  await page.evaluate(() => globalThis.__orientation?.ensureAll?.());
   const sceneSlides = await page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]'))
       .map((s) => ({ slide: Number(s.dataset.slide), id: s.querySelector('[data-scene]')?.dataset.scene }))
@@ -230,6 +303,7 @@ async function main() {
     const byView = await drag(vbox);
     rows.push({ id, slide, slider: bySlider.fps, view: byView.fps, raf: Math.min(bySlider.raf, byView.raf), idle });
   }
+  const ink = await inkFps(context, page, bench, sceneSlides, waitReady);
   const ceiling = await emptyCanvasFps(browser, viewportSize.width, viewportSize.height);
 
   // 3. Sizes.
@@ -245,16 +319,19 @@ async function main() {
     .map((f) => ({ f: path.relative(DIST, f), raw: fs.statSync(f).size, gz: gz(f) }))
     .sort((a, b) => b.gz - a.gz);
   const htmlGz = gz(path.join(DIST, 'index.html'));
-
-  await browser.close();
   await close();
+  const load = await loadFigures(browser, DIST, LIGHTHOUSE_RUNS);
+  await browser.close();
 
   const ok = (cond) => (cond ? '✓' : '✗');
   const lines = [];
   lines.push(
     `# Browser benchmark — ${new Date().toISOString()}`,
     '',
-    `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run.`,
+    `Headless Chromium (SwiftShader), 1280×720, ${SECONDS} s per measurement, one run; build: ${path.relative(ROOT, DIST) || DIST}; load average ${os
+      .loadavg()
+      .map((x) => x.toFixed(1))
+      .join(' ')} (2 cores, shared).`,
     '',
   );
   lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
@@ -274,25 +351,37 @@ async function main() {
         : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`,
     );
   }
+  lines.push('', '## Ink: a scene playing while a long stylus stroke is drawn over it (budget ≥ 45 fps)', '');
+  if (!ink) lines.push('slerp-movers is on no slide: not measured.');
+  else {
+    lines.push(
+      `| slerp-movers, slide ${ink.slide}, play animation | scene fps | rAF/s | pen points sent | budget |`,
+      '| --- | ---: | ---: | ---: | :---: |',
+      `| alone | ${ink.alone.fps.toFixed(1)} | ${ink.alone.raf.toFixed(1)} | — | — |`,
+      `| while drawing (${ink.strokes} stroke kept; ${((100 * ink.drawing.fps) / ink.alone.fps).toFixed(0)} % of alone) | ${ink.drawing.fps.toFixed(1)} | ${ink.drawing.raf.toFixed(1)} | ${ink.drawing.points} in ${ink.drawing.secs.toFixed(1)} s | ${ok(ink.drawing.fps >= 45)} |`,
+    );
+  }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
   lines.push(
-    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 100)} (p95 ≤ 100 ms) |`,
+    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 50)} (p95 ≤ 50 ms) |`,
   );
   lines.push(
-    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 500)} (p95 ≤ 500 ms) |`,
+    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 250)} (p95 ≤ 250 ms) |`,
   );
   lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
   lines.push(
     `| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`,
   );
-  lines.push(`| index.html (gzip; holds every slide's text and formulas) | ${kb(htmlGz)} | — |`);
+  lines.push(`| index.html (gzip; every slide's section, the first chapter's content) | ${kb(htmlGz)} | — |`);
   lines.push(`| dist/ total (${files.length} files, fonts included) | ${kb(total)} | — |`);
   lines.push('', '| largest chunks | raw | gzip |', '| --- | ---: | ---: |');
   for (const c of chunks.slice(0, 6)) lines.push(`| ${c.f} | ${kb(c.raw)} | ${kb(c.gz)} |`);
+  lines.push('', ...loadTable(load, { paint: pct(paint, 95), scene: pct(sceneFirst, 95) }));
   const text = lines.join('\n') + '\n';
   console.log(text);
-  fs.mkdirSync(path.join(ROOT, 'bench-results'), { recursive: true });
-  fs.writeFileSync(path.join(ROOT, 'bench-results/browser.md'), text);
+  const out = path.resolve(ROOT, process.env.BENCH_OUT ?? 'bench-results/browser.md');
+  fs.mkdirSync(path.dirname(out), { recursive: true });
+  fs.writeFileSync(out, text);
 }
 
 main().catch((e) => {

@@ -2,7 +2,7 @@
 // console error or warning, page error, failed request and foreign request as a "problem".
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, inject, it } from 'vitest';
-import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const IN_CI = process.env.CI === 'true';
@@ -77,8 +77,23 @@ export function watch(page: Page, problems: string[]): void {
       problems.push(`console ${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`));
+  // A reload or navigation cancels the old document's requests (net::ERR_ABORTED): that is the browser leaving the page, not a fault.
+  // The old document runs on until the new one commits, so its requests up to then are the old page's.
+  let navigations = 0;
+  let committed = true;
+  const issuedAt = new WeakMap<Request, number>();
+  page.on('framenavigated', (f) => {
+    if (f === page.mainFrame()) committed = true;
+  });
+  page.on('requestfailed', (r) => {
+    const left = r.failure()?.errorText === 'net::ERR_ABORTED' && (issuedAt.get(r) ?? navigations) < navigations;
+    if (!left) problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`);
+  });
   page.on('request', (r) => {
+    if (r.isNavigationRequest() && r.frame() === page.mainFrame()) {
+      navigations++;
+      committed = false;
+    } else issuedAt.set(r, committed ? navigations : navigations - 1);
     const u = r.url();
     if (!u.startsWith('data:') && !u.startsWith('blob:') && !u.startsWith(origin)) problems.push(`foreign request: ${u}`);
   });
@@ -127,8 +142,17 @@ export function slideCount(page: Page): Promise<number> {
   return page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
 }
 
+/**
+ * Asks the deck for every slide's content (the test build's hook), so a test can read any slide:
+ * the page carries the first chapter's content only, the others arrive on approach.
+ */
+export async function allContent(page: Page): Promise<void> {
+  await page.evaluate(() => (globalThis as unknown as { __orientation: { ensureAll(): Promise<boolean> } }).__orientation.ensureAll());
+}
+
 /** Slide numbers holding a scene, with the scene id. */
-export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
+export async function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]> {
+  await allContent(page);
   return page.evaluate(() =>
     Array.from(document.querySelectorAll('section[data-slide]'))
       .map((s) => ({ slide: Number(s.getAttribute('data-slide')), id: s.querySelector('[data-scene]')?.getAttribute('data-scene') ?? '' }))
@@ -136,10 +160,11 @@ export function sceneSlides(page: Page): Promise<{ slide: number; id: string }[]
   );
 }
 
-/** Waits until the current slide's scene has drawn its first frame. */
+/** Waits until the current slide's content is in and its scene (if any) has drawn its first frame. */
 export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(
     () => {
+      if (!document.querySelector('section[aria-current="page"] > .slide-body')) return false;
       const host = document.querySelector('section[aria-current="page"] [data-scene]');
       return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
     },

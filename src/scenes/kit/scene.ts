@@ -94,11 +94,24 @@ export interface SceneKit<Id extends SceneId> {
 export const PLAY = '▶ 재생';
 const STOP = '■ 정지';
 
-/** A deep copy of a state (vec3 entries are arrays). */
+/** A deep copy of a value: vec3 entries are arrays, point lists arrays of arrays. */
+const copyValue = (v: unknown): unknown => (Array.isArray(v) ? v.map(copyValue) : v);
+
+/** A deep copy of a state. */
 function copyState<S extends object>(s: S): S {
   const out: Record<string, unknown> = {};
-  for (const [k, v] of Object.entries(s)) out[k] = Array.isArray(v) ? [...v] : v;
+  for (const [k, v] of Object.entries(s)) out[k] = copyValue(v);
   return out as S;
+}
+
+/** Copies `from` into `to`, vec3 entries in place: their sliders are bound to those arrays. */
+function assignState<S extends object>(to: S, from: Readonly<S>): void {
+  const t = to as Record<string, unknown>;
+  for (const [k, v] of Object.entries(from)) {
+    const cur = t[k];
+    if (Array.isArray(v) && Array.isArray(cur)) cur.splice(0, cur.length, ...(v as unknown[]));
+    else t[k] = Array.isArray(v) ? [...(v as unknown[])] : v;
+  }
 }
 
 /** Builds the lil-gui controls of one catalog parameter into `gui`. */
@@ -114,6 +127,8 @@ function addParamControls(gui: GUI, state: Record<string, unknown>, key: string,
       const options = Object.fromEntries(spec.values.map((v) => [spec.labels[v] ?? v, v]));
       return [gui.add(state, key, options).name(spec.label).onChange(onChange)];
     }
+    case 'points':
+      return []; // edited in the scene, by its drag handles (and its own keyboard controls)
     case 'vec3': {
       const v = state[key] as number[];
       return [0, 1, 2].map((i) =>
@@ -228,7 +243,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
 
   private reset(): void {
     this.stop();
-    Object.assign(this.state, copyState(this.initial));
+    assignState(this.state, this.initial);
     this.hooks('reset');
     this.parts?.reset?.();
     this.changed();

@@ -1,0 +1,86 @@
+// What the `two-vectors` readout says, as strings: the chosen formula with live numbers (basic: r̂
+// and θ = acos(v1·v2); stable: q = (s/2, r/s); robust: quat.fromUnitVectors), q and |q| − 1, how
+// far q v1 q⁻¹ lands from v2 for all three formulas, and a note for the special cases. Pure.
+import { fmt, fmtShort } from '../kit/format';
+import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
+
+export interface ReadoutLine {
+  readonly caption: string;
+  readonly tex: string;
+}
+
+export interface TwoVectorsText {
+  /** The formula's line, then q. */
+  readonly lines: readonly [ReadoutLine, ReadoutLine];
+  /** |q v₁ q⁻¹ − v₂| for the three formulas ('' when there is nothing to land on). */
+  readonly check: string;
+  readonly note: string;
+}
+
+const short = (x: number, d = 3): string => fmtShort(x, d);
+const SUP: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** Tiny errors in scientific notation (2.2×10⁻¹⁶), exact zeros as 0; `tex` for KaTeX. */
+function sci(x: number, tex = false): string {
+  if (x === 0 || !Number.isFinite(x)) return fmt(x, 0);
+  if (Math.abs(x) >= 1e-3) return fmt(x, 3);
+  const [m, e] = x.toExponential(1).split('e');
+  const exp = String(Number(e));
+  return tex ? `${m} \\times 10^{${exp}}` : `${m}×10${[...exp].map((c) => SUP[c] ?? c).join('')}`;
+}
+
+/** For KaTeX: a tuple whose tiny non-zero entries show in scientific notation instead of as 0. */
+const tuple = (v: readonly number[], d = 3) =>
+  `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? sci(x, true) : short(x, d))).join(',\\ ')})`;
+
+/** v1·v2 with enough digits to see how close to ±1 it is. */
+const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).replace(/\.?0+$/, '') : fmt(d, 4));
+
+/** Each formula's caption and its line of numbers. */
+const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m: TwoVectorsModel): string }>> = {
+  basic: {
+    caption: 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)',
+    // r̂ = r/|r| has no value when r = v₁ × v₂ = 0 (parallel or opposite): 0/0, not (0, 0, 0).
+    tex: (m) =>
+      `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${m.crossLength === 0 ? '\\mathbf 0/0' : tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
+  },
+  stable: {
+    caption: 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)',
+    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)}`,
+  },
+  robust: {
+    caption: 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)',
+    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`,
+  },
+};
+
+/** The readout for model `m` computed by formula `f`. */
+export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVectorsText {
+  const q = m.q;
+  const qLine = { caption: '', tex: `q = ${tuple([q.w, q.x, q.y, q.z], 4)},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}` };
+  if (m.case === 'zero') {
+    // Which inputs have no direction (zero length).
+    const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
+    const names = ['v₁', 'v₂'].filter((_, i) => zero[i]).join(', ');
+    const tex = `${['|v_1|', '|v_2|'].filter((_, i) => zero[i]).join(' = ')} = 0`;
+    return { lines: [{ caption: `회전 없음 (${names} 의 방향이 정의되지 않음)`, tex }, qLine], check: '', note: m.note };
+  }
+  const r = m.results;
+  return {
+    lines: [{ caption: FORMULA_LINES[f].caption, tex: FORMULA_LINES[f].tex(m) }, qLine],
+    check: `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`,
+    note: m.note,
+  };
+}
