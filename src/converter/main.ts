@@ -7,6 +7,8 @@ import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './page.css';
 import { ThemeController } from '../deck/theme';
+import { NoticeController } from '../deck/notice';
+import { registerOffline } from '../deck/offline';
 import { parseQuery } from '../deck/state';
 import { NO_WEBGL_MESSAGE, SceneRuntime } from '../scenes/runtime';
 import { paramsFromQuery, queryFromParams } from '../scenes/url-state';
@@ -77,6 +79,6 @@ async function start(): Promise<void> {
 }
 
 void start();
-if (import.meta.env.PROD && !new URLSearchParams(location.search).has('nosw') && 'serviceWorker' in navigator) {
-  window.addEventListener('load', () => void navigator.serviceWorker.register('./sw.js').catch(() => undefined), { once: true });
-}
+// The deck's worker, registered once the page has settled ("새 버전이 있습니다" after a deploy, as in the deck).
+new NoticeController();
+registerOffline(new URLSearchParams(location.search));

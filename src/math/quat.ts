@@ -450,14 +450,22 @@ function arc(base: Quat, toward: Quat, d: number, u: number, away: Quat | null):
     ox = toward.x - d * bx,
     oy = toward.y - d * by,
     oz = toward.z - d * bz;
-  let s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
+  // hypot, not the root of the squares: a subnormal orthogonal part (toward within 1e-308 of ±base) must not square to 0.
+  let s = Math.hypot(ow, ox, oy, oz);
   const alpha = Math.atan2(s, d);
   if (s === 0 && d < 0 && away) {
     ({ w: ow, x: ox, y: oy, z: oz } = away);
     s = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
   }
   const c = Math.cos(u * alpha);
-  const k = s > 0 ? Math.sin(u * alpha) / s : 0;
+  const k = Math.sin(u * alpha);
+  // ô = o/s first (sin/s would overflow for a subnormal s)
+  if (s > 0) {
+    ow /= s;
+    ox /= s;
+    oy /= s;
+    oz /= s;
+  }
   return { w: c * bw + k * ow, x: c * bx + k * ox, y: c * by + k * oy, z: c * bz + k * oz };
 }
 

@@ -128,6 +128,9 @@ describe('no NaN for finite input', () => {
     expect(mat3.invert(new Array(9).fill(0))).toBeNull();
     expect(mat2.inverse([0, 0, 0, 0])).toBeNull();
     expect(quat.slerpNoFlip(quat.identity(), quat.negate(quat.identity()), 0.5)).toEqual({ w: Math.cos(Math.PI / 2), x: 1, y: 0, z: 0 });
+    // q₁ within a subnormal of −q₀: the orthogonal part does not square to 0, the path stays unit (it went through 0 before)
+    for (const t of [0.25, 0.5, 0.75])
+      expect(quat.norm(quat.slerpNoFlip(quat.identity(), { w: -1, x: 0, y: 0, z: 4.25e-322 }, t))).toBeCloseTo(1, 15);
     expect(complex.orthogonal(complex.create(1, 0), complex.create(1, 0))).toEqual({ re: -0, im: 1 });
     expect(spline.catmullRom([], 0.3)).toEqual([0, 0, 0]);
     expect(spline.bezierDerivative([[1, 1, 1]], 0.3)).toEqual([0, 0, 0]);

@@ -98,7 +98,7 @@ export function formatValues(values: readonly number[], form: RotationForm): str
   const cells = values.map(fieldNumber);
   if (n === values.length) return cells.join(', ');
   // Matrices: one row per line, each column padded to one width (the field's font is monospaced).
-  const width = Array.from({ length: n }, (_, c) => Math.max(...cells.filter((_, i) => i % n === c).map((x) => x.length)));
+  const width = Array.from({ length: n }, (_, c) => Math.max(...cells.filter((_cell, i) => i % n === c).map((x) => x.length)));
   const rows: string[] = [];
   for (let r = 0; r < cells.length; r += n)
     rows.push(

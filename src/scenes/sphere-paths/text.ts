@@ -1,0 +1,41 @@
+// What `sphere-paths` says: each method's name and colour, and the readout's rows (HTML, no TeX:
+// it changes on every frame of a drag). Numbers never NaN on screen (kit/format).
+import { quat, toDegrees, type Quat } from '../../math';
+import { fmtText } from '../kit/format';
+import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
+import type { Method, MethodReading } from './logic';
+
+/** One colour per method (paths, dots, plot lines and the readout's swatches). */
+export const METHOD_COLORS: Readonly<Record<Method, string>> = {
+  euler: ACCENT,
+  matrix: GREY,
+  ortho: '#9a6700',
+  nlerp: PURPLE,
+  slerp: TEAL,
+  squad: '#bf3989',
+};
+
+/** Each method's name in the readout (the catalog's toggle labels say the same, longer). */
+export const METHOD_NAMES: Readonly<Record<Method, string>> = {
+  euler: 'Euler lerp',
+  matrix: '행렬 lerp',
+  ortho: '행렬 + 직교화',
+  nlerp: 'nlerp',
+  slerp: 'slerp',
+  squad: 'squad',
+};
+
+/** A rotation as its angle and axis: "73.4° (0.58, 0.58, 0.58)". */
+export function rotationText(q: Quat): string {
+  const { axis, angle } = quat.toAxisAngle(q);
+  const deg = toDegrees(angle);
+  if (deg < 0.05) return '0° (회전 없음)';
+  return `${fmtText(deg, 1)}° (${axis.map((c) => fmtText(c, 2)).join(', ')})`;
+}
+
+/** The readout cells of one method at t: its rotation, and its angle to slerp's (for the matrix lerp: its det, it is no rotation). */
+export function readingCells(r: MethodReading, det: number): [string, string] {
+  if (r.method === 'matrix') return [`회전 아님: det ${fmtText(det, 3)}`, '—'];
+  if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
+  return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmtText(r.toSlerp, 1)}°`];
+}
