@@ -21,13 +21,16 @@ export class PathsReadout {
   private readonly plot: Plot;
   private readonly profiles = new Map<Method, SpeedProfile>();
   private top = 1;
+  /** The fastest |ω| plotted, degrees per unit t (the summary names it: the plot's own labels are too small to read). */
+  private topSpeed = 0;
 
   constructor(private readonly kit: SceneKit<'sphere-paths'>) {
     const table = document.createElement('table');
     table.className = 'paths-table';
-    table.createTHead().insertRow().append(cell('th', '방법'), cell('th', 't 에서의 회전 (각, 축)'), cell('th', 'slerp 와'));
+    table.createTHead().insertRow().append(cell('th', '방법'), cell('th', 't 의 회전 (각, 축)'), cell('th', 'slerp 와'));
+    const body = table.createTBody();
     for (const m of METHODS) {
-      const row = table.insertRow();
+      const row = body.insertRow();
       row.dataset.method = m;
       const name = cell('th', METHOD_NAMES[m]);
       name.style.setProperty('--swatch', METHOD_COLORS[m]);
@@ -62,7 +65,8 @@ export class PathsReadout {
       for (const v of p.speed) if (Number.isFinite(v)) top = Math.max(top, v);
     }
     this.top = top > 0 ? top * 1.1 : 1;
-    this.plot.setY(0, this.top, [{ value: top, label: `${fmtText(top, 0)}°/t` }]);
+    this.topSpeed = top;
+    this.plot.setY(0, this.top, []);
     for (const [m, p] of this.profiles) {
       // A singular moment (no rotation) is drawn at 0 rather than as NaN.
       const ys = p.speed.map((v) => (Number.isFinite(v) ? v : 0));
@@ -93,7 +97,7 @@ export class PathsReadout {
       if (row.cells[2].textContent !== toSlerp) row.cells[2].textContent = toSlerp;
     }
     const turn = slerpTurn(keys, state.long);
-    const text = `t = ${fmtText(state.t, 2)} · slerp 가 도는 각 ${fmtText(turn, 1)}°${state.long ? ' (먼 길)' : ''}`;
+    const text = `t = ${fmtText(state.t, 2)} · slerp 가 도는 각 ${fmtText(turn, 1)}°${state.long ? ' (먼 길)' : ''} · 그래프: |ω|, 최대 ${fmtText(this.topSpeed, 0)}°/t`;
     if (this.summary.textContent !== text) this.summary.textContent = text;
   }
 
