@@ -111,7 +111,7 @@ export class ConverterPanel {
   private row(form: RotationForm): HTMLElement {
     const multi = form === 'mat3' || form === 'mat4';
     const field = multi
-      ? el('textarea', { className: 'cv-field', rows: form === 'mat3' ? 3 : 4, spellcheck: false })
+      ? el('textarea', { className: 'cv-field', rows: form === 'mat3' ? 3 : 4, spellcheck: false, wrap: 'off' })
       : el('input', { className: 'cv-field', type: 'text', spellcheck: false, autocomplete: 'off' });
     field.dataset.form = form;
     const note = el('div', { className: 'cv-notes', id: `${this.id}-${form}-note` });
