@@ -1,5 +1,6 @@
 // The deck's service worker. src/build/offline.ts writes it into the build as `sw.js`, with two
-// constants above this text: CACHE (this version's cache name) and PRECACHE (its files).
+// constants above this text: CACHE (this version's cache name), PAGES (the deck './' and the
+// standalone pages such as './converter.html') and PRECACHE (its files).
 // - install: precache this version (low priority, revalidated: `no-cache`), then take over.
 // - activate: claim the open windows. Older versions' caches stay while any window that was open
 //   when this version took over is still open: it may run an older build and lazily load more of
@@ -9,7 +10,7 @@
 //   cache-first across the versions kept, else the network.
 // - message {type: 'has', url} (with a reply port): {has} — whether `url` is a file of this
 //   version, so a page can tell it is older than the worker and offer to reload.
-/* global CACHE, PRECACHE */
+/* global CACHE, PAGES, PRECACHE */
 
 /** Holds the ids of the windows open when this version took over. */
 const STATE = 'orientation:sw-state';
@@ -62,17 +63,24 @@ async function precache() {
   );
 }
 
+/** The cache key of the page `req` navigates to: its own name for a standalone page, else the deck './'. */
+function pageKey(req) {
+  const name = './' + new URL(req.url).pathname.split('/').pop();
+  return PAGES.includes(name) ? name : './';
+}
+
 /** A page: the network's newest (revalidated), kept as this version's page; offline, the cached one. */
 async function page(req, e) {
+  const key = pageKey(req);
   try {
     const res = await fetch(req, { cache: 'no-cache' });
     if (res.ok) {
       const copy = res.clone();
-      e.waitUntil(caches.open(CACHE).then((c) => c.put('./', copy)));
+      e.waitUntil(caches.open(CACHE).then((c) => c.put(key, copy)));
     }
     return res;
   } catch (err) {
-    const hit = (await (await caches.open(CACHE)).match('./')) ?? (await caches.match('./', { ignoreSearch: true }));
+    const hit = (await (await caches.open(CACHE)).match(key)) ?? (await caches.match(key, { ignoreSearch: true }));
     if (hit) return hit;
     throw err;
   }

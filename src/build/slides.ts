@@ -304,7 +304,8 @@ export function slidesPlugin(dir: string): Plugin {
     },
     transformIndexHtml: {
       order: 'pre',
-      handler(html) {
+      handler(html, ctx) {
+        if (path.basename(ctx.filename) !== 'index.html') return html; // converter.html is a page of its own
         if (!html.includes('<!--slides-->')) throw new Error('index.html has no <!--slides--> marker');
         return html.replace('<!--slides-->', () => renderDeck(slides(), splitParts(slides()).inline));
       },
