@@ -90,7 +90,8 @@ export function readField(form: RotationForm, text: string, s: FormSettings): Fi
 }
 
 /** A number in a field: at most 6 decimals, no trailing zeros, never "-0" or NaN. */
-export const fieldNumber = (x: number): string => fmtShort(x, 6);
+/** A number in an editable field: ASCII '-', so the text pastes into code as it is (readouts use −). */
+export const fieldNumber = (x: number): string => fmtShort(x, 6).replace('−', '-');
 
 /** A form's numbers as its field shows them: one row per line for matrices, else one line. */
 export function formatValues(values: readonly number[], form: RotationForm): string {

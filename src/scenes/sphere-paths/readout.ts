@@ -3,7 +3,7 @@
 import './sphere-paths.css';
 import type { SceneKit } from '../kit/scene';
 import { Plot } from '../kit/plot';
-import { fmtText } from '../kit/format';
+import { fmt } from '../kit/format';
 import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
 import { METHOD_COLORS, METHOD_NAMES, readingCells } from './text';
@@ -97,7 +97,7 @@ export class PathsReadout {
       if (row.cells[2].textContent !== toSlerp) row.cells[2].textContent = toSlerp;
     }
     const turn = slerpTurn(keys, state.long);
-    const text = `t = ${fmtText(state.t, 2)} · slerp 가 도는 각 ${fmtText(turn, 1)}°${state.long ? ' (먼 길)' : ''} · 그래프: |ω|, 최대 ${fmtText(this.topSpeed, 0)}°/t`;
+    const text = `t = ${fmt(state.t, 2)} · slerp 가 도는 각 ${fmt(turn, 1)}°${state.long ? ' (먼 길)' : ''} · 그래프: |ω|, 최대 ${fmt(this.topSpeed, 0)}°/t`;
     if (this.summary.textContent !== text) this.summary.textContent = text;
   }
 

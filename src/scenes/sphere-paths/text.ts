@@ -1,7 +1,7 @@
 // What `sphere-paths` says: each method's name and colour, and the readout's rows (HTML, no TeX:
 // it changes on every frame of a drag). Numbers never NaN on screen (kit/format).
 import { quat, toDegrees, type Quat } from '../../math';
-import { fmtText } from '../kit/format';
+import { fmt } from '../kit/format';
 import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
 import type { Method, MethodReading } from './logic';
 
@@ -30,12 +30,12 @@ export function rotationText(q: Quat): string {
   const { axis, angle } = quat.toAxisAngle(q);
   const deg = toDegrees(angle);
   if (deg < 0.05) return '0° (회전 없음)';
-  return `${fmtText(deg, 1)}° (${axis.map((c) => fmtText(c, 2)).join(', ')})`;
+  return `${fmt(deg, 1)}° (${axis.map((c) => fmt(c, 2)).join(', ')})`;
 }
 
 /** The readout cells of one method at t: its rotation, and its angle to slerp's (for the matrix lerp: its det, it is no rotation). */
 export function readingCells(r: MethodReading, det: number): [string, string] {
-  if (r.method === 'matrix') return [`회전 아님: det ${fmtText(det, 3)}`, '—'];
+  if (r.method === 'matrix') return [`회전 아님: det ${fmt(det, 3)}`, '—'];
   if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
-  return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmtText(r.toSlerp, 1)}°`];
+  return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmt(r.toSlerp, 1)}°`];
 }
