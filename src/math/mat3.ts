@@ -10,35 +10,10 @@ export function identity(): Mat3 {
 
 /** Slide "3D 행렬": the product a·b (apply b first, then a; 곱해지는 순서가 중요). */
 export function mul(a: Mat3, b: Mat3): Mat3 {
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8];
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8];
-  return [
-    a00 * b00 + a01 * b10 + a02 * b20,
-    a00 * b01 + a01 * b11 + a02 * b21,
-    a00 * b02 + a01 * b12 + a02 * b22,
-    a10 * b00 + a11 * b10 + a12 * b20,
-    a10 * b01 + a11 * b11 + a12 * b21,
-    a10 * b02 + a11 * b12 + a12 * b22,
-    a20 * b00 + a21 * b10 + a22 * b20,
-    a20 * b01 + a21 * b11 + a22 * b21,
-    a20 * b02 + a21 * b12 + a22 * b22,
-  ];
+  const out = new Array<number>(9);
+  for (let r = 0; r < 3; r++)
+    for (let c = 0; c < 3; c++) out[r * 3 + c] = a[r * 3] * b[c] + a[r * 3 + 1] * b[3 + c] + a[r * 3 + 2] * b[6 + c];
+  return out;
 }
 
 /** Slide "3D 회전" (회전 행렬의 특징): the transpose Mᵀ, which is R⁻¹ for a rotation R. */

@@ -112,22 +112,31 @@ export function transpose(m: Mat4): Mat4 {
   return [m[0], m[4], m[8], m[12], m[1], m[5], m[9], m[13], m[2], m[6], m[10], m[14], m[3], m[7], m[11], m[15]];
 }
 
+/** The 2×2 minors of M's top two rows (b00…b05) and bottom two rows (b06…b11), as det and invert use them. */
+function minors(m: Mat4): number[] {
+  const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
+  return [
+    a00 * a11 - a01 * a10,
+    a00 * a12 - a02 * a10,
+    a00 * a13 - a03 * a10,
+    a01 * a12 - a02 * a11,
+    a01 * a13 - a03 * a11,
+    a02 * a13 - a03 * a12,
+    a20 * a31 - a21 * a30,
+    a20 * a32 - a22 * a30,
+    a20 * a33 - a23 * a30,
+    a21 * a32 - a22 * a31,
+    a21 * a33 - a23 * a31,
+    a22 * a33 - a23 * a32,
+  ];
+}
+
+/** The determinant from the minors (Laplace expansion by the top two rows). */
+const detOf = (b: readonly number[]): number => b[0] * b[11] - b[1] * b[10] + b[2] * b[9] + b[3] * b[8] - b[4] * b[7] + b[5] * b[6];
+
 /** Determinant of M. */
 export function det(m: Mat4): number {
-  const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
-  const b00 = a00 * a11 - a01 * a10,
-    b01 = a00 * a12 - a02 * a10,
-    b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11,
-    b04 = a01 * a13 - a03 * a11,
-    b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30,
-    b07 = a20 * a32 - a22 * a30,
-    b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31,
-    b10 = a21 * a33 - a23 * a31,
-    b11 = a22 * a33 - a23 * a32;
-  return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+  return detOf(minors(m));
 }
 
 /**
@@ -136,19 +145,9 @@ export function det(m: Mat4): number {
  */
 export function invert(m: Mat4): Mat4 | null {
   const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
-  const b00 = a00 * a11 - a01 * a10,
-    b01 = a00 * a12 - a02 * a10,
-    b02 = a00 * a13 - a03 * a10;
-  const b03 = a01 * a12 - a02 * a11,
-    b04 = a01 * a13 - a03 * a11,
-    b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30,
-    b07 = a20 * a32 - a22 * a30,
-    b08 = a20 * a33 - a23 * a30;
-  const b09 = a21 * a32 - a22 * a31,
-    b10 = a21 * a33 - a23 * a31,
-    b11 = a22 * a33 - a23 * a32;
-  const d = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+  const b = minors(m);
+  const [b00, b01, b02, b03, b04, b05, b06, b07, b08, b09, b10, b11] = b;
+  const d = detOf(b);
   if (d === 0) return null;
   const k = 1 / d;
   if (!Number.isFinite(k)) return null;

@@ -178,29 +178,28 @@ export function scale(q: Quat, s: number): Quat {
 }
 
 /**
+ * q and |q|² as the rotation formulas use them (their factor 2/|q|² makes any non-zero q act as
+ * q/|q|): q itself, or q normalized first where |q|² would under- or overflow; null for zero.
+ */
+function scaledForRotation(q: Quat): { q: Quat; n2: number } | null {
+  const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  if (n2 > 1e-290 && n2 < 1e290) return { q, n2 };
+  return maxAbs(q) === 0 ? null : { q: normalize(q), n2: 1 };
+}
+
+/**
  * Slide "벡터를 사원수를 이용해 회전시키기": p' = q p q⁻¹ with p = (0, p).
  * Computed as p + (2/|q|²)(w (v×p) + v×(v×p)), which equals q p q⁻¹ for any non-zero q
  * (a non-unit q rotates by q/|q|). The zero quaternion leaves p unchanged.
  */
 export function rotate(q: Quat, p: Vec3): Vec3 {
-  let w = q.w,
-    x = q.x,
-    y = q.y,
-    z = q.z;
   const px = p[0],
     py = p[1],
     pz = p[2];
-  let n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 1e-290 && n2 < 1e290)) {
-    if (maxAbs(q) === 0) return [px, py, pz];
-    const u = normalize(q);
-    w = u.w;
-    x = u.x;
-    y = u.y;
-    z = u.z;
-    n2 = 1;
-  }
-  const k = 2 / n2;
+  const s = scaledForRotation(q);
+  if (!s) return [px, py, pz];
+  const { w, x, y, z } = s.q;
+  const k = 2 / s.n2;
   // t = v × p
   const tx = y * pz - z * py,
     ty = z * px - x * pz,
@@ -214,8 +213,12 @@ export function rotate(q: Quat, p: Vec3): Vec3 {
  * (= (2w² − 1)p + … for a unit q). Valid for unit q.
  */
 export function rotateClosedForm(q: Quat, p: Vec3): Vec3 {
+  return closedForm(q, p, q.w * q.w - (q.x * q.x + q.y * q.y + q.z * q.z));
+}
+
+/** c·p + 2(v·p)v + 2w(v×p): the closed form with the first coefficient `c` (correct or as printed). */
+function closedForm(q: Quat, p: Vec3, c: number): Vec3 {
   const { w, x, y, z } = q;
-  const c = w * w - (x * x + y * y + z * z);
   const d = 2 * (x * p[0] + y * p[1] + z * p[2]);
   const cx = y * p[2] - z * p[1],
     cy = z * p[0] - x * p[2],
@@ -228,13 +231,7 @@ export function rotateClosedForm(q: Quat, p: Vec3): Vec3 {
  * Wrong (the first coefficient must be w² − v·v); kept only for the erratum demo.
  */
 export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
-  const { w, x, y, z } = q;
-  const c = 1 - w * w;
-  const d = 2 * (x * p[0] + y * p[1] + z * p[2]);
-  const cx = y * p[2] - z * p[1],
-    cy = z * p[0] - x * p[2],
-    cz = x * p[1] - y * p[0];
-  return [c * p[0] + d * x + 2 * w * cx, c * p[1] + d * y + 2 * w * cy, c * p[2] + d * z + 2 * w * cz];
+  return closedForm(q, p, 1 - q.w * q.w);
 }
 
 /**
@@ -243,21 +240,10 @@ export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
  * The factor 2 is 2/|q|², so a non-unit q gives the rotation of q/|q|; zero gives the identity.
  */
 export function toMat3(q: Quat): Mat3 {
-  let w = q.w,
-    x = q.x,
-    y = q.y,
-    z = q.z;
-  let n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 1e-290 && n2 < 1e290)) {
-    if (maxAbs(q) === 0) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
-    const u = normalize(q);
-    w = u.w;
-    x = u.x;
-    y = u.y;
-    z = u.z;
-    n2 = 1;
-  }
-  const s = 2 / n2;
+  const scaled = scaledForRotation(q);
+  if (!scaled) return [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  const { w, x, y, z } = scaled.q;
+  const s = 2 / scaled.n2;
   const xs = x * s,
     ys = y * s,
     zs = z * s;

@@ -47,12 +47,14 @@ describeBrowser('scene edges', () => {
       const cut = await page.evaluate(() => {
         const readout = document.querySelector('section[aria-current="page"] .scene-readout');
         if (!readout) return [{ el: 'no readout', w: Infinity, h: Infinity }];
+        // A readout that scrolls on purpose says so: its scroll bar is always shown (overflow-y: scroll).
+        const affordance = getComputedStyle(readout).overflowY === 'scroll';
         const excess = (el: Element, vertical: boolean) => ({
           el: el.className,
           w: el.scrollWidth - el.clientWidth,
           h: vertical ? el.scrollHeight - el.clientHeight : 0,
         });
-        return [excess(readout, true), ...[...readout.querySelectorAll('.katex-display')].map((el) => excess(el, false))].filter(
+        return [excess(readout, !affordance), ...[...readout.querySelectorAll('.katex-display')].map((el) => excess(el, false))].filter(
           (b) => b.w > 1 || b.h > 1,
         );
       });
