@@ -55,8 +55,10 @@ export class ConverterPanel {
       euler.ORDERS.map((o) => option(o, o)),
     );
     order.dataset.eulerOrder = '';
+    order.setAttribute('aria-label', 'Euler 순서');
     const kind = el('select', { className: 'cv-select' }, [option('euler', 'Euler (움직이는 축)'), option('fixed', 'Fixed (고정 축)')]);
     kind.dataset.eulerKind = '';
+    kind.setAttribute('aria-label', 'Euler 종류');
     const layout = el('input', { type: 'checkbox' });
     layout.dataset.matrixLayout = '';
     this.selects = { order, kind, unit, layout };
