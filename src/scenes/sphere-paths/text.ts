@@ -25,12 +25,12 @@ export const METHOD_NAMES: Readonly<Record<Method, string>> = {
   squad: 'squad',
 };
 
-/** A rotation as its angle and axis: "73.4° (0.58, 0.58, 0.58)". */
+/** A rotation as its angle and axis: "73.4° (0.6, 0.6, 0.6)" (the axis to one decimal: the table fits the panel at 16 px). */
 export function rotationText(q: Quat): string {
   const { axis, angle } = quat.toAxisAngle(q);
   const deg = toDegrees(angle);
   if (deg < 0.05) return '0° (회전 없음)';
-  return `${fmt(deg, 1)}° (${axis.map((c) => fmt(c, 2)).join(', ')})`;
+  return `${fmt(deg, 1)}° (${axis.map((c) => fmt(c, 1)).join(', ')})`;
 }
 
 /** The readout cells of one method at t: its rotation, and its angle to slerp's (for the matrix lerp: its det, it is no rotation). */
