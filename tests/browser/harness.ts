@@ -77,23 +77,25 @@ export function watch(page: Page, problems: string[]): void {
       problems.push(`console ${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  // A reload or navigation cancels the old document's requests (net::ERR_ABORTED): that is the browser leaving the page, not a fault.
-  // The old document runs on until the new one commits, so its requests up to then are the old page's.
+  // A reload or navigation (to another page or to about:blank) cancels the old document's requests
+  // (net::ERR_ABORTED): that is the browser leaving the page, not a fault. The old document runs on
+  // until the new one commits, and the abort may be reported just before the commit, so an aborted
+  // request is judged a moment later: it counts unless a navigation began or committed since it was made.
   let navigations = 0;
-  let committed = true;
   const issuedAt = new WeakMap<Request, number>();
   page.on('framenavigated', (f) => {
-    if (f === page.mainFrame()) committed = true;
+    if (f === page.mainFrame()) navigations++;
   });
   page.on('requestfailed', (r) => {
-    const left = r.failure()?.errorText === 'net::ERR_ABORTED' && (issuedAt.get(r) ?? navigations) < navigations;
-    if (!left) problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`);
+    const report = () => problems.push(`failed request: ${r.url()} (${r.failure()?.errorText})`);
+    if (r.failure()?.errorText !== 'net::ERR_ABORTED') return report();
+    setTimeout(() => {
+      if ((issuedAt.get(r) ?? navigations) >= navigations) report();
+    }, 300);
   });
   page.on('request', (r) => {
-    if (r.isNavigationRequest() && r.frame() === page.mainFrame()) {
-      navigations++;
-      committed = false;
-    } else issuedAt.set(r, committed ? navigations : navigations - 1);
+    if (r.isNavigationRequest() && r.frame() === page.mainFrame()) navigations++;
+    else issuedAt.set(r, navigations);
     const u = r.url();
     if (!u.startsWith('data:') && !u.startsWith('blob:') && !u.startsWith(origin)) problems.push(`foreign request: ${u}`);
   });
