@@ -86,7 +86,7 @@ function runner(a: Actions): (action: ActionName) => void {
         return a.theme.toggle();
       case 'help':
         return a.help.toggle();
-      default: // the hall tools: draw, undo, laser, spotlight, qr
+      default: // the hall tools: draw, undo, laser, spotlight, qr, focus
         return a.hall?.run(action);
     }
   };

@@ -1,7 +1,7 @@
 // The instructor's tools for the lecture hall, built for either window and torn down together:
 // ink (D, a stylus any time, Ctrl+Z), the laser pointer (L) and spotlight (hold X), the room's QR
-// code (Q), and the presenting aids (wake lock, idle cursor). The two windows share ink, pointer
-// and QR over the deck's channel.
+// code (Q), scene focus (Z), and the presenting aids (wake lock, idle cursor). The two windows share ink, pointer
+// QR and focus over the deck's channel.
 import '../styles/hall.css';
 import type { Deck } from './deck';
 import type { KeyboardController } from './keyboard';
@@ -12,10 +12,11 @@ import type { PresenterView } from './presenter-view';
 import { InkController } from './ink/controller';
 import { PointerController } from './pointer';
 import { QrController } from './qr';
+import { FocusController } from './focus';
 import { WakeLockController } from './wake-lock';
 import { IdleCursorController } from './idle-cursor';
 
-export type HallAction = Extract<ActionName, 'draw' | 'undo' | 'laser' | 'spotlight' | 'qr'>;
+export type HallAction = Extract<ActionName, 'draw' | 'undo' | 'laser' | 'spotlight' | 'qr' | 'focus'>;
 
 export interface HallContext {
   readonly role: Role;
@@ -33,6 +34,7 @@ export class HallTools {
   readonly ink: InkController;
   readonly pointer: PointerController;
   readonly qr: QrController;
+  readonly focus: FocusController;
   private readonly wake: WakeLockController;
   private readonly cursor: IdleCursorController | null;
 
@@ -51,6 +53,7 @@ export class HallTools {
     });
     this.pointer = new PointerController(sync, box, overlay, (on) => toolbar.setPressed('laser', on));
     this.qr = new QrController(ctx.role, keyboard, sync, (open) => toolbar.setPressed('qr', open));
+    this.focus = new FocusController(ctx.role, deck, keyboard, sync, preview?.currentFrame ?? null, () => ctx.slideBox?.() !== false);
     this.wake = new WakeLockController(() => ctx.role === 'presenter' || sync.presenterConnected);
     this.cursor = ctx.role === 'audience' ? new IdleCursorController(deck.root) : null;
   }
@@ -67,6 +70,8 @@ export class HallTools {
         return this.pointer.spotlight(true);
       case 'qr':
         return this.qr.toggle();
+      case 'focus':
+        return this.focus.toggle();
     }
   }
 
@@ -75,12 +80,14 @@ export class HallTools {
     this.wake.update();
     this.pointer.announce();
     this.qr.announce();
+    this.focus.announce();
   }
 
   destroy(): void {
     this.ink.destroy();
     this.pointer.destroy();
     this.qr.destroy();
+    this.focus.destroy();
     this.wake.destroy();
     this.cursor?.destroy();
   }

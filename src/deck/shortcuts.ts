@@ -17,7 +17,8 @@ export type ActionName =
   | 'undo'
   | 'laser'
   | 'spotlight'
-  | 'qr';
+  | 'qr'
+  | 'focus';
 
 export interface Shortcut {
   readonly keys: readonly string[];
@@ -43,6 +44,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { keys: ['l', 'L'], label: 'L', action: 'laser', help: '레이저 포인터 (발표자 창의 현재 슬라이드 위에서도)' },
   { keys: ['x', 'X'], label: 'X', action: 'spotlight', help: '스포트라이트: 누르고 있는 동안 포인터 주변만 밝게' },
   { keys: ['q', 'Q'], label: 'Q', action: 'qr', help: '지금 화면의 QR 코드 (학생 휴대폰으로 열기)' },
+  { keys: ['z', 'Z'], label: 'Z', action: 'focus', help: '장면 크게 보기: 장면이 슬라이드 전체를 채움 (Esc 또는 Z 로 돌아오기)' },
   { keys: ['?', 'h', 'H'], label: '? H', action: 'help', help: '단축키 도움말' },
 ];
 

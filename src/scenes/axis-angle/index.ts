@@ -24,7 +24,6 @@ const P_LIMIT = 2;
 function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: number) => void {
   const lines = texLines(parent, 3);
   lines.note.setAttribute('role', 'status');
-  for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.86em';
   return (m, thetaDeg) => {
     const text = axisAngleText(m, thetaDeg);
     text.lines.forEach((l, i) => lines.line(i, l?.caption ?? '', l?.tex ?? null));

@@ -40,7 +40,6 @@ function stepThrough(fig: GimbalFigure): Animation {
 /** The readout every demo shows first: R's product, R, and the gimbal-lock status line. */
 function mainReadout(kit: Kit, fig: GimbalFigure): () => void {
   const texR = texBlock(kit.host.readout, ' ');
-  texR.style.fontSize = '0.9em';
   const caption = texR.previousElementSibling as HTMLElement;
   const status = Object.assign(document.createElement('p'), { className: 'readout-caption' });
   status.setAttribute('role', 'status');

@@ -63,7 +63,6 @@ export class GhostPanel {
   readonly caption: HTMLElement;
   constructor(readout: HTMLElement) {
     this.tex = texBlock(readout, ' ');
-    this.tex.style.fontSize = '0.9em';
     this.caption = this.tex.previousElementSibling as HTMLElement;
     this.element = this.tex.parentElement as HTMLElement;
   }

@@ -59,9 +59,16 @@ export interface PlotOptions {
   readonly compact?: boolean;
 }
 
+/** Text sizes in CSS px: read from the back of a hall, nothing under 16 px at 1280×720. */
+const TITLE_PX = 17;
+const TEXT_PX = 16;
+/** One line of text (legend rows, tick labels under the frame). */
+const LINE_PX = 20;
+
 /**
  * A line plot (x in [0, 1]) with a title, axis names, up to a few series and a marker at the
- * current x. Its SVG coordinates follow the rectangle's aspect (text stays the same size).
+ * current x. One SVG unit is one CSS pixel of its rectangle, so its text has the same size on
+ * every panel (and grows with the slide when it is scaled up).
  */
 export class Plot {
   readonly svg: SVGSVGElement;
@@ -86,36 +93,36 @@ export class Plot {
   private markerValues: Readonly<Record<string, number>> = {};
   private ymin = 0;
   private ymax = 1;
-  private readonly W = 240;
+  private W = 240;
   private H = 200;
-  private L = 40;
+  private L = 50;
   private readonly R = 10;
-  private T = 26;
-  private B = 56;
+  private T = 30;
+  private B = 64;
   private readonly compact: boolean;
 
   constructor(viewport: HTMLElement, title: string, xName: string, yName: string, series: readonly PlotSeries[], opts: PlotOptions = {}) {
     this.svg = svgEl('svg', { class: 'scene-plot', 'aria-hidden': 'true', preserveAspectRatio: 'xMidYMid meet' });
     Object.assign(this.svg.style, { position: 'absolute', pointerEvents: 'none', overflow: 'visible', fontFamily: 'inherit' });
     this.frame = svgEl('rect', { fill: 'none', stroke: 'var(--scene-grid)', 'stroke-width': 1 }, this.svg);
-    this.title = svgEl('text', { x: 4, y: 14, 'font-size': 12.5, 'font-weight': 700, fill: 'var(--scene-fg)' }, this.svg);
+    this.title = svgEl('text', { x: 4, y: TITLE_PX, 'font-size': TITLE_PX, 'font-weight': 700, fill: 'var(--scene-fg)' }, this.svg);
     this.title.textContent = title;
-    this.yName = svgEl('text', { x: 4, 'font-size': 10.5, fill: 'var(--scene-muted)' }, this.svg);
+    this.yName = svgEl('text', { x: 4, 'font-size': TEXT_PX, fill: 'var(--scene-muted)' }, this.svg);
     this.yName.textContent = yName;
     for (let k = 0; k < 3; k++) {
       this.yTickLines.push(svgEl('line', { stroke: 'var(--scene-grid)', 'stroke-width': 1, 'stroke-dasharray': '3 3' }, this.svg));
       this.yTickTexts.push(
-        svgEl('text', { 'font-size': 10.5, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg),
+        svgEl('text', { 'font-size': TEXT_PX, 'text-anchor': 'end', 'dominant-baseline': 'middle', fill: 'var(--scene-muted)' }, this.svg),
       );
     }
     for (const label of ['0', '0.5', '1']) {
-      const e = svgEl('text', { 'font-size': 10.5, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
+      const e = svgEl('text', { 'font-size': TEXT_PX, 'text-anchor': 'middle', fill: 'var(--scene-muted)' }, this.svg);
       e.textContent = label;
       this.xTicks.push(e);
     }
     this.xName = svgEl(
       'text',
-      { 'font-size': 11.5, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' },
+      { 'font-size': TEXT_PX, 'text-anchor': 'middle', 'font-style': 'italic', fill: 'var(--scene-muted)' },
       this.svg,
     );
     this.xName.textContent = xName;
@@ -133,15 +140,15 @@ export class Plot {
       );
       this.dots.set(s.key, svgEl('circle', { r: 3.8, fill: s.color }, this.svg));
       const line = svgEl('line', { stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
-      const text = svgEl('text', { 'font-size': 11.5, fill: 'var(--scene-fg)' }, this.svg);
+      const text = svgEl('text', { 'font-size': TEXT_PX, fill: 'var(--scene-fg)' }, this.svg);
       text.textContent = s.label;
       this.legends.set(s.key, { line, text });
     }
-    this.B = 34 + 15 * series.length;
+    this.B = 2 * LINE_PX + 4 + LINE_PX * series.length;
     this.compact = opts.compact ?? false;
     if (this.compact) {
       this.T = 4;
-      this.B = 20;
+      this.B = LINE_PX + 6;
       this.L = 6;
       this.svg.setAttribute('preserveAspectRatio', 'xMinYMin meet');
       for (const e of [this.title, this.yName, this.xName, ...this.xTicks]) e.style.display = 'none';
@@ -166,16 +173,16 @@ export class Plot {
     this.svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
     set(this.frame, { x: L, y: T, width: W - L - R, height: H - T - B });
     set(this.yName, { y: T - 6 });
-    [0, 0.5, 1].forEach((x, i) => set(this.xTicks[i], { x: this.px(x), y: H - B + 13 }));
-    set(this.xName, { x: this.px(0.75), y: H - B + 14 });
+    [0, 0.5, 1].forEach((x, i) => set(this.xTicks[i], { x: this.px(x), y: H - B + LINE_PX - 2 }));
+    set(this.xName, { x: this.px(0.75), y: H - B + LINE_PX - 2 });
     set(this.marker, { y1: T, y2: H - B });
     this.keys.forEach((key, i) => {
       const lg = this.legends.get(key)!;
       // One row in a compact plot (the first entry gets a little more room), else one line per series.
       const lx = this.compact ? 6 + (i * 1.1 * (W - 6)) / this.keys.length : 6;
-      const ly = this.compact ? H - B + 15 : H - B + 31 + i * 15;
+      const ly = this.compact ? H - B + LINE_PX : H - B + 2 * LINE_PX + i * LINE_PX;
       const len = this.compact ? 14 : 20;
-      set(lg.line, { x1: lx, x2: lx + len, y1: ly - 4, y2: ly - 4 });
+      set(lg.line, { x1: lx, x2: lx + len, y1: ly - 5, y2: ly - 5 });
       set(lg.text, { x: lx + len + 5, y: ly });
     });
     this.setY(this.ymin, this.ymax, this.ticks);
@@ -212,8 +219,10 @@ export class Plot {
     if (r.x === this.rect.x && r.y === this.rect.y && r.w === this.rect.w && r.h === this.rect.h) return;
     Object.assign(this.rect, r);
     Object.assign(this.svg.style, { left: `${r.x}px`, top: `${r.y}px`, width: `${r.w}px`, height: `${r.h}px` });
-    const H = Math.round(Math.min(340, Math.max(this.compact ? 60 : 150, (this.W * r.h) / Math.max(1, r.w))));
-    if (H !== this.H) {
+    const W = Math.max(1, Math.round(r.w));
+    const H = Math.max(1, Math.round(r.h));
+    if (W !== this.W || H !== this.H) {
+      this.W = W;
       this.H = H;
       this.layout();
     }

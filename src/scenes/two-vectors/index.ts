@@ -32,7 +32,6 @@ function twoVectorsReadout(parent: HTMLElement): (m: TwoVectorsModel, f: TwoVect
   const check = Object.assign(document.createElement('p'), { className: 'readout-caption' });
   lines.note.before(check);
   lines.note.setAttribute('role', 'status');
-  for (const el of parent.querySelectorAll<HTMLElement>('.readout-tex')) el.style.fontSize = '0.9em';
   return (m, f) => {
     const text = twoVectorsText(m, f);
     text.lines.forEach((l, i) => lines.line(i, l.caption, l.tex));
