@@ -18,6 +18,8 @@ export class FocusController {
   /** Audience: the focused section; presenter: the preview frame showing the focus. */
   private focused: HTMLElement | null = null;
   private readonly buttons = new Set<HTMLButtonElement>();
+  /** Presenter: the audience's last word, which slide (1-based) is focused, 0 for none; shown when this window is there too. */
+  private remoteSlide = 0;
   private readonly offChange: () => void;
   private readonly offContent: () => void;
   private readonly offKeys: () => void;
@@ -38,6 +40,7 @@ export class FocusController {
   ) {
     this.offChange = deck.onChange((c) => {
       if (c.previous?.index !== c.state.index && role === 'audience') this.set(false);
+      this.showOnPreview();
       this.addButtons();
     });
     this.offContent = deck.onContent((i) => i === deck.state.index && this.addButtons());
@@ -50,8 +53,10 @@ export class FocusController {
     this.offSync = sync.listen('focus', (body) => {
       const m = (body ?? {}) as { op?: unknown; on?: unknown; slide?: unknown };
       if (m.op === 'toggle' && role === 'audience') this.toggle();
-      else if (m.op === 'state' && typeof m.on === 'boolean' && role === 'presenter')
-        this.showOnPreview(m.on && m.slide === deck.state.index + 1);
+      else if (m.op === 'state' && typeof m.on === 'boolean' && Number.isInteger(m.slide) && role === 'presenter') {
+        this.remoteSlide = m.on ? (m.slide as number) : 0;
+        this.showOnPreview();
+      }
     });
     deck.root.addEventListener('click', this.onClick);
     this.addButtons();
@@ -88,8 +93,10 @@ export class FocusController {
     this.sync.send('focus', { op: 'state', on: !!this.focused, slide: this.deck.state.index + 1 });
   }
 
-  private showOnPreview(on: boolean): void {
+  /** Presenter: the preview shows the audience's focus while both windows are on the focused slide. */
+  private showOnPreview(): void {
     if (!this.preview) return;
+    const on = this.remoteSlide === this.deck.state.index + 1;
     this.focused = on ? this.preview : null;
     if (on) this.preview.dataset.focus = 'scene';
     else delete this.preview.dataset.focus;
