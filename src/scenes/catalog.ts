@@ -174,7 +174,7 @@ export const SCENES = {
       // Directions, set by azimuth and elevation in the scene; any length in range is normalised.
       v1: vec3(['v₁ x', 'v₁ y', 'v₁ z'], [1, 0, 0], -10, 10, 0.01),
       v2: vec3(['v₂ x', 'v₂ y', 'v₂ z'], [0, 1, 0], -10, 10, 0.01),
-      formula: choice('공식', { basic: 'basic (acos)', stable: 'stable (s/2, r/s)', robust: 'robust (fromUnitVectors)' }, 'basic'),
+      formula: choice('공식', { basic: 'basic (acos)', stable: 'stable (s/2, r/s)', robust: 'robust' }, 'basic'),
     },
   },
   'spline-paths': {

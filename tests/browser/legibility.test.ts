@@ -17,6 +17,8 @@ interface Sizes {
   html: number;
   tex: number;
   script: number;
+  /** Smallest script that is only a mark (a degree sign or a prime on a subscript). */
+  mark: number;
   svg: number;
   gui: number;
   outside: number;
@@ -32,6 +34,7 @@ function measure(limit: number): Sizes {
     html: Infinity,
     tex: Infinity,
     script: Infinity,
+    mark: Infinity,
     svg: Infinity,
     gui: Infinity,
     outside: Infinity,
@@ -70,7 +73,8 @@ function measure(limit: number): Sizes {
     if (katex) {
       const base = px(katex);
       if (size < base - 0.01) {
-        s.script = Math.min(s.script, size);
+        if (/^[\s∘′″]+$/.test(node.textContent ?? '')) s.mark = Math.min(s.mark, size);
+        else s.script = Math.min(s.script, size);
         continue;
       }
       s.tex = Math.min(s.tex, size);
@@ -95,7 +99,8 @@ function measure(limit: number): Sizes {
   }
   // Nothing in the panel scrolls or is cut off: a readout that does not fit shows less.
   for (const el of panel.querySelectorAll<HTMLElement>('*')) {
-    if (!visible(el) || el.closest('.scene-labels, svg')) continue;
+    // Text that is cut off: a slider's knob sticking out of its track is not.
+    if (!visible(el) || el.closest('.scene-labels, svg') || !el.textContent?.trim()) continue;
     const cs = getComputedStyle(el);
     const down = el.scrollHeight - el.clientHeight;
     const side = el.scrollWidth - el.clientWidth;
@@ -123,6 +128,7 @@ function measure(limit: number): Sizes {
   return s;
 }
 
+const CUR = 'section[aria-current="page"]';
 const fmt = (v: number) => (Number.isFinite(v) ? v.toFixed(1).padStart(5) : '    –');
 
 describeBrowser('every text on a projected slide is readable from the back row', () => {
@@ -132,13 +138,28 @@ describeBrowser('every text on a projected slide is readable from the back row',
     const { page, context, problems } = await openDeck(browser(), '#/1');
     const count = await slideCount(page);
     const rows: Sizes[] = [];
+    let focusedMin = Infinity;
+    let focusedScript = Infinity;
     for (let n = 1; n <= count; n++) {
       await page.evaluate((k) => (location.hash = `#/${k}`), n);
       await page.waitForFunction((k) => document.querySelector(`section[aria-current="page"][data-slide="${k}"] > .slide-body`), n);
       await waitSceneReady(page);
       // Readouts are throttled: let them and the fonts settle.
       await page.evaluate(() => Promise.all([document.fonts.ready, new Promise((r) => setTimeout(r, 250))]));
-      rows.push(await page.evaluate(measure, MIN_SCENE_PX));
+      const row = await page.evaluate(measure, MIN_SCENE_PX);
+      rows.push(row);
+      if (!(await page.locator(`${CUR} .slide-scene`).count())) continue;
+      // Focused (Z), the same panel larger: still nothing under the limit, nothing cut off.
+      const width = () => page.evaluate((c) => document.querySelector<HTMLCanvasElement>(`${c} .scene-canvas`)?.width ?? 0, CUR);
+      const small = await width();
+      await page.keyboard.press('z');
+      await expect.poll(width).toBeGreaterThan(small);
+      await page.evaluate(() => new Promise((r) => setTimeout(r, 250)));
+      const focused = await page.evaluate(measure, MIN_SCENE_PX);
+      row.findings.push(...focused.findings.map((f) => `focused: ${f}`));
+      focusedMin = Math.min(focusedMin, focused.html, focused.tex, focused.gui);
+      focusedScript = Math.min(focusedScript, focused.script);
+      await page.keyboard.press('z');
     }
     await context.close();
 
@@ -158,6 +179,7 @@ describeBrowser('every text on a projected slide is readable from the back row',
       ['panel text', (r) => r.html],
       ['panel formula', (r) => r.tex],
       ['panel formula script', (r) => r.script],
+      ['panel script mark (° ′)', (r) => r.mark],
       ['plot/figure label', (r) => r.svg],
       ['control', (r) => r.gui],
       ['outside text', (r) => r.outside],
@@ -166,6 +188,9 @@ describeBrowser('every text on a projected slide is readable from the back row',
     console.log(
       `[legibility] ${count} slides, ${scenes.length} with a scene; smallest per kind: ` +
         kinds.map(([k, f]) => `${k} ${f(least(f)).toFixed(1)} px (#/${least(f).slide})`).join(', '),
+    );
+    console.log(
+      `[legibility] focused (Z): smallest panel text ${focusedMin.toFixed(1)} px, smallest formula script ${focusedScript.toFixed(1)} px`,
     );
     expect(scenes.length).toBeGreaterThan(20);
     expect(rows.flatMap((r) => r.findings.map((f) => `#/${r.slide}: ${f}`))).toEqual([]);

@@ -104,7 +104,7 @@ describe('two-vectors readout text', () => {
       const t = twoVectorsText(m, formula);
       expect(t.lines[0].caption).toBe('회전 없음 (v₁ 의 방향이 정의되지 않음)');
       expect(t.lines[0].tex).toBe('|v_1| = 0');
-      expect(t.lines[1].tex).toContain('q = (1,\\ 0,\\ 0,\\ 0)');
+      expect(t.lines[1].tex).toContain('q &= (1,\\ 0,\\ 0,\\ 0)');
       expect(t.check).toBe('');
     }
     const both = twoVectorsText(twoVectorsModel({ v1: [0, 0, 0], v2: [0, 0, 0], formula: 'basic' }), 'basic');

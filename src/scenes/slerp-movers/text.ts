@@ -4,7 +4,7 @@ import { fmt, fmtDeg, fmtText } from '../kit/format';
 import { quat, type Quat } from '../../math';
 import type { SlerpMode, SlerpMoversModel, SlerpState } from './logic';
 
-const texQuat = (q: Quat, d = 3) => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, d)).join(',\\ ')})`;
+const texQuat = (q: Quat, d = 3) => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, d)).join(',\\,')})`;
 const texDeg3 = (v: readonly number[]) => `(${v.map((c) => `${fmt(c, 1)}^\\circ`).join(',\\ ')})`;
 
 /** The name of the C actually interpolated towards, as TeX (C, −C, or −(−C) = C after the flip). */

@@ -69,7 +69,11 @@ const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m
 /** The readout for model `m` computed by formula `f`. */
 export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVectorsText {
   const q = m.q;
-  const qLine = { caption: '', tex: `q = ${tuple([q.w, q.x, q.y, q.z], 4)},\\quad |q| - 1 = ${sci(m.chosen.normError, true)}` };
+  // Two rows: on one, the quaternion and its norm error do not fit the panel at a size read from the back row.
+  const qLine = {
+    caption: '',
+    tex: `\\begin{aligned} q &= ${tuple([q.w, q.x, q.y, q.z], 4)} \\\\ |q| - 1 &= ${sci(m.chosen.normError, true)} \\end{aligned}`,
+  };
   if (m.case === 'zero') {
     // Which inputs have no direction (zero length).
     const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
