@@ -96,6 +96,7 @@ function measure(limit: number): Sizes {
     if (!visible(input) || (input as HTMLInputElement).type === 'checkbox' || (input as HTMLInputElement).type === 'range') continue;
     s.gui = Math.min(s.gui, px(input));
     small('control value', px(input), input);
+    if (input.scrollWidth > input.clientWidth + 1) s.findings.push(`control value cut off: ${words(input)}`);
   }
   // Nothing in the panel scrolls or is cut off: a readout that does not fit shows less.
   for (const el of panel.querySelectorAll<HTMLElement>('*')) {
