@@ -8,8 +8,9 @@ import type { Deck } from './deck';
 import type { KeyboardController } from './keyboard';
 import type { Role, SyncController } from './sync';
 
-const LABEL_ON = '장면 크게 보기 (Z)';
-const LABEL_OFF = '장면 원래 크기로 (Z 또는 Esc)';
+/** The button's name stays; aria-pressed says whether it is on (the tooltip says what a press does). */
+const LABEL = '장면 크게 보기 (Z)';
+const TITLE_OFF = '장면 원래 크기로 (Z 또는 Esc)';
 // A 20×20 line icon like the toolbar's: four corners out, or in.
 const ICON_ON = '<path d="M3 8V3h5M12 3h5v5M17 12v5h-5M8 17H3v-5"/>';
 const ICON_OFF = '<path d="M8 3v5H3M17 8h-5V3M12 17v-5h5M3 12h5v5"/>';
@@ -22,7 +23,8 @@ export class FocusController {
   private remoteSlide = 0;
   private readonly offChange: () => void;
   private readonly offContent: () => void;
-  private readonly offKeys: () => void;
+  /** While focused, Esc returns (taken before older modes', e.g. draw mode turned on earlier). */
+  private releaseKeys: (() => void) | null = null;
   private readonly offSync: () => void;
   private readonly onClick = (e: MouseEvent) => {
     if ((e.target as Element).closest('.scene-focus')) this.toggle();
@@ -31,7 +33,7 @@ export class FocusController {
   constructor(
     private readonly role: Role,
     private readonly deck: Deck,
-    keyboard: KeyboardController,
+    private readonly keyboard: KeyboardController,
     private readonly sync: SyncController,
     /** Presenter window: the current-slide preview, which shows the audience's focus. */
     private readonly preview: HTMLElement | null,
@@ -44,12 +46,6 @@ export class FocusController {
       this.addButtons();
     });
     this.offContent = deck.onContent((i) => i === deck.state.index && this.addButtons());
-    this.offKeys = keyboard.intercept((e) => {
-      if (e.key !== 'Escape' || !this.focused) return false;
-      e.preventDefault();
-      this.toggle();
-      return true;
-    });
     this.offSync = sync.listen('focus', (body) => {
       const m = (body ?? {}) as { op?: unknown; on?: unknown; slide?: unknown };
       if (m.op === 'toggle' && role === 'audience') this.toggle();
@@ -85,6 +81,7 @@ export class FocusController {
     if (this.focused) delete this.focused.dataset.focus;
     this.focused = section;
     if (section) section.dataset.focus = 'scene';
+    this.takeEscape();
     this.updateButtons();
     this.publish();
   }
@@ -98,8 +95,22 @@ export class FocusController {
     if (!this.preview) return;
     const on = this.remoteSlide === this.deck.state.index + 1;
     this.focused = on ? this.preview : null;
+    this.takeEscape();
     if (on) this.preview.dataset.focus = 'scene';
     else delete this.preview.dataset.focus;
+  }
+
+  private takeEscape(): void {
+    if (!this.focused === !this.releaseKeys) return;
+    this.releaseKeys?.();
+    this.releaseKeys = this.focused
+      ? this.keyboard.intercept((e) => {
+          if (e.key !== 'Escape') return false;
+          e.preventDefault();
+          this.toggle();
+          return true;
+        })
+      : null;
   }
 
   /** A focus button in each scene panel of the current slide (the audience window's). */
@@ -119,10 +130,10 @@ export class FocusController {
   private updateButtons(): void {
     for (const btn of this.buttons) {
       const on = this.focused?.contains(btn) ?? false;
-      const label = on ? LABEL_OFF : LABEL_ON;
-      if (btn.title === label) continue;
-      btn.title = label;
-      btn.setAttribute('aria-label', label);
+      const title = on ? TITLE_OFF : LABEL;
+      if (btn.title === title) continue;
+      btn.title = title;
+      btn.setAttribute('aria-label', LABEL);
       btn.setAttribute('aria-pressed', String(on));
       btn.innerHTML = `<svg viewBox="0 0 20 20" width="20" height="20" fill="none" stroke="currentColor" stroke-width="1.8" stroke-linecap="round" stroke-linejoin="round" aria-hidden="true">${on ? ICON_OFF : ICON_ON}</svg>`;
     }
@@ -131,7 +142,8 @@ export class FocusController {
   destroy(): void {
     this.offChange();
     this.offContent();
-    this.offKeys();
+    this.releaseKeys?.();
+    this.releaseKeys = null;
     this.offSync();
     this.deck.root.removeEventListener('click', this.onClick);
     if (this.focused) delete this.focused.dataset.focus;

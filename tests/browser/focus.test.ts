@@ -81,7 +81,12 @@ describeBrowser('focus a scene', () => {
     await expect.poll(() => inkCount(page, CUR)).toBe(1);
 
     // Esc returns (and does not open the overview); the buffer shrinks back to the panel's size.
+    // With draw mode turned on since, Esc leaves focus first, then draw mode.
+    await page.keyboard.press('d');
     await page.keyboard.press('Escape');
+    expect(await page.evaluate(() => document.body.dataset.drawing)).toBe('on');
+    await page.keyboard.press('Escape');
+    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
     await expect.poll(async () => (await look(page)).buffer?.[0]).toBe(before.buffer![0]);
     const off = await look(page);
     expect(off.focus).toBeNull();

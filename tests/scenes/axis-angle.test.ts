@@ -112,11 +112,11 @@ describe('axis-angle readout text', () => {
   it("an axis shows R = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p) with the slide's numbers", () => {
     const m = axisAngleModel({ theta: 60, axis: [0, 1, 0], p: [1, 1, 0] });
     const t = axisAngleText(m, 60);
-    expect(t.lines[0].caption).toContain('R(p, r̂, θ)');
+    expect(t.lines[0].caption).toBe('cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)');
     // 0.5 p + 0.5 r̂ + 0.87 (r̂ × p) = (0.5, 1, −0.87)
-    expect(t.lines[0].tex).toContain('R = 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');
+    expect(t.lines[0].tex).toContain('R = {} & 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');
     // The result on a line of its own, so a long formula never cuts it off.
     expect(t.lines[1]?.tex).toBe("\\theta = 60^\\circ:\\quad p' = (0.5,\\,1,\\,-0.87)");
-    expect(t.lines[2]?.tex).toBe('a = (0,\\,1,\\,0),\\ b = (1,\\,0,\\,0)');
+    expect(t.lines[2]?.tex).toBe('\\begin{aligned} a &= (0,\\,1,\\,0) \\\\ b &= (1,\\,0,\\,0) \\end{aligned}');
   });
 });

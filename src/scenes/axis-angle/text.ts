@@ -18,8 +18,9 @@ export interface AxisAngleText {
 
 /** The caption of a zero axis: nothing turns, and there is no formula to fill in. */
 export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
-const RODRIGUES = 'R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
-const PARTS = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 축에 직각인 평면에서 θ 만큼 회전';
+// One line each at the panel's 16 px (the formula under the first names R).
+const RODRIGUES = 'cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
+const PARTS = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 θ 회전';
 
 const short = (x: number, d = 2): string => fmtShort(x, d);
 const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
@@ -29,12 +30,13 @@ const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
 export function axisAngleText(m: AxisAngleModel, thetaDeg: number): AxisAngleText {
   if (m.zeroAxis) return { lines: [{ caption: NO_AXIS, tex: `p' = p = ${tuple(m.p)}` }, null, null], note: m.note };
   const coef2 = (1 - m.cos) * m.pDotR;
-  const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} ${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
+  // Two rows each for the terms and for a, b: on one row they do not fit the panel at a size read from the back row.
+  const terms = `${short(m.cos)}${col(m.p)} ${sign(coef2)} ${short(Math.abs(coef2))}${col(m.r)} \\\\ &${sign(m.sin)} ${short(Math.abs(m.sin))}${col(m.rxp)}`;
   return {
     lines: [
-      { caption: RODRIGUES, tex: `R = ${terms}` },
+      { caption: RODRIGUES, tex: `\\begin{aligned} R = {} & ${terms} \\end{aligned}` },
       { caption: '', tex: `\\theta = ${fmt(thetaDeg, 0)}^\\circ:\\quad p' = ${tuple(m.pRot)}` },
-      { caption: PARTS, tex: `a = ${tuple(m.a)},\\ b = ${tuple(m.b)}` },
+      { caption: PARTS, tex: `\\begin{aligned} a &= ${tuple(m.a)} \\\\ b &= ${tuple(m.b)} \\end{aligned}` },
     ],
     note: m.note,
   };
