@@ -105,8 +105,8 @@ function measure(limit: number): Sizes {
     const cs = getComputedStyle(el);
     const down = el.scrollHeight - el.clientHeight;
     const side = el.scrollWidth - el.clientWidth;
-    if (down > 1 && /auto|scroll|hidden/.test(cs.overflowY))
-      s.findings.push(`${el.className} scrolls or clips by ${down} px: ${words(el)}`);
+    // overflow-y: scroll keeps its scroll bar always shown: a panel that scrolls on purpose says so (issue 11).
+    if (down > 1 && /auto|hidden/.test(cs.overflowY)) s.findings.push(`${el.className} scrolls or clips by ${down} px: ${words(el)}`);
     if (side > 1 && /auto|scroll|hidden/.test(cs.overflowX))
       s.findings.push(`${el.className} clipped sideways by ${side} px: ${words(el)}`);
   }

@@ -12,7 +12,7 @@ function where(page: Page, n: number) {
       current: Number(document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') ?? 0),
       hash: location.hash,
       reading: document.body.classList.contains('mode-read'),
-      top: Math.round(s.getBoundingClientRect().top),
+      top: Math.round(s.getBoundingClientRect().top) + 0, // + 0: −0 (a sub-pixel above) is 0
     };
   }, n);
 }

@@ -2,7 +2,7 @@
 // the scene after Reset, and show the reset values.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 /** The number input of the current slide's control named `name`. */
 const input = (page: Page, name: string) =>
@@ -24,7 +24,7 @@ describeBrowser('scene controls', () => {
   const browser = useBrowser();
 
   const cases = [
-    { slide: 83, id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
+    { id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
     {
       slide: 58,
       id: 'quaternion-box',
@@ -38,7 +38,9 @@ describeBrowser('scene controls', () => {
   ];
   for (const c of cases) {
     it(`${c.id}: after Reset, a vec3 slider shows the reset value and still moves the scene`, async () => {
-      const { page, context, problems } = await openDeck(browser(), `#/${c.slide}`);
+      const { page, context, problems } = await openDeck(browser(), '#/1');
+      const slide = (await sceneSlides(page)).find((s) => s.id === c.id)!.slide;
+      await page.evaluate((h) => (location.hash = h), `#/${slide}`);
       await waitSceneReady(page);
       expect(await page.locator('section[aria-current="page"] [data-scene]').getAttribute('data-scene')).toBe(c.id);
       await setNumber(page, c.name, c.set[0]);

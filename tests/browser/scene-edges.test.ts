@@ -67,4 +67,37 @@ describeBrowser('scene edges', () => {
     expect(problems).toEqual([]);
     await context.close();
   });
+
+  /** States that draw far from the origin: the largest p, the largest translations (catalog ranges). */
+  const FAR: readonly [string, string][] = [
+    ['axis-angle', 'p=2,2,2&axis=1,0,0&theta=90'],
+    ['axis-angle', 'p=-2,-2,-2&axis=0,0,1&theta=-135'],
+    ['homogeneous', 'translate=4,4,4&angle=90'],
+    ['homogeneous', 'translate=-4,-2,-4&angle=-170'],
+  ];
+
+  it('the camera frames what is drawn when p or the translation is large: every label inside the view', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slides = await sceneSlides(page);
+    const out: string[] = [];
+    for (const [id, q] of FAR) {
+      const slide = slides.find((s) => s.id === id)!.slide;
+      await openScene(page, `#/${slide}?${q}`);
+      await page.waitForTimeout(300); // the framing applies at the next frame
+      const outside = await page.evaluate(() => {
+        const vp = document.querySelector('section[aria-current="page"] .scene-viewport')!.getBoundingClientRect();
+        return Array.from(document.querySelectorAll<HTMLElement>('section[aria-current="page"] .scene-label'))
+          .filter((el) => !el.hidden && el.offsetParent !== null && el.textContent)
+          .filter((el) => {
+            const r = el.getBoundingClientRect();
+            return r.left < vp.left - 1 || r.right > vp.right + 1 || r.top < vp.top - 1 || r.bottom > vp.bottom + 1;
+          })
+          .map((el) => el.textContent);
+      });
+      for (const t of outside) out.push(`${id}?${q}: label "${t}" outside the view`);
+    }
+    expect(out).toEqual([]);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
 });

@@ -2,11 +2,12 @@
 // reload, for euler-gimbal's lock demo and spline-paths' edited keyframes.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
+import { allContent, describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
 
 /** The slide whose scene has these directive params (a substring of data-params). */
-const slideWith = (page: Page, id: string, params: string) =>
-  page.evaluate(
+const slideWith = async (page: Page, id: string, params: string) => {
+  await allContent(page);
+  return page.evaluate(
     ([i, p]) =>
       Number(
         Array.from(document.querySelectorAll('section[data-slide]'))
@@ -15,6 +16,7 @@ const slideWith = (page: Page, id: string, params: string) =>
       ),
     [id, params] as const,
   );
+};
 
 /** The readout's text, with KaTeX's non-breaking spaces as plain ones. */
 const readout = async (page: Page) => (await page.locator('section[aria-current="page"] .scene-readout').innerText()).replace(/\s+/g, ' ');

@@ -225,12 +225,12 @@ describeBrowser('rotation workbench', () => {
     for (const m of ['euler', 'ortho', 'nlerp', 'slerp', 'squad']) expect(start[m]?.[1], m).toBe('0° (회전 없음)');
     expect(start.matrix[1]).toBe('회전 아님: det 1.000');
     const end = await at('t=1&ortho=true&squad=true');
-    for (const m of ['euler', 'ortho', 'nlerp', 'slerp', 'squad']) expect(end[m]?.[1], m).toBe('127.3° (0.00, 0.71, 0.71)');
+    for (const m of ['euler', 'ortho', 'nlerp', 'slerp', 'squad']) expect(end[m]?.[1], m).toBe('127.3° (0.0, 0.7, 0.7)');
     for (const m of ['euler', 'ortho', 'nlerp', 'squad']) expect(end[m]?.[2], m).toBe('0.0°');
     // Half turn about y between the keys (antiparallel x and z tips): the re-orthonormalised lerp has no answer at t = ½.
     const half = await at('t=0.5&ortho=true&k1=0,180,0');
     expect(half.ortho[1]).toBe('특이 행렬: 직교화 불가');
-    expect(half.slerp[1]).toBe('90.0° (0.00, 1.00, 0.00)');
+    expect(half.slerp[1]).toBe('90.0° (0.0, 1.0, 0.0)');
     expect(await page.locator(`${CURRENT} .scene-readout`).innerText()).not.toMatch(/NaN|Infinity/);
     const long = await at('t=0.5&long=true');
     expect(long.slerp[1]).toMatch(/^116\.4° \(/); // 360° − 127.3° = 232.7°, half of it

@@ -42,6 +42,7 @@ describe('rotation-2d scene model', () => {
         expect(m.rtr[i]).toBeCloseTo(i === 0 || i === 3 ? 1 : 0, 12);
       }
       expect(m.det).toBeCloseTo(1, 12);
+      expect(m.orthogonal).toBe(true); // the readout then writes RᵀR = I
       const v = new Vector2(x, y).rotateAround(new Vector2(), MathUtils.degToRad(theta));
       expect(m.pOut[0]).toBeCloseTo(v.x, 12);
       expect(m.pOut[1]).toBeCloseTo(v.y, 12);

@@ -1,7 +1,7 @@
 // What the `axis-angle` scene draws: the axis r̂ (with its drag handle), p (with its handle),
 // a = (p·r̂) r̂ along the axis, b = p − a across it and r̂ × b, b turned by θ, the result p′, the
 // circle b sweeps and the swept sector, and their labels.
-import { Mesh, MeshBasicMaterial, MeshLambertMaterial, SphereGeometry, type Camera, type Group } from 'three';
+import { Mesh, MeshBasicMaterial, MeshLambertMaterial, SphereGeometry, Vector3, type Camera, type Group } from 'three';
 import { Arrow } from '../kit/arrow';
 import { ACCENT, GREY, PURPLE, RAD } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
@@ -18,6 +18,8 @@ const AXIS_LEN = 2.2;
 /** Closer than this (world units), p and p′ share one label. */
 const SAME_SPOT = 0.15;
 
+const SCRATCH = new Vector3();
+
 /** a + i·b + j·(r̂ × b), the points labels sit at. */
 const inPlane = (m: AxisAngleModel, i: number, j: number, k: number): number => m.a[k] + i * m.b[k] + j * m.rxb[k];
 
@@ -33,6 +35,8 @@ export class AxisAngleFigure {
   private readonly pRotArrow = new Arrow(ACCENT, 0.03, 0.14);
   private readonly pRotDot = new Mesh(new SphereGeometry(0.04, 12, 8), new MeshBasicMaterial({ color: ACCENT }));
   private readonly sweep: Sweep;
+  /** What must stay in the frame: the labels of r̂, p and p′, and the circle's extent (kit/3d/stage keepInView). */
+  readonly inView: readonly Vector3[] = Array.from({ length: 7 }, () => new Vector3());
 
   constructor(
     private readonly host: SceneHost,
@@ -79,6 +83,17 @@ export class AxisAngleFigure {
     this.pRotArrow.fromOrigin(m.pRot);
     this.pRotDot.position.set(...m.pRot);
     this.sweep.update(m, thetaDeg);
+    this.frame(m);
+  }
+
+  /** The points that must stay in view for model `m` (labels where placeLabels puts them, and a ± b, a ± r̂ × b). */
+  private frame(m: AxisAngleModel): void {
+    const [r, p, pp, ...circle] = this.inView;
+    r.copy(this.axisHandle.position).multiplyScalar(1.18);
+    p.set(m.p[0] * 1.1, m.p[1] * 1.1 + 0.08, m.p[2] * 1.1);
+    pp.set(m.pRot[0] * 1.1, m.pRot[1] * 1.1 + 0.1, m.pRot[2] * 1.1);
+    const k = m.radius > 0 ? 1 : 0;
+    circle.forEach((c, i) => c.set(...m.a).addScaledVector(SCRATCH.set(...(i < 2 ? m.b : m.rxb)), (i % 2 ? -1 : 1) * k));
   }
 
   /** Places the labels for model `m` turned by `thetaDeg`, seen by `camera` in a w × h viewport. */

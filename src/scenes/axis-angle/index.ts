@@ -6,7 +6,7 @@ import { Vector3 } from 'three';
 import type { MountScene } from '../types';
 import { defineScene, type SceneKit } from '../kit/scene';
 import { createStage3D, type Stage3D, type Stage3DOptions } from '../kit/3d/stage';
-import { createDrag } from '../kit/3d/drag';
+import { createDrag, type Drag3D } from '../kit/3d/drag';
 import { DirectionSliders } from '../kit/3d/direction';
 import { LabelLayer } from '../kit/labels';
 import { texLines } from '../kit/tex';
@@ -33,7 +33,7 @@ function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: nu
 }
 
 /** Dragging the axis tip (on a sphere) and p's tip (on a plane facing the camera). */
-function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: DirectionSliders, stage: Stage3D): void {
+function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: DirectionSliders, stage: Stage3D): Drag3D {
   const { state } = kit;
   const clamp = (x: number) => Math.round(Math.min(P_LIMIT, Math.max(-P_LIMIT, x)) * 100) / 100;
   const drag = createDrag(kit.host, {
@@ -49,8 +49,10 @@ function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: Directi
       } else state.p.splice(0, 3, clamp(pt.x), clamp(pt.y), clamp(pt.z));
       kit.changed();
     },
+    // The camera reframes once the drag ends (moving it under the pointer would drag p further out).
+    onEnd: () => kit.changed(),
   });
-  kit.own(drag);
+  return kit.own(drag);
 }
 
 export const mount: MountScene = defineScene('axis-angle', (kit) => {
@@ -81,7 +83,7 @@ export const mount: MountScene = defineScene('axis-angle', (kit) => {
     const target = state.theta;
     return { seconds: PLAY_SECONDS, frame: (p) => (playing = target * p), end: () => (playing = null) };
   });
-  addDrag(kit, fig, dir, stage);
+  const drag = addDrag(kit, fig, dir, stage);
 
   let model = axisAngleModel(state);
   return {
@@ -89,6 +91,7 @@ export const mount: MountScene = defineScene('axis-angle', (kit) => {
       model = axisAngleModel({ ...state, theta: theta() });
       // The axis handle stays where the axis points (or at its sliders' direction when the axis is zero).
       fig.update(model, theta(), model.zeroAxis ? dir.direction : model.r);
+      if (drag.active < 0) stage.keepInView(fig.inView);
     },
     readout: () => readout(model, theta()),
     render(renderer, w, h) {

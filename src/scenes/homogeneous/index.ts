@@ -50,6 +50,8 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
 
   const o = new Vector3();
   const tip = new Vector3();
+  // What must stay in the frame: both points with their labels, both vectors' tips (a large translation backs the camera off).
+  const inView = Array.from({ length: 5 }, () => new Vector3());
   let model = homogeneousModel(state);
 
   return {
@@ -60,6 +62,12 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
       vectorBefore.set(o.set(0, 0, 0), tip.set(...model.vector));
       vectorAfter.set(o.set(0, 0, 0), tip.set(...model.vectorOut));
       translation.set(o.set(0, 0, 0), tip.set(...state.translate));
+      inView[0].set(...model.point);
+      inView[1].set(...model.pointOut).y += 0.4;
+      inView[2].set(...model.vector);
+      inView[3].set(...model.vectorOut);
+      inView[4].set(...state.translate);
+      stage.keepInView(inView);
     },
     readout() {
       renderTex(texM, `M = ${texMatrix(model.m, 4, 2)}`);

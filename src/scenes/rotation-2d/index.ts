@@ -19,15 +19,17 @@ function readout(host: HTMLElement): (kit: SceneKit<'rotation-2d'>, m: Rotation2
   const texR = texBlock(host);
   const texInv = texBlock(host);
   const note = host.appendChild(Object.assign(document.createElement('p'), { className: 'readout-caption' }));
-  // Two decimals: at 3 the product's result column ran past the panel for negative entries.
+  // Two decimals, and the result on a row of its own: on one row it ran past the panel for negative entries.
   const c = (v: number) => fmt(v, 2);
   return ({ state }, m) => {
     const r = m.r;
     renderTex(
       texR,
-      `R(${texAngle(state.theta)})\\,p = \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} = \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}}`,
+      `\\begin{aligned} R(${texAngle(state.theta)})\\,p &= \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} \\\\ &= \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}} \\end{aligned}`,
     );
-    renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, 3)},\\ R^TR = ${texMatrix(m.rtr, 2, 0)}`);
+    // RᵀR is computed (always I for a rotation, which it says so rather than spelling the matrix past the panel's edge).
+    const rtr = m.orthogonal ? 'I' : texMatrix(m.rtr, 2, 3);
+    renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, 3)},\\quad R^TR = ${rtr}`);
     note.textContent = m.atOrigin
       ? 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.'
       : `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(state.x, 2)}·x′ + ${fmt(state.y, 2)}·y′ (점선). 점·축 끝을 끌어 보세요.`;

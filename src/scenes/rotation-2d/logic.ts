@@ -17,6 +17,8 @@ export interface Rotation2DModel {
   readonly rt: Mat2;
   readonly inverse: Mat2;
   readonly rtr: Mat2;
+  /** RᵀR = I (to EPSILON): true for every rotation. */
+  readonly orthogonal: boolean;
   readonly det: number;
   /** The turned basis: the columns of R. */
   readonly ex: Vec2;
@@ -46,6 +48,7 @@ export function rotation2dModel(s: Rotation2DState): Rotation2DModel {
     rt,
     inverse: mat2.inverse(r) ?? mat2.identity(),
     rtr: mat2.mul(rt, r),
+    orthogonal: mat2.approxEqual(mat2.mul(rt, r), mat2.identity()),
     det: mat2.det(r),
     ex: [r[0], r[2]],
     ey: [r[1], r[3]],

@@ -1,10 +1,12 @@
 // A 3D stage shared by the 3D scenes: y-up world, a ground grid, world axes (x red, y green,
-// z blue), cheap lighting (Lambert-friendly), a perspective camera with OrbitControls.
-import { AmbientLight, Color, DirectionalLight, GridHelper, Group, PerspectiveCamera, Scene, type WebGLRenderer } from 'three';
+// z blue), cheap lighting (Lambert-friendly), a perspective camera with OrbitControls, and
+// framing: `keepInView(points)` backs the camera off when what is drawn would leave the frame.
+import { AmbientLight, Color, DirectionalLight, GridHelper, Group, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from 'three';
 import { Arrow } from '../arrow';
 import { AXIS_COLORS } from '../constants';
 import { disposeObject } from '../dispose';
 import { createOrbit, type Orbit } from './orbit';
+import { fitDistance } from './fit';
 import type { SceneHost } from '../../types';
 
 export interface Stage3D {
@@ -19,6 +21,12 @@ export interface Stage3D {
   applyTheme(): void;
   /** Back to the initial view (the Reset button calls it on an owned stage). */
   reset(): void;
+  /**
+   * Keeps `points` in the frame (call again after they change; they are read at the next render):
+   * the camera backs off along its view direction when they would leave it, and comes back, never
+   * nearer than the first view, when they shrink again — unless the user has zoomed since.
+   */
+  keepInView(points: readonly Vector3[]): void;
   dispose(): void;
 }
 
@@ -36,6 +44,55 @@ export interface Stage3DOptions {
 }
 
 const BASE_FOV = 45;
+/** Points kept in view stay inside this fraction of the frame's half-width and half-height. */
+const FRAME_MARGIN = 0.92;
+
+/** The camera's distance from the orbit's target, managed by `keepInView` (see Stage3D). */
+class Framing {
+  private points: readonly Vector3[] = [];
+  private dirty = false;
+  private readonly home: number;
+  /** The distance framing set last; the user has zoomed when the camera is elsewhere. */
+  private auto: number;
+
+  constructor(
+    private readonly camera: PerspectiveCamera,
+    private readonly orbit: Orbit,
+  ) {
+    this.home = this.distance();
+    this.auto = this.home;
+  }
+
+  private distance(): number {
+    return this.camera.position.distanceTo(this.orbit.controls.target);
+  }
+
+  keep(points: readonly Vector3[]): void {
+    this.points = points;
+    this.dirty = true;
+  }
+
+  /** The camera is back at its first view (Reset). */
+  reset(): void {
+    this.auto = this.home;
+    this.dirty = this.points.length > 0;
+  }
+
+  /** Before a frame: moves the camera if the points (or the frame's shape) changed since the last fit. */
+  apply(resized: boolean): void {
+    if (!(this.dirty || resized) || this.points.length === 0) return;
+    this.dirty = false;
+    const { camera, orbit } = this;
+    const target = orbit.controls.target;
+    const now = this.distance();
+    const zoomed = Math.abs(now - this.auto) > 1e-4 * this.auto;
+    const need = fitDistance(this.points, target, camera, FRAME_MARGIN);
+    const want = Math.min(orbit.controls.maxDistance, Math.max(zoomed ? now : this.home, need));
+    if (Math.abs(want - now) <= 1e-4 * now) return;
+    camera.position.sub(target).setLength(want).add(target);
+    this.auto = want;
+  }
+}
 
 export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage3D {
   const scene = new Scene();
@@ -73,6 +130,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
   orbit.controls.target.set(tx, ty, tz);
   orbit.controls.update();
   orbit.controls.saveState();
+  const framing = new Framing(camera, orbit);
 
   const applyTheme = () => {
     scene.background = new Color(host.colors().background);
@@ -91,17 +149,23 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
       const fov = hfov
         ? Math.min(80, Math.max(BASE_FOV, (2 * Math.atan(Math.tan((hfov * Math.PI) / 360) / aspect) * 180) / Math.PI))
         : BASE_FOV;
-      if (camera.aspect !== aspect || camera.fov !== fov) {
+      const resized = camera.aspect !== aspect || camera.fov !== fov;
+      if (resized) {
         camera.aspect = aspect;
         camera.fov = fov;
         camera.updateProjectionMatrix();
       }
+      framing.apply(resized);
       const moving = orbit.update();
       renderer.render(scene, camera);
       return moving;
     },
     applyTheme,
-    reset: () => orbit.reset(),
+    reset() {
+      orbit.reset();
+      framing.reset();
+    },
+    keepInView: (points) => framing.keep(points),
     dispose() {
       orbit.dispose();
       if (grid) disposeObject(grid);
