@@ -22,7 +22,7 @@ const SPHERE = { kind: 'sphere', center: new Vector3(0, 0, 0), radius: R } as co
 /** Key k's quaternion as the state gives it (before the long way's sign change). */
 const stateQuat = (v: Vec3): Quat => rotationVector.toQuat([toRadians(v[0]), toRadians(v[1]), toRadians(v[2])]);
 
-/** The controls: t and play, the method toggles and the long way, then the Euler order and the keys (a closed folder). */
+/** The controls: t and play, the method toggles, then (a closed folder) re-orthonormalised lerp, the long way, the Euler order and the keys. */
 function addControls(kit: Kit, edited: () => void): () => void {
   kit.control('t', { before: () => kit.stop() });
   kit.playButton('▶ 재생 (t: 0 → 1)', () => ({
@@ -31,12 +31,11 @@ function addControls(kit: Kit, edited: () => void): () => void {
       kit.state.t = p;
     },
   }));
-  for (const m of METHODS) kit.control(m)[0].onFinishChange(edited);
-  kit.control('long')[0].onFinishChange(edited);
+  for (const m of METHODS) if (m !== 'ortho') kit.control(m)[0].onFinishChange(edited);
   // The rest in a closed folder, so the panel's controls fit at 16 px.
-  const folder = kit.gui.addFolder('Euler 순서와 키 (회전 벡터, °)');
+  const folder = kit.gui.addFolder('더 보기: 직교화, 먼 길, Euler 순서, 키');
   folder.close();
-  kit.control('order', { parent: folder })[0].onFinishChange(edited);
+  for (const k of ['ortho', 'long', 'order'] as const) kit.control(k, { parent: folder })[0].onFinishChange(edited);
   kit.control('keys', { parent: folder })[0].onFinishChange(edited);
   for (const k of KEYS) kit.control(k, { parent: folder }).forEach((c) => c.onFinishChange(edited));
   /** Only the keys in use have sliders. */
