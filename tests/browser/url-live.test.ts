@@ -81,4 +81,22 @@ describeBrowser('the scene state in a live URL', () => {
     expect(problems).toEqual([]);
     await context.close();
   });
+
+  it('a play stopped midway leaves t at its slider’s step in the URL, not 0.42773422222232654', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
+    await page.evaluate((h) => (location.hash = h), `#/${slide}?t=0`);
+    await waitSceneReady(page);
+    const gui = page.locator('section[aria-current="page"] .lil-gui');
+    await gui.getByRole('button', { name: /재생/ }).click();
+    await page.waitForTimeout(700);
+    await gui.getByRole('button', { name: /정지/ }).click();
+    await page.waitForFunction(() => !['0', null].includes(new URLSearchParams(location.hash.split('?')[1] ?? '').get('t')));
+    const t = new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('t')!;
+    expect(t).toMatch(/^(0\.\d{1,2}|1)$/);
+    expect(Number(t)).toBeGreaterThan(0);
+    expect(await slider(page, 'v (testValue)')).toBe(Number(t));
+    expect(problems).toEqual([]);
+    await context.close();
+  });
 });

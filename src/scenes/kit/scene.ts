@@ -221,6 +221,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     const a = start();
     if (!a) return;
     btn.name(STOP);
+    const before = copyState(this.state);
     const frame = (p: number) => {
       a.frame(p);
       this.changed(false);
@@ -229,8 +230,20 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
       this.stopPlay = null;
       btn.name(name);
       a.end?.();
+      this.snapPlayed(before);
       this.changed();
     });
+  }
+
+  /** Numbers a play moved end at their slider's step (stopped midway, t is 0.43, not 0.42773422222232654). */
+  private snapPlayed(before: Readonly<SceneState<Id>>): void {
+    const state = this.state as Record<string, unknown>;
+    for (const [k, spec] of Object.entries(this.specs)) {
+      const v = state[k];
+      if (spec.type !== 'number' || typeof v !== 'number' || v === (before as Record<string, unknown>)[k]) continue;
+      const digits = Math.max(0, Math.ceil(-Math.log10(spec.step) - 1e-9));
+      state[k] = Math.min(spec.max, Math.max(spec.min, Number(v.toFixed(digits))));
+    }
   }
 
   get playing(): boolean {
