@@ -323,3 +323,7 @@ export class Plot {
     this.svg.remove();
   }
 }
+
+/** A compact plot over t in a readout (no title, no y name; the readout's text names what it shows). */
+export const plotOverT = (parent: HTMLElement, series: readonly PlotSeries[]): Plot =>
+  new Plot(parent, '', 't', '', series, { compact: true });

@@ -2,7 +2,7 @@
 // slerp's), the angle slerp turns through, and a plot of each method's angular speed |ω| over t.
 import './sphere-paths.css';
 import type { SceneKit } from '../kit/scene';
-import { Plot } from '../kit/plot';
+import { plotOverT, type Plot } from '../kit/plot';
 import { fmt } from '../kit/format';
 import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
@@ -41,13 +41,9 @@ export class PathsReadout {
     this.summary = Object.assign(document.createElement('p'), { className: 'paths-summary' });
     kit.host.readout.append(this.summary, table);
     this.plot = kit.own(
-      new Plot(
+      plotOverT(
         kit.host.readout,
-        '',
-        't',
-        '',
         SPEED_METHODS.map((m) => ({ key: m, color: METHOD_COLORS[m], label: '' })),
-        { compact: true },
       ),
     );
   }

@@ -2,7 +2,7 @@
 // maximum, named in the legend), dashed lines at the keys and joints, a marker at the box's t.
 import type { SceneKit } from '../kit/scene';
 import { ACCENT, PURPLE } from '../kit/constants';
-import { Plot } from '../kit/plot';
+import { plotOverT, type Plot } from '../kit/plot';
 import { fmt } from '../kit/format';
 import { innerKeys, joints, speedProfile, type Pose, type SpeedProfile } from './logic';
 import type { SplineShape } from './figure';
@@ -18,17 +18,10 @@ export class SpeedPlot {
 
   constructor(private readonly kit: SceneKit<'spline-paths'>) {
     this.plot = kit.own(
-      new Plot(
-        kit.host.readout,
-        '',
-        't',
-        '',
-        [
-          { key: 'speed', color: ACCENT, label: '' },
-          { key: 'angular', color: PURPLE, label: '', dash: '4 2' },
-        ],
-        { compact: true },
-      ),
+      plotOverT(kit.host.readout, [
+        { key: 'speed', color: ACCENT, label: '' },
+        { key: 'angular', color: PURPLE, label: '', dash: '4 2' },
+      ]),
     );
     this.plot.setY(0, 1.05, []);
   }
