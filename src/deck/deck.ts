@@ -44,6 +44,8 @@ export class Deck {
   private readonly listeners = new Set<Listener>();
   private readonly contentListeners = new Set<(index: number) => void>();
   private readonly loading = new Map<number, Promise<boolean>>();
+  /** Set by destroy(): content still on its way is not put in. */
+  private destroyed = false;
   /** Slides whose content this deck put in (destroy takes it out again). */
   private readonly inflated = new Set<number>();
   private readonly onOnline = () => void this.ensureContent(this.state.index);
@@ -111,6 +113,7 @@ export class Deck {
   }
 
   private inflate(index: number, html: string): boolean {
+    if (this.destroyed) return false;
     if (this.hasContent(index)) return true;
     const section = this.sections[index];
     const t = document.createElement('template');
@@ -125,6 +128,7 @@ export class Deck {
 
   /** Says so in the slide (and a later ensureContent, or the network coming back, tries again). */
   private loadFailed(index: number): boolean {
+    if (this.destroyed) return false;
     const section = this.sections[index];
     if (!section.querySelector(':scope > .slide-status')) {
       const p = Object.assign(document.createElement('p'), { className: 'slide-status', textContent: LOAD_FAILED });
@@ -188,6 +192,7 @@ export class Deck {
 
   /** Forgets every listener and un-marks the current slide and its steps. */
   destroy(): void {
+    this.destroyed = true;
     this.listeners.clear();
     this.contentListeners.clear();
     window.removeEventListener('online', this.onOnline);
