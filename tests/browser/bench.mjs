@@ -2,9 +2,11 @@
 // on SwiftShader. Prints a table and writes it to bench-results/browser.md. Not a test: budgets
 // are printed beside the figures (✓ / ✗), nothing fails.
 //
-//  1. per scene: frames per second while a control is dragged, beside an empty three.js canvas of
-//     the same size in the same run (the ceiling on this renderer);
-//  2. slide change: key press → next slide painted, and key press → next scene's first frame;
+//  1. per scene: frames per second while its first slider is dragged (one move per frame) and while
+//     the view is dragged, beside an empty three.js canvas of the same size in the same run (the
+//     ceiling on this renderer);
+//  2. slide change: key press → next slide painted, and key press → next scene's first frame after
+//     1 s on the slide before (its scene pre-warmed meanwhile) and after 150 ms (flipping through);
 //  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
 //  4. idle: draw calls per second on scene slides without input;
 //  5. ink: a scene's frames per second while it plays, alone and with a long stylus stroke drawn
@@ -13,7 +15,8 @@
 //     load, CSS before the first paint — issue 14's table, with the slide-change p95s of 2.
 // The deck is served with gzip under /course/orientation/. BENCH_DIST measures another build
 // (e.g. an older one, for a before/after) and BENCH_OUT writes its table elsewhere;
-// BENCH_LIGHTHOUSE_RUNS sets the Lighthouse runs (3).
+// BENCH_LIGHTHOUSE_RUNS sets the Lighthouse runs (3); BENCH_ONLY=id,id measures only section 1
+// for those scenes.
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -39,6 +42,10 @@ const FLAGS = [
   '--disable-sync',
 ];
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 3);
+/** BENCH_ONLY=sphere-paths,axis-angle: only these scenes' drag figures (section 1), for quick comparisons. */
+const ONLY = process.env.BENCH_ONLY ? process.env.BENCH_ONLY.split(',') : null;
+/** Issue 10's scenes, whose budget under their own input is 50 fps. */
+const WORKBENCH = ['rotation-converter', 'sphere-paths'];
 
 const pct = (xs, p) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -222,17 +229,16 @@ async function main() {
       { timeout: 30_000 },
     );
 
-  // 2. Slide change latency over the whole deck (steps skipped: we time slide changes).
-  const paint = [];
-  const sceneFirst = [];
-  await page.keyboard.press('Home');
-  for (let n = 1; n < count; n++) {
+  // 2. Slide change latency over the whole deck (steps skipped: we time slide changes). `dwell`:
+  // how long the slide before is shown first — 150 ms when flipping through, 1 s when it is read
+  // (the next slide's scene is pre-warmed meanwhile; a presenter stays longer than that).
+  const change = async (n, dwell) => {
     await page.evaluate((k) => {
       location.hash = `#/${k}`;
     }, n); // jump without a key press
     await page.waitForFunction((k) => document.querySelector('section[aria-current="page"]')?.dataset.slide === String(k), n);
     await waitReady();
-    await page.waitForTimeout(150);
+    await page.waitForTimeout(dwell);
     const target = n + 1;
     const steps = await page.evaluate(() => Number(document.querySelector('section[aria-current="page"]').dataset.steps));
     for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
@@ -250,8 +256,21 @@ async function main() {
       );
     }
     const b = await bench();
-    paint.push(b.paintedAt - b.keyAt);
-    if (hasScene && b.sceneAt) sceneFirst.push(b.sceneAt - b.keyAt);
+    return { paint: b.paintedAt - b.keyAt, scene: hasScene && b.sceneAt ? b.sceneAt - b.keyAt : null };
+  };
+  const paint = [];
+  const sceneFlip = [];
+  const sceneRead = [];
+  await page.keyboard.press('Home');
+  for (let n = 1; n < (ONLY ? 1 : count); n++) {
+    const r = await change(n, 150);
+    paint.push(r.paint);
+    if (r.scene !== null) sceneFlip.push(r.scene);
+  }
+  for (const { slide } of ONLY ? [] : sceneSlides) {
+    if (slide < 2) continue;
+    const r = await change(slide - 1, 1000);
+    if (r.scene !== null) sceneRead.push(r.scene);
   }
 
   // 1 + 4. Per scene: idle draw calls, then fps while dragging across the viewport.
@@ -259,7 +278,7 @@ async function main() {
   const seen = new Set();
   let viewportSize = { width: 620, height: 400 };
   for (const { slide, id } of sceneSlides) {
-    if (seen.has(id)) continue;
+    if (seen.has(id) || (ONLY && !ONLY.includes(id))) continue;
     seen.add(id);
     await page.evaluate((k) => {
       location.hash = `#/${k}`;
@@ -297,13 +316,50 @@ async function main() {
       const secs = (Date.now() - t0) / 1000;
       return { fps: (d1.drawnFrames - d0.drawnFrames) / secs, raf: (d1.frames - d0.frames) / secs };
     };
+    // A hand on a slider moves it every frame: one mousemove per animation frame (DevTools input
+    // cannot keep that pace), sweeping the whole slider once a second, so nearly every frame
+    // changes its value (a slider of few steps, like quaternion-compose's, cannot).
+    const dragSlider = async (track) => {
+      await page.mouse.move(track.x + 2, track.y + track.height / 2);
+      await page.mouse.down();
+      const r = await page.evaluate(
+        ({ box, seconds }) =>
+          new Promise((done) => {
+            const b0 = { ...window.__bench };
+            const t0 = performance.now();
+            const step = (now) => {
+              const p = ((now - t0) / 1000) % 2;
+              const u = p < 1 ? p : 2 - p;
+              const clientX = box.x + 2 + u * (box.width - 4);
+              window.dispatchEvent(new MouseEvent('mousemove', { clientX, clientY: box.y + box.height / 2, bubbles: true }));
+              if (now - t0 < seconds * 1000) requestAnimationFrame(step);
+              else {
+                const secs = (now - t0) / 1000;
+                const b = window.__bench;
+                done({ fps: (b.drawnFrames - b0.drawnFrames) / secs, raf: (b.frames - b0.frames) / secs });
+              }
+            };
+            requestAnimationFrame(step);
+          }),
+        { box: track, seconds: SECONDS },
+      );
+      await page.mouse.up();
+      return r;
+    };
     const slider = page.locator('section[aria-current="page"] .lil-gui .lil-slider').first();
-    const bySlider = (await slider.count()) ? await drag(await slider.boundingBox()) : { fps: NaN, raf: NaN };
+    const bySlider = (await slider.count()) ? await dragSlider(await slider.boundingBox()) : { fps: NaN, raf: NaN };
     await page.waitForTimeout(500);
     const byView = await drag(vbox);
-    rows.push({ id, slide, slider: bySlider.fps, view: byView.fps, raf: Math.min(bySlider.raf, byView.raf), idle });
+    rows.push({
+      id,
+      slide,
+      slider: bySlider.fps,
+      view: byView.fps,
+      raf: Math.min(...[bySlider.raf, byView.raf].filter(Number.isFinite)),
+      idle,
+    });
   }
-  const ink = await inkFps(context, page, bench, sceneSlides, waitReady);
+  const ink = ONLY ? null : await inkFps(context, page, bench, sceneSlides, waitReady);
   const ceiling = await emptyCanvasFps(browser, viewportSize.width, viewportSize.height);
 
   // 3. Sizes.
@@ -320,7 +376,7 @@ async function main() {
     .sort((a, b) => b.gz - a.gz);
   const htmlGz = gz(path.join(DIST, 'index.html'));
   await close();
-  const load = await loadFigures(browser, DIST, LIGHTHOUSE_RUNS);
+  const load = ONLY ? null : await loadFigures(browser, DIST, LIGHTHOUSE_RUNS);
   await browser.close();
 
   const ok = (cond) => (cond ? '✓' : '✗');
@@ -334,7 +390,12 @@ async function main() {
       .join(' ')} (2 cores, shared).`,
     '',
   );
-  lines.push('## Scenes: frames per second while dragging (budget ≥ 30) and idle draw calls (budget 0)', '');
+  lines.push(
+    '## Scenes: frames per second while dragging (budget ≥ 30; ≥ 50 for the workbench scenes) and idle draw calls (budget 0)',
+    '',
+    'Slider drag: one mousemove per frame, the whole slider swept once a second. View drag: DevTools mouse moves across the view (orbits a 3D scene).',
+    '',
+  );
   lines.push(
     `| scene | slide | fps, slider drag | fps, view drag | rAF/s | idle draws/s | budget |`,
     '| --- | ---: | ---: | ---: | ---: | ---: | :---: |',
@@ -343,14 +404,19 @@ async function main() {
     `| empty three.js canvas ${viewportSize.width}×${viewportSize.height} (ceiling) | — | ${ceiling.toFixed(1)} | — | — | — | — |`,
   );
   for (const r of rows) {
-    // The budget holds for the input that changes the figure continuously (the faster of the two).
+    // The budget holds for the input that changes the figure continuously (the faster of the two);
+    // issue 10's scenes must keep 50 under their own input (the converter has no slider).
     const best = Math.max(r.slider || 0, r.view || 0);
+    const min = r.id === 'sphere-paths' ? r.slider : r.id === 'rotation-converter' ? r.view : best;
+    const budget = WORKBENCH.includes(r.id) ? 50 : 30;
+    const fps = (x) => (Number.isNaN(x) ? '— (no slider)' : x.toFixed(1));
     lines.push(
       r.note
         ? `| ${r.id} | ${r.slide} | ${r.note} | — | — | — | ✗ |`
-        : `| ${r.id} | ${r.slide} | ${r.slider.toFixed(1)} | ${r.view.toFixed(1)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(best >= 30 && r.idle === 0)} |`,
+        : `| ${r.id} | ${r.slide} | ${fps(r.slider)} | ${fps(r.view)} | ${r.raf.toFixed(1)} | ${r.idle.toFixed(1)} | ${ok(min >= budget && r.idle === 0)} |`,
     );
   }
+  if (ONLY) return write(lines);
   lines.push('', '## Ink: a scene playing while a long stylus stroke is drawn over it (budget ≥ 45 fps)', '');
   if (!ink) lines.push('slerp-movers is on no slide: not measured.');
   else {
@@ -362,12 +428,11 @@ async function main() {
     );
   }
   lines.push('', '## Slide change', '', '| measure | p50 | p95 | n | budget |', '| --- | ---: | ---: | ---: | :---: |');
-  lines.push(
-    `| key → next slide painted | ${pct(paint, 50).toFixed(1)} ms | ${pct(paint, 95).toFixed(1)} ms | ${paint.length} | ${ok(pct(paint, 95) <= 50)} (p95 ≤ 50 ms) |`,
-  );
-  lines.push(
-    `| key → next scene's first frame | ${pct(sceneFirst, 50).toFixed(1)} ms | ${pct(sceneFirst, 95).toFixed(1)} ms | ${sceneFirst.length} | ${ok(pct(sceneFirst, 95) <= 250)} (p95 ≤ 250 ms) |`,
-  );
+  const row = (name, xs, budget) =>
+    `| ${name} | ${pct(xs, 50).toFixed(1)} ms | ${pct(xs, 95).toFixed(1)} ms | ${xs.length} | ${budget ? `${ok(pct(xs, 95) <= budget)} (p95 ≤ ${budget} ms)` : '—'} |`;
+  lines.push(row('key → next slide painted (150 ms on each slide)', paint, 50));
+  lines.push(row("key → next scene's first frame, after 1 s on the slide before", sceneRead, 250));
+  lines.push(row('same, flipping through (150 ms on the slide before)', sceneFlip, 0));
   lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
   lines.push(
     `| JS + CSS for slide 1 (gzip): ${slide1Files.join(', ')} | ${kb(slide1Bytes)} | ${ok(slide1Bytes <= 120 * 1024)} (≤ 120 KB) |`,
@@ -376,7 +441,11 @@ async function main() {
   lines.push(`| dist/ total (${files.length} files, fonts included) | ${kb(total)} | — |`);
   lines.push('', '| largest chunks | raw | gzip |', '| --- | ---: | ---: |');
   for (const c of chunks.slice(0, 6)) lines.push(`| ${c.f} | ${kb(c.raw)} | ${kb(c.gz)} |`);
-  lines.push('', ...loadTable(load, { paint: pct(paint, 95), scene: pct(sceneFirst, 95) }));
+  lines.push('', ...loadTable(load, { paint: pct(paint, 95), scene: pct(sceneRead, 95) }));
+  write(lines);
+}
+
+function write(lines) {
   const text = lines.join('\n') + '\n';
   console.log(text);
   const out = path.resolve(ROOT, process.env.BENCH_OUT ?? 'bench-results/browser.md');
