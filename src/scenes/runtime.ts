@@ -207,19 +207,27 @@ export class SceneRuntime {
   }
 
   /**
-   * Pre-warms `m` (not active): draws it once at the active scene's size, so its shaders are
-   * compiled before its slide is entered, then redraws the active scene in the same task — the
-   * screen never shows the warm-up frame.
+   * Pre-warms `m` (not active): draws it once, so its shaders are compiled before its slide is
+   * entered. With a scene on screen it draws at that scene's size and redraws it in the same task;
+   * with none it sizes the canvas (in no viewport, unseen) for `m`'s panel, so entering the slide
+   * does not resize it. Either way the screen never shows the warm-up frame.
    */
   warm(m: MountedScene): void {
     const renderer = this.renderer;
     const a = this.active;
-    if (!renderer || !m.handle || !a || a === m || !this.mounted.has(m)) return;
-    const w = a.viewport.clientWidth;
-    const h = a.viewport.clientHeight;
-    if (w < 2 || h < 2) return;
-    m.handle.render(renderer, w, h);
-    this.draw(a, false);
+    if (!renderer || !m.handle || a === m || !this.mounted.has(m)) return;
+    const size = a ? { width: a.viewport.clientWidth, height: a.viewport.clientHeight } : this.fit(m);
+    if (!size || size.width < 2 || size.height < 2) return;
+    m.handle.render(renderer, size.width, size.height);
+    if (a) this.draw(a, false);
+    else {
+      // A canvas in no viewport is never composited, so nothing would send the warm-up to the GPU
+      // (a software GL compiles its pipelines as it draws) before the slide is entered: a fence does.
+      const gl = renderer.getContext() as WebGL2RenderingContext;
+      const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      gl.flush();
+      if (sync) gl.deleteSync(sync);
+    }
   }
 
   /** Takes the canvas back from `m`. */
@@ -270,16 +278,29 @@ export class SceneRuntime {
     if (more && !this.frame) this.frame = requestAnimationFrame(this.tick);
   };
 
-  /** Sizes the canvas to `m`'s viewport in device pixels and draws one frame; true if more are wanted. */
   /** Called after each frame the active scene draws (not for snapshots or warm-ups). */
   onDrawn: ((m: MountedScene) => void) | null = null;
 
+  /** Sizes the canvas to `m`'s viewport and draws one frame; true if more are wanted. */
   private draw(m: MountedScene, notify = true): boolean {
     const renderer = this.renderer;
-    if (!renderer || !m.handle) return false;
+    const size = m.handle && this.fit(m);
+    if (!renderer || !m.handle || !size) return false;
+    const more = m.handle.render(renderer, size.width, size.height) === true;
+    if (!m.drawn) {
+      m.drawn = true;
+      m.element.dataset.ready = 'true';
+    }
+    if (notify) this.onDrawn?.(m);
+    return more;
+  }
+
+  /** Sizes the canvas to `m`'s viewport in device pixels; its CSS size, or null when it has none. */
+  private fit(m: MountedScene): { width: number; height: number } | null {
+    const renderer = this.renderer;
     const cssW = m.viewport.clientWidth;
     const cssH = m.viewport.clientHeight;
-    if (cssW < 2 || cssH < 2) return false;
+    if (!renderer || cssW < 2 || cssH < 2) return null;
     const rect = m.viewport.getBoundingClientRect();
     const zoom = rect.width > 0 ? rect.width / cssW : 1; // the slide's CSS scale
     let ratio = Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1) * zoom;
@@ -291,13 +312,7 @@ export class SceneRuntime {
     }
     renderer.setScissorTest(false);
     renderer.setViewport(0, 0, cssW, cssH);
-    const more = m.handle.render(renderer, cssW, cssH) === true;
-    if (!m.drawn) {
-      m.drawn = true;
-      m.element.dataset.ready = 'true';
-    }
-    if (notify) this.onDrawn?.(m);
-    return more;
+    return { width: cssW, height: cssH };
   }
 
   /** three.js's resource counters, for the memory tests and the benchmark. */

@@ -47,6 +47,31 @@ describeBrowser('scenes', () => {
     await context.close();
   });
 
+  it("pre-warms the next slide's scene while a slide without one is shown: shaders compiled, nothing shown", async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+    const slides = await sceneSlides(page);
+    const withScene = new Set(slides.map((s) => s.slide));
+    const target = slides.find((s) => s.slide > 2 && !withScene.has(s.slide - 1))!;
+    expect(target).toBeDefined();
+    await page.evaluate((k) => (location.hash = `#/${k}`), target.slide - 1);
+    await page.waitForFunction(
+      () => (globalThis as unknown as { __orientation?: { stats?(): Stats | null } }).__orientation?.stats?.()?.mounted === 1,
+    );
+    await page.waitForTimeout(1000);
+    const warm = await stats(page);
+    expect(warm!.programs).toBeGreaterThan(0); // drawn once, unseen: its shaders are compiled
+    const shown = await page.evaluate(() => ({
+      canvases: document.querySelectorAll('canvas.scene-canvas').length,
+      ready: document.querySelectorAll('[data-scene][data-ready]').length,
+    }));
+    expect(shown).toEqual({ canvases: 0, ready: 0 });
+    await page.evaluate((k) => (location.hash = `#/${k}`), target.slide);
+    await waitSceneReady(page);
+    expect(await page.evaluate(() => !!document.querySelector('section[aria-current="page"] .scene-viewport canvas'))).toBe(true);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
   it('draws nothing while idle on a scene slide', async () => {
     const { page, context } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
     const slides = await sceneSlides(page);
