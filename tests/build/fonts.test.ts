@@ -1,7 +1,7 @@
 // The Korean font subsets (src/build/fonts.ts): which @font-face rules the page keeps, and which
-// subsets it preloads for slide 1.
+// subsets it preloads for the first screen (slides 1–3 on a phone).
 import { describe, expect, it } from 'vitest';
-import { firstSlideFonts, firstSlideText, keepFontFaces } from '../../src/build/fonts';
+import { firstScreenFonts, firstScreenText, keepFontFaces } from '../../src/build/fonts';
 
 describe('font subsets', () => {
   const face = (file: string, weight: number, range: string) =>
@@ -22,11 +22,13 @@ describe('font subsets', () => {
     expect(kept).toContain('.x{color:red}');
   });
 
-  it('preloads the regular subsets of slide 1 body text and the bold subsets of its title', () => {
+  it('preloads the regular subsets of the first screen\'s body text and the bold subsets of its titles', () => {
     const html =
-      '<section class="slide" data-slide="1"><div class="slide-body"><h2>가</h2><p>나 &amp;</p></div><aside class="notes" hidden><p>다</p></aside></section><section data-slide="2"><p>가</p></section>';
-    expect(firstSlideText(html).bold).toContain('가');
-    expect(firstSlideText(html).regular).not.toContain('다'); // speaker notes are not shown
-    expect(firstSlideFonts(css, html)).toEqual(['./assets/kr-1-700.woff2', './assets/kr-2-400.woff2']);
+      '<section class="slide" data-slide="1"><div class="slide-body"><h2>가</h2><p>&amp;</p></div><aside class="notes" hidden><p>다</p></aside></section>' +
+      '<section data-slide="3"><p>나</p></section><section data-slide="4"><h2>나</h2></section>';
+    expect(firstScreenText(html).bold).toContain('가');
+    expect(firstScreenText(html).bold).not.toContain('나'); // slide 4 is below the first screen
+    expect(firstScreenText(html).regular).not.toContain('다'); // speaker notes are not shown
+    expect(firstScreenFonts(css, html)).toEqual(['./assets/kr-1-700.woff2', './assets/kr-2-400.woff2']);
   });
 });
