@@ -2,7 +2,7 @@
 // file:line; code, math and comments exempt; and the deck itself passes (as the build requires).
 import { describe, expect, it } from 'vitest';
 import { formatFindings, lintDeck, lintProse, lintTitles, proseLines } from '../../src/build/lint';
-import { BLOCKLIST } from '../../src/build/lint-words';
+import { BLOCKLIST, parseBlocklist } from '../../src/build/lint-words';
 import { readSlideSources } from '../../src/build/slides';
 
 const src = (text: string, file = 'slides/99-test.md') => ({ file, text });
@@ -90,5 +90,15 @@ describe('slide lint', () => {
 
   it('the deck passes (the build fails otherwise)', () => {
     expect(formatFindings(lintDeck(readSlideSources('slides')))).toBe('');
+  });
+
+  it('reads the blocklist file: a rule a line, comments skipped, "i" for any case; a malformed line stops the build', () => {
+    const rules = parseBlocklist('# comment\n\n고려 하(?=[지다])\t고려하\nslerp과\tslerp와\ti\n');
+    expect(rules.map((r) => r.right)).toEqual(['고려하', 'slerp와']);
+    expect((rules[0].wrong as RegExp).test('고려 하지')).toBe(true);
+    expect((rules[1].wrong as RegExp).test('SLERP과')).toBe(true);
+    expect(() => parseBlocklist('고려 하 고려하')).toThrow(/not pattern<TAB>right/);
+    expect(() => parseBlocklist('a\tb\tg')).toThrow(/rule 1/);
+    expect(BLOCKLIST.length).toBeGreaterThan(60);
   });
 });
