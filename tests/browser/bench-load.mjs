@@ -98,7 +98,12 @@ export function loadTable(f, change) {
       f.css.bytes <= 25 * 1024,
     ],
     ['key → next slide painted, p95 (desktop, 1280×720)', `${change.paint.toFixed(1)} ms`, '≤ 50 ms', change.paint <= 50],
-    ["key → next scene's first frame, p95 (after 1 s on the slide before)", `${change.scene.toFixed(1)} ms`, '≤ 250 ms', change.scene <= 250],
+    [
+      "key → next scene's first frame, p95 (after 1 s on the slide before)",
+      `${change.scene.toFixed(1)} ms`,
+      '≤ 250 ms',
+      change.scene <= 250,
+    ],
   ];
   return [
     '## A first visit (issue 14): built deck, gzip, `/course/orientation/`',

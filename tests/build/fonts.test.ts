@@ -22,7 +22,7 @@ describe('font subsets', () => {
     expect(kept).toContain('.x{color:red}');
   });
 
-  it('preloads the regular subsets of the first screen\'s body text and the bold subsets of its titles', () => {
+  it("preloads the regular subsets of the first screen's body text and the bold subsets of its titles", () => {
     const html =
       '<section class="slide" data-slide="1"><div class="slide-body"><h2>가</h2><p>&amp;</p></div><aside class="notes" hidden><p>다</p></aside></section>' +
       '<section data-slide="3"><p>나</p></section><section data-slide="4"><h2>나</h2></section>';
