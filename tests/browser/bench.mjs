@@ -25,22 +25,13 @@ import zlib from 'node:zlib';
 import http from 'node:http';
 import { serve } from './server.mjs';
 import { loadFigures, loadTable } from './bench-load.mjs';
+import { CHROMIUM_FLAGS, CHROMIUM_PATH } from './chromium.mjs';
 
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 const DIST = process.env.BENCH_DIST ? path.resolve(process.env.BENCH_DIST) : path.join(ROOT, 'dist');
 const LIGHTHOUSE_RUNS = Number(process.env.BENCH_LIGHTHOUSE_RUNS ?? 3);
-const FLAGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 3);
 /** BENCH_ONLY=sphere-paths,axis-angle: only these scenes' drag figures (section 1), for quick comparisons. */
 const ONLY = process.env.BENCH_ONLY ? process.env.BENCH_ONLY.split(',') : null;
@@ -196,7 +187,7 @@ async function inkFps(context, page, bench, sceneSlides, waitReady) {
 async function main() {
   if (!fs.existsSync(path.join(DIST, 'index.html'))) throw new Error('dist/ is missing: run npm run build');
   const { url, close } = await serve(DIST, '/course/orientation/', 0, { gzip: true });
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: FLAGS });
+  const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_FLAGS });
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   await context.addInitScript(frameCounter);
   const page = await context.newPage();

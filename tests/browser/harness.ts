@@ -3,23 +3,12 @@
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, inject, it } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
+import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
 
-export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const IN_CI = process.env.CI === 'true';
 
 /** Chromium's own warnings under SwiftShader, and nothing else, are not the deck's problems. */
 const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;
-
-export const FLAGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 
 /** `describe` when Chromium is here; otherwise a skip that says why — and a failure in CI. */
 export function describeBrowser(name: string, fn: () => void): void {
@@ -54,7 +43,7 @@ export function useBrowser(extraArgs: string[] = []): () => Browser {
 
 /** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does). */
 export function launch(extraArgs: string[] = []): Promise<Browser> {
-  return chromium.launch({ executablePath: CHROMIUM, args: [...FLAGS, ...extraArgs] });
+  return chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_FLAGS, ...extraArgs] });
 }
 
 /** The deck's URL under its sub-path, e.g. http://127.0.0.1:PORT/course/orientation/. */
@@ -186,33 +175,51 @@ export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void
   );
 }
 
+/** An image's RGBA pixels, row by row. */
+export interface Pixels {
+  readonly width: number;
+  readonly height: number;
+  readonly data: Uint8Array;
+}
+
 /**
- * Standard deviation of the luminance of a screenshot of `selector` (0 = one flat colour). The PNG
- * is decoded in the page itself, so no image library is needed.
+ * The pixels of a screenshot's PNG, or of an image URL the page can load (a snapshot's data URL).
+ * The image is decoded in the page itself, so no image library is needed.
  */
-export async function pixelSpread(page: Page, selector: string): Promise<number> {
-  const png = await page.locator(selector).first().screenshot();
-  return page.evaluate(async (b64) => {
+export async function imagePixels(page: Page, image: Buffer | string): Promise<Pixels> {
+  const src = typeof image === 'string' ? image : `data:image/png;base64,${image.toString('base64')}`;
+  const { width, height, rgba } = await page.evaluate(async (url) => {
     const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
+    img.src = url;
     await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
+    const c = Object.assign(document.createElement('canvas'), { width: img.naturalWidth, height: img.naturalHeight });
     const g = c.getContext('2d')!;
     g.drawImage(img, 0, 0);
     const d = g.getImageData(0, 0, c.width, c.height).data;
-    let sum = 0;
-    let sq = 0;
-    const n = d.length / 4;
-    for (let i = 0; i < d.length; i += 4) {
-      const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
-      sum += y;
-      sq += y * y;
-    }
-    const mean = sum / n;
-    return Math.sqrt(Math.max(0, sq / n - mean * mean));
-  }, png.toString('base64'));
+    let bytes = '';
+    for (let i = 0; i < d.length; i += 0x8000) bytes += String.fromCharCode(...d.subarray(i, i + 0x8000));
+    return { width: c.width, height: c.height, rgba: btoa(bytes) };
+  }, src);
+  return { width, height, data: new Uint8Array(Buffer.from(rgba, 'base64')) };
+}
+
+/** Mean and standard deviation of the luminance of `p`'s pixels (spread 0 = one flat colour). */
+export function luminance(p: Pixels): { mean: number; spread: number } {
+  let sum = 0;
+  let sq = 0;
+  const n = p.data.length / 4;
+  for (let i = 0; i < p.data.length; i += 4) {
+    const y = 0.2126 * p.data[i] + 0.7152 * p.data[i + 1] + 0.0722 * p.data[i + 2];
+    sum += y;
+    sq += y * y;
+  }
+  const mean = sum / n;
+  return { mean, spread: Math.sqrt(Math.max(0, sq / n - mean * mean)) };
+}
+
+/** Standard deviation of the luminance of a screenshot of `selector` (0 = one flat colour). */
+export async function pixelSpread(page: Page, selector: string): Promise<number> {
+  return luminance(await imagePixels(page, await page.locator(selector).first().screenshot())).spread;
 }
 
 /** Installs counters of WebGL contexts and draw calls (run before any page script). */

@@ -3,21 +3,11 @@
 // `node tests/browser/lighthouse.mjs <url>` prints one report's figures.
 import lighthouse from 'lighthouse';
 import * as chromeLauncher from 'chrome-launcher';
-
-const FLAGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+import { CHROMIUM_FLAGS, CHROMIUM_PATH } from './chromium.mjs';
 
 /** One Lighthouse performance run of `url`: the score and the metrics of issue 14's table. */
 export async function lighthouseRun(url) {
-  const chrome = await chromeLauncher.launch({ chromePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', chromeFlags: FLAGS });
+  const chrome = await chromeLauncher.launch({ chromePath: CHROMIUM_PATH, chromeFlags: CHROMIUM_FLAGS });
   try {
     const { lhr } = await lighthouse(url, { port: chrome.port, output: 'json', logLevel: 'error', onlyCategories: ['performance'] });
     const a = (id) => lhr.audits[id]?.numericValue ?? NaN;

@@ -4,6 +4,7 @@
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
+import { CHROMIUM_FLAGS, CHROMIUM_PATH } from './chromium.mjs';
 const require = createRequire(import.meta.url);
 const { chromium } = require('playwright-core');
 
@@ -11,17 +12,8 @@ const [base, out, ...slides] = process.argv.slice(2);
 fs.mkdirSync(out, { recursive: true });
 const phone = process.env.PHONE === '1';
 const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--headless',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-  ], // playwright gives each launch a fresh user-data-dir
+  executablePath: CHROMIUM_PATH,
+  args: CHROMIUM_FLAGS, // playwright gives each launch a fresh user-data-dir
 });
 const ctx = await browser.newContext(
   phone
