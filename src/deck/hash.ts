@@ -28,7 +28,8 @@ export class HashController {
     this.off = deck.onChange((c) => {
       if (c.source === 'hash' || c.source === 'init') return;
       if (c.previous && c.previous.index === c.state.index) return; // a step, not a slide
-      this.writer.navigate(formatHash(c.state.index));
+      this.shown = formatHash(c.state.index);
+      this.writer.navigate(this.shown);
     });
     window.addEventListener('popstate', this.onPop);
     window.addEventListener('hashchange', this.onPop);

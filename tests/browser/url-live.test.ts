@@ -3,7 +3,7 @@
 // slider's end are clamped to it.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { currentSlide, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 /** The current slide's control labelled `name` (lil-gui labels its inputs by their names). */
 const control = (page: Page, name: string) => page.locator('section[aria-current="page"]').getByLabel(name, { exact: true }).first();
@@ -78,6 +78,28 @@ describeBrowser('the scene state in a live URL', () => {
     // The same controls (not rebuilt by a remount), still at the value typed.
     expect(await page.locator('section[aria-current="page"] .lil-gui[data-marker="first"]').count()).toBe(1);
     expect(await slider(page, 'v (testValue)')).toBe(0.35);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('a slide reached by key knows its own URL: the same address typed again does not remount its scene', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
+    await page.evaluate((h) => (location.hash = h), `#/${slide - 1}`);
+    await page.waitForFunction(
+      (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
+      slide - 1,
+    );
+    while ((await currentSlide(page)) !== slide) await page.keyboard.press('ArrowRight'); // its steps, then the slide
+    await page.waitForFunction((k) => location.hash === `#/${k}`, slide);
+    await waitSceneReady(page);
+    await page
+      .locator('section[aria-current="page"] .lil-gui')
+      .first()
+      .evaluate((el) => el.setAttribute('data-marker', 'first'));
+    await page.evaluate((h) => (location.hash = h), `#/${slide}?`); // the same slide, its query empty as it was
+    await page.waitForTimeout(500);
+    expect(await page.locator('section[aria-current="page"] .lil-gui[data-marker="first"]').count()).toBe(1);
     expect(problems).toEqual([]);
     await context.close();
   });
