@@ -1,13 +1,22 @@
 // The hall tools other than ink (issue 9, parts 2, 4's presenting aids and 5): the laser pointer
 // driven from the audience window and from the presenter's preview, the spotlight, neither printed
 // nor in a scene's way; the room's QR code (decoded); the wake lock; the idle cursor.
-import { createRequire } from 'node:module';
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, instrumentWebGL, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import jsQR from 'jsqr';
+import {
+  describeBrowser,
+  imagePixels,
+  instrumentWebGL,
+  luminance,
+  openDeck,
+  sceneSlides,
+  useBrowser,
+  waitSceneReady,
+  watch,
+} from './harness';
 import { boxOf, drag, path } from './pointer-input';
 
-const require = createRequire(import.meta.url);
 const CUR = 'section[aria-current="page"]';
 
 /** The laser dot's centre, or null while it is hidden. */
@@ -33,22 +42,9 @@ const trailPixels = (page: Page) =>
     return n;
   });
 
-/** Mean luminance of a rectangle of the page (a screenshot, decoded in the page). */
-const luminance = async (page: Page, clip: { x: number; y: number; width: number; height: number }) => {
-  const png = await page.screenshot({ clip });
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    let sum = 0;
-    for (let i = 0; i < d.length; i += 4) sum += 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
-    return sum / (d.length / 4);
-  }, png.toString('base64'));
-};
+/** Mean luminance of a rectangle of the page. */
+const meanLuminance = async (page: Page, clip: { x: number; y: number; width: number; height: number }) =>
+  luminance(await imagePixels(page, await page.screenshot({ clip }))).mean;
 
 describeBrowser('laser pointer and spotlight', () => {
   const browser = useBrowser();
@@ -105,12 +101,12 @@ describeBrowser('laser pointer and spotlight', () => {
     await page.mouse.move(at.x, at.y);
     const corner = { x: 1180, y: 20, width: 60, height: 40 };
     const spot = { x: at.x - 20, y: at.y - 20, width: 40, height: 40 };
-    const [cornerBefore, spotBefore] = [await luminance(page, corner), await luminance(page, spot)];
+    const [cornerBefore, spotBefore] = [await meanLuminance(page, corner), await meanLuminance(page, spot)];
     await page.keyboard.down('x');
     await page.mouse.move(at.x + 1, at.y);
     await page.locator('.spotlight').waitFor();
-    expect(await luminance(page, corner)).toBeLessThan(cornerBefore * 0.4);
-    expect(Math.abs((await luminance(page, spot)) - spotBefore)).toBeLessThan(spotBefore * 0.1 + 2);
+    expect(await meanLuminance(page, corner)).toBeLessThan(cornerBefore * 0.4);
+    expect(Math.abs((await meanLuminance(page, spot)) - spotBefore)).toBeLessThan(spotBefore * 0.1 + 2);
     // With the spotlight and the laser on, a drag on the scene still orbits it.
     await page.keyboard.press('l');
     const view = await boxOf(page, `${CUR} .scene-viewport`);
@@ -165,19 +161,8 @@ describeBrowser('QR code and presenting aids', () => {
     const href = await page.evaluate(() => location.href);
     expect(href).toContain('t=0.25');
     // Decode what is on screen.
-    await page.addScriptTag({ path: require.resolve('jsqr/dist/jsQR.js') });
-    const png = await page.locator('[data-qr] svg').screenshot();
-    const text = await page.evaluate(async (b64) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
-      const g = c.getContext('2d')!;
-      g.drawImage(img, 0, 0);
-      const d = g.getImageData(0, 0, c.width, c.height);
-      type Decoder = (data: Uint8ClampedArray, w: number, h: number) => { data: string } | null;
-      return (window as unknown as { jsQR: Decoder }).jsQR(d.data, d.width, d.height)?.data ?? null;
-    }, png.toString('base64'));
+    const qr = await imagePixels(page, await page.locator('[data-qr] svg').screenshot());
+    const text = jsQR(new Uint8ClampedArray(qr.data), qr.width, qr.height)?.data ?? null;
     expect(text).toBe(href);
     const size = await page.locator('[data-qr] svg').boundingBox();
     expect(size!.height).toBeGreaterThan(400);

@@ -5,7 +5,17 @@ import fs from 'node:fs';
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { describeBrowser, deckUrl, instrumentWebGL, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import {
+  describeBrowser,
+  deckUrl,
+  imagePixels,
+  instrumentWebGL,
+  openDeck,
+  sceneSlides,
+  useBrowser,
+  waitSceneReady,
+  watch,
+} from './harness';
 import { boxOf, drag, eventAt, inkChangedAt, inkCount, inkMark, path, stampEvents, watchInk } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -208,23 +218,14 @@ describeBrowser('ink', () => {
     const section = `section[data-slide="${scene.slide}"]`;
     expect(await inkCount(print, section)).toBe(1);
     // The picture of that slide: the ink's yellow where the stroke runs, over the snapshot.
-    const png = await print.locator(section).screenshot();
-    const yellow = await print.evaluate(
-      async ([b64, x, y]) => {
-        const img = new Image();
-        img.src = `data:image/png;base64,${b64}`;
-        await img.decode();
-        const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
-        const g = c.getContext('2d')!;
-        g.drawImage(img, 0, 0);
-        const s = img.width / 1280;
-        const d = g.getImageData(Math.round((x as number) * s) - 4, Math.round((y as number) * s) - 4, 9, 9).data;
-        let n = 0;
-        for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] > 160 && d[i + 2] < 90) n++;
-        return n;
-      },
-      [png.toString('base64'), spot.x, spot.y] as const,
-    );
+    const shot = await imagePixels(print, await print.locator(section).screenshot());
+    const scale = shot.width / 1280;
+    let yellow = 0;
+    for (let dy = -4; dy <= 4; dy++)
+      for (let dx = -4; dx <= 4; dx++) {
+        const i = 4 * ((Math.round(spot.y * scale) + dy) * shot.width + Math.round(spot.x * scale) + dx);
+        if (shot.data[i] > 200 && shot.data[i + 1] > 160 && shot.data[i + 2] < 90) yellow++;
+      }
     expect(yellow).toBeGreaterThan(0);
     const under = await print.evaluate(
       ([sel, x, y]) => {

@@ -2,30 +2,16 @@
 // a window 600 px or narrower prints the same one page per slide.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, slideCount, useBrowser } from './harness';
+import { describeBrowser, imagePixels, luminance, openDeck, slideCount, useBrowser } from './harness';
 
 /** Each print snapshot: its pixel size, its panel's content size, and the spread of its luminance (0 = one flat colour). */
-function snapshots(page: Page) {
-  return page.evaluate(async () => {
+async function snapshots(page: Page) {
+  const shots = await page.evaluate(async () => {
     const out = [];
     for (const img of Array.from(document.querySelectorAll<HTMLImageElement>('img.print-snapshot'))) {
       await img.decode();
       const host = img.parentElement!;
       const cs = getComputedStyle(host);
-      const c = document.createElement('canvas');
-      c.width = img.naturalWidth;
-      c.height = img.naturalHeight;
-      const g = c.getContext('2d')!;
-      g.drawImage(img, 0, 0);
-      const d = g.getImageData(0, 0, c.width, c.height).data;
-      let sum = 0;
-      let sq = 0;
-      for (let i = 0; i < d.length; i += 4) {
-        const y = 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
-        sum += y;
-        sq += y * y;
-      }
-      const n = d.length / 4;
       out.push({
         slide: host.closest('section')!.getAttribute('data-slide'),
         scene: host.getAttribute('data-scene'),
@@ -33,12 +19,14 @@ function snapshots(page: Page) {
         height: img.naturalHeight,
         panelWidth: host.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight),
         panelHeight: host.clientHeight - parseFloat(cs.paddingTop) - parseFloat(cs.paddingBottom),
-        spread: Math.sqrt(Math.max(0, sq / n - (sum / n) ** 2)),
-        src: img.src.length,
+        src: img.src,
       });
     }
     return out;
   });
+  const out = [];
+  for (const { src, ...shot } of shots) out.push({ ...shot, spread: luminance(await imagePixels(page, src)).spread, src: src.length });
+  return out;
 }
 
 const pdfPages = async (page: Page) => {
