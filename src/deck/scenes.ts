@@ -162,14 +162,17 @@ export class SceneController {
       const m = await this.slot(el, index, true, runtime, url).ready;
       if (m && this.deck.state.index === index) runtime.activate(m);
     }
-    // Pre-warm: once the current scene has drawn, build the next slide's scene and compile its shaders.
+    // Pre-warm: once the current scene has drawn, build the next slide's scene and compile its
+    // shaders, each when the browser is idle, so a key pressed meanwhile is not kept waiting.
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
     if (!(await this.deck.ensureContent(index + 1)) || this.deck.state.index !== index) return;
     next = this.hosts(index + 1);
-    if (!next.length) return;
     for (const el of next) {
+      await idle();
+      if (this.destroyed || this.deck.state.index !== index) return;
       const m = await this.slot(el, index + 1, false, runtime, url).ready;
-      if (m && this.deck.state.index === index) runtime.warm(m);
+      await idle();
+      if (m && !this.destroyed && this.deck.state.index === index) runtime.warm(m);
     }
   }
 
@@ -285,3 +288,13 @@ export class SceneController {
     this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot, .scene-start').forEach((el) => el.remove());
   }
 }
+
+/** Resolves when the browser is idle (input waiting goes first), or after IDLE_MAX_MS. */
+function idle(): Promise<void> {
+  return new Promise((resolve) => {
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(() => resolve(), { timeout: IDLE_MAX_MS });
+    else setTimeout(resolve, 50); // Safari before 18
+  });
+}
+
+const IDLE_MAX_MS = 500;
