@@ -6,7 +6,7 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { deckUrl, describeBrowser, openDeck, pixelSpread, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import { deckUrl, describeBrowser, gotoScene, openDeck, pixelSpread, useBrowser, watch } from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -42,9 +42,7 @@ describeBrowser('focus a scene', () => {
 
   it('Z: the scene fills the slide, drawn again at that size, same scene and state; Esc, Z and the button return', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'axis-angle')!;
-    await page.evaluate((k) => (location.hash = `#/${k}?theta=135&p=1,0.5,0`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'axis-angle', '?theta=135&p=1,0.5,0');
     await page.waitForTimeout(400);
     const before = await look(page);
     expect(before.focus).toBeNull();
@@ -116,9 +114,7 @@ describeBrowser('focus a scene', () => {
 
   it('the presenter window follows: its preview shows the focused scene filling the slide, and its Z toggles it', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'quaternion-box')!;
-    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'quaternion-box');
     const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
     const pProblems: string[] = [];
     watch(presenter, pProblems);
@@ -156,9 +152,7 @@ describeBrowser('focus a scene', () => {
 
   it('axe: nothing serious in focus mode', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'euler-gimbal')!;
-    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'euler-gimbal');
     await page.keyboard.press('z');
     await expect.poll(() => page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(1);
     await page.waitForTimeout(400);

@@ -4,17 +4,7 @@
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import jsQR from 'jsqr';
-import {
-  describeBrowser,
-  imagePixels,
-  instrumentWebGL,
-  luminance,
-  openDeck,
-  sceneSlides,
-  useBrowser,
-  waitSceneReady,
-  watch,
-} from './harness';
+import { describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, openDeck, useBrowser, watch } from './harness';
 import { boxOf, drag, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -93,9 +83,7 @@ describeBrowser('laser pointer and spotlight', () => {
 
   it('hold X: everything dims but a circle around the pointer, from either window; neither tool takes a scene drag or prints', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'quaternion-box')!;
-    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'quaternion-box');
     const slide = await boxOf(page, CUR);
     const at = slide.at(0.3, 0.4);
     await page.mouse.move(at.x, at.y);
@@ -153,9 +141,7 @@ describeBrowser('QR code and presenting aids', () => {
 
   it('Q shows a QR code whose text is the address, scene state included; Esc closes it; the presenter button opens it', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!;
-    await page.evaluate((k) => (location.hash = `#/${k}?t=0.25&mode=nlerp`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'slerp-movers', '?t=0.25&mode=nlerp');
     await page.keyboard.press('q');
     await page.locator('[data-qr]').waitFor();
     const href = await page.evaluate(() => location.href);

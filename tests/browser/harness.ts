@@ -162,6 +162,15 @@ export async function sceneSlides(page: Page): Promise<{ slide: number; id: stri
   );
 }
 
+/** Goes to the first slide showing scene `id` (with `query`, e.g. '?t=0.5') and waits for its first frame; the slide's number. */
+export async function gotoScene(page: Page, id: string, query = ''): Promise<number> {
+  const slide = (await sceneSlides(page)).find((s) => s.id === id)?.slide;
+  if (!slide) throw new Error(`no slide shows scene ${id}`);
+  await page.evaluate((h) => (location.hash = h), `#/${slide}${query}`);
+  await waitSceneReady(page);
+  return slide;
+}
+
 /** Waits until the current slide's content is in and its scene (if any) has drawn its first frame. */
 export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(

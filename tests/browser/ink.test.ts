@@ -5,17 +5,7 @@ import fs from 'node:fs';
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import {
-  describeBrowser,
-  deckUrl,
-  imagePixels,
-  instrumentWebGL,
-  openDeck,
-  sceneSlides,
-  useBrowser,
-  waitSceneReady,
-  watch,
-} from './harness';
+import { deckUrl, describeBrowser, gotoScene, imagePixels, instrumentWebGL, openDeck, useBrowser, watch } from './harness';
 import { boxOf, drag, eventAt, inkChangedAt, inkCount, inkMark, path, stampEvents, watchInk } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -40,9 +30,7 @@ describeBrowser('ink', () => {
 
   it('a stylus draws over a live scene without a mode switch; fingers and the mouse still orbit it; D lets the mouse draw', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL, hasTouch: true });
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'euler-gimbal')!;
-    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    await waitSceneReady(page);
+    await gotoScene(page, 'euler-gimbal');
     await page.waitForTimeout(800);
     const view = await boxOf(page, `${CUR} .scene-viewport`);
     // Pen: a stroke, and the scene draws nothing (it never saw the press).
@@ -195,9 +183,7 @@ describeBrowser('ink', () => {
 
   it('print lays the ink over its slide and over the scene snapshot', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const scene = (await sceneSlides(page)).find((s) => s.id === 'quaternion-box')!;
-    await page.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    await waitSceneReady(page);
+    const sceneSlide = await gotoScene(page, 'quaternion-box');
     const view = await boxOf(page, `${CUR} .scene-viewport`);
     await page.keyboard.press('d');
     // A yellow pen: no scene draws in that colour, so the test sees the ink, not the picture.
@@ -215,7 +201,7 @@ describeBrowser('ink', () => {
     watch(print, pProblems);
     await print.goto(deckUrl('', '?print'));
     await print.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
-    const section = `section[data-slide="${scene.slide}"]`;
+    const section = `section[data-slide="${sceneSlide}"]`;
     expect(await inkCount(print, section)).toBe(1);
     // The picture of that slide: the ink's yellow where the stroke runs, over the snapshot.
     const shot = await imagePixels(print, await print.locator(section).screenshot());

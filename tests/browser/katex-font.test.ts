@@ -1,16 +1,14 @@
 // Korean inside a formula is drawn in the deck's bundled Korean font (KaTeX's own fonts have no
 // Hangul; without this the glyph comes from the system, which on many machines has none).
 import { expect, it } from 'vitest';
-import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, gotoScene, openDeck, useBrowser } from './harness';
 
 describeBrowser('Korean inside KaTeX', () => {
   const browser = useBrowser();
 
   it('two-vectors’ \\text{축} is drawn with the bundled Noto Sans KR', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const slide = (await sceneSlides(page)).find((s) => s.id === 'two-vectors')!.slide;
-    await page.evaluate((h) => (location.hash = h), `#/${slide}?formula=robust`); // its readout names the axis 축
-    await waitSceneReady(page);
+    await gotoScene(page, 'two-vectors', '?formula=robust'); // its readout names the axis 축
     const hangul = page.locator('section[aria-current="page"] .scene-readout .katex .hangul_fallback', { hasText: '축' }).first();
     await hangul.waitFor();
     await page.evaluate(() => document.fonts.ready);

@@ -2,7 +2,7 @@
 // the scene after Reset, and show the reset values.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, gotoScene, openDeck, useBrowser } from './harness';
 
 /** The number input of the current slide's control named `name`. */
 const input = (page: Page, name: string) =>
@@ -39,9 +39,7 @@ describeBrowser('scene controls', () => {
   for (const c of cases) {
     it(`${c.id}: after Reset, a vec3 slider shows the reset value and still moves the scene`, async () => {
       const { page, context, problems } = await openDeck(browser(), '#/1');
-      const slide = (await sceneSlides(page)).find((s) => s.id === c.id)!.slide;
-      await page.evaluate((h) => (location.hash = h), `#/${slide}`);
-      await waitSceneReady(page);
+      await gotoScene(page, c.id);
       expect(await page.locator('section[aria-current="page"] [data-scene]').getAttribute('data-scene')).toBe(c.id);
       await setNumber(page, c.name, c.set[0]);
       await waitQuery(page, c.key, c.first);

@@ -3,7 +3,7 @@
 // slider's end are clamped to it.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { currentSlide, describeBrowser, gotoScene, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
 
 /** The current slide's control labelled `name` (lil-gui labels its inputs by their names). */
 const control = (page: Page, name: string) => page.locator('section[aria-current="page"]').getByLabel(name, { exact: true }).first();
@@ -61,9 +61,7 @@ describeBrowser('the scene state in a live URL', () => {
 
   it('a state the scene saved itself does not remount it (the URL follows the scene, not the other way)', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
-    await page.evaluate((h) => (location.hash = h), `#/${slide}`);
-    await waitSceneReady(page);
+    await gotoScene(page, 'slerp-movers');
     // Mark the mounted scene's controls: a remount would build new ones.
     await page
       .locator('section[aria-current="page"] .lil-gui')
@@ -106,9 +104,7 @@ describeBrowser('the scene state in a live URL', () => {
 
   it('a play stopped midway leaves t at its slider’s step in the URL, not 0.42773422222232654', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
-    const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
-    await page.evaluate((h) => (location.hash = h), `#/${slide}?t=0`);
-    await waitSceneReady(page);
+    await gotoScene(page, 'slerp-movers', '?t=0');
     const gui = page.locator('section[aria-current="page"] .lil-gui');
     await gui.getByRole('button', { name: /재생/ }).click();
     await page.waitForTimeout(700);
