@@ -3,7 +3,7 @@ import { fileURLToPath } from 'node:url';
 import { slidesPlugin } from './src/build/slides.ts';
 import { offlinePlugin } from './src/build/offline.ts';
 import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
-import { fontSubsetsPlugin } from './src/build/fonts.ts';
+import { deckFontsPlugin, fontSubsetsPlugin } from './src/build/fonts.ts';
 
 const slides = fileURLToPath(new URL('./slides', import.meta.url));
 
@@ -15,6 +15,7 @@ export default defineConfig({
     slidesPlugin(slides),
     sceneSlidesPlugin(slides),
     fontSubsetsPlugin(fileURLToPath(new URL('.', import.meta.url))),
+    deckFontsPlugin(fileURLToPath(new URL('.', import.meta.url))),
     offlinePlugin(),
   ],
   build: {

@@ -1,12 +1,14 @@
 // Korean font subsets: @fontsource/noto-sans-kr declares 124 @font-face rules per weight (one
 // per unicode-range slice, 48 KB of gzipped CSS for two weights), yet the deck's text touches
 // about 40 of them. This plugin keeps only the rules whose range holds a character of the deck
-// (its slides and its source strings), so the stylesheet the first paint waits for stays small,
-// and lists the subsets the first screen needs, for index.html to preload.
+// (its slides and its source strings), so the stylesheet the first paint waits for stays small;
+// a second plugin writes the deck's own Korean fonts from the slices' glyphs (first screen, rest).
 import fs from 'node:fs';
 import path from 'node:path';
 import type { Plugin } from 'vite';
 import { fontFilesFor } from './offline.ts';
+import { mergeSubsets } from './font-subset.ts';
+import { parseUnicodeRange, spansHold, unicodeRange } from './unicode-range.ts';
 
 const KOREAN_FONT_CSS = /@fontsource\/noto-sans-kr\/\d+\.css$/;
 
@@ -34,36 +36,52 @@ export function deckText(root: string): string {
   return files.map((f) => fs.readFileSync(f, 'utf8')).join('\n');
 }
 
-/** Slides the phone's reading layout shows on its first screen (a desktop shows slide 1 of them). */
-const FIRST_SCREEN_SLIDES = 3;
+/** Slides a phone's reading layout lays out at load (412×823: slides 1–4; a desktop shows slide 1 and lays out the next three). */
+const FIRST_SCREEN_SLIDES = 4;
 
-/** The visible text of the first screen's slides in `html` (the built page), split into headings (bold) and the rest. */
+/**
+ * The text the first screen lays out in `html` (the built page), split into headings (bold) and
+ * the rest: its slides (not their speaker notes), their chapter's name (the footer shows it) and
+ * the page's own text outside the slides (the skip link).
+ */
 export function firstScreenText(html: string): { bold: string; regular: string } {
-  const sections = [...html.matchAll(/<section\b[^>]*data-slide="(\d+)"[^>]*>([\s\S]*?)<\/section>/g)];
-  const shown = sections.filter((m) => Number(m[1]) <= FIRST_SCREEN_SLIDES).map((m) => m[2]);
-  const visible = shown.join(' ').replace(/<aside class="notes"[\s\S]*?<\/aside>/g, '');
+  const sections = [...html.matchAll(/<section\b([^>]*)data-slide="(\d+)"([^>]*)>([\s\S]*?)<\/section>/g)];
+  const shown = sections.filter((m) => Number(m[2]) <= FIRST_SCREEN_SLIDES);
+  const chapters = shown.map((m) => /data-chapter="([^"]*)"/.exec(m[1] + m[3])?.[1] ?? '');
+  const visible = shown
+    .map((m) => m[4])
+    .join(' ')
+    .replace(/<aside class="notes"[\s\S]*?<\/aside>/g, '');
+  const body = /<body\b[^>]*>([\s\S]*)<\/body>/.exec(html)?.[1] ?? '';
+  const shell = body.replace(/<script\b[\s\S]*?<\/script>|<section\b[\s\S]*?<\/section>/g, ' ');
   const text = (h: string) => h.replace(/<[^>]+>/g, ' ').replace(/&[a-z]+;|&#\d+;/g, ' ');
   const headings = visible.match(/<h[1-3]\b[\s\S]*?<\/h[1-3]>|<strong>[\s\S]*?<\/strong>/g) ?? [];
-  return { bold: text(headings.join(' ')), regular: text(visible.replace(/<h[1-3]\b[\s\S]*?<\/h[1-3]>/g, ' ')) };
+  return {
+    bold: text(headings.join(' ')),
+    regular: text(visible.replace(/<h[1-3]\b[\s\S]*?<\/h[1-3]>/g, ' ') + ' ' + shell) + ' ' + chapters.join(' '),
+  };
+}
+
+/** The Korean @font-face rules of `css` of one weight, in their order: woff2 file (base name) and unicode-range. */
+export function koreanFaces(css: string, weight: number): Array<{ file: string; spans: Array<[number, number]> }> {
+  const rules = (css.match(/@font-face\s*\{[^}]*\}/g) ?? []).filter(
+    (r) => /Noto Sans KR/.test(r) && new RegExp(`font-weight:\\s*${weight}\\b`).test(r),
+  );
+  return rules.flatMap((r) => {
+    const file = /url\(["']?([^"')]+\.woff2)["']?\)/.exec(r)?.[1]?.split('/').pop();
+    const range = /unicode-range:\s*([^;}]+)/.exec(r)?.[1];
+    return file && range ? [{ file, spans: parseUnicodeRange(range) }] : [];
+  });
+}
+
+/** The @font-face rule of one of the deck's own fonts: the slices' family and weight, its own file and code points. */
+export function deckFace(weight: number, href: string, points: readonly number[]): string {
+  return `@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:${weight};src:url(${href}) format("woff2");unicode-range:${unicodeRange(points)}}`;
 }
 
 /**
- * The woff2 files (as built, relative to the page) of the Korean subsets that the first screen's
- * text needs, for `<link rel=preload>`: text in a subset that is not preloaded paints late (its
- * glyphs wait for the font), and on a phone that text is the largest paint of the first screen.
- */
-export function firstScreenFonts(css: string, html: string, assetDir = 'assets'): string[] {
-  const rules = css.match(/@font-face\s*\{[^}]*\}/g) ?? [];
-  const korean = rules.filter((r) => /Noto Sans KR/.test(r));
-  const ofWeight = (w: string) => korean.filter((r) => new RegExp(`font-weight:\\s*${w}\\b`).test(r)).join('\n');
-  const { bold, regular } = firstScreenText(html);
-  const files = [...fontFilesFor(ofWeight('400'), regular), ...fontFilesFor(ofWeight('700'), bold)];
-  return files.sort().map((f) => `./${assetDir}/${f}`);
-}
-
-/**
- * Vite plugin: trims the Korean font's stylesheets to the subsets the deck's text uses, and makes
- * index.html preload the subsets the first screen shows, so its text is laid out once, in its own font.
+ * Vite plugin: trims the Korean font's stylesheets to the subsets the deck's text uses (while
+ * modules are transformed).
  */
 export function fontSubsetsPlugin(root: string): Plugin {
   let text: string | null = null;
@@ -75,19 +93,70 @@ export function fontSubsetsPlugin(root: string): Plugin {
       text ??= deckText(root);
       return { code: keepFontFaces(code, fontFilesFor(code, text)), map: null };
     },
-    transformIndexHtml: {
-      order: 'post',
-      handler(html, ctx) {
-        if (!ctx.bundle) return html; // dev server: no built files to name
-        const css = Object.values(ctx.bundle)
-          .filter((o) => o.type === 'asset' && o.fileName.endsWith('.css'))
-          .map((o) => String((o as { source: string | Uint8Array }).source))
-          .join('\n');
-        const links = firstScreenFonts(css, html).map(
-          (href) => `<link rel="preload" as="font" type="font/woff2" crossorigin href="${href}">`,
+  };
+}
+
+/**
+ * Vite plugin: writes the deck's own Korean fonts, two woff2 files per weight made of the slices'
+ * glyphs (src/build/font-subset.ts): the first screen's (slides 1–4, 8 + 4 KB, preloaded) and the
+ * rest of the deck's (every other character its text has, 36 + 40 KB, loaded when a slide needs it),
+ * declared in index.html after the slices, which stay for any other character. A deep link or a
+ * new chapter then waits for one file, not for a dozen slices. Runs after the page is written and
+ * before the service worker lists the files to precache.
+ */
+export function deckFontsPlugin(root: string): Plugin {
+  return {
+    name: 'orientation-deck-fonts',
+    apply: 'build',
+    enforce: 'post',
+    async generateBundle(_options, bundle) {
+      const page = bundle['index.html'];
+      if (!page || page.type !== 'asset') return;
+      const html = String(page.source);
+      const css = Object.values(bundle)
+        .filter((o) => o.type === 'asset' && o.fileName.endsWith('.css'))
+        .map((o) => String((o as { source: string | Uint8Array }).source))
+        .join('\n');
+      const bytesOf = (file: string) => {
+        const asset = Object.values(bundle).find((o) => o.type === 'asset' && o.fileName.endsWith(`/${file}`));
+        if (!asset || asset.type !== 'asset' || typeof asset.source === 'string')
+          throw new Error(`deck fonts: ${file} is not in the build`);
+        return asset.source;
+      };
+      const points = (text: string) => [...text].map((c) => c.codePointAt(0)!);
+      const first = firstScreenText(html);
+      const deck = points(deckText(root));
+      const links: string[] = [];
+      const faces: string[] = [];
+      const write = (name: string, weight: number, font: { woff2: Uint8Array; points: number[] }) => {
+        const href = `./${this.getFileName(this.emitFile({ type: 'asset', name: `${name}-${weight}.woff2`, source: font.woff2 }))}`;
+        faces.push(deckFace(weight, href, font.points));
+        return href;
+      };
+      for (const [weight, firstText] of [
+        [400, first.regular],
+        [700, first.bold],
+      ] as const) {
+        const slices = koreanFaces(css, weight).map((f) => ({
+          bytes: bytesOf(f.file),
+          covers: (p: number) => spansHold(f.spans, p),
+          kerned: !/^noto-sans-kr-\d+-/.test(f.file), // latin, latin-ext, cyrillic, vietnamese
+        }));
+        const firstFont = await mergeSubsets(slices, points(firstText));
+        if (firstFont)
+          links.push(
+            `<link rel="preload" as="font" type="font/woff2" crossorigin href="${write('korean-first-screen', weight, firstFont)}">`,
+          );
+        const taken = new Set(firstFont?.points);
+        const rest = await mergeSubsets(
+          slices,
+          deck.filter((p) => !taken.has(p)),
         );
-        return html.replace('</title>', `</title>\n    ${links.join('\n    ')}`);
-      },
+        if (rest) write('korean-deck', weight, rest);
+      }
+      page.source = html
+        .replace('</title>', `</title>\n    ${links.join('\n    ')}`)
+        .replace('</head>', `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`);
     },
   };
 }

@@ -7,6 +7,7 @@
 // first slide has settled (src/deck/offline.ts).
 import fs from 'node:fs';
 import type { Plugin } from 'vite';
+import { parseUnicodeRange, spansHold } from './unicode-range.ts';
 
 /** Build outputs the service worker installs up front: scripts, styles, woff2 fonts (no woff/ttf fallbacks). */
 export function precacheList(fileNames: readonly string[], neededFonts: ReadonlySet<string>): string[] {
@@ -24,18 +25,17 @@ export function fontFilesFor(css: string, text: string): Set<string> {
     const file = /url\(["']?\.?\/?([^"')]+\.woff2)["']?\)/.exec(rule)?.[1];
     const ranges = /unicode-range:\s*([^;}]+)/.exec(rule)?.[1];
     if (!file || !ranges) continue;
-    const hit = ranges.split(',').some((r) => {
-      const [lo, hi] = r
-        .trim()
-        .replace(/^U\+/i, '')
-        .split('-')
-        .map((x) => parseInt(x, 16));
-      for (const p of points) if (p >= lo && p <= (hi ?? lo)) return true;
-      return false;
-    });
+    const spans = parseUnicodeRange(ranges);
+    const hit = [...points].some((p) => spansHold(spans, p));
     if (hit) used.add(file.split('/').pop()!);
   }
   return used;
+}
+
+/** The unicode-range spans of the @font-face rules inline in `html` (the deck's own fonts). */
+export function ownFontSpans(html: string): Array<[number, number]> {
+  const styles = [...html.matchAll(/<style>([\s\S]*?)<\/style>/g)].map((m) => m[1]).join('');
+  return (styles.match(/@font-face\s*\{[^}]*\}/g) ?? []).flatMap((r) => parseUnicodeRange(/unicode-range:\s*([^;}]+)/.exec(r)?.[1] ?? ''));
 }
 
 /**
@@ -65,6 +65,9 @@ export function offlinePlugin(): Plugin {
         else if (out.fileName.endsWith('.html')) text += String(out.source);
         else if (out.fileName.endsWith('.css')) css += String(out.source);
       }
+      // Characters the deck's own fonts draw (index.html declares them, src/build/fonts.ts) need no slice.
+      const own = ownFontSpans(String((bundle['index.html'] as { source?: string | Uint8Array } | undefined)?.source ?? ''));
+      text = [...text].filter((c) => !spansHold(own, c.codePointAt(0)!)).join('');
       const fonts = new Set([...fontFilesFor(css, text)].map((f) => Object.keys(bundle).find((k) => k.endsWith(`/${f}`)) ?? f));
       const files = precacheList(Object.keys(bundle), fonts);
       const pages = Object.keys(bundle)

@@ -1,7 +1,7 @@
 // The Korean font subsets (src/build/fonts.ts): which @font-face rules the page keeps, and which
-// subsets it preloads for the first screen (slides 1–3 on a phone).
+// text the first screen's own font is made of (slides 1–4 on a phone).
 import { describe, expect, it } from 'vitest';
-import { firstScreenFonts, firstScreenText, keepFontFaces } from '../../src/build/fonts';
+import { deckFace, firstScreenText, keepFontFaces, koreanFaces } from '../../src/build/fonts';
 
 describe('font subsets', () => {
   const face = (file: string, weight: number, range: string) =>
@@ -22,13 +22,28 @@ describe('font subsets', () => {
     expect(kept).toContain('.x{color:red}');
   });
 
-  it("preloads the regular subsets of the first screen's body text and the bold subsets of its titles", () => {
+  it("takes the first screen's text: slides 1–4 without their notes, their chapter, the page's own text", () => {
     const html =
-      '<section class="slide" data-slide="1"><div class="slide-body"><h2>가</h2><p>&amp;</p></div><aside class="notes" hidden><p>다</p></aside></section>' +
-      '<section data-slide="3"><p>나</p></section><section data-slide="4"><h2>나</h2></section>';
-    expect(firstScreenText(html).bold).toContain('가');
-    expect(firstScreenText(html).bold).not.toContain('나'); // slide 4 is below the first screen
-    expect(firstScreenText(html).regular).not.toContain('다'); // speaker notes are not shown
-    expect(firstScreenFonts(css, html)).toEqual(['./assets/kr-1-700.woff2', './assets/kr-2-400.woff2']);
+      '<body><a class="skip-link">본문</a><main><section class="slide" data-slide="1" data-chapter="소개"><div class="slide-body"><h2>가</h2><p>&amp;</p></div><aside class="notes" hidden><p>다</p></aside></section>' +
+      '<section data-slide="4"><p>나</p></section><section data-slide="5"><h2>라</h2><p>마</p></section></main><script>var 바 = 1;</script></body>';
+    const { bold, regular } = firstScreenText(html);
+    expect(bold).toContain('가');
+    expect(regular).not.toContain('가'); // a heading is bold only
+    expect(regular).toContain('나');
+    expect(regular).toContain('소개'); // the footer shows the chapter
+    expect(regular).toContain('본문'); // the skip link
+    expect(bold + regular).not.toContain('다'); // speaker notes are not shown
+    expect(bold + regular).not.toMatch(/[라마]/); // slide 5 is below the first screen
+    expect(bold + regular).not.toContain('바'); // scripts are not text
+  });
+
+  it('lists the Korean faces of one weight in their order, and declares the first-screen face after them', () => {
+    expect(koreanFaces(css, 700)).toEqual([
+      { file: 'kr-1-700.woff2', spans: [[0xac00, 0xac10]] },
+      { file: 'kr-2-700.woff2', spans: [[0xb098, 0xb098]] },
+    ]);
+    expect(deckFace(400, './assets/f.woff2', [0xac00, 0xac01, 0xb098])).toBe(
+      '@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:400;src:url(./assets/f.woff2) format("woff2");unicode-range:U+AC00-AC01,U+B098}',
+    );
   });
 });

@@ -1,0 +1,74 @@
+// The deck's own Korean fonts (src/build/font-subset.ts, src/build/fonts.ts): the text a phone
+// shows first comes from two small files, a slide further on from two more, never from the Korean
+// font's slices; and either looks exactly as the slices draw it.
+import { expect, it } from 'vitest';
+import type { Browser, BrowserContextOptions } from 'playwright-core';
+import { deckUrl, describeBrowser, imagePixels, useBrowser, watch } from './harness';
+
+const PHONE: BrowserContextOptions = { viewport: { width: 412, height: 823 }, isMobile: true, hasTouch: true };
+const DESKTOP: BrowserContextOptions = { viewport: { width: 1280, height: 720 } };
+const SLICE = /^noto-sans-kr-\d+-(400|700)-normal/;
+const FIRST_SCREEN = /^korean-first-screen-(400|700)-/;
+const DECK = /^korean-deck-(400|700)-/;
+
+/** Opens `hash` with the woff2 files matching `block` refused; returns the woff2 files asked for and a screenshot once the fonts are in. */
+async function render(browser: Browser, hash: string, options: BrowserContextOptions, block?: RegExp) {
+  const context = await browser.newContext(options);
+  const page = await context.newPage();
+  const problems: string[] = [];
+  if (!block) watch(page, problems);
+  const fonts: string[] = [];
+  page.on('request', (r) => {
+    if (r.url().endsWith('.woff2')) fonts.push(r.url().split('/').pop()!);
+  });
+  if (block)
+    await page.route(
+      (url) => block.test(url.pathname.split('/').pop()!),
+      (r) => r.abort(),
+    );
+  await page.goto(deckUrl(hash), { waitUntil: 'load' });
+  await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+  await page.evaluate(() => document.fonts.ready);
+  // The toolbar's icons are SVG, drawn by the GPU with a pixel or two of jitter: not text, left out.
+  await page.addStyleTag({ content: '.toolbar { visibility: hidden; }' });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const shot = await imagePixels(page, await page.screenshot());
+  await context.close();
+  return { fonts, shot, problems };
+}
+
+describeBrowser('the deck’s own Korean fonts', () => {
+  const browser = useBrowser();
+
+  it('a phone’s first screen asks for the two first-screen files and no slice of the Korean font', async () => {
+    const { fonts, problems } = await render(browser(), '#/1', PHONE);
+    expect(fonts.filter((f) => FIRST_SCREEN.test(f)).length).toBe(2);
+    expect(fonts.filter((f) => SLICE.test(f) || DECK.test(f))).toEqual([]);
+    expect(problems).toEqual([]);
+  });
+
+  it('a deep link asks for the deck’s font and no slice', async () => {
+    const { fonts, problems } = await render(browser(), '#/40', DESKTOP);
+    expect(fonts.filter((f) => DECK.test(f)).length).toBeGreaterThan(0);
+    expect(fonts.filter((f) => SLICE.test(f))).toEqual([]);
+    expect(problems).toEqual([]);
+  });
+
+  for (const [name, hash, options, own] of [
+    ['a phone’s first screen', '#/1', PHONE, FIRST_SCREEN],
+    ['a desktop’s first slide', '#/1', DESKTOP, FIRST_SCREEN],
+    ['a slide further on', '#/40', DESKTOP, DECK],
+  ] as const) {
+    it(`${name} drawn from them is pixel for pixel the one the slices draw`, async () => {
+      const mine = await render(browser(), hash, options);
+      const sliced = await render(browser(), hash, options, own);
+      expect(mine.fonts.some((f) => own.test(f))).toBe(true);
+      expect(sliced.fonts.some((f) => SLICE.test(f))).toBe(true); // the slices did stand in
+      expect([mine.shot.width, mine.shot.height]).toEqual([sliced.shot.width, sliced.shot.height]);
+      let differ = 0;
+      for (let i = 0; i < mine.shot.data.length; i += 4)
+        if (mine.shot.data.subarray(i, i + 3).some((v, k) => v !== sliced.shot.data[i + k])) differ++;
+      expect(differ).toBe(0);
+    });
+  }
+});
