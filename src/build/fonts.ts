@@ -100,7 +100,7 @@ export function fontSubsetsPlugin(root: string): Plugin {
  * Vite plugin: writes the deck's own Korean fonts, two woff2 files per weight made of the slices'
  * glyphs (src/build/font-subset.ts): the first screen's (slides 1–4, 8 + 4 KB, preloaded) and the
  * rest of the deck's (every other character its text has, 36 + 40 KB, loaded when a slide needs it),
- * declared in index.html after the slices, which stay for any other character. A deep link or a
+ * declared in every page after the slices, which stay for any other character. A deep link or a
  * new chapter then waits for one file, not for a dozen slices. Runs after the page is written and
  * before the service worker lists the files to precache.
  */
@@ -154,9 +154,11 @@ export function deckFontsPlugin(root: string): Plugin {
         );
         if (rest) write('korean-deck', weight, rest);
       }
-      page.source = html
-        .replace('</title>', `</title>\n    ${links.join('\n    ')}`)
-        .replace('</head>', `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`);
+      // Every page (the converter too) draws its Korean from these fonts; the deck preloads its first screen's.
+      const style = `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`;
+      page.source = html.replace('</title>', `</title>\n    ${links.join('\n    ')}`);
+      for (const other of Object.values(bundle))
+        if (other.type === 'asset' && other.fileName.endsWith('.html')) other.source = String(other.source).replace('</head>', style);
     },
   };
 }

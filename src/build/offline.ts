@@ -65,7 +65,7 @@ export function offlinePlugin(): Plugin {
         else if (out.fileName.endsWith('.html')) text += String(out.source);
         else if (out.fileName.endsWith('.css')) css += String(out.source);
       }
-      // Characters the deck's own fonts draw (index.html declares them, src/build/fonts.ts) need no slice.
+      // Characters the deck's own fonts draw (every page declares them, src/build/fonts.ts) need no slice.
       const own = ownFontSpans(String((bundle['index.html'] as { source?: string | Uint8Array } | undefined)?.source ?? ''));
       text = [...text].filter((c) => !spansHold(own, c.codePointAt(0)!)).join('');
       const fonts = new Set([...fontFilesFor(css, text)].map((f) => Object.keys(bundle).find((k) => k.endsWith(`/${f}`)) ?? f));

@@ -231,6 +231,26 @@ export async function pixelSpread(page: Page, selector: string): Promise<number>
   return luminance(await imagePixels(page, await page.locator(selector).first().screenshot())).spread;
 }
 
+/** A font Chromium drew a node's text with: its family, whether it is a web font, how many glyphs. */
+export interface DrawnFont {
+  familyName: string;
+  isCustomFont: boolean;
+  glyphCount: number;
+}
+
+/** The fonts Chromium really drew the text of each element matching `selector` with (not what CSS asked for). */
+export async function fontsDrawn(page: Page, selector: string): Promise<DrawnFont[][]> {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('DOM.enable');
+  await cdp.send('CSS.enable');
+  const { root } = await cdp.send('DOM.getDocument', { depth: -1 });
+  const { nodeIds } = await cdp.send('DOM.querySelectorAll', { nodeId: root.nodeId, selector });
+  const out: DrawnFont[][] = [];
+  for (const nodeId of nodeIds) out.push((await cdp.send('CSS.getPlatformFontsForNode', { nodeId })).fonts);
+  await cdp.detach();
+  return out;
+}
+
 /** Installs counters of WebGL contexts and draw calls (run before any page script). */
 export function instrumentWebGL(): void {
   const w = window as unknown as { __gl: { contexts: number; lost: number; draws: number } };

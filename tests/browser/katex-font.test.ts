@@ -1,7 +1,7 @@
 // Korean inside a formula is drawn in the deck's bundled Korean font (KaTeX's own fonts have no
 // Hangul; without this the glyph comes from the system, which on many machines has none).
 import { expect, it } from 'vitest';
-import { describeBrowser, gotoScene, openDeck, useBrowser } from './harness';
+import { describeBrowser, fontsDrawn, gotoScene, openDeck, useBrowser } from './harness';
 
 describeBrowser('Korean inside KaTeX', () => {
   const browser = useBrowser();
@@ -12,18 +12,9 @@ describeBrowser('Korean inside KaTeX', () => {
     const hangul = page.locator('section[aria-current="page"] .scene-readout .katex .hangul_fallback', { hasText: '축' }).first();
     await hangul.waitFor();
     await page.evaluate(() => document.fonts.ready);
-    // The fonts Chromium really drew the node's text with (not what CSS asked for).
-    const cdp = await context.newCDPSession(page);
-    await cdp.send('DOM.enable');
-    await cdp.send('CSS.enable');
-    const { root } = await cdp.send('DOM.getDocument', { depth: -1 });
-    const { nodeIds } = await cdp.send('DOM.querySelectorAll', {
-      nodeId: root.nodeId,
-      selector: 'section[aria-current="page"] .scene-readout .katex .hangul_fallback',
-    });
-    expect(nodeIds.length).toBeGreaterThan(0);
-    for (const nodeId of nodeIds) {
-      const { fonts } = await cdp.send('CSS.getPlatformFontsForNode', { nodeId });
+    const drawn = await fontsDrawn(page, 'section[aria-current="page"] .scene-readout .katex .hangul_fallback');
+    expect(drawn.length).toBeGreaterThan(0);
+    for (const fonts of drawn) {
       // One font, a web font (bundled), of the Noto Sans KR family (its files name their weights: "Noto Sans KR Thin", …).
       expect(fonts.length).toBe(1);
       expect(fonts[0].isCustomFont).toBe(true);

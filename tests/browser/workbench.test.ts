@@ -4,7 +4,7 @@
 // land on the keys, a half turn between the keys).
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { baseUrl, deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import { baseUrl, deckUrl, describeBrowser, fontsDrawn, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
 
 const CURRENT = 'section[aria-current="page"]';
 /** z 90° in every form (the converter's field text for it, 6 decimals). */
@@ -173,7 +173,10 @@ describeBrowser('rotation workbench', () => {
     expect(await page.title()).toContain('회전 변환기');
     expect(await field(page, 'quat-wxyz').inputValue()).toBe(Z90_WXYZ);
     await page.evaluate(() => document.fonts.ready);
-    expect(await page.evaluate(() => document.fonts.check('16px "Noto Sans KR"', '회전'))).toBe(true);
+    // Its Korean is drawn with the bundled font, from the cache (the heading: 회전 변환기).
+    const [heading] = await fontsDrawn(page, '.converter-page h1');
+    expect(heading.length).toBeGreaterThan(0);
+    for (const f of heading) expect([f.familyName.startsWith('Noto Sans KR'), f.isCustomFont]).toEqual([true, true]);
     // The deck itself is still the deck offline (the pages are cached under their own names).
     await page.goto(baseUrl(), { waitUntil: 'load' });
     await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
