@@ -24,16 +24,17 @@ export interface FontSlice {
  * One woff2 font holding the glyph of every code point in `points` that some slice draws, taken
  * from the slice a browser would pick: the last one covering it (CSS orders overlapping ranges
  * so) that has a glyph for it. Code points a `kerned` slice draws are left out. Returns the font
- * and the code points it holds (none: `null`).
+ * and the code points it holds (none: `null`), and the kerned slices that draw the rest.
  */
 export async function mergeSubsets(
   slices: readonly FontSlice[],
   points: Iterable<number>,
-): Promise<{ woff2: Uint8Array; points: number[] } | null> {
+): Promise<{ woff2: Uint8Array; points: number[]; kerned: FontSlice[] } | null> {
   await woff2.init();
   const wanted = [...new Set(points)].sort((a, b) => a - b);
   const taken = new Set<number>();
   const left = new Set<number>(); // drawn by a kerned slice
+  const kerned: FontSlice[] = [];
   let merged: ReturnType<typeof Font.create> | null = null;
   for (const slice of [...slices].reverse()) {
     const mine = wanted.filter((p) => !taken.has(p) && !left.has(p) && slice.covers(p));
@@ -41,7 +42,9 @@ export async function mergeSubsets(
     const font = Font.create(Buffer.from(slice.bytes), { type: 'woff2', subset: mine, hinting: false });
     const data = font.get();
     if (slice.kerned) {
-      for (const g of data.glyf) for (const u of g.unicode ?? []) if (mine.includes(u)) left.add(u);
+      const drawn = data.glyf.flatMap((g) => (g.unicode ?? []).filter((u) => mine.includes(u)));
+      for (const u of drawn) left.add(u);
+      if (drawn.length) kerned.push(slice);
       continue;
     }
     // Keep glyph 0 (.notdef) of the first font only, and each code point once.
@@ -55,5 +58,5 @@ export async function mergeSubsets(
   }
   if (merged === null || taken.size === 0) return null;
   const out = merged.write({ type: 'woff2', hinting: false, toBuffer: true });
-  return { woff2: new Uint8Array(out), points: [...taken].sort((a, b) => a - b) };
+  return { woff2: new Uint8Array(out), points: [...taken].sort((a, b) => a - b), kerned };
 }

@@ -7,7 +7,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import type { Plugin } from 'vite';
 import { fontFilesFor } from './offline.ts';
-import { mergeSubsets } from './font-subset.ts';
+import { parseDeck, readSlideSources } from './slides.ts';
+import { mergeSubsets, type FontSlice } from './font-subset.ts';
 import { parseUnicodeRange, spansHold, unicodeRange } from './unicode-range.ts';
 
 const KOREAN_FONT_CSS = /@fontsource\/noto-sans-kr\/\d+\.css$/;
@@ -54,12 +55,16 @@ export function firstScreenText(html: string): { bold: string; regular: string }
     .replace(/<aside class="notes"[\s\S]*?<\/aside>/g, '');
   const body = /<body\b[^>]*>([\s\S]*)<\/body>/.exec(html)?.[1] ?? '';
   const shell = body.replace(/<script\b[\s\S]*?<\/script>|<section\b[\s\S]*?<\/section>/g, ' ');
+  const text = slideText(visible);
+  return { bold: text.bold, regular: `${text.regular} ${slideText(shell).regular} ${chapters.join(' ')}` };
+}
+
+/** The text of a slide's HTML (notes left out), split into what is drawn bold (headings, strong) and the rest. */
+export function slideText(html: string): { bold: string; regular: string } {
+  const visible = html.replace(/<aside class="notes"[\s\S]*?<\/aside>/g, '');
   const text = (h: string) => h.replace(/<[^>]+>/g, ' ').replace(/&[a-z]+;|&#\d+;/g, ' ');
   const headings = visible.match(/<h[1-3]\b[\s\S]*?<\/h[1-3]>|<strong>[\s\S]*?<\/strong>/g) ?? [];
-  return {
-    bold: text(headings.join(' ')),
-    regular: text(visible.replace(/<h[1-3]\b[\s\S]*?<\/h[1-3]>/g, ' ') + ' ' + shell) + ' ' + chapters.join(' '),
-  };
+  return { bold: text(headings.join(' ')), regular: text(visible.replace(/<h[1-3]\b[\s\S]*?<\/h[1-3]>/g, ' ')) };
 }
 
 /** The Korean @font-face rules of `css` of one weight, in their order: woff2 file (base name) and unicode-range. */
@@ -77,6 +82,31 @@ export function koreanFaces(css: string, weight: number): Array<{ file: string; 
 /** The @font-face rule of one of the deck's own fonts: the slices' family and weight, its own file and code points. */
 export function deckFace(weight: number, href: string, points: readonly number[]): string {
   return `@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:${weight};src:url(${href}) format("woff2");unicode-range:${unicodeRange(points)}}`;
+}
+
+/**
+ * An inline script for the page's head: a link to a slide past the first screen preloads those of
+ * the deck's fonts that this slide's own text is drawn with (`fonts`: href → which slides, a
+ * '0'/'1' per slide), so its text is laid out once, in its font, not again when the font arrives
+ * after it — and no preload goes unused (Chromium warns of those).
+ */
+export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string {
+  return `<script>
+      // A deep link: the deck's Korean fonts its slide needs come with the page (src/build/fonts.ts).
+      (function (n, fonts) {
+        if (n > ${FIRST_SCREEN_SLIDES})
+          for (var href in fonts)
+            if (fonts[href][n - 1] === '1') {
+              var l = document.createElement('link');
+              l.rel = 'preload';
+              l.as = 'font';
+              l.type = 'font/woff2';
+              l.crossOrigin = '';
+              l.href = href;
+              document.head.appendChild(l);
+            }
+      })(Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]), ${JSON.stringify(fonts)});
+    </script>`;
 }
 
 /**
@@ -117,16 +147,18 @@ export function deckFontsPlugin(root: string): Plugin {
         .filter((o) => o.type === 'asset' && o.fileName.endsWith('.css'))
         .map((o) => String((o as { source: string | Uint8Array }).source))
         .join('\n');
-      const bytesOf = (file: string) => {
+      const assetOf = (file: string) => {
         const asset = Object.values(bundle).find((o) => o.type === 'asset' && o.fileName.endsWith(`/${file}`));
         if (!asset || asset.type !== 'asset' || typeof asset.source === 'string')
           throw new Error(`deck fonts: ${file} is not in the build`);
-        return asset.source;
+        return { fileName: asset.fileName, bytes: asset.source };
       };
       const points = (text: string) => [...text].map((c) => c.codePointAt(0)!);
       const first = firstScreenText(html);
       const deck = points(deckText(root));
-      const links: string[] = [];
+      const preloads = new Set<string>();
+      const deepLinkFonts: Record<string, string> = {};
+      const slides = parseDeck(readSlideSources(path.join(root, 'slides'))).map((s) => slideText(s.html));
       const faces: string[] = [];
       const write = (name: string, weight: number, font: { woff2: Uint8Array; points: number[] }) => {
         const href = `./${this.getFileName(this.emitFile({ type: 'asset', name: `${name}-${weight}.woff2`, source: font.woff2 }))}`;
@@ -137,26 +169,34 @@ export function deckFontsPlugin(root: string): Plugin {
         [400, first.regular],
         [700, first.bold],
       ] as const) {
-        const slices = koreanFaces(css, weight).map((f) => ({
-          bytes: bytesOf(f.file),
+        const files = koreanFaces(css, weight).map((f) => ({ ...f, ...assetOf(f.file) }));
+        const slices: FontSlice[] = files.map((f) => ({
+          bytes: f.bytes,
           covers: (p: number) => spansHold(f.spans, p),
           kerned: !/^noto-sans-kr-\d+-/.test(f.file), // latin, latin-ext, cyrillic, vietnamese
         }));
         const firstFont = await mergeSubsets(slices, points(firstText));
-        if (firstFont)
-          links.push(
-            `<link rel="preload" as="font" type="font/woff2" crossorigin href="${write('korean-first-screen', weight, firstFont)}">`,
-          );
+        if (firstFont) {
+          preloads.add(write('korean-first-screen', weight, firstFont));
+          // Its Latin (digits, spaces) stays with the Latin slice: preloaded too, or it would shift when it came.
+          for (const k of firstFont.kerned) preloads.add(`./${files[slices.indexOf(k)].fileName}`);
+        }
         const taken = new Set(firstFont?.points);
         const rest = await mergeSubsets(
           slices,
           deck.filter((p) => !taken.has(p)),
         );
-        if (rest) write('korean-deck', weight, rest);
+        if (rest) {
+          const has = new Set(rest.points);
+          const uses = (t: { bold: string; regular: string }) =>
+            [...(weight === 700 ? t.bold : t.regular)].some((c) => has.has(c.codePointAt(0)!));
+          deepLinkFonts[write('korean-deck', weight, rest)] = slides.map((t) => (uses(t) ? '1' : '0')).join('');
+        }
       }
+      const links = [...preloads].map((href) => `<link rel="preload" as="font" type="font/woff2" crossorigin href="${href}">`);
       // Every page (the converter too) draws its Korean from these fonts; the deck preloads its first screen's.
       const style = `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`;
-      page.source = html.replace('</title>', `</title>\n    ${links.join('\n    ')}`);
+      page.source = html.replace('</title>', `</title>\n    ${[...links, deepLinkPreload(deepLinkFonts)].join('\n    ')}`);
       for (const other of Object.values(bundle))
         if (other.type === 'asset' && other.fileName.endsWith('.html')) other.source = String(other.source).replace('</head>', style);
     },

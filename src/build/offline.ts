@@ -67,7 +67,7 @@ export function offlinePlugin(): Plugin {
       }
       // Characters the deck's own fonts draw (every page declares them, src/build/fonts.ts) need no slice.
       const own = ownFontSpans(String((bundle['index.html'] as { source?: string | Uint8Array } | undefined)?.source ?? ''));
-      text = [...text].filter((c) => !spansHold(own, c.codePointAt(0)!)).join('');
+      text = [...new Set(text)].filter((c) => !spansHold(own, c.codePointAt(0)!)).join('');
       const fonts = new Set([...fontFilesFor(css, text)].map((f) => Object.keys(bundle).find((k) => k.endsWith(`/${f}`)) ?? f));
       const files = precacheList(Object.keys(bundle), fonts);
       const pages = Object.keys(bundle)

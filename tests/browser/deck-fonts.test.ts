@@ -47,11 +47,38 @@ describeBrowser('the deck’s own Korean fonts', () => {
     expect(problems).toEqual([]);
   });
 
-  it('a deep link asks for the deck’s font and no slice', async () => {
-    const { fonts, problems } = await render(browser(), '#/40', DESKTOP);
-    expect(fonts.filter((f) => DECK.test(f)).length).toBeGreaterThan(0);
-    expect(fonts.filter((f) => SLICE.test(f))).toEqual([]);
+  it('a deep link fetches the deck’s fonts with the page, before its slide’s content, and uses every font it preloads', async () => {
+    const context = await browser().newContext(DESKTOP);
+    const page = await context.newPage();
+    const problems: string[] = [];
+    watch(page, problems);
+    const asked: string[] = [];
+    page.on('request', (r) => asked.push(r.url().split('/').pop()!));
+    await page.goto(deckUrl('#/40'), { waitUntil: 'load' });
+    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    const chunk = asked.findIndex((f) => /^slides-\d+/.test(f));
+    const fonts = asked.flatMap((f, i) => (DECK.test(f) ? [i] : []));
+    expect(chunk).toBeGreaterThan(0);
+    expect(fonts.length).toBe(2); // both weights: slide 40 has Korean of its own in each
+    for (const i of fonts) expect(i).toBeLessThan(chunk);
+    expect(asked.filter((f) => SLICE.test(f))).toEqual([]);
+    // Every font the page preloaded is one its text is drawn with (its face has been loaded for use).
+    await page.evaluate(() => document.fonts.ready);
+    const unused = await page.evaluate(() => {
+      const norm = (r: string) => r.replace(/\s/g, '').toLowerCase();
+      const rules = [...document.styleSheets].flatMap((s) => [...s.cssRules].filter((r) => r instanceof CSSFontFaceRule));
+      return [...document.querySelectorAll<HTMLLinkElement>('link[rel=preload][as=font]')].flatMap((link) => {
+        const file = link.href.split('/').pop()!;
+        const rule = rules.find((r) => r.style.getPropertyValue('src').includes(file));
+        const range = norm(rule?.style.getPropertyValue('unicode-range') ?? '');
+        const weight = rule?.style.getPropertyValue('font-weight');
+        const face = [...document.fonts].find((f) => f.weight === weight && norm(f.unicodeRange) === range);
+        return face?.status === 'loaded' ? [] : [`${file}: ${face?.status ?? 'no face'}`];
+      });
+    });
+    expect(unused).toEqual([]);
     expect(problems).toEqual([]);
+    await context.close();
   });
 
   for (const [name, hash, options, own] of [

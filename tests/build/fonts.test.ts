@@ -1,7 +1,8 @@
 // The Korean font subsets (src/build/fonts.ts): which @font-face rules the page keeps, and which
 // text the first screen's own font is made of (slides 1–4 on a phone).
 import { describe, expect, it } from 'vitest';
-import { deckFace, firstScreenText, keepFontFaces, koreanFaces } from '../../src/build/fonts';
+import vm from 'node:vm';
+import { deckFace, deepLinkPreload, firstScreenText, keepFontFaces, koreanFaces, slideText } from '../../src/build/fonts';
 
 describe('font subsets', () => {
   const face = (file: string, weight: number, range: string) =>
@@ -45,5 +46,31 @@ describe('font subsets', () => {
     expect(deckFace(400, './assets/f.woff2', [0xac00, 0xac01, 0xb098])).toBe(
       '@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:400;src:url(./assets/f.woff2) format("woff2");unicode-range:U+AC00-AC01,U+B098}',
     );
+  });
+
+  it('splits a slide into bold (headings, strong) and regular text, leaving its notes out', () => {
+    expect(slideText('<h2>제목</h2><p>본문 <strong>굵게</strong></p><aside class="notes" hidden>메모</aside>')).toEqual({
+      bold: ' 제목   굵게 ',
+      regular: '  본문  굵게  ',
+    });
+  });
+
+  it("a deep link preloads the deck's fonts its own slide is drawn with, and a link into the first screen none", () => {
+    const preloaded = (hash: string) => {
+      const appended: { rel: string; href: string; as: string; crossOrigin: string | null }[] = [];
+      const document = {
+        createElement: () => ({ crossOrigin: null }),
+        head: { appendChild: (l: (typeof appended)[0]) => appended.push(l) },
+      };
+      const script = /<script>([\s\S]*)<\/script>/.exec(deepLinkPreload({ './a.woff2': '0000110', './b.woff2': '0000010' }))![1];
+      vm.runInNewContext(script, { document, location: { hash } });
+      return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' '));
+    };
+    expect(preloaded('#/5')).toEqual(['preload font  ./a.woff2']);
+    expect(preloaded('#/6?x=1')).toEqual(['preload font  ./a.woff2', 'preload font  ./b.woff2']);
+    expect(preloaded('#/7')).toEqual([]); // its slide needs neither
+    expect(preloaded('#/2')).toEqual([]); // the first screen's own font is preloaded already
+    expect(preloaded('')).toEqual([]);
+    expect(preloaded('#/9999')).toEqual([]);
   });
 });
