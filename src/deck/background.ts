@@ -5,13 +5,14 @@
 // there) have every slide. Until then a weak phone's network and CPU go to the slide on screen.
 import type { Deck } from './deck';
 import type { FirstInteraction } from './interaction';
+import { onIdle } from './idle';
 
 /** Without any interaction, the background work starts this long after the page has loaded. */
 const START_AFTER_MS = 15_000;
 
 export class BackgroundContent {
   private timer = 0;
-  private idle = 0;
+  private cancelIdle = () => {};
   private started = false;
   private stopped = false;
   private readonly onLoad = () => {
@@ -42,20 +43,22 @@ export class BackgroundContent {
   }
 
   private next(): void {
-    const request = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 30));
-    this.idle = request(async () => {
-      const i = this.nearestMissing();
-      if (this.stopped || i < 0) return;
-      // A slide that cannot be loaded now (offline) is left for its visit to retry.
-      if (!(await this.deck.ensureContent(i))) return;
-      this.next();
-    });
+    this.cancelIdle = onIdle(
+      async () => {
+        const i = this.nearestMissing();
+        if (this.stopped || i < 0) return;
+        // A slide that cannot be loaded now (offline) is left for its visit to retry.
+        if (!(await this.deck.ensureContent(i))) return;
+        this.next();
+      },
+      { fallbackMs: 30 },
+    );
   }
 
   destroy(): void {
     this.stopped = true;
     window.removeEventListener('load', this.onLoad);
     window.clearTimeout(this.timer);
-    window.cancelIdleCallback?.(this.idle);
+    this.cancelIdle();
   }
 }

@@ -4,6 +4,7 @@
 // presenter, …) call its moves and listen to its changes.
 import * as nav from './state';
 import type { DeckShape, DeckState } from './state';
+import { onIdle } from './idle';
 
 /**
  * Slide content, which may arrive after the page (src/build/content.ts). The contract every
@@ -155,8 +156,7 @@ export class Deck {
    * are laid out ahead (`is-near`), so that moving to one of them only paints.
    */
   private prefetch(index: number): void {
-    const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 50));
-    idle(() => {
+    onIdle(() => {
       for (const i of [index + 1, index - 1])
         void this.ensureContent(i).then((ok) => {
           if (ok && this.state.index === index) this.sections[i].classList.add('is-near');

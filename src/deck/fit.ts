@@ -3,6 +3,7 @@
 // listing) becomes a keyboard-focusable scroll region. The frame has one logical size, so each
 // slide is measured once.
 import type { Deck } from './deck';
+import { onIdle } from './idle';
 
 const MIN_FIT = 0.7;
 const SCROLLABLE = '.slide-text, .katex-display, pre.code';
@@ -12,7 +13,7 @@ export class FitController {
   /** Scroll regions this controller made focusable (destroy makes them plain again). */
   private readonly regions = new Set<HTMLElement>();
   private readonly offs: (() => void)[];
-  private idle = 0;
+  private cancelIdle = () => {};
 
   constructor(
     private readonly deck: Deck,
@@ -30,14 +31,14 @@ export class FitController {
 
   /** While the browser is idle, fits the slides beside the current one (laid out ahead by the deck), so a move never waits for it. */
   private fitNeighboursSoon(): void {
-    const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 100));
-    window.cancelIdleCallback?.(this.idle);
-    this.idle = idle(() => {
-      this.idle = idle(() => {
+    const later = { fallbackMs: 100 };
+    this.cancelIdle();
+    this.cancelIdle = onIdle(() => {
+      this.cancelIdle = onIdle(() => {
         const i = this.deck.state.index;
         for (const s of [this.deck.sections[i - 1], this.deck.sections[i + 1]]) if (s) this.fit(s);
-      });
-    });
+      }, later);
+    }, later);
   }
 
   /** Fits `section` if it is laid out as a slide (not off stage, not in the phone reading layout). */
@@ -70,7 +71,7 @@ export class FitController {
 
   destroy(): void {
     for (const off of this.offs) off();
-    window.cancelIdleCallback?.(this.idle);
+    this.cancelIdle();
     for (const s of this.fitted) s.style.removeProperty('--fit');
     for (const el of this.regions) {
       el.removeAttribute('tabindex');

@@ -7,6 +7,7 @@
 //   "새 버전이 있습니다" with a 새로 고침 button, which reloads onto the same slide.
 // `?nosw` opts out (the browser tests do, except those of the worker itself).
 import { raiseNotice } from './notice';
+import { whenIdle } from './idle';
 
 /** Longest wait for the current slide's scene before registering anyway. */
 const SETTLE_MAX_MS = 15_000;
@@ -71,7 +72,7 @@ async function firstVisitSettled(): Promise<void> {
   });
   const start = performance.now();
   while (!sceneSettled() && performance.now() - start < SETTLE_MAX_MS) await new Promise((r) => setTimeout(r, 250));
-  await new Promise((r) => (typeof requestIdleCallback === 'function' ? requestIdleCallback(r, { timeout: 2000 }) : setTimeout(r, 200)));
+  await whenIdle({ timeout: 2000, fallbackMs: 200 });
 }
 
 /**

@@ -9,6 +9,7 @@ import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtim
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 import { exposeForTests } from './test-hook';
 import type { FirstInteraction } from './interaction';
+import { whenIdle } from './idle';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -168,10 +169,10 @@ export class SceneController {
     if (!(await this.deck.ensureContent(index + 1)) || this.deck.state.index !== index) return;
     next = this.hosts(index + 1);
     for (const el of next) {
-      await idle();
+      await whenIdle(IDLE);
       if (this.destroyed || this.deck.state.index !== index) return;
       const m = await this.slot(el, index + 1, false, runtime, url).ready;
-      await idle();
+      await whenIdle(IDLE);
       if (m && !this.destroyed && this.deck.state.index === index) runtime.warm(m);
     }
   }
@@ -289,12 +290,5 @@ export class SceneController {
   }
 }
 
-/** Resolves when the browser is idle (input waiting goes first), or after IDLE_MAX_MS. */
-function idle(): Promise<void> {
-  return new Promise((resolve) => {
-    if (typeof requestIdleCallback === 'function') requestIdleCallback(() => resolve(), { timeout: IDLE_MAX_MS });
-    else setTimeout(resolve, 50); // Safari before 18
-  });
-}
-
-const IDLE_MAX_MS = 500;
+/** The pre-warm waits for idle time (input waiting goes first), but not longer than this. */
+const IDLE = { timeout: 500 };
