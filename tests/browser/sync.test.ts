@@ -52,9 +52,19 @@ describeBrowser('presenter ↔ audience sync', () => {
       const t0 = Date.now() + 150;
       // The audience steps forward (→ twice: past any step reveal) while the presenter goes back.
       await Promise.all([pressAt(audience, 'End', t0), pressAt(presenter, trial % 2 ? 'Home' : 'PageUp', t0)]);
-      await audience.waitForTimeout(400);
-      const [a, p] = [await currentSlide(audience), await presenterSlide(presenter)];
-      if (a !== p) apart.push(`trial ${trial}: audience ${a}, presenter ${p}`);
+      // They must agree, and stay agreed: a split that lasts (or windows that keep flipping each
+      // other) fails; how fast they agree depends on the machine's load (slide 112 is heavy), so
+      // the wait is generous.
+      const both = async () => [await currentSlide(audience), await presenterSlide(presenter)];
+      const deadline = Date.now() + 3000;
+      let [a, p] = await both();
+      while (a !== p && Date.now() < deadline) {
+        await audience.waitForTimeout(50);
+        [a, p] = await both();
+      }
+      await audience.waitForTimeout(300);
+      const [a2, p2] = await both();
+      if (a !== p || a2 !== a || p2 !== p) apart.push(`trial ${trial}: audience ${a} → ${a2}, presenter ${p} → ${p2}`);
       // Back to a common start for the next trial.
       await audience.evaluate(() => (location.hash = '#/40'));
       await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(40);
