@@ -9,7 +9,7 @@ import type { Plugin } from 'vite';
 import { fontFilesFor } from './offline.ts';
 import { parseDeck, readSlideSources } from './slides.ts';
 import { mergeSubsets, type FontSlice } from './font-subset.ts';
-import { parseUnicodeRange, spansHold, unicodeRange } from './unicode-range.ts';
+import { fontFaceRules, spansHold, unicodeRange } from './font-face.ts';
 
 const KOREAN_FONT_CSS = /@fontsource\/noto-sans-kr\/\d+\.css$/;
 
@@ -69,14 +69,9 @@ export function slideText(html: string): { bold: string; regular: string } {
 
 /** The Korean @font-face rules of `css` of one weight, in their order: woff2 file (base name) and unicode-range. */
 export function koreanFaces(css: string, weight: number): Array<{ file: string; spans: Array<[number, number]> }> {
-  const rules = (css.match(/@font-face\s*\{[^}]*\}/g) ?? []).filter(
-    (r) => /Noto Sans KR/.test(r) && new RegExp(`font-weight:\\s*${weight}\\b`).test(r),
+  return fontFaceRules(css).flatMap(({ file, family, weight: w, spans }) =>
+    file && spans && family === 'Noto Sans KR' && w === String(weight) ? [{ file, spans }] : [],
   );
-  return rules.flatMap((r) => {
-    const file = /url\(["']?([^"')]+\.woff2)["']?\)/.exec(r)?.[1]?.split('/').pop();
-    const range = /unicode-range:\s*([^;}]+)/.exec(r)?.[1];
-    return file && range ? [{ file, spans: parseUnicodeRange(range) }] : [];
-  });
 }
 
 /** The @font-face rule of one of the deck's own fonts: the slices' family and weight, its own file and code points. */
@@ -153,7 +148,7 @@ export function deckFontsPlugin(root: string): Plugin {
           throw new Error(`deck fonts: ${file} is not in the build`);
         return { fileName: asset.fileName, bytes: asset.source };
       };
-      const points = (text: string) => [...text].map((c) => c.codePointAt(0)!);
+      const points = (text: string) => [...new Set(text)].map((c) => c.codePointAt(0)!);
       const first = firstScreenText(html);
       const deck = points(deckText(root));
       const preloads = new Set<string>();

@@ -7,7 +7,7 @@
 // first slide has settled (src/deck/offline.ts).
 import fs from 'node:fs';
 import type { Plugin } from 'vite';
-import { parseUnicodeRange, spansHold } from './unicode-range.ts';
+import { fontFaceRules, spansHold } from './font-face.ts';
 
 /** Build outputs the service worker installs up front: scripts, styles, woff2 fonts (no woff/ttf fallbacks). */
 export function precacheList(fileNames: readonly string[], neededFonts: ReadonlySet<string>): string[] {
@@ -21,21 +21,14 @@ export function fontFilesFor(css: string, text: string): Set<string> {
   const points = new Set<number>();
   for (const ch of text) points.add(ch.codePointAt(0)!);
   const used = new Set<string>();
-  for (const rule of css.match(/@font-face\s*\{[^}]*\}/g) ?? []) {
-    const file = /url\(["']?\.?\/?([^"')]+\.woff2)["']?\)/.exec(rule)?.[1];
-    const ranges = /unicode-range:\s*([^;}]+)/.exec(rule)?.[1];
-    if (!file || !ranges) continue;
-    const spans = parseUnicodeRange(ranges);
-    const hit = [...points].some((p) => spansHold(spans, p));
-    if (hit) used.add(file.split('/').pop()!);
-  }
+  for (const { file, spans } of fontFaceRules(css)) if (file && spans && [...points].some((p) => spansHold(spans, p))) used.add(file);
   return used;
 }
 
 /** The unicode-range spans of the @font-face rules inline in `html` (the deck's own fonts). */
 export function ownFontSpans(html: string): Array<[number, number]> {
   const styles = [...html.matchAll(/<style>([\s\S]*?)<\/style>/g)].map((m) => m[1]).join('');
-  return (styles.match(/@font-face\s*\{[^}]*\}/g) ?? []).flatMap((r) => parseUnicodeRange(/unicode-range:\s*([^;}]+)/.exec(r)?.[1] ?? ''));
+  return fontFaceRules(styles).flatMap((r) => r.spans ?? []);
 }
 
 /**

@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import { Font, woff2 } from 'fonteditor-core';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { mergeSubsets, type FontSlice } from '../../src/build/font-subset';
-import { parseUnicodeRange, spansHold, unicodeRange } from '../../src/build/unicode-range';
+import { parseUnicodeRange, spansHold, unicodeRange } from '../../src/build/font-face';
 
 const file = (pkg: string, name: string) => new Uint8Array(fs.readFileSync(`node_modules/@fontsource/${pkg}/files/${name}`));
 const rangeOf = (css: string, name: string) => new RegExp(`${name}[^}]*unicode-range:\\s*([^;]+);`).exec(css)![1];
@@ -73,24 +73,16 @@ describe('first-screen font', () => {
     const mono = file('jetbrains-mono', 'jetbrains-mono-latin-400-normal.woff2');
     const all = () => true;
     const kr = slices[2].bytes;
-    const monoLast = glyphs(
-      (await mergeSubsets(
-        [
-          { bytes: kr, covers: all },
-          { bytes: mono, covers: all },
-        ],
-        cp('il'),
-      ))!.woff2,
-    );
-    const krLast = glyphs(
-      (await mergeSubsets(
-        [
-          { bytes: mono, covers: all },
-          { bytes: kr, covers: all },
-        ],
-        cp('il'),
-      ))!.woff2,
-    );
+    /** The glyphs of i and l merged from `first` and then `last`, both covering everything. */
+    const merged = async (first: Uint8Array, last: Uint8Array) =>
+      glyphs(
+        (await mergeSubsets(
+          [first, last].map((bytes) => ({ bytes, covers: all })),
+          cp('il'),
+        ))!.woff2,
+      );
+    const monoLast = await merged(kr, mono);
+    const krLast = await merged(mono, kr);
     expect(monoLast.get(0x69)!.width).toBe(monoLast.get(0x6c)!.width); // monospaced: i and l as wide
     expect(krLast.get(0x69)).toEqual(glyphs(kr).get(0x69));
     expect(monoLast.get(0x69)!.width).toBe(glyphs(mono).get(0x69)!.width);

@@ -1,4 +1,5 @@
-// CSS unicode-range descriptors (`U+20,U+AC00-AC10`): reading one, and writing one for a set of code points.
+// CSS @font-face rules, read once for every plugin that needs them, and their unicode-range
+// descriptors (`U+20,U+AC00-AC10`): reading one, and writing one for a set of code points.
 
 /** The code points of `points` (sorted, distinct) as a CSS unicode-range: `U+20,U+41-43`. */
 export function unicodeRange(points: readonly number[]): string {
@@ -25,4 +26,25 @@ export function parseUnicodeRange(range: string): Array<[number, number]> {
 /** Whether one of `spans` holds `point`. */
 export function spansHold(spans: ReadonlyArray<readonly [number, number]>, point: number): boolean {
   return spans.some(([lo, hi]) => point >= lo && point <= hi);
+}
+
+/** One @font-face rule of a stylesheet: its woff2 file (base name), family, weight and unicode-range spans (null: not given). */
+export interface FontFaceRule {
+  file: string | null;
+  family: string | null;
+  weight: string | null;
+  spans: Array<[number, number]> | null;
+}
+
+/** The @font-face rules of `css`, in their order. */
+export function fontFaceRules(css: string): FontFaceRule[] {
+  return (css.match(/@font-face\s*\{[^}]*\}/g) ?? []).map((rule) => {
+    const range = /unicode-range:\s*([^;}]+)/.exec(rule)?.[1];
+    return {
+      file: /url\(["']?([^"')]+\.woff2)["']?\)/.exec(rule)?.[1]?.split('/').pop() ?? null,
+      family: /font-family:\s*["']?([^;"'}]+)/.exec(rule)?.[1]?.trim() ?? null,
+      weight: /font-weight:\s*([^;}]+)/.exec(rule)?.[1]?.trim() ?? null,
+      spans: range ? parseUnicodeRange(range) : null,
+    };
+  });
 }
