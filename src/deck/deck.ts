@@ -43,6 +43,7 @@ export class Deck {
   /** False in the reading layout, where every step is shown and next/prev move whole slides. */
   useSteps = true;
   private readonly listeners = new Set<Listener>();
+  private readonly beforeRenderListeners = new Set<Listener>();
   private readonly contentListeners = new Set<(index: number) => void>();
   private readonly loading = new Map<number, Promise<boolean>>();
   /** Set by destroy(): content still on its way is not put in. */
@@ -77,6 +78,16 @@ export class Deck {
   onChange(listener: Listener): () => void {
     this.listeners.add(listener);
     return () => this.listeners.delete(listener);
+  }
+
+  /**
+   * Subscribes to changes before the new state is rendered, while the page still shows the old one:
+   * for work that would otherwise force a style pass over the just-changed slides (writing the URL
+   * does). Returns the unsubscribe function.
+   */
+  onBeforeRender(listener: Listener): () => void {
+    this.beforeRenderListeners.add(listener);
+    return () => this.beforeRenderListeners.delete(listener);
   }
 
   /** True when slide `index`'s content is in its section. */
@@ -145,8 +156,9 @@ export class Deck {
     const previous = this.current;
     if (previous && previous.index === s.index && previous.step === s.step) return;
     this.current = s;
-    this.render(previous, s);
     const change: DeckChange = { state: s, previous, source };
+    for (const l of this.beforeRenderListeners) l(change);
+    this.render(previous, s);
     for (const l of this.listeners) l(change);
     if (!previous || previous.index !== s.index) void this.ensureContent(s.index).then(() => this.prefetch(s.index));
   }
@@ -194,6 +206,7 @@ export class Deck {
   destroy(): void {
     this.destroyed = true;
     this.listeners.clear();
+    this.beforeRenderListeners.clear();
     this.contentListeners.clear();
     window.removeEventListener('online', this.onOnline);
     for (const i of this.inflated)

@@ -25,7 +25,8 @@ export class HashController {
     this.shown = formatHash(parsed.index, parsed.query);
     deck.show({ index: parsed.index, step: 0 }, 'init');
     if (!parsed.valid || location.hash === '') this.writer.replace(formatHash(parsed.index, parsed.query));
-    this.off = deck.onChange((c) => {
+    // Before the new slide is rendered: the History API forces a style pass, cheap on an unchanged page.
+    this.off = deck.onBeforeRender((c) => {
       if (c.source === 'hash' || c.source === 'init') return;
       if (c.previous && c.previous.index === c.state.index) return; // a step, not a slide
       this.shown = formatHash(c.state.index);

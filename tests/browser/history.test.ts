@@ -89,6 +89,38 @@ describeBrowser('history under fast navigation', () => {
     });
   }
 
+  it('a move writes its URL at once, before the new slide is drawn (a reload right after lands there)', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/3');
+    // Each History API call notes the URL written and the slide the page showed at that moment.
+    await page.evaluate(() => {
+      const w = window as unknown as { __writes: string[] };
+      w.__writes = [];
+      for (const name of ['pushState', 'replaceState'] as const) {
+        const orig = History.prototype[name];
+        History.prototype[name] = function (this: History, ...args: Parameters<History['pushState']>) {
+          const shown = document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide');
+          w.__writes.push(`${String(args[2])} while ${shown} shown`);
+          return orig.apply(this, args);
+        };
+      }
+    });
+    // Writing the URL makes Chromium bring style and layout up to date: done before the slides
+    // change, that costs nothing; after, it is a full style pass inside the key press.
+    await page.keyboard.press('PageDown');
+    expect(await page.evaluate(() => location.hash)).toBe('#/4');
+    await page.keyboard.press('PageDown');
+    expect(await page.evaluate(() => location.hash)).toBe('#/5');
+    expect(await page.evaluate(() => (window as unknown as { __writes: string[] }).__writes)).toEqual([
+      '#/4 while 3 shown',
+      '#/5 while 4 shown',
+    ]);
+    await page.reload();
+    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    expect(await currentSlide(page)).toBe(5);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
   it('moves a moment apart still get an entry each', async () => {
     const { page, context } = await openDeck(browser(), '#/3');
     for (const key of ['PageDown', 'PageDown', 'PageUp']) {
