@@ -33,7 +33,8 @@ export class ProgressController {
     const n = index + 1;
     const total = this.deck.count;
     this.bar.style.transform = `scaleX(${total > 1 ? index / (total - 1) : 1})`;
-    this.chapter.textContent = this.deck.sections[index].dataset.chapter ?? '';
+    const chapter = this.deck.sections[index].dataset.chapter ?? '';
+    if (this.chapter.textContent !== chapter) this.chapter.textContent = chapter; // unchanged text is not laid out again
     this.counter.textContent = `${n} / ${total}`;
     if (announce) this.announcer.textContent = `슬라이드 ${n} / ${total}: ${this.deck.title(index)}`;
   }

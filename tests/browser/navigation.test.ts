@@ -45,6 +45,49 @@ describeBrowser('navigation', () => {
     await context.close();
   });
 
+  it('the footer follows: counter, progress bar and the chapter of the slide shown', async () => {
+    const { page, context, problems } = await openDeck(browser(), '#/1');
+    const count = await slideCount(page);
+    const footer = () =>
+      page.evaluate(() => {
+        const current = document.querySelector<HTMLElement>('section[aria-current="page"]')!;
+        const bar = document.querySelector<HTMLElement>('.progress-bar')!;
+        return {
+          counter: document.querySelector('.slide-counter')?.textContent,
+          chapter: document.querySelector('.chapter-name')?.textContent,
+          expected: current.dataset.chapter,
+          scale: new DOMMatrix(getComputedStyle(bar).transform).a,
+        };
+      });
+    const chapters = await page.evaluate(() =>
+      Array.from(document.querySelectorAll<HTMLElement>('section[data-slide]'), (s) => s.dataset.chapter),
+    );
+    // The last slide of the first chapter, then across into the second, and back.
+    const lastOfFirst = chapters.findIndex((c) => c !== chapters[0]);
+    expect(lastOfFirst).toBeGreaterThan(1);
+    const seen: string[] = [];
+    for (const n of [lastOfFirst - 1, lastOfFirst, lastOfFirst + 1, lastOfFirst]) {
+      await page.evaluate((k) => (location.hash = `#/${k}`), n);
+      await page.waitForFunction(
+        (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
+        n,
+      );
+      await page.waitForTimeout(250); // the bar's transition
+      const f = await footer();
+      expect(f.counter).toBe(`${n} / ${count}`);
+      expect(f.chapter).toBe(f.expected);
+      expect(f.scale).toBeCloseTo((n - 1) / (count - 1), 2);
+      seen.push(f.chapter ?? '');
+    }
+    expect(seen[0]).toBe(chapters[0]);
+    expect(seen[1]).toBe(chapters[0]);
+    expect(seen[2]).toBe(chapters[lastOfFirst]);
+    expect(seen[2]).not.toBe(seen[1]);
+    expect(seen[3]).toBe(chapters[0]);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
   it('walks step reveals before leaving a slide', async () => {
     const { page, context } = await openDeck(browser(), '#/1');
     const target = await page.evaluate(() =>
