@@ -5,7 +5,8 @@
 //  1. per scene: frames per second while its first slider is dragged (one move per frame) and while
 //     the view is dragged, beside an empty three.js canvas of the same size in the same run (the
 //     ceiling on this renderer);
-//  2. slide change: key press → next slide painted, and key press → next scene's first frame after
+//  2. slide change: key press → next slide painted (and the browser's own Event Timing figure for
+//     the same move), and key press → next scene's first frame after
 //     1 s on the slide before (its scene pre-warmed meanwhile) and after 150 ms (flipping through);
 //  3. load: gzip bytes of the JS and CSS that slide 1 needs, dist size, largest chunks;
 //  4. idle: draw calls per second on scene slides without input;
@@ -48,7 +49,7 @@ const gz = (file) => zlib.gzipSync(fs.readFileSync(file), { level: 9 }).length;
 /** Counts animation frames, and those in which WebGL drew something. */
 function frameCounter() {
   const w = window;
-  w.__bench = { frames: 0, drawnFrames: 0, draws: 0, keyAt: 0, paintedAt: 0, sceneAt: 0 };
+  w.__bench = { frames: 0, drawnFrames: 0, draws: 0, keyAt: 0, paintedAt: 0, sceneAt: 0, presented: 0 };
   let drew = false;
   for (const proto of [WebGLRenderingContext.prototype, WebGL2RenderingContext.prototype]) {
     for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'clear']) {
@@ -75,9 +76,17 @@ function frameCounter() {
       w.__bench.keyAt = performance.now();
       w.__bench.paintedAt = 0;
       w.__bench.sceneAt = 0;
+      w.__bench.presented = 0;
     },
     true,
   );
+  // The browser's own figure (Event Timing, what INP is made of): from the key event's timestamp to
+  // the frame that showed its effect on screen, raster included, in 8 ms steps.
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries())
+      if (e.name === 'keydown' && e.processingStart <= w.__bench.keyAt && w.__bench.keyAt <= e.processingEnd)
+        w.__bench.presented = e.duration;
+  }).observe({ type: 'event', durationThreshold: 16 }); // entries under 16 ms (the least allowed) are not reported
   new MutationObserver((records) => {
     for (const r of records) {
       const el = r.target;
@@ -246,16 +255,20 @@ async function main() {
         { timeout: 30_000 },
       );
     }
+    // Event Timing reports a moment after the frame; none within 500 ms means under 16 ms.
+    await page.waitForFunction(() => window.__bench.presented > 0, undefined, { timeout: 500 }).catch(() => undefined);
     const b = await bench();
-    return { paint: b.paintedAt - b.keyAt, scene: hasScene && b.sceneAt ? b.sceneAt - b.keyAt : null };
+    return { paint: b.paintedAt - b.keyAt, presented: b.presented || 16, scene: hasScene && b.sceneAt ? b.sceneAt - b.keyAt : null };
   };
   const paint = [];
+  const presented = [];
   const sceneFlip = [];
   const sceneRead = [];
   await page.keyboard.press('Home');
   for (let n = 1; n < (ONLY ? 1 : count); n++) {
     const r = await change(n, 150);
     paint.push(r.paint);
+    presented.push(r.presented);
     if (r.scene !== null) sceneFlip.push(r.scene);
   }
   for (const { slide } of ONLY ? [] : sceneSlides) {
@@ -422,6 +435,7 @@ async function main() {
   const row = (name, xs, budget) =>
     `| ${name} | ${pct(xs, 50).toFixed(1)} ms | ${pct(xs, 95).toFixed(1)} ms | ${xs.length} | ${budget ? `${ok(pct(xs, 95) <= budget)} (p95 ≤ ${budget} ms)` : '—'} |`;
   lines.push(row('key → next slide painted (150 ms on each slide)', paint, 50));
+  lines.push(row('same, as the browser reports it (Event Timing: key event → frame on screen; 8 ms steps)', presented, 0));
   lines.push(row("key → next scene's first frame, after 1 s on the slide before", sceneRead, 250));
   lines.push(row('same, flipping through (150 ms on the slide before)', sceneFlip, 0));
   lines.push('', '## Load', '', '| measure | size | budget |', '| --- | ---: | :---: |');
