@@ -90,13 +90,21 @@ export class LayoutController {
     void this.pin(this.deck.state.index, 'auto');
   }
 
-  /** Scrolls slide `index` to the top (once its content and its neighbours' are in) and keeps it there. */
+  /**
+   * Scrolls slide `index` to the top and keeps it there. A jump (a deep link, a typed hash) lands at
+   * once, on the slide's title (its content follows, the pin holding it in place); a smooth move
+   * waits for the content of the slide and its neighbours, so that it scrolls once.
+   */
   private async pin(index: number, behavior: ScrollBehavior): Promise<void> {
     this.pinned = index;
-    const reduce = matchMedia('(prefers-reduced-motion: reduce)').matches;
+    const smooth = behavior === 'smooth' && !matchMedia('(prefers-reduced-motion: reduce)').matches;
+    if (!smooth) this.scrollTo(index, false);
     await Promise.all([index - 1, index, index + 1].map((i) => this.deck.ensureContent(i)));
     if (this.pinned !== index || !this.reading) return;
-    const smooth = behavior === 'smooth' && !reduce;
+    this.scrollTo(index, smooth);
+  }
+
+  private scrollTo(index: number, smooth: boolean): void {
     this.ownScrollUntil = smooth ? performance.now() + 1000 : 0;
     this.height = document.documentElement.scrollHeight;
     this.deck.sections[index]?.scrollIntoView({ behavior: smooth ? 'smooth' : 'auto', block: 'start' });

@@ -1,8 +1,9 @@
 // The 600 px phone-layout width: crossing it (a phone turned, a window resized) keeps the current
-// slide, both ways; a deep link opened at phone width lands on its slide, every time.
+// slide, both ways; a deep link opened at phone width lands on its slide, every time, and shows
+// its title at once while the slide's content is on its way.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
+import { currentSlide, deckUrl, describeBrowser, imagePixels, luminance, openDeck, useBrowser, watch } from './harness';
 
 /** Where slide `n` is: the deck's current slide, the hash, and (in the reading layout) its distance from the top of the screen. */
 function where(page: Page, n: number) {
@@ -51,4 +52,49 @@ describeBrowser('the phone-layout width', () => {
       await context.close();
     }
   });
+
+  // Slide 40 has a heading (h2); slide 38 opens a chapter (h1).
+  for (const [n, kind] of [
+    [40, 'slide'],
+    [38, 'chapter'],
+  ] as const)
+    it(`a deep link shows its slide’s title at once, where the heading then comes, while the content is on its way (${kind} ${n})`, async () => {
+      const context = await browser().newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+      // The slide's chapter is held back until the test lets it through.
+      let release = () => {};
+      const held = new Promise<void>((r) => (release = r));
+      await context.route(/\/slides-[^/]*\.js$/, async (route) => {
+        await held;
+        await route.continue();
+      });
+      const page = await context.newPage();
+      const problems: string[] = [];
+      watch(page, problems);
+      await page.goto(deckUrl(`#/${n}`), { waitUntil: 'domcontentloaded' });
+      await page.waitForFunction(() => document.body.classList.contains('deck-ready') && document.fonts.status === 'loaded');
+      await page.waitForTimeout(300);
+      const section = `section[data-slide="${n}"]`;
+      expect(await page.evaluate((sel) => !!document.querySelector(`${sel} > .slide-body`), section)).toBe(false);
+      expect(await page.evaluate((sel) => document.querySelector(sel)!.classList.contains('slide-chapter'), section)).toBe(
+        kind === 'chapter',
+      );
+      expect(await where(page, n)).toEqual({ current: n, hash: `#/${n}`, reading: true, top: 0 });
+      const band = { x: 0, y: 0, width: 390, height: 70 }; // the heading and its rule
+      const before = await imagePixels(page, await page.screenshot({ clip: band }));
+      expect(luminance(before).spread, 'the title is drawn, not a blank screen').toBeGreaterThan(20);
+      release();
+      await page.waitForFunction((sel) => !!document.querySelector(`${sel} > .slide-body :is(h1, h2)`), section);
+      await page.waitForFunction(() => document.fonts.status === 'loaded');
+      await page.waitForTimeout(500);
+      // Within a pixel: the slides above it took their heights, which need not be whole pixels.
+      const { top, ...rest } = await where(page, n);
+      expect(rest).toEqual({ current: n, hash: `#/${n}`, reading: true });
+      expect(Math.abs(top)).toBeLessThanOrEqual(1);
+      const after = await imagePixels(page, await page.screenshot({ clip: band }));
+      let differ = 0;
+      for (let i = 0; i < after.data.length; i += 4) if (Math.abs(after.data[i] - before.data[i]) > 8) differ++;
+      expect(differ, 'pixels of the heading band that changed when the content came').toBe(0);
+      expect(problems).toEqual([]);
+      await context.close();
+    });
 });
