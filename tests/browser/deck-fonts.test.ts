@@ -3,7 +3,7 @@
 // font's slices; and either looks exactly as the slices draw it.
 import { expect, it } from 'vitest';
 import type { Browser, BrowserContextOptions } from 'playwright-core';
-import { deckUrl, describeBrowser, imagePixels, useBrowser, watch } from './harness';
+import { deckUrl, describeBrowser, differingPixels, imagePixels, useBrowser, watch } from './harness';
 
 const PHONE: BrowserContextOptions = { viewport: { width: 412, height: 823 }, isMobile: true, hasTouch: true };
 const DESKTOP: BrowserContextOptions = { viewport: { width: 1280, height: 720 } };
@@ -92,10 +92,7 @@ describeBrowser('the deck’s own Korean fonts', () => {
       expect(mine.fonts.some((f) => own.test(f))).toBe(true);
       expect(sliced.fonts.some((f) => SLICE.test(f))).toBe(true); // the slices did stand in
       expect([mine.shot.width, mine.shot.height]).toEqual([sliced.shot.width, sliced.shot.height]);
-      let differ = 0;
-      for (let i = 0; i < mine.shot.data.length; i += 4)
-        if (mine.shot.data.subarray(i, i + 3).some((v, k) => v !== sliced.shot.data[i + k])) differ++;
-      expect(differ).toBe(0);
+      expect(differingPixels(mine.shot, sliced.shot)).toBe(0);
     });
   }
 });

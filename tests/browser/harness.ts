@@ -212,6 +212,14 @@ export async function imagePixels(page: Page, image: Buffer | string): Promise<P
   return { width, height, data: new Uint8Array(Buffer.from(rgba, 'base64')) };
 }
 
+/** How many pixels of `a` and `b` (the same size) differ by more than `tolerance` in any of red, green, blue. */
+export function differingPixels(a: Pixels, b: Pixels, tolerance = 0): number {
+  if (a.width !== b.width || a.height !== b.height) throw new Error(`${a.width}×${a.height} against ${b.width}×${b.height}`);
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) if ([0, 1, 2].some((k) => Math.abs(a.data[i + k] - b.data[i + k]) > tolerance)) n++;
+  return n;
+}
+
 /** Mean and standard deviation of the luminance of `p`'s pixels (spread 0 = one flat colour). */
 export function luminance(p: Pixels): { mean: number; spread: number } {
   let sum = 0;

@@ -3,7 +3,7 @@
 // its title at once while the slide's content is on its way.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, deckUrl, describeBrowser, imagePixels, luminance, openDeck, useBrowser, watch } from './harness';
+import { currentSlide, deckUrl, describeBrowser, differingPixels, imagePixels, luminance, openDeck, useBrowser, watch } from './harness';
 
 /** Where slide `n` is: the deck's current slide, the hash, and (in the reading layout) its distance from the top of the screen. */
 function where(page: Page, n: number) {
@@ -91,9 +91,7 @@ describeBrowser('the phone-layout width', () => {
       expect(rest).toEqual({ current: n, hash: `#/${n}`, reading: true });
       expect(Math.abs(top)).toBeLessThanOrEqual(1);
       const after = await imagePixels(page, await page.screenshot({ clip: band }));
-      let differ = 0;
-      for (let i = 0; i < after.data.length; i += 4) if (Math.abs(after.data[i] - before.data[i]) > 8) differ++;
-      expect(differ, 'pixels of the heading band that changed when the content came').toBe(0);
+      expect(differingPixels(after, before, 8), 'pixels of the heading band that changed when the content came').toBe(0);
       expect(problems).toEqual([]);
       await context.close();
     });
