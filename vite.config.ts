@@ -4,20 +4,16 @@ import { slidesPlugin } from './src/build/slides.ts';
 import { offlinePlugin } from './src/build/offline.ts';
 import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
 import { deckFontsPlugin, fontSubsetsPlugin } from './src/build/fonts.ts';
+import { DeckSource } from './src/build/deck.ts';
 
-const slides = fileURLToPath(new URL('./slides', import.meta.url));
+// The slides and the deck's text, read and parsed once for every plugin.
+const deck = new DeckSource(fileURLToPath(new URL('.', import.meta.url)));
 
 // `base: './'` makes dist/ work from any sub-path of a plain static server. Two pages: the deck
 // (index.html) and the standalone rotation converter (converter.html).
 export default defineConfig({
   base: './',
-  plugins: [
-    slidesPlugin(slides),
-    sceneSlidesPlugin(slides),
-    fontSubsetsPlugin(fileURLToPath(new URL('.', import.meta.url))),
-    deckFontsPlugin(fileURLToPath(new URL('.', import.meta.url))),
-    offlinePlugin(),
-  ],
+  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), fontSubsetsPlugin(deck), deckFontsPlugin(deck), offlinePlugin()],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,

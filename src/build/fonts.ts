@@ -3,11 +3,9 @@
 // about 40 of them. This plugin keeps only the rules whose range holds a character of the deck
 // (its slides and its source strings), so the stylesheet the first paint waits for stays small;
 // a second plugin writes the deck's own Korean fonts from the slices' glyphs (first screen, rest).
-import fs from 'node:fs';
-import path from 'node:path';
 import type { Plugin } from 'vite';
 import { fontFilesFor } from './offline.ts';
-import { parseDeck, readSlideSources } from './slides.ts';
+import type { DeckSource } from './deck.ts';
 import { mergeSubsets, type FontSlice } from './font-subset.ts';
 import { fontFaceRules, spansHold, unicodeRange } from './font-face.ts';
 
@@ -19,22 +17,6 @@ export function keepFontFaces(css: string, keep: ReadonlySet<string>): string {
     const file = /url\(["']?([^"')]+\.woff2)["']?\)/.exec(rule)?.[1]?.split('/').pop();
     return file && keep.has(file) ? rule : '';
   });
-}
-
-/** Every character the deck can show: the slides' Markdown and the strings in its sources. */
-export function deckText(root: string): string {
-  const files: string[] = [];
-  const walk = (dir: string) => {
-    for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
-      const p = path.join(dir, e.name);
-      if (e.isDirectory()) walk(p);
-      else if (/\.(md|ts|html)$/.test(e.name)) files.push(p);
-    }
-  };
-  walk(path.join(root, 'slides'));
-  walk(path.join(root, 'src'));
-  files.push(path.join(root, 'index.html'));
-  return files.map((f) => fs.readFileSync(f, 'utf8')).join('\n');
 }
 
 /** Slides a phone's reading layout lays out at load (412×823: slides 1–4; a desktop shows slide 1 and lays out the next three). */
@@ -108,14 +90,14 @@ export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string
  * Vite plugin: trims the Korean font's stylesheets to the subsets the deck's text uses (while
  * modules are transformed).
  */
-export function fontSubsetsPlugin(root: string): Plugin {
+export function fontSubsetsPlugin(deck: DeckSource): Plugin {
   let text: string | null = null;
   return {
     name: 'orientation-font-subsets',
     enforce: 'pre',
     transform(code, id) {
       if (!KOREAN_FONT_CSS.test(id.split('?')[0])) return null;
-      text ??= deckText(root);
+      text ??= deck.text();
       return { code: keepFontFaces(code, fontFilesFor(code, text)), map: null };
     },
   };
@@ -129,7 +111,7 @@ export function fontSubsetsPlugin(root: string): Plugin {
  * new chapter then waits for one file, not for a dozen slices. Runs after the page is written and
  * before the service worker lists the files to precache.
  */
-export function deckFontsPlugin(root: string): Plugin {
+export function deckFontsPlugin(deck: DeckSource): Plugin {
   return {
     name: 'orientation-deck-fonts',
     apply: 'build',
@@ -150,10 +132,10 @@ export function deckFontsPlugin(root: string): Plugin {
       };
       const points = (text: string) => [...new Set(text)].map((c) => c.codePointAt(0)!);
       const first = firstScreenText(html);
-      const deck = points(deckText(root));
+      const deckPoints = points(deck.text());
       const preloads = new Set<string>();
       const deepLinkFonts: Record<string, string> = {};
-      const slides = parseDeck(readSlideSources(path.join(root, 'slides'))).map((s) => slideText(s.html));
+      const slides = deck.slides().map((s) => slideText(s.html));
       const faces: string[] = [];
       const write = (name: string, weight: number, font: { woff2: Uint8Array; points: number[] }) => {
         const href = `./${this.getFileName(this.emitFile({ type: 'asset', name: `${name}-${weight}.woff2`, source: font.woff2 }))}`;
@@ -179,7 +161,7 @@ export function deckFontsPlugin(root: string): Plugin {
         const taken = new Set(firstFont?.points);
         const rest = await mergeSubsets(
           slices,
-          deck.filter((p) => !taken.has(p)),
+          deckPoints.filter((p) => !taken.has(p)),
         );
         if (rest) {
           const has = new Set(rest.points);

@@ -77,7 +77,7 @@ export function titlesOf(src: LintSource): { n: number; title: string }[] {
   let inFence = false;
   src.text.split(/\r?\n/).forEach((line, i) => {
     if (isFence(line)) inFence = !inFence;
-    const m = inFence ? null : /^#{1,2}\s+(\S.*?)\s*$/.exec(line);
+    const m = inFence ? null : /^#{1,2}\s+(\S.*?)\s*(?:\{#[^}]*\})?\s*$/.exec(line);
     if (m) out.push({ n: i + 1, title: m[1] });
   });
   return out;
@@ -96,6 +96,25 @@ export function lintTitles(sources: readonly LintSource[]): LintFinding[] {
     }
   }
   return findings;
+}
+
+/** The slide ids that `@slide` tags name in code (a comment, a test's name; several ids comma-separated), each with its 1-based line. */
+export function slideTags(text: string): { n: number; id: string }[] {
+  const out: { n: number; id: string }[] = [];
+  text.split(/\r?\n/).forEach((line, i) => {
+    for (const m of line.matchAll(/@slide\s+([\w-]+(?:\s*,\s*[\w-]+)*)/g))
+      for (const id of m[1].split(/\s*,\s*/)) out.push({ n: i + 1, id });
+  });
+  return out;
+}
+
+/** Findings in code: a `@slide` tag naming no slide of the deck (`ids`). */
+export function lintSlideTags(files: readonly LintSource[], ids: ReadonlySet<string>): LintFinding[] {
+  return files.flatMap((f) =>
+    slideTags(f.text)
+      .filter((t) => !ids.has(t.id))
+      .map((t) => ({ file: f.file, line: t.n, message: `@slide ${t.id}: no slide has this id` })),
+  );
 }
 
 /** Every finding of the lint over the deck, in file order. */

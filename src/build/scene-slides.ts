@@ -2,7 +2,8 @@
 // this Vite plugin writes the deck's first slide of each scene into its `data-scene-slides`.
 import type { Plugin } from 'vite';
 import path from 'node:path';
-import { parseDeck, readSlideSources, type Slide } from './slides.ts';
+import type { Slide } from './slides.ts';
+import type { DeckSource } from './deck.ts';
 
 /** Scene id → the 1-based number of the first slide that shows it. */
 export function firstSlides(slides: readonly Slide[]): Record<string, number> {
@@ -14,14 +15,14 @@ export function firstSlides(slides: readonly Slide[]): Record<string, number> {
 }
 
 /** Fills `data-scene-slides=""` in every page but the deck's own (which finds its scenes in its slides). */
-export function sceneSlidesPlugin(dir: string): Plugin {
+export function sceneSlidesPlugin(deck: DeckSource): Plugin {
   return {
     name: 'orientation-scene-slides',
     transformIndexHtml: {
       order: 'pre',
       handler(html, ctx) {
         if (path.basename(ctx.filename) === 'index.html' || !html.includes('data-scene-slides=""')) return html;
-        const table = JSON.stringify(firstSlides(parseDeck(readSlideSources(dir))));
+        const table = JSON.stringify(firstSlides(deck.slides()));
         return html.replace('data-scene-slides=""', `data-scene-slides="${table.replace(/"/g, '&quot;')}"`);
       },
     },

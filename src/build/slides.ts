@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
 import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
-import { formatFindings, lintDeck } from './lint.ts';
+import type { DeckSource } from './deck.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
 import { CONTENT_INDEX, contentIndexSource, isPartId, partId, partSource, splitParts } from './content.ts';
@@ -19,6 +19,8 @@ export interface SlideSource {
 
 export interface Slide {
   readonly file: string;
+  /** The slide's stable id (`## 제목 {#id}`): what code, stored ink and links name it by, whatever its number. */
+  readonly id: string;
   /** 1-based line of the slide's first line in its file. */
   readonly line: number;
   readonly chapter: string;
@@ -203,15 +205,21 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
     .trim();
   if (!notesText) throw new SourceError(file, lines[noteAt].n, 'the "Note:" block is empty');
 
-  const heading = body.find((l) => /^#{1,2}\s+\S/.test(l.text));
-  if (!heading) throw new SourceError(file, first.n, 'slide has no "#" or "##" title');
+  const at = body.findIndex((l) => /^#{1,2}\s+\S/.test(l.text));
+  if (at < 0) throw new SourceError(file, first.n, 'slide has no "#" or "##" title');
+  const { title, id } = headingId(body[at], file);
+  const heading = { text: title, n: body[at].n };
   const b: SlideBuild = { file, blocks: [], scene: null, exercises: [], steps: 0 };
-  const markdown = processLines(body, b);
+  const markdown = processLines(
+    body.map((l, i) => (i === at ? heading : l)),
+    b,
+  );
   // Blocks may hold blocks (an erratum inside steps): fill until none is left.
   let html = renderRich(markdown, file, body[0]?.n ?? first.n);
   for (let depth = 0; depth < 8 && html.includes('<!--block:'); depth++) html = fillPlaceholders(html, 'block', b.blocks);
   return {
     file,
+    id,
     line: first.n,
     chapter,
     title: plainTitle(heading.text),
@@ -224,9 +232,27 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
   };
 }
 
-/** Parses every chapter, in the order given. */
+/** A slide id: lower-case words joined by hyphens, e.g. `quat-two-vectors`. */
+export const SLIDE_ID = /^[a-z0-9]+(?:-[a-z0-9]+)*$/;
+
+/** The heading line without its `{#id}`, and the id (every slide has one). */
+function headingId(line: Line, file: string): { title: string; id: string } {
+  const m = /^(.*?)\s*\{#([^}]*)\}\s*$/.exec(line.text);
+  if (!m) throw new SourceError(file, line.n, 'the title needs a slide id at its end, e.g. "## 제목 {#quat-two-vectors}"');
+  if (!SLIDE_ID.test(m[2])) throw new SourceError(file, line.n, `slide id "${m[2]}": use lower-case words joined by "-"`);
+  return { title: m[1], id: m[2] };
+}
+
+/** Parses every chapter, in the order given; a slide id used twice fails with both places. */
 export function parseDeck(sources: readonly SlideSource[]): Slide[] {
-  return sources.flatMap(parseChapter);
+  const slides = sources.flatMap(parseChapter);
+  const seen = new Map<string, Slide>();
+  for (const s of slides) {
+    const first = seen.get(s.id);
+    if (first) throw new SourceError(s.file, s.line, `slide id "${s.id}" is used twice (first at ${first.file}:${first.line})`);
+    seen.set(s.id, s);
+  }
+  return slides;
 }
 
 /** The content of a slide's section: its body (text, scene panel) and its speaker notes. */
@@ -246,7 +272,7 @@ export function renderSection(s: Slide, n: number, total: number, content = rend
     .filter(Boolean)
     .join(' ');
   return (
-    `<section class="${cls}" id="slide-${n}" data-slide="${n}" data-chapter="${escapeHtml(s.chapter)}" data-title="${escapeHtml(s.title)}"` +
+    `<section class="${cls}" id="slide-${n}" data-slide="${n}" data-id="${s.id}" data-chapter="${escapeHtml(s.chapter)}" data-title="${escapeHtml(s.title)}"` +
     ` data-steps="${s.steps}" aria-roledescription="슬라이드" aria-label="${escapeHtml(`${n} / ${total}: ${s.title}`)}">` +
     `${content}</section>`
   );
@@ -266,22 +292,14 @@ export function readSlideSources(dir: string): SlideSource[] {
     .map((f) => ({ file: path.posix.join('slides', f), text: fs.readFileSync(path.join(dir, f), 'utf8') }));
 }
 
-/** The deck in `dir`, parsed once its sources pass the slide lint (a finding fails the build). */
-function lintedDeck(dir: string): Slide[] {
-  const sources = readSlideSources(dir);
-  const findings = lintDeck(sources);
-  if (findings.length) throw new Error(`slide lint: ${findings.length} finding(s)\n${formatFindings(findings)}`);
-  return parseDeck(sources);
-}
-
 /**
  * Vite plugin: replaces `<!--slides-->` in index.html with the deck (every slide's section, the
  * first chapter's content inline) and serves the later chapters' content as lazily imported
  * chunks (src/build/content.ts).
  */
-export function slidesPlugin(dir: string): Plugin {
-  let deck: Slide[] | null = null;
-  const slides = (): Slide[] => (deck ??= lintedDeck(dir));
+export function slidesPlugin(deck: DeckSource): Plugin {
+  const slides = (): Slide[] => deck.slides();
+  const dir = path.join(deck.root, 'slides');
   const stylesheet = fileURLToPath(new URL('../styles/content.ts', import.meta.url));
   return {
     name: 'orientation-slides',
@@ -314,7 +332,7 @@ export function slidesPlugin(dir: string): Plugin {
       server.watcher.add(dir);
       server.watcher.on('change', (f) => {
         if (!f.startsWith(dir) || !f.endsWith('.md')) return;
-        deck = null;
+        deck.invalidate();
         server.moduleGraph.invalidateAll();
         server.ws.send({ type: 'full-reload' });
       });

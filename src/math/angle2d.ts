@@ -1,4 +1,4 @@
-// 2D angles (slides "2D angle", "2D Angle: Concatenation / Interpolation / Rotation"). Radians.
+// 2D angles (@slide angle-2d, angle-concat, angle-lerp-setup, angle-lerp-30-390, angle-range, rotation-2d). Radians.
 import type { Vec2 } from './types';
 
 const TAU = 2 * Math.PI;
@@ -9,13 +9,13 @@ const TAU = 2 * Math.PI;
  */
 export const RESIDUE = 1e-14;
 
-/** Slide "2D Angle: Concatenation": θ then φ is θ + φ (commutative in 2D). */
+/** @slide angle-concat: θ then φ is θ + φ (commutative in 2D). */
 export function concat(theta: number, phi: number): number {
   return theta + phi;
 }
 
 /**
- * Slide "2D Angle: Interpolation" (제약: [0, 2π)): θ wrapped into [0, 2π); 30° = 390° = −330°.
+ * @slide angle-range (제약: [0, 2π)): θ wrapped into [0, 2π); 30° = 390° = −330°.
  * Tiny negative inputs that would round to 2π give 0.
  */
 export function wrap(theta: number): number {
@@ -34,7 +34,7 @@ export function wrapSigned(theta: number): number {
 }
 
 /**
- * Slide "2D Angle: 보간(Interpolation)": the naive (1 − t)θ + tφ the slides warn about —
+ * @slide angle-lerp-30-390: the naive (1 − t)θ + tφ the slides warn about —
  * from 30° to 390° it sweeps a full turn although both are one orientation.
  */
 export function lerp(a: number, b: number, t: number): number {
@@ -64,7 +64,7 @@ export function lerpShortest(a: number, b: number, t: number): number {
   return a + t * shortestDelta(a, b);
 }
 
-/** Slide "2D Angle: Rotation": R(x, y, θ) = (x cos θ − y sin θ, x sin θ + y cos θ). */
+/** @slide rotation-2d: R(x, y, θ) = (x cos θ − y sin θ, x sin θ + y cos θ). */
 export function rotate(v: Vec2, theta: number): Vec2 {
   const c = Math.cos(theta),
     s = Math.sin(theta);

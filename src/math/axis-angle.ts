@@ -1,4 +1,4 @@
-// Axis-angle (slides "Axis angle", "Axis angle를 이용한 벡터 회전"): a rotation axis r and an
+// Axis-angle (@slide axis-angle-intro, rodrigues, axis-angle-rotate-vector): a rotation axis r and an
 // angle θ, counter-clockwise (right-handed) about r.
 import type { Mat3, Quat, Vec3 } from './types';
 import * as quat from './quat';
@@ -17,7 +17,7 @@ function unit(axis: Vec3): Vec3 | null {
 }
 
 /**
- * Slide "Axis angle" (회전 법칙, Rodrigues): R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂) r̂ + sin θ (r̂ × p).
+ * @slide rodrigues (회전 법칙, Rodrigues): R(p, r̂, θ) = cos θ·p + (1 − cos θ)(p·r̂) r̂ + sin θ (r̂ × p).
  * The axis is normalized here; a zero axis leaves p unchanged.
  */
 export function rotate(p: Vec3, axis: Vec3, angle: number): Vec3 {
@@ -33,7 +33,7 @@ export function rotate(p: Vec3, axis: Vec3, angle: number): Vec3 {
 }
 
 /**
- * Slide "Axis angle를 이용한 벡터 회전": p = a + b with a = (p·r̂) r̂ along the axis and b = p − a
+ * @slide axis-angle-rotate-vector: p = a + b with a = (p·r̂) r̂ along the axis and b = p − a
  * across it (b ⟂ r̂, spanning the plane in which the 2D rotation happens). Zero axis: a = 0, b = p.
  */
 export function decompose(p: Vec3, axis: Vec3): { readonly along: Vec3; readonly across: Vec3 } {
@@ -45,7 +45,7 @@ export function decompose(p: Vec3, axis: Vec3): { readonly along: Vec3; readonly
 }
 
 /**
- * Slide "Axis angle를 이용한 벡터 회전" (최종 로테이션된 벡터): a stays, b turns by θ in its plane:
+ * @slide axis-angle-rotate-vector (최종 로테이션된 벡터): a stays, b turns by θ in its plane:
  * p' = a + cos θ·b + sin θ·(r̂ × b). Equals rotate(p, axis, angle).
  */
 export function rotateByDecomposition(p: Vec3, axis: Vec3, angle: number): Vec3 {
@@ -60,7 +60,7 @@ export function rotateByDecomposition(p: Vec3, axis: Vec3, angle: number): Vec3 
   return [a[0] + c * b[0] + s * x, a[1] + c * b[1] + s * y, a[2] + c * b[2] + s * z];
 }
 
-/** Slide "사원 수 회전이란?" (수정된 axis-angle): the unit quaternion (cos θ/2, sin θ/2 r̂). Zero axis → identity. */
+/** @slide unit-quaternion (수정된 axis-angle): the unit quaternion (cos θ/2, sin θ/2 r̂). Zero axis → identity. */
 export function toQuat(axis: Vec3, angle: number): Quat {
   return quat.fromAxisAngle(axis, angle);
 }
@@ -70,7 +70,7 @@ export function fromQuat(q: Quat): AxisAngle {
   return quat.toAxisAngle(q);
 }
 
-/** Slide "Axis angle" (결합을 위해서는 행렬로 변환): the rotation matrix cos θ I + (1 − cos θ) r̂r̂ᵀ + sin θ [r̂]×. */
+/** @slide axis-angle-intro (결합을 위해서는 행렬로 변환): the rotation matrix cos θ I + (1 − cos θ) r̂r̂ᵀ + sin θ [r̂]×. */
 export function toMat3(axis: Vec3, angle: number): Mat3 {
   return mat3FromAxisAngle(axis, angle);
 }

@@ -1,4 +1,4 @@
-// Complex numbers z = re + im·i (slides "2D: 복소수(Complex Number)" … "복소수의 half-angle 폼").
+// Complex numbers z = re + im·i (@slide complex-multiply, unit-complex, complex-properties, complex-rotation, complex-concat, complex-slerp-angle, complex-slerp-basis, complex-slerp-derivation, gram-schmidt-figure, gram-schmidt-derivation, complex-slerp-limits, complex-half-angle).
 import { direction } from './angle2d';
 import type { Complex, Vec2 } from './types';
 
@@ -7,22 +7,22 @@ export function create(re: number, im: number): Complex {
   return { re, im };
 }
 
-/** Slide "복소수 성질": the unit complex number e^{iθ} = cos θ + i sin θ (the slide's "cos θ − i sin θ" is corrected). */
+/** @slide complex-properties: the unit complex number e^{iθ} = cos θ + i sin θ (the "cos θ − i sin θ" of @slide unit-complex is corrected). */
 export function fromAngle(theta: number): Complex {
   return { re: Math.cos(theta), im: Math.sin(theta) };
 }
 
-/** Slide "2D: 복소수": (a + bi)(c + di) = (ac − bd) + (bc + ad)i — a product (rotation + scaling), not a dot product. */
+/** @slide complex-multiply: (a + bi)(c + di) = (ac − bd) + (bc + ad)i — a product (rotation + scaling), not a dot product. */
 export function mul(a: Complex, b: Complex): Complex {
   return { re: a.re * b.re - a.im * b.im, im: a.im * b.re + a.re * b.im };
 }
 
-/** Slide "복소수 성질": conjugate z* = x − yi = r e^{−iθ}. */
+/** @slide complex-properties: conjugate z* = x − yi = r e^{−iθ}. */
 export function conjugate(z: Complex): Complex {
   return { re: z.re, im: -z.im };
 }
 
-/** Slide "복소수 성질": inverse z⁻¹ = z* / r² = (1/r) e^{−iθ} (= z* when r = 1). Zero gives 1 (the identity rotation). */
+/** @slide complex-properties: inverse z⁻¹ = z* / r² = (1/r) e^{−iθ} (= z* when r = 1). Zero gives 1 (the identity rotation). */
 export function inverse(z: Complex): Complex {
   const r2 = z.re * z.re + z.im * z.im;
   if (r2 === 0) return { re: 1, im: 0 };
@@ -33,17 +33,17 @@ export function inverse(z: Complex): Complex {
   return { re: z.re / r2, im: -z.im / r2 };
 }
 
-/** Slide "복소수 성질": r = |z| = √(x² + y²) (the slide's "r = x² + y²" is corrected). */
+/** @slide complex-properties: r = |z| = √(x² + y²) (the slide's "r = x² + y²" is corrected). */
 export function abs(z: Complex): number {
   return Math.hypot(z.re, z.im);
 }
 
-/** Slide "복소수 성질": θ = arg z = atan2(y, x), in (−π, π]; arg 0 = 0. */
+/** @slide complex-properties: θ = arg z = atan2(y, x), in (−π, π]; arg 0 = 0. */
 export function arg(z: Complex): number {
   return Math.atan2(z.im, z.re);
 }
 
-/** z/|z| (slide "2D: 복소수": 길이를 1로 제한). Zero gives 1. */
+/** z/|z| (@slide unit-complex: 길이를 1로 제한). Zero gives 1. */
 export function normalize(z: Complex): Complex {
   const m = Math.max(Math.abs(z.re), Math.abs(z.im));
   if (m === 0) return { re: 1, im: 0 };
@@ -53,12 +53,12 @@ export function normalize(z: Complex): Complex {
   return { re: x / r, im: y / r };
 }
 
-/** Slide "2D: 복소수 Complex Numbers 보간" (α via 내적): the real dot product (a, b)·(c, d) = ac + bd = cos α for unit inputs. */
+/** @slide complex-slerp-angle (α via 내적): the real dot product (a, b)·(c, d) = ac + bd = cos α for unit inputs. */
 export function dot(a: Complex, b: Complex): number {
   return a.re * b.re + a.im * b.im;
 }
 
-/** Slide "2D: 복소수 Complex Numbers 보간": rotating p by unit q: (x + yi)(cos θ + i sin θ). Same as mul. */
+/** @slide complex-rotation: rotating p by unit q: (x + yi)(cos θ + i sin θ). Same as mul. */
 export function rotate(q: Complex, p: Vec2): Vec2 {
   return [p[0] * q.re - p[1] * q.im, p[0] * q.im + p[1] * q.re];
 }
@@ -74,7 +74,7 @@ export function turn(a: Complex, b: Complex): number {
 }
 
 /**
- * Slides "2D: 복소수 Complex Numbers 보간" and "직각 축 구하기", corrected: the unit q1' ⟂ q0 in
+ * @slide complex-slerp-basis, complex-slerp-derivation, gram-schmidt-figure, gram-schmidt-derivation (corrected): the unit q1' ⟂ q0 in
  * the plane of q0, q1: q1' = (q1 − cos α q0)/sin α (not / sin²α) = ±i·q0 (the sign of turn(q0, q1)), exactly.
  * Degenerate (q1 ∥ q0, sin α = 0): q0 turned by +90°, i·q0 (the slide's hint "q0 를 90도로 회전하면?").
  */
@@ -85,7 +85,7 @@ export function orthogonal(q0: Complex, q1: Complex): Complex {
   return { re: (-sg * q0.im) / n, im: (sg * q0.re) / n };
 }
 
-/** Slide "직각 축 구하기" exactly as printed: q1' = (q1 − cos α q0)/sin²α — not unit length (erratum demo only). sin α = 0 gives q1 − cos α q0. */
+/** @slide complex-slerp-derivation exactly as printed: q1' = (q1 − cos α q0)/sin²α — not unit length (erratum demo only). sin α = 0 gives q1 − cos α q0. */
 export function orthogonalPrinted(q0: Complex, q1: Complex): Complex {
   const c = Math.max(-1, Math.min(1, q0.re * q1.re + q0.im * q1.im));
   const s2 = 1 - c * c;
@@ -95,7 +95,7 @@ export function orthogonalPrinted(q0: Complex, q1: Complex): Complex {
 }
 
 /**
- * Slide "2D: 복소수 Complex Numbers 보간" (SLERP): q_t = cos(tα) q0 + sin(tα) q1'
+ * @slide complex-slerp-basis, complex-slerp-derivation (SLERP): q_t = cos(tα) q0 + sin(tα) q1'
  * = sin((1 − t)α)/sin α q0 + sin(tα)/sin α q1, α = turn(q0, q1) (atan2 of cross and dot: no
  * acos to clamp). In 2D q1' = ±i q0 exactly; opposite inputs (α = π) turn counter-clockwise.
  * Unit inputs; t = 0 gives q0, t = 1 gives q1.
@@ -113,7 +113,7 @@ export function add(a: Complex, b: Complex): Complex {
   return { re: a.re + b.re, im: a.im + b.im };
 }
 
-/** a − b (slide "직각 축 구하기": q1 − (q0·q1) q0). */
+/** a − b (@slide gram-schmidt-figure: q1 − (q0·q1) q0). */
 export function sub(a: Complex, b: Complex): Complex {
   return { re: a.re - b.re, im: a.im - b.im };
 }
@@ -133,25 +133,25 @@ export function nlerp(a: Complex, b: Complex, t: number): Complex {
   return normalize(lerp(a, b, t));
 }
 
-/** z^t for a unit z = e^{iθ}: e^{itθ}, θ = arg z in (−π, π] (slide "q_t = q0 (q0⁻¹ q1)^t"). Non-unit z: |z|^t e^{itθ}. */
+/** z^t for a unit z = e^{iθ}: e^{itθ}, θ = arg z in (−π, π] (@slide complex-slerp-derivation: q_t = q0 (q0⁻¹ q1)^t). Non-unit z: |z|^t e^{itθ}. */
 export function pow(z: Complex, t: number): Complex {
   const r = Math.pow(Math.hypot(z.re, z.im), t),
     th = t * Math.atan2(z.im, z.re);
   return { re: r * Math.cos(th), im: r * Math.sin(th) };
 }
 
-/** Slide "복소수의 half-angle 폼": q = cos(θ/2) + sin(θ/2) i. */
+/** @slide complex-half-angle: q = cos(θ/2) + sin(θ/2) i. */
 export function halfAngle(theta: number): Complex {
   return fromAngle(theta / 2);
 }
 
-/** Slide "복소수의 half-angle 폼": Rot(p, θ) = q p q with the half-angle q — two half turns. */
+/** @slide complex-half-angle: Rot(p, θ) = q p q with the half-angle q — two half turns. */
 export function rotateHalfAngle(p: Complex, theta: number): Complex {
   const q = halfAngle(theta);
   return mul(mul(q, p), q);
 }
 
-/** Slide "복소수의 half-angle 품의 특징": −q is the same rotation as q in half-angle form (q p q = (−q) p (−q)). */
+/** @slide complex-half-angle-negation, complex-negation-proof: −q is the same rotation as q in half-angle form (q p q = (−q) p (−q)). */
 export function negate(z: Complex): Complex {
   return { re: -z.re, im: -z.im };
 }

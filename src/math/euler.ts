@@ -1,4 +1,4 @@
-// Euler angles (slides "Euler Angle", "Euler angle vs Fixed angle", "Gimbal Lock").
+// Euler angles (@slide euler-angles, euler-vs-fixed, gimbal-lock).
 // kind 'euler' = intrinsic (moving axes): R = R_o0(a0)·R_o1(a1)·R_o2(a2);
 // kind 'fixed' = extrinsic (fixed axes):  R = R_o2(a2)·R_o1(a1)·R_o0(a0); angles[i] turns about order[i].
 import type { EulerKind, EulerOrder, Mat3, Quat, Vec3 } from './types';
@@ -28,7 +28,7 @@ export function reverseOrder(order: EulerOrder): EulerOrder {
 }
 
 /**
- * Slide "Euler Angle과 Fixed Angle의 변환 법" (x-y-z Euler == z-y-x Fixed): the same rotation
+ * @slide euler-fixed-conversion (x-y-z Euler == z-y-x Fixed): the same rotation
  * written in the other kind — reversed order, reversed angles. E.g. euler XYZ (a, b, c) = fixed ZYX (c, b, a).
  */
 export function convertKind(angles: Vec3, order: EulerOrder, kind: EulerKind): { angles: Vec3; order: EulerOrder; kind: EulerKind } {
@@ -57,7 +57,7 @@ function leftRotate(m: number[], axis: number, theta: number): void {
 }
 
 /**
- * Slides "Euler Angle" and "Euler Angle 문제 점" (Euler에서 행렬로 변환): the rotation matrix of
+ * @slide euler-angles, euler-problems (Euler에서 행렬로 변환): the rotation matrix of
  * Euler/fixed angles (radians). 'euler': R = R_o0(a0) R_o1(a1) R_o2(a2); 'fixed': R_o2(a2) R_o1(a1) R_o0(a0).
  */
 export function toMat3(angles: Vec3, order: EulerOrder, kind: EulerKind): Mat3 {
@@ -139,7 +139,7 @@ function xyx(m: (r: number, c: number) => number): [number, number, number, bool
 }
 
 /**
- * Slide "Euler Angle 문제 점" (결과 행렬로부터 Euler angle로 다시 변환): angles that reproduce the
+ * @slide euler-problems (결과 행렬로부터 Euler angle로 다시 변환): angles that reproduce the
  * rotation matrix m (to rounding), also at and near gimbal lock. Ranges: a0, a2 in (−π, π];
  * a1 in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper). At lock (a1 = ±π/2, resp. 0 or π) only
  * a0 ± a2 is defined; then a0 = 0 (for 'euler'; a2 = 0 for 'fixed') and the other carries the turn.
@@ -183,7 +183,7 @@ export function fromQuat(q: Quat, order: EulerOrder, kind: EulerKind): Vec3 {
 }
 
 /**
- * Slide "Gimbal Lock": distance of the middle angle from its singularity, |cos a1| for Tait-Bryan
+ * @slide gimbal-lock: distance of the middle angle from its singularity, |cos a1| for Tait-Bryan
  * orders (lock at a1 = ±90°), |sin a1| for proper orders (lock at a1 = 0° or 180°). 0 = locked:
  * the first and last axes are aligned and one degree of freedom is lost. Same for both kinds.
  */
@@ -191,7 +191,7 @@ export function lockDistance(angles: Vec3, order: EulerOrder): number {
   return isProper(order) ? Math.abs(Math.sin(angles[1])) : Math.abs(Math.cos(angles[1]));
 }
 
-/** Slide "Gimbal Lock": true when lockDistance(angles, order) ≤ tol. */
+/** @slide gimbal-lock: true when lockDistance(angles, order) ≤ tol. */
 export function isNearGimbalLock(angles: Vec3, order: EulerOrder, tol = 1e-6): boolean {
   return lockDistance(angles, order) <= tol;
 }
@@ -209,7 +209,7 @@ export interface LockCombination {
 }
 
 /**
- * Slide "Gimbal Lock" (두 개의 축이 align): at the lock the first and the last rotation turn about
+ * @slide gimbal-lock (두 개의 축이 align): at the lock the first and the last rotation turn about
  * one line, so R depends on a0 + s·a2 alone. 'euler': R_o0(a0) R_o1(a1) R_o2(a2) =
  * R_o0(a0 + s a2) R_o1(a1) with s = e_o0 · R_o1(a1) e_o2; 'fixed': R_o2(a2 + s a0) R_o1(a1) with
  * s = e_o2 · R_o1(a1) e_o0. E.g. XYZ euler at a1 = +90°: the sum, at −90°: the difference; proper

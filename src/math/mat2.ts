@@ -7,19 +7,19 @@ export function identity(): Mat2 {
   return [1, 0, 0, 1];
 }
 
-/** Slide "행렬 표현": R = [cos θ, −sin θ; sin θ, cos θ] (the columns are the turned axes). */
+/** @slide matrix-2d: R = [cos θ, −sin θ; sin θ, cos θ] (the columns are the turned axes). */
 export function rotation(theta: number): Mat2 {
   const c = Math.cos(theta),
     s = Math.sin(theta);
   return [c, -s, s, c];
 }
 
-/** Slide "회전 행렬 간 결합": the product a·b (apply b first, then a); R_φ R_θ = R_(φ+θ). */
+/** @slide matrix-concat: the product a·b (apply b first, then a); R_φ R_θ = R_(φ+θ). */
 export function mul(a: Mat2, b: Mat2): Mat2 {
   return [a[0] * b[0] + a[1] * b[2], a[0] * b[1] + a[1] * b[3], a[2] * b[0] + a[3] * b[2], a[2] * b[1] + a[3] * b[3]];
 }
 
-/** Slide "3D 회전" (R⁻¹ = Rᵀ): the transpose. */
+/** @slide rotation-matrix-properties (R⁻¹ = Rᵀ): the transpose. */
 export function transpose(m: Mat2): Mat2 {
   return [m[0], m[2], m[1], m[3]];
 }
@@ -36,13 +36,13 @@ export function inverse(m: Mat2): Mat2 | null {
   return [m[3] / d, -m[1] / d, -m[2] / d, m[0] / d];
 }
 
-/** Slide "2D Angle: Rotation": v' = M v, i.e. (x cos θ − y sin θ, x sin θ + y cos θ) for M = R(θ). */
+/** @slide rotation-2d: v' = M v, i.e. (x cos θ − y sin θ, x sin θ + y cos θ) for M = R(θ). */
 export function apply(m: Mat2, v: Vec2): Vec2 {
   return [m[0] * v[0] + m[1] * v[1], m[2] * v[0] + m[3] * v[1]];
 }
 
 /**
- * Slide "2D Matrix: 보간(Interpolation)": naive entrywise lerp (1 − t)M0 + tM1. Not a rotation:
+ * @slide matrix-lerp: naive entrywise lerp (1 − t)M0 + tM1. Not a rotation:
  * 0.5·I + 0.5·R90 = [0.5, −0.5; 0.5, 0.5] (basis vectors of length √0.5).
  */
 export function lerp(a: Mat2, b: Mat2, t: number): Mat2 {
@@ -50,7 +50,7 @@ export function lerp(a: Mat2, b: Mat2, t: number): Mat2 {
 }
 
 /**
- * Slide "2D Matrix: 보간 Interpolation" (SLERP process), corrected step 2: θ = atan2(M10, M00)
+ * @slide slerp-three-steps (SLERP process), corrected step 2: θ = atan2(M10, M00)
  * for M = [cos θ, −sin θ; sin θ, cos θ]. In (−π, π]: opposite frames (M10 a rounding residue,
  * printed 0.000) give +π, as atan2(0, −1) does (angle2d.direction), so pow and slerp turn that way.
  */
@@ -58,18 +58,18 @@ export function angle(m: Mat2): number {
   return direction(m[2], m[0]);
 }
 
-/** Slide "2D Matrix: 보간 Interpolation", step 2 exactly as printed: atan2(M01, M00) — gives −θ (erratum demo only). Same residue rule. */
+/** Step 2 of @slide slerp-three-steps exactly as printed: atan2(M01, M00) — gives −θ (erratum demo only). Same residue rule. */
 export function anglePrinted(m: Mat2): number {
   return direction(m[1], m[0]);
 }
 
-/** Slide "2D Matrix: 보간(Interpolation)": (M_θ)^t = M_tθ for a rotation M_θ (θ = angle(m) in (−π, π]). */
+/** @slide lerp-to-slerp: (M_θ)^t = M_tθ for a rotation M_θ (θ = angle(m) in (−π, π]). */
 export function pow(m: Mat2, t: number): Mat2 {
   return rotation(t * angle(m));
 }
 
 /**
- * Slide "2D 회전 행렬" (row-vector form): [x y]·M, e.g. [x y]·[cos θ, sin θ; −sin θ, cos θ]
+ * @slide column-vectors (row-vector form): [x y]·M, e.g. [x y]·[cos θ, sin θ; −sin θ, cos θ]
  * = [x cos θ − y sin θ, x sin θ + y cos θ]. The row-vector M is the transpose of the column-vector R.
  */
 export function applyRow(v: Vec2, m: Mat2): Vec2 {
@@ -77,7 +77,7 @@ export function applyRow(v: Vec2, m: Mat2): Vec2 {
 }
 
 /**
- * Slide "2D Matrix: 보간(Interpolation)": slerp = (M1 M0⁻¹)^t M0, with (M_θ)^t = M_tθ.
+ * @slide lerp-to-slerp, slerp-three-steps: slerp = (M1 M0⁻¹)^t M0, with (M_θ)^t = M_tθ.
  * 1. M = M1 M0⁻¹ (M0⁻¹ = M0ᵀ for a rotation), 2. θ = atan2(M10, M00) in (−π, π] (the shorter way),
  * 3. M_tθ M0. Inputs should be rotations.
  */

@@ -8,7 +8,7 @@ export function identity(): Mat3 {
   return [1, 0, 0, 0, 1, 0, 0, 0, 1];
 }
 
-/** Slide "3D 행렬": the product a·b (apply b first, then a; 곱해지는 순서가 중요). */
+/** @slide matrix-3d: the product a·b (apply b first, then a; 곱해지는 순서가 중요). */
 export function mul(a: Mat3, b: Mat3): Mat3 {
   const out = new Array<number>(9);
   for (let r = 0; r < 3; r++)
@@ -16,7 +16,7 @@ export function mul(a: Mat3, b: Mat3): Mat3 {
   return out;
 }
 
-/** Slide "3D 회전" (회전 행렬의 특징): the transpose Mᵀ, which is R⁻¹ for a rotation R. */
+/** @slide rotation-matrix-properties: the transpose Mᵀ, which is R⁻¹ for a rotation R. */
 export function transpose(m: Mat3): Mat3 {
   return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 }
@@ -56,7 +56,7 @@ export function invert(m: Mat3): Mat3 | null {
   ];
 }
 
-/** Slide "3D 행렬": rotating a vector is 3D rotation matrix × vector, v' = M v. */
+/** @slide matrix-3d: rotating a vector is 3D rotation matrix × vector, v' = M v. */
 export function apply(m: Mat3, v: Vec3): Vec3 {
   return [m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2], m[6] * v[0] + m[7] * v[1] + m[8] * v[2]];
 }
@@ -83,7 +83,7 @@ export function rotationZ(theta: number): Mat3 {
 }
 
 /**
- * Slide "Axis angle" (회전 법칙) as a matrix: R = cos θ I + (1 − cos θ) r̂ r̂ᵀ + sin θ [r̂]×,
+ * @slide rodrigues as a matrix: R = cos θ I + (1 − cos θ) r̂ r̂ᵀ + sin θ [r̂]×,
  * so R p = cos θ p + (1 − cos θ)(p·r̂) r̂ + sin θ r̂ × p. A zero axis gives the identity.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
@@ -106,7 +106,7 @@ export function fromAxisAngle(axis: Vec3, angle: number): Mat3 {
 }
 
 /**
- * Slide "3D 회전" (basis 벡터: unit 길이, 서로 끼리 내적은 0, R⁻¹ = Rᵀ): the orthonormality
+ * @slide rotation-matrix-properties (basis 벡터: unit 길이, 서로 끼리 내적은 0, R⁻¹ = Rᵀ): the orthonormality
  * error max |(MᵀM − I)_ij|. 0 for an exact rotation (or reflection).
  */
 export function orthonormalityError(m: Mat3): number {
@@ -133,14 +133,14 @@ export function isRotation(m: Mat3, eps = 1e-9): boolean {
   return orthonormalityError(m) <= eps && Math.abs(det(m) - 1) <= eps;
 }
 
-/** Slide "2D Matrix: 보간(Interpolation)" in 3D: naive entrywise lerp (1 − t)M0 + tM1 — not a rotation in general. */
+/** @slide matrix-lerp in 3D: naive entrywise lerp (1 − t)M0 + tM1 — not a rotation in general. */
 export function lerp(a: Mat3, b: Mat3, t: number): Mat3 {
   const out = new Array<number>(9);
   for (let i = 0; i < 9; i++) out[i] = a[i] + (b[i] - a[i]) * t;
   return out;
 }
 
-/** Slide "2D Matrix: 보간(Interpolation)" in 3D: slerp (M1 M0⁻¹)^t M0 of rotations, via unit quaternions (shortest path). */
+/** @slide lerp-to-slerp in 3D: slerp (M1 M0⁻¹)^t M0 of rotations, via unit quaternions (shortest path). */
 export function slerp(m0: Mat3, m1: Mat3, t: number): Mat3 {
   return quat.toMat3(quat.slerp(quat.fromMat3(m0), quat.fromMat3(m1), t));
 }

@@ -1,5 +1,5 @@
 // 4×4 homogeneous matrices: flat, row-major (m[r * 4 + c] = M_rc), acting on column vectors.
-// Points are (x, y, z, 1), directions (x, y, z, 0) (slide "cyclone을 이용한 quaternion 연습").
+// Points are (x, y, z, 1), directions (x, y, z, 0) (@slide cyclone-why-4x4).
 import type { Mat3, Mat4, Quat, Vec3 } from './types';
 import * as quat from './quat';
 
@@ -8,7 +8,7 @@ export function identity(): Mat4 {
   return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 }
 
-/** Slide "위치이동 행렬": M = [1, 0, 0, t; 0, 1, 0, u; 0, 0, 1, v; 0, 0, 0, 1]. */
+/** @slide translation-rotation: M = [1, 0, 0, t; 0, 1, 0, u; 0, 0, 1, v; 0, 0, 0, 1]. */
 export function translation(t: Vec3): Mat4 {
   return [1, 0, 0, t[0], 0, 1, 0, t[1], 0, 0, 1, t[2], 0, 0, 0, 1];
 }
@@ -18,13 +18,13 @@ export function fromMat3(m: Mat3, t: Vec3 = [0, 0, 0]): Mat4 {
   return [m[0], m[1], m[2], t[0], m[3], m[4], m[5], t[1], m[6], m[7], m[8], t[2], 0, 0, 0, 1];
 }
 
-/** Slide "회전 행렬 (만일 사원수에서 행렬로 바꾸었다면)": R_q as 4×4 (no translation). */
+/** @slide translation-rotation (회전 행렬): R_q as 4×4 (no translation). */
 export function fromQuat(q: Quat): Mat4 {
   return quat.toMat4(q);
 }
 
 /**
- * Slide "cyclone" (setOrientationAndPos): what cyclone's Matrix4::setOrientationAndPos is meant to
+ * @slide mover-set-orientation: what cyclone's Matrix4::setOrientationAndPos is meant to
  * build — [R(q), p; 0, 1], i.e. rotate by q, then translate by p. (Compare cycloneSetOrientationAndPos.)
  */
 export function fromOrientationAndPos(q: Quat, p: Vec3): Mat4 {
@@ -33,7 +33,7 @@ export function fromOrientationAndPos(q: Quat, p: Vec3): Mat4 {
 }
 
 /**
- * Slide "cyclone" erratum: reproduces cyclone's Matrix4::setOrientationAndPos exactly as written
+ * The erratum of @slide mover-set-orientation: reproduces cyclone's Matrix4::setOrientationAndPos exactly as written
  * (data[1] = 2ij + 2kr, …), whose 3×3 block is R(q)ᵀ = R(q⁻¹) — the inverse rotation — while
  * cyclone's own body.cpp (_calculateTransformMatrix) writes R(q). Unit q assumed (no 2/|q|² factor,
  * as in cyclone). For the erratum demo only; use fromOrientationAndPos.
@@ -63,7 +63,7 @@ export function cycloneSetOrientationAndPos(q: Quat, p: Vec3): Mat4 {
   ];
 }
 
-/** Slide "특정 점을 중심으로 회전 하려면?": the product a·b (b first, then a), e.g. m2 * m. */
+/** @slide rotate-about-point-code: the product a·b (b first, then a), e.g. m2 * m. */
 export function mul(a: Mat4, b: Mat4): Mat4 {
   const out = new Array<number>(16);
   for (let r = 0; r < 4; r++) {
@@ -80,7 +80,7 @@ export function mul(a: Mat4, b: Mat4): Mat4 {
 }
 
 /**
- * Slide "특정 점을 중심으로 회전 하려면?": rotation by q about a pivot point P, T(P)·R(q)·T(−P)
+ * @slide rotate-about-point, rotate-about-point-code: rotation by q about a pivot point P, T(P)·R(q)·T(−P)
  * (the pivot stays put). The slide's m2 * m = R·T(1.5, 0, 1.5) instead moves the pivot to the origin first.
  */
 export function rotationAboutPoint(q: Quat, pivot: Vec3): Mat4 {
@@ -172,7 +172,7 @@ export function invert(m: Mat4): Mat4 | null {
 }
 
 /**
- * Slide "cyclone을 이용한 quaternion 연습": a point (x, y, z, 1) → M·(x, y, z, 1), divided by the
+ * @slide cyclone-why-4x4: a point (x, y, z, 1) → M·(x, y, z, 1), divided by the
  * resulting w when it is neither 1 nor 0 (w = 1 for every affine M; w = 0 returns x, y, z as is).
  */
 export function transformPoint(m: Mat4, p: Vec3): Vec3 {
@@ -187,7 +187,7 @@ export function transformPoint(m: Mat4, p: Vec3): Vec3 {
   return [rx / w, ry / w, rz / w];
 }
 
-/** Slide "cyclone을 이용한 quaternion 연습": a direction (x, y, z, 0) → M·(x, y, z, 0): rotated, never translated. */
+/** @slide cyclone-why-4x4: a direction (x, y, z, 0) → M·(x, y, z, 0): rotated, never translated. */
 export function transformDirection(m: Mat4, v: Vec3): Vec3 {
   const x = v[0],
     y = v[1],

@@ -4,7 +4,7 @@
 import type { Mat3, Mat4, Quat, Vec3 } from './types';
 import { normalize as normalize3, orthogonal } from './vec';
 
-/** Slide "Identity and Inverse": the identity quaternion (1, 0, 0, 0), no rotation. */
+/** @slide quat-inverse: the identity quaternion (1, 0, 0, 0), no rotation. */
 export function identity(): Quat {
   return { w: 1, x: 0, y: 0, z: 0 };
 }
@@ -15,7 +15,7 @@ export function create(w: number, x: number, y: number, z: number): Quat {
 }
 
 /**
- * Slide "사원 수 회전이란?": w = cos(θ/2), v = sin(θ/2)·r̂, exactly, no sign flipping
+ * @slide unit-quaternion: w = cos(θ/2), v = sin(θ/2)·r̂, exactly, no sign flipping
  * (θ outside [−π, π] gives w < 0). The axis is normalized here; a zero axis gives the identity.
  */
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
@@ -44,7 +44,7 @@ export interface AxisAngleValue {
 }
 
 /**
- * Inverse of fromAxisAngle (slide "사원 수 회전이란?"): angle = 2·atan2(|v|, w) in [0, 2π],
+ * Inverse of fromAxisAngle (@slide unit-quaternion): angle = 2·atan2(|v|, w) in [0, 2π],
  * axis = v/|v|, so fromAxisAngle(toAxisAngle(q)) = q/|q| (same sign). No rotation (v = 0)
  * gives axis [1, 0, 0], angle 0 (or 2π for w < 0); the zero quaternion is treated as identity.
  */
@@ -56,7 +56,7 @@ export function toAxisAngle(q: Quat): AxisAngleValue {
 }
 
 /**
- * Slide "Quaternion multiplication (결합)": the Hamilton product a⊗b =
+ * @slide quat-multiply: the Hamilton product a⊗b =
  * (w_a w_b − v_a·v_b, w_a v_b + w_b v_a + v_a × v_b): the rotation that applies b first, then a.
  * (The slide's "q0 q1 = (w1w0 − v1·v0, w1v0 + w0v1 + v1×v0)" is q1⊗q0 in this convention.)
  */
@@ -78,7 +78,7 @@ export function mul(a: Quat, b: Quat): Quat {
 }
 
 /**
- * Slide "Multiplication 구현 예", exactly as printed (the q_w line's third term reads
+ * @slide quat-multiply-code exactly as printed (the q_w line's third term reads
  * q0_y * q0_y instead of q1_y * q0_y). It is meant to be q1⊗q0. Kept only for the erratum demo.
  */
 export function mulAsPrinted(q0: Quat, q1: Quat): Quat {
@@ -90,17 +90,17 @@ export function mulAsPrinted(q0: Quat, q1: Quat): Quat {
   };
 }
 
-/** Slide "Identity and Inverse": conjugate q* = (w, −v). */
+/** @slide quat-inverse: conjugate q* = (w, −v). */
 export function conjugate(q: Quat): Quat {
   return { w: q.w, x: -q.x, y: -q.y, z: -q.z };
 }
 
-/** Slide "Identity and Inverse": |q|² = w² + x² + y² + z². */
+/** @slide quat-inverse: |q|² = w² + x² + y² + z². */
 export function normSq(q: Quat): number {
   return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
 }
 
-/** Slide "Identity and Inverse": |q| = √(q q*) = √(w² + x² + y² + z²) (extreme q scaled, no spurious under/overflow). */
+/** @slide quat-inverse: |q| = √(q q*) = √(w² + x² + y² + z²) (extreme q scaled, no spurious under/overflow). */
 export function norm(q: Quat): number {
   const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 > 1e-290 && n2 < 1e290) return Math.sqrt(n2);
@@ -117,7 +117,7 @@ function maxAbs(q: Quat): number {
   return Math.max(Math.abs(q.w), Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
 }
 
-/** Slide "Identity and Inverse": q⁻¹ = q* / |q|² (= q* for a unit q). The zero quaternion gives the identity. */
+/** @slide quat-inverse: q⁻¹ = q* / |q|² (= q* for a unit q). The zero quaternion gives the identity. */
 export function inverse(q: Quat): Quat {
   const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
   if (n2 > 1e-290 && n2 < 1e290) return { w: q.w / n2, x: -q.x / n2, y: -q.y / n2, z: -q.z / n2 };
@@ -126,7 +126,7 @@ export function inverse(q: Quat): Quat {
   return { w: q.w / n / n, x: -q.x / n / n, y: -q.y / n / n, z: -q.z / n / n };
 }
 
-/** Slide "사원 수 회전이란?": divide by the length to get a unit quaternion. The zero quaternion gives the identity. */
+/** @slide unit-quaternion: divide by the length to get a unit quaternion. The zero quaternion gives the identity. */
 export function normalize(q: Quat): Quat {
   let w = q.w,
     x = q.x,
@@ -146,7 +146,7 @@ export function normalize(q: Quat): Quat {
   return { w: w / n, x: x / n, y: y / n, z: z / n };
 }
 
-/** Slide "Negating 사원수": of q and −q (the same rotation) the one with w > 0, or, when w = 0, whose first non-zero of x, y, z is > 0. */
+/** @slide quat-negation: of q and −q (the same rotation) the one with w > 0, or, when w = 0, whose first non-zero of x, y, z is > 0. */
 export function canonical(q: Quat): Quat {
   const lead = q.w !== 0 ? q.w : q.x !== 0 ? q.x : q.y !== 0 ? q.y : q.z;
   return lead < 0 ? { w: -q.w, x: -q.x, y: -q.y, z: -q.z } : q;
@@ -157,7 +157,7 @@ export function dot(a: Quat, b: Quat): number {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-/** Slide "Negating 사원수": −q, the same rotation as q. */
+/** @slide quat-negation: −q, the same rotation as q. */
 export function negate(q: Quat): Quat {
   return { w: -q.w, x: -q.x, y: -q.y, z: -q.z };
 }
@@ -188,7 +188,7 @@ function scaledForRotation(q: Quat): { q: Quat; n2: number } | null {
 }
 
 /**
- * Slide "벡터를 사원수를 이용해 회전시키기": p' = q p q⁻¹ with p = (0, p).
+ * @slide quat-rotate-vector: p' = q p q⁻¹ with p = (0, p).
  * Computed as p + (2/|q|²)(w (v×p) + v×(v×p)), which equals q p q⁻¹ for any non-zero q
  * (a non-unit q rotates by q/|q|). The zero quaternion leaves p unchanged.
  */
@@ -209,7 +209,7 @@ export function rotate(q: Quat, p: Vec3): Vec3 {
 }
 
 /**
- * Slide "벡터를 사원수를 이용해 회전시키기", corrected: p' = (w² − v·v)p + 2(v·p)v + 2w(v×p)
+ * @slide quat-rotate-vector-expanded (corrected): p' = (w² − v·v)p + 2(v·p)v + 2w(v×p)
  * (= (2w² − 1)p + … for a unit q). Valid for unit q.
  */
 export function rotateClosedForm(q: Quat, p: Vec3): Vec3 {
@@ -227,7 +227,7 @@ function closedForm(q: Quat, p: Vec3, c: number): Vec3 {
 }
 
 /**
- * Slide "벡터를 사원수를 이용해 회전시키기", exactly as printed: p' = (1 − w²)p + 2(v·p)v + 2w(v×p).
+ * @slide quat-rotate-vector-expanded exactly as printed: p' = (1 − w²)p + 2(v·p)v + 2w(v×p).
  * Wrong (the first coefficient must be w² − v·v); kept only for the erratum demo.
  */
 export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
@@ -235,7 +235,7 @@ export function rotatePrinted(q: Quat, p: Vec3): Vec3 {
 }
 
 /**
- * Slide "변환 공식 (사원수 -> 행렬)": R_q (row-major, v' = R v):
+ * @slide quat-to-matrix: R_q (row-major, v' = R v):
  * [1−2y²−2z², 2xy−2wz, 2xz+2wy; 2xy+2wz, 1−2x²−2z², 2yz−2wx; 2xz−2wy, 2yz+2wx, 1−2x²−2y²].
  * The factor 2 is 2/|q|², so a non-unit q gives the rotation of q/|q|; zero gives the identity.
  */
@@ -259,14 +259,14 @@ export function toMat3(q: Quat): Mat3 {
   return [1 - (yy + zz), xy - wz, xz + wy, xy + wz, 1 - (xx + zz), yz - wx, xz - wy, yz + wx, 1 - (xx + yy)];
 }
 
-/** Slide "회전 행렬 (만일 사원수에서 행렬로 바꾸었다면)": the 4×4 homogeneous R_q (no translation). */
+/** @slide translation-rotation (회전 행렬): the 4×4 homogeneous R_q (no translation). */
 export function toMat4(q: Quat): Mat4 {
   const m = toMat3(q);
   return [m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1];
 }
 
 /**
- * Inverse of slide "변환 공식 (사원수 -> 행렬)" (Shepperd's method: divide by the largest of
+ * Inverse of @slide quat-to-matrix (Shepperd's method: divide by the largest of
  * 4w², 4x², 4y², 4z²). Returns the unit quaternion with w ≥ 0 (one of ±q). A matrix that is not
  * a rotation gives the normalized Shepperd estimate (e.g. the zero matrix gives (0, 1, 0, 0)),
  * never NaN for finite input.
@@ -323,7 +323,7 @@ function unit3(v: Vec3): Vec3 | null {
 }
 
 /**
- * Slides "Example) Creating Rotation Quaternion" and "Special cases": the smallest rotation
+ * @slide quat-two-vectors, quat-two-vectors-parallel, quat-two-vectors-antiparallel: the smallest rotation
  * taking direction a onto direction b (inputs are normalized here; a zero input gives the identity).
  * Accurate for every angle: with unit a, b, |a + b| = 2cos(θ/2) and |a − b| = 2sin(θ/2), and the
  * axis is a × (b − a) (near parallel) or a × (b + a) (near antiparallel), whose small difference
@@ -362,7 +362,7 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
 }
 
 /**
- * Slide "Example) Creating Rotation Quaternion", as printed: r = v1 × v2 (normalized),
+ * @slide quat-two-vectors as printed: r = v1 × v2 (normalized),
  * θ = arccos(v1·v2) (clamped), q = (cos θ/2, sin θ/2·r). Inaccurate for nearly parallel inputs;
  * parallel or antiparallel inputs (r = 0) give the identity, which is wrong for antiparallel ones.
  */
@@ -379,7 +379,7 @@ export function fromUnitVectorsBasic(a: Vec3, b: Vec3): Quat {
 }
 
 /**
- * Slide "Special cases", corrected: s = √(2(1 + v1·v2)), q = (s/2, (v1 × v2)/s) (the slide prints
+ * @slide quat-two-vectors-parallel (corrected): s = √(2(1 + v1·v2)), q = (s/2, (v1 × v2)/s) (the slide prints
  * (2s, r/s)). Good for nearly parallel inputs but loses digits as v1 → −v2 (s → 0); exactly
  * antiparallel (s = 0) gives 180° about an axis ⟂ v1. Not renormalized, so the drift is visible.
  */
@@ -402,7 +402,7 @@ export function fromUnitVectorsStable(a: Vec3, b: Vec3): Quat {
 }
 
 /**
- * Slide "Special cases", exactly as printed: q = (2s, r/s). Not a unit quaternion and, once
+ * @slide quat-two-vectors-parallel exactly as printed: q = (2s, r/s). Not a unit quaternion and, once
  * normalized, not the rotation from v1 to v2; kept only for the erratum demo. s = 0 gives identity.
  */
 export function fromUnitVectorsPrinted(a: Vec3, b: Vec3): Quat {
@@ -456,7 +456,7 @@ function arc(base: Quat, toward: Quat, d: number, u: number, away: Quat | null):
 }
 
 /**
- * Slides "Quaternion 보간" and "Interpolation 함수 추가" (fixed): shortest-path slerp
+ * @slide quat-interpolation, slerp-code-fixed: shortest-path slerp
  * q_t = sin((1−t)α)/sin α · q0 + sin(tα)/sin α · q1, with q1 → −q1 when q0·q1 < 0.
  * Evaluated as cos(tα) q0 + sin(tα) q1' with q1' the unit part of q1 orthogonal to q0 and
  * α = atan2(|q1 − (q0·q1) q0|, q0·q1): no acos (nothing to clamp), no division by a tiny sin α,
@@ -502,7 +502,7 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
 }
 
 /**
- * Quaternion exponential, slide "2D: 복소수 Complex Numbers 보간" (q_t = q0 (q0⁻¹ q1)^t):
+ * Quaternion exponential, @slide complex-slerp-derivation (q_t = q0 (q0⁻¹ q1)^t):
  * exp(w, v) = e^w (cos|v|, sin|v| · v/|v|); smooth at v → 0 (sin|v|/|v| → 1).
  */
 export function exp(q: Quat): Quat {
@@ -528,7 +528,7 @@ export function log(q: Quat): Quat {
 }
 
 /**
- * Power q^t = exp(t log q), slide "2D Matrix: 보간 Interpolation" ((M1 M0⁻¹)^t M0) for quaternions:
+ * Power q^t = exp(t log q), @slide lerp-to-slerp ((M1 M0⁻¹)^t M0) for quaternions:
  * for a unit q = (cos φ, sin φ r̂) it is (cos tφ, sin tφ r̂), i.e. t times the rotation angle.
  * Non-unit q: |q|^t times that. The zero quaternion gives zero for t > 0 and the identity for t = 0.
  * No rotation axis (v = 0) and w < 0: axis x is used, as in log.
@@ -629,7 +629,7 @@ export function approxEqual(a: Quat, b: Quat, eps = 1e-9): boolean {
   return Math.abs(a.w - b.w) <= eps && Math.abs(a.x - b.x) <= eps && Math.abs(a.y - b.y) <= eps && Math.abs(a.z - b.z) <= eps;
 }
 
-/** Slide "Negating 사원수": same rotation, i.e. a ≈ b or a ≈ −b componentwise within eps. */
+/** @slide quat-negation: same rotation, i.e. a ≈ b or a ≈ −b componentwise within eps. */
 export function approxEqualRotation(a: Quat, b: Quat, eps = 1e-9): boolean {
   return (
     approxEqual(a, b, eps) ||

@@ -1,4 +1,4 @@
-// Curves for positions (slide "위치 lerp 이 best 일까?": Cubic B-Spline, Bezier Spline, Hermit Spline),
+// Curves for positions (@slide splines: Cubic B-Spline, Bezier Spline, Hermit Spline),
 // on Vec3 points. Whole-curve functions take t in [0, 1] (clamped) over equal-length segments; their
 // derivatives are d/dt of that global parameter (for speed plots).
 import type { Vec3 } from './types';
@@ -21,7 +21,7 @@ function comb(a: Vec3, ka: number, b: Vec3, kb: number, c: Vec3, kc: number, d: 
   ];
 }
 
-/** Slide "위치 lerp 이 best 일까?" (lerp 힌트: B = C·t + A(1 − t)): the polyline through the points. 0 points → [0, 0, 0]. */
+/** @slide splines, slerp-movers-init (lerp 힌트: B = C·t + A(1 − t)): the polyline through the points. 0 points → [0, 0, 0]. */
 export function linear(points: readonly Vec3[], t: number): Vec3 {
   if (points.length === 0) return ZERO;
   if (points.length === 1) return points[0];
@@ -42,7 +42,7 @@ export function linearDerivative(points: readonly Vec3[], t: number): Vec3 {
 }
 
 /**
- * Slide "Hermit Spline": cubic Hermite from p0 (tangent m0) to p1 (tangent m1), u in [0, 1]:
+ * @slide splines (Hermit Spline): cubic Hermite from p0 (tangent m0) to p1 (tangent m1), u in [0, 1]:
  * h00 p0 + h10 m0 + h01 p1 + h11 m1 with h00 = 2u³ − 3u² + 1, h10 = u³ − 2u² + u, h01 = −2u³ + 3u², h11 = u³ − u².
  */
 export function hermite(p0: Vec3, m0: Vec3, p1: Vec3, m1: Vec3, u: number): Vec3 {
@@ -57,7 +57,7 @@ export function hermiteTangent(p0: Vec3, m0: Vec3, p1: Vec3, m1: Vec3, u: number
   return comb(p0, 6 * u2 - 6 * u, m0, 3 * u2 - 4 * u + 1, p1, -6 * u2 + 6 * u, m1, 3 * u2 - 2 * u);
 }
 
-/** Slide "Bezier Spline": Bézier curve of any degree (points.length − 1) by de Casteljau, t in [0, 1]. 0 points → [0, 0, 0]. */
+/** @slide splines (Bezier Spline): Bézier curve of any degree (points.length − 1) by de Casteljau, t in [0, 1]. 0 points → [0, 0, 0]. */
 export function bezier(points: readonly Vec3[], t: number): Vec3 {
   const n = points.length;
   if (n === 0) return ZERO;
@@ -94,7 +94,7 @@ export function bezierDerivative(points: readonly Vec3[], t: number): Vec3 {
 }
 
 /**
- * Slide "Cubic B-Spline": one uniform cubic B-spline segment with control points p0..p3, u in [0, 1]:
+ * @slide splines (Cubic B-Spline): one uniform cubic B-spline segment with control points p0..p3, u in [0, 1]:
  * (1/6)[(1 − u)³ p0 + (3u³ − 6u² + 4) p1 + (−3u³ + 3u² + 3u + 1) p2 + u³ p3]. Does not pass through the points.
  */
 export function bsplineSegment(p0: Vec3, p1: Vec3, p2: Vec3, p3: Vec3, u: number): Vec3 {
@@ -123,7 +123,7 @@ function padded(points: readonly Vec3[]): readonly Vec3[] {
 }
 
 /**
- * Slide "Cubic B-Spline": the uniform cubic B-spline over all control points, t in [0, 1] across
+ * @slide splines (Cubic B-Spline): the uniform cubic B-spline over all control points, t in [0, 1] across
  * its points.length − 3 segments (fewer than 4 points are padded by repeating the ends; 0 → [0, 0, 0]).
  */
 export function bsplineUniform(points: readonly Vec3[], t: number): Vec3 {

@@ -26,12 +26,12 @@ export function negate(v: Vec3): Vec3 {
   return [-v[0], -v[1], -v[2]];
 }
 
-/** Slide "Example) Creating Rotation Quaternion": dot product v1 · v2 (내적). */
+/** @slide quat-two-vectors: dot product v1 · v2 (내적). */
 export function dot(a: Vec3, b: Vec3): number {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/** Slide "Example) Creating Rotation Quaternion": cross product r = v1 × v2 (외적), right-handed. */
+/** @slide quat-two-vectors: cross product r = v1 × v2 (외적), right-handed. */
 export function cross(a: Vec3, b: Vec3): Vec3 {
   return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 }
@@ -74,7 +74,7 @@ export function normalize(v: Vec3): Vec3 {
   return [x / l, y / l, z / l];
 }
 
-/** Slide "LERP (Linear Interpolation)": (x1 − x0)t + x0, componentwise. */
+/** @slide lerp: (x1 − x0)t + x0, componentwise. */
 export function lerp(a: Vec3, b: Vec3, t: number): Vec3 {
   return [(b[0] - a[0]) * t + a[0], (b[1] - a[1]) * t + a[1], (b[2] - a[2]) * t + a[2]];
 }
@@ -85,7 +85,7 @@ export function distance(a: Vec3, b: Vec3): number {
 }
 
 /**
- * Slide "Example) Creating Rotation Quaternion": θ = arccos(v1 · v2), computed as
+ * @slide quat-two-vectors: θ = arccos(v1 · v2), computed as
  * atan2(|a × b|, a · b), which is accurate near 0 and π and needs no normalization.
  * In [0, π]; 0 if either vector is zero.
  */

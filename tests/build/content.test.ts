@@ -7,6 +7,7 @@ import { parseDeck, readSlideSources, renderContent, renderDeck, type Slide } fr
 
 const slide = (file: string, title: string): Slide => ({
   file,
+  id: title.toLowerCase().replace(/[^a-z0-9]+/g, '-'),
   line: 1,
   chapter: file,
   title,

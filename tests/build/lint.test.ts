@@ -1,7 +1,10 @@
 // The slide lint: duplicate titles, "사원 수", "->" outside code, the blocklist; each finding with
 // file:line; code, math and comments exempt; and the deck itself passes (as the build requires).
 import { describe, expect, it } from 'vitest';
-import { formatFindings, lintDeck, lintProse, lintTitles, proseLines } from '../../src/build/lint';
+import fs from 'node:fs';
+import path from 'node:path';
+import { formatFindings, lintDeck, lintProse, lintSlideTags, lintTitles, proseLines, slideTags } from '../../src/build/lint';
+import { DeckSource } from '../../src/build/deck';
 import { BLOCKLIST, parseBlocklist } from '../../src/build/lint-words';
 import { readSlideSources } from '../../src/build/slides';
 
@@ -90,6 +93,34 @@ describe('slide lint', () => {
 
   it('the deck passes (the build fails otherwise)', () => {
     expect(formatFindings(lintDeck(readSlideSources('slides')))).toBe('');
+  });
+
+  it('reads slide tags in code and reports one naming no slide, with its line', () => {
+    const tag = (ids: string) => `@${'slide'} ${ids}`; // spelled so that this file holds no tag itself
+    const code = src(
+      `// Rotation (${tag('quat-two-vectors')}): …\n/** ${tag('unit-quaternion, quat-negation')} */\nit("x (${tag('nope')})")`,
+      'src/x.ts',
+    );
+    expect(slideTags(code.text)).toEqual([
+      { n: 1, id: 'quat-two-vectors' },
+      { n: 2, id: 'unit-quaternion' },
+      { n: 2, id: 'quat-negation' },
+      { n: 3, id: 'nope' },
+    ]);
+    const ids = new Set(['quat-two-vectors', 'unit-quaternion', 'quat-negation']);
+    expect(formatFindings(lintSlideTags([code], ids))).toBe(`src/x.ts:3: ${tag('nope')}: no slide has this id`);
+  });
+
+  it('every slide tag in src/ and tests/ names a slide of the deck', () => {
+    const deck = new DeckSource('.');
+    const ids = new Set(deck.slides().map((s) => s.id));
+    const tests = fs
+      .readdirSync('tests', { recursive: true, encoding: 'utf8' })
+      .filter((f) => /\.(ts|mjs)$/.test(f))
+      .map((f) => src(fs.readFileSync(path.join('tests', f), 'utf8'), `tests/${f}`));
+    const files = [...deck.codeFiles(), ...tests];
+    expect(files.flatMap((f) => slideTags(f.text)).length).toBeGreaterThan(0);
+    expect(formatFindings(lintSlideTags(files, ids))).toBe('');
   });
 
   it('reads the blocklist file: a rule a line, comments skipped, "i" for any case; a malformed line stops the build', () => {

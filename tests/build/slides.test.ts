@@ -16,8 +16,12 @@ describe('splitSlides', () => {
 
 describe('parseChapter', () => {
   it('reads title, level, chapter, notes and renders math', () => {
-    const [s] = chapter('# 제목 $\\theta$\n\n본문 $x_1$\n\nNote:\n노트 *강조*');
+    const [s] = chapter('# 제목 $\\theta$ {#title}\n\n본문 $x_1$\n\nNote:\n노트 *강조*');
     expect(s.title).toBe('제목 θ');
+    expect(s.id).toBe('title');
+    expect(s.html).toMatch(/<h1>제목 <span class="katex">[\s\S]*<\/h1>/);
+    expect(s.html).not.toContain('{#');
+    expect(renderDeck([s])).toContain('data-slide="1" data-id="title"');
     expect(s.level).toBe(1);
     expect(s.chapter).toBe('테스트');
     expect(s.html).toContain('class="katex"');
@@ -27,20 +31,20 @@ describe('parseChapter', () => {
   });
 
   it('leaves $ inside code spans and fences alone', () => {
-    const [s] = chapter('## t\n\n`a $ b`\n\n```cpp\nint $x = 1;\n```\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n`a $ b`\n\n```cpp\nint $x = 1;\n```\n\nNote: n');
     expect(s.html).toContain('<code>a $ b</code>');
     expect(s.html).toContain('$x');
     expect(s.html).toContain('class="hljs"');
   });
 
   it('highlights C++ at build time', () => {
-    const [s] = chapter('## t\n\n```cpp\nfloat x = acos(d); // 주석\n```\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n```cpp\nfloat x = acos(d); // 주석\n```\n\nNote: n');
     expect(s.html).toMatch(/<span class="hljs-type">float<\/span>/);
     expect(s.html).toContain('<span class="hljs-comment">// 주석</span>');
   });
 
   it('places a scene with its params and lays it beside the text', () => {
-    const [s] = chapter('## t\n\n::: scene slerp-movers {"t": 0.25}\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n::: scene slerp-movers {"t": 0.25}\n\nNote: n');
     expect(s.scene).toEqual({ id: 'slerp-movers', params: { t: 0.25 } });
     const html = renderDeck([s]);
     expect(html).toContain('class="slide has-scene"');
@@ -49,7 +53,7 @@ describe('parseChapter', () => {
   });
 
   it('marks top-level list items of a steps block', () => {
-    const [s] = chapter('## t\n\n::: steps\n- a\n  - inner\n- b\n:::\n\n::: steps\n1. c\n:::\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n::: steps\n- a\n  - inner\n- b\n:::\n\n::: steps\n1. c\n:::\n\nNote: n');
     expect(s.steps).toBe(3);
     expect((s.html.match(/class="step"/g) ?? []).length).toBe(3);
     expect(s.html).toContain('data-step="3"');
@@ -57,7 +61,7 @@ describe('parseChapter', () => {
   });
 
   it('renders erratum boxes and exercise cards', () => {
-    const [s] = chapter('## t\n\n::: erratum\n인쇄된 식 $x$\n:::\n\n::: exercise quat-basics\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n::: erratum\n인쇄된 식 $x$\n:::\n\n::: exercise quat-basics\n\nNote: n');
     expect(s.html).toContain('<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>');
     expect(s.html).toContain('<div class="exercise" data-exercise="quat-basics"></div>');
     expect(s.html).not.toMatch(/<p>\s*<div/);
@@ -67,36 +71,45 @@ describe('parseChapter', () => {
 
 describe('nesting and captions', () => {
   it('fills blocks nested in blocks', () => {
-    const [s] = chapter('## t\n\n::: steps\n- a\n\n  ::: erratum\n  틀림 $x$\n  :::\n- b\n:::\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n::: steps\n- a\n\n  ::: erratum\n  틀림 $x$\n  :::\n- b\n:::\n\nNote: n');
     expect(s.html).not.toContain('<!--block:');
     expect(s.html).toContain('class="erratum"');
     expect(s.steps).toBe(2);
   });
   it('shows a figure caption', () => {
-    const [s] = chapter('## t\n\n::: figure 빨간 축은 -45°\n<svg viewBox="0 0 1 1"></svg>\n:::\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n::: figure 빨간 축은 -45°\n<svg viewBox="0 0 1 1"></svg>\n:::\n\nNote: n');
     expect(s.html).toContain('<figcaption>빨간 축은 -45°</figcaption>');
   });
 });
 
 describe('build errors name the file and line', () => {
   const fails = (body: string, re: RegExp) => expect(() => chapter(body)).toThrow(re);
-  it('unknown scene', () => fails('## t\n\n::: scene nope {}\n\nNote: n', /slides\/99-test\.md:4: scene "nope": unknown scene/));
-  it('bad scene params', () => fails('## t\n\n::: scene slerp-movers {"t": 2}\n\nNote: n', /:4: .*"t" must be in \[0, 1\]/));
-  it('unknown scene param', () => fails('## t\n::: scene slerp-movers {"speed": 2}\nNote: n', /:3: .*unknown parameter "speed"/));
-  it('invalid JSON', () => fails('## t\n\n::: scene slerp-movers {t: 1}\n\nNote: n', /:4: .*not valid JSON/));
+  it('unknown scene', () => fails('## t {#t}\n\n::: scene nope {}\n\nNote: n', /slides\/99-test\.md:4: scene "nope": unknown scene/));
+  it('bad scene params', () => fails('## t {#t}\n\n::: scene slerp-movers {"t": 2}\n\nNote: n', /:4: .*"t" must be in \[0, 1\]/));
+  it('unknown scene param', () => fails('## t {#t}\n::: scene slerp-movers {"speed": 2}\nNote: n', /:3: .*unknown parameter "speed"/));
+  it('invalid JSON', () => fails('## t {#t}\n\n::: scene slerp-movers {t: 1}\n\nNote: n', /:4: .*not valid JSON/));
   it('two scenes on one slide', () =>
-    fails('## t\n::: scene angle-2d\n::: scene slerp-movers\nNote: n', /:4: a slide holds at most one scene/));
-  it('unknown exercise', () => fails('## t\n::: exercise nope\nNote: n', /:3: unknown exercise "nope"/));
-  it('unknown directive', () => fails('## t\n::: video x\nNote: n', /:3: unknown directive/));
-  it('unclosed container', () => fails('## t\n::: steps\n- a\nNote: n', /:3: "::: steps" is never closed/));
-  it('missing notes', () => fails('## t\n\ntext', /:2: slide has no speaker notes/));
+    fails('## t {#t}\n::: scene angle-2d\n::: scene slerp-movers\nNote: n', /:4: a slide holds at most one scene/));
+  it('unknown exercise', () => fails('## t {#t}\n::: exercise nope\nNote: n', /:3: unknown exercise "nope"/));
+  it('unknown directive', () => fails('## t {#t}\n::: video x\nNote: n', /:3: unknown directive/));
+  it('unclosed container', () => fails('## t {#t}\n::: steps\n- a\nNote: n', /:3: "::: steps" is never closed/));
+  it('missing notes', () => fails('## t {#t}\n\ntext', /:2: slide has no speaker notes/));
   it('missing title', () => fails('text\n\nNote: n', /:2: slide has no "#" or "##" title/));
-  it('bad KaTeX', () => fails('## t\n\nline\n\n$\\frac{1}$\n\nNote: n', /:6: KaTeX:/));
-  it('unclosed math', () => fails('## t\n\n$x + y\n\nNote: n', /:4: unclosed \$ math|spans a blank line/));
-  it('script tags', () => fails('## t\n<script>alert(1)</script>\nNote: n', /:3: scripts and inline event handlers/));
-  it('event handlers', () => fails('## t\n<img src=x onerror="alert(1)">\nNote: n', /:3: scripts/));
+  it('missing slide id', () => fails('## t\n\nNote: n', /:2: the title needs a slide id/));
+  it('malformed slide id', () => fails('## t {#Quat_Two}\n\nNote: n', /:2: slide id "Quat_Two": use lower-case words/));
+  it('a slide id used twice', () =>
+    expect(() =>
+      parseDeck([
+        { file: 'slides/01-a.md', text: '<!-- chapter: A -->\n## a {#same}\nNote: n' },
+        { file: 'slides/02-b.md', text: '<!-- chapter: B -->\n\n## b {#same}\nNote: n' },
+      ]),
+    ).toThrow(/slides\/02-b\.md:3: slide id "same" is used twice \(first at slides\/01-a\.md:2\)/));
+  it('bad KaTeX', () => fails('## t {#t}\n\nline\n\n$\\frac{1}$\n\nNote: n', /:6: KaTeX:/));
+  it('unclosed math', () => fails('## t {#t}\n\n$x + y\n\nNote: n', /:4: unclosed \$ math|spans a blank line/));
+  it('script tags', () => fails('## t {#t}\n<script>alert(1)</script>\nNote: n', /:3: scripts and inline event handlers/));
+  it('event handlers', () => fails('## t {#t}\n<img src=x onerror="alert(1)">\nNote: n', /:3: scripts/));
   it('missing chapter line', () =>
-    expect(() => parseChapter({ file: 'slides/x.md', text: '## t\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
+    expect(() => parseChapter({ file: 'slides/x.md', text: '## t {#t}\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
 });
 
 describe('markSteps', () => {

@@ -6,7 +6,7 @@ import { deg, expectClose, expectQuatClose, expectSameRotation, q4, randomQuat, 
 const r = rng(2024);
 
 describe('errata listed in issue 2', () => {
-  it('"Multiplication 구현 예": q_w needs q1_y * q0_y, not q0_y * q0_y', () => {
+  it('q_w needs q1_y * q0_y, not q0_y * q0_y (@slide quat-multiply-code)', () => {
     // the listing with the typo fixed computes q1⊗q0
     const listingFixed = (q0: Quat, q1: Quat): Quat => ({
       w: q1.w * q0.w - q1.x * q0.x - q1.y * q0.y - q1.z * q0.z,
@@ -30,7 +30,7 @@ describe('errata listed in issue 2', () => {
     expect(Math.abs(quat.norm(quat.mulAsPrinted(a, b)) - 1)).toBeGreaterThan(0.01);
   });
 
-  it('"벡터를 사원수를 이용해 회전시키기": p\' = (w² − v·v)p + 2(v·p)v + 2w(v×p), not (1 − w²)p + …', () => {
+  it("p' = (w² − v·v)p + 2(v·p)v + 2w(v×p), not (1 − w²)p + … (@slide quat-rotate-vector-expanded)", () => {
     for (let n = 0; n < 100; n++) {
       const q = randomQuat(r),
         p = randomUnitVec(r);
@@ -50,7 +50,7 @@ describe('errata listed in issue 2', () => {
     expect(vec.length(quat.rotatePrinted(q, [1, 1, 1]))).not.toBeCloseTo(Math.sqrt(3), 1);
   });
 
-  it('"Quaternion multiplication (결합)": (w1w0 − v1·v0, w1v0 + w0v1 + v1×v0) is q1⊗q0, not q0⊗q1', () => {
+  it('(w1w0 − v1·v0, w1v0 + w0v1 + v1×v0) is q1⊗q0, not q0⊗q1 (@slide quat-multiply)', () => {
     const slideFormula = (q0: Quat, q1: Quat): Quat => {
       const v0: Vec3 = [q0.x, q0.y, q0.z],
         v1: Vec3 = [q1.x, q1.y, q1.z];
@@ -63,13 +63,13 @@ describe('errata listed in issue 2', () => {
       expectQuatClose(slideFormula(q0, q1), quat.mul(q1, q0), 1e-15);
       expect(quat.approxEqualRotation(slideFormula(q0, q1), quat.mul(q0, q1), 1e-3)).toBe(false);
     }
-    // one convention everywhere: "q0 first, then q1" (slide "벡터를 연속적으로 회전하려면") is mul(q1, q0)
+    // one convention everywhere: "q0 first, then q1" (@slide quat-compose) is mul(q1, q0)
     const q0 = quat.fromAxisAngle([0, 1, 0], deg(45)),
       q1 = quat.fromAxisAngle([1, 0, 0], deg(90));
     expectClose(quat.rotate(quat.mul(q1, q0), [1, 0, 0]), quat.rotate(q1, quat.rotate(q0, [1, 0, 0])), 1e-15);
   });
 
-  it('"Special cases": q = (s/2, r/s), not (2s, r/s); and (s/2, r/s) is itself unstable near antiparallel', () => {
+  it('q = (s/2, r/s), not (2s, r/s); and (s/2, r/s) is itself unstable near antiparallel (@slide quat-two-vectors-parallel, quat-two-vectors-antiparallel)', () => {
     for (let n = 0; n < 100; n++) {
       const a = randomUnitVec(r),
         b = randomUnitVec(r);
@@ -98,7 +98,7 @@ describe('errata listed in issue 2', () => {
     expect(Math.abs(unstable.w - Math.sin(e / 2)) / Math.sin(e / 2)).toBeGreaterThan(1e-4);
   });
 
-  it('"2D: 복소수": (a, b)·(c, d) = (ac − bd, bc + ad) is the complex product, not a dot product; cos θ + i sin θ; r = √(x² + y²)', () => {
+  it('(a, b)·(c, d) = (ac − bd, bc + ad) is the complex product, not a dot product; cos θ + i sin θ; r = √(x² + y²) (@slide complex-multiply, unit-complex, complex-properties)', () => {
     const z = complex.create(3, 4),
       w = complex.create(-1, 2);
     expect(complex.mul(z, w)).toEqual({ re: 3 * -1 - 4 * 2, im: 4 * -1 + 3 * 2 }); // (ac − bd, bc + ad)
@@ -117,7 +117,7 @@ describe('errata listed in issue 2', () => {
     expect(z.re * z.re + z.im * z.im).toBe(25);
   });
 
-  it('"직각 축 구하기": √(1 + cos²α − 2cos²α) = sin α (not √((1 − cos α)²)); q1\' = (q1 − cos α q0)/sin α, not / sin²α', () => {
+  it("√(1 + cos²α − 2cos²α) = sin α (not √((1 − cos α)²)); q1' = (q1 − cos α q0)/sin α, not / sin²α (@slide gram-schmidt-derivation, complex-slerp-derivation)", () => {
     for (let n = 0; n < 100; n++) {
       const alpha = 0.05 + 3 * r();
       if (Math.abs(alpha - Math.PI / 2) < 0.1) continue; // at 90° the printed forms happen to agree (sin α = sin²α = 1)
@@ -147,7 +147,7 @@ describe('errata listed in issue 2', () => {
     }
   });
 
-  it('"2D Matrix: 보간 Interpolation": θ = atan2(M10, M00); atan2(M01, M00) gives −θ', () => {
+  it('θ = atan2(M10, M00); atan2(M01, M00) gives −θ (@slide slerp-three-steps)', () => {
     for (const th of [deg(30), deg(-100), deg(170), 0.001]) {
       const m = mat2.rotation(th);
       expect(mat2.angle(m)).toBeCloseTo(th, 15);
@@ -161,7 +161,7 @@ describe('errata listed in issue 2', () => {
     expect(mat2.approxEqual(wrongStep, m1, 1e-3)).toBe(false);
   });
 
-  it('"Gimbal Lock": (90, 90, 90) = (0, 90, 0) for R = Rz·Ry·Rx (z-y-x Euler = x-y-z fixed), not for the slides\' z-y-x fixed', () => {
+  it("(90, 90, 90) = (0, 90, 0) for R = Rz·Ry·Rx (z-y-x Euler = x-y-z fixed), not for the slides' z-y-x fixed (@slide gimbal-lock)", () => {
     const a = deg(90);
     expectClose(euler.toMat3([a, a, a], 'ZYX', 'euler'), euler.toMat3([0, a, 0], 'ZYX', 'euler'), 1e-15);
     expectClose(euler.toMat3([a, a, a], 'XYZ', 'fixed'), euler.toMat3([0, a, 0], 'XYZ', 'fixed'), 1e-15);
@@ -225,7 +225,7 @@ describe('errata listed in issue 2', () => {
 });
 
 describe('further errata found while checking the slides', () => {
-  it('"Issues": 로테이션1 → 로테이션2 is R2·R1 (q2 q1) under the right-to-left rule, not 로테이션1 * 로테이션2', () => {
+  it('로테이션1 → 로테이션2 is R2·R1 (q2 q1) under the right-to-left rule, not 로테이션1 * 로테이션2 (@slide three-criteria)', () => {
     const q1 = quat.fromAxisAngle([0, 0, 1], deg(90)),
       q2 = quat.fromAxisAngle([1, 0, 0], deg(90));
     const p: Vec3 = [1, 0, 0];
@@ -238,7 +238,7 @@ describe('further errata found while checking the slides', () => {
     expectClose(mat3.apply(mat3.mul(m2, m1), p), stepwise, 1e-15);
   });
 
-  it('"3D 행렬": with v\' = M v (slides "행렬 표현", "변환 공식") the COLUMNS are the turned axes; rows only for row vectors', () => {
+  it("with v' = M v (@slide matrix-2d, quat-to-matrix) the COLUMNS are the turned axes; rows only for row vectors (@slide matrix-3d)", () => {
     const m = quat.toMat3(quat.fromAxisAngle([1, 2, 3], 0.8));
     for (let c = 0; c < 3; c++) {
       const e: Vec3 = [0, 0, 0].map((_, i) => (i === c ? 1 : 0)) as unknown as Vec3;
@@ -250,7 +250,7 @@ describe('further errata found while checking the slides', () => {
     expectClose(mat2.apply(R, [1, 0]), [R[0], R[2]], 0);
   });
 
-  it('"Example) Creating Rotation Quaternion": r = v1 × v2 must be normalized (|v1 × v2| = sin θ)', () => {
+  it('r = v1 × v2 must be normalized (|v1 × v2| = sin θ) (@slide quat-two-vectors)', () => {
     const v1: Vec3 = [1, 0, 0],
       v2: Vec3 = vec.normalize([1, 1, 0]); // θ = 45°
     const rr = vec.cross(v1, v2),
@@ -263,7 +263,7 @@ describe('further errata found while checking the slides', () => {
     expectSameRotation(q, quat.fromUnitVectors(v1, v2), 1e-15);
   });
 
-  it('"복소수의 half-angle 품의 특징": cos(θ + 180°) + i sin(θ + 180°) = −(cos θ + i sin θ), not equal to it; q p q = (−q) p (−q)', () => {
+  it('cos(θ + 180°) + i sin(θ + 180°) = −(cos θ + i sin θ), not equal to it; q p q = (−q) p (−q) (@slide complex-negation-proof)', () => {
     const th = deg(50);
     const q = complex.fromAngle(th),
       q180 = complex.fromAngle(th + Math.PI);
@@ -278,7 +278,7 @@ describe('further errata found while checking the slides', () => {
     expect(complex.approxEqual(complex.rotateHalfAngle(p, 2 * th), full, 1e-15)).toBe(true);
   });
 
-  it('"Euler Angle과 Fixed Angle의 변환 법": x-y-z Euler (a, b, c) == z-y-x fixed (c, b, a) — the angles reverse too', () => {
+  it('x-y-z Euler (a, b, c) == z-y-x fixed (c, b, a) — the angles reverse too (@slide euler-fixed-conversion)', () => {
     const a: Vec3 = [0.2, 0.7, -1.3];
     expectClose(euler.toMat3(a, 'XYZ', 'euler'), euler.toMat3([a[2], a[1], a[0]], 'ZYX', 'fixed'), 1e-15);
     expect(mat3.approxEqual(euler.toMat3(a, 'XYZ', 'euler'), euler.toMat3(a, 'ZYX', 'fixed'), 1e-2)).toBe(false);

@@ -45,7 +45,7 @@ describe('euler.toMat3 / toQuat', () => {
   });
 });
 
-describe('slide "Gimbal Lock": (90, 90, 90) = (0, 90, 0)', () => {
+describe('(90, 90, 90) = (0, 90, 0) (@slide gimbal-lock)', () => {
   /**
    * Finding: (90°, 90°, 90°) and (0°, 90°, 0°) are one orientation exactly for the product
    * R_z(90)·R_y(90)·R_x(90) — that is order ZYX kind 'euler' (z-y-x Euler) = order XYZ kind 'fixed'

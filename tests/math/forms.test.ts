@@ -117,7 +117,7 @@ describe('worked values', () => {
     expectClose(forms.write(q, 'euler', { ...s, order: 'ZXZ' }), [0, 0, 90], 1e-13);
   });
 
-  it("slide 'Euler Angle과 Fixed Angle의 변환법': x-y-z Euler (30, 45, 60) = z-y-x Fixed (60, 45, 30)", () => {
+  it('x-y-z Euler (30, 45, 60) = z-y-x Fixed (60, 45, 30) (@slide euler-fixed-conversion)', () => {
     const q = forms.read([30, 45, 60], 'euler', s).q!;
     expectClose(forms.write(q, 'euler', { ...s, order: 'ZYX', kind: 'fixed' }), [60, 45, 30], 1e-12);
     // and z-y-x Euler (a, b, c) = x-y-z Fixed (c, b, a)

@@ -3,8 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { angle2d, axisAngle, complex, mat2, mat3, mat4, quat, spline, vec, type Vec3 } from '../../src/math';
 import { deg, expectClose } from './helpers';
 
-describe('angle2d (slides "2D Angle: …")', () => {
-  it('"2D Angle: 보간": 30° vs 390° — one orientation, but the naive lerp sweeps a full turn', () => {
+describe('angle2d (@slide angle-concat, angle-lerp-setup, angle-lerp-30-390, angle-lerp-exercise, angle-range, rotation-2d)', () => {
+  it('30° vs 390° — one orientation, but the naive lerp sweeps a full turn (@slide angle-lerp-30-390, angle-range)', () => {
     const a = deg(30),
       b = deg(390);
     expect(angle2d.wrap(b)).toBeCloseTo(a, 14);
@@ -27,8 +27,8 @@ describe('angle2d (slides "2D Angle: …")', () => {
   });
 });
 
-describe('mat2 (slides "2D Matrix: …")', () => {
-  it('"2D Matrix: 보간": 0.5·I + 0.5·R90 = [0.5, −0.5; 0.5, 0.5] is not a rotation', () => {
+describe('mat2 (@slide matrix-lerp, chord-lerp, arc-slerp, position-to-orientation, lerp-to-slerp, slerp-three-steps)', () => {
+  it('0.5·I + 0.5·R90 = [0.5, −0.5; 0.5, 0.5] is not a rotation (@slide matrix-lerp)', () => {
     const m = mat2.lerp(mat2.identity(), mat2.rotation(deg(90)), 0.5);
     expectClose(m, [0.5, -0.5, 0.5, 0.5], 1e-16);
     expect(mat2.det(m)).toBeCloseTo(0.5, 15); // a rotation has det 1
@@ -56,7 +56,7 @@ describe('mat2 (slides "2D Matrix: …")', () => {
   it('(M_θ)^t = M_tθ; the row-vector form [x y]·Rᵀ gives the same point as R·(x, y)', () => {
     expectClose(mat2.pow(mat2.rotation(deg(80)), 0.25), mat2.rotation(deg(20)), 1e-15);
     const th = deg(30);
-    // slide "2D 회전 행렬": [x y] [cos θ, sin θ; −sin θ, cos θ] = [x cos θ − y sin θ, x sin θ + y cos θ]
+    // @slide column-vectors: [x y] [cos θ, sin θ; −sin θ, cos θ] = [x cos θ − y sin θ, x sin θ + y cos θ]
     const rowM = [Math.cos(th), Math.sin(th), -Math.sin(th), Math.cos(th)];
     expectClose(mat2.applyRow([2, 1], rowM), [2 * Math.cos(th) - Math.sin(th), 2 * Math.sin(th) + Math.cos(th)], 1e-15);
     expectClose(mat2.applyRow([2, 1], rowM), mat2.apply(mat2.rotation(th), [2, 1]), 1e-15);
@@ -66,7 +66,7 @@ describe('mat2 (slides "2D Matrix: …")', () => {
   });
 });
 
-describe('complex (slides "2D: 복소수 …")', () => {
+describe('complex (@slide complex-multiply, unit-complex, complex-rotation, complex-concat, complex-slerp-angle, complex-slerp-basis, complex-slerp-derivation, complex-slerp-limits)', () => {
   it('product, conjugate, inverse, modulus and argument', () => {
     const z = complex.create(3, 4);
     expect(complex.mul(z, complex.conjugate(z))).toEqual({ re: 25, im: 0 }); // z z* = r²
@@ -128,7 +128,7 @@ describe('mat3', () => {
   });
 });
 
-describe('mat4 (slides "위치이동 행렬", "cyclone", "특정 점을 중심으로 회전 하려면?")', () => {
+describe('mat4 (@slide translation-rotation, mover-set-orientation, rotate-about-point, rotate-about-point-code)', () => {
   it('points (w = 1) translate, directions (w = 0) do not', () => {
     const m = mat4.translation([1, 2, 3]);
     expect(mat4.transformPoint(m, [1, 1, 1])).toEqual([2, 3, 4]);
@@ -175,7 +175,7 @@ describe('mat4 (slides "위치이동 행렬", "cyclone", "특정 점을 중심�
   });
 });
 
-describe('axisAngle (slides "Axis angle", "Axis angle를 이용한 벡터 회전")', () => {
+describe('axisAngle (@slide rodrigues, axis-angle-rotate-vector)', () => {
   it("Rodrigues on the slides' example and the decomposition into along/across parts", () => {
     const p: Vec3 = [1, 1, 1];
     const r6 = Math.sqrt(6);
@@ -195,7 +195,7 @@ describe('axisAngle (slides "Axis angle", "Axis angle를 이용한 벡터 회전
   });
 });
 
-describe('spline (slide "위치 lerp 이 best 일까?")', () => {
+describe('spline (@slide splines)', () => {
   const pts: Vec3[] = [
     [0, 0, 0],
     [1, 2, 0],
@@ -295,7 +295,7 @@ describe('complex arithmetic used by the slerp construction', () => {
     expect(complex.sub(a, b)).toEqual({ re: 4, im: 1.5 });
     expect(complex.scale(a, -2)).toEqual({ re: -2, im: -4 });
     expect(complex.lerp(a, b, 0.25)).toEqual({ re: 0, im: 1.625 });
-    // q1' = (q1 − cos α q0) / sin α is the unit vector ⟂ q0 (slide "직각 축 구하기", corrected).
+    // q1' = (q1 − cos α q0) / sin α is the unit vector ⟂ q0 (corrected, @slide gram-schmidt-derivation).
     const q0 = complex.fromAngle(0.3);
     const q1 = complex.fromAngle(1.2);
     const cos = complex.dot(q0, q1);

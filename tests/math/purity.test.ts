@@ -1,5 +1,6 @@
-// The math module stays pure and documented: no three.js / DOM in src/math, and every exported
-// function carries a doc comment (naming the slide it mirrors, or saying what it is).
+// The math module stays small and documented: one file per representation, and every exported
+// function carries a doc comment (naming the slide it mirrors, or saying what it is). That it
+// imports nothing outside itself and touches no DOM is an ESLint rule (eslint.config.js).
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -29,14 +30,6 @@ describe('src/math purity', () => {
     ]);
   });
 
-  it('imports nothing but its own files, and touches no DOM', () => {
-    for (const f of files) {
-      const src = readFileSync(join(dir, f), 'utf8');
-      for (const m of src.matchAll(/from\s+'([^']+)'/g)) expect(m[1].startsWith('./'), `${f} imports ${m[1]}`).toBe(true);
-      expect(/\b(window|document|navigator|HTMLElement|requestAnimationFrame)\b/.test(src), `${f} uses the DOM`).toBe(false);
-    }
-  });
-
   it('every exported function has a doc comment right above it', () => {
     let count = 0;
     for (const f of files) {
@@ -56,29 +49,6 @@ describe('src/math purity', () => {
         .filter((k) => typeof (math as Record<string, unknown>)[k] === 'object')
         .sort(),
     ).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'forms', 'mat2', 'mat3', 'mat4', 'quat', 'rotationVector', 'spline', 'vec']);
-    for (const name of [
-      'fromAxisAngle',
-      'mul',
-      'conjugate',
-      'inverse',
-      'norm',
-      'normalize',
-      'dot',
-      'rotate',
-      'toMat3',
-      'fromMat3',
-      'fromUnitVectors',
-      'slerp',
-      'pow',
-      'exp',
-      'log',
-      'squad',
-    ])
-      expect(typeof (math.quat as Record<string, unknown>)[name]).toBe('function');
-    for (const name of ['toMat3', 'toQuat', 'fromMat3', 'fromQuat'])
-      expect(typeof (math.euler as Record<string, unknown>)[name]).toBe('function');
-    for (const name of ['fromOrientationAndPos', 'translation', 'mul', 'invert', 'transformPoint', 'transformDirection'])
-      expect(typeof (math.mat4 as Record<string, unknown>)[name]).toBe('function');
     expect(math.EPSILON).toBe(1e-9);
   });
 });

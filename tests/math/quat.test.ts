@@ -6,11 +6,11 @@ import { deg, expectClose, expectQuatClose, expectSameRotation, q4, randomQuat, 
 const S2 = Math.SQRT2 / 2;
 
 describe('worked examples (slides)', () => {
-  it('"Example) Creating Rotation Quaternion": 90° about z = (√2/2, 0, 0, √2/2)', () => {
+  it('90° about z = (√2/2, 0, 0, √2/2) (@slide quat-z-90)', () => {
     expectQuatClose(quat.fromAxisAngle([0, 0, 1], deg(90)), { w: S2, x: 0, y: 0, z: S2 }, 1e-15);
   });
 
-  it('"Example) 다음을 계산 하시 오": q = (2, 2, 0, 1)', () => {
+  it('q = (2, 2, 0, 1) (@slide quat-norm-example)', () => {
     const q = quat.create(2, 2, 0, 1);
     expect(quat.norm(q)).toBe(3);
     const qn = quat.normalize(q);
@@ -23,7 +23,7 @@ describe('worked examples (slides)', () => {
     expectQuatClose(quat.mul(quat.inverse(q), q), quat.identity(), 1e-15);
   });
 
-  it('"Example) 다음을 계산 하시 오": p = (1, 1, 1) about (1, 0, −1) by 60°', () => {
+  it('p = (1, 1, 1) about (1, 0, −1) by 60° (@slide quat-rotate-example)', () => {
     const q = quat.fromAxisAngle([1, 0, -1], deg(60));
     const h = 1 / (2 * Math.SQRT2);
     expectQuatClose(q, { w: Math.sqrt(3) / 2, x: h, y: 0, z: -h }, 1e-15);
@@ -36,7 +36,7 @@ describe('worked examples (slides)', () => {
     expect(vec.length(quat.rotate(q, [1, 1, 1]))).toBeCloseTo(Math.sqrt(3), 14);
   });
 
-  it('"Y축으로 60도 / 45도로 회전하는 사원 수"', () => {
+  it('Y 60° and Y 45° quaternions (@slide quat-y-60, quat-y-45-code, quat-y-45-result)', () => {
     expectQuatClose(quat.fromAxisAngle([0, 1, 0], deg(60)), { w: Math.sqrt(3) / 2, x: 0, y: 0.5, z: 0 }, 1e-15);
     const q45 = quat.fromAxisAngle([0, 1, 0], deg(45));
     expectQuatClose(q45, { w: Math.cos(Math.PI / 8), x: 0, y: Math.sin(Math.PI / 8), z: 0 }, 1e-15);
@@ -45,7 +45,7 @@ describe('worked examples (slides)', () => {
     expectClose(quat.rotate(q45, [1, 0, 0]), [S2, 0, -S2], 1e-15);
   });
 
-  it('"Example) Y축으로 45도로 회전한 후에 x축으로 90도 회전": q = q_x90 ⊗ q_y45', () => {
+  it('Y 45° then x 90°: q = q_x90 ⊗ q_y45 (@slide compose-world-local)', () => {
     const qy = quat.fromAxisAngle([0, 1, 0], deg(45));
     const qx = quat.fromAxisAngle([1, 0, 0], deg(90));
     const q = quat.mul(qx, qy); // right-to-left: y first, then x
@@ -60,7 +60,7 @@ describe('worked examples (slides)', () => {
     expectClose(quat.rotate(quat.mul(qy, qx), [1, 0, 0]), [S2, 0, -S2], 1e-15);
   });
 
-  it('"벡터를 연속적으로 회전하려면..": q1 (q0 p q0⁻¹) q1⁻¹ = (q1 q0) p (q1 q0)⁻¹', () => {
+  it('q1 (q0 p q0⁻¹) q1⁻¹ = (q1 q0) p (q1 q0)⁻¹ (@slide quat-compose)', () => {
     const r = rng(7);
     for (let i = 0; i < 100; i++) {
       const q0 = randomQuat(r),
@@ -70,7 +70,7 @@ describe('worked examples (slides)', () => {
     }
   });
 
-  it('"Negating 사원수": −q is the same rotation; r̂, θ equals −r̂, 2π − θ', () => {
+  it('−q is the same rotation; r̂, θ equals −r̂, 2π − θ (@slide quat-negation)', () => {
     const q = quat.fromAxisAngle([1, 2, 3], 1.1);
     expectClose(quat.toMat3(q), quat.toMat3(quat.negate(q)), 1e-16);
     const q2 = quat.fromAxisAngle([-1, -2, -3], 2 * Math.PI - 1.1);
@@ -270,7 +270,7 @@ describe('exp, log, pow, squad', () => {
     expect(quat.log(quat.create(0, 0, 0, 0)).w).toBe(-Infinity);
   });
 
-  it('slerp(a, b, t) = a (a⁻¹ b)^t (slide "q_t = q0 (q0⁻¹ q1)^t")', () => {
+  it('slerp(a, b, t) = a (a⁻¹ b)^t (@slide complex-slerp-derivation: q_t = q0 (q0⁻¹ q1)^t)', () => {
     const r = rng(9);
     for (let i = 0; i < 200; i++) {
       const a = randomQuat(r);

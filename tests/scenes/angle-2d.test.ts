@@ -7,7 +7,7 @@ import { fmtAngle } from '../../src/scenes/kit/format';
 const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
 
 describe('angle-2d scene model', () => {
-  it('concatenation: 30° then 60° is 90°, and 60° then 30° too (slide "Concatenation")', () => {
+  it('concatenation: 30° then 60° is 90°, and 60° then 30° too (@slide angle-concat)', () => {
     const m = angle2dModel({ ...base, mode: 'concat', theta: 30, phi: 60 });
     expect(m.thetaThenPhi).toBeCloseTo(90, 12);
     expect(m.phiThenTheta).toBeCloseTo(90, 12);
@@ -29,7 +29,7 @@ describe('angle-2d scene model', () => {
     expect(e).toBeCloseTo(60, 12);
   });
 
-  it('lerp from 30° to 90° at t = 0.5 is 60° (slide "Interpolation"), all three ways agree', () => {
+  it('lerp from 30° to 90° at t = 0.5 is 60° (@slide angle-lerp-setup), all three ways agree', () => {
     const m = angle2dModel({ ...base, phi: 90 });
     expect(m.naive).toBeCloseTo(60, 12);
     expect(m.wrapped).toBeCloseTo(60, 12);

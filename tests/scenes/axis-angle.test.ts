@@ -8,7 +8,7 @@ import { fromAzEl, toAzEl } from '../../src/scenes/kit/3d/direction';
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 
 describe('axis-angle scene model', () => {
-  it('slide "Axis Angle": p = (1, 1, 0) about y by 60°: a = (0, 1, 0), b = (1, 0, 0), p′ = (1/2, 1, −√3/2)', () => {
+  it('p = (1, 1, 0) about y by 60°: a = (0, 1, 0), b = (1, 0, 0), p′ = (1/2, 1, −√3/2) (@slide axis-angle-intro)', () => {
     const m = axisAngleModel({ theta: 60, axis: [0, 1, 0], p: [1, 1, 0] });
     close(m.a, [0, 1, 0]);
     close(m.b, [1, 0, 0]);
@@ -21,7 +21,7 @@ describe('axis-angle scene model', () => {
     expect(m.note).toBe('');
   });
 
-  it('slide "Axis angle를 이용한 벡터 회전": 90° gives a + r̂ × b = (0, 1, −1)', () => {
+  it('90° gives a + r̂ × b = (0, 1, −1) (@slide axis-angle-rotate-vector)', () => {
     const m = axisAngleModel({ theta: 90, axis: [0, 1, 0], p: [1, 1, 0] });
     close(m.pRot, [0, 1, -1]);
     close(m.bRot, m.rxb);

@@ -32,7 +32,7 @@ let seed = 7;
 const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 360 - 180;
 
 describe('euler-gimbal scene model', () => {
-  it('slide "Euler Angle": XYZ euler (30, 30, 30) is R_x R_y R_z (three.js Euler XYZ as oracle)', () => {
+  it('XYZ euler (30, 30, 30) is R_x R_y R_z (three.js Euler XYZ as oracle) (@slide euler-angles)', () => {
     const m = gimbalModel({ order: 'XYZ', kind: 'euler', angles: [30, 30, 30], demo: 'none' });
     close(m.R, threeEulerMat([30, 30, 30], 'XYZ'));
     // First column = the turned x axis: (cos b cos c, cos a sin c + sin a sin b cos c, …)
@@ -40,7 +40,7 @@ describe('euler-gimbal scene model', () => {
     expect(m.lock).toBe('free');
   });
 
-  it('slide "Euler Angle의 예": ZYX euler (45, 30, 20) = R_z(45) R_y(30) R_x(20)', () => {
+  it('ZYX euler (45, 30, 20) = R_z(45) R_y(30) R_x(20) (@slide euler-zyx)', () => {
     const m = gimbalModel({ order: 'ZYX', kind: 'euler', angles: [45, 30, 20], demo: 'none' });
     const expected = mat3.mul(mat3.mul(mat3.rotationZ(45 * d2r), mat3.rotationY(30 * d2r)), mat3.rotationX(20 * d2r));
     close(m.R, expected);
@@ -75,7 +75,7 @@ describe('euler-gimbal scene model', () => {
     close(rings[2].frame, threeEulerMat([30, 20, 10], 'ZYX'));
   });
 
-  it('slide "Euler Angle과 Fixed Angle의 변환 법": ghost XYZ euler (30, 45, 60) = ZYX fixed (60, 45, 30)', () => {
+  it('ghost XYZ euler (30, 45, 60) = ZYX fixed (60, 45, 30) (@slide euler-fixed-conversion)', () => {
     const m = gimbalModel({ order: 'XYZ', kind: 'euler', angles: [30, 45, 60], demo: 'ghost' });
     expect(m.ghost).not.toBeNull();
     expect(m.ghost!.order).toBe('ZYX');
@@ -85,7 +85,7 @@ describe('euler-gimbal scene model', () => {
     expect(m.ghost!.difference).toBeLessThan(1e-12);
   });
 
-  it('slide "Gimbal Lock": ZYX euler (90, 90, 90) = (0, 90, 0); also XYZ fixed; not XYZ euler nor ZYX fixed', () => {
+  it('ZYX euler (90, 90, 90) = (0, 90, 0); also XYZ fixed; not XYZ euler nor ZYX fixed (@slide gimbal-lock)', () => {
     const zyx = gimbalModel({ order: 'ZYX', kind: 'euler', angles: [90, 90, 90], demo: 'equivalence' });
     expect(zyx.ghost!.angles).toEqual([0, 90, 0]);
     expect(zyx.ghost!.same).toBe(true);

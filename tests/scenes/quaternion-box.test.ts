@@ -7,7 +7,7 @@ const close = (a: readonly number[], b: readonly number[], digits = 12) => a.for
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
 
 describe('quaternion-box scene model', () => {
-  it('slide "Example) Creating Rotation Quaternion": z 90° → (√2/2, 0, 0, √2/2); upper-left 2×2 = [[0, −1], [1, 0]]', () => {
+  it('z 90° → (√2/2, 0, 0, √2/2); upper-left 2×2 = [[0, −1], [1, 0]] (@slide quat-z-90)', () => {
     const m = quaternionBoxModel({ angle: 90, axis: [0, 0, 1], negate: false });
     close(q4(m.q), [Math.SQRT1_2, 0, 0, Math.SQRT1_2]);
     close([m.m[0], m.m[1], m.m[4], m.m[5]], [0, -1, 1, 0]);
@@ -15,7 +15,7 @@ describe('quaternion-box scene model', () => {
     close(m.pRot, [-2.5, 2.5, 0]);
   });
 
-  it('cyclone slides: Y 45° → (0.924, 0, 0.383, 0); Y 60° → (√3/2, 0, 1/2, 0)', () => {
+  it('Y 45° → (0.924, 0, 0.383, 0); Y 60° → (√3/2, 0, 1/2, 0) (@slide quat-y-45-result, quat-y-60)', () => {
     close(q4(quaternionBoxModel({ angle: 45, axis: [0, 1, 0], negate: false }).q), [Math.cos(Math.PI / 8), 0, Math.sin(Math.PI / 8), 0]);
     expect(quaternionBoxModel({ angle: 45, axis: [0, 1, 0], negate: false }).q.w).toBeCloseTo(0.924, 3);
     close(q4(quaternionBoxModel({ angle: 60, axis: [0, 1, 0], negate: false }).q), [Math.sqrt(3) / 2, 0, 0.5, 0]);
@@ -23,7 +23,7 @@ describe('quaternion-box scene model', () => {
     close(q4(quaternionBoxModel({ angle: 60, axis: [0, 2, 0], negate: false }).q), [Math.sqrt(3) / 2, 0, 0.5, 0]);
   });
 
-  it('slide "Negating 사원수": 120° about z and its negation give one matrix and one p′', () => {
+  it('120° about z and its negation give one matrix and one p′ (@slide quat-negation)', () => {
     const a = quaternionBoxModel({ angle: 120, axis: [0, 0, 1], negate: false });
     const b = quaternionBoxModel({ angle: 120, axis: [0, 0, 1], negate: true });
     close(q4(b.shown), [-0.5, 0, 0, -Math.sqrt(3) / 2]);

@@ -3,7 +3,7 @@ import { MathUtils, Matrix3, Vector2 } from 'three';
 import { rotation2dModel } from '../../src/scenes/rotation-2d/logic';
 
 describe('rotation-2d scene model', () => {
-  it('turns the basis: (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) (slide "행렬 표현", θ = 45°)', () => {
+  it('turns the basis: (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) (θ = 45°, @slide matrix-2d)', () => {
     const m = rotation2dModel({ theta: 45, x: 1, y: 0 });
     const h = Math.SQRT1_2;
     expect(m.ex[0]).toBeCloseTo(h, 15);

@@ -20,7 +20,7 @@ describe('two-vectors scene model', () => {
     }
   });
 
-  it('slide "Special cases": v2 = (1, 0.05, 0) is nearly parallel; stable q = (s/2, r/s) is a unit quaternion landing on v2', () => {
+  it('v2 = (1, 0.05, 0) is nearly parallel; stable q = (s/2, r/s) is a unit quaternion landing on v2 (@slide quat-two-vectors-parallel)', () => {
     const m = twoVectorsModel({ v1: [1, 0, 0], v2: [1, 0.05, 0], formula: 'stable' });
     expect(m.case).toBe('near-parallel');
     const th = Math.atan(0.05);

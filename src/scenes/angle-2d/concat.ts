@@ -1,4 +1,4 @@
-// The "결합" view of `angle-2d` (slide "2D Angle: Concatenation"): the frame turned by θ then
+// The "결합" view of `angle-2d` (@slide angle-concat): the frame turned by θ then
 // by φ (inner track) lands where φ then θ (outer track) lands; play runs both tracks.
 import { fmtAngle, texAngle, operand } from '../kit/format';
 import { ACCENT, AXIS_X, PURPLE, RAD } from '../kit/constants';

@@ -1,4 +1,4 @@
-// The "보간" view of `angle-2d` (slides "2D Angle: Interpolation"): the naive (1 − t)θ + tφ from
+// The "보간" view of `angle-2d` (@slide angle-lerp-setup, angle-range): the naive (1 − t)θ + tφ from
 // 30° to 390° spins a whole turn, wrapped into [0°, 360°) it stays put, the shortest way turns
 // by Δ in (−180°, 180°]; a plot of the three angles against t beside the circle.
 import { Arrow } from '../kit/arrow';

@@ -1,5 +1,5 @@
-// State → what the `angle-2d` scene draws (slides "2D angle", "2D Angle: Concatenation",
-// "2D Angle: Interpolation"): a frame turned by θ then by φ (addition, commutative), and the
+// State → what the `angle-2d` scene draws (@slide angle-2d, angle-concat, angle-lerp-setup, angle-range):
+// a frame turned by θ then by φ (addition, commutative), and the
 // interpolation pitfall: the naive (1 − t)θ + tφ from 30° to 390° spins a whole turn, the
 // angles wrapped into [0°, 360°) do not, and the shortest way uses a difference in (−180°, 180°].
 // Pure: degrees in and out, every number from src/math.
@@ -64,7 +64,7 @@ export function angle2dModel(s: Angle2DState): Angle2DModel {
   };
 }
 
-/** The frame turned by `deg`: its x and y axes, the columns of R(θ) (slide "행렬 표현"). */
+/** The frame turned by `deg`: its x and y axes, the columns of R(θ) (@slide matrix-2d). */
 export function frameAxes(deg: number): { readonly x: Vec2; readonly y: Vec2 } {
   const r = mat2.rotation(toRadians(deg));
   return { x: [r[0], r[2]], y: [r[1], r[3]] };

@@ -1,5 +1,5 @@
-// State → what the `axis-angle` scene draws (slides "Axis angle" and "Axis angle를 이용한 벡터
-// 회전"): p split into a (along r̂) and b (across), the circle b sweeps in the plane ⟂ r̂, the
+// State → what the `axis-angle` scene draws (@slide axis-angle-intro, rodrigues, axis-angle-rotate-vector):
+// p split into a (along r̂) and b (across), the circle b sweeps in the plane ⟂ r̂, the
 // rotated result, and the three terms of Rodrigues' formula. Pure: numbers only from src/math.
 import { axisAngle, toRadians, vec, type Vec3 } from '../../math';
 

@@ -1,4 +1,4 @@
-// The "현 나누기 (lerp)" view of `circle-lerp-slerp` (slide "2D Matrix: 보간"): the chord between
+// The "현 나누기 (lerp)" view of `circle-lerp-slerp` (@slide chord-lerp): the chord between
 // the x axes cut into n equal lengths gives unequal angles (large in the middle); the plot shows
 // the normalized chord point running ahead of the arc's. Drag the orange point along the chord (t).
 import { fmt } from '../kit/format';

@@ -1,4 +1,4 @@
-// The "행렬 lerp" view of `circle-lerp-slerp` (slide "선형 보간의 문제점: 보간 Example"): the
+// The "행렬 lerp" view of `circle-lerp-slerp` (@slide matrix-lerp-problem): the
 // element-wise (1 − t)M₀ + tM₁ shrinks the basis (live lengths, still at right angles in 2D);
 // the plot shows |x_t| dipping against t. Drag the orange point along the chord (t).
 import { texMatrix, fmt, texAngle } from '../kit/format';

@@ -1,5 +1,4 @@
-// State → what the `circle-lerp-slerp` scene draws (slides "선형 보간의 문제점: 보간 Example",
-// "2D Matrix: 보간(Interpolation)" … "2D Matrix: 보간 Interpolation" SLERP process): frames
+// State → what the `circle-lerp-slerp` scene draws (@slide matrix-lerp-problem, chord-lerp, arc-slerp, position-to-orientation, lerp-to-slerp, slerp-three-steps): frames
 // M0 = R(−45°) (red) and M1 = R(90°) (blue).
 // - lerp: (1 − t)M0 + tM1, whose basis shrinks (|x_t| = |y_t| < 1; in 2D it stays at 90°: the lerp
 //   of two rotations is a rotation times a scale);

@@ -1,4 +1,4 @@
-// The "호 나누기 (slerp)" view of `circle-lerp-slerp` (slide "2D Matrix: 보간 Interpolation"): the
+// The "호 나누기 (slerp)" view of `circle-lerp-slerp` (@slide arc-slerp): the
 // arc from M₀ to M₁ cut by slerp into n equal angles (the chord's cut dashed behind), θ and tθ
 // on the circle; the plot's slerp line is straight. Drag the frame at t along the arc.
 import { fmt, texAngle } from '../kit/format';

@@ -1,4 +1,4 @@
-// The "slerp 단계" view of `circle-lerp-slerp` (slide "2D Matrix: 보간 Interpolation" SLERP
+// The "slerp 단계" view of `circle-lerp-slerp` (@slide slerp-three-steps: SLERP
 // process): ① M = M₁M₀⁻¹, ② θ = atan2(M₁₀, M₀₀), ③ M_tθ M₀, drawn as the θ arc, its part tθ and
 // the result frame; optionally where the printed atan2(M01, M00) would turn instead.
 import { fmt, fmtAngle, texAngle, texMatrix } from '../kit/format';

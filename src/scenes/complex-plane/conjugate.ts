@@ -1,4 +1,4 @@
-// The "켤레와 역" view of `complex-plane` (slide "복소수의 켤레와 역"): z = r e^{iθ}, its conjugate
+// The "켤레와 역" view of `complex-plane` (@slide complex-properties): z = r e^{iθ}, its conjugate
 // z* = r e^{−iθ} (mirrored in the real axis) and z⁻¹ = z*/r², which is z* when r = 1. Drag z (θ and
 // r) or z* (θ); the view zooms out for r > 1 once the drag ends.
 import type { Arrow } from '../kit/arrow';

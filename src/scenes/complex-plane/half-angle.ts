@@ -1,4 +1,4 @@
-// The "half-angle" view of `complex-plane` (slides "복소수의 half-angle 폼" …): q = cos(θ/2) + i sin(θ/2)
+// The "half-angle" view of `complex-plane` (@slide complex-half-angle, complex-half-angle-negation, complex-negation-proof): q = cos(θ/2) + i sin(θ/2)
 // and −q turn p = 0.75 to the same q p q = (−q) p (−q) = p e^{iθ}, each in two half turns; while θ
 // goes once round, q covers only half the circle (double cover). Drag q, −q or q p q (θ); play
 // runs θ from 0° to 360°.

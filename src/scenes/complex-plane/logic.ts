@@ -1,4 +1,4 @@
-// State → what the `complex-plane` scene draws (slides "2D: 복소수" … "복소수의 half-angle 폼의 특징"):
+// State → what the `complex-plane` scene draws (@slide complex-multiply, unit-complex, complex-properties, complex-rotation, complex-concat, complex-slerp-angle, complex-slerp-basis, complex-slerp-derivation, gram-schmidt-figure, gram-schmidt-derivation, complex-slerp-limits, complex-half-angle, complex-half-angle-negation):
 // - multiply: e^{iθ}·e^{iφ} = e^{i(θ+φ)} (multiplying unit complex numbers adds angles), the
 //   product's components (ac − bd, bc + ad) against the dot product ac + bd;
 // - conjugate: z = r e^{iθ}, z* = r e^{−iθ}, z⁻¹ = z*/r² (= z* when r = 1), z z* = r², z z⁻¹ = 1;

@@ -1,4 +1,4 @@
-// The "곱셈 = 회전" view of `complex-plane` (slide "복소수의 곱셈"): e^{iθ}·e^{iφ} = e^{i(θ+φ)}, the
+// The "곱셈 = 회전" view of `complex-plane` (@slide complex-multiply, complex-rotation): e^{iθ}·e^{iφ} = e^{i(θ+φ)}, the
 // angles add (arcs θ, then φ, and θ + φ) and the length stays 1; the product's components against
 // the dot product ac + bd. Drag z₁ (θ), z₂ (φ) or z₁z₂ (φ).
 import type { Arrow } from '../kit/arrow';

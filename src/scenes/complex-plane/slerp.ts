@@ -1,4 +1,4 @@
-// The "slerp 구성" view of `complex-plane` (slides "2D: 복소수 보간", "직각 축 q₁′ 로 q_t 만들기"):
+// The "slerp 구성" view of `complex-plane` (@slide complex-slerp-angle, complex-slerp-basis):
 // q₀ = e^{iθ}, q₁ = e^{iφ}, α = acos(q₀·q₁), the unit q₁′ ⟂ q₀ (Gram–Schmidt: q₁ minus its
 // projection on q₀), q_t = cos(tα) q₀ + sin(tα) q₁′ as a parallelogram, against the normalized lerp
 // on the chord; a plot of the angle turned against t beside the circle. Drag q_t (t), q₀ (θ), q₁

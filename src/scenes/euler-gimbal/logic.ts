@@ -1,5 +1,5 @@
-// State → what the `euler-gimbal` scene draws (slides "Euler Angle", "Euler angle vs Fixed angle",
-// "Euler Angle과 Fixed Angle의 변환 법", "Gimbal Lock"): three nested gimbal rings, the object's
+// State → what the `euler-gimbal` scene draws (@slide euler-angles, euler-vs-fixed, euler-fixed-conversion, gimbal-lock):
+// three nested gimbal rings, the object's
 // rotation matrix, the gimbal-lock state, and the ghost copy of the demos. Pure: src/math only.
 //
 // A gimbal realizes intrinsic (moving-axes) angles: the outer ring turns about a world axis, each
@@ -121,7 +121,7 @@ export function ringsOf(order: EulerOrder, kind: EulerKind, angles: Vec3): [Ring
   })) as [Ring, Ring, Ring];
 }
 
-/** The slide "Gimbal Lock: (90, 90, 90) = (0, 90, 0)": the two angle triples of the equivalence demo (degrees). */
+/** @slide gimbal-lock: the two angle triples of the equivalence demo (degrees). */
 export const EQUIVALENCE: { readonly from: Vec3; readonly to: Vec3 } = { from: [90, 90, 90], to: [0, 90, 0] };
 
 /** The ghost's angles for a demo: ghost = the other kind (converted); equivalence = EQUIVALENCE.to. */

@@ -1,4 +1,4 @@
-// Scene `homogeneous`: "3차원 포인트 (x, y, z, 1), 3차원 벡터 (x, y, z, 0)". One 4×4 matrix
+// Scene `homogeneous` (@slide cyclone-why-4x4): "3차원 포인트 (x, y, z, 1), 3차원 벡터 (x, y, z, 0)". One 4×4 matrix
 // M = [R | t] acts on a point and on a vector: the point turns and moves, the vector only turns.
 // The smallest complete scene: copy it to start a new one (src/scenes/README.md).
 import { Mesh, MeshLambertMaterial, SphereGeometry, Vector3 } from 'three';

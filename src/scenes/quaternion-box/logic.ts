@@ -1,5 +1,5 @@
-// State → what the `quaternion-box` scene draws (slides "사원 수 회전이란?", "Negating 사원수",
-// "변환 공식 (사원수 -> 행렬)", cyclone's Mover): a unit quaternion from axis + angle, its 4×4
+// State → what the `quaternion-box` scene draws (@slide unit-quaternion, quat-negation, quat-to-matrix;
+// cyclone's Mover): a unit quaternion from axis + angle, its 4×4
 // matrix (setOrientationAndPos done right), q vs −q, and a vector p turned by q p q⁻¹. Pure.
 import { mat4, quat, toRadians, vec, type Mat4, type Quat, type Vec3 } from '../../math';
 

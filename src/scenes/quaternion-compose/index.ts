@@ -1,4 +1,4 @@
-// Scene `quaternion-compose`: "Y축으로 45도로 회전한 후에 x축으로 90도 회전" against the reverse
+// Scene `quaternion-compose` (@slide compose-world-local): Y 45° then X 90° against the reverse
 // order, side by side (two sub-viewports of one canvas, one shared camera): q_x q_y (Y first) on
 // the left, q_y q_x (X first) on the right. Step 0 → 1 → 2 applies one rotation at a time about the
 // fixed world axes (drawn through the box centre), with the previous state as a ghost.

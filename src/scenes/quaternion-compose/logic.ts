@@ -1,5 +1,5 @@
-// State → what the `quaternion-compose` scene draws: slide "Y축으로 45도로 회전한 후에 x축으로 90도"
-// (and "벡터를 연속적으로 회전하려면.."): two boxes, one turned Y 45° then X 90° (q_x ⊗ q_y, the first
+// State → what the `quaternion-compose` scene draws: @slide compose-world-local
+// (and @slide quat-compose): two boxes, one turned Y 45° then X 90° (q_x ⊗ q_y, the first
 // rotation on the right), the other the reverse order (q_y ⊗ q_x), both about the fixed world axes.
 // `progress` runs 0 → 2: 0 = identity, 1 = after the first rotation, 2 = after both; values in
 // between turn the current rotation part of the way (the play button). Pure: tested without a browser.

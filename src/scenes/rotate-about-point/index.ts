@@ -1,4 +1,4 @@
-// Scene `rotate-about-point`: slides "특정 점을 중심으로 회전 하려면?" / "한꺼번에 하면 안되나요?".
+// Scene `rotate-about-point`: @slide rotate-about-point, rotate-about-point-code, set-orientation-once.
 // The cyclone box turned about its lower-left corner edge by m2·m = R·T (translate so the corner sits
 // on the y axis, then rotate about the origin) against setOrientationAndPos(c, (1.5, 0, 1.5)) =
 // [R | t] = T·R "at once" (rotate about the box's own centre, then translate). The unrotated box m

@@ -1,5 +1,5 @@
-// State → what the `rotate-about-point` scene draws: slides "특정 점을 중심으로 회전 하려면?" and
-// "한꺼번에 하면 안되나요?". The cyclone code builds
+// State → what the `rotate-about-point` scene draws: @slide rotate-about-point, rotate-about-point-code, set-orientation-once.
+// The cyclone code builds
 //   m  = setOrientationAndPos((1, 0, 0, 0), (1.5, 0, 1.5))   — the translation T
 //   m2 = setOrientationAndPos(c, (0, 0, 0)), c = θ about y    — the rotation R
 // and draws the box with m2 * m = R·T: T first (the box's lower-left corner edge lands on the

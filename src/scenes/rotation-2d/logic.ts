@@ -1,4 +1,4 @@
-// State → what the `rotation-2d` scene draws (slides "2D Angle: Rotation", "행렬 표현", "3D 회전"):
+// State → what the `rotation-2d` scene draws (@slide rotation-2d, matrix-2d, rotation-matrix-properties):
 // the vector (x, y) rotated by θ, R(x, y, θ) = (x cos θ − y sin θ, x sin θ + y cos θ); the basis
 // (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) as the columns of R; and R⁻¹ = Rᵀ.
 // Pure: degrees in, every number from src/math.

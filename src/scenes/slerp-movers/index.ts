@@ -1,4 +1,4 @@
-// Scene `slerp-movers`: the slides' "Slerp 연습". Movers A (fixed), C (fixed) and B between them:
+// Scene `slerp-movers`: @slide slerp-movers, slerp-movers-ui, slerp-movers-init. Movers A (fixed), C (fixed) and B between them:
 // orientation slerp(A, C, v), position B = C·t + A(1 − t), v on the slider (MyGlWindow::testValue).
 // Compare modes: slerp, normalized lerp, entrywise matrix lerp (not a rotation: the box shrinks and
 // skews) and Euler-angle lerp; a grey outline keeps slerp's B for comparison. The flip toggle drops

@@ -1,4 +1,4 @@
-// State → what the `slerp-movers` scene draws: the slides' "Slerp 연습" exactly. Three Movers:
+// State → what the `slerp-movers` scene draws: @slide slerp-movers, slerp-movers-ui, slerp-movers-init exactly. Three Movers:
 // A fixed (−45° about x, at (0, 1.5, 0)), C fixed (45° about (1, 1, 0), at (0, 10.5, 0)) and B
 // between them: orientation slerp(A, C, v), position B = C·t + A(1 − t) (the slide's lerp hint),
 // v = the slider of MyGlWindow::testValue. For comparison B can also be made by normalized lerp,

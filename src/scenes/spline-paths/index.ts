@@ -1,4 +1,4 @@
-// Scene `spline-paths`: "위치 lerp 이 best 일까?". Five draggable keyframe positions joined by a
+// Scene `spline-paths`: @slide splines. Five draggable keyframe positions joined by a
 // polyline (linear), a Hermite spline (its tangents are draggable too), one Bézier curve over all
 // points, a uniform cubic B-spline or a Catmull-Rom spline; a box moves along at t, oriented by
 // piecewise slerp or by squad of the keyframe orientations (small axis triads at the keys). The

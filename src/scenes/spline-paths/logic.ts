@@ -1,4 +1,4 @@
-// State → what the `spline-paths` scene draws: slide "위치 lerp 이 best 일까?". Keyframe positions
+// State → what the `spline-paths` scene draws: @slide splines. Keyframe positions
 // joined by a polyline (linear), a Hermite spline (explicit tangents), one Bézier curve over all
 // control points, a uniform cubic B-spline and a Catmull-Rom spline (math/spline), with a box moving
 // along at global t ∈ [0, 1], oriented by piecewise slerp or by squad of the keyframe orientations.

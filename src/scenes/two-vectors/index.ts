@@ -1,5 +1,5 @@
-// Scene `two-vectors`: the quaternion that turns v1 onto v2 (slides "Example) Creating Rotation
-// Quaternion" and "Special cases"). Both tips are dragged on the unit sphere; the readout shows the
+// Scene `two-vectors`: the quaternion that turns v1 onto v2
+// (@slide quat-two-vectors, quat-two-vectors-parallel, quat-two-vectors-antiparallel). Both tips are dragged on the unit sphere; the readout shows the
 // chosen formula with live numbers and how far q v1 q⁻¹ lands from v2 for all three. Presets show
 // the nearly parallel and the (nearly) antiparallel cases, where the formulas differ.
 import { Vector3 } from 'three';

@@ -1,5 +1,5 @@
-// State → what the `two-vectors` scene draws (slides "Example) Creating Rotation Quaternion" and
-// "Special cases"): the quaternion that turns v1 onto v2 by the chosen formula, the axis
+// State → what the `two-vectors` scene draws (@slide quat-two-vectors, quat-two-vectors-parallel, quat-two-vectors-antiparallel):
+// the quaternion that turns v1 onto v2 by the chosen formula, the axis
 // r = v1 × v2, the angle θ = acos(v1·v2), and how well q v1 q⁻¹ lands on v2. Pure.
 import { quat, toDegrees, vec, type Quat, type Vec3 } from '../../math';
 
