@@ -21,6 +21,24 @@ export default tseslint.config(
     },
   },
   {
+    // src/math is pure TypeScript: it imports only its own files and touches no DOM.
+    files: ['src/math/**/*.ts'],
+    rules: {
+      'no-restricted-imports': ['error', { patterns: [{ regex: '^(?!\\./)', message: 'src/math imports nothing outside itself.' }] }],
+      'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'HTMLElement', 'requestAnimationFrame', 'localStorage'],
+    },
+  },
+  {
+    // The layers below the deck shell know nothing of it: scenes, exercises and the URL format are used by the deck, not the reverse.
+    files: ['src/scenes/**/*.ts', 'src/exercises/**/*.ts', 'src/url/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        { patterns: [{ regex: '(^|/)deck(/|$)', message: 'src/scenes, src/exercises and src/url import nothing from src/deck.' }] },
+      ],
+    },
+  },
+  {
     // A scene module's `mount` must be declared as a MountScene, so the compiler checks the contract.
     files: ['src/scenes/*/index.ts'],
     rules: {

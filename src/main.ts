@@ -1,10 +1,13 @@
 // Entry point: builds the deck over the slides the build step put in the page and wires the
 // controllers around it. `?presenter` opens the presenter view; `?print` the print layout.
+// Controllers are created in the order their actions appear in the toolbar and the help overlay.
 import '@fontsource/noto-sans-kr/400.css';
 import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
 import { Deck } from './deck/deck';
+import { Actions } from './deck/actions';
+import { addMoves } from './deck/moves';
 import { chunkContent } from './deck/chunks';
 import { KeyboardController } from './deck/keyboard';
 import { HashController } from './deck/hash';
@@ -13,9 +16,10 @@ import { ProgressController } from './deck/progress';
 import { ThemeController } from './deck/theme';
 import { ScaleController } from './deck/scale';
 import { BlackoutController } from './deck/blackout';
+import { FullscreenController } from './deck/fullscreen';
 import { HelpController } from './deck/help';
 import { OverviewController } from './deck/overview';
-import { SyncController, openPresenter } from './deck/sync';
+import { SyncController, presenterAction } from './deck/sync';
 import { PresenterView } from './deck/presenter-view';
 import { SceneController } from './deck/scenes';
 import { ExerciseController } from './deck/exercises';
@@ -28,8 +32,8 @@ import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
 import { NoticeController } from './deck/notice';
 import { registerOffline } from './deck/offline';
-import type { ActionName } from './deck/shortcuts';
 import { HallTools } from './deck/hall';
+import { setMode } from './deck/shell';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -47,59 +51,14 @@ export interface DeckHandle {
   destroy(): void;
 }
 
-/** What the shortcut actions reach; controllers that only some windows have are optional. */
-interface Actions {
-  readonly deck: Deck;
-  readonly theme: ThemeController;
-  readonly help: HelpController;
-  overview?: OverviewController;
-  blackout?: BlackoutController;
-  hall?: HallTools;
-}
-
-/** The one dispatcher of the shortcut table's actions (keyboard and toolbar alike). */
-function runner(a: Actions): (action: ActionName) => void {
-  return (action) => {
-    if (a.blackout?.active && action !== 'blackout') a.blackout.toggle(false);
-    switch (action) {
-      case 'next':
-        return a.deck.next('key');
-      case 'prev':
-        return a.deck.prev('key');
-      case 'first':
-        return a.deck.first('key');
-      case 'last':
-        return a.deck.last('key');
-      case 'overview':
-        return a.overview?.toggle();
-      case 'escape':
-        return a.help.open ? a.help.toggle() : a.overview?.toggle();
-      case 'presenter':
-        return void openPresenter();
-      case 'fullscreen':
-        if (document.fullscreenElement) void document.exitFullscreen();
-        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
-        return;
-      case 'blackout':
-        return a.blackout?.toggle();
-      case 'theme':
-        return a.theme.toggle();
-      case 'help':
-        return a.help.toggle();
-      default: // the hall tools: draw, undo, laser, spotlight, qr, focus
-        return a.hall?.run(action);
-    }
-  };
-}
-
 /** What every window's controllers are wired from. */
 interface Wiring {
   readonly root: HTMLElement;
   readonly announcer: HTMLElement;
   readonly params: URLSearchParams;
+  readonly deck: Deck;
   readonly actions: Actions;
   readonly keyboard: KeyboardController;
-  readonly run: (action: ActionName) => void;
   /** Registers a controller for the handle's `destroy()`; returns it. */
   readonly own: <T extends Destroyable>(c: T) => T;
 }
@@ -115,12 +74,13 @@ export function startDeck(): DeckHandle {
     return c;
   };
   const deck = own(new Deck(root, chunkContent()));
-  const actions: Actions = { deck, theme: own(new ThemeController()), help: own(new HelpController()) };
-  const run = runner(actions);
-  const keyboard = own(new KeyboardController(deck, run));
-  const w: Wiring = { root, announcer, params: new URLSearchParams(location.search), actions, keyboard, run, own };
+  const actions = new Actions();
+  own({ destroy: addMoves(actions, deck) });
+  const keyboard = own(new KeyboardController(deck, actions));
+  const w: Wiring = { root, announcer, params: new URLSearchParams(location.search), deck, actions, keyboard, own };
   if (w.params.has('presenter')) startPresenter(w);
   else startAudience(w);
+  own(new HelpController(actions, keyboard));
   return {
     deck,
     destroy() {
@@ -129,53 +89,53 @@ export function startDeck(): DeckHandle {
   };
 }
 
-function startPresenter({ actions, keyboard, run, own }: Wiring): void {
-  const { deck } = actions;
+function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
   deck.show({ index: 0, step: 0 }, 'init');
-  const view = own(new PresenterView(deck));
+  const view = own(new PresenterView(deck, actions));
   const sync = own(new SyncController(deck, 'presenter'));
-  sync.onSnapshot = (index, src) => view.setSnapshot(index, src);
-  const toolbar = own(new Toolbar(run, ['presenter', 'overview', 'fullscreen']));
-  actions.hall = own(new HallTools({ role: 'presenter', deck, keyboard, sync, toolbar, preview: view }));
+  own({ destroy: sync.onSnapshot((index, src) => view.setSnapshot(index, src)) });
+  own(new ThemeController(actions));
+  own(new FullscreenController(actions));
+  own(new HallTools({ role: 'presenter', deck, actions, keyboard, sync, preview: view }));
+  own(new Toolbar(actions, ['fullscreen']));
 }
 
-function startAudience({ root, announcer, params, actions, keyboard, run, own }: Wiring): void {
-  const { deck } = actions;
+function startAudience({ root, announcer, params, deck, actions, keyboard, own }: Wiring): void {
   own(new NoticeController());
   const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
   const layout = own(new LayoutController(deck, interaction));
   own(new ScaleController(root));
   own(new ProgressController(deck, announcer));
-  own(new TouchController(deck, root));
-  actions.overview = own(new OverviewController(deck, keyboard));
-  actions.blackout = own(new BlackoutController());
+  own(new TouchController(actions, root));
+  own(new OverviewController(deck, actions, keyboard));
+  own({ destroy: actions.add(presenterAction()) });
+  const theme = own(new ThemeController(actions));
+  own(new FullscreenController(actions));
+  own(new BlackoutController(actions));
   const sync = own(new SyncController(deck, 'audience'));
   const scenes = own(
-    new SceneController(deck, hash, () => layout.reading, actions.theme.onChange, {
+    new SceneController(deck, hash, () => layout.reading, theme.onChange, {
       feed: { wanted: () => sync.presenterConnected, publish: (index, src) => sync.postSnapshot(index, src) },
       waitFor: () => (layout.reading && !params.has('print') ? interaction : null),
     }),
   );
-  sync.onPresenter = () => {
-    scenes.feedSoon();
-    actions.hall?.presenterConnected();
-  };
+  own({ destroy: sync.onPresenter(() => scenes.feedSoon()) });
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
-  own(new PrintController(deck, scenes, exercises, fit, params.has('print')));
-  const toolbar = own(new Toolbar(run));
   own(new BackgroundContent(deck, interaction));
   const slideBox = () => !layout.reading;
-  actions.hall = own(new HallTools({ role: 'audience', deck, keyboard, sync, toolbar, preview: null, slideBox }));
+  own(new HallTools({ role: 'audience', deck, actions, keyboard, sync, preview: null, slideBox }));
+  own(new PrintController(actions, deck, scenes, exercises, fit, params.has('print')));
+  own(new Toolbar(actions));
   own(readyMark());
   own(registerOffline(params));
 }
 
-/** `deck-ready` on <body> while the deck runs (the stylesheet shows slide 1 until then). */
+/** The `ready` mode while the deck runs (the stylesheet shows slide 1 until then). */
 function readyMark(): Destroyable {
-  document.body.classList.add('deck-ready');
-  return { destroy: () => document.body.classList.remove('deck-ready') };
+  setMode('ready', true);
+  return { destroy: () => setMode('ready', false) };
 }
 
 const handle = startDeck();

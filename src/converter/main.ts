@@ -9,7 +9,7 @@ import './page.css';
 import { ThemeController } from '../deck/theme';
 import { NoticeController } from '../deck/notice';
 import { registerOffline } from '../deck/offline';
-import { parseQuery } from '../deck/state';
+import { parseQuery } from '../url/hash';
 import { NO_WEBGL_MESSAGE, SceneRuntime } from '../scenes/runtime';
 import { paramsFromQuery, queryFromParams } from '../scenes/url-state';
 import { resolveSceneParams, type SceneParams } from '../scenes/catalog';

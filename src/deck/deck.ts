@@ -25,8 +25,12 @@ export type ContentSource = (index: number) => Promise<string>;
 
 const LOAD_FAILED = '이 슬라이드를 불러오지 못했습니다. 네트워크 연결을 확인해 주세요 — 다시 연결되면 자동으로 불러옵니다.';
 
-/** Why the deck moved: controllers use it to avoid echoing a move back to where it came from. */
-export type MoveSource = 'init' | 'key' | 'touch' | 'hash' | 'ui' | 'remote' | 'scroll';
+/**
+ * Why the deck moved: controllers use it to avoid echoing a move back to where it came from.
+ * 'user': a key, button, swipe or click in this window; 'hash': the URL changed (a link, back,
+ * forward, a hand edit); 'remote': another window; 'scroll': the reading layout's scroll position.
+ */
+export type MoveSource = 'init' | 'user' | 'hash' | 'remote' | 'scroll';
 
 export interface DeckChange {
   readonly state: DeckState;
@@ -41,8 +45,9 @@ export class Deck {
   readonly shape: DeckShape;
   private current: DeckState | null = null;
   /** False in the reading layout, where every step is shown and next/prev move whole slides. */
-  useSteps = true;
+  private stepReveal = true;
   private readonly listeners = new Set<Listener>();
+  private readonly slideListeners = new Set<Listener>();
   private readonly beforeRenderListeners = new Set<Listener>();
   private readonly contentListeners = new Set<(index: number) => void>();
   private readonly loading = new Map<number, Promise<boolean>>();
@@ -74,20 +79,27 @@ export class Deck {
     return this.sections[this.state.index];
   }
 
-  /** Subscribes to changes; returns the unsubscribe function. */
+  /** Subscribes to every change, a step revealed or another slide; returns the unsubscribe function. */
   onChange(listener: Listener): () => void {
     this.listeners.add(listener);
     return () => this.listeners.delete(listener);
   }
 
   /**
-   * Subscribes to changes before the new state is rendered, while the page still shows the old one:
-   * for work that would otherwise force a style pass over the just-changed slides (writing the URL
-   * does). Returns the unsubscribe function.
+   * Subscribes to slide changes only (the first slide shown included; steps are not): after the new
+   * slide is rendered, or with `beforeRender` while the page still shows the old one — for work that
+   * would otherwise force a style pass over the just-changed slides (writing the URL does). Returns
+   * the unsubscribe function.
    */
-  onBeforeRender(listener: Listener): () => void {
-    this.beforeRenderListeners.add(listener);
-    return () => this.beforeRenderListeners.delete(listener);
+  onSlide(listener: Listener, { beforeRender = false } = {}): () => void {
+    const set = beforeRender ? this.beforeRenderListeners : this.slideListeners;
+    set.add(listener);
+    return () => set.delete(listener);
+  }
+
+  /** Step reveal on (next/prev walk a slide's steps) or off (the reading layout shows every step; next/prev move whole slides). */
+  setStepReveal(on: boolean): void {
+    this.stepReveal = on;
   }
 
   /** True when slide `index`'s content is in its section. */
@@ -157,10 +169,12 @@ export class Deck {
     if (previous && previous.index === s.index && previous.step === s.step) return;
     this.current = s;
     const change: DeckChange = { state: s, previous, source };
-    for (const l of this.beforeRenderListeners) l(change);
+    const newSlide = !previous || previous.index !== s.index;
+    if (newSlide) for (const l of this.beforeRenderListeners) l(change);
     this.render(previous, s);
+    if (newSlide) for (const l of this.slideListeners) l(change);
     for (const l of this.listeners) l(change);
-    if (!previous || previous.index !== s.index) void this.ensureContent(s.index).then(() => this.prefetch(s.index));
+    if (newSlide) void this.ensureContent(s.index).then(() => this.prefetch(s.index));
   }
 
   /**
@@ -177,11 +191,11 @@ export class Deck {
   }
 
   next(source: MoveSource): void {
-    this.show((this.useSteps ? nav.next : nav.nextSlide)(this.shape, this.state), source);
+    this.show((this.stepReveal ? nav.next : nav.nextSlide)(this.shape, this.state), source);
   }
 
   prev(source: MoveSource): void {
-    this.show((this.useSteps ? nav.prev : nav.prevSlide)(this.shape, this.state), source);
+    this.show((this.stepReveal ? nav.prev : nav.prevSlide)(this.shape, this.state), source);
   }
 
   /** Slide `index` (0-based), fully revealed when coming back from a later slide. */
@@ -206,6 +220,7 @@ export class Deck {
   destroy(): void {
     this.destroyed = true;
     this.listeners.clear();
+    this.slideListeners.clear();
     this.beforeRenderListeners.clear();
     this.contentListeners.clear();
     window.removeEventListener('online', this.onOnline);

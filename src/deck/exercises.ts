@@ -3,6 +3,7 @@
 // load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
 import { clearLoadError, showLoadError } from './retry';
+import { raiseNotice } from './notice';
 
 type ExercisesModule = typeof import('../exercises');
 
@@ -39,7 +40,7 @@ export class ExerciseController {
     for (const el of cards) {
       if (this.mounted.has(el)) continue;
       clearLoadError(el);
-      this.mounted.set(el, mod.mountExercise(el));
+      this.mounted.set(el, mod.mountExercise(el, raiseNotice));
     }
   }
 

@@ -20,10 +20,8 @@ export class FitController {
     private readonly enabled: () => boolean,
   ) {
     this.offs = [
-      deck.onChange((c) => {
-        this.fit(deck.section);
-        if (c.previous?.index !== c.state.index) this.fitNeighboursSoon();
-      }),
+      deck.onChange(() => this.fit(deck.section)),
+      deck.onSlide(() => this.fitNeighboursSoon()),
       deck.onContent((i) => i === deck.state.index && this.fit(deck.section)),
     ];
     void document.fonts.ready.then(() => this.fit(deck.section));

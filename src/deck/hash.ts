@@ -5,15 +5,14 @@
 // hand (or reached by back/forward) on the current slide is handed to the scene again.
 import type { Deck } from './deck';
 import { HistoryWriter } from './history';
-import { formatHash, parseHash, type SceneQuery } from './state';
+import { formatHash, parseHash, type SceneQuery } from '../url/hash';
 
 export class HashController {
   /** The scene query the page was opened with, for the slide it was opened on. */
   private pending: { index: number; query: SceneQuery; edited: boolean } | null = null;
   /** The query last written or followed: a hashchange to anything else on this slide is an edit. */
   private shown = '';
-  /** Called when the current slide's query was changed from outside (a hand edit, back/forward). */
-  onQueryEdit: (() => void) | null = null;
+  private readonly queryEdits = new Set<() => void>();
   private readonly onPop = () => this.follow();
   private readonly onPageHide = () => this.writer.flushNow();
   private readonly writer = new HistoryWriter();
@@ -26,15 +25,23 @@ export class HashController {
     deck.show({ index: parsed.index, step: 0 }, 'init');
     if (!parsed.valid || location.hash === '') this.writer.replace(formatHash(parsed.index, parsed.query));
     // Before the new slide is rendered: the History API forces a style pass, cheap on an unchanged page.
-    this.off = deck.onBeforeRender((c) => {
-      if (c.source === 'hash' || c.source === 'init') return;
-      if (c.previous && c.previous.index === c.state.index) return; // a step, not a slide
-      this.shown = formatHash(c.state.index);
-      this.writer.navigate(this.shown);
-    });
+    this.off = deck.onSlide(
+      (c) => {
+        if (c.source === 'hash' || c.source === 'init') return;
+        this.shown = formatHash(c.state.index);
+        this.writer.navigate(this.shown);
+      },
+      { beforeRender: true },
+    );
     window.addEventListener('popstate', this.onPop);
     window.addEventListener('hashchange', this.onPop);
     window.addEventListener('pagehide', this.onPageHide);
+  }
+
+  /** Calls `fn` when the current slide's query was changed from outside (a hand edit, back/forward); returns the unsubscribe. */
+  onQueryEdit(fn: () => void): () => void {
+    this.queryEdits.add(fn);
+    return () => this.queryEdits.delete(fn);
   }
 
   /** Takes the scene query meant for slide `index` (once), if the URL carried one. */
@@ -62,13 +69,14 @@ export class HashController {
       this.deck.goTo(parsed.index, 'hash');
     } else if (hash !== this.shown) {
       this.pending = { index: parsed.index, query: { ...parsed.query }, edited: true };
-      this.onQueryEdit?.();
+      for (const fn of this.queryEdits) fn();
     }
     this.shown = hash;
   }
 
   destroy(): void {
     this.off();
+    this.queryEdits.clear();
     window.removeEventListener('popstate', this.onPop);
     window.removeEventListener('hashchange', this.onPop);
     window.removeEventListener('pagehide', this.onPageHide);

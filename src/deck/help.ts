@@ -1,30 +1,44 @@
-// Help overlay (? or H): the shortcut table, in a modal <dialog> (focus trap and Esc built in).
-import { OTHER_INPUT, SHORTCUTS } from './shortcuts';
+// Help overlay (? or H): the action table's keys and what they do, then the inputs that are not
+// one key, in a modal <dialog> (focus trap and Esc built in). The list is read from the table
+// each time it opens, so every registered action is in it.
+import type { Actions } from './actions';
+import type { KeyboardController } from './keyboard';
 
 export class HelpController {
   private readonly dialog: HTMLDialogElement;
+  private readonly table: HTMLTableElement;
+  private readonly offs: (() => void)[];
+  private releaseKeys: (() => void) | null = null;
   private readonly onClose = () => this.dialog.close();
+  private readonly onClosed = () => {
+    this.releaseKeys?.();
+    this.releaseKeys = null;
+  };
 
-  constructor() {
+  constructor(
+    private readonly actions: Actions,
+    private readonly keyboard: KeyboardController,
+  ) {
     this.dialog = document.createElement('dialog');
     this.dialog.className = 'help-dialog';
     this.dialog.setAttribute('aria-labelledby', 'help-title');
-    const rows = [...SHORTCUTS.map((s) => ({ label: s.label, help: s.help })), ...OTHER_INPUT];
-    const table = document.createElement('table');
-    for (const r of rows) {
-      const tr = table.insertRow();
-      const k = document.createElement('th');
-      k.scope = 'row';
-      k.append(...r.label.split(' ').map((p) => Object.assign(document.createElement('kbd'), { textContent: p })));
-      const d = tr.insertCell();
-      d.textContent = r.help;
-      tr.prepend(k);
-    }
+    this.table = document.createElement('table');
     const title = Object.assign(document.createElement('h2'), { id: 'help-title', textContent: '단축키' });
     const close = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: '닫기' });
     close.addEventListener('click', this.onClose);
-    this.dialog.append(title, table, close);
+    this.dialog.addEventListener('close', this.onClosed);
+    this.dialog.append(title, this.table, close);
     document.body.append(this.dialog);
+    this.offs = [
+      actions.add({
+        name: 'help',
+        keys: ['?', 'h', 'H'],
+        keyLabel: '? H',
+        label: '단축키 도움말',
+        icon: '<circle cx="10" cy="10" r="7.5"/><path d="M7.8 7.6a2.3 2.3 0 1 1 3.3 2.1c-.7.4-1.1.9-1.1 1.7v.4"/><circle cx="10" cy="14.6" r=".6" fill="currentColor"/>',
+        run: () => this.toggle(),
+      }),
+    ];
   }
 
   get open(): boolean {
@@ -32,12 +46,35 @@ export class HelpController {
   }
 
   toggle(): void {
-    if (this.dialog.open) this.dialog.close();
-    else this.dialog.showModal();
+    if (this.dialog.open) return this.dialog.close();
+    this.fill();
+    this.dialog.showModal();
+    // While open, Esc is the dialog's (it closes itself); the deck's other keys still work behind it.
+    this.releaseKeys = this.keyboard.intercept((e) => e.key === 'Escape');
+  }
+
+  /** One row per action with keys, then the other inputs, each key drawn as a <kbd>. */
+  private fill(): void {
+    const rows = [
+      ...this.actions.list().flatMap((a) => (a.keyLabel ? [{ keyLabel: a.keyLabel, help: a.help ?? a.label }] : [])),
+      ...this.actions.otherInput(),
+    ];
+    this.table.replaceChildren();
+    for (const r of rows) {
+      const tr = this.table.insertRow();
+      const k = document.createElement('th');
+      k.scope = 'row';
+      k.append(...r.keyLabel.split(' ').map((p) => Object.assign(document.createElement('kbd'), { textContent: p })));
+      tr.append(k);
+      tr.insertCell().textContent = r.help;
+    }
   }
 
   destroy(): void {
+    for (const off of this.offs) off();
+    this.releaseKeys?.();
     this.dialog.querySelector('button')?.removeEventListener('click', this.onClose);
+    this.dialog.removeEventListener('close', this.onClosed);
     this.dialog.remove();
   }
 }

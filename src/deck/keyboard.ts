@@ -1,10 +1,16 @@
-// Keyboard controller: dispatches the shortcut table, plus "number then Enter" to jump.
-// Keys typed into inputs or a scene's controls are left alone.
+// Keyboard controller: runs the action table's keys (./actions), plus "a number, then Enter" to
+// jump. Keys typed into inputs or a scene's controls are left to them; an open overlay may take a
+// key first (`intercept`).
 import type { Deck } from './deck';
-import { isTypingTarget, keyName, shortcutFor, type ActionName } from './shortcuts';
+import { keyName, type Actions } from './actions';
 
 /** A handler that may take a key first (an open overlay); returns true when it did. */
 export type KeyInterceptor = (e: KeyboardEvent) => boolean;
+
+/** True when a key event belongs to a form control or editable text, not to the deck. */
+export function isTypingTarget(target: EventTarget | null): boolean {
+  return target instanceof Element && !!target.closest('input, textarea, select, [contenteditable=""], [contenteditable="true"], .lil-gui');
+}
 
 export class KeyboardController {
   private digits = '';
@@ -12,16 +18,18 @@ export class KeyboardController {
   private readonly interceptors: KeyInterceptor[] = [];
   private readonly badge: HTMLElement;
   private readonly onKey = (e: KeyboardEvent) => this.handle(e);
+  private readonly offHelp: () => void;
 
   constructor(
     private readonly deck: Deck,
-    private readonly run: (action: ActionName) => void,
+    private readonly actions: Actions,
   ) {
     this.badge = document.createElement('div');
     this.badge.className = 'jump-badge';
     this.badge.hidden = true;
     this.badge.setAttribute('aria-hidden', 'true');
     document.body.append(this.badge);
+    this.offHelp = actions.describe({ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' });
     window.addEventListener('keydown', this.onKey);
   }
 
@@ -36,9 +44,12 @@ export class KeyboardController {
 
   private handle(e: KeyboardEvent): void {
     const combo = (e.ctrlKey || e.metaKey) && e.key !== 'Enter';
-    if (e.defaultPrevented || e.altKey || (combo && !shortcutFor(keyName(e)))) return;
-    if (isTypingTarget(e.target)) return;
-    for (const fn of this.interceptors) if (fn(e)) return;
+    const action = this.actions.forKey(combo ? keyName(e) : e.key);
+    // Other Ctrl/⌘ combinations (copy, find, reload…) stay the browser's.
+    if (e.defaultPrevented || e.altKey || (combo && !action)) return;
+    if (isTypingTarget(e.target) && !action?.whileTyping) return;
+    // An open overlay takes plain keys; Ctrl/⌘ combinations (print, undo) still reach the table.
+    if (!combo) for (const fn of this.interceptors) if (fn(e)) return;
     // A focused button or link keeps Space and Enter for itself.
     const onControl = e.target instanceof Element && e.target.closest('button, a[href], summary, [role="button"], [role="slider"]');
     if (/^[0-9]$/.test(e.key)) {
@@ -49,16 +60,14 @@ export class KeyboardController {
     if (e.key === 'Enter' && this.digits) {
       const n = Number(this.digits);
       this.clearDigits();
-      this.deck.goTo(n - 1, 'key');
+      this.deck.goTo(n - 1, 'user');
       e.preventDefault();
       return;
     }
-    if (onControl && (e.key === ' ' || e.key === 'Enter')) return;
-    const sc = shortcutFor(combo ? keyName(e) : e.key);
-    if (!sc) return;
+    if (!action || (onControl && (e.key === ' ' || e.key === 'Enter'))) return;
     e.preventDefault();
     this.clearDigits();
-    this.run(sc.action);
+    this.actions.run(action.name, 'key');
   }
 
   private pushDigit(d: string): void {
@@ -78,6 +87,7 @@ export class KeyboardController {
   destroy(): void {
     window.removeEventListener('keydown', this.onKey);
     window.clearTimeout(this.digitsTimer);
+    this.offHelp();
     this.badge.remove();
   }
 }

@@ -9,6 +9,7 @@
 // is put in ahead of the reader from the first interaction on.
 import type { Deck } from './deck';
 import type { FirstInteraction } from './interaction';
+import { setMode } from './shell';
 
 export const READING_QUERY = '(max-width: 600px)';
 
@@ -43,8 +44,8 @@ export class LayoutController {
     private readonly interaction: FirstInteraction,
   ) {
     this.media.addEventListener('change', this.onMedia);
-    this.off = deck.onChange((c) => {
-      if (!this.reading || c.source === 'scroll' || c.previous?.index === c.state.index) return;
+    this.off = deck.onSlide((c) => {
+      if (!this.reading || c.source === 'scroll') return;
       void this.pin(c.state.index, c.source === 'init' || c.source === 'hash' ? 'auto' : 'smooth');
     });
     for (const type of USER_INPUT) window.addEventListener(type, this.letGo, { capture: true, passive: true });
@@ -58,8 +59,8 @@ export class LayoutController {
 
   private apply(): void {
     const on = this.reading;
-    document.body.classList.toggle('mode-read', on);
-    this.deck.useSteps = !on;
+    setMode('read', on);
+    this.deck.setStepReveal(!on);
     this.band?.disconnect();
     this.ahead?.disconnect();
     this.heights.disconnect();
@@ -125,7 +126,7 @@ export class LayoutController {
     this.media.removeEventListener('change', this.onMedia);
     for (const type of USER_INPUT) window.removeEventListener(type, this.letGo, { capture: true });
     window.removeEventListener('scroll', this.onScroll);
-    document.body.classList.remove('mode-read');
-    this.deck.useSteps = true;
+    setMode('read', false);
+    this.deck.setStepReveal(true);
   }
 }

@@ -1,5 +1,6 @@
 // Overview (O or Esc): a grid of text-only slide thumbnails. Arrows move, Enter or click jumps.
 import type { Deck } from './deck';
+import type { Actions } from './actions';
 import type { KeyboardController } from './keyboard';
 import { slideThumbnail } from './thumbnail';
 
@@ -8,6 +9,7 @@ export class OverviewController {
   private readonly grid: HTMLElement;
   private built = false;
   private releaseKeys: (() => void) | null = null;
+  private readonly offs: (() => void)[];
   private readonly onClick = (e: MouseEvent) => {
     const btn = (e.target as Element).closest<HTMLButtonElement>('button[data-index]');
     if (btn) this.pick(Number(btn.dataset.index));
@@ -15,8 +17,23 @@ export class OverviewController {
 
   constructor(
     private readonly deck: Deck,
+    actions: Actions,
     private readonly keyboard: KeyboardController,
   ) {
+    const grid =
+      '<rect x="3" y="3" width="6" height="6"/><rect x="11" y="3" width="6" height="6"/><rect x="3" y="11" width="6" height="6"/><rect x="11" y="11" width="6" height="6"/>';
+    this.offs = [
+      actions.add({
+        name: 'overview',
+        keys: ['o', 'O'],
+        keyLabel: 'O',
+        label: '전체 보기',
+        help: '전체 보기 (슬라이드 목록)',
+        icon: grid,
+        run: () => this.toggle(),
+      }),
+      actions.add({ name: 'escape', keys: ['Escape'], keyLabel: 'Esc', label: '전체 보기 / 열린 창 닫기', run: () => this.toggle() }),
+    ];
     this.layer = document.createElement('div');
     this.layer.className = 'overview';
     this.layer.hidden = true;
@@ -42,7 +59,6 @@ export class OverviewController {
   show(): void {
     if (!this.built) this.build();
     this.layer.hidden = false;
-    document.body.classList.add('overview-open');
     this.grid.querySelectorAll('[aria-current]').forEach((el) => el.removeAttribute('aria-current'));
     const cur = this.button(this.deck.state.index);
     cur.setAttribute('aria-current', 'true');
@@ -53,7 +69,6 @@ export class OverviewController {
 
   close(): void {
     this.layer.hidden = true;
-    document.body.classList.remove('overview-open');
     this.releaseKeys?.();
     this.releaseKeys = null;
     (document.getElementById('deck') as HTMLElement | null)?.focus({ preventScroll: true });
@@ -84,7 +99,7 @@ export class OverviewController {
 
   private pick(i: number): void {
     this.close();
-    this.deck.goTo(i, 'ui');
+    this.deck.goTo(i, 'user');
   }
 
   /** Grid navigation while open. */
@@ -114,6 +129,7 @@ export class OverviewController {
   }
 
   destroy(): void {
+    for (const off of this.offs) off();
     this.close();
     this.layer.removeEventListener('click', this.onClick);
     this.layer.remove();

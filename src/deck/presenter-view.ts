@@ -2,6 +2,8 @@
 // notes, an elapsed timer and the clock. It drives the same Deck state, synced to the audience
 // window; it never mounts a scene (no extra WebGL context).
 import type { Deck } from './deck';
+import type { Actions } from './actions';
+import { setMode } from './shell';
 import { slideThumbnail } from './thumbnail';
 import { SLIDE_WIDTH } from './scale';
 
@@ -34,16 +36,18 @@ export class PresenterView {
   private readonly overlays: Element[] = [];
   private readonly onClick = (e: MouseEvent) => {
     const action = (e.target as Element).closest<HTMLElement>('[data-action]')?.dataset.action;
-    if (action === 'prev') this.deck.prev('ui');
-    else if (action === 'next') this.deck.next('ui');
+    if (action === 'prev' || action === 'next') this.actions.run(action, 'button');
     else if (action === 'pause') this.togglePause();
     else if (action === 'reset') this.resetTimer();
   };
 
   private readonly title = document.title;
 
-  constructor(private readonly deck: Deck) {
-    document.body.classList.add('mode-presenter');
+  constructor(
+    private readonly deck: Deck,
+    private readonly actions: Actions,
+  ) {
+    setMode('presenter', true);
     document.title = `발표자 보기 — ${document.title}`;
     this.root = document.createElement('div');
     this.root.className = 'presenter';
@@ -162,7 +166,7 @@ export class PresenterView {
     this.sizer.disconnect();
     this.root.removeEventListener('click', this.onClick);
     this.root.remove();
-    document.body.classList.remove('mode-presenter');
+    setMode('presenter', false);
     document.title = this.title;
   }
 }

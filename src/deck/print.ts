@@ -2,41 +2,47 @@
 // shown, each scene replaced by a snapshot of its canvas. Printing from the browser menu without
 // Ctrl+P still gets the layout; scenes not yet snapshotted print as their labelled panel.
 import type { Deck } from './deck';
+import type { Actions } from './actions';
+import { setMode } from './shell';
 import type { SceneController } from './scenes';
 import type { ExerciseController } from './exercises';
 import type { FitController } from './fit';
 
 export class PrintController {
-  private readonly onKey = (e: KeyboardEvent) => {
-    if ((e.ctrlKey || e.metaKey) && (e.key === 'p' || e.key === 'P')) {
-      e.preventDefault();
-      void this.print();
-    }
-  };
+  private readonly offAction: () => void;
   private readonly onBefore = () => {
-    document.body.classList.add('mode-print');
+    setMode('print', true);
     this.fit.fitAll();
   };
   private readonly onAfter = () => {
-    if (!this.printMode) document.body.classList.remove('mode-print');
+    if (!this.printMode) setMode('print', false);
   };
 
   constructor(
+    actions: Actions,
     private readonly deck: Deck,
     private readonly scenes: SceneController,
     private readonly exercises: ExerciseController,
     private readonly fit: FitController,
     private readonly printMode: boolean,
   ) {
-    window.addEventListener('keydown', this.onKey);
+    this.offAction = actions.add({
+      name: 'print',
+      keys: ['Ctrl+p', 'Ctrl+P'],
+      keyLabel: 'Ctrl+P',
+      label: '인쇄 / PDF',
+      help: '인쇄 / PDF (슬라이드당 한 쪽)',
+      whileTyping: true,
+      run: () => void this.print(),
+    });
     window.addEventListener('beforeprint', this.onBefore);
     window.addEventListener('afterprint', this.onAfter);
-    if (printMode) void this.prepare().then(() => (document.body.dataset.printReady = 'true'));
+    if (printMode) void this.prepare().then(() => setMode('print-ready', true));
   }
 
   /** Print layout, every slide's content in, every card mounted, every scene snapshotted. */
   async prepare(): Promise<void> {
-    document.body.classList.add('mode-print');
+    setMode('print', true);
     await this.deck.ensureAll();
     await document.fonts.ready;
     this.fit.fitAll();
@@ -51,10 +57,10 @@ export class PrintController {
   }
 
   destroy(): void {
-    window.removeEventListener('keydown', this.onKey);
+    this.offAction();
     window.removeEventListener('beforeprint', this.onBefore);
     window.removeEventListener('afterprint', this.onAfter);
-    document.body.classList.remove('mode-print');
-    delete document.body.dataset.printReady;
+    setMode('print', false);
+    setMode('print-ready', false);
   }
 }

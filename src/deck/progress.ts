@@ -22,10 +22,7 @@ export class ProgressController {
     this.chapter = this.footer.querySelector('.chapter-name')!;
     this.counter = this.footer.querySelector('.slide-counter')!;
     document.body.append(this.footer);
-    this.off = deck.onChange((c) => {
-      if (c.previous?.index === c.state.index) return;
-      this.update(c.state.index, c.source !== 'init');
-    });
+    this.off = deck.onSlide((c) => this.update(c.state.index, c.source !== 'init'));
     this.update(deck.state.index, false);
   }
 

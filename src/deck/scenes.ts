@@ -47,7 +47,7 @@ export class SceneController {
   private runtime: SceneRuntime | null = null;
   private loading: Promise<Loaded | null> | null = null;
   private readonly slots = new Map<HTMLElement, Slot>();
-  private readonly off: () => void;
+  private readonly offs: (() => void)[] = [];
   private saveTimer = 0;
   private frame = 0;
   private timer = 0;
@@ -64,18 +64,21 @@ export class SceneController {
     private readonly onThemeChange: OnThemeChange,
     private readonly options: SceneOptions = {},
   ) {
-    this.off = deck.onChange((c) => {
-      if (c.previous?.index === c.state.index) return;
-      window.clearTimeout(this.saveTimer);
-      this.schedule();
-    });
-    window.addEventListener('online', this.onOnline);
+    this.offs.push(
+      deck.onSlide(() => {
+        window.clearTimeout(this.saveTimer);
+        this.schedule();
+      }),
+    );
     // The current slide's query edited by hand (or back/forward): its scene takes that state.
     if (hash)
-      hash.onQueryEdit = () => {
-        window.clearTimeout(this.saveTimer); // the edit wins over a save still waiting
-        this.schedule();
-      };
+      this.offs.push(
+        hash.onQueryEdit(() => {
+          window.clearTimeout(this.saveTimer); // the edit wins over a save still waiting
+          this.schedule();
+        }),
+      );
+    window.addEventListener('online', this.onOnline);
     this.schedule();
   }
 
@@ -95,7 +98,7 @@ export class SceneController {
       ([rt, url]: [RuntimeModule, UrlStateModule, unknown]) => {
         if (this.destroyed) return null;
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
-        this.runtime.onDrawn = () => this.feedSoon();
+        this.offs.push(this.runtime.onDrawn(() => this.feedSoon()));
         exposeForTests({ stats: () => this.runtime?.stats() ?? null });
         return { runtime: this.runtime, url };
       },
@@ -275,8 +278,7 @@ export class SceneController {
   }
 
   destroy(): void {
-    this.off();
-    if (this.hash) this.hash.onQueryEdit = null;
+    for (const off of this.offs.splice(0)) off();
     window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);

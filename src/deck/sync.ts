@@ -19,6 +19,7 @@
 // answered with the audience's state); a window that reloads stamps its own state afresh, which
 // wins, as the newest move does.
 import type { Deck } from './deck';
+import type { Action } from './actions';
 
 /** Orders one change among windows: `t` (ms, hybrid logical clock), then `from` (window id). */
 export interface Stamp {
@@ -148,10 +149,8 @@ export class SyncController {
   private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
   private readonly onPageHide = () => this.post({ type: 'bye', from: this.id });
   private readonly tools = new Map<string, Set<ToolListener>>();
-  /** Audience: a presenter window said hello (so it wants scene snapshots). */
-  onPresenter: (() => void) | null = null;
-  /** Presenter: a picture of the live scene on slide `index` arrived. */
-  onSnapshot: ((index: number, src: string) => void) | null = null;
+  private readonly presenterListeners = new Set<() => void>();
+  private readonly snapshotListeners = new Set<(index: number, src: string) => void>();
 
   constructor(
     private readonly deck: Deck,
@@ -167,6 +166,18 @@ export class SyncController {
       this.heartbeat = window.setInterval(() => this.post({ type: 'hello', from: this.id }), HEARTBEAT_MS);
       window.addEventListener('pagehide', this.onPageHide);
     } else this.post(this.stateMessage(this.position.stamp()));
+  }
+
+  /** Audience: calls `fn` when a presenter window connects (it wants scene pictures, and to know which tools are on); returns the unsubscribe. */
+  onPresenter(fn: () => void): () => void {
+    this.presenterListeners.add(fn);
+    return () => this.presenterListeners.delete(fn);
+  }
+
+  /** Presenter: calls `fn(index, src)` when a picture of the live scene on slide `index` arrives; returns the unsubscribe. */
+  onSnapshot(fn: (index: number, src: string) => void): () => void {
+    this.snapshotListeners.add(fn);
+    return () => this.snapshotListeners.delete(fn);
   }
 
   /** True while a presenter window is open and connected to this audience window. */
@@ -218,14 +229,14 @@ export class SyncController {
     this.presenters.set(from, Date.now());
     if (known) return;
     this.post(this.stateMessage(this.position.current ?? this.position.stamp()));
-    this.onPresenter?.();
+    for (const fn of this.presenterListeners) fn();
   }
 
   /** Presenter: a picture for a slide of this deck, of a bounded size; anything else is ignored. */
   private snapshot(m: { index: number; src: string }): void {
     if (this.role !== 'presenter' || !Number.isInteger(m.index) || m.index < 0 || m.index >= this.deck.count) return;
     if (typeof m.src === 'string' && m.src.length <= MAX_SNAPSHOT_CHARS && m.src.startsWith('data:image/'))
-      this.onSnapshot?.(m.index, m.src);
+      for (const fn of this.snapshotListeners) fn(m.index, m.src);
   }
 
   /** Shows a remote state unless something newer (a local move) has happened since it arrived. */
@@ -243,6 +254,8 @@ export class SyncController {
     this.channel?.removeEventListener('message', this.onMessage);
     this.channel?.close();
     this.tools.clear();
+    this.presenterListeners.clear();
+    this.snapshotListeners.clear();
   }
 }
 
@@ -250,4 +263,17 @@ export class SyncController {
 export function openPresenter(): Window | null {
   const url = `${location.pathname}?presenter${location.hash}`;
   return window.open(url, 'orientation-presenter', 'popup,width=1280,height=800');
+}
+
+/** The audience window's S: opens the presenter window. */
+export function presenterAction(): Action {
+  return {
+    name: 'presenter',
+    keys: ['s', 'S'],
+    keyLabel: 'S',
+    label: '발표자 창',
+    help: '발표자 창 열기',
+    icon: '<rect x="2" y="3" width="16" height="10" rx="1"/><path d="M10 13v4M6 17h8"/>',
+    run: () => void openPresenter(),
+  };
 }

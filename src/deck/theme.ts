@@ -1,6 +1,9 @@
 // Theme controller: `data-theme` on <html> is always 'light' or 'dark' (index.html sets it before
-// the first paint). It follows prefers-color-scheme until the user toggles; the choice is kept.
-// Whoever draws with the theme's colours (the scene runtime) subscribes with `onChange`.
+// the first paint). It follows prefers-color-scheme until the user toggles (T, or the toolbar);
+// the choice is kept. Whoever draws with the theme's colours (the scene runtime) subscribes with
+// `onChange`. The converter page uses it too, without an action table.
+import type { Actions } from './actions';
+
 const KEY = 'orientation:theme';
 
 export type Theme = 'light' | 'dark';
@@ -20,13 +23,24 @@ function stored(): Theme | null {
 export class ThemeController {
   private readonly media = matchMedia('(prefers-color-scheme: dark)');
   private readonly listeners = new Set<(theme: Theme) => void>();
+  private readonly offAction: () => void;
   private readonly onSystem = () => {
     if (!stored()) this.apply(this.media.matches ? 'dark' : 'light');
   };
 
-  constructor() {
+  constructor(actions?: Actions) {
     this.apply(stored() ?? (this.media.matches ? 'dark' : 'light'));
     this.media.addEventListener('change', this.onSystem);
+    this.offAction =
+      actions?.add({
+        name: 'theme',
+        keys: ['t', 'T'],
+        keyLabel: 'T',
+        label: '테마 전환',
+        help: '밝은/어두운 테마 전환',
+        icon: '<circle cx="10" cy="10" r="7"/><path d="M10 3a7 7 0 0 1 0 14z" fill="currentColor"/>',
+        run: () => this.toggle(),
+      }) ?? (() => {});
   }
 
   /** The theme in effect now. */
@@ -57,6 +71,7 @@ export class ThemeController {
   }
 
   destroy(): void {
+    this.offAction();
     this.media.removeEventListener('change', this.onSystem);
     this.listeners.clear();
   }

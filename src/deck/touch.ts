@@ -1,6 +1,6 @@
-// Touch controller: a horizontal swipe moves one step. Drags that start inside a scene, an
-// exercise or a form control belong to them, not to the deck.
-import type { Deck } from './deck';
+// Touch controller: a horizontal swipe runs the next or previous action. Drags that start inside
+// a scene, an exercise or a form control belong to them, not to the deck.
+import type { Actions } from './actions';
 
 const MIN_DISTANCE = 50;
 const NO_SWIPE = '.scene-host, .exercise, input, textarea, select, button, .lil-gui, pre';
@@ -19,19 +19,21 @@ export class TouchController {
     const dx = e.changedTouches[0].clientX - s.x;
     const dy = e.changedTouches[0].clientY - s.y;
     if (Math.abs(dx) < MIN_DISTANCE || Math.abs(dx) < 1.5 * Math.abs(dy) || e.timeStamp - s.t > 1000) return;
-    if (dx < 0) this.deck.next('touch');
-    else this.deck.prev('touch');
+    this.actions.run(dx < 0 ? 'next' : 'prev', 'touch');
   };
+  private readonly offHelp: () => void;
 
   constructor(
-    private readonly deck: Deck,
+    private readonly actions: Actions,
     private readonly root: HTMLElement,
   ) {
     root.addEventListener('touchstart', this.onStart, { passive: true });
     root.addEventListener('touchend', this.onEnd, { passive: true });
+    this.offHelp = actions.describe({ keyLabel: '스와이프', help: '터치 화면에서 이전/다음' });
   }
 
   destroy(): void {
+    this.offHelp();
     this.root.removeEventListener('touchstart', this.onStart);
     this.root.removeEventListener('touchend', this.onEnd);
   }

@@ -12,6 +12,7 @@ import { judgeGroup } from './card/feedback';
 import { buildGroup, PendingChecks, type GroupView } from './card/fields';
 import { renderRich } from './card/math';
 import { ProgressView } from './card/progress-view';
+import type { Notify } from './progress';
 import { SolutionPanel } from './card/solution';
 
 export { evaluate } from './expr';
@@ -117,11 +118,12 @@ class Card {
 
 /**
  * Renders the exercise card for `el` (`<div class="exercise" data-exercise="<id>">`) into it.
- * `dispose()` removes the card, its listeners and timers.
+ * `notify` shows a message outside the card (the deck's notices). `dispose()` removes the card,
+ * its listeners and timers.
  */
-export function mountExercise(el: HTMLElement): { dispose(): void } {
+export function mountExercise(el: HTMLElement, notify: Notify): { dispose(): void } {
   const id = el.dataset.exercise ?? '';
-  const ctx = new CardContext();
+  const ctx = new CardContext(notify);
   if (!isExerciseId(id)) {
     const card = h('section', 'ex-card');
     card.setAttribute('aria-labelledby', ctx.id('title'));

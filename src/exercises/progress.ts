@@ -7,7 +7,6 @@
 // know survive. Progress only grows (sets of seeds), so two tabs merge by union: a tab re-saves
 // what it recorded when another tab's save, made at the same moment, dropped it.
 import { isExerciseId, type ExerciseId } from './catalog';
-import { raiseNotice } from '../deck/notice';
 
 export const STORAGE_KEY = 'orientation:exercises:v1';
 /** Said once per visit when a save fails (full or blocked storage). */
@@ -23,6 +22,9 @@ export interface ExerciseProgress {
 }
 
 export type ProgressStore = Partial<Record<ExerciseId, ExerciseProgress>>;
+
+/** Shows the student a message outside the card (the deck's notices); the same id is shown once at a time. */
+export type Notify = (notice: { readonly id: string; readonly text: string }) => void;
 
 /** The subset of Storage used here (tests pass a Map-backed fake). */
 export interface StorageLike {
@@ -112,7 +114,7 @@ function pendingOf(storage: StorageLike, id: ExerciseId): Record<List, Set<numbe
 }
 
 /** Merges this page's unconfirmed seeds into the stored document and writes it; the merged store. */
-function save(storage: StorageLike): ProgressStore {
+function save(storage: StorageLike, notify: Notify): ProgressStore {
   const doc = readDocument(storage);
   let changed = false;
   for (const [id, p] of unconfirmed.get(storage) ?? []) {
@@ -125,11 +127,11 @@ function save(storage: StorageLike): ProgressStore {
     }
     doc[id] = entry;
   }
-  if (changed) write(storage, JSON.stringify(doc));
+  if (changed) write(storage, JSON.stringify(doc), notify);
   return storeOf(doc);
 }
 
-function write(storage: StorageLike, value: string): void {
+function write(storage: StorageLike, value: string, notify: Notify): void {
   try {
     storage.setItem(STORAGE_KEY, value);
   } catch (e) {
@@ -138,7 +140,7 @@ function write(storage: StorageLike, value: string): void {
     warned = true;
     const full = e instanceof Error && /quota/i.test(`${e.name} ${e.message}`);
     const why = full ? '브라우저 저장 공간이 가득 찼습니다' : '이 브라우저가 저장을 막았습니다';
-    raiseNotice({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.` });
+    notify({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.` });
   }
 }
 
@@ -157,7 +159,7 @@ function onOtherTab(storage: StorageLike, newValue: string | null): void {
         else missing = true;
       }
   }
-  if (missing) save(storage);
+  if (missing) save(storage, () => {}); // a failure was said when this page first saved
 }
 
 function watchOtherTabs(storage: StorageLike): void {
@@ -170,13 +172,20 @@ function watchOtherTabs(storage: StorageLike): void {
 /**
  * Records that variant `seed` of `id` was attempted (and solved, if `solved`), merging into what
  * is stored (other exercises, other tabs, unknown data stay). Returns the exercise's new progress.
+ * A save that fails (full or blocked storage) is told to `notify`, once per visit.
  */
-export function record(storage: StorageLike | null, id: ExerciseId, seed: number, solved: boolean): ExerciseProgress {
+export function record(
+  storage: StorageLike | null,
+  id: ExerciseId,
+  seed: number,
+  solved: boolean,
+  notify: Notify = () => {},
+): ExerciseProgress {
   if (!storage) return { attempted: [seed], solved: solved ? [seed] : [] };
   const p = pendingOf(storage, id);
   remember(p.attempted, seed);
   if (solved) remember(p.solved, seed);
-  return progressOf(save(storage), id);
+  return progressOf(save(storage, notify), id);
 }
 
 /** Adds `seed` as the newest of `set`, forgetting the oldest beyond the cap. */

@@ -278,8 +278,17 @@ export class SceneRuntime {
     if (more && !this.frame) this.frame = requestAnimationFrame(this.tick);
   };
 
-  /** Called after each frame the active scene draws (not for snapshots or warm-ups). */
-  onDrawn: ((m: MountedScene) => void) | null = null;
+  /** Listeners of drawn frames (an array: walked every frame without allocating). */
+  private readonly drawnListeners: ((m: MountedScene) => void)[] = [];
+
+  /** Calls `fn(m)` after each frame the active scene draws (not for snapshots or warm-ups); returns the unsubscribe. */
+  onDrawn(fn: (m: MountedScene) => void): () => void {
+    this.drawnListeners.push(fn);
+    return () => {
+      const i = this.drawnListeners.indexOf(fn);
+      if (i >= 0) this.drawnListeners.splice(i, 1);
+    };
+  }
 
   /** Sizes the canvas to `m`'s viewport and draws one frame; true if more are wanted. */
   private draw(m: MountedScene, notify = true): boolean {
@@ -291,7 +300,7 @@ export class SceneRuntime {
       m.drawn = true;
       m.element.dataset.ready = 'true';
     }
-    if (notify) this.onDrawn?.(m);
+    if (notify) for (let i = 0; i < this.drawnListeners.length; i++) this.drawnListeners[i](m);
     return more;
   }
 
@@ -336,6 +345,7 @@ export class SceneRuntime {
     this.resizeObserver.disconnect();
     window.removeEventListener('resize', this.onResize);
     this.offTheme();
+    this.drawnListeners.length = 0;
     this.renderer?.dispose();
     this.renderer = undefined;
   }

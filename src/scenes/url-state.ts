@@ -9,7 +9,7 @@ import {
   type SceneId,
   type SceneParams,
 } from './catalog';
-import { queryValues, type SceneQuery } from '../deck/state';
+import { queryValues, type SceneQuery } from '../url/hash';
 
 const NUMBER = /^-?\d*\.?\d+(e[+-]?\d+)?$/i;
 /** "x,y,z" → [x, y, z], or undefined. */

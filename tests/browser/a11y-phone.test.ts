@@ -23,7 +23,7 @@ describeBrowser('accessibility', () => {
   for (const scheme of ['light', 'dark'] as const) {
     it(`axe finds no serious or critical violation on any slide (${scheme})`, async () => {
       const { page, context } = await openDeck(browser(), '', { colorScheme: scheme, query: '?print' });
-      await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 500_000 });
+      await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 500_000 });
       expect(await page.evaluate(() => document.documentElement.lang)).toBe('ko');
       const res = await new AxeBuilder({ page }).analyze();
       expect(serious(res.violations, scheme)).toEqual([]);

@@ -27,7 +27,7 @@ async function render(browser: Browser, hash: string, options: BrowserContextOpt
       (r) => r.abort(),
     );
   await page.goto(deckUrl(hash), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+  await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
   await page.evaluate(() => document.fonts.ready);
   // The toolbar's icons are SVG, drawn by the GPU with a pixel or two of jitter: not text, left out.
   await page.addStyleTag({ content: '.toolbar { visibility: hidden; }' });
@@ -55,7 +55,7 @@ describeBrowser('the deck’s own Korean fonts', () => {
     const asked: string[] = [];
     page.on('request', (r) => asked.push(r.url().split('/').pop()!));
     await page.goto(deckUrl('#/40'), { waitUntil: 'load' });
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     const chunk = asked.findIndex((f) => /^slides-\d+/.test(f));
     const fonts = asked.flatMap((f, i) => (DECK.test(f) ? [i] : []));
     expect(chunk).toBeGreaterThan(0);

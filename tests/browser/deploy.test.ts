@@ -44,7 +44,7 @@ describeBrowser('a new deploy under an open tab', () => {
     const scout = await browser().newContext();
     const page = await scout.newPage();
     await page.goto(`${url}?nosw#/1`);
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     await allContent(page);
     const found = await page.evaluate(() => {
       const at = (sel: string) =>
@@ -86,7 +86,7 @@ describeBrowser('a new deploy under an open tab', () => {
     const old = await context.newPage();
     const oldProblems = problemsOf(old);
     await old.goto(`${server.url}#/1`);
-    await old.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await old.waitForFunction(() => document.body.classList.contains('mode-ready'));
     await old.waitForFunction(() => navigator.serviceWorker.controller !== null, undefined, { timeout: 30_000 });
     const scriptA = await moduleScript(old);
     const [sceneSlide, exerciseSlide] = await slidesToReach(server.url);
@@ -119,7 +119,7 @@ describeBrowser('a new deploy under an open tab', () => {
     const fresh = await context.newPage();
     const freshProblems = problemsOf(fresh);
     await fresh.goto(`${server.url}#/${exerciseSlide}`);
-    await fresh.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await fresh.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(await moduleScript(fresh)).toMatch(/-b-[\w-]+\.js$/);
     await fresh.locator('section[aria-current="page"] [data-exercise] .ex-card input').first().waitFor({ timeout: 15_000 });
     await fresh.waitForTimeout(1500);
@@ -129,7 +129,7 @@ describeBrowser('a new deploy under an open tab', () => {
     // 새로 고침 in the old tab: version B, on the same slide; the old version's cache then goes.
     expect((await deckCaches(old)).length).toBe(2);
     await Promise.all([old.waitForEvent('load'), notice.getByRole('button', { name: '새로 고침' }).click()]);
-    await old.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await old.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(await moduleScript(old)).toMatch(/-b-[\w-]+\.js$/);
     expect(await currentSlide(old)).toBe(exerciseSlide);
     await expect.poll(() => deckCaches(old), { timeout: 15_000 }).toHaveLength(1);

@@ -24,7 +24,7 @@ const look = (page: Page) =>
     w.__viewportMark ??= viewport;
     const gui = host.querySelector('.lil-gui .lil-name');
     return {
-      focus: sec.dataset.focus ?? null,
+      focus: document.body.classList.contains('mode-focus'),
       buffer: canvas ? [canvas.width, canvas.height] : null,
       css: canvas ? [canvas.clientWidth, canvas.clientHeight] : null,
       share: (r.width * r.height) / (s.width * s.height),
@@ -45,7 +45,7 @@ describeBrowser('focus a scene', () => {
     await gotoScene(page, 'axis-angle', '?theta=135&p=1,0.5,0');
     await page.waitForTimeout(400);
     const before = await look(page);
-    expect(before.focus).toBeNull();
+    expect(before.focus).toBe(false);
     expect(before.readout).toContain('135');
     expect(before.pressed).toBe('false');
     const statsBefore = await page.evaluate(() =>
@@ -55,7 +55,7 @@ describeBrowser('focus a scene', () => {
     await page.keyboard.press('z');
     await expect.poll(async () => (await look(page)).buffer?.[0] ?? 0).toBeGreaterThan(before.buffer![0] * 1.3);
     const on = await look(page);
-    expect(on.focus).toBe('scene');
+    expect(on.focus).toBe(true);
     expect(on.pressed).toBe('true');
     // It covers the slide (but the footer strip), and its drawing buffer is its new size, not a stretched picture.
     expect(on.share).toBeGreaterThan(0.85);
@@ -82,32 +82,32 @@ describeBrowser('focus a scene', () => {
     // With draw mode turned on since, Esc leaves the newer mode first (draw), then focus.
     await page.keyboard.press('d');
     await page.keyboard.press('Escape');
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
-    expect((await look(page)).focus).toBe('scene');
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
+    expect((await look(page)).focus).toBe(true);
     await page.keyboard.press('Escape');
     await expect.poll(async () => (await look(page)).buffer?.[0]).toBe(before.buffer![0]);
     const off = await look(page);
-    expect(off.focus).toBeNull();
+    expect(off.focus).toBe(false);
     expect(off.readout).toBe(before.readout);
     expect(off.sameViewport).toBe(true);
     expect(await page.locator('.overview').isHidden()).toBe(true);
     // Z twice, then the button.
     await page.keyboard.press('z');
-    await expect.poll(async () => (await look(page)).focus).toBe('scene');
+    await expect.poll(async () => (await look(page)).focus).toBe(true);
     await page.keyboard.press('Z');
-    await expect.poll(async () => (await look(page)).focus).toBeNull();
+    await expect.poll(async () => (await look(page)).focus).toBe(false);
     await page.click(`${CUR} .scene-focus`);
-    await expect.poll(async () => (await look(page)).focus).toBe('scene');
+    await expect.poll(async () => (await look(page)).focus).toBe(true);
     await page.click(`${CUR} .scene-focus`);
-    await expect.poll(async () => (await look(page)).focus).toBeNull();
+    await expect.poll(async () => (await look(page)).focus).toBe(false);
     // Leaving the slide leaves focus; a slide without a scene ignores Z.
     await page.keyboard.press('z');
-    await expect.poll(async () => (await look(page)).focus).toBe('scene');
+    await expect.poll(async () => (await look(page)).focus).toBe(true);
     await page.keyboard.press('ArrowRight');
-    await expect.poll(() => page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(0);
+    await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
     await page.evaluate(() => (location.hash = '#/2'));
     await page.keyboard.press('z');
-    expect(await page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(0);
+    expect(await page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
     expect(problems).toEqual([]);
     await context.close();
   });
@@ -130,21 +130,21 @@ describeBrowser('focus a scene', () => {
     expect(small).toBeLessThan(0.6);
     await page.bringToFront();
     await page.keyboard.press('z');
-    await expect.poll(() => presenter.locator(FRAME).getAttribute('data-focus')).toBe('scene');
+    await expect.poll(() => presenter.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
     await expect.poll(previewShare).toBeGreaterThan(0.85);
     // The presenter's Z brings the audience's scene back, and the preview with it.
     await presenter.bringToFront();
     await presenter.keyboard.press('z');
-    await expect.poll(() => page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(0);
-    await expect.poll(() => presenter.locator(FRAME).getAttribute('data-focus')).toBeNull();
+    await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
+    await expect.poll(() => presenter.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
     await presenter.keyboard.press('z');
-    await expect.poll(() => page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(1);
+    await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
     // A presenter opened while a scene is focused is told at once.
     await presenter.close();
     const again = await context.newPage();
     await again.goto(deckUrl('#/1', 'presenter'));
     await again.locator('.presenter').waitFor();
-    await expect.poll(() => again.locator(FRAME).getAttribute('data-focus')).toBe('scene');
+    await expect.poll(() => again.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
     expect(problems).toEqual([]);
     expect(pProblems).toEqual([]);
     await context.close();
@@ -154,7 +154,7 @@ describeBrowser('focus a scene', () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
     await gotoScene(page, 'euler-gimbal');
     await page.keyboard.press('z');
-    await expect.poll(() => page.evaluate(() => document.querySelectorAll('section[data-focus]').length)).toBe(1);
+    await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
     await page.waitForTimeout(400);
     const res = await new AxeBuilder({ page }).include(CUR).include('.toolbar').analyze();
     expect(

@@ -185,7 +185,7 @@ describeBrowser('QR code and presenting aids', () => {
     await field.waitFor();
     await field.pressSequentially('dlqx');
     expect(await field.inputValue()).toBe('dlqx');
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     expect(await page.locator('[data-qr]').count()).toBe(0);
     expect(await page.locator('[data-laser]').count()).toBe(0);
     expect(problems).toEqual([]);

@@ -119,7 +119,7 @@ export async function openDeck(
   const problems: string[] = [];
   watch(page, problems);
   await page.goto(deckUrl(hash, query, offline), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('deck-ready') || document.body.classList.contains('mode-presenter'));
+  await page.waitForFunction(() => document.body.classList.contains('mode-ready') || document.body.classList.contains('mode-presenter'));
   return { page, context, problems };
 }
 

@@ -51,7 +51,7 @@ describeBrowser('history under fast navigation', () => {
       const { page, context, problems } = await openDeck(browser(), '#/1');
       await page.addInitScript(countCalls, limit);
       await page.reload();
-      await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+      await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
       const length0 = await page.evaluate(() => history.length);
       await fastMoves(page);
       const shown = await currentSlide(page);
@@ -115,7 +115,7 @@ describeBrowser('history under fast navigation', () => {
       '#/5 while 4 shown',
     ]);
     await page.reload();
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(await currentSlide(page)).toBe(5);
     expect(problems).toEqual([]);
     await context.close();

@@ -39,7 +39,7 @@ describeBrowser('ink', () => {
     await page.waitForTimeout(400);
     expect(await inkCount(page, CUR)).toBe(1);
     expect(await draws(page)).toBe(before);
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     // Finger and mouse: the scene orbits (it draws frames), no ink.
     for (const kind of ['touch', 'mouse'] as const) {
       before = await draws(page);
@@ -50,7 +50,7 @@ describeBrowser('ink', () => {
     }
     // Draw mode: the mouse draws, over the scene too; Esc and D leave it.
     await page.keyboard.press('d');
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBe('on');
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(true);
     await page.locator('.ink-palette').waitFor();
     expect(await page.locator('.toolbar [data-action="draw"]').getAttribute('aria-pressed')).toBe('true');
     await drag(context, page, 'mouse', path(view.at(0.2, 0.8), view.at(0.6, 0.8)));
@@ -59,12 +59,12 @@ describeBrowser('ink', () => {
     const res = await new AxeBuilder({ page }).include(CUR).include('.ink-palette').include('.toolbar').analyze();
     expect(res.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
     await page.keyboard.press('Escape');
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     expect(await page.locator('.overview').isHidden()).toBe(true);
     expect(await page.locator('.ink-palette').isHidden()).toBe(true);
     await page.keyboard.press('d');
     await page.keyboard.press('d');
-    expect(await page.evaluate(() => document.body.dataset.drawing)).toBeUndefined();
+    expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     // The eraser takes whole strokes; Ctrl+Z brings them back.
     await page.keyboard.press('d');
     await page.click('.ink-palette [data-tool="eraser"]');
@@ -127,7 +127,7 @@ describeBrowser('ink', () => {
     expect(near(await strokeBox(page, CUR, CUR), at)).toBe(true);
     // A reload of either window keeps it.
     await page.reload();
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     await expect.poll(() => inkCount(page, CUR)).toBe(1);
     await presenter.reload();
     await presenter.locator('.presenter').waitFor();
@@ -200,7 +200,7 @@ describeBrowser('ink', () => {
     const pProblems: string[] = [];
     watch(print, pProblems);
     await print.goto(deckUrl('', '?print'));
-    await print.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
+    await print.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
     const section = `section[data-slide="${sceneSlide}"]`;
     expect(await inkCount(print, section)).toBe(1);
     // The picture of that slide: the ink's yellow where the stroke runs, over the snapshot.

@@ -128,7 +128,7 @@ describeBrowser('navigation', () => {
     await page.evaluate(() => (location.hash = '#/7'));
     await page.waitForFunction(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === '7');
     await page.reload();
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(await currentSlide(page)).toBe(7);
     await context.close();
   });

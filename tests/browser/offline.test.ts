@@ -19,7 +19,7 @@ describeBrowser('offline', () => {
     await context.setOffline(true);
     await page.goto('about:blank');
     await page.goto(deckUrl(`#/${scene.slide}`, '', true));
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(await slideCount(page)).toBe(count);
     expect(await currentSlide(page)).toBe(scene.slide);
     await waitSceneReady(page);

@@ -71,7 +71,7 @@ describeBrowser('the phone-layout width', () => {
       const problems: string[] = [];
       watch(page, problems);
       await page.goto(deckUrl(`#/${n}`), { waitUntil: 'domcontentloaded' });
-      await page.waitForFunction(() => document.body.classList.contains('deck-ready') && document.fonts.status === 'loaded');
+      await page.waitForFunction(() => document.body.classList.contains('mode-ready') && document.fonts.status === 'loaded');
       await page.waitForTimeout(300);
       const section = `section[data-slide="${n}"]`;
       expect(await page.evaluate((sel) => !!document.querySelector(`${sel} > .slide-body`), section)).toBe(false);

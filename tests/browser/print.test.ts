@@ -40,7 +40,7 @@ describeBrowser('print', () => {
 
   it('prints every scene as a picture of it at its panel size, not a blank box', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/35', { query: '?print' });
-    await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
+    await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
     const shots = await snapshots(page);
     expect(shots.length).toBe(await page.locator('[data-scene]').count());
     expect(shots.length).toBeGreaterThan(10);
@@ -57,7 +57,7 @@ describeBrowser('print', () => {
 
   it('a window 600 px or narrower prints one page per slide too', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/3', { query: '?print', viewport: { width: 400, height: 800 } });
-    await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 170_000 });
+    await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
     expect(await pdfPages(page)).toBe(await slideCount(page));
     // The pages are slides, not the phone's reading layout: the print layout's heading sizes hold.
     expect(await page.evaluate(() => getComputedStyle(document.querySelector('.slide h2')!).fontSize)).toBe('38px');

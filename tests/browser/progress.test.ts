@@ -76,7 +76,7 @@ describeBrowser('exercise progress', () => {
     const { page: a, context } = await openDeck(browser(), '#/1');
     const b = await context.newPage();
     await b.goto(a.url());
-    await b.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await b.waitForFunction(() => document.body.classList.contains('mode-ready'));
     // Tab B read the progress before tab A saved…
     const seenByB = await stored(b);
     await answer(a, 'quat-basics');

@@ -9,7 +9,7 @@ import { deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneR
 async function openScene(page: Page, hash: string): Promise<void> {
   await page.goto('about:blank');
   await page.goto(deckUrl(hash), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+  await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
   await waitSceneReady(page);
   await page.waitForTimeout(300); // the readout's throttled first render
 }

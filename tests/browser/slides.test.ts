@@ -23,7 +23,7 @@ describeBrowser('every slide, deep-linked', () => {
       problems.length = 0;
       await page.goto('about:blank');
       await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
-      await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+      await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
       if ((await currentSlide(page)) !== n) failures.push(`#/${n}: shows slide ${await currentSlide(page)}`);
       await waitSceneReady(page);
       const scene = page.locator('section[aria-current="page"] [data-scene]');

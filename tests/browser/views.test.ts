@@ -76,7 +76,7 @@ describeBrowser('views', () => {
 
   it('prints exactly one page per slide, scenes as snapshots', async () => {
     const { page, context, problems } = await openDeck(browser(), '', { query: '?print' });
-    await page.waitForFunction(() => document.body.dataset.printReady === 'true', undefined, { timeout: 500_000 });
+    await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 500_000 });
     const count = await slideCount(page);
     const snapshots = await page.locator('img.print-snapshot').count();
     const scenes = await page.locator('[data-scene]').count();

@@ -179,7 +179,7 @@ describeBrowser('rotation workbench', () => {
     for (const f of heading) expect([f.familyName.startsWith('Noto Sans KR'), f.isCustomFont]).toEqual([true, true]);
     // The deck itself is still the deck offline (the pages are cached under their own names).
     await page.goto(baseUrl(), { waitUntil: 'load' });
-    await page.waitForFunction(() => document.body.classList.contains('deck-ready'));
+    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
     expect(problems.filter((p) => !/ERR_INTERNET_DISCONNECTED/.test(p))).toEqual([]);
     await context.close();
   });

@@ -1,4 +1,4 @@
-import { afterEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { loadProgress, progressOf, record, STORAGE_KEY, type StorageLike } from '../../src/exercises/progress';
 
 class MemoryStorage implements StorageLike {
@@ -12,6 +12,26 @@ class MemoryStorage implements StorageLike {
 }
 
 describe('progress', () => {
+  it('tells the notify function it is given, once per visit, when storage refuses a save', async () => {
+    vi.resetModules(); // a fresh module: "once per visit" is module state
+    const fresh = await import('../../src/exercises/progress');
+    const full: StorageLike = {
+      getItem: () => null,
+      setItem: () => {
+        throw Object.assign(new Error('quota'), { name: 'QuotaExceededError' });
+      },
+    };
+    const notify = vi.fn();
+    expect(fresh.record(full, 'quat-basics', 1, false, notify)).toEqual({ attempted: [1], solved: [] });
+    fresh.record(full, 'quat-basics', 2, true, notify);
+    fresh.record(full, 'angle-lerp', 0, false, notify);
+    expect(notify).toHaveBeenCalledTimes(1);
+    expect(notify.mock.calls[0][0]).toEqual({
+      id: 'progress-unsaved',
+      text: `${fresh.PROGRESS_UNSAVED}: 브라우저 저장 공간이 가득 찼습니다. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.`,
+    });
+  });
+
   it('records attempted and solved variants once each, under a namespaced key', () => {
     const s = new MemoryStorage();
     record(s, 'quat-basics', 0, false);
@@ -101,33 +121,5 @@ describe('progress', () => {
     s.setItem(STORAGE_KEY, JSON.stringify({ 'quat-basics': { attempted: [2], solved: [2] } }));
     expect(record(s, 'quat-compose', 3, false)).toEqual({ attempted: [3], solved: [] });
     expect(loadProgress(s)['quat-basics']).toEqual({ attempted: [2, 1], solved: [2] });
-  });
-});
-
-describe('progress when storage is full', () => {
-  afterEach(() => {
-    delete (globalThis as { document?: unknown }).document;
-  });
-
-  it(`says "${'진도를 저장할 수 없습니다'}" once per visit, not on every save`, async () => {
-    vi.resetModules(); // a fresh visit: nothing said yet
-    const { record: rec, PROGRESS_UNSAVED } = await import('../../src/exercises/progress');
-    const doc = new EventTarget();
-    (globalThis as { document?: unknown }).document = doc;
-    const said: string[] = [];
-    doc.addEventListener('deck-notice', (e) => said.push((e as CustomEvent<{ text: string }>).detail.text));
-    const full: StorageLike = {
-      getItem: () => null,
-      setItem: () => {
-        throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-      },
-    };
-    expect(rec(full, 'quat-basics', 1, false)).toEqual({ attempted: [1], solved: [] });
-    rec(full, 'quat-basics', 2, true);
-    rec(full, 'angle-lerp', 0, false);
-    expect(said).toHaveLength(1);
-    expect(said[0]).toContain(PROGRESS_UNSAVED);
-    expect(said[0]).toContain('가득');
-    expect(PROGRESS_UNSAVED).toBe('진도를 저장할 수 없습니다');
   });
 });

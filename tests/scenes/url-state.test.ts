@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
-import { parseHash } from '../../src/deck/state';
+import { parseHash } from '../../src/url/hash';
 import { SCENES, resolveSceneParams, validateSceneParams, type SceneId } from '../../src/scenes/catalog';
 
 const IDS = Object.keys(SCENES) as SceneId[];

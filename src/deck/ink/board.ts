@@ -4,7 +4,7 @@
 //   live  — the points of a stroke still being drawn, from offset `at` (repeats overwrite)
 //   drop  — a stroke that was cancelled
 //   slide — a slide's whole ink after an edit (stroke, erase, undo, clear, import); the newer wins
-import '../../styles/ink.css';
+import './ink.css';
 import type { Deck } from '../deck';
 import type { SyncController } from '../sync';
 import type { Gesture, InkController } from './controller';
@@ -52,16 +52,14 @@ export class InkBoard {
       importFile: (text) => this.importFile(text),
       done: () => controller.toggleDraw(false),
     });
-    this.store.onSaveError = () => this.palette.say('저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.');
     this.offs.push(
+      this.store.onSaveError(() => this.palette.say('저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.')),
       this.store.onChange((slide, value, source) => {
         if (source === 'local') this.sync.send('ink', { op: 'slide', slide, ink: value });
         for (const s of value.strokes) this.remote.delete(s.id);
         this.render(slide);
       }),
-      deck.onChange((c) => {
-        if (c.previous?.index !== c.state.index) this.render(this.current);
-      }),
+      deck.onSlide(() => this.render(this.current)),
     );
     for (const slide of this.store.inkedSlides()) this.render(slide);
     this.render(this.current);

@@ -5,7 +5,9 @@
 // layers, palette, storage, sync — loads on first use: at start when this deck version has stored
 // ink, else on the first stroke, on D, or on a message from the other window.
 import type { Deck } from '../deck';
+import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
+import { hasMode, setMode } from '../shell';
 import type { SyncController } from '../sync';
 import { framePoint } from '../frame';
 import { deckVersion, hasStoredInk } from './version';
@@ -23,8 +25,6 @@ export interface InkOptions {
   target(target: EventTarget | null): InkTarget | null;
   /** Presenter window: keeps a layer over the preview of the current slide (returns its removal). */
   readonly overlay: ((el: Element) => () => void) | null;
-  /** Told when draw mode turns on or off (the toolbar shows it). */
-  onMode?(on: boolean): void;
 }
 
 /** A stroke (or an eraser pass) being drawn; the controller appends points, the board shows them. */
@@ -51,7 +51,7 @@ export class InkController {
   private strokes = 0;
   private destroyed = false;
   private releaseKeys: (() => void) | null = null;
-  private readonly offSync: () => void;
+  private readonly offs: (() => void)[];
   private readonly onDown = (e: PointerEvent) => this.down(e);
   private readonly onMove = (e: PointerEvent) => this.move(e);
   private readonly onUp = (e: PointerEvent) => this.up(e, false);
@@ -70,6 +70,7 @@ export class InkController {
 
   constructor(
     private readonly deck: Deck,
+    private readonly actions: Actions,
     private readonly keyboard: KeyboardController,
     private readonly sync: SyncController,
     private readonly options: InkOptions,
@@ -81,22 +82,35 @@ export class InkController {
     window.addEventListener('pointercancel', this.onCancel, true);
     window.addEventListener('click', this.onClick, true);
     window.addEventListener('touchstart', this.onTouch, { capture: true, passive: true });
-    this.offSync = sync.listen('ink', (body) => {
-      if (this.board) this.board.receive(body);
-      else void this.load().then((b) => b.receive(body));
-    });
+    this.offs = [
+      actions.add({
+        name: 'draw',
+        keys: ['d', 'D'],
+        keyLabel: 'D',
+        label: '그리기 모드',
+        help: '그리기 모드 (펜 · 형광펜 · 지우개, Esc 로 끝내기)',
+        icon: '<path d="M4 16l1-4 8.5-8.5a2.1 2.1 0 0 1 3 3L8 15z"/><path d="M12 5l3 3"/>',
+        pressed: () => this.drawing,
+        run: () => this.toggleDraw(),
+      }),
+      actions.add({ name: 'undo', keys: ['Ctrl+z', 'Ctrl+Z'], keyLabel: 'Ctrl+Z', label: '잉크 되돌리기', run: () => this.undo() }),
+      actions.describe({ keyLabel: '스타일러스', help: '모드 전환 없이 바로 그리기 (손가락과 마우스는 장면 조작)' }),
+      sync.listen('ink', (body) => {
+        if (this.board) this.board.receive(body);
+        else void this.load().then((b) => b.receive(body));
+      }),
+    ];
     if (hasStoredInk(this.deckVersion)) void this.load();
   }
 
   get drawing(): boolean {
-    return document.body.dataset.drawing === 'on';
+    return hasMode('drawing');
   }
 
   /** Turns draw mode on or off (the mouse and fingers draw; the palette shows). */
   toggleDraw(on = !this.drawing): void {
     if (on === this.drawing) return;
-    if (on) document.body.dataset.drawing = 'on';
-    else delete document.body.dataset.drawing;
+    setMode('drawing', on);
     this.releaseKeys?.();
     this.releaseKeys = on
       ? this.keyboard.intercept((e) => {
@@ -105,7 +119,7 @@ export class InkController {
           return true;
         })
       : null;
-    this.options.onMode?.(on);
+    this.actions.refresh('draw');
     void this.load().then((b) => b.showPalette(this.drawing));
   }
 
@@ -194,10 +208,10 @@ export class InkController {
     window.removeEventListener('click', this.onClick, true);
     window.removeEventListener('touchstart', this.onTouch, true);
     window.clearTimeout(this.swallowClick);
-    this.offSync();
+    for (const off of this.offs) off();
     this.destroyed = true;
     this.releaseKeys?.();
-    delete document.body.dataset.drawing;
+    setMode('drawing', false);
     this.board?.destroy();
     this.board = null;
   }

@@ -11,8 +11,7 @@ type Listener = (slide: number, ink: SlideInk, source: InkSource) => void;
 export class InkStore {
   private readonly slides = new Map<number, SlideInk>();
   private readonly listeners = new Set<Listener>();
-  /** Called when the browser refuses to store a slide's ink (quota). */
-  onSaveError: (() => void) | null = null;
+  private readonly saveErrors = new Set<() => void>();
 
   constructor(
     /** The deck version (model.deckVersion): ink of another version is not shown. */
@@ -62,9 +61,16 @@ export class InkStore {
     return true;
   }
 
+  /** Calls `fn(slide, ink, source)` after each change of a slide's ink; returns the unsubscribe. */
   onChange(fn: Listener): () => void {
     this.listeners.add(fn);
     return () => this.listeners.delete(fn);
+  }
+
+  /** Calls `fn` when the browser refuses to store a slide's ink (quota); returns the unsubscribe. */
+  onSaveError(fn: () => void): () => void {
+    this.saveErrors.add(fn);
+    return () => this.saveErrors.delete(fn);
   }
 
   private put(slide: number, ink: SlideInk, source: InkSource): void {
@@ -80,11 +86,12 @@ export class InkStore {
       if (!ink.strokes.length && !ink.history.length) s?.removeItem(key);
       else s?.setItem(key, JSON.stringify(ink));
     } catch {
-      this.onSaveError?.();
+      for (const fn of this.saveErrors) fn();
     }
   }
 
   destroy(): void {
     this.listeners.clear();
+    this.saveErrors.clear();
   }
 }

@@ -1,6 +1,7 @@
 // What every part of one exercise card shares: its element ids, its listeners' abort signal, its
 // timers (all cleared by dispose) and its live region.
 import { h } from './dom';
+import type { Notify } from '../progress';
 
 let uid = 0;
 
@@ -12,7 +13,8 @@ export class CardContext {
   /** The visually hidden live region that speaks the card's verdicts. */
   readonly live: HTMLElement;
 
-  constructor() {
+  /** `notify`: the deck's notices, for what the card cannot say inside itself (progress not saved). */
+  constructor(readonly notify: Notify = () => {}) {
     this.live = h('div', 'ex-sr');
     this.live.setAttribute('aria-live', 'polite');
     this.live.setAttribute('aria-atomic', 'true');

@@ -37,7 +37,7 @@ export class ProgressView {
     const attempted = views.some((v) => v.last && v.last.fields.some((f) => f.status !== 'empty' && f.status !== 'invalid'));
     const solved = views.length > 0 && views.every((v) => v.last?.status === 'correct');
     if (attempted) {
-      const next = record(this.storage, this.id, seed, solved);
+      const next = record(this.storage, this.id, seed, solved, this.ctx.notify);
       this.progress = {
         attempted: union(this.progress.attempted, next.attempted),
         solved: union(this.progress.solved, next.solved),

@@ -3,9 +3,9 @@
 // slide, moves it to the same spot of the 1280×720 frame in both (topic 'pointer'). Its pictures
 // (pointer-view.ts) load on first use. Neither is printed, and neither takes a press: scenes under
 // them keep working.
-import type { SyncController } from './sync';
-import { framePoint } from './frame';
-import { SHORTCUTS } from './shortcuts';
+import type { Actions } from '../actions';
+import type { SyncController } from '../sync';
+import { framePoint } from '../frame';
 import type { PointerView } from './pointer-view';
 
 export interface PointerState {
@@ -15,7 +15,7 @@ export interface PointerState {
   pos: { x: number; y: number } | null;
 }
 
-const SPOT_KEYS = SHORTCUTS.find((s) => s.action === 'spotlight')?.keys ?? [];
+const SPOT_KEYS = ['x', 'X'];
 
 export class PointerController {
   private readonly state: PointerState = { laser: false, spot: false, pos: null };
@@ -26,7 +26,7 @@ export class PointerController {
   private frame = 0;
   private posDirty = false;
   private destroyed = false;
-  private readonly offSync: () => void;
+  private readonly offs: (() => void)[];
   private readonly onMove = (e: PointerEvent) => this.move(e);
   private readonly onKeyUp = (e: KeyboardEvent) => {
     if (SPOT_KEYS.includes(e.key)) this.spotlight(false);
@@ -34,24 +34,44 @@ export class PointerController {
   private readonly onBlur = () => this.spotlight(false);
 
   constructor(
+    private readonly actions: Actions,
     private readonly sync: SyncController,
     /** The current slide's 16:9 box in this window (the section, or the presenter's preview), or null. */
     private readonly box: () => Element | null,
     /** Presenter window: keeps an element over the preview (the pointer's echo goes there). */
     private readonly overlay: ((el: Element) => () => void) | null,
-    /** Told when the laser turns on or off (the toolbar shows it). */
-    private readonly onLaser: (on: boolean) => void = () => {},
   ) {
+    this.offs = [
+      actions.add({
+        name: 'laser',
+        keys: ['l', 'L'],
+        keyLabel: 'L',
+        label: '레이저 포인터',
+        help: '레이저 포인터 (발표자 창의 현재 슬라이드 위에서도)',
+        icon: '<circle cx="7" cy="13" r="3" fill="currentColor"/><path d="M11 9l5-5M12 13h5M7 8V3"/>',
+        pressed: () => this.state.laser,
+        run: () => this.toggleLaser(),
+      }),
+      // Held: the keyboard repeats the press while X is down; its release (onKeyUp) turns it off.
+      actions.add({
+        name: 'spotlight',
+        keys: SPOT_KEYS,
+        keyLabel: 'X',
+        label: '스포트라이트',
+        help: '스포트라이트: 누르고 있는 동안 포인터 주변만 밝게',
+        run: () => this.spotlight(true),
+      }),
+      sync.listen('pointer', (body) => this.receive(body)),
+    ];
     window.addEventListener('pointermove', this.onMove, { passive: true });
     window.addEventListener('keyup', this.onKeyUp);
     window.addEventListener('blur', this.onBlur);
-    this.offSync = sync.listen('pointer', (body) => this.receive(body));
   }
 
   toggleLaser(on = !this.state.laser): void {
     if (on === this.state.laser) return;
     this.state.laser = on;
-    this.onLaser(on);
+    this.actions.refresh('laser');
     this.publish();
   }
 
@@ -94,8 +114,9 @@ export class PointerController {
   private receive(body: unknown): void {
     const m = (body ?? {}) as { op?: unknown; laser?: unknown; spot?: unknown; pos?: unknown };
     if (m.op === 'mode' && typeof m.laser === 'boolean' && typeof m.spot === 'boolean') {
-      if (m.laser !== this.state.laser) this.onLaser(m.laser);
+      const changed = m.laser !== this.state.laser;
       this.state.laser = m.laser;
+      if (changed) this.actions.refresh('laser');
       this.held.there = m.spot;
       this.state.spot = this.held.here || m.spot;
       this.show();
@@ -125,7 +146,7 @@ export class PointerController {
     window.removeEventListener('pointermove', this.onMove);
     window.removeEventListener('keyup', this.onKeyUp);
     window.removeEventListener('blur', this.onBlur);
-    this.offSync();
+    for (const off of this.offs) off();
     this.destroyed = true;
     this.view?.destroy();
     this.view = null;

@@ -2,8 +2,9 @@
 // window: the laser dot `[data-laser]`, its trail (a canvas; the last second of positions, fading;
 // none with prefers-reduced-motion) and the spotlight (everything dimmed but a circle). In the
 // presenter window: an echo of the dot (and of the spotlight's circle) over the preview.
-import '../styles/pointer.css';
-import { clientPoint } from './frame';
+import './pointer.css';
+import { clientPoint } from '../frame';
+import { setMode } from '../shell';
 import type { PointerState } from './pointer';
 
 const TRAIL_MS = 1000;
@@ -51,7 +52,7 @@ export class PointerView {
   render(state: PointerState): void {
     this.last = { ...state, pos: state.pos && { ...state.pos } };
     const { laser, spot, pos } = state;
-    document.body.toggleAttribute('data-laser-on', laser);
+    setMode('laser', laser);
     if (this.echo) return this.renderEcho(state);
     const box = this.box();
     const at = box && pos ? clientPoint(box, pos.x, pos.y) : null;
@@ -117,7 +118,7 @@ export class PointerView {
   destroy(): void {
     cancelAnimationFrame(this.frame);
     window.removeEventListener('resize', this.onResize);
-    document.body.removeAttribute('data-laser-on');
+    setMode('laser', false);
     this.removeEcho?.();
     this.dot.remove();
     this.trail?.remove();

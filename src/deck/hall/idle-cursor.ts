@@ -1,5 +1,7 @@
 // Idle cursor controller: the mouse cursor hides after 2 s of stillness over the slide, as video
 // players do, and comes back on the next move. Only over the deck: the toolbar and dialogs keep it.
+import { setMode } from '../shell';
+
 export const IDLE_MS = 2000;
 
 export class IdleCursorController {
@@ -8,7 +10,7 @@ export class IdleCursorController {
     if (e.pointerType !== 'mouse') return;
     this.show();
     const over = e.target instanceof Node && this.root.contains(e.target);
-    if (over) this.timer = window.setTimeout(() => (document.body.dataset.cursor = 'hidden'), IDLE_MS);
+    if (over) this.timer = window.setTimeout(() => setMode('cursor-hidden', true), IDLE_MS);
   };
 
   constructor(private readonly root: HTMLElement) {
@@ -18,7 +20,7 @@ export class IdleCursorController {
 
   private show(): void {
     window.clearTimeout(this.timer);
-    if (document.body.dataset.cursor) delete document.body.dataset.cursor;
+    setMode('cursor-hidden', false);
   }
 
   destroy(): void {

@@ -2,8 +2,9 @@
 // window's address — slide and scene state included — so a student's phone opens exactly what is
 // projected. The presenter window asks the audience window to show it (topic 'qr'). The encoder
 // and the picture (qr-view.ts) load on first use.
-import type { KeyboardController } from './keyboard';
-import type { Role, SyncController } from './sync';
+import type { Actions } from '../actions';
+import type { KeyboardController } from '../keyboard';
+import type { Role, SyncController } from '../sync';
 import type { QrView } from './qr-view';
 
 export class QrController {
@@ -11,20 +12,31 @@ export class QrController {
   private loading: Promise<QrView> | null = null;
   private shown = false;
   private destroyed = false;
-  private readonly offSync: () => void;
+  private readonly offs: (() => void)[];
 
   constructor(
     private readonly role: Role,
+    private readonly actions: Actions,
     private readonly keyboard: KeyboardController,
     private readonly sync: SyncController,
-    /** Told when the code opens or closes (the toolbar shows it, in both windows). */
-    private readonly onOpen: (open: boolean) => void = () => {},
   ) {
-    this.offSync = sync.listen('qr', (body) => {
-      const m = (body ?? {}) as { op?: unknown; open?: unknown };
-      if (m.op === 'toggle' && role === 'audience') this.toggle();
-      else if (m.op === 'state' && typeof m.open === 'boolean' && role === 'presenter') this.changed(m.open);
-    });
+    this.offs = [
+      actions.add({
+        name: 'qr',
+        keys: ['q', 'Q'],
+        keyLabel: 'Q',
+        label: 'QR 코드',
+        help: '지금 화면의 QR 코드 (학생 휴대폰으로 열기)',
+        icon: '<rect x="3" y="3" width="5" height="5"/><rect x="12" y="3" width="5" height="5"/><rect x="3" y="12" width="5" height="5"/><path d="M12 12h2v2h-2zM15 15h2v2h-2zM12 16v1M16 12h1"/>',
+        pressed: () => this.shown,
+        run: () => this.toggle(),
+      }),
+      sync.listen('qr', (body) => {
+        const m = (body ?? {}) as { op?: unknown; open?: unknown };
+        if (m.op === 'toggle' && role === 'audience') this.toggle();
+        else if (m.op === 'state' && typeof m.open === 'boolean' && role === 'presenter') this.changed(m.open);
+      }),
+    ];
   }
 
   get open(): boolean {
@@ -45,7 +57,7 @@ export class QrController {
       if (this.view !== v || !this.shown) return;
       v.show();
       this.sync.send('qr', { op: 'state', open: true });
-      this.onOpen(true);
+      this.actions.refresh('qr');
     });
   }
 
@@ -57,12 +69,12 @@ export class QrController {
   private changed(open: boolean): void {
     this.shown = open;
     if (this.role === 'audience') this.sync.send('qr', { op: 'state', open });
-    this.onOpen(open);
+    this.actions.refresh('qr');
   }
 
   destroy(): void {
     this.destroyed = true;
-    this.offSync();
+    for (const off of this.offs) off();
     this.view?.destroy();
     this.view = null;
   }

@@ -2,9 +2,9 @@
 // request), drawn as one SVG path of dark modules, black on white in either theme for the
 // cameras, with the address printed under it. It follows the address while open (slide changes
 // and scene state written into the URL); Esc, Q or a click closes it.
-import '../styles/qr.css';
+import './qr.css';
 import { encode } from 'uqr';
-import type { KeyboardController } from './keyboard';
+import type { KeyboardController } from '../keyboard';
 
 /** Dark modules of `text` as SVG path data, and the code's size in modules (quiet zone included). */
 export function qrPath(text: string): { d: string; size: number } {
