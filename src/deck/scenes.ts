@@ -86,8 +86,12 @@ export class SceneController {
   private schedule(): void {
     cancelAnimationFrame(this.frame);
     this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
       window.clearTimeout(this.timer);
-      this.timer = window.setTimeout(() => void this.sync(), 0);
+      this.timer = window.setTimeout(() => {
+        this.timer = 0;
+        void this.sync();
+      }, 0);
     });
   }
 
@@ -99,7 +103,10 @@ export class SceneController {
         if (this.destroyed) return null;
         this.runtime = new rt.SceneRuntime(this.onThemeChange);
         this.offs.push(this.runtime.onDrawn(() => this.feedSoon()));
-        exposeForTests({ stats: () => this.runtime?.stats() ?? null });
+        exposeForTests({
+          stats: () => this.runtime?.stats() ?? null,
+          settled: () => this.syncing === 0 && !this.frame && !this.timer && (this.runtime?.settled() ?? true),
+        });
         return { runtime: this.runtime, url };
       },
       (e: unknown) => {
@@ -130,7 +137,19 @@ export class SceneController {
   }
 
   /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
+  /** Syncs in progress (a mount, a pre-warm): the test hook's `settled` waits for none. */
+  private syncing = 0;
+
   private async sync(): Promise<void> {
+    this.syncing++;
+    try {
+      await this.syncSlide();
+    } finally {
+      this.syncing--;
+    }
+  }
+
+  private async syncSlide(): Promise<void> {
     const index = this.deck.state.index;
     if (!(await this.deck.ensureContent(index)) || this.deck.state.index !== index) return;
     const current = this.hosts(index);

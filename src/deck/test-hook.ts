@@ -9,6 +9,8 @@ export const TEST_BUILD = import.meta.env.MODE === 'test';
 export interface TestHook {
   /** The scene renderer's resource counters (SceneRuntime.stats). */
   stats: () => unknown;
+  /** True when no scene has a frame or a readout still to draw (SceneRuntime.settled). */
+  settled: () => boolean;
   /** Tears the running deck down (startDeck's handle). */
   destroy: () => void;
   /** Puts every slide's content in (Deck.ensureAll), so a test can read any slide. */

@@ -9,6 +9,7 @@ import { WebGLRenderer } from 'three';
 import type { SceneId, SceneParams } from './catalog';
 import { SCENES } from './catalog';
 import { loadScene } from './registry';
+import { throttlesPending } from './kit/throttle';
 import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
 
 /** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
@@ -325,6 +326,11 @@ export class SceneRuntime {
   }
 
   /** three.js's resource counters, for the memory tests and the benchmark. */
+  /** True once nothing is left to draw: no frame scheduled (animations and damping done) and no readout waiting. */
+  settled(): boolean {
+    return !this.frame && !throttlesPending();
+  }
+
   stats(): { geometries: number; textures: number; programs: number; calls: number; mounted: number } {
     const info = this.renderer?.info;
     return {

@@ -2,9 +2,9 @@
 // WEBGL_lose_context: on restore the scene draws again by itself and unmounting later is clean
 // (no INVALID_OPERATION from objects of the lost context); if the context never comes back, every
 // scene panel says so (the no-WebGL message) instead of staying blank while marked ready.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, instrumentWebGL, openDeck, pixelSpread, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, goTo, instrumentWebGL, mountedScenes, pixelSpread, sceneSettled, sceneSlides, test } from './harness';
 
 type GlProbe = { __gl: { draws: number }; __lose: WEBGL_lose_context };
 
@@ -31,47 +31,39 @@ async function canvasSpread(page: Page): Promise<number> {
 }
 
 describeBrowser('WebGL context loss', () => {
-  const browser = useBrowser();
-
-  it('redraws by itself on restore, and unmounting afterwards logs nothing', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+  test('redraws by itself on restore, and unmounting afterwards logs nothing', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { init: instrumentWebGL });
     const scenes = await sceneSlides(page);
     const scene = scenes.find((s) => s.id === 'quaternion-box') ?? scenes[0];
-    await go(page, scene.slide);
-    await waitSceneReady(page);
+    await goTo(page, scene.slide);
     const host = page.locator(`section[data-slide="${scene.slide}"] [data-scene]`);
     const before = await canvasSpread(page);
     expect(before).toBeGreaterThan(5);
     await loseContext(page);
-    await page.waitForTimeout(300);
+    await sceneSettled(page); // a frame already asked for has been drawn, or dropped
     const drawsLost = await draws(page);
     await page.evaluate(() => (window as unknown as GlProbe).__lose.restoreContext());
     // No input: the scene must draw again on its own.
     await expect.poll(() => draws(page), { timeout: 10_000 }).toBeGreaterThan(drawsLost);
     await expect.poll(() => host.getAttribute('data-ready'), { timeout: 10_000 }).toBe('true');
-    await page.waitForTimeout(300);
+    await sceneSettled(page);
     const after = await canvasSpread(page);
     console.log(`[context] canvas pixel spread: ${before.toFixed(1)} before loss, ${after.toFixed(1)} after restore`);
     expect(after).toBeGreaterThan(5);
     // Leave (unmount) and come back, then go to another scene: clean console, scenes draw.
-    await go(page, 1);
-    await page.waitForTimeout(500);
-    await go(page, scene.slide);
-    await waitSceneReady(page);
+    await goTo(page, 1);
+    await expect.poll(() => mountedScenes(page)).toBe(0);
+    await goTo(page, scene.slide);
     const other = scenes.find((s) => s.slide !== scene.slide)!;
-    await go(page, other.slide);
-    await waitSceneReady(page);
-    await go(page, 1);
-    await page.waitForTimeout(500);
-    expect(problems).toEqual([]);
-    await context.close();
+    await goTo(page, other.slide);
+    await goTo(page, 1);
+    await expect.poll(() => mountedScenes(page)).toBe(0);
   });
 
-  it('shows the no-WebGL message when the context never comes back', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('shows the no-WebGL message when the context never comes back', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const scenes = await sceneSlides(page);
-    await go(page, scenes[0].slide);
-    await waitSceneReady(page);
+    await goTo(page, scenes[0].slide);
     await loseContext(page);
     const first = page.locator(`section[data-slide="${scenes[0].slide}"] [data-scene]`);
     await first.locator('.scene-fallback-message').waitFor({ timeout: 10_000 });
@@ -85,8 +77,5 @@ describeBrowser('WebGL context loss', () => {
       expect(await host.getAttribute('data-ready')).toBeNull();
       expect(await host.locator('.scene-fallback-message').isVisible()).toBe(true);
     }
-    expect(problems.filter((p) => p.startsWith('pageerror'))).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -4,47 +4,39 @@
 // with a 새로 고침 button that reloads onto the same slide in the new version, a new tab gets the
 // new version at once, and the old version's cache is deleted once no tab uses it.
 // Also: the service worker is registered only after the first visit has settled.
-import { afterAll, beforeAll, expect, it } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { build } from 'vite';
 import type { Page } from 'playwright-core';
-import { allContent, describeBrowser, useBrowser } from './harness';
+import { allContent, currentSlide, deckReady, Decks, describeBrowser, test } from './harness';
 // @ts-expect-error plain ESM helper without types
 import { serve } from './server.mjs';
 
 const DIST_A = path.resolve('dist');
 const DIST_B = path.join(os.tmpdir(), `orientation-deploy-b-${process.pid}`);
 
-/** Console errors, page errors and failed requests of `page`. */
-function problemsOf(page: Page): string[] {
-  const out: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error' || (m.type() === 'warning' && !/GL Driver Message/.test(m.text())))
-      out.push(`console ${m.type()}: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => out.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => out.push(`failed request: ${r.url()}`));
-  return out;
-}
-
 const moduleScript = (page: Page) =>
   page.evaluate(() => document.querySelector<HTMLScriptElement>('script[type="module"][src]')?.src ?? '');
-const currentSlide = (page: Page) =>
-  page.evaluate(() => Number(document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide')));
 const go = (page: Page, n: number) => page.evaluate((k) => (location.hash = `#/${k}`), n);
+/** Asks the page's controlling worker, as the page's version check does, whether the page's module script is one of its files. */
+const askWorkerHas = (page: Page) =>
+  page.evaluate(async () => {
+    const url = document.querySelector<HTMLScriptElement>('script[type="module"][src]')!.src;
+    const reply = new MessageChannel();
+    const answer = new Promise<unknown>((r) => (reply.port1.onmessage = (e) => r((e.data as { has?: unknown })?.has)));
+    navigator.serviceWorker.controller!.postMessage({ type: 'has', url }, [reply.port2]);
+    return answer;
+  });
 const deckCaches = (page: Page) => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('orientation-')));
 
 describeBrowser('a new deploy under an open tab', () => {
-  const browser = useBrowser();
-
   /** A scene slide and an exercise slide past the first chapter, found in another window (the old tab must not have reached them). */
-  async function slidesToReach(url: string): Promise<[number, number]> {
-    const scout = await browser().newContext();
-    const page = await scout.newPage();
+  async function slidesToReach(decks: Decks, url: string): Promise<[number, number]> {
+    const { page, context: scout } = await decks.page({ origin: new URL(url).origin });
     await page.goto(`${url}?nosw#/1`);
-    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(page);
     await allContent(page);
     const found = await page.evaluate(() => {
       const at = (sel: string) =>
@@ -80,16 +72,15 @@ describeBrowser('a new deploy under an open tab', () => {
     fs.rmSync(DIST_B, { recursive: true, force: true });
   });
 
-  it('the old tab keeps working, offers the new version, and a new tab gets it at once', async () => {
+  test('the old tab keeps working, offers the new version, and a new tab gets it at once', async ({ decks }) => {
     live = DIST_A;
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
-    const old = await context.newPage();
-    const oldProblems = problemsOf(old);
+    const origin = new URL(server.url).origin; // this file's own server, serving the builds in turn
+    const { page: old, context, problems: oldProblems } = await decks.page({ origin });
     await old.goto(`${server.url}#/1`);
-    await old.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(old);
     await old.waitForFunction(() => navigator.serviceWorker.controller !== null, undefined, { timeout: 30_000 });
     const scriptA = await moduleScript(old);
-    const [sceneSlide, exerciseSlide] = await slidesToReach(server.url);
+    const [sceneSlide, exerciseSlide] = await slidesToReach(decks, server.url);
 
     // Deploy: the server now has only version B's files; the old tab finds the new worker.
     live = DIST_B;
@@ -117,32 +108,33 @@ describeBrowser('a new deploy under an open tab', () => {
     // A new tab gets version B at once, and is not told about a new version. (It opens on the old
     // tab's slide: windows of one deck follow each other's moves.)
     const fresh = await context.newPage();
-    const freshProblems = problemsOf(fresh);
+    const freshProblems = decks.watch(fresh, 'new tab', false, origin);
     await fresh.goto(`${server.url}#/${exerciseSlide}`);
-    await fresh.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(fresh);
     expect(await moduleScript(fresh)).toMatch(/-b-[\w-]+\.js$/);
     await fresh.locator('section[aria-current="page"] [data-exercise] .ex-card input').first().waitFor({ timeout: 15_000 });
-    await fresh.waitForTimeout(1500);
+    // Its version check has had its answer: it registered the worker, which then answered a same
+    // question of ours (it answers in order).
+    await fresh.waitForFunction(async () => !!(await navigator.serviceWorker.getRegistration()), undefined, { timeout: 40_000 });
+    expect(await askWorkerHas(fresh)).toBe(true);
     expect(await fresh.locator('.deck-notice').count()).toBe(0);
     expect(freshProblems).toEqual([]);
 
     // 새로 고침 in the old tab: version B, on the same slide; the old version's cache then goes.
     expect((await deckCaches(old)).length).toBe(2);
     await Promise.all([old.waitForEvent('load'), notice.getByRole('button', { name: '새로 고침' }).click()]);
-    await old.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(old);
     expect(await moduleScript(old)).toMatch(/-b-[\w-]+\.js$/);
     expect(await currentSlide(old)).toBe(exerciseSlide);
     await expect.poll(() => deckCaches(old), { timeout: 15_000 }).toHaveLength(1);
     console.log(
       `[deploy] old tab: scene and card of its version loaded after the deploy; caches after reload: ${(await deckCaches(old)).join(', ')}`,
     );
-    await context.close();
   });
 
-  it('registers the service worker only after the first visit has settled (painted, loaded, scene drawn)', async () => {
+  test('registers the service worker only after the first visit has settled (painted, loaded, scene drawn)', async ({ decks }) => {
     live = DIST_A;
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await context.newPage();
+    const { page } = await decks.page({ origin: new URL(server.url).origin });
     await page.addInitScript(() => {
       const w = window as unknown as { __swAt: number; __sceneAt: number };
       const register = ServiceWorkerContainer.prototype.register;
@@ -155,7 +147,7 @@ describeBrowser('a new deploy under an open tab', () => {
           w.__sceneAt = performance.now();
       }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
     });
-    const sceneSlide = 35;
+    const sceneSlide = 35; // a scene slide (its scene's drawing is what the worker waits for)
     await page.goto(`${server.url}#/${sceneSlide}`);
     await page.waitForFunction(() => (window as unknown as { __swAt?: number }).__swAt !== undefined, undefined, { timeout: 40_000 });
     const t = await page.evaluate(() => {
@@ -171,6 +163,5 @@ describeBrowser('a new deploy under an open tab', () => {
     expect(t.register).toBeGreaterThan(t.load);
     expect(t.scene).toBeGreaterThan(0);
     expect(t.register).toBeGreaterThan(t.scene);
-    await context.close();
   });
 });

@@ -1,10 +1,10 @@
 // Exercise cards in the production build: type a wrong answer, see the Korean hint and
 // aria-invalid; type a right one, see it accepted; −q accepted; worked solution; new variant;
 // progress kept across a reload; typing never moves the deck.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { currentSlide, describeBrowser, exerciseSlide, openDeck, useBrowser } from './harness';
+import { currentSlide, describeBrowser, exerciseSlide, test } from './harness';
 
 async function openExercise(page: Page, id: string): Promise<number> {
   const n = await exerciseSlide(page, id);
@@ -14,10 +14,8 @@ async function openExercise(page: Page, id: string): Promise<number> {
 }
 
 describeBrowser('exercise cards', () => {
-  const browser = useBrowser();
-
-  it('quat-basics: a wrong answer gets a Korean hint and aria-invalid, a right one is accepted', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('quat-basics: a wrong answer gets a Korean hint and aria-invalid, a right one is accepted', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const n = await openExercise(page, 'quat-basics');
     const card = page.locator(`section[data-slide="${n}"] [data-exercise="quat-basics"]`);
     const norm = card.getByLabel('|q| (크기)');
@@ -58,13 +56,10 @@ describeBrowser('exercise cards', () => {
     // Progress is stored locally, per exercise.
     const stored = await page.evaluate(() => localStorage.getItem('orientation:exercises:v1'));
     expect(JSON.parse(stored ?? '{}')['quat-basics']?.attempted).toEqual([0]);
-
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('quat-rotate-vector: −q is accepted and the card says why; the worked solution renders with KaTeX', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('quat-rotate-vector: −q is accepted and the card says why; the worked solution renders with KaTeX', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const n = await openExercise(page, 'quat-rotate-vector');
     const card = page.locator(`section[data-slide="${n}"] [data-exercise="quat-rotate-vector"]`);
     const q = card.locator('fieldset[data-group="q"] input');
@@ -98,15 +93,12 @@ describeBrowser('exercise cards', () => {
     await page.reload({ waitUntil: 'load' });
     await page.waitForSelector(`section[data-slide="${n}"] .ex-card`);
     await expect.poll(() => page.locator(`section[data-slide="${n}"] .ex-progress`).innerText()).toMatch(/푼 문제 1/);
-
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
   for (const scheme of ['light', 'dark'] as const) {
-    it(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async () => {
+    test(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async ({ decks }) => {
       const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
-      const { page, context, problems } = await openDeck(browser(), '#/1', phone);
+      const { page } = await decks.open('#/1', phone);
       const n = await exerciseSlide(page, 'quat-basics');
       await page.evaluate((k) => (location.hash = `#/${k}`), n); // a link to the slide, as a student follows one
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');
@@ -129,8 +121,6 @@ describeBrowser('exercise cards', () => {
         ),
       ).toEqual([]);
       expect(await page.evaluate(() => document.scrollingElement!.scrollWidth - window.innerWidth)).toBeLessThanOrEqual(0);
-      expect(problems).toEqual([]);
-      await context.close();
     });
   }
 });

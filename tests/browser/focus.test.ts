@@ -3,10 +3,10 @@
 // the same object with the same state; Esc or Z returns; leaving the slide returns; ink still
 // draws over it; the presenter window's preview follows and its Z toggles the audience's focus;
 // axe finds nothing serious in focus mode.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { deckUrl, describeBrowser, gotoScene, openDeck, pixelSpread, useBrowser, watch } from './harness';
+import { deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, test } from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -38,12 +38,10 @@ const look = (page: Page) =>
   });
 
 describeBrowser('focus a scene', () => {
-  const browser = useBrowser();
-
-  it('Z: the scene fills the slide, drawn again at that size, same scene and state; Esc, Z and the button return', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('Z: the scene fills the slide, drawn again at that size, same scene and state; Esc, Z and the button return', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1');
     await gotoScene(page, 'axis-angle', '?theta=135&p=1,0.5,0');
-    await page.waitForTimeout(400);
+    await sceneSettled(page);
     const before = await look(page);
     expect(before.focus).toBe(false);
     expect(before.readout).toContain('135');
@@ -108,17 +106,12 @@ describeBrowser('focus a scene', () => {
     await page.evaluate(() => (location.hash = '#/2'));
     await page.keyboard.press('z');
     expect(await page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('the presenter window follows: its preview shows the focused scene filling the slide, and its Z toggles it', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('the presenter window follows: its preview shows the focused scene filling the slide, and its Z toggles it', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1');
     await gotoScene(page, 'quaternion-box');
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    const pProblems: string[] = [];
-    watch(presenter, pProblems);
-    await presenter.locator('.presenter').waitFor();
+    const { presenter } = await decks.openPresenter(page);
     const FRAME = '.presenter-current .presenter-frame';
     const previewShare = () =>
       presenter.evaluate((f) => {
@@ -145,22 +138,17 @@ describeBrowser('focus a scene', () => {
     await again.goto(deckUrl('#/1', 'presenter'));
     await again.locator('.presenter').waitFor();
     await expect.poll(() => again.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
-    expect(problems).toEqual([]);
-    expect(pProblems).toEqual([]);
-    await context.close();
   });
 
-  it('axe: nothing serious in focus mode', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('axe: nothing serious in focus mode', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     await gotoScene(page, 'euler-gimbal');
     await page.keyboard.press('z');
     await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
-    await page.waitForTimeout(400);
+    await sceneSettled(page); // drawn again at its focused size
     const res = await new AxeBuilder({ page }).include(CUR).include('.toolbar').analyze();
     expect(
       res.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes[0]?.target}`),
     ).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,10 +1,10 @@
 // The hall tools other than ink (issue 9, parts 2, 4's presenting aids and 5): the laser pointer
 // driven from the audience window and from the presenter's preview, the spotlight, neither printed
 // nor in a scene's way; the room's QR code (decoded); the wake lock; the idle cursor.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import jsQR from 'jsqr';
-import { describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, openDeck, useBrowser, watch } from './harness';
+import { describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, test } from './harness';
 import { boxOf, drag, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -37,10 +37,10 @@ const meanLuminance = async (page: Page, clip: { x: number; y: number; width: nu
   luminance(await imagePixels(page, await page.screenshot({ clip }))).mean;
 
 describeBrowser('laser pointer and spotlight', () => {
-  const browser = useBrowser();
-
-  it('L: a dot with a fading trail follows the mouse, and the mouse over the presenter preview moves it to the same spot', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/4');
+  test('L: a dot with a fading trail follows the mouse, and the mouse over the presenter preview moves it to the same spot', async ({
+    decks,
+  }) => {
+    const { page } = await decks.open('#/4');
     await page.keyboard.press('l');
     expect(await page.locator('.toolbar [data-action="laser"]').getAttribute('aria-pressed')).toBe('true');
     const slide = await boxOf(page, CUR);
@@ -50,14 +50,10 @@ describeBrowser('laser pointer and spotlight', () => {
     const d = (await dot(page))!;
     expect(Math.hypot(d.x - end.x, d.y - end.y)).toBeLessThan(2);
     expect(await trailPixels(page)).toBeGreaterThan(50);
-    await page.waitForTimeout(1300);
-    expect(await trailPixels(page)).toBe(0); // faded within about a second
+    await expect.poll(() => trailPixels(page), { timeout: 1500 }).toBe(0); // faded within about a second
     expect(await page.evaluate(() => getComputedStyle(document.querySelector('section[aria-current="page"]')!).cursor)).toBe('none');
     // The presenter window's preview drives it.
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    const pProblems: string[] = [];
-    watch(presenter, pProblems);
-    await presenter.locator('.presenter').waitFor();
+    const { presenter } = await decks.openPresenter(page);
     await presenter.bringToFront();
     const preview = await boxOf(presenter, '.presenter-current .presenter-frame');
     for (const p of path(preview.at(0.5, 0.5), preview.at(0.25, 0.7), 8)) await presenter.mouse.move(p.x, p.y);
@@ -76,13 +72,12 @@ describeBrowser('laser pointer and spotlight', () => {
     await presenter.keyboard.press('l');
     await expect.poll(() => dot(page)).toBeNull();
     expect(await page.locator('.toolbar [data-action="laser"]').getAttribute('aria-pressed')).toBe('false');
-    expect(problems).toEqual([]);
-    expect(pProblems).toEqual([]);
-    await context.close();
   });
 
-  it('hold X: everything dims but a circle around the pointer, from either window; neither tool takes a scene drag or prints', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+  test('hold X: everything dims but a circle around the pointer, from either window; neither tool takes a scene drag or prints', async ({
+    decks,
+  }) => {
+    const { page, context } = await decks.open('#/1', { init: instrumentWebGL });
     await gotoScene(page, 'quaternion-box');
     const slide = await boxOf(page, CUR);
     const at = slide.at(0.3, 0.4);
@@ -100,8 +95,7 @@ describeBrowser('laser pointer and spotlight', () => {
     const view = await boxOf(page, `${CUR} .scene-viewport`);
     const before = await page.evaluate(() => (window as unknown as { __gl: { draws: number } }).__gl.draws);
     await drag(context, page, 'mouse', path(view.at(0.3, 0.5), view.at(0.7, 0.6)));
-    await page.waitForTimeout(300);
-    expect(await page.evaluate(() => (window as unknown as { __gl: { draws: number } }).__gl.draws)).toBeGreaterThan(before);
+    await expect.poll(() => page.evaluate(() => (window as unknown as { __gl: { draws: number } }).__gl.draws)).toBeGreaterThan(before);
     // Not printed.
     await page.emulateMedia({ media: 'print' });
     const shown = await page.evaluate(() =>
@@ -112,35 +106,30 @@ describeBrowser('laser pointer and spotlight', () => {
     await page.keyboard.up('x');
     await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(false);
     // From the presenter window: hold X there.
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    await presenter.locator('.presenter').waitFor();
+    const { presenter } = await decks.openPresenter(page);
     await presenter.bringToFront();
     await presenter.keyboard.down('x');
     await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(true);
     await presenter.keyboard.up('x');
     await expect.poll(() => page.locator('.spotlight').isVisible()).toBe(false);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('with prefers-reduced-motion the laser has no trail', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/4', { reducedMotion: 'reduce' });
+  test('with prefers-reduced-motion the laser has no trail', async ({ decks }) => {
+    const { page } = await decks.open('#/4', { reducedMotion: 'reduce' });
     await page.keyboard.press('l');
     const slide = await boxOf(page, CUR);
     for (const p of path(slide.at(0.3, 0.4), slide.at(0.6, 0.5), 12)) await page.mouse.move(p.x, p.y);
     await expect.poll(() => dot(page)).not.toBeNull();
-    await page.waitForTimeout(100);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // a trail would be drawn by now
     expect(await trailPixels(page)).toBe(0);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });
 
 describeBrowser('QR code and presenting aids', () => {
-  const browser = useBrowser();
-
-  it('Q shows a QR code whose text is the address, scene state included; Esc closes it; the presenter button opens it', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('Q shows a QR code whose text is the address, scene state included; Esc closes it; the presenter button opens it', async ({
+    decks,
+  }) => {
+    const { page } = await decks.open('#/1');
     await gotoScene(page, 'slerp-movers', '?t=0.25&mode=nlerp');
     await page.keyboard.press('q');
     await page.locator('[data-qr]').waitFor();
@@ -156,8 +145,7 @@ describeBrowser('QR code and presenting aids', () => {
     await expect.poll(() => page.locator('[data-qr]').isVisible()).toBe(false);
     expect(await page.locator('.overview').isHidden()).toBe(true);
     // The presenter window's button shows it on the audience window.
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    await presenter.locator('.presenter').waitFor();
+    const { presenter } = await decks.openPresenter(page);
     await presenter.bringToFront();
     await presenter.click('.toolbar [data-action="qr"]');
     await page.locator('[data-qr]').waitFor();
@@ -165,12 +153,10 @@ describeBrowser('QR code and presenting aids', () => {
     await presenter.keyboard.press('q');
     await expect.poll(() => page.locator('[data-qr]').isVisible()).toBe(false);
     await expect.poll(() => presenter.locator('.toolbar [data-action="qr"]').getAttribute('aria-pressed')).toBe('false');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('the help overlay lists the hall keys; those keys typed into a field stay in the field', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('the help overlay lists the hall keys; those keys typed into a field stay in the field', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     await page.keyboard.press('?');
     const rows = await page.locator('.help-dialog tr').allInnerTexts();
     for (const key of ['D', 'Ctrl+Z', 'L', 'X', 'Q', '스타일러스'])
@@ -188,11 +174,11 @@ describeBrowser('QR code and presenting aids', () => {
     expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     expect(await page.locator('[data-qr]').count()).toBe(0);
     expect(await page.locator('[data-laser]').count()).toBe(0);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('holds a screen wake lock while fullscreen or while a presenter is connected; hides the cursor after 2 s of stillness', async () => {
+  test('holds a screen wake lock while fullscreen or while a presenter is connected; hides the cursor after 2 s of stillness', async ({
+    decks,
+  }) => {
     const countLocks = () => {
       const w = window as unknown as { __locks: number };
       w.__locks = 0;
@@ -204,7 +190,7 @@ describeBrowser('QR code and presenting aids', () => {
         return s;
       };
     };
-    const { page, context, problems } = await openDeck(browser(), '#/4', { init: countLocks });
+    const { page, context } = await decks.open('#/4', { init: countLocks });
     const locks = (p: Page) => p.evaluate(() => (window as unknown as { __locks: number }).__locks);
     expect(await locks(page)).toBe(0);
     await page.keyboard.press('f');
@@ -212,23 +198,32 @@ describeBrowser('QR code and presenting aids', () => {
     await page.keyboard.press('f');
     await expect.poll(() => locks(page)).toBe(0);
     await context.addInitScript(countLocks); // for the presenter window too
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    await presenter.locator('.presenter').waitFor();
+    const { presenter } = await decks.openPresenter(page);
     await expect.poll(() => locks(page)).toBe(1);
     await expect.poll(() => locks(presenter)).toBe(1);
     // The idle cursor.
     await page.bringToFront();
     const slide = await boxOf(page, CUR);
     const cursor = () => page.evaluate(() => getComputedStyle(document.querySelector('section[aria-current="page"] .slide-text')!).cursor);
+    // When the last mouse move happened, and when the cursor was hidden after it.
+    await page.evaluate(() => {
+      const w = window as unknown as { __moved: number; __hidden: number };
+      addEventListener('pointermove', (e) => ((w.__moved = e.timeStamp), (w.__hidden = 0)), true);
+      new MutationObserver(() => {
+        if (document.body.classList.contains('mode-cursor-hidden') && !w.__hidden) w.__hidden = performance.now();
+      }).observe(document.body, { attributes: true, attributeFilter: ['class'] });
+    });
     await page.mouse.move(slide.at(0.3, 0.5).x, slide.at(0.3, 0.5).y);
     expect(await cursor()).not.toBe('none');
-    await page.waitForTimeout(1500);
-    expect(await cursor()).not.toBe('none');
-    await page.waitForTimeout(800);
+    await page.waitForFunction(() => (window as unknown as { __hidden: number }).__hidden > 0, undefined, { timeout: 5000 });
     expect(await cursor()).toBe('none');
+    const still = await page.evaluate(() => {
+      const w = window as unknown as { __moved: number; __hidden: number };
+      return w.__hidden - w.__moved;
+    });
+    expect(still).toBeGreaterThanOrEqual(1990); // 2 s of stillness, not sooner
+    expect(still).toBeLessThan(3000);
     await page.mouse.move(slide.at(0.35, 0.5).x, slide.at(0.35, 0.5).y);
     expect(await cursor()).not.toBe('none');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,7 +1,7 @@
 // Shared by the browser tests: launching Debian's Chromium, opening the deck, and collecting every
 // console error or warning, page error, failed request and foreign request as a "problem".
 import fs from 'node:fs';
-import { afterAll, beforeAll, describe, inject, it } from 'vitest';
+import { describe, inject, it, test as base } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
 import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
 
@@ -28,19 +28,6 @@ export function describeBrowser(name: string, fn: () => void): void {
   describe.skip(name, fn);
 }
 
-/** One Chromium for the enclosing describe block (launched before its tests, closed after); call the result to get it. */
-export function useBrowser(extraArgs: string[] = []): () => Browser {
-  let browser: Browser | null = null;
-  beforeAll(async () => {
-    browser = await launch(extraArgs);
-  });
-  afterAll(async () => browser?.close());
-  return () => {
-    if (!browser) throw new Error('the browser is not launched yet');
-    return browser;
-  };
-}
-
 /** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does). */
 export function launch(extraArgs: string[] = []): Promise<Browser> {
   return chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_FLAGS, ...extraArgs] });
@@ -51,16 +38,8 @@ export function baseUrl(): string {
   return inject('baseUrl');
 }
 
-export interface DeckPage {
-  readonly page: Page;
-  readonly context: BrowserContext;
-  /** Problems seen so far (console errors/warnings, page errors, failed or foreign requests, dialogs). */
-  readonly problems: string[];
-}
-
-/** Collects the problems of `page` into `problems`. */
-export function watch(page: Page, problems: string[]): void {
-  const origin = new URL(baseUrl()).origin;
+/** Collects the problems of `page` into `problems` (a request to another origin than `origin`, the deck's, is one). */
+export function watch(page: Page, problems: string[], origin = new URL(baseUrl()).origin): void {
   page.on('console', (m) => {
     if ((m.type() === 'error' || m.type() === 'warning') && !BROWSER_NOISE.test(m.text()))
       problems.push(`console ${m.type()}: ${m.text()}`);
@@ -94,7 +73,6 @@ export function watch(page: Page, problems: string[]): void {
   });
 }
 
-/** A new context + page on the deck at `hash` (e.g. '#/3'), with problems collected. */
 /**
  * The deck's URL with `query` (e.g. '?print') and `hash`. The offline service worker is tested on
  * its own (offline.test.ts, `offline`); elsewhere `?nosw` keeps it from adding a 2.4 MB background
@@ -107,22 +85,6 @@ export function deckUrl(hash = '', query = '', offline = false): string {
   return `${baseUrl()}${search ? `?${search}` : ''}${hash}`;
 }
 
-export async function openDeck(
-  browser: Browser,
-  hash = '',
-  options: BrowserContextOptions & { query?: string; init?: () => void; offline?: boolean } = {},
-): Promise<DeckPage> {
-  const { query = '', init, offline = false, ...ctxOptions } = options;
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
-  const page = await context.newPage();
-  if (init) await page.addInitScript(init);
-  const problems: string[] = [];
-  watch(page, problems);
-  await page.goto(deckUrl(hash, query, offline), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('mode-ready') || document.body.classList.contains('mode-presenter'));
-  return { page, context, problems };
-}
-
 /** The 1-based number of the slide shown. */
 export function currentSlide(page: Page): Promise<number> {
   return page.evaluate(() => Number(document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') ?? 0));
@@ -131,6 +93,72 @@ export function currentSlide(page: Page): Promise<number> {
 /** The number of slides in the deck. */
 export function slideCount(page: Page): Promise<number> {
   return page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
+}
+
+/** Waits until the deck (or the presenter view) runs in `page`. */
+export async function deckReady(page: Page): Promise<void> {
+  await page.waitForFunction(() => document.body.classList.contains('mode-ready') || document.body.classList.contains('mode-presenter'));
+}
+
+/** Waits until slide `n` is current, its content is in and its scene (if any) has drawn its first frame. */
+export async function slideReady(page: Page, n: number, timeout = 30_000): Promise<void> {
+  await page.waitForFunction(
+    (k) => {
+      const cur = document.querySelector('section[aria-current="page"]');
+      if (cur?.getAttribute('data-slide') !== String(k) || !cur.querySelector(':scope > .slide-body')) return false;
+      const host = cur.querySelector('[data-scene]');
+      return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
+    },
+    n,
+    { timeout },
+  );
+}
+
+/** Waits until the current slide's content is in and its scene (if any) has drawn its first frame. */
+export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
+  await slideReady(page, await currentSlide(page), timeout);
+}
+
+/**
+ * Waits until the scenes have nothing left to draw: the fonts are in (a font arriving changes the
+ * layout, and a scene redraws at its new size), and for three frames in a row no frame was
+ * scheduled (damping, animations, a pre-warm) and no readout was waiting.
+ */
+export async function sceneSettled(page: Page, timeout = 10_000): Promise<void> {
+  await page.evaluate(() => document.fonts.ready);
+  await page.waitForFunction(
+    () => {
+      const w = globalThis as unknown as { __orientation?: { settled?(): boolean }; __settledFrames?: number };
+      const now = (w.__orientation?.settled?.() ?? true) && document.fonts.status === 'loaded';
+      w.__settledFrames = now ? (w.__settledFrames ?? 0) + 1 : 0;
+      if (w.__settledFrames < 3) return false;
+      w.__settledFrames = 0;
+      return true;
+    },
+    undefined,
+    { timeout, polling: 'raf' },
+  );
+}
+
+/**
+ * Waits until what the deck schedules after a change has run: the scene controller acts a frame
+ * and a task later (a slide's scene mounts so, a remount too), then until the scenes have settled.
+ */
+export async function deckQuiet(page: Page): Promise<void> {
+  await page.evaluate(
+    () =>
+      new Promise<void>((r) =>
+        setTimeout(() => requestAnimationFrame(() => setTimeout(() => requestAnimationFrame(() => setTimeout(r, 0)), 0)), 0),
+      ),
+  );
+  await sceneSettled(page);
+}
+
+/** How many scenes the runtime has mounted (the current slide's, a pre-warmed one); 0 before it loads. */
+export function mountedScenes(page: Page): Promise<number> {
+  return page.evaluate(
+    () => (globalThis as unknown as { __orientation?: { stats?(): { mounted: number } | null } }).__orientation?.stats?.()?.mounted ?? 0,
+  );
 }
 
 /**
@@ -162,27 +190,157 @@ export async function sceneSlides(page: Page): Promise<{ slide: number; id: stri
   );
 }
 
+/** The slide number whose section carries slide id `id` (slides/*.md `{#id}`). */
+export async function slideNumber(page: Page, id: string): Promise<number> {
+  const n = await page.evaluate((x) => Number(document.querySelector(`section[data-id="${x}"]`)?.getAttribute('data-slide') ?? 0), id);
+  if (!n) throw new Error(`no slide has the id ${id}`);
+  return n;
+}
+
+/** Moves `page`'s deck to slide `n` (with a scene `query`, e.g. '?t=0.5') by its address and waits for it to be ready. */
+export async function goTo(page: Page, n: number, query = ''): Promise<void> {
+  await page.evaluate((h) => (location.hash = h), `#/${n}${query}`);
+  await slideReady(page, n);
+}
+
 /** Goes to the first slide showing scene `id` (with `query`, e.g. '?t=0.5') and waits for its first frame; the slide's number. */
 export async function gotoScene(page: Page, id: string, query = ''): Promise<number> {
   const slide = (await sceneSlides(page)).find((s) => s.id === id)?.slide;
   if (!slide) throw new Error(`no slide shows scene ${id}`);
-  await page.evaluate((h) => (location.hash = h), `#/${slide}${query}`);
-  await waitSceneReady(page);
+  await goTo(page, slide, query);
   return slide;
 }
 
-/** Waits until the current slide's content is in and its scene (if any) has drawn its first frame. */
-export async function waitSceneReady(page: Page, timeout = 30_000): Promise<void> {
-  await page.waitForFunction(
-    () => {
-      if (!document.querySelector('section[aria-current="page"] > .slide-body')) return false;
-      const host = document.querySelector('section[aria-current="page"] [data-scene]');
-      return !host || host.getAttribute('data-ready') === 'true' || host.getAttribute('data-fallback') === 'true';
-    },
-    undefined,
-    { timeout },
-  );
+/** A deck opened by the `decks` fixture: its page, context and the problems seen there. */
+export interface DeckPage {
+  readonly page: Page;
+  readonly context: BrowserContext;
+  /** Problems seen so far (console errors/warnings, page errors, failed or foreign requests, dialogs). */
+  readonly problems: string[];
+  /** Moves to slide `n` (with a scene query) by its address and waits until it is ready. */
+  goTo(n: number, query?: string): Promise<void>;
+  /** Opens `hash` in a fresh document (as a link does) and waits until its slide is ready. */
+  visit(hash: string, query?: string): Promise<void>;
+  /** The 1-based number of the slide shown. */
+  current(): Promise<number>;
 }
+
+export interface OpenOptions extends BrowserContextOptions {
+  /** Extra URL query, e.g. '?print' or '?presenter'. */
+  query?: string;
+  /** A script run before any of the page's own (instrumentation). */
+  init?: () => void;
+  /** Let the service worker register (tested on its own: elsewhere `?nosw`). */
+  offline?: boolean;
+  /** The test expects problems and reads them itself: they do not fail it at the end. */
+  problemsExpected?: boolean;
+  /** Another browser than the worker's (one with other flags). */
+  browser?: Browser;
+}
+
+/**
+ * What a browser test opens decks with (the `decks` fixture). Every context it opened is closed
+ * after the test, even when an assertion failed, and then the test fails if a page it watched
+ * showed a console problem — unless that page was opened with `problemsExpected`.
+ */
+export class Decks {
+  private readonly contexts: BrowserContext[] = [];
+  private readonly browsers: Browser[] = [];
+  private readonly checked: { where: string; problems: string[] }[] = [];
+
+  constructor(private readonly browser: Browser) {}
+
+  /** A new context and page on the deck at `hash` (e.g. '#/3'), once the deck runs. */
+  async open(hash = '', options: OpenOptions = {}): Promise<DeckPage> {
+    const { query = '', init, offline = false, problemsExpected = false, browser = this.browser, ...ctxOptions } = options;
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
+    this.contexts.push(context);
+    const page = await context.newPage();
+    if (init) await page.addInitScript(init);
+    const problems = this.watch(page, `${query}${hash}`, problemsExpected);
+    await page.goto(deckUrl(hash, query, offline), { waitUntil: 'load' });
+    await deckReady(page);
+    return {
+      page,
+      context,
+      problems,
+      goTo: (n, q = '') => goTo(page, n, q),
+      visit: async (h, q = query) => {
+        await page.goto('about:blank');
+        await page.goto(deckUrl(h, q, offline), { waitUntil: 'load' });
+        await deckReady(page);
+        await waitSceneReady(page);
+      },
+      current: () => currentSlide(page),
+    };
+  }
+
+  /** A new context, closed after the test like the decks' (for pages that are not the deck, or not yet). */
+  async context(options: BrowserContextOptions & { browser?: Browser } = {}): Promise<BrowserContext> {
+    const { browser = this.browser, ...ctxOptions } = options;
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
+    this.contexts.push(context);
+    return context;
+  }
+
+  /** A new context and a watched page in it, not yet navigated (the converter page, a page whose requests are routed first). */
+  async page(
+    options: BrowserContextOptions & { problemsExpected?: boolean; origin?: string } = {},
+  ): Promise<{ page: Page; context: BrowserContext; problems: string[] }> {
+    const { problemsExpected = false, origin, ...ctxOptions } = options;
+    const context = await this.context(ctxOptions);
+    const page = await context.newPage();
+    return { page, context, problems: this.watch(page, 'page', problemsExpected, origin) };
+  }
+
+  /** Collects `page`'s problems (another window of a deck: the presenter, a print page); they fail the test unless expected. */
+  watch(page: Page, where = page.url(), expected = false, origin?: string): string[] {
+    const problems: string[] = [];
+    watch(page, problems, origin);
+    if (!expected) this.checked.push({ where, problems });
+    return problems;
+  }
+
+  /** The presenter window that `S` opens from the audience `page`, once its view is up (its problems are checked too). */
+  async openPresenter(page: Page): Promise<{ presenter: Page; problems: string[] }> {
+    const [presenter] = await Promise.all([page.context().waitForEvent('page'), page.keyboard.press('s')]);
+    const problems = this.watch(presenter, 'presenter');
+    await presenter.locator('.presenter').waitFor();
+    return { presenter, problems };
+  }
+
+  /** A Chromium with other flags (e.g. no WebGL), closed after the test. */
+  async launch(extraArgs: string[]): Promise<Browser> {
+    const browser = await launch(extraArgs);
+    this.browsers.push(browser);
+    return browser;
+  }
+
+  /** Closes everything this test opened, then fails if a watched page showed a problem. */
+  async close(): Promise<void> {
+    await Promise.all(this.contexts.splice(0).map((c) => c.close().catch(() => undefined)));
+    await Promise.all(this.browsers.splice(0).map((b) => b.close().catch(() => undefined)));
+    const seen = this.checked.flatMap(({ where, problems }) => problems.map((p) => `${where}: ${p}`));
+    if (seen.length) throw new Error(`console problems:\n${seen.join('\n')}`);
+  }
+}
+
+/**
+ * The browser tests' `test`: `browser` is one Chromium per worker, shared by the files it runs;
+ * `decks` opens decks and closes them after each test.
+ */
+export const test = base
+  // eslint-disable-next-line no-empty-pattern -- vitest reads a fixture's dependencies from this pattern: none
+  .extend('browser', { scope: 'worker' }, async ({}, { onCleanup }) => {
+    const browser = await launch();
+    onCleanup(() => browser.close());
+    return browser;
+  })
+  .extend('decks', async ({ browser }, { onCleanup }) => {
+    const decks = new Decks(browser);
+    onCleanup(() => decks.close());
+    return decks;
+  });
 
 /** An image's RGBA pixels, row by row. */
 export interface Pixels {

@@ -1,9 +1,9 @@
 // The URL under fast navigation: after 500 quick moves the URL names the slide shown, a burst is
 // one history entry (Back leaves it), and the browsers' rate limits on pushState/replaceState
 // (Chrome ignores calls past ~200 in 10 s; Safari throws past 100 in 30 s) never break the deck.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, useBrowser } from './harness';
+import { currentSlide, deckReady, describeBrowser, slideReady, test } from './harness';
 
 /** 500 moves, a few ms apart, back and forth (every move a slide change), ending well inside the deck. */
 function fastMoves(page: Page): Promise<void> {
@@ -41,23 +41,22 @@ function countCalls(this: void, limit: boolean): void {
 const counter = (page: Page) => page.evaluate(() => document.querySelector('.slide-counter')?.textContent ?? '');
 
 describeBrowser('history under fast navigation', () => {
-  const browser = useBrowser();
-
   for (const [name, limit] of [
     ['Chromium', false],
     ['a Safari-like limit', true],
   ] as const) {
-    it(`500 fast moves: the URL follows the deck and Back leaves the burst (${name})`, async () => {
-      const { page, context, problems } = await openDeck(browser(), '#/1');
+    test(`500 fast moves: the URL follows the deck and Back leaves the burst (${name})`, async ({ decks }) => {
+      const { page } = await decks.open('#/1');
       await page.addInitScript(countCalls, limit);
       await page.reload();
-      await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+      await deckReady(page);
       const length0 = await page.evaluate(() => history.length);
       await fastMoves(page);
       const shown = await currentSlide(page);
       expect(shown).toBeGreaterThan(5);
       // The URL catches up within a moment (writes are spaced; a scene mounting can hold the timer).
       await expect.poll(() => page.evaluate(() => location.hash), { timeout: 10_000 }).toBe(`#/${shown}`);
+      // And stays so: no write still waiting (they are spaced by up to 400 ms) changes it. Time is the point here.
       await page.waitForTimeout(500);
       const hash = await page.evaluate(() => location.hash);
       const entries = (await page.evaluate(() => history.length)) - length0;
@@ -84,13 +83,11 @@ describeBrowser('history under fast navigation', () => {
       await page.goForward();
       await page.waitForFunction((n) => location.hash === `#/${n}`, shown);
       expect(await currentSlide(page)).toBe(shown);
-      expect(problems).toEqual([]);
-      await context.close();
     });
   }
 
-  it('a move writes its URL at once, before the new slide is drawn (a reload right after lands there)', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/3');
+  test('a move writes its URL at once, before the new slide is drawn (a reload right after lands there)', async ({ decks }) => {
+    const { page } = await decks.open('#/3');
     // Each History API call notes the URL written and the slide the page showed at that moment.
     await page.evaluate(() => {
       const w = window as unknown as { __writes: string[] };
@@ -115,26 +112,25 @@ describeBrowser('history under fast navigation', () => {
       '#/5 while 4 shown',
     ]);
     await page.reload();
-    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(page);
     expect(await currentSlide(page)).toBe(5);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('moves a moment apart still get an entry each', async () => {
-    const { page, context } = await openDeck(browser(), '#/3');
+  test('moves a moment apart still get an entry each', async ({ decks }) => {
+    const { page } = await decks.open('#/3');
     for (const key of ['PageDown', 'PageDown', 'PageUp']) {
       await page.keyboard.press(key);
+      // Moves further apart than a burst (BURST_MS = 700 ms in src/deck/history.ts): the time is what is tested.
       await page.waitForTimeout(900);
     }
     expect(await page.evaluate(() => location.hash)).toBe(`#/${await currentSlide(page)}`);
     const walked: string[] = [];
     for (let i = 0; i < 3; i++) {
       await page.goBack();
-      await page.waitForTimeout(150);
-      walked.push(await page.evaluate(() => location.hash));
+      const hash = await page.evaluate(() => location.hash);
+      await slideReady(page, Number(hash.slice(2))); // the deck followed Back
+      walked.push(hash);
     }
     expect(walked).toEqual(['#/5', '#/4', '#/3']);
-    await context.close();
   });
 });

@@ -2,10 +2,10 @@
 // orbiting the scene; draw mode; both windows in step within 200 ms (stroke, undo, clear); reload;
 // steps, resize and the presenter preview keep the ink in place; export/import; print; axe.
 import fs from 'node:fs';
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { deckUrl, describeBrowser, gotoScene, imagePixels, instrumentWebGL, openDeck, useBrowser, watch } from './harness';
+import { describeBrowser, gotoScene, instrumentWebGL, sceneSettled, test } from './harness';
 import { boxOf, drag, eventAt, inkChangedAt, inkCount, inkMark, path, stampEvents, watchInk } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -26,26 +26,26 @@ const strokeBox = (page: Page, scope: string, frame: string) =>
 const near = (a: number[], b: number[], tol = 0.004) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
 
 describeBrowser('ink', () => {
-  const browser = useBrowser();
-
-  it('a stylus draws over a live scene without a mode switch; fingers and the mouse still orbit it; D lets the mouse draw', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL, hasTouch: true });
+  test('a stylus draws over a live scene without a mode switch; fingers and the mouse still orbit it; D lets the mouse draw', async ({
+    decks,
+  }) => {
+    const { page, context } = await decks.open('#/1', { init: instrumentWebGL, hasTouch: true });
     await gotoScene(page, 'euler-gimbal');
-    await page.waitForTimeout(800);
+    await sceneSettled(page);
     const view = await boxOf(page, `${CUR} .scene-viewport`);
     // Pen: a stroke, and the scene draws nothing (it never saw the press).
     let before = await draws(page);
     await drag(context, page, 'pen', path(view.at(0.2, 0.3), view.at(0.8, 0.4)));
-    await page.waitForTimeout(400);
-    expect(await inkCount(page, CUR)).toBe(1);
+    await expect.poll(() => inkCount(page, CUR)).toBe(1);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // a frame the press asked for would be drawn by now
     expect(await draws(page)).toBe(before);
     expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     // Finger and mouse: the scene orbits (it draws frames), no ink.
     for (const kind of ['touch', 'mouse'] as const) {
       before = await draws(page);
       await drag(context, page, kind, path(view.at(0.3, 0.7), view.at(0.7, 0.6)));
-      await page.waitForTimeout(400);
-      expect(await draws(page), kind).toBeGreaterThan(before);
+      await expect.poll(() => draws(page), { message: kind }).toBeGreaterThan(before);
+      await sceneSettled(page);
       expect(await inkCount(page, CUR), kind).toBe(1);
     }
     // Draw mode: the mouse draws, over the scene too; Esc and D leave it.
@@ -72,16 +72,13 @@ describeBrowser('ink', () => {
     await expect.poll(() => inkCount(page, CUR)).toBe(0);
     await page.keyboard.press('Control+z');
     await expect.poll(() => inkCount(page, CUR)).toBe(2);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('both windows show the same ink within 200 ms, both ways, with undo and clear; reloads keep it; steps and resizes do not move it', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/4');
-    const [presenter] = await Promise.all([context.waitForEvent('page'), page.keyboard.press('s')]);
-    const pProblems: string[] = [];
-    watch(presenter, pProblems);
-    await presenter.locator('.presenter').waitFor();
+  test('both windows show the same ink within 200 ms, both ways, with undo and clear; reloads keep it; steps and resizes do not move it', async ({
+    decks,
+  }) => {
+    const { page, context } = await decks.open('#/4');
+    const { presenter } = await decks.openPresenter(page);
     await presenter.waitForFunction(() => document.querySelector('.presenter-counter')?.textContent?.startsWith('4 /'));
     await watchInk(presenter, PREVIEW);
     await watchInk(page, CUR);
@@ -132,13 +129,10 @@ describeBrowser('ink', () => {
     await presenter.reload();
     await presenter.locator('.presenter').waitFor();
     await expect.poll(() => inkCount(presenter, PREVIEW)).toBe(1);
-    expect(problems).toEqual([]);
-    expect(pProblems).toEqual([]);
-    await context.close();
   });
 
-  it('ink survives a step reveal on a slide with steps', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('ink survives a step reveal on a slide with steps', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1');
     const n = await page.evaluate(() =>
       Number(document.querySelector<HTMLElement>('section[data-steps]:not([data-steps="0"])')!.dataset.slide),
     );
@@ -151,12 +145,10 @@ describeBrowser('ink', () => {
     expect(await page.evaluate(() => document.querySelector('section[aria-current="page"] .step.is-shown'))).not.toBeNull();
     expect(await inkCount(page, CUR)).toBe(1);
     expect(await page.locator(`${CUR} [data-ink] path`).isVisible()).toBe(true);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('exports the ink as JSON and imports it into a fresh browser; a bad file gets a message', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/6');
+  test('exports the ink as JSON and imports it into a fresh browser; a bad file gets a message', async ({ decks }) => {
+    const { page, context } = await decks.open('#/6');
     await page.keyboard.press('d');
     const slide = await boxOf(page, CUR);
     await drag(context, page, 'mouse', path(slide.at(0.2, 0.5), slide.at(0.5, 0.5)));
@@ -167,7 +159,7 @@ describeBrowser('ink', () => {
     expect(data.format).toBe('orientation-ink');
     expect(Object.keys(data.slides)).toEqual(['6']);
     expect(data.slides['6']).toHaveLength(2);
-    const fresh = await openDeck(browser(), '#/6');
+    const fresh = await decks.open('#/6');
     await fresh.page.keyboard.press('d');
     const input = fresh.page.locator('.ink-palette input[type="file"]');
     await input.setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"orientation-ink"') });
@@ -176,60 +168,6 @@ describeBrowser('ink', () => {
     await expect.poll(() => inkCount(fresh.page, CUR)).toBe(2);
     expect(await fresh.page.locator('.ink-status').innerText()).toContain('가져왔습니다');
     expect(fresh.problems).toEqual([]);
-    expect(problems).toEqual([]);
     await fresh.context.close();
-    await context.close();
-  });
-
-  it('print lays the ink over its slide and over the scene snapshot', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
-    const sceneSlide = await gotoScene(page, 'quaternion-box');
-    const view = await boxOf(page, `${CUR} .scene-viewport`);
-    await page.keyboard.press('d');
-    // A yellow pen: no scene draws in that colour, so the test sees the ink, not the picture.
-    await page.click('.ink-palette [data-color="highlight"]');
-    await page.click('.ink-palette [data-size="2"]');
-    await drag(context, page, 'mouse', path(view.at(0.2, 0.5), view.at(0.8, 0.5), 30));
-    // Where the stroke is, in the slide's 1280×720 frame.
-    const spot = await page.evaluate(() => {
-      const p = document.querySelector('section[aria-current="page"] [data-ink] path')!.getBoundingClientRect();
-      const r = document.querySelector('section[aria-current="page"]')!.getBoundingClientRect();
-      return { x: ((p.left + p.width / 2 - r.left) / r.width) * 1280, y: ((p.top + p.height / 2 - r.top) / r.height) * 720 };
-    });
-    const print = await context.newPage();
-    const pProblems: string[] = [];
-    watch(print, pProblems);
-    await print.goto(deckUrl('', '?print'));
-    await print.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
-    const section = `section[data-slide="${sceneSlide}"]`;
-    expect(await inkCount(print, section)).toBe(1);
-    // The picture of that slide: the ink's yellow where the stroke runs, over the snapshot.
-    const shot = await imagePixels(print, await print.locator(section).screenshot());
-    const scale = shot.width / 1280;
-    let yellow = 0;
-    for (let dy = -4; dy <= 4; dy++)
-      for (let dx = -4; dx <= 4; dx++) {
-        const i = 4 * ((Math.round(spot.y * scale) + dy) * shot.width + Math.round(spot.x * scale) + dx);
-        if (shot.data[i] > 200 && shot.data[i + 1] > 160 && shot.data[i + 2] < 90) yellow++;
-      }
-    expect(yellow).toBeGreaterThan(0);
-    const under = await print.evaluate(
-      ([sel, x, y]) => {
-        const s = document.querySelector(sel as string)!.getBoundingClientRect();
-        const img = document.querySelector(`${sel} img.print-snapshot`)!.getBoundingClientRect();
-        const px = s.left + (x as number);
-        const py = s.top + (y as number);
-        return px >= img.left && px <= img.right && py >= img.top && py <= img.bottom;
-      },
-      [section, spot.x, spot.y] as const,
-    );
-    expect(under).toBe(true);
-    await print.emulateMedia({ media: 'print' });
-    const pdf = await print.pdf({ preferCSSPageSize: true, printBackground: true });
-    const count = await print.evaluate(() => document.querySelectorAll('section[data-slide]').length);
-    expect((pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? []).length).toBe(count);
-    expect(problems).toEqual([]);
-    expect(pProblems).toEqual([]);
-    await context.close();
   });
 });

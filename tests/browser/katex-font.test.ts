@@ -1,13 +1,11 @@
 // Korean inside a formula is drawn in the deck's bundled Korean font (KaTeX's own fonts have no
 // Hangul; without this the glyph comes from the system, which on many machines has none).
-import { expect, it } from 'vitest';
-import { describeBrowser, fontsDrawn, gotoScene, openDeck, useBrowser } from './harness';
+import { expect } from 'vitest';
+import { describeBrowser, fontsDrawn, gotoScene, test } from './harness';
 
 describeBrowser('Korean inside KaTeX', () => {
-  const browser = useBrowser();
-
-  it('two-vectors’ \\text{축} is drawn with the bundled Noto Sans KR', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('two-vectors’ \\text{축} is drawn with the bundled Noto Sans KR', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     await gotoScene(page, 'two-vectors', '?formula=robust'); // its readout names the axis 축
     const hangul = page.locator('section[aria-current="page"] .scene-readout .katex .hangul_fallback', { hasText: '축' }).first();
     await hangul.waitFor();
@@ -20,7 +18,5 @@ describeBrowser('Korean inside KaTeX', () => {
       expect(fonts[0].isCustomFont).toBe(true);
       expect(fonts[0].familyName).toMatch(/^Noto Sans KR/);
     }
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,9 +1,9 @@
 // A failed lazy load (offline, a network blip) is not remembered for the visit: the panel says so
 // in Korean with a retry button, and scenes, exercise cards and KaTeX load again on the next
 // visit, on the button, or when the network comes back. Offline is the browser context's offline mode.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { allContent, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { allContent, describeBrowser, sceneSlides, test, waitSceneReady } from './harness';
 
 const go = (page: Page, n: number) => page.evaluate((k) => (location.hash = `#/${k}`), n);
 
@@ -19,10 +19,8 @@ const exerciseSlides = async (page: Page) => {
 const unexpected = (problems: string[]) => problems.filter((p) => !/ERR_INTERNET_DISCONNECTED|ERR_FAILED|net::ERR_|failed request/.test(p));
 
 describeBrowser('failed lazy loads', () => {
-  const browser = useBrowser();
-
-  it('offline at the first scene: a Korean message, then every scene loads once the network is back', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('offline at the first scene: a Korean message, then every scene loads once the network is back', async ({ decks }) => {
+    const { page, context, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
     const scenes = await sceneSlides(page);
     await context.setOffline(true);
     await go(page, scenes[0].slide);
@@ -45,11 +43,10 @@ describeBrowser('failed lazy loads', () => {
     console.log(`[lazy] after an offline scene visit: ${blank} of 5 later scenes blank`);
     expect(blank).toBe(0);
     expect(unexpected(problems)).toEqual([]);
-    await context.close();
   });
 
-  it('a blip on one scene module: "다시 시도" loads it, and the next visit would too', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('a blip on one scene module: "다시 시도" loads it, and the next visit would too', async ({ decks }) => {
+    const { page, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
     const scenes = await sceneSlides(page);
     await go(page, scenes[0].slide);
     await waitSceneReady(page); // the runtime is loaded
@@ -65,11 +62,10 @@ describeBrowser('failed lazy loads', () => {
     expect(await host.getAttribute('data-ready')).toBe('true');
     expect(await host.locator('.load-error').count()).toBe(0);
     expect(unexpected(problems)).toEqual([]);
-    await context.close();
   });
 
-  it('offline at the first exercise card: a message, then the cards mount when the network is back', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('offline at the first exercise card: a message, then the cards mount when the network is back', async ({ decks }) => {
+    const { page, context, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
     const [first, second] = await exerciseSlides(page);
     await context.setOffline(true);
     await go(page, first);
@@ -82,17 +78,18 @@ describeBrowser('failed lazy loads', () => {
     await go(page, second);
     await page.locator(`section[data-slide="${second}"] [data-exercise] .ex-card input`).first().waitFor({ timeout: 10_000 });
     expect(unexpected(problems)).toEqual([]);
-    await context.close();
   });
 
-  it('KaTeX that failed to load typesets the card’s formulas once the network is back', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('KaTeX that failed to load typesets the card’s formulas once the network is back', async ({ decks }) => {
+    const { page, context, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
     const [first] = await exerciseSlides(page);
     await page.route(/\/assets\/katex-[\w-]+\.js$/, (r) => r.abort('internetdisconnected'));
+    const refused = page.waitForEvent('requestfailed', (r) => /\/katex-[\w-]+\.js$/.test(r.url()));
     await go(page, first);
     const card = page.locator(`section[data-slide="${first}"] [data-exercise]`);
     await card.locator('.ex-card input').first().waitFor({ timeout: 10_000 });
-    await page.waitForTimeout(500);
+    await refused;
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 0))); // the failed import's rejection handled
     expect(await card.locator('.ex-math .katex').count()).toBe(0); // TeX shown as text meanwhile
     await page.unroute(/\/assets\/katex-[\w-]+\.js$/);
     await context.setOffline(true);
@@ -100,6 +97,5 @@ describeBrowser('failed lazy loads', () => {
     await expect.poll(() => card.locator('.ex-math .katex').count(), { timeout: 10_000 }).toBeGreaterThan(0);
     expect(await card.locator('.ex-math:not(:has(.katex))').count()).toBe(0);
     expect(unexpected(problems)).toEqual([]);
-    await context.close();
   });
 });

@@ -1,8 +1,8 @@
 // The deck's lifecycle: startDeck's handle destroys every controller. After destroy no listener
 // answers (keys, hash, resize, theme, print) and the page is the build's static HTML again.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { baseUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { baseUrl, describeBrowser, sceneSlides, test, waitSceneReady } from './harness';
 
 /** The page's body as the build wrote it (before any script ran), normalised like the live one. */
 async function staticBody(page: Page): Promise<string> {
@@ -23,10 +23,8 @@ function difference(a: string, b: string): string {
 }
 
 describeBrowser('deck lifecycle', () => {
-  const browser = useBrowser();
-
-  it('destroy() removes every listener and undoes every DOM change', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { colorScheme: 'light' });
+  test('destroy() removes every listener and undoes every DOM change', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1', { colorScheme: 'light' });
     // Bring every controller into play: a scene (runtime, canvas), an exercise card, the overview,
     // the help dialog, the number badge, fitted slides.
     const [scene] = await sceneSlides(page);
@@ -55,14 +53,13 @@ describeBrowser('deck lifecycle', () => {
     await page.setViewportSize({ width: 900, height: 600 });
     await page.emulateMedia({ colorScheme: 'dark' });
     await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
-    await page.waitForTimeout(500);
+    // Every event above has been dispatched, and anything it set off has had a frame to show itself.
+    await page.evaluate(() => new Promise((r) => setTimeout(() => requestAnimationFrame(() => requestAnimationFrame(r)), 0)));
     expect(difference(await liveBody(page), await staticBody(page))).toBe('');
     expect(await page.evaluate(() => document.body.className)).toBe('');
     expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('light');
     expect(await page.evaluate(() => location.hash)).toBe('#/3');
     expect(hashBefore).not.toBe('#/3');
     expect(context.pages()).toHaveLength(1); // S opened no presenter window
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,16 +1,14 @@
 // Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
 // (The URL follows within a moment: writes are spaced, see src/deck/history.ts.)
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, openDeck, slideCount, useBrowser } from './harness';
+import { currentSlide, deckReady, describeBrowser, slideCount, slideReady, test } from './harness';
 
 const hashNumber = (page: Page) => page.evaluate(() => location.hash);
 
 describeBrowser('navigation', () => {
-  const browser = useBrowser();
-
-  it('moves with → PageDown Space ← PageUp Home End and number+Enter, the hash following', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('moves with → PageDown Space ← PageUp Home End and number+Enter, the hash following', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const count = await slideCount(page);
     // Slide 1 has no steps: each "next" key moves one slide.
     const steps = await page.evaluate(() =>
@@ -41,12 +39,10 @@ describeBrowser('navigation', () => {
     await page.keyboard.press('Enter');
     expect(await currentSlide(page)).toBe(12);
     await expect.poll(() => hashNumber(page)).toBe('#/12');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('the footer follows: counter, progress bar and the chapter of the slide shown', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('the footer follows: counter, progress bar and the chapter of the slide shown', async ({ decks }) => {
+    const { page, goTo } = await decks.open('#/1');
     const count = await slideCount(page);
     const footer = () =>
       page.evaluate(() => {
@@ -67,16 +63,12 @@ describeBrowser('navigation', () => {
     expect(lastOfFirst).toBeGreaterThan(1);
     const seen: string[] = [];
     for (const n of [lastOfFirst - 1, lastOfFirst, lastOfFirst + 1, lastOfFirst]) {
-      await page.evaluate((k) => (location.hash = `#/${k}`), n);
-      await page.waitForFunction(
-        (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
-        n,
-      );
-      await page.waitForTimeout(250); // the bar's transition
+      await goTo(n);
+      // The bar's transition runs to its slide's share of the deck.
+      await expect.poll(async () => (await footer()).scale).toBeCloseTo((n - 1) / (count - 1), 2);
       const f = await footer();
       expect(f.counter).toBe(`${n} / ${count}`);
       expect(f.chapter).toBe(f.expected);
-      expect(f.scale).toBeCloseTo((n - 1) / (count - 1), 2);
       seen.push(f.chapter ?? '');
     }
     expect(seen[0]).toBe(chapters[0]);
@@ -84,12 +76,10 @@ describeBrowser('navigation', () => {
     expect(seen[2]).toBe(chapters[lastOfFirst]);
     expect(seen[2]).not.toBe(seen[1]);
     expect(seen[3]).toBe(chapters[0]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('walks step reveals before leaving a slide', async () => {
-    const { page, context } = await openDeck(browser(), '#/1');
+  test('walks step reveals before leaving a slide', async ({ decks }) => {
+    const { page, goTo } = await decks.open('#/1');
     const target = await page.evaluate(() =>
       Number(document.querySelector('section[data-steps]:not([data-steps="0"])')?.getAttribute('data-slide') ?? 0),
     );
@@ -98,8 +88,7 @@ describeBrowser('navigation', () => {
       (n) => Number(document.querySelector(`section[data-slide="${n}"]`)!.getAttribute('data-steps')),
       target,
     );
-    await page.evaluate((n) => (location.hash = `#/${n}`), target);
-    await page.waitForFunction((n) => document.querySelector(`section[aria-current="page"][data-slide="${n}"] > .slide-body`), target);
+    await goTo(target);
     const shown = () => page.evaluate(() => document.querySelectorAll('section[aria-current="page"] .step.is-shown').length);
     expect(await shown()).toBe(0);
     for (let i = 1; i <= steps; i++) {
@@ -112,11 +101,10 @@ describeBrowser('navigation', () => {
     await page.keyboard.press('ArrowLeft');
     expect(await currentSlide(page)).toBe(target);
     expect(await shown()).toBe(steps); // coming back shows the slide whole
-    await context.close();
   });
 
-  it('honours back, forward and reload', async () => {
-    const { page, context } = await openDeck(browser(), '#/3');
+  test('honours back, forward and reload', async ({ decks }) => {
+    const { page } = await decks.open('#/3');
     await page.keyboard.press('End');
     const count = await currentSlide(page);
     await page.goBack();
@@ -126,14 +114,13 @@ describeBrowser('navigation', () => {
     await page.waitForFunction((n) => location.hash === `#/${n}`, count);
     expect(await currentSlide(page)).toBe(count);
     await page.evaluate(() => (location.hash = '#/7'));
-    await page.waitForFunction(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === '7');
+    await slideReady(page, 7);
     await page.reload();
-    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(page);
     expect(await currentSlide(page)).toBe(7);
-    await context.close();
   });
 
-  it('lands bad hashes on a valid slide and executes nothing', async () => {
+  test('lands bad hashes on a valid slide and executes nothing', async ({ decks }) => {
     for (const [hash, expected] of [
       ['#/0', 1],
       ['#/99999', -1],
@@ -144,8 +131,9 @@ describeBrowser('navigation', () => {
       ['#/<script>alert(1)</script>', 1],
       ['#/5?t=%3Cscript%3E&__proto__=1', 5],
     ] as const) {
-      const { page, context, problems } = await openDeck(browser(), hash, {
+      const { page, context, problems } = await decks.open(hash, {
         init: () => ((window as unknown as { __pwned: boolean }).__pwned = false),
+        problemsExpected: true, // read below, per hash
       });
       const count = await slideCount(page);
       expect(await currentSlide(page), hash).toBe(expected === -1 ? count : expected);
@@ -153,14 +141,15 @@ describeBrowser('navigation', () => {
       expect(await page.evaluate(() => document.querySelectorAll('img[src="x"]').length)).toBe(0);
       expect(await page.evaluate(() => Array.from(document.scripts).some((s) => /alert/.test(s.textContent ?? '')))).toBe(false);
       expect(await page.evaluate(() => location.hash), hash).toMatch(/^#\/\d+(\?.*)?$/);
-      await page.waitForTimeout(200);
+      // Whatever the hash set off (its slide's content and scene) has finished, cleanly.
+      await slideReady(page, await currentSlide(page));
       expect(problems, hash).toEqual([]);
       await context.close();
     }
   });
 
-  it('does not take keys typed into a control as navigation', async () => {
-    const { page, context } = await openDeck(browser(), '#/2');
+  test('does not take keys typed into a control as navigation', async ({ decks }) => {
+    const { page } = await decks.open('#/2');
     await page.evaluate(() => {
       const input = document.createElement('input');
       input.id = 'probe';
@@ -171,6 +160,5 @@ describeBrowser('navigation', () => {
     await page.keyboard.type('5 ');
     await page.keyboard.press('End');
     expect(await currentSlide(page)).toBe(2);
-    await context.close();
   });
 });

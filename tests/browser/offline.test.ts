@@ -1,12 +1,10 @@
 // Offline: once the deck has been opened, it loads again without a network, scenes included.
-import { expect, it } from 'vitest';
-import { currentSlide, deckUrl, describeBrowser, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
+import { expect } from 'vitest';
+import { currentSlide, deckUrl, describeBrowser, sceneSlides, slideCount, test, waitSceneReady } from './harness';
 
 describeBrowser('offline', () => {
-  const browser = useBrowser();
-
-  it('reloads and runs a scene with the network off after one visit', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { offline: true });
+  test('reloads and runs a scene with the network off after one visit', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1', { offline: true });
     const count = await slideCount(page);
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
@@ -14,7 +12,6 @@ describeBrowser('offline', () => {
       if (!navigator.serviceWorker.controller)
         await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
     });
-    expect(problems).toEqual([]);
     const [scene] = await sceneSlides(page);
     await context.setOffline(true);
     await page.goto('about:blank');
@@ -32,14 +29,13 @@ describeBrowser('offline', () => {
       await page.evaluate(() => document.fonts.ready);
     }
     expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('can be opted out with ?nosw', async () => {
-    const { page, context } = await openDeck(browser(), '#/1', { query: '?nosw', offline: true });
-    await page.waitForTimeout(500);
+  test('can be opted out with ?nosw', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { query: '?nosw', offline: true });
+    // Past the moment the deck registers its worker: the first visit settled (loaded, idle twice).
+    await page.waitForLoadState('networkidle');
+    await page.evaluate(() => new Promise((r) => requestIdleCallback(() => requestIdleCallback(r))));
     expect(await page.evaluate(() => navigator.serviceWorker.getRegistrations().then((r) => r.length))).toBe(0);
-    await context.close();
   });
 });

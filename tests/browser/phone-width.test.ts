@@ -1,9 +1,9 @@
 // The 600 px phone-layout width: crossing it (a phone turned, a window resized) keeps the current
 // slide, both ways; a deep link opened at phone width lands on its slide, every time, and shows
 // its title at once while the slide's content is on its way.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, deckUrl, describeBrowser, differingPixels, imagePixels, luminance, openDeck, useBrowser, watch } from './harness';
+import { currentSlide, deckUrl, describeBrowser, differingPixels, imagePixels, luminance, test } from './harness';
 
 /** Where slide `n` is: the deck's current slide, the hash, and (in the reading layout) its distance from the top of the screen. */
 function where(page: Page, n: number) {
@@ -18,37 +18,46 @@ function where(page: Page, n: number) {
   }, n);
 }
 
-describeBrowser('the phone-layout width', () => {
-  const browser = useBrowser();
+/** Two painted frames: what was laid out is on screen. */
+const frames = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
-  it('crossing 600 px keeps the current slide, both ways, four times over', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/12');
+/** Everything the page was fetching has arrived (content, fonts, formulas) and is laid out and painted. */
+async function laidOut(page: Page): Promise<void> {
+  await page.waitForLoadState('networkidle');
+  await page.evaluate(() => document.fonts.ready);
+  await frames(page);
+}
+
+describeBrowser('the phone-layout width', () => {
+  test('crossing 600 px keeps the current slide, both ways, four times over', async ({ decks }) => {
+    const { page } = await decks.open('#/12');
     for (let i = 0; i < 4; i++) {
       await page.setViewportSize({ width: 400, height: 800 });
-      await page.waitForTimeout(1500);
-      expect(await where(page, 12), `to phone width, try ${i + 1}`).toEqual({ current: 12, hash: '#/12', reading: true, top: 0 });
+      await expect
+        .poll(() => where(page, 12), { message: `to phone width, try ${i + 1}` })
+        .toEqual({ current: 12, hash: '#/12', reading: true, top: 0 });
+      // It stays there once the slides around it have been put in and laid out.
+      await laidOut(page);
+      expect(await where(page, 12), `to phone width, settled, try ${i + 1}`).toEqual({ current: 12, hash: '#/12', reading: true, top: 0 });
       await page.setViewportSize({ width: 1280, height: 720 });
-      await page.waitForTimeout(800);
-      expect(await where(page, 12), `to desktop width, try ${i + 1}`).toMatchObject({ current: 12, hash: '#/12', reading: false });
+      await expect
+        .poll(() => where(page, 12), { message: `to desktop width, try ${i + 1}` })
+        .toMatchObject({ current: 12, hash: '#/12', reading: false });
     }
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('a deep link at phone width lands on its slide every time', async () => {
+  test('a deep link at phone width lands on its slide every time', async ({ decks }) => {
     for (let i = 0; i < 5; i++) {
-      const { page, context, problems } = await openDeck(browser(), '#/40', {
+      const { page, context } = await decks.open('#/40', {
         viewport: { width: 400, height: 800 },
         isMobile: true,
         hasTouch: true,
       });
-      // Fonts, formulas and the slides around it arrive over the next moments: it must stay put.
-      for (const wait of [300, 1200, 2500]) {
-        await page.waitForTimeout(wait);
-        expect(await where(page, 40), `try ${i + 1}, after ${wait} ms more`).toEqual({ current: 40, hash: '#/40', reading: true, top: 0 });
-      }
+      // Fonts, formulas and the slides around it arrive over the next moments: it is there at once, and stays put.
+      expect(await where(page, 40), `try ${i + 1}, at once`).toEqual({ current: 40, hash: '#/40', reading: true, top: 0 });
+      await laidOut(page);
+      expect(await where(page, 40), `try ${i + 1}, once all arrived`).toEqual({ current: 40, hash: '#/40', reading: true, top: 0 });
       expect(await currentSlide(page)).toBe(40);
-      expect(problems).toEqual([]);
       await context.close();
     }
   });
@@ -58,8 +67,10 @@ describeBrowser('the phone-layout width', () => {
     [40, 'slide'],
     [38, 'chapter'],
   ] as const)
-    it(`a deep link shows its slide’s title at once, where the heading then comes, while the content is on its way (${kind} ${n})`, async () => {
-      const context = await browser().newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+    test(`a deep link shows its slide’s title at once, where the heading then comes, while the content is on its way (${kind} ${n})`, async ({
+      decks,
+    }) => {
+      const context = await decks.context({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
       // The slide's chapter is held back until the test lets it through.
       let release = () => {};
       const held = new Promise<void>((r) => (release = r));
@@ -68,11 +79,10 @@ describeBrowser('the phone-layout width', () => {
         await route.continue();
       });
       const page = await context.newPage();
-      const problems: string[] = [];
-      watch(page, problems);
+      decks.watch(page, `#/${n}`);
       await page.goto(deckUrl(`#/${n}`), { waitUntil: 'domcontentloaded' });
       await page.waitForFunction(() => document.body.classList.contains('mode-ready') && document.fonts.status === 'loaded');
-      await page.waitForTimeout(300);
+      await frames(page);
       const section = `section[data-slide="${n}"]`;
       expect(await page.evaluate((sel) => !!document.querySelector(`${sel} > .slide-body`), section)).toBe(false);
       expect(await page.evaluate((sel) => document.querySelector(sel)!.classList.contains('slide-chapter'), section)).toBe(
@@ -84,15 +94,12 @@ describeBrowser('the phone-layout width', () => {
       expect(luminance(before).spread, 'the title is drawn, not a blank screen').toBeGreaterThan(20);
       release();
       await page.waitForFunction((sel) => !!document.querySelector(`${sel} > .slide-body :is(h1, h2)`), section);
-      await page.waitForFunction(() => document.fonts.status === 'loaded');
-      await page.waitForTimeout(500);
+      await laidOut(page);
       // Within a pixel: the slides above it took their heights, which need not be whole pixels.
       const { top, ...rest } = await where(page, n);
       expect(rest).toEqual({ current: n, hash: `#/${n}`, reading: true });
       expect(Math.abs(top)).toBeLessThanOrEqual(1);
       const after = await imagePixels(page, await page.screenshot({ clip: band }));
       expect(differingPixels(after, before, 8), 'pixels of the heading band that changed when the content came').toBe(0);
-      expect(problems).toEqual([]);
-      await context.close();
     });
 });

@@ -1,27 +1,30 @@
 // Exercise progress in the browser: a save keeps data this build does not know, a full storage is
 // said once, and two tabs saving at once both keep their answers.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, exerciseSlide, openDeck, useBrowser } from './harness';
+import { describeBrowser, exerciseSlide, test } from './harness';
 
 const KEY = 'orientation:exercises:v1';
 
-/** Opens exercise `id`'s slide and types a (wrong but well-formed) answer into its first field, on Enter. */
+/**
+ * Opens exercise `id`'s slide, types a (wrong but well-formed) answer into its first field, on
+ * Enter, and waits for the card's verdict on it (the card records the attempt as it judges).
+ */
 async function answer(page: Page, id: string, value = '1'): Promise<void> {
   const n = await exerciseSlide(page, id);
   await page.evaluate((k) => (location.hash = `#/${k}`), n);
   const input = page.locator(`section[data-slide="${n}"] [data-exercise="${id}"] .ex-card input`).first();
   await input.fill(value);
+  await input.evaluate((el) => el.removeAttribute('aria-invalid'));
   await input.press('Enter');
+  await expect.poll(() => input.getAttribute('aria-invalid')).not.toBeNull();
 }
 
 const stored = (page: Page) => page.evaluate((k) => JSON.parse(localStorage.getItem(k) ?? '{}'), KEY);
 
 describeBrowser('exercise progress', () => {
-  const browser = useBrowser();
-
-  it('keeps unknown exercises and fields when it saves', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('keeps unknown exercises and fields when it saves', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const before = {
       'quat-from-the-future': { attempted: [4], solved: [4], streak: 3 },
       'quat-basics': { attempted: [7], solved: [], hintsUsed: 2 },
@@ -32,12 +35,10 @@ describeBrowser('exercise progress', () => {
     const after = await stored(page);
     expect(after['quat-from-the-future']).toEqual(before['quat-from-the-future']);
     expect(after['quat-basics'].hintsUsed).toBe(2);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it(`says "진도를 저장할 수 없습니다" once when storage is full`, async () => {
-    const { page, context } = await openDeck(browser(), '#/1');
+  test(`says "진도를 저장할 수 없습니다" once when storage is full`, async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const filled = await page.evaluate(() => {
       // Fill this origin's storage to its quota with junk keys.
       let chunk = 'x'.repeat(1 << 20);
@@ -57,7 +58,6 @@ describeBrowser('exercise progress', () => {
     await notice.waitFor({ timeout: 5000 });
     await answer(page, 'quat-basics', '2');
     await answer(page, 'angle-lerp');
-    await page.waitForTimeout(400);
     expect(await notice.count()).toBe(1);
     // Readable where it is: inside the window, text at least 16 px.
     const box = (await notice.boundingBox())!;
@@ -67,13 +67,11 @@ describeBrowser('exercise progress', () => {
     // Closed, it stays closed for the visit.
     await notice.getByRole('button', { name: '닫기' }).click();
     await answer(page, 'quat-basics', '3');
-    await page.waitForTimeout(400);
     expect(await notice.count()).toBe(0);
-    await context.close();
   });
 
-  it('two tabs saving at once lose nothing: a save that dropped the other tab’s answer is merged back', async () => {
-    const { page: a, context } = await openDeck(browser(), '#/1');
+  test('two tabs saving at once lose nothing: a save that dropped the other tab’s answer is merged back', async ({ decks }) => {
+    const { page: a, context } = await decks.open('#/1');
     const b = await context.newPage();
     await b.goto(a.url());
     await b.waitForFunction(() => document.body.classList.contains('mode-ready'));
@@ -88,6 +86,5 @@ describeBrowser('exercise progress', () => {
     );
     await expect.poll(() => stored(b).then((s) => Object.keys(s).sort()), { timeout: 10_000 }).toEqual(['angle-lerp', 'quat-basics']);
     expect((await stored(b))['quat-basics'].attempted).toEqual([0]);
-    await context.close();
   });
 });

@@ -1,8 +1,8 @@
 // Scene controls as a student uses them: a vec3 parameter's sliders (one per component) still drive
 // the scene after Reset, and show the reset values.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, gotoScene, openDeck, useBrowser } from './harness';
+import { describeBrowser, gotoScene, test } from './harness';
 
 /** The number input of the current slide's control named `name`. */
 const input = (page: Page, name: string) =>
@@ -21,8 +21,6 @@ async function waitQuery(page: Page, key: string, value: string | null): Promise
 }
 
 describeBrowser('scene controls', () => {
-  const browser = useBrowser();
-
   const cases = [
     { id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
     {
@@ -37,8 +35,8 @@ describeBrowser('scene controls', () => {
     },
   ];
   for (const c of cases) {
-    it(`${c.id}: after Reset, a vec3 slider shows the reset value and still moves the scene`, async () => {
-      const { page, context, problems } = await openDeck(browser(), '#/1');
+    test(`${c.id}: after Reset, a vec3 slider shows the reset value and still moves the scene`, async ({ decks }) => {
+      const { page } = await decks.open('#/1');
       await gotoScene(page, c.id);
       expect(await page.locator('section[aria-current="page"] [data-scene]').getAttribute('data-scene')).toBe(c.id);
       await setNumber(page, c.name, c.set[0]);
@@ -48,8 +46,6 @@ describeBrowser('scene controls', () => {
       expect(await input(page, c.name).inputValue()).toBe(c.initial);
       await setNumber(page, c.name, c.set[1]);
       await waitQuery(page, c.key, c.after);
-      expect(problems).toEqual([]);
-      await context.close();
     });
   }
 });

@@ -1,22 +1,12 @@
 // Scenes at the edges students go to on purpose, as they see them at 1280×720: the readout's
-// results are never cut off at its edge — on every scene slide as the slide sets it, and in the
-// states that once ran past the box.
-import { expect, it } from 'vitest';
-import type { Page } from 'playwright-core';
-import { deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
-
-/** Opens `hash` (slide and query) in a fresh document and waits for its scene's first frame. */
-async function openScene(page: Page, hash: string): Promise<void> {
-  await page.goto('about:blank');
-  await page.goto(deckUrl(hash), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
-  await waitSceneReady(page);
-  await page.waitForTimeout(300); // the readout's throttled first render
-}
+// results are never cut off at its edge in the states that once ran past the box (every scene
+// slide as its slide sets it is checked by the slide walk, slides.test.ts), and the camera frames
+// what is drawn far from the origin.
+import { expect } from 'vitest';
+import { describeBrowser, sceneSettled, sceneSlides, test } from './harness';
+import { readoutCut } from './measure';
 
 describeBrowser('scene edges', () => {
-  const browser = useBrowser();
-
   /** States whose readout once ran past its box (scene id, query): large or negative p, a zero axis, w = 0, n = 12. */
   const EDGES: readonly [string, string][] = [
     ['axis-angle', 'p=-1.55,-1.95,-1.35&axis=0.3,-0.8,-0.5&theta=-137'],
@@ -30,42 +20,19 @@ describeBrowser('scene edges', () => {
     ['circle-lerp-slerp', 'mode=steps&n=12&a0=-180&a1=180'],
     ['circle-lerp-slerp', 'mode=slerp&n=12&a0=-180&a1=0'],
   ];
-  it('the readout fits its box on every scene slide and at the edges: nothing to scroll to, the results in view', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+
+  test('the readout fits its box at the edges: nothing to scroll to, the results in view', async ({ decks }) => {
+    const { page, visit } = await decks.open('#/1');
     const slides = await sceneSlides(page);
-    const first = (id: string) => slides.find((s) => s.id === id)?.slide;
-    const hashes = [
-      ...slides.map((s) => `#/${s.slide}`),
-      ...EDGES.filter(([id]) => first(id) !== undefined).map(([id, q]) => `#/${first(id)}?${q}`),
-    ];
-    expect(hashes.length).toBeGreaterThan(EDGES.length);
     const over: string[] = [];
-    for (const hash of hashes) {
-      await openScene(page, hash);
-      // The readout scrolls, and each KaTeX display in it scrolls sideways (deck.css): neither may have
-      // anything to scroll to. (A display's few px of vertical overflow are its brackets' overshoot.)
-      const cut = await page.evaluate(() => {
-        const readout = document.querySelector('section[aria-current="page"] .scene-readout');
-        if (!readout) return [{ el: 'no readout', w: Infinity, h: Infinity }];
-        // A readout that scrolls on purpose says so: its scroll bar is always shown (overflow-y: scroll).
-        const affordance = getComputedStyle(readout).overflowY === 'scroll';
-        const excess = (el: Element, vertical: boolean) => ({
-          el: el.className,
-          w: el.scrollWidth - el.clientWidth,
-          h: vertical ? el.scrollHeight - el.clientHeight : 0,
-        });
-        return [excess(readout, !affordance), ...[...readout.querySelectorAll('.katex-display')].map((el) => excess(el, false))].filter(
-          (b) => b.w > 1 || b.h > 1,
-        );
-      });
-      for (const c of cut)
-        over.push(
-          `${hash} (${slides.find((x) => hash.startsWith(`#/${x.slide}`) && /^#\/\d+(\?|$)/.test(hash))?.id}): ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`,
-        );
+    for (const [id, q] of EDGES) {
+      const slide = slides.find((s) => s.id === id)!.slide;
+      await visit(`#/${slide}?${q}`);
+      await sceneSettled(page); // the readout's throttled first render
+      for (const c of await page.evaluate(readoutCut))
+        over.push(`${id}?${q}: ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`);
     }
     expect(over).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
   /** States that draw far from the origin: the largest p, the largest translations (catalog ranges). */
@@ -76,14 +43,14 @@ describeBrowser('scene edges', () => {
     ['homogeneous', 'translate=-4,-2,-4&angle=-170'],
   ];
 
-  it('the camera frames what is drawn when p or the translation is large: every label inside the view', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('the camera frames what is drawn when p or the translation is large: every label inside the view', async ({ decks }) => {
+    const { page, visit } = await decks.open('#/1');
     const slides = await sceneSlides(page);
     const out: string[] = [];
     for (const [id, q] of FAR) {
       const slide = slides.find((s) => s.id === id)!.slide;
-      await openScene(page, `#/${slide}?${q}`);
-      await page.waitForTimeout(300); // the framing applies at the next frame
+      await visit(`#/${slide}?${q}`);
+      await sceneSettled(page); // the framing applies at the next frame
       const outside = await page.evaluate(() => {
         const vp = document.querySelector('section[aria-current="page"] .scene-viewport')!.getBoundingClientRect();
         return Array.from(document.querySelectorAll<HTMLElement>('section[aria-current="page"] .scene-label'))
@@ -97,7 +64,5 @@ describeBrowser('scene edges', () => {
       for (const t of outside) out.push(`${id}?${q}: label "${t}" outside the view`);
     }
     expect(out).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,8 +1,8 @@
 // A scene's URL reproduces what was shown (issue 11): the state in `#/N?key=value` after a
 // reload, for euler-gimbal's lock demo and spline-paths' edited keyframes.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { allContent, describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
+import { allContent, describeBrowser, test, waitSceneReady } from './harness';
 
 /** The slide whose scene has these directive params (a substring of data-params). */
 const slideWith = async (page: Page, id: string, params: string) => {
@@ -36,14 +36,12 @@ async function settled(page: Page): Promise<void> {
 }
 
 describeBrowser('scene URLs', () => {
-  const browser = useBrowser();
-
-  it('euler-gimbal demo=lock: a reload shows the URL’s a1 = 45, not the lock pose', async () => {
-    const first = await openDeck(browser(), '#/1');
+  test('euler-gimbal demo=lock: a reload shows the URL’s a1 = 45, not the lock pose', async ({ decks }) => {
+    const first = await decks.open('#/1');
     const n = await slideWith(first.page, 'euler-gimbal', '"demo":"lock"');
     await first.context.close();
     expect(n).toBeGreaterThan(0);
-    const { page, context, problems } = await openDeck(browser(), `#/${n}?a1=45`);
+    const { page } = await decks.open(`#/${n}?a1=45`);
     await settled(page);
     expect(await slider(page, 'a1').inputValue()).toBe('45');
     expect(await readout(page)).toContain('Ry(45°)');
@@ -58,20 +56,17 @@ describeBrowser('scene URLs', () => {
     expect(await slider(page, 'a0').inputValue()).toBe('10');
     expect(await slider(page, 'a1').inputValue()).toBe('45');
     expect(await readout(page)).toContain('Rz(10°) Ry(45°)');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('spline-paths: edited control points, Hermite tangents and "다른 곡선도 흐리게" are in the URL and survive a reload', async () => {
-    const first = await openDeck(browser(), '#/1');
+  test('spline-paths: edited control points, Hermite tangents and "다른 곡선도 흐리게" are in the URL and survive a reload', async ({
+    decks,
+  }) => {
+    const first = await decks.open('#/1');
     const n = await slideWith(first.page, 'spline-paths', '"curve"');
     await first.context.close();
     expect(n).toBeGreaterThan(0);
     const points = '-5,2,1;-3.5,1.5,-2.5;0.5,1.5,2;2.5,1.5,-1.5;6,1.5,1';
-    const { page, context, problems } = await openDeck(
-      browser(),
-      `#/${n}?points=${points}&others=true&curve=hermite&tangents=1,0,0;5,0,0;5,0,0;5,0,0;5,0,0`,
-    );
+    const { page } = await decks.open(`#/${n}?points=${points}&others=true&curve=hermite&tangents=1,0,0;5,0,0;5,0,0;5,0,0;5,0,0`);
     await settled(page);
     expect(await readout(page)).toContain('p=(−5.00, 2.00, 1.00)');
     const others = page.locator('section[aria-current="page"] .lil-controller', { hasText: '다른 곡선도 흐리게' }).locator('input');
@@ -93,7 +88,5 @@ describeBrowser('scene URLs', () => {
     const hash = decodeURIComponent(new URL(page.url()).hash);
     expect(hash).toContain('others=true');
     expect(hash).toContain('tangents=-3,0,0;5,0,0');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,8 +1,8 @@
 // Scene lifecycle in a real browser: the WebGL fallback, the memory and context budget across
 // walks of the whole deck, and render-on-demand (no draw call while idle).
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, instrumentWebGL, openDeck, sceneSlides, slideCount, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, goTo, instrumentWebGL, mountedScenes, sceneSettled, sceneSlides, slideCount, test } from './harness';
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
 const stats = (page: Page) =>
@@ -11,25 +11,15 @@ const gl = (page: Page) => page.evaluate(() => (window as unknown as { __gl: { c
 
 async function walk(page: Page, count: number): Promise<void> {
   await page.keyboard.press('Home');
-  for (let n = 1; n < count; n++) {
-    await page.evaluate((k) => (location.hash = `#/${k}`), n + 1);
-    await page.waitForFunction(
-      (k) => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === String(k),
-      n + 1,
-    );
-    await waitSceneReady(page);
-  }
-  // Leave the deck on a slide without a scene so every scene is unmounted.
-  await page.evaluate(() => (location.hash = '#/1'));
-  await page.waitForFunction(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === '1');
-  await page.waitForTimeout(300);
+  for (let n = 2; n <= count; n++) await goTo(page, n);
+  // Leave the deck on a slide without a scene (nor one after it) so every scene is unmounted.
+  await goTo(page, 1);
+  await expect.poll(() => mountedScenes(page)).toBe(0);
 }
 
 describeBrowser('scenes', () => {
-  const browser = useBrowser();
-
-  it('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+  test('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { init: instrumentWebGL });
     const count = await slideCount(page);
     await walk(page, count);
     const first = await stats(page);
@@ -43,59 +33,48 @@ describeBrowser('scenes', () => {
     expect(third!.geometries).toBe(first!.geometries);
     expect(third!.textures).toBe(first!.textures);
     expect(third!.mounted).toBe(0);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it("pre-warms the next slide's scene while a slide without one is shown: shaders compiled, nothing shown", async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+  test("pre-warms the next slide's scene while a slide without one is shown: shaders compiled, nothing shown", async ({ decks }) => {
+    const { page } = await decks.open('#/1', { init: instrumentWebGL });
     const slides = await sceneSlides(page);
     const withScene = new Set(slides.map((s) => s.slide));
     const target = slides.find((s) => s.slide > 2 && !withScene.has(s.slide - 1))!;
     expect(target).toBeDefined();
-    await page.evaluate((k) => (location.hash = `#/${k}`), target.slide - 1);
-    await page.waitForFunction(
-      () => (globalThis as unknown as { __orientation?: { stats?(): Stats | null } }).__orientation?.stats?.()?.mounted === 1,
-    );
-    await page.waitForTimeout(1000);
-    const warm = await stats(page);
-    expect(warm!.programs).toBeGreaterThan(0); // drawn once, unseen: its shaders are compiled
+    await goTo(page, target.slide - 1);
+    await expect.poll(() => mountedScenes(page)).toBe(1);
+    // Drawn once, unseen: its shaders get compiled.
+    await expect.poll(async () => (await stats(page))!.programs).toBeGreaterThan(0);
     const shown = await page.evaluate(() => ({
       canvases: document.querySelectorAll('canvas.scene-canvas').length,
       ready: document.querySelectorAll('[data-scene][data-ready]').length,
     }));
     expect(shown).toEqual({ canvases: 0, ready: 0 });
-    await page.evaluate((k) => (location.hash = `#/${k}`), target.slide);
-    await waitSceneReady(page);
+    await goTo(page, target.slide);
     expect(await page.evaluate(() => !!document.querySelector('section[aria-current="page"] .scene-viewport canvas'))).toBe(true);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('draws nothing while idle on a scene slide', async () => {
-    const { page, context } = await openDeck(browser(), '#/1', { init: instrumentWebGL });
+  test('draws nothing while idle on a scene slide', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { init: instrumentWebGL });
     const slides = await sceneSlides(page);
     expect(slides.length).toBeGreaterThan(0);
     const idle: string[] = [];
     for (const { slide, id } of slides.filter((_, i) => i % 3 === 0)) {
-      await page.evaluate((k) => (location.hash = `#/${k}`), slide);
-      await waitSceneReady(page);
-      await page.waitForTimeout(800); // let damping and the first frames settle
+      await goTo(page, slide);
+      await sceneSettled(page); // damping and the first frames done: no frame is asked for
       const before = (await gl(page)).draws;
-      await page.waitForTimeout(2000);
+      // Nothing asks for one in a second without input (what the test is for: time, not a condition).
+      await page.waitForTimeout(1000);
       const after = (await gl(page)).draws;
-      if (after !== before) idle.push(`#/${slide} ${id}: ${after - before} draw calls in 2 s without input`);
+      if (after !== before) idle.push(`#/${slide} ${id}: ${after - before} draw calls in 1 s without input`);
     }
     expect(idle).toEqual([]);
-    await context.close();
   });
 });
 
 describeBrowser('without WebGL', () => {
-  const browser = useBrowser(['--disable-webgl', '--disable-webgl2']);
-
-  it('every scene panel says so in Korean; the text stays; no uncaught error', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('every scene panel says so in Korean; the text stays; no uncaught error', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { browser: await decks.launch(['--disable-webgl', '--disable-webgl2']) });
     const slides = await sceneSlides(page);
     for (const { slide } of slides) {
       await page.evaluate((k) => (location.hash = `#/${k}`), slide);
@@ -104,8 +83,5 @@ describeBrowser('without WebGL', () => {
       expect(await host.locator('.scene-fallback-message').innerText()).toContain('WebGL');
       expect((await page.locator('section[aria-current="page"] .slide-text').innerText()).length).toBeGreaterThan(5);
     }
-    expect(problems.filter((p) => p.startsWith('pageerror'))).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,8 +1,8 @@
 // The 2D scenes at their edges, as a student meets them: which handle a drag takes, what the URL
 // keeps, and readouts and labels that stay inside their boxes.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
+import { describeBrowser, test, waitSceneReady } from './harness';
 
 /** The current slide's figure: its world half-size, the stage margin, and whether a plot takes part of the viewport. */
 interface Fit {
@@ -40,10 +40,10 @@ const deg = (d: number): [number, number] => [Math.cos((d * Math.PI) / 180), Mat
 const query = async (page: Page) => Object.fromEntries(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? ''));
 
 describeBrowser('2D scenes at the edges', () => {
-  const browser = useBrowser();
-
-  it('angle-2d slide 12 (φ = 0): dragging the knob turns θ, as the note says; a click on it makes the next drag take the end frame (φ)', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/12');
+  test('angle-2d slide 12 (φ = 0): dragging the knob turns θ, as the note says; a click on it makes the next drag take the end frame (φ)', async ({
+    decks,
+  }) => {
+    const { page } = await decks.open('#/12');
     await waitSceneReady(page);
     const fit = { hh: 1.4 };
     await drag(page, fit, deg(30), deg(90));
@@ -57,7 +57,5 @@ describeBrowser('2D scenes at the edges', () => {
     const q = await query(page);
     expect(Number(q.theta)).toBe(90);
     expect(Number(q.phi)).toBeCloseTo(60, -1);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -1,47 +1,236 @@
-// Every slide, deep-linked by #/N: clean console, no failed or foreign request, its scene ready and
-// drawn (not a blank canvas).
-import { expect, it } from 'vitest';
-import { deckUrl, currentSlide, describeBrowser, openDeck, pixelSpread, slideCount, useBrowser, waitSceneReady } from './harness';
+// Every slide, as a student's link opens it (#/N in a fresh document) at 1280×720, walked once
+// for several checks: it loads clean (console, requests) with its scene ready and drawn; it fits
+// its frame without being shrunk below the projector sizes (20 px body, 16 px text); its scene
+// panel is readable from the back row (16 px, nothing scrolled or cut off), focused too; its
+// readout's results are in view; and axe finds nothing serious in the first panel of each scene.
+// Two pages walk the deck's slides between them, side by side.
+import { expect } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { AxeBuilder } from '@axe-core/playwright';
+import { deckReady, deckUrl, describeBrowser, pixelSpread, sceneSettled, slideCount, slideReady, watch, test as base } from './harness';
+import { measureLayout, measurePanel, MIN_BODY_PX, MIN_READ_PX, MIN_SCENE_PX, readoutCut, type SlideLayout, type Sizes } from './measure';
+
+const CUR = 'section[aria-current="page"]';
+
+/** What the walk saw on one slide. */
+interface SlideVisit {
+  readonly slide: number;
+  /** Console and request problems while it loaded and was looked at. */
+  readonly problems: string[];
+  /** The slide the page showed (it must be `slide`). */
+  readonly shown: number;
+  /** Its scene's id, and the luminance spread of its drawing (0: blank), if it has one. */
+  readonly scene: { id: string; ready: boolean; spread: number } | null;
+  readonly layout: SlideLayout;
+  readonly panel: Sizes;
+  /** The same panel focused (Z): its findings and smallest sizes. */
+  readonly focused: Sizes | null;
+  /** What the readout has beyond its box. */
+  readonly readout: { el: string; w: number; h: number }[];
+  /** axe's serious and critical findings in the scene panel (the first slide of each scene only). */
+  readonly axe: string[] | null;
+}
+
+interface Walk {
+  readonly count: number;
+  readonly scale: string;
+  readonly visits: SlideVisit[];
+}
+
+const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[]) =>
+  violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map(
+      (v) =>
+        `${v.id} (${v.impact}): ${v.nodes
+          .slice(0, 4)
+          .map((x) => x.target.join(' '))
+          .join(' | ')}`,
+    );
+
+/** Opens slide `n` in a fresh document and looks at it; `axeScenes` holds the scene ids already checked by axe. */
+async function visit(page: Page, problems: string[], n: number, axeScenes: Set<string>): Promise<SlideVisit> {
+  problems.length = 0;
+  // Requests still in flight (a pre-warmed scene's chunk) must finish before the slide is left, or
+  // leaving would abort them and count as failures a student never sees.
+  const inflight = new Set<unknown>();
+  const add = (r: unknown) => inflight.add(r);
+  const done = (r: unknown) => inflight.delete(r);
+  page.on('request', add);
+  page.on('requestfinished', done);
+  page.on('requestfailed', done);
+  await page.goto('about:blank');
+  await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
+  await deckReady(page);
+  await slideReady(page, n).catch(() => undefined); // a scene that never draws is a finding below, not a timeout
+  // An exercise card mounts asynchronously; the readouts are throttled; the fonts come on demand.
+  await page.waitForFunction(() =>
+    Array.from(document.querySelectorAll('section[aria-current="page"] [data-exercise]')).every((el) => el.querySelector('.ex-card input')),
+  );
+  await sceneSettled(page);
+  await page.evaluate(() => Promise.all([document.fonts.ready, new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))]));
+  const shown = Number(await page.locator(CUR).getAttribute('data-slide'));
+  const host = page.locator(`${CUR} [data-scene]`);
+  let scene: SlideVisit['scene'] = null;
+  let focused: Sizes | null = null;
+  let readout: SlideVisit['readout'] = [];
+  let axe: string[] | null = null;
+  const layout = await page.evaluate(measureLayout, { body: MIN_BODY_PX, read: MIN_READ_PX });
+  const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
+  if (await host.count()) {
+    const id = (await host.getAttribute('data-scene')) ?? '';
+    const ready = (await host.getAttribute('data-ready')) === 'true';
+    scene = { id, ready, spread: ready ? await pixelSpread(page, `${CUR} .scene-viewport`) : 0 };
+    readout = await page.evaluate(readoutCut);
+    if (!axeScenes.has(id)) {
+      axeScenes.add(id);
+      axe = serious((await new AxeBuilder({ page }).include(CUR).analyze()).violations);
+    }
+    // Focused (Z), the same panel larger: still nothing under the limit, nothing cut off.
+    const width = () => page.evaluate((c) => document.querySelector<HTMLCanvasElement>(`${c} .scene-canvas`)?.width ?? 0, CUR);
+    const small = await width();
+    await page.keyboard.press('z');
+    await expect.poll(width).toBeGreaterThan(small);
+    await sceneSettled(page);
+    focused = await page.evaluate(measurePanel, MIN_SCENE_PX);
+    await page.keyboard.press('z');
+  }
+  await page.evaluate(() => document.fonts.ready); // leave only once the slide's fonts are in
+  await expect.poll(() => inflight.size, { timeout: 5000 }).toBe(0);
+  page.off('request', add);
+  page.off('requestfinished', done);
+  page.off('requestfailed', done);
+  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe };
+}
+
+/** Walks slides `numbers` in one page of its own. */
+async function walkSlides(browser: Browser, numbers: readonly number[], axeScenes: Set<string>): Promise<SlideVisit[]> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  try {
+    const page = await context.newPage();
+    const problems: string[] = [];
+    watch(page, problems);
+    const visits: SlideVisit[] = [];
+    for (const n of numbers) visits.push(await visit(page, problems, n, axeScenes));
+    return visits;
+  } finally {
+    await context.close();
+  }
+}
+
+/** The walk, made once for the file's tests: every slide, by two pages side by side. */
+const test = base.extend('walk', { scope: 'file' }, async ({ browser }): Promise<Walk> => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(deckUrl('#/1'), { waitUntil: 'load' });
+  await deckReady(page);
+  const count = await slideCount(page);
+  // One logical frame: at this window size the stage is not scaled.
+  const scale = await page.evaluate(() => getComputedStyle(document.documentElement).getPropertyValue('--slide-scale').trim());
+  await context.close();
+  const all = Array.from({ length: count }, (_, i) => i + 1);
+  const axeScenes = new Set<string>();
+  const halves = await Promise.all(
+    [0, 1].map((h) =>
+      walkSlides(
+        browser,
+        all.filter((n) => n % 2 === h),
+        axeScenes,
+      ),
+    ),
+  );
+  return { count, scale, visits: halves.flat().sort((a, b) => a.slide - b.slide) };
+});
+
+const fmt = (v: number) => (Number.isFinite(v) ? v.toFixed(1).padStart(5) : '    –');
 
 describeBrowser('every slide, deep-linked', () => {
-  const browser = useBrowser();
-
-  it('loads each #/N clean, with its scene ready and not blank', async () => {
-    const { context, page, problems } = await openDeck(browser(), '#/1');
-    // Requests still in flight (a pre-warmed scene's chunk) must finish before we leave the slide,
-    // or leaving would abort them and count as failures the student never sees.
-    await page.waitForLoadState('networkidle'); // the first load's requests (favicon…) started before we listened
-    const inflight = new Set<unknown>();
-    page.on('request', (r) => inflight.add(r));
-    page.on('requestfinished', (r) => inflight.delete(r));
-    page.on('requestfailed', (r) => inflight.delete(r));
-    const count = await slideCount(page);
-    expect(count).toBeGreaterThan(50);
-    const failures: string[] = [];
-    let scenes = 0;
-    for (let n = 1; n <= count; n++) {
-      problems.length = 0;
-      await page.goto('about:blank');
-      await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
-      await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
-      if ((await currentSlide(page)) !== n) failures.push(`#/${n}: shows slide ${await currentSlide(page)}`);
-      await waitSceneReady(page);
-      const scene = page.locator('section[aria-current="page"] [data-scene]');
-      if (await scene.count()) {
-        scenes++;
-        const id = await scene.getAttribute('data-scene');
-        if ((await scene.getAttribute('data-ready')) !== 'true') failures.push(`#/${n}: scene ${id} never drew a frame`);
-        else {
-          const spread = await pixelSpread(page, 'section[aria-current="page"] .scene-viewport');
-          if (spread < 4) failures.push(`#/${n}: scene ${id} looks blank (luminance spread ${spread.toFixed(2)})`);
-        }
-      }
-      await page.evaluate(() => document.fonts.ready); // leave only once the slide's fonts are in
-      for (let i = 0; i < 100 && inflight.size > 0; i++) await page.waitForTimeout(20);
-      for (const p of problems) failures.push(`#/${n}: ${p}`);
-    }
-    await context.close();
-    expect(scenes).toBeGreaterThan(10);
+  test('loads each #/N clean, with its scene ready and not blank', ({ walk }) => {
+    expect(walk.count).toBeGreaterThan(50);
+    const failures = walk.visits.flatMap((v) => [
+      ...(v.shown !== v.slide ? [`#/${v.slide}: shows slide ${v.shown}`] : []),
+      ...(v.scene && !v.scene.ready ? [`#/${v.slide}: scene ${v.scene.id} never drew a frame`] : []),
+      ...(v.scene?.ready && v.scene.spread < 4
+        ? [`#/${v.slide}: scene ${v.scene.id} looks blank (luminance spread ${v.scene.spread.toFixed(2)})`]
+        : []),
+      ...v.problems.map((p) => `#/${v.slide}: ${p}`),
+    ]);
+    expect(walk.visits.filter((v) => v.scene).length).toBeGreaterThan(10);
     expect(failures).toEqual([]);
-  }, 600_000); // 99 slides: about 2 minutes alone, much more on a busy machine
+  });
+
+  test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {
+    expect(walk.scale).toBe('1');
+    const layouts = walk.visits.map((v) => v.layout);
+    const min = (f: (l: SlideLayout) => number) => layouts.reduce((a, l) => (f(l) < f(a) ? l : a));
+    const body = min((l) => l.minBody);
+    const read = min((l) => l.minRead);
+    const script = min((l) => l.minScript);
+    console.log(
+      `[overflow] ${walk.count} slides at 1280×720; smallest body text ${body.minBody.toFixed(1)} px (#/${body.slide}), ` +
+        `smallest read text ${read.minRead.toFixed(1)} px (#/${read.slide}), smallest formula script ${script.minScript.toFixed(1)} px ` +
+        `(#/${script.slide}); slides shrunk by the fit controller: ${layouts.filter((l) => l.fit < 1).length}`,
+    );
+    expect(layouts.flatMap((l) => l.findings.map((f) => `#/${l.slide} "${l.title}": ${f}`))).toEqual([]);
+  });
+
+  test(`scene panels: readouts, formulas, plot labels and controls at least ${MIN_SCENE_PX} px, nothing scrolled or cut off, focused too`, ({
+    walk,
+  }) => {
+    const rows = walk.visits.map((v) => v.panel);
+    const focused = walk.visits.flatMap((v) => (v.focused ? [v.focused] : []));
+    console.log(
+      '[legibility] smallest text, px, per slide (panel: html, KaTeX, KaTeX script, plot/figure, controls | outside: text, script)\n' +
+        rows
+          .map(
+            (r) =>
+              `  #/${String(r.slide).padEnd(3)} panel ${fmt(r.html)} ${fmt(r.tex)} ${fmt(r.script)} ${fmt(r.svg)} ${fmt(r.gui)}` +
+              ` | outside ${fmt(r.outside)} ${fmt(r.outsideScript)}`,
+          )
+          .join('\n'),
+    );
+    const least = (f: (r: Sizes) => number) => rows.reduce((a, r) => (f(r) < f(a) ? r : a));
+    const kinds: [string, (r: Sizes) => number][] = [
+      ['panel text', (r) => r.html],
+      ['panel formula', (r) => r.tex],
+      ['panel formula script', (r) => r.script],
+      ['panel script mark (° ′)', (r) => r.mark],
+      ['plot/figure label', (r) => r.svg],
+      ['control', (r) => r.gui],
+      ['outside text', (r) => r.outside],
+      ['outside formula script', (r) => r.outsideScript],
+    ];
+    const scenes = rows.filter((r) => [r.html, r.tex, r.svg, r.gui].some(Number.isFinite));
+    console.log(
+      `[legibility] ${walk.count} slides, ${scenes.length} with a scene; smallest per kind: ` +
+        kinds.map(([k, f]) => `${k} ${f(least(f)).toFixed(1)} px (#/${least(f).slide})`).join(', '),
+    );
+    const fMin = Math.min(...focused.map((f) => Math.min(f.html, f.tex, f.gui)));
+    const fScript = Math.min(...focused.map((f) => f.script));
+    console.log(`[legibility] focused (Z): smallest panel text ${fMin.toFixed(1)} px, smallest formula script ${fScript.toFixed(1)} px`);
+    expect(scenes.length).toBeGreaterThan(20);
+    expect(focused.length).toBeGreaterThan(20);
+    expect(
+      walk.visits.flatMap((v) => [
+        ...v.panel.findings.map((f) => `#/${v.slide}: ${f}`),
+        ...(v.focused?.findings ?? []).map((f) => `#/${v.slide}: focused: ${f}`),
+      ]),
+    ).toEqual([]);
+  });
+
+  test('every scene readout fits its box as its slide sets it: nothing to scroll to, the results in view', ({ walk }) => {
+    const withScene = walk.visits.filter((v) => v.scene);
+    expect(withScene.length).toBeGreaterThan(10);
+    expect(
+      withScene.flatMap((v) =>
+        v.readout.map((c) => `#/${v.slide} (${v.scene!.id}): ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`),
+      ),
+    ).toEqual([]);
+  });
+
+  test('axe finds no serious or critical violation in any live scene panel', ({ walk }) => {
+    const checked = walk.visits.filter((v) => v.axe);
+    expect(checked.length).toBe(new Set(walk.visits.flatMap((v) => (v.scene ? [v.scene.id] : []))).size);
+    expect(checked.flatMap((v) => v.axe!.map((f) => `#/${v.slide} ${v.scene!.id} ${f}`))).toEqual([]);
+  });
 });

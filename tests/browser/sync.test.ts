@@ -1,15 +1,16 @@
 // Presenter and audience windows over BroadcastChannel: they converge when both move at once, a
 // burst of moves does not flip the projector through slides, the presenter's memory stays bounded
 // whatever pictures arrive, and the picture stream stops when the presenter closes.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { baseUrl, currentSlide, deckUrl, describeBrowser, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { baseUrl, currentSlide, Decks, deckUrl, describeBrowser, sceneSettled, sceneSlides, test, waitSceneReady } from './harness';
 
 const presenterSlide = (p: Page) =>
   p.evaluate(() => Number(/^(\d+) \//.exec(document.querySelector('.presenter-counter')?.textContent ?? '')?.[1] ?? 0));
 
-async function openPresenter(context: BrowserContext, hash: string): Promise<Page> {
+async function openPresenter(decks: Decks, context: BrowserContext, hash: string): Promise<Page> {
   const p = await context.newPage();
+  decks.watch(p, 'presenter');
   await p.goto(deckUrl(hash, '?presenter'));
   await p.locator('.presenter').waitFor();
   return p;
@@ -20,11 +21,13 @@ async function openSpy(context: BrowserContext): Promise<Page> {
   const spy = await context.newPage();
   await spy.goto(`${baseUrl()}favicon.svg`);
   await spy.evaluate((path) => {
-    const w = window as unknown as { __channel: BroadcastChannel; __snapshots: number };
+    const w = window as unknown as { __channel: BroadcastChannel; __snapshots: number; __byes: number };
     w.__snapshots = 0;
+    w.__byes = 0;
     w.__channel = new BroadcastChannel(`orientation:${path}`);
     w.__channel.onmessage = (e) => {
       if (e.data?.type === 'snapshot') w.__snapshots++;
+      if (e.data?.type === 'bye') w.__byes++;
     };
   }, new URL(baseUrl()).pathname);
   return spy;
@@ -41,11 +44,9 @@ const pressAt = (page: Page, key: string, t0: number) =>
   );
 
 describeBrowser('presenter ↔ audience sync', () => {
-  const browser = useBrowser();
-
-  it('both windows end on the same slide when both move at once (20 trials)', async () => {
-    const { page: audience, context, problems } = await openDeck(browser(), '#/40');
-    const presenter = await openPresenter(context, '#/40');
+  test('both windows end on the same slide when both move at once (20 trials)', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/40');
+    const presenter = await openPresenter(decks, context, '#/40');
     await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(40);
     const apart: string[] = [];
     for (let trial = 0; trial < 20; trial++) {
@@ -56,12 +57,12 @@ describeBrowser('presenter ↔ audience sync', () => {
       // other) fails; how fast they agree depends on the machine's load (slide 112 is heavy), so
       // the wait is generous.
       const both = async () => [await currentSlide(audience), await presenterSlide(presenter)];
-      const deadline = Date.now() + 3000;
-      let [a, p] = await both();
-      while (a !== p && Date.now() < deadline) {
-        await audience.waitForTimeout(50);
-        [a, p] = await both();
-      }
+      await expect
+        .poll(async () => new Set(await both()).size, { timeout: 3000 })
+        .toBe(1)
+        .catch(() => undefined); // a split that lasts is reported below, with the slides
+      const [a, p] = await both();
+      // Agreed for good: time is what this checks (windows that keep flipping each other would show here).
       await audience.waitForTimeout(300);
       const [a2, p2] = await both();
       if (a !== p || a2 !== a || p2 !== p) apart.push(`trial ${trial}: audience ${a} → ${a2}, presenter ${p} → ${p2}`);
@@ -71,13 +72,11 @@ describeBrowser('presenter ↔ audience sync', () => {
     }
     console.log(`[sync] simultaneous moves: ${apart.length} of 20 trials ended apart`);
     expect(apart).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('a burst of 60 moves shows as a jump, not 60 slides flipping by', async () => {
-    const { page: audience, context } = await openDeck(browser(), '#/2');
-    const presenter = await openPresenter(context, '#/2');
+  test('a burst of 60 moves shows as a jump, not 60 slides flipping by', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/2');
+    const presenter = await openPresenter(decks, context, '#/2');
     await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(2);
     await audience.evaluate(() => {
       const w = window as unknown as { __shown: string[] };
@@ -97,19 +96,19 @@ describeBrowser('presenter ↔ audience sync', () => {
       target,
     );
     const settle = Date.now() - t0;
+    // Nothing more comes: what the burst showed is all it shows (time is what this checks).
     await audience.waitForTimeout(500);
     const shown = await audience.evaluate(() => (window as unknown as { __shown: string[] }).__shown);
     console.log(`[sync] burst of 60 moves: the audience showed ${shown.length} slides, settled in ${settle} ms`);
     expect(shown.at(-1)).toBe(String(target));
     expect(shown.length).toBeLessThanOrEqual(3);
-    await context.close();
   });
 
-  it('keeps the presenter’s memory bounded: 200 pictures of 1 MB, slides that do not exist', async () => {
-    const { page: audience, context } = await openDeck(browser(), '#/1');
+  test('keeps the presenter’s memory bounded: 200 pictures of 1 MB, slides that do not exist', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/1');
     const [scene] = await sceneSlides(audience);
     await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    const presenter = await openPresenter(context, '#/1');
+    const presenter = await openPresenter(decks, context, '#/1');
     await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
     const spy = await openSpy(context);
     const cdp = await context.newCDPSession(presenter);
@@ -129,11 +128,8 @@ describeBrowser('presenter ↔ audience sync', () => {
         w.__channel.postMessage({ type: 'snapshot', index, src: i % 4 === 3 ? fair : big, from: `spy${i}` });
       }
     }, count);
-    await presenter.waitForTimeout(1500);
-    const after = await heap();
-    console.log(`[sync] presenter heap: ${before.toFixed(1)} MB → ${after.toFixed(1)} MB after 200 pictures`);
-    expect(after - before).toBeLessThan(16);
-    // A picture for the current slide of a plausible size is still shown.
+    // Then a picture for the current slide of a plausible size: the channel delivers in order, so
+    // once it is shown the 200 before it have been handled.
     await spy.evaluate((index) => {
       const w = window as unknown as { __channel: BroadcastChannel };
       w.__channel.postMessage({ type: 'snapshot', index, src: 'data:image/jpeg;base64,/9j/4AAQ', from: 'spy' });
@@ -141,27 +137,30 @@ describeBrowser('presenter ↔ audience sync', () => {
     await presenter
       .locator('.presenter-current .scene-placeholder img[src="data:image/jpeg;base64,/9j/4AAQ"]')
       .waitFor({ state: 'attached' });
-    await context.close();
+    const after = await heap();
+    console.log(`[sync] presenter heap: ${before.toFixed(1)} MB → ${after.toFixed(1)} MB after 200 pictures`);
+    expect(after - before).toBeLessThan(16);
   });
 
-  it('streams scene pictures only while a presenter is open', async () => {
-    const { page: audience, context, problems } = await openDeck(browser(), '#/1');
+  test('streams scene pictures only while a presenter is open', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/1');
     const spy = await openSpy(context);
     const [a, b] = await sceneSlides(audience);
     const snapshots = () => spy.evaluate(() => (window as unknown as { __snapshots: number }).__snapshots);
-    const presenter = await openPresenter(context, '#/1');
+    const presenter = await openPresenter(decks, context, '#/1');
     await audience.evaluate((k) => (location.hash = `#/${k}`), a.slide);
     await waitSceneReady(audience);
     await expect.poll(snapshots, { timeout: 20_000 }).toBeGreaterThan(0);
     await presenter.close();
-    await audience.waitForTimeout(300);
+    // The presenter said goodbye on the channel (the audience hears it as the spy does).
+    await expect.poll(() => spy.evaluate(() => (window as unknown as { __byes: number }).__byes)).toBeGreaterThan(0);
     const sent = await snapshots();
     await audience.evaluate((k) => (location.hash = `#/${k}`), b.slide);
     await waitSceneReady(audience);
-    await audience.waitForTimeout(2500);
+    await sceneSettled(audience);
+    // A picture is sent 600 ms after a scene is still (FEED_DELAY_MS): past that, none came. Time is what this checks.
+    await audience.waitForTimeout(1500);
     console.log(`[sync] pictures sent after the presenter closed: ${(await snapshots()) - sent}`);
     expect(await snapshots()).toBe(sent);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

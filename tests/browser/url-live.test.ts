@@ -1,9 +1,9 @@
 // The scene state in the URL is live: a query edited by hand on the current slide, or back and
 // forward between two states of one slide, moves the scene there (issue 11); values off a
 // slider's end are clamped to it.
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentSlide, describeBrowser, gotoScene, openDeck, sceneSlides, useBrowser, waitSceneReady } from './harness';
+import { currentSlide, deckQuiet, describeBrowser, gotoScene, sceneSlides, test, waitSceneReady } from './harness';
 
 /** The current slide's control labelled `name` (lil-gui labels its inputs by their names). */
 const control = (page: Page, name: string) => page.locator('section[aria-current="page"]').getByLabel(name, { exact: true }).first();
@@ -17,10 +17,8 @@ const option = (page: Page, name: string) =>
 const readout = (page: Page) => page.locator('section[aria-current="page"] .scene-readout').first().innerText();
 
 describeBrowser('the scene state in a live URL', () => {
-  const browser = useBrowser();
-
-  it('an edited query on the current slide, and back/forward between two of its states, move the scene there', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('an edited query on the current slide, and back/forward between two of its states, move the scene there', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
     const go = (q: string) => page.evaluate((h) => (location.hash = h), `#/${slide}${q}`);
     await go('');
@@ -55,12 +53,10 @@ describeBrowser('the scene state in a live URL', () => {
     expect(await page.evaluate(() => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide'))).toBe(
       String(slide),
     );
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('a state the scene saved itself does not remount it (the URL follows the scene, not the other way)', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('a state the scene saved itself does not remount it (the URL follows the scene, not the other way)', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     await gotoScene(page, 'slerp-movers');
     // Mark the mounted scene's controls: a remount would build new ones.
     await page
@@ -72,16 +68,14 @@ describeBrowser('the scene state in a live URL', () => {
     await input.fill('0.35');
     await input.press('Enter');
     await page.waitForFunction(() => location.hash.includes('t=0.35'));
-    await page.waitForTimeout(300);
+    await deckQuiet(page); // a remount, if the URL had set one off, would have happened
     // The same controls (not rebuilt by a remount), still at the value typed.
     expect(await page.locator('section[aria-current="page"] .lil-gui[data-marker="first"]').count()).toBe(1);
     expect(await slider(page, 'v (testValue)')).toBe(0.35);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('a slide reached by key knows its own URL: the same address typed again does not remount its scene', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('a slide reached by key knows its own URL: the same address typed again does not remount its scene', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     const slide = (await sceneSlides(page)).find((s) => s.id === 'slerp-movers')!.slide;
     await page.evaluate((h) => (location.hash = h), `#/${slide - 1}`);
     await page.waitForFunction(
@@ -96,25 +90,21 @@ describeBrowser('the scene state in a live URL', () => {
       .first()
       .evaluate((el) => el.setAttribute('data-marker', 'first'));
     await page.evaluate((h) => (location.hash = h), `#/${slide}?`); // the same slide, its query empty as it was
-    await page.waitForTimeout(500);
+    await deckQuiet(page); // the hashchange heard, and a remount, if it had set one off, done
     expect(await page.locator('section[aria-current="page"] .lil-gui[data-marker="first"]').count()).toBe(1);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('a play stopped midway leaves t at its slider’s step in the URL, not 0.42773422222232654', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('a play stopped midway leaves t at its slider’s step in the URL, not 0.42773422222232654', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
     await gotoScene(page, 'slerp-movers', '?t=0');
     const gui = page.locator('section[aria-current="page"] .lil-gui');
     await gui.getByRole('button', { name: /재생/ }).click();
-    await page.waitForTimeout(700);
+    await expect.poll(() => slider(page, 'v (testValue)')).toBeGreaterThan(0.1); // midway
     await gui.getByRole('button', { name: /정지/ }).click();
     await page.waitForFunction(() => !['0', null].includes(new URLSearchParams(location.hash.split('?')[1] ?? '').get('t')));
     const t = new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('t')!;
     expect(t).toMatch(/^(0\.\d{1,2}|1)$/);
     expect(Number(t)).toBeGreaterThan(0);
     expect(await slider(page, 'v (testValue)')).toBe(Number(t));
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });

@@ -2,9 +2,9 @@
 // into each form updates the others, hostile input, gimbal lock, q and −q, copy buttons, URL state
 // after a reload, offline after one visit, all under the sub-path), and sphere-paths (t = 0 and 1
 // land on the keys, a half turn between the keys).
-import { expect, it } from 'vitest';
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { baseUrl, deckUrl, describeBrowser, fontsDrawn, openDeck, sceneSlides, useBrowser, waitSceneReady, watch } from './harness';
+import { baseUrl, deckReady, describeBrowser, fontsDrawn, sceneSettled, sceneSlides, test } from './harness';
 
 const CURRENT = 'section[aria-current="page"]';
 /** z 90° in every form (the converter's field text for it, 6 decimals). */
@@ -41,13 +41,8 @@ async function openConverter(page: Page, hash = '', sw = false): Promise<void> {
 }
 
 describeBrowser('rotation workbench', () => {
-  const browser = useBrowser();
-
-  it('converter.html: typing into each form (Enter) updates every other form, under the sub-path', async () => {
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await context.newPage();
-    const problems: string[] = [];
-    watch(page, problems);
+  test('converter.html: typing into each form (Enter) updates every other form, under the sub-path', async ({ decks }) => {
+    const { page } = await decks.page();
     await openConverter(page);
     expect(new URL(page.url()).pathname).toBe('/course/orientation/converter.html');
     for (const [form, text] of Object.entries(Z90)) {
@@ -69,15 +64,10 @@ describeBrowser('rotation workbench', () => {
     expect(await field(page, 'quat-wxyz').inputValue()).toBe('0.707107, 0.707107, 0, 0');
     await page.selectOption('[data-angle-unit]', 'rad');
     expect(await field(page, 'axis-angle').inputValue()).toBe('1, 0, 0, 1.570796');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('hostile input gets its Korean message and the page never shows NaN; gimbal lock; q and −q', async () => {
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await context.newPage();
-    const problems: string[] = [];
-    watch(page, problems);
+  test('hostile input gets its Korean message and the page never shows NaN; gimbal lock; q and −q', async ({ decks }) => {
+    const { page } = await decks.page();
     await openConverter(page);
     const cases: [string, string, RegExp][] = [
       ['quat-wxyz', '1, 1, 1, 1', /\|q\| = 2 ≠ 1: 단위 사원수가 아닙니다/],
@@ -110,16 +100,11 @@ describeBrowser('rotation workbench', () => {
     await type(page, 'quat-wxyz', '-√2/2, 0, 0, -√2/2');
     expect(await field(page, 'mat3').inputValue()).toBe(m);
     expect(await notes(page, 'quat-wxyz')).toContain('−q = (0.707107, 0, 0, 0.707107) 도 같은 회전입니다.');
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('copy buttons put each library’s line on the clipboard; the state survives a reload', async () => {
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
+  test('copy buttons put each library’s line on the clipboard; the state survives a reload', async ({ decks }) => {
+    const { page, context } = await decks.page();
     await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(baseUrl()).origin });
-    const page = await context.newPage();
-    const problems: string[] = [];
-    watch(page, problems);
     await openConverter(page);
     await type(page, 'axis-angle', '0, 0, 1, 90');
     await page.locator('.cv-codes summary').click();
@@ -152,15 +137,11 @@ describeBrowser('rotation workbench', () => {
     // "이 회전을 장면에서 보기" opens quaternion-box on its slide with this rotation.
     const href = await page.locator('a[data-open-scene]').getAttribute('href');
     expect(href).toMatch(/^\.\/#\/\d+\?angle=[\d.]+&axis=[-\d.]+%2C[-\d.]+%2C[-\d.]+&negate=false$/);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('converter.html works offline after one visit (the deck’s service worker keeps it under its own name)', async () => {
-    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
-    const page = await context.newPage();
-    const problems: string[] = [];
-    watch(page, problems);
+  test('converter.html works offline after one visit (the deck’s service worker keeps it under its own name)', async ({ decks }) => {
+    // Offline, the reload's requests fail by design: the problems are read below, without those.
+    const { page, context, problems } = await decks.page({ problemsExpected: true });
     await openConverter(page, '', true);
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
@@ -179,18 +160,16 @@ describeBrowser('rotation workbench', () => {
     for (const f of heading) expect([f.familyName.startsWith('Noto Sans KR'), f.isCustomFont]).toEqual([true, true]);
     // The deck itself is still the deck offline (the pages are cached under their own names).
     await page.goto(baseUrl(), { waitUntil: 'load' });
-    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(page);
     expect(problems.filter((p) => !/ERR_INTERNET_DISCONNECTED/.test(p))).toEqual([]);
-    await context.close();
   });
 
-  it('the converter on its slides: typing updates the others in the deck too, text ≥ 16 px', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('the converter on its slides: typing updates the others in the deck too, text ≥ 16 px', async ({ decks }) => {
+    const { page, goTo } = await decks.open('#/1');
     const slides = (await sceneSlides(page)).filter((s) => s.id === 'rotation-converter').map((s) => s.slide);
     expect(slides.length).toBeGreaterThanOrEqual(3);
     for (const n of slides) {
-      await page.evaluate((k) => (location.hash = `#/${k}`), n);
-      await waitSceneReady(page);
+      await goTo(n);
       await type(page, 'quat-wxyz', '√2/2, 0, 0, √2/2', CURRENT);
       expect(await field(page, 'axis-angle', CURRENT).inputValue()).toBe('0, 0, 1, 90');
       const small = await page.locator(`${CURRENT} .converter`).evaluate((root) =>
@@ -201,12 +180,10 @@ describeBrowser('rotation workbench', () => {
       );
       expect(small, `slide ${n}`).toEqual([]);
     }
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
-  it('sphere-paths: t = 0 and t = 1 land on the keys for every method; a half turn between keys stays defined', async () => {
-    const { page, context, problems } = await openDeck(browser(), '#/1');
+  test('sphere-paths: t = 0 and t = 1 land on the keys for every method; a half turn between keys stays defined', async ({ decks }) => {
+    const { page, visit } = await decks.open('#/1');
     const [slide] = (await sceneSlides(page)).filter((s) => s.id === 'sphere-paths').map((s) => s.slide);
     const rows = () =>
       page
@@ -217,11 +194,9 @@ describeBrowser('rotation workbench', () => {
           ),
         );
     const at = async (query: string) => {
-      // A fresh load of the slide with this scene state in its URL.
-      await page.goto('about:blank');
-      await page.goto(deckUrl(`#/${slide}?${query}`), { waitUntil: 'load' });
-      await waitSceneReady(page);
-      await page.waitForTimeout(400); // the readout is throttled
+      // A fresh load of the slide with this scene state in its URL; the readout is throttled.
+      await visit(`#/${slide}?${query}`);
+      await sceneSettled(page);
       return rows();
     };
     const start = await at('t=0&ortho=true&squad=true');
@@ -237,7 +212,5 @@ describeBrowser('rotation workbench', () => {
     expect(await page.locator(`${CURRENT} .scene-readout`).innerText()).not.toMatch(/NaN|Infinity/);
     const long = await at('t=0.5&long=true');
     expect(long.slerp[1]).toMatch(/^116\.4° \(/); // 360° − 127.3° = 232.7°, half of it
-    expect(problems).toEqual([]);
-    await context.close();
   });
 });
