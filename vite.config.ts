@@ -3,7 +3,7 @@ import { fileURLToPath } from 'node:url';
 import { slidesPlugin } from './src/build/slides.ts';
 import { offlinePlugin } from './src/build/offline.ts';
 import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
-import { deckFontsPlugin, fontSubsetsPlugin } from './src/build/fonts.ts';
+import { deckFontsPlugin } from './src/build/fonts.ts';
 import { DeckSource } from './src/build/deck.ts';
 
 // The slides and the deck's text, read and parsed once for every plugin.
@@ -13,7 +13,7 @@ const deck = new DeckSource(fileURLToPath(new URL('.', import.meta.url)));
 // (index.html) and the standalone rotation converter (converter.html).
 export default defineConfig({
   base: './',
-  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), fontSubsetsPlugin(deck), deckFontsPlugin(deck), offlinePlugin()],
+  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), deckFontsPlugin(deck), offlinePlugin()],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,

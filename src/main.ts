@@ -1,8 +1,6 @@
 // Entry point: builds the deck over the slides the build step put in the page and wires the
 // controllers around it. `?presenter` opens the presenter view; `?print` the print layout.
 // Controllers are created in the order their actions appear in the toolbar and the help overlay.
-import '@fontsource/noto-sans-kr/400.css';
-import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './styles/deck.css';
 import { Deck } from './deck/deck';

@@ -1,31 +1,40 @@
-// Korean font subsets: @fontsource/noto-sans-kr declares 124 @font-face rules per weight (one
-// per unicode-range slice, 48 KB of gzipped CSS for two weights), yet the deck's text touches
-// about 40 of them. This plugin keeps only the rules whose range holds a character of the deck
-// (its slides and its source strings), so the stylesheet the first paint waits for stays small;
-// a second plugin writes the deck's own Korean fonts from the slices' glyphs (first screen, rest).
+// The deck's own text fonts, cut at build time from the full Noto Sans KR (one TTF per weight,
+// from @expo-google-fonts/noto-sans-kr, a build dependency) by harfbuzz's subsetter (subset-font):
+// per weight, one small file with exactly the characters of the first screen (slides 1–4, their
+// chapter, the page's own text and the footer's counter: preloaded) and one with every other
+// character of the deck's text (fetched when a slide needs it). hb-subset keeps every glyph, its
+// advance and the layout tables (kerning, so Latin needs no separate font), and each face is
+// declared with a unicode-range of exactly the code points its file holds.
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
 import type { Plugin } from 'vite';
-import { fontFilesFor } from './offline.ts';
+import subsetFont from 'subset-font';
+import { Blob, Face } from 'harfbuzzjs';
 import type { DeckSource } from './deck.ts';
-import { mergeSubsets, type FontSlice } from './font-subset.ts';
-import { fontFaceRules, spansHold, unicodeRange } from './font-face.ts';
 
-const KOREAN_FONT_CSS = /@fontsource\/noto-sans-kr\/\d+\.css$/;
+/** The full fonts the subsets are cut from, by weight. */
+const FULL_FONTS = {
+  400: '@expo-google-fonts/noto-sans-kr/400Regular/NotoSansKR_400Regular.ttf',
+  700: '@expo-google-fonts/noto-sans-kr/700Bold/NotoSansKR_700Bold.ttf',
+} as const;
 
-/** The @font-face rules of `css` whose woff2 file is one of `keep` (base names); other CSS stays. */
-export function keepFontFaces(css: string, keep: ReadonlySet<string>): string {
-  return css.replace(/\/\*[^*]*\*\/\s*@font-face\s*\{[^}]*\}|@font-face\s*\{[^}]*\}/g, (rule) => {
-    const file = /url\(["']?([^"')]+\.woff2)["']?\)/.exec(rule)?.[1]?.split('/').pop();
-    return file && keep.has(file) ? rule : '';
-  });
+export type Weight = keyof typeof FULL_FONTS;
+
+/** The full font of `weight` (TTF bytes). */
+export function fullFont(weight: Weight): Buffer {
+  return fs.readFileSync(createRequire(import.meta.url).resolve(FULL_FONTS[weight]));
 }
 
 /** Slides a phone's reading layout lays out at load (412×823: slides 1–4; a desktop shows slide 1 and lays out the next three). */
 const FIRST_SCREEN_SLIDES = 4;
 
+/** Text the deck's script writes on the first screen: the footer's counter ("12 / 112"). */
+const FIRST_SCREEN_CHROME = '0123456789 /';
+
 /**
  * The text the first screen lays out in `html` (the built page), split into headings (bold) and
- * the rest: its slides (not their speaker notes), their chapter's name (the footer shows it) and
- * the page's own text outside the slides (the skip link).
+ * the rest: its slides (not their speaker notes), their chapter's name (the footer shows it), the
+ * page's own text outside the slides (the skip link) and the footer's counter.
  */
 export function firstScreenText(html: string): { bold: string; regular: string } {
   const sections = [...html.matchAll(/<section\b([^>]*)data-slide="(\d+)"([^>]*)>([\s\S]*?)<\/section>/g)];
@@ -38,7 +47,7 @@ export function firstScreenText(html: string): { bold: string; regular: string }
   const body = /<body\b[^>]*>([\s\S]*)<\/body>/.exec(html)?.[1] ?? '';
   const shell = body.replace(/<script\b[\s\S]*?<\/script>|<section\b[\s\S]*?<\/section>/g, ' ');
   const text = slideText(visible);
-  return { bold: text.bold, regular: `${text.regular} ${slideText(shell).regular} ${chapters.join(' ')}` };
+  return { bold: text.bold, regular: `${text.regular} ${slideText(shell).regular} ${chapters.join(' ')} ${FIRST_SCREEN_CHROME}` };
 }
 
 /** The text of a slide's HTML (notes left out), split into what is drawn bold (headings, strong) and the rest. */
@@ -49,15 +58,54 @@ export function slideText(html: string): { bold: string; regular: string } {
   return { bold: text(headings.join(' ')), regular: text(visible.replace(/<h[1-3]\b[\s\S]*?<\/h[1-3]>/g, ' ')) };
 }
 
-/** The Korean @font-face rules of `css` of one weight, in their order: woff2 file (base name) and unicode-range. */
-export function koreanFaces(css: string, weight: number): Array<{ file: string; spans: Array<[number, number]> }> {
-  return fontFaceRules(css).flatMap(({ file, family, weight: w, spans }) =>
-    file && spans && family === 'Noto Sans KR' && w === String(weight) ? [{ file, spans }] : [],
-  );
+/** The code points of `points` (sorted, distinct) as a CSS unicode-range: `U+20,U+41-43`. */
+export function unicodeRange(points: readonly number[]): string {
+  const parts: string[] = [];
+  const hex = (p: number) => p.toString(16).toUpperCase();
+  for (let i = 0; i < points.length;) {
+    let j = i;
+    while (j + 1 < points.length && points[j + 1] === points[j] + 1) j++;
+    parts.push(i === j ? `U+${hex(points[i])}` : `U+${hex(points[i])}-${hex(points[j])}`);
+    i = j + 1;
+  }
+  return parts.join(',');
 }
 
-/** The @font-face rule of one of the deck's own fonts: the slices' family and weight, its own file and code points. */
-export function deckFace(weight: number, href: string, points: readonly number[]): string {
+/**
+ * Characters every subset also carries, though its unicode-range does not name them: FreeType's
+ * auto-hinter (Chromium on Linux and Android, ChromeOS) sets a font's blue zones — the heights
+ * its glyphs snap to — and its standard stem widths from these characters of the font (its
+ * afblue.dat and afscript.h: Latin's and CJK's; Hangul is hinted as CJK). A subset without them hints differently from the full
+ * font; with them it draws as the full font does (tests/browser/deck-fonts.test.ts).
+ */
+const HINTING_ANCHORS =
+  // Latin: the blue strings, and the standard character 'o' whose stems set the standard widths.
+  'THEZOCQSHEZLOCUSfijkdbhxzroescpqgjy' +
+  // CJK: the standard characters, then the top and bottom blue strings.
+  '田囗' +
+  '他们你來們到和地对對就席我时時會来為能舰說说这這齊军同已愿既星是景民照现現理用置要軍那配里開雷露面顾' +
+  '个为人他以们你來個們到和大对對就我时時有来為要說说主些因它想意理生當看着置者自著裡过还进進過道還里面';
+
+/** The code points a font's character map holds. */
+export function fontPoints(font: Uint8Array): Set<number> {
+  return new Set(new Face(new Blob(font), 0).collectUnicodes());
+}
+
+/**
+ * `font` cut down to the characters of `text` that it draws (and the hinting anchors), as woff2,
+ * with the code points of `text` it holds (sorted: hb-subset keeps exactly the requested ones the
+ * font maps), for its unicode-range; null when it draws none of `text`.
+ */
+export async function subset(font: Buffer, text: string, has = fontPoints(font)): Promise<{ woff2: Uint8Array; points: number[] } | null> {
+  const pointsOf = (t: string) => [...new Set([...t].map((c) => c.codePointAt(0)!))].filter((p) => has.has(p));
+  const points = pointsOf(text).sort((a, b) => a - b);
+  if (!points.length) return null;
+  const woff2 = await subsetFont(font, String.fromCodePoint(...points, ...pointsOf(HINTING_ANCHORS)), { targetFormat: 'woff2' });
+  return { woff2: new Uint8Array(woff2), points };
+}
+
+/** The @font-face rule of one of the deck's fonts. */
+export function deckFace(weight: Weight, href: string, points: readonly number[]): string {
   return `@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:${weight};src:url(${href}) format("woff2");unicode-range:${unicodeRange(points)}}`;
 }
 
@@ -69,7 +117,7 @@ export function deckFace(weight: number, href: string, points: readonly number[]
  */
 export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string {
   return `<script>
-      // A deep link: the deck's Korean fonts its slide needs come with the page (src/build/fonts.ts).
+      // A deep link: the deck's fonts its slide needs come with the page (src/build/fonts.ts).
       (function (n, fonts) {
         if (n > ${FIRST_SCREEN_SLIDES})
           for (var href in fonts)
@@ -87,29 +135,9 @@ export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string
 }
 
 /**
- * Vite plugin: trims the Korean font's stylesheets to the subsets the deck's text uses (while
- * modules are transformed).
- */
-export function fontSubsetsPlugin(deck: DeckSource): Plugin {
-  let text: string | null = null;
-  return {
-    name: 'orientation-font-subsets',
-    enforce: 'pre',
-    transform(code, id) {
-      if (!KOREAN_FONT_CSS.test(id.split('?')[0])) return null;
-      text ??= deck.text();
-      return { code: keepFontFaces(code, fontFilesFor(code, text)), map: null };
-    },
-  };
-}
-
-/**
- * Vite plugin: writes the deck's own Korean fonts, two woff2 files per weight made of the slices'
- * glyphs (src/build/font-subset.ts): the first screen's (slides 1–4, 8 + 4 KB, preloaded) and the
- * rest of the deck's (every other character its text has, 36 + 40 KB, loaded when a slide needs it),
- * declared in every page after the slices, which stay for any other character. A deep link or a
- * new chapter then waits for one file, not for a dozen slices. Runs after the page is written and
- * before the service worker lists the files to precache.
+ * Vite plugin: writes the deck's fonts (two woff2 files per weight) and declares them in every
+ * page; the deck preloads its first screen's, and a deep link the ones its slide is drawn with.
+ * Runs after the page is written and before the service worker lists the files to precache.
  */
 export function deckFontsPlugin(deck: DeckSource): Plugin {
   return {
@@ -120,24 +148,13 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
       const page = bundle['index.html'];
       if (!page || page.type !== 'asset') return;
       const html = String(page.source);
-      const css = Object.values(bundle)
-        .filter((o) => o.type === 'asset' && o.fileName.endsWith('.css'))
-        .map((o) => String((o as { source: string | Uint8Array }).source))
-        .join('\n');
-      const assetOf = (file: string) => {
-        const asset = Object.values(bundle).find((o) => o.type === 'asset' && o.fileName.endsWith(`/${file}`));
-        if (!asset || asset.type !== 'asset' || typeof asset.source === 'string')
-          throw new Error(`deck fonts: ${file} is not in the build`);
-        return { fileName: asset.fileName, bytes: asset.source };
-      };
-      const points = (text: string) => [...new Set(text)].map((c) => c.codePointAt(0)!);
       const first = firstScreenText(html);
-      const deckPoints = points(deck.text());
-      const preloads = new Set<string>();
-      const deepLinkFonts: Record<string, string> = {};
+      const deckText = deck.text();
       const slides = deck.slides().map((s) => slideText(s.html));
+      const preloads: string[] = [];
+      const deepLinkFonts: Record<string, string> = {};
       const faces: string[] = [];
-      const write = (name: string, weight: number, font: { woff2: Uint8Array; points: number[] }) => {
+      const write = (name: string, weight: Weight, font: { woff2: Uint8Array; points: number[] }) => {
         const href = `./${this.getFileName(this.emitFile({ type: 'asset', name: `${name}-${weight}.woff2`, source: font.woff2 }))}`;
         faces.push(deckFace(weight, href, font.points));
         return href;
@@ -146,32 +163,20 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
         [400, first.regular],
         [700, first.bold],
       ] as const) {
-        const files = koreanFaces(css, weight).map((f) => ({ ...f, ...assetOf(f.file) }));
-        const slices: FontSlice[] = files.map((f) => ({
-          bytes: f.bytes,
-          covers: (p: number) => spansHold(f.spans, p),
-          kerned: !/^noto-sans-kr-\d+-/.test(f.file), // latin, latin-ext, cyrillic, vietnamese
-        }));
-        const firstFont = await mergeSubsets(slices, points(firstText));
-        if (firstFont) {
-          preloads.add(write('korean-first-screen', weight, firstFont));
-          // Its Latin (digits, spaces) stays with the Latin slice: preloaded too, or it would shift when it came.
-          for (const k of firstFont.kerned) preloads.add(`./${files[slices.indexOf(k)].fileName}`);
-        }
+        const full = fullFont(weight);
+        const has = fontPoints(full);
+        const firstFont = await subset(full, firstText, has);
+        if (firstFont) preloads.push(write('text-first-screen', weight, firstFont));
         const taken = new Set(firstFont?.points);
-        const rest = await mergeSubsets(
-          slices,
-          deckPoints.filter((p) => !taken.has(p)),
-        );
-        if (rest) {
-          const has = new Set(rest.points);
-          const uses = (t: { bold: string; regular: string }) =>
-            [...(weight === 700 ? t.bold : t.regular)].some((c) => has.has(c.codePointAt(0)!));
-          deepLinkFonts[write('korean-deck', weight, rest)] = slides.map((t) => (uses(t) ? '1' : '0')).join('');
-        }
+        const rest = await subset(full, [...new Set(deckText)].filter((c) => !taken.has(c.codePointAt(0)!)).join(''), has);
+        if (!rest) continue;
+        const inRest = new Set(rest.points);
+        const uses = (t: { bold: string; regular: string }) =>
+          [...(weight === 700 ? t.bold : t.regular)].some((c) => inRest.has(c.codePointAt(0)!));
+        deepLinkFonts[write('text-deck', weight, rest)] = slides.map((t) => (uses(t) ? '1' : '0')).join('');
       }
-      const links = [...preloads].map((href) => `<link rel="preload" as="font" type="font/woff2" crossorigin href="${href}">`);
-      // Every page (the converter too) draws its Korean from these fonts; the deck preloads its first screen's.
+      const links = preloads.map((href) => `<link rel="preload" as="font" type="font/woff2" crossorigin href="${href}">`);
+      // Every page (the converter too) draws its text from these fonts; the deck preloads its first screen's.
       const style = `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`;
       page.source = html.replace('</title>', `</title>\n    ${[...links, deepLinkPreload(deepLinkFonts)].join('\n    ')}`);
       for (const other of Object.values(bundle))

@@ -1,34 +1,16 @@
 // Offline support: a Vite plugin that writes `sw.js`, a small service worker (./service-worker.js),
-// into the build. It precaches the page, every script and stylesheet, the KaTeX/code fonts, and
-// exactly those Korean font subsets whose unicode-range holds a character the deck uses (its HTML
-// and its scripts' strings). Pages are network-first and revalidated (a new deploy shows at once);
-// hashed assets are cache-first (their names change when they do), and an older version's files
-// stay while a window that may still use them is open. The page registers the worker once its
+// into the build. It precaches the pages, every script and stylesheet, and every font the build
+// holds (the deck's own text fonts, src/build/fonts.ts; KaTeX's; the code font). Pages are
+// network-first and revalidated (a new deploy shows at once); hashed assets are cache-first (their
+// names change when they do), and an older version's files stay while a window that may still use
+// them is open. The page registers the worker once its
 // first slide has settled (src/deck/offline.ts).
 import fs from 'node:fs';
 import type { Plugin } from 'vite';
-import { fontFaceRules, spansHold } from './font-face.ts';
 
-/** Build outputs the service worker installs up front: scripts, styles, woff2 fonts (no woff/ttf fallbacks). */
-export function precacheList(fileNames: readonly string[], neededFonts: ReadonlySet<string>): string[] {
-  return fileNames
-    .filter((f) => /\.(js|css|svg)$/.test(f) || (/\.woff2$/.test(f) && (!/noto-sans-kr/.test(f) || neededFonts.has(f))))
-    .sort();
-}
-
-/** woff2 files (by base name) of @font-face rules in `css` whose unicode-range holds a code point of `text`. */
-export function fontFilesFor(css: string, text: string): Set<string> {
-  const points = new Set<number>();
-  for (const ch of text) points.add(ch.codePointAt(0)!);
-  const used = new Set<string>();
-  for (const { file, spans } of fontFaceRules(css)) if (file && spans && [...points].some((p) => spansHold(spans, p))) used.add(file);
-  return used;
-}
-
-/** The unicode-range spans of the @font-face rules inline in `html` (the deck's own fonts). */
-export function ownFontSpans(html: string): Array<[number, number]> {
-  const styles = [...html.matchAll(/<style>([\s\S]*?)<\/style>/g)].map((m) => m[1]).join('');
-  return fontFaceRules(styles).flatMap((r) => r.spans ?? []);
+/** Build outputs the service worker installs up front: scripts, styles, images and woff2 fonts (no woff/ttf fallbacks). */
+export function precacheList(fileNames: readonly string[]): string[] {
+  return fileNames.filter((f) => /\.(js|css|svg|woff2)$/.test(f)).sort();
 }
 
 /**
@@ -50,19 +32,7 @@ export function offlinePlugin(): Plugin {
     apply: 'build',
     enforce: 'post',
     generateBundle(_options, bundle) {
-      // Every character the deck can show: the page (all slides) and the strings in its scripts.
-      let text = '';
-      let css = '';
-      for (const out of Object.values(bundle)) {
-        if (out.type === 'chunk') text += out.code;
-        else if (out.fileName.endsWith('.html')) text += String(out.source);
-        else if (out.fileName.endsWith('.css')) css += String(out.source);
-      }
-      // Characters the deck's own fonts draw (every page declares them, src/build/fonts.ts) need no slice.
-      const own = ownFontSpans(String((bundle['index.html'] as { source?: string | Uint8Array } | undefined)?.source ?? ''));
-      text = [...new Set(text)].filter((c) => !spansHold(own, c.codePointAt(0)!)).join('');
-      const fonts = new Set([...fontFilesFor(css, text)].map((f) => Object.keys(bundle).find((k) => k.endsWith(`/${f}`)) ?? f));
-      const files = precacheList(Object.keys(bundle), fonts);
+      const files = precacheList(Object.keys(bundle));
       const pages = Object.keys(bundle)
         .filter((f) => f.endsWith('.html') && f !== 'index.html')
         .map((f) => `./${f}`);

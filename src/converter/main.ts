@@ -2,8 +2,6 @@
 // URL's hash, `#form=euler&value=30%2C%2045%2C%2060&order=ZYX`), with the deck's theme and fonts.
 // The scene runs in the deck's scene runtime; without WebGL its fields still work, only the 3D view
 // is replaced by a message. Offline once opened (the deck's service worker, src/build/offline.ts).
-import '@fontsource/noto-sans-kr/400.css';
-import '@fontsource/noto-sans-kr/700.css';
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './page.css';
 import { ThemeController } from '../deck/theme';

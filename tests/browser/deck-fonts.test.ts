@@ -1,67 +1,66 @@
-// The deck's own Korean fonts (src/build/font-subset.ts, src/build/fonts.ts): the text a phone
-// shows first comes from two small files, a slide further on from two more, never from the Korean
-// font's slices; and either looks exactly as the slices draw it.
-import { expect, it } from 'vitest';
-import type { Browser, BrowserContextOptions } from 'playwright-core';
-import { deckUrl, describeBrowser, differingPixels, imagePixels, useBrowser, watch } from './harness';
+// The deck's own text fonts (src/build/fonts.ts): the text a phone shows first comes from two
+// small files, a slide further on from two more (fetched with the page when it is deep-linked);
+// and the page they draw is the page the full fonts they were cut from draw.
+import { expect } from 'vitest';
+import type { BrowserContextOptions } from 'playwright-core';
+import { deckReady, Decks, deckUrl, describeBrowser, differingPixels, imagePixels, test } from './harness';
+import { fullFont } from '../../src/build/fonts';
 
 const PHONE: BrowserContextOptions = { viewport: { width: 412, height: 823 }, isMobile: true, hasTouch: true };
 const DESKTOP: BrowserContextOptions = { viewport: { width: 1280, height: 720 } };
-const SLICE = /^noto-sans-kr-\d+-(400|700)-normal/;
-const FIRST_SCREEN = /^korean-first-screen-(400|700)-/;
-const DECK = /^korean-deck-(400|700)-/;
+const FIRST_SCREEN = /^text-first-screen-(400|700)-/;
+const DECK = /^text-deck-(400|700)-/;
+/** The share of a page's pixels that may differ from the full fonts' rendering (edge pixels of substituted punctuation). */
+const MAX_SHARE = 0.0025;
+/** Any of the deck's text fonts, with its weight. */
+const OWN = /^text-(?:first-screen|deck)-(400|700)-/;
 
-/** Opens `hash` with the woff2 files matching `block` refused; returns the woff2 files asked for and a screenshot once the fonts are in. */
-async function render(browser: Browser, hash: string, options: BrowserContextOptions, block?: RegExp) {
-  const context = await browser.newContext(options);
-  const page = await context.newPage();
-  const problems: string[] = [];
-  if (!block) watch(page, problems);
+/**
+ * Opens `hash`; returns the woff2 files asked for and a screenshot once the fonts are in. With
+ * `full`, every one of the deck's fonts is answered with the whole font of its weight it was cut
+ * from (its @font-face and unicode-range stay: the same characters, drawn from the full font).
+ */
+async function render(decks: Decks, hash: string, options: BrowserContextOptions, full = false) {
+  const { page } = await decks.page(options);
   const fonts: string[] = [];
   page.on('request', (r) => {
     if (r.url().endsWith('.woff2')) fonts.push(r.url().split('/').pop()!);
   });
-  if (block)
+  if (full)
     await page.route(
-      (url) => block.test(url.pathname.split('/').pop()!),
-      (r) => r.abort(),
+      (url) => OWN.test(url.pathname.split('/').pop()!),
+      (r) => r.fulfill({ contentType: 'font/ttf', body: fullFont(Number(OWN.exec(r.request().url().split('/').pop()!)![1]) as 400 | 700) }),
     );
   await page.goto(deckUrl(hash), { waitUntil: 'load' });
-  await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+  await deckReady(page);
   await page.evaluate(() => document.fonts.ready);
   // The toolbar's icons are SVG, drawn by the GPU with a pixel or two of jitter: not text, left out.
   await page.addStyleTag({ content: '.toolbar { visibility: hidden; }' });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const shot = await imagePixels(page, await page.screenshot());
-  await context.close();
-  return { fonts, shot, problems };
+  return { fonts, shot };
 }
 
-describeBrowser('the deck’s own Korean fonts', () => {
-  const browser = useBrowser();
-
-  it('a phone’s first screen asks for the two first-screen files and no slice of the Korean font', async () => {
-    const { fonts, problems } = await render(browser(), '#/1', PHONE);
+describeBrowser('the deck’s own text fonts', () => {
+  test('a phone’s first screen asks for the two first-screen files and no other text font', async ({ decks }) => {
+    const { fonts } = await render(decks, '#/1', PHONE);
     expect(fonts.filter((f) => FIRST_SCREEN.test(f)).length).toBe(2);
-    expect(fonts.filter((f) => SLICE.test(f) || DECK.test(f))).toEqual([]);
-    expect(problems).toEqual([]);
+    expect(fonts.filter((f) => !FIRST_SCREEN.test(f) && !/^(KaTeX|jetbrains-mono)/.test(f))).toEqual([]);
   });
 
-  it('a deep link fetches the deck’s fonts with the page, before its slide’s content, and uses every font it preloads', async () => {
-    const context = await browser().newContext(DESKTOP);
-    const page = await context.newPage();
-    const problems: string[] = [];
-    watch(page, problems);
+  test('a deep link fetches the deck’s fonts with the page, before its slide’s content, and uses every font it preloads', async ({
+    decks,
+  }) => {
+    const { page } = await decks.page(DESKTOP);
     const asked: string[] = [];
     page.on('request', (r) => asked.push(r.url().split('/').pop()!));
     await page.goto(deckUrl('#/40'), { waitUntil: 'load' });
-    await page.waitForFunction(() => document.body.classList.contains('mode-ready'));
+    await deckReady(page);
     const chunk = asked.findIndex((f) => /^slides-\d+/.test(f));
     const fonts = asked.flatMap((f, i) => (DECK.test(f) ? [i] : []));
     expect(chunk).toBeGreaterThan(0);
-    expect(fonts.length).toBe(2); // both weights: slide 40 has Korean of its own in each
+    expect(fonts.length).toBe(2); // both weights: slide 40 has text of its own in each
     for (const i of fonts) expect(i).toBeLessThan(chunk);
-    expect(asked.filter((f) => SLICE.test(f))).toEqual([]);
     // Every font the page preloaded is one its text is drawn with (its face has been loaded for use).
     await page.evaluate(() => document.fonts.ready);
     const unused = await page.evaluate(() => {
@@ -77,8 +76,6 @@ describeBrowser('the deck’s own Korean fonts', () => {
       });
     });
     expect(unused).toEqual([]);
-    expect(problems).toEqual([]);
-    await context.close();
   });
 
   for (const [name, hash, options, own] of [
@@ -86,13 +83,21 @@ describeBrowser('the deck’s own Korean fonts', () => {
     ['a desktop’s first slide', '#/1', DESKTOP, FIRST_SCREEN],
     ['a slide further on', '#/40', DESKTOP, DECK],
   ] as const) {
-    it(`${name} drawn from them is pixel for pixel the one the slices draw`, async () => {
-      const mine = await render(browser(), hash, options);
-      const sliced = await render(browser(), hash, options, own);
+    test(`${name} drawn from them is the one the full fonts draw, to the edge pixels of substituted punctuation`, async ({ decks }) => {
+      const mine = await render(decks, hash, options);
+      const whole = await render(decks, hash, options, true);
       expect(mine.fonts.some((f) => own.test(f))).toBe(true);
-      expect(sliced.fonts.some((f) => SLICE.test(f))).toBe(true); // the slices did stand in
-      expect([mine.shot.width, mine.shot.height]).toEqual([sliced.shot.width, sliced.shot.height]);
-      expect(differingPixels(mine.shot, sliced.shot)).toBe(0);
+      expect([mine.shot.width, mine.shot.height]).toEqual([whole.shot.width, whole.shot.height]);
+      // The text is shaped exactly as by the full fonts (tests/build/fonts.test.ts: every advance,
+      // offset and kerning pair), and drawn so but for a few edge pixels: FreeType's auto-hinter
+      // (Linux, Android) snaps glyphs reached only through a substitution — the Korean forms of
+      // punctuation, 'locl' — by layout tables the subset prunes, so the edges of a parenthesis
+      // or a slash may fall a device pixel over. Anything more (a glyph missing, moved, of another
+      // shape, a line shifted) changes far more than one pixel in 400.
+      const differ = differingPixels(mine.shot, whole.shot);
+      const share = differ / (mine.shot.width * mine.shot.height);
+      console.log(`[deck fonts] ${name}: ${differ} of ${mine.shot.width * mine.shot.height} pixels differ from the full fonts' page`);
+      expect(share).toBeLessThan(MAX_SHARE);
     });
   }
 });

@@ -1,29 +1,63 @@
-// The Korean font subsets (src/build/fonts.ts): which @font-face rules the page keeps, and which
-// text the first screen's own font is made of (slides 1–4 on a phone).
+// The deck's own text fonts (src/build/fonts.ts): cut from the full Noto Sans KR by hb-subset, they
+// hold exactly the characters asked for that the font draws, and shape text exactly as the full
+// font does (advances and kerning); which text the first screen's font is made of; the faces and
+// the deep-link preload script.
 import { describe, expect, it } from 'vitest';
 import vm from 'node:vm';
-import { deckFace, deepLinkPreload, firstScreenText, keepFontFaces, koreanFaces, slideText } from '../../src/build/fonts';
+import { Blob, Buffer as HbBuffer, Face, Font, shape } from 'harfbuzzjs';
+import { woff2 } from 'fonteditor-core';
+import { deckFace, deepLinkPreload, firstScreenText, fontPoints, fullFont, slideText, subset, unicodeRange } from '../../src/build/fonts';
 
-describe('font subsets', () => {
-  const face = (file: string, weight: number, range: string) =>
-    `@font-face{font-family:Noto Sans KR;font-weight:${weight};src:url(./${file})format("woff2");unicode-range:${range}}`;
-  const css = [
-    face('kr-1-400.woff2', 400, 'U+AC00-AC10'), // 가…
-    face('kr-2-400.woff2', 400, 'U+B098'), // 나
-    face('kr-1-700.woff2', 700, 'U+AC00-AC10'),
-    face('kr-2-700.woff2', 700, 'U+B098'),
-    '.x{color:red}',
-  ].join('');
+/** The glyph advances and offsets (font units) of `text` as harfbuzz shapes it with `font` (an sfnt). */
+function shaped(font: Uint8Array, text: string): number[][] {
+  const buffer = new HbBuffer();
+  buffer.addText(text);
+  buffer.guessSegmentProperties();
+  shape(new Font(new Face(new Blob(font), 0)), buffer);
+  return buffer.getGlyphPositions().map((p) => [p.xAdvance, p.yAdvance, p.xOffset, p.yOffset]);
+}
 
-  it('keeps only the @font-face rules whose file is kept, and the other CSS', () => {
-    const kept = keepFontFaces(css, new Set(['kr-2-400.woff2']));
-    expect(kept).toContain('kr-2-400.woff2');
-    expect(kept).not.toContain('kr-1-400.woff2');
-    expect(kept).not.toContain('kr-2-700.woff2');
-    expect(kept).toContain('.x{color:red}');
+/** A woff2 file back to the sfnt it compresses. */
+async function sfnt(font: Uint8Array): Promise<Uint8Array> {
+  await woff2.init();
+  return new Uint8Array(woff2.decode(Buffer.from(font)));
+}
+
+describe('the deck’s fonts', () => {
+  const full = fullFont(400);
+  const text = 'AVATAR To 3차원 오리엔테이션(Orientation) 표현 방법 q = (0.707, 0, 0, 0.707)';
+
+  it('a subset names exactly the asked characters the font draws, and holds them and the hinting anchors', async () => {
+    const font = (await subset(full, `${text}😀`))!;
+    const asked = [...new Set([...text].map((c) => c.codePointAt(0)!))].sort((a, b) => a - b);
+    expect(font.points).toEqual(asked); // 😀 is not in Noto Sans KR: left out, not faked
+    const held = fontPoints(await sfnt(font.woff2));
+    for (const p of asked) expect(held.has(p), String.fromCodePoint(p)).toBe(true);
+    // The auto-hinter's reference characters: a Latin one and a CJK one (Hangul is hinted as CJK).
+    expect([held.has('H'.codePointAt(0)!), held.has('他'.codePointAt(0)!), held.has('面'.codePointAt(0)!)]).toEqual([true, true, true]);
+    expect(held.has('뷁'.codePointAt(0)!)).toBe(false); // nothing else
+    expect(font.woff2.length).toBeLessThan(40_000);
+    expect(await subset(full, '😀')).toBeNull();
+    expect(await subset(full, '')).toBeNull();
   });
 
-  it("takes the first screen's text: slides 1–4 without their notes, their chapter, the page's own text", () => {
+  it('shapes text exactly as the full font: every advance and offset, kerning kept (AV, To)', async () => {
+    const font = await sfnt((await subset(full, text))!.woff2);
+    expect(shaped(font, text)).toEqual(shaped(full, text));
+    // The kerning is really there: A before V is narrower than A alone.
+    expect(shaped(full, 'AV')[0][0]).toBeLessThan(shaped(full, 'A')[0][0]);
+    expect(shaped(font, 'AV')[0][0]).toBe(shaped(full, 'AV')[0][0]);
+  });
+
+  it('writes a unicode-range of its code points, runs joined', () => {
+    expect(unicodeRange([0x20, 0x41, 0x42, 0x43, 0xac00])).toBe('U+20,U+41-43,U+AC00');
+    expect(unicodeRange([])).toBe('');
+    expect(deckFace(400, './assets/f.woff2', [0xac00, 0xac01, 0xb098])).toBe(
+      '@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:400;src:url(./assets/f.woff2) format("woff2");unicode-range:U+AC00-AC01,U+B098}',
+    );
+  });
+
+  it("takes the first screen's text: slides 1–4 without their notes, their chapter, the page's own text, the footer's counter", () => {
     const html =
       '<body><a class="skip-link">본문</a><main><section class="slide" data-slide="1" data-chapter="소개"><div class="slide-body"><h2>가</h2><p>&amp;</p></div><aside class="notes" hidden><p>다</p></aside></section>' +
       '<section data-slide="4"><p>나</p></section><section data-slide="5"><h2>라</h2><p>마</p></section></main><script>var 바 = 1;</script></body>';
@@ -33,19 +67,10 @@ describe('font subsets', () => {
     expect(regular).toContain('나');
     expect(regular).toContain('소개'); // the footer shows the chapter
     expect(regular).toContain('본문'); // the skip link
+    expect(regular).toContain('0123456789 /'); // the footer's counter, written by the script
     expect(bold + regular).not.toContain('다'); // speaker notes are not shown
     expect(bold + regular).not.toMatch(/[라마]/); // slide 5 is below the first screen
     expect(bold + regular).not.toContain('바'); // scripts are not text
-  });
-
-  it('lists the Korean faces of one weight in their order, and declares the first-screen face after them', () => {
-    expect(koreanFaces(css, 700)).toEqual([
-      { file: 'kr-1-700.woff2', spans: [[0xac00, 0xac10]] },
-      { file: 'kr-2-700.woff2', spans: [[0xb098, 0xb098]] },
-    ]);
-    expect(deckFace(400, './assets/f.woff2', [0xac00, 0xac01, 0xb098])).toBe(
-      '@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:400;src:url(./assets/f.woff2) format("woff2");unicode-range:U+AC00-AC01,U+B098}',
-    );
   });
 
   it('splits a slide into bold (headings, strong) and regular text, leaving its notes out', () => {
