@@ -3,6 +3,7 @@
 // and parsing on its own. The dev server calls `invalidate()` when a slide file changes.
 import fs from 'node:fs';
 import path from 'node:path';
+import ts from 'typescript';
 import { formatFindings, lintDeck, lintSlideTags, type LintSource } from './lint.ts';
 import { parseDeck, readSlideSources, type Slide, type SlideSource } from './slides.ts';
 
@@ -18,6 +19,25 @@ function filesUnder(root: string, dir: string, pattern: RegExp): LintSource[] {
   };
   walk(path.join(root, dir));
   return out;
+}
+
+/** The contents of every string and template literal in TypeScript `code` (its comments and names left out), one a line. */
+export function stringLiterals(code: string): string {
+  const scanner = ts.createScanner(ts.ScriptTarget.Latest, true, ts.LanguageVariant.Standard, code);
+  const out: string[] = [];
+  for (let t = scanner.scan(); t !== ts.SyntaxKind.EndOfFileToken; t = scanner.scan()) {
+    // A `}` may close a template's substitution: read on as its continuation when it does.
+    if (t === ts.SyntaxKind.CloseBraceToken) t = scanner.reScanTemplateToken(false);
+    if (
+      t === ts.SyntaxKind.StringLiteral ||
+      t === ts.SyntaxKind.NoSubstitutionTemplateLiteral ||
+      t === ts.SyntaxKind.TemplateHead ||
+      t === ts.SyntaxKind.TemplateMiddle ||
+      t === ts.SyntaxKind.TemplateTail
+    )
+      out.push(scanner.getTokenValue());
+  }
+  return out.join('\n');
 }
 
 export class DeckSource {
@@ -38,12 +58,15 @@ export class DeckSource {
   }
 
   /**
-   * Every character the deck can show, to choose fonts by: the slides' Markdown, the strings in
-   * its sources (scenes, cards and controls write text too) and the page itself.
+   * Every character the deck can show, to cut its fonts by: the slides' Markdown (text, notes, the
+   * TeX of formulas, which may hold \text{한글}), the string literals of its sources (scenes, cards
+   * and controls write text too; not their comments or names), the strings of its stylesheets
+   * (`content: '…'`) and the pages themselves.
    */
   text(): string {
-    const page = fs.readFileSync(path.join(this.root, 'index.html'), 'utf8');
-    return [...this.load().sources.map((s) => s.text), ...this.codeFiles().map((f) => f.text), page].join('\n');
+    const pages = ['index.html', 'converter.html'].map((f) => fs.readFileSync(path.join(this.root, f), 'utf8'));
+    const css = filesUnder(this.root, 'src', /\.css$/).map((f) => (f.text.match(/'[^'\n]*'|"[^"\n]*"/g) ?? []).join('\n'));
+    return [...this.load().sources.map((s) => s.text), ...this.codeFiles().map((f) => stringLiterals(f.text)), ...css, ...pages].join('\n');
   }
 
   /** Forgets what was read (a slide or source file changed). */

@@ -3,8 +3,8 @@
 // per weight, one small file with exactly the characters of the first screen (slides 1–4, their
 // chapter, the page's own text and the footer's counter: preloaded) and one with every other
 // character of the deck's text (fetched when a slide needs it). hb-subset keeps every glyph, its
-// advance and the layout tables (kerning, so Latin needs no separate font), and each face is
-// declared with a unicode-range of exactly the code points its file holds.
+// advance and the layout tables horizontal text uses (kerning, so Latin needs no separate font),
+// and each face is declared with a unicode-range of exactly the code points its file holds.
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Plugin } from 'vite';
@@ -72,19 +72,11 @@ export function unicodeRange(points: readonly number[]): string {
 }
 
 /**
- * Characters every subset also carries, though its unicode-range does not name them: FreeType's
- * auto-hinter (Chromium on Linux and Android, ChromeOS) sets a font's blue zones — the heights
- * its glyphs snap to — and its standard stem widths from these characters of the font (its
- * afblue.dat and afscript.h: Latin's and CJK's; Hangul is hinted as CJK). A subset without them hints differently from the full
- * font; with them it draws as the full font does (tests/browser/deck-fonts.test.ts).
+ * The layout features a subset keeps: those browsers apply to horizontal text (kerning, ligatures,
+ * the Korean forms of punctuation and spaces, marks); hb-subset's own default also keeps the
+ * vertical forms and their closure, which horizontal slides never draw.
  */
-const HINTING_ANCHORS =
-  // Latin: the blue strings, and the standard character 'o' whose stems set the standard widths.
-  'THEZOCQSHEZLOCUSfijkdbhxzroescpqgjy' +
-  // CJK: the standard characters, then the top and bottom blue strings.
-  '田囗' +
-  '他们你來們到和地对對就席我时時會来為能舰說说这這齊军同已愿既星是景民照现現理用置要軍那配里開雷露面顾' +
-  '个为人他以们你來個們到和大对對就我时時有来為要說说主些因它想意理生當看着置者自著裡过还进進過道還里面';
+const FEATURES = ['kern', 'liga', 'clig', 'calt', 'ccmp', 'locl', 'mark', 'mkmk', 'rlig', 'rvrn'];
 
 /** The code points a font's character map holds. */
 export function fontPoints(font: Uint8Array): Set<number> {
@@ -92,15 +84,13 @@ export function fontPoints(font: Uint8Array): Set<number> {
 }
 
 /**
- * `font` cut down to the characters of `text` that it draws (and the hinting anchors), as woff2,
- * with the code points of `text` it holds (sorted: hb-subset keeps exactly the requested ones the
- * font maps), for its unicode-range; null when it draws none of `text`.
+ * `font` cut down to the characters of `text` that it draws, as woff2, with those code points
+ * (sorted: hb-subset keeps exactly the requested ones the font maps); null when it draws none.
  */
 export async function subset(font: Buffer, text: string, has = fontPoints(font)): Promise<{ woff2: Uint8Array; points: number[] } | null> {
-  const pointsOf = (t: string) => [...new Set([...t].map((c) => c.codePointAt(0)!))].filter((p) => has.has(p));
-  const points = pointsOf(text).sort((a, b) => a - b);
+  const points = [...new Set([...text].map((c) => c.codePointAt(0)!))].filter((p) => has.has(p)).sort((a, b) => a - b);
   if (!points.length) return null;
-  const woff2 = await subsetFont(font, String.fromCodePoint(...points, ...pointsOf(HINTING_ANCHORS)), { targetFormat: 'woff2' });
+  const woff2 = await subsetFont(font, String.fromCodePoint(...points), { targetFormat: 'woff2', keepFeatures: FEATURES });
   return { woff2: new Uint8Array(woff2), points };
 }
 

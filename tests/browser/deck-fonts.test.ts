@@ -2,16 +2,15 @@
 // small files, a slide further on from two more (fetched with the page when it is deep-linked);
 // and the page they draw is the page the full fonts they were cut from draw.
 import { expect } from 'vitest';
-import type { BrowserContextOptions } from 'playwright-core';
+import type { Browser, BrowserContextOptions } from 'playwright-core';
 import { deckReady, Decks, deckUrl, describeBrowser, differingPixels, imagePixels, test } from './harness';
+import { fileURLToPath } from 'node:url';
 import { fullFont } from '../../src/build/fonts';
 
 const PHONE: BrowserContextOptions = { viewport: { width: 412, height: 823 }, isMobile: true, hasTouch: true };
 const DESKTOP: BrowserContextOptions = { viewport: { width: 1280, height: 720 } };
 const FIRST_SCREEN = /^text-first-screen-(400|700)-/;
 const DECK = /^text-deck-(400|700)-/;
-/** The share of a page's pixels that may differ from the full fonts' rendering (edge pixels of substituted punctuation). */
-const MAX_SHARE = 0.0025;
 /** Any of the deck's text fonts, with its weight. */
 const OWN = /^text-(?:first-screen|deck)-(400|700)-/;
 
@@ -20,7 +19,7 @@ const OWN = /^text-(?:first-screen|deck)-(400|700)-/;
  * `full`, every one of the deck's fonts is answered with the whole font of its weight it was cut
  * from (its @font-face and unicode-range stay: the same characters, drawn from the full font).
  */
-async function render(decks: Decks, hash: string, options: BrowserContextOptions, full = false) {
+async function render(decks: Decks, hash: string, options: BrowserContextOptions & { browser?: Browser }, full = false) {
   const { page } = await decks.page(options);
   const fonts: string[] = [];
   page.on('request', (r) => {
@@ -83,21 +82,18 @@ describeBrowser('the deck’s own text fonts', () => {
     ['a desktop’s first slide', '#/1', DESKTOP, FIRST_SCREEN],
     ['a slide further on', '#/40', DESKTOP, DECK],
   ] as const) {
-    test(`${name} drawn from them is the one the full fonts draw, to the edge pixels of substituted punctuation`, async ({ decks }) => {
-      const mine = await render(decks, hash, options);
-      const whole = await render(decks, hash, options, true);
+    test(`${name} drawn from them is pixel for pixel the one the full fonts draw (glyph hinting off)`, async ({ decks }) => {
+      // Glyph hinting off: FreeType's auto-hinter (Linux, Android) snaps glyphs by blue zones it
+      // reads from reference characters of the font (Latin 'o', 'H', …, CJK 他, 面, …), which a
+      // subset of the deck's characters lacks, so with it the same outlines may fall a pixel apart
+      // (as they did from fontsource's slices). Without it the page shows whether the outlines,
+      // advances and kerning are the full fonts'.
+      const browser = await decks.launch([], { FONTCONFIG_FILE: fileURLToPath(new URL('./unhinted-fonts.conf', import.meta.url)) });
+      const mine = await render(decks, hash, { ...options, browser });
+      const whole = await render(decks, hash, { ...options, browser }, true);
       expect(mine.fonts.some((f) => own.test(f))).toBe(true);
       expect([mine.shot.width, mine.shot.height]).toEqual([whole.shot.width, whole.shot.height]);
-      // The text is shaped exactly as by the full fonts (tests/build/fonts.test.ts: every advance,
-      // offset and kerning pair), and drawn so but for a few edge pixels: FreeType's auto-hinter
-      // (Linux, Android) snaps glyphs reached only through a substitution — the Korean forms of
-      // punctuation, 'locl' — by layout tables the subset prunes, so the edges of a parenthesis
-      // or a slash may fall a device pixel over. Anything more (a glyph missing, moved, of another
-      // shape, a line shifted) changes far more than one pixel in 400.
-      const differ = differingPixels(mine.shot, whole.shot);
-      const share = differ / (mine.shot.width * mine.shot.height);
-      console.log(`[deck fonts] ${name}: ${differ} of ${mine.shot.width * mine.shot.height} pixels differ from the full fonts' page`);
-      expect(share).toBeLessThan(MAX_SHARE);
+      expect(differingPixels(mine.shot, whole.shot)).toBe(0);
     });
   }
 });

@@ -28,9 +28,9 @@ export function describeBrowser(name: string, fn: () => void): void {
   describe.skip(name, fn);
 }
 
-/** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does). */
-export function launch(extraArgs: string[] = []): Promise<Browser> {
-  return chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_FLAGS, ...extraArgs] });
+/** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does), and `env` added to its environment. */
+export function launch(extraArgs: string[] = [], env: Record<string, string> = {}): Promise<Browser> {
+  return chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_FLAGS, ...extraArgs], env: { ...process.env, ...env } });
 }
 
 /** The deck's URL under its sub-path, e.g. http://127.0.0.1:PORT/course/orientation/. */
@@ -285,7 +285,7 @@ export class Decks {
 
   /** A new context and a watched page in it, not yet navigated (the converter page, a page whose requests are routed first). */
   async page(
-    options: BrowserContextOptions & { problemsExpected?: boolean; origin?: string } = {},
+    options: BrowserContextOptions & { problemsExpected?: boolean; origin?: string; browser?: Browser } = {},
   ): Promise<{ page: Page; context: BrowserContext; problems: string[] }> {
     const { problemsExpected = false, origin, ...ctxOptions } = options;
     const context = await this.context(ctxOptions);
@@ -309,9 +309,9 @@ export class Decks {
     return { presenter, problems };
   }
 
-  /** A Chromium with other flags (e.g. no WebGL), closed after the test. */
-  async launch(extraArgs: string[]): Promise<Browser> {
-    const browser = await launch(extraArgs);
+  /** A Chromium with other flags (e.g. no WebGL) or environment, closed after the test. */
+  async launch(extraArgs: string[], env: Record<string, string> = {}): Promise<Browser> {
+    const browser = await launch(extraArgs, env);
     this.browsers.push(browser);
     return browser;
   }

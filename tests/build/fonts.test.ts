@@ -8,11 +8,12 @@ import { Blob, Buffer as HbBuffer, Face, Font, shape } from 'harfbuzzjs';
 import { woff2 } from 'fonteditor-core';
 import { deckFace, deepLinkPreload, firstScreenText, fontPoints, fullFont, slideText, subset, unicodeRange } from '../../src/build/fonts';
 
-/** The glyph advances and offsets (font units) of `text` as harfbuzz shapes it with `font` (an sfnt). */
-function shaped(font: Uint8Array, text: string): number[][] {
+/** The glyph advances and offsets (font units) of `text` as harfbuzz shapes it with `font` (an sfnt), in `language`. */
+function shaped(font: Uint8Array, text: string, language?: string): number[][] {
   const buffer = new HbBuffer();
   buffer.addText(text);
   buffer.guessSegmentProperties();
+  if (language) buffer.setLanguage(language);
   shape(new Font(new Face(new Blob(font), 0)), buffer);
   return buffer.getGlyphPositions().map((p) => [p.xAdvance, p.yAdvance, p.xOffset, p.yOffset]);
 }
@@ -27,23 +28,21 @@ describe('the deck’s fonts', () => {
   const full = fullFont(400);
   const text = 'AVATAR To 3차원 오리엔테이션(Orientation) 표현 방법 q = (0.707, 0, 0, 0.707)';
 
-  it('a subset names exactly the asked characters the font draws, and holds them and the hinting anchors', async () => {
+  it('a subset holds exactly the asked characters the font draws', async () => {
     const font = (await subset(full, `${text}😀`))!;
     const asked = [...new Set([...text].map((c) => c.codePointAt(0)!))].sort((a, b) => a - b);
     expect(font.points).toEqual(asked); // 😀 is not in Noto Sans KR: left out, not faked
-    const held = fontPoints(await sfnt(font.woff2));
-    for (const p of asked) expect(held.has(p), String.fromCodePoint(p)).toBe(true);
-    // The auto-hinter's reference characters: a Latin one and a CJK one (Hangul is hinted as CJK).
-    expect([held.has('H'.codePointAt(0)!), held.has('他'.codePointAt(0)!), held.has('面'.codePointAt(0)!)]).toEqual([true, true, true]);
-    expect(held.has('뷁'.codePointAt(0)!)).toBe(false); // nothing else
-    expect(font.woff2.length).toBeLessThan(40_000);
+    expect([...fontPoints(await sfnt(font.woff2))].sort((a, b) => a - b)).toEqual(asked);
+    expect(font.woff2.length).toBeLessThan(20_000);
     expect(await subset(full, '😀')).toBeNull();
     expect(await subset(full, '')).toBeNull();
   });
 
-  it('shapes text exactly as the full font: every advance and offset, kerning kept (AV, To)', async () => {
+  it('shapes text exactly as the full font: every advance and offset, kerning kept (AV, To), the Korean forms too', async () => {
     const font = await sfnt((await subset(full, text))!.woff2);
     expect(shaped(font, text)).toEqual(shaped(full, text));
+    // Korean text, shaped with the font's Korean forms of spaces and brackets ('locl'), too.
+    expect(shaped(font, text, 'ko')).toEqual(shaped(full, text, 'ko'));
     // The kerning is really there: A before V is narrower than A alone.
     expect(shaped(full, 'AV')[0][0]).toBeLessThan(shaped(full, 'A')[0][0]);
     expect(shaped(font, 'AV')[0][0]).toBe(shaped(full, 'AV')[0][0]);
