@@ -16,6 +16,8 @@ export type ExprErrorCode =
 
 /** Results beyond this magnitude are reported as too large (a hand calculation never needs them). */
 export const MAX_MAGNITUDE = 1e12;
+/** What an answer beyond MAX_MAGNITUDE is told. */
+export const MSG_TOO_LARGE = '값이 너무 큽니다 (절댓값 10¹² 이하만 받습니다)';
 
 export type TokKind = 'num' | 'name' | 'op' | 'lparen' | 'rparen' | 'sqrt' | 'deg' | 'pi' | 'end';
 export interface Token {
@@ -57,6 +59,16 @@ function normChar(c: string): string {
     case '\n':
     case '\r':
       return ' ';
+    case '\u200b': // zero-width space, joiners and other invisible marks a paste brings along
+    case '\u200c':
+    case '\u200d':
+    case '\u2060':
+    case '\ufeff':
+    case '\u00ad':
+    case '\u200e':
+    case '\u200f':
+    case '\u061c':
+      return ' ';
     case 'º': // masculine ordinal, often typed for °
     case '˚':
       return '°';
@@ -67,6 +79,9 @@ function normChar(c: string): string {
       return 'π';
   }
   const code = c.charCodeAt(0);
+  // Other spaces (U+2000..U+200A, U+202F, U+205F) and bidirectional controls (U+202A..U+202E, U+2066..U+2069).
+  if ((code >= 0x2000 && code <= 0x200a) || code === 0x202f || code === 0x205f || (code >= 0x202a && code <= 0x202e)) return ' ';
+  if (code >= 0x2066 && code <= 0x2069) return ' ';
   // Full-width ASCII (U+FF01..U+FF5E) → ASCII.
   if (code >= 0xff01 && code <= 0xff5e) return String.fromCharCode(code - 0xfee0);
   return c;
@@ -93,12 +108,26 @@ function readNumber(s: readonly string[], i: number): { tok: Token; end: number 
   }
   const text = s.slice(start, i).join('');
   const value = Number(text);
-  if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) throw new ExprError('overflow', '값이 너무 큽니다', start);
+  if (!Number.isFinite(value) || Math.abs(value) > MAX_MAGNITUDE) throw new ExprError('overflow', MSG_TOO_LARGE, start);
   return { tok: { kind: 'num', text, pos: start, value }, end: i };
 }
 
-/** Reads the name (or π) at `i`: a constant, `deg`, or a function `isFunction` knows. */
-function readName(s: readonly string[], i: number, isFunction: (name: string) => boolean): { tok: Token; end: number } {
+/** Whether token `t` ends a value, so that a value may follow it only through an operator. */
+const endsValue = (t: Token | undefined): boolean =>
+  t !== undefined && (t.kind === 'num' || t.kind === 'rparen' || t.kind === 'pi' || t.kind === 'deg');
+
+/** Whether the first character at or after `i` that is not a space starts a value. */
+function startsValue(s: readonly string[], i: number): boolean {
+  while (s[i] === ' ') i++;
+  const c = s[i] ?? '';
+  return isDigit(c) || c === '.' || c === '(' || c === '[' || c === '√' || c === 'π' || isLetter(c);
+}
+
+/**
+ * Reads the name (or π) at `i`: a constant, `deg`, or a function `isFunction` knows. `prev` is the
+ * token before it: an "x" between two values is a multiplication sign, a lone one is not.
+ */
+function readName(s: readonly string[], i: number, isFunction: (name: string) => boolean, prev?: Token): { tok: Token; end: number } {
   const start = i;
   if (s[i] === 'π') i++;
   else while (isLetter(s[i] ?? '')) i++;
@@ -107,7 +136,10 @@ function readName(s: readonly string[], i: number, isFunction: (name: string) =>
   if (CONSTANTS.has(lower)) return { tok: { kind: 'pi', text, pos: start }, end: i };
   if (lower === 'deg') return { tok: { kind: 'deg', text, pos: start }, end: i };
   if (isFunction(lower)) return { tok: { kind: 'name', text: lower, pos: start }, end: i };
-  if (lower === 'x') throw new ExprError('syntax', '곱하기는 * 또는 × 로 쓰세요', start);
+  if (lower === 'x') {
+    if (endsValue(prev) && startsValue(s, i)) throw new ExprError('syntax', '곱하기는 * 또는 × 로 쓰세요', start);
+    throw new ExprError('unknown-name', `${text} 는 값이 아닙니다: 이 칸의 값을 숫자나 식으로 입력하세요 (예: 0.5, √2/2)`, start);
+  }
   const shown = text.length > 12 ? `${text.slice(0, 12)}…` : text;
   throw new ExprError('unknown-name', `알 수 없는 이름: ${shown} (쓸 수 있는 것: sqrt, cos, sin, tan, acos, pi 등)`, start);
 }
@@ -143,6 +175,13 @@ function symbolTokens(c: string, pos: number): Token[] | null {
   return null;
 }
 
+/** A character for a message: itself, or its code (U+0007) when it would not show (a control or format character). */
+function shownChar(code: number): string {
+  const c = String.fromCodePoint(code);
+  if (!/[\p{C}\p{Z}]/u.test(c)) return c;
+  return `보이지 않는 문자 U+${code.toString(16).toUpperCase().padStart(4, '0')}`;
+}
+
 /** Cuts `src` into tokens, ending with an `end` token. */
 export function tokenize(src: string, isFunction: (name: string) => boolean): Token[] {
   // UTF-16 code units, so positions match the input's indices; anything outside the BMP is an unknown char.
@@ -159,7 +198,7 @@ export function tokenize(src: string, isFunction: (name: string) => boolean): To
       isDigit(c) || (c === '.' && isDigit(s[i + 1] ?? ''))
         ? readNumber(s, i)
         : isLetter(c) || c === 'π'
-          ? readName(s, i, isFunction)
+          ? readName(s, i, isFunction, toks[toks.length - 1])
           : null;
     if (read) {
       toks.push(read.tok);
@@ -168,7 +207,7 @@ export function tokenize(src: string, isFunction: (name: string) => boolean): To
     }
     if (c === '.') throw new ExprError('syntax', "'.' 뒤에 숫자가 있어야 합니다", i);
     const sym = symbolTokens(c, i);
-    if (!sym) throw new ExprError('unknown-char', `쓸 수 없는 문자: ${String.fromCodePoint(src.codePointAt(i) ?? 0xfffd)}`, i);
+    if (!sym) throw new ExprError('unknown-char', `쓸 수 없는 문자: ${shownChar(src.codePointAt(i) ?? 0xfffd)}`, i);
     toks.push(...sym);
     i++;
   }

@@ -14,12 +14,16 @@
 // Angles: trig functions take DEGREES (cos(30) = √3/2) unless their argument contains π and no
 // degree mark, in which case it is read in radians (cos(π/6) = √3/2). acos/asin/atan return
 // degrees. The result carries the same hint (`angleUnit`) so an angle field can read `pi/3` as 60°.
+// `{ trigRadians: true }` reads a plain number in a trig argument as radians instead: the checker
+// uses it to tell a student who typed cos(0.785) meaning π/4 what the field read.
 //
 // Implicit multiplication is allowed only where it is unambiguous: before '(', '√', a constant or
 // a function (2√3, 2pi, 3(1+1), 2cos(30)); never between two numbers ("2 3" is an error), and not
 // right after a division ("1/2√3" could mean either 1/(2√3) or (1/2)√3, so it asks for parentheses).
+// A function without parentheses takes one factor (cos 30, sin30°, cos π); when a '/', '*', '^' or
+// another factor follows it ("cos π/6": cos(π/6) or cos(π)/6?), it asks for parentheses too.
 
-import { ExprError, MAX_MAGNITUDE, tokenize, type ExprErrorCode, type Token } from './expr-lex';
+import { ExprError, MAX_MAGNITUDE, MSG_TOO_LARGE, tokenize, type ExprErrorCode, type Token } from './expr-lex';
 
 export type { ExprErrorCode } from './expr-lex';
 
@@ -35,7 +39,13 @@ export type ExprResult =
 /** Longest input accepted, in UTF-16 code units. */
 export const MAX_INPUT_LENGTH = 200;
 /** Deepest nesting of parentheses, roots and function calls. */
-const MAX_DEPTH = 40;
+export const MAX_DEPTH = 40;
+const MSG_TOO_DEEP = `식이 너무 깊게 중첩되어 있습니다 (괄호, √, 함수는 ${MAX_DEPTH}겹까지 쓸 수 있습니다)`;
+
+export interface EvaluateOptions {
+  /** Read a plain number in a trig function's argument as radians (default: degrees). */
+  readonly trigRadians?: boolean;
+}
 
 /** Value with the angle-unit hints of the sub-expression it came from. */
 interface Val {
@@ -46,10 +56,10 @@ interface Val {
 
 const DEG = Math.PI / 180;
 
-type Fn = (arg: Val, pos: number) => number;
+type Fn = (arg: Val, pos: number, radians: boolean) => number;
 
-/** Argument of a direct trig function, in radians. */
-const trigArg = (a: Val): number => (a.pi && !a.deg ? a.v : a.v * DEG);
+/** Argument of a direct trig function, in radians (`radians`: a plain number is radians already). */
+const trigArg = (a: Val, radians: boolean): number => (a.deg ? a.v * DEG : a.pi || radians ? a.v : a.v * DEG);
 
 function inverseTrig(name: string, f: (x: number) => number): Fn {
   return (a, pos) => {
@@ -66,12 +76,12 @@ function snapTiny(x: number): number {
 }
 
 const FUNCTIONS: ReadonlyMap<string, Fn> = new Map<string, Fn>([
-  ['sin', (a) => snapTiny(Math.sin(trigArg(a)))],
-  ['cos', (a) => snapTiny(Math.cos(trigArg(a)))],
+  ['sin', (a, _pos, radians) => snapTiny(Math.sin(trigArg(a, radians)))],
+  ['cos', (a, _pos, radians) => snapTiny(Math.cos(trigArg(a, radians)))],
   [
     'tan',
-    (a, pos) => {
-      const r = trigArg(a);
+    (a, pos, radians) => {
+      const r = trigArg(a, radians);
       if (Math.abs(Math.cos(r)) < 1e-12) throw new ExprError('domain', 'tan 이 정의되지 않는 각입니다 (90° + 180°·n)', pos);
       return snapTiny(Math.tan(r));
     },
@@ -98,7 +108,17 @@ class Parser {
   private i = 0;
   private depth = 0;
 
-  constructor(private readonly toks: readonly Token[]) {}
+  constructor(
+    private readonly toks: readonly Token[],
+    private readonly src: string,
+    private readonly trigRadians: boolean,
+  ) {}
+
+  /** The typed text from token index `from` up to (not including) token index `to`, trimmed. */
+  private text(from: number, to: number): string {
+    const end = this.toks[to]?.pos ?? this.src.length;
+    return this.src.slice(this.toks[from].pos, end).trim();
+  }
 
   private peek(): Token {
     return this.toks[this.i];
@@ -109,7 +129,7 @@ class Parser {
   }
 
   private enter(pos: number): void {
-    if (++this.depth > MAX_DEPTH) throw new ExprError('too-deep', '식이 너무 깊게 중첩되어 있습니다', pos);
+    if (++this.depth > MAX_DEPTH) throw new ExprError('too-deep', MSG_TOO_DEEP, pos);
   }
 
   private leave(): void {
@@ -141,26 +161,32 @@ class Parser {
   }
 
   private term(): Val {
+    const start = this.i;
     let left = this.unary();
-    let afterDivision = false;
+    /** Token index of the last '/' when nothing but its divisor came after it, else -1. */
+    let division = -1;
     for (;;) {
       const t = this.peek();
       if (t.kind === 'op' && (t.text === '*' || t.text === '/')) {
+        const at = this.i;
         this.next();
         const right = this.unary();
         if (t.text === '/') {
           if (right.v === 0) throw new ExprError('div-zero', '0으로 나눌 수 없습니다', t.pos);
           left = combine(left.v / right.v, left, right);
-          afterDivision = true;
+          division = at;
         } else {
           left = combine(left.v * right.v, left, right);
-          afterDivision = false;
+          division = -1;
         }
         continue;
       }
       if (t.kind === 'lparen' || t.kind === 'sqrt' || t.kind === 'pi' || t.kind === 'name') {
-        if (afterDivision) {
-          throw new ExprError('ambiguous', '나눗셈 뒤의 곱셈이 모호합니다: 1/(2√3) 처럼 괄호를 쓰세요', t.pos);
+        if (division >= 0) {
+          const factor = this.i;
+          this.pow();
+          const [a, b, c] = [this.text(start, division), this.text(division + 1, factor), this.text(factor, this.i)];
+          throw new ExprError('ambiguous', ambiguous(`${a}/(${b}${c})`, `(${a}/${b})${c}`, ['1/(2√3)', '(1/2)√3']), t.pos);
         }
         const right = this.pow();
         left = combine(left.v * right.v, left, right);
@@ -192,7 +218,7 @@ class Parser {
       this.leave();
       const v = Math.pow(base.v, exp.v);
       if (Number.isNaN(v)) throw new ExprError('domain', '음수의 분수 거듭제곱은 구할 수 없습니다', t.pos);
-      if (!Number.isFinite(v) || Math.abs(v) > MAX_MAGNITUDE) throw new ExprError('overflow', '값이 너무 큽니다', t.pos);
+      if (!Number.isFinite(v) || Math.abs(v) > MAX_MAGNITUDE) throw new ExprError('overflow', MSG_TOO_LARGE, t.pos);
       return combine(v, base, exp);
     }
     return base;
@@ -247,7 +273,9 @@ class Parser {
         const fn = FUNCTIONS.get(t.text) as Fn;
         this.enter(t.pos);
         let arg: Val;
-        if (this.peek().kind === 'lparen') {
+        const bare = this.peek().kind !== 'lparen';
+        const argStart = this.i;
+        if (!bare) {
           arg = this.primary();
           // A degree mark right after the closing parenthesis belongs to the argument: cos(30)°.
         } else if (this.peek().kind === 'end') {
@@ -259,8 +287,9 @@ class Parser {
           this.next();
           arg = { ...arg, deg: true };
         }
+        if (bare) this.bareArgument(t.text, argStart);
         this.leave();
-        const v = fn(arg, t.pos);
+        const v = fn(arg, t.pos, this.trigRadians);
         return { v, pi: false, deg: RETURNS_DEGREES.has(t.text) };
       }
       case 'end':
@@ -276,6 +305,32 @@ class Parser {
         throw new ExprError('syntax', "'√' 뒤에 값이 필요합니다", t.pos);
     }
   }
+
+  /**
+   * After a function's argument written without parentheses (token `argStart` on): a '/', '*', '^'
+   * or another factor next makes the reading ambiguous ("cos π/6"), so it asks for parentheses.
+   */
+  private bareArgument(name: string, argStart: number): void {
+    const n = this.peek();
+    const op = n.kind === 'op' && (n.text === '/' || n.text === '*' || n.text === '^');
+    const factor = n.kind === 'lparen' || n.kind === 'sqrt' || n.kind === 'pi' || n.kind === 'name';
+    if (!op && !factor) return;
+    const arg = this.text(argStart, this.i);
+    const after = op ? this.toks[this.i + 1] : n;
+    const operand = after && (after.kind === 'num' || after.kind === 'pi') ? after.text : '…';
+    const rest = `${op ? n.text : ''}${operand}`;
+    throw new ExprError(
+      'ambiguous',
+      ambiguous(`${name}(${arg}${rest})`, `${name}(${arg})${rest}`, [`${name}(π/6)`, `${name}(π)/6`]),
+      n.pos,
+    );
+  }
+}
+
+/** "모호한 식입니다: A 인지 B 인지 …" with the student's own pieces, or `example` when they are too long to quote. */
+function ambiguous(a: string, b: string, example: readonly [string, string]): string {
+  const [x, y] = a.length + b.length > 40 ? example : [a, b];
+  return `모호한 식입니다: ${x} 인지 ${y} 인지 괄호로 밝혀 쓰세요`;
 }
 
 function combine(v: number, a: Val, b: Val): Val {
@@ -286,21 +341,21 @@ function combine(v: number, a: Val, b: Val): Val {
  * Evaluates a student's answer. Never throws; never evaluates code.
  * Errors carry a Korean message and the 0-based position (in UTF-16 code units) where it went wrong.
  */
-export function evaluate(input: string): ExprResult {
+export function evaluate(input: string, options: EvaluateOptions = {}): ExprResult {
   if (typeof input !== 'string') return fail('syntax', '값을 입력하세요', 0);
   if (input.length > MAX_INPUT_LENGTH) {
-    return fail('too-long', `식이 너무 깁니다 (최대 ${MAX_INPUT_LENGTH}자)`, MAX_INPUT_LENGTH);
+    return fail('too-long', `식이 너무 깁니다: ${MAX_INPUT_LENGTH}자까지 입력할 수 있습니다 (지금 ${input.length}자)`, MAX_INPUT_LENGTH);
   }
   try {
     const toks = tokenize(input, (name) => FUNCTIONS.has(name));
-    const v = new Parser(toks).parseAll();
+    const v = new Parser(toks, input, options.trigRadians === true).parseAll();
     if (Number.isNaN(v.v)) return fail('domain', '값을 계산할 수 없습니다', 0);
-    if (!Number.isFinite(v.v) || Math.abs(v.v) > MAX_MAGNITUDE) return fail('overflow', '값이 너무 큽니다', 0);
+    if (!Number.isFinite(v.v) || Math.abs(v.v) > MAX_MAGNITUDE) return fail('overflow', MSG_TOO_LARGE, 0);
     const value = v.v === 0 ? 0 : v.v; // no −0
     return { ok: true, value, angleUnit: v.deg ? 'deg' : v.pi ? 'rad' : 'none' };
   } catch (e) {
     if (e instanceof ExprError) return fail(e.code, e.message, e.position);
-    if (e instanceof RangeError) return fail('too-deep', '식이 너무 깁니다', 0);
+    if (e instanceof RangeError) return fail('too-deep', MSG_TOO_DEEP, 0);
     throw e;
   }
 }

@@ -68,6 +68,12 @@ describe('evaluate: valid input', () => {
     ['(√3/2)^2 - 1/4', 0.5],
     ['60°', 60],
     ['cos(acos(0.25))', 0.25],
+    ['0.5\u200b', 0.5], // a zero-width space pasted along is nothing, not an unknown character
+    ['\ufeff√2/2', Math.SQRT1_2],
+    ['1\u200d/\u200c2', 0.5],
+    ['\u200e-0.5\u200f', -0.5],
+    ['cos 30 + 1', S3 / 2 + 1], // a function without parentheses takes one factor: cos(30) + 1
+    ['2cos 60', 1],
   ];
   it.each(cases)('%s', (s, expected) => {
     expect(value(s)).toBeCloseTo(expected, 12);
@@ -83,6 +89,21 @@ describe('evaluate: valid input', () => {
     expect(unit('60°')).toBe('deg');
     expect(unit('acos(0.5)')).toBe('deg');
     expect(unit('cos(pi/3)')).toBe('none'); // the value of a trig function is a plain number
+  });
+
+  it('trigRadians reads a plain number in a trig argument as radians, and nothing else differently', () => {
+    const rad = (x: string) => {
+      const r = evaluate(x, { trigRadians: true });
+      if (!r.ok) throw new Error(r.message);
+      return r.value;
+    };
+    expect(value('cos(0.785)')).toBeCloseTo(Math.cos((0.785 * Math.PI) / 180), 12);
+    expect(rad('cos(0.785)')).toBeCloseTo(Math.cos(0.785), 12);
+    expect(rad('sin(0.5236)*2')).toBeCloseTo(2 * Math.sin(0.5236), 12);
+    expect(rad('cos(30°)')).toBeCloseTo(S3 / 2, 12); // a degree mark still says degrees
+    expect(rad('cos(π/6)')).toBeCloseTo(S3 / 2, 12);
+    expect(rad('acos(0.5)')).toBeCloseTo(60, 12); // inverse functions still return degrees
+    expect(rad('√3/2')).toBeCloseTo(S3 / 2, 12);
   });
 
   it('never returns −0', () => {
@@ -113,7 +134,17 @@ describe('evaluate: valid input', () => {
 describe('evaluate: invalid input gives a Korean message and a position', () => {
   const cases: [string, string, RegExp][] = [
     ['abc', 'unknown-name', /알 수 없는 이름/],
-    ['x', 'syntax', /곱하기/],
+    ['x', 'unknown-name', /x 는 값이 아닙니다/], // a lone x is not a multiplication sign…
+    ['2x3', 'syntax', /곱하기는 \* 또는 ×/], // …one between two values is
+    ['2 x (1+1)', 'syntax', /곱하기/],
+    ['2x', 'unknown-name', /값이 아닙니다/],
+    ['cos π/6', 'ambiguous', /cos\(π\/6\) 인지 cos\(π\)\/6 인지 괄호로/],
+    ['sin π/3', 'ambiguous', /sin\(π\/3\) 인지 sin\(π\)\/3 인지/],
+    ['cos 30*2', 'ambiguous', /cos\(30\*2\) 인지 cos\(30\)\*2 인지/],
+    ['cos 2π', 'ambiguous', /cos\(2π\) 인지 cos\(2\)π 인지/],
+    ['cos 30°/2', 'ambiguous', /cos\(30°\/2\) 인지 cos\(30°\)\/2 인지/],
+    ['sqrt 3/2', 'ambiguous', /sqrt\(3\/2\) 인지 sqrt\(3\)\/2 인지/],
+    ['1\u0007', 'unknown-char', /보이지 않는 문자 U\+0007/],
     ['2e', 'unknown-name', /알 수 없는 이름/],
     ['1//2', 'syntax', /앞에 값이 필요/],
     ['', 'empty', /입력/],
@@ -139,11 +170,15 @@ describe('evaluate: invalid input gives a Korean message and a position', () => 
     ['9^9^9', 'overflow', /너무 큽니다/],
     ['1e999', 'overflow', /너무 큽니다/],
     ['10^13', 'overflow', /너무 큽니다/],
-    ['1/2√3', 'ambiguous', /괄호/],
-    ['1/2pi', 'ambiguous', /괄호/],
+    ['1/2√3', 'ambiguous', /1\/\(2√3\) 인지 \(1\/2\)√3 인지 괄호로/],
+    ['1/2pi', 'ambiguous', /1\/\(2pi\) 인지 \(1\/2\)pi 인지/],
+    ['-3/2√3', 'ambiguous', /-3\/\(2√3\) 인지 \(-3\/2\)√3 인지/],
     ['cos', 'syntax', /값이 필요/],
     ['°', 'syntax', /각도 값/],
-    ['x'.repeat(MAX_INPUT_LENGTH + 1), 'too-long', /너무 깁니다/],
+    ['x'.repeat(MAX_INPUT_LENGTH + 1), 'too-long', /너무 깁니다: 200자까지 입력할 수 있습니다 \(지금 201자\)/],
+    ['1'.repeat(10_000), 'too-long', /200자까지 입력할 수 있습니다 \(지금 10000자\)/], // a paste, not "too large"
+    ['1'.repeat(200), 'overflow', /너무 큽니다 \(절댓값 10¹² 이하만/],
+    ['('.repeat(41) + '1' + ')'.repeat(41), 'too-deep', /40겹까지/],
   ];
   it.each(cases)('%s', (s, code, message) => {
     const r = evaluate(s);
