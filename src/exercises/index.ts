@@ -17,7 +17,8 @@ import { SolutionPanel } from './card/solution';
 
 export { evaluate } from './expr';
 export { retryTypeset } from './card/math';
-export { checkGroup, checkField } from './check';
+export { checkField } from './check';
+export { classify, plainText, KIND_LABELS, type AnswerKind, type GroupCheck } from './classify';
 export { makeProblem, generate } from './problems';
 export type { Problem } from './problems';
 export { CHECK_DELAY_MS } from './card/fields';

@@ -2,6 +2,7 @@
 // every quaternion exercise shares, and small text helpers for prompts and solutions.
 import { quat, toRadians, vec, type Quat, type Vec3 } from '../math';
 import { TOLERANCE, TOLERANCE_DEG, type AnswerGroup, type Mistake } from './check';
+import type { AnswerKind } from './classify';
 import { decimal, eq, eqQuat, eqVec, quatValues, tex, texInts } from './format';
 import type { Step, Turn } from './problem-types';
 
@@ -24,7 +25,7 @@ export function quatGroup(
   id: string,
   legend: string,
   q: Quat,
-  opts: { signFree: boolean; tolerance?: number; mistakes?: Mistake[] },
+  opts: { signFree: boolean; tolerance?: number; mistakes?: Mistake[]; messages?: Partial<Record<AnswerKind, string>> },
 ): AnswerGroup {
   return {
     id,
@@ -36,6 +37,7 @@ export function quatGroup(
     signFree: opts.signFree,
     unit: Math.abs(quat.norm(q) - 1) < 1e-9,
     mistakes: opts.mistakes,
+    messages: opts.messages,
   };
 }
 
@@ -49,20 +51,6 @@ export function scalarGroup(id: string, legend: string, x: number, mistakes?: Mi
 
 export function angleGroup(id: string, legend: string, deg: number, periodic: boolean, mistakes?: Mistake[]): AnswerGroup {
   return { id, legend, kind: 'angle', labels: [''], expected: [deg], tolerance: TOLERANCE_DEG, periodic, mistakes };
-}
-
-/** Keeps only the mistakes that differ from the right answer (and from −answer for sign-free groups). */
-export function distinct(answer: readonly number[], signFree: boolean, mistakes: Mistake[]): Mistake[] {
-  const seen: (readonly number[])[] = [answer];
-  if (signFree) seen.push(neg(answer));
-  const out: Mistake[] = [];
-  for (const m of mistakes) {
-    if (seen.some((s) => same(s, m.values, 1e-6))) continue;
-    seen.push(m.values);
-    if (signFree) seen.push(neg(m.values));
-    out.push(m);
-  }
-  return out;
 }
 
 /** "z축" (or "Z축") for a named axis, else "축 $(1, 1, 0)$" (prompt text with inline KaTeX). */
@@ -105,16 +93,25 @@ export function axisAngleSteps(t: Turn, sym: string): Step[] {
   return steps;
 }
 
-/** Mistakes for "the quaternion of this turn": full angle instead of half, unnormalized axis. */
+/** (cos h, sin h · r̂) for a half-angle of `h` radians about the unit axis `rhat`. */
+const halfTurn = (h: number, rhat: Vec3): number[] => [Math.cos(h), Math.sin(h) * rhat[0], Math.sin(h) * rhat[1], Math.sin(h) * rhat[2]];
+
+/**
+ * Slips in "the quaternion of this turn": the full angle for the half, the axis not normalized,
+ * and degrees and radians mixed up — the half-angle's degrees given to a calculator in radian
+ * mode (cos(45) as 45 rad), or its radians to one in degree mode (cos(0.785) as 0.785°).
+ */
 export function axisAngleMistakes(t: Turn): Mistake[] {
   const rad = toRadians(t.angleDeg);
   const rhat = vec.normalize(t.axis);
-  const full: Quat = { w: Math.cos(rad), x: Math.sin(rad) * rhat[0], y: Math.sin(rad) * rhat[1], z: Math.sin(rad) * rhat[2] };
   const s = Math.sin(rad / 2);
-  const raw: Quat = { w: Math.cos(rad / 2), x: s * t.axis[0], y: s * t.axis[1], z: s * t.axis[2] };
+  const half = t.angleDeg / 2;
+  const mixed = `도와 라디안이 섞였습니다: 반각 ${minus(decimal(half))}° 는 ${minus(decimal(toRadians(half), 4))} 라디안입니다. 계산기가 도(DEG) 모드인지 라디안(RAD) 모드인지 확인하세요`;
   return [
-    { values: quatValues(full), message: 'θ 가 아니라 반각 θ/2 를 씁니다: w = cos(θ/2), v = sin(θ/2)·r̂' },
-    { values: quatValues(raw), message: '회전축을 먼저 정규화하세요: r̂ = r / |r|' },
+    { kind: 'half-angle', values: halfTurn(rad, rhat) },
+    { kind: 'unnormalized-axis', values: [Math.cos(rad / 2), s * t.axis[0], s * t.axis[1], s * t.axis[2]] },
+    { kind: 'degrees-radians', values: halfTurn(half, rhat), message: mixed },
+    { kind: 'degrees-radians', values: halfTurn(toRadians(toRadians(half)), rhat), message: mixed },
   ];
 }
 

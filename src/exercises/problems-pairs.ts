@@ -3,7 +3,18 @@
 import { angle2d, quat, toDegrees, toRadians, vec, type Quat, type Vec3 } from '../math';
 import { TOLERANCE } from './check';
 import { decimal, eq, eqQuat, eqVec, quatValues, tex, texInts } from './format';
-import { SIGN_NOTE_SHORT, angleGroup, distinct, minus, neg, quatGroup, scalarGroup, texDeg, texDegP, vecGroup } from './problem-parts';
+import {
+  SIGN_NOTE_SHORT,
+  angleGroup,
+  axisAngleMistakes,
+  minus,
+  neg,
+  quatGroup,
+  scalarGroup,
+  texDeg,
+  texDegP,
+  vecGroup,
+} from './problem-parts';
 import type { Built } from './problem-types';
 
 // ---------------------------------------------------------------------------------------------
@@ -21,18 +32,17 @@ export function buildAngleLerp(thetaDeg: number, phiDeg: number, t: number): Bui
     title: '2D 각도의 보간',
     prompt: `2D 각도 $\\theta = ${texDeg(thetaDeg)}$ 에서 $\\phi = ${texDeg(phiDeg)}$ 로 $t = ${ts}$ 만큼 보간한다. (1) 단순 선형 보간 $(1-t)\\theta + t\\phi$, (2) $\\phi$ 를 $[0^\\circ, 360^\\circ)$ 로 줄인 값, (3) 제대로 (가까운 쪽으로) 보간한 각을 도 단위로 구하시오.`,
     groups: [
-      angleGroup('naive', '(1) 단순 선형 보간 (°)', naive, true),
-      angleGroup(
-        'wrapped',
-        '(2) [0°, 360°) 로 줄인 φ (°)',
-        wrapped,
-        false,
-        [phiDeg, wrapped - 360, wrapped + 360]
-          .filter((x) => Math.abs(x - wrapped) > 1e-6)
-          .map((x) => ({ values: [x], message: '같은 각이지만 0° 이상 360° 미만으로 줄이세요' })),
-      ),
+      angleGroup('naive', '(1) 단순 선형 보간 (°)', naive, true, [
+        {
+          kind: 'wrapped',
+          values: [viaWrapped],
+          message: '그것은 (3) 올바른 보간의 값입니다: (1) 은 φ 를 줄이지 않고 (1 − t)θ + tφ 를 그대로 계산합니다',
+        },
+      ]),
+      // Any angle equal to it modulo 360° but outside [0°, 360°) is "unreduced" (the classifier's own rule).
+      angleGroup('wrapped', '(2) [0°, 360°) 로 줄인 φ (°)', wrapped, false),
       angleGroup('right', '(3) 올바른 보간 (°)', right, true, [
-        { values: [naive], message: '그것은 단순 선형 보간 값입니다: 먼저 φ 를 [0°, 360°) 로 줄인 뒤 보간하세요' },
+        { kind: 'unreduced', values: [naive], message: '그것은 (1) 단순 선형 보간의 값입니다: 먼저 φ 를 [0°, 360°) 로 줄인 뒤 보간하세요' },
       ]),
     ],
     steps: [
@@ -69,7 +79,9 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
   const s = Math.sqrt(2 * (1 + cos));
   const printed = quat.fromUnitVectorsPrinted(v1, v2);
   const sh = Math.sin(toRadians(theta / 2));
+  // The axis not normalized: the unit vectors' cross product (length sin θ), and v₁ × v₂ itself.
   const rawAxisQ: Quat = { w: Math.cos(toRadians(theta / 2)), x: sh * r[0], y: sh * r[1], z: sh * r[2] };
+  const raw = vec.cross(v1, v2);
   const check = quat.rotate(q, u1);
   const len1 = vec.length(v1),
     len2 = vec.length(v2);
@@ -78,33 +90,31 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
     prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
     note: SIGN_NOTE_SHORT,
     groups: [
-      scalarGroup(
-        'cos',
-        'cos θ = v̂₁ · v̂₂',
-        cos,
-        [{ values: [vec.dot(v1, v2)], message: '두 벡터를 먼저 정규화하세요: cos θ = (v₁ · v₂) / (|v₁| |v₂|)' }].filter(
-          (m) => Math.abs(m.values[0] - cos) > 1e-6,
-        ),
-      ),
+      scalarGroup('cos', 'cos θ = v̂₁ · v̂₂', cos, [
+        { kind: 'not-normalized', values: [vec.dot(v1, v2)], message: '두 벡터를 먼저 정규화하세요: cos θ = (v₁ · v₂) / (|v₁| |v₂|)' },
+      ]),
       angleGroup('theta', '각 θ (°)', theta, false),
-      vecGroup(
-        'axis',
-        '회전축 r̂ (단위 벡터)',
-        rhat,
-        TOLERANCE,
-        distinct([...rhat], false, [
-          { values: neg(rhat), message: '외적 순서가 반대입니다: r = v₁ × v₂ (v₂ × v₁ 이 아님)' },
-          { values: [...vec.cross(v1, v2)], message: '외적을 정규화하세요: r̂ = r / |r|' },
-          { values: [...r], message: '외적을 정규화하세요: 단위 벡터끼리의 외적도 길이가 sin θ 입니다' },
-        ]),
-      ),
+      vecGroup('axis', '회전축 r̂ (단위 벡터)', rhat, TOLERANCE, [
+        { kind: 'cross-order', values: neg(rhat), message: '외적 순서가 반대입니다: r = v₁ × v₂ (v₂ × v₁ 이 아님)' },
+        { kind: 'unnormalized-axis', values: [...raw], message: '외적을 정규화하세요: r̂ = r / |r|' },
+        { kind: 'unnormalized-axis', values: [...r], message: '외적을 정규화하세요: 단위 벡터끼리의 외적도 길이가 sin θ 입니다' },
+      ]),
       quatGroup('q', '단위 사원수 q', q, {
         signFree: true,
-        mistakes: distinct(quatValues(q), true, [
-          { values: quatValues(printed), message: '슬라이드에 인쇄된 (2s, r/s) 식입니다: 올바른 식은 q = (s/2, r/s), s = √(2(1 + v̂₁·v̂₂))' },
-          { values: quatValues(rawAxisQ), message: '정규화하지 않은 외적을 축으로 썼습니다: v = sin(θ/2) r̂ 이어야 합니다' },
-          { values: quatValues(quat.conjugate(q)), message: '방향이 반대입니다: v₁ 을 v₂ 로 돌리는 회전입니다 (축 v₁ × v₂)' },
-        ]),
+        mistakes: [
+          {
+            kind: 'printed-formula',
+            values: quatValues(printed),
+            message: '슬라이드에 인쇄된 (2s, r/s) 식입니다: 올바른 식은 q = (s/2, r/s), s = √(2(1 + v̂₁·v̂₂))',
+          },
+          { kind: 'unnormalized-axis', values: quatValues(rawAxisQ) },
+          // θ for θ/2, the axis v₁ × v₂ not normalized, degrees and radians mixed up.
+          ...axisAngleMistakes({ axis: raw, angleDeg: theta }),
+        ],
+        messages: {
+          conjugate: '방향이 반대입니다: 그것은 v₂ 를 v₁ 로 돌리는 회전 q* 입니다. 축은 v₁ × v₂ 입니다 (v₂ × v₁ 이 아님)',
+          'unnormalized-axis': '정규화하지 않은 외적을 축으로 썼습니다: v = sin(θ/2) r̂ 이어야 합니다 (r̂ = r / |r|)',
+        },
       }),
     ],
     steps: [

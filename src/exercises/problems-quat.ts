@@ -10,8 +10,6 @@ import {
   axisAngleSteps,
   axisPlain,
   axisText,
-  distinct,
-  neg,
   plain3,
   quatGroup,
   scalarGroup,
@@ -38,26 +36,37 @@ export function buildBasics(q: Quat): Built {
     title: '사원수의 크기, 정규화, 켤레, 역',
     prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역 사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
     groups: [
-      scalarGroup('norm', '|q| (크기)', n, [{ values: [n * n], message: '제곱근을 씌우세요: |q| = √(w² + x² + y² + z²)' }]),
+      scalarGroup('norm', '|q| (크기)', n, [
+        { kind: 'squared-norm', values: [n * n], message: '제곱근을 씌우세요: |q| = √(w² + x² + y² + z²)' },
+      ]),
       quatGroup('normalized', 'q′ = q / |q| (정규화)', qn, {
         signFree: false,
-        mistakes: distinct(quatValues(qn), false, [
-          { values: neg(quatValues(qn)), message: '−q′ 는 같은 회전이지만, 여기서는 q / |q| 그 자체를 구합니다: 부호를 그대로 두세요' },
-        ]),
+        messages: {
+          negated: '−q′ 는 같은 회전이지만, 여기서는 q / |q| 그 자체를 구합니다: 부호를 그대로 두세요',
+          conjugate: '그것은 켤레 q′* 입니다: 정규화는 부호를 바꾸지 않고, 각 성분을 |q| 로 나누기만 합니다',
+        },
       }),
       quatGroup('conjugate', 'q′* (켤레)', conj, {
         signFree: false,
-        mistakes: distinct(quatValues(conj), false, [
-          { values: quatValues(qn), message: '켤레는 벡터 부분의 부호를 바꿉니다: q* = (w, −v)' },
-          { values: neg(quatValues(qn)), message: 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q* = (w, −v)' },
-        ]),
+        messages: {
+          conjugate: '켤레는 벡터 부분의 부호를 바꿉니다: q* = (w, −v)',
+          'negated-conjugate': 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q* = (w, −v)',
+          negated: 'w 가 아니라 벡터 부분의 부호를 바꿉니다: q* = (w, −v)',
+        },
       }),
       quatGroup('inverse', 'q′⁻¹ (역 사원수)', inv, {
         signFree: false,
-        mistakes: distinct(quatValues(inv), false, [
-          { values: quatValues(invRaw), message: '그것은 정규화하기 전 q 의 역 q*/|q|² 입니다: q′ 의 역을 구하세요' },
-          { values: quatValues(qn), message: '역 사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다' },
-        ]),
+        mistakes: [
+          {
+            kind: 'not-normalized',
+            values: quatValues(invRaw),
+            message: '그것은 정규화하기 전 q 의 역 q*/|q|² 입니다: q′ 의 역을 구하세요',
+          },
+        ],
+        messages: {
+          conjugate: '역 사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다',
+          'negated-conjugate': 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q′⁻¹ = q′* = (w, −v)',
+        },
       }),
       quatGroup('product', 'q′ q′⁻¹', prod, { signFree: false }),
     ],
@@ -121,17 +130,15 @@ export function buildRotateVector(axis: Vec3, angleDeg: number, p: Vec3): Built 
     prompt: `벡터 $p = ${texInts(p)}$ 를 회전축 $r = ${texInts(axis)}$ 에 대해 $${texDeg(angleDeg)}$ 만큼 회전한다. 먼저 단위 사원수 $q$ 를 구하고, 회전 후 벡터 $p' = q\\,p\\,q^{-1}$ 을 계산하시오. 닫힌 식 $p' = (w^2 - \\mathbf v\\cdot\\mathbf v)\\,p + 2(\\mathbf v\\cdot p)\\,\\mathbf v + 2w(\\mathbf v\\times p)$ 로 검산해 보세요.`,
     note: SIGN_NOTE_SHORT,
     groups: [
-      quatGroup('q', '단위 사원수 q', q, { signFree: true, mistakes: distinct(quatValues(q), true, axisAngleMistakes(turn)) }),
-      vecGroup(
-        'rotated',
-        '회전된 벡터 p′',
-        pr,
-        TOLERANCE_DERIVED,
-        distinct([...pr], false, [
-          { values: [...printed], message: '슬라이드에 인쇄된 (1 − w²)p 식을 쓴 것 같습니다: p 의 계수는 w² − v·v (= 2w² − 1) 입니다' },
-          { values: [...backwards], message: '반대 방향으로 돌렸습니다: p′ = q p q⁻¹ 입니다 (q⁻¹ p q 가 아님)' },
-        ]),
-      ),
+      quatGroup('q', '단위 사원수 q', q, { signFree: true, mistakes: axisAngleMistakes(turn) }),
+      vecGroup('rotated', '회전된 벡터 p′', pr, TOLERANCE_DERIVED, [
+        {
+          kind: 'printed-formula',
+          values: [...printed],
+          message: '슬라이드에 인쇄된 (1 − w²)p 식을 쓴 것 같습니다: p 의 계수는 w² − v·v (= 2w² − 1) 입니다',
+        },
+        { kind: 'conjugate', values: [...backwards], message: '반대 방향으로 돌렸습니다: p′ = q p q⁻¹ 입니다 (q⁻¹ p q 가 아님)' },
+      ]),
     ],
     steps: [
       ...axisAngleSteps(turn, 'q'),
@@ -170,7 +177,7 @@ export function buildFromAxisAngle(items: readonly Turn[]): Built {
   const groups = items.map((t, i) => {
     const q = quat.fromAxisAngle(t.axis, toRadians(t.angleDeg));
     const legend = `(${i + 1}) ${axisPlain(t)} ${decimal(t.angleDeg)}° 의 q`;
-    return quatGroup(`q${i + 1}`, legend, q, { signFree: true, mistakes: distinct(quatValues(q), true, axisAngleMistakes(t)) });
+    return quatGroup(`q${i + 1}`, legend, q, { signFree: true, mistakes: axisAngleMistakes(t) });
   });
   const steps: Step[] = [
     {
@@ -201,10 +208,13 @@ export function buildCompose(first: Turn, second: Turn): Built {
   const local = quat.mul(q1, q2);
   const n1 = first.name ?? '1',
     n2 = second.name ?? '2';
+  // KaTeX: q_{y}; in legends and messages as inline math, $q_{y}$.
   const s1 = `q_{${n1}}`,
-    s2 = `q_{${n2}}`; // KaTeX
+    s2 = `q_{${n2}}`;
+  const m1 = `$${s1}$`,
+    m2 = `$${s2}$`;
   const p1 = `q_${n1}`,
-    p2 = `q_${n2}`; // plain text
+    p2 = `q_${n2}`; // plain text, in the solution's sentences
   const v1: Vec3 = [q1.x, q1.y, q1.z],
     v2: Vec3 = [q2.x, q2.y, q2.z];
   const second2 = axisPlain(second);
@@ -213,33 +223,29 @@ export function buildCompose(first: Turn, second: Turn): Built {
     prompt: `${axisText(first, true)}으로 $${texDeg(first.angleDeg)}$ 회전한 후에 ${axisText(second, true)}으로 $${texDeg(second.angleDeg)}$ 회전한다. 두 번째 회전의 ${second2}은 (a) 고정된 월드 ${second2}, (b) 첫 회전으로 돌아간 박스의 로컬 ${second2} 두 가지로 읽을 수 있다. 사원수 $${s1}$, $${s2}$ 와, (a), (b) 각각의 결합한 사원수 $q$ 를 구하시오.`,
     note: SIGN_NOTE_SHORT,
     groups: [
-      quatGroup('first', `먼저 하는 회전 ${p1}`, q1, {
-        signFree: true,
-        mistakes: distinct(quatValues(q1), true, axisAngleMistakes(first)),
-      }),
-      quatGroup('second', `나중에 하는 회전 ${p2}`, q2, {
-        signFree: true,
-        mistakes: distinct(quatValues(q2), true, axisAngleMistakes(second)),
-      }),
+      quatGroup('first', `먼저 하는 회전 ${m1}`, q1, { signFree: true, mistakes: axisAngleMistakes(first) }),
+      quatGroup('second', `나중에 하는 회전 ${m2}`, q2, { signFree: true, mistakes: axisAngleMistakes(second) }),
       quatGroup('world', `(a) 월드 ${second2} 기준의 q`, world, {
         signFree: true,
         tolerance: TOLERANCE_DERIVED,
-        mistakes: distinct(quatValues(world), true, [
+        mistakes: [
           {
+            kind: 'other-order',
             values: quatValues(local),
-            message: `그것은 (b) 로컬 축 해석의 답 ${p1} ${p2} 입니다: 고정된 월드 축으로 나중에 도는 회전은 왼쪽에 곱합니다, q = ${p2} ${p1}`,
+            message: `그것은 (b) 로컬 축 해석의 답 $${s1}\\,${s2}$ 입니다: 고정된 월드 축으로 나중에 도는 회전은 왼쪽에 곱합니다, $q = ${s2}\\,${s1}$`,
           },
-        ]),
+        ],
       }),
       quatGroup('local', `(b) 박스의 로컬 ${second2} 기준의 q`, local, {
         signFree: true,
         tolerance: TOLERANCE_DERIVED,
-        mistakes: distinct(quatValues(local), true, [
+        mistakes: [
           {
+            kind: 'other-order',
             values: quatValues(world),
-            message: `그것은 (a) 월드 축 해석의 답 ${p2} ${p1} 입니다: 박스 자신의 축으로 나중에 도는 회전은 오른쪽에 곱합니다, q = ${p1} ${p2}`,
+            message: `그것은 (a) 월드 축 해석의 답 $${s2}\\,${s1}$ 입니다: 박스 자신의 축으로 나중에 도는 회전은 오른쪽에 곱합니다, $q = ${s1}\\,${s2}$`,
           },
-        ]),
+        ],
       }),
     ],
     steps: [

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { angleDiffDeg, checkField, checkGroup, TOLERANCE, TOLERANCE_DEG, type AnswerGroup } from '../../src/exercises/check';
+import { angleDiffDeg, checkField, TOLERANCE, TOLERANCE_DEG, type AnswerGroup } from '../../src/exercises/check';
+import { classify } from '../../src/exercises/classify';
 
 const H = Math.SQRT1_2;
 
@@ -95,66 +96,66 @@ describe('checkField: angles', () => {
   });
 });
 
-describe('checkGroup: quaternions up to sign', () => {
+describe('classify: quaternions up to sign', () => {
   it('accepts q and −q for a rotation, and says why for −q', () => {
-    const plus = checkGroup(rotation, ['√2/2', '0', '0', '√2/2']);
+    const plus = classify(rotation, ['√2/2', '0', '0', '√2/2']);
     expect(plus.status).toBe('correct');
     expect(plus.negated).toBe(false);
-    const minus = checkGroup(rotation, ['-√2/2', '0', '0', '-0.7071']);
+    const minus = classify(rotation, ['-√2/2', '0', '0', '-0.7071']);
     expect(minus.status).toBe('correct');
     expect(minus.negated).toBe(true);
     expect(minus.message).toMatch(/같은 회전/);
   });
 
   it('does not accept a mix of signs', () => {
-    const r = checkGroup(rotation, ['0.7071', '0', '0', '-0.7071']);
+    const r = classify(rotation, ['0.7071', '0', '0', '-0.7071']);
     expect(r.status).toBe('wrong');
     expect(r.fields.filter((f) => f.status === 'correct')).toHaveLength(3);
   });
 
   it('judges a partial answer against the sign the student started with', () => {
-    const r = checkGroup(rotation, ['-0.7071', '', '', '']);
+    const r = classify(rotation, ['-0.7071', '', '', '']);
     expect(r.status).toBe('partial');
     expect(r.negated).toBe(true);
     expect(r.fields[0].status).toBe('correct');
-    expect(checkGroup(rotation, ['', '', '', '']).status).toBe('empty');
+    expect(classify(rotation, ['', '', '', '']).status).toBe('empty');
   });
 
   it('is strict about sign when the answer is an algebraic quantity, not a rotation', () => {
     const strict: AnswerGroup = {
       ...rotation,
       signFree: false,
-      mistakes: [{ values: [-H, 0, 0, -H], message: '부호를 그대로 두세요' }],
+      mistakes: [{ kind: 'negated', values: [-H, 0, 0, -H], message: '부호를 그대로 두세요' }],
     };
-    const r = checkGroup(strict, ['-0.7071', '0', '0', '-0.7071']);
+    const r = classify(strict, ['-0.7071', '0', '0', '-0.7071']);
     expect(r.status).toBe('wrong');
     expect(r.message).toBe('부호를 그대로 두세요');
   });
 
   it('spots a right direction with the wrong length', () => {
-    const r = checkGroup(rotation, ['1', '0', '0', '1']);
+    const r = classify(rotation, ['1', '0', '0', '1']);
     expect(r.status).toBe('wrong');
     expect(r.message).toMatch(/단위 사원수가 아닙니다/);
-    const neg = checkGroup(rotation, ['-2', '0', '0', '-2']);
+    const neg = classify(rotation, ['-2', '0', '0', '-2']);
     expect(neg.message).toMatch(/단위 사원수가 아닙니다/);
   });
 
   it('reports the first parse error of the group', () => {
-    const r = checkGroup(rotation, ['0.7071', 'abc', '0', '0.7071']);
+    const r = classify(rotation, ['0.7071', 'abc', '0', '0.7071']);
     expect(r.status).toBe('invalid');
     expect(r.fields[1].status).toBe('invalid');
     expect(r.message).toMatch(/알 수 없는 이름/);
   });
 
   it('names a known mistake once every field is filled', () => {
-    const g: AnswerGroup = { ...rotation, mistakes: [{ values: [0, 0, 0, 1], message: '반각을 쓰세요' }] };
-    expect(checkGroup(g, ['0', '0', '0', '1']).message).toBe('반각을 쓰세요');
-    expect(checkGroup(g, ['0', '0', '0', '-1']).message).toBe('반각을 쓰세요'); // sign-free: −mistake too
-    expect(checkGroup(g, ['0', '0', '', '1']).message).not.toBe('반각을 쓰세요');
+    const g: AnswerGroup = { ...rotation, mistakes: [{ kind: 'half-angle', values: [0, 0, 0, 1], message: '반각을 쓰세요' }] };
+    expect(classify(g, ['0', '0', '0', '1']).message).toBe('반각을 쓰세요');
+    expect(classify(g, ['0', '0', '0', '-1']).message).toBe('반각을 쓰세요'); // sign-free: −mistake too
+    expect(classify(g, ['0', '0', '', '1']).message).not.toBe('반각을 쓰세요');
   });
 });
 
-describe('checkGroup: vectors per component', () => {
+describe('classify: vectors per component', () => {
   const v: AnswerGroup = {
     id: 'v',
     legend: 'p′',
@@ -164,11 +165,11 @@ describe('checkGroup: vectors per component', () => {
     tolerance: 5e-3,
   };
   it('marks each component on its own', () => {
-    const r = checkGroup(v, ['1.112', '0.7247', '1.11']);
+    const r = classify(v, ['1.112', '0.7247', '1.11']);
     expect(r.fields.map((f) => f.status)).toEqual(['correct', 'wrong', 'correct']);
     expect(r.status).toBe('wrong');
   });
   it('never accepts −v for a vector', () => {
-    expect(checkGroup(v, ['-1.1124', '0.7247', '-1.1124']).status).toBe('wrong');
+    expect(classify(v, ['-1.1124', '0.7247', '-1.1124']).status).toBe('wrong');
   });
 });

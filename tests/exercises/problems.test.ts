@@ -3,7 +3,8 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { EXERCISES, type ExerciseId } from '../../src/exercises/catalog';
-import { checkGroup, type AnswerGroup } from '../../src/exercises/check';
+import type { AnswerGroup } from '../../src/exercises/check';
+import { classify } from '../../src/exercises/classify';
 import { makeProblem, type Problem, type ProblemData } from '../../src/exercises/problems';
 
 type Q = [number, number, number, number]; // w, x, y, z
@@ -185,33 +186,38 @@ function assertWellFormed(p: Problem): void {
     for (const x of g.expected) expect(Number.isFinite(x)).toBe(true);
     // the exact answer, a 3-decimal hand calculation, and (for rotations) −q are all accepted
     expect(
-      checkGroup(
+      classify(
         g,
         g.expected.map((x) => typed(x, 8)),
       ).status,
       `${p.id}/${p.seed}/${g.id}`,
     ).toBe('correct');
     expect(
-      checkGroup(
+      classify(
         g,
         g.expected.map((x) => typed(x, 3)),
       ).status,
       `${p.id}/${p.seed}/${g.id} 3dp`,
     ).toBe('correct');
     if (g.signFree) {
-      const r = checkGroup(
+      const r = classify(
         g,
         g.expected.map((x) => typed(-x, 4)),
       );
       expect(r.status).toBe('correct');
     }
-    // every known mistake is really wrong, and is reported as itself
+    // every known mistake that is not the answer itself (up to rounding) is wrong, with a line of its own
     for (const m of g.mistakes ?? []) {
-      const r = checkGroup(
+      const band = g.tolerance * 10;
+      const isAnswer = (s: number) => m.values.every((x, i) => Math.abs(x - s * g.expected[i]) <= band);
+      if (isAnswer(1) || (g.signFree && isAnswer(-1))) continue;
+      const r = classify(
         g,
         m.values.map((x) => typed(x, 6)),
       );
-      expect(r.status, `${p.id}/${p.seed}/${g.id}: ${m.message}`).toBe('wrong');
+      expect(r.status, `${p.id}/${p.seed}/${g.id}: ${m.kind}`).toBe('wrong');
+      expect(r.kind, `${p.id}/${p.seed}/${g.id}: ${m.kind}`).not.toBe('unknown');
+      expect(r.message.length).toBeGreaterThan(0);
     }
   }
   // all TeX compiles
@@ -229,10 +235,10 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(close(group(p, 'conjugate').expected, [2 / 3, -2 / 3, 0, -1 / 3])).toBe(true);
     expect(close(group(p, 'inverse').expected, [2 / 3, -2 / 3, 0, -1 / 3])).toBe(true);
     expect(close(group(p, 'product').expected, [1, 0, 0, 0])).toBe(true);
-    expect(checkGroup(group(p, 'normalized'), ['2/3', '2/3', '0', '1/3']).status).toBe('correct');
-    expect(checkGroup(group(p, 'normalized'), ['-2/3', '-2/3', '0', '-1/3']).message).toMatch(/부호/);
-    expect(checkGroup(group(p, 'normalized'), ['2', '2', '0', '1']).message).toMatch(/단위 사원수가 아닙니다/);
-    expect(checkGroup(group(p, 'inverse'), ['2/9', '-2/9', '0', '-1/9']).message).toMatch(/정규화하기 전/);
+    expect(classify(group(p, 'normalized'), ['2/3', '2/3', '0', '1/3']).status).toBe('correct');
+    expect(classify(group(p, 'normalized'), ['-2/3', '-2/3', '0', '-1/3']).message).toMatch(/부호/);
+    expect(classify(group(p, 'normalized'), ['2', '2', '0', '1']).message).toMatch(/단위 사원수가 아닙니다/);
+    expect(classify(group(p, 'inverse'), ['2/9', '-2/9', '0', '-1/9']).message).toMatch(/정규화하기 전/);
   });
 
   it('quat-rotate-vector: p = (1, 1, 1) about (1, 0, −1) by 60°', () => {
@@ -241,15 +247,15 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
       s6 = Math.sqrt(6);
     expect(closeUpToSign(group(p, 'q').expected, [Math.sqrt(3) / 2, s2 / 4, 0, -s2 / 4])).toBe(true);
     expect(close(group(p, 'rotated').expected, [0.5 + s6 / 4, 0.5 - s6 / 2, 0.5 + s6 / 4])).toBe(true);
-    expect(checkGroup(group(p, 'q'), ['√3/2', '√2/4', '0', '-√2/4']).status).toBe('correct');
-    expect(checkGroup(group(p, 'q'), ['-√3/2', '-√2/4', '0', '√2/4']).status).toBe('correct');
-    expect(checkGroup(group(p, 'q'), ['√3/2', '1/2', '0', '-1/2']).message).toMatch(/정규화/);
-    expect(checkGroup(group(p, 'q'), ['1/2', '√3/2/√2', '0', '-√3/2/√2']).message).toMatch(/반각/);
-    expect(checkGroup(group(p, 'rotated'), ['1/2 + √6/4', '1/2 - √6/2', '1/2 + √6/4']).status).toBe('correct');
-    expect(checkGroup(group(p, 'rotated'), ['1.112', '-0.725', '1.112']).status).toBe('correct');
+    expect(classify(group(p, 'q'), ['√3/2', '√2/4', '0', '-√2/4']).status).toBe('correct');
+    expect(classify(group(p, 'q'), ['-√3/2', '-√2/4', '0', '√2/4']).status).toBe('correct');
+    expect(classify(group(p, 'q'), ['√3/2', '1/2', '0', '-1/2']).message).toMatch(/정규화/);
+    expect(classify(group(p, 'q'), ['1/2', '√3/2/√2', '0', '-√3/2/√2']).message).toMatch(/반각/);
+    expect(classify(group(p, 'rotated'), ['1/2 + √6/4', '1/2 - √6/2', '1/2 + √6/4']).status).toBe('correct');
+    expect(classify(group(p, 'rotated'), ['1.112', '-0.725', '1.112']).status).toBe('correct');
     // the printed (1 − w²) formula's result is recognised
     const printed = [0.25 + Math.sqrt(6) / 4, 0.25 - Math.sqrt(6) / 2, 0.25 + Math.sqrt(6) / 4].map((x) => x.toFixed(4));
-    expect(checkGroup(group(p, 'rotated'), printed).message).toMatch(/1 − w²/);
+    expect(classify(group(p, 'rotated'), printed).message).toMatch(/1 − w²/);
   });
 
   it('quat-from-axis-angle: 90° about z, 60° about y, 45° about y', () => {
@@ -258,8 +264,8 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(close(group(p, 'q1').expected, [h, 0, 0, h])).toBe(true);
     expect(close(group(p, 'q2').expected, [Math.sqrt(3) / 2, 0, 0.5, 0])).toBe(true);
     expect(close(group(p, 'q3').expected, [Math.cos(Math.PI / 8), 0, Math.sin(Math.PI / 8), 0])).toBe(true);
-    expect(checkGroup(group(p, 'q3'), ['cos(22.5)', '0', 'sin(22.5)', '0']).status).toBe('correct');
-    expect(checkGroup(group(p, 'q1'), ['0', '0', '0', '1']).message).toMatch(/반각/);
+    expect(classify(group(p, 'q3'), ['cos(22.5)', '0', 'sin(22.5)', '0']).status).toBe('correct');
+    expect(classify(group(p, 'q1'), ['0', '0', '0', '1']).message).toMatch(/반각/);
   });
 
   it("quat-compose: Y 45° then X 90° is q_x q_y about the world x axis, q_y q_x about the box's own", () => {
@@ -269,11 +275,11 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
       h = Math.SQRT1_2;
     expect(close(group(p, 'world').expected, [h * c, h * c, h * s, h * s])).toBe(true);
     expect(close(group(p, 'local').expected, [h * c, h * c, h * s, -h * s])).toBe(true);
-    expect(checkGroup(group(p, 'world'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
-    expect(checkGroup(group(p, 'local'), ['0.653', '0.653', '0.271', '-0.271']).status).toBe('correct');
+    expect(classify(group(p, 'world'), ['0.653', '0.653', '0.271', '0.271']).status).toBe('correct');
+    expect(classify(group(p, 'local'), ['0.653', '0.653', '0.271', '-0.271']).status).toBe('correct');
     // Each reading's answer typed into the other's fields is named, not just marked wrong.
-    expect(checkGroup(group(p, 'world'), ['0.653', '0.653', '0.271', '-0.271']).message).toMatch(/\(b\) 로컬 축 해석/);
-    expect(checkGroup(group(p, 'local'), ['0.653', '0.653', '0.271', '0.271']).message).toMatch(/\(a\) 월드 축 해석/);
+    expect(classify(group(p, 'world'), ['0.653', '0.653', '0.271', '-0.271']).message).toMatch(/\(b\) 로컬 축 해석/);
+    expect(classify(group(p, 'local'), ['0.653', '0.653', '0.271', '0.271']).message).toMatch(/\(a\) 월드 축 해석/);
     expect(p.prompt).toMatch(/월드/);
     expect(p.prompt).toMatch(/로컬/);
     expect(p.extra).toBe(false);
@@ -290,9 +296,9 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(group(p, 'naive').expected[0]).toBeCloseTo(210, 9);
     expect(group(p, 'wrapped').expected[0]).toBeCloseTo(30, 9);
     expect(group(p, 'right').expected[0]).toBeCloseTo(30, 9);
-    expect(checkGroup(group(p, 'right'), ['210']).message).toMatch(/단순 선형 보간/);
-    expect(checkGroup(group(p, 'wrapped'), ['390']).message).toMatch(/360° 미만/);
-    expect(checkGroup(group(p, 'right'), ['390']).status).toBe('correct'); // the same direction
+    expect(classify(group(p, 'right'), ['210']).message).toMatch(/단순 선형 보간/);
+    expect(classify(group(p, 'wrapped'), ['390']).message).toMatch(/360° 미만/);
+    expect(classify(group(p, 'right'), ['390']).status).toBe('correct'); // the same direction
   });
 
   it('quat-two-vectors: (1, 0, 0) onto (0, 1, 1)', () => {
@@ -301,8 +307,8 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(group(p, 'theta').expected[0]).toBeCloseTo(90, 9);
     expect(close(group(p, 'axis').expected, [0, -Math.SQRT1_2, Math.SQRT1_2])).toBe(true);
     expect(closeUpToSign(group(p, 'q').expected, [Math.SQRT1_2, 0, -0.5, 0.5])).toBe(true);
-    expect(checkGroup(group(p, 'axis'), ['0', '√2/2', '-√2/2']).message).toMatch(/외적 순서/);
-    expect(checkGroup(group(p, 'axis'), ['0', '-1', '1']).message).toMatch(/정규화/);
+    expect(classify(group(p, 'axis'), ['0', '√2/2', '-√2/2']).message).toMatch(/외적 순서/);
+    expect(classify(group(p, 'axis'), ['0', '-1', '1']).message).toMatch(/정규화/);
   });
 });
 

@@ -1,7 +1,11 @@
-// The verdicts: a field's mark and words, its group's line, and what the live region says.
-import { checkGroup, type FieldCheck, type GroupCheck } from '../check';
+// The verdicts: a field's mark and words, its group's line, and what the live region says. All of
+// it comes from one classification of the group's answer (classify.ts), so the marks and the
+// line never disagree.
+import { classify, plainText, type GroupCheck } from '../classify';
+import type { FieldCheck } from '../check';
 import { h } from './dom';
 import type { FieldView, GroupView } from './fields';
+import { renderRich } from './math';
 
 const FIELD_TEXT: Record<FieldCheck['status'], string> = {
   empty: '',
@@ -19,7 +23,14 @@ const FIELD_MARK: Record<FieldCheck['status'], string> = {
   wrong: '✗',
 };
 
-/** `detailed`: show the full message (a lone field), not just the verdict word. */
+/** Fills `el` with `text`: plain, or with its `$…$` parts typeset. */
+export function setRich(el: HTMLElement, text: string): void {
+  el.replaceChildren();
+  if (text.includes('$')) renderRich(el, text);
+  else el.textContent = text;
+}
+
+/** `detailed`: show the full message (a lone field: the group's line), not just the verdict word. */
 function paintField(f: FieldView, fc: FieldCheck, detailed: boolean): void {
   f.input.dataset.status = fc.status;
   if (fc.status === 'empty') f.input.removeAttribute('aria-invalid');
@@ -31,15 +42,17 @@ function paintField(f: FieldView, fc: FieldCheck, detailed: boolean): void {
   mark.setAttribute('aria-hidden', 'true');
   const text = fc.status === 'invalid' || (detailed && fc.status !== 'correct') ? fc.message : FIELD_TEXT[fc.status];
   // A correct field shows only its check mark; the word stays for screen readers.
-  const words = h('span', fc.status === 'correct' ? 'ex-sr' : 'ex-feedback-text', text);
+  const words = h('span', fc.status === 'correct' ? 'ex-sr' : 'ex-feedback-text');
+  // A parse error may quote what the student typed: always plain text.
+  if (fc.status === 'invalid') words.textContent = text;
+  else setRich(words, text);
   f.feedback.append(mark, document.createTextNode(' '), words);
 }
 
-/** The group line: a parse error is shown next to its field, and a lone field's plain verdict too. */
+/** The group line: a parse error is shown next to its field, and so is everything a lone field is told. */
 function groupLine(res: GroupCheck, single: boolean): string {
-  const repeats =
-    res.status === 'invalid' || (single && res.message === res.fields[0].message) || (single && res.status === 'correct' && !res.negated);
-  if (repeats) return '';
+  if (res.status === 'invalid') return '';
+  if (single && (res.status === 'wrong' || (res.status === 'correct' && !res.negated))) return '';
   return res.status === 'correct' ? `✓ ${res.message}` : res.message;
 }
 
@@ -48,20 +61,22 @@ function groupLine(res: GroupCheck, single: boolean): string {
  * announce for that field (null when there is nothing to say).
  */
 export function judgeGroup(view: GroupView, fieldIndex: number): string | null {
-  const res = checkGroup(
+  const res = classify(
     view.group,
     view.fields.map((f) => f.input.value),
   );
   view.last = res;
   const single = view.fields.length === 1;
   res.fields.forEach((fc, i) => paintField(view.fields[i], fc, single));
-  view.message.textContent = groupLine(res, single);
+  setRich(view.message, groupLine(res, single));
   view.message.dataset.status = res.status;
+  view.message.dataset.kind = res.kind;
 
   const fc = res.fields[fieldIndex];
   if (fc.status === 'empty') return null;
-  const label = view.group.labels.length === 1 ? view.group.legend : `${view.group.legend} ${view.group.labels[fieldIndex]}`;
+  const legend = plainText(view.group.legend);
+  const label = view.group.labels.length === 1 ? legend : `${legend} ${view.group.labels[fieldIndex]}`;
   const fieldMsg = fc.status === 'invalid' ? fc.message : FIELD_TEXT[fc.status];
-  const groupMsg = res.status === 'correct' || res.status === 'wrong' ? ` ${res.message}` : '';
+  const groupMsg = res.status === 'correct' || res.status === 'wrong' ? ` ${plainText(res.message)}` : '';
   return `${label}: ${fieldMsg}.${groupMsg}`;
 }

@@ -1,8 +1,10 @@
 // One answer group of the card: a fieldset with one text input per component, checked as the
 // student types (debounced), on Enter and on change.
-import type { AnswerGroup, GroupCheck } from '../check';
+import type { AnswerGroup } from '../check';
+import { plainText, type GroupCheck } from '../classify';
 import type { CardContext } from './context';
 import { h } from './dom';
+import { renderRich } from './math';
 
 /** Delay between the last keystroke and the check. */
 export const CHECK_DELAY_MS = 300;
@@ -90,13 +92,15 @@ export function buildGroup(
   const msg = h('p', 'ex-group-msg');
   msg.id = ctx.id(`g${gi}-msg`);
   const view: GroupView = { group: g, fields: [], message: msg, last: null };
-  wrap.append(h('legend', 'ex-legend', g.legend));
+  const legend = h('legend', 'ex-legend');
+  renderRich(legend, g.legend);
+  wrap.append(legend);
   const fields = h('div', single ? 'ex-fields ex-fields-1' : `ex-fields ex-fields-${g.labels.length}`);
   g.labels.forEach((lab, fi) => {
     const field = h('div', 'ex-field');
     const inputId = ctx.id(`g${gi}-f${fi}`);
     // A lone field is named by the legend; its label repeats it for screen readers only.
-    const label = h('label', single ? 'ex-sr' : 'ex-label', single ? g.legend : lab);
+    const label = h('label', single ? 'ex-sr' : 'ex-label', single ? plainText(g.legend) : lab);
     label.htmlFor = inputId;
     const row = h('div', 'ex-input-row');
     const input = makeInput(inputId, `${g.id}.${fi}`);
