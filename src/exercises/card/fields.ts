@@ -60,7 +60,7 @@ function makeInput(id: string, field: string): HTMLInputElement {
   input.setAttribute('autocapitalize', 'off');
   input.setAttribute('autocorrect', 'off');
   input.setAttribute('enterkeyhint', 'done');
-  input.maxLength = 200;
+  // No maxLength: a long paste reaches the parser whole, which says how long it may be.
   input.dataset.field = field;
   return input;
 }
