@@ -3,10 +3,14 @@ import type { Quat, Vec3 } from '../math';
 import type { AnswerGroup } from './check';
 import type { ExerciseId } from './catalog';
 
-/** One step of a worked solution: a Korean sentence and a display formula (KaTeX source). */
+/**
+ * One step of a worked solution: a Korean sentence (`$…$` marks inline TeX) and a display formula
+ * (KaTeX source). A heading names the steps after it (which rotation they build) and has no number.
+ */
 export interface Step {
   readonly text: string;
   readonly tex?: string;
+  readonly heading?: boolean;
 }
 
 /** The numbers a problem was built from (tests recompute the answers from these independently). */

@@ -187,7 +187,7 @@ export function buildFromAxisAngle(items: readonly Turn[]): Built {
   ];
   items.forEach((t, i) => {
     const sub = axisAngleSteps(t, `q_{${i + 1}}`);
-    steps.push({ text: `(${i + 1}) ${axisPlain(t)}, θ = ${decimal(t.angleDeg)}°` }, ...sub);
+    steps.push({ heading: true, text: `(${i + 1}) ${axisPlain(t)}, θ = ${decimal(t.angleDeg)}°` }, ...sub);
   });
   return {
     title: '회전축과 각으로 사원수 만들기',
@@ -208,13 +208,12 @@ export function buildCompose(first: Turn, second: Turn): Built {
   const local = quat.mul(q1, q2);
   const n1 = first.name ?? '1',
     n2 = second.name ?? '2';
-  // KaTeX: q_{y}; in legends and messages as inline math, $q_{y}$.
+  // KaTeX: q_{y}; in sentences and legends as inline math, $q_{y}$. "q_y", "q_x", "q_z" (큐 와이,
+  // 큐 엑스, 큐 제트) end in a vowel: 가, 는, 를, 로.
   const s1 = `q_{${n1}}`,
     s2 = `q_{${n2}}`;
   const m1 = `$${s1}$`,
     m2 = `$${s2}$`;
-  const p1 = `q_${n1}`,
-    p2 = `q_${n2}`; // plain text, in the solution's sentences
   const v1: Vec3 = [q1.x, q1.y, q1.z],
     v2: Vec3 = [q2.x, q2.y, q2.z];
   const second2 = axisPlain(second);
@@ -249,10 +248,13 @@ export function buildCompose(first: Turn, second: Turn): Built {
       }),
     ],
     steps: [
+      { heading: true, text: `먼저 하는 회전 ${m1}: ${axisPlain(first)}, θ = ${decimal(first.angleDeg)}°` },
       ...axisAngleSteps(first, s1),
+      { heading: true, text: `나중에 하는 회전 ${m2}: ${axisPlain(second)}, θ = ${decimal(second.angleDeg)}°` },
       ...axisAngleSteps(second, s2),
+      { heading: true, text: `(a) 월드 ${second2} 기준` },
       {
-        text: `(a) 월드 축: 회전은 오른쪽부터 적용됩니다. ${p1} 가 먼저, ${p2} 가 나중이면 ${p2} (${p1} p ${p1}⁻¹) ${p2}⁻¹ = (${p2} ${p1}) p (${p2} ${p1})⁻¹ 이므로`,
+        text: `회전은 오른쪽부터 적용됩니다. ${m1} 가 먼저, ${m2} 가 나중이면 $${s2}\\,(${s1}\\,p\\,${s1}^{-1})\\,${s2}^{-1} = (${s2}\\,${s1})\\,p\\,(${s2}\\,${s1})^{-1}$ 이므로`,
         tex: `q_{(a)} = ${s2}\\,${s1}`,
       },
       {
@@ -260,12 +262,13 @@ export function buildCompose(first: Turn, second: Turn): Built {
         tex: `w_2 w_1 - \\mathbf v_2\\cdot\\mathbf v_1 ${eq(q2.w * q1.w - vec.dot(v2, v1))},\\quad \\mathbf v_2 \\times \\mathbf v_1 ${eqVec(vec.cross(v2, v1))}`,
       },
       { text: '따라서', tex: `q_{(a)} = ${s2}\\,${s1} ${eqQuat(world)}` },
+      { heading: true, text: `(b) 박스의 로컬 ${second2} 기준` },
       {
-        text: `(b) 로컬 축: 첫 회전 뒤 박스의 ${second2}은 월드에서 ${p1} 로 돌아간 축이므로, 그 축으로 도는 회전은 ${p1} ${p2} ${p1}⁻¹ 입니다. 이것을 나중 회전으로 왼쪽에 곱하면 ${p1} 이 오른쪽으로 빠집니다.`,
+        text: `첫 회전 뒤 박스의 ${second2}은 월드에서 ${m1} 로 돌아간 축이므로, 그 축으로 도는 회전은 $${s1}\\,${s2}\\,${s1}^{-1}$ 입니다. 이것을 나중 회전으로 ${m1} 의 왼쪽에 곱하면 $${s1}^{-1}\\,${s1}$ 가 1 이 되어 지워집니다.`,
         tex: `q_{(b)} = (${s1}\\,${s2}\\,${s1}^{-1})\\,${s1} = ${s1}\\,${s2} ${eqQuat(local)}`,
       },
       {
-        text: `두 답은 외적 항의 부호만 다른 다른 회전입니다. cyclone 의 q *= m 은 q ← q m (오른쪽에 곱함) 이므로, q = ${p1}; q *= ${p2}; 는 (b) 로컬 축, q = ${p2}; q *= ${p1}; 는 (a) 월드 축의 답입니다.`,
+        text: `두 답은 외적 항의 부호만 다른 다른 회전입니다. cyclone 의 q *= m 은 q ← q m (오른쪽에 곱함) 이므로, ${m1} 에서 시작해 ${m2} 를 *= 로 곱하면 (b) 로컬 축, ${m2} 에서 시작해 ${m1} 를 곱하면 (a) 월드 축의 답입니다.`,
       },
     ],
   };

@@ -223,8 +223,18 @@ function assertWellFormed(p: Problem): void {
   // all TeX compiles
   for (const s of p.steps)
     if (s.tex) expect(() => katex.renderToString(s.tex as string, { throwOnError: true, displayMode: true })).not.toThrow();
-  for (const m of p.prompt.matchAll(/\$([^$]+)\$/g)) expect(() => katex.renderToString(m[1], { throwOnError: true })).not.toThrow();
-  expect(p.prompt.split('$').length % 2).toBe(1); // balanced $…$
+  // Inline TeX in the prompt, the solution's sentences, the legends and the groups' own lines compiles, balanced.
+  const rich = [
+    p.prompt,
+    ...p.steps.map((st) => st.text),
+    ...p.groups.flatMap((g) => [g.legend, ...(g.mistakes ?? []).map((m) => m.message ?? '')]),
+  ];
+  for (const text of rich) {
+    expect(text.split('$').length % 2, text).toBe(1); // balanced $…$
+    for (const m of text.matchAll(/\$([^$]+)\$/g)) expect(() => katex.renderToString(m[1], { throwOnError: true })).not.toThrow();
+    // No raw subscript outside math ("q_y" shows as typed): names are $q_{y}$.
+    expect(text.replace(/\$[^$]*\$/g, ''), text).not.toMatch(/_/);
+  }
 }
 
 describe("slide problems (variant 0) have the slides' numbers", () => {
@@ -283,6 +293,28 @@ describe("slide problems (variant 0) have the slides' numbers", () => {
     expect(p.prompt).toMatch(/월드/);
     expect(p.prompt).toMatch(/로컬/);
     expect(p.extra).toBe(false);
+  });
+
+  it('quat-compose: the solution names its steps (a header per turn and per reading) and 가 follows q_y', () => {
+    for (const seed of [0, ...SEEDS.slice(0, 40)]) {
+      const p = makeProblem('quat-compose', seed);
+      const heads = p.steps.filter((st) => st.heading).map((st) => st.text);
+      expect(heads).toHaveLength(4);
+      expect(heads[0]).toMatch(/^먼저 하는 회전 \$q_\{[xyz]\}\$: [xyz]축, θ = -?\d+°$/);
+      expect(heads[1]).toMatch(/^나중에 하는 회전 \$q_\{[xyz]\}\$: [xyz]축, θ = -?\d+°$/);
+      expect(heads[2]).toMatch(/^\(a\) 월드 [xyz]축 기준$/);
+      expect(heads[3]).toMatch(/^\(b\) 박스의 로컬 [xyz]축 기준$/);
+      // The six steps of the two turns come under the first two headers.
+      expect(p.steps.findIndex((st) => st.text === heads[1])).toBe(4);
+      expect(p.steps.findIndex((st) => st.text === heads[2])).toBe(8);
+      // q_x, q_y, q_z end in a vowel (큐 엑스, 큐 와이, 큐 제트): 가, 는, 를, never 이, 은, 을.
+      for (const st of p.steps) expect(st.text).not.toMatch(/q_\{[xyz]\}\$ (이|은|을)(?=\s|$)/);
+    }
+    expect(
+      makeProblem('quat-compose', 0)
+        .steps.map((st) => st.text)
+        .join(' '),
+    ).toMatch(/\$q_\{y\}\$ 가 먼저, \$q_\{x\}\$ 가 나중이면/);
   });
 
   it('"추가 연습": variants and exercises with numbers not from the lecture are marked extra', () => {

@@ -2,7 +2,7 @@
 import type { Problem } from '../problems';
 import type { CardContext } from './context';
 import { button, h } from './dom';
-import { loadKatex, typeset } from './math';
+import { loadKatex, renderRich, typeset } from './math';
 
 /** Scrolls the nearest scrolling ancestor (the slide's text column, or the page) so `el`'s top shows. */
 function revealBelow(el: HTMLElement): void {
@@ -61,9 +61,20 @@ export class SolutionPanel {
     await loadKatex();
     if (this.ctx.isDisposed || forProblem !== this.problem()) return;
     const list = h('ol', 'ex-steps');
+    let number = 0;
     for (const step of forProblem.steps) {
+      if (step.heading) {
+        // A heading names the steps after it; it takes no number (the next step's value keeps the count).
+        const head = h('li', 'ex-step-head');
+        renderRich(head, step.text);
+        list.append(head);
+        continue;
+      }
       const li = h('li', 'ex-step');
-      li.append(h('p', 'ex-step-text', step.text));
+      li.value = ++number;
+      const text = h('p', 'ex-step-text');
+      renderRich(text, step.text);
+      li.append(text);
       if (step.tex) {
         const m = h('div', 'ex-step-math', step.tex);
         // Inline mode with \displaystyle: display-sized, but KaTeX may break the line after
