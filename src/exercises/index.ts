@@ -12,7 +12,8 @@ import { judgeGroup } from './card/feedback';
 import { buildGroup, PendingChecks, type GroupView } from './card/fields';
 import { renderRich } from './card/math';
 import { ProgressView } from './card/progress-view';
-import type { Notify } from './progress';
+import { loadDraft, saveDraft, type Draft } from './drafts';
+import { defaultStorage, type Notify, type StorageLike } from './progress';
 import { SolutionPanel } from './card/solution';
 
 export { evaluate } from './expr';
@@ -35,6 +36,7 @@ class Card {
   private readonly solution: SolutionPanel;
   private readonly newBtn = button('ex-btn', '새 문제');
   private readonly slideBtn = button('ex-btn ex-btn-quiet', '슬라이드 문제로');
+  private readonly storage: StorageLike | null = defaultStorage();
   private problem: Problem;
   private views: GroupView[] = [];
 
@@ -42,7 +44,9 @@ class Card {
     private readonly ctx: CardContext,
     private readonly id: ExerciseId,
   ) {
-    this.problem = makeProblem(id, 0);
+    // A reload shows what was on screen: the variant and the answers typed (drafts.ts).
+    const draft = loadDraft(this.storage, id);
+    this.problem = makeProblem(id, draft?.seed ?? 0);
     this.pending = new PendingChecks(ctx);
     this.progress = new ProgressView(ctx, id);
     this.solution = new SolutionPanel(ctx, () => this.problem);
@@ -55,6 +59,7 @@ class Card {
     this.el.append(head, this.body, this.progress.status, actions, this.solution.panel, ctx.live);
     this.listen();
     this.buildBody();
+    if (draft) this.restore(draft);
   }
 
   private listen(): void {
@@ -76,6 +81,8 @@ class Card {
       },
       { signal },
     );
+    // A reload right after a keystroke (before its check ran) keeps it too.
+    window.addEventListener('pagehide', () => this.keepDraft(), { signal });
   }
 
   private setProblem(seed: number): void {
@@ -83,6 +90,29 @@ class Card {
     this.problem = makeProblem(this.id, seed);
     this.solution.reset();
     this.buildBody();
+    this.keepDraft();
+  }
+
+  /** Types the stored answers back into their fields and judges them, without announcing. */
+  private restore(draft: Draft): void {
+    let any = false;
+    for (const view of this.views) {
+      const typed = draft.answers[view.group.id];
+      if (!typed || typed.length !== view.fields.length) continue;
+      view.fields.forEach((f, i) => (f.input.value = typed[i]));
+      if (typed.some((s) => s !== '')) {
+        judgeGroup(view, 0);
+        any = true;
+      }
+    }
+    if (any) this.progress.update(this.views, this.problem.seed, true);
+  }
+
+  private keepDraft(): void {
+    if (this.ctx.isDisposed) return;
+    const answers: Record<string, string[]> = {};
+    for (const v of this.views) answers[v.group.id] = v.fields.map((f) => f.input.value);
+    saveDraft(this.storage, this.id, { seed: this.problem.seed, answers }, this.ctx.notify);
   }
 
   private buildBody(): void {
@@ -114,6 +144,7 @@ class Card {
     const said = judgeGroup(view, fieldIndex);
     if (speak && said) this.ctx.announce(said);
     this.progress.update(this.views, this.problem.seed);
+    this.keepDraft();
   }
 }
 

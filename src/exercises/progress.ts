@@ -135,13 +135,20 @@ function write(storage: StorageLike, value: string, notify: Notify): void {
   try {
     storage.setItem(STORAGE_KEY, value);
   } catch (e) {
-    // Full or blocked: progress lasts for this page only. Say so once per visit.
-    if (warned) return;
-    warned = true;
-    const full = e instanceof Error && /quota/i.test(`${e.name} ${e.message}`);
-    const why = full ? '브라우저 저장 공간이 가득 찼습니다' : '이 브라우저가 저장을 막았습니다';
-    notify({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.` });
+    reportUnsaved(e, notify);
   }
+}
+
+/**
+ * A save failed (full or blocked storage): progress and typed answers last for this page only.
+ * Said once per visit, for progress and answers alike (drafts.ts reports here too).
+ */
+export function reportUnsaved(e: unknown, notify: Notify): void {
+  if (warned) return;
+  warned = true;
+  const full = e instanceof Error && /quota/i.test(`${e.name} ${e.message}`);
+  const why = full ? '브라우저 저장 공간이 가득 찼습니다' : '이 브라우저가 저장을 막았습니다';
+  notify({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록과 입력한 답은 사라집니다.` });
 }
 
 /**

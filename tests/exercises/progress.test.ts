@@ -28,7 +28,7 @@ describe('progress', () => {
     expect(notify).toHaveBeenCalledTimes(1);
     expect(notify.mock.calls[0][0]).toEqual({
       id: 'progress-unsaved',
-      text: `${fresh.PROGRESS_UNSAVED}: 브라우저 저장 공간이 가득 찼습니다. 이 탭을 닫으면 이번에 푼 기록은 사라집니다.`,
+      text: `${fresh.PROGRESS_UNSAVED}: 브라우저 저장 공간이 가득 찼습니다. 이 탭을 닫으면 이번에 푼 기록과 입력한 답은 사라집니다.`,
     });
   });
 

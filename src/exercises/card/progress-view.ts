@@ -32,8 +32,8 @@ export class ProgressView {
     this.status.textContent = '';
   }
 
-  /** Records an attempt of problem `seed` and shows where the student stands. */
-  update(views: readonly GroupView[], seed: number): void {
+  /** Records an attempt of problem `seed` and shows where the student stands; `quiet`: answers restored after a reload, nothing to announce. */
+  update(views: readonly GroupView[], seed: number, quiet = false): void {
     const attempted = views.some((v) => v.last && v.last.fields.some((f) => f.status !== 'empty' && f.status !== 'invalid'));
     const solved = views.length > 0 && views.every((v) => v.last?.status === 'correct');
     if (attempted) {
@@ -50,7 +50,7 @@ export class ProgressView {
       this.status.dataset.status = 'correct';
       if (!this.solvedShown) {
         this.solvedShown = true;
-        this.ctx.announce('모두 정답입니다!');
+        if (!quiet) this.ctx.announce('모두 정답입니다!');
       }
     } else {
       this.status.textContent = attempted ? `정답 ${done} / ${views.length}` : '';
