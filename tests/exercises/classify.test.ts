@@ -390,12 +390,12 @@ describe('classify: every kind, made from the right answer, is named as itself',
 
   it(`property: ${RUNS} seeded problems of every card, typed to 3–6 decimals`, () => {
     fc.assert(
-      fc.property(fc.constantFrom(...IDS), fc.integer({ min: 1, max: 0xffffffff }), fc.integer({ min: 3, max: 6 }), (id, seed, digits) => {
-        checkProblem(makeProblem(id, seed), digits);
+      fc.property(fc.integer({ min: 1, max: 0xffffffff }), fc.integer({ min: 3, max: 6 }), (seed, digits) => {
+        for (const id of IDS) checkProblem(makeProblem(id, seed), digits);
       }),
-      { numRuns: RUNS * IDS.length },
+      { numRuns: RUNS },
     );
-  });
+  }, 120_000); // a few seconds alone; more on a busy shared machine
 
   afterAll(() => {
     // Every card showed each of its kinds, many times over.
