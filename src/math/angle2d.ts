@@ -15,12 +15,14 @@ export function concat(theta: number, phi: number): number {
 }
 
 /**
- * @slide angle-range (제약: [0, 2π)): θ wrapped into [0, 2π); 30° = 390° = −330°.
- * Tiny negative inputs that would round to 2π give 0.
+ * @slide angle-range (제약: [0, 2π)): θ wrapped into [0, 2π); 30° = 390° = −330° (one orientation,
+ * many angles). A result within rounding residue (RESIDUE, relative to |θ|) of 2π is 0: a whole
+ * number of turns such as −720° + 1° − 1° (−4π − 4e−16 in radians) wraps to 0, never to 2π − ε, which
+ * would show as 360° against the range [0°, 360°). Tiny negative inputs give 0 too.
  */
 export function wrap(theta: number): number {
   const r = theta - TAU * Math.floor(theta / TAU);
-  return r >= TAU || r < 0 ? 0 : r;
+  return r >= TAU - RESIDUE * Math.max(TAU, Math.abs(theta)) || r < 0 ? 0 : r;
 }
 
 /**

@@ -38,9 +38,13 @@ export function abs(z: Complex): number {
   return Math.hypot(z.re, z.im);
 }
 
-/** @slide complex-properties: θ = arg z = atan2(y, x), in (−π, π]; arg 0 = 0. */
+/**
+ * @slide complex-properties: θ = arg z = atan2(y, x), in (−π, π]; arg 0 = 0. A negative real z whose
+ * imaginary part is −0 or rounding residue (e^{−iπ/2}·e^{−iπ/2} = −1 − 1.2e−16 i) is +π, never −π:
+ * the range is (−π, π], as angle2d.direction reads it.
+ */
 export function arg(z: Complex): number {
-  return Math.atan2(z.im, z.re);
+  return direction(z.im, z.re);
 }
 
 /** z/|z| (@slide unit-complex: 길이를 1로 제한). Zero gives 1. */

@@ -1,6 +1,6 @@
 // One test per slide erratum: the corrected formula holds, the printed one does not.
 import { describe, expect, it } from 'vitest';
-import { angle2d, complex, euler, mat2, mat3, mat4, quat, vec, type Complex, type Quat, type Vec3 } from '../../src/math';
+import { angle2d, complex, euler, mat2, mat3, mat4, quat, rotationVector, vec, type Complex, type EulerOrder, type Quat, type Vec3 } from '../../src/math';
 import { deg, expectClose, expectQuatClose, expectSameRotation, q4, randomQuat, randomUnitVec, rng } from './helpers';
 
 const r = rng(2024);
@@ -288,5 +288,102 @@ describe('further errata found while checking the slides', () => {
     const approx = (45 * 3.141592) / 180;
     expect(Math.abs(approx - deg(45)) / deg(45)).toBeGreaterThan(1e-7);
     expect(angle2d.wrap(deg(390))).toBeCloseTo(deg(30), 14);
+  });
+});
+
+describe('wrong statements corrected in issue 24', () => {
+  it('one orientation is written by infinitely many angles (30° = 390° = −330°), not one angle by many orientations (@slide angle-range)', () => {
+    const angles = [30, 390, -330, 750, -690].map(deg);
+    for (const a of angles) {
+      expect(angle2d.wrap(a)).toBeCloseTo(deg(30), 13);
+      expectClose(mat2.rotation(a), mat2.rotation(deg(30)), 1e-15);
+    }
+    // …while one angle gives exactly one orientation.
+    expect(mat2.approxEqual(mat2.rotation(deg(30)), mat2.rotation(deg(31)), 1e-3)).toBe(false);
+  });
+
+  // At the lock R(a0 + δ, a1, a2 − s·δ) = R(a0, a1, a2) for every δ (one degree of freedom lost);
+  // away from it no change of a0 can be undone by a2 alone.
+  const lockedAt = (order: EulerOrder, middle: number): boolean => {
+    const base: Vec3 = [deg(25), middle, deg(-40)];
+    const r0 = euler.toMat3(base, order, 'euler');
+    return [1, -1].some((s) => {
+      const moved = euler.toMat3([base[0] + deg(17), middle, base[2] - s * deg(17)], order, 'euler');
+      return mat3.approxEqual(moved, r0, 1e-12);
+    });
+  };
+
+  it('gimbal lock: Tait–Bryan orders (three different axes) lock at the middle angle ±90°, not at 0° or 180° (@slide euler-fixed-converter, gimbal-lock)', () => {
+    const taitBryan = euler.ORDERS.filter((o) => !euler.isProper(o));
+    expect(taitBryan).toEqual(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']);
+    for (const order of taitBryan) {
+      expect(lockedAt(order, deg(90)), `${order} at 90°`).toBe(true);
+      expect(lockedAt(order, deg(-90)), `${order} at −90°`).toBe(true);
+      expect(lockedAt(order, 0), `${order} at 0°`).toBe(false);
+      expect(lockedAt(order, deg(180)), `${order} at 180°`).toBe(false);
+      expect(lockedAt(order, deg(60)), `${order} at 60°`).toBe(false);
+    }
+  });
+
+  it('gimbal lock: proper Euler orders (ZXZ, …: first axis = third) lock at the middle angle 0° or 180°, not at 90° (@slide euler-fixed-converter)', () => {
+    const proper = euler.ORDERS.filter((o) => euler.isProper(o));
+    expect(proper).toEqual(['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ']);
+    for (const order of proper) {
+      expect(lockedAt(order, 0), `${order} at 0°`).toBe(true);
+      expect(lockedAt(order, deg(180)), `${order} at 180°`).toBe(true);
+      expect(lockedAt(order, deg(90)), `${order} at 90°`).toBe(false);
+      expect(lockedAt(order, deg(-90)), `${order} at −90°`).toBe(false);
+    }
+  });
+
+  it('axis-angle can be interpolated (axis and angle apart, or θr̂ linearly): the keys at t = 0, 1; slerp’s path only for one shared axis (@slide axis-angle-intro)', () => {
+    const lerpRotvec = (a: Vec3, b: Vec3, t: number): Quat =>
+      rotationVector.toQuat([a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t]);
+    const q = (v: Vec3) => rotationVector.toQuat(v);
+    // One shared axis: the same rotations as slerp, at constant speed.
+    const a: Vec3 = [0, deg(20), 0],
+      b: Vec3 = [0, deg(130), 0];
+    for (const t of [0, 0.25, 0.5, 0.75, 1]) expectSameRotation(lerpRotvec(a, b, t), quat.slerp(q(a), q(b), t), 1e-14);
+    // Different axes (150° about x, then 150° about y): the keys are met, but the path is not
+    // slerp's: longer than the 172.3° slerp turns, at a speed that varies, through another midpoint.
+    const c: Vec3 = [deg(150), 0, 0],
+      d: Vec3 = [0, deg(150), 0];
+    expectSameRotation(lerpRotvec(c, d, 0), q(c), 1e-15);
+    expectSameRotation(lerpRotvec(c, d, 1), q(d), 1e-15);
+    expect(quat.angleBetween(lerpRotvec(c, d, 0.5), quat.slerp(q(c), q(d), 0.5))).toBeGreaterThan(deg(1));
+    const n = 400;
+    const steps = Array.from({ length: n }, (_, i) => quat.angleBetween(lerpRotvec(c, d, i / n), lerpRotvec(c, d, (i + 1) / n)));
+    const length = steps.reduce((x, y) => x + y, 0);
+    expect(quat.angleBetween(q(c), q(d))).toBeCloseTo(deg(172.318), 4);
+    expect(length).toBeGreaterThan(quat.angleBetween(q(c), q(d)) + deg(10)); // not the shortest way
+    expect((Math.max(...steps) - Math.min(...steps)) * n).toBeGreaterThan(deg(2)); // not at constant speed
+  });
+
+  it('the check of q from v₁ to v₂ is q v₁ q⁻¹ = v₂/|v₂|, not v₂: v₁ = (1, 0, 0), v₂ = (0, 1, 1) lands on (0, 0.707, 0.707) (@slide quat-two-vectors-exercise)', () => {
+    const v1: Vec3 = [1, 0, 0],
+      v2: Vec3 = [0, 1, 1];
+    for (const q of [quat.fromUnitVectors(v1, v2), quat.fromUnitVectorsBasic(v1, v2), quat.fromUnitVectorsStable(v1, v2)]) {
+      const landed = quat.rotate(q, v1);
+      expectClose(landed, [0, Math.SQRT1_2, Math.SQRT1_2], 1e-15);
+      expectClose(landed, vec.normalize(v2), 1e-15);
+      expect(vec.distance(landed, v2)).toBeGreaterThan(0.4); // |v₂| = √2: q v₁ q⁻¹ is never v₂ itself
+    }
+  });
+
+  it('α = acos(q₀·q₁) is half the angle of the relative rotation q₁ q₀⁻¹ (θ = 2α) (@slide quat-interpolation, sphere-paths)', () => {
+    for (let n = 0; n < 200; n++) {
+      const q0 = randomQuat(r);
+      let q1 = randomQuat(r);
+      if (quat.dot(q0, q1) < 0) q1 = quat.negate(q1); // the short way: α in [0°, 90°]
+      const alpha = Math.acos(Math.min(1, quat.dot(q0, q1)));
+      const theta = quat.toAxisAngle(quat.mul(q1, quat.inverse(q0))).angle;
+      expect(theta).toBeCloseTo(2 * alpha, 7);
+      expect(quat.angleBetween(q0, q1)).toBeCloseTo(theta, 7);
+    }
+    // z 0° and z 90°: the box turns 90°, the two quaternions are 45° apart in 4D.
+    const z90 = quat.fromAxisAngle([0, 0, 1], deg(90));
+    expect(Math.acos(quat.dot(quat.identity(), z90))).toBeCloseTo(deg(45), 15);
+    // The long way (q₁ → −q₁): 4D angle 180° − α, turn 360° − θ.
+    expect(Math.acos(quat.dot(quat.identity(), quat.negate(z90)))).toBeCloseTo(deg(135), 15);
   });
 });

@@ -20,6 +20,11 @@ describe('angle2d (@slide angle-concat, angle-lerp-setup, angle-lerp-30-390, ang
   it('wrap is in [0, 2π) also for tiny negative input; concat adds; rotate is R(x, y, θ)', () => {
     expect(angle2d.wrap(-1e-20)).toBe(0);
     expect(angle2d.wrap(2 * Math.PI)).toBe(0);
+    // A whole number of turns up to rounding residue is 0, never 2π − ε (which shows as 360°).
+    expect(angle2d.wrap(deg(-719) + deg(-1))).toBe(0);
+    expect(angle2d.wrap(deg(-358) + deg(718))).toBe(0);
+    expect(angle2d.wrap(2 * Math.PI - 1e-15)).toBe(0);
+    expect(angle2d.wrap(deg(359.99))).toBeCloseTo(deg(359.99), 14);
     expect(angle2d.wrapSigned(deg(270))).toBeCloseTo(deg(-90), 14);
     expect(angle2d.concat(deg(30), deg(60))).toBeCloseTo(deg(90), 15);
     expectClose(angle2d.rotate([1, 0], deg(90)), [0, 1], 1e-16);
@@ -75,6 +80,12 @@ describe('complex (@slide complex-multiply, unit-complex, complex-rotation, comp
     const one = complex.mul(z, zi);
     expectClose([one.re, one.im], [1, 0], 1e-15);
     expect(complex.arg(complex.fromAngle(deg(120)))).toBeCloseTo(deg(120), 15);
+    // arg is in (−π, π]: −1 is +π whatever the sign of its rounding residue (e^{−i90°}·e^{−i90°} = −1 − 1.2e−16 i).
+    const minusOne = complex.mul(complex.fromAngle(deg(-90)), complex.fromAngle(deg(-90)));
+    expect(minusOne.im).toBeLessThan(0);
+    expect(complex.arg(minusOne)).toBe(Math.PI);
+    expect(complex.arg(complex.create(-1, -0))).toBe(Math.PI);
+    expect(complex.arg(complex.create(-1, -1e-3))).toBeCloseTo(-Math.PI + Math.atan(1e-3), 14);
     expect(complex.inverse(complex.create(0, 0))).toEqual({ re: 1, im: 0 });
     expect(complex.normalize(complex.create(0, 0))).toEqual({ re: 1, im: 0 });
     expectClose(complex.rotate(complex.fromAngle(deg(90)), [1, 2]), [-2, 1], 1e-15);
