@@ -1,6 +1,20 @@
 // One test per slide erratum: the corrected formula holds, the printed one does not.
 import { describe, expect, it } from 'vitest';
-import { angle2d, complex, euler, mat2, mat3, mat4, quat, rotationVector, vec, type Complex, type EulerOrder, type Quat, type Vec3 } from '../../src/math';
+import {
+  angle2d,
+  complex,
+  euler,
+  mat2,
+  mat3,
+  mat4,
+  quat,
+  rotationVector,
+  vec,
+  type Complex,
+  type EulerOrder,
+  type Quat,
+  type Vec3,
+} from '../../src/math';
 import { deg, expectClose, expectQuatClose, expectSameRotation, q4, randomQuat, randomUnitVec, rng } from './helpers';
 
 const r = rng(2024);

@@ -3,6 +3,8 @@ import { MathUtils, Vector2 } from 'three';
 import { angle2dModel, concatPath, frameAxes } from '../../src/scenes/angle-2d/logic';
 import { dragAngleDeg, pickIndex } from '../../src/scenes/kit/2d/drag';
 import { fmtAngle } from '../../src/scenes/kit/format';
+import { ACCENT } from '../../src/scenes/kit/constants';
+import { concatLines, lerpLines, lerpNote, naiveLine } from '../../src/scenes/angle-2d/text';
 
 const base = { theta: 30, phi: 390, t: 0.5, mode: 'lerp' as const, shortest: false };
 
@@ -136,5 +138,49 @@ describe('picking drag handles drawn on one spot (slide 12: φ = 0 puts the end 
         16,
       ),
     ).toEqual({ index: 0, size: 1 });
+  });
+});
+
+describe('angle-2d captions say exactly what the numbers are', () => {
+  const concat = (theta: number, phi: number) => concatLines({ theta, phi }, angle2dModel({ ...base, mode: 'concat', theta, phi }));
+
+  it('θ + φ = −720° is ≡ 0°, never ≡ 360° (the range is [0°, 360°))', () => {
+    // −719° − 1°: −4π − 4e−16 rad after the degree → radian round trip
+    expect(angle2dModel({ ...base, theta: -719, phi: -1 }).concatWrapped).toBe(0);
+    expect(concat(-719, -1)[0]).toBe('\\theta + \\phi = -719^\\circ + (-1^\\circ) = -720^\\circ \\equiv 0^\\circ'.replace(/-/g, '−'));
+    expect(concat(-360, -360)[0]).toMatch(/= −720\^\\circ \\equiv 0\^\\circ$/);
+    expect(concat(-719, 359)[0]).toMatch(/= −360\^\\circ \\equiv 0\^\\circ$/);
+    for (let theta = -720; theta <= 720; theta += 7)
+      for (const phi of [-720, -361, -1, 0, 359, 720]) expect(concat(theta, phi)[0]).not.toContain('\\equiv 360');
+  });
+
+  it('a sum of 359.99999999999994° (shown as 360°) is ≡ 0°; a sum in [0°, 360°) has no ≡', () => {
+    const m = angle2dModel({ ...base, mode: 'concat', theta: -354, phi: 714 });
+    expect(m.thetaThenPhi).toBeLessThan(360); // 359.99999999999994
+    expect(m.concatWrapped).toBe(0);
+    expect(concat(-354, 714)[0]).toMatch(/= 360\^\\circ \\equiv 0\^\\circ$/);
+    expect(concat(30, 60)[0]).toBe('\\theta + \\phi = 30^\\circ + 60^\\circ = 90^\\circ');
+    expect(concat(300, 150)[0]).toMatch(/= 450\^\\circ \\equiv 90\^\\circ$/);
+    expect(concat(30, -90)[0]).toBe('\\theta + \\phi = 30^\\circ + (−90^\\circ) = −60^\\circ \\equiv 300^\\circ');
+  });
+
+  it('the substituted weights add up: 0.885·30° + 0.115·240° = 54.15° (not 0.88·30° + 0.12·240°)', () => {
+    const line = (t: number, theta = 30, phi = 240) => naiveLine({ theta, phi, t }, angle2dModel({ ...base, theta, phi, t }));
+    expect(line(0.115)).toBe(`(1-t)\\theta + t\\phi = 0.885\\cdot 30^\\circ + 0.115\\cdot 240^\\circ = \\color{${ACCENT}}{54.15^\\circ}`);
+    expect(0.885 * 30 + 0.115 * 240).toBeCloseTo(54.15, 12);
+    expect(line(0.5, 30, 390)).toBe(`(1-t)\\theta + t\\phi = 0.5\\cdot 30^\\circ + 0.5\\cdot 390^\\circ = \\color{${ACCENT}}{210^\\circ}`);
+    // A play's t = 0.1234: 0.8766·30° + 0.1234·240° = 55.914°, shown rounded: ≈.
+    expect(line(0.1234)).toContain('0.8766\\cdot 30^\\circ + 0.1234\\cdot 240^\\circ \\approx');
+    expect(line(0.1234)).toContain('{55.91^\\circ}');
+    expect(line(0, -30, 90)).toBe(`(1-t)\\theta + t\\phi = 1\\cdot (−30^\\circ) + 0\\cdot 90^\\circ = \\color{${ACCENT}}{−30^\\circ}`);
+  });
+
+  it('the whole lerp readout at the slide’s 30° → 390°, t = 0.5', () => {
+    const s = { ...base };
+    const [a, b, c] = lerpLines(s, angle2dModel(s));
+    expect(a).toContain('= \\color');
+    expect(b).toContain('30^\\circ \\to 30^\\circ');
+    expect(c).toBeNull();
+    expect(lerpNote(s, angle2dModel(s))).toBe('30° 와 390° 는 같은 orientation 인데, lerp 는 360° 를 돕니다 (재생해 보세요).');
   });
 });

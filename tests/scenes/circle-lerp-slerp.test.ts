@@ -5,6 +5,7 @@ import { fmt } from '../../src/scenes/kit/format';
 import { SCENES } from '../../src/scenes/catalog';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
 import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/lerp';
+import { printedNote, stepsText } from '../../src/scenes/circle-lerp-slerp/text';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
@@ -204,5 +205,28 @@ describe('circle-lerp-slerp, the list of parts', () => {
       [30, 1],
     ]);
     expect(runsOf([])).toEqual([]);
+  });
+});
+
+describe('circle-lerp-slerp "slerp 단계" captions (@slide slerp-three-steps)', () => {
+  it('step ③ shows t with the digits it has: t = 0.115 is "0.115" and tθ = 0.115·135° = 15.53°', () => {
+    const m = circleModel({ ...slide, mode: 'steps', t: 0.115 });
+    const { lines } = stepsText(m, 0.115);
+    expect(lines[2][0]).toBe('③ t = 0.115: M_tθ M₀');
+    expect(lines[2][1]).toMatch(/^M_\{15\.53\^\\circ\}M_0 = /);
+    expect(stepsText(m, 0.5).lines[2][0]).toBe('③ t = 0.5: M_tθ M₀');
+    expect(stepsText(m, 0.1234).lines[2][0]).toBe('③ t = 0.1234: M_tθ M₀');
+  });
+
+  it('the printed atan2(M01, M00) is −θ, "반대 방향" — but at θ = 0° it is 0° too, not an opposite direction', () => {
+    const turn = circleModel({ ...slide, mode: 'steps' }); // θ = 135°
+    expect(printedNote(turn)).toBe('인쇄된 atan2(M01, M00) 는 −135°, 곧 −θ (반대 방향): M01 = −sin θ.');
+    const same = circleModel({ ...slide, mode: 'steps', a0: 30, a1: 30 });
+    expect(same.theta).toBe(0);
+    expect(same.thetaPrinted).toBeCloseTo(0, 12);
+    expect(printedNote(same)).not.toContain('반대 방향');
+    expect(printedNote(same)).toContain('0°');
+    const opposite = circleModel({ ...slide, mode: 'steps', a0: 0, a1: 180 });
+    expect(printedNote(opposite)).toMatch(/^θ = 180°/);
   });
 });

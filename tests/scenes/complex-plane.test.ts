@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Quaternion, Vector2, Vector3 } from 'three';
 import { complexModel, turnCurves, tOnSlerpArc } from '../../src/scenes/complex-plane/logic';
+import { cosText, multiplyLines, slerpText } from '../../src/scenes/complex-plane/text';
 
 const base = { theta: 30, phi: 60, t: 0.5, r: 1, view: 'multiply' as const };
 const rad = MathUtils.degToRad;
@@ -185,5 +186,59 @@ describe('complex-plane slerp view, α = 0 reached by whole turns', () => {
       expect(m.qt.re).toBeCloseTo(m.q0.re, 12);
       expect(m.qt.im).toBeCloseTo(m.q0.im, 12);
     }
+  });
+});
+
+describe('complex-plane captions say exactly what the numbers are', () => {
+  it('arg(z₁z₂) = −1 is 180°, in the range (−180°, 180°], never −180° (θ = φ = −90°)', () => {
+    const m = complexModel({ ...base, theta: -90, phi: -90 });
+    expect(m.prod.im).toBeLessThan(0); // −1 − 1.2e−16 i
+    expect(m.prodAngle).toBe(180);
+    expect(multiplyLines(m, -90, -90)[1][1]).toBe('|z_1 z_2| = 1.000,\\quad \\arg(z_1z_2) = 180^\\circ');
+    for (const [theta, phi] of [
+      [-180, 0],
+      [0, -180],
+      [-270, 90],
+      [90, 90],
+      [-360, 180],
+    ])
+      expect(complexModel({ ...base, theta, phi }).prodAngle, `${theta} + ${phi}`).toBe(180);
+  });
+
+  it('α = 180°: the formula (q₁ − cos α q₀)/sin α is 0/0 — the readout shows the convention i·q₀ used', () => {
+    const m = complexModel({ ...base, view: 'slerp', theta: 0, phi: 180, t: 0.3 });
+    expect(m.opposite).toBe(true);
+    expect(m.q1p.re).toBeCloseTo(0, 15);
+    expect(m.q1p.im).toBeCloseTo(1, 15); // i·q₀ = i
+    const { lines, note } = slerpText(m);
+    expect(lines[1][0]).toContain('0/0');
+    expect(lines[1][1]).toBe("q_1' = i\\,q_0 = 0.000 + 1.000i");
+    expect(lines[1][1]).not.toContain('\\frac');
+    expect(note).toContain('i·q₀');
+    // An ordinary pair still shows the formula.
+    expect(slerpText(complexModel({ ...base, view: 'slerp', theta: 20, phi: 80 })).lines[1][1]).toMatch(/^q_1' = \\frac/);
+  });
+
+  it('the normalised-lerp point is not labelled where nlerp is undefined (opposite inputs at t = 0.5)', () => {
+    expect(complexModel({ ...base, view: 'slerp', theta: 0, phi: 180, t: 0.5 }).nlerpDefined).toBe(false);
+    expect(complexModel({ ...base, view: 'slerp', theta: 0, phi: 180, t: 0.4 }).nlerpDefined).toBe(true);
+    expect(complexModel({ ...base, view: 'slerp', theta: 40, phi: 40, t: 0.5 }).nlerpDefined).toBe(false); // q₀ = q₁: nothing beside q_t
+    expect(complexModel({ ...base, view: 'slerp', theta: 20, phi: 80, t: 0.5 }).nlerpDefined).toBe(true);
+  });
+
+  it('α = acos(q₀·q₁) shows the digits its α needs: acos(−0.999848) = 179°, not acos(−1.000) = 179°', () => {
+    const m = complexModel({ ...base, view: 'slerp', theta: 0, phi: 179 });
+    expect(m.alpha).toBeCloseTo(179, 12);
+    const line = slerpText(m).lines[0][1];
+    expect(line).toBe('\\alpha = \\operatorname{acos}(q_0 \\cdot q_1) = \\operatorname{acos}(−0.999848) = 179^\\circ');
+    expect(Math.round(((Math.acos(-0.999848) * 180) / Math.PI) * 100) / 100).toBe(179); // acos(−0.99985) would be 179.01°
+    expect(cosText(Math.cos(rad(60)), 60)).toBe('0.500');
+    expect(cosText(Math.cos(rad(1)), 1)).toBe('0.999848');
+    for (let a = 0; a <= 180; a += 1) {
+      const shown = Number(cosText(Math.cos(rad(a)), a).replace('−', '-'));
+      expect(Math.round(MathUtils.radToDeg(Math.acos(shown)) * 100) / 100, `α = ${a}°`).toBe(a);
+    }
+    expect(cosText(-1, 180)).toBe('−1.000');
+    expect(cosText(1, 0)).toBe('1.000');
   });
 });

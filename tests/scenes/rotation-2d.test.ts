@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Matrix3, Vector2 } from 'three';
 import { rotation2dModel } from '../../src/scenes/rotation-2d/logic';
+import { rotation2dNote } from '../../src/scenes/rotation-2d/text';
 
 describe('rotation-2d scene model', () => {
   it('turns the basis: (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) (θ = 45°, @slide matrix-2d)', () => {
@@ -59,5 +60,16 @@ describe('rotation-2d scene model', () => {
     expect(m.atOrigin).toBe(true);
     expect(m.pOut.every((c) => Math.abs(c) < 1e-15)).toBe(true);
     expect(Number.isFinite(m.pAngle)).toBe(true);
+  });
+});
+
+describe('rotation-2d caption', () => {
+  it('Rp = x·x′ + y·y′ puts a negative operand in parentheses: "+ (−1.00)·y′", never "+ −1.00·y′"', () => {
+    const s = { theta: 30, x: 0.5, y: -1 };
+    expect(rotation2dNote(s, rotation2dModel(s))).toContain('Rp = 0.50·x′ + (−1.00)·y′ (점선)');
+    const t = { theta: 30, x: -0.5, y: 1 };
+    expect(rotation2dNote(t, rotation2dModel(t))).toContain('Rp = −0.50·x′ + 1.00·y′ (점선)');
+    const o = { theta: 30, x: 0, y: 0 };
+    expect(rotation2dNote(o, rotation2dModel(o))).toBe('p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.');
   });
 });

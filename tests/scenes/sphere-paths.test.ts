@@ -18,7 +18,7 @@ import {
   tipPaths,
   type PathsInput,
 } from '../../src/scenes/sphere-paths/logic';
-import { readingCells } from '../../src/scenes/sphere-paths/text';
+import { detText, readingCells } from '../../src/scenes/sphere-paths/text';
 import { SCENES } from '../../src/scenes/catalog';
 
 const P = SCENES['sphere-paths'].params;
@@ -122,6 +122,44 @@ describe('angular speed', () => {
     expect(error).toBeGreaterThan(0.5);
     expect(matrixDefect(k, 0).error).toBeLessThan(EPSILON);
     expect(readingCells(readings(k, 'XYZ', false, 0.5)[1], det)[0]).toMatch(/^회전 아님: det 0\.\d{3}$/);
+  });
+
+  // The matrix-lerp row says "회전 아님" only where M is none: at t = 0, t = 1 and between equal keys it is exactly a key.
+  const matrixRow = (k: readonly Quat[], t: number) => readingCells(readings(k, 'XYZ', false, t)[1], matrixDefect(k, t).det);
+
+  it('caption: at t = 0 and t = 1 the matrix lerp is the key itself — shown as that rotation, not "회전 아님: det 1.000"', () => {
+    const k = keyQuats(BASE); // identity → 127.28° about (0, 1, 1)/√2
+    expect(matrixDefect(k, 0)).toMatchObject({ rotation: true });
+    expect(matrixDefect(k, 1)).toMatchObject({ rotation: true });
+    expect(matrixRow(k, 0)).toEqual(['0° (회전 없음)', '0.0°']);
+    expect(matrixRow(k, 1)).toEqual(['127.3° (0.0, 0.7, 0.7)', '0.0°']);
+    expect(matrixRow(k, 1)[0]).toBe(readingCells(readings(k, 'XYZ', false, 1)[4], 0)[0]); // slerp's row at t = 1
+    // Three keys: the middle key (t = 0.5) is a rotation again; between keys it is not.
+    const three = keyQuats(input({ keys: 3 }));
+    expect(matrixRow(three, 0.5)[0]).not.toMatch(/회전 아님/);
+    expect(matrixRow(three, 0.25)[0]).toMatch(/^회전 아님: det 0\.\d{3}$/);
+  });
+
+  it('caption: with equal keys the matrix lerp is that rotation at every t', () => {
+    const k = keyQuats(input({ k0: [30, 40, 50], k1: [30, 40, 50] }));
+    for (const t of [0, 0.3, 0.5, 1]) {
+      expect(matrixDefect(k, t).rotation, `t = ${t}`).toBe(true);
+      const [rotation, toSlerp] = matrixRow(k, t);
+      expect(rotation).toBe(readingCells(readings(k, 'XYZ', false, t)[4], 0)[0]);
+      expect(toSlerp).toBe('0.0°');
+    }
+  });
+
+  it('caption: just off a key the lerp is no rotation and its det is shown with the digits that tell it from 1', () => {
+    const k = keyQuats(BASE);
+    const { det, rotation } = matrixDefect(k, 0.0001);
+    expect(rotation).toBe(false);
+    // det = 1 − 2u(1 − u)(1 − cos φ), φ = 127.28°: 0.99968 (as "1.000" at three decimals)
+    const phi = (90 * Math.SQRT2 * Math.PI) / 180;
+    expect(det).toBeCloseTo(1 - 2 * 0.0001 * 0.9999 * (1 - Math.cos(phi)), 12);
+    expect(matrixRow(k, 0.0001)[0]).toBe('회전 아님: det 0.9997');
+    expect(detText(0.9999999)).toBe('0.9999999');
+    expect(detText(0.25)).toBe('0.250');
   });
 });
 

@@ -30,6 +30,19 @@ describe('two-vectors scene model', () => {
     expect(m.note).toContain('거의 평행');
   });
 
+  it('caption: near parallel, the robust formula’s note describes the robust formula (|v₁ ± v₂|/2), not the stable one’s s', () => {
+    const v: Pick<Parameters<typeof twoVectorsModel>[0], 'v1' | 'v2'> = { v1: [1, 0, 0], v2: [1, 0.05, 0] };
+    const robust = twoVectorsModel({ ...v, formula: 'robust' }).note;
+    const stable = twoVectorsModel({ ...v, formula: 'stable' }).note;
+    expect(robust).toContain('fromUnitVectors');
+    expect(robust).toContain('|v₁ + v₂|/2');
+    expect(robust).not.toContain('s = ');
+    expect(stable).toContain('s = √(2(1 + v₁·v₂))');
+    expect(robust).not.toBe(stable);
+    // Its claim holds: robust lands on v₂ to rounding, without acos.
+    expect(twoVectorsModel({ ...v, formula: 'robust' }).chosen.error).toBeLessThan(1e-15);
+  });
+
   it('agrees with three.js setFromUnitVectors for random directions (all three formulas, well conditioned)', () => {
     let s = 5;
     const r = () => ((s = (s * 16807) % 2147483647) / 2147483647) * 2 - 1;

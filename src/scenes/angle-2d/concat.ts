@@ -1,12 +1,13 @@
 // The "결합" view of `angle-2d` (@slide angle-concat): the frame turned by θ then
 // by φ (inner track) lands where φ then θ (outer track) lands; play runs both tracks.
-import { fmtAngle, texAngle, operand } from '../kit/format';
+import { fmtAngle } from '../kit/format';
 import { ACCENT, AXIS_X, PURPLE, RAD } from '../kit/constants';
 import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
 import { concatPath } from './logic';
+import { concatLines } from './text';
 import type { Figure } from './figure';
 
 /** Radii where the two tracks start. */
@@ -78,9 +79,9 @@ export class ConcatView extends View2D<Figure> {
   readout(): void {
     const { theta, phi } = this.f.kit.state;
     const m = this.f.model;
-    const wrapNote = m.thetaThenPhi >= 360 || m.thetaThenPhi < 0 ? ` \\equiv ${texAngle(m.concatWrapped)}` : '';
-    this.lines.line(0, '', `\\theta + \\phi = ${texAngle(theta)} + ${operand(texAngle(phi))} = ${texAngle(m.thetaThenPhi)}${wrapNote}`);
-    this.lines.line(1, '', `\\phi + \\theta = ${texAngle(phi)} + ${operand(texAngle(theta))} = ${texAngle(m.phiThenTheta)}`);
+    const [thetaPhi, phiTheta] = concatLines({ theta, phi }, m);
+    this.lines.line(0, '', thetaPhi);
+    this.lines.line(1, '', phiTheta);
     this.lines.note.textContent =
       phi === 0
         ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'

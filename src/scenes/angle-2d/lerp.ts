@@ -2,13 +2,14 @@
 // 30° to 390° spins a whole turn, wrapped into [0°, 360°) it stays put, the shortest way turns
 // by Δ in (−180°, 180°]; a plot of the three angles against t beside the circle.
 import { Arrow } from '../kit/arrow';
-import { fmt, fmtAngle, texAngle, operand } from '../kit/format';
+import { fmtAngle } from '../kit/format';
 import { ACCENT, PURPLE, RAD, TEAL } from '../kit/constants';
 import { aim, type Stroke } from '../kit/2d/shapes';
 import { Plot, splitForPlot, type Rect } from '../kit/plot';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
 import { angle2dModel, turns } from './logic';
+import { lerpLines, lerpNote } from './text';
 import type { Figure } from './figure';
 
 /** Radii of the three trails. */
@@ -130,34 +131,13 @@ export class LerpView extends View2D<Figure> {
   }
 
   readout(): void {
-    const { theta, phi, t, shortest } = this.f.kit.state;
+    const state = this.f.kit.state;
     const m = this.f.model;
-    const { lines } = this;
-    lines.line(
-      0,
-      '',
-      `(1-t)\\theta + t\\phi = ${fmt(1 - t, 2)}\\cdot ${operand(texAngle(theta))} + ${fmt(t, 2)}\\cdot ${operand(texAngle(phi))} = \\color{${ACCENT}}{${texAngle(m.naive)}}`,
-    );
-    lines.line(
-      1,
-      '',
-      m.wrapChanges
-        ? `[0^\\circ, 360^\\circ)\\text{: } ${texAngle(m.wrapFrom)} \\to ${texAngle(m.wrapTo)},\\ \\text{lerp} = \\color{${PURPLE}}{${texAngle(m.wrapped)}}`
-        : `\\theta, \\phi \\in [0^\\circ, 360^\\circ) \\Rightarrow \\text{wrap} = \\text{lerp} = ${texAngle(m.wrapped)}`,
-    );
-    lines.line(
-      2,
-      '',
-      shortest
-        ? `\\theta + t\\Delta,\\ \\Delta = ${texAngle(m.delta)} \\in (-180^\\circ, 180^\\circ] \\Rightarrow \\color{${TEAL}}{${texAngle(m.shortest)}}`
-        : null,
-    );
-    lines.note.textContent =
-      m.sameOrientation && Math.abs(phi - theta) > 1e-9
-        ? `${fmtAngle(theta)} 와 ${fmtAngle(phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(phi - theta))} 를 돕니다 (재생해 보세요).`
-        : Math.abs(m.wrapTo - m.wrapFrom) > 180
-          ? `[0°, 360°) 로 감싸도 먼 쪽(${fmtAngle(Math.abs(m.wrapTo - m.wrapFrom))})으로 돕니다. 차이를 (−180°, 180°] 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(m.delta))}.`
-          : 't 를 끌거나 재생: 프레임이 θ 에서 φ 로 돕니다. 손잡이로 θ, φ 를 바꿀 수 있습니다.';
+    const [naive, wrapped, shortest] = lerpLines(state, m);
+    this.lines.line(0, '', naive);
+    this.lines.line(1, '', wrapped);
+    this.lines.line(2, '', shortest);
+    this.lines.note.textContent = lerpNote(state, m);
   }
 
   hide(): void {

@@ -39,7 +39,6 @@ export interface Angle2DModel {
 }
 
 const EPS = 1e-9;
-const wrapDeg = (d: number): number => toDegrees(angle2d.wrap(toRadians(d)));
 
 export function angle2dModel(s: Angle2DState): Angle2DModel {
   const th = toRadians(s.theta),
@@ -52,7 +51,7 @@ export function angle2dModel(s: Angle2DState): Angle2DModel {
   return {
     thetaThenPhi: toDegrees(angle2d.concat(th, ph)),
     phiThenTheta: toDegrees(angle2d.concat(ph, th)),
-    concatWrapped: wrapDeg(toDegrees(angle2d.concat(th, ph))),
+    concatWrapped: toDegrees(angle2d.wrap(angle2d.concat(th, ph))),
     naive: toDegrees(angle2d.lerp(th, ph, s.t)),
     wrapFrom,
     wrapTo,

@@ -6,7 +6,6 @@ import { LabelSpots } from '../kit/2d/label-layout';
 import type { DragHandle } from '../kit/2d/drag';
 import { Arrow } from '../kit/arrow';
 import { RAD } from '../kit/constants';
-import { fmt } from '../kit/format';
 import type { SceneKit } from '../kit/scene';
 import type { Complex } from '../../math';
 import { complexModel, type ComplexModel } from './logic';
@@ -17,9 +16,7 @@ export const BASE = 1.3;
 const LABELS = ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h'] as const;
 export type LabelKey = (typeof LABELS)[number];
 
-/** "0.766 + 0.643i" (d decimals; no "−0.000"). */
-export const cx = (z: Complex, d = 3): string =>
-  `${fmt(z.re, d)} ${z.im < 0 && fmt(z.im, d) !== fmt(0, d) ? '−' : '+'} ${fmt(Math.abs(z.im), d)}i`;
+export { cx } from './text';
 
 export class Figure {
   /** The numbers of the current state (the scene's update sets it first). */

@@ -65,6 +65,8 @@ export interface ComplexModel {
   /** Angle turned from q0 at t, degrees, in the direction of alphaSigned: slerp (t·α) and normalized lerp. */
   readonly slerpTurn: number;
   readonly nlerpTurn: number;
+  /** The normalized lerp has a direction: not where the chord passes through 0 (opposite inputs at t = 0.5); false also for q0 = q1 (nothing to show beside q_t). */
+  readonly nlerpDefined: boolean;
   /** q0 = q1 (α = 0: q1′ is q0 turned by +90°) or opposite (α = 180°: the chord passes through 0). */
   readonly same: boolean;
   readonly opposite: boolean;
@@ -147,6 +149,7 @@ export function complexModel(s: ComplexState): ComplexModel {
     slerpTurn: alphaSigned * s.t, // slerp turns uniformly: t·α (q_t is q0 turned by it)
     // The chord through 0 (opposite inputs at t = 0.5) has no direction: report the jump's middle.
     nlerpTurn: chordZero ? alphaSigned / 2 : turnBetween(q0, nl),
+    nlerpDefined: !(alpha < 1e-9) && !chordZero,
     same: alpha < 1e-9,
     opposite,
     q,

@@ -6,9 +6,10 @@ import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { DragHandle } from '../kit/2d/drag';
 import { dragAngleDeg } from '../kit/2d/drag';
 import { ACCENT, PURPLE, TEAL } from '../kit/constants';
-import { fmt, fmtAngle, texAngle, operand } from '../kit/format';
+import { fmtAngle, operand } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
+import { multiplyLines } from './text';
 
 export class MultiplyView extends View2D<Figure> {
   readonly controls = ['phi'];
@@ -59,15 +60,7 @@ export class MultiplyView extends View2D<Figure> {
     const m = this.f.model;
     const { theta, phi } = this.f.kit.state;
     const { line, note } = this.lines;
-    const [a, b] = [m.z1.re, m.z1.im];
-    const [c, d] = [m.z2.re, m.z2.im];
-    line(
-      0,
-      '곱셈 (a + bi)(c + di) = (ac − bd) + (bc + ad)i',
-      `z_1 z_2 = (${fmt(a * c - b * d, 3)}) + (${fmt(b * c + a * d, 3)})i = e^{i(${texAngle(theta)} + ${operand(texAngle(phi))})}`,
-    );
-    line(1, '', `|z_1 z_2| = ${fmt(m.prodAbs, 3)},\\quad \\arg(z_1z_2) = ${texAngle(m.prodAngle)}`);
-    line(2, '내적은 스칼라 (곱셈이 아님)', `z_1 \\cdot z_2 = ac + bd = ${fmt(m.dot12, 3)}`);
+    multiplyLines(m, theta, phi).forEach(([caption, tex], i) => line(i, caption, tex));
     note.textContent = '길이 1 인 복소수를 곱하면 각도가 더해지고 길이는 1 그대로입니다. 점을 끌어 보세요 (z₁z₂ 를 끌면 φ 가 바뀝니다).';
   }
 }

@@ -8,11 +8,12 @@ import type { Dot, Knob, Stroke } from '../kit/2d/shapes';
 import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { Plot, splitForPlot, type Rect } from '../kit/plot';
 import { ACCENT, GREY, PURPLE, RAD, TEAL } from '../kit/constants';
-import { fmt, fmtAngle, texAngle } from '../kit/format';
+import { fmt, fmtAngle } from '../kit/format';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
 import { turnCurves, tOnSlerpArc } from './logic';
-import { cx, type Figure } from './figure';
+import type { Figure } from './figure';
+import { slerpText } from './text';
 
 const SAMPLES = 65;
 
@@ -85,7 +86,7 @@ export class SlerpView extends View2D<Figure> {
     qt.visible = q0.visible = q1.visible = q1p.visible = true;
     this.construction();
     f.to(nl, m.nlerp, 0.35);
-    nl.visible = !m.same && !(m.opposite && Math.abs(f.kit.state.t - 0.5) < 1e-9);
+    nl.visible = m.nlerpDefined;
     const [k1, k2, k3] = this.knobs;
     k1.at(m.qt.re, m.qt.im);
     k2.at(m.q0.re, m.q0.im);
@@ -125,7 +126,7 @@ export class SlerpView extends View2D<Figure> {
     f.label('c', 'q₁', TEAL, m.q1);
     // q1′ = ±i·q0: the sign is the turning direction from q0 to q1 (the slide's question).
     f.label('d', `q₁′ = ${m.alphaSigned < 0 ? '−' : ''}i·q₀ ⟂ q₀`, PURPLE, m.q1p);
-    f.label('e', '정규화 lerp', 'var(--scene-muted)', m.same ? null : m.nlerp, 6);
+    f.label('e', '정규화 lerp', 'var(--scene-muted)', m.nlerpDefined ? m.nlerp : null, 6);
     const mid = (theta + m.alphaSigned / 2) * RAD;
     f.label('f', `α = ${fmtAngle(m.alpha)}`, TEAL, m.same ? null : { re: 0.24 * Math.cos(mid), im: 0.24 * Math.sin(mid) }, 4);
   }
@@ -154,24 +155,9 @@ export class SlerpView extends View2D<Figure> {
   }
 
   readout(): void {
-    const m = this.f.model;
-    const { line, note } = this.lines;
-    line(
-      0,
-      'α: 두 복소수 사이 각 (내적)',
-      `\\alpha = \\operatorname{acos}(q_0 \\cdot q_1) = \\operatorname{acos}(${fmt(m.cosAlpha, 3)}) = ${texAngle(m.alpha)}`,
-    );
-    line(
-      1,
-      'q₀ 에 직각인 축 (q₀ 를 ±90° 돌린 것)',
-      m.same ? `q_1' = i\\,q_0 = ${cx(m.q1p)}` : `q_1' = \\frac{q_1 - \\cos\\alpha\\, q_0}{\\sin\\alpha} = ${cx(m.q1p)}`,
-    );
-    line(2, '', `q_t = \\cos(t\\alpha)q_0 + \\sin(t\\alpha)q_1' = ${cx(m.qt)}`);
-    note.textContent = m.same
-      ? 'α = 0: sin α 로 나눌 수 없어 q₁′ 는 q₀ 를 +90° 돌린 것으로 정합니다. q_t 는 q₀ 에 머뭅니다.'
-      : m.opposite
-        ? 'α = 180°: 현이 원점을 지나 정규화한 lerp 는 t = 0.5 에서 정의되지 않습니다 (그래프가 튐). slerp 은 한쪽으로 돕니다.'
-        : 'q_t 는 원 위를 일정한 속도로 갑니다 (그래프의 직선). 정규화한 lerp(회색)은 가운데서 빠릅니다. α 가 작으면 sin α 로 나누기가 불안정.';
+    const { lines, note } = slerpText(this.f.model);
+    lines.forEach(([caption, tex], i) => this.lines.line(i, caption, tex));
+    this.lines.note.textContent = note;
   }
 
   hide(): void {

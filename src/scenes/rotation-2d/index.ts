@@ -11,6 +11,7 @@ import { renderTex, texBlock } from '../kit/tex';
 import { fmt, texAngle, texMatrix } from '../kit/format';
 import { rotation2dModel, type Rotation2DModel } from './logic';
 import { extentFor, Figure } from './figure';
+import { rotation2dNote } from './text';
 
 const LIMIT = 1.5;
 
@@ -30,9 +31,7 @@ function readout(host: HTMLElement): (kit: SceneKit<'rotation-2d'>, m: Rotation2
     // RᵀR is computed (always I for a rotation, which it says so rather than spelling the matrix past the panel's edge).
     const rtr = m.orthogonal ? 'I' : texMatrix(m.rtr, 2, 3);
     renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, 3)},\\quad R^TR = ${rtr}`);
-    note.textContent = m.atOrigin
-      ? 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.'
-      : `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(state.x, 2)}·x′ + ${fmt(state.y, 2)}·y′ (점선). 점·축 끝을 끌어 보세요.`;
+    note.textContent = rotation2dNote(state, m);
   };
 }
 

@@ -7,6 +7,7 @@
 // keys). "Long way" (q₁ → −q₁) only changes the quaternion methods: Euler angles and matrices
 // cannot tell q from −q. Pure: tested without a browser; every number comes from src/math.
 import {
+  EPSILON,
   euler,
   mat3,
   quat,
@@ -153,10 +154,15 @@ export function speedProfile(method: Method, keys: readonly Quat[], order: Euler
   return { t, speed };
 }
 
-/** How far the entrywise matrix lerp is from a rotation at t: ‖MᵀM − I‖_F and det M. */
-export function matrixDefect(keys: readonly Quat[], t: number): { error: number; det: number } {
+/**
+ * How far the entrywise matrix lerp is from a rotation at t: ‖MᵀM − I‖_F and det M. Between two
+ * different keys det M = 1 − 2u(1 − u)(1 − cos φ) < 1 (φ the angle between them): M is a rotation
+ * only at a key (u = 0 or 1) or between equal keys, where `rotation` is true (‖MᵀM − I‖ ≤ EPSILON).
+ */
+export function matrixDefect(keys: readonly Quat[], t: number): { error: number; det: number; rotation: boolean } {
   const m = matrixAt('matrix', keys, 'XYZ', false, t)!;
-  return { error: mat3.orthonormalityNorm(m), det: mat3.det(m) };
+  const error = mat3.orthonormalityNorm(m);
+  return { error, det: mat3.det(m), rotation: error <= EPSILON };
 }
 
 /** The total angle slerp turns through from the first key to the last, degrees (the sum over segments; for two keys the long way's is 360° − the short way's). */
@@ -174,17 +180,22 @@ export function slerpTurn(keys: readonly Quat[], long: boolean): number {
 
 export interface MethodReading {
   readonly method: Method;
-  /** The rotation at t (null: 'matrix', or 'ortho' at a singular lerp). */
+  /** The rotation at t (null: 'matrix' where it is no rotation, or 'ortho' at a singular lerp). */
   readonly q: Quat | null;
   /** Its angle to slerp's rotation at t, degrees (null when q is). */
   readonly toSlerp: number | null;
+}
+
+/** The entrywise matrix lerp at t as a rotation, where it is one (at a key, or between equal keys; matrixDefect), else null. */
+function matrixRotationAt(keys: readonly Quat[], t: number): Quat | null {
+  return matrixDefect(keys, t).rotation ? quat.fromMat3(matrixAt('matrix', keys, 'XYZ', false, t)!) : null;
 }
 
 /** Each method's rotation at t and its angle to slerp's. */
 export function readings(keys: readonly Quat[], order: EulerOrder, long: boolean, t: number): MethodReading[] {
   const ref = quatAt('slerp', keys, order, long, t)!;
   return METHODS.map((method) => {
-    const q = quatAt(method, keys, order, long, t);
+    const q = method === 'matrix' ? matrixRotationAt(keys, t) : quatAt(method, keys, order, long, t);
     return { method, q, toSlerp: q && toDegrees(quat.angleBetween(q, ref)) };
   });
 }

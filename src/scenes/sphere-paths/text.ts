@@ -33,9 +33,18 @@ export function rotationText(q: Quat): string {
   return `${fmt(deg, 1)}° (${axis.map((c) => fmt(c, 1)).join(', ')})`;
 }
 
-/** The readout cells of one method at t: its rotation, and its angle to slerp's (for the matrix lerp: its det, it is no rotation). */
+/** det M of a matrix lerp that is no rotation (det < 1): with the digits it takes to differ from 1 (never "det 1.000"). */
+export function detText(det: number): string {
+  for (let d = 3; d < 12; d++) if (fmt(det, d) !== fmt(1, d)) return fmt(det, d);
+  return fmt(det, 12);
+}
+
+/**
+ * The readout cells of one method at t: its rotation, and its angle to slerp's. The matrix lerp is a
+ * rotation only at a key or between equal keys (then shown as one); elsewhere it says "회전 아님" with its det.
+ */
 export function readingCells(r: MethodReading, det: number): [string, string] {
-  if (r.method === 'matrix') return [`회전 아님: det ${fmt(det, 3)}`, '—'];
+  if (r.method === 'matrix' && !r.q) return [`회전 아님: det ${detText(det)}`, '—'];
   if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
   return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmt(r.toSlerp, 1)}°`];
 }

@@ -124,7 +124,8 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
     case 'near-parallel':
       if (f === 'basic')
         return '거의 평행: v₁·v₂ 가 1 에 가까워 acos 가 자릿수를 잃습니다 (θ 의 오차 ≈ 반올림 / sin θ). stable 공식 (s/2, r/s) 은 acos 를 쓰지 않습니다.';
-      return '거의 평행: s = √(2(1 + v₁·v₂)) ≈ 2 라 나눗셈이 안정적이고, acos 가 필요 없습니다.';
+      if (f === 'stable') return '거의 평행: s = √(2(1 + v₁·v₂)) ≈ 2 라 나눗셈이 안정적이고, acos 가 필요 없습니다.';
+      return '거의 평행: fromUnitVectors 는 cos(θ/2) = |v₁ + v₂|/2, sin(θ/2) = |v₁ − v₂|/2 를 acos 없이 구하고, 축은 v₁ × (v₂ − v₁) 로 정규화합니다: 작은 각도에서도 정확합니다.';
     case 'near-antiparallel':
       if (f === 'stable')
         return `거의 반대 방향: s → 0 이라 1 + v₁·v₂ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 v₂ 에서 벗어남)' : ''}. fromUnitVectors 는 |v₁ − v₂|, |v₁ + v₂| 로 정확하게 계산합니다.`;

@@ -1,0 +1,9 @@
+// What the `rotation-2d` readout's note says (pure, tested without a browser): R p as the sum of
+// the turned basis, x·x′ + y·y′, with a negative operand in parentheses as everywhere else.
+import { fmt, operand } from '../kit/format';
+import type { Rotation2DModel, Rotation2DState } from './logic';
+
+export function rotation2dNote(s: Rotation2DState, m: Rotation2DModel): string {
+  if (m.atOrigin) return 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.';
+  return `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(s.x, 2)}·x′ + ${operand(fmt(s.y, 2))}·y′ (점선). 점·축 끝을 끌어 보세요.`;
+}
