@@ -14,6 +14,8 @@ export type ParamSpec =
       readonly step: number;
       readonly default: number;
       readonly label: string;
+      /** 'deg': an angle in degrees, kept on its step (a URL's 45.5 is 46°, as its slider and the readouts show it). */
+      readonly unit?: 'deg';
     }
   | { readonly type: 'boolean'; readonly default: boolean; readonly label: string }
   | {
@@ -64,7 +66,7 @@ export interface SceneInfo {
 const num = (label: string, min: number, max: number, step: number, d: number) =>
   ({ type: 'number', label, min, max, step, default: d }) as const;
 const int = (label: string, min: number, max: number, d: number) => ({ type: 'integer', label, min, max, step: 1, default: d }) as const;
-const deg = (label: string, min: number, max: number, d: number) => num(label, min, max, 1, d);
+const deg = (label: string, min: number, max: number, d: number) => ({ ...num(label, min, max, 1, d), unit: 'deg' }) as const;
 const unit = (label: string, d: number, step = 0.01) => num(label, 0, 1, step, d);
 const flag = (label: string, d = false) => ({ type: 'boolean', label, default: d }) as const;
 /** An enum from `{ value: dropdown text }` (in dropdown order). */
@@ -242,7 +244,8 @@ export const SCENES = {
         },
         'quat-wxyz',
       ),
-      value: text('입력한 값', '1, 0, 0, 0'),
+      // As long as a field accepts (a full-precision 4×4 is ~220–320 characters): what was typed is what a link keeps.
+      value: text('입력한 값', '1, 0, 0, 0', 600),
       order: choice('Euler 순서', same(EULER_ORDERS), 'XYZ'),
       kind: choice('Euler 종류', { euler: 'Euler (움직이는 축)', fixed: 'Fixed (고정 축)' }, 'euler'),
       unit: choice('각도 단위', { deg: '도 (°)', rad: '라디안 (rad)' }, 'deg'),
@@ -294,6 +297,18 @@ type ValueOf<S> = S extends { type: 'number' | 'integer' }
 export type SceneState<Id extends SceneId> = {
   -readonly [K in keyof (typeof SCENES)[Id]['params']]: ValueOf<(typeof SCENES)[Id]['params'][K]>;
 };
+
+/** The decimals of a slider's step (1 → 0, 0.01 → 2, 0.005 → 3). */
+export const stepDigits = (step: number): number => Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
+
+/**
+ * A number on its slider's step (rounded to the step's decimals: 45.5° → 46°, t = 0.115 → 0.12) and
+ * clamped to its range: what the slider shows is what the scene computes with. URL state and a
+ * finished play end here.
+ */
+export function onStep(spec: { readonly min: number; readonly max: number; readonly step: number }, x: number): number {
+  return Math.min(spec.max, Math.max(spec.min, Number(x.toFixed(stepDigits(spec.step)))));
+}
 
 /** True if `id` names a scene. */
 export function isSceneId(id: string): id is SceneId {

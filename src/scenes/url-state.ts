@@ -2,6 +2,7 @@
 // in the catalog; anything that does not fit is dropped quietly (the defaults stand).
 import {
   SCENES,
+  onStep,
   resolveSceneParams,
   validateSceneParams,
   type ParamSpec,
@@ -29,7 +30,9 @@ const clampPoint = (p: readonly number[], min: readonly number[], max: readonly 
 
 /**
  * Parses one raw query value by its schema, or undefined. Numbers outside their range are clamped
- * to it (the ends the slider shows), integers rounded: a link never puts a slider off its end.
+ * to it (the ends the slider shows), integers rounded and angles in degrees put on their step
+ * (θ = 45.5 is 46°, as its slider and the readouts show it): a link never puts a slider off its end,
+ * nor an angle on a value other than the one shown. Other numbers keep their digits (t = 0.1234).
  */
 function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
   switch (spec.type) {
@@ -37,7 +40,9 @@ function decodeValue(spec: ParamSpec, raw: string): ParamValue | undefined {
     case 'integer': {
       if (!NUMBER.test(raw)) return undefined;
       const x = Number(raw);
-      return Number.isFinite(x) ? clamp(spec.type === 'integer' ? Math.round(x) : x, spec.min, spec.max) : undefined;
+      if (!Number.isFinite(x)) return undefined;
+      if (spec.type === 'integer') return clamp(Math.round(x), spec.min, spec.max);
+      return spec.unit === 'deg' ? onStep(spec, x) : clamp(x, spec.min, spec.max);
     }
     case 'boolean':
       return raw === 'true' || raw === '1' ? true : raw === 'false' || raw === '0' ? false : undefined;

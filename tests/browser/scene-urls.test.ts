@@ -1,5 +1,5 @@
 // A scene's URL reproduces what was shown (issue 11): the state in `#/N?key=value` after a
-// reload, for euler-gimbal's lock demo and spline-paths' edited keyframes.
+// reload, for euler-gimbal's lock demo (its angles on their slider's step) and spline-paths' edited keyframes.
 import { expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { allContent, describeBrowser, openDeck, useBrowser, waitSceneReady } from './harness';
@@ -38,26 +38,41 @@ async function settled(page: Page): Promise<void> {
 describeBrowser('scene URLs', () => {
   const browser = useBrowser();
 
-  it('euler-gimbal demo=lock: a reload shows the URL’s a1 = 45, not the lock pose', async () => {
+  it('euler-gimbal demo=lock: a reload shows the URL’s a₁ = 45, not the lock pose', async () => {
     const first = await openDeck(browser(), '#/1');
     const n = await slideWith(first.page, 'euler-gimbal', '"demo":"lock"');
     await first.context.close();
     expect(n).toBeGreaterThan(0);
     const { page, context, problems } = await openDeck(browser(), `#/${n}?a1=45`);
     await settled(page);
-    expect(await slider(page, 'a1').inputValue()).toBe('45');
+    expect(await slider(page, 'a₁').inputValue()).toBe('45');
     expect(await readout(page)).toContain('Ry(45°)');
     expect(page.url()).toContain('a1=45');
     // A change is saved; reloading that URL shows the same state again.
-    await slider(page, 'a0').fill('10');
-    await slider(page, 'a0').press('Enter');
+    await slider(page, 'a₀').fill('10');
+    await slider(page, 'a₀').press('Enter');
     await page.waitForFunction(() => location.hash.includes('a0=10'));
     await page.waitForLoadState('networkidle');
     await page.reload({ waitUntil: 'load' });
     await settled(page);
-    expect(await slider(page, 'a0').inputValue()).toBe('10');
-    expect(await slider(page, 'a1').inputValue()).toBe('45');
+    expect(await slider(page, 'a₀').inputValue()).toBe('10');
+    expect(await slider(page, 'a₁').inputValue()).toBe('45');
     expect(await readout(page)).toContain('Rz(10°) Ry(45°)');
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  it('euler-gimbal: an angle in the URL is put on its slider’s step (a₁ = 89.6 is 90°: the lock its slider shows)', async () => {
+    const first = await openDeck(browser(), '#/1');
+    const n = await slideWith(first.page, 'euler-gimbal', '"demo":"lock"');
+    await first.context.close();
+    const { page, context, problems } = await openDeck(browser(), `#/${n}?a1=89.6&a0=10.4`);
+    await settled(page);
+    expect(await slider(page, 'a₁').inputValue()).toBe('90');
+    expect(await slider(page, 'a₀').inputValue()).toBe('10');
+    const text = await readout(page);
+    expect(text).toContain('Rz(10°) Ry(90°)');
+    expect(text).toContain('gimbal lock (|cos a₁| = 0.000)');
     expect(problems).toEqual([]);
     await context.close();
   });

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
 import { parseHash } from '../../src/url/hash';
-import { SCENES, resolveSceneParams, validateSceneParams, type SceneId } from '../../src/scenes/catalog';
+import { SCENES, onStep, resolveSceneParams, validateSceneParams, type SceneId } from '../../src/scenes/catalog';
 
 const IDS = Object.keys(SCENES) as SceneId[];
 
@@ -49,6 +49,28 @@ describe('scene state in the URL', () => {
       [2.5, 1.5, -1.5],
       [6, 1.5, 1],
     ]);
+  });
+
+  it('puts an angle in degrees on its slider’s step: θ = 45.5 is 46°, as the slider and the readout show it (issue 24)', () => {
+    expect(paramsFromQuery('quaternion-box', {}, { angle: '45.5' }).angle).toBe(46);
+    expect(paramsFromQuery('quaternion-box', {}, { angle: '45.4' }).angle).toBe(45);
+    expect(paramsFromQuery('quaternion-box', {}, { angle: '-45.5' }).angle).toBe(-46);
+    // the near-lock a₁ = 89.9999 is the lock pose its slider shows (90), not "Ry(90°)" computed at 89.9999°
+    expect(paramsFromQuery('euler-gimbal', {}, { a1: '89.9999' }).a1).toBe(90);
+    let degrees = 0;
+    for (const id of IDS) {
+      for (const [k, spec] of Object.entries(SCENES[id].params)) {
+        if (spec.type !== 'number' || spec.unit !== 'deg') continue;
+        degrees++;
+        expect(spec.step, `${id}.${k}`).toBe(1);
+        const x = paramsFromQuery(id, {}, { [k]: String(spec.min + 10.6) })[k];
+        expect(x, `${id}.${k}`).toBe(spec.min + 11);
+        expect(onStep(spec, x as number)).toBe(x);
+      }
+    }
+    expect(degrees).toBe(14); // every deg() parameter of the catalog
+    // Numbers that are not angles keep their digits (a reload puts t where it was).
+    expect(paramsFromQuery('slerp-movers', {}, { t: '0.1234' }).t).toBe(0.1234);
   });
 
   it('of a repeated key, keeps the last valid value (a trailing bad one does not wipe a good one)', () => {

@@ -71,7 +71,7 @@ function addControls(kit: Kit, fig: GimbalFigure, current: () => DemoView): Cont
     kit.stop();
     current().enter();
   });
-  const play = kit.playButton('단계별 재생 (a0 → a1 → a2)', () => stepThrough(fig));
+  const play = kit.playButton('단계별 재생 (a₀ → a₁ → a₂)', () => stepThrough(fig));
   const equal = () => {
     kit.stop();
     Object.assign(state, { order: 'ZYX', kind: 'euler', a0: 90, a1: 90, a2: 90, demo: 'equivalence' });

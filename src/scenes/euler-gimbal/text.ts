@@ -1,8 +1,13 @@
-// The words and formulas of the `euler-gimbal` readout and labels (numbers from logic.ts).
-import { fmt } from '../kit/format';
+// The words and formulas of the `euler-gimbal` readout and labels (numbers from logic.ts). The
+// three angles are a₀, a₁, a₂ in the order they are applied, as on the slides and in the converter.
+import { fmtShort } from '../kit/format';
 import type { EulerKind, EulerOrder, Vec3 } from '../../math';
 
 const PRIMES = ['', '′', '″'];
+/** The angles' names: a₀, a₁, a₂. */
+export const ANGLE_NAMES = ['a₀', 'a₁', 'a₂'] as const;
+/** An angle in degrees with the digits it has, up to four decimals (90 is "90", 89.9999 is "89.9999", not "90"). */
+export const angleText = (x: number): string => fmtShort(x, 4);
 const AXIS_NAMES = ['x', 'y', 'z'];
 
 export const kindName = (k: EulerKind) => (k === 'euler' ? 'Euler' : 'Fixed');
@@ -11,22 +16,22 @@ export const kindName = (k: EulerKind) => (k === 'euler' ? 'Euler' : 'Fixed');
 export const ringLetter = (kind: EulerKind, axis: number, slider: number): string =>
   kind === 'euler' ? AXIS_NAMES[axis] + PRIMES[slider] : AXIS_NAMES[axis].toUpperCase();
 
-/** The label of slider i: "a0: x 축 (°)", "a1: y′ 축 (°)" (moving axes) or "a0: 고정 X 축 (°)". */
+/** The label of slider i: "a₀: x 축 (°)", "a₁: y′ 축 (°)" (moving axes) or "a₀: 고정 X 축 (°)". */
 export function sliderName(order: EulerOrder, kind: EulerKind, i: number): string {
   const a = order[i];
-  return kind === 'euler' ? `a${i}: ${a.toLowerCase()}${PRIMES[i]} 축 (°)` : `a${i}: 고정 ${a} 축 (°)`;
+  return kind === 'euler' ? `${ANGLE_NAMES[i]}: ${a.toLowerCase()}${PRIMES[i]} 축 (°)` : `${ANGLE_NAMES[i]}: 고정 ${a} 축 (°)`;
 }
 
 /** "XYZ Euler (moving axes): R = Rx(30°) Ry(45°) Rz(60°)", the product in the kind's order. */
 export function productCaption(order: EulerOrder, kind: EulerKind, a: Vec3): string {
-  const f = (i: number) => `R${order[i].toLowerCase()}(${fmt(a[i], 0)}°)`;
+  const f = (i: number) => `R${order[i].toLowerCase()}(${angleText(a[i])}°)`;
   const product = kind === 'euler' ? `${f(0)} ${f(1)} ${f(2)}` : `${f(2)} ${f(1)} ${f(0)}`;
   return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: R = ${product}`;
 }
 
 /** "(60, −45, 30)" for plain text. */
-export const anglesText = (v: Vec3): string => `(${v.map((x) => fmt(x, 0)).join(', ')})`;
+export const anglesText = (v: Vec3): string => `(${v.map(angleText).join(', ')})`;
 
 /** One side of the ghost equation as TeX: R^{ZYX}_{Euler}(90°, 90°, 90°). */
 export const texSide = (o: EulerOrder, k: EulerKind, v: Vec3): string =>
-  `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => fmt(x, 0) + '^\\circ').join(',')})`;
+  `R^{${o}}_{\\text{${kindName(k)}}}(${v.map((x) => angleText(x) + '^\\circ').join(',')})`;

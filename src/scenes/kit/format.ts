@@ -43,3 +43,27 @@ export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\
 
 /** A formatted number written after an operator: a negative one in parentheses ("30° + (−90°)", never "+ −90°"). */
 export const operand = (s: string): string => (s.startsWith('−') ? `(${s})` : s);
+
+const SUPERSCRIPT: Readonly<Record<string, string>> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** Small numbers in scientific notation (1.7×10⁻⁶; `tex`: 1.7 \times 10^{-6}), from 10⁻³ up with three decimals, exact zeros as 0. */
+export function fmtSci(x: number, tex = false): string {
+  if (x === 0 || !Number.isFinite(x)) return fmt(x, 0);
+  if (Math.abs(x) >= 1e-3) return fmt(x, 3);
+  const [m, e] = x.toExponential(1).split('e');
+  const exp = String(Number(e));
+  const mantissa = m.replace('-', '−');
+  return tex ? `${mantissa} \\times 10^{${exp}}` : `${mantissa}×10${[...exp].map((c) => SUPERSCRIPT[c] ?? c).join('')}`;
+}

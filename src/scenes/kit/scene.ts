@@ -24,7 +24,7 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import type { WebGLRenderer } from 'three';
-import { SCENES, type ParamSpec, type SceneId, type SceneParams, type SceneState } from '../catalog';
+import { SCENES, onStep, type ParamSpec, type SceneId, type SceneParams, type SceneState } from '../catalog';
 import type { MountScene, SceneHandle, SceneHost } from '../types';
 import { addReset, createGui, refreshGui } from './gui';
 import { playFor } from './play';
@@ -241,8 +241,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     for (const [k, spec] of Object.entries(this.specs)) {
       const v = state[k];
       if (spec.type !== 'number' || typeof v !== 'number' || v === (before as Record<string, unknown>)[k]) continue;
-      const digits = Math.max(0, Math.ceil(-Math.log10(spec.step) - 1e-9));
-      state[k] = Math.min(spec.max, Math.max(spec.min, Number(v.toFixed(digits))));
+      state[k] = onStep(spec, v);
     }
   }
 

@@ -1,7 +1,7 @@
 // What the `two-vectors` readout says, as strings: the chosen formula with live numbers (basic: r̂
 // and θ = acos(v1·v2); stable: q = (s/2, r/s); robust: quat.fromUnitVectors), q and |q| − 1, how
 // far q v1 q⁻¹ lands from v2 for all three formulas, and a note for the special cases. Pure.
-import { fmt, fmtShort } from '../kit/format';
+import { fmt, fmtSci, fmtShort } from '../kit/format';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
 
 export interface ReadoutLine {
@@ -18,28 +18,8 @@ export interface TwoVectorsText {
 }
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
-const SUP: Record<string, string> = {
-  '-': '⁻',
-  '0': '⁰',
-  '1': '¹',
-  '2': '²',
-  '3': '³',
-  '4': '⁴',
-  '5': '⁵',
-  '6': '⁶',
-  '7': '⁷',
-  '8': '⁸',
-  '9': '⁹',
-};
-
 /** Tiny errors in scientific notation (2.2×10⁻¹⁶), exact zeros as 0; `tex` for KaTeX. */
-function sci(x: number, tex = false): string {
-  if (x === 0 || !Number.isFinite(x)) return fmt(x, 0);
-  if (Math.abs(x) >= 1e-3) return fmt(x, 3);
-  const [m, e] = x.toExponential(1).split('e');
-  const exp = String(Number(e));
-  return tex ? `${m} \\times 10^{${exp}}` : `${m}×10${[...exp].map((c) => SUP[c] ?? c).join('')}`;
-}
+const sci = fmtSci;
 
 /** For KaTeX: a tuple whose tiny non-zero entries show in scientific notation instead of as 0. */
 const tuple = (v: readonly number[], d = 3) =>
