@@ -19,7 +19,8 @@ export interface ParsedHash {
 export type SceneQuery = Record<string, string | readonly string[]>;
 
 const MAX_QUERY_KEYS = 16;
-const MAX_VALUE_LENGTH = 200;
+/** The longest value kept: the longest a scene's text parameter takes (the rotation converter's field, 600 characters). */
+export const MAX_VALUE_LENGTH = 600;
 
 /**
  * Parses `#/N` or `#/N?k=v&…` (N 1-based) for a deck of `count` slides. Anything else — empty,

@@ -205,6 +205,47 @@ describeBrowser('rotation workbench', () => {
     await context.close();
   });
 
+  it('"이 회전을 장면에서 보기" is on every converter slide, fresh from a link, and names the quaternion-box slide converter.html names', async () => {
+    const first = await openDeck(browser(), '#/1');
+    const all = await sceneSlides(first.page);
+    await first.context.close();
+    const box = all.find((s) => s.id === 'quaternion-box')!.slide;
+    const converterSlides = all.filter((s) => s.id === 'rotation-converter').map((s) => s.slide);
+    expect(converterSlides.length).toBeGreaterThanOrEqual(3);
+    for (const n of converterSlides) {
+      // A fresh load on the slide: the chapters after it have not loaded (the link must not depend on them).
+      const { page, context, problems } = await openDeck(browser(), `#/${n}`);
+      await waitSceneReady(page);
+      const link = page.locator(`${CURRENT} a[data-open-scene]`);
+      expect(await link.isVisible(), `slide ${n}`).toBe(true);
+      expect(await link.getAttribute('href'), `slide ${n}`).toMatch(new RegExp(`^#/${box}\\?angle=\\d+&axis=`));
+      expect(problems).toEqual([]);
+      await context.close();
+    }
+    const context = await browser().newContext({ viewport: { width: 1280, height: 720 } });
+    const page = await context.newPage();
+    await openConverter(page);
+    await type(page, 'axis-angle', '0, 0, 1, 37.25');
+    const link = page.locator('a[data-open-scene]');
+    expect(await link.getAttribute('href')).toBe(`./#/${box}?angle=37&axis=0%2C0%2C1&negate=false`);
+    expect(await link.innerText()).toBe('이 회전을 장면에서 보기 (quaternion-box, 각도는 1° 단위: 37.25° → 37°)');
+    // A typed full-precision 4×4 (over 200 characters) is kept in the URL: a reload shows it as typed.
+    // (70.7° about (0.2, −0.5, 0.84), shortest round-trip digits, one row per line, a space after each comma)
+    const m4 = [
+      '0.357364862669089,  -0.8618066353860884,  -0.3599717740795976, 0',
+      '0.7273078623992925,  0.4985885743052248,  -0.471627720627674,  0',
+      '0.5859297126974148, -0.09326712591686895,  0.8049767791691459, 0',
+      '0,                   0,                    0,                  1',
+    ].join('\n');
+    expect(m4.length).toBeGreaterThan(200);
+    await type(page, 'mat4', m4);
+    await page.waitForFunction(() => location.hash.includes('form=mat4'));
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForSelector('[data-scene="rotation-converter"][data-ready="true"]');
+    expect(await field(page, 'mat4').inputValue()).toBe(m4);
+    await context.close();
+  });
+
   it('sphere-paths: t = 0 and t = 1 land on the keys for every method; a half turn between keys stays defined', async () => {
     const { page, context, problems } = await openDeck(browser(), '#/1');
     const [slide] = (await sceneSlides(page)).filter((s) => s.id === 'sphere-paths').map((s) => s.slide);
@@ -226,9 +267,11 @@ describeBrowser('rotation workbench', () => {
     };
     const start = await at('t=0&ortho=true&squad=true');
     for (const m of ['euler', 'ortho', 'nlerp', 'slerp', 'squad']) expect(start[m]?.[1], m).toBe('0° (회전 없음)');
-    expect(start.matrix[1]).toBe('회전 아님: det 1.000');
+    // At a key the matrix lerp is that key (issue 24: it said "회전 아님: det 1.000").
+    expect(start.matrix[1]).toBe('0° (회전 없음)');
     const end = await at('t=1&ortho=true&squad=true');
-    for (const m of ['euler', 'ortho', 'nlerp', 'slerp', 'squad']) expect(end[m]?.[1], m).toBe('127.3° (0.0, 0.7, 0.7)');
+    for (const m of ['euler', 'matrix', 'ortho', 'nlerp', 'slerp', 'squad']) expect(end[m]?.[1], m).toBe('127.3° (0.0, 0.7, 0.7)');
+    expect((await at('t=0.5')).matrix[1]).toMatch(/^회전 아님: det 0\.\d{3}$/);
     for (const m of ['euler', 'ortho', 'nlerp', 'squad']) expect(end[m]?.[2], m).toBe('0.0°');
     // Half turn about y between the keys (antiparallel x and z tips): the re-orthonormalised lerp has no answer at t = ½.
     const half = await at('t=0.5&ortho=true&k1=0,180,0');

@@ -6,7 +6,10 @@ import fc from 'fast-check';
 import { Euler, Quaternion } from 'three';
 import { euler, forms, quat, type EulerKind, type EulerOrder, type Quat } from '../../src/math';
 import type { RotationForm } from '../../src/math/forms';
-import { parseList, pastedOrder, splitList } from '../../src/scenes/rotation-converter/parse';
+import { MAX_FIELD_LENGTH, parseList, pastedOrder, splitList } from '../../src/scenes/rotation-converter/parse';
+import { SCENES, resolveSceneParams } from '../../src/scenes/catalog';
+import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
+import { MAX_VALUE_LENGTH, formatHash, parseHash } from '../../src/url/hash';
 import {
   converterModel,
   dependsOn,
@@ -272,5 +275,39 @@ describe('lines of code', () => {
   it('the quaternion-box link carries the rotation as its axis and angle', () => {
     const m = model({ form: 'axis-angle', value: '1, 0, -1, 60' });
     expect(m.boxQuery).toEqual({ angle: '60', axis: '0.7071,0,-0.7071', negate: 'false' });
+    expect(m.boxLabel).toBe('이 회전을 장면에서 보기 (quaternion-box)');
+  });
+
+  it('the link’s angle is on the box’s whole-degree step, and its text says so when that rounds the rotation', () => {
+    const m = model({ form: 'axis-angle', value: '0, 0, 1, 37.25' });
+    expect(m.boxQuery.angle).toBe('37');
+    expect(paramsFromQuery('quaternion-box', {}, m.boxQuery).angle).toBe(37); // what the box will show
+    expect(m.boxLabel).toBe('이 회전을 장면에서 보기 (quaternion-box, 각도는 1° 단위: 37.25° → 37°)');
+  });
+});
+
+describe('what was typed is what a link keeps', () => {
+  // A full-precision 4×4 (the z 30° rotation, shortest round-trip digits), one row per line: ~200+ characters.
+  const q = quat.fromAxisAngle([0.2, -0.5, 0.84], 1.234);
+  const m4 = formatValues(forms.write(q, 'mat4', settingsOf(BASE)), 'mat4').replace(/\d\.\d+/g, (x) => String(Number(x) + 1e-12));
+
+  it('a field takes as much as the URL keeps: the catalog’s value length is the field’s, and the hash keeps it', () => {
+    expect(MAX_FIELD_LENGTH).toBe(SCENES['rotation-converter'].params.value.maxLength);
+    expect(MAX_VALUE_LENGTH).toBeGreaterThanOrEqual(MAX_FIELD_LENGTH);
+  });
+
+  it('a typed full-precision 4×4 (longer than the old 200-character limit) comes back from the link as typed', () => {
+    expect(m4.length).toBeGreaterThan(200);
+    expect(m4.length).toBeLessThanOrEqual(MAX_FIELD_LENGTH);
+    expect(readField('mat4', m4, settingsOf(BASE)).reading?.q).toBeTruthy();
+    const base = resolveSceneParams('rotation-converter', {});
+    const state = { ...base, form: 'mat4', value: m4 };
+    const hash = formatHash(3, queryFromParams('rotation-converter', state, base));
+    const back = paramsFromQuery('rotation-converter', base, parseHash(hash, 10).query);
+    expect(back.value).toBe(m4);
+    expect(back.form).toBe('mat4');
+    // …and the longest text a field accepts, too.
+    const longest = '1, 0, 0, 0' + ' '.repeat(MAX_FIELD_LENGTH - 10);
+    expect(paramsFromQuery('rotation-converter', base, parseHash(formatHash(0, { value: longest }), 10).query).value).toBe(longest);
   });
 });

@@ -1,7 +1,7 @@
 // The deck's address: #/N with an optional scene query (src/url/hash.ts).
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { formatHash, parseHash } from '../../src/url/hash';
+import { MAX_VALUE_LENGTH, formatHash, parseHash } from '../../src/url/hash';
 
 describe('parseHash', () => {
   it('reads #/N (1-based) and its scene query', () => {
@@ -30,7 +30,9 @@ describe('parseHash', () => {
     const q = parseHash('#/2?__proto__=1&constructor=2&t=%ZZ&ok=1&=3&x', 10).query;
     expect(Object.keys(q)).toEqual(['constructor', 'ok']);
     expect(Object.getPrototypeOf(q)).toBeNull();
-    expect(parseHash(`#/2?t=${'9'.repeat(500)}`, 10).query).toEqual({});
+    // Values are bounded: the longest a scene takes (the converter's field, MAX_VALUE_LENGTH) is kept, a longer one dropped.
+    expect(parseHash(`#/2?t=${'9'.repeat(MAX_VALUE_LENGTH + 1)}`, 10).query).toEqual({});
+    expect(parseHash(`#/2?t=${'9'.repeat(MAX_VALUE_LENGTH)}`, 10).query).toEqual({ t: '9'.repeat(MAX_VALUE_LENGTH) });
   });
   it('keeps every value of a repeated key, in order (the scene picks the last valid one)', () => {
     expect(parseHash('#/2?t=0.5&t=abc', 10).query).toEqual({ t: ['0.5', 'abc'] });

@@ -16,6 +16,7 @@ import {
 } from '../../math';
 import type { FormSettings, Reading, RotationForm } from '../../math/forms';
 import { fmtShort } from '../kit/format';
+import { SCENES, onStep } from '../catalog';
 import { snippets, type Snippet } from './code';
 import { FORM_NAMES, fixLabel, issueMessage, type Message } from './messages';
 import { parseList, type Item } from './parse';
@@ -52,8 +53,10 @@ export interface ConverterModel {
   readonly code: readonly Snippet[];
   /** The Mover's transform: the rotation at the box's place above the grid. */
   readonly matrix: Mat4;
-  /** The rotation as `quaternion-box` parameters: angle (degrees) about a unit axis. */
+  /** The rotation as `quaternion-box` parameters: angle (whole degrees, the box's step) about a unit axis. */
   readonly boxQuery: Readonly<Record<string, string>>;
+  /** The link's text: "이 회전을 장면에서 보기 (quaternion-box)", saying so when the angle was rounded to the box's step. */
+  readonly boxLabel: string;
 }
 
 /** Where the Mover's centre sits (as in quaternion-box: the 3×3×3 box clears the ground at any orientation). */
@@ -174,11 +177,21 @@ function eulerNotes(q: Quat, s: FormSettings): FieldMessage[] {
 const emptyRecord = <T>(make: (f: RotationForm) => T): Record<RotationForm, T> =>
   Object.fromEntries(forms.FORMS.map((f) => [f, make(f)])) as Record<RotationForm, T>;
 
-/** The rotation's `quaternion-box` parameters: its axis-angle (degrees), q itself (not −q). */
-function boxQuery(q: Quat): Record<string, string> {
+/**
+ * The rotation's `quaternion-box` parameters: its axis-angle, q itself (not −q). The box's angle
+ * slider moves in whole degrees (a link's angle is put on that step), so the angle is sent rounded
+ * to it, and the link's text says so when that changes it.
+ */
+function boxLink(q: Quat): { query: Record<string, string>; label: string } {
   const { axis, angle } = quat.toAxisAngle(q);
   const r = (x: number) => String(Math.round(x * 1e4) / 1e4 + 0);
-  return { angle: r(toDegrees(angle)), axis: axis.map(r).join(','), negate: 'false' };
+  const degrees = toDegrees(angle);
+  const shown = onStep(SCENES['quaternion-box'].params.angle, degrees);
+  const rounded = Math.abs(shown - degrees) > 1e-6;
+  return {
+    query: { angle: String(shown + 0), axis: axis.map(r).join(','), negate: 'false' },
+    label: `이 회전을 장면에서 보기 (quaternion-box${rounded ? `, 각도는 1° 단위: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
+  };
 }
 
 /** Everything the converter shows for `state`. */
@@ -196,5 +209,6 @@ export function converterModel(state: ConverterState): ConverterModel {
     for (const f of forms.FORMS) messages[f] = f === state.form ? source.messages : [why];
   }
   const matrix = mat4.fromOrientationAndPos(q, BOX_POSITION);
-  return { q, ok, texts, messages, code: snippets(q, s.order, s.kind), matrix, boxQuery: boxQuery(q) };
+  const box = boxLink(q);
+  return { q, ok, texts, messages, code: snippets(q, s.order, s.kind), matrix, boxQuery: box.query, boxLabel: box.label };
 }

@@ -207,6 +207,7 @@ export class ConverterPanel {
     (this.selects.layout as HTMLInputElement).checked = state.layout === 'column';
     this.renderCode(model);
     if (sceneHref) this.link.href = sceneHref;
+    if (this.link.textContent !== model.boxLabel) this.link.textContent = model.boxLabel;
     this.link.hidden = sceneHref === null;
   }
 

@@ -2,6 +2,7 @@
 // cos(30), pi/4) and its own Korean messages. Numbers are separated by commas, semicolons,
 // newlines or spaces; brackets around a pasted list ([…], {…}, Quaternion(…)) are dropped. Pure.
 import { evaluate } from '../../exercises/expr';
+import { SCENES } from '../catalog';
 
 /** A typed number and the unit its expression names: 'deg' (°, acos…), 'rad' (π without °) or 'none'. */
 export interface Item {
@@ -12,8 +13,11 @@ export interface Item {
 export type ParsedList =
   { readonly ok: true; readonly items: readonly Item[]; readonly text: string } | { readonly ok: false; readonly message: string };
 
-/** The longest text a field accepts (a 4×4 matrix written with expressions fits). */
-export const MAX_FIELD_LENGTH = 600;
+/**
+ * The longest text a field accepts (a 4×4 matrix written with expressions fits): the catalog's
+ * length of the value kept in the URL, so whatever a field accepts a link keeps.
+ */
+export const MAX_FIELD_LENGTH = SCENES['rotation-converter'].params.value.maxLength;
 
 const FUNCTION_AT_END = /(?:^|[^a-z])(?:a?sin|a?cos|a?tan|arc(?:sin|cos|tan)|sqrt|abs)$/i;
 
