@@ -6,7 +6,7 @@ export const EXERCISES = {
   'quat-from-axis-angle': 'z축 90°, y축 60°, y축 45° 사원수',
   'quat-compose': 'Y축 45° 후 X축 90° 결합',
   'angle-lerp': 'θ = 30°, φ = 390° 보간',
-  'quat-two-vectors': '벡터 v1 을 v2 로 돌리는 사원수',
+  'quat-two-vectors': '벡터 v₁ 을 v₂ 방향으로 돌리는 사원수',
 } as const;
 
 export type ExerciseId = keyof typeof EXERCISES;

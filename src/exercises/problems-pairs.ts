@@ -75,7 +75,7 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
     len2 = vec.length(v2);
   return {
     title: '두 벡터 사이의 사원수',
-    prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
+    prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 방향으로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
     note: SIGN_NOTE_SHORT,
     groups: [
       scalarGroup(
@@ -103,7 +103,7 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
         mistakes: distinct(quatValues(q), true, [
           { values: quatValues(printed), message: '슬라이드에 인쇄된 (2s, r/s) 식입니다: 올바른 식은 q = (s/2, r/s), s = √(2(1 + v̂₁·v̂₂))' },
           { values: quatValues(rawAxisQ), message: '정규화하지 않은 외적을 축으로 썼습니다: v = sin(θ/2) r̂ 이어야 합니다' },
-          { values: quatValues(quat.conjugate(q)), message: '방향이 반대입니다: v₁ 을 v₂ 로 돌리는 회전입니다 (축 v₁ × v₂)' },
+          { values: quatValues(quat.conjugate(q)), message: '방향이 반대입니다: v₁ 을 v₂ 방향으로 돌리는 회전입니다 (축 v₁ × v₂)' },
         ]),
       }),
     ],

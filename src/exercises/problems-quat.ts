@@ -36,7 +36,7 @@ export function buildBasics(q: Quat): Built {
     .join(' + ');
   return {
     title: '사원수의 크기, 정규화, 켤레, 역',
-    prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역 사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
+    prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
     groups: [
       scalarGroup('norm', '|q| (크기)', n, [{ values: [n * n], message: '제곱근을 씌우세요: |q| = √(w² + x² + y² + z²)' }]),
       quatGroup('normalized', 'q′ = q / |q| (정규화)', qn, {
@@ -52,11 +52,11 @@ export function buildBasics(q: Quat): Built {
           { values: neg(quatValues(qn)), message: 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q* = (w, −v)' },
         ]),
       }),
-      quatGroup('inverse', 'q′⁻¹ (역 사원수)', inv, {
+      quatGroup('inverse', 'q′⁻¹ (역사원수)', inv, {
         signFree: false,
         mistakes: distinct(quatValues(inv), false, [
           { values: quatValues(invRaw), message: '그것은 정규화하기 전 q 의 역 q*/|q|² 입니다: q′ 의 역을 구하세요' },
-          { values: quatValues(qn), message: '역 사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다' },
+          { values: quatValues(qn), message: '역사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다' },
         ]),
       }),
       quatGroup('product', 'q′ q′⁻¹', prod, { signFree: false }),

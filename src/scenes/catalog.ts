@@ -162,7 +162,7 @@ export const SCENES = {
     title: '특정 점을 중심으로 회전',
     params: {
       angle: deg('y축 회전 θ (°)', -180, 180, -45),
-      mode: choice('보기', { composed: '나눠서: m2 · m = R·T', 'at-once': '한꺼번에: [R | t] = T·R', both: '둘 다 겹쳐 보기' }, 'both'),
+      mode: choice('보기', { composed: '나눠서: m2 · m = R·T', 'at-once': '한꺼번에: [R | d] = T·R', both: '둘 다 겹쳐 보기' }, 'both'),
     },
   },
   'slerp-movers': {
@@ -224,7 +224,7 @@ export const SCENES = {
     title: '동차 좌표: 점과 벡터',
     params: {
       angle: deg('y축 회전 θ (°)', -180, 180, 45),
-      translate: vec3(['이동 t 의 x', '이동 t 의 y', '이동 t 의 z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
+      translate: vec3(['이동 d 의 x', '이동 d 의 y', '이동 d 의 z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
     },
   },
   'rotation-converter': {

@@ -24,7 +24,7 @@ describeBrowser('scene controls', () => {
   const browser = useBrowser();
 
   const cases = [
-    { id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
+    { id: 'homogeneous', key: 'translate', name: '이동 d 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
     {
       slide: 58,
       id: 'quaternion-box',

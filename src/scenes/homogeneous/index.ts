@@ -1,5 +1,5 @@
 // Scene `homogeneous` (@slide cyclone-why-4x4): "3차원 포인트 (x, y, z, 1), 3차원 벡터 (x, y, z, 0)". One 4×4 matrix
-// M = [R | t] acts on a point and on a vector: the point turns and moves, the vector only turns.
+// M = [R | d] acts on a point and on a vector: the point turns and moves, the vector only turns.
 // The smallest complete scene: copy it to start a new one (src/scenes/README.md).
 import { Mesh, MeshLambertMaterial, SphereGeometry, Vector3 } from 'three';
 import type { MountScene } from '../types';
@@ -13,14 +13,14 @@ import { renderTex, texBlock } from '../kit/tex';
 import { fmt, texMatrix } from '../kit/format';
 import type { Vec3 } from '../../math';
 
-/** Two columns, the point's (w = 1) and the vector's (w = 0), as a bmatrix; `color` paints each column. */
+/** Two columns, the point's (h = 1) and the vector's (h = 0), as a bmatrix; `color` paints each column. */
 function texColumns(p: Vec3, v: Vec3, digits: number, color?: readonly [string, string]): string {
   const paint = (x: string, i: number) => (color ? `\\textcolor{${color[i]}}{${x}}` : x);
   const rows = [0, 1, 2].map((k) => `${paint(fmt(p[k], digits), 0)} & ${paint(fmt(v[k], digits), 1)}`);
   return `\\begin{bmatrix}${[...rows, `${paint('1', 0)} & ${paint('0', 1)}`].join('\\\\')}\\end{bmatrix}`;
 }
 
-/** M [p v] = [Mp Mv]: both products in one block, so the w = 0 row is never cut off. */
+/** M [p v] = [Mp Mv]: both products in one block, so the h = 0 row is never cut off. */
 const texProducts = (m: HomogeneousModel): string =>
   `M${texColumns(m.point, m.vector, 0)} = ${texColumns(m.pointOut, m.vectorOut, 2, [ACCENT, PURPLE])}`;
 
@@ -38,14 +38,14 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
   const labels = kit.own(new LabelLayer(host.viewport));
   const colorLabels = () => {
     const muted = host.colors().muted;
-    labels.set('p', 'p (w=1)', muted);
+    labels.set('p', 'p (h=1)', muted);
     labels.set('pp', 'Mp: 이동 + 회전', ACCENT);
-    labels.set('v', 'v (w=0)', muted);
+    labels.set('v', 'v (h=0)', muted);
     labels.set('vv', 'Mv: 회전만', PURPLE);
   };
   colorLabels();
-  const texM = texBlock(host.readout, 'M = [R | t] (y축 회전 + 이동)');
-  const texPV = texBlock(host.readout, '점 p (w = 1): t 가 더해짐 · 벡터 v (w = 0): t 가 사라짐');
+  const texM = texBlock(host.readout, 'M = [R | d] (y축 회전 + 이동 d)');
+  const texPV = texBlock(host.readout, '점 p (h = 1): d 가 더해짐 · 벡터 v (h = 0): d 가 사라짐');
   kit.controls('angle', 'translate');
 
   const o = new Vector3();

@@ -1,5 +1,5 @@
-// State → what the `homogeneous` scene draws: one matrix M = T·R applied to a point (w = 1) and to
-// a vector (w = 0). Pure: tested without a browser.
+// State → what the `homogeneous` scene draws: one matrix M = T·R applied to a point (h = 1) and to
+// a vector (h = 0; the homogeneous coordinate is h on the slides, w being the quaternion's). Pure: tested without a browser.
 import { mat4, quat, toRadians, type Mat4, type Vec3 } from '../../math';
 
 export interface HomogeneousState {

@@ -1,7 +1,7 @@
 // Scene `rotate-about-point`: @slide rotate-about-point, rotate-about-point-code, set-orientation-once.
 // The cyclone box turned about its lower-left corner edge by m2·m = R·T (translate so the corner sits
 // on the y axis, then rotate about the origin) against setOrientationAndPos(c, (1.5, 0, 1.5)) =
-// [R | t] = T·R "at once" (rotate about the box's own centre, then translate). The unrotated box m
+// [R | d] = T·R "at once" (rotate about the box's own centre, then translate). The unrotated box m
 // stays as a ghost; arcs show what swings where. The mode shows one way, the other, or both.
 import type { MountScene } from '../types';
 import { defineScene } from '../kit/scene';
@@ -34,18 +34,18 @@ const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
 /** Each mode's caption and formula. */
 const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPointModel): string }>> = {
   composed: {
-    caption: 'm2 * m = R·T: 먼저 T (꼭지점 → 원점), 그다음 원점 기준 R',
+    caption: 'm2 * m = R·T: 먼저 T (꼭짓점 → 원점), 그다음 원점 기준 R',
     tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, 2)}`,
   },
   'at-once': {
-    caption: 'setOrientationAndPos(c, t) = [R | t] = T·R: 먼저 R (박스 중심), 그다음 T',
-    tex: (m) => `[R \\mid \\mathbf t] = T\\,R = ${texMatrix(m.atOnce, 4, 2)}`,
+    caption: 'setOrientationAndPos(c, d) = [R | d] = T·R: 먼저 R (박스 중심), 그다음 T',
+    tex: (m) => `[R \\mid \\mathbf d] = T\\,R = ${texMatrix(m.atOnce, 4, 2)}`,
   },
   both: {
-    caption: '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R t 대 t',
+    caption: '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R d 대 d',
     // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
     tex: (m) =>
-      `R = ${texMatrix(mat4.getMat3(m.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf t] \\\\ T\\,R &= [R \\mid \\mathbf t] \\end{aligned} \\\\ R\\mathbf t = ${texVec(m.rotatedT)},\\ \\ \\mathbf t = ${texVec(mat4.getTranslation(m.atOnce))}`,
+      `R = ${texMatrix(mat4.getMat3(m.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf d] \\\\ T\\,R &= [R \\mid \\mathbf d] \\end{aligned} \\\\ R\\mathbf d = ${texVec(m.rotatedT)},\\ \\ \\mathbf d = ${texVec(mat4.getTranslation(m.atOnce))}`,
   },
 };
 
@@ -62,7 +62,7 @@ function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mo
     lines.line(0, MODE_LINES[mode].caption, MODE_LINES[mode].tex(m));
     const text = m.same
       ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
-      : 'R·T 는 꼭지점이 원점에, T·R 은 중심이 t 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R t 를 넣으세요: setOrientationAndPos(c, R t).';
+      : 'R·T 는 꼭짓점이 원점에, T·R 은 중심이 d 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R d 를 넣으세요: setOrientationAndPos(c, R d).';
     if (lines.note.textContent !== text) lines.note.textContent = text;
   };
 }
@@ -81,7 +81,7 @@ export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
   const setLabels = () => {
     labels.set('ghost', 'm (이동만)', host.colors().muted);
     labels.set('rt', 'm2·m = R·T', ACCENT);
-    labels.set('tr', '[R | t] = T·R', PURPLE);
+    labels.set('tr', '[R | d] = T·R', PURPLE);
     labels.set('pivot', '회전축 (원점)', ACCENT);
   };
   setLabels();

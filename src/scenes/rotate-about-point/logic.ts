@@ -12,7 +12,7 @@ import { mat4, quat, toRadians, type Mat4, type Quat, type Vec3 } from '../../ma
 /** The slides' translation (1.5, 0, 1.5): half the 3×3×3 box, so its corner edge sits on the y axis. */
 export const T: Vec3 = [1.5, 0, 1.5];
 export const HALF = 1.5;
-/** The box's "왼쪽 아래 꼭지점" in its own coordinates: the vertical corner edge at x = z = −1.5 (shown at y = 0). */
+/** The box's "왼쪽 아래 꼭짓점" in its own coordinates: the vertical corner edge at x = z = −1.5 (shown at y = 0). */
 export const CORNER_LOCAL: Vec3 = [-HALF, 0, -HALF];
 export const AXIS: Vec3 = [0, 1, 0];
 

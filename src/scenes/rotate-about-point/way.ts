@@ -21,7 +21,7 @@ import { ARC_POINTS, CORNER_LOCAL, HALF } from './logic';
 
 const CORNER_COLOR = '#24292f';
 
-/** The corner-edge marker (the "왼쪽 아래 꼭지점" seen from above: the vertical edge at x = z = −1.5), one geometry for all boxes. */
+/** The corner-edge marker (the "왼쪽 아래 꼭짓점" seen from above: the vertical edge at x = z = −1.5), one geometry for all boxes. */
 export class CornerMarker {
   private readonly geometry = new CylinderGeometry(0.08, 0.08, 2 * HALF + 0.06, 10);
   private readonly material = new MeshBasicMaterial({ color: CORNER_COLOR });
