@@ -52,10 +52,10 @@ describe('slide lint', () => {
     const cases: [string, RegExp][] = [
       ['## 아직 까지 다루지 않은 부분', /아직까지/],
       ['- 회전을 고려 하지 않았음', /고려하/],
-      ['- p 를 회전 시키려면..', /회전시키/],
+      ['- 점을 회전 시키려면', /회전시키/],
       ['- 변환된 축에 해당 됨', /해당됨/],
       ['## Axis angle를 이용한 벡터 회전', /Axis angle을/],
-      ['- Unit quaternion라고 하며', /quaternion이라고/],
+      ['- 이를 quaternion라고 하며', /사원수라고/],
       ['- 3x3 행렬이 아닌 4x4을 사용', /4x4를/],
       ['- 복소수 slerp과 동일', /slerp와/],
     ];
@@ -73,6 +73,36 @@ describe('slide lint', () => {
       '## Axis angle을 이용한 벡터 회전',
     ];
     for (const line of fixed) expect(lintProse(src(line)), line).toEqual([]);
+  });
+
+  it('the second edit’s rules (issue 24): 사이시옷, spacing, one term, English in Korean, attached particles — each line one finding, its fix none', () => {
+    const cases: [string, string, RegExp][] = [
+      ['- 결과 값은 30°에서', '- 결괏값은 30°에서', /결괏값/],
+      ['- 원 위의 한 점의 좌표값', '- 원 위의 한 점의 좌푯값', /좌푯값/],
+      ['- 왼쪽 아래 꼭지점을 중심으로', '- 왼쪽 아래 꼭짓점을 중심으로', /꼭짓점/],
+      ['## Slerp 연습: 초기값', '## Slerp 연습: 초깃값', /초깃값/],
+      ['- 어떤 점을 회전 축으로 돌리면', '- 어떤 점을 회전축으로 돌리면', /회전축/],
+      ['- 순서를 바꾸면 같아 짐', '- 순서를 바꾸면 같아짐', /같아짐/],
+      ['- transformMatrix로 부터', '- transformMatrix로부터', /로부터/],
+      ['- 생략..', '- 생략...', /\.\.\./],
+      ['- $q^{-1}$ 는 역 사원수', '- $q^{-1}$ 는 역사원수', /역사원수/],
+      ['- 세 개의 새로운 operation(연산자)을 정의', '- 세 개의 새로운 연산을 정의', /연산/],
+      ['- 각도는 같고, 회전벡터가 반대', '- 각도는 같고, 회전축이 반대', /회전축/],
+      ['참고: 2D rotation is commutative', '참고: 2D 회전은 교환 법칙이 성립함', /교환 법칙/],
+      ['- Gives SLERP formula: $x$', '- SLERP 공식이 됨: $x$', /SLERP 공식/],
+      ['  - no rotation', '  - 회전 없음', /회전 없음/],
+      ['- 두 quaternion에 대한 내적', '- 두 사원수의 내적', /사원수/],
+      ['Note:\nθ 슬라이더를 움직여 t 를 0 에서 1 로', 'Note:\nθ 슬라이더를 움직여 t를 0에서 1로', /붙여 씀/],
+      ['- slerp은 복잡', '- slerp는 복잡', /lerp는/],
+    ];
+    for (const [wrong, right, message] of cases) {
+      const found = lintProse(src(wrong));
+      expect(found, wrong).toHaveLength(1);
+      expect(found[0].message, wrong).toMatch(message);
+      expect(lintProse(src(right)), right).toEqual([]);
+    }
+    // Math and code keep their own spacing: "$\theta$ 를" and "`q1` 을" are not flagged.
+    expect(lintProse(src('- $\\theta$ 를 돌리고 `q1` 을 곱함'))).toEqual([]);
   });
 
   it('keeps display math and fenced code out of the prose it checks', () => {

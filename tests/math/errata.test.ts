@@ -298,7 +298,7 @@ describe('further errata found while checking the slides', () => {
     expect(mat3.approxEqual(euler.toMat3(a, 'XYZ', 'euler'), euler.toMat3(a, 'ZYX', 'fixed'), 1e-2)).toBe(false);
   });
 
-  it('practice code: DEGREES_TO_RADIAN = 3.141592 / 180 truncates π (angles off by ~2e-7 relative)', () => {
+  it('practice code: DEGREES_TO_RADIANS = 3.141592 / 180 truncates π (angles off by ~2e-7 relative)', () => {
     const approx = (45 * 3.141592) / 180;
     expect(Math.abs(approx - deg(45)) / deg(45)).toBeGreaterThan(1e-7);
     expect(angle2d.wrap(deg(390))).toBeCloseTo(deg(30), 14);
