@@ -87,7 +87,7 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
     len2 = vec.length(v2);
   return {
     title: '두 벡터 사이의 사원수',
-    prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
+    prompt: `벡터 $v_1 = ${texInts(v1)}$ 을 $v_2 = ${texInts(v2)}$ 방향으로 돌리는 (가장 작은) 회전을 구하시오: 정규화한 두 벡터의 내적 $\\cos\\theta = \\hat v_1\\cdot\\hat v_2$, 각 $\\theta$ (도), 회전축 $\\hat{\\mathbf r} = \\frac{v_1\\times v_2}{|v_1\\times v_2|}$, 단위 사원수 $q$.`,
     note: SIGN_NOTE_SHORT,
     groups: [
       scalarGroup('cos', 'cos θ = v̂₁ · v̂₂', cos, [
@@ -112,7 +112,7 @@ export function buildTwoVectors(v1: Vec3, v2: Vec3): Built {
           ...axisAngleMistakes({ axis: raw, angleDeg: theta }),
         ],
         messages: {
-          conjugate: '방향이 반대입니다: 그것은 v₂ 를 v₁ 로 돌리는 회전 q* 입니다. 축은 v₁ × v₂ 입니다 (v₂ × v₁ 이 아님)',
+          conjugate: '방향이 반대입니다: 그것은 v₂ 방향을 v₁ 방향으로 돌리는 회전 q* 입니다. 축은 v₁ × v₂ 입니다 (v₂ × v₁ 이 아님)',
           'unnormalized-axis': '정규화하지 않은 외적을 축으로 썼습니다: v = sin(θ/2) r̂ 이어야 합니다 (r̂ = r / |r|)',
         },
       }),

@@ -34,7 +34,7 @@ export function buildBasics(q: Quat): Built {
     .join(' + ');
   return {
     title: '사원수의 크기, 정규화, 켤레, 역',
-    prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역 사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
+    prompt: `사원수 $q = ${qs}$ 가 $(w, x, y, z)$ 순서로 주어졌다. $|q|$, 정규화한 $q' = q/|q|$, 켤레 $q'^*$, 역사원수 $q'^{-1}$, 그리고 $q'\\,q'^{-1}$ 을 계산하시오.`,
     groups: [
       scalarGroup('norm', '|q| (크기)', n, [
         { kind: 'squared-norm', values: [n * n], message: '제곱근을 씌우세요: |q| = √(w² + x² + y² + z²)' },
@@ -54,7 +54,7 @@ export function buildBasics(q: Quat): Built {
           negated: 'w 가 아니라 벡터 부분의 부호를 바꿉니다: q* = (w, −v)',
         },
       }),
-      quatGroup('inverse', 'q′⁻¹ (역 사원수)', inv, {
+      quatGroup('inverse', 'q′⁻¹ (역사원수)', inv, {
         signFree: false,
         mistakes: [
           {
@@ -64,7 +64,7 @@ export function buildBasics(q: Quat): Built {
           },
         ],
         messages: {
-          conjugate: '역 사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다',
+          conjugate: '역사원수는 q′* / |q′|² 입니다: 벡터 부분의 부호가 바뀝니다',
           'negated-conjugate': 'w 의 부호는 그대로 두고 벡터 부분만 바꿉니다: q′⁻¹ = q′* = (w, −v)',
         },
       }),

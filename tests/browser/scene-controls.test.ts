@@ -22,7 +22,7 @@ async function waitQuery(page: Page, key: string, value: string | null): Promise
 
 describeBrowser('scene controls', () => {
   const cases = [
-    { id: 'homogeneous', key: 'translate', name: '이동 t 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
+    { id: 'homogeneous', key: 'translate', name: '이동 d 의 x', initial: '2', set: [-3, 1], first: '-3,0,1', after: '1,0,1' },
     {
       slide: 58,
       id: 'quaternion-box',
