@@ -342,6 +342,14 @@ export const test = base
     return decks;
   });
 
+/** How many pages the PDF the browser prints of `page` has (its print media emulated meanwhile). */
+export async function pdfPages(page: Page): Promise<number> {
+  await page.emulateMedia({ media: 'print' });
+  const pdf = await page.pdf({ preferCSSPageSize: true, printBackground: true });
+  await page.emulateMedia({ media: 'screen' });
+  return (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+}
+
 /** An image's RGBA pixels, row by row. */
 export interface Pixels {
   readonly width: number;

@@ -1,11 +1,22 @@
 // Print / PDF, prepared once for the file's tests: ink drawn over a scene slide in the deck, then
 // the print layout (`?print`) opened in the same browser. One page per slide, every step shown;
 // every scene a real picture of it at its panel size; the ink over its slide and its picture; axe
-// clean on every slide in both themes. A window 600 px or narrower prints the same pages.
+// clean on every slide in both themes. (A window 600 px or narrower: print-narrow.test.ts.)
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { deckReady, deckUrl, describeBrowser, gotoScene, imagePixels, luminance, slideCount, watch, test as base } from './harness';
+import {
+  deckReady,
+  deckUrl,
+  describeBrowser,
+  gotoScene,
+  imagePixels,
+  luminance,
+  pdfPages,
+  slideCount,
+  test as base,
+  watch,
+} from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -34,14 +45,6 @@ async function snapshots(page: Page) {
   for (const { src, ...shot } of shots) out.push({ ...shot, spread: luminance(await imagePixels(page, src)).spread, src: src.length });
   return out;
 }
-
-/** Pages of the PDF the browser prints. */
-const pdfPages = async (page: Page) => {
-  await page.emulateMedia({ media: 'print' });
-  const pdf = await page.pdf({ preferCSSPageSize: true, printBackground: true });
-  await page.emulateMedia({ media: 'screen' });
-  return (pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? []).length;
-};
 
 const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[], where: string) =>
   violations
@@ -144,24 +147,19 @@ describeBrowser('print', () => {
   });
 
   // The print layout shows every slide at slide size with every step revealed: one axe pass over
-  // it checks every slide's text, formulas, listings, figures and exercise cards at once.
+  // it checks every slide's text, formulas, listings, figures and exercise cards at once. In the
+  // dark theme only colours change: its pass runs the colour rule alone.
   for (const scheme of ['light', 'dark'] as const)
     test(`axe finds no serious or critical violation on any slide (${scheme})`, async ({ printed: { print } }) => {
       await print.emulateMedia({ colorScheme: scheme });
       await print.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
       expect(await print.evaluate(() => document.documentElement.lang)).toBe('ko');
-      expect(serious((await new AxeBuilder({ page: print }).analyze()).violations, scheme)).toEqual([]);
+      const axe = new AxeBuilder({ page: print });
+      if (scheme === 'dark') axe.withRules(['color-contrast']);
+      expect(serious((await axe.analyze()).violations, scheme)).toEqual([]);
     });
 
   test('the deck and its print layout logged no problem', ({ printed: { problems } }) => {
     expect(problems).toEqual([]);
-  });
-
-  test('a window 600 px or narrower prints one page per slide too', async ({ decks }) => {
-    const { page } = await decks.open('#/3', { query: '?print', viewport: { width: 400, height: 800 } });
-    await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
-    expect(await pdfPages(page)).toBe(await slideCount(page));
-    // The pages are slides, not the phone's reading layout: the print layout's heading sizes hold.
-    expect(await page.evaluate(() => getComputedStyle(document.querySelector('.slide h2')!).fontSize)).toBe('38px');
   });
 });

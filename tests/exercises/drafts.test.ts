@@ -1,18 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { DRAFTS_KEY, MAX_DRAFT_FIELD, loadDraft, saveDraft } from '../../src/exercises/drafts';
 import { STORAGE_KEY, type StorageLike } from '../../src/exercises/progress';
-
-class MemoryStorage implements StorageLike {
-  readonly map = new Map<string, string>();
-  writes = 0;
-  getItem(k: string): string | null {
-    return this.map.get(k) ?? null;
-  }
-  setItem(k: string, v: string): void {
-    this.writes++;
-    this.map.set(k, v);
-  }
-}
+import { FULL_STORAGE, MemoryStorage } from './storage';
 
 describe('drafts: the variant and the typed answers, kept per exercise', () => {
   it('round-trips the seed and the answers of each group, under their own key', () => {
@@ -94,12 +83,7 @@ describe('drafts: the variant and the typed answers, kept per exercise', () => {
     vi.resetModules(); // "once per visit" is module state
     const drafts = await import('../../src/exercises/drafts');
     const progress = await import('../../src/exercises/progress');
-    const full: StorageLike = {
-      getItem: () => null,
-      setItem: () => {
-        throw Object.assign(new Error('quota'), { name: 'QuotaExceededError' });
-      },
-    };
+    const full = FULL_STORAGE;
     const notify = vi.fn();
     drafts.saveDraft(full, 'quat-basics', { seed: 2, answers: { norm: ['3'] } }, notify);
     progress.record(full, 'quat-basics', 2, false, notify);

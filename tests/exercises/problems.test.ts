@@ -6,42 +6,14 @@ import { EXERCISES, type ExerciseId } from '../../src/exercises/catalog';
 import type { AnswerGroup } from '../../src/exercises/check';
 import { classify } from '../../src/exercises/classify';
 import { makeProblem, type Problem, type ProblemData } from '../../src/exercises/problems';
-
-type Q = [number, number, number, number]; // w, x, y, z
-type V = [number, number, number];
+import { axisAngle, conj, cross, dot, ham, len, rad, unit, type Q, type V } from './reference';
 
 const IDS = Object.keys(EXERCISES) as ExerciseId[];
 const SEEDS = Array.from({ length: 300 }, (_, i) => (i * 2654435761 + 12345) >>> 0 || 1);
-const rad = (d: number) => (d * Math.PI) / 180;
 
-// --- independent reference math -------------------------------------------------------------
-const dot = (a: readonly number[], b: readonly number[]) => a.reduce((s, x, i) => s + x * b[i], 0);
-const len = (a: readonly number[]) => Math.sqrt(dot(a, a));
-const cross = (a: readonly number[], b: readonly number[]): V => [
-  a[1] * b[2] - a[2] * b[1],
-  a[2] * b[0] - a[0] * b[2],
-  a[0] * b[1] - a[1] * b[0],
-];
-const unit = (a: readonly number[]) => a.map((x) => x / len(a));
-/** Hamilton product written from i² = j² = k² = ijk = −1. */
-function ham(a: Q, b: Q): Q {
-  const [a0, a1, a2, a3] = a,
-    [b0, b1, b2, b3] = b;
-  return [
-    a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
-    a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
-    a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
-    a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
-  ];
-}
-const conj = (q: Q): Q => [q[0], -q[1], -q[2], -q[3]];
-const axisAngle = (axis: readonly number[], deg: number): Q => {
-  const u = unit(axis),
-    h = rad(deg) / 2;
-  return [Math.cos(h), Math.sin(h) * u[0], Math.sin(h) * u[1], Math.sin(h) * u[2]];
-};
-/** q p q⁻¹ by two Hamilton products. */
-const sandwich = (q: Q, p: readonly number[]): V => {
+// --- independent reference math (tests/exercises/reference.ts), and two more checks --------------
+/** q p q⁻¹ by two Hamilton products, for any q (q⁻¹ = q* / |q|²); its scalar part must vanish. */
+const sandwichAny = (q: Q, p: readonly number[]): V => {
   const r = ham(ham(q, [0, p[0], p[1], p[2]]), conj(q).map((x) => x / dot(q, q)) as Q);
   expect(Math.abs(r[0])).toBeLessThan(1e-12);
   return [r[1], r[2], r[3]];
@@ -98,7 +70,7 @@ function verify(p: Problem): void {
       const g = group(p, 'q');
       expect(g.signFree).toBe(true);
       expect(closeUpToSign(g.expected, q)).toBe(true);
-      const byQ = sandwich(q, d.p);
+      const byQ = sandwichAny(q, d.p);
       const byR = rodrigues(d.axis, d.angleDeg, d.p);
       expect(close(byQ, byR, 1e-12)).toBe(true);
       // the corrected closed formula, written out here
@@ -118,7 +90,7 @@ function verify(p: Problem): void {
         expect(closeUpToSign(g.expected, axisAngle(t.axis, t.angleDeg))).toBe(true);
         // and the quaternion really turns a vector ⟂ the axis by the angle
         const perp = len(cross(t.axis, [1, 0, 0])) > 0.5 ? cross(t.axis, [1, 0, 0]) : cross(t.axis, [0, 1, 0]);
-        expect(close(sandwich(g.expected as Q, perp), rodrigues(t.axis, t.angleDeg, perp), 1e-12)).toBe(true);
+        expect(close(sandwichAny(g.expected as Q, perp), rodrigues(t.axis, t.angleDeg, perp), 1e-12)).toBe(true);
       });
       break;
     }
@@ -132,12 +104,12 @@ function verify(p: Problem): void {
       // "first, then second about the world axis" on an actual vector, by Rodrigues twice
       const p0: V = [0.3, -1.2, 2.1];
       const onFirst = rodrigues(d.first.axis, d.first.angleDeg, p0);
-      expect(close(sandwich(q, p0), rodrigues(d.second.axis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
+      expect(close(sandwichAny(q, p0), rodrigues(d.second.axis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
       // "second about the box's own axis": the world axis turned by the first rotation
       const turnedAxis = rodrigues(d.first.axis, d.first.angleDeg, d.second.axis);
       const ql = group(p, 'local').expected as Q;
       expect(closeUpToSign(ql, ham(q1, q2))).toBe(true);
-      expect(close(sandwich(ql, p0), rodrigues(turnedAxis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
+      expect(close(sandwichAny(ql, p0), rodrigues(turnedAxis, d.second.angleDeg, onFirst), 1e-12)).toBe(true);
       break;
     }
     case 'angle-lerp': {
@@ -167,7 +139,7 @@ function verify(p: Problem): void {
       expect(close(axis, unit(cross(d.v1, d.v2)), 1e-12)).toBe(true);
       const q = group(p, 'q').expected as Q;
       expect(len(q)).toBeCloseTo(1, 12);
-      expect(close(sandwich(q, u1), u2, 1e-12)).toBe(true); // q v̂1 q⁻¹ = v̂2
+      expect(close(sandwichAny(q, u1), u2, 1e-12)).toBe(true); // q v̂1 q⁻¹ = v̂2
       expect(closeUpToSign(q, axisAngle(cross(d.v1, d.v2), (Math.acos(c) * 180) / Math.PI), 1e-12)).toBe(true);
       break;
     }

@@ -1,26 +1,12 @@
 import { describe, expect, it, vi } from 'vitest';
 import { loadProgress, progressOf, record, STORAGE_KEY, type StorageLike } from '../../src/exercises/progress';
-
-class MemoryStorage implements StorageLike {
-  readonly map = new Map<string, string>();
-  getItem(k: string): string | null {
-    return this.map.get(k) ?? null;
-  }
-  setItem(k: string, v: string): void {
-    this.map.set(k, v);
-  }
-}
+import { FULL_STORAGE, MemoryStorage } from './storage';
 
 describe('progress', () => {
   it('tells the notify function it is given, once per visit, when storage refuses a save', async () => {
     vi.resetModules(); // a fresh module: "once per visit" is module state
     const fresh = await import('../../src/exercises/progress');
-    const full: StorageLike = {
-      getItem: () => null,
-      setItem: () => {
-        throw Object.assign(new Error('quota'), { name: 'QuotaExceededError' });
-      },
-    };
+    const full = FULL_STORAGE;
     const notify = vi.fn();
     expect(fresh.record(full, 'quat-basics', 1, false, notify)).toEqual({ attempted: [1], solved: [] });
     fresh.record(full, 'quat-basics', 2, true, notify);
