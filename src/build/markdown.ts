@@ -1,7 +1,11 @@
-// Markdown → HTML for one slide, at build time: markdown-it for the prose, KaTeX for `$…$` and
-// `$$…$$`, highlight.js for fenced code. Math is cut out before markdown-it sees it (so `_` and `\\`
-// inside formulas survive) and pasted back as HTML afterwards.
-import MarkdownIt from 'markdown-it';
+// Markdown → HTML for one slide, at build time: markdown-it for the prose, its container plugin
+// for the `:::` boxes (steps, erratum, added, figure), a block rule for the one-line `:::`
+// directives (scene, exercise: what they make is the caller's, through the env), a core rule that
+// numbers step-reveal items, KaTeX for `$…$` and `$$…$$`, highlight.js for fenced code. Math is cut
+// out before markdown-it sees it (so `_` and `\\` inside formulas survive) and pasted back as HTML
+// afterwards.
+import MarkdownIt, { type StateBlock, type StateCore, type Token } from 'markdown-it';
+import container from 'markdown-it-container';
 import katex from 'katex';
 import hljs from 'highlight.js/lib/core';
 import cpp from 'highlight.js/lib/languages/cpp';
@@ -30,6 +34,88 @@ md.renderer.rules.link_open = (tokens, idx, options, env, self) => {
   }
   return defaultLinkOpen(tokens, idx, options, env, self);
 };
+
+/** What rendering one slide's text is told, and counts. */
+export interface SlideEnv {
+  readonly file: string;
+  /** The line of the text's first line in its file (for errors). */
+  readonly line0: number;
+  /**
+   * A one-line directive `::: name args` at `line`: the HTML it stands for ('' for none). Throws a
+   * SourceError for a name it does not know. Without it (speaker notes) such a line is text.
+   */
+  directive?(name: string, args: string, line: number): string;
+  /** Step-reveal items numbered so far on the slide. */
+  steps: number;
+}
+
+/** The `:::` boxes: their opening and closing HTML (a figure's caption is the rest of its opening line). */
+const BOXES: Record<string, { open: string; close: (info: string) => string }> = {
+  steps: { open: '<div class="steps">', close: () => '</div>\n' },
+  erratum: {
+    open: '<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>',
+    close: () => '</aside>\n',
+  },
+  added: { open: '<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p>', close: () => '</aside>\n' },
+  figure: {
+    open: '<figure class="figure">',
+    close: (caption) => `${caption ? `<figcaption>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,
+  },
+};
+
+/** The names of the `:::` boxes. */
+export const BOX_NAMES = Object.keys(BOXES);
+
+for (const [name, box] of Object.entries(BOXES))
+  md.use(container, name, {
+    render(tokens: Token[], idx: number): string {
+      if (tokens[idx].nesting === 1) return box.open;
+      // The caption is on the opening line: find this box's opening token.
+      let depth = 0;
+      for (let i = idx; i >= 0; i--) {
+        if (tokens[i].type === `container_${name}_close`) depth++;
+        else if (tokens[i].type === `container_${name}_open` && --depth === 0)
+          return box.close(tokens[i].info.trim().slice(name.length).trim());
+      }
+      return box.close('');
+    },
+  });
+
+/** One-line directives (`::: scene id {…}`, `::: exercise id`): the env says what each makes. */
+md.block.ruler.before(
+  'fence',
+  'directive',
+  (state: StateBlock, startLine: number, _endLine: number, silent: boolean): boolean => {
+    const env = state.env as Partial<SlideEnv>;
+    const text = state.src.slice(state.bMarks[startLine] + state.tShift[startLine], state.eMarks[startLine]);
+    const m = /^:::\s*([a-z][\w-]*)\s*(.*)$/.exec(text);
+    if (!m || !env.directive || BOX_NAMES.includes(m[1])) return false;
+    if (silent) return true;
+    const html = env.directive(m[1], m[2], (env.line0 ?? 1) + startLine);
+    if (html) Object.assign(state.push('html_block', '', 0), { content: `${html}\n`, map: [startLine, startLine + 1] });
+    state.line = startLine + 1;
+    return true;
+  },
+  { alt: ['paragraph', 'reference', 'blockquote', 'list'] },
+);
+
+/** Step reveal: each item of a list directly inside `::: steps` is a step, numbered through the slide. */
+md.core.ruler.after('block', 'steps', (state: StateCore) => {
+  const env = state.env as Partial<SlideEnv>;
+  const lists: number[] = []; // per open steps box: how deep in lists we are
+  for (const t of state.tokens) {
+    if (t.type === 'container_steps_open') lists.push(0);
+    else if (t.type === 'container_steps_close') lists.pop();
+    else if (!lists.length) continue;
+    else if (t.type === 'bullet_list_open' || t.type === 'ordered_list_open') lists[lists.length - 1]++;
+    else if (t.type === 'bullet_list_close' || t.type === 'ordered_list_close') lists[lists.length - 1]--;
+    else if (t.type === 'list_item_open' && lists[lists.length - 1] === 1) {
+      env.steps = (env.steps ?? 0) + 1;
+      t.attrSet('class', 'step');
+      t.attrSet('data-step', String(env.steps));
+    }
+  }
+});
 
 /** A placeholder that markdown-it passes through untouched (an HTML comment). */
 export const placeholder = (kind: string, n: number): string => `<!--${kind}:${n}-->`;
@@ -116,15 +202,15 @@ function findClosing(text: string, from: number, delim: string): number {
   return -1;
 }
 
-/** Renders Markdown (math already extracted) to HTML. */
-export function renderMarkdown(text: string): string {
-  return md.render(text);
+/** Renders Markdown (math already extracted) to HTML; `env` takes the slide's directives and counts its steps. */
+export function renderMarkdown(text: string, env: Partial<SlideEnv> = {}): string {
+  return md.render(text, env);
 }
 
-/** Renders Markdown with math: the whole pipeline for one block of slide text. */
-export function renderRich(text: string, file: string, line0: number): string {
+/** Renders Markdown with math: the whole pipeline for one block of slide text (with `env`, its directives too). */
+export function renderRich(text: string, file: string, line0: number, env: Partial<SlideEnv> = { file, line0 }): string {
   const { text: withoutMath, math } = extractMath(text, file, line0);
-  return fillPlaceholders(renderMarkdown(withoutMath), 'math', math);
+  return fillPlaceholders(renderMarkdown(withoutMath, env), 'math', math);
 }
 
 /** Escapes text for an HTML attribute or text node. */

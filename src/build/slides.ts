@@ -6,7 +6,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
-import { escapeHtml, fillPlaceholders, placeholder, plainTitle, renderRich } from './markdown.ts';
+import { BOX_NAMES, escapeHtml, plainTitle, renderRich, type SlideEnv } from './markdown.ts';
 import type { DeckSource } from './deck.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
@@ -39,9 +39,6 @@ interface Line {
   readonly n: number;
 }
 
-const CONTAINERS = ['steps', 'erratum', 'added', 'figure'] as const;
-type Container = (typeof CONTAINERS)[number];
-
 const isFence = (s: string): boolean => /^\s*(```|~~~)/.test(s);
 
 /** Splits a file into slides at lines holding only `---` (outside code fences). */
@@ -59,57 +56,51 @@ export function splitSlides(text: string): Line[][] {
   return slides.filter((s) => s.some((l) => l.text.trim() !== '' && !/^<!--\s*chapter:.*-->\s*$/.test(l.text)));
 }
 
-/** Mutable per-slide state while its directives are processed. */
+/** What a slide's directives made: its scene, its exercise cards. */
 interface SlideBuild {
   readonly file: string;
-  blocks: string[];
   scene: Slide['scene'];
   exercises: string[];
-  steps: number;
 }
 
-/** Turns a slide's lines (directives included) into Markdown with block placeholders. */
-function processLines(lines: readonly Line[], b: SlideBuild): string {
-  const out: string[] = [];
-  let inFence = false;
-  for (let i = 0; i < lines.length; i++) {
-    const { text, n } = lines[i];
-    if (isFence(text)) inFence = !inFence;
-    const m = inFence ? null : /^:::\s*(\S+)\s*(.*)$/.exec(text.trim());
-    if (!m) {
-      out.push(text);
-      continue;
-    }
-    const [, name, rest] = m;
-    if (name === 'scene') out.push(sceneDirective(rest, n, b));
-    else if (name === 'exercise') out.push(exerciseDirective(rest, n, b));
-    else if ((CONTAINERS as readonly string[]).includes(name)) {
-      const end = findContainerEnd(lines, i, b.file);
-      const inner = processLines(lines.slice(i + 1, end), b);
-      const html = renderContainer(name as Container, rest, renderRich(inner, b.file, n + 1), b);
-      b.blocks.push(html);
-      out.push('', placeholder('block', b.blocks.length - 1), '');
-      i = end;
-    } else {
-      throw new SourceError(b.file, n, `unknown directive "::: ${name}" (known: scene, exercise, ${CONTAINERS.join(', ')})`);
-    }
-  }
-  return out.join('\n');
+/** A one-line directive's HTML (scene: none, it is laid out beside the text; exercise: its card's host). */
+function directive(name: string, rest: string, n: number, b: SlideBuild): string {
+  if (name === 'scene') return sceneDirective(rest, n, b);
+  if (name === 'exercise') return exerciseDirective(rest, n, b);
+  throw new SourceError(b.file, n, `unknown directive "::: ${name}" (known: scene, exercise, ${BOX_NAMES.join(', ')})`);
 }
 
-/** Index of the `:::` line that closes the container opened at `start`. */
-function findContainerEnd(lines: readonly Line[], start: number, file: string): number {
-  let depth = 1;
+/**
+ * Every `:::` box of a slide is closed, by a line of as many colons or more; a box inside a box
+ * opens with fewer than the outer (`::::` outside, `:::` in it), as markdown-it-container nests.
+ */
+function checkBoxes(lines: readonly Line[], file: string): void {
+  const open: { colons: number; line: Line }[] = [];
   let inFence = false;
-  for (let j = start + 1; j < lines.length; j++) {
-    const t = lines[j].text.trim();
-    if (isFence(t)) inFence = !inFence;
+  for (const line of lines) {
+    if (isFence(line.text)) inFence = !inFence;
     if (inFence) continue;
-    if (t === ':::') depth--;
-    else if (/^:::\s*(steps|erratum|added|figure)\b/.test(t)) depth++;
-    if (depth === 0) return j;
+    const m = /^\s*(:{3,})\s*(\S*)/.exec(line.text);
+    if (!m) continue;
+    const [, colons, name] = m;
+    if (BOX_NAMES.includes(name)) {
+      const outer = open[open.length - 1];
+      if (outer && colons.length >= outer.colons)
+        throw new SourceError(
+          file,
+          line.n,
+          `a box inside "${outer.line.text.trim()}" opens with fewer colons than it (e.g. :::: outside, ::: in it)`,
+        );
+      open.push({ colons: colons.length, line });
+    } else if (!name) {
+      const box = open.pop();
+      if (!box) throw new SourceError(file, line.n, '":::" closes no box');
+      if (colons.length < box.colons)
+        throw new SourceError(file, line.n, `"${box.line.text.trim()}" closes with ${box.colons} colons or more`);
+    }
   }
-  throw new SourceError(file, lines[start].n, `"${lines[start].text.trim()}" is never closed by a ":::" line`);
+  const unclosed = open.pop();
+  if (unclosed) throw new SourceError(file, unclosed.line.n, `"${unclosed.line.text.trim()}" is never closed by a ":::" line`);
 }
 
 function sceneDirective(rest: string, n: number, b: SlideBuild): string {
@@ -135,40 +126,7 @@ function exerciseDirective(rest: string, n: number, b: SlideBuild): string {
   const id = rest.trim();
   if (!isExerciseId(id)) throw new SourceError(b.file, n, `unknown exercise "${id}"`);
   b.exercises.push(id);
-  b.blocks.push(`<div class="exercise" data-exercise="${id}"></div>`);
-  return `\n${placeholder('block', b.blocks.length - 1)}\n`;
-}
-
-function renderContainer(name: Container, rest: string, inner: string, b: SlideBuild): string {
-  switch (name) {
-    case 'steps': {
-      const { html, count } = markSteps(inner, b.steps);
-      b.steps += count;
-      return `<div class="steps">${html}</div>`;
-    }
-    case 'erratum':
-      return `<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>${inner}</aside>`;
-    case 'added':
-      return `<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p>${inner}</aside>`;
-    case 'figure':
-      return `<figure class="figure">${inner}${rest ? `<figcaption>${escapeHtml(rest)}</figcaption>` : ''}</figure>`;
-  }
-}
-
-/** Marks the top-level `<li>`s of the lists in `html` as steps numbered from `first` + 1. */
-export function markSteps(html: string, first: number): { html: string; count: number } {
-  let depth = 0;
-  let count = 0;
-  const out = html.replace(/<(\/?)(ul|ol|li)\b([^>]*)>/g, (tag, close: string, name: string, attrs: string) => {
-    if (name !== 'li') {
-      depth += close ? -1 : 1;
-      return tag;
-    }
-    if (close || depth !== 1) return tag;
-    count++;
-    return `<li class="step" data-step="${first + count}"${attrs}>`;
-  });
-  return { html: out, count };
+  return `<div class="exercise" data-exercise="${id}"></div>`;
 }
 
 /** Parses one chapter file into its slides. */
@@ -209,14 +167,12 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
   if (at < 0) throw new SourceError(file, first.n, 'slide has no "#" or "##" title');
   const { title, id } = headingId(body[at], file);
   const heading = { text: title, n: body[at].n };
-  const b: SlideBuild = { file, blocks: [], scene: null, exercises: [], steps: 0 };
-  const markdown = processLines(
-    body.map((l, i) => (i === at ? heading : l)),
-    b,
-  );
-  // Blocks may hold blocks (an erratum inside steps): fill until none is left.
-  let html = renderRich(markdown, file, body[0]?.n ?? first.n);
-  for (let depth = 0; depth < 8 && html.includes('<!--block:'); depth++) html = fillPlaceholders(html, 'block', b.blocks);
+  checkBoxes(body, file);
+  const b: SlideBuild = { file, scene: null, exercises: [] };
+  const line0 = body[0]?.n ?? first.n;
+  const env: SlideEnv = { file, line0, steps: 0, directive: (name, args, n) => directive(name, args, n, b) };
+  const markdown = body.map((l, i) => (i === at ? heading : l).text).join('\n');
+  const html = renderRich(markdown, file, line0, env);
   return {
     file,
     id,
@@ -228,7 +184,7 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
     notesHtml: renderRich(notesText, file, lines[noteAt].n),
     scene: b.scene,
     exercises: b.exercises,
-    steps: b.steps,
+    steps: env.steps,
   };
 }
 

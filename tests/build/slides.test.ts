@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { markSteps, parseChapter, parseDeck, renderDeck, splitSlides } from '../../src/build/slides';
+import { parseChapter, parseDeck, renderDeck, splitSlides } from '../../src/build/slides';
 import { readSlideSources } from '../../src/build/slides';
 import { fileURLToPath } from 'node:url';
 
@@ -56,7 +56,8 @@ describe('parseChapter', () => {
     const [s] = chapter('## t {#t}\n\n::: steps\n- a\n  - inner\n- b\n:::\n\n::: steps\n1. c\n:::\n\nNote: n');
     expect(s.steps).toBe(3);
     expect((s.html.match(/class="step"/g) ?? []).length).toBe(3);
-    expect(s.html).toContain('data-step="3"');
+    expect(s.html).toContain('<div class="steps"><ul>\n<li class="step" data-step="1">a');
+    expect(s.html).toContain('<ol>\n<li class="step" data-step="3">c</li>'); // numbered on through the slide
     expect(s.html).toContain('<li>inner</li>');
   });
 
@@ -71,7 +72,7 @@ describe('parseChapter', () => {
 
 describe('nesting and captions', () => {
   it('fills blocks nested in blocks', () => {
-    const [s] = chapter('## t {#t}\n\n::: steps\n- a\n\n  ::: erratum\n  틀림 $x$\n  :::\n- b\n:::\n\nNote: n');
+    const [s] = chapter('## t {#t}\n\n:::: steps\n- a\n\n  ::: erratum\n  틀림 $x$\n  :::\n- b\n::::\n\nNote: n');
     expect(s.html).not.toContain('<!--block:');
     expect(s.html).toContain('class="erratum"');
     expect(s.steps).toBe(2);
@@ -93,6 +94,9 @@ describe('build errors name the file and line', () => {
   it('unknown exercise', () => fails('## t {#t}\n::: exercise nope\nNote: n', /:3: unknown exercise "nope"/));
   it('unknown directive', () => fails('## t {#t}\n::: video x\nNote: n', /:3: unknown directive/));
   it('unclosed container', () => fails('## t {#t}\n::: steps\n- a\nNote: n', /:3: "::: steps" is never closed/));
+  it('a box nested with as many colons as its outer', () =>
+    fails('## t {#t}\n::: steps\n- a\n::: erratum\nx\n:::\n:::\nNote: n', /:5: a box inside "::: steps" opens with fewer colons/));
+  it('a ":::" that closes no box', () => fails('## t {#t}\n\ntext\n:::\nNote: n', /:5: ":::" closes no box/));
   it('missing notes', () => fails('## t {#t}\n\ntext', /:2: slide has no speaker notes/));
   it('missing title', () => fails('text\n\nNote: n', /:2: slide has no "#" or "##" title/));
   it('missing slide id', () => fails('## t\n\nNote: n', /:2: the title needs a slide id/));
@@ -110,14 +114,6 @@ describe('build errors name the file and line', () => {
   it('event handlers', () => fails('## t {#t}\n<img src=x onerror="alert(1)">\nNote: n', /:3: scripts/));
   it('missing chapter line', () =>
     expect(() => parseChapter({ file: 'slides/x.md', text: '## t {#t}\nNote: n' })).toThrow(/slides\/x\.md:1: the first line/));
-});
-
-describe('markSteps', () => {
-  it('numbers only the outermost items', () => {
-    const { html, count } = markSteps('<ul><li>a<ul><li>b</li></ul></li><li>c</li></ul>', 2);
-    expect(count).toBe(2);
-    expect(html).toBe('<ul><li class="step" data-step="3">a<ul><li>b</li></ul></li><li class="step" data-step="4">c</li></ul>');
-  });
 });
 
 describe('the lecture in slides/', () => {
