@@ -111,11 +111,12 @@ export class LayoutController {
     this.deck.sections[index]?.scrollIntoView({ behavior: smooth ? 'smooth' : 'auto', block: 'start' });
   }
 
-  /** The page changed height: the pinned slide goes back to the top. */
+  /** The page changed height: the pinned slide goes back to the top (by more than half a pixel off, it shows). */
   private holdPin(): void {
     const s = this.pinned === null ? null : this.deck.sections[this.pinned];
     this.height = document.documentElement.scrollHeight;
-    if (s && performance.now() >= this.ownScrollUntil && Math.abs(s.getBoundingClientRect().top) > 1) s.scrollIntoView({ block: 'start' });
+    if (s && performance.now() >= this.ownScrollUntil && Math.abs(s.getBoundingClientRect().top) > 0.5)
+      s.scrollIntoView({ block: 'start' });
   }
 
   destroy(): void {

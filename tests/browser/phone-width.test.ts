@@ -81,9 +81,16 @@ describeBrowser('the phone-layout width', () => {
       const page = await context.newPage();
       decks.watch(page, `#/${n}`);
       await page.goto(deckUrl(`#/${n}`), { waitUntil: 'domcontentloaded' });
-      await page.waitForFunction(() => document.body.classList.contains('mode-ready') && document.fonts.status === 'loaded');
-      await frames(page);
       const section = `section[data-slide="${n}"]`;
+      // The deck runs, and the title's own font is in (a deep link preloads it) — the title is drawn in it.
+      await page.waitForFunction(
+        (sel) =>
+          document.body.classList.contains('mode-ready') &&
+          document.fonts.status === 'loaded' &&
+          document.fonts.check('700 23px "Noto Sans KR"', document.querySelector<HTMLElement>(sel)!.dataset.title!),
+        section,
+      );
+      await frames(page);
       expect(await page.evaluate((sel) => !!document.querySelector(`${sel} > .slide-body`), section)).toBe(false);
       expect(await page.evaluate((sel) => document.querySelector(sel)!.classList.contains('slide-chapter'), section)).toBe(
         kind === 'chapter',
