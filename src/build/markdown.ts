@@ -122,13 +122,7 @@ export const placeholder = (kind: string, n: number): string => `<!--${kind}:${n
 
 /** Replaces every placeholder of `kind` in `html` by its entry in `parts`. */
 export function fillPlaceholders(html: string, kind: string, parts: readonly string[]): string {
-  const re = new RegExp(`(<p>\\s*)?<!--${kind}:(\\d+)-->(\\s*</p>)?`, 'g');
-  return html.replace(re, (_m, open: string | undefined, n: string, close: string | undefined) => {
-    const part = parts[Number(n)];
-    // A block placeholder alone in a paragraph replaces the whole paragraph.
-    if (open && close && /^<(div|aside|figure|section|ul|ol|pre)\b/.test(part)) return part;
-    return (open ?? '') + part + (close ?? '');
-  });
+  return html.replace(new RegExp(`<!--${kind}:(\\d+)-->`, 'g'), (_m, n: string) => parts[Number(n)]);
 }
 
 /**
