@@ -105,6 +105,25 @@ describe('slide lint', () => {
     expect(lintProse(src('- $\\theta$ 를 돌리고 `q1` 을 곱함'))).toEqual([]);
   });
 
+  it('the proofreading pass after the second edit: 끼리, endings after symbols, 그다음 — each line one finding, its fix none', () => {
+    const cases: [string, string, RegExp][] = [
+      ['- rotation 끼리의 결합이 쉬워야 함', '- rotation끼리의 결합이 쉬워야 함', /rotation끼리/],
+      ['질문: "아직 90° 일까요?"', '질문: "아직 90°일까요?"', /90°일까요/],
+      ['`real` 이 float 일 때', '`real` 이 float일 때', /float일 때/],
+      ['slerp 만이라면?', 'slerp만이라면?', /slerp만이라면/],
+      ['한 변 3 짜리 박스', '한 변 3짜리 박스', /3짜리/],
+      ['- 내적이 <0 이라면 −q', '- 내적이 < 0이라면 −q', /붙여 씀/],
+      ['RᵀR = I 만으로는 반사 행렬도', 'RᵀR = I만으로는 반사 행렬도', /붙여 씀/],
+      ['그 다음 줄로 이어지지도 않습니다', '그다음 줄로 이어지지도 않습니다', /그다음/],
+    ];
+    for (const [wrong, right, message] of cases) {
+      const found = lintProse(src(wrong));
+      expect(found, wrong).toHaveLength(1);
+      expect(found[0].message, wrong).toMatch(message);
+      expect(lintProse(src(right)), right).toEqual([]);
+    }
+  });
+
   it('keeps display math and fenced code out of the prose it checks', () => {
     const lines = proseLines('a\n$$\nx -> y\n$$\n```\nz\n```\n$$ inline -> $$ b');
     expect(lines.map((l) => l.n)).toEqual([1, 8]);
