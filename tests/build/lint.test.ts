@@ -105,7 +105,7 @@ describe('slide lint', () => {
     expect(lintProse(src('- $\\theta$ 를 돌리고 `q1` 을 곱함'))).toEqual([]);
   });
 
-  it('the proofreading pass after the second edit: 끼리, endings after symbols, 그다음 — each line one finding, its fix none', () => {
+  it('the proofreading pass after the second edit: 끼리, endings after symbols, 그다음, readout — each line one finding, its fix none', () => {
     const cases: [string, string, RegExp][] = [
       ['- rotation 끼리의 결합이 쉬워야 함', '- rotation끼리의 결합이 쉬워야 함', /rotation끼리/],
       ['질문: "아직 90° 일까요?"', '질문: "아직 90°일까요?"', /90°일까요/],
@@ -115,6 +115,7 @@ describe('slide lint', () => {
       ['- 내적이 <0 이라면 −q', '- 내적이 < 0이라면 −q', /붙여 씀/],
       ['RᵀR = I 만으로는 반사 행렬도', 'RᵀR = I만으로는 반사 행렬도', /붙여 씀/],
       ['그 다음 줄로 이어지지도 않습니다', '그다음 줄로 이어지지도 않습니다', /그다음/],
+      ['- 장면의 readout에서 같은 값을 확인', '- 장면의 수치 표시에서 같은 값을 확인', /수치 표시/],
     ];
     for (const [wrong, right, message] of cases) {
       const found = lintProse(src(wrong));
