@@ -79,7 +79,7 @@ export function buildBasics(q: Quat): Built {
         tex: `q'^{-1} = \\frac{q'^*}{|q'|^2} = q'^* ${eqQuat(inv)}`,
       },
       {
-        text: '곱: 해밀턴 곱 (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁×v₂). v × (−v) = 0 이고 w² + v·v = |q′|² = 1 이므로 항등 사원수가 됩니다.',
+        text: '곱: Hamilton 곱 (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁×v₂). v × (−v) = 0 이고 w² + v·v = |q′|² = 1 이므로 항등 사원수가 됩니다.',
         tex: `q'\\,q'^{-1} = (w^2 + \\mathbf v\\cdot\\mathbf v,\\ -w\\mathbf v + w\\mathbf v - \\mathbf v \\times \\mathbf v) = ${texTuple(quatValues(prod))}`,
       },
       {
@@ -143,7 +143,7 @@ export function buildRotateVector(axis: Vec3, angleDeg: number, p: Vec3): Built 
     steps: [
       ...axisAngleSteps(turn, 'q'),
       {
-        text: 'p 를 순수 사원수 (0, p) 로 놓고, 먼저 q p 를 계산합니다 (해밀턴 곱).',
+        text: 'p 를 순수 사원수 (0, p) 로 놓고, 먼저 q p 를 계산합니다 (Hamilton 곱).',
         tex: `q\\,p = q \\otimes ${texInts([0, ...p])} ${eqQuat(qp)}`,
       },
       { text: '단위 사원수의 역은 켤레입니다: q⁻¹ = q*.', tex: `q^{-1} ${eqQuat(qinv)}` },
@@ -258,7 +258,7 @@ export function buildCompose(first: Turn, second: Turn): Built {
         tex: `q_{(a)} = ${s2}\\,${s1}`,
       },
       {
-        text: '해밀턴 곱 (w₂w₁ − v₂·v₁, w₂v₁ + w₁v₂ + v₂×v₁) 의 각 항:',
+        text: 'Hamilton 곱 (w₂w₁ − v₂·v₁, w₂v₁ + w₁v₂ + v₂×v₁) 의 각 항:',
         tex: `w_2 w_1 - \\mathbf v_2\\cdot\\mathbf v_1 ${eq(q2.w * q1.w - vec.dot(v2, v1))},\\quad \\mathbf v_2 \\times \\mathbf v_1 ${eqVec(vec.cross(v2, v1))}`,
       },
       { text: '따라서', tex: `q_{(a)} = ${s2}\\,${s1} ${eqQuat(world)}` },

@@ -101,7 +101,7 @@ export const SCENES = {
     params: { theta: deg('θ (°)', -360, 360, 30), x: num('p 의 x', -1.5, 1.5, 0.01, 1), y: num('p 의 y', -1.5, 1.5, 0.01, 0.5) },
   },
   'circle-lerp-slerp': {
-    title: '행렬 lerp 과 slerp',
+    title: '행렬 lerp와 slerp',
     params: {
       mode: choice('보기', { lerp: '행렬 lerp', chord: '현 나누기 (lerp)', slerp: '호 나누기 (slerp)', steps: 'slerp 단계' }, 'lerp'),
       t: unit('t', 0.5),
@@ -126,7 +126,7 @@ export const SCENES = {
     },
   },
   'euler-gimbal': {
-    title: 'Euler angle 과 gimbal lock',
+    title: 'Euler angle과 gimbal lock',
     params: {
       order: choice('순서 (order)', same(EULER_ORDERS), 'XYZ'),
       kind: choice('종류', { euler: 'Euler (moving)', fixed: 'Fixed (고정 축)' }, 'euler'),

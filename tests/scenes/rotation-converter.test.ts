@@ -136,7 +136,7 @@ describe('every form from one typed field', () => {
     const m = model({ value: '0, 0, 0, 1', layout: 'column' }); // z 180°
     expect(m.texts.mat3).toBe('-1,  0, 0\n 0, -1, 0\n 0,  0, 1');
     const t = model({ form: 'mat4', value: '1,0,0,0, 0,1,0,0, 0,0,1,0, 1,2,3,1', layout: 'column' });
-    expect(texts(t, 'mat4')).toContain('이동 부분 t = (1, 2, 3)');
+    expect(texts(t, 'mat4')).toContain('이동 부분 d = (1, 2, 3) 는');
   });
 });
 

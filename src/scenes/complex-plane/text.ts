@@ -54,7 +54,7 @@ export function slerpText(m: ComplexModel): { lines: [caption: string, tex: stri
   const note = m.same
     ? 'α = 0: sin α 로 나눌 수 없어 q₁′ 는 q₀ 를 +90° 돌린 것으로 정합니다. q_t 는 q₀ 에 머뭅니다.'
     : m.opposite
-      ? 'α = 180°: q₁′ 는 약속으로 i·q₀, slerp 은 반시계 방향으로 돕니다. 현이 원점을 지나 정규화한 lerp 는 t = 0.5 에서 정의되지 않습니다 (그래프가 튐).'
-      : 'q_t 는 원 위를 일정한 속도로 갑니다 (그래프의 직선). 정규화한 lerp(회색)은 가운데서 빠릅니다. α 가 작으면 sin α 로 나누기가 불안정.';
+      ? 'α = 180°: q₁′ 는 약속으로 i·q₀, slerp 는 반시계 방향으로 돕니다. 현이 원점을 지나 정규화한 lerp 는 t = 0.5 에서 정의되지 않습니다 (그래프가 튐).'
+      : 'q_t 는 원 위를 일정한 속도로 갑니다 (그래프의 직선). 정규화한 lerp(회색)는 가운데서 빠릅니다. α 가 작으면 sin α 로 나누기가 불안정.';
   return { lines, note };
 }

@@ -67,7 +67,7 @@ export function issueMessage(issue: Issue): Message {
         text: `det = ${num(issue.det)}: 역행렬이 없는 (특이) 행렬이라 가장 가까운 회전이 하나로 정해지지 않습니다 (‖RᵀR − I‖ = ${num(issue.error)}).`,
       };
     case 'translation':
-      return { level: 'note', text: `이동 부분 t = ${vec(issue.t)} 은 회전이 아니라서 읽지 않았습니다.` };
+      return { level: 'note', text: `이동 부분 d = ${vec(issue.t)} 는 회전이 아니라서 읽지 않았습니다.` };
     case 'projective':
       return { level: 'note', text: `마지막 행이 (0, 0, 0, 1) 이 아니라 ${vec(issue.row)} 입니다: 왼쪽 위 3×3 만 읽었습니다.` };
   }

@@ -51,7 +51,7 @@ export function note(s: SlerpState, m: SlerpMoversModel): string {
   if (s.mode === 'euler-lerp')
     return `Euler 각 lerp 는 다른 길로 돕니다: slerp 의 B (회색 윤곽) 와 ${fmtDeg(m.vsSlerpDeg)} 차이. flip 은 사원수에만 해당.`;
   if (s.mode === 'nlerp' && !(s.negate && !s.flip)) {
-    return `nlerp 은 slerp 과 같은 길이지만 속도가 다름: 같은 t 에서 ${fmtDeg(m.vsSlerpDeg, 2)} 차이 (${s.negate ? 'A·(−C)' : 'A·C'} = ${fmt(m.dot, 3)}).`;
+    return `nlerp 는 slerp 와 같은 길이지만 속도가 다름: 같은 t 에서 ${fmtDeg(m.vsSlerpDeg, 2)} 차이 (${s.negate ? 'A·(−C)' : 'A·C'} = ${fmt(m.dot, 3)}).`;
   }
   if (!s.negate) {
     return `A·C = ${fmt(m.dot, 3)} ≥ 0: 뒤집을 필요가 없어 이 값에서는 flip 토글이 차이를 만들지 않습니다. "C 대신 −C" 를 켜 보세요 (같은 방향, 내적 < 0).`;
