@@ -1,4 +1,5 @@
-// Keys, hash, back/forward, bad hashes; the deck never executes what a URL carries.
+// Keys, hash, back/forward, bad hashes, the move announced to screen readers; the deck never
+// executes what a URL carries.
 // (The URL follows within a moment: writes are spaced, see src/deck/history.ts.)
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -160,5 +161,12 @@ describeBrowser('navigation', () => {
     await page.keyboard.type('5 ');
     await page.keyboard.press('End');
     expect(await currentSlide(page)).toBe(2);
+  });
+
+  test('announces slide changes in an aria-live region', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
+    await page.keyboard.press('ArrowRight');
+    const live = page.locator('#announcer[aria-live="polite"]');
+    await expect.poll(() => live.innerText()).toMatch(/^슬라이드 2 \/ \d+: .+/);
   });
 });

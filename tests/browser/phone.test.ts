@@ -1,17 +1,8 @@
-// The slide change announced to screen readers, and the phone reading layout. (axe on every
-// slide: print.test.ts, in both themes; on every scene panel: slides.test.ts.)
+// The phone's reading layout (390 × 844, touch): one scrolling page with nothing too small or too
+// wide, and swipes that move the deck.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { currentSlide, describeBrowser, test } from './harness';
-
-describeBrowser('accessibility', () => {
-  test('announces slide changes in an aria-live region', async ({ decks }) => {
-    const { page } = await decks.open('#/1');
-    await page.keyboard.press('ArrowRight');
-    const live = page.locator('#announcer[aria-live="polite"]');
-    await expect.poll(() => live.innerText()).toMatch(/^슬라이드 2 \/ \d+: .+/);
-  });
-});
 
 const phone = { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2 } as const;
 
