@@ -1,17 +1,21 @@
 // Scene lifecycle in a real browser: the WebGL fallback, the memory and context budget across
-// walks of the whole deck, and render-on-demand (no draw call while idle).
+// walks through every scene of the deck, and render-on-demand (no draw call while idle).
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, goTo, instrumentWebGL, mountedScenes, sceneSettled, sceneSlides, slideCount, test } from './harness';
+import { describeBrowser, goTo, instrumentWebGL, mountedScenes, sceneSettled, sceneSlides, test } from './harness';
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
 const stats = (page: Page) =>
   page.evaluate(() => (globalThis as unknown as { __orientation?: { stats(): Stats } }).__orientation?.stats() ?? null);
 const gl = (page: Page) => page.evaluate(() => (window as unknown as { __gl: { contexts: number; lost: number; draws: number } }).__gl);
 
-async function walk(page: Page, count: number): Promise<void> {
-  await page.keyboard.press('Home');
-  for (let n = 2; n <= count; n++) await goTo(page, n);
+/**
+ * Walks forward through every scene: each scene slide and the slide before it, where its scene is
+ * pre-warmed (a slide far from any scene mounts nothing, and is left out).
+ */
+async function walk(page: Page, scenes: readonly number[]): Promise<void> {
+  const stops = [...new Set(scenes.flatMap((n) => [n - 1, n]))].filter((n) => n > 1).sort((a, b) => a - b);
+  for (const n of stops) await goTo(page, n);
   // Leave the deck on a slide without a scene (nor one after it) so every scene is unmounted.
   await goTo(page, 1);
   await expect.poll(() => mountedScenes(page)).toBe(0);
@@ -20,13 +24,14 @@ async function walk(page: Page, count: number): Promise<void> {
 describeBrowser('scenes', () => {
   test('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async ({ decks }) => {
     const { page } = await decks.open('#/1', { init: instrumentWebGL });
-    const count = await slideCount(page);
-    await walk(page, count);
+    const scenes = (await sceneSlides(page)).map((s) => s.slide);
+    expect(scenes.length).toBeGreaterThan(20);
+    await walk(page, scenes);
     const first = await stats(page);
     expect(first).not.toBeNull();
     expect(first!.mounted).toBe(0);
-    await walk(page, count);
-    await walk(page, count);
+    await walk(page, scenes);
+    await walk(page, scenes);
     const third = await stats(page);
     const g = await gl(page);
     expect(g.contexts - g.lost).toBeLessThanOrEqual(2);
