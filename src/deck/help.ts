@@ -41,10 +41,6 @@ export class HelpController {
     ];
   }
 
-  get open(): boolean {
-    return this.dialog.open;
-  }
-
   toggle(): void {
     if (this.dialog.open) return this.dialog.close();
     this.fill();

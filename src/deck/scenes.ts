@@ -52,6 +52,8 @@ export class SceneController {
   private frame = 0;
   private timer = 0;
   private feedTimer = 0;
+  /** Syncs in progress (a mount, a pre-warm): the test hook's `settled` waits for none. */
+  private syncing = 0;
   private destroyed = false;
   private readonly onOnline = () => this.schedule();
 
@@ -136,10 +138,7 @@ export class SceneController {
     return s ? Array.from(s.querySelectorAll<HTMLElement>('[data-scene]')) : [];
   }
 
-  /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
-  /** Syncs in progress (a mount, a pre-warm): the test hook's `settled` waits for none. */
-  private syncing = 0;
-
+  /** Runs `syncSlide`, counted in `syncing` while it is under way. */
   private async sync(): Promise<void> {
     this.syncing++;
     try {
@@ -149,6 +148,7 @@ export class SceneController {
     }
   }
 
+  /** Unmounts what is left behind, mounts and activates the current slide's scene, then pre-warms the next one. */
   private async syncSlide(): Promise<void> {
     const index = this.deck.state.index;
     if (!(await this.deck.ensureContent(index)) || this.deck.state.index !== index) return;

@@ -325,12 +325,12 @@ export class SceneRuntime {
     return { width: cssW, height: cssH };
   }
 
-  /** three.js's resource counters, for the memory tests and the benchmark. */
   /** True once nothing is left to draw: no frame scheduled (animations and damping done) and no readout waiting. */
   settled(): boolean {
     return !this.frame && !throttlesPending();
   }
 
+  /** three.js's resource counters, for the memory tests and the benchmark. */
   stats(): { geometries: number; textures: number; programs: number; calls: number; mounted: number } {
     const info = this.renderer?.info;
     return {

@@ -28,10 +28,10 @@ export interface HallContext {
 }
 
 export class HallTools {
-  readonly ink: InkController;
-  readonly pointer: PointerController;
-  readonly qr: QrController;
-  readonly focus: FocusController;
+  private readonly ink: InkController;
+  private readonly pointer: PointerController;
+  private readonly qr: QrController;
+  private readonly focus: FocusController;
   private readonly wake: WakeLockController;
   private readonly cursor: IdleCursorController | null;
   private readonly offPresenter: () => void;

@@ -39,10 +39,6 @@ export class QrController {
     ];
   }
 
-  get open(): boolean {
-    return this.shown;
-  }
-
   toggle(): void {
     if (this.role === 'presenter') return this.sync.send('qr', { op: 'toggle' });
     if (this.shown) return this.view?.close();

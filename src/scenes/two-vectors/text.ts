@@ -18,12 +18,9 @@ export interface TwoVectorsText {
 }
 
 const short = (x: number, d = 3): string => fmtShort(x, d);
-/** Tiny errors in scientific notation (2.2×10⁻¹⁶), exact zeros as 0; `tex` for KaTeX. */
-const sci = fmtSci;
-
 /** For KaTeX: a tuple whose tiny non-zero entries show in scientific notation instead of as 0. */
 const tuple = (v: readonly number[], d = 3) =>
-  `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? sci(x, true) : short(x, d))).join(',\\ ')})`;
+  `(${v.map((x) => (x !== 0 && Math.abs(x) < 0.5 * 10 ** -d ? fmtSci(x, true) : short(x, d))).join(',\\ ')})`;
 
 /** v1·v2 with enough digits to see how close to ±1 it is. */
 const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).replace(/\.?0+$/, '') : fmt(d, 4));
@@ -38,7 +35,7 @@ const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m
   },
   stable: {
     caption: 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)',
-    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? sci(m.s, true) : short(m.s, 4)}`,
+    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? fmtSci(m.s, true) : short(m.s, 4)}`,
   },
   robust: {
     caption: 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)',
@@ -52,7 +49,7 @@ export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVec
   // Two rows: on one, the quaternion and its norm error do not fit the panel at a size read from the back row.
   const qLine = {
     caption: '',
-    tex: `\\begin{aligned} q &= ${tuple([q.w, q.x, q.y, q.z], 4)} \\\\ |q| - 1 &= ${sci(m.chosen.normError, true)} \\end{aligned}`,
+    tex: `\\begin{aligned} q &= ${tuple([q.w, q.x, q.y, q.z], 4)} \\\\ |q| - 1 &= ${fmtSci(m.chosen.normError, true)} \\end{aligned}`,
   };
   if (m.case === 'zero') {
     // Which inputs have no direction (zero length).
@@ -64,7 +61,7 @@ export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVec
   const r = m.results;
   return {
     lines: [{ caption: FORMULA_LINES[f].caption, tex: FORMULA_LINES[f].tex(m) }, qLine],
-    check: `|q v₁ q⁻¹ − v₂|: basic ${sci(r.basic.error)} · stable ${sci(r.stable.error)} · robust ${sci(r.robust.error)}`,
+    check: `|q v₁ q⁻¹ − v₂|: basic ${fmtSci(r.basic.error)} · stable ${fmtSci(r.stable.error)} · robust ${fmtSci(r.robust.error)}`,
     note: m.note,
   };
 }
