@@ -97,21 +97,3 @@ export function judgeValue(group: AnswerGroup, value: number, expected: number):
   if (d <= group.tolerance * CLOSE_FACTOR) return { status: 'close', message: MSG_CLOSE, value };
   return { status: 'wrong', message: MSG_WRONG, value };
 }
-
-/** Whether `value`, typed where degrees are asked, is the angle `expectedDeg` in radians (rounded to two decimals or better). */
-export function looksLikeRadians(group: AnswerGroup, value: number, expectedDeg: number): boolean {
-  const rad = (expectedDeg * Math.PI) / 180;
-  if (Math.abs(value - rad) <= TOLERANCE_RAD) return true;
-  if (!group.periodic) return false;
-  const turns = Math.round((value - rad) / (2 * Math.PI));
-  return turns !== 0 && Math.abs(value - rad - turns * 2 * Math.PI) <= TOLERANCE_RAD;
-}
-
-/** Checks a single typed answer against one expected number (tolerance in the group's units). */
-export function checkField(group: AnswerGroup, input: string, expected: number): FieldCheck {
-  const r = readField(input, group.kind);
-  if (!r.ok) return r.empty ? { status: 'empty', message: '' } : { status: 'invalid', message: r.message, position: r.position };
-  const fc = judgeValue(group, r.value, expected);
-  if (fc.status === 'wrong' && group.kind === 'angle' && looksLikeRadians(group, r.value, expected)) return { ...fc, message: MSG_RADIANS };
-  return fc;
-}

@@ -302,7 +302,10 @@ function marks(group: AnswerGroup, reads: readonly FieldRead[], sign: number): F
 /** The sign of the answer most typed fields agree with (+ on a tie). */
 function majoritySign(group: AnswerGroup, reads: readonly FieldRead[]): 1 | -1 {
   if (!group.signFree) return 1;
-  const wrong = (s: number) => status(marks(group, reads, s), 'wrong') + status(marks(group, reads, s), 'close') / 2;
+  const wrong = (s: number) => {
+    const fields = marks(group, reads, s);
+    return status(fields, 'wrong') + status(fields, 'close') / 2;
+  };
   return wrong(-1) < wrong(1) ? -1 : 1;
 }
 

@@ -7,7 +7,7 @@
 // A save rewrites only its own exercise's entry: other exercises, ids this build does not know
 // and fields it does not know stay. Two tabs on one exercise: the last to type wins.
 import type { ExerciseId } from './catalog';
-import { reportUnsaved, type Notify, type StorageLike } from './progress';
+import { isRecord, readDocument, reportUnsaved, type Notify, type StorageLike } from './progress';
 
 export const DRAFTS_KEY = 'orientation:exercises:answers:v1';
 /** A field longer than this is not kept (a stray paste; the parser refuses it anyway). */
@@ -20,19 +20,7 @@ export interface Draft {
   readonly answers: Readonly<Record<string, readonly string[]>>;
 }
 
-const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 const isSeed = (x: unknown): x is number => typeof x === 'number' && Number.isInteger(x) && x >= 0 && x <= 0xffffffff;
-
-function readDocument(storage: StorageLike): Record<string, unknown> {
-  try {
-    const raw = storage.getItem(DRAFTS_KEY);
-    if (!raw) return {};
-    const parsed: unknown = JSON.parse(raw);
-    return isRecord(parsed) ? parsed : {};
-  } catch {
-    return {};
-  }
-}
 
 /** The fields of one group as stored: strings only, none too long, at most 8. */
 function fields(x: unknown): string[] | null {
@@ -43,7 +31,7 @@ function fields(x: unknown): string[] | null {
 /** The stored draft of exercise `id`, validated; null if there is none (or no storage). */
 export function loadDraft(storage: StorageLike | null, id: ExerciseId): Draft | null {
   if (!storage) return null;
-  const entry = readDocument(storage)[id];
+  const entry = readDocument(storage, DRAFTS_KEY)[id];
   if (!isRecord(entry) || !isSeed(entry.seed)) return null;
   const answers: Record<string, string[]> = {};
   if (isRecord(entry.answers)) {
@@ -61,7 +49,7 @@ export function loadDraft(storage: StorageLike | null, id: ExerciseId): Draft | 
  */
 export function saveDraft(storage: StorageLike | null, id: ExerciseId, draft: Draft, notify: Notify = () => {}): void {
   if (!storage) return;
-  const doc = readDocument(storage);
+  const doc = readDocument(storage, DRAFTS_KEY);
   const answers: Record<string, string[]> = {};
   for (const [gid, v] of Object.entries(draft.answers)) {
     const kept = v.map((s) => (s.length <= MAX_DRAFT_FIELD ? s : ''));

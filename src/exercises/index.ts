@@ -18,7 +18,6 @@ import { SolutionPanel } from './card/solution';
 
 export { evaluate } from './expr';
 export { retryTypeset } from './card/math';
-export { checkField } from './check';
 export { classify, plainText, KIND_LABELS, type AnswerKind, type GroupCheck } from './classify';
 export { makeProblem, generate } from './problems';
 export type { Problem } from './problems';

@@ -49,7 +49,8 @@ function seeds(x: unknown): number[] {
   return x.filter((s): s is number => typeof s === 'number' && Number.isInteger(s) && s >= 0 && s <= 0xffffffff).slice(-MAX_SEEDS);
 }
 
-const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
+/** A JSON object (not null, not an array). */
+export const isRecord = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
 /** The stored JSON document as it is (unknown ids and fields included); {} if absent or malformed. */
 function parseDocument(raw: string | null): StoredDocument {
@@ -62,9 +63,10 @@ function parseDocument(raw: string | null): StoredDocument {
   }
 }
 
-function readDocument(storage: StorageLike): StoredDocument {
+/** The JSON object stored under `key` as it is; {} if absent, malformed or unreadable (blocked storage). Drafts are read so too. */
+export function readDocument(storage: StorageLike, key = STORAGE_KEY): StoredDocument {
   try {
-    return parseDocument(storage.getItem(STORAGE_KEY));
+    return parseDocument(storage.getItem(key));
   } catch {
     return {};
   }

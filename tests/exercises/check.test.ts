@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { angleDiffDeg, checkField, TOLERANCE, TOLERANCE_DEG, type AnswerGroup } from '../../src/exercises/check';
+import { angleDiffDeg, TOLERANCE, TOLERANCE_DEG, type AnswerGroup } from '../../src/exercises/check';
 import { classify } from '../../src/exercises/classify';
 
 const H = Math.SQRT1_2;
@@ -14,6 +14,9 @@ const scalar = (expected: number, extra: Partial<AnswerGroup> = {}): AnswerGroup
   ...extra,
 });
 
+/** The mark of a group's lone field with `input` typed in it. */
+const mark = (g: AnswerGroup, input: string) => classify(g, [input]).fields[0];
+
 const rotation: AnswerGroup = {
   id: 'q',
   legend: 'q',
@@ -25,41 +28,41 @@ const rotation: AnswerGroup = {
   unit: true,
 };
 
-describe('checkField: tolerance', () => {
+describe('a lone field: tolerance', () => {
   it('accepts a hand calculation to three decimals and exact expressions', () => {
     const g = scalar(Math.sqrt(3) / 2);
     for (const s of ['0.866', '0.8660', '√3/2', 'sqrt(3)/2', 'cos(30)', 'sin(60°)', 'sin(pi/3)']) {
-      expect(checkField(g, s, g.expected[0]).status, s).toBe('correct');
+      expect(mark(g, s).status, s).toBe('correct');
     }
   });
 
   it('calls a two-decimal rounding "close" and a real error "wrong"', () => {
     const g = scalar(Math.sqrt(3) / 2);
-    const close = checkField(g, '0.87', g.expected[0]);
+    const close = mark(g, '0.87');
     expect(close.status).toBe('close');
     expect(close.message).toMatch(/거의/);
-    expect(checkField(g, '0.5', g.expected[0]).status).toBe('wrong');
-    expect(checkField(g, '-0.866', g.expected[0]).status).toBe('wrong');
+    expect(mark(g, '0.5').status).toBe('wrong');
+    expect(mark(g, '-0.866').status).toBe('wrong');
   });
 
   it('is empty for blank input and invalid (with the parser message) for bad input', () => {
     const g = scalar(1);
-    expect(checkField(g, '  ', 1).status).toBe('empty');
-    const bad = checkField(g, 'abc', 1);
+    expect(mark(g, '  ').status).toBe('empty');
+    const bad = mark(g, 'abc');
     expect(bad.status).toBe('invalid');
     expect(bad.message).toMatch(/알 수 없는 이름/);
-    expect(checkField(g, '1//2', 1).status).toBe('invalid');
-    expect(checkField(g, '1/0', 1).message).toMatch(/0으로 나눌 수 없/);
+    expect(mark(g, '1//2').status).toBe('invalid');
+    expect(mark(g, '1/0').message).toMatch(/0으로 나눌 수 없/);
   });
 
   it('boundary: exactly at the tolerance is accepted, just beyond it is not', () => {
     const g = scalar(0.5);
-    expect(checkField(g, String(0.5 + TOLERANCE * 0.999), 0.5).status).toBe('correct');
-    expect(checkField(g, String(0.5 + TOLERANCE * 1.01), 0.5).status).toBe('close');
+    expect(mark(g, String(0.5 + TOLERANCE * 0.999)).status).toBe('correct');
+    expect(mark(g, String(0.5 + TOLERANCE * 1.01)).status).toBe('close');
   });
 });
 
-describe('checkField: angles', () => {
+describe('a lone field: angles', () => {
   const angle = (deg: number, periodic: boolean): AnswerGroup => ({
     id: 'a',
     legend: 'θ',
@@ -72,20 +75,20 @@ describe('checkField: angles', () => {
 
   it('reads π-expressions as radians and everything else as degrees', () => {
     const g = angle(60, false);
-    for (const s of ['60', '60°', 'pi/3', 'π/3', 'acos(0.5)', '180/3']) expect(checkField(g, s, 60).status, s).toBe('correct');
+    for (const s of ['60', '60°', 'pi/3', 'π/3', 'acos(0.5)', '180/3']) expect(mark(g, s).status, s).toBe('correct');
   });
 
   it('hints when a number looks like radians', () => {
-    const r = checkField(angle(60, false), '1.0472', 60);
+    const r = mark(angle(60, false), '1.0472');
     expect(r.status).toBe('wrong');
     expect(r.message).toMatch(/라디안/);
   });
 
   it('periodic angles accept any multiple of 360°, others do not', () => {
-    expect(checkField(angle(210, true), '-150', 210).status).toBe('correct');
-    expect(checkField(angle(210, true), '570', 210).status).toBe('correct');
-    expect(checkField(angle(30, false), '390', 30).status).toBe('wrong');
-    expect(checkField(angle(0, true), '359.99', 0).status).toBe('correct');
+    expect(mark(angle(210, true), '-150').status).toBe('correct');
+    expect(mark(angle(210, true), '570').status).toBe('correct');
+    expect(mark(angle(30, false), '390').status).toBe('wrong');
+    expect(mark(angle(0, true), '359.99').status).toBe('correct');
   });
 
   it('angleDiffDeg wraps into (−180, 180]', () => {
