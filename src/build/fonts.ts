@@ -40,13 +40,10 @@ export function firstScreenText(html: string): { bold: string; regular: string }
   const sections = [...html.matchAll(/<section\b([^>]*)data-slide="(\d+)"([^>]*)>([\s\S]*?)<\/section>/g)];
   const shown = sections.filter((m) => Number(m[2]) <= FIRST_SCREEN_SLIDES);
   const chapters = shown.map((m) => /data-chapter="([^"]*)"/.exec(m[1] + m[3])?.[1] ?? '');
-  const visible = shown
-    .map((m) => m[4])
-    .join(' ')
-    .replace(/<aside class="notes"[\s\S]*?<\/aside>/g, '');
+  const visible = shown.map((m) => m[4]).join(' ');
   const body = /<body\b[^>]*>([\s\S]*)<\/body>/.exec(html)?.[1] ?? '';
   const shell = body.replace(/<script\b[\s\S]*?<\/script>|<section\b[\s\S]*?<\/section>/g, ' ');
-  const text = slideText(visible);
+  const text = slideText(visible); // notes left out
   return { bold: text.bold, regular: `${text.regular} ${slideText(shell).regular} ${chapters.join(' ')} ${FIRST_SCREEN_CHROME}` };
 }
 

@@ -252,9 +252,8 @@ export class Decks {
 
   /** A new context and page on the deck at `hash` (e.g. '#/3'), once the deck runs. */
   async open(hash = '', options: OpenOptions = {}): Promise<DeckPage> {
-    const { query = '', init, offline = false, problemsExpected = false, browser = this.browser, ...ctxOptions } = options;
-    const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, ...ctxOptions });
-    this.contexts.push(context);
+    const { query = '', init, offline = false, problemsExpected = false, ...ctxOptions } = options;
+    const context = await this.context(ctxOptions);
     const page = await context.newPage();
     if (init) await page.addInitScript(init);
     const problems = this.watch(page, `${query}${hash}`, problemsExpected);
