@@ -5,6 +5,7 @@ import { offlinePlugin } from './src/build/offline.ts';
 import { sceneSlidesPlugin } from './src/build/scene-slides.ts';
 import { deckFontsPlugin } from './src/build/fonts.ts';
 import { DeckSource } from './src/build/deck.ts';
+import { versionPlugin } from './src/build/version.ts';
 
 // The slides and the deck's text, read and parsed once for every plugin.
 const deck = new DeckSource(fileURLToPath(new URL('.', import.meta.url)));
@@ -13,7 +14,9 @@ const deck = new DeckSource(fileURLToPath(new URL('.', import.meta.url)));
 // (index.html) and the standalone rotation converter (converter.html).
 export default defineConfig({
   base: './',
-  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), deckFontsPlugin(deck), offlinePlugin()],
+  // Read by src/deck/deck-version.ts.
+  define: { __DECK_VERSION__: JSON.stringify(deck.version()) },
+  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), deckFontsPlugin(deck), versionPlugin(deck), offlinePlugin()],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,

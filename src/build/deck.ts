@@ -2,10 +2,11 @@
 // page, shared by all the build's plugins (slides, scene links, fonts) instead of each reading
 // and parsing on its own. The dev server calls `invalidate()` when a slide file changes.
 import fs from 'node:fs';
+import { createHash } from 'node:crypto';
 import path from 'node:path';
 import ts from 'typescript';
 import { formatFindings, lintDeck, lintSlideTags, type LintSource } from './lint.ts';
-import { parseDeck, readSlideSources, type Slide, type SlideSource } from './slides.ts';
+import { EXTRA_SLIDE_ENV, parseDeck, readSlideSources, withExtraSlide, type Slide, type SlideSource } from './slides.ts';
 
 /** Every file under `dir` whose name matches `pattern`, as root-relative paths with their text. */
 function filesUnder(root: string, dir: string, pattern: RegExp): LintSource[] {
@@ -69,6 +70,18 @@ export class DeckSource {
     return [...this.load().sources.map((s) => s.text), ...this.codeFiles().map((f) => stringLiterals(f.text)), ...css, ...pages].join('\n');
   }
 
+  /**
+   * The deck's version: a short hash of everything a build is made from (slides, sources, styles,
+   * pages), so any change that could be deployed gives a new one and a rebuild of the same tree the same one.
+   */
+  version(): string {
+    const h = createHash('sha256');
+    for (const s of this.load().sources) h.update(s.text);
+    for (const f of [...this.codeFiles(), ...filesUnder(this.root, 'src', /\.css$/)]) h.update(f.text);
+    for (const page of ['index.html', 'converter.html']) h.update(fs.readFileSync(path.join(this.root, page)));
+    return h.digest('hex').slice(0, 12);
+  }
+
   /** Forgets what was read (a slide or source file changed). */
   invalidate(): void {
     this.parsed = null;
@@ -77,7 +90,8 @@ export class DeckSource {
 
   private load(): { sources: SlideSource[]; slides: Slide[] } {
     if (this.parsed) return this.parsed;
-    const sources = readSlideSources(path.join(this.root, 'slides'));
+    // The deploy test's second build inserts a slide (slides.ts, EXTRA_SLIDE_ENV).
+    const sources = withExtraSlide(readSlideSources(path.join(this.root, 'slides')), process.env[EXTRA_SLIDE_ENV]);
     const prose = lintDeck(sources);
     if (prose.length) throw new Error(`slide lint: ${prose.length} finding(s)\n${formatFindings(prose)}`);
     const slides = parseDeck(sources);

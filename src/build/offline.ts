@@ -3,14 +3,19 @@
 // holds (the deck's own text fonts, src/build/fonts.ts; KaTeX's; the code font). Pages are
 // network-first and revalidated (a new deploy shows at once); hashed assets are cache-first (their
 // names change when they do), and an older version's files stay while a window that may still use
-// them is open. The page registers the worker once its
+// them is open. The version file (version.json, ./version.ts) is never precached nor answered from
+// a cache: it is how an open page learns of a deploy. The page registers the worker once its
 // first slide has settled (src/deck/offline.ts).
 import fs from 'node:fs';
 import type { Plugin } from 'vite';
+import { VERSION_FILE } from './version.ts';
 
-/** Build outputs the service worker installs up front: scripts, styles, images and woff2 fonts (no woff/ttf fallbacks). */
+/**
+ * Build outputs the service worker installs up front: scripts, styles, images and woff2 fonts (no
+ * woff/ttf fallbacks; not the version file, which must always come from the network).
+ */
 export function precacheList(fileNames: readonly string[]): string[] {
-  return fileNames.filter((f) => /\.(js|css|svg|woff2)$/.test(f)).sort();
+  return fileNames.filter((f) => /\.(js|css|svg|woff2)$/.test(f) && f !== VERSION_FILE).sort();
 }
 
 /**
@@ -23,6 +28,7 @@ export function serviceWorkerSource(precache: readonly string[], version: string
 const CACHE = 'orientation-${version}';
 const PAGES = ${JSON.stringify(['./', ...pages])};
 const PRECACHE = ${JSON.stringify(['./', ...pages, './favicon.svg', ...precache])};
+const VERSION_FILE = ${JSON.stringify(`./${VERSION_FILE}`)};
 ${body}`;
 }
 

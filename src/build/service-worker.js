@@ -1,16 +1,16 @@
-// The deck's service worker. src/build/offline.ts writes it into the build as `sw.js`, with two
+// The deck's service worker. src/build/offline.ts writes it into the build as `sw.js`, with
 // constants above this text: CACHE (this version's cache name), PAGES (the deck './' and the
-// standalone pages such as './converter.html') and PRECACHE (its files).
+// standalone pages such as './converter.html'), PRECACHE (its files) and VERSION_FILE
+// ('./version.json', the deck's version: src/build/version.ts).
 // - install: precache this version (low priority, revalidated: `no-cache`), then take over.
 // - activate: claim the open windows. Older versions' caches stay while any window that was open
 //   when this version took over is still open: it may run an older build and lazily load more of
 //   its files (a tab left open across a deploy). They are deleted once those windows are gone
-//   (checked on every navigation and every page's "has" message).
-// - fetch: pages network-first, revalidated, else the cached page; other same-origin GETs
-//   cache-first across the versions kept, else the network.
-// - message {type: 'has', url} (with a reply port): {has} — whether `url` is a file of this
-//   version, so a page can tell it is older than the worker and offer to reload.
-/* global CACHE, PAGES, PRECACHE */
+//   (checked on every navigation and every page's version check).
+// - fetch: the version file is left to the network (never answered from a cache nor stored: a page
+//   compares it with its own version to learn of a deploy); pages network-first, revalidated, else
+//   the cached page; other same-origin GETs cache-first across the versions kept, else the network.
+/* global CACHE, PAGES, PRECACHE, VERSION_FILE */
 
 /** Holds the ids of the windows open when this version took over. */
 const STATE = 'orientation:sw-state';
@@ -30,26 +30,22 @@ self.addEventListener('activate', (e) => {
   );
 });
 
+/** The version file's address, without a query. */
+const VERSION_URL = new URL(VERSION_FILE, self.location).href;
+
 self.addEventListener('fetch', (e) => {
   const req = e.request;
-  if (req.method !== 'GET' || new URL(req.url).origin !== self.location.origin) return;
+  const url = new URL(req.url);
+  if (req.method !== 'GET' || url.origin !== self.location.origin) return;
+  if (url.origin + url.pathname === VERSION_URL) {
+    // Not answered here: the browser asks the network, as the page asked (`no-store`).
+    e.waitUntil(prune());
+    return;
+  }
   if (req.mode === 'navigate') {
     e.respondWith(page(req, e));
     e.waitUntil(prune());
   } else e.respondWith(asset(req, e));
-});
-
-self.addEventListener('message', (e) => {
-  const m = e.data;
-  const port = e.ports[0];
-  if (!m || m.type !== 'has' || typeof m.url !== 'string' || !port) return;
-  e.waitUntil(
-    (async () => {
-      const hit = await (await caches.open(CACHE)).match(m.url);
-      port.postMessage({ has: Boolean(hit) });
-      await prune();
-    })(),
-  );
 });
 
 async function precache() {

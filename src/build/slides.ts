@@ -249,6 +249,59 @@ export function readSlideSources(dir: string): SlideSource[] {
 }
 
 /**
+ * The deploy test's hook (tests/browser/deploy.test.ts): with `ORIENTATION_EXTRA_SLIDE=<n>` in the
+ * environment the build inserts EXTRA_SLIDE as slide n (the rest move down one), so that its two
+ * builds differ as a real deploy does. DeckSource reads it; unset, the deck is the slides as they are.
+ */
+export const EXTRA_SLIDE_ENV = 'ORIENTATION_EXTRA_SLIDE';
+
+/** The slide the hook inserts. */
+export const EXTRA_SLIDE = [
+  '## 배포 시험용 슬라이드 {#deploy-test-inserted}',
+  '',
+  '이 슬라이드는 배포 시험의 두 번째 빌드에만 들어 있습니다.',
+  '',
+  'Note:',
+  '배포 시험이 넣은 슬라이드입니다. 실제 강의에는 없습니다.',
+].join('\n');
+
+/**
+ * `sources` with one slide's Markdown (`markdown`, without `---`) inserted as the deck's slide
+ * number `at` (1-based; from 2, after the first slide, to one past the last): it goes into the file
+ * of slide `at − 1`, right after it.
+ */
+export function insertSlide(sources: readonly SlideSource[], markdown: string, at: number): SlideSource[] {
+  let before = at - 1; // slides the new one follows
+  if (!Number.isInteger(at) || before < 1) throw new Error(`insertSlide: slide number ${at} (from 2)`);
+  const out = sources.map((src) => {
+    if (before <= 0) return src;
+    const text = src.text.replace(/\r\n?/g, '\n');
+    const slides = splitSlides(text);
+    if (before > slides.length) {
+      before -= slides.length;
+      return src;
+    }
+    const prev = slides[before - 1];
+    before = 0;
+    const lines = text.split('\n');
+    lines.splice(prev[prev.length - 1].n, 0, '---', '', ...markdown.split('\n'), '');
+    return { file: src.file, text: lines.join('\n') };
+  });
+  if (before > 0) throw new Error(`insertSlide: slide number ${at}, past one after the last`);
+  return out;
+}
+
+/** The deck's sources with the hook's slide in, as `value` (the ORIENTATION_EXTRA_SLIDE setting) asks: unset or '', as they are. */
+export function withExtraSlide(sources: readonly SlideSource[], value: string | undefined): SlideSource[] {
+  if (!value) return [...sources];
+  const at = Number(value);
+  const total = sources.reduce((n, s) => n + splitSlides(s.text).length, 0);
+  if (!/^\d+$/.test(value) || at < 2 || at > total + 1)
+    throw new Error(`${EXTRA_SLIDE_ENV}=${value}: a slide number from 2 to ${total + 1}`);
+  return insertSlide(sources, EXTRA_SLIDE, at);
+}
+
+/**
  * Vite plugin: replaces `<!--slides-->` in index.html with the deck (every slide's section, the
  * first chapter's content inline) and serves the later chapters' content as lazily imported
  * chunks (src/build/content.ts).

@@ -1,65 +1,138 @@
-// The page's side of the offline service worker (src/build/offline.ts, service-worker.js).
+// The page's side of the offline service worker (src/build/offline.ts, service-worker.js), and
+// the update notice.
 // - It registers the worker only once the first visit has settled — the page loaded and painted,
 //   the current slide's content in and its scene drawn (or given up), then an idle moment — so
 //   precaching the deck never competes with what the student is waiting for.
-// - When a newer version of the deck takes over while this page is open (a deploy), the page
+// - It learns of a deploy from the server's version file (version.json, src/build/version.ts,
+//   always from the network): read once the first visit has settled, whenever the page is looked
+//   at again, when the network comes back, when a new worker takes over, and every 10 minutes
+//   while the page is visible. When its version differs from this page's (DECK_VERSION), the page
 //   keeps working (the worker keeps this version's files while it is open) and says so once:
-//   "새 버전이 있습니다" with a 새로 고침 button, which reloads onto the same slide.
-// `?nosw` opts out (the browser tests do, except those of the worker itself).
+//   "새 버전이 있습니다" with a 새로 고침 button, which reloads onto the same slide (by its id:
+//   the new version may have slides inserted before it). Offline, or a file it cannot read, says nothing.
+// `?nosw` opts out of the worker (the browser tests do, except those of the worker itself), not of the check.
 import { raiseNotice } from './notice';
 import { whenIdle } from './idle';
+import { DECK_VERSION } from './deck-version';
 
 /** Longest wait for the current slide's scene before registering anyway. */
 const SETTLE_MAX_MS = 15_000;
+/** How often a visible page asks for the server's version. */
+const CHECK_EVERY_MS = 10 * 60_000;
+/** The version file, beside the page (relative: the deck works from any sub-path). */
+const VERSION_URL = './version.json';
 
-/** Registers the worker once the first visit has settled; `destroy()` stops listening (and registering, if not yet). */
-export function registerOffline(params: URLSearchParams): { destroy(): void } {
-  const listening = new AbortController();
-  if (import.meta.env.PROD && !params.has('nosw') && 'serviceWorker' in navigator)
-    void firstVisitSettled().then(() => {
-      if (!listening.signal.aborted) void register(listening.signal);
-    });
-  return { destroy: () => listening.abort() };
+/** The server's version file, as far as this page uses it. */
+interface ServerVersion {
+  readonly version: string;
+  /** The slides' ids in the server's order (empty if it gave none). */
+  readonly slides: readonly string[];
 }
 
-async function register(signal: AbortSignal): Promise<void> {
-  const sw = navigator.serviceWorker;
-  const registration = await sw.register('./sw.js').catch(() => null);
-  if (!registration || signal.aborted) return;
-  sw.addEventListener('controllerchange', () => void checkVersion(), { signal });
-  void checkVersion();
+/**
+ * Checks the server's version (from now on, see the top of this file) and registers the worker once
+ * the first visit has settled; `destroy()` stops both.
+ */
+export function registerOffline(params: URLSearchParams): { destroy(): void } {
+  const listening = new AbortController();
+  const destroy = () => listening.abort();
+  if (!import.meta.env.PROD) return { destroy };
+  const signal = listening.signal;
+  const check = versionCheck(signal);
+  let registration: ServiceWorkerRegistration | null = null;
   // A tab left open notices a deploy when it is looked at again or the network comes back.
-  const update = () => void registration.update().catch(() => undefined);
-  window.addEventListener('online', update, { signal });
+  const look = () => {
+    void registration?.update().catch(() => undefined);
+    check();
+  };
+  window.addEventListener('online', look, { signal });
   document.addEventListener(
     'visibilitychange',
     () => {
-      if (document.visibilityState === 'visible') update();
+      if (document.visibilityState === 'visible') look();
     },
     { signal },
   );
+  const timer = window.setInterval(() => {
+    if (document.visibilityState === 'visible') check();
+  }, CHECK_EVERY_MS);
+  signal.addEventListener('abort', () => window.clearInterval(timer));
+  void firstVisitSettled().then(async () => {
+    if (signal.aborted) return;
+    if (!params.has('nosw') && 'serviceWorker' in navigator) registration = await register(signal, check);
+    if (!signal.aborted) check();
+  });
+  return { destroy };
 }
 
-/** Asks the controlling worker whether this page's own script is one of its files; if not, offers the new version. */
-async function checkVersion(): Promise<void> {
-  const worker = navigator.serviceWorker.controller;
-  if (!worker) return;
-  const reply = new MessageChannel();
-  const has = await new Promise<boolean | null>((resolve) => {
-    const timer = window.setTimeout(() => resolve(null), 5000);
-    reply.port1.onmessage = (e: MessageEvent<{ has?: unknown }>) => {
-      window.clearTimeout(timer);
-      resolve(typeof e.data?.has === 'boolean' ? e.data.has : null);
-    };
-    worker.postMessage({ type: 'has', url: import.meta.url }, [reply.port2]);
-  });
-  reply.port1.close();
-  if (has !== false) return;
-  raiseNotice({
-    id: 'new-version',
-    text: '새 버전이 있습니다. 새로 고침하면 이 슬라이드에서 새 버전이 열립니다.',
-    action: { label: '새로 고침', run: () => location.reload() },
-  });
+async function register(signal: AbortSignal, check: () => void): Promise<ServiceWorkerRegistration | null> {
+  const sw = navigator.serviceWorker;
+  const registration = await sw.register('./sw.js').catch(() => null);
+  if (!registration || signal.aborted) return null;
+  sw.addEventListener('controllerchange', check, { signal });
+  return registration;
+}
+
+/**
+ * The version check: `check()` reads the server's version (one read at a time; a call during one
+ * makes one more after it) and offers the new version when it differs — once per server version,
+ * so a closed notice stays closed until the next deploy.
+ */
+function versionCheck(signal: AbortSignal): () => void {
+  let running = false;
+  let again = false;
+  let offered: string | null = null;
+  const run = async (): Promise<void> => {
+    running = true;
+    do {
+      again = false;
+      // Offline is normal: no request that can only fail.
+      const server = navigator.onLine ? await serverVersion() : null;
+      if (signal.aborted) break;
+      if (server && server.version !== DECK_VERSION && server.version !== offered) {
+        offered = server.version;
+        raiseNotice({
+          id: 'new-version',
+          text: '새 버전이 있습니다. 새로 고침하면 이 슬라이드에서 새 버전이 열립니다.',
+          action: { label: '새로 고침', run: () => reloadOnto(server.slides) },
+        });
+      }
+    } while (again);
+    running = false;
+  };
+  return () => {
+    if (signal.aborted) return;
+    if (running) again = true;
+    else void run();
+  };
+}
+
+/** The server's version file, or null if it cannot be read now (offline, a blip, not there, not one). */
+async function serverVersion(): Promise<ServerVersion | null> {
+  try {
+    const res = await fetch(VERSION_URL, { cache: 'no-store' });
+    if (!res.ok) return null;
+    const data = (await res.json()) as { version?: unknown; slides?: unknown } | null;
+    const version = data?.version;
+    if (typeof version !== 'string' || !/^[\w.-]{1,64}$/.test(version)) return null;
+    const slides = Array.isArray(data?.slides) ? data.slides.filter((id): id is string => typeof id === 'string') : [];
+    return { version, slides };
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Reloads into the new version on the slide shown now: the address's slide number becomes that
+ * slide's number in the new version (`slides`, its ids in order) when it has that slide; the scene
+ * state after it stays. The address is rewritten in place, so this version does not move first.
+ */
+function reloadOnto(slides: readonly string[]): void {
+  const id = document.querySelector<HTMLElement>('section[data-slide][aria-current="page"]')?.dataset.id;
+  const n = id ? slides.indexOf(id) + 1 : 0;
+  const m = /^#\/(\d+)(\?.*)?$/.exec(location.hash);
+  if (n > 0 && m && Number(m[1]) !== n) history.replaceState(history.state, '', `#/${n}${m[2] ?? ''}`);
+  location.reload();
 }
 
 /** Load, a painted frame, the current slide's scene drawn (or failed), and an idle moment. */

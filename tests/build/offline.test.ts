@@ -3,7 +3,7 @@ import vm from 'node:vm';
 import { precacheList, serviceWorkerSource } from '../../src/build/offline';
 
 describe('offline precache', () => {
-  it('precaches scripts, styles, images and woff2 fonts, no woff/ttf and no page (pages are listed apart)', () => {
+  it('precaches scripts, styles, images and woff2 fonts, no woff/ttf, no page (pages are listed apart) and not the version file', () => {
     const files = [
       'assets/a.js',
       'assets/b.css',
@@ -13,6 +13,7 @@ describe('offline precache', () => {
       'assets/text-deck-400-A.woff2',
       'favicon.svg',
       'index.html',
+      'version.json',
     ];
     expect(precacheList(files)).toEqual([
       'assets/KaTeX_Main-X.woff2',
@@ -27,6 +28,7 @@ describe('offline precache', () => {
     const src = serviceWorkerSource(['assets/a.js'], 'v1');
     expect(src).toContain("const CACHE = 'orientation-v1';");
     expect(src).toContain('const PRECACHE = ["./","./favicon.svg","assets/a.js"];');
+    expect(src).toContain('const VERSION_FILE = "./version.json";');
     expect(() => new vm.Script(src)).not.toThrow(); // compiles (not run)
   });
 });

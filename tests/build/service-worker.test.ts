@@ -1,6 +1,7 @@
 // The generated service worker run in a VM with fake caches, clients and network: a new version
 // keeps an older version's cache while a window open at its takeover remains, serves that
-// window's old files from it, and deletes it once that window is gone.
+// window's old files from it, and deletes it once that window is gone; the version file is always
+// left to the network.
 import { describe, expect, it } from 'vitest';
 import vm from 'node:vm';
 import { serviceWorkerSource } from '../../src/build/offline';
@@ -89,28 +90,26 @@ describe('service worker across a deploy', () => {
     expect(await (await world.dispatch('fetch', get('./', 'navigate')))!.text()).toBe('page v2');
     expect(world.stores.has('orientation-v1')).toBe(true);
 
-    // The old tab reloads (a new window id) and asks whether its script is current: old files go.
+    // The old tab reloads (a new window id) and checks the deck's version: old files go.
     world.windows.splice(0, 1, { id: 'old-tab-reloaded' });
-    const replies: unknown[] = [];
-    await world.dispatch('message', {
-      data: { type: 'has', url: `${ORIGIN}assets/main-v2.js` },
-      ports: [{ postMessage: (m: unknown) => replies.push(m) }],
-    });
-    expect(replies).toEqual([{ has: true }]);
+    expect(await world.dispatch('fetch', get('version.json', 'cors'))).toBeUndefined();
     expect(world.stores.has('orientation-v1')).toBe(false);
     expect(world.stores.has('orientation-v2')).toBe(true);
   });
 
-  it('tells a page running an older build that it is older', async () => {
-    const world = workerWorld({ './': 'page', 'favicon.svg': '', 'assets/main-v2.js': '' });
+  it('leaves the version file to the network: never precached, answered from a cache or stored', async () => {
+    const world = workerWorld({ './': 'page', 'favicon.svg': '', 'assets/main-v2.js': '', 'version.json': '{"version":"v2"}' });
     vm.runInContext(serviceWorkerSource(['assets/main-v2.js'], 'v2'), world.context);
     await world.dispatch('install');
-    const replies: unknown[] = [];
-    await world.dispatch('message', {
-      data: { type: 'has', url: `${ORIGIN}assets/main-v1.js` },
-      ports: [{ postMessage: (m: unknown) => replies.push(m) }],
-    });
-    expect(replies).toEqual([{ has: false }]);
+    expect(world.stores.get('orientation-v2')!.has(`${ORIGIN}version.json`)).toBe(false);
+    // Even a copy in a kept cache is not served: the worker does not answer at all.
+    world.stores.set('orientation-v1', new Map([[`${ORIGIN}version.json`, new Response('{"version":"v1"}')]]));
+    world.fetched.length = 0;
+    for (const q of ['version.json', 'version.json?t=1']) expect(await world.dispatch('fetch', get(q, 'cors'))).toBeUndefined();
+    expect(world.fetched).toEqual([]); // the browser fetches it, as the page asked (no-store)
+    expect(world.stores.get('orientation-v2')!.has(`${ORIGIN}version.json`)).toBe(false);
+    // Other files are still answered (from the cache).
+    expect(await (await world.dispatch('fetch', get('assets/main-v2.js')))!.text()).toBe('');
   });
 
   it('serves the cached page when the network is down', async () => {
