@@ -92,6 +92,7 @@ function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
   const view = own(new PresenterView(deck, actions));
   const sync = own(new SyncController(deck, 'presenter'));
   own({ destroy: sync.onSnapshot((index, src) => view.setSnapshot(index, src)) });
+  own(new BlackoutController(actions, sync, false));
   own(new ThemeController(actions));
   own(new FullscreenController(actions));
   own(new HallTools({ role: 'presenter', deck, actions, keyboard, sync, preview: view }));
@@ -102,6 +103,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   own(new NoticeController());
   const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
+  const sync = own(new SyncController(deck, 'audience', hash));
   const layout = own(new LayoutController(deck, interaction));
   own(new ScaleController(root));
   own(new ProgressController(deck, announcer));
@@ -110,8 +112,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   own({ destroy: actions.add(presenterAction()) });
   const theme = own(new ThemeController(actions));
   own(new FullscreenController(actions));
-  own(new BlackoutController(actions));
-  const sync = own(new SyncController(deck, 'audience'));
+  own(new BlackoutController(actions, sync, true));
   const scenes = own(
     new SceneController(deck, hash, () => layout.reading, theme.onChange, {
       feed: { wanted: () => sync.presenterConnected, publish: (index, src) => sync.postSnapshot(index, src) },

@@ -1,19 +1,37 @@
 // Blackout controller (B): covers the screen in black, as a clicker's "blank" button does. Any
-// other action, or a click on the cover, brings the slide back.
+// other action, or a click on the cover, brings the slide back. The black screen is on the shared
+// stage (key `black`), so B in the presenter window, or in any audience window, blanks every
+// audience window; only an audience window has the cover.
+import type * as Y from 'yjs';
 import type { Actions } from './actions';
+import type { SyncController } from './sync';
+import { STAGE } from '../shared/stage';
 
 export class BlackoutController {
-  private readonly cover: HTMLElement;
+  private readonly cover: HTMLElement | null;
   private readonly offs: (() => void)[];
   private readonly onClick = () => this.toggle(false);
+  private readonly onStage = (e: Y.YMapEvent<unknown>) => {
+    if (e.keysChanged.has(STAGE.black)) this.show();
+  };
 
-  constructor(actions: Actions) {
-    this.cover = document.createElement('div');
-    this.cover.className = 'blackout';
-    this.cover.hidden = true;
-    this.cover.setAttribute('aria-label', '화면 가림 (B 키로 해제)');
-    this.cover.addEventListener('click', this.onClick);
-    document.body.append(this.cover);
+  /** The shared stage, once the session is loaded. */
+  private stage: Y.Map<unknown> | null = null;
+
+  constructor(
+    private readonly actions: Actions,
+    sync: SyncController,
+    /** False in the presenter window: it blanks the others, not itself. */
+    withCover: boolean,
+  ) {
+    this.cover = withCover ? document.createElement('div') : null;
+    if (this.cover) {
+      this.cover.className = 'blackout';
+      this.cover.hidden = true;
+      this.cover.setAttribute('aria-label', '화면 가림 (B 키로 해제)');
+      this.cover.addEventListener('click', this.onClick);
+      document.body.append(this.cover);
+    }
     this.offs = [
       actions.add({
         name: 'blackout',
@@ -21,23 +39,35 @@ export class BlackoutController {
         keyLabel: 'B',
         label: '화면 가리기',
         help: '화면 가리기 (검은 화면)',
+        pressed: () => this.active,
         run: () => this.toggle(),
       }),
       actions.onRun((name) => name !== 'blackout' && this.toggle(false)),
+      sync.withSession(({ stage }) => {
+        this.stage = stage;
+        stage.observe(this.onStage);
+        this.show();
+        return () => stage.unobserve(this.onStage);
+      }),
     ];
   }
 
   get active(): boolean {
-    return !this.cover.hidden;
+    return this.stage?.get(STAGE.black) === true;
   }
 
   toggle(on = !this.active): void {
-    this.cover.hidden = !on;
+    if (on !== this.active) this.stage?.set(STAGE.black, on);
+  }
+
+  private show(): void {
+    if (this.cover) this.cover.hidden = !this.active;
+    this.actions.refresh('blackout');
   }
 
   destroy(): void {
     for (const off of this.offs) off();
-    this.cover.removeEventListener('click', this.onClick);
-    this.cover.remove();
+    this.cover?.removeEventListener('click', this.onClick);
+    this.cover?.remove();
   }
 }

@@ -5,7 +5,7 @@
 // hand (or reached by back/forward) on the current slide is handed to the scene again.
 import type { Deck } from './deck';
 import { HistoryWriter } from './history';
-import { formatHash, parseHash, type SceneQuery } from '../url/hash';
+import { formatHash, parseHash, parseQuery, type SceneQuery } from '../url/hash';
 
 export class HashController {
   /** The scene query the page was opened with, for the slide it was opened on. */
@@ -13,6 +13,7 @@ export class HashController {
   /** The query last written or followed: a hashchange to anything else on this slide is an edit. */
   private shown = '';
   private readonly queryEdits = new Set<() => void>();
+  private readonly querySets = new Set<(query: string) => void>();
   private readonly onPop = () => this.follow();
   private readonly onPageHide = () => this.writer.flushNow();
   private readonly writer = new HistoryWriter();
@@ -44,6 +45,28 @@ export class HashController {
     return () => this.queryEdits.delete(fn);
   }
 
+  /** Calls `fn` with the current slide's scene query (`a=1&b=2`, '' for none) whenever this window's scene writes it; returns the unsubscribe. */
+  onQuerySet(fn: (query: string) => void): () => void {
+    this.querySets.add(fn);
+    return () => this.querySets.delete(fn);
+  }
+
+  /** The current slide's scene query as the URL shows it (`a=1&b=2`, '' for none). */
+  get query(): string {
+    const at = this.shown.indexOf('?');
+    return at < 0 ? '' : this.shown.slice(at + 1);
+  }
+
+  /** Another window's scene state for slide `index`, the current one: its scene takes it, as it does a hand edit. */
+  applyQuery(index: number, query: string): void {
+    if (index !== this.deck.state.index || query === this.query) return;
+    const parsed = parseQuery(query);
+    this.pending = { index, query: parsed, edited: true };
+    this.shown = formatHash(index, parsed);
+    this.writer.replace(this.shown);
+    for (const fn of this.queryEdits) fn();
+  }
+
   /** Takes the scene query meant for slide `index` (once), if the URL carried one. */
   takeQuery(index: number): SceneQuery | null {
     if (!this.pending || this.pending.index !== index) return null;
@@ -57,6 +80,8 @@ export class HashController {
   setQuery(query: Record<string, string>): void {
     this.shown = formatHash(this.deck.state.index, query);
     this.writer.replace(this.shown);
+    const q = this.query;
+    for (const fn of this.querySets) fn(q);
   }
 
   private follow(): void {
@@ -69,7 +94,10 @@ export class HashController {
       this.deck.goTo(parsed.index, 'hash');
     } else if (hash !== this.shown) {
       this.pending = { index: parsed.index, query: { ...parsed.query }, edited: true };
+      this.shown = hash;
       for (const fn of this.queryEdits) fn();
+      const q = this.query;
+      for (const fn of this.querySets) fn(q);
     }
     this.shown = hash;
   }
@@ -77,6 +105,7 @@ export class HashController {
   destroy(): void {
     this.off();
     this.queryEdits.clear();
+    this.querySets.clear();
     window.removeEventListener('popstate', this.onPop);
     window.removeEventListener('hashchange', this.onPop);
     window.removeEventListener('pagehide', this.onPageHide);

@@ -1,83 +1,15 @@
-// Sync controller: the audience window and the presenter window follow each other, both ways,
-// over a BroadcastChannel named after the deck's path.
-//
-// Messages (every one carries `from`, the sending window's random id):
-//   state    {index, step, stamp}  where the deck is; sent after local moves (one per frame)
-//   hello    {}                    a presenter window opened (again every HEARTBEAT_MS while open)
-//   bye      {}                    that presenter window is closing
-//   snapshot {index, src}          audience → presenter: a JPEG of the live scene on slide `index`
-//   tool     {topic, body}         a hall tool's message (ink, pointer, …): see send/listen
-//
-// Two small pieces make concurrent windows safe; other shared state (ink strokes, …) can use them:
-// - `LastWriterWins` orders changes by a stamp {t, from}: t is a hybrid logical clock (wall-clock
-//   ms, but always past every stamp this window has seen), ties broken by window id. Every window
-//   applies a change only if it is newer than all it has seen, so all windows converge on the
-//   last writer's value, however messages cross.
-// - `Coalescer` keeps only the latest of the values pushed before the next frame: a burst of
-//   messages (a key held down, a backlog) becomes one change, not slides flipping by for seconds.
-// A new window has seen no stamp, so it takes the first state it is told (a presenter's hello is
-// answered with the audience's state); a window that reloads stamps its own state afresh, which
-// wins, as the newest move does.
+// Sync controller: the windows of this deck in this browser (the audience window, the presenter
+// window, a second audience window) share one lecture over a BroadcastChannel named after the
+// deck's path. What they share is state, in the session's Yjs documents (./session.ts: position,
+// focus, black screen, ink, awareness), loaded in a chunk of its own as the deck starts; the
+// controller passes the session its messages (those that come before it is loaded wait for it).
+// Besides, plain messages for what is not state: scene pictures for the presenter (`snapshot`) and
+// hall tools' requests (`tool`: QR, focus toggles).
 import type { Deck } from './deck';
 import type { Action } from './actions';
-
-/** Orders one change among windows: `t` (ms, hybrid logical clock), then `from` (window id). */
-export interface Stamp {
-  readonly t: number;
-  readonly from: string;
-}
-
-/** A stamp from another window more than this far ahead of our clock is not believed. */
-const MAX_CLOCK_SKEW_MS = 60_000;
-
-/** True if `s` is a well-formed stamp (a message from a same-origin page can hold anything). */
-export function isStamp(s: unknown): s is Stamp {
-  const x = s as Stamp;
-  return (
-    typeof s === 'object' &&
-    s !== null &&
-    Number.isFinite(x.t) &&
-    x.t >= 0 &&
-    x.t <= Date.now() + MAX_CLOCK_SKEW_MS &&
-    typeof x.from === 'string' &&
-    x.from.length <= 64
-  );
-}
-
-/** True if `a` orders after `b` (anything orders after nothing). */
-export function isNewer(a: Stamp, b: Stamp | null): boolean {
-  return !b || a.t > b.t || (a.t === b.t && a.from > b.from);
-}
-
-/** Last-writer-wins ordering of one shared value among windows. */
-export class LastWriterWins {
-  private newest: Stamp | null = null;
-
-  constructor(private readonly id: string) {}
-
-  /** The stamp of the change in effect (null before any). */
-  get current(): Stamp | null {
-    return this.newest;
-  }
-
-  /** Stamps a local change: later than every stamp seen here. */
-  stamp(): Stamp {
-    this.newest = { t: Math.max(Date.now(), (this.newest?.t ?? 0) + 1), from: this.id };
-    return this.newest;
-  }
-
-  /** True (and remembered) if a remote change stamped `s` is the newest seen: apply it. False: drop it. */
-  accept(s: unknown): boolean {
-    if (!isStamp(s) || !isNewer(s, this.newest)) return false;
-    this.newest = s;
-    return true;
-  }
-
-  /** True while `s` is still the change in effect (nothing newer arrived or happened since). */
-  isCurrent(s: Stamp): boolean {
-    return this.newest === s;
-  }
-}
+import type { HashController } from './hash';
+import type { Session } from './session';
+import type { YMessage } from '../shared/provider';
 
 /** Delivers the latest pushed value once per animation frame (or after `fallbackMs` where frames stop, e.g. a hidden tab). */
 export class Coalescer<T> {
@@ -113,41 +45,29 @@ export class Coalescer<T> {
 }
 
 type Message =
-  | { type: 'state'; index: number; step: number; stamp: Stamp; from: string }
-  | { type: 'hello'; from: string }
-  | { type: 'bye'; from: string }
-  | { type: 'snapshot'; index: number; src: string; from: string }
-  | { type: 'tool'; topic: string; body: unknown; from: string };
+  YMessage | { type: 'snapshot'; index: number; src: string; from: string } | { type: 'tool'; topic: string; body: unknown; from: string };
 
-/** A tool's (ink, pointer, QR) handler for the messages of its topic. */
+/** A tool's (QR, focus) handler for the messages of its topic. */
 export type ToolListener = (body: unknown) => void;
 
 export type Role = 'audience' | 'presenter';
 
-/** A presenter says hello this often while open; the audience forgets one silent for PRESENTER_TIMEOUT_MS. */
-const HEARTBEAT_MS = 10_000;
-const PRESENTER_TIMEOUT_MS = 35_000;
 /** Longest scene picture accepted (a data URL; the audience's are about 50–150 KB). */
 export const MAX_SNAPSHOT_CHARS = 600_000;
-
-interface RemoteState {
-  index: number;
-  step: number;
-  stamp: Stamp;
-}
+/** Session messages kept while the session loads (a window's greeting is a handful). */
+const MAX_WAITING = 256;
 
 export class SyncController {
-  private readonly channel: BroadcastChannel | null;
+  /** The session, once loaded (null before, and after destroy). */
+  session: Session | null = null;
+  /** Resolves with the session once it is loaded. */
+  readonly ready: Promise<Session>;
   private readonly id = Math.random().toString(36).slice(2);
-  private readonly position = new LastWriterWins(this.id);
-  private readonly incoming = new Coalescer<RemoteState>((s) => this.apply(s));
-  private readonly outgoing = new Coalescer<Stamp>((s) => this.position.isCurrent(s) && this.post(this.stateMessage(s)));
-  /** Audience: presenter windows by id, with when each last said hello. */
-  private readonly presenters = new Map<string, number>();
-  private readonly off: () => void;
-  private heartbeat = 0;
+  private readonly channel: BroadcastChannel | null;
+  private waiting: unknown[] | null = [];
+  private destroyed = false;
   private readonly onMessage = (e: MessageEvent<Message>) => this.receive(e.data);
-  private readonly onPageHide = () => this.post({ type: 'bye', from: this.id });
+  private readonly onPageHide = () => this.session?.leave();
   private readonly tools = new Map<string, Set<ToolListener>>();
   private readonly presenterListeners = new Set<() => void>();
   private readonly snapshotListeners = new Set<(index: number, src: string) => void>();
@@ -155,17 +75,38 @@ export class SyncController {
   constructor(
     private readonly deck: Deck,
     private readonly role: Role,
+    /** Audience: the URL, whose scene state travels with the position. */
+    hash: HashController | null = null,
   ) {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
-    this.off = deck.onChange((c) => {
-      if (c.source !== 'remote') this.outgoing.push(this.position.stamp());
+    window.addEventListener('pagehide', this.onPageHide);
+    this.ready = import('./session').then(({ Session }) => {
+      if (this.destroyed) return new Promise<never>(() => undefined);
+      const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
+      this.session = session;
+      for (const m of this.waiting ?? []) session.provider.receive(m);
+      this.waiting = null;
+      return session;
     });
-    if (role === 'presenter') {
-      this.post({ type: 'hello', from: this.id });
-      this.heartbeat = window.setInterval(() => this.post({ type: 'hello', from: this.id }), HEARTBEAT_MS);
-      window.addEventListener('pagehide', this.onPageHide);
-    } else this.post(this.stateMessage(this.position.stamp()));
+  }
+
+  /**
+   * Runs `fn` with the session once it is loaded (at once if it is); the returned function undoes
+   * it (calls what `fn` returned), or keeps `fn` from running if the session is not there yet.
+   */
+  withSession(fn: (s: Session) => (() => void) | void): () => void {
+    let undo: (() => void) | void;
+    let off = false;
+    if (this.session) undo = fn(this.session);
+    else
+      void this.ready.then((s) => {
+        if (!off) undo = fn(s);
+      });
+    return () => {
+      off = true;
+      undo?.();
+    };
   }
 
   /** Audience: calls `fn` when a presenter window connects (it wants scene pictures, and to know which tools are on); returns the unsubscribe. */
@@ -180,11 +121,9 @@ export class SyncController {
     return () => this.snapshotListeners.delete(fn);
   }
 
-  /** True while a presenter window is open and connected to this audience window. */
+  /** True while a presenter window of this deck is open. */
   get presenterConnected(): boolean {
-    const now = Date.now();
-    for (const [id, seen] of this.presenters) if (now - seen > PRESENTER_TIMEOUT_MS) this.presenters.delete(id);
-    return this.presenters.size > 0;
+    return (this.session?.presenterCount ?? 0) > 0;
   }
 
   /** Sends the presenter a picture of the live scene on slide `index`. */
@@ -192,7 +131,7 @@ export class SyncController {
     if (src.length <= MAX_SNAPSHOT_CHARS) this.post({ type: 'snapshot', index, src, from: this.id });
   }
 
-  /** Sends a tool's message (`topic`: 'ink', 'pointer', …) to the other windows of this deck. */
+  /** Sends a tool's message (`topic`: 'qr', 'focus', …) to the other windows of this deck. */
   send(topic: string, body: unknown): void {
     this.post({ type: 'tool', topic, body, from: this.id });
   }
@@ -204,32 +143,20 @@ export class SyncController {
     return () => set.delete(fn);
   }
 
-  private stateMessage(stamp: Stamp): Message {
-    return { type: 'state', index: this.deck.state.index, step: this.deck.state.step, stamp, from: this.id };
-  }
-
   private post(m: Message): void {
     this.channel?.postMessage(m);
   }
 
   private receive(m: Message): void {
-    if (!m || typeof m !== 'object' || typeof m.from !== 'string' || m.from === this.id) return;
-    if (m.type === 'hello') this.hello(m.from);
-    else if (m.type === 'bye') this.presenters.delete(m.from);
-    else if (m.type === 'snapshot') this.snapshot(m);
-    else if (m.type === 'tool') this.tools.get(m.topic)?.forEach((fn) => fn(m.body));
-    else if (m.type === 'state' && Number.isInteger(m.index) && Number.isInteger(m.step) && this.position.accept(m.stamp))
-      this.incoming.push({ index: m.index, step: m.step, stamp: m.stamp });
-  }
-
-  /** Audience: a presenter (re)connects; a new one is told where the deck is, with the stamp of that state. */
-  private hello(from: string): void {
-    if (this.role !== 'audience') return;
-    const known = this.presenters.has(from);
-    this.presenters.set(from, Date.now());
-    if (known) return;
-    this.post(this.stateMessage(this.position.current ?? this.position.stamp()));
-    for (const fn of this.presenterListeners) fn();
+    if (!m || typeof m !== 'object') return;
+    if ('y' in m) {
+      if (this.session) this.session.provider.receive(m);
+      else if (this.waiting && this.waiting.length < MAX_WAITING) this.waiting.push(m);
+      return;
+    }
+    if (typeof m.from !== 'string' || m.from === this.id) return;
+    if (m.type === 'snapshot') this.snapshot(m);
+    else if (m.type === 'tool' && typeof m.topic === 'string') this.tools.get(m.topic)?.forEach((fn) => fn(m.body));
   }
 
   /** Presenter: a picture for a slide of this deck, of a bounded size; anything else is ignored. */
@@ -239,18 +166,12 @@ export class SyncController {
       for (const fn of this.snapshotListeners) fn(m.index, m.src);
   }
 
-  /** Shows a remote state unless something newer (a local move) has happened since it arrived. */
-  private apply(s: RemoteState): void {
-    if (this.position.isCurrent(s.stamp)) this.deck.show({ index: s.index, step: s.step }, 'remote');
-  }
-
   destroy(): void {
-    this.off();
-    this.incoming.cancel();
-    this.outgoing.cancel();
-    window.clearInterval(this.heartbeat);
+    this.destroyed = true;
     window.removeEventListener('pagehide', this.onPageHide);
-    if (this.role === 'presenter') this.onPageHide();
+    this.session?.destroy();
+    this.session = null;
+    this.waiting = null;
     this.channel?.removeEventListener('message', this.onMessage);
     this.channel?.close();
     this.tools.clear();

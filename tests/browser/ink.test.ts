@@ -157,8 +157,11 @@ describeBrowser('ink', () => {
     const file = await download.path();
     const data = JSON.parse(fs.readFileSync(file, 'utf8'));
     expect(data.format).toBe('orientation-ink');
-    expect(Object.keys(data.slides)).toEqual(['6']);
-    expect(data.slides['6']).toHaveLength(2);
+    // Kept by the slide's id, not its number, so a deck with slides inserted still puts it right.
+    const id = await page.evaluate(() => document.querySelector<HTMLElement>('section[data-slide="6"]')!.dataset.id);
+    expect(id).toMatch(/^[a-z0-9-]+$/);
+    expect(Object.keys(data.slides)).toEqual([id]);
+    expect(data.slides[id!]).toHaveLength(2);
     const fresh = await decks.open('#/6');
     await fresh.page.keyboard.press('d');
     const input = fresh.page.locator('.ink-palette input[type="file"]');

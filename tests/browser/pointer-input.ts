@@ -88,3 +88,37 @@ export function stampEvents(page: Page, type: string): Promise<void> {
 export function eventAt(page: Page, type: string): Promise<number> {
   return page.evaluate((t) => (window as unknown as Record<string, number>)[`__at_${t}`], type);
 }
+
+/**
+ * Draws, in `page` (in draw mode), a stroke across the current slide at height `fy` whose
+ * pointerup comes at wall-clock time `t0` (all windows share the machine's clock); with `end`
+ * false the pen stays down. Synthetic mouse events, as the ink controller reads them.
+ */
+export const strokeAt = (page: Page, t0: number, fy: number, end = true) =>
+  page.evaluate(
+    ([t, y, up]) => {
+      const section = document.querySelector<HTMLElement>('section[aria-current="page"]')!;
+      const r = section.getBoundingClientRect();
+      const ev = (type: string, fx: number) =>
+        section.dispatchEvent(
+          new PointerEvent(type, {
+            pointerId: 1,
+            pointerType: 'mouse',
+            isPrimary: true,
+            button: 0,
+            buttons: type === 'pointerup' ? 0 : 1,
+            clientX: r.left + r.width * fx,
+            clientY: r.top + r.height * y,
+            bubbles: true,
+            cancelable: true,
+          }),
+        );
+      ev('pointerdown', 0.2);
+      for (let k = 1; k <= 8; k++) ev('pointermove', 0.2 + k * 0.05);
+      while (Date.now() < t);
+      const at = Date.now();
+      if (up) ev('pointerup', 0.62);
+      return at;
+    },
+    [t0, fy, end] as const,
+  );

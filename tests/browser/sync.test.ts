@@ -21,13 +21,13 @@ async function openSpy(context: BrowserContext): Promise<Page> {
   const spy = await context.newPage();
   await spy.goto(`${baseUrl()}favicon.svg`);
   await spy.evaluate((path) => {
-    const w = window as unknown as { __channel: BroadcastChannel; __snapshots: number; __byes: number };
+    const w = window as unknown as { __channel: BroadcastChannel; __snapshots: number; __awareness: number };
     w.__snapshots = 0;
-    w.__byes = 0;
+    w.__awareness = 0;
     w.__channel = new BroadcastChannel(`orientation:${path}`);
     w.__channel.onmessage = (e) => {
       if (e.data?.type === 'snapshot') w.__snapshots++;
-      if (e.data?.type === 'bye') w.__byes++;
+      if (e.data?.y === 'awareness') w.__awareness++;
     };
   }, new URL(baseUrl()).pathname);
   return spy;
@@ -151,9 +151,11 @@ describeBrowser('presenter ↔ audience sync', () => {
     await audience.evaluate((k) => (location.hash = `#/${k}`), a.slide);
     await waitSceneReady(audience);
     await expect.poll(snapshots, { timeout: 20_000 }).toBeGreaterThan(0);
+    const awareness = () => spy.evaluate(() => (window as unknown as { __awareness: number }).__awareness);
+    const heard = await awareness();
     await presenter.close();
-    // The presenter said goodbye on the channel (the audience hears it as the spy does).
-    await expect.poll(() => spy.evaluate(() => (window as unknown as { __byes: number }).__byes)).toBeGreaterThan(0);
+    // The presenter said goodbye on the channel (its awareness entry removed; the audience hears it as the spy does).
+    await expect.poll(awareness).toBeGreaterThan(heard);
     const sent = await snapshots();
     await audience.evaluate((k) => (location.hash = `#/${k}`), b.slide);
     await waitSceneReady(audience);

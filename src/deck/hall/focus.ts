@@ -1,14 +1,18 @@
 // Focus controller (Z, or the focus button on a scene panel): the current slide's scene fills the
 // whole 16:9 slide and Esc or Z brings it back. Only the layout changes (the shell's `focus` mode,
 // ./focus.css): the scene stays the same mounted object, so its state is kept, and the runtime,
-// which watches its viewport's size, draws it again at the new size. The presenter window asks the
-// audience window to toggle (topic 'focus') and shows the focused layout on its preview.
+// which watches its viewport's size, draws it again at the new size. Which slide's scene is focused
+// is on the shared stage (key `focus`: a slide id, '' for none), so every audience window on that
+// slide focuses it and the presenter's preview shows it; the presenter asks an audience window to
+// toggle (topic 'focus'), since only an audience window knows whether its slide's scene can fill it.
 import './focus.css';
 import type { Deck } from '../deck';
 import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
 import type { Role, SyncController } from '../sync';
 import { setMode } from '../shell';
+import { parseSlideId, STAGE } from '../../shared/stage';
+import type * as Y from 'yjs';
 
 /** The button's name stays; aria-pressed says whether it is on (the tooltip says what a press does). */
 const LABEL = '장면 크게 보기 (Z)';
@@ -21,8 +25,11 @@ export class FocusController {
   /** True while this window shows a focused scene (the presenter: on its preview). */
   private on = false;
   private readonly buttons = new Set<HTMLButtonElement>();
-  /** Presenter: the audience's last word, which slide (1-based) is focused, 0 for none; shown when this window is there too. */
-  private remoteSlide = 0;
+  /** The shared stage, once the session is loaded. */
+  private stage: Y.Map<unknown> | null = null;
+  private readonly onStage = (e: Y.YMapEvent<unknown>) => {
+    if (!e.transaction.local && e.keysChanged.has(STAGE.focus)) this.follow();
+  };
   /** While focused, Esc returns (taken before older modes', e.g. draw mode turned on earlier). */
   private releaseKeys: (() => void) | null = null;
   private readonly offs: (() => void)[];
@@ -58,12 +65,13 @@ export class FocusController {
       }),
       deck.onContent((i) => i === deck.state.index && this.addButtons()),
       sync.listen('focus', (body) => {
-        const m = (body ?? {}) as { op?: unknown; on?: unknown; slide?: unknown };
-        if (m.op === 'toggle' && role === 'audience') this.toggle();
-        else if (m.op === 'state' && typeof m.on === 'boolean' && Number.isInteger(m.slide) && role === 'presenter') {
-          this.remoteSlide = m.on ? (m.slide as number) : 0;
-          this.showOnPreview();
-        }
+        if ((body as { op?: unknown } | null)?.op === 'toggle' && role === 'audience') this.toggle();
+      }),
+      sync.withSession(({ stage }) => {
+        this.stage = stage;
+        stage.observe(this.onStage);
+        this.follow();
+        return () => stage.unobserve(this.onStage);
       }),
     ];
     deck.root.addEventListener('click', this.onClick);
@@ -74,11 +82,6 @@ export class FocusController {
   toggle(): void {
     if (this.role === 'presenter') return this.sync.send('focus', { op: 'toggle' });
     this.set(!this.on);
-  }
-
-  /** Tells a presenter window that has just connected whether a scene is focused. */
-  announce(): void {
-    if (this.on) this.publish();
   }
 
   private set(on: boolean): void {
@@ -106,13 +109,26 @@ export class FocusController {
       : null;
   }
 
-  private publish(): void {
-    this.sync.send('focus', { op: 'state', on: this.on, slide: this.deck.state.index + 1 });
+  /** The id of the current slide. */
+  private get slideId(): string {
+    return this.deck.section.dataset.id ?? '';
   }
 
-  /** Presenter: the preview shows the audience's focus while both windows are on the focused slide. */
+  private publish(): void {
+    const focus = this.on ? this.slideId : '';
+    if (this.stage && this.stage.get(STAGE.focus) !== focus) this.stage.set(STAGE.focus, focus);
+  }
+
+  /** Another window focused a scene (or let it go): shown here while this window is on that slide. */
+  private follow(): void {
+    const focused = !!this.stage && parseSlideId(this.stage.get(STAGE.focus)) === this.slideId && this.slideId !== '';
+    if (this.role === 'presenter') return this.show(focused);
+    if (focused !== this.on) this.set(focused);
+  }
+
+  /** Presenter: the preview shows the audience's focus while this window is on the focused slide. */
   private showOnPreview(): void {
-    if (this.role === 'presenter') this.show(this.remoteSlide === this.deck.state.index + 1);
+    if (this.role === 'presenter') this.follow();
   }
 
   /** A focus button in each scene panel of the current slide (the audience window's). */

@@ -56,9 +56,7 @@ export class HallTools {
     // A presenter window connected: the screen stays on, and it learns which tools are on.
     this.offPresenter = sync.onPresenter(() => {
       this.wake.update();
-      this.pointer.announce();
       this.qr.announce();
-      this.focus.announce();
     });
   }
 

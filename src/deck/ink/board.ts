@@ -1,48 +1,52 @@
 // Ink board (loaded on first use by the controller): shows every slide's ink in its section (and
-// the current slide's over the presenter's preview), turns gestures into strokes and erasures,
-// and keeps the other window in step over the deck's channel (topic 'ink'):
-//   live  — the points of a stroke still being drawn, from offset `at` (repeats overwrite)
-//   drop  — a stroke that was cancelled
-//   slide — a slide's whole ink after an edit (stroke, erase, undo, clear, import); the newer wins
+// the current slide's over the presenter's preview), turns gestures into strokes and erasures in
+// the shared ink document (./doc.ts), and shows the other windows' strokes in progress, which
+// travel in the awareness (field `ink`): each window's entry goes when that window does, so a
+// window closed mid-stroke leaves nothing behind.
 import './ink.css';
+import type { Awareness } from 'y-protocols/awareness';
 import type { Deck } from '../deck';
-import type { SyncController } from '../sync';
 import type { Gesture, InkController } from './controller';
 import { InkLayer, type LiveStroke } from './layer';
 import { InkPalette } from './palette';
-import { InkStore } from './store';
+import type { InkDoc } from './doc';
+import { raiseNotice } from '../notice';
+import { DECK_VERSION } from '../deck-version';
 import * as ink from './model';
 
-/** A remote live stroke with no news for this long is dropped (its window closed mid-stroke). */
-const STALE_MS = 5000;
-
+/** A stroke in progress: the slide it is on (1-based) and its points so far. */
 interface Live {
   readonly slide: number;
   readonly stroke: LiveStroke;
-  /** Local: points already sent. Remote: when it last changed. */
-  mark: number;
+}
+
+/** What a window puts in its awareness while it draws. */
+interface LiveEntry {
+  readonly slide: string;
+  readonly stroke: ink.Stroke;
 }
 
 export class InkBoard {
-  private readonly store: InkStore;
   private readonly layers = new Map<number, InkLayer>();
   private readonly overlay: InkLayer | null;
   private readonly palette: InkPalette;
   private readonly local = new Map<string, Live>();
-  private readonly remote = new Map<string, Live>();
+  private remote = new Map<string, Live>();
   /** The eraser pass in progress: strokes it has touched, hidden until it ends. */
   private erasing: { g: Gesture; hit: Set<string>; seen: number } | null = null;
   private readonly dirty = new Set<number>();
   private frame = 0;
+  private published = false;
   private readonly offs: (() => void)[] = [];
+  private readonly onAwareness = () => this.readRemote();
 
   constructor(
     private readonly deck: Deck,
-    private readonly sync: SyncController,
+    private readonly doc: InkDoc,
+    private readonly awareness: Awareness,
     private readonly controller: InkController,
     overlay: ((el: Element) => () => void) | null,
   ) {
-    this.store = new InkStore(controller.deckVersion, controller.by);
     this.overlay = overlay ? new InkLayer(null) : null;
     if (overlay && this.overlay) this.offs.push(overlay(this.overlay.svg));
     this.palette = new InkPalette(controller.tools, {
@@ -52,17 +56,22 @@ export class InkBoard {
       importFile: (text) => this.importFile(text),
       done: () => controller.toggleDraw(false),
     });
+    awareness.on('change', this.onAwareness);
     this.offs.push(
-      this.store.onSaveError(() => this.palette.say('저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.')),
-      this.store.onChange((slide, value, source) => {
-        if (source === 'local') this.sync.send('ink', { op: 'slide', slide, ink: value });
-        for (const s of value.strokes) this.remote.delete(s.id);
-        this.render(slide);
+      () => awareness.off('change', this.onAwareness),
+      doc.onChange((id) => {
+        const n = this.number(id);
+        if (n) this.schedule(n);
       }),
       deck.onSlide(() => this.render(this.current)),
     );
-    for (const slide of this.store.inkedSlides()) this.render(slide);
+    for (const id of doc.slides()) {
+      const n = this.number(id);
+      if (n) this.render(n);
+    }
     this.render(this.current);
+    this.readRemote();
+    this.sayKept();
   }
 
   /** The current slide's 1-based number. */
@@ -70,16 +79,31 @@ export class InkBoard {
     return this.deck.state.index + 1;
   }
 
+  /** The id of slide `n` (1-based). */
+  private id(n: number): string {
+    return this.deck.sections[n - 1]?.dataset.id ?? '';
+  }
+
+  /** The 1-based number of the slide with id `id` in this deck, 0 for none. */
+  private number(id: string): number {
+    return this.deck.sections.findIndex((s) => s.dataset.id === id) + 1;
+  }
+
+  /** A message in the palette (shown the next time it is open, and to screen readers). */
+  say(text: string): void {
+    this.palette.say(text);
+  }
+
   showPalette(on: boolean): void {
     this.palette.show(on);
   }
 
   undo(slide: number): void {
-    this.store.edit(slide, ink.undo);
+    if (!this.doc.undo(this.id(slide))) this.palette.say('이 창에서 이 슬라이드에 되돌릴 잉크가 없습니다.');
   }
 
   clear(slide: number): void {
-    this.store.edit(slide, ink.clearInk);
+    this.doc.clear(this.id(slide));
   }
 
   /** Follows a gesture of the controller: new points, its end or its cancellation. */
@@ -94,23 +118,22 @@ export class InkBoard {
       const tool = g.tool as ink.InkTool;
       const { color } = this.controller.tools;
       const stroke: LiveStroke = { id: g.id, tool, color: color[tool], size: this.controller.tools.width(tool), pts: g.pts };
-      live = { slide: g.slide, stroke, mark: 0 };
+      live = { slide: g.slide, stroke };
       this.local.set(g.id, live);
     }
     if (!g.done) return this.schedule(g.slide);
     this.local.delete(g.id);
+    this.schedule(g.slide); // the awareness entry goes in the next frame
     const { id, tool, color, size } = live.stroke;
-    if (g.cancelled || !g.pts.length) {
-      this.sync.send('ink', { op: 'drop', slide: g.slide, id });
-      return this.render(g.slide);
-    }
-    this.store.edit(g.slide, (s) => ink.addStroke(s, { id, tool, color, size, pts: g.pts.slice() }));
+    if (g.cancelled || !g.pts.length) return;
+    if (this.doc.add(this.id(g.slide), { id, tool, color, size, pts: g.pts.slice() }) === 'full')
+      this.palette.say(`이 슬라이드에는 잉크를 ${ink.MAX_STROKES}획까지 둘 수 있습니다. 지우고 다시 그리세요.`);
   }
 
   private erase(g: Gesture): void {
     if (this.erasing?.g !== g) this.erasing = { g, hit: new Set(), seen: 0 };
     const e = this.erasing;
-    const strokes = this.store.get(g.slide).strokes;
+    const strokes = this.doc.strokes(this.id(g.slide));
     const r = this.controller.tools.width('eraser') / 2;
     for (; e.seen + 2 < g.pts.length; e.seen += 3) {
       const [x, y] = [g.pts[e.seen], g.pts[e.seen + 1]];
@@ -118,44 +141,27 @@ export class InkBoard {
     }
     if (!g.done) return this.schedule(g.slide);
     this.erasing = null;
-    if (g.cancelled || !this.store.edit(g.slide, (s) => ink.removeStrokes(s, e.hit))) this.render(g.slide);
+    if (g.cancelled || !this.doc.remove(this.id(g.slide), e.hit)) this.render(g.slide);
   }
 
-  /** Takes a message from the other window (anything malformed is ignored). */
-  receive(body: unknown): void {
-    const m = (body ?? {}) as { op?: unknown; slide?: unknown; id?: unknown };
-    const slide = m.slide;
-    if (typeof slide !== 'number' || !Number.isInteger(slide) || slide < 1 || slide > this.deck.count) return;
-    if (m.op === 'slide') {
-      const value = ink.parseSlideInk((body as { ink?: unknown }).ink);
-      if (value) this.store.merge(slide, value);
-    } else if (m.op === 'drop' && typeof m.id === 'string') {
-      if (this.remote.delete(m.id)) this.render(slide);
-    } else if (m.op === 'live') {
-      this.receiveLive(slide, body as Record<string, unknown>);
+  /** The other windows' strokes in progress, from the awareness (anything malformed is left out). */
+  private readRemote(): void {
+    const next = new Map<string, Live>();
+    for (const [client, state] of this.awareness.getStates()) {
+      if (client === this.awareness.clientID) continue;
+      const entry = (state as { ink?: Partial<LiveEntry> | null }).ink;
+      if (!entry || typeof entry.slide !== 'string') continue;
+      const slide = this.number(entry.slide);
+      const stroke = ink.parseStroke(entry.stroke);
+      if (slide && stroke) next.set(stroke.id, { slide, stroke: { ...stroke, pts: stroke.pts.slice() } });
     }
+    for (const [id, l] of this.remote) if (!next.has(id)) this.dirty.add(l.slide);
+    for (const [id, l] of next) if (this.remote.get(id)?.stroke.pts.length !== l.stroke.pts.length) this.dirty.add(l.slide);
+    this.remote = next;
+    if (this.dirty.size) this.schedule(this.current);
   }
 
-  private receiveLive(slide: number, m: Record<string, unknown>): void {
-    const at = m.at;
-    const part = ink.parseStroke({ ...m, pts: Array.isArray(m.pts) && m.pts.length ? m.pts : [0, 0, 0] });
-    if (!part || typeof at !== 'number' || !Number.isInteger(at) || at < 0 || at % 3) return;
-    if (this.store.get(slide).strokes.some((s) => s.id === part.id)) return; // already finished here
-    let live = this.remote.get(part.id);
-    if (!live) {
-      if (at !== 0) return; // missed its start: the finished stroke will come
-      live = { slide, stroke: { ...part, pts: [] }, mark: 0 };
-      this.remote.set(part.id, live);
-    }
-    const pts = live.stroke.pts;
-    if (at > pts.length) return;
-    const add = Array.isArray(m.pts) ? (m.pts as number[]) : [];
-    for (let i = 0; i < add.length; i++) pts[at + i] = add[i];
-    live.mark = performance.now();
-    this.schedule(slide);
-  }
-
-  /** Renders `slide` in the next frame (with the live strokes' news sent along). */
+  /** Renders `slide` in the next frame, and sends this window's stroke in progress along. */
   private schedule(slide: number): void {
     this.dirty.add(slide);
     this.frame ||= requestAnimationFrame(() => this.flush());
@@ -163,29 +169,31 @@ export class InkBoard {
 
   private flush(): void {
     this.frame = 0;
-    for (const [id, live] of this.local) {
-      const pts = live.stroke.pts;
-      if (live.mark >= pts.length) continue;
-      const { tool, color, size } = live.stroke;
-      this.sync.send('ink', { op: 'live', slide: live.slide, id, tool, color, size, at: live.mark, pts: pts.slice(live.mark) });
-      live.mark = pts.length;
-    }
-    const now = performance.now();
-    for (const [id, live] of this.remote) {
-      if (now - live.mark <= STALE_MS) continue;
-      this.remote.delete(id);
-      this.dirty.add(live.slide);
-    }
+    this.publish();
     for (const slide of this.dirty) this.render(slide);
     this.dirty.clear();
+  }
+
+  /** This window's stroke in progress into the awareness (its newest MAX_POINTS points), or out of it. */
+  private publish(): void {
+    const live = this.local.values().next().value as Live | undefined;
+    if (!live && !this.published) return;
+    this.published = !!live;
+    if (!live) return this.awareness.setLocalStateField('ink', null);
+    const { id, tool, color, size, pts } = live.stroke;
+    const entry: LiveEntry = { slide: this.id(live.slide), stroke: { id, tool, color, size, pts: pts.slice(-3 * ink.MAX_POINTS) } };
+    if (entry.stroke.pts.length) this.awareness.setLocalStateField('ink', entry);
   }
 
   /** Draws `slide`'s ink, finished and live, in its section and (if current) over the preview. */
   private render(slide: number): void {
     const section = this.deck.sections[slide - 1];
     if (!section) return;
-    const strokes = this.store.get(slide).strokes;
-    const live = [...this.local.values(), ...this.remote.values()].filter((l) => l.slide === slide).map((l) => l.stroke);
+    const strokes = this.doc.strokes(this.id(slide));
+    const done = new Set(strokes.map((s) => s.id));
+    const live = [...this.local.values(), ...this.remote.values()]
+      .filter((l) => l.slide === slide && !done.has(l.stroke.id))
+      .map((l) => l.stroke);
     const hidden = this.erasing?.g.slide === slide ? this.erasing.hit : null;
     let layer = this.layers.get(slide);
     if (!layer && (strokes.length || live.length)) {
@@ -196,30 +204,46 @@ export class InkBoard {
     if (slide === this.current) this.overlay?.render(strokes, live, hidden);
   }
 
+  /** Ink kept for slides this deck no longer has (a deploy removed them, or an old version's): said once. */
+  private sayKept(): void {
+    const kept = this.doc.slides().filter((id) => !this.number(id)).length;
+    if (kept)
+      raiseNotice({
+        id: 'ink-kept',
+        text: `지금 덱에 없는 슬라이드 ${kept}장의 잉크를 보관하고 있습니다. 잉크 팔레트의 내보내기로 받을 수 있습니다.`,
+      });
+  }
+
   private exportFile(): void {
-    const slides = new Map(this.store.inkedSlides().map((n) => [n, this.store.get(n).strokes] as const));
-    const text = JSON.stringify(ink.inkFile(this.controller.deckVersion, slides));
+    const ids = this.doc.slides();
+    const slides = new Map(ids.map((id) => [id, this.doc.strokes(id)] as const));
+    const kept = ids.filter((id) => !this.number(id)).length;
+    const text = JSON.stringify(ink.inkFile(DECK_VERSION, slides));
     const a = Object.assign(document.createElement('a'), {
       href: URL.createObjectURL(new Blob([text], { type: 'application/json' })),
-      download: `orientation-ink-${this.controller.deckVersion}.json`,
+      download: `orientation-ink-${DECK_VERSION}.json`,
     });
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-    this.palette.say(`슬라이드 ${slides.size}장의 잉크를 내보냈습니다.`);
+    const extra = kept ? ` (지금 덱에 없는 슬라이드 ${kept}장 포함)` : '';
+    this.palette.say(`슬라이드 ${slides.size}장의 잉크를 내보냈습니다${extra}.`);
   }
 
   private importFile(text: string): void {
-    const parsed = ink.parseInkFile(text, this.deck.count);
+    const ids = this.deck.sections.map((s) => s.dataset.id ?? '');
+    const parsed = ink.parseInkFile(text, ids);
     if ('error' in parsed) return this.palette.say(parsed.error);
-    for (const [slide, strokes] of parsed.slides) this.store.edit(slide, (s) => ink.replaceStrokes(s, strokes));
-    const other = parsed.deck && parsed.deck !== this.controller.deckVersion ? ' (다른 버전의 덱에서 내보낸 파일입니다)' : '';
-    this.palette.say(`슬라이드 ${parsed.slides.size}장의 잉크를 가져왔습니다${other}.`);
+    for (const [slide, strokes] of parsed.slides) this.doc.replace(slide, strokes);
+    const missing = [...parsed.slides.keys()].filter((id) => !this.number(id)).length;
+    const other = parsed.deck && parsed.deck !== DECK_VERSION ? ' (다른 버전의 덱에서 내보낸 파일입니다)' : '';
+    const kept = missing ? ` 지금 덱에 없는 슬라이드 ${missing}장의 잉크는 보관만 합니다.` : '';
+    this.palette.say(`슬라이드 ${parsed.slides.size - missing}장의 잉크를 가져왔습니다${other}.${kept}`);
   }
 
   destroy(): void {
     cancelAnimationFrame(this.frame);
+    if (this.published) this.awareness.setLocalStateField('ink', null);
     this.offs.forEach((off) => off());
-    this.store.destroy();
     this.palette.destroy();
     this.layers.forEach((l) => l.destroy());
     this.layers.clear();

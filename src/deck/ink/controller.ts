@@ -1,16 +1,19 @@
 // Ink controller: always loaded, and small. A stylus draws on the current slide at once, with no
 // mode switch: its press is taken in the capture phase, before a scene's OrbitControls or drag
 // handles see it, while fingers and the mouse keep orbiting and dragging. In draw mode (D, or the
-// toolbar button; Esc or D leaves) the mouse and fingers draw too. The board — stroke shapes,
-// layers, palette, storage, sync — loads on first use: at start when this deck version has stored
-// ink, else on the first stroke, on D, or on a message from the other window.
+// toolbar button; Esc or D leaves) the mouse and fingers draw too. The ink itself is the shared ink
+// document (./doc.ts) of the session, kept in IndexedDB; the board — stroke shapes, layers, palette — loads on
+// first use: at start when the stored document has strokes (or an older version's ink is to be
+// moved in), else on the first stroke, on D, or when another window draws.
 import type { Deck } from '../deck';
 import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
 import { hasMode, setMode } from '../shell';
 import type { SyncController } from '../sync';
 import { framePoint } from '../frame';
-import { deckVersion, hasStoredInk } from './version';
+import type { Session } from '../session';
+import { legacyKeys, legacyVersion, migrateLegacyInk } from './legacy';
+import { raiseNotice } from '../notice';
 import { InkTools, NO_PRESSURE, roundPoint, type ToolName } from './tools';
 import type { InkBoard } from './board';
 
@@ -42,9 +45,8 @@ const ERASER_BUTTON = 5;
 
 export class InkController {
   readonly tools = new InkTools();
-  /** This window's id: stroke ids start with it, and it breaks ties between equal revisions. */
+  /** This window's id: stroke ids start with it. */
   readonly by = Math.random().toString(36).slice(2, 10);
-  readonly deckVersion: string;
   private gesture: { g: Gesture; box: Element; pointerId: number } | null = null;
   private board: InkBoard | null = null;
   private loading: Promise<InkBoard> | null = null;
@@ -67,6 +69,20 @@ export class InkController {
   private readonly onTouch = (e: TouchEvent) => {
     if (this.drawing && this.options.target(e.target)) e.stopPropagation();
   };
+  /** Another window's stroke (finished, or in progress) shows here too: the board loads for it. */
+  private readonly onRemoteInk = (_u: Uint8Array, origin: unknown) => {
+    if (origin === this.sync.session?.provider) void this.load();
+  };
+  private readonly onAwareness = () => {
+    if (this.board || !this.sync.session) return;
+    for (const s of this.sync.session.provider.awareness.getStates().values()) if ((s as { ink?: unknown }).ink) return void this.load();
+  };
+  /** The browser refused to store ink (its storage is full): said where it shows in any mode. */
+  private readonly onRejection = (e: PromiseRejectionEvent) => {
+    if (!(e.reason instanceof DOMException) || e.reason.name !== 'QuotaExceededError') return;
+    e.preventDefault();
+    this.storageFull();
+  };
 
   constructor(
     private readonly deck: Deck,
@@ -75,7 +91,7 @@ export class InkController {
     private readonly sync: SyncController,
     private readonly options: InkOptions,
   ) {
-    this.deckVersion = deckVersion(deck.sections.map((s) => ({ title: s.dataset.title ?? '', steps: Number(s.dataset.steps) || 0 })));
+    window.addEventListener('unhandledrejection', this.onRejection);
     window.addEventListener('pointerdown', this.onDown, true);
     window.addEventListener('pointermove', this.onMove, true);
     window.addEventListener('pointerup', this.onUp, true);
@@ -95,12 +111,43 @@ export class InkController {
       }),
       actions.add({ name: 'undo', keys: ['Ctrl+z', 'Ctrl+Z'], keyLabel: 'Ctrl+Z', label: '잉크 되돌리기', run: () => this.undo() }),
       actions.describe({ keyLabel: '스타일러스', help: '모드 전환 없이 바로 그리기 (손가락과 마우스는 장면 조작)' }),
-      sync.listen('ink', (body) => {
-        if (this.board) this.board.receive(body);
-        else void this.load().then((b) => b.receive(body));
-      }),
+      sync.withSession((s) => this.start(s)),
     ];
-    if (hasStoredInk(this.deckVersion)) void this.load();
+  }
+
+  /** The session is here: stored ink (or an older version's to move in) loads the board; other windows' ink will. */
+  private start(s: Session): () => void {
+    void s.stored.then(() => {
+      if (this.destroyed) return;
+      if (s.ink.slides().length) void this.load();
+      if (legacyKeys().length) this.migrate(s);
+    });
+    s.inkDoc.on('update', this.onRemoteInk);
+    s.provider.awareness.on('change', this.onAwareness);
+    return () => {
+      s.inkDoc.off('update', this.onRemoteInk);
+      s.provider.awareness.off('change', this.onAwareness);
+    };
+  }
+
+  /** Moves an older version's ink (localStorage, by slide number) into the document, once. */
+  private migrate(s: Session): void {
+    const sections = this.deck.sections;
+    const version = legacyVersion(sections.map((x) => ({ title: x.dataset.title ?? '', steps: Number(x.dataset.steps) || 0 })));
+    const ids = sections.map((x) => x.dataset.id ?? '');
+    const done = migrateLegacyInk(s.inkDoc, ids, version, (slide, strokes) => strokes.forEach((k) => s.ink.add(slide, k)));
+    if (done.moved || done.kept) void this.load();
+    if (done.damaged)
+      raiseNotice({
+        id: 'ink-damaged',
+        text: `이전 버전의 잉크 ${done.damaged}장은 읽을 수 없어 옮기지 않았습니다 (브라우저에 그대로 남아 있습니다).`,
+      });
+  }
+
+  private storageFull(): void {
+    const text = '저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.';
+    raiseNotice({ id: 'ink-storage-full', text });
+    this.board?.say(text);
   }
 
   get drawing(): boolean {
@@ -130,8 +177,8 @@ export class InkController {
 
   /** The board, loaded once. */
   load(): Promise<InkBoard> {
-    this.loading ??= import('./board').then(({ InkBoard }) => {
-      const board = new InkBoard(this.deck, this.sync, this, this.options.overlay);
+    this.loading ??= Promise.all([import('./board'), this.sync.ready]).then(([{ InkBoard }, s]) => {
+      const board = new InkBoard(this.deck, s.ink, s.provider.awareness, this, this.options.overlay);
       if (this.destroyed) board.destroy();
       else this.board = board;
       return board;
@@ -208,6 +255,7 @@ export class InkController {
     window.removeEventListener('click', this.onClick, true);
     window.removeEventListener('touchstart', this.onTouch, true);
     window.clearTimeout(this.swallowClick);
+    window.removeEventListener('unhandledrejection', this.onRejection);
     for (const off of this.offs) off();
     this.destroyed = true;
     this.releaseKeys?.();

@@ -1,7 +1,6 @@
-// Ink model: pure data and edits, no DOM. A slide's ink is a list of strokes in the slide's
-// 1280×720 logical frame plus a short undo history. Every edit returns a new SlideInk; strokes are
-// never mutated, so histories share them. Windows agree on a slide's ink by last writer wins on
-// (rev, by): the store bumps `rev` on every local edit and `by` (a window id) breaks ties.
+// Ink model: pure data, no DOM. A stroke is a list of points in the slide's 1280×720 logical
+// frame; a slide's ink is its strokes, kept in the shared ink document (./doc.ts) by slide id.
+// Everything that comes from outside (another window, the stored document, a file) is checked here.
 
 export type InkTool = 'pen' | 'highlighter';
 export const INK_TOOLS: readonly InkTool[] = ['pen', 'highlighter'];
@@ -20,74 +19,25 @@ export interface Stroke {
   readonly pts: readonly number[];
 }
 
-/** One undoable edit: strokes it added (by id) and strokes it removed (with their positions). */
-export interface Edit {
-  readonly added: readonly string[];
-  readonly removed: readonly { readonly at: number; readonly stroke: Stroke }[];
-}
-
-export interface SlideInk {
-  readonly rev: number;
-  readonly by: string;
-  readonly strokes: readonly Stroke[];
-  readonly history: readonly Edit[];
-}
-
-export const EMPTY_INK: SlideInk = { rev: 0, by: '', strokes: [], history: [] };
-export const HISTORY_LIMIT = 40;
 export const MIN_SIZE = 1;
 export const MAX_SIZE = 64;
-const MAX_COORDS = 3 * 20_000;
+/** The most points one stored stroke holds; a longer stroke is kept as several (splitStroke). */
+export const MAX_POINTS = 4000;
+/** The most strokes a slide keeps: a further one is refused with a message. */
+export const MAX_STROKES = 2000;
+/** Points a little off the slide are kept (a stroke may start in the margin). */
 const FRAME_MARGIN = 200;
 
-function commit(s: SlideInk, strokes: readonly Stroke[], edit: Edit): SlideInk {
-  return { ...s, strokes, history: [...s.history, edit].slice(-HISTORY_LIMIT) };
-}
-
-/** Adds `stroke` (a stroke id already present leaves the ink as it is: adding is idempotent). */
-export function addStroke(s: SlideInk, stroke: Stroke): SlideInk {
-  if (s.strokes.some((k) => k.id === stroke.id)) return s;
-  return commit(s, [...s.strokes, stroke], { added: [stroke.id], removed: [] });
-}
-
-/** Removes the strokes whose ids are in `ids`, as one edit. */
-export function removeStrokes(s: SlideInk, ids: Iterable<string>): SlideInk {
-  const gone = new Set(ids);
-  const removed = s.strokes.flatMap((stroke, at) => (gone.has(stroke.id) ? [{ at, stroke }] : []));
-  if (!removed.length) return s;
-  return commit(
-    s,
-    s.strokes.filter((k) => !gone.has(k.id)),
-    { added: [], removed },
-  );
-}
-
-/** Removes every stroke (undoable). */
-export function clearInk(s: SlideInk): SlideInk {
-  return removeStrokes(
-    s,
-    s.strokes.map((k) => k.id),
-  );
-}
-
-/** Replaces every stroke by `strokes` (an import), as one edit. */
-export function replaceStrokes(s: SlideInk, strokes: readonly Stroke[]): SlideInk {
-  return commit(s, strokes, { added: strokes.map((k) => k.id), removed: s.strokes.map((stroke, at) => ({ at, stroke })) });
-}
-
-/** Takes back the last edit; with no history the ink is unchanged. */
-export function undo(s: SlideInk): SlideInk {
-  const edit = s.history[s.history.length - 1];
-  if (!edit) return s;
-  const added = new Set(edit.added);
-  const strokes = s.strokes.filter((k) => !added.has(k.id));
-  for (const { at, stroke } of [...edit.removed].sort((a, b) => a.at - b.at)) strokes.splice(at, 0, stroke);
-  return { ...s, strokes, history: s.history.slice(0, -1) };
-}
-
-/** True when `a` should replace `b` (last writer wins; equal stamps are the same write). */
-export function newer(a: SlideInk, b: SlideInk): boolean {
-  return a.rev > b.rev || (a.rev === b.rev && a.by > b.by);
+/** Cuts a stroke of more than MAX_POINTS points into consecutive strokes that share their joints. */
+export function splitStroke(stroke: Stroke): Stroke[] {
+  const n = stroke.pts.length / 3;
+  if (n <= MAX_POINTS) return [stroke];
+  const out: Stroke[] = [];
+  for (let start = 0, part = 0; start < n - 1; start += MAX_POINTS - 1, part++) {
+    const pts = stroke.pts.slice(start * 3, Math.min(n, start + MAX_POINTS) * 3);
+    out.push({ ...stroke, id: part ? `${stroke.id}-${part}` : stroke.id, pts });
+  }
+  return out;
 }
 
 /** Squared distance from (x, y) to the segment (ax, ay)–(bx, by). */
@@ -121,7 +71,7 @@ export function parseStroke(x: unknown): Stroke | null {
   if (!INK_TOOLS.includes(o.tool as InkTool) || !INK_COLORS.includes(o.color as InkColor)) return null;
   if (typeof o.size !== 'number' || !(o.size >= MIN_SIZE && o.size <= MAX_SIZE)) return null;
   const pts = o.pts;
-  if (!Array.isArray(pts) || pts.length < 3 || pts.length % 3 || pts.length > MAX_COORDS) return null;
+  if (!Array.isArray(pts) || pts.length < 3 || pts.length % 3 || pts.length > 3 * MAX_POINTS) return null;
   for (let i = 0; i < pts.length; i++) {
     const v = pts[i];
     if (typeof v !== 'number' || !Number.isFinite(v)) return null;
@@ -145,44 +95,25 @@ export function parseStrokes(x: unknown): Stroke[] | null {
   return out;
 }
 
-function parseEdit(x: unknown): Edit | null {
-  if (!x || typeof x !== 'object') return null;
-  const o = x as Record<string, unknown>;
-  if (!Array.isArray(o.added) || !o.added.every((id) => typeof id === 'string') || !Array.isArray(o.removed)) return null;
-  const removed: { at: number; stroke: Stroke }[] = [];
-  for (const r of o.removed as unknown[]) {
-    const at = (r as { at?: unknown })?.at;
-    const stroke = parseStroke((r as { stroke?: unknown })?.stroke);
-    if (!stroke || typeof at !== 'number' || !Number.isInteger(at) || at < 0) return null;
-    removed.push({ at, stroke });
-  }
-  return { added: o.added as string[], removed };
-}
-
-/** A slide's ink from untrusted JSON, or null. */
-export function parseSlideInk(x: unknown): SlideInk | null {
-  if (!x || typeof x !== 'object') return null;
-  const o = x as Record<string, unknown>;
-  const strokes = parseStrokes(o.strokes);
-  if (!strokes || typeof o.rev !== 'number' || !Number.isInteger(o.rev) || o.rev < 0 || typeof o.by !== 'string') return null;
-  const history = Array.isArray(o.history) ? o.history.map(parseEdit) : [];
-  if (history.some((e) => !e)) return null;
-  return { rev: o.rev, by: o.by, strokes, history: (history as Edit[]).slice(-HISTORY_LIMIT) };
-}
-
 export const FILE_FORMAT = 'orientation-ink';
 
-/** The export file: every slide's strokes (by 1-based slide number) of deck version `deck`. */
-export function inkFile(deck: string, slides: ReadonlyMap<number, readonly Stroke[]>): object {
+/** The export file: every slide's strokes by slide id, and the deck version they were drawn on. */
+export function inkFile(deck: string, slides: ReadonlyMap<string, readonly Stroke[]>): object {
   const out: Record<string, readonly Stroke[]> = {};
-  for (const [n, strokes] of [...slides].sort((a, b) => a[0] - b[0])) if (strokes.length) out[String(n)] = strokes;
-  return { format: FILE_FORMAT, version: 1, deck, slides: out };
+  for (const [id, strokes] of slides) if (strokes.length) out[id] = strokes;
+  return { format: FILE_FORMAT, version: 2, deck, slides: out };
 }
 
-export type ParsedFile = { slides: Map<number, Stroke[]>; deck: string } | { error: string };
+export type ParsedFile = { slides: Map<string, Stroke[]>; deck: string } | { error: string };
 
-/** Reads an export file's text for a deck of `count` slides; a clear Korean message when it is not one. */
-export function parseInkFile(text: string, count: number): ParsedFile {
+/** A slide id as the deck writes them (letters, digits, hyphens). */
+const SLIDE_ID = /^[a-z0-9][a-z0-9-]{0,63}$/;
+
+/**
+ * Reads an export file's text; `ids` are the deck's slide ids in order, for files of version 1
+ * (by 1-based slide number). A clear Korean message when it is not one.
+ */
+export function parseInkFile(text: string, ids: readonly string[]): ParsedFile {
   let data: unknown;
   try {
     data = JSON.parse(text);
@@ -190,15 +121,19 @@ export function parseInkFile(text: string, count: number): ParsedFile {
     return { error: '잉크 파일이 아닙니다 (JSON 형식 오류).' };
   }
   const o = (data ?? {}) as Record<string, unknown>;
-  if (o.format !== FILE_FORMAT || o.version !== 1 || !o.slides || typeof o.slides !== 'object')
+  if (o.format !== FILE_FORMAT || (o.version !== 1 && o.version !== 2) || !o.slides || typeof o.slides !== 'object')
     return { error: '이 덱에서 내보낸 잉크 파일이 아닙니다.' };
-  const slides = new Map<number, Stroke[]>();
+  const slides = new Map<string, Stroke[]>();
   for (const [key, value] of Object.entries(o.slides as Record<string, unknown>)) {
-    const n = Number(key);
-    if (!Number.isInteger(n) || n < 1 || n > count) return { error: `슬라이드 번호 ${key} 는 이 덱에 없습니다 (1–${count}).` };
+    let id = key;
+    if (o.version === 1) {
+      const n = Number(key);
+      if (!Number.isInteger(n) || n < 1 || n > ids.length) return { error: `슬라이드 번호 ${key} 는 이 덱에 없습니다 (1–${ids.length}).` };
+      id = ids[n - 1];
+    } else if (!SLIDE_ID.test(key)) return { error: `슬라이드 이름 ${key.slice(0, 40)} 이 올바르지 않습니다.` };
     const strokes = parseStrokes(value);
-    if (!strokes) return { error: `슬라이드 ${n} 의 잉크가 손상되었습니다.` };
-    slides.set(n, strokes);
+    if (!strokes) return { error: `슬라이드 ${key.slice(0, 40)} 의 잉크가 손상되었습니다.` };
+    slides.set(id, strokes);
   }
   return { slides, deck: typeof o.deck === 'string' ? o.deck : '' };
 }
