@@ -155,6 +155,84 @@ describeBrowser('QR code and presenting aids', () => {
     await expect.poll(() => presenter.locator('.toolbar [data-action="qr"]').getAttribute('aria-pressed')).toBe('false');
   });
 
+  test('an address too long for a code: the slide’s address alone, saying so in Korean broken between words; no code when even that is too long; Q works after', async ({
+    decks,
+  }) => {
+    const deck = await decks.open('#/1');
+    const { page } = deck;
+    const dialog = page.locator('[data-qr]');
+    const decodeShown = async () => {
+      const qr = await imagePixels(page, await dialog.locator('svg').screenshot());
+      return jsQR(new Uint8ClampedArray(qr.data), qr.width, qr.height)?.data ?? null;
+    };
+    /** Where `sel`'s text in the dialog breaks a line inside a word (Korean must break at spaces), its font size, whether it shows. */
+    const lines = (sel: string) =>
+      dialog.locator(sel).evaluate((el) => {
+        const text = el.firstChild as Text;
+        const range = document.createRange();
+        const split: string[] = [];
+        let top = -1;
+        for (let i = 0; i < text.length; i++) {
+          range.setStart(text, i);
+          range.setEnd(text, i + 1);
+          const r = range.getClientRects()[0];
+          if (!r || /\s/.test(text.data[i])) continue;
+          if (top >= 0 && r.top > top + 2 && !/[\s—-]/.test(text.data[i - 1])) split.push(text.data.slice(Math.max(0, i - 4), i + 4));
+          top = r.top;
+        }
+        return { split, px: parseFloat(getComputedStyle(el).fontSize), visible: el.getBoundingClientRect().height > 0 };
+      });
+    // The rotation converter's longest field (600 characters), typed with full-width commas: ~5 kB in the URL.
+    const typed = `1${'，'.repeat(594)}0，0，0`; // 600 characters
+    const slide = await gotoScene(page, 'rotation-converter', `?form=quat-wxyz&value=${encodeURIComponent(typed)}`);
+    await expect.poll(() => page.locator(`${CUR} [data-form="quat-wxyz"]`).inputValue()).toBe(typed);
+    const href = await page.evaluate(() => location.href);
+    expect(href).toContain('value=');
+    expect(new TextEncoder().encode(href).length).toBeGreaterThan(2331); // uqr's most at level M
+    const short = href.slice(0, href.indexOf('?', href.indexOf('#')));
+    expect(short.endsWith(`#/${slide}`)).toBe(true);
+    await page.keyboard.press('q');
+    await dialog.waitFor();
+    await expect.poll(() => dialog.getAttribute('data-state')).toBe('short');
+    expect(await dialog.locator('.qr-note').innerText()).toContain('장면 상태가 길어 QR에는 슬라이드 주소만 담았습니다');
+    expect(await decodeShown()).toBe(short);
+    expect(await dialog.locator('.qr-url').innerText()).toBe(short);
+    expect((await dialog.locator('svg').boundingBox())!.height).toBeGreaterThan(400);
+    for (const sel of ['.qr-title', '.qr-note']) {
+      const l = await lines(sel);
+      expect(l, sel).toMatchObject({ split: [], visible: true });
+      expect(l.px, sel).toBeGreaterThanOrEqual(16);
+    }
+    // Even the slide's address too long (a page address no link has; made here without a reload): the message alone.
+    await page.evaluate(() => history.replaceState(history.state, '', `${location.pathname}?${'a'.repeat(2400)}${location.hash}`));
+    await expect.poll(() => dialog.getAttribute('data-state')).toBe('none');
+    expect(await dialog.locator('.qr-title').innerText()).toBe('주소가 너무 길어 QR 코드로 만들 수 없습니다');
+    expect(await dialog.locator('.qr-note').innerText()).toMatch(/2,331바이트까지/);
+    expect(await dialog.locator('svg').isVisible()).toBe(false);
+    expect(await dialog.locator('.qr-url').isVisible()).toBe(false);
+    for (const sel of ['.qr-title', '.qr-note']) {
+      const l = await lines(sel);
+      expect(l, sel).toMatchObject({ split: [], visible: true });
+      expect(l.px, sel).toBeGreaterThanOrEqual(16);
+    }
+    await page.evaluate((h) => history.replaceState(history.state, '', h), href);
+    await expect.poll(() => dialog.getAttribute('data-state')).toBe('short');
+    await page.keyboard.press('Escape');
+    await expect.poll(() => dialog.isVisible()).toBe(false);
+    // Not stuck: on a slide with a short address, Q shows the whole address again.
+    await deck.goTo(4);
+    await page.keyboard.press('q');
+    await dialog.waitFor();
+    await expect.poll(() => dialog.getAttribute('data-state')).toBe('full');
+    const normal = await page.evaluate(() => location.href);
+    expect(normal.endsWith('#/4')).toBe(true);
+    expect(await decodeShown()).toBe(normal);
+    expect(await dialog.locator('.qr-note').isVisible()).toBe(false);
+    await page.keyboard.press('q');
+    await expect.poll(() => dialog.isVisible()).toBe(false);
+    expect(await page.locator('.toolbar [data-action="qr"]').getAttribute('aria-pressed')).toBe('false');
+  });
+
   test('the help overlay lists the hall keys; those keys typed into a field stay in the field', async ({ decks }) => {
     const { page } = await decks.open('#/1');
     await page.keyboard.press('?');

@@ -1,14 +1,31 @@
 // The QR code dialog (loaded on first use): the page's own address encoded in the page (uqr, no
 // request), drawn as one SVG path of dark modules, black on white in either theme for the
 // cameras, with the address printed under it. It follows the address while open (slide changes
-// and scene state written into the URL); Esc, Q or a click closes it.
+// and scene state written into the URL); Esc, Q or a click closes it. An address too long for a
+// code never throws: when its scene state (`?…` after `#/N`) is what makes it long, the code holds
+// the slide's address alone and the dialog says so; when even that is too long, only a message.
 import './qr.css';
 import { encode } from 'uqr';
 import type { KeyboardController } from '../keyboard';
 
-/** Dark modules of `text` as SVG path data, and the code's size in modules (quiet zone included). */
-export function qrPath(text: string): { d: string; size: number } {
-  const qr = encode(text, { ecc: 'M', border: 4 });
+/**
+ * The most UTF-8 bytes a code holds: uqr at error-correction level M, version 40, in byte mode
+ * (an address always has lower-case letters, so it is never numeric or alphanumeric). Measured:
+ * 2,331 bytes encode, 2,332 throw "Data too long" (tests/deck/qr.test.ts).
+ */
+export const QR_MAX_BYTES = 2331;
+
+const bytes = (text: string): number => new TextEncoder().encode(text).length;
+
+/** Dark modules of `text` as SVG path data, and the code's size in modules (quiet zone included); null when `text` is too long for a code. */
+export function qrPath(text: string): { d: string; size: number } | null {
+  if (bytes(text) > QR_MAX_BYTES) return null;
+  let qr;
+  try {
+    qr = encode(text, { ecc: 'M', border: 4 });
+  } catch {
+    return null; // the encoder's own limit, whatever it is (the check above should have caught it)
+  }
   let d = '';
   qr.data.forEach((row, y) =>
     row.forEach((dark, x) => {
@@ -18,11 +35,42 @@ export function qrPath(text: string): { d: string; size: number } {
   return { d, size: qr.size };
 }
 
+/** What the dialog shows for an address: the whole address, the slide's address alone, or no code. */
+export type QrContent =
+  | { readonly state: 'full' | 'short'; readonly text: string; readonly d: string; readonly size: number }
+  | { readonly state: 'none'; readonly bytes: number };
+
+/** `href` without its scene state (`…#/N?k=v&…` → `…#/N`), or null when it has none. */
+export function withoutSceneState(href: string): string | null {
+  const m = /^([^#]*#\/[^?]*)\?/.exec(href);
+  return m ? m[1] : null;
+}
+
+/** The code for `href`; never throws. */
+export function qrContent(href: string): QrContent {
+  const full = qrPath(href);
+  if (full) return { state: 'full', text: href, ...full };
+  const short = withoutSceneState(href);
+  const code = short === null ? null : qrPath(short);
+  if (short !== null && code) return { state: 'short', text: short, ...code };
+  return { state: 'none', bytes: bytes(href) };
+}
+
+const TITLE = {
+  full: '휴대폰 카메라로 스캔하면 지금 화면이 열립니다',
+  short: '휴대폰 카메라로 스캔하면 이 슬라이드가 열립니다',
+  none: '주소가 너무 길어 QR 코드로 만들 수 없습니다',
+} as const;
+const LABEL = { full: '지금 화면 주소의 QR 코드', short: '이 슬라이드 주소의 QR 코드' } as const;
+const count = (n: number): string => n.toLocaleString('ko-KR');
+
 export class QrView {
   private readonly dialog: HTMLDialogElement;
+  private readonly title: HTMLElement;
+  private readonly note: HTMLElement;
   private readonly svg: SVGSVGElement;
   private readonly url: HTMLElement;
-  private shownHref = '';
+  private shownHref: string | null = null;
   private timer = 0;
   private releaseKeys: (() => void) | null = null;
   private readonly onClose = () => {
@@ -41,14 +89,23 @@ export class QrView {
     this.dialog.className = 'qr-dialog';
     this.dialog.dataset.qr = '';
     this.dialog.setAttribute('aria-labelledby', 'qr-title');
-    this.dialog.innerHTML = `<h2 id="qr-title" class="qr-title">휴대폰 카메라로 스캔하면 지금 화면이 열립니다</h2>
-      <svg class="qr-code" role="img" aria-label="지금 화면 주소의 QR 코드" shape-rendering="crispEdges"><rect width="100%" height="100%" fill="#fff"/><path fill="#000"/></svg>
+    this.dialog.setAttribute('aria-describedby', 'qr-note');
+    this.dialog.innerHTML = `<h2 id="qr-title" class="qr-title"></h2>
+      <p id="qr-note" class="qr-note"></p>
+      <svg class="qr-code" role="img" shape-rendering="crispEdges"><rect width="100%" height="100%" fill="#fff"/><path fill="#000"/></svg>
       <p class="qr-url"></p>`;
+    this.title = this.dialog.querySelector('.qr-title')!;
+    this.note = this.dialog.querySelector('.qr-note')!;
     this.svg = this.dialog.querySelector('svg')!;
     this.url = this.dialog.querySelector('.qr-url')!;
     this.dialog.addEventListener('close', this.onClose);
     this.dialog.addEventListener('click', this.onClick);
     document.body.append(this.dialog);
+  }
+
+  /** Whether the dialog is showing. */
+  get open(): boolean {
+    return this.dialog.open;
   }
 
   show(): void {
@@ -69,11 +126,32 @@ export class QrView {
     const href = location.href;
     if (href === this.shownHref) return;
     this.shownHref = href;
-    const { d, size } = qrPath(href);
-    this.svg.setAttribute('viewBox', `0 0 ${size} ${size}`);
-    this.svg.querySelector('path')!.setAttribute('d', d);
-    this.svg.dataset.text = href;
-    this.url.textContent = href;
+    const c = qrContent(href);
+    this.dialog.dataset.state = c.state;
+    this.title.textContent = TITLE[c.state];
+    this.note.textContent =
+      c.state === 'short'
+        ? '장면 상태가 길어 QR에는 슬라이드 주소만 담았습니다. 장면은 처음 상태로 열립니다.'
+        : c.state === 'none'
+          ? `QR 코드에는 ${count(QR_MAX_BYTES)}바이트까지 담기는데 이 주소는 ${count(c.bytes)}바이트입니다.`
+          : '';
+    this.note.hidden = c.state === 'full';
+    const path = this.svg.querySelector('path')!;
+    if (c.state === 'none') {
+      this.svg.removeAttribute('viewBox');
+      this.svg.setAttribute('aria-hidden', 'true');
+      this.svg.removeAttribute('aria-label');
+      path.removeAttribute('d');
+      delete this.svg.dataset.text;
+      this.url.textContent = '';
+      return;
+    }
+    this.svg.setAttribute('viewBox', `0 0 ${c.size} ${c.size}`);
+    this.svg.removeAttribute('aria-hidden');
+    this.svg.setAttribute('aria-label', LABEL[c.state]);
+    path.setAttribute('d', c.d);
+    this.svg.dataset.text = c.text;
+    this.url.textContent = c.text;
   }
 
   destroy(): void {

@@ -1,7 +1,8 @@
 // QR controller (Q, or the toolbar button in either window): a large QR code of the audience
 // window's address — slide and scene state included — so a student's phone opens exactly what is
 // projected. The presenter window asks the audience window to show it (topic 'qr'). The encoder
-// and the picture (qr-view.ts) load on first use.
+// and the picture (qr-view.ts) load on first use. Nothing sticks: Q while the code still loads
+// cancels it, and code that failed to load (or a dialog that failed to open) is tried afresh.
 import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
 import type { Role, SyncController } from '../sync';
@@ -41,7 +42,11 @@ export class QrController {
 
   toggle(): void {
     if (this.role === 'presenter') return this.sync.send('qr', { op: 'toggle' });
-    if (this.shown) return this.view?.close();
+    if (this.shown) {
+      // Its close event reports the change; a dialog not open yet (its code still loading) just is not shown.
+      if (this.view?.open) return this.view.close();
+      return this.changed(false);
+    }
     this.shown = true;
     this.loading ??= import('./qr-view').then(({ QrView }) => {
       const view = new QrView(this.keyboard, () => this.changed(false));
@@ -49,12 +54,26 @@ export class QrController {
       else this.view = view;
       return view;
     });
-    void this.loading.then((v) => {
-      if (this.view !== v || !this.shown) return;
-      v.show();
-      this.sync.send('qr', { op: 'state', open: true });
-      this.actions.refresh('qr');
-    });
+    void this.loading.then(
+      (v) => {
+        if (this.view !== v || !this.shown) return;
+        try {
+          v.show();
+        } catch (e) {
+          // Never stuck open: the next Q starts afresh.
+          v.close();
+          this.changed(false);
+          throw e;
+        }
+        this.sync.send('qr', { op: 'state', open: true });
+        this.actions.refresh('qr');
+      },
+      () => {
+        // Its code did not load (offline, a blip): the next Q tries again.
+        this.loading = null;
+        if (this.shown && !this.destroyed) this.changed(false);
+      },
+    );
   }
 
   /** Tells a window that has just connected whether the code is showing. */
