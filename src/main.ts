@@ -120,6 +120,9 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
     }),
   );
   own({ destroy: sync.onPresenter(() => scenes.feedSoon()) });
+  exposeForTests({
+    refusals: () => ({ refused: sync.session?.provider.refused ?? 0, slowest: sync.session?.provider.slowestRefusal ?? 0 }),
+  });
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
   own(new BackgroundContent(deck, interaction));

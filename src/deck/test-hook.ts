@@ -15,6 +15,8 @@ export interface TestHook {
   destroy: () => void;
   /** Puts every slide's content in (Deck.ensureAll), so a test can read any slide. */
   ensureAll: () => Promise<boolean>;
+  /** Messages the window provider refused, and the longest a refusal took (ms). */
+  refusals: () => { refused: number; slowest: number };
 }
 
 /** Adds `part` to the test hook (test builds only). */

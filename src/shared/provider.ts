@@ -43,8 +43,9 @@ export class WindowProvider {
   readonly awareness: Awareness;
   /** Resolves true once another window has answered, false when none did within JOIN_WAIT_MS. */
   readonly joined: Promise<boolean>;
-  /** Messages refused (too large, malformed): for the tests and the console of a curious user. */
+  /** Messages refused (too large, malformed), and the longest a refusal took (ms): for the tests. */
   refused = 0;
+  slowestRefusal = 0;
   private readonly heard = new Set<string>();
   /** Until when an answer (`state`) to this window's own state vectors is taken. */
   private asking = 0;
@@ -82,6 +83,14 @@ export class WindowProvider {
 
   /** Takes a message from another window; false when it is not a provider message. */
   receive(m: unknown): boolean {
+    const start = performance.now();
+    const before = this.refused;
+    const mine = this.handle(m);
+    if (this.refused !== before) this.slowestRefusal = Math.max(this.slowestRefusal, performance.now() - start);
+    return mine;
+  }
+
+  private handle(m: unknown): boolean {
     const msg = m as YMessage;
     if (!m || typeof m !== 'object' || typeof msg.y !== 'string') return false;
     if (typeof msg.from !== 'string' || msg.from === this.id || msg.from.length > 64 || !(msg.data instanceof Uint8Array)) {
@@ -101,9 +110,10 @@ export class WindowProvider {
       this.greet(); // another window has more than it may post: we fetch it as a state
       return true;
     }
+    if (msg.y === 'state' && msg.to !== this.id) return true; // an answer to another window
     const doc = Object.hasOwn(this.docs, msg.doc) ? this.docs[msg.doc] : null;
     const limit = msg.y === 'state' ? MAX_STATE_BYTES : MAX_UPDATE_BYTES;
-    if (!doc || msg.data.byteLength > limit || (msg.y === 'state' && (msg.to !== this.id || Date.now() > this.asking))) {
+    if (!doc || msg.data.byteLength > limit || (msg.y === 'state' && Date.now() > this.asking)) {
       this.refused++;
       return true;
     }
