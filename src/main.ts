@@ -89,6 +89,7 @@ export function startDeck(): DeckHandle {
 
 function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
   deck.show({ index: 0, step: 0 }, 'init');
+  own(new NoticeController()); // the instructor sees storage and version notices here too
   const view = own(new PresenterView(deck, actions));
   const sync = own(new SyncController(deck, 'presenter'));
   own({ destroy: sync.onSnapshot((index, src) => view.setSnapshot(index, src)) });

@@ -49,6 +49,7 @@ export class Session {
   private warnedVersion = false;
   private readonly presenters = new Set<number>();
   private readonly offs: (() => void)[] = [];
+  private readonly storageFull = new Set<() => void>();
 
   constructor(
     private readonly deck: Deck,
@@ -64,7 +65,7 @@ export class Session {
     awareness.setLocalState({ role, v: DECK_VERSION, opened: performance.timeOrigin } satisfies WindowState);
     this.ink = new InkDoc(this.inkDoc);
     this.store = typeof indexedDB === 'object' ? new IndexeddbPersistence(`orientation-ink:${location.pathname}`, this.inkDoc) : null;
-    this.stored = this.store ? this.store.whenSynced.then(() => undefined) : Promise.resolve();
+    this.stored = this.store ? this.store.whenSynced.then(() => this.watchStore()) : Promise.resolve();
     const onAwareness = () => this.watchPresenters();
     awareness.on('change', onAwareness);
     const onStage = (e: Y.YMapEvent<unknown>) => {
@@ -157,6 +158,24 @@ export class Session {
     if (added && this.role === 'audience') this.onPresenter();
   }
 
+  /** Calls `fn` when the browser refuses to store the ink (its storage is full); returns the unsubscribe. */
+  onStorageFull(fn: () => void): () => void {
+    this.storageFull.add(fn);
+    return () => this.storageFull.delete(fn);
+  }
+
+  /** A write that the browser aborts for want of space (the abort reaches the database) is told. */
+  private watchStore(): void {
+    const db = this.store?.db;
+    if (!db) return;
+    const onAbort = (e: Event) => {
+      if ((e.target as IDBTransaction | null)?.error?.name !== 'QuotaExceededError') return;
+      for (const fn of this.storageFull) fn();
+    };
+    db.addEventListener('abort', onAbort);
+    this.offs.push(() => db.removeEventListener('abort', onAbort));
+  }
+
   /** Says goodbye: this window's awareness entry goes from the others at once. */
   leave(): void {
     this.provider.leave();
@@ -166,6 +185,7 @@ export class Session {
     for (const off of this.offs) off();
     this.incoming.cancel();
     this.outgoing.cancel();
+    this.storageFull.clear();
     this.provider.destroy();
     this.ink.destroy();
     void this.store?.destroy();

@@ -187,6 +187,9 @@ describeBrowser('a new deploy under an open tab', () => {
     await settle(fresh);
     expect(await fresh.evaluate(async () => !!(await navigator.serviceWorker.getRegistration()))).toBe(true);
     expect(await newVersionNotice(fresh).count()).toBe(0);
+    // The old tab, still on version A, is not followed by slide number: the new tab says so, and stays.
+    await fresh.locator('[data-notice="other-version"]').waitFor({ timeout: 10_000 });
+    expect(await currentSlide(fresh)).toBe(exerciseSlide + 1);
     expect(freshProblems).toEqual([]);
     await fresh.close();
 

@@ -225,3 +225,58 @@ describeBrowser('one shared document between windows', () => {
     await expect.poll(() => currentSlide(a)).toBe(5);
   });
 });
+
+/**
+ * A full disk, as IndexedDB reports it: a transaction that only adds a record (y-indexeddb's write
+ * of each update) is aborted with QuotaExceededError. (Chromium's quota override does not reach a
+ * test profile's storage, so the browser's answer is played here, from the first write after
+ * `__diskFull` is set; transactions that read first — y-indexeddb's compaction — are left alone,
+ * as a real full disk would fail them only when they commit.)
+ */
+function fullDisk(): void {
+  const used = new WeakSet<IDBTransaction>();
+  const proto = IDBObjectStore.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+  for (const name of ['get', 'getAll', 'getAllKeys', 'getKey', 'openCursor', 'openKeyCursor', 'count', 'delete', 'put']) {
+    const original = proto[name];
+    proto[name] = function (this: IDBObjectStore, ...args: unknown[]) {
+      used.add(this.transaction);
+      return original.apply(this, args);
+    };
+  }
+  const add = IDBObjectStore.prototype.add;
+  IDBObjectStore.prototype.add = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['add']>) {
+    const tr = this.transaction;
+    const request = add.apply(this, args);
+    if ((globalThis as { __diskFull?: boolean }).__diskFull && !used.has(tr)) {
+      Object.defineProperty(tr, 'error', { get: () => new DOMException('The quota has been exceeded.', 'QuotaExceededError') });
+      tr.abort();
+    }
+    used.add(tr);
+    return request;
+  };
+}
+
+describeBrowser('storage full', () => {
+  test('a browser that refuses to store ink says so in a notice that shows in draw mode and in the presenter window', async ({ decks }) => {
+    const { page, context } = await decks.open('#/4', { init: fullDisk });
+    await context.addInitScript(fullDisk);
+    const { presenter } = await decks.openPresenter(page);
+    for (const p of [page, presenter]) await p.evaluate(() => ((globalThis as { __diskFull?: boolean }).__diskFull = true));
+    await page.bringToFront();
+    await page.keyboard.press('d');
+    for (let i = 0; i < 3; i++) await strokeAt(page, Date.now(), 0.3 + i * 0.1);
+    // The strokes are there for this session, and every window says they are not stored.
+    await expect.poll(() => inkCount(page, CUR)).toBe(3);
+    for (const p of [page, presenter]) {
+      const notice = p.locator('[data-notice="ink-storage-full"]');
+      await notice.waitFor({ timeout: 10_000 });
+      expect(await notice.innerText()).toContain('저장 공간이 부족해');
+      // Not under anything (the palette, the slide, the presenter's panes): the point at its centre is the notice itself.
+      const onTop = await notice.evaluate((el) => {
+        const r = el.getBoundingClientRect();
+        return el.contains(document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2));
+      });
+      expect(onTop).toBe(true);
+    }
+  });
+});

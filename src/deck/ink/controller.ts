@@ -77,11 +77,17 @@ export class InkController {
     if (this.board || !this.sync.session) return;
     for (const s of this.sync.session.provider.awareness.getStates().values()) if ((s as { ink?: unknown }).ink) return void this.load();
   };
-  /** The browser refused to store ink (its storage is full): said where it shows in any mode. */
+  /**
+   * A refused write also rejects y-indexeddb's promise, which nobody awaits: the quota error, or the
+   * abort of its transaction (whose cause the session's abort listener tells), is this
+   * controller's to tell, not the console's.
+   */
   private readonly onRejection = (e: PromiseRejectionEvent) => {
-    if (!(e.reason instanceof DOMException) || e.reason.name !== 'QuotaExceededError') return;
+    const text = e.reason instanceof Error || e.reason instanceof DOMException ? `${e.reason.name} ${e.reason.message}` : '';
+    const quota = /QuotaExceededError/.test(text);
+    if (!quota && !/AbortError: The transaction was aborted/.test(text)) return;
     e.preventDefault();
-    this.storageFull();
+    if (quota) this.storageFull();
   };
 
   constructor(
@@ -124,7 +130,9 @@ export class InkController {
     });
     s.inkDoc.on('update', this.onRemoteInk);
     s.provider.awareness.on('change', this.onAwareness);
+    const offFull = s.onStorageFull(() => this.storageFull());
     return () => {
+      offFull();
       s.inkDoc.off('update', this.onRemoteInk);
       s.provider.awareness.off('change', this.onAwareness);
     };
