@@ -1,8 +1,10 @@
 // Sync controller: the windows of this deck in this browser (the audience window, the presenter
 // window, a second audience window) share one lecture over a BroadcastChannel named after the
 // deck's path. What they share is state, in the session's Yjs documents (./session.ts: position,
-// focus, black screen, ink, awareness), loaded in a chunk of its own as the deck starts; the
-// controller passes the session its messages (those that come before it is loaded wait for it).
+// focus, black screen, ink, awareness), loaded in a chunk of its own once the page has loaded and
+// is idle, so the first slide never waits for it; the controller passes the session its messages
+// (those that come before it is loaded wait for it, a bounded few: the session's greeting fetches
+// anything missed).
 // Besides, plain messages for what is not state: scene pictures for the presenter (`snapshot`) and
 // hall tools' requests (`tool`: QR, focus toggles).
 import type { Deck } from './deck';
@@ -10,6 +12,7 @@ import type { Action } from './actions';
 import type { HashController } from './hash';
 import type { Session } from './session';
 import type { YMessage } from '../shared/provider';
+import { whenIdle } from './idle';
 
 /** Delivers the latest pushed value once per animation frame (or after `fallbackMs` where frames stop, e.g. a hidden tab). */
 export class Coalescer<T> {
@@ -81,14 +84,16 @@ export class SyncController {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
     window.addEventListener('pagehide', this.onPageHide);
-    this.ready = import('./session').then(({ Session }) => {
-      if (this.destroyed) return new Promise<never>(() => undefined);
-      const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
-      this.session = session;
-      for (const m of this.waiting ?? []) session.provider.receive(m);
-      this.waiting = null;
-      return session;
-    });
+    this.ready = afterLoad()
+      .then(() => import('./session'))
+      .then(({ Session }) => {
+        if (this.destroyed) return new Promise<never>(() => undefined);
+        const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
+        this.session = session;
+        for (const m of this.waiting ?? []) session.provider.receive(m);
+        this.waiting = null;
+        return session;
+      });
   }
 
   /**
@@ -178,6 +183,12 @@ export class SyncController {
     this.presenterListeners.clear();
     this.snapshotListeners.clear();
   }
+}
+
+/** Once the page has loaded and the browser is idle (at most a second more). */
+async function afterLoad(): Promise<void> {
+  if (document.readyState !== 'complete') await new Promise((r) => window.addEventListener('load', r, { once: true }));
+  await whenIdle({ timeout: 1000 });
 }
 
 /** Opens (or focuses) the presenter window for this deck. */

@@ -227,31 +227,31 @@ describeBrowser('one shared document between windows', () => {
 });
 
 /**
- * A full disk, as IndexedDB reports it: a transaction that only adds a record (y-indexeddb's write
- * of each update) is aborted with QuotaExceededError. (Chromium's quota override does not reach a
- * test profile's storage, so the browser's answer is played here, from the first write after
- * `__diskFull` is set; transactions that read first — y-indexeddb's compaction — are left alone,
- * as a real full disk would fail them only when they commit.)
+ * A full disk, as IndexedDB reports it: a transaction that adds a record is aborted with
+ * QuotaExceededError. (Chromium's quota override does not reach a test profile's storage, so the
+ * browser's answer is played here, for every write after `__diskFull` is set: the abort comes once
+ * the add has gone through and its promise's own follow-ups have run, as a commit that fails would.)
  */
 function fullDisk(): void {
-  const used = new WeakSet<IDBTransaction>();
-  const proto = IDBObjectStore.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
-  for (const name of ['get', 'getAll', 'getAllKeys', 'getKey', 'openCursor', 'openKeyCursor', 'count', 'delete', 'put']) {
-    const original = proto[name];
-    proto[name] = function (this: IDBObjectStore, ...args: unknown[]) {
-      used.add(this.transaction);
-      return original.apply(this, args);
-    };
-  }
   const add = IDBObjectStore.prototype.add;
   IDBObjectStore.prototype.add = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['add']>) {
     const tr = this.transaction;
     const request = add.apply(this, args);
-    if ((globalThis as { __diskFull?: boolean }).__diskFull && !used.has(tr)) {
-      Object.defineProperty(tr, 'error', { get: () => new DOMException('The quota has been exceeded.', 'QuotaExceededError') });
-      tr.abort();
-    }
-    used.add(tr);
+    if ((globalThis as { __diskFull?: boolean }).__diskFull)
+      queueMicrotask(() =>
+        request.addEventListener(
+          'success',
+          () => {
+            Object.defineProperty(tr, 'error', { get: () => new DOMException('The quota has been exceeded.', 'QuotaExceededError') });
+            try {
+              tr.abort();
+            } catch {
+              /* already finished */
+            }
+          },
+          { once: true },
+        ),
+      );
     return request;
   };
 }

@@ -83,7 +83,14 @@ export class InkController {
    * controller's to tell, not the console's.
    */
   private readonly onRejection = (e: PromiseRejectionEvent) => {
-    const text = e.reason instanceof Error || e.reason instanceof DOMException ? `${e.reason.name} ${e.reason.message}` : '';
+    const r: unknown = e.reason;
+    // lib0 rejects with an Error naming the request's error, or with the IndexedDB event itself.
+    const idbEvent = r instanceof Event && (r.target instanceof IDBRequest || r.target instanceof IDBTransaction);
+    const text = idbEvent
+      ? `${(r.target as IDBRequest | IDBTransaction).error?.name ?? 'AbortError'}: The transaction was aborted`
+      : r instanceof Error || r instanceof DOMException
+        ? `${r.name} ${r.message}`
+        : '';
     const quota = /QuotaExceededError/.test(text);
     if (!quota && !/AbortError: The transaction was aborted/.test(text)) return;
     e.preventDefault();
