@@ -20,7 +20,7 @@ export class BlackoutController {
 
   constructor(
     private readonly actions: Actions,
-    sync: SyncController,
+    private readonly sync: SyncController,
     /** False in the presenter window: it blanks the others, not itself. */
     withCover: boolean,
   ) {
@@ -56,8 +56,11 @@ export class BlackoutController {
     return this.stage?.get(STAGE.black) === true;
   }
 
+  /** Blanks (or brings back) every audience window; pressed before the session is there, it waits for it. */
   toggle(on = !this.active): void {
-    if (on !== this.active) this.stage?.set(STAGE.black, on);
+    if (on === this.active) return;
+    if (this.stage) this.stage.set(STAGE.black, on);
+    else void this.sync.ready.then((s) => s.stage.set(STAGE.black, on));
   }
 
   private show(): void {

@@ -23,6 +23,8 @@ export const MAX_STATE_BYTES = 64 * 1024 * 1024;
 const ANSWER_WAIT_MS = 10_000;
 /** The largest awareness update taken (a live stroke of the longest kind is about 60 KB). */
 export const MAX_AWARENESS_BYTES = 256 * 1024;
+/** The most windows greeted back (a page inventing senders gets no more answers than this). */
+const MAX_PEERS = 64;
 /** A window that hears nobody for this long after starting is alone. */
 const JOIN_WAIT_MS = 800;
 
@@ -97,7 +99,7 @@ export class WindowProvider {
       this.refused++;
       return true;
     }
-    if (!this.heard.has(msg.from)) {
+    if (!this.heard.has(msg.from) && this.heard.size < MAX_PEERS) {
       this.heard.add(msg.from);
       this.greet(); // a window we had not heard: it gets our state vectors (and our awareness) too
     }

@@ -127,7 +127,8 @@ describeBrowser('one shared document between windows', () => {
     await page.reload();
     await deckReady(page);
     await expect.poll(() => page.locator('[data-notice="ink-damaged"]').isVisible(), { timeout: 10_000 }).toBe(true);
-    expect(await page.locator('[data-notice="ink-kept"]').isVisible()).toBe(true);
+    // The board, loaded by the moved ink, says what it keeps for slides this deck does not have.
+    await expect.poll(() => page.locator('[data-notice="ink-kept"]').isVisible()).toBe(true);
     expect(await inkCount(page, CUR)).toBe(0);
     await page.evaluate(() => (location.hash = '#/6'));
     await expect.poll(() => inkCount(page, CUR)).toBe(1);
