@@ -117,12 +117,20 @@ md.core.ruler.after('block', 'steps', (state: StateCore) => {
   }
 });
 
-/** A placeholder that markdown-it passes through untouched (an HTML comment). */
-export const placeholder = (kind: string, n: number): string => `<!--${kind}:${n}-->`;
+/**
+ * A placeholder that markdown-it passes through untouched. Inline: plain text between two private-use
+ * characters, so a line that starts with math is still a paragraph or list item whose **bold** and
+ * `code` are parsed (an HTML comment there would make the whole line a raw HTML block). Display:
+ * an HTML comment, a block of its own, as the math it stands for.
+ */
+export const placeholder = (kind: string, n: number, block = false): string => (block ? `<!--${kind}:${n}-->` : `\uE000${kind}:${n}\uE001`);
 
 /** Replaces every placeholder of `kind` in `html` by its entry in `parts`. */
 export function fillPlaceholders(html: string, kind: string, parts: readonly string[]): string {
-  return html.replace(new RegExp(`<!--${kind}:(\\d+)-->`, 'g'), (_m, n: string) => parts[Number(n)]);
+  return html.replace(
+    new RegExp(`<!--${kind}:(\\d+)-->|\uE000${kind}:(\\d+)\uE001`, 'g'),
+    (_m, a: string, b: string) => parts[Number(a ?? b)],
+  );
 }
 
 /**
@@ -174,7 +182,7 @@ export function extractMath(text: string, file: string, line0: number): { text: 
       } catch (e) {
         throw new SourceError(file, lineAt(i), `KaTeX: ${(e as Error).message}`);
       }
-      out += placeholder('math', math.length - 1);
+      out += placeholder('math', math.length - 1, display);
       i = close + delim.length;
       continue;
     }

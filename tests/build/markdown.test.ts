@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { plainTitle } from '../../src/build/markdown';
+import { plainTitle, renderRich } from '../../src/build/markdown';
 
 describe('plainTitle: slide titles as the overview and the presenter show them', () => {
   it('writes inline math as Unicode text', () => {
@@ -17,5 +17,18 @@ describe('plainTitle: slide titles as the overview and the presenter show them',
 
   it('keeps what it cannot write as text readable, never as TeX commands', () => {
     expect(plainTitle('## $\\mathbf{v}^{ab}$')).not.toMatch(/\\/);
+  });
+});
+
+describe('math among Markdown', () => {
+  it('a list item or paragraph that starts with math still has its bold and code parsed', () => {
+    const li = renderRich('- $x, y, z$ 는 normalize된 **회전축(rotation axis)** $\\hat{r}$ 을 뜻한다', 'test.md', 1);
+    expect(li).toContain('<strong>회전축(rotation axis)</strong>');
+    expect(li).not.toContain('**');
+    const p = renderRich('$q_t$ 는 `theta` 로 쓴다', 'test.md', 1);
+    expect(p).toMatch(/^<p><span class="katex">/);
+    expect(p).toContain('<code>theta</code>');
+    // Display math stays a block of its own, not wrapped in a paragraph.
+    expect(renderRich('$$x^2$$', 'test.md', 1)).toMatch(/^<span class="katex-display">/);
   });
 });
