@@ -1,5 +1,6 @@
 // Toolbar: a button for every action of the table that has an icon, in the table's order, for
-// mouse, touch and screen-reader users. A toggle's button shows its state (aria-pressed).
+// mouse, touch and screen-reader users. A toggle's button shows its state (aria-pressed). Its
+// width is the page's `--toolbar-width`, so the footer's counter sits beside it, never under it.
 import { titleOf, type Action, type Actions } from './actions';
 
 /** A 20×20 line icon (no icon font, no emoji: it must render with the bundled fonts alone). */
@@ -10,6 +11,9 @@ export class Toolbar {
   private readonly nav: HTMLElement;
   private readonly buttons = new Map<string, HTMLButtonElement>();
   private readonly offChange: () => void;
+  private readonly sizes = new ResizeObserver(() =>
+    document.documentElement.style.setProperty('--toolbar-width', `${Math.ceil(this.nav.getBoundingClientRect().width)}px`),
+  );
   private readonly onClick = (e: MouseEvent) => {
     const btn = (e.target as Element).closest<HTMLButtonElement>('button[data-action]');
     if (btn?.dataset.action) this.actions.run(btn.dataset.action, 'button');
@@ -32,6 +36,7 @@ export class Toolbar {
     });
     this.build();
     document.body.append(this.nav);
+    this.sizes.observe(this.nav);
   }
 
   /** One button per action with an icon, in table order (built again when actions come or go). */
@@ -59,6 +64,8 @@ export class Toolbar {
   }
 
   destroy(): void {
+    this.sizes.disconnect();
+    document.documentElement.style.removeProperty('--toolbar-width');
     this.offChange();
     this.nav.removeEventListener('click', this.onClick);
     this.nav.remove();
