@@ -25,7 +25,16 @@ export class FitController {
       deck.onContent((i) => i === deck.state.index && this.fit(deck.section)),
     ];
     void document.fonts.ready.then(() => this.fit(deck.section));
+    // A font that arrives later (the deck's own cut for a chapter loaded since) can make the text
+    // taller: the current slide is measured again (a fit only ever shrinks).
+    document.fonts.addEventListener('loadingdone', this.onFonts);
+    this.offs.push(() => document.fonts.removeEventListener('loadingdone', this.onFonts));
   }
+
+  private readonly onFonts = () => {
+    this.fitted.delete(this.deck.section);
+    this.fit(this.deck.section);
+  };
 
   /** While the browser is idle, fits the slides beside the current one (laid out ahead by the deck), so a move never waits for it. */
   private fitNeighboursSoon(): void {
@@ -45,7 +54,7 @@ export class FitController {
     const text = section.querySelector<HTMLElement>('.slide-text');
     if (!text || !text.checkVisibility()) return;
     const over = () => text.scrollHeight > text.clientHeight + 1;
-    let fit = 1;
+    let fit = Number(section.style.getPropertyValue('--fit')) || 1;
     while (over() && fit > MIN_FIT + 1e-9) {
       fit = Math.max(MIN_FIT, fit - 0.05);
       section.style.setProperty('--fit', fit.toFixed(2));

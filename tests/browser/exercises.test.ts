@@ -6,6 +6,7 @@ import { expect } from 'vitest';
 import type { Locator, Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
 import { currentSlide, describeBrowser, exerciseSlide, test } from './harness';
+import { midWordBreaks } from './measure';
 
 async function openExercise(page: Page, id: string): Promise<number> {
   const n = await exerciseSlide(page, id);
@@ -53,40 +54,6 @@ async function expectShown(
   if (want.line !== undefined) expect(s.line, `${gid} [${values.join(', ')}]`).toBe(want.line);
   if (want.words) expect(s.words, `${gid} [${values.join(', ')}]`).toEqual(want.words);
   expect(`${s.line} ${s.words.join(' ')}`).not.toMatch(/NaN|undefined/);
-}
-
-/**
- * Korean words broken across two lines inside `root` (two Hangul letters with no space between them
- * on different lines), with the text around each break; math and screen-reader-only text skipped.
- */
-function midWordBreaks(root: Locator): Promise<string[]> {
-  return root.evaluate((el) => {
-    const out: string[] = [];
-    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
-      acceptNode: (n) => (n.parentElement?.closest('.katex, .ex-sr, [hidden]') ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT),
-    });
-    const hangul = /[\uac00-\ud7a3]/;
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      const t = n.textContent ?? '';
-      let prev: { top: number; c: string } | null = null;
-      for (let i = 0; i < t.length; i++) {
-        const c = t[i];
-        if (/\s/.test(c)) {
-          prev = null;
-          continue;
-        }
-        const r = document.createRange();
-        r.setStart(n, i);
-        r.setEnd(n, i + 1);
-        const box = r.getClientRects()[0];
-        if (!box) continue;
-        if (prev && hangul.test(prev.c) && hangul.test(c) && box.top > prev.top + box.height / 2)
-          out.push(t.slice(Math.max(0, i - 6), i + 6));
-        prev = { top: box.top, c };
-      }
-    }
-    return out;
-  });
 }
 
 describeBrowser('exercise cards', () => {
@@ -357,7 +324,7 @@ describeBrowser('exercise cards', () => {
         await expect.poll(() => shown(card, gid).then((s) => s.line.length)).toBeGreaterThan(10);
         await card.getByRole('button', { name: '풀이 보기' }).click();
         await card.locator('.ex-solution .ex-step').first().waitFor();
-        expect(await midWordBreaks(card), id).toEqual([]);
+        expect(await page.evaluate(midWordBreaks, `[data-exercise="${id}"]`), id).toEqual([]);
       }
     });
   }

@@ -230,3 +230,60 @@ export function readoutCut(): { el: string; w: number; h: number }[] {
     (b) => b.w > 1 || b.h > 1,
   );
 }
+
+/**
+ * Korean words broken across two lines inside `selector` (two Hangul letters with no space between
+ * them on different lines), with the text around each break; math, code, hidden and
+ * screen-reader-only text skipped. For page.evaluate.
+ */
+export function midWordBreaks(selector: string): string[] {
+  const out: string[] = [];
+  for (const el of Array.from(document.querySelectorAll(selector))) {
+    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
+      acceptNode: (n) =>
+        n.parentElement?.closest('.katex, .ex-sr, .sr-only, [hidden], pre, code') ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT,
+    });
+    const hangul = /[\uac00-\ud7a3]/;
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const t = n.textContent ?? '';
+      let prev: { top: number; c: string } | null = null;
+      for (let i = 0; i < t.length; i++) {
+        const c = t[i];
+        if (/\s/.test(c)) {
+          prev = null;
+          continue;
+        }
+        const r = document.createRange();
+        r.setStart(n, i);
+        r.setEnd(n, i + 1);
+        const box = r.getClientRects()[0];
+        if (!box || !box.width) continue;
+        if (prev && hangul.test(prev.c) && hangul.test(c) && box.top > prev.top + box.height / 2)
+          out.push(t.slice(Math.max(0, i - 6), i + 6));
+        prev = { top: box.top, c };
+      }
+    }
+  }
+  return out;
+}
+
+/** Raw markup in the visible text of `selector` — `**`, a backtick, an ASCII subscript like q_t — outside math and code. For page.evaluate. */
+export function rawMarkup(selector: string): string[] {
+  const out: string[] = [];
+  for (const el of Array.from(document.querySelectorAll(selector))) {
+    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
+      acceptNode: (n) =>
+        n.parentElement?.closest('.katex, pre, code, [hidden], script, style, textarea, input')
+          ? NodeFilter.FILTER_REJECT
+          : NodeFilter.FILTER_ACCEPT,
+    });
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const t = n.textContent ?? '';
+      const m = /\*\*|`|(?:^|[^\w])[A-Za-z|θ]{1,3}_[A-Za-z0-9θ{]/.exec(t);
+      // Monospace text is code (a figure's variable names, as the listing spells them).
+      const code = /mono/i.test(getComputedStyle(n.parentElement!).fontFamily);
+      if (m && !code && n.parentElement?.getClientRects().length) out.push(t.slice(Math.max(0, m.index - 10), m.index + 14));
+    }
+  }
+  return out;
+}

@@ -8,7 +8,18 @@ import { expect } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
 import { deckReady, deckUrl, describeBrowser, pixelSpread, sceneSettled, slideCount, slideReady, watch, test as base } from './harness';
-import { measureLayout, measurePanel, MIN_BODY_PX, MIN_READ_PX, MIN_SCENE_PX, readoutCut, type SlideLayout, type Sizes } from './measure';
+import {
+  measureLayout,
+  measurePanel,
+  midWordBreaks,
+  MIN_BODY_PX,
+  MIN_READ_PX,
+  MIN_SCENE_PX,
+  rawMarkup,
+  readoutCut,
+  type SlideLayout,
+  type Sizes,
+} from './measure';
 
 const CUR = 'section[aria-current="page"]';
 
@@ -29,6 +40,10 @@ interface SlideVisit {
   readonly readout: { el: string; w: number; h: number }[];
   /** axe's serious and critical findings in the scene panel (the first slide of each scene only). */
   readonly axe: string[] | null;
+  /** Korean words broken across lines (titles, text, boxes, scene labels and readouts), with every step shown. */
+  readonly breaks: string[];
+  /** Raw markup on screen: `**`, backticks, ASCII subscripts. */
+  readonly markup: string[];
 }
 
 interface Walk {
@@ -76,6 +91,12 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   let readout: SlideVisit['readout'] = [];
   let axe: string[] | null = null;
   const layout = await page.evaluate(measureLayout, { body: MIN_BODY_PX, read: MIN_READ_PX });
+  // Text as the last step shows it (every reveal in), where it is at its fullest.
+  const steps = Number(await page.locator(CUR).getAttribute('data-steps')) || 0;
+  for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const breaks = await page.evaluate(midWordBreaks, CUR);
+  const markup = await page.evaluate(rawMarkup, CUR);
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
     const id = (await host.getAttribute('data-scene')) ?? '';
@@ -100,7 +121,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   page.off('request', add);
   page.off('requestfinished', done);
   page.off('requestfailed', done);
-  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe };
+  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup };
 }
 
 /** Walks slides `numbers` in one page of its own. */
@@ -157,6 +178,14 @@ describeBrowser('every slide, deep-linked', () => {
     ]);
     expect(walk.visits.filter((v) => v.scene).length).toBeGreaterThan(10);
     expect(failures).toEqual([]);
+  });
+
+  test('Korean breaks between words on every slide (titles, text, boxes, scenes), and no raw markup is on screen', ({ walk }) => {
+    const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
+    const markup = walk.visits.flatMap((v) => v.markup.map((b) => `#/${v.slide}: ${b}`));
+    console.log(`[text] words broken across lines: ${breaks.length}; raw markup: ${markup.length}`);
+    expect(breaks).toEqual([]);
+    expect(markup).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {

@@ -13,6 +13,7 @@ import { texLines } from '../kit/tex';
 import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
 import { axisAngleText } from './text';
+import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
@@ -27,7 +28,7 @@ function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: nu
   return (m, thetaDeg) => {
     const text = axisAngleText(m, thetaDeg);
     text.lines.forEach((l, i) => lines.line(i, l?.caption ?? '', l?.tex ?? null));
-    lines.note.textContent = text.note;
+    setRichText(lines.note, text.note);
     lines.note.hidden = !text.note;
   };
 }

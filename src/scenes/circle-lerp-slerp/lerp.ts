@@ -5,6 +5,7 @@ import { texMatrix, fmt, texAngle } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 import type { CircleModel } from './logic';
+import { setRichText } from '../kit/rich-text';
 
 /** Readout line 2: the lengths of x_t, y_t and the angle between them — which M_t = 0 does not have: said so. */
 export function lengthsLine(m: CircleModel): { caption: string; tex: string } {
@@ -33,12 +34,15 @@ export class LerpView extends View2D<Figure> {
     const lengths = lengthsLine(m);
     line(1, lengths.caption, lengths.tex);
     line(2, '', null);
-    note.textContent = m.collapsed
-      ? 'M_t = 0: 정반대 프레임의 중간에서 축이 사라집니다 (회전 행렬이 아님).'
-      : m.lenX < 1 - 1e-9
-        ? `basis 가 ${fmt(m.lenX, 2)} 로 짧아져 회전 행렬이 아닙니다. 2D 에서는 두 축이 계속 직각(회전 × 크기)이고 길이만 줄어듭니다.`
-        : Math.abs(m.theta) < 1e-9
-          ? '두 프레임이 같습니다.'
-          : 't = 0 또는 1: 원래 프레임. t 를 끌거나 재생해 보세요.';
+    setRichText(
+      note,
+      m.collapsed
+        ? 'M_t = 0: 정반대 프레임의 중간에서 축이 사라집니다 (회전 행렬이 아님).'
+        : m.lenX < 1 - 1e-9
+          ? `basis 가 ${fmt(m.lenX, 2)} 로 짧아져 회전 행렬이 아닙니다. 2D 에서는 두 축이 계속 직각(회전 × 크기)이고 길이만 줄어듭니다.`
+          : Math.abs(m.theta) < 1e-9
+            ? '두 프레임이 같습니다.'
+            : 't = 0 또는 1: 원래 프레임. t 를 끌거나 재생해 보세요.',
+    );
   }
 }

@@ -15,6 +15,7 @@ import { partialAngles } from './logic';
 import { GimbalFigure } from './figure';
 import { applyLockPose, EquivalenceView, FreeView, GhostPanel, KindGhostView, LockView, type DemoView } from './views';
 import { productCaption, sliderName } from './text';
+import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 type Demo = Kit['state']['demo'];
@@ -48,9 +49,9 @@ function mainReadout(kit: Kit, fig: GimbalFigure): () => void {
     const s = kit.state;
     const a = fig.angles();
     const m = fig.modelOf(a);
-    caption.textContent = productCaption(s.order, s.kind, a);
+    setRichText(caption, productCaption(s.order, s.kind, a));
     renderTex(texR, `R = ${texMatrix(m.R, 3, 3)}`);
-    status.textContent = m.lockNote;
+    setRichText(status, m.lockNote);
     status.style.color = m.lock === 'free' ? '' : ACCENT;
     status.style.fontWeight = m.lock === 'locked' ? '700' : '';
   };

@@ -10,6 +10,7 @@ import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { demoAngles, EQUIVALENCE, lockPose, sameOrientationPairs, type Ghost } from './logic';
 import type { GimbalFigure } from './figure';
 import { anglesText, kindName, texSide } from './text';
+import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 
@@ -106,7 +107,7 @@ abstract class GhostView extends FreeView {
     const ga = fig.ghostDrawn ?? g.angles;
     // Compare what is drawn now (both sides partial during the step-through).
     const diff = maxDiff(fig.modelOf(a).R, euler.toMat3(rad(ga), g.order, g.kind));
-    this.ghostPanel.caption.textContent = this.captionText(g, diff, fig.ghostDrawn !== null);
+    setRichText(this.ghostPanel.caption, this.captionText(g, diff, fig.ghostDrawn !== null));
     renderTex(this.ghostPanel.tex, `${texSide(s.order, s.kind, a)} ${diff <= 1e-9 ? '=' : '\\neq'} ${texSide(g.order, g.kind, ga)}`);
   }
 

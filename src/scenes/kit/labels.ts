@@ -3,6 +3,7 @@
 //
 //   labels.frame(stage.camera, w, h);          // once per frame (or per sub-viewport)
 //   labels.at('p', x, y, z);                   // then each label at its world point
+import { setRichText } from './rich-text';
 import { Vector3, type Camera } from 'three';
 
 const p = new Vector3();
@@ -39,7 +40,7 @@ export class LabelLayer {
       this.layer.append(el);
       this.labels.set(key, el);
     }
-    if (el.textContent !== text) el.textContent = text;
+    setRichText(el, text);
     if (color) el.style.color = color;
     return el;
   }

@@ -1,5 +1,6 @@
 // A small SVG line plot over a scene's viewport (crisp text, themed by CSS variables, nothing to
 // dispose in GL), and the split of a viewport between a figure and a plot beside or under it.
+import { setRichText } from './rich-text';
 
 /** A rectangle in the viewport's CSS pixels (x right, y down from the top-left corner). */
 export interface Rect {
@@ -206,12 +207,12 @@ export class Plot {
   }
 
   setTitle(text: string): void {
-    if (this.title.textContent !== text) this.title.textContent = text;
+    setRichText(this.title, text);
   }
 
   setLegend(key: string, text: string): void {
     const e = this.legends.get(key)?.text;
-    if (e && e.textContent !== text) e.textContent = text;
+    if (e) setRichText(e, text);
   }
 
   /** Places the plot over the viewport rectangle `r` (CSS px). */

@@ -1,5 +1,6 @@
 // Live formulas: KaTeX rendered into an element, only when the TeX actually changed.
 import katex from 'katex';
+import { setRichText } from './rich-text';
 
 const last = new WeakMap<HTMLElement, string>();
 
@@ -44,7 +45,7 @@ export function texLines(
       const b = blocks[i];
       b.wrap.hidden = tex === null;
       if (tex === null) return;
-      if (b.cap.textContent !== caption) b.cap.textContent = caption;
+      setRichText(b.cap, caption);
       b.cap.hidden = caption === '';
       renderTex(b.tex, tex);
     },

@@ -12,6 +12,7 @@ import type { Vec3 } from '../../math';
 import { quaternionBoxModel, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
 import { boxLabels, boxLines } from './text';
 import { QuaternionBoxFigure } from './figure';
+import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [7, 6.2, 9.4], target: [0, 2.4, 0], grid: 12, axes: 1.5, minDistance: 5, maxDistance: 40 };
@@ -32,7 +33,7 @@ function boxReadout(parent: HTMLElement): (m: QuaternionBoxModel, s: QuaternionB
   lines.note.setAttribute('role', 'status');
   return (m, s) => {
     boxLines(m, s).forEach((l, i) => lines.line(i, l.caption, l.tex));
-    lines.note.textContent = m.note;
+    setRichText(lines.note, m.note);
     lines.note.hidden = !m.note;
   };
 }

@@ -12,6 +12,7 @@ import { fmt, fmtDeg } from '../kit/format';
 import type { Quat } from '../../math';
 import { CENTER, composeModel, type ComposeModel, type ComposeSide } from './logic';
 import { ComposeFigure } from './figure';
+import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -56,7 +57,7 @@ function composeReadout(parent: HTMLElement): (m: ComposeModel) => void {
     lines.line(0, '왼쪽: Y축 45° 먼저, 그다음 X축 90° (고정된 월드 축)', `${texProduct(m.yThenX)} = ${texQuat(m.yThenX.q)}`);
     lines.line(1, '오른쪽: 반대 순서 (X축 90° 먼저, 그다음 Y축 45°)', `${texProduct(m.xThenY)} = ${texQuat(m.xThenY.q)}`);
     const text = noteFor(m);
-    if (lines.note.textContent !== text) lines.note.textContent = text;
+    setRichText(lines.note, text);
   };
 }
 

@@ -14,6 +14,7 @@ import { fmt, texMatrix } from '../kit/format';
 import { mat4, type Vec3 } from '../../math';
 import { rotateAboutPointModel, type RotateAboutPointModel } from './logic';
 import { CornerMarker, Way, ghostBox } from './way';
+import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -55,7 +56,7 @@ function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mo
   lines.note.setAttribute('aria-live', 'polite');
   const cyclone = Object.assign(document.createElement('p'), {
     className: 'readout-caption',
-    textContent: '※ cyclone 원본 setOrientationAndPos 는 R 대신 Rᵀ 를 써서 반대로 돕니다. 이 장면은 올바른 R_q 를 씁니다.',
+    textContent: '※ cyclone 원본 setOrientationAndPos 는 R 대신 Rᵀ 를 써서 반대로 돕니다. 이 장면은 올바른 R(q) 를 씁니다.',
   });
   parent.append(cyclone);
   return (m, mode) => {
@@ -63,7 +64,7 @@ function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mo
     const text = m.same
       ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
       : 'R·T 는 꼭짓점이 원점에, T·R 은 중심이 d 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R d 를 넣으세요: setOrientationAndPos(c, R d).';
-    if (lines.note.textContent !== text) lines.note.textContent = text;
+    setRichText(lines.note, text);
   };
 }
 

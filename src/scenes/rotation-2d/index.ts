@@ -12,6 +12,7 @@ import { fmt, texAngle, texMatrix } from '../kit/format';
 import { rotation2dModel, type Rotation2DModel } from './logic';
 import { extentFor, Figure } from './figure';
 import { rotation2dNote } from './text';
+import { setRichText } from '../kit/rich-text';
 
 const LIMIT = 1.5;
 
@@ -31,7 +32,7 @@ function readout(host: HTMLElement): (kit: SceneKit<'rotation-2d'>, m: Rotation2
     // RᵀR is computed (always I for a rotation, which it says so rather than spelling the matrix past the panel's edge).
     const rtr = m.orthogonal ? 'I' : texMatrix(m.rtr, 2, 3);
     renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, 3)},\\quad R^TR = ${rtr}`);
-    note.textContent = rotation2dNote(state, m);
+    setRichText(note, rotation2dNote(state, m));
   };
 }
 

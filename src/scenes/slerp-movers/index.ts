@@ -13,6 +13,7 @@ import { LabelLayer } from '../kit/labels';
 import { renderTex, texBlock } from '../kit/tex';
 import { A_POS, C_POS, slerpMoversModel } from './logic';
 import { formula, note, values } from './text';
+import { setRichText } from '../kit/rich-text';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
@@ -75,11 +76,11 @@ export const mount: MountScene = defineScene('slerp-movers', (kit) => {
     },
     readout() {
       const f = formula(state, model);
-      if (captionMain.textContent !== f.caption) captionMain.textContent = f.caption;
+      setRichText(captionMain, f.caption);
       renderTex(texMain, f.tex);
       renderTex(texValues, values(state, model));
       const text = note(state, model);
-      if (noteEl.textContent !== text) noteEl.textContent = text;
+      setRichText(noteEl, text);
     },
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);

@@ -7,6 +7,7 @@ import { fmt } from '../kit/format';
 import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
 import { METHOD_COLORS, METHOD_NAMES, readingCells } from './text';
+import { setRichText } from '../kit/rich-text';
 
 /** Height of the plot in the readout, CSS px. */
 const PLOT_HEIGHT = 84;
@@ -89,12 +90,12 @@ export class PathsReadout {
       const row = this.rows.get(r.method)!;
       row.hidden = !state[r.method];
       const [rotation, toSlerp] = readingCells(r, det);
-      if (row.cells[1].textContent !== rotation) row.cells[1].textContent = rotation;
-      if (row.cells[2].textContent !== toSlerp) row.cells[2].textContent = toSlerp;
+      setRichText(row.cells[1], rotation);
+      setRichText(row.cells[2], toSlerp);
     }
     const turn = slerpTurn(keys, state.long);
     const text = `t = ${fmt(state.t, 2)} · slerp 가 도는 각 ${fmt(turn, 1)}°${state.long ? ' (먼 길)' : ''} · 그래프: |ω|, 최대 ${fmt(this.topSpeed, 0)}°/t`;
-    if (this.summary.textContent !== text) this.summary.textContent = text;
+    setRichText(this.summary, text);
   }
 
   /** Fits the plot to the readout's width (call before drawing a frame). */

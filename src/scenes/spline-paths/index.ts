@@ -15,6 +15,7 @@ import { BOUNDS, clampPoint, pose, type Pose } from './logic';
 import { SplineFigure, type SplineShape } from './figure';
 import { SpeedPlot } from './speed-plot';
 import { CAPTIONS, FORMULAS, seamNote, texValues } from './text';
+import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'spline-paths'>;
 type V3 = [number, number, number];
@@ -101,11 +102,11 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
       ro.plot.mark(current);
     },
     readout() {
-      if (ro.caption.textContent !== CAPTIONS[state.curve]) ro.caption.textContent = CAPTIONS[state.curve];
+      setRichText(ro.caption, CAPTIONS[state.curve]);
       renderTex(ro.formula, FORMULAS[state.curve]);
       renderTex(ro.values, texValues(current));
       const text = seamNote(state.curve, state.orient, keys.points, keys.tangents);
-      if (ro.note.textContent !== text) ro.note.textContent = text;
+      setRichText(ro.note, text);
     },
     render(renderer, w, h) {
       ro.plot.fit();
