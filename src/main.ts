@@ -25,6 +25,7 @@ import { PrintController } from './deck/print';
 import { LayoutController } from './deck/layout';
 import { Toolbar } from './deck/toolbar';
 import { FitController } from './deck/fit';
+import { BoxesController } from './deck/boxes';
 import { BackgroundContent } from './deck/background';
 import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
@@ -126,6 +127,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   });
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
+  own(new BoxesController(deck, actions, () => !layout.reading));
   own(new BackgroundContent(deck, interaction));
   const slideBox = () => !layout.reading;
   own(new HallTools({ role: 'audience', deck, actions, keyboard, sync, preview: null, slideBox }));

@@ -52,11 +52,15 @@ export interface SlideEnv {
 /** The `:::` boxes: their opening and closing HTML (a figure's caption is the rest of its opening line). */
 const BOXES: Record<string, { open: string; close: (info: string) => string }> = {
   steps: { open: '<div class="steps">', close: () => '</div>\n' },
+  // Their text is in a body of its own: on the projector the box shows its tag only (src/deck/boxes.ts).
   erratum: {
-    open: '<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p>',
-    close: () => '</aside>\n',
+    open: '<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p><div class="box-body">',
+    close: () => '</div></aside>\n',
   },
-  added: { open: '<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p>', close: () => '</aside>\n' },
+  added: {
+    open: '<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p><div class="box-body">',
+    close: () => '</div></aside>\n',
+  },
   figure: {
     open: '<figure class="figure">',
     close: (caption) => `${caption ? `<figcaption>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,

@@ -101,8 +101,18 @@ export class PresenterView {
         ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1))
         : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }),
     );
-    const notes = this.deck.sections[index].querySelector('aside.notes');
+    const section = this.deck.sections[index];
+    const notes = section.querySelector('aside.notes');
     this.notes.innerHTML = notes ? notes.innerHTML : this.deck.hasContent(index) ? '<p>노트 없음</p>' : '';
+    // The room sees a 정정/추가 box as its tag: its whole text is here, after the notes.
+    for (const box of Array.from(section.querySelectorAll('.erratum, .added'))) {
+      const body = box.querySelector('.box-body');
+      if (!body) continue;
+      const copy = Object.assign(document.createElement('div'), { className: `presenter-box ${box.className}` });
+      copy.append(Object.assign(document.createElement('strong'), { textContent: box.classList.contains('erratum') ? '정정' : '추가' }));
+      copy.insertAdjacentHTML('beforeend', body.innerHTML);
+      this.notes.append(copy);
+    }
   }
 
   /** The 16:9 box of the current-slide preview (the instructor's tools map pointers in it). */

@@ -57,6 +57,27 @@ describeBrowser('one shared document between windows', () => {
     );
     for (const p of [a, b]) await expect.poll(() => inkCount(p, CUR)).toBe(total - 2);
     await b.close();
+    // IndexedDB writes are asynchronous, one per edit and window: on a loaded machine they can lag
+    // seconds behind, and a reload aborts those not done. Reload once the store has stopped growing.
+    const stored = () =>
+      a.evaluate(
+        (name) =>
+          new Promise<number>((resolve) => {
+            const open = indexedDB.open(name);
+            open.onsuccess = () => {
+              const count = open.result.transaction('updates').objectStore('updates').count();
+              count.onsuccess = () => {
+                resolve(count.result);
+                open.result.close();
+              };
+            };
+          }),
+        `orientation-ink:${new URL(baseUrl()).pathname}`,
+      );
+    let last = -1;
+    await expect
+      .poll(async () => (last === (last = await stored()) ? 'still' : 'growing'), { timeout: 30_000, interval: 500 })
+      .toBe('still');
     await a.reload();
     await deckReady(a);
     await expect.poll(() => inkCount(a, CUR), { timeout: 10_000 }).toBe(total - 2);

@@ -44,6 +44,8 @@ interface SlideVisit {
   readonly breaks: string[];
   /** Raw markup on screen: `**`, backticks, ASCII subscripts. */
   readonly markup: string[];
+  /** 정정/추가 boxes that, opened, do not show whole inside the slide. */
+  readonly boxesOut: string[];
 }
 
 interface Walk {
@@ -95,8 +97,20 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   const steps = Number(await page.locator(CUR).getAttribute('data-steps')) || 0;
   for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // Its 정정/추가 boxes open (I), as the instructor opens them: their text is checked too, and must lie inside the slide.
+  await page.keyboard.press('i');
+  const boxesOut = await page.evaluate((cur) => {
+    const s = document.querySelector(cur)!.getBoundingClientRect();
+    return Array.from(document.querySelectorAll<HTMLElement>(`${cur} .box-body`))
+      .filter((b) => {
+        const r = b.getBoundingClientRect();
+        return !b.checkVisibility() || r.left < s.left - 1 || r.right > s.right + 1 || r.top < s.top - 1 || r.bottom > s.bottom + 1;
+      })
+      .map((b) => (b.textContent ?? '').slice(0, 30));
+  }, CUR);
   const breaks = await page.evaluate(midWordBreaks, CUR);
   const markup = await page.evaluate(rawMarkup, CUR);
+  await page.keyboard.press('i');
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
     const id = (await host.getAttribute('data-scene')) ?? '';
@@ -121,7 +135,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   page.off('request', add);
   page.off('requestfinished', done);
   page.off('requestfailed', done);
-  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup };
+  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup, boxesOut };
 }
 
 /** Walks slides `numbers` in one page of its own. */
@@ -180,12 +194,15 @@ describeBrowser('every slide, deep-linked', () => {
     expect(failures).toEqual([]);
   });
 
-  test('Korean breaks between words on every slide (titles, text, boxes, scenes), and no raw markup is on screen', ({ walk }) => {
+  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, and an opened box lies inside its slide', ({
+    walk,
+  }) => {
     const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
     const markup = walk.visits.flatMap((v) => v.markup.map((b) => `#/${v.slide}: ${b}`));
     console.log(`[text] words broken across lines: ${breaks.length}; raw markup: ${markup.length}`);
     expect(breaks).toEqual([]);
     expect(markup).toEqual([]);
+    expect(walk.visits.flatMap((v) => v.boxesOut.map((b) => `#/${v.slide}: ${b}`))).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {
