@@ -287,3 +287,18 @@ export function rawMarkup(selector: string): string[] {
   }
   return out;
 }
+
+/** Text of the slide's SVG figures that lies outside its figure's viewBox (cut at the edge). For page.evaluate. */
+export function svgTextCut(selector: string): string[] {
+  const out: string[] = [];
+  for (const svg of Array.from(document.querySelectorAll<SVGSVGElement>(`${selector} .slide-text svg`))) {
+    const vb = svg.viewBox.baseVal;
+    if (!vb || !vb.width) continue;
+    for (const t of Array.from(svg.querySelectorAll<SVGTextElement>('text'))) {
+      const b = t.getBBox();
+      if (b.x < vb.x - 0.5 || b.y < vb.y - 0.5 || b.x + b.width > vb.x + vb.width + 0.5 || b.y + b.height > vb.y + vb.height + 0.5)
+        out.push(`"${(t.textContent ?? '').slice(0, 30)}" ${b.x.toFixed(0)}…${(b.x + b.width).toFixed(0)} in ${vb.x}…${vb.x + vb.width}`);
+    }
+  }
+  return out;
+}

@@ -17,6 +17,7 @@ import {
   MIN_SCENE_PX,
   rawMarkup,
   readoutCut,
+  svgTextCut,
   type SlideLayout,
   type Sizes,
 } from './measure';
@@ -46,6 +47,8 @@ interface SlideVisit {
   readonly markup: string[];
   /** 정정/추가 boxes that, opened, do not show whole inside the slide. */
   readonly boxesOut: string[];
+  /** Figure text cut at its SVG's edge. */
+  readonly svgCut: string[];
 }
 
 interface Walk {
@@ -110,6 +113,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   }, CUR);
   const breaks = await page.evaluate(midWordBreaks, CUR);
   const markup = await page.evaluate(rawMarkup, CUR);
+  const svgCut = await page.evaluate(svgTextCut, CUR);
   await page.keyboard.press('i');
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
@@ -135,7 +139,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   page.off('request', add);
   page.off('requestfinished', done);
   page.off('requestfailed', done);
-  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup, boxesOut };
+  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup, boxesOut, svgCut };
 }
 
 /** Walks slides `numbers` in one page of its own. */
@@ -194,7 +198,7 @@ describeBrowser('every slide, deep-linked', () => {
     expect(failures).toEqual([]);
   });
 
-  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, and an opened box lies inside its slide', ({
+  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, and no figure text is cut at its edge', ({
     walk,
   }) => {
     const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
@@ -203,6 +207,7 @@ describeBrowser('every slide, deep-linked', () => {
     expect(breaks).toEqual([]);
     expect(markup).toEqual([]);
     expect(walk.visits.flatMap((v) => v.boxesOut.map((b) => `#/${v.slide}: ${b}`))).toEqual([]);
+    expect(walk.visits.flatMap((v) => v.svgCut.map((b) => `#/${v.slide}: ${b}`))).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {
