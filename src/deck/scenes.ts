@@ -128,7 +128,7 @@ export class SceneController {
       if (!this.options.feed?.wanted()) return; // the presenter closed meanwhile
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
-      const src = m && this.runtime?.snapshot(m, 'image/jpeg');
+      const src = m && this.runtime?.snapshot(m, 'image/jpeg', true);
       if (src) this.options.feed?.publish(index, src);
     }, FEED_DELAY_MS);
   }

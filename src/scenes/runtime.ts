@@ -239,13 +239,16 @@ export class SceneRuntime {
     this.active = null;
   }
 
-  /** Draws `m` now and returns its frame as a PNG data URL. */
-  snapshot(m: MountedScene, type: 'image/png' | 'image/jpeg' = 'image/png'): string | null {
+  /**
+   * Draws `m` now and returns its frame as a PNG data URL; with `labels`, its labels (HTML over the
+   * canvas) drawn in, so the picture is what the room sees (the presenter's preview).
+   */
+  snapshot(m: MountedScene, type: 'image/png' | 'image/jpeg' = 'image/png', labels = false): string | null {
     const renderer = this.renderer;
     if (!renderer || !m.handle) return null;
     if (this.active !== m) m.viewport.prepend(renderer.domElement);
     this.draw(m, false);
-    const url = renderer.domElement.toDataURL(type, 0.85);
+    const url = labels ? withLabels(renderer.domElement, m.viewport, type) : renderer.domElement.toDataURL(type, 0.85);
     if (this.active !== m) renderer.domElement.remove();
     if (this.active) this.active.viewport.prepend(renderer.domElement);
     return url;
@@ -393,4 +396,34 @@ function createRenderer(): WebGLRenderer | null {
   const renderer = new WebGLRenderer({ canvas, context: gl });
   renderer.setClearColor(0xffffff, 1);
   return renderer;
+}
+
+/** The canvas's frame with the viewport's visible labels drawn over it, in their font and colour, on a halo of the background. */
+function withLabels(canvas: HTMLCanvasElement, viewport: HTMLElement, type: string): string {
+  const out = document.createElement('canvas');
+  out.width = canvas.width;
+  out.height = canvas.height;
+  const g = out.getContext('2d');
+  if (!g) return canvas.toDataURL(type, 0.85);
+  g.drawImage(canvas, 0, 0);
+  const v = viewport.getBoundingClientRect();
+  const sx = canvas.width / (v.width || 1);
+  const sy = canvas.height / (v.height || 1);
+  const background = getComputedStyle(viewport).getPropertyValue('--scene-bg').trim() || '#ffffff';
+  g.textBaseline = 'middle';
+  g.lineJoin = 'round';
+  for (const el of Array.from(viewport.querySelectorAll<HTMLElement>('.scene-label'))) {
+    if (!el.checkVisibility() || !el.textContent) continue;
+    const r = el.getBoundingClientRect();
+    const cs = getComputedStyle(el);
+    g.font = `${cs.fontWeight} ${parseFloat(cs.fontSize) * sy}px ${cs.fontFamily}`;
+    const x = (r.left - v.left) * sx;
+    const y = (r.top - v.top + r.height / 2) * sy;
+    g.lineWidth = 4 * sy;
+    g.strokeStyle = background;
+    g.strokeText(el.textContent, x, y);
+    g.fillStyle = cs.color;
+    g.fillText(el.textContent, x, y);
+  }
+  return out.toDataURL(type, 0.85);
 }

@@ -166,3 +166,54 @@ describeBrowser('presenter ↔ audience sync', () => {
     expect(await snapshots()).toBe(sent);
   });
 });
+
+describeBrowser('the presenter’s preview', () => {
+  test('shows the scene’s labels, as the room sees them', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/1');
+    const n = (await sceneSlides(audience)).find((s) => s.id === 'angle-2d')!.slide;
+    await audience.evaluate((k) => (location.hash = `#/${k}`), n);
+    await waitSceneReady(audience);
+    const presenter = await openPresenter(decks, context, `#/${n}`);
+    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(n);
+    const img = presenter.locator('.presenter-current .scene-placeholder img');
+    await img.waitFor({ timeout: 20_000 });
+    await sceneSettled(audience);
+    // A label of the audience's scene: its colour and where it is in the viewport (fractions).
+    const label = await audience.evaluate(() => {
+      const v = document.querySelector('section[aria-current="page"] .scene-viewport')!.getBoundingClientRect();
+      const el = Array.from(document.querySelectorAll<HTMLElement>('section[aria-current="page"] .scene-label')).find(
+        (l) => l.checkVisibility() && (l.textContent ?? '').length > 3,
+      )!;
+      const r = el.getBoundingClientRect();
+      const rgb = getComputedStyle(el).color.match(/\d+/g)!.map(Number);
+      return {
+        text: el.textContent,
+        rgb,
+        x: (r.left - v.left) / v.width,
+        y: (r.top - v.top) / v.height,
+        w: r.width / v.width,
+        h: r.height / v.height,
+      };
+    });
+    // The preview's picture: pixels of the label's colour are dense where the label is, not elsewhere.
+    const density = await presenter.evaluate(async (l) => {
+      const im = document.querySelector<HTMLImageElement>('.presenter-current .scene-placeholder img')!;
+      await im.decode();
+      const c = Object.assign(document.createElement('canvas'), { width: im.naturalWidth, height: im.naturalHeight });
+      const g = c.getContext('2d', { willReadFrequently: true })!;
+      g.drawImage(im, 0, 0);
+      const near = (d: Uint8ClampedArray) => {
+        let k = 0;
+        for (let i = 0; i < d.length; i += 4) if (Math.hypot(d[i] - l.rgb[0], d[i + 1] - l.rgb[1], d[i + 2] - l.rgb[2]) < 60) k++;
+        return k / (d.length / 4);
+      };
+      const box = g.getImageData(l.x * c.width, l.y * c.height, Math.max(1, l.w * c.width), Math.max(1, l.h * c.height)).data;
+      return { inLabel: near(box), whole: near(g.getImageData(0, 0, c.width, c.height).data) };
+    }, label);
+    console.log(
+      `[preview] label "${label.text}": ${(density.inLabel * 100).toFixed(1)} % of its box in its colour, ${(density.whole * 100).toFixed(1)} % of the picture`,
+    );
+    expect(density.inLabel).toBeGreaterThan(0.04);
+    expect(density.inLabel).toBeGreaterThan(10 * density.whole);
+  });
+});
