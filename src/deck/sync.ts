@@ -84,17 +84,26 @@ export class SyncController {
     this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
     window.addEventListener('pagehide', this.onPageHide);
-    this.ready = afterLoad()
-      .then(() => import('./session'))
-      .then(({ Session }) => {
-        if (this.destroyed) return new Promise<never>(() => undefined);
-        const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
-        this.session = session;
-        for (const m of this.waiting ?? []) session.provider.receive(m);
-        this.waiting = null;
-        return session;
-      });
+    this.ready = new Promise<Session>((resolve) => {
+      // Its chunk may fail to load (offline before the worker has it): tried again when the network returns.
+      this.attempt = () => {
+        if (this.destroyed) return;
+        import('./session').then(({ Session }) => {
+          if (this.destroyed) return;
+          const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
+          this.session = session;
+          for (const m of this.waiting ?? []) session.provider.receive(m);
+          this.waiting = null;
+          resolve(session);
+        }, this.retryOnline);
+      };
+      void afterLoad().then(this.attempt);
+    });
   }
+
+  /** Loads the session (again, after a failed load). */
+  private attempt: () => void = () => undefined;
+  private readonly retryOnline = () => window.addEventListener('online', this.attempt, { once: true });
 
   /**
    * Runs `fn` with the session once it is loaded (at once if it is); the returned function undoes
@@ -174,6 +183,7 @@ export class SyncController {
   destroy(): void {
     this.destroyed = true;
     window.removeEventListener('pagehide', this.onPageHide);
+    window.removeEventListener('online', this.attempt);
     this.session?.destroy();
     this.session = null;
     this.waiting = null;

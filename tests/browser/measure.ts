@@ -302,3 +302,23 @@ export function svgTextCut(selector: string): string[] {
   }
   return out;
 }
+
+/**
+ * What the current slide's focus button covers: scene labels, chart text, and charts (a chart's
+ * box meeting the button's is "(chart)"). For page.evaluate.
+ */
+export function focusButtonCovers(selector: string): string[] {
+  const btn = document.querySelector(`${selector} .scene-focus`);
+  if (!btn || !btn.checkVisibility()) return [];
+  const b = btn.getBoundingClientRect();
+  const meets = (r: DOMRect) => r.width > 0 && r.left < b.right && b.left < r.right && r.top < b.bottom && b.top < r.bottom;
+  const out: string[] = [];
+  for (const el of Array.from(document.querySelectorAll(`${selector} .scene-label, ${selector} .scene-viewport svg text`))) {
+    if ((el as HTMLElement).checkVisibility?.() === false) continue;
+    if (meets(el.getBoundingClientRect())) out.push((el.textContent ?? '').slice(0, 30));
+  }
+  // A chart's drawing area (its lines and axes), not only its text.
+  for (const plot of Array.from(document.querySelectorAll<SVGSVGElement>(`${selector} .scene-plot`)))
+    if (plot.checkVisibility() && meets(plot.getBoundingClientRect())) out.push('(chart)');
+  return out;
+}

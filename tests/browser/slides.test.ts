@@ -15,6 +15,7 @@ import {
   MIN_BODY_PX,
   MIN_READ_PX,
   MIN_SCENE_PX,
+  focusButtonCovers,
   rawMarkup,
   readoutCut,
   svgTextCut,
@@ -49,6 +50,8 @@ interface SlideVisit {
   readonly boxesOut: string[];
   /** Figure text cut at its SVG's edge. */
   readonly svgCut: string[];
+  /** Scene labels and plot text under the focus button. */
+  readonly covered: string[];
 }
 
 interface Walk {
@@ -114,6 +117,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   const breaks = await page.evaluate(midWordBreaks, CUR);
   const markup = await page.evaluate(rawMarkup, CUR);
   const svgCut = await page.evaluate(svgTextCut, CUR);
+  const covered = await page.evaluate(focusButtonCovers, CUR);
   await page.keyboard.press('i');
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
@@ -139,7 +143,22 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   page.off('request', add);
   page.off('requestfinished', done);
   page.off('requestfailed', done);
-  return { slide: n, problems: [...problems], shown, scene, layout, panel, focused, readout, axe, breaks, markup, boxesOut, svgCut };
+  return {
+    slide: n,
+    problems: [...problems],
+    shown,
+    scene,
+    layout,
+    panel,
+    focused,
+    readout,
+    axe,
+    breaks,
+    markup,
+    boxesOut,
+    svgCut,
+    covered,
+  };
 }
 
 /** Walks slides `numbers` in one page of its own. */
@@ -198,7 +217,7 @@ describeBrowser('every slide, deep-linked', () => {
     expect(failures).toEqual([]);
   });
 
-  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, and no figure text is cut at its edge', ({
+  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, no figure text is cut at its edge, and the focus button covers no scene text or chart', ({
     walk,
   }) => {
     const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
@@ -208,6 +227,9 @@ describeBrowser('every slide, deep-linked', () => {
     expect(markup).toEqual([]);
     expect(walk.visits.flatMap((v) => v.boxesOut.map((b) => `#/${v.slide}: ${b}`))).toEqual([]);
     expect(walk.visits.flatMap((v) => v.svgCut.map((b) => `#/${v.slide}: ${b}`))).toEqual([]);
+    const covered = walk.visits.flatMap((v) => v.covered.map((b) => `#/${v.slide}: "${b}"`));
+    console.log(`[text] scene text and charts under the focus button: ${covered.length ? covered.join(', ') : 'none'}`);
+    expect(covered).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {

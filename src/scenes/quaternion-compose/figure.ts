@@ -142,7 +142,9 @@ export class ComposeFigure {
   /** Half `i`'s caption, axis names and step label, only inside that half (a label must not spill into the other one). */
   private placeLabels(i: number, half: Half): void {
     const { labels, pv } = this;
-    this.captions[i].style.transform = `translate(${half.left + 8}px, ${half.top + 6}px)`;
+    // At the half's bottom left: the top left corner of the scene is the focus button's.
+    const caption = this.captions[i];
+    caption.style.transform = `translate(${half.left + 8}px, ${half.top + half.h - caption.offsetHeight - 6}px)`;
     labels.frame(this.stage.camera, half.w, half.h, { left: half.left, top: half.top, edge: 0.96 });
     AXIS_NAMES.forEach((n, k) => {
       pv.set(CENTER[0], CENTER[1], CENTER[2]);
