@@ -85,9 +85,12 @@ export class SyncController {
     this.channel?.addEventListener('message', this.onMessage);
     window.addEventListener('pagehide', this.onPageHide);
     this.ready = new Promise<Session>((resolve) => {
-      // Its chunk may fail to load (offline before the worker has it): tried again when the network returns.
+      // Its chunk may fail to load (offline before the worker has it, a blip): tried again when the
+      // network returns, or in half a minute.
       this.attempt = () => {
-        if (this.destroyed) return;
+        window.clearTimeout(this.retryTimer);
+        window.removeEventListener('online', this.attempt);
+        if (this.destroyed || this.session) return;
         import('./session').then(({ Session }) => {
           if (this.destroyed) return;
           const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
@@ -103,7 +106,11 @@ export class SyncController {
 
   /** Loads the session (again, after a failed load). */
   private attempt: () => void = () => undefined;
-  private readonly retryOnline = () => window.addEventListener('online', this.attempt, { once: true });
+  private retryTimer = 0;
+  private readonly retryOnline = () => {
+    window.addEventListener('online', this.attempt, { once: true });
+    this.retryTimer = window.setTimeout(this.attempt, 30_000);
+  };
 
   /**
    * Runs `fn` with the session once it is loaded (at once if it is); the returned function undoes
@@ -184,6 +191,7 @@ export class SyncController {
     this.destroyed = true;
     window.removeEventListener('pagehide', this.onPageHide);
     window.removeEventListener('online', this.attempt);
+    window.clearTimeout(this.retryTimer);
     this.session?.destroy();
     this.session = null;
     this.waiting = null;
