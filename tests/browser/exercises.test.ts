@@ -253,7 +253,8 @@ describeBrowser('exercise cards', () => {
     await card.getByRole('button', { name: '새 문제' }).click();
     const prompt = await card.locator('.ex-prompt').innerText();
     await typeInto(card, 'first', ['0.5', '', '', '']);
-    await typeInto(card, 'world', ['abc', '0', '', '']);
+    // 5 is wrong whatever the variant (a unit quaternion's components are within ±1; 0 may be right).
+    await typeInto(card, 'world', ['abc', '5', '', '']);
     await expect.poll(() => shown(card, 'world').then((s) => s.marks)).toEqual(['⚠', '✗', '', '']);
     const first = await shown(card, 'first');
 
@@ -266,7 +267,7 @@ describeBrowser('exercise cards', () => {
     const values = (gid: string) =>
       card.locator(`fieldset[data-group="${gid}"] input`).evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value));
     expect(await values('first')).toEqual(['0.5', '', '', '']);
-    expect(await values('world')).toEqual(['abc', '0', '', '']);
+    expect(await values('world')).toEqual(['abc', '5', '', '']);
     // …judged again, as they were.
     await expect.poll(() => shown(card, 'first')).toEqual(first);
     expect((await shown(card, 'world')).marks).toEqual(['⚠', '✗', '', '']);
