@@ -42,7 +42,10 @@ type Listener = (change: DeckChange) => void;
 
 export class Deck {
   readonly sections: readonly HTMLElement[];
+  /** Each slide's stable id (`{#id}` in slides/), in order. */
+  readonly ids: readonly string[];
   readonly shape: DeckShape;
+  private readonly byId: ReadonlyMap<string, number>;
   private current: DeckState | null = null;
   /** False in the reading layout, where every step is shown and next/prev move whole slides. */
   private stepReveal = true;
@@ -63,6 +66,8 @@ export class Deck {
     private readonly source: ContentSource | null = null,
   ) {
     this.sections = Array.from(root.querySelectorAll<HTMLElement>('section[data-slide]'));
+    this.ids = this.sections.map((s) => s.dataset.id ?? '');
+    this.byId = new Map(this.ids.map((id, i) => [id, i]));
     this.shape = { steps: this.sections.map((s) => Number(s.dataset.steps) || 0) };
     window.addEventListener('online', this.onOnline);
   }
@@ -209,6 +214,11 @@ export class Deck {
 
   last(source: MoveSource): void {
     this.goTo(this.count - 1, source);
+  }
+
+  /** Index of the slide with id `id`, or −1 when this deck has none. */
+  indexOf(id: string): number {
+    return this.byId.get(id) ?? -1;
   }
 
   /** Title of slide `index`. */

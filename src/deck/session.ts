@@ -103,7 +103,7 @@ export class Session {
   private write(): void {
     if (!this.joined) return;
     const { index, step } = this.deck.state;
-    const id = this.deck.sections[index]?.dataset.id ?? '';
+    const id = this.deck.ids[index] ?? '';
     const cur = this.position;
     // The presenter runs no scenes: a step on the same slide keeps the audience's scene state.
     const q = this.hash ? this.hash.query : cur?.id === id ? cur.q : '';
@@ -117,7 +117,7 @@ export class Session {
     const p = this.position;
     if (!p) return;
     if (p.v !== DECK_VERSION) return this.otherVersion();
-    const byId = this.deck.sections.findIndex((s) => s.dataset.id === p.id);
+    const byId = this.deck.indexOf(p.id);
     const index = byId >= 0 ? byId : Math.min(p.index, this.deck.count - 1);
     const { state } = this.deck;
     if (state.index !== index || state.step !== p.step) this.deck.show({ index, step: p.step }, 'remote');

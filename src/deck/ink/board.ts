@@ -81,12 +81,12 @@ export class InkBoard {
 
   /** The id of slide `n` (1-based). */
   private id(n: number): string {
-    return this.deck.sections[n - 1]?.dataset.id ?? '';
+    return this.deck.ids[n - 1] ?? '';
   }
 
   /** The 1-based number of the slide with id `id` in this deck, 0 for none. */
   private number(id: string): number {
-    return this.deck.sections.findIndex((s) => s.dataset.id === id) + 1;
+    return this.deck.indexOf(id) + 1;
   }
 
   /** A message in the palette (shown the next time it is open, and to screen readers). */
@@ -230,8 +230,7 @@ export class InkBoard {
   }
 
   private importFile(text: string): void {
-    const ids = this.deck.sections.map((s) => s.dataset.id ?? '');
-    const parsed = ink.parseInkFile(text, ids);
+    const parsed = ink.parseInkFile(text, this.deck.ids);
     if ('error' in parsed) return this.palette.say(parsed.error);
     for (const [slide, strokes] of parsed.slides) this.doc.replace(slide, strokes);
     const missing = [...parsed.slides.keys()].filter((id) => !this.number(id)).length;

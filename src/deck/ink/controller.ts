@@ -149,8 +149,7 @@ export class InkController {
   private migrate(s: Session): void {
     const sections = this.deck.sections;
     const version = legacyVersion(sections.map((x) => ({ title: x.dataset.title ?? '', steps: Number(x.dataset.steps) || 0 })));
-    const ids = sections.map((x) => x.dataset.id ?? '');
-    const done = migrateLegacyInk(s.inkDoc, ids, version, (slide, strokes) => strokes.forEach((k) => s.ink.add(slide, k)));
+    const done = migrateLegacyInk(s.inkDoc, this.deck.ids, version, (slide, strokes) => strokes.forEach((k) => s.ink.add(slide, k)));
     if (done.moved || done.kept) void this.load();
     if (done.damaged)
       raiseNotice({
