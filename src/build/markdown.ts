@@ -49,20 +49,24 @@ export interface SlideEnv {
   steps: number;
 }
 
-/** The `:::` boxes: their opening and closing HTML (a figure's caption is the rest of its opening line). */
-const BOXES: Record<string, { open: string; close: (info: string) => string }> = {
-  steps: { open: '<div class="steps">', close: () => '</div>\n' },
+/** A box's class and attributes when it comes in with step `step` (null: always shown). */
+const stepped = (cls: string, step: string | null) => (step ? `class="${cls} step" data-step="${step}"` : `class="${cls}"`);
+
+/** The `:::` boxes: their opening HTML (with the step it comes in with) and closing HTML (a figure's caption is the rest of its opening line). */
+const BOXES: Record<string, { open: (step: string | null) => string; close: (info: string) => string }> = {
+  steps: { open: () => '<div class="steps">', close: () => '</div>\n' },
   // Their text is in a body of its own: on the projector the box shows its tag only (src/deck/boxes.ts).
   erratum: {
-    open: '<aside class="erratum" role="note" aria-label="정정"><p class="erratum-tag">정정</p><div class="box-body">',
+    open: (step) =>
+      `<aside ${stepped('erratum', step)} role="note" aria-label="정정"><p class="erratum-tag">정정</p><div class="box-body">`,
     close: () => '</div></aside>\n',
   },
   added: {
-    open: '<aside class="added" role="note" aria-label="추가"><p class="added-tag">추가</p><div class="box-body">',
+    open: (step) => `<aside ${stepped('added', step)} role="note" aria-label="추가"><p class="added-tag">추가</p><div class="box-body">`,
     close: () => '</div></aside>\n',
   },
   figure: {
-    open: '<figure class="figure">',
+    open: () => '<figure class="figure">',
     close: (caption) => `${caption ? `<figcaption>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,
   },
 };
@@ -73,7 +77,7 @@ export const BOX_NAMES = Object.keys(BOXES);
 for (const [name, box] of Object.entries(BOXES))
   md.use(container, name, {
     render(tokens: Token[], idx: number): string {
-      if (tokens[idx].nesting === 1) return box.open;
+      if (tokens[idx].nesting === 1) return box.open(tokens[idx].attrGet('data-step')?.toString() ?? null);
       // The caption is on the opening line: find this box's opening token.
       let depth = 0;
       for (let i = idx; i >= 0; i--) {
@@ -103,12 +107,18 @@ md.block.ruler.before(
   { alt: ['paragraph', 'reference', 'blockquote', 'list'] },
 );
 
-/** Step reveal: each item of a list directly inside `::: steps` is a step, numbered through the slide. */
+/**
+ * Step reveal: each item of a list directly inside `::: steps` is a step, numbered through the
+ * slide. A 정정/추가 box after steps comes in with the last of them, so its mark never sits below
+ * the gap that the steps still hidden leave.
+ */
 md.core.ruler.after('block', 'steps', (state: StateCore) => {
   const env = state.env as Partial<SlideEnv>;
   const lists: number[] = []; // per open steps box: how deep in lists we are
   for (const t of state.tokens) {
-    if (t.type === 'container_steps_open') lists.push(0);
+    if ((t.type === 'container_erratum_open' || t.type === 'container_added_open') && !lists.length && env.steps)
+      t.attrSet('data-step', String(env.steps));
+    else if (t.type === 'container_steps_open') lists.push(0);
     else if (t.type === 'container_steps_close') lists.pop();
     else if (!lists.length) continue;
     else if (t.type === 'bullet_list_open' || t.type === 'ordered_list_open') lists[lists.length - 1]++;

@@ -32,3 +32,15 @@ describe('math among Markdown', () => {
     expect(renderRich('$$x^2$$', 'test.md', 1)).toMatch(/^<span class="katex-display">/);
   });
 });
+
+describe('정정/추가 boxes and steps', () => {
+  it('a box after steps comes in with the last of them; a box before any step, or with no steps, is always shown', () => {
+    const env = { file: 'test.md', line0: 1, steps: 0 };
+    const html = renderRich('::: added\n먼저\n:::\n\n::: steps\n- 하나\n- 둘\n:::\n\n::: erratum\n고침\n:::\n', 'test.md', 1, env);
+    expect(env.steps).toBe(2);
+    expect(html).toMatch(/<aside class="added" role="note"/);
+    expect(html).toMatch(/<aside class="erratum step" data-step="2" role="note"/);
+    const plain = renderRich('- 하나\n\n::: erratum\n고침\n:::\n', 'test.md', 1, { file: 'test.md', line0: 1, steps: 0 });
+    expect(plain).toMatch(/<aside class="erratum" role="note"/);
+  });
+});
