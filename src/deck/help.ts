@@ -23,7 +23,8 @@ export class HelpController {
     this.dialog.className = 'help-dialog';
     this.dialog.setAttribute('aria-labelledby', 'help-title');
     this.table = document.createElement('table');
-    const title = Object.assign(document.createElement('h2'), { id: 'help-title', textContent: '단축키' });
+    // The title takes the focus when it opens (not the 닫기 button at the end: the list would open scrolled to its bottom).
+    const title = Object.assign(document.createElement('h2'), { id: 'help-title', textContent: '단축키', tabIndex: -1, autofocus: true });
     const close = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: '닫기' });
     close.addEventListener('click', this.onClose);
     this.dialog.addEventListener('close', this.onClosed);

@@ -1,6 +1,7 @@
 // Toolbar: a button for every action of the table that has an icon, in the table's order, for
 // mouse, touch and screen-reader users. A toggle's button shows its state (aria-pressed). Its
-// width is the page's `--toolbar-width`, so the footer's counter sits beside it, never under it.
+// width is the page's `--toolbar-width`, so the footer's counter sits beside it, never under it;
+// the room it takes at the window's bottom is `--toolbar-height` (the presenter's notes end above it).
 import { titleOf, type Action, type Actions } from './actions';
 
 /** A 20×20 line icon (no icon font, no emoji: it must render with the bundled fonts alone). */
@@ -11,9 +12,11 @@ export class Toolbar {
   private readonly nav: HTMLElement;
   private readonly buttons = new Map<string, HTMLButtonElement>();
   private readonly offChange: () => void;
-  private readonly sizes = new ResizeObserver(() =>
-    document.documentElement.style.setProperty('--toolbar-width', `${Math.ceil(this.nav.getBoundingClientRect().width)}px`),
-  );
+  private readonly sizes = new ResizeObserver(() => {
+    const r = this.nav.getBoundingClientRect();
+    document.documentElement.style.setProperty('--toolbar-width', `${Math.ceil(r.width)}px`);
+    document.documentElement.style.setProperty('--toolbar-height', `${Math.ceil(window.innerHeight - r.top)}px`);
+  });
   private readonly onClick = (e: MouseEvent) => {
     const btn = (e.target as Element).closest<HTMLButtonElement>('button[data-action]');
     if (btn?.dataset.action) this.actions.run(btn.dataset.action, 'button');
@@ -66,6 +69,7 @@ export class Toolbar {
   destroy(): void {
     this.sizes.disconnect();
     document.documentElement.style.removeProperty('--toolbar-width');
+    document.documentElement.style.removeProperty('--toolbar-height');
     this.offChange();
     this.nav.removeEventListener('click', this.onClick);
     this.nav.remove();

@@ -57,3 +57,28 @@ describeBrowser('chrome on a projector', () => {
     expect(sizes['1920×1080'].font / sizes['1280×720'].font).toBeGreaterThan(1.4);
   });
 });
+
+describeBrowser('the presenter window', () => {
+  test('its notes end above its toolbar, at 1024×640 and 1280×800, on a slide with long notes', async ({ decks }) => {
+    for (const [w, h] of [
+      [1024, 640],
+      [1280, 800],
+    ]) {
+      const { page } = await decks.open('#/14', { query: '?presenter', viewport: { width: w, height: h } });
+      await page.locator('.presenter-notes').waitFor();
+      const boxes = await page.evaluate(() => {
+        const notes = document.querySelector('.presenter-notes')!;
+        const r = notes.getBoundingClientRect();
+        return {
+          notes: r.toJSON() as DOMRect,
+          toolbar: document.querySelector('.toolbar')!.getBoundingClientRect().toJSON() as DOMRect,
+          scrolls: notes.scrollHeight > notes.clientHeight,
+        };
+      });
+      expect(boxes.notes.bottom, `${w}×${h}`).toBeLessThanOrEqual(boxes.toolbar.top + 1);
+      console.log(
+        `[presenter] ${w}×${h}: notes end at ${Math.round(boxes.notes.bottom)} px, toolbar from ${Math.round(boxes.toolbar.top)} px; notes scroll: ${boxes.scrolls}`,
+      );
+    }
+  });
+});

@@ -236,6 +236,20 @@ describeBrowser('QR code and presenting aids', () => {
   test('the help overlay lists the hall keys; those keys typed into a field stay in the field', async ({ decks }) => {
     const { page } = await decks.open('#/1');
     await page.keyboard.press('?');
+    // It opens at its top, its title in view (the list is longer than a 720 px window).
+    const opened = await page.evaluate(() => {
+      const d = document.querySelector<HTMLDialogElement>('.help-dialog')!;
+      const t = d.querySelector('h2')!.getBoundingClientRect();
+      return {
+        scrollTop: d.scrollTop,
+        scrolls: d.scrollHeight > d.clientHeight,
+        titleTop: t.top,
+        dialogTop: d.getBoundingClientRect().top,
+      };
+    });
+    expect(opened.scrolls).toBe(true);
+    expect(opened.scrollTop).toBe(0);
+    expect(opened.titleTop).toBeGreaterThanOrEqual(opened.dialogTop);
     const rows = await page.locator('.help-dialog tr').allInnerTexts();
     for (const key of ['D', 'Ctrl+Z', 'L', 'X', 'Q', '스타일러스'])
       expect(
