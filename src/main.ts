@@ -107,7 +107,6 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   const hash = own(new HashController(deck));
   const sync = own(new SyncController(deck, 'audience', hash));
   const layout = own(new LayoutController(deck, interaction));
-  own(new ScaleController(root));
   own(new ProgressController(deck, announcer));
   own(new TouchController(actions, root));
   own(new OverviewController(deck, actions, keyboard));
@@ -127,6 +126,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   });
   const exercises = own(new ExerciseController(deck));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
+  own(new ScaleController(root, () => fit.refit()));
   own(new BoxesController(deck, actions, () => !layout.reading));
   own(new BackgroundContent(deck, interaction));
   const slideBox = () => !layout.reading;

@@ -1,11 +1,18 @@
-// Fit controller: a slide whose text is taller than the 16:9 frame gets its type scaled down
+// Fit controller: a slide whose text is taller (or wider) than its frame gets its type scaled down
 // (to 70 % at most) instead of a scrollbar; whatever still overflows (a wide formula, a long
-// listing) becomes a keyboard-focusable scroll region. The frame has one logical size, so each
-// slide is measured once.
+// listing) becomes a keyboard-focusable scroll region. A text slide that leaves most of its frame
+// empty gets larger type instead (to 130 %), for the back of the hall, and its content the middle
+// of the room under the title (is-sparse). Titles keep their size, so
+// the title block stands in the same place on every slide. Each slide is measured once per frame
+// (16:9 or 4:3, src/deck/scale.ts).
 import type { Deck } from './deck';
 import { onIdle } from './idle';
 
 const MIN_FIT = 0.7;
+/** A text slide whose content fills less than GROW_BELOW of its frame gets larger type, up to MAX_GROW, filling at most GROW_TO. */
+const GROW_BELOW = 0.5;
+const GROW_TO = 0.7;
+const MAX_GROW = 1.3;
 const SCROLLABLE = '.slide-text, .katex-display, pre.code';
 
 export class FitController {
@@ -53,11 +60,16 @@ export class FitController {
     if (!this.enabled() || this.fitted.has(section)) return;
     const text = section.querySelector<HTMLElement>('.slide-text');
     if (!text || !text.checkVisibility()) return;
-    const over = () => text.scrollHeight > text.clientHeight + 1;
+    // Taller than its box, or a formula or listing wider than its own.
+    const over = () => text.scrollHeight > text.clientHeight + 1 || this.tooWide(text);
     let fit = Number(section.style.getPropertyValue('--fit')) || 1;
     while (over() && fit > MIN_FIT + 1e-9) {
       fit = Math.max(MIN_FIT, fit - 0.05);
       section.style.setProperty('--fit', fit.toFixed(2));
+    }
+    if (fit === 1 && this.sparse(section, text)) {
+      this.grow(section, text);
+      section.classList.add('is-sparse');
     }
     section.querySelectorAll<HTMLElement>(SCROLLABLE).forEach((el) => {
       const scrolls = el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
@@ -71,6 +83,60 @@ export class FitController {
     this.fitted.add(section);
   }
 
+  /** Whether `section` is a text slide (no scene, no chapter opening) whose text fills under GROW_BELOW of its box. */
+  private sparse(section: HTMLElement, text: HTMLElement): boolean {
+    if (section.querySelector('[data-scene]') || section.classList.contains('slide-chapter')) return false;
+    return this.filled(text) < GROW_BELOW;
+  }
+
+  /** How much of the room below its top `text`'s content fills (every step counted: hidden ones keep their place). */
+  private filled(text: HTMLElement): number {
+    const body = text.parentElement ?? text;
+    const b = body.getBoundingClientRect();
+    const scale = body.offsetHeight ? b.height / body.offsetHeight : 1;
+    const top = text.getBoundingClientRect().top;
+    const room = b.bottom - parseFloat(getComputedStyle(body).paddingBottom) * scale - top;
+    let bottom = top;
+    for (const child of Array.from(text.children)) {
+      const r = child.getBoundingClientRect();
+      if (r.height > 0) bottom = Math.max(bottom, r.bottom);
+    }
+    return room > 0 ? (bottom - top) / room : 1;
+  }
+
+  /** Whether anything in `text` is wider than its box (a formula or a listing grown too wide). */
+  private tooWide(text: HTMLElement): boolean {
+    return [text, ...Array.from(text.querySelectorAll<HTMLElement>(SCROLLABLE))].some((el) => el.scrollWidth > el.clientWidth + 1);
+  }
+
+  /** Larger type for a sparse slide: the largest step up to MAX_GROW that still fills at most GROW_TO. */
+  private grow(section: HTMLElement, text: HTMLElement): void {
+    let fit = 1;
+    while (fit < MAX_GROW - 1e-9) {
+      const next = Math.min(MAX_GROW, fit + 0.05);
+      section.style.setProperty('--fit', next.toFixed(2));
+      if (this.filled(text) > GROW_TO || this.tooWide(text)) {
+        section.style.setProperty('--fit', fit.toFixed(2));
+        return;
+      }
+      fit = next;
+    }
+  }
+
+  /** `section` as it was before it was fitted. */
+  private unfit(section: HTMLElement): void {
+    section.style.removeProperty('--fit');
+    section.classList.remove('is-sparse');
+  }
+
+  /** Measures again from full size (the frame changed: every slide is laid out anew). */
+  refit(): void {
+    for (const s of this.fitted) this.unfit(s);
+    this.fitted.clear();
+    this.fit(this.deck.section);
+    this.fitNeighboursSoon();
+  }
+
   /** Fits every slide (print layout shows them all at once). */
   fitAll(): void {
     this.deck.sections.forEach((s) => this.fit(s));
@@ -79,7 +145,7 @@ export class FitController {
   destroy(): void {
     for (const off of this.offs) off();
     this.cancelIdle();
-    for (const s of this.fitted) s.style.removeProperty('--fit');
+    for (const s of this.fitted) this.unfit(s);
     for (const el of this.regions) {
       el.removeAttribute('tabindex');
       el.removeAttribute('role');

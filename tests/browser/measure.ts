@@ -322,3 +322,29 @@ export function focusButtonCovers(selector: string): string[] {
     if (plot.checkVisibility() && meets(plot.getBoundingClientRect())) out.push('(chart)');
   return out;
 }
+
+/**
+ * Chart legends that do not say what they show: a colour key without its name beside it, or two
+ * names on top of each other. For page.evaluate.
+ */
+export function wordlessLegends(selector: string): string[] {
+  const out: string[] = [];
+  for (const plot of Array.from(document.querySelectorAll<SVGSVGElement>(`${selector} .scene-plot`))) {
+    if (!plot.checkVisibility()) continue;
+    const names = Array.from(plot.querySelectorAll<SVGTextElement>('text.plot-key-name')).filter((t) => t.checkVisibility());
+    for (const key of Array.from(plot.querySelectorAll<SVGLineElement>('line.plot-key'))) {
+      if (!key.checkVisibility()) continue;
+      const name = key.nextElementSibling as SVGTextElement | null;
+      if (!name?.textContent?.trim() || !name.checkVisibility()) out.push(`a ${key.getAttribute('stroke')} key without a name`);
+    }
+    const boxes = names.map((t) => ({ t: t.textContent ?? '', r: t.getBoundingClientRect() }));
+    for (let i = 0; i < boxes.length; i++)
+      for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i].r,
+          b = boxes[j].r;
+        if (a.left < b.right - 1 && b.left < a.right - 1 && a.top < b.bottom - 1 && b.top < a.bottom - 1)
+          out.push(`"${boxes[i].t}" over "${boxes[j].t}"`);
+      }
+  }
+  return out;
+}

@@ -17,6 +17,7 @@ import {
   MIN_SCENE_PX,
   focusButtonCovers,
   rawMarkup,
+  wordlessLegends,
   readoutCut,
   svgTextCut,
   type SlideLayout,
@@ -52,6 +53,10 @@ interface SlideVisit {
   readonly svgCut: string[];
   /** Scene labels and plot text under the focus button. */
   readonly covered: string[];
+  /** Chart legends with a colour key but no name, or names on top of each other. */
+  readonly legends: string[];
+  /** The same slide on a 4:3 projector (1024×768, its own frame): layout, panel and readout. */
+  readonly tall: { frame: string; scale: string; layout: SlideLayout; panel: Sizes; readout: { el: string; w: number; h: number }[] };
 }
 
 interface Walk {
@@ -118,6 +123,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   const markup = await page.evaluate(rawMarkup, CUR);
   const svgCut = await page.evaluate(svgTextCut, CUR);
   const covered = await page.evaluate(focusButtonCovers, CUR);
+  const legends = await page.evaluate(wordlessLegends, CUR);
   await page.keyboard.press('i');
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
@@ -138,6 +144,19 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
     focused = await page.evaluate(measurePanel, MIN_SCENE_PX);
     await page.keyboard.press('z');
   }
+  // A 4:3 projector: the same slide laid out in the 1024×768 frame, at scale 1 (nothing shrinks).
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await page.waitForFunction(() => document.documentElement.dataset.frame === 'tall');
+  await sceneSettled(page);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const tall = {
+    frame: await page.evaluate(() => document.documentElement.dataset.frame ?? ''),
+    scale: await page.evaluate(() => getComputedStyle(document.getElementById('deck')!).getPropertyValue('--slide-scale').trim()),
+    layout: await page.evaluate(measureLayout, { body: MIN_BODY_PX, read: MIN_READ_PX }),
+    panel: await page.evaluate(measurePanel, MIN_SCENE_PX),
+    readout: scene ? await page.evaluate(readoutCut) : [],
+  };
+  await page.setViewportSize({ width: 1280, height: 720 });
   await page.evaluate(() => document.fonts.ready); // leave only once the slide's fonts are in
   await expect.poll(() => inflight.size, { timeout: 5000 }).toBe(0);
   page.off('request', add);
@@ -158,6 +177,8 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
     boxesOut,
     svgCut,
     covered,
+    legends,
+    tall,
   };
 }
 
@@ -217,7 +238,7 @@ describeBrowser('every slide, deep-linked', () => {
     expect(failures).toEqual([]);
   });
 
-  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, no figure text is cut at its edge, and the focus button covers no scene text or chart', ({
+  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, no figure text is cut at its edge, the focus button covers no scene text or chart, and every chart legend names its colours', ({
     walk,
   }) => {
     const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
@@ -230,6 +251,7 @@ describeBrowser('every slide, deep-linked', () => {
     const covered = walk.visits.flatMap((v) => v.covered.map((b) => `#/${v.slide}: "${b}"`));
     console.log(`[text] scene text and charts under the focus button: ${covered.length ? covered.join(', ') : 'none'}`);
     expect(covered).toEqual([]);
+    expect(walk.visits.flatMap((v) => v.legends.map((b) => `#/${v.slide}: legend ${b}`))).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {
@@ -298,6 +320,27 @@ describeBrowser('every slide, deep-linked', () => {
       withScene.flatMap((v) =>
         v.readout.map((c) => `#/${v.slide} (${v.scene!.id}): ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`),
       ),
+    ).toEqual([]);
+  });
+
+  test('on a 4:3 projector (1024×768) every slide has the 4:3 frame at scale 1: nothing overflows, nothing read under 16 px (body 20), no readout cut', ({
+    walk,
+  }) => {
+    const least = (f: (v: SlideVisit) => number) => walk.visits.reduce((a, v) => (f(v) < f(a) ? v : a));
+    const body = least((v) => v.tall.layout.minBody);
+    const panel = least((v) => Math.min(v.tall.panel.html, v.tall.panel.tex, v.tall.panel.svg, v.tall.panel.gui));
+    console.log(
+      `[4:3] ${walk.count} slides at 1024×768: smallest body text ${body.tall.layout.minBody.toFixed(1)} px (#/${body.slide}), ` +
+        `smallest scene text ${Math.min(panel.tall.panel.html, panel.tall.panel.tex, panel.tall.panel.svg, panel.tall.panel.gui).toFixed(1)} px (#/${panel.slide}); ` +
+        `slides shrunk by the fit controller: ${walk.visits.filter((v) => v.tall.layout.fit < 1).length}`,
+    );
+    expect(new Set(walk.visits.map((v) => `${v.tall.frame} ${v.tall.scale}`))).toEqual(new Set(['tall 1']));
+    expect(
+      walk.visits.flatMap((v) => [
+        ...v.tall.layout.findings.map((f) => `#/${v.slide} "${v.tall.layout.title}": ${f}`),
+        ...v.tall.panel.findings.map((f) => `#/${v.slide} panel: ${f}`),
+        ...v.tall.readout.map((c) => `#/${v.slide} readout: ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`),
+      ]),
     ).toEqual([]);
   });
 

@@ -6,6 +6,8 @@ import type { SceneHost } from '../types';
 export function createGui(host: SceneHost, title = '조작'): GUI {
   const gui = new GUI({ container: host.controls, title, width: 260 });
   gui.domElement.classList.add('scene-gui');
+  // The 4:3 frame floats the controls over the picture (scene.css): closed, they cover little of it.
+  if (document.documentElement.dataset.frame === 'tall') gui.close();
   return gui;
 }
 

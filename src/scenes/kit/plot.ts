@@ -140,8 +140,12 @@ export class Plot {
         ),
       );
       this.dots.set(s.key, svgEl('circle', { r: 3.8, fill: s.color }, this.svg));
-      const line = svgEl('line', { stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' }, this.svg);
-      const text = svgEl('text', { 'font-size': TEXT_PX, fill: 'var(--scene-fg)' }, this.svg);
+      const line = svgEl(
+        'line',
+        { class: 'plot-key', stroke: s.color, 'stroke-width': 2.2, 'stroke-dasharray': s.dash ?? 'none' },
+        this.svg,
+      );
+      const text = svgEl('text', { class: 'plot-key-name', 'font-size': TEXT_PX, fill: 'var(--scene-fg)' }, this.svg);
       text.textContent = s.label;
       this.legends.set(s.key, { line, text });
     }
@@ -177,19 +181,33 @@ export class Plot {
     [0, 0.5, 1].forEach((x, i) => set(this.xTicks[i], { x: this.px(x), y: H - B + LINE_PX - 2 }));
     set(this.xName, { x: this.px(0.75), y: H - B + LINE_PX - 2 });
     set(this.marker, { y1: T, y2: H - B });
-    this.keys.forEach((key, i) => {
-      const lg = this.legends.get(key)!;
-      // One row in a compact plot (the first entry gets a little more room), else one line per series.
-      const lx = this.compact ? 6 + (i * 1.1 * (W - 6)) / this.keys.length : 6;
-      const ly = this.compact ? H - B + LINE_PX : H - B + 2 * LINE_PX + i * LINE_PX;
-      const len = this.compact ? 14 : 20;
-      set(lg.line, { x1: lx, x2: lx + len, y1: ly - 5, y2: ly - 5 });
-      set(lg.text, { x: lx + len + 5, y: ly });
-    });
+    this.placeLegend();
     this.setY(this.ymin, this.ymax, this.ticks);
     this.setXMarks(this.xMarkValues);
     for (const [key, d] of this.data) this.drawSeries(key, d.ys, d.count, d.xs);
     this.setMarker(this.markerX, this.markerValues);
+  }
+
+  /**
+   * The legend: one line per series, or in a compact plot one row of the series shown, each key
+   * followed by its name and the next one after it (the names' own widths, measured only here).
+   */
+  private placeLegend(): void {
+    const { H, B } = this;
+    let x = 6;
+    this.keys.forEach((key, i) => {
+      const lg = this.legends.get(key)!;
+      const len = this.compact ? 12 : 20;
+      const lx = this.compact ? x : 6;
+      const ly = this.compact ? H - B + LINE_PX : H - B + 2 * LINE_PX + i * LINE_PX;
+      lg.line.setAttribute('x1', String(lx));
+      lg.line.setAttribute('x2', String(lx + len));
+      lg.line.setAttribute('y1', String(ly - 5));
+      lg.line.setAttribute('y2', String(ly - 5));
+      lg.text.setAttribute('x', String(lx + len + 5));
+      lg.text.setAttribute('y', String(ly));
+      if (this.compact && lg.text.style.display !== 'none') x = lx + len + 5 + lg.text.getComputedTextLength() + 12;
+    });
   }
 
   /** Shows or hides one series (its line, dot and legend). */
@@ -203,6 +221,7 @@ export class Plot {
     if (lg) {
       lg.line.style.display = d;
       lg.text.style.display = d;
+      if (this.compact) this.placeLegend();
     }
   }
 
@@ -213,6 +232,7 @@ export class Plot {
   setLegend(key: string, text: string): void {
     const e = this.legends.get(key)?.text;
     if (e) setRichText(e, text);
+    if (e && this.compact) this.placeLegend();
   }
 
   /** Places the plot over the viewport rectangle `r` (CSS px). */

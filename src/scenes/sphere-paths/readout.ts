@@ -44,7 +44,7 @@ export class PathsReadout {
     this.plot = kit.own(
       plotOverT(
         kit.host.readout,
-        SPEED_METHODS.map((m) => ({ key: m, color: METHOD_COLORS[m], label: '' })),
+        SPEED_METHODS.map((m) => ({ key: m, color: METHOD_COLORS[m], label: METHOD_NAMES[m] })),
       ),
     );
   }
