@@ -15,15 +15,20 @@ import { BOX_POSITION, converterModel, dependsOn, exactText, readField, settings
 import { ConverterPanel, rowOrder } from './panel';
 import { FORM_NAMES } from './messages';
 import { parseList, pastedOrder } from './parse';
-import { sceneHref } from './link';
+import { converterHref, sceneHref } from './link';
 
 const UP = new Vector3(0, 1, 0);
 
 export const mount: MountScene = defineScene('rotation-converter', (kit) => {
   const { host, state } = kit;
   host.element.classList.add('converter-host');
+  // Which forms a slide shows (converter.css lays out each set; focused and on converter.html: every form).
+  host.element.dataset.cvFocus = state.focus;
   kit.gui.domElement.style.setProperty('--width', '150px'); // only Reset: a narrow panel over the view's corner
-  kit.own(() => host.element.classList.remove('converter-host'));
+  kit.own(() => {
+    host.element.classList.remove('converter-host');
+    delete host.element.dataset.cvFocus;
+  });
   const stage = kit.own(
     createStage3D(host, { eye: [6, 5.4, 8.2], target: [0, 2.6, 0], grid: 10, axes: 1.5, minDistance: 5, maxDistance: 40 }),
   );
@@ -82,7 +87,15 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
     panel.showPaste([{ level: 'note', text: `숫자 ${n}개: ${FORM_NAMES[form]}${how}${why} 로 읽었습니다.` }], others);
   }
 
-  const panel = kit.own(new ConverterPanel(host.readout, { commit, setting, paste }, rowOrder(state.focus)));
+  /** "모든 표现 보기" on a slide: the deck's focus view, where the panel shows every form (false where the deck has none: a phone's reading layout, the page). */
+  function showAll(): boolean {
+    const button = host.element.closest('.slide-scene')?.querySelector<HTMLButtonElement>(':scope > .scene-focus');
+    if (!button?.checkVisibility()) return false;
+    button.click();
+    return true;
+  }
+
+  const panel = kit.own(new ConverterPanel(host.readout, { commit, setting, paste, showAll }, rowOrder(state.focus)));
 
   return {
     update() {
@@ -91,7 +104,7 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
       const { axis, angle } = quat.toAxisAngle(model.q);
       axisLine.visible = angle > 1e-9 && angle < 2 * Math.PI - 1e-9;
       axisLine.quaternion.copy(q3.setFromUnitVectors(UP, dir.set(axis[0], axis[1], axis[2])));
-      panel.render(model, state, sceneHref('quaternion-box', model.boxQuery));
+      panel.render(model, state, { page: converterHref(state), scene: sceneHref('quaternion-box', model.boxQuery) });
     },
     render: (renderer, w, h) => stage.render(renderer, w, h),
   };

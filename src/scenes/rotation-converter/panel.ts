@@ -1,7 +1,9 @@
 // The converter's fields: one editable text field per form (DOM contract: `[data-form]`,
 // `select[data-euler-order]`, `select[data-euler-kind]`, `[data-angle-unit]`), the matrix layout
-// toggle, the paste box, the messages under each field, the copy buttons and the scene link.
-// It knows no math: it reports what was typed (PanelHandlers) and shows a ConverterModel.
+// toggle, the paste box, the messages under each field, the copy buttons and the links (to every
+// form, to converter.html, to quaternion-box). It knows no math: it reports what was typed
+// (PanelHandlers) and shows a ConverterModel. Which rows a slide shows is marked by class
+// (`cv-aside`: not on the slide, `cv-tool`: only on converter.html) and laid out by converter.css.
 import './converter.css';
 import { euler, forms } from '../../math';
 import type { RotationForm } from '../../math/forms';
@@ -17,13 +19,34 @@ export interface PanelHandlers {
   setting(key: Setting, value: string): void;
   /** The paste box's text, read as `as` or as the form its count of numbers suggests. */
   paste(text: string, as?: RotationForm): void;
+  /** "모든 표현 보기" pressed: true when the scene was shown with every form (the deck's focus view), else the link opens converter.html. */
+  showAll(): boolean;
 }
 
-/** The rows in the order a slide asks for: its focus forms, the paste box, then the other forms. */
-export function rowOrder(focus: 'all' | 'matrix' | 'euler'): { readonly first: RotationForm[]; readonly rest: RotationForm[] } {
-  const first: RotationForm[] = focus === 'matrix' ? ['quat-wxyz', 'mat3', 'mat4'] : focus === 'euler' ? ['euler', 'quat-wxyz'] : [];
-  return { first, rest: forms.FORMS.filter((f) => !first.includes(f)) };
+/** Where the rows lead: converter.html with this rotation, and the quaternion-box slide (null: no such slide). */
+export interface PanelLinks {
+  readonly page: string;
+  readonly scene: string | null;
 }
+
+export type SlideFocus = 'all' | 'matrix' | 'euler';
+
+export interface Rows {
+  /** The slide's forms first (then the paste box), then the others. */
+  readonly first: readonly RotationForm[];
+  readonly rest: readonly RotationForm[];
+  /** The forms a slide's panel shows (the focus view and converter.html show every one). */
+  readonly onSlide: ReadonlySet<RotationForm>;
+}
+
+/** The rows a slide asks for: `euler` its Euler angles and the quaternion, `matrix` the quaternion and the matrices, `all` every form. */
+export function rowOrder(focus: SlideFocus): Rows {
+  const first: RotationForm[] = focus === 'matrix' ? ['quat-wxyz', 'mat3', 'mat4'] : focus === 'euler' ? ['euler', 'quat-wxyz'] : [];
+  return { first, rest: forms.FORMS.filter((f) => !first.includes(f)), onSlide: new Set(first.length ? first : forms.FORMS) };
+}
+
+/** Forms whose numbers include angles (the unit select applies to them). */
+const ANGLE_FORMS: readonly RotationForm[] = ['euler', 'axis-angle', 'rotvec'];
 
 let count = 0;
 
@@ -39,12 +62,13 @@ export class ConverterPanel {
   private readonly pasteNote: HTMLElement;
   private readonly codes: HTMLElement;
   private readonly link: HTMLAnchorElement;
+  private readonly pageLinks: HTMLAnchorElement[];
   private readonly id = `cv${++count}`;
 
   constructor(
     parent: HTMLElement,
     private readonly handlers: PanelHandlers,
-    rows: ReturnType<typeof rowOrder>,
+    rows: Rows,
   ) {
     this.root = el('div', { className: 'converter' });
     const unit = el('select', { className: 'cv-select' }, [option('deg', '도 (°)'), option('rad', '라디안 (rad)')]);
@@ -62,8 +86,10 @@ export class ConverterPanel {
     const layout = el('input', { type: 'checkbox' });
     layout.dataset.matrixLayout = '';
     this.selects = { order, kind, unit, layout };
-    this.root.append(this.labelled('각도 단위', unit, 'cv-settings'));
-    for (const f of rows.first) this.root.append(this.row(f));
+    const settings = this.labelled('각도 단위', unit, 'cv-settings');
+    settings.classList.toggle('cv-aside', !ANGLE_FORMS.some((f) => rows.onSlide.has(f)));
+    this.root.append(settings);
+    for (const f of rows.first) this.root.append(this.row(f, rows.onSlide));
     this.pasteField = el('input', {
       className: 'cv-field',
       type: 'text',
@@ -75,16 +101,23 @@ export class ConverterPanel {
     this.pasteNote = el('div', { className: 'cv-notes', id: `${this.id}-paste-note` });
     this.pasteNote.setAttribute('aria-live', 'polite');
     this.pasteField.setAttribute('aria-describedby', this.pasteNote.id);
-    this.root.append(this.fieldRow(label('붙여넣기 (개수로 판단)'), this.pasteField, this.pasteNote, 'cv-paste'));
-    for (const f of rows.rest) this.root.append(this.row(f));
+    const pasteRow = this.fieldRow(label('붙여넣기 (개수로 판단)'), this.pasteField, this.pasteNote, 'cv-paste');
+    pasteRow.classList.add('cv-tool');
+    this.root.append(pasteRow);
+    for (const f of rows.rest) this.root.append(this.row(f, rows.onSlide));
     this.codes = el('div', { className: 'cv-code-list' });
-    const details = el('details', { className: 'cv-codes' }, [
+    const details = el('details', { className: 'cv-codes cv-tool' }, [
       el('summary', { textContent: '코드로 복사 (cyclone, three.js, glm, SciPy)' }),
       this.codes,
     ]);
     this.link = el('a', { className: 'cv-link', textContent: '이 회전을 장면에서 보기 (quaternion-box)' });
     this.link.dataset.openScene = '';
-    this.root.append(details, this.link);
+    // On a slide: the way to the forms it leaves out; focused: to the page's paste box and code lines.
+    const all = el('a', { className: 'cv-all', textContent: '모든 표현 보기 ▸', target: '_blank', rel: 'noopener' });
+    all.dataset.showAll = '';
+    const page = el('a', { className: 'cv-page', textContent: '변환기 페이지 (붙여넣기, 코드 복사) ↗', target: '_blank', rel: 'noopener' });
+    this.pageLinks = [all, page];
+    this.root.append(details, el('div', { className: 'cv-links' }, [all, page, this.link]));
     parent.append(this.root);
     this.root.addEventListener('keydown', this.onKey);
     this.root.addEventListener('input', this.onInput);
@@ -102,15 +135,16 @@ export class ConverterPanel {
     ]);
   }
 
-  private fieldRow(label: HTMLLabelElement, field: HTMLElement, note: HTMLElement, cls: string, extra: HTMLElement[] = []): HTMLElement {
+  /** A row: its head (label and extras), `body` (the field, or a line holding it), its messages. */
+  private fieldRow(label: HTMLLabelElement, body: HTMLElement, note: HTMLElement, cls: string, extra: HTMLElement[] = [], field = body): HTMLElement {
     field.id = `${this.id}-${cls}`;
     label.htmlFor = field.id;
     const head = el('div', { className: 'cv-head' }, [label, ...extra]);
-    return el('div', { className: `cv-row ${cls}` }, [head, field, note]);
+    return el('div', { className: `cv-row ${cls}` }, [head, body, note]);
   }
 
-  /** One form's row: label (with the Euler selects or the layout toggle), its field, its messages. */
-  private row(form: RotationForm): HTMLElement {
+  /** One form's row: label (with the layout toggle), its field (with the Euler selects after it), its messages. */
+  private row(form: RotationForm, onSlide: ReadonlySet<RotationForm>): HTMLElement {
     const multi = form === 'mat3' || form === 'mat4';
     const field = multi
       ? el('textarea', { className: 'cv-field', rows: form === 'mat3' ? 3 : 4, spellcheck: false, wrap: 'off' })
@@ -122,7 +156,6 @@ export class ConverterPanel {
     this.fields.set(form, field);
     this.notes.set(form, note);
     const extra: HTMLElement[] = [];
-    if (form === 'euler') extra.push(this.selects.order, this.selects.kind);
     if (form === 'mat3') {
       const toggle = el('label', { className: 'cv-toggle' }, [
         this.selects.layout,
@@ -132,7 +165,11 @@ export class ConverterPanel {
     }
     const name = label(FORM_NAMES[form]);
     this.labels.set(form, name);
-    return this.fieldRow(name, field, note, `cv-${form}`, extra);
+    // The Euler selects follow its field on one line while they fit (the field as wide as its text), else under it.
+    const line = form === 'euler' ? el('div', { className: 'cv-line' }, [field, this.selects.order, this.selects.kind]) : field;
+    const row = this.fieldRow(name, line, note, `cv-${form}`, extra, field);
+    row.classList.toggle('cv-aside', !onSlide.has(form));
+    return row;
   }
 
   private readonly onKey = (e: KeyboardEvent) => {
@@ -149,8 +186,10 @@ export class ConverterPanel {
 
   private readonly onInput = (e: Event) => {
     const t = e.target as HTMLInputElement;
-    if (t.dataset.form !== undefined) this.handlers.commit(t.dataset.form as RotationForm, t.value, true);
-    else if (t === this.pasteField && (e as InputEvent).inputType === 'insertFromPaste') this.handlers.paste(t.value);
+    if (t.dataset.form !== undefined) {
+      sizeToText(t);
+      this.handlers.commit(t.dataset.form as RotationForm, t.value, true);
+    } else if (t === this.pasteField && (e as InputEvent).inputType === 'insertFromPaste') this.handlers.paste(t.value);
   };
 
   private readonly onLeave = (e: FocusEvent) => {
@@ -169,6 +208,9 @@ export class ConverterPanel {
   };
 
   private readonly onClick = (e: MouseEvent) => {
+    const all = (e.target as HTMLElement).closest<HTMLAnchorElement>('a[data-show-all]');
+    // A plain click shows every form in place; a modified one (new tab) and a deck without the focus view open the page.
+    if (all && !(e.ctrlKey || e.metaKey || e.shiftKey || e.button !== 0) && this.handlers.showAll()) e.preventDefault();
     const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button');
     if (!b) return;
     if (b.dataset.fix !== undefined && b.dataset.fixForm) this.handlers.commit(b.dataset.fixForm as RotationForm, b.dataset.fix, false);
@@ -190,7 +232,7 @@ export class ConverterPanel {
   }
 
   /** Shows `model` (and the state's settings) in every field that is not being typed into. */
-  render(model: ConverterModel, state: ConverterState, sceneHref: string | null): void {
+  render(model: ConverterModel, state: ConverterState, links: PanelLinks): void {
     const focused = document.activeElement;
     for (const [form, field] of this.fields) {
       const name = `${FORM_NAMES[form]}${unitLabel(form, state.unit === 'deg')}`;
@@ -199,6 +241,7 @@ export class ConverterPanel {
       const text = model.texts[form];
       this.written.set(form, text);
       if (!(field === focused && form === state.form) && field.value !== text) field.value = text;
+      sizeToText(field);
       this.showMessages(form, model.messages[form]);
     }
     this.selects.order.value = state.order;
@@ -206,9 +249,10 @@ export class ConverterPanel {
     this.selects.unit.value = state.unit;
     (this.selects.layout as HTMLInputElement).checked = state.layout === 'column';
     this.renderCode(model);
-    if (sceneHref) this.link.href = sceneHref;
+    if (links.scene) this.link.href = links.scene;
     if (this.link.textContent !== model.boxLabel) this.link.textContent = model.boxLabel;
-    this.link.hidden = sceneHref === null;
+    this.link.hidden = links.scene === null;
+    for (const a of this.pageLinks) a.href = links.page;
   }
 
   /** The messages under `form`'s field (a refused input's, or the model's). */
@@ -267,6 +311,12 @@ export class ConverterPanel {
     this.root.removeEventListener('click', this.onClick);
     this.root.remove();
   }
+}
+
+/** A field's text length, for the CSS that sizes the Euler field to its text (`--cv-chars`). */
+function sizeToText(field: HTMLInputElement | HTMLTextAreaElement): void {
+  const n = String(field.value.length + 1);
+  if (field.style.getPropertyValue('--cv-chars') !== n) field.style.setProperty('--cv-chars', n);
 }
 
 const label = (text: string): HTMLLabelElement => el('label', { className: 'cv-label', textContent: text });
