@@ -250,8 +250,8 @@ export const SCENES = {
       kind: choice('Euler 종류', { euler: 'Euler (움직이는 축)', fixed: 'Fixed (고정 축)' }, 'euler'),
       unit: choice('각도 단위', { deg: '도 (°)', rad: '라디안 (rad)' }, 'deg'),
       layout: choice('행렬 읽는 순서', { row: '행 우선 (row-major)', column: '열 우선 (column-major, OpenGL)' }, 'row'),
-      // Which fields a slide puts first (the rest follow).
-      focus: choice('먼저 보일 칸', { all: '모두', matrix: '사원수와 행렬', euler: 'Euler angle' }, 'all'),
+      // The forms a slide shows (focused, and on converter.html, every form is shown; "모든 표현 보기" leads there).
+      focus: choice('슬라이드에 보일 표현', { all: '모든 표현', matrix: '사원수와 행렬', euler: 'Euler angle과 사원수' }, 'all'),
     },
   },
   'sphere-paths': {

@@ -185,7 +185,9 @@ describeBrowser('the rotation converter on its slides', () => {
       expect(await converter.locator('[data-form="quat-wxyz"]').inputValue()).toBe(q);
       for (const f of ALL) expect(await converter.locator(`[data-form="${f}"]`).isVisible(), f).toBe(true);
       expect(await converter.locator('[data-paste]').isVisible()).toBe(true);
-      expect(await converter.locator('a[data-show-all], a.cv-page').evaluateAll((a) => a.filter((e) => e.checkVisibility()).length)).toBe(0);
+      expect(await converter.locator('a[data-show-all], a.cv-page').evaluateAll((a) => a.filter((e) => e.checkVisibility()).length)).toBe(
+        0,
+      );
       await converter.close();
       await page.keyboard.press('Escape');
       await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);

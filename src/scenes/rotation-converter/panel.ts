@@ -136,7 +136,14 @@ export class ConverterPanel {
   }
 
   /** A row: its head (label and extras), `body` (the field, or a line holding it), its messages. */
-  private fieldRow(label: HTMLLabelElement, body: HTMLElement, note: HTMLElement, cls: string, extra: HTMLElement[] = [], field = body): HTMLElement {
+  private fieldRow(
+    label: HTMLLabelElement,
+    body: HTMLElement,
+    note: HTMLElement,
+    cls: string,
+    extra: HTMLElement[] = [],
+    field = body,
+  ): HTMLElement {
     field.id = `${this.id}-${cls}`;
     label.htmlFor = field.id;
     const head = el('div', { className: 'cv-head' }, [label, ...extra]);
