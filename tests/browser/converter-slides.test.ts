@@ -22,7 +22,7 @@ const Z90_MAT3 = ['0, -1, 0', '1,  0, 0', '0,  0, 1'].join('\n');
 interface Look {
   /** Elements of the panel whose content is taller or wider than their box, with overflow that cuts or scrolls it. */
   scrolled: string[];
-  /** Forms whose field is shown, and their fields that are not wholly inside the panel and the window, or cut. */
+  /** Forms whose field is shown; fields (and rows, links) not wholly inside the panel and the window, or cut. */
   shown: string[];
   outside: string[];
   unit: boolean;
@@ -65,6 +65,9 @@ function look(cur: string): Look {
     const cut = f.scrollWidth > f.clientWidth + 1 || f.scrollHeight > f.clientHeight + 1;
     if (!inside(f.getBoundingClientRect()) || cut) outside.push(f.dataset.form!);
   }
+  // Every shown row (its messages too) and the links lie inside as well.
+  for (const r of panel.querySelectorAll<HTMLElement>('.cv-row, .cv-links'))
+    if (seen(r) && !inside(r.getBoundingClientRect())) outside.push(r.className);
   const button = Array.from(panel.querySelectorAll('.scene-controls button')).find((b) => b.textContent?.includes('초기화')) ?? null;
   let reset: Look['reset'] = null;
   if (button && seen(button)) {
@@ -141,6 +144,13 @@ describeBrowser('the rotation converter on its slides', () => {
         await type(page, 'quat-wxyz', '1, 1, 1, 1');
         expect(await page.locator(`${CUR} .cv-quat-wxyz .cv-warn`).innerText()).toMatch(/\|q\| = 2 ≠ 1/);
         expect(await field(page, 'quat-xyzw').inputValue()).toBe('0.5, 0.5, 0.5, 0.5');
+        await expectFits(page, `#/${n} after a non-unit quaternion`, s.forms, s.unit);
+        // A 4×4 with a translation and a projective last row: both said, under the whole-width matrix, still in the panel.
+        await type(page, 'mat4', '1 0 0 5  0 1 0 6  0 0 1 7  0.1 0.2 0.3 1');
+        const said = await page.locator(`${CUR} .cv-mat4 .cv-notes`).innerText();
+        expect(said).toMatch(/이동 부분 d = \(5, 6, 7\)/);
+        expect(said).toMatch(/마지막 행이 \(0, 0, 0, 1\) 이 아니라 \(0\.1, 0\.2, 0\.3, 1\)/);
+        expect(await field(page, 'mat3').inputValue()).toBe(['1, 0, 0', '0, 1, 0', '0, 0, 1'].join('\n'));
       }
       await expectFits(page, `#/${n} after typing`, s.forms, s.unit);
     }

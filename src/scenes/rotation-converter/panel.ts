@@ -55,6 +55,7 @@ export class ConverterPanel {
   private readonly fields = new Map<RotationForm, HTMLInputElement | HTMLTextAreaElement>();
   private readonly notes = new Map<RotationForm, HTMLElement>();
   private readonly labels = new Map<RotationForm, HTMLLabelElement>();
+  private readonly rows = new Map<RotationForm, HTMLElement>();
   /** What render() last wrote into each field: leaving a field unchanged reads nothing. */
   private readonly written = new Map<RotationForm, string>();
   private readonly selects: Record<Setting, HTMLSelectElement | HTMLInputElement>;
@@ -176,6 +177,7 @@ export class ConverterPanel {
     const line = form === 'euler' ? el('div', { className: 'cv-line' }, [field, this.selects.order, this.selects.kind]) : field;
     const row = this.fieldRow(name, line, note, `cv-${form}`, extra, field);
     row.classList.toggle('cv-aside', !onSlide.has(form));
+    this.rows.set(form, row);
     return row;
   }
 
@@ -249,6 +251,8 @@ export class ConverterPanel {
       this.written.set(form, text);
       if (!(field === focused && form === state.form) && field.value !== text) field.value = text;
       sizeToText(field);
+      // The field read (the others are written): what is said about it stays in view where room is short.
+      this.rows.get(form)?.classList.toggle('cv-source', form === state.form);
       this.showMessages(form, model.messages[form]);
     }
     this.selects.order.value = state.order;
