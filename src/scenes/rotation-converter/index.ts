@@ -2,7 +2,9 @@
 // (x, y, z, w), 3×3 or 4×4 matrix (row- or column-major), axis-angle, rotation vector, Euler angles
 // in 12 orders × intrinsic/extrinsic, degrees or radians — and every other form, the Mover box and
 // a line of code for four libraries follow. Input that is not a rotation is said so, never fixed
-// silently. The same scene is the standalone page converter.html (src/converter/main.ts).
+// silently. On a slide it shows the forms that slide is about (the catalog's `focus`), and "모든 표현
+// 보기" opens the deck's focus view with every form; the same scene is the standalone page
+// converter.html (src/converter/main.ts), with the paste box and the code lines too.
 import { CylinderGeometry, Mesh, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
 import type { MountScene } from '../types';
 import { defineScene } from '../kit/scene';
