@@ -89,6 +89,11 @@ for (const [name, box] of Object.entries(BOXES))
     },
   });
 
+/** A tuple of numbers, `(0, 90, 0)` or `(−0.5, 0.5)`: kept on one line (a line break inside it reads as two values). */
+export const TUPLE = /\((?:[−-]?\d+(?:\.\d+)?°?,\s*)+[−-]?\d+(?:\.\d+)?°?\)/g;
+
+md.renderer.rules.text = (tokens, idx) => md.utils.escapeHtml(tokens[idx].content).replace(TUPLE, '<span class="nobr">$&</span>');
+
 /** One-line directives (`::: scene id {…}`, `::: exercise id`): the env says what each makes. */
 md.block.ruler.before(
   'fence',

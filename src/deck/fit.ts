@@ -1,5 +1,5 @@
-// Fit controller: a slide whose text is taller (or wider) than its frame gets its type scaled down
-// (to 70 % at most) instead of a scrollbar; whatever still overflows (a wide formula, a long
+// Fit controller: a slide whose text is taller (or wider) than its frame gets tighter lines, then
+// its type scaled down (to 70 % at most) instead of a scrollbar; whatever still overflows (a wide formula, a long
 // listing) becomes a keyboard-focusable scroll region. A text slide that leaves most of its frame
 // empty gets larger type instead (to 130 %), for the back of the hall, and its content the middle
 // of the room under the title (is-sparse). Titles keep their size, so
@@ -63,6 +63,8 @@ export class FitController {
     // Taller than its box, or a formula or listing wider than its own.
     const over = () => text.scrollHeight > text.clientHeight + 1 || this.tooWide(text);
     let fit = Number(section.style.getPropertyValue('--fit')) || 1;
+    // Tighter lines and lists first: the type keeps its size if that is enough.
+    if (over()) section.classList.add('is-tight');
     while (over() && fit > MIN_FIT + 1e-9) {
       fit = Math.max(MIN_FIT, fit - 0.05);
       section.style.setProperty('--fit', fit.toFixed(2));
@@ -126,7 +128,7 @@ export class FitController {
   /** `section` as it was before it was fitted. */
   private unfit(section: HTMLElement): void {
     section.style.removeProperty('--fit');
-    section.classList.remove('is-sparse');
+    section.classList.remove('is-sparse', 'is-tight');
   }
 
   /** Measures again from full size (the frame changed: every slide is laid out anew). */

@@ -338,13 +338,36 @@ export function wordlessLegends(selector: string): string[] {
       if (!name?.textContent?.trim() || !name.checkVisibility()) out.push(`a ${key.getAttribute('stroke')} key without a name`);
     }
     const boxes = names.map((t) => ({ t: t.textContent ?? '', r: t.getBoundingClientRect() }));
+    // Text boxes of lines set 20 px apart touch (their ascent and descent): a third of one covered is "on top of".
+    const covered = (a: DOMRect, b: DOMRect) =>
+      (Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left)) *
+        Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top))) /
+      Math.min(a.width * a.height, b.width * b.height);
     for (let i = 0; i < boxes.length; i++)
-      for (let j = i + 1; j < boxes.length; j++) {
-        const a = boxes[i].r,
-          b = boxes[j].r;
-        if (a.left < b.right - 1 && b.left < a.right - 1 && a.top < b.bottom - 1 && b.top < a.bottom - 1)
-          out.push(`"${boxes[i].t}" over "${boxes[j].t}"`);
+      for (let j = i + 1; j < boxes.length; j++)
+        if (covered(boxes[i].r, boxes[j].r) > 1 / 3) out.push(`"${boxes[i].t}" over "${boxes[j].t}"`);
+  }
+  return out;
+}
+
+/** Tuples of numbers, `(0, 90, 0)`, broken across lines in the visible text of `selector` (math and code aside). For page.evaluate. */
+export function brokenTuples(selector: string): string[] {
+  const out: string[] = [];
+  const tuple = /\((?:[−-]?\d+(?:\.\d+)?°?,\s*)+[−-]?\d+(?:\.\d+)?°?\)/g;
+  for (const el of Array.from(document.querySelectorAll(selector))) {
+    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
+      acceptNode: (n) =>
+        n.parentElement?.closest('.katex, pre, code, [hidden], textarea') ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT,
+    });
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      for (const m of (n.textContent ?? '').matchAll(tuple)) {
+        const r = document.createRange();
+        r.setStart(n, m.index);
+        r.setEnd(n, m.index + m[0].length);
+        const lines = new Set(Array.from(r.getClientRects(), (b) => Math.round(b.top)));
+        if (lines.size > 1) out.push(m[0]);
       }
+    }
   }
   return out;
 }

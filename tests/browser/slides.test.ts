@@ -18,6 +18,7 @@ import {
   focusButtonCovers,
   rawMarkup,
   wordlessLegends,
+  brokenTuples,
   readoutCut,
   svgTextCut,
   type SlideLayout,
@@ -53,6 +54,8 @@ interface SlideVisit {
   readonly svgCut: string[];
   /** Scene labels and plot text under the focus button. */
   readonly covered: string[];
+  /** Tuples of numbers broken across lines. */
+  readonly tuples: string[];
   /** Chart legends with a colour key but no name, or names on top of each other. */
   readonly legends: string[];
   /** The same slide on a 4:3 projector (1024×768, its own frame): layout, panel and readout. */
@@ -124,6 +127,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   const svgCut = await page.evaluate(svgTextCut, CUR);
   const covered = await page.evaluate(focusButtonCovers, CUR);
   const legends = await page.evaluate(wordlessLegends, CUR);
+  const tuples = await page.evaluate(brokenTuples, CUR);
   await page.keyboard.press('i');
   const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
   if (await host.count()) {
@@ -178,6 +182,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
     svgCut,
     covered,
     legends,
+    tuples,
     tall,
   };
 }
@@ -238,7 +243,7 @@ describeBrowser('every slide, deep-linked', () => {
     expect(failures).toEqual([]);
   });
 
-  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, no figure text is cut at its edge, the focus button covers no scene text or chart, and every chart legend names its colours', ({
+  test('Korean breaks between words on every slide (titles, text, opened boxes, scenes), no raw markup is on screen, an opened box lies inside its slide, no figure text is cut at its edge, the focus button covers no scene text or chart, every chart legend names its colours, and no tuple of numbers breaks across lines', ({
     walk,
   }) => {
     const breaks = walk.visits.flatMap((v) => v.breaks.map((b) => `#/${v.slide}: …${b}…`));
@@ -252,6 +257,7 @@ describeBrowser('every slide, deep-linked', () => {
     console.log(`[text] scene text and charts under the focus button: ${covered.length ? covered.join(', ') : 'none'}`);
     expect(covered).toEqual([]);
     expect(walk.visits.flatMap((v) => v.legends.map((b) => `#/${v.slide}: legend ${b}`))).toEqual([]);
+    expect(walk.visits.flatMap((v) => v.tuples.map((b) => `#/${v.slide}: ${b} broken across lines`))).toEqual([]);
   });
 
   test('no slide overflows 1280×720 or is shrunk below 20 px body / 16 px text', ({ walk }) => {

@@ -44,3 +44,13 @@ describe('정정/추가 boxes and steps', () => {
     expect(plain).toMatch(/<aside class="erratum" role="note"/);
   });
 });
+
+describe('tuples of numbers', () => {
+  it('stay on one line in text, titles and boxes; math and code are left alone', () => {
+    const html = renderRich('## Gimbal Lock: (90, 90, 90) = (0, 90, 0)\n\n- y = (−0.5, 0.5°) 와 `(1, 2)` 그리고 $(3, 4)$', 'test.md', 1);
+    expect(html).toContain('<span class="nobr">(90, 90, 90)</span> = <span class="nobr">(0, 90, 0)</span>');
+    expect(html).toContain('<span class="nobr">(−0.5, 0.5°)</span>');
+    expect(html).toContain('<code>(1, 2)</code>');
+    expect(html.match(/nobr/g)).toHaveLength(3);
+  });
+});

@@ -63,6 +63,8 @@ export interface PlotOptions {
 /** Text sizes in CSS px: read from the back of a hall, nothing under 16 px at 1280×720. */
 const TITLE_PX = 17;
 const TEXT_PX = 16;
+/** The frame's left edge: room for the y tick labels (more when one is wider). */
+const MIN_LEFT = 50;
 /** One line of text (legend rows, tick labels under the frame). */
 const LINE_PX = 20;
 
@@ -96,7 +98,7 @@ export class Plot {
   private ymax = 1;
   private W = 240;
   private H = 200;
-  private L = 50;
+  private L = MIN_LEFT;
   private readonly R = 10;
   private T = 30;
   private B = 64;
@@ -283,6 +285,14 @@ export class Plot {
       this.yTickTexts[k].setAttribute('y', y);
       if (this.yTickTexts[k].textContent !== tick.label) this.yTickTexts[k].textContent = tick.label;
     });
+    // Room at the left for the widest tick label ("α = 120°" is wider than the usual 50 px).
+    if (this.compact) return;
+    const widest = Math.max(0, ...this.yTickTexts.map((t) => (t.style.display === 'none' ? 0 : t.getComputedTextLength())));
+    const left = Math.max(MIN_LEFT, Math.ceil(widest) + 8);
+    if (left !== this.L) {
+      this.L = left;
+      this.layout();
+    }
   }
 
   private drawSeries(key: string, ys: ArrayLike<number>, count: number, xs: ArrayLike<number> | null = null): void {
