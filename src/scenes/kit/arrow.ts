@@ -13,6 +13,9 @@ export class Arrow extends Group {
   private readonly shaft: Mesh;
   private readonly head: Mesh;
   readonly material: MeshBasicMaterial;
+  /** Where it was last aimed, in its parent's space (labels keep off the line between). */
+  readonly from = new Vector3();
+  readonly to = new Vector3();
 
   constructor(
     color: ColorRepresentation,
@@ -30,6 +33,8 @@ export class Arrow extends Group {
   set(from: Vector3 | Point, to: Vector3 | Point): this {
     if (!(from instanceof Vector3)) from = a.fromArray(from);
     if (!(to instanceof Vector3)) to = b.fromArray(to);
+    this.from.copy(from);
+    this.to.copy(to);
     scratchDir.subVectors(to, from);
     const len = scratchDir.length();
     this.visible = len > 1e-6;

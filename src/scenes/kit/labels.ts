@@ -1,12 +1,25 @@
 // HTML labels over the viewport, placed at projected 3D points: crisp text in any theme, no
-// textures to dispose. Positions are updated in render() without allocating:
+// textures to dispose. A scene gives each label its anchor in render() without allocating:
 //
 //   labels.frame(stage.camera, w, h);          // once per frame (or per sub-viewport)
 //   labels.at('p', x, y, z);                   // then each label at its world point
+//
+// After the scene's render the skeleton calls layoutLabels(viewport) (kit/scene.ts), so no scene
+// can forget it: every label then moves to the nearest place around its anchor where it covers no
+// other label, no drag handle, no registered line, not the focus button and not the panel's edge
+// (kit/label-placement.ts), in the order the labels were given their anchors this frame. A label
+// away from its anchor gets a thin leader line back to it. Sizes are read from the DOM only when a
+// label's text or the viewport's size changed, in one batch.
 import { setRichText } from './rich-text';
-import { Vector3, type Camera } from 'three';
+import { Vector3, type Camera, type Object3D } from 'three';
+import { Arrow } from './arrow';
+import { createObstacles, placeLabels, type PlacedLabel } from './label-placement';
 
 const p = new Vector3();
+const q = new Vector3();
+const SVG = 'http://www.w3.org/2000/svg';
+/** A label whose box is farther than this from its anchor gets a leader line, px. */
+const LEADER_PX = 5;
 
 /** Where `at` projects to: a camera and a w × h CSS px viewport whose top left is (left, top). */
 interface Frame {
@@ -17,32 +30,171 @@ interface Frame {
   top: number;
   /** Labels whose point projects outside ±edge (normalized device coordinates) are hidden. */
   edge: number;
+  /** The rectangle its labels stay inside (default: the frame itself). */
+  bx0: number;
+  by0: number;
+  bx1: number;
+  by1: number;
 }
 
-export class LabelLayer {
-  private readonly layer: HTMLElement;
-  private readonly labels = new Map<string, HTMLElement>();
-  private readonly view: Frame = { camera: null, w: 0, h: 0, left: 0, top: 0, edge: Infinity };
+/** A label: its element, what placement needs, and its leader line (made when first needed). */
+interface Entry extends PlacedLabel {
+  readonly el: HTMLElement;
+  text: string;
+  /** Hidden by show(false). */
+  hidden: boolean;
+  /** Projected in front of the camera and inside the frame's edge. */
+  inView: boolean;
+  /** Pushed out along (ux, uy) (px, y down) so that its near edge is `push` px from its nudged anchor (push < 0: not pushed). */
+  ux: number;
+  uy: number;
+  push: number;
+  /** Its size must be read again (the text or the viewport changed). */
+  stale: boolean;
+  /** The layout in which it was last given an anchor. */
+  stamp: number;
+  leader: SVGLineElement | null;
+}
 
-  constructor(viewport: HTMLElement) {
+/** Where obstacles are added for a layout: boxes and segments in the layer's px. */
+export interface ObstacleSink {
+  /** The layer's size, px (the full viewport). */
+  readonly width: number;
+  readonly height: number;
+  /** A box to keep clear, px. */
+  box(x0: number, y0: number, x1: number, y1: number): void;
+  /** A drawn line labels must not cross, px. */
+  segment(x0: number, y0: number, x1: number, y1: number): void;
+  /** A round handle of radius r px at world point (x, y, z) seen by `camera` over the whole layer. */
+  handle(camera: Camera, x: number, y: number, z: number, r: number): void;
+  /** A drawn line from world point a to b seen by `camera` over the whole layer. */
+  line(camera: Camera, ax: number, ay: number, az: number, bx: number, by: number, bz: number): void;
+}
+
+/** Adds a frame's obstacles (drag handles and the like), called at each layout. */
+export type ObstacleSource = (sink: ObstacleSink) => void;
+
+const layers = new WeakMap<HTMLElement, LabelLayer>();
+const sources = new WeakMap<HTMLElement, Set<ObstacleSource>>();
+
+/** Lays out the labels of `viewport` (the skeleton calls it after every render). */
+export function layoutLabels(viewport: HTMLElement): void {
+  layers.get(viewport)?.layout();
+}
+
+/** Registers obstacles the labels of `viewport` avoid (e.g. 3D drag handles); returns the removal. */
+export function addLabelObstacles(viewport: HTMLElement, source: ObstacleSource): () => void {
+  let set = sources.get(viewport);
+  if (!set) sources.set(viewport, (set = new Set()));
+  set.add(source);
+  return () => set.delete(source);
+}
+
+const from = new Vector3();
+const to = new Vector3();
+let arrowSink: ObstacleSink | null = null;
+let arrowCamera: Camera | null = null;
+
+/** One visible object of a traversal: an arrow becomes a line labels avoid. */
+function addArrow(o: Object3D): void {
+  if (!(o instanceof Arrow) || !o.parent || !arrowSink || !arrowCamera) return;
+  from.copy(o.from).applyMatrix4(o.parent.matrixWorld);
+  to.copy(o.to).applyMatrix4(o.parent.matrixWorld);
+  arrowSink.line(arrowCamera, from.x, from.y, from.z, to.x, to.y, to.z);
+}
+
+/**
+ * Makes the visible arrows under `root`, seen by `camera` over the whole viewport, lines the labels
+ * of `viewport` do not cross, at each layout where `drawn()` says the root was drawn; returns the removal.
+ */
+export function avoidArrows(viewport: HTMLElement, root: Object3D, camera: Camera, drawn: () => boolean): () => void {
+  return addLabelObstacles(viewport, (sink) => {
+    if (drawn()) arrowLines(sink, root, camera);
+  });
+}
+
+/** Adds the visible arrows under `root`, seen by `camera`, to `sink` as lines. */
+export function arrowLines(sink: ObstacleSink, root: Object3D, camera: Camera): void {
+  arrowSink = sink;
+  arrowCamera = camera;
+  root.traverseVisible(addArrow);
+  arrowSink = null;
+  arrowCamera = null;
+}
+
+export class LabelLayer implements ObstacleSink {
+  private readonly layer: HTMLElement;
+  private readonly leaders: SVGSVGElement;
+  private readonly labels = new Map<string, Entry>();
+  /** Every label in creation order, and this layout's labels in the order they were given anchors. */
+  private readonly all: Entry[] = [];
+  private readonly order: Entry[] = [];
+  private readonly view: Frame = { camera: null, w: 0, h: 0, left: 0, top: 0, edge: Infinity, bx0: 0, by0: 0, bx1: 0, by1: 0 };
+  private readonly obstacles = createObstacles();
+  private readonly focusBox = [0, 0, 0, 0];
+  private focusButton: HTMLElement | null = null;
+  private stamp = 1;
+  /** The layer's size: the largest frame of this layout, and the last layout's. */
+  width = 0;
+  height = 0;
+  private lastW = 0;
+  private lastH = 0;
+
+  constructor(private readonly viewport: HTMLElement) {
     this.layer = document.createElement('div');
     this.layer.className = 'scene-labels';
     this.layer.setAttribute('aria-hidden', 'true');
+    this.leaders = document.createElementNS(SVG, 'svg');
+    this.leaders.setAttribute('class', 'scene-leaders');
+    this.layer.append(this.leaders);
     viewport.append(this.layer);
+    layers.set(viewport, this);
   }
 
   /** Sets label `key`'s text and colour (created on first use). */
   set(key: string, text: string, color?: string): HTMLElement {
-    let el = this.labels.get(key);
-    if (!el) {
-      el = document.createElement('span');
+    let e = this.labels.get(key);
+    if (!e) {
+      const el = document.createElement('span');
       el.className = 'scene-label';
+      el.dataset.label = key;
       this.layer.append(el);
-      this.labels.set(key, el);
+      e = {
+        el,
+        text: '',
+        hidden: false,
+        inView: false,
+        ux: 0,
+        uy: 0,
+        push: -1,
+        stale: true,
+        stamp: 0,
+        leader: null,
+        ax: 0,
+        ay: 0,
+        px: 0,
+        py: 0,
+        w: 0,
+        h: 0,
+        bx0: 0,
+        by0: 0,
+        bx1: 0,
+        by1: 0,
+        active: false,
+        choice: 0,
+        x: 0,
+        y: 0,
+      };
+      this.labels.set(key, e);
+      this.all.push(e);
     }
-    setRichText(el, text);
-    if (color) el.style.color = color;
-    return el;
+    if (e.text !== text) {
+      e.text = text;
+      setRichText(e.el, text);
+      e.stale = true;
+    }
+    if (color) e.el.style.color = color;
+    return e.el;
   }
 
   /** Places label `key` at world point (x, y, z) seen by `camera` in a `w` × `h` viewport; hides it behind the camera. */
@@ -62,28 +214,241 @@ export class LabelLayer {
     v.left = opts.left ?? 0;
     v.top = opts.top ?? 0;
     v.edge = opts.edge ?? Infinity;
+    this.clip(v.left, v.top, w, h);
+    this.width = Math.max(this.width, v.left + w);
+    this.height = Math.max(this.height, v.top + h);
     return this;
   }
 
   /** Places label `key` at world point (x, y, z) in the current frame; hides it behind the camera (or past the frame's edge). */
   at(key: string, x: number, y: number, z: number): void {
-    const el = this.labels.get(key);
+    const e = this.labels.get(key);
     const { camera, w, h, left, top, edge } = this.view;
-    if (!el || !camera) return;
+    if (!e || !camera) return;
     p.set(x, y, z).project(camera);
-    const visible = p.z > -1 && p.z < 1 && Math.abs(p.x) < edge && Math.abs(p.y) < edge;
-    el.style.display = visible ? '' : 'none';
-    if (visible) el.style.transform = `translate(${left + ((p.x + 1) / 2) * w}px, ${top + ((1 - p.y) / 2) * h}px) translate(-50%, -50%)`;
+    e.inView = p.z > -1 && p.z < 1 && Math.abs(p.x) < edge && Math.abs(p.y) < edge;
+    const px = left + ((p.x + 1) / 2) * w;
+    const py = top + ((1 - p.y) / 2) * h;
+    this.anchor(e, px, py, 0, 0);
+  }
+
+  /**
+   * Places label `key` for the point (ax, ay) in layer px: centred there nudged by (dx, dy), or, with
+   * push ≥ 0, beyond it along (ux, uy) (px, y down) with its near edge `push` px from the nudged point.
+   */
+  atPixel(key: string, ax: number, ay: number, dx = 0, dy = 0, ux = 0, uy = 0, push = -1): void {
+    const e = this.labels.get(key);
+    if (!e) return;
+    e.inView = true;
+    this.anchor(e, ax, ay, dx, dy);
+    const len = Math.hypot(ux, uy);
+    e.push = len > 1e-12 ? push : -1;
+    e.ux = len > 1e-12 ? ux / len : 0;
+    e.uy = len > 1e-12 ? uy / len : 0;
+  }
+
+  /** Records a label's anchor, nudge and bounds, in the order given (its priority this layout). */
+  private anchor(e: Entry, ax: number, ay: number, dx: number, dy: number): void {
+    const v = this.view;
+    e.ax = ax;
+    e.ay = ay;
+    e.px = ax + dx;
+    e.py = ay + dy;
+    e.push = -1;
+    e.bx0 = v.bx0;
+    e.by0 = v.by0;
+    e.bx1 = v.bx1;
+    e.by1 = v.by1;
+    if (e.stamp !== this.stamp) this.order.push(e);
+    e.stamp = this.stamp;
+  }
+
+  /** The preferred centre of a pushed label, now that its size is known. */
+  private pushOut(e: Entry): void {
+    if (e.push < 0) return;
+    const hw = e.w / 2;
+    const hh = e.h / 2;
+    // Distance from the centre to the box's edge along (ux, uy), plus the push.
+    const reach = Math.min(Math.abs(e.ux) > 1e-6 ? hw / Math.abs(e.ux) : Infinity, Math.abs(e.uy) > 1e-6 ? hh / Math.abs(e.uy) : Infinity);
+    e.px += e.ux * (reach + e.push);
+    e.py += e.uy * (reach + e.push);
+    e.push = -1;
   }
 
   /** Shows or hides label `key`. */
   show(key: string, on: boolean): void {
-    const el = this.labels.get(key);
-    if (el) el.hidden = !on;
+    const e = this.labels.get(key);
+    if (!e || e.hidden === !on) return;
+    e.hidden = !on;
+    e.el.hidden = !on;
+    if (on) e.stale = true;
+  }
+
+  /** Keeps the labels placed from now on in this frame inside the layer px rectangle (x, y, w, h) (frame() resets it to the frame). */
+  clip(x: number, y: number, w: number, h: number): void {
+    const v = this.view;
+    v.bx0 = x;
+    v.by0 = y;
+    v.bx1 = x + w;
+    v.by1 = y + h;
+  }
+
+  box(x0: number, y0: number, x1: number, y1: number): void {
+    const o = this.obstacles;
+    const i = o.rectCount++ * 4;
+    o.rects[i] = x0;
+    o.rects[i + 1] = y0;
+    o.rects[i + 2] = x1;
+    o.rects[i + 3] = y1;
+  }
+
+  segment(x0: number, y0: number, x1: number, y1: number): void {
+    const o = this.obstacles;
+    const i = o.segmentCount++ * 4;
+    o.segments[i] = x0;
+    o.segments[i + 1] = y0;
+    o.segments[i + 2] = x1;
+    o.segments[i + 3] = y1;
+  }
+
+  /** A drawn line from world point a to b in the current frame, as an obstacle (skipped if either end is behind the camera). */
+  segmentAt(ax: number, ay: number, az: number, bx: number, by: number, bz: number): void {
+    const { camera, w, h, left, top } = this.view;
+    if (!camera) return;
+    p.set(ax, ay, az).project(camera);
+    q.set(bx, by, bz).project(camera);
+    if (Math.abs(p.z) >= 1 || Math.abs(q.z) >= 1) return;
+    this.segment(left + ((p.x + 1) / 2) * w, top + ((1 - p.y) / 2) * h, left + ((q.x + 1) / 2) * w, top + ((1 - q.y) / 2) * h);
+  }
+
+  line(camera: Camera, ax: number, ay: number, az: number, bx: number, by: number, bz: number): void {
+    p.set(ax, ay, az).project(camera);
+    q.set(bx, by, bz).project(camera);
+    if (Math.abs(p.z) >= 1 || Math.abs(q.z) >= 1) return;
+    const w = this.width;
+    const h = this.height;
+    this.segment(((p.x + 1) / 2) * w, ((1 - p.y) / 2) * h, ((q.x + 1) / 2) * w, ((1 - q.y) / 2) * h);
+  }
+
+  handle(camera: Camera, x: number, y: number, z: number, r: number): void {
+    p.set(x, y, z).project(camera);
+    if (Math.abs(p.z) >= 1) return;
+    const cx = ((p.x + 1) / 2) * this.width;
+    const cy = ((1 - p.y) / 2) * this.height;
+    this.box(cx - r, cy - r, cx + r, cy + r);
+  }
+
+  /** Places every label of this frame clear of the others and of the obstacles, then starts the next frame. */
+  layout(): void {
+    if (this.width === 0) {
+      this.width = this.lastW; // no frame this time: the last one's size
+      this.height = this.lastH;
+    }
+    const resized = this.width !== this.lastW || this.height !== this.lastH;
+    this.lastW = this.width;
+    this.lastH = this.height;
+    for (const e of this.all) {
+      if (e.stamp !== this.stamp) this.order.push(e); // not anchored this frame: stays where it was given
+      e.active = !e.hidden && e.inView;
+      if (e.el.style.display !== (e.inView ? '' : 'none')) e.el.style.display = e.inView ? '' : 'none';
+      if (resized) e.stale = true;
+    }
+    this.measure(resized);
+    for (const e of this.order) this.pushOut(e);
+    this.addObstacles();
+    placeLabels(this.order, this.order.length, this.obstacles);
+    for (const e of this.order) this.draw(e);
+    this.order.length = 0;
+    this.obstacles.rectCount = 0;
+    this.obstacles.segmentCount = 0;
+    this.width = 0;
+    this.height = 0;
+    this.stamp++;
+  }
+
+  /** Reads the sizes of labels whose text changed (all after a resize) and the focus button's box, in one batch. */
+  private measure(resized: boolean): void {
+    const button = this.focusButton?.isConnected ? this.focusButton : this.findFocusButton();
+    if (button !== this.focusButton) {
+      this.focusButton = button;
+      resized = true;
+    }
+    if (resized) this.readFocusBox();
+    for (const e of this.all) {
+      if (!e.stale || !e.active) continue;
+      e.w = e.el.offsetWidth;
+      e.h = e.el.offsetHeight;
+      e.stale = false;
+    }
+  }
+
+  /** The focus button of this scene's panel (kit's neighbour in the deck), if there is one. */
+  private findFocusButton(): HTMLElement | null {
+    return this.viewport.closest('.slide-scene')?.querySelector<HTMLElement>(':scope > .scene-focus') ?? null;
+  }
+
+  /** The focus button's box in the layer's px (empty when hidden or absent). */
+  private readFocusBox(): void {
+    const b = this.focusBox;
+    b[0] = b[1] = b[2] = b[3] = 0;
+    const btn = this.focusButton;
+    if (!btn || !btn.checkVisibility()) return;
+    const r = btn.getBoundingClientRect();
+    const l = this.layer.getBoundingClientRect();
+    const k = l.width > 0 ? this.layer.offsetWidth / l.width : 1;
+    b[0] = (r.left - l.left) * k;
+    b[1] = (r.top - l.top) * k;
+    b[2] = (r.right - l.left) * k;
+    b[3] = (r.bottom - l.top) * k;
+  }
+
+  /** The bounds, the focus button and the registered sources' obstacles. */
+  private addObstacles(): void {
+    const b = this.focusBox;
+    if (b[2] > b[0]) this.box(b[0], b[1], b[2], b[3]);
+    const set = sources.get(this.viewport);
+    if (set) for (const source of set) source(this);
+  }
+
+  /** Moves a label to its chosen centre and draws (or hides) its leader line. */
+  private draw(e: Entry): void {
+    if (!e.active) {
+      if (e.leader) e.leader.style.display = 'none';
+      return;
+    }
+    e.el.style.transform = `translate(${e.x - e.w / 2}px, ${e.y - e.h / 2}px)`;
+    // The leader runs from the anchor to the nearest point of the label's box.
+    const nx = Math.min(Math.max(e.ax, e.x - e.w / 2), e.x + e.w / 2);
+    const ny = Math.min(Math.max(e.ay, e.y - e.h / 2), e.y + e.h / 2);
+    const far = e.choice !== 0 && Math.hypot(nx - e.ax, ny - e.ay) > LEADER_PX;
+    if (!far) {
+      if (e.leader) e.leader.style.display = 'none';
+      return;
+    }
+    const line = e.leader ?? this.makeLeader(e);
+    line.style.display = '';
+    line.style.stroke = e.el.style.color || '';
+    line.setAttribute('x1', String(e.ax));
+    line.setAttribute('y1', String(e.ay));
+    line.setAttribute('x2', String(nx));
+    line.setAttribute('y2', String(ny));
+  }
+
+  /** A label's leader line, made once. */
+  private makeLeader(e: Entry): SVGLineElement {
+    const line = document.createElementNS(SVG, 'line');
+    line.setAttribute('class', 'scene-leader');
+    line.dataset.label = e.el.dataset.label;
+    this.leaders.append(line);
+    e.leader = line;
+    return line;
   }
 
   dispose(): void {
+    if (layers.get(this.viewport) === this) layers.delete(this.viewport);
     this.layer.remove();
     this.labels.clear();
+    this.all.length = 0;
+    this.order.length = 0;
   }
 }

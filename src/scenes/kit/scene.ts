@@ -27,6 +27,7 @@ import type { WebGLRenderer } from 'three';
 import { SCENES, onStep, type ParamSpec, type SceneId, type SceneParams, type SceneState } from '../catalog';
 import type { MountScene, SceneHandle, SceneHost } from '../types';
 import { addReset, createGui, refreshGui } from './gui';
+import { layoutLabels } from './labels';
 import { playFor } from './play';
 import { throttle } from './throttle';
 
@@ -266,7 +267,9 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
   }
 
   render(renderer: WebGLRenderer, w: number, h: number): boolean | void {
-    return this.parts?.render(renderer, w, h);
+    const more = this.parts?.render(renderer, w, h);
+    layoutLabels(this.host.viewport); // every scene's labels, placed clear of each other after its frame
+    return more;
   }
 
   onThemeChange(): void {

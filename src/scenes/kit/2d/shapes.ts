@@ -257,8 +257,16 @@ export class Dot extends Mesh<CircleGeometry, MeshBasicMaterial> {
 export class Knob extends Group {
   private readonly ring: Dot;
   private readonly hole: Dot;
-  constructor(r: number, color: ColorRepresentation, background: Color, z = 0.8, zoom: Zoom | null = null) {
+  constructor(
+    /** Radius, world units at zoom 1 (labels keep clear of it). */
+    readonly radius: number,
+    color: ColorRepresentation,
+    background: Color,
+    z = 0.8,
+    readonly zoom: Zoom | null = null,
+  ) {
     super();
+    const r = radius;
     this.ring = new Dot(r, color, z, 1, zoom);
     this.hole = new Dot(r * 0.55, background, z + 0.01, 1, zoom);
     this.add(this.ring, this.hole);

@@ -3,13 +3,13 @@
 // viewport (the rest can hold a plot, kit/plot.ts), with the decor (kit/2d/decor.ts) under the
 // figure and HTML labels over it (kit/2d/label-layout.ts). The pieces drawn on it are in
 // kit/2d/shapes.ts, dragging in kit/2d/drag.ts.
-import { Color, Group, OrthographicCamera, Scene, type ColorRepresentation, type WebGLRenderer } from 'three';
+import { Color, Group, OrthographicCamera, Scene, type ColorRepresentation, type Object3D, type WebGLRenderer } from 'three';
 import { disposeObject } from '../dispose';
-import { LabelLayer } from '../labels';
+import { LabelLayer, addLabelObstacles, arrowLines, type ObstacleSink } from '../labels';
 import type { Rect } from '../plot';
 import type { SceneHost } from '../../types';
 import { Decor, type DecorOptions } from './decor';
-import { LabelLayout, type LabelSpot } from './label-layout';
+import type { LabelSpot } from './label-layout';
 import { Knob, type Zoom } from './shapes';
 
 /** The world rectangle that must be visible: centre and half sizes. */
@@ -35,6 +35,15 @@ export interface StageColors {
 }
 
 const scratch = [0, 0];
+
+/** Whether `o` is drawn: it and all its parents visible, up to `scene`. */
+function shownIn(o: Object3D, scene: Scene): boolean {
+  for (let x: Object3D | null = o; x; x = x.parent) {
+    if (!x.visible) return false;
+    if (x === scene) return true;
+  }
+  return false;
+}
 
 /** The whole w × h viewport as the figure's region (Stage2D.region's default). */
 export function wholeViewport(w: number, h: number, out: Rect): void {
@@ -67,9 +76,10 @@ export class Stage2D {
   private top = 1;
   private readonly margin: number;
   private readonly decor: Decor;
-  private readonly layout = new LabelLayout();
-  private readonly labelEls = new Map<string, HTMLElement>();
   private readonly knobs: Knob[] = [];
+  /** Drawn since the last label layout (its arrows and knobs are where labels must not go). */
+  private drawn = false;
+  private readonly unobstacles: () => void;
 
   constructor(
     private readonly host: SceneHost,
@@ -78,6 +88,7 @@ export class Stage2D {
     this.camera.position.set(0, 0, 10);
     this.camera.lookAt(0, 0, 0);
     this.labels = new LabelLayer(host.viewport);
+    this.unobstacles = addLabelObstacles(host.viewport, (sink) => this.obstacles(sink));
     this.extent = opts.extent;
     this.u = (2 * opts.extent.hh) / 300;
     this.margin = opts.margin ?? 14;
@@ -101,9 +112,9 @@ export class Stage2D {
     return k;
   }
 
-  /** Sets label `key` (kit/labels.ts) and remembers it for placeLabels. */
+  /** Sets label `key` (kit/labels.ts). */
   label(key: string, text: string, color?: string): void {
-    this.labelEls.set(key, this.labels.set(key, text, color));
+    this.labels.set(key, text, color);
   }
 
   /** Shows or hides a label. */
@@ -111,23 +122,34 @@ export class Stage2D {
     this.labels.show(key, on);
   }
 
-  /** Places labels in priority order at world anchors; one that would overlap an earlier one moves until clear. */
+  /** Gives the labels their anchors in priority order (the label layer then moves any that would overlap). */
   placeLabels(entries: readonly LabelSpot[]): void {
-    this.layout.begin();
+    this.labelFrame();
     for (const e of entries) {
-      const el = this.labelEls.get(e.key);
-      if (!el || el.hidden) continue;
       this.toPixels(e.x, e.y, scratch);
-      this.layout.place(el, e, scratch[0], scratch[1], scratch);
-      this.labels.place(
-        e.key,
-        this.left + scratch[0] / this.scale,
-        this.top - scratch[1] / this.scale,
-        0,
-        this.camera,
-        this.size.w,
-        this.size.h,
-      );
+      const pushed = e.push !== undefined;
+      // World y up, pixels y down: the push direction flips its y.
+      this.labels.atPixel(e.key, scratch[0], scratch[1], e.dx, e.dy, pushed ? e.ux : 0, pushed ? -(e.uy ?? 0) : 0, e.push);
+    }
+  }
+
+  /** The label layer's frame: this stage's camera over the viewport, labels kept inside the figure's region. */
+  private labelFrame(): void {
+    const f = this.figure;
+    this.labels.frame(this.camera, this.size.w, this.size.h).clip(f.x, f.y, f.w, f.h);
+  }
+
+  /** The drawn arrows and knobs, where labels must not go. */
+  private obstacles(sink: ObstacleSink): void {
+    if (!this.drawn) return;
+    this.drawn = false;
+    arrowLines(sink, this.root, this.camera);
+    for (const k of this.knobs) {
+      if (!shownIn(k, this.scene)) continue;
+      k.pos(scratch);
+      this.toPixels(scratch[0], scratch[1], scratch);
+      const r = k.radius * (k.zoom?.k ?? 1) * this.scale;
+      sink.box(scratch[0] - r, scratch[1] - r, scratch[0] + r, scratch[1] + r);
     }
   }
 
@@ -172,6 +194,7 @@ export class Stage2D {
       this.place('__ay', 0, this.decor.ends.y1, 14, 8);
     }
     renderer.render(this.scene, this.camera);
+    this.drawn = true;
   }
 
   /** Client coordinates → viewport CSS pixels into `out`. */
@@ -197,7 +220,9 @@ export class Stage2D {
 
   /** Places label `key` at world (x, y), nudged by (dx, dy) CSS px. */
   place(key: string, x: number, y: number, dx = 0, dy = 0): void {
-    this.labels.place(key, x + dx / this.scale, y - dy / this.scale, 0, this.camera, this.size.w, this.size.h);
+    this.labelFrame();
+    this.toPixels(x, y, scratch);
+    this.labels.atPixel(key, scratch[0], scratch[1], dx, dy);
   }
 
   /** Re-reads the theme's colours (grid, circle, background). */
@@ -213,6 +238,7 @@ export class Stage2D {
   }
 
   dispose(): void {
+    this.unobstacles();
     this.labels.dispose();
     disposeObject(this.decor.group);
     disposeObject(this.root);

@@ -22,6 +22,10 @@
 // - Keyboard users need slider equivalents: this helper is pointer-only by design.
 import { Plane, Ray, Raycaster, Sphere, Vector2, Vector3, type Camera, type Object3D } from 'three';
 import type { Orbit } from './orbit';
+import { addLabelObstacles, type ObstacleSink } from '../labels';
+
+/** Half the size of the box around a handle that labels keep clear of, CSS px. */
+const HANDLE_PX = 12;
 import type { SceneHost } from '../../types';
 
 export type DragSurface =
@@ -65,6 +69,7 @@ export class Drag3D implements Drag {
   private pointerId = -1;
   private surface: DragSurface | null = null;
   private orbitWasEnabled = true;
+  private readonly unobstacles: () => void;
 
   constructor(
     host: SceneHost,
@@ -75,7 +80,19 @@ export class Drag3D implements Drag {
     this.el.addEventListener('pointermove', this.onMove, { capture: true });
     this.el.addEventListener('pointerup', this.end, { capture: true });
     this.el.addEventListener('pointercancel', this.end, { capture: true });
+    this.unobstacles = addLabelObstacles(this.el, this.handleObstacles);
   }
+
+  /** The visible handles as boxes the scene's labels keep clear of. */
+  private readonly handleObstacles = (sink: ObstacleSink): void => {
+    const list = this.handles();
+    for (let i = 0; i < list.length; i++) {
+      const h = list[i];
+      if (!visibleInWorld(h) || !h.parent) continue;
+      h.getWorldPosition(this.tmp);
+      sink.handle(this.opts.camera, this.tmp.x, this.tmp.y, this.tmp.z, HANDLE_PX);
+    }
+  };
 
   get active(): number {
     return this.activeIndex;
@@ -221,6 +238,7 @@ export class Drag3D implements Drag {
   };
 
   dispose(): void {
+    this.unobstacles();
     this.el.removeEventListener('pointerdown', this.onDown, { capture: true });
     this.el.removeEventListener('pointermove', this.onMove, { capture: true });
     this.el.removeEventListener('pointerup', this.end, { capture: true });

@@ -5,6 +5,7 @@ import { AmbientLight, Color, DirectionalLight, GridHelper, Group, PerspectiveCa
 import { Arrow } from '../arrow';
 import { AXIS_COLORS } from '../constants';
 import { disposeObject } from '../dispose';
+import { avoidArrows } from '../labels';
 import { createOrbit, type Orbit } from './orbit';
 import { fitDistance } from './fit';
 import type { SceneHost } from '../../types';
@@ -131,6 +132,13 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
   orbit.controls.update();
   orbit.controls.saveState();
   const framing = new Framing(camera, orbit);
+  // The arrows drawn by render() are lines the scene's labels keep off (kit/labels.ts).
+  let drawn = false;
+  const unobstacles = avoidArrows(host.viewport, root, camera, () => {
+    const was = drawn;
+    drawn = false;
+    return was;
+  });
 
   const applyTheme = () => {
     scene.background = new Color(host.colors().background);
@@ -158,6 +166,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
       framing.apply(resized);
       const moving = orbit.update();
       renderer.render(scene, camera);
+      drawn = true;
       return moving;
     },
     applyTheme,
@@ -167,6 +176,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     },
     keepInView: (points) => framing.keep(points),
     dispose() {
+      unobstacles();
       orbit.dispose();
       if (grid) disposeObject(grid);
       disposeObject(root);
