@@ -28,6 +28,8 @@ import { anglesText, kindName, ringLetter } from './text';
 
 export const CENTER: Vec3 = [0, 2.5, 0];
 const RADII = [2.25, 1.9, 1.55] as const;
+/** Chords per ring in the lines labels keep off. */
+const RING_CHORDS = 24;
 const TUBE = 0.05;
 const rad = (v: Vec3): Vec3 => [toRadians(v[0]), toRadians(v[1]), toRadians(v[2])];
 
@@ -139,6 +141,7 @@ export class GimbalFigure {
   private readonly lockAxis: Mesh;
   private readonly labels: LabelLayer;
   private readonly tmp = new Vector3();
+  private readonly prev = new Vector3();
 
   constructor(
     private readonly kit: SceneKit<'euler-gimbal'>,
@@ -238,6 +241,21 @@ export class GimbalFigure {
       this.ghostAnchor.getWorldPosition(tmp);
       labels.place('ghost', tmp.x, tmp.y, tmp.z, cam, w, h);
     }
+    this.ringLines();
+  }
+
+  /** The rings' circles (RING_CHORDS chords each) as lines the labels keep off. */
+  private ringLines(): void {
+    const { tmp, prev, labels } = this;
+    this.rings.forEach((r, k) => {
+      const m = r.aligned.matrixWorld;
+      for (let i = 0; i <= RING_CHORDS; i++) {
+        const a = (i / RING_CHORDS) * 2 * Math.PI;
+        tmp.set(RADII[k] * Math.cos(a), RADII[k] * Math.sin(a), 0).applyMatrix4(m);
+        if (i > 0) labels.segmentAt(prev.x, prev.y, prev.z, tmp.x, tmp.y, tmp.z);
+        prev.copy(tmp);
+      }
+    });
   }
 
   /** Label colours from the theme (their texts are set again by the next draw()). */

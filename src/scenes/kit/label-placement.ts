@@ -41,7 +41,7 @@ export interface Obstacles {
 
 /** Candidates on a grid around the preferred centre: ±GX steps of a quarter width across, ±GY half heights up and down. */
 const GX = 6;
-const GY = 4;
+const GY = 6;
 const COLS = 2 * GX + 1;
 /** The grid cell of the centre (candidate 0 is always the centre). */
 const CENTRE_CELL = GY * COLS + GX;
@@ -57,6 +57,8 @@ const HYSTERESIS_PX = 18;
 const BUDGET = 6000;
 /** What crossing a segment costs, in the same units as an overlap's area (px²). */
 const SEGMENT_COST = 400;
+/** What each px² of a label outside its bounds costs. */
+const OUTSIDE_COST = 1000;
 
 /** Candidate `k`'s offset from the preferred centre for a w × h label, into out[0], out[1] (k = 0: none). */
 export function candidateOffset(k: number, w: number, h: number, out: number[]): void {
@@ -75,6 +77,8 @@ class Scratch {
   /** Per label: candidate indices sorted by cost, and the search's current pick. */
   order = new Int32Array(0);
   pick = new Int32Array(0);
+  /** Per search depth: which earlier depths blocked one of its candidates (n × n flags). */
+  conflicts = new Uint8Array(0);
   /** Active labels the search places, those no candidate frees (placed last), and those placed so far. */
   active: number[] = [];
   blocked: number[] = [];
@@ -90,6 +94,11 @@ class Scratch {
     this.fixed = new Float64Array(m);
     this.order = new Int32Array(m);
     this.pick = new Int32Array(n);
+  }
+
+  /** Room for the conflict flags of n searched labels. */
+  ensureConflicts(n: number): void {
+    if (this.conflicts.length < n * n) this.conflicts = new Uint8Array(n * n);
   }
 }
 
@@ -146,7 +155,8 @@ function staticPenalty(l: PlacedLabel, x: number, y: number, o: Obstacles): numb
   const hw = l.w / 2;
   const hh = l.h / 2;
   const area = l.w * l.h;
-  let penalty = area - overlap(x, y, hw, hh, l.bx0, l.by0, l.bx1, l.by1);
+  // Outside its bounds is worse than any overlap: a label cut by the edge cannot be read at all.
+  let penalty = OUTSIDE_COST * (area - overlap(x, y, hw, hh, l.bx0, l.by0, l.bx1, l.by1));
   for (let i = 0; i < o.rectCount * 4; i += 4) {
     const r = o.rects;
     penalty += overlap(x, y, hw + GAP, hh + GAP, r[i], r[i + 1], r[i + 2], r[i + 3]);
@@ -192,30 +202,48 @@ function labelOverlap(labels: readonly PlacedLabel[], a: number, ka: number, b: 
   return overlap(S.cx[ia], S.cy[ia], la.w / 2, la.h / 2, S.cx[ib] - hw, S.cy[ib] - hh, S.cx[ib] + hw, S.cy[ib] + hh);
 }
 
-/** Whether candidate k of active label `depth` is free of the bounds, obstacles and the labels picked before it. */
-function free(labels: readonly PlacedLabel[], depth: number, k: number): boolean {
+/** Candidate k of active label `depth` against the labels picked before it: -1 if free, else the first depth it overlaps. */
+function conflict(labels: readonly PlacedLabel[], depth: number, k: number): number {
   const a = S.active;
   const i = a[depth];
-  if (S.fixed[i * CANDIDATES + k] > 0) return false;
-  for (let d = 0; d < depth; d++) if (labelOverlap(labels, i, k, a[d], S.pick[a[d]]) > 0) return false;
-  return true;
+  for (let d = 0; d < depth; d++) if (labelOverlap(labels, i, k, a[d], S.pick[a[d]]) > 0) return d;
+  return -1;
 }
 
 let tries = 0;
+const FOUND = -1;
+const FAILED = -2;
 
-/** Depth-first search for a free candidate for every active label from `depth` on; true when found (picks in S.pick). */
-function search(labels: readonly PlacedLabel[], depth: number): boolean {
-  if (depth === S.active.length) return true;
+/**
+ * Conflict-directed backjumping search for a free candidate for every active label from `depth` on:
+ * FOUND (picks in S.pick), FAILED, or the depth to go back to (the latest one that caused the dead end).
+ */
+function search(labels: readonly PlacedLabel[], depth: number): number {
+  const n = S.active.length;
+  if (depth === n) return FOUND;
   const i = S.active[depth];
   const base = i * CANDIDATES;
-  for (let n = 0; n < CANDIDATES; n++) {
-    if (++tries > BUDGET) return false;
-    const k = S.order[base + n];
-    if (!free(labels, depth, k)) continue;
+  const conf = S.conflicts;
+  conf.fill(0, depth * n, depth * n + n);
+  for (let m = 0; m < CANDIDATES; m++) {
+    if (++tries > BUDGET) return FAILED;
+    const k = S.order[base + m];
+    if (S.fixed[base + k] > 0) continue;
+    const c = conflict(labels, depth, k);
+    if (c >= 0) {
+      conf[depth * n + c] = 1;
+      continue;
+    }
     S.pick[i] = k;
-    if (search(labels, depth + 1)) return true;
+    const r = search(labels, depth + 1);
+    if (r !== depth) return r;
   }
-  return false;
+  // Dead end: go back to the latest label in the way, handing it the others in the way.
+  let back = depth - 1;
+  while (back >= 0 && !conf[depth * n + back]) back--;
+  if (back < 0) return FAILED;
+  for (let d = 0; d < back; d++) if (conf[depth * n + d]) conf[back * n + d] = 1;
+  return back;
 }
 
 /** Label i's least-covered candidate (then the nearest) against the obstacles and the labels in S.done. */
@@ -263,8 +291,9 @@ export function placeLabels(labels: readonly PlacedLabel[], count: number, o: Ob
     prepare(labels, i, o);
     (placeable(i) ? S.active : S.blocked).push(i);
   }
+  S.ensureConflicts(S.active.length);
   tries = 0;
-  if (search(labels, 0)) for (const i of S.active) S.done.push(i);
+  if (search(labels, 0) === FOUND) for (const i of S.active) S.done.push(i);
   else settle(labels, S.active);
   // Labels that cannot be free of the obstacles anywhere take the least-covered place last.
   settle(labels, S.blocked);

@@ -13,6 +13,7 @@
 import { setRichText } from './rich-text';
 import { Vector3, type Camera, type Object3D } from 'three';
 import { Arrow } from './arrow';
+import { TEST_BUILD } from '../../deck/test-hook';
 import { createObstacles, placeLabels, type PlacedLabel } from './label-placement';
 
 const p = new Vector3();
@@ -358,6 +359,7 @@ export class LabelLayer implements ObstacleSink {
     this.addObstacles();
     placeLabels(this.order, this.order.length, this.obstacles);
     for (const e of this.order) this.draw(e);
+    if (TEST_BUILD) this.showObstacles();
     this.order.length = 0;
     this.obstacles.rectCount = 0;
     this.obstacles.segmentCount = 0;
@@ -432,6 +434,15 @@ export class LabelLayer implements ObstacleSink {
     line.setAttribute('y1', String(e.ay));
     line.setAttribute('x2', String(nx));
     line.setAttribute('y2', String(ny));
+  }
+
+  /** Test builds: the boxes labels kept clear of this layout, as data-obstacles="x0 y0 x1 y1 …" on the layer. */
+  private showObstacles(): void {
+    const o = this.obstacles;
+    this.layer.dataset.obstacles = o.rects
+      .slice(0, o.rectCount * 4)
+      .map((v) => Math.round(v))
+      .join(' ');
   }
 
   /** A label's leader line, made once. */
