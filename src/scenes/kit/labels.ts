@@ -13,12 +13,13 @@
 import { setRichText } from './rich-text';
 import { Vector3, type Camera, type Object3D } from 'three';
 import { Arrow } from './arrow';
-import { TEST_BUILD } from '../../deck/test-hook';
 import { createObstacles, placeLabels, type PlacedLabel } from './label-placement';
 
 const p = new Vector3();
 const q = new Vector3();
 const SVG = 'http://www.w3.org/2000/svg';
+/** A `--mode test` build: the layer shows the browser tests what it kept clear (a constant false elsewhere, so dropped). */
+const TEST_BUILD = import.meta.env.MODE === 'test';
 /** A label whose box is farther than this from its anchor gets a leader line, px. */
 const LEADER_PX = 5;
 
