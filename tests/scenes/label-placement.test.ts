@@ -66,7 +66,7 @@ describe('label placement', () => {
     expect(inside(a) && inside(edge)).toBe(true);
   });
 
-  it('a label does not cross a drawn line, except the line through its own anchor (the arrow it names)', () => {
+  it('a label does not cross a drawn line, except the line ending at its own anchor (the arrow it names)', () => {
     const line = [200, 200, 400, 200];
     const crossing = label(300, 203);
     crossing.ay = 240; // names a point below the line

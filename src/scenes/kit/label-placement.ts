@@ -31,7 +31,7 @@ export interface PlacedLabel {
   y: number;
 }
 
-/** What labels must avoid: flat lists of boxes [x0, y0, x1, y1, …] and segments [x0, y0, x1, y1, …]. */
+/** What labels must avoid: flat lists of boxes [x0, y0, x1, y1, …] and segments from (x0, y0) to their tip (x1, y1), […]. */
 export interface Obstacles {
   readonly rects: number[];
   rectCount: number;
@@ -49,7 +49,7 @@ const CENTRE_CELL = GY * COLS + GX;
 export const CANDIDATES = COLS * (2 * GY + 1);
 /** Clear space between a label and what it avoids, px. */
 export const GAP = 3;
-/** A segment passing this close to a label's own anchor is the thing it names: not an obstacle to it. */
+/** A segment (an arrow) ending this close to a label's anchor is the thing it names: not an obstacle to it. */
 const OWN_SEGMENT_PX = 4;
 /** How much nearer (px) another candidate must be to win over the previous frame's. */
 const HYSTERESIS_PX = 18;
@@ -141,15 +141,6 @@ export function segmentHitsBox(
   return clipEdge(-dx, x0 - bx0) && clipEdge(dx, bx1 - x0) && clipEdge(-dy, y0 - by0) && clipEdge(dy, by1 - y0);
 }
 
-/** Distance from (px, py) to segment (x0, y0)–(x1, y1). */
-function distanceToSegment(px: number, py: number, x0: number, y0: number, x1: number, y1: number): number {
-  const dx = x1 - x0;
-  const dy = y1 - y0;
-  const len2 = dx * dx + dy * dy;
-  const t = len2 > 0 ? Math.max(0, Math.min(1, ((px - x0) * dx + (py - y0) * dy) / len2)) : 0;
-  return Math.hypot(px - x0 - t * dx, py - y0 - t * dy);
-}
-
 /** What candidate centre (x, y) of label `l` costs against its bounds, the boxes and the segments (0: free). */
 function staticPenalty(l: PlacedLabel, x: number, y: number, o: Obstacles): number {
   const hw = l.w / 2;
@@ -163,7 +154,7 @@ function staticPenalty(l: PlacedLabel, x: number, y: number, o: Obstacles): numb
   }
   for (let i = 0; i < o.segmentCount * 4; i += 4) {
     const s = o.segments;
-    if (distanceToSegment(l.ax, l.ay, s[i], s[i + 1], s[i + 2], s[i + 3]) < OWN_SEGMENT_PX) continue;
+    if (Math.hypot(l.ax - s[i + 2], l.ay - s[i + 3]) < OWN_SEGMENT_PX) continue;
     if (segmentHitsBox(s[i], s[i + 1], s[i + 2], s[i + 3], x - hw - GAP, y - hh - GAP, x + hw + GAP, y + hh + GAP)) penalty += SEGMENT_COST;
   }
   return penalty;

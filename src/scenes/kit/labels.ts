@@ -39,6 +39,16 @@ interface Frame {
   by1: number;
 }
 
+/** Where a frame sits in the layer (a sub-viewport) and how far its labels may project. */
+interface FrameOptions {
+  readonly left?: number;
+  readonly top?: number;
+  readonly edge?: number;
+}
+
+/** The default frame: the whole layer (shared, so frame() allocates nothing). */
+const WHOLE: FrameOptions = Object.freeze({});
+
 /** A label: its element, what placement needs, and its leader line (made when first needed). */
 interface Entry extends PlacedLabel {
   readonly el: HTMLElement;
@@ -208,7 +218,7 @@ export class LabelLayer implements ObstacleSink {
    * The camera and viewport that `at` projects through: `w` × `h` CSS px at (`left`, `top`) of the
    * layer (a sub-viewport), hiding labels that project beyond ±`edge` in normalized coordinates.
    */
-  frame(camera: Camera, w: number, h: number, opts: { left?: number; top?: number; edge?: number } = {}): this {
+  frame(camera: Camera, w: number, h: number, opts: FrameOptions = WHOLE): this {
     const v = this.view;
     v.camera = camera;
     v.w = w;
