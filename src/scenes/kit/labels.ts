@@ -391,7 +391,7 @@ export class LabelLayer implements ObstacleSink {
       if (!e.stale || !e.active) continue;
       e.w = e.el.offsetWidth;
       e.h = e.el.offsetHeight;
-      e.stale = false;
+      e.stale = e.w === 0 && e.text !== ''; // not laid out yet (a pre-warmed scene on a hidden slide): read again
     }
   }
 
