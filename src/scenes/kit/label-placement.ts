@@ -1,8 +1,9 @@
 // Where a scene's labels go so that none covers another, a drag handle, a drawn line or the panel's
 // edge. Pure (no DOM): boxes in, centres out. Each label has a preferred centre (at its anchor, or
-// nudged from it) and a fixed grid of candidates around it, tried nearest first. Labels are placed in priority order (index order); a search
-// with backtracking finds a placement where no label overlaps anything when the candidates hold
-// one (within a budget), else each label takes its least-covered candidate. A label keeps the
+// nudged from it) and a fixed grid of candidates around it, tried nearest first. Labels are placed
+// in priority order (index order); a search with conflict-directed backjumping finds a placement
+// where no label overlaps anything when the candidates hold one (within a budget), else each label
+// takes its least-covered candidate. A label keeps the
 // previous frame's candidate while it is still free and not much farther (hysteresis), so labels
 // do not jump between frames while the user drags.
 
@@ -83,6 +84,9 @@ class Scratch {
   active: number[] = [];
   blocked: number[] = [];
   done: number[] = [];
+  /** The segments (their offsets in Obstacles.segments) near the label being prepared. */
+  near: number[] = [];
+  nearCount = 0;
   readonly off = [0, 0];
 
   ensure(n: number): void {
@@ -141,21 +145,47 @@ export function segmentHitsBox(
   return clipEdge(-dx, x0 - bx0) && clipEdge(dx, bx1 - x0) && clipEdge(-dy, y0 - by0) && clipEdge(dy, by1 - y0);
 }
 
-/** What candidate centre (x, y) of label `l` costs against its bounds, the boxes and the segments (0: free). */
+/** Keeps in S.near the segments that can reach label l's candidates and do not end at its anchor (the arrow it names). */
+function nearSegments(l: PlacedLabel, o: Obstacles): void {
+  const rx = GX * (l.w / 4 + GAP / 2) + l.w / 2 + GAP;
+  const ry = GY * (l.h / 2 + GAP) + l.h / 2 + GAP;
+  const s = o.segments;
+  S.nearCount = 0;
+  for (let i = 0; i < o.segmentCount * 4; i += 4) {
+    const dx = l.ax - s[i + 2];
+    const dy = l.ay - s[i + 3];
+    if (dx * dx + dy * dy < OWN_SEGMENT_PX * OWN_SEGMENT_PX) continue;
+    if (Math.max(s[i], s[i + 2]) < l.px - rx || Math.min(s[i], s[i + 2]) > l.px + rx) continue;
+    if (Math.max(s[i + 1], s[i + 3]) < l.py - ry || Math.min(s[i + 1], s[i + 3]) > l.py + ry) continue;
+    if (S.near.length <= S.nearCount) S.near.push(0);
+    S.near[S.nearCount++] = i;
+  }
+}
+
+/** What candidate centre (x, y) of label `l` costs against its bounds, the boxes and the near segments (0: free). */
 function staticPenalty(l: PlacedLabel, x: number, y: number, o: Obstacles): number {
   const hw = l.w / 2;
   const hh = l.h / 2;
   const area = l.w * l.h;
   // Outside its bounds is worse than any overlap: a label cut by the edge cannot be read at all.
   let penalty = OUTSIDE_COST * (area - overlap(x, y, hw, hh, l.bx0, l.by0, l.bx1, l.by1));
-  for (let i = 0; i < o.rectCount * 4; i += 4) {
-    const r = o.rects;
-    penalty += overlap(x, y, hw + GAP, hh + GAP, r[i], r[i + 1], r[i + 2], r[i + 3]);
-  }
-  for (let i = 0; i < o.segmentCount * 4; i += 4) {
-    const s = o.segments;
-    if (Math.hypot(l.ax - s[i + 2], l.ay - s[i + 3]) < OWN_SEGMENT_PX) continue;
-    if (segmentHitsBox(s[i], s[i + 1], s[i + 2], s[i + 3], x - hw - GAP, y - hh - GAP, x + hw + GAP, y + hh + GAP)) penalty += SEGMENT_COST;
+  const r = o.rects;
+  for (let i = 0; i < o.rectCount * 4; i += 4) penalty += overlap(x, y, hw + GAP, hh + GAP, r[i], r[i + 1], r[i + 2], r[i + 3]);
+  const s = o.segments;
+  const x0 = x - hw - GAP;
+  const y0 = y - hh - GAP;
+  const x1 = x + hw + GAP;
+  const y1 = y + hh + GAP;
+  for (let n = 0; n < S.nearCount; n++) {
+    const i = S.near[n];
+    if (
+      Math.max(s[i], s[i + 2]) < x0 ||
+      Math.min(s[i], s[i + 2]) > x1 ||
+      Math.max(s[i + 1], s[i + 3]) < y0 ||
+      Math.min(s[i + 1], s[i + 3]) > y1
+    )
+      continue;
+    if (segmentHitsBox(s[i], s[i + 1], s[i + 2], s[i + 3], x0, y0, x1, y1)) penalty += SEGMENT_COST;
   }
   return penalty;
 }
@@ -164,13 +194,14 @@ function staticPenalty(l: PlacedLabel, x: number, y: number, o: Obstacles): numb
 function prepare(labels: readonly PlacedLabel[], i: number, o: Obstacles): void {
   const l = labels[i];
   const base = i * CANDIDATES;
+  nearSegments(l, o);
   for (let k = 0; k < CANDIDATES; k++) {
     candidateOffset(k, l.w, l.h, S.off);
     const x = l.px + S.off[0];
     const y = l.py + S.off[1];
     S.cx[base + k] = x;
     S.cy[base + k] = y;
-    S.cost[base + k] = Math.hypot(S.off[0], S.off[1]) - (k === l.choice ? HYSTERESIS_PX : 0);
+    S.cost[base + k] = Math.sqrt(S.off[0] * S.off[0] + S.off[1] * S.off[1]) - (k === l.choice ? HYSTERESIS_PX : 0);
     S.fixed[base + k] = staticPenalty(l, x, y, o);
     // Insertion sort by cost; equal costs keep the candidates' order (deterministic).
     let j = k;
