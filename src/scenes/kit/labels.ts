@@ -144,6 +144,9 @@ export class LabelLayer implements ObstacleSink {
   private readonly view: Frame = { camera: null, w: 0, h: 0, left: 0, top: 0, edge: Infinity, bx0: 0, by0: 0, bx1: 0, by1: 0 };
   private readonly obstacles = createObstacles();
   private readonly focusBox = [0, 0, 0, 0];
+  /** The controls' box when they float over the picture (the 4:3 frame), in the layer's px; else empty. */
+  private readonly controlsBox = [0, 0, 0, 0];
+  private readonly chromeBoxes = [this.focusBox, this.controlsBox];
   private focusButton: HTMLElement | null = null;
   private stamp = 1;
   /** The layer's size: the largest frame of this layout, and the last layout's. */
@@ -386,7 +389,10 @@ export class LabelLayer implements ObstacleSink {
       this.focusButton = button;
       resized = true;
     }
-    if (resized) this.readFocusBox();
+    if (resized) {
+      this.readFocusBox();
+      this.readControlsBox();
+    }
     for (const e of this.all) {
       if (!e.stale || !e.active) continue;
       e.w = e.el.offsetWidth;
@@ -402,11 +408,20 @@ export class LabelLayer implements ObstacleSink {
 
   /** The focus button's box in the layer's px (empty when hidden or absent). */
   private readFocusBox(): void {
-    const b = this.focusBox;
+    this.readBox(this.focusBox, this.focusButton);
+  }
+
+  /** The controls' box, if they float over the picture (closed, as the 4:3 frame opens a scene). */
+  private readControlsBox(): void {
+    const controls = this.viewport.closest('.scene-host')?.querySelector<HTMLElement>('.scene-controls') ?? null;
+    this.readBox(this.controlsBox, controls && getComputedStyle(controls).position === 'absolute' ? controls : null);
+  }
+
+  /** `el`'s box in the layer's px, into `b` (empty when hidden or absent). */
+  private readBox(b: number[], el: HTMLElement | null): void {
     b[0] = b[1] = b[2] = b[3] = 0;
-    const btn = this.focusButton;
-    if (!btn || !btn.checkVisibility()) return;
-    const r = btn.getBoundingClientRect();
+    if (!el || !el.checkVisibility()) return;
+    const r = el.getBoundingClientRect();
     const l = this.layer.getBoundingClientRect();
     const k = l.width > 0 ? this.layer.offsetWidth / l.width : 1;
     b[0] = (r.left - l.left) * k;
@@ -415,10 +430,9 @@ export class LabelLayer implements ObstacleSink {
     b[3] = (r.bottom - l.top) * k;
   }
 
-  /** The bounds, the focus button and the registered sources' obstacles. */
+  /** The bounds, the focus button, floating controls and the registered sources' obstacles. */
   private addObstacles(): void {
-    const b = this.focusBox;
-    if (b[2] > b[0]) this.box(b[0], b[1], b[2], b[3]);
+    for (const b of this.chromeBoxes) if (b[2] > b[0]) this.box(b[0], b[1], b[2], b[3]);
     const set = sources.get(this.viewport);
     if (set) for (const source of set) source(this);
   }
