@@ -264,9 +264,9 @@ export class SceneController {
   }
 
   /**
-   * Puts a picture of every scene of the deck into its panel, for print: the current slide's scene
-   * as it is now, every other one with its slide's parameters, each drawn at the size of the whole
-   * panel (print shows the picture alone in it).
+   * Puts a static copy of every scene panel of the deck into it, for print: the current slide's
+   * scene as it is now, every other one mounted with its slide's parameters, drawn at its panel's
+   * layout (as on screen), copied and unmounted again, one at a time (GPU memory stays bounded).
    */
   async snapshotAll(): Promise<void> {
     await this.deck.ensureAll();
@@ -276,24 +276,22 @@ export class SceneController {
       for (const el of Array.from(section.querySelectorAll<HTMLElement>('[data-scene]'))) await this.printSnapshot(el, loaded);
   }
 
+  /** Replaces the print copy of `el`'s scene: taken anew for a scene on screen, kept for any other (its parameters do not change). */
   private async printSnapshot(el: HTMLElement, { runtime, url }: Loaded): Promise<void> {
     const id = el.dataset.scene ?? '';
     const slot = this.slots.get(el);
     const live = slot ? await slot.ready : null;
-    // A scene not on screen keeps the picture it has: its slide's parameters do not change.
-    if (!isSceneId(id) || (!live && el.querySelector('img.print-snapshot'))) return;
+    if (!isSceneId(id) || (!live && el.querySelector(':scope > .print-copy'))) return;
+    el.querySelector(':scope > .print-copy')?.remove(); // the panel laid out again, for the new copy
+    const before = new Set(el.classList);
     const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
     if (!m) return;
-    // The print layout hides the panel's parts; its drawing area is shown, alone and panel-sized, for the picture.
-    el.classList.add('is-snapshotting');
-    const src = runtime.snapshot(m);
-    el.classList.remove('is-snapshotting');
+    const copy = await runtime.printCopy(
+      m,
+      Array.from(el.classList).filter((c) => !before.has(c)),
+    );
     if (!live) runtime.unmount(m);
-    el.querySelector('img.print-snapshot')?.remove();
-    if (src)
-      el.append(
-        Object.assign(document.createElement('img'), { src, alt: el.getAttribute('aria-label') ?? '', className: 'print-snapshot' }),
-      );
+    if (copy) el.append(copy);
   }
 
   destroy(): void {
@@ -307,7 +305,7 @@ export class SceneController {
     this.runtime?.destroy();
     this.runtime = null;
     this.slots.clear();
-    this.deck.root.querySelectorAll('img.scene-snapshot, img.print-snapshot, .scene-start').forEach((el) => el.remove());
+    this.deck.root.querySelectorAll('img.scene-snapshot, .print-copy, .scene-start').forEach((el) => el.remove());
   }
 }
 

@@ -10,6 +10,7 @@ import type { SceneId, SceneParams } from './catalog';
 import { SCENES } from './catalog';
 import { loadScene } from './registry';
 import { throttlesPending } from './kit/throttle';
+import { copyPanel } from './print-copy';
 import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
 
 /** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
@@ -20,6 +21,8 @@ const MAX_PIXEL_RATIO = 2;
 const MAX_PIXELS = 1_400_000;
 /** How long a lost WebGL context may take to come back before panels say WebGL is unavailable. */
 const CONTEXT_RETURN_MS = 3000;
+/** How long a print copy waits at most for a throttled readout to be written. */
+const READOUT_WAIT_MS = 1000;
 
 export const NO_WEBGL_MESSAGE =
   '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.';
@@ -252,6 +255,18 @@ export class SceneRuntime {
     if (this.active !== m) renderer.domElement.remove();
     if (this.active) this.active.viewport.prepend(renderer.domElement);
     return url;
+  }
+
+  /**
+   * Draws `m` now and returns a static copy of its panel (./print-copy), for print: the picture at
+   * the viewport's size, the labels, charts and readout as they are, once its readout is written
+   * (readouts are throttled). `classes`: the host's classes the scene added, for the copy to keep
+   * once the scene is unmounted. Null when it cannot draw.
+   */
+  async printCopy(m: MountedScene, classes: readonly string[] = []): Promise<HTMLElement | null> {
+    for (let waited = 0; throttlesPending() && waited < READOUT_WAIT_MS; waited += 20) await new Promise((r) => setTimeout(r, 20));
+    const picture = this.snapshot(m);
+    return picture ? copyPanel(m.element, m.viewport, picture, classes) : null;
   }
 
   unmount(m: MountedScene): void {
