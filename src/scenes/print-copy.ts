@@ -25,7 +25,7 @@ export function copyPanel(host: HTMLElement, viewport: HTMLElement, picture: str
     copy.append(clone);
   }
   for (const canvas of Array.from(copy.querySelectorAll('canvas'))) canvas.remove();
-  for (const viewport of Array.from(copy.querySelectorAll<HTMLElement>('.scene-viewport'))) freezeColours(host, viewport);
+  for (const area of Array.from(copy.querySelectorAll<HTMLElement>('.scene-viewport'))) freezeColours(host, area);
   blankControls(host, copy);
   renameIds(copy);
   for (const el of Array.from(copy.querySelectorAll('[aria-live]'))) el.removeAttribute('aria-live'); // nothing updates here
