@@ -50,7 +50,7 @@ function copyFieldValues(from: Element, to: Element): void {
       else clone.setAttribute('value', field.value);
       clone.readOnly = true;
     } else if (clone instanceof HTMLTextAreaElement) {
-      clone.textContent = field.value;
+      clone.value = field.value;
       clone.readOnly = true;
     }
   });

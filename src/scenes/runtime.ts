@@ -66,7 +66,7 @@ export class MountedScene implements SceneHost {
   /** Builds the scene (again) into its panel from its current state. */
   build(): void {
     delete this.element.dataset.fallback;
-    this.element.replaceChildren(this.viewport, this.panel);
+    this.element.replaceChildren(...printCopies(this.element), this.viewport, this.panel);
     this.handle = this.module.mount(this, this.params);
     this.dirty = true;
   }
@@ -118,7 +118,7 @@ export class MountedScene implements SceneHost {
 
   dispose(): void {
     this.release();
-    this.element.replaceChildren();
+    this.element.replaceChildren(...printCopies(this.element));
   }
 }
 
@@ -250,7 +250,7 @@ export class SceneRuntime {
     const renderer = this.renderer;
     if (!renderer || !m.handle) return null;
     if (this.active !== m) m.viewport.prepend(renderer.domElement);
-    this.draw(m, false);
+    this.drawSettled(m);
     const url = labels ? withLabels(renderer.domElement, m.viewport, type) : renderer.domElement.toDataURL(type, 0.85);
     if (this.active !== m) renderer.domElement.remove();
     if (this.active) this.active.viewport.prepend(renderer.domElement);
@@ -307,6 +307,18 @@ export class SceneRuntime {
       const i = this.drawnListeners.indexOf(fn);
       if (i >= 0) this.drawnListeners.splice(i, 1);
     };
+  }
+
+  /**
+   * Draws `m` until its viewport keeps its size: a scene may change its panel's layout as it draws
+   * (a chart fitted to its room), and a picture must be of the size it settled at. A few tries at most.
+   */
+  private drawSettled(m: MountedScene): void {
+    const canvas = this.renderer?.domElement;
+    for (let i = 0; i < 3 && canvas; i++) {
+      this.draw(m, false);
+      if (canvas.style.width === `${m.viewport.clientWidth}px` && canvas.style.height === `${m.viewport.clientHeight}px`) return;
+    }
   }
 
   /** Sizes the canvas to `m`'s viewport and draws one frame; true if more are wanted. */
@@ -373,6 +385,11 @@ export class SceneRuntime {
     this.renderer?.dispose();
     this.renderer = undefined;
   }
+}
+
+/** The print copy in `element` (./print-copy): a scene mounted or unmounted there leaves it, for the print layout. */
+function printCopies(element: HTMLElement): Element[] {
+  return Array.from(element.querySelectorAll(':scope > .print-copy'));
 }
 
 /** Replaces the panel's content with a message (no WebGL, or a scene that failed to load). */
