@@ -1,6 +1,7 @@
 // Print controller: `?print` or Ctrl+P lays out one page per slide at slide size, every step
-// shown, each scene replaced by a snapshot of its canvas. Printing from the browser menu without
-// Ctrl+P still gets the layout; scenes not yet snapshotted print as their labelled panel.
+// shown, each scene printed as a static copy of its panel as the room saw it (picture, labels,
+// charts, readout; no controls). Printing from the browser menu without Ctrl+P still gets the
+// layout; scenes not yet copied print as their labelled panel.
 import type { Deck } from './deck';
 import type { Actions } from './actions';
 import { setMode } from './shell';
@@ -40,7 +41,7 @@ export class PrintController {
     if (printMode) void this.prepare().then(() => setMode('print-ready', true));
   }
 
-  /** Print layout, every slide's content in, every card mounted, every scene snapshotted. */
+  /** Print layout, every slide's content in, every card mounted, every scene copied. */
   async prepare(): Promise<void> {
     setMode('print', true);
     await this.deck.ensureAll();

@@ -37,7 +37,7 @@ function pictureOf(host: HTMLElement, src: string): HTMLImageElement {
   return Object.assign(document.createElement('img'), { src, alt: host.getAttribute('aria-label') ?? '', className: 'print-snapshot' });
 }
 
-/** Form fields' current values (properties a clone does not carry) written into the clone's attributes, read-only. */
+/** Form fields' current values written into the clone's attributes too (so its markup says what it shows), read-only. */
 function copyFieldValues(from: Element, to: Element): void {
   const a = from.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLTextAreaElement>('input, select, textarea');
   const b = to.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLTextAreaElement>('input, select, textarea');
