@@ -10,6 +10,7 @@ import type { SceneId, SceneParams } from './catalog';
 import { SCENES } from './catalog';
 import { loadScene } from './registry';
 import { throttlesPending } from './kit/throttle';
+import { copyPanel } from './print-copy';
 import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
 
 /** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
@@ -20,6 +21,8 @@ const MAX_PIXEL_RATIO = 2;
 const MAX_PIXELS = 1_400_000;
 /** How long a lost WebGL context may take to come back before panels say WebGL is unavailable. */
 const CONTEXT_RETURN_MS = 3000;
+/** How long a print copy waits at most for a throttled readout to be written. */
+const READOUT_WAIT_MS = 1000;
 
 export const NO_WEBGL_MESSAGE =
   '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.';
@@ -63,7 +66,7 @@ export class MountedScene implements SceneHost {
   /** Builds the scene (again) into its panel from its current state. */
   build(): void {
     delete this.element.dataset.fallback;
-    this.element.replaceChildren(this.viewport, this.panel);
+    this.element.replaceChildren(...printCopies(this.element), this.viewport, this.panel);
     this.handle = this.module.mount(this, this.params);
     this.dirty = true;
   }
@@ -115,7 +118,7 @@ export class MountedScene implements SceneHost {
 
   dispose(): void {
     this.release();
-    this.element.replaceChildren();
+    this.element.replaceChildren(...printCopies(this.element));
   }
 }
 
@@ -247,11 +250,23 @@ export class SceneRuntime {
     const renderer = this.renderer;
     if (!renderer || !m.handle) return null;
     if (this.active !== m) m.viewport.prepend(renderer.domElement);
-    this.draw(m, false);
+    this.drawSettled(m);
     const url = labels ? withLabels(renderer.domElement, m.viewport, type) : renderer.domElement.toDataURL(type, 0.85);
     if (this.active !== m) renderer.domElement.remove();
     if (this.active) this.active.viewport.prepend(renderer.domElement);
     return url;
+  }
+
+  /**
+   * Draws `m` now and returns a static copy of its panel (./print-copy), for print: the picture at
+   * the viewport's size, the labels, charts and readout as they are, once its readout is written
+   * (readouts are throttled). `classes`: the host's classes the scene added, for the copy to keep
+   * once the scene is unmounted. Null when it cannot draw.
+   */
+  async printCopy(m: MountedScene, classes: readonly string[] = []): Promise<HTMLElement | null> {
+    for (let waited = 0; throttlesPending() && waited < READOUT_WAIT_MS; waited += 20) await new Promise((r) => setTimeout(r, 20));
+    const picture = this.snapshot(m);
+    return picture ? copyPanel(m.element, m.viewport, picture, classes) : null;
   }
 
   unmount(m: MountedScene): void {
@@ -292,6 +307,18 @@ export class SceneRuntime {
       const i = this.drawnListeners.indexOf(fn);
       if (i >= 0) this.drawnListeners.splice(i, 1);
     };
+  }
+
+  /**
+   * Draws `m` until its viewport keeps its size: a scene may change its panel's layout as it draws
+   * (a chart fitted to its room), and a picture must be of the size it settled at. A few tries at most.
+   */
+  private drawSettled(m: MountedScene): void {
+    const canvas = this.renderer?.domElement;
+    for (let i = 0; i < 3 && canvas; i++) {
+      this.draw(m, false);
+      if (canvas.style.width === `${m.viewport.clientWidth}px` && canvas.style.height === `${m.viewport.clientHeight}px`) return;
+    }
   }
 
   /** Sizes the canvas to `m`'s viewport and draws one frame; true if more are wanted. */
@@ -358,6 +385,11 @@ export class SceneRuntime {
     this.renderer?.dispose();
     this.renderer = undefined;
   }
+}
+
+/** The print copy in `element` (./print-copy): a scene mounted or unmounted there leaves it, for the print layout. */
+function printCopies(element: HTMLElement): Element[] {
+  return Array.from(element.querySelectorAll(':scope > .print-copy'));
 }
 
 /** Replaces the panel's content with a message (no WebGL, or a scene that failed to load). */
