@@ -93,7 +93,7 @@ function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
   own(new NoticeController()); // the instructor sees storage and version notices here too
   const view = own(new PresenterView(deck, actions));
   const sync = own(new SyncController(deck, 'presenter'));
-  own({ destroy: sync.onSnapshot((index, src) => view.setSnapshot(index, src)) });
+  own({ destroy: sync.onSnapshot((index, src, panel) => view.setSnapshot(index, src, panel)) });
   own(new BlackoutController(actions, sync, false));
   own(new ThemeController(actions));
   own(new FullscreenController(actions));
@@ -116,7 +116,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   own(new BlackoutController(actions, sync, true));
   const scenes = own(
     new SceneController(deck, hash, () => layout.reading, theme.onChange, {
-      feed: { wanted: () => sync.presenterConnected, publish: (index, src) => sync.postSnapshot(index, src) },
+      feed: { wanted: () => sync.presenterConnected, publish: (index, src, panel) => sync.postSnapshot(index, src, panel) },
       waitFor: () => (layout.reading && !params.has('print') ? interaction : null),
     }),
   );

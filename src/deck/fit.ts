@@ -2,8 +2,9 @@
 // its type scaled down (to 70 % at most) instead of a scrollbar; whatever still overflows (a wide formula, a long
 // listing) becomes a keyboard-focusable scroll region. A text slide that leaves most of its frame
 // empty gets larger type instead (to 130 %), for the back of the hall, and its content the middle
-// of the room under the title (is-sparse). Titles keep their size, so
-// the title block stands in the same place on every slide. Each slide is measured once per frame
+// of the room under the title (is-sparse); a scene slide with little text gives its scene more of
+// the width in the 4:3 frame. Titles keep their size, so the title block stands in the same place
+// on every slide. Each slide is measured once per frame
 // (16:9 or 4:3, src/deck/scale.ts).
 import type { Deck } from './deck';
 import { onIdle } from './idle';
@@ -72,6 +73,11 @@ export class FitController {
     if (fit === 1 && this.sparse(section, text)) {
       this.grow(section, text);
       section.classList.add('is-sparse');
+    } else if (fit === 1 && this.shortBesideScene(section, text)) {
+      // Little text beside a scene: the scene takes more of the width (the stylesheet says where),
+      // unless the narrower text no longer fits.
+      section.classList.add('is-sparse');
+      if (over()) section.classList.remove('is-sparse');
     }
     section.querySelectorAll<HTMLElement>(SCROLLABLE).forEach((el) => {
       const scrolls = el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
@@ -89,6 +95,11 @@ export class FitController {
   private sparse(section: HTMLElement, text: HTMLElement): boolean {
     if (section.querySelector('[data-scene]') || section.classList.contains('slide-chapter')) return false;
     return this.filled(text) < GROW_BELOW;
+  }
+
+  /** Whether `section` is a scene slide whose text fills under GROW_BELOW of its column. */
+  private shortBesideScene(section: HTMLElement, text: HTMLElement): boolean {
+    return !!section.querySelector('[data-scene]') && this.filled(text) < GROW_BELOW;
   }
 
   /** How much of the room below its top `text`'s content fills (every step counted: hidden ones keep their place). */

@@ -4,7 +4,7 @@
 import type { Deck } from './deck';
 import type { Actions } from './actions';
 import { setMode } from './shell';
-import { slideThumbnail } from './thumbnail';
+import { slideThumbnail, type SceneSnapshot } from './thumbnail';
 import { SLIDE_WIDTH } from './scale';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
@@ -31,7 +31,7 @@ export class PresenterView {
   private readonly off: () => void;
   private readonly offContent: () => void;
   /** The audience window's latest picture of each slide's live scene (the MAX_SNAPSHOTS most recent slides). */
-  private readonly snapshots = new Map<number, string>();
+  private readonly snapshots = new Map<number, SceneSnapshot>();
   /** Layers kept over the current-slide preview across re-renders (ink, pointer). */
   private readonly overlays: Element[] = [];
   private readonly onClick = (e: MouseEvent) => {
@@ -131,9 +131,9 @@ export class PresenterView {
   }
 
   /** Shows the audience window's picture of slide `index`'s scene. */
-  setSnapshot(index: number, src: string): void {
+  setSnapshot(index: number, src: string, panel: string | null = null): void {
     this.snapshots.delete(index); // re-inserted as the most recent
-    this.snapshots.set(index, src);
+    this.snapshots.set(index, { src, panel });
     for (const old of this.snapshots.keys()) {
       if (this.snapshots.size <= MAX_SNAPSHOTS) break;
       this.snapshots.delete(old);

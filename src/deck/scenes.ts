@@ -17,7 +17,8 @@ type UrlStateModule = typeof import('../scenes/url-state');
 /** Where pictures of the live scene go (the presenter window), and whether anyone wants them. */
 export interface SceneFeed {
   wanted(): boolean;
-  publish(index: number, src: string): void;
+  /** A picture of slide `index`'s scene with its labels drawn in, and the copy of its whole panel (HTML). */
+  publish(index: number, src: string, panel: string | null): void;
 }
 
 export interface SceneOptions {
@@ -129,7 +130,9 @@ export class SceneController {
       const el = this.hosts(index)[0];
       const m = el && this.deck.state.index === index ? await this.slots.get(el)?.ready : null;
       const src = m && this.runtime?.snapshot(m, 'image/jpeg', true);
-      if (src) this.options.feed?.publish(index, src);
+      if (!m || !src) return;
+      const copy = await this.runtime?.panelCopy(m, hostClasses(el), 'image/jpeg');
+      if (this.deck.state.index === index) this.options.feed?.publish(index, src, copy?.outerHTML ?? null);
     }, FEED_DELAY_MS);
   }
 
@@ -286,7 +289,7 @@ export class SceneController {
     const before = new Set(el.classList);
     const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
     if (!m) return;
-    const copy = await runtime.printCopy(
+    const copy = await runtime.panelCopy(
       m,
       Array.from(el.classList).filter((c) => !before.has(c)),
     );
@@ -311,3 +314,8 @@ export class SceneController {
 
 /** The pre-warm waits for idle time (input waiting goes first), but not longer than this. */
 const IDLE = { timeout: 500 };
+
+/** The classes a scene added to its host (the host's own, scene-host, aside): they lay out its panel's copy elsewhere. */
+function hostClasses(el: HTMLElement): string[] {
+  return Array.from(el.classList).filter((c) => c !== 'scene-host');
+}

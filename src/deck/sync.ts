@@ -48,7 +48,9 @@ export class Coalescer<T> {
 }
 
 type Message =
-  YMessage | { type: 'snapshot'; index: number; src: string; from: string } | { type: 'tool'; topic: string; body: unknown; from: string };
+  | YMessage
+  | { type: 'snapshot'; index: number; src: string; panel?: string; from: string }
+  | { type: 'tool'; topic: string; body: unknown; from: string };
 
 /** A tool's (QR, focus) handler for the messages of its topic. */
 export type ToolListener = (body: unknown) => void;
@@ -57,6 +59,8 @@ export type Role = 'audience' | 'presenter';
 
 /** Longest scene picture accepted (a data URL; the audience's are about 50–150 KB). */
 export const MAX_SNAPSHOT_CHARS = 600_000;
+/** Longest copy of a scene panel accepted (HTML with its own picture; KaTeX readouts are 10–100 KB). */
+export const MAX_PANEL_CHARS = 1_000_000;
 /** Session messages kept while the session loads (a window's greeting is a handful). */
 const MAX_WAITING = 256;
 
@@ -73,7 +77,7 @@ export class SyncController {
   private readonly onPageHide = () => this.session?.leave();
   private readonly tools = new Map<string, Set<ToolListener>>();
   private readonly presenterListeners = new Set<() => void>();
-  private readonly snapshotListeners = new Set<(index: number, src: string) => void>();
+  private readonly snapshotListeners = new Set<(index: number, src: string, panel: string | null) => void>();
 
   constructor(
     private readonly deck: Deck,
@@ -137,7 +141,7 @@ export class SyncController {
   }
 
   /** Presenter: calls `fn(index, src)` when a picture of the live scene on slide `index` arrives; returns the unsubscribe. */
-  onSnapshot(fn: (index: number, src: string) => void): () => void {
+  onSnapshot(fn: (index: number, src: string, panel: string | null) => void): () => void {
     this.snapshotListeners.add(fn);
     return () => this.snapshotListeners.delete(fn);
   }
@@ -148,8 +152,9 @@ export class SyncController {
   }
 
   /** Sends the presenter a picture of the live scene on slide `index`. */
-  postSnapshot(index: number, src: string): void {
-    if (src.length <= MAX_SNAPSHOT_CHARS) this.post({ type: 'snapshot', index, src, from: this.id });
+  postSnapshot(index: number, src: string, panel: string | null = null): void {
+    if (src.length > MAX_SNAPSHOT_CHARS) return;
+    this.post({ type: 'snapshot', index, src, ...(panel && panel.length <= MAX_PANEL_CHARS ? { panel } : {}), from: this.id });
   }
 
   /** Sends a tool's message (`topic`: 'qr', 'focus', …) to the other windows of this deck. */
@@ -181,10 +186,11 @@ export class SyncController {
   }
 
   /** Presenter: a picture for a slide of this deck, of a bounded size; anything else is ignored. */
-  private snapshot(m: { index: number; src: string }): void {
+  private snapshot(m: { index: number; src: string; panel?: unknown }): void {
     if (this.role !== 'presenter' || !Number.isInteger(m.index) || m.index < 0 || m.index >= this.deck.count) return;
+    const panel = typeof m.panel === 'string' && m.panel.length <= MAX_PANEL_CHARS ? m.panel : null;
     if (typeof m.src === 'string' && m.src.length <= MAX_SNAPSHOT_CHARS && m.src.startsWith('data:image/'))
-      for (const fn of this.snapshotListeners) fn(m.index, m.src);
+      for (const fn of this.snapshotListeners) fn(m.index, m.src, panel);
   }
 
   destroy(): void {

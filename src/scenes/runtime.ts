@@ -258,14 +258,18 @@ export class SceneRuntime {
   }
 
   /**
-   * Draws `m` now and returns a static copy of its panel (./print-copy), for print: the picture at
-   * the viewport's size, the labels, charts and readout as they are, once its readout is written
-   * (readouts are throttled). `classes`: the host's classes the scene added, for the copy to keep
-   * once the scene is unmounted. Null when it cannot draw.
+   * Draws `m` now and returns a static copy of its panel (./print-copy), for print and the
+   * presenter's preview: the picture at the viewport's size, the labels, charts and readout as they
+   * are, once its readout is written (readouts are throttled). `classes`: the host's classes the
+   * scene added, for the copy to keep once the scene is unmounted (or elsewhere). Null when it cannot draw.
    */
-  async printCopy(m: MountedScene, classes: readonly string[] = []): Promise<HTMLElement | null> {
+  async panelCopy(
+    m: MountedScene,
+    classes: readonly string[] = [],
+    type: 'image/png' | 'image/jpeg' = 'image/png',
+  ): Promise<HTMLElement | null> {
     for (let waited = 0; throttlesPending() && waited < READOUT_WAIT_MS; waited += 20) await new Promise((r) => setTimeout(r, 20));
-    const picture = this.snapshot(m);
+    const picture = this.snapshot(m, type);
     return picture ? copyPanel(m.element, m.viewport, picture, classes) : null;
   }
 

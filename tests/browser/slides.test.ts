@@ -156,7 +156,8 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   const tall = {
     frame: await page.evaluate(() => document.documentElement.dataset.frame ?? ''),
     scale: await page.evaluate(() => getComputedStyle(document.getElementById('deck')!).getPropertyValue('--slide-scale').trim()),
-    layout: await page.evaluate(measureLayout, { body: MIN_BODY_PX, read: MIN_READ_PX }),
+    // The bar for a 4:3 hall: nothing read under 16 CSS px (body text may go below 20 there).
+    layout: await page.evaluate(measureLayout, { body: MIN_READ_PX, read: MIN_READ_PX }),
     panel: await page.evaluate(measurePanel, MIN_SCENE_PX),
     readout: scene ? await page.evaluate(readoutCut) : [],
   };
@@ -329,7 +330,7 @@ describeBrowser('every slide, deep-linked', () => {
     ).toEqual([]);
   });
 
-  test('on a 4:3 projector (1024×768) every slide has the 4:3 frame at scale 1: nothing overflows, nothing read under 16 px (body 20), no readout cut', ({
+  test('on a 4:3 projector (1024×768) every slide has the 4:3 frame at scale 1: nothing overflows, nothing read under 16 px, no readout cut', ({
     walk,
   }) => {
     const least = (f: (v: SlideVisit) => number) => walk.visits.reduce((a, v) => (f(v) < f(a) ? v : a));

@@ -167,53 +167,84 @@ describeBrowser('presenter ↔ audience sync', () => {
   });
 });
 
+/** Each visible label's text and centre in its viewport (fractions), and the readout's text, of the panel at `sel`. For page.evaluate. */
+function panelLook(sel: string) {
+  const root = document.querySelector(sel)!;
+  const v = root.querySelector('.scene-viewport')!.getBoundingClientRect();
+  const labels = Array.from(root.querySelectorAll<HTMLElement>('.scene-label'))
+    .filter((l) => l.checkVisibility() && l.textContent)
+    .map((l) => {
+      const r = l.getBoundingClientRect();
+      return { text: l.textContent, x: (r.left + r.width / 2 - v.left) / v.width, y: (r.top + r.height / 2 - v.top) / v.height };
+    });
+  return { labels, readout: (root.querySelector('.scene-readout')?.textContent ?? '').replace(/\s+/g, ' ').trim() };
+}
+
 describeBrowser('the presenter’s preview', () => {
-  test('shows the scene’s labels, as the room sees them', async ({ decks }) => {
+  test('shows the scene’s whole panel as the room sees it: picture, labels where they are, readout', async ({ decks }) => {
     const { page: audience, context } = await decks.open('#/1');
     const n = (await sceneSlides(audience)).find((s) => s.id === 'angle-2d')!.slide;
     await audience.evaluate((k) => (location.hash = `#/${k}`), n);
     await waitSceneReady(audience);
     const presenter = await openPresenter(decks, context, `#/${n}`);
     await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(n);
-    const img = presenter.locator('.presenter-current .scene-placeholder img');
-    await img.waitFor({ timeout: 20_000 });
+    await presenter.locator('.presenter-current .print-copy img.print-snapshot').waitFor({ state: 'attached', timeout: 20_000 });
     await sceneSettled(audience);
-    // A label of the audience's scene: its colour and where it is in the viewport (fractions).
-    const label = await audience.evaluate(() => {
-      const v = document.querySelector('section[aria-current="page"] .scene-viewport')!.getBoundingClientRect();
-      const el = Array.from(document.querySelectorAll<HTMLElement>('section[aria-current="page"] .scene-label')).find(
-        (l) => l.checkVisibility() && (l.textContent ?? '').length > 3,
-      )!;
-      const r = el.getBoundingClientRect();
-      const rgb = getComputedStyle(el).color.match(/\d+/g)!.map(Number);
+    const room = await audience.evaluate(panelLook, 'section[aria-current="page"] .scene-host');
+    const preview = await presenter.evaluate(panelLook, '.presenter-current .scene-host');
+    console.log(`[preview] ${preview.labels.length} labels (the room: ${room.labels.length}); readout "${preview.readout.slice(0, 50)}…"`);
+    expect(room.labels.length).toBeGreaterThan(2);
+    expect(preview.labels.map((l) => l.text)).toEqual(room.labels.map((l) => l.text));
+    preview.labels.forEach((l, i) => {
+      expect(Math.abs(l.x - room.labels[i].x), l.text ?? '').toBeLessThan(0.02);
+      expect(Math.abs(l.y - room.labels[i].y), l.text ?? '').toBeLessThan(0.02);
+    });
+    expect(room.readout.length).toBeGreaterThan(10);
+    expect(preview.readout).toBe(room.readout);
+  });
+
+  test('a panel sent on the channel runs no script and fetches nothing; one it cannot use leaves the picture', async ({ decks }) => {
+    const { page: audience, context } = await decks.open('#/1');
+    const [scene] = await sceneSlides(audience);
+    await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
+    const presenter = await openPresenter(decks, context, '#/1');
+    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
+    const spy = await openSpy(context);
+    const pic = 'data:image/jpeg;base64,/9j/4AAQ';
+    const evil =
+      `<div class="print-copy" onclick="window.__pwned=1"><div class="scene-viewport"><img class="print-snapshot" src="${pic}">` +
+      '<img src="x" onerror="window.__pwned=2"><script>window.__pwned=3</script><a href="javascript:window.__pwned=4">a</a>' +
+      '<div style="background:url(https://example.com/x.png)">bg</div><svg><use href="https://example.com/s.svg#a"/></svg>' +
+      '<iframe src="https://example.com/"></iframe></div><div class="scene-readout">읽기</div></div>';
+    const send = (html: string) =>
+      spy.evaluate(
+        ({ index, src, panel }) => {
+          const w = window as unknown as { __channel: BroadcastChannel };
+          w.__channel.postMessage({ type: 'snapshot', index, src, panel, from: 'spy' });
+        },
+        { index: scene.slide - 1, src: pic, panel: html },
+      );
+    await send(evil);
+    await presenter.locator('.presenter-current .print-copy .scene-readout', { hasText: '읽기' }).waitFor();
+    // The preview is inert: a click reaches nothing, but dispatched by hand it runs no handler or link either.
+    await presenter.evaluate(() =>
+      document.querySelector('.presenter-current .print-copy a')!.dispatchEvent(new MouseEvent('click', { bubbles: true })),
+    );
+    const left = await presenter.evaluate(() => {
+      const copy = document.querySelector('.presenter-current .print-copy')!;
       return {
-        text: el.textContent,
-        rgb,
-        x: (r.left - v.left) / v.width,
-        y: (r.top - v.top) / v.height,
-        w: r.width / v.width,
-        h: r.height / v.height,
+        pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
+        scripts: copy.querySelectorAll('script, iframe').length,
+        handlers: Array.from(copy.querySelectorAll('*')).filter((e) => Array.from(e.attributes).some((a) => a.name.startsWith('on')))
+          .length,
+        urls: Array.from(copy.querySelectorAll('[href], [src]')).map((e) => e.getAttribute('href') ?? e.getAttribute('src')),
+        styled: Array.from(copy.querySelectorAll<HTMLElement>('[style]')).filter((e) => e.style.cssText.includes('url(')).length,
       };
     });
-    // The preview's picture: pixels of the label's colour are dense where the label is, not elsewhere.
-    const density = await presenter.evaluate(async (l) => {
-      const im = document.querySelector<HTMLImageElement>('.presenter-current .scene-placeholder img')!;
-      await im.decode();
-      const c = Object.assign(document.createElement('canvas'), { width: im.naturalWidth, height: im.naturalHeight });
-      const g = c.getContext('2d', { willReadFrequently: true })!;
-      g.drawImage(im, 0, 0);
-      const near = (d: Uint8ClampedArray) => {
-        let k = 0;
-        for (let i = 0; i < d.length; i += 4) if (Math.hypot(d[i] - l.rgb[0], d[i + 1] - l.rgb[1], d[i + 2] - l.rgb[2]) < 60) k++;
-        return k / (d.length / 4);
-      };
-      const box = g.getImageData(l.x * c.width, l.y * c.height, Math.max(1, l.w * c.width), Math.max(1, l.h * c.height)).data;
-      return { inLabel: near(box), whole: near(g.getImageData(0, 0, c.width, c.height).data) };
-    }, label);
-    console.log(
-      `[preview] label "${label.text}": ${(density.inLabel * 100).toFixed(1)} % of its box in its colour, ${(density.whole * 100).toFixed(1)} % of the picture`,
-    );
-    expect(density.inLabel).toBeGreaterThan(0.04);
-    expect(density.inLabel).toBeGreaterThan(10 * density.whole);
+    expect(left).toEqual({ pwned: 0, scripts: 0, handlers: 0, urls: [pic], styled: 0 });
+    // Not a panel copy at all: the picture alone is shown.
+    await send('<p>안녕</p><div class="print-copy"></div>');
+    await presenter.locator(`.presenter-current .scene-placeholder img[src="${pic}"]`).waitFor({ state: 'attached' });
+    expect(await presenter.locator('.presenter-current .print-copy').count()).toBe(0);
   });
 });

@@ -67,6 +67,8 @@ const TEXT_PX = 16;
 const MIN_LEFT = 50;
 /** One line of text (legend rows, tick labels under the frame). */
 const LINE_PX = 20;
+/** One legend row: a name's subscript (|x_t|) hangs below its line and must clear the next name. */
+const LEGEND_PX = 23;
 
 /**
  * A line plot (x in [0, 1]) with a title, axis names, up to a few series and a marker at the
@@ -151,7 +153,7 @@ export class Plot {
       text.textContent = s.label;
       this.legends.set(s.key, { line, text });
     }
-    this.B = 2 * LINE_PX + 4 + LINE_PX * series.length;
+    this.B = 2 * LINE_PX + 4 + LEGEND_PX * series.length;
     this.compact = opts.compact ?? false;
     if (this.compact) {
       this.T = 4;
@@ -201,7 +203,7 @@ export class Plot {
       const lg = this.legends.get(key)!;
       const len = this.compact ? 12 : 20;
       const lx = this.compact ? x : 6;
-      const ly = this.compact ? H - B + LINE_PX : H - B + 2 * LINE_PX + i * LINE_PX;
+      const ly = this.compact ? H - B + LINE_PX : H - B + 2 * LINE_PX + i * LEGEND_PX;
       lg.line.setAttribute('x1', String(lx));
       lg.line.setAttribute('x2', String(lx + len));
       lg.line.setAttribute('y1', String(ly - 5));
