@@ -91,9 +91,12 @@ export class FitController {
     this.fitted.add(section);
   }
 
-  /** Whether `section` is a text slide (no scene, no chapter opening) whose text fills under GROW_BELOW of its box. */
+  /**
+   * Whether `section` is a text slide (no scene, no exercise, no chapter opening) whose text fills
+   * under GROW_BELOW of its box. (An exercise's card comes in after the fit: its slide is never sparse.)
+   */
   private sparse(section: HTMLElement, text: HTMLElement): boolean {
-    if (section.querySelector('[data-scene]') || section.classList.contains('slide-chapter')) return false;
+    if (section.querySelector('[data-scene], [data-exercise]') || section.classList.contains('slide-chapter')) return false;
     return this.filled(text) < GROW_BELOW;
   }
 

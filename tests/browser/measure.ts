@@ -338,14 +338,16 @@ export function wordlessLegends(selector: string): string[] {
       if (!name?.textContent?.trim() || !name.checkVisibility()) out.push(`a ${key.getAttribute('stroke')} key without a name`);
     }
     const boxes = names.map((t) => ({ t: t.textContent ?? '', r: t.getBoundingClientRect() }));
-    // Text boxes of lines set 20 px apart touch (their ascent and descent): a third of one covered is "on top of".
-    const covered = (a: DOMRect, b: DOMRect) =>
-      (Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left)) *
-        Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top))) /
-      Math.min(a.width * a.height, b.width * b.height);
+    // Names on top of each other: boxes that meet sideways with centres less than 0.6 of a line apart
+    // (a subscript's tspan makes its line's box taller than its glyphs, so boxes of lines set apart touch).
     for (let i = 0; i < boxes.length; i++)
-      for (let j = i + 1; j < boxes.length; j++)
-        if (covered(boxes[i].r, boxes[j].r) > 1 / 3) out.push(`"${boxes[i].t}" over "${boxes[j].t}"`);
+      for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i].r,
+          b = boxes[j].r;
+        const sideways = a.left < b.right - 1 && b.left < a.right - 1;
+        const apart = Math.abs(a.top + a.height / 2 - (b.top + b.height / 2));
+        if (sideways && apart < 0.6 * Math.min(a.height, b.height)) out.push(`"${boxes[i].t}" over "${boxes[j].t}"`);
+      }
   }
   return out;
 }
