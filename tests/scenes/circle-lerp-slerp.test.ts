@@ -4,8 +4,8 @@ import { circleModel, runsOf, tOnArc, tOnChord } from '../../src/scenes/circle-l
 import { fmt } from '../../src/scenes/kit/format';
 import { SCENES } from '../../src/scenes/catalog';
 import { paramsFromQuery, queryFromParams } from '../../src/scenes/url-state';
-import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/lerp';
-import { printedNote, stepsText } from '../../src/scenes/circle-lerp-slerp/text';
+import { lengthsLine } from '../../src/scenes/circle-lerp-slerp/text';
+import { DIGITS, frameLabel, lengthLabel, lerpNote, printedNote, stepsText } from '../../src/scenes/circle-lerp-slerp/text';
 
 const slide = { a0: -45, a1: 90, t: 0.5, n: 4, mode: 'lerp' as const };
 const deg = (v: Vector2) => MathUtils.radToDeg(Math.atan2(v.y, v.x));
@@ -212,21 +212,35 @@ describe('circle-lerp-slerp "slerp 단계" captions (@slide slerp-three-steps)',
   it('step ③ shows t with the digits it has: t = 0.115 is "0.115" and tθ = 0.115·135° = 15.53°', () => {
     const m = circleModel({ ...slide, mode: 'steps', t: 0.115 });
     const { lines } = stepsText(m, 0.115);
-    expect(lines[2][0]).toBe('③ t = 0.115: M_tθ M₀');
+    expect(lines[2][0]).toBe('③ $t = 0.115$: $M_{t\\theta} M_0$');
     expect(lines[2][1]).toMatch(/^M_\{15\.53\^\\circ\}M_0 = /);
-    expect(stepsText(m, 0.5).lines[2][0]).toBe('③ t = 0.5: M_tθ M₀');
-    expect(stepsText(m, 0.1234).lines[2][0]).toBe('③ t = 0.1234: M_tθ M₀');
+    expect(stepsText(m, 0.5).lines[2][0]).toBe('③ $t = 0.5$: $M_{t\\theta} M_0$');
+    expect(stepsText(m, 0.1234).lines[2][0]).toBe('③ $t = 0.1234$: $M_{t\\theta} M_0$');
+    // The formulas in the captions are TeX, never a plain "atan2(M₁₀, M₀₀)" or "M₀⁻¹".
+    expect(lines[0][0]).toBe('① 곱셈 $M = M_1 M_0^{-1}$ $(M_0^{-1} = M_0^T)$');
+    expect(lines[1][0]).toBe('② 각도 $\\theta = \\operatorname{atan2}(M_{10}, M_{00})$');
   });
 
   it('the printed atan2(M01, M00) is −θ, "반대 방향" — but at θ = 0° it is 0° too, not an opposite direction', () => {
     const turn = circleModel({ ...slide, mode: 'steps' }); // θ = 135°
-    expect(printedNote(turn)).toBe('인쇄된 atan2(M01, M00) 는 −135°, 곧 −θ (반대 방향): M01 = −sin θ.');
+    expect(printedNote(turn)).toBe(
+      '인쇄된 $\\operatorname{atan2}(M_{01}, M_{00})$ 는 −135°, 곧 $-\\theta$ (반대 방향): $M_{01} = -\\sin\\theta$.',
+    );
     const same = circleModel({ ...slide, mode: 'steps', a0: 30, a1: 30 });
     expect(same.theta).toBe(0);
     expect(same.thetaPrinted).toBeCloseTo(0, 12);
     expect(printedNote(same)).not.toContain('반대 방향');
     expect(printedNote(same)).toContain('0°');
     const opposite = circleModel({ ...slide, mode: 'steps', a0: 0, a1: 180 });
-    expect(printedNote(opposite)).toMatch(/^θ = 180°/);
+    expect(printedNote(opposite)).toMatch(/^\$\\theta = 180\^\\circ\$/);
+  });
+
+  it('the "행렬 lerp" label, note and readout show the shrunken length at the same DIGITS (3): 0.383 in all three', () => {
+    expect(DIGITS).toBe(3);
+    const m = circleModel({ ...slide, mode: 'lerp', t: 0.5 }); // −45° to 90°: cos 67.5° = 0.3827
+    expect(lengthLabel('x', m.lenX)).toBe('|x_t| = 0.383');
+    expect(lerpNote(m)).toContain('basis 가 0.383 로 짧아져');
+    expect(lengthsLine(m).tex).toContain('|x_t| = |y_t| = 0.383');
+    expect(frameLabel('lerp', 0.5)).toBe('lerp t = 0.5');
   });
 });

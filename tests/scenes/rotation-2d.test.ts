@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Matrix3, Vector2 } from 'three';
 import { rotation2dModel } from '../../src/scenes/rotation-2d/logic';
-import { rotation2dNote } from '../../src/scenes/rotation-2d/text';
+import { DIGITS, rotation2dNote, xy } from '../../src/scenes/rotation-2d/text';
 
 describe('rotation-2d scene model', () => {
   it('turns the basis: (1, 0) → (cos θ, sin θ), (0, 1) → (−sin θ, cos θ) (θ = 45°, @slide matrix-2d)', () => {
@@ -64,12 +64,23 @@ describe('rotation-2d scene model', () => {
 });
 
 describe('rotation-2d caption', () => {
-  it('Rp = x·x′ + y·y′ puts a negative operand in parentheses: "+ (−1.00)·y′", never "+ −1.00·y′"', () => {
+  it('Rp = x x′ + y y′ is inline TeX and puts a negative operand in parentheses: "+ (−1.00)\\,y\'", never "+ −1.00"', () => {
     const s = { theta: 30, x: 0.5, y: -1 };
-    expect(rotation2dNote(s, rotation2dModel(s))).toContain('Rp = 0.50·x′ + (−1.00)·y′ (점선)');
+    expect(rotation2dNote(s, rotation2dModel(s))).toContain("$Rp = 0.50\\,x' + (−1.00)\\,y'$ (점선)");
     const t = { theta: 30, x: -0.5, y: 1 };
-    expect(rotation2dNote(t, rotation2dModel(t))).toContain('Rp = −0.50·x′ + 1.00·y′ (점선)');
+    expect(rotation2dNote(t, rotation2dModel(t))).toContain("$Rp = −0.50\\,x' + 1.00\\,y'$ (점선)");
     const o = { theta: 30, x: 0, y: 0 };
-    expect(rotation2dNote(o, rotation2dModel(o))).toBe('p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.');
+    expect(rotation2dNote(o, rotation2dModel(o))).toBe('$p$ 가 원점이면 어떤 $\\theta$ 로 돌려도 그대로 원점입니다.');
+  });
+
+  it('labels and the note show p at the same DIGITS (2): the label "p = (0.50, −1.00)" and the note "0.50", "(−1.00)"', () => {
+    expect(DIGITS).toBe(2);
+    const s = { theta: 30, x: 0.5, y: -1 };
+    const m = rotation2dModel(s);
+    expect(xy(m.p)).toBe('(0.50, −1.00)');
+    expect(xy(m.ex)).toBe('(0.87, 0.50)');
+    const note = rotation2dNote(s, m);
+    expect(note).toContain('0.50');
+    expect(note).toContain('(−1.00)');
   });
 });

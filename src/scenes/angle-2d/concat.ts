@@ -6,8 +6,9 @@ import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
+import { setProse } from '../kit/tex';
 import { concatPath } from './logic';
-import { concatLines } from './text';
+import { concatLines, concatNote } from './text';
 import type { Figure } from './figure';
 
 /** Radii where the two tracks start. */
@@ -82,10 +83,7 @@ export class ConcatView extends View2D<Figure> {
     const [thetaPhi, phiTheta] = concatLines({ theta, phi }, m);
     this.lines.line(0, '', thetaPhi);
     this.lines.line(1, '', phiTheta);
-    this.lines.note.textContent =
-      phi === 0
-        ? '좌표계 전체가 기준(회색)에서 θ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 θ 를 바꿔 보세요.'
-        : '안쪽 호: θ 다음 φ, 바깥 호: φ 다음 θ. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: θ(주황), φ(보라), 끝 프레임(빨강).';
+    setProse(this.lines.note, concatNote(phi));
   }
 
   hide(): void {

@@ -11,7 +11,7 @@ import { View2D } from '../kit/2d/view';
 import { angle2dModel, turns } from './logic';
 import { lerpLines, lerpNote } from './text';
 import type { Figure } from './figure';
-import { setRichText } from '../kit/rich-text';
+import { setProse } from '../kit/tex';
 
 /** Radii of the three trails. */
 const NAIVE = 0.3;
@@ -138,7 +138,7 @@ export class LerpView extends View2D<Figure> {
     this.lines.line(0, '', naive);
     this.lines.line(1, '', wrapped);
     this.lines.line(2, '', shortest);
-    setRichText(this.lines.note, lerpNote(state, m));
+    setProse(this.lines.note, lerpNote(state, m));
   }
 
   hide(): void {

@@ -9,9 +9,10 @@ import { aim, Dot, Sector, Stroke, type Knob } from '../kit/2d/shapes';
 import type { LabelSpots } from '../kit/2d/label-layout';
 import { Arrow } from '../kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Z, GREY, PURPLE, RAD } from '../kit/constants';
-import { fmt, fmtAngle } from '../kit/format';
+import { fmtAngle } from '../kit/format';
 import type { Mat2, Vec2 } from '../../math';
 import type { CircleModel } from './logic';
+import { lengthLabel } from './text';
 
 /** M₀ is "빨간 축", M₁ "파란 축" on the slides. */
 export const COL0 = AXIS_X;
@@ -132,7 +133,7 @@ export class Basis {
     const p = this.corner;
     [p[0], p[1], p[2], p[3], p[4], p[5]] = [ux * r, uy * r, ux * r + vx * r, uy * r + vy * r, vx * r, vy * r];
     this.rightAngle.setPoints(p, 3);
-    stage.label('yt', `|y_t| = ${fmt(m.lenY, 3)}`, ACCENT);
+    stage.label('yt', lengthLabel('y', m.lenY), ACCENT);
     stage.label('ang', `${fmtAngle(m.angleXY)}`, ACCENT);
     spots.tip('yt', m.yt[0], m.yt[1], 4);
     const bis = (m.dirX + 45) * RAD;

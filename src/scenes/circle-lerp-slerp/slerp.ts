@@ -1,7 +1,9 @@
 // The "호 나누기 (slerp)" view of `circle-lerp-slerp` (@slide arc-slerp): the
 // arc from M₀ to M₁ cut by slerp into n equal angles (the chord's cut dashed behind), θ and tθ
 // on the circle; the plot's slerp line is straight. Drag the frame at t along the arc.
-import { fmt, texAngle } from '../kit/format';
+import { texAngle } from '../kit/format';
+import { frameLabel, partsNote } from './text';
+import { setProse } from '../kit/tex';
 import { View2D } from '../kit/2d/view';
 import type { Vec2 } from '../../math';
 import type { Figure } from './figure';
@@ -10,8 +12,8 @@ import { runsOf } from './logic';
 /** What the chord and the slerp views share: both frames named, the n parts, the point at t on the circle, the angle plot, and the readout of both cuts. */
 export abstract class PartsView extends View2D<Figure> {
   readonly controls = ['n'];
-  /** The note when the frames are neither equal nor opposite. */
-  protected abstract readonly note: string;
+  /** The chord's cut (else the arc's): which note. */
+  protected abstract readonly chord: boolean;
 
   /** The parts through `pts` (angles `parts`), the other cut's rays through `ghost`, the point `turn` degrees from M₀. */
   protected drawParts(pts: readonly Vec2[], parts: readonly number[], ghost: readonly Vec2[], turn: number): void {
@@ -35,17 +37,12 @@ export abstract class PartsView extends View2D<Figure> {
     line(0, `현(chord)을 ${n} 등분한 각도`, `${list(m.chordParts)}`);
     line(1, `호(arc)를 slerp 로 ${n} 등분한 각도`, `${list(m.arcParts)}\\ \\ (${texAngle(m.theta)} / ${n})`);
     line(2, '', null);
-    note.textContent =
-      Math.abs(m.theta) < 1e-9
-        ? '두 프레임이 같아 나눌 각도가 없습니다.'
-        : m.opposite
-          ? '정반대 프레임: 현이 원점을 지나, 원점을 넘는 조각에서 방향이 180° 뒤집힙니다 (원점에는 방향이 없어 나머지는 0°). slerp 는 두 길이 똑같이 짧아 반시계 방향(+180°)으로 돕니다.'
-          : this.note;
+    setProse(note, partsNote(m, this.chord));
   }
 }
 
 export class SlerpView extends PartsView {
-  protected readonly note = '호를 나누면 각도가 모두 같습니다: 일정한 각속도. (점선: 현을 나눈 경우)';
+  protected readonly chord = false;
 
   update(): void {
     const { f } = this;
@@ -53,7 +50,7 @@ export class SlerpView extends PartsView {
     const { a0, t } = f.kit.state;
     this.drawParts(m.arc, m.arcParts, m.chord, m.slerpTurn);
     f.chords.draw(m, true, false);
-    f.basis.frame(m.slerp, false, `slerp t=${fmt(t, 2)}`);
+    f.basis.frame(m.slerp, false, frameLabel('slerp', t));
     f.arcs.draw(a0, m.theta, t, 1.0);
     f.knobAt(m.slerp[0], m.slerp[2]);
   }

@@ -4,7 +4,7 @@
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 import { stepsText } from './text';
-import { setRichText } from '../kit/rich-text';
+import { setProse } from '../kit/tex';
 
 export class StepsView extends View2D<Figure> {
   readonly controls = ['printed'];
@@ -25,6 +25,6 @@ export class StepsView extends View2D<Figure> {
   readout(): void {
     const { lines, note } = stepsText(this.f.model, this.f.kit.state.t);
     lines.forEach(([caption, tex], i) => this.lines.line(i, caption, tex));
-    setRichText(this.lines.note, note);
+    setProse(this.lines.note, note);
   }
 }

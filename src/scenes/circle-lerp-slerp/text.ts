@@ -1,19 +1,29 @@
-// What the "slerp 단계" readout of `circle-lerp-slerp` says (@slide slerp-three-steps): the three
-// lines and the note, as strings. Pure, tested without a browser; every number from logic.ts.
+// What the readouts of `circle-lerp-slerp` say, as strings: the "slerp 단계" lines (@slide
+// slerp-three-steps) and the notes of every view, formulas as TeX (`$…$` inline in prose). Pure,
+// tested without a browser; every number from logic.ts, at DIGITS decimals in labels and readout alike.
 import { fmt, fmtAngle, fmtShort, texAngle, texMatrix } from '../kit/format';
 import type { CircleModel } from './logic';
+
+/** Decimals of the lengths and matrix entries the scene shows (labels and readout alike). */
+export const DIGITS = 3;
+
+/** t as shown: up to four decimals (a play's step), no trailing zeros. */
+export const weight = (t: number): string => fmtShort(t, 4);
 
 export interface StepsText {
   readonly lines: readonly [caption: string, tex: string][];
   readonly note: string;
 }
 
-/** ① M = M₁M₀⁻¹, ② θ = atan2(M₁₀, M₀₀), ③ M_tθ M₀ with t as given (up to four decimals: a play's step), and the note. */
+/** ① M = M₁M₀⁻¹, ② θ = atan2(M₁₀, M₀₀), ③ M_tθ M₀ with t as given, and the note. */
 export function stepsText(m: CircleModel, t: number): StepsText {
   const lines: [string, string][] = [
-    ['① 곱셈 M = M₁M₀⁻¹ (M₀⁻¹ = M₀ᵀ)', `M = M_1 M_0^T = ${texMatrix(m.diff, 2, 3)}`],
-    ['② 각도 θ = atan2(M₁₀, M₀₀)', `\\theta = \\operatorname{atan2}(${fmt(m.diff[2], 3)}, ${fmt(m.diff[0], 3)}) = ${texAngle(m.theta)}`],
-    [`③ t = ${fmtShort(t, 4)}: M_tθ M₀`, `M_{${texAngle(t * m.theta)}}M_0 = ${texMatrix(m.result, 2, 3)}`],
+    ['① 곱셈 $M = M_1 M_0^{-1}$ $(M_0^{-1} = M_0^T)$', `M = M_1 M_0^T = ${texMatrix(m.diff, 2, DIGITS)}`],
+    [
+      '② 각도 $\\theta = \\operatorname{atan2}(M_{10}, M_{00})$',
+      `\\theta = \\operatorname{atan2}(${fmt(m.diff[2], DIGITS)}, ${fmt(m.diff[0], DIGITS)}) = ${texAngle(m.theta)}`,
+    ],
+    [`③ $t = ${weight(t)}$: $M_{t\\theta} M_0$`, `M_{${texAngle(t * m.theta)}}M_0 = ${texMatrix(m.result, 2, DIGITS)}`],
   ];
   return { lines, note: printedNote(m) };
 }
@@ -21,7 +31,43 @@ export function stepsText(m: CircleModel, t: number): StepsText {
 /** What the printed atan2(M₀₁, M₀₀) gives instead: −θ, the opposite turn — except where −θ is θ itself (0° and 180°). */
 export function printedNote(m: CircleModel): string {
   if (m.opposite)
-    return 'θ = 180°: 두 방향이 똑같이 짧습니다. M₁₀ 이 0 (반올림 오차 ±1e−16 도 0) 이라 atan2(0, −1) = +180°, 반시계 방향으로 돕니다.';
-  if (Math.abs(m.theta) < 1e-9) return '두 프레임이 같아 θ = 0°: 인쇄된 atan2(M01, M00) 도 0° 입니다 (M01 = −sin θ = 0, 돌 각도가 없음).';
-  return `인쇄된 atan2(M01, M00) 는 ${fmtAngle(m.thetaPrinted)}, 곧 −θ (반대 방향): M01 = −sin θ.`;
+    return '$\\theta = 180^\\circ$: 두 방향이 똑같이 짧습니다. $M_{10}$ 이 0 (반올림 오차 $\\pm 10^{-16}$ 도 0) 이라 $\\operatorname{atan2}(0, -1) = +180^\\circ$, 반시계 방향으로 돕니다.';
+  if (Math.abs(m.theta) < 1e-9)
+    return '두 프레임이 같아 $\\theta = 0^\\circ$: 인쇄된 $\\operatorname{atan2}(M_{01}, M_{00})$ 도 0° 입니다 ($M_{01} = -\\sin\\theta = 0$, 돌 각도가 없음).';
+  return `인쇄된 $\\operatorname{atan2}(M_{01}, M_{00})$ 는 ${fmtAngle(m.thetaPrinted)}, 곧 $-\\theta$ (반대 방향): $M_{01} = -\\sin\\theta$.`;
+}
+
+/** The "행렬 lerp" view's note: the shrunken basis at DIGITS decimals, as its label shows it. */
+export function lerpNote(m: CircleModel): string {
+  if (m.collapsed) return '$M_t = 0$: 정반대 프레임의 중간에서 축이 사라집니다 (회전 행렬이 아님).';
+  if (m.lenX < 1 - 1e-9)
+    return `basis 가 ${fmt(m.lenX, DIGITS)} 로 짧아져 회전 행렬이 아닙니다. 2D 에서는 두 축이 계속 직각(회전 × 크기)이고 길이만 줄어듭니다.`;
+  if (Math.abs(m.theta) < 1e-9) return '두 프레임이 같습니다.';
+  return '$t = 0$ 또는 $1$: 원래 프레임. $t$ 를 끌거나 재생해 보세요.';
+}
+
+/** Readout line 2 of "행렬 lerp": the lengths of x_t, y_t and the angle between them — which M_t = 0 does not have: said so. */
+export function lengthsLine(m: CircleModel): { caption: string; tex: string } {
+  if (m.angleXY === null)
+    return {
+      caption: '$M_t = 0$: $x_t, y_t$ 가 영벡터라 두 축 사이의 각 $\\angle(x_t, y_t)$ 는 정의되지 않습니다.',
+      tex: '|x_t| = |y_t| = 0',
+    };
+  return { caption: '', tex: `|x_t| = |y_t| = ${fmt(m.lenX, DIGITS)},\\quad \\angle(x_t, y_t) = ${texAngle(m.angleXY)}` };
+}
+
+/** A label for a length: "|x_t| = 0.383" (rich text: the t is lowered). */
+export const lengthLabel = (name: 'x' | 'y', len: number): string => `|${name}_t| = ${fmt(len, DIGITS)}`;
+
+/** The frame at t's label in the chord and slerp views: "lerp t=0.5". */
+export const frameLabel = (kind: 'lerp' | 'slerp', t: number): string => `${kind} t = ${weight(t)}`;
+
+/** The chord and slerp views' note. */
+export function partsNote(m: CircleModel, chord: boolean): string {
+  if (Math.abs(m.theta) < 1e-9) return '두 프레임이 같아 나눌 각도가 없습니다.';
+  if (m.opposite)
+    return '정반대 프레임: 현이 원점을 지나, 원점을 넘는 조각에서 방향이 180° 뒤집힙니다 (원점에는 방향이 없어 나머지는 0°). slerp 는 두 길이 똑같이 짧아 반시계 방향(+180°)으로 돕니다.';
+  return chord
+    ? '길이는 같게 나눴지만 각도는 가운데가 크고 양 끝이 작습니다. ($n$ 을 바꿔 보세요)'
+    : '호를 나누면 각도가 모두 같습니다: 일정한 각속도. (점선: 현을 나눈 경우)';
 }

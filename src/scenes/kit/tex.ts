@@ -11,11 +11,48 @@ export function renderTex(el: HTMLElement, tex: string, inline = false): void {
   katex.render(tex, el, { displayMode: !inline, throwOnError: false, strict: 'ignore', output: 'html' });
 }
 
+const prose = new WeakMap<HTMLElement, string>();
+
+/** `$…$`: a formula inside a line of prose. */
+const INLINE = /\$([^$]+)\$/g;
+
+/**
+ * Shows a line of prose in `el` with its formulas typeset: every `$…$` part is inline KaTeX, the
+ * words between stay plain text (with rich-text subscripts); unchanged text is left alone.
+ */
+export function setProse(el: HTMLElement, text: string): void {
+  if (prose.get(el) === text) return;
+  prose.set(el, text);
+  const parts: Node[] = [];
+  let at = 0;
+  for (const m of text.matchAll(INLINE)) {
+    if (m.index > at) parts.push(plain(text.slice(at, m.index)));
+    const math = Object.assign(document.createElement('span'), { className: 'readout-math' });
+    katex.render(m[1], math, { displayMode: false, throwOnError: false, strict: 'ignore', output: 'html' });
+    parts.push(math);
+    at = m.index + m[0].length;
+  }
+  if (at < text.length) parts.push(plain(text.slice(at)));
+  el.replaceChildren(...parts);
+}
+
+/** A run of words: a text node, or a span when it has subscripts. */
+function plain(text: string): Node {
+  if (!text.includes('_')) return document.createTextNode(text);
+  const span = document.createElement('span');
+  setRichText(span, text);
+  return span;
+}
+
 /** A readout block: a caption line and a formula element under it, appended to `parent`. */
 export function texBlock(parent: HTMLElement, caption?: string): HTMLElement {
   const wrap = document.createElement('div');
   wrap.className = 'readout-block';
-  if (caption) wrap.append(Object.assign(document.createElement('p'), { className: 'readout-caption', textContent: caption }));
+  if (caption) {
+    const p = Object.assign(document.createElement('p'), { className: 'readout-caption' });
+    setProse(p, caption);
+    wrap.append(p);
+  }
   const f = document.createElement('div');
   f.className = 'readout-tex';
   wrap.append(f);
@@ -45,7 +82,7 @@ export function texLines(
       const b = blocks[i];
       b.wrap.hidden = tex === null;
       if (tex === null) return;
-      setRichText(b.cap, caption);
+      setProse(b.cap, caption);
       b.cap.hidden = caption === '';
       renderTex(b.tex, tex);
     },

@@ -6,7 +6,8 @@ import { aim, Stroke, type Knob } from '../kit/2d/shapes';
 import { LabelSpots } from '../kit/2d/label-layout';
 import { Arrow } from '../kit/arrow';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, RAD } from '../kit/constants';
-import { fmt, fmtAngle } from '../kit/format';
+import { fmtAngle } from '../kit/format';
+import { xy } from './text';
 import type { Rotation2DModel, Rotation2DState } from './logic';
 
 /** The smallest half height in view (world units). */
@@ -24,7 +25,6 @@ export function extentFor(r: number) {
 }
 
 /** "(0.87, −0.50)". */
-const xy = (v: readonly number[]) => `(${fmt(v[0], 2)}, ${fmt(v[1], 2)})`;
 /** True when the tip a is (almost) at (x, y). */
 const near = (a: readonly number[], x: number, y: number) => Math.hypot(a[0] - x, a[1] - y) < 0.06;
 

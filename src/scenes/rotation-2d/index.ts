@@ -7,12 +7,11 @@ import { defineScene, type SceneKit } from '../kit/scene';
 import { createStage2D } from '../kit/2d/stage';
 import { createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { ACCENT, AXIS_X, AXIS_Y } from '../kit/constants';
-import { renderTex, texBlock } from '../kit/tex';
+import { renderTex, setProse, texBlock } from '../kit/tex';
 import { fmt, texAngle, texMatrix } from '../kit/format';
 import { rotation2dModel, type Rotation2DModel } from './logic';
 import { extentFor, Figure } from './figure';
-import { rotation2dNote } from './text';
-import { setRichText } from '../kit/rich-text';
+import { DIGITS, rotation2dNote } from './text';
 
 const LIMIT = 1.5;
 
@@ -21,18 +20,18 @@ function readout(host: HTMLElement): (kit: SceneKit<'rotation-2d'>, m: Rotation2
   const texR = texBlock(host);
   const texInv = texBlock(host);
   const note = host.appendChild(Object.assign(document.createElement('p'), { className: 'readout-caption' }));
-  // Two decimals, and the result on a row of its own: on one row it ran past the panel for negative entries.
-  const c = (v: number) => fmt(v, 2);
+  // The result on a row of its own: on one row it ran past the panel for negative entries.
+  const c = (v: number) => fmt(v, DIGITS);
   return ({ state }, m) => {
     const r = m.r;
     renderTex(
       texR,
-      `\\begin{aligned} R(${texAngle(state.theta)})\\,p &= \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${fmt(state.x, 2)} \\\\ ${fmt(state.y, 2)} \\end{bmatrix} \\\\ &= \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}} \\end{aligned}`,
+      `\\begin{aligned} R(${texAngle(state.theta)})\\,p &= \\begin{bmatrix} \\color{${AXIS_X}}{${c(r[0])}} & \\color{${AXIS_Y}}{${c(r[1])}} \\\\ \\color{${AXIS_X}}{${c(r[2])}} & \\color{${AXIS_Y}}{${c(r[3])}} \\end{bmatrix} \\begin{bmatrix} ${c(state.x)} \\\\ ${c(state.y)} \\end{bmatrix} \\\\ &= \\color{${ACCENT}}{\\begin{bmatrix} ${c(m.pOut[0])} \\\\ ${c(m.pOut[1])} \\end{bmatrix}} \\end{aligned}`,
     );
     // RᵀR is computed (always I for a rotation, which it says so rather than spelling the matrix past the panel's edge).
-    const rtr = m.orthogonal ? 'I' : texMatrix(m.rtr, 2, 3);
-    renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, 3)},\\quad R^TR = ${rtr}`);
-    setRichText(note, rotation2dNote(state, m));
+    const rtr = m.orthogonal ? 'I' : texMatrix(m.rtr, 2, DIGITS);
+    renderTex(texInv, `R^{-1} = R^T = ${texMatrix(m.rt, 2, DIGITS)},\\quad R^TR = ${rtr}`);
+    setProse(note, rotation2dNote(state, m));
   };
 }
 

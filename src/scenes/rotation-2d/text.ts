@@ -3,7 +3,14 @@
 import { fmt, operand } from '../kit/format';
 import type { Rotation2DModel, Rotation2DState } from './logic';
 
+/** Decimals of every number the scene shows: its labels, matrices and note alike. */
+export const DIGITS = 2;
+
+/** A point for a label: "(0.87, 0.50)". */
+export const xy = (v: readonly number[]): string => `(${fmt(v[0], DIGITS)}, ${fmt(v[1], DIGITS)})`;
+
+/** The note under the matrices ($…$: inline TeX). */
 export function rotation2dNote(s: Rotation2DState, m: Rotation2DModel): string {
-  if (m.atOrigin) return 'p 가 원점이면 어떤 θ 로 돌려도 그대로 원점입니다.';
-  return `열(column) = 돌아간 basis: 1열 x′ (빨강), 2열 y′ (초록). Rp = ${fmt(s.x, 2)}·x′ + ${operand(fmt(s.y, 2))}·y′ (점선). 점·축 끝을 끌어 보세요.`;
+  if (m.atOrigin) return '$p$ 가 원점이면 어떤 $\\theta$ 로 돌려도 그대로 원점입니다.';
+  return `열(column) = 돌아간 basis: 1열 $x'$ (빨강), 2열 $y'$ (초록). $Rp = ${fmt(s.x, DIGITS)}\\,x' + ${operand(fmt(s.y, DIGITS))}\\,y'$ (점선). 점·축 끝을 끌어 보세요.`;
 }
