@@ -94,7 +94,7 @@ describe('euler-gimbal scene model', () => {
     expect(zyx.ghost!.same).toBe(true);
     expect(zyx.lock).toBe('locked');
     expect(zyx.lockSign).toBe(-1);
-    expect(zyx.lockNote).toContain('a₀ − a₂');
+    expect(zyx.lockNote).toContain('($a_0 - a_2$ 만 의미');
     expect(gimbalModel({ order: 'XYZ', kind: 'fixed', angles: [90, 90, 90], demo: 'equivalence' }).ghost!.same).toBe(true);
     expect(gimbalModel({ order: 'XYZ', kind: 'euler', angles: [90, 90, 90], demo: 'equivalence' }).ghost!.same).toBe(false);
     const zyxFixed = gimbalModel({ order: 'ZYX', kind: 'fixed', angles: [90, 90, 90], demo: 'equivalence' });
@@ -215,22 +215,26 @@ describe('euler-gimbal scene model', () => {
 });
 
 describe('euler-gimbal captions near the lock', () => {
-  it('a₁ = 89.9999°: "Ry(89.9999°)", |cos a₁| = 1.7×10⁻⁶ and "근접" — not "Ry(90°)" with |cos a₁| = 0.000', () => {
+  it('a₁ = 89.9999°: "R_y(89.9999°)", |cos a₁| = 1.7×10⁻⁶ and "근접" — not "R_y(90°)" with |cos a₁| = 0.000 (all inline TeX)', () => {
     const angles: [number, number, number] = [30, 89.9999, 20];
     const m = gimbalModel({ order: 'ZYX', kind: 'euler', angles, demo: 'none' });
     expect(m.lock).toBe('near');
     expect(m.lockDistance).toBeCloseTo(Math.cos((89.9999 * Math.PI) / 180), 15);
-    expect(m.lockNote).toBe('gimbal lock 근접 (|cos a₁| = 1.7×10⁻⁶, lock 은 a₁ = ±90°): 바깥 링(z)과 안쪽 링(x)의 축이 거의 겹칩니다.');
-    expect(productCaption('ZYX', 'euler', angles)).toBe('ZYX Euler (moving axes): R = Rz(30°) Ry(89.9999°) Rx(20°)');
+    expect(m.lockNote).toBe(
+      'gimbal lock 근접 ($|\\cos a_1| = 1.7 \\times 10^{-6}$, lock 은 $a_1 = \\pm 90^\\circ$): 바깥 링(z)과 안쪽 링(x)의 축이 거의 겹칩니다.',
+    );
+    expect(productCaption('ZYX', 'euler', angles)).toBe(
+      'ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(89.9999^\\circ) R_x(20^\\circ)$',
+    );
     // exactly at the lock: locked, and the caption says 90°
     const at = gimbalModel({ order: 'ZYX', kind: 'euler', angles: [30, 90, 20], demo: 'none' });
     expect(at.lock).toBe('locked');
-    expect(at.lockNote).toMatch(/^gimbal lock \(\|cos a₁\| = 0\.000\)/);
-    expect(productCaption('ZYX', 'euler', [30, 90, 20])).toBe('ZYX Euler (moving axes): R = Rz(30°) Ry(90°) Rx(20°)');
+    expect(at.lockNote).toMatch(/^gimbal lock \(\$\|\\cos a_1\| = 0\.000\$\)/);
+    expect(productCaption('ZYX', 'euler', [30, 90, 20])).toBe('ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(90^\\circ) R_x(20^\\circ)$');
     // proper orders: |sin a₁| near 0°
     const zxz = gimbalModel({ order: 'ZXZ', kind: 'euler', angles: [10, 0.0001, 20], demo: 'none' });
     expect(zxz.lock).toBe('near');
-    expect(zxz.lockNote).toContain('|sin a₁| = 1.7×10⁻⁶, lock 은 a₁ = 0° 또는 180°');
+    expect(zxz.lockNote).toContain('$|\\sin a_1| = 1.7 \\times 10^{-6}$, lock 은 $a_1 = 0^\\circ$ 또는 $180^\\circ$');
     expect(lockMeasureText(0.25, 'free')).toBe('0.250');
   });
 

@@ -24,7 +24,7 @@ import { ACCENT, AXIS_COLORS, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { gimbalModel, ringsOf, type GimbalModel } from './logic';
-import { anglesText, kindName, ringLetter } from './text';
+import { anglesText, kindName, lockLabel, ringLabel, ringLetter } from './text';
 
 export const CENTER: Vec3 = [0, 2.5, 0];
 const RADII = [2.25, 1.9, 1.55] as const;
@@ -187,7 +187,7 @@ export class GimbalFigure {
       ring.aligned.rotation.set(...ALIGN[r.axis]);
       placeMatrix(ring.group.matrix, r.frame);
       ring.group.matrixWorldNeedsUpdate = true;
-      this.labels.set(`ring${k}`, `a${r.slider} (${ringLetter(s.kind, r.axis, r.slider)})`);
+      this.labels.set(`ring${k}`, ringLabel(r.slider, ringLetter(s.kind, r.axis, r.slider)));
     });
     placeMatrix(this.plane.matrix, rings[2].frame);
     this.plane.matrixWorldNeedsUpdate = true;
@@ -206,7 +206,7 @@ export class GimbalFigure {
       this.lockAxis.matrixWorldNeedsUpdate = true;
       this.labels.set(
         'lock',
-        m.lock === 'locked' ? `gimbal lock: a${m.rings[0].slider}, a${m.rings[2].slider} → 같은 축` : 'gimbal lock 근접',
+        m.lock === 'locked' ? lockLabel(m.rings[0].slider, m.rings[2].slider) : 'gimbal lock 근접',
       );
     }
     this.labels.show('lock', glow);

@@ -8,14 +8,13 @@ import type { MountScene } from '../types';
 import { defineScene, type Animation, type SceneKit } from '../kit/scene';
 import { createStage3D } from '../kit/3d/stage';
 import { ACCENT } from '../kit/constants';
-import { renderTex, texBlock } from '../kit/tex';
+import { renderTex, setProse, texBlock } from '../kit/tex';
 import { texMatrix } from '../kit/format';
 import { Views } from '../kit/views';
 import { partialAngles } from './logic';
 import { GimbalFigure } from './figure';
 import { applyLockPose, EquivalenceView, FreeView, GhostPanel, KindGhostView, LockView, type DemoView } from './views';
 import { productCaption, sliderName } from './text';
-import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 type Demo = Kit['state']['demo'];
@@ -49,9 +48,9 @@ function mainReadout(kit: Kit, fig: GimbalFigure): () => void {
     const s = kit.state;
     const a = fig.angles();
     const m = fig.modelOf(a);
-    setRichText(caption, productCaption(s.order, s.kind, a));
+    setProse(caption, productCaption(s.order, s.kind, a));
     renderTex(texR, `R = ${texMatrix(m.R, 3, 3)}`);
-    setRichText(status, m.lockNote);
+    setProse(status, m.lockNote);
     status.style.color = m.lock === 'free' ? '' : ACCENT;
     status.style.fontWeight = m.lock === 'locked' ? '700' : '';
   };

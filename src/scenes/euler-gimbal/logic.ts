@@ -9,7 +9,6 @@
 // by a2 about o2 and their inner ring by a0 about o0: the last fixed-axis turn is the outermost.
 import { euler, mat3, toDegrees, toRadians, vec, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../../math';
 import { fmtSci } from '../kit/format';
-import { ANGLE_NAMES } from './text';
 
 export type GimbalDemo = 'none' | 'lock' | 'equivalence' | 'ghost';
 
@@ -176,22 +175,23 @@ export function gimbalModel(s: GimbalState): GimbalModel {
   return { R, rings, lockDistance: d, lock, lockSign, outerInnerAngle, lockNote: lockNote(s, rings, d, lock, lockSign), ghost };
 }
 
-/** |cos a₁| or |sin a₁| as shown: three decimals, a small value near the lock in scientific notation (never "0.000" unless locked). */
+/** |cos a₁| or |sin a₁| as shown (TeX): three decimals, a small value near the lock in scientific notation (never "0.000" unless locked). */
 export function lockMeasureText(d: number, lock: LockLevel): string {
-  return lock === 'locked' || d >= 1e-3 ? d.toFixed(3) : fmtSci(d);
+  return lock === 'locked' || d >= 1e-3 ? d.toFixed(3) : fmtSci(d, true);
 }
 
 function lockNote(s: GimbalState, rings: readonly Ring[], d: number, lock: LockLevel, sign: number): string {
   const proper = euler.isProper(s.order);
-  const measure = `${proper ? '|sin a₁|' : '|cos a₁|'} = ${lockMeasureText(d, lock)}`;
-  const singular = proper ? 'a₁ = 0° 또는 180°' : 'a₁ = ±90°';
+  // The note is prose with inline TeX ($…$).
+  const measure = `$${proper ? '|\\sin a_1|' : '|\\cos a_1|'} = ${lockMeasureText(d, lock)}$`;
+  const singular = proper ? '$a_1 = 0^\\circ$ 또는 $180^\\circ$' : '$a_1 = \\pm 90^\\circ$';
   if (lock === 'free') return `gimbal lock 아님 (${measure}; lock 은 ${singular}).`;
   const outer = AXIS_NAMES[rings[0].axis];
   const inner = AXIS_NAMES[rings[2].axis];
-  const i0 = ANGLE_NAMES[rings[0].slider],
-    i2 = ANGLE_NAMES[rings[2].slider];
-  const combo = sign > 0 ? `${i0} + ${i2}` : `${i0} − ${i2}`;
+  const i0 = `a_${rings[0].slider}`,
+    i2 = `a_${rings[2].slider}`;
+  const combo = sign > 0 ? `$${i0} + ${i2}$` : `$${i0} - ${i2}$`;
   if (lock === 'near')
     return `gimbal lock 근접 (${measure}, lock 은 ${singular}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 거의 겹칩니다.`;
-  return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → ${i0}, ${i2} 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`;
+  return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → $${i0}, ${i2}$ 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`;
 }

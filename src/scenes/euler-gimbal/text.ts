@@ -22,12 +22,18 @@ export function sliderName(order: EulerOrder, kind: EulerKind, i: number): strin
   return kind === 'euler' ? `${ANGLE_NAMES[i]}: ${a.toLowerCase()}${PRIMES[i]} 축 (°)` : `${ANGLE_NAMES[i]}: 고정 ${a} 축 (°)`;
 }
 
-/** "XYZ Euler (moving axes): R = Rx(30°) Ry(45°) Rz(60°)", the product in the kind's order. */
+/** "XYZ Euler (moving axes): $R = R_x(30^\circ) R_y(45^\circ) R_z(60^\circ)$", the product in the kind's order. */
 export function productCaption(order: EulerOrder, kind: EulerKind, a: Vec3): string {
-  const f = (i: number) => `R${order[i].toLowerCase()}(${angleText(a[i])}°)`;
+  const f = (i: number) => `R_${order[i].toLowerCase()}(${angleText(a[i])}^\\circ)`;
   const product = kind === 'euler' ? `${f(0)} ${f(1)} ${f(2)}` : `${f(2)} ${f(1)} ${f(0)}`;
-  return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: R = ${product}`;
+  return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: $R = ${product}$`;
 }
+
+/** A ring's label: "a₀ (x)", "a₁ (y′)" (rich text: the index is lowered, as a_1 in the readout). */
+export const ringLabel = (slider: number, letter: string): string => `a_${slider} (${letter})`;
+
+/** The lock label: "gimbal lock: a₀, a₂ → 같은 축" (rich text). */
+export const lockLabel = (outer: number, inner: number): string => `gimbal lock: a_${outer}, a_${inner} → 같은 축`;
 
 /** "(60, −45, 30)" for plain text. */
 export const anglesText = (v: Vec3): string => `(${v.map(angleText).join(', ')})`;

@@ -4,13 +4,12 @@
 // angles). All draw the shared figure; the two ghost views add the equation under the readout.
 import type { View } from '../kit/views';
 import type { SceneKit } from '../kit/scene';
-import { renderTex, texBlock } from '../kit/tex';
+import { renderTex, setProse, texBlock } from '../kit/tex';
 import { fmt } from '../kit/format';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { demoAngles, EQUIVALENCE, lockPose, sameOrientationPairs, type Ghost } from './logic';
 import type { GimbalFigure } from './figure';
 import { anglesText, kindName, texSide } from './text';
-import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 
@@ -107,7 +106,7 @@ abstract class GhostView extends FreeView {
     const ga = fig.ghostDrawn ?? g.angles;
     // Compare what is drawn now (both sides partial during the step-through).
     const diff = maxDiff(fig.modelOf(a).R, euler.toMat3(rad(ga), g.order, g.kind));
-    setRichText(this.ghostPanel.caption, this.captionText(g, diff, fig.ghostDrawn !== null));
+    setProse(this.ghostPanel.caption, this.captionText(g, diff, fig.ghostDrawn !== null));
     renderTex(this.ghostPanel.tex, `${texSide(s.order, s.kind, a)} ${diff <= 1e-9 ? '=' : '\\neq'} ${texSide(g.order, g.kind, ga)}`);
   }
 
@@ -136,7 +135,7 @@ export class EquivalenceView extends GhostView {
     const name = `${s.order} ${kindName(s.kind)}`;
     return diff <= 1e-9
       ? `${name}: 두 각도가 같은 orientation (최대 차이 ${fmt(diff, 3)}) ✓`
-      : `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). (90, 90, 90) = (0, 90, 0) 이 성립하는 것: ${EQUIVALENT_IN}`;
+      : `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). $(90^\\circ, 90^\\circ, 90^\\circ) = (0^\\circ, 90^\\circ, 0^\\circ)$ 이 성립하는 것: ${EQUIVALENT_IN}`;
   }
 }
 
