@@ -9,11 +9,10 @@ import { createStage3D, type Stage3D, type Stage3DOptions } from '../kit/3d/stag
 import { createDrag, type Drag3D } from '../kit/3d/drag';
 import { DirectionSliders } from '../kit/3d/direction';
 import { LabelLayer } from '../kit/labels';
-import { texLines } from '../kit/tex';
+import { setProse, texLines } from '../kit/tex';
 import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
 import { axisAngleText } from './text';
-import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
@@ -28,7 +27,7 @@ function axisAngleReadout(parent: HTMLElement): (m: AxisAngleModel, thetaDeg: nu
   return (m, thetaDeg) => {
     const text = axisAngleText(m, thetaDeg);
     text.lines.forEach((l, i) => lines.line(i, l?.caption ?? '', l?.tex ?? null));
-    setRichText(lines.note, text.note);
+    setProse(lines.note, text.note);
     lines.note.hidden = !text.note;
   };
 }

@@ -50,9 +50,9 @@ export function axisAngleModel(s: AxisAngleState): AxisAngleModel {
   const bRot = vec.add(vec.scale(b, cos), vec.scale(rxb, sin));
   const radius = zeroAxis ? 0 : vec.length(b);
   let note = '';
-  if (zeroAxis) note = '축의 길이가 0 입니다: 회전축이 없으므로 p 는 그대로 남습니다.';
-  else if (vec.length(s.p) === 0) note = 'p = 0: 원점은 어떤 축으로 돌려도 그대로입니다.';
-  else if (radius < 1e-9 * Math.max(1, vec.length(s.p))) note = 'p 가 축과 평행합니다: b = 0 이라 회전해도 p 는 그대로입니다.';
+  if (zeroAxis) note = '축의 길이가 0 입니다: 회전축이 없으므로 $p$ 는 그대로 남습니다.';
+  else if (vec.length(s.p) === 0) note = '$p = 0$: 원점은 어떤 축으로 돌려도 그대로입니다.';
+  else if (radius < 1e-9 * Math.max(1, vec.length(s.p))) note = '$p$ 가 축과 평행합니다: $b = 0$ 이라 회전해도 $p$ 는 그대로입니다.';
   return {
     r,
     zeroAxis,

@@ -1,10 +1,10 @@
-// What the `axis-angle` readout says, as strings (KaTeX and plain text): Rodrigues' three terms
+// What the `axis-angle` readout says, as strings (KaTeX, and prose with inline KaTeX): Rodrigues' three terms
 // with numbers, θ with a and b, and a note for degenerate cases. Pure: tested without a browser.
 import { fmt, fmtShort } from '../kit/format';
 import type { Vec3 } from '../../math';
 import type { AxisAngleModel } from './logic';
 
-/** One readout line: a plain-text caption and a KaTeX formula. */
+/** One readout line: a caption (prose, `$…$` inline TeX) and a KaTeX formula. */
 export interface ReadoutLine {
   readonly caption: string;
   readonly tex: string;
@@ -19,8 +19,8 @@ export interface AxisAngleText {
 /** The caption of a zero axis: nothing turns, and there is no formula to fill in. */
 export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
 // One line each at the panel's 16 px (the formula under the first names R).
-const RODRIGUES = 'cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p)';
-const PARTS = 'a = (p·r̂)r̂ 는 그대로, b = p − a 는 θ 회전';
+const RODRIGUES = '$\\cos\\theta\\,p + (1 - \\cos\\theta)(p \\cdot \\hat r)\\,\\hat r + \\sin\\theta\\,(\\hat r \\times p)$';
+const PARTS = '$a = (p \\cdot \\hat r)\\,\\hat r$ 는 그대로, $b = p - a$ 는 $\\theta$ 회전';
 
 const short = (x: number, d = 2): string => fmtShort(x, d);
 const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
