@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { MathUtils, Quaternion, Vector2, Vector3 } from 'three';
 import { complexModel, turnCurves, tOnSlerpArc } from '../../src/scenes/complex-plane/logic';
-import { cosText, multiplyLines, slerpText } from '../../src/scenes/complex-plane/text';
+import { conjugateNote, cosText, cx, DIGITS, multiplyLines, slerpText } from '../../src/scenes/complex-plane/text';
 
 const base = { theta: 30, phi: 60, t: 0.5, r: 1, view: 'multiply' as const };
 const rad = MathUtils.degToRad;
@@ -214,9 +214,23 @@ describe('complex-plane captions say exactly what the numbers are', () => {
     expect(lines[1][0]).toContain('0/0');
     expect(lines[1][1]).toBe("q_1' = i\\,q_0 = 0.000 + 1.000i");
     expect(lines[1][1]).not.toContain('\\frac');
-    expect(note).toContain('i·q₀');
+    expect(note).toContain('약속으로 $i\\,q_0$');
+    expect(lines[1][0]).toContain('$(q_1 - \\cos\\alpha\\, q_0)/\\sin\\alpha = 0/0$');
     // An ordinary pair still shows the formula.
     expect(slerpText(complexModel({ ...base, view: 'slerp', theta: 20, phi: 80 })).lines[1][1]).toMatch(/^q_1' = \\frac/);
+  });
+
+  it('"켤레와 역" (@slide complex-properties, θ = 40°): label and readout show z at the same DIGITS, "0.766 + 0.643i"; r and 1/r in TeX', () => {
+    expect(DIGITS).toBe(3);
+    const m = complexModel({ ...base, view: 'conjugate', theta: 40 });
+    // The label writes `z = ${cx(m.z)}`, the readout's first line `z = ${cx(m.z)}`: one string, 0.766 (never 0.77 beside 0.766).
+    expect(cx(m.z)).toBe('0.766 + 0.643i');
+    expect(cx(m.zc)).toBe('0.766 − 0.643i');
+    expect(conjugateNote(1)).toBe('$r = 1$ 이면 $z^* = z^{-1}$ (역회전). $r$ 을 바꾸면 $z^{-1}$ 은 길이 $1/r$ 로 갈라집니다.');
+    expect(conjugateNote(0.8)).toBe('$r = 0.800$: $z^*$ 는 길이 $r$, $z^{-1}$ 은 같은 방향에 길이 $1/r = 1.250$.');
+    expect(multiplyLines(complexModel({ ...base, view: 'multiply', theta: 30, phi: 60 }), 30, 60)[0][0]).toBe(
+      '곱셈 $(a + bi)(c + di) = (ac - bd) + (bc + ad)i$',
+    );
   });
 
   it('the normalised-lerp point is not labelled where nlerp is undefined (opposite inputs at t = 0.5)', () => {

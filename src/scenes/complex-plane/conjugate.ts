@@ -8,6 +8,8 @@ import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
 import { fmt } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import { cx, type Figure } from './figure';
+import { conjugateNote, DIGITS } from './text';
+import { setProse } from '../kit/tex';
 
 export class ConjugateView extends View2D<Figure> {
   readonly controls = ['r'];
@@ -71,20 +73,17 @@ export class ConjugateView extends View2D<Figure> {
     f.arc(this.arcs[1], 0.38, 0, -theta);
     k1.at(m.z.re, m.z.im);
     k2.at(m.zc.re, m.zc.im);
-    f.label('a', `z = ${cx(m.z, 2)}`, ACCENT, m.z);
-    f.label('b', unit ? `z* = z⁻¹ = ${cx(m.zc, 2)}` : `z* = ${cx(m.zc, 2)}`, PURPLE, m.zc);
-    f.label('c', `z⁻¹ = ${cx(m.zinv, 2)}`, TEAL, unit ? null : m.zinv);
+    f.label('a', `z = ${cx(m.z)}`, ACCENT, m.z);
+    f.label('b', unit ? `z* = z⁻¹ = ${cx(m.zc)}` : `z* = ${cx(m.zc)}`, PURPLE, m.zc);
+    f.label('c', `z⁻¹ = ${cx(m.zinv)}`, TEAL, unit ? null : m.zinv);
   }
 
   readout(): void {
     const m = this.f.model;
     const { line, note } = this.lines;
     line(0, '', `z = ${cx(m.z)},\\ z^* = ${cx(m.zc)}`);
-    line(1, 'r = |z| = √(x² + y²)', `z^{-1} = \\frac{z^*}{r^2} = ${cx(m.zinv)},\\quad r = ${fmt(m.absZ, 3)}`);
-    line(2, '', `z z^* = r^2 = ${fmt(m.zzc.re, 3)},\\quad z z^{-1} = ${cx(m.zzinv, 3)}`);
-    note.textContent =
-      Math.abs(m.absZ - 1) < 1e-9
-        ? 'r = 1 이면 z* = z⁻¹ (역회전). r 을 바꾸면 z⁻¹ 은 길이 1/r 로 갈라집니다.'
-        : `r = ${fmt(m.absZ, 2)}: z* 는 길이 r, z⁻¹ 은 같은 방향에 길이 1/r = ${fmt(1 / m.absZ, 2)}.`;
+    line(1, '$r = |z| = \\sqrt{x^2 + y^2}$', `z^{-1} = \\frac{z^*}{r^2} = ${cx(m.zinv)},\\quad r = ${fmt(m.absZ, DIGITS)}`);
+    line(2, '', `z z^* = r^2 = ${fmt(m.zzc.re, DIGITS)},\\quad z z^{-1} = ${cx(m.zzinv)}`);
+    setProse(note, conjugateNote(m.absZ));
   }
 }

@@ -6,10 +6,12 @@ import type { Arrow } from '../kit/arrow';
 import type { Dot, Knob, Stroke } from '../kit/2d/shapes';
 import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
-import { fmtAngle, texAngle } from '../kit/format';
+import { fmtAngle, fmtShort, texAngle } from '../kit/format';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
 import { cx, type Figure } from './figure';
+import { DIGITS, HALF_ANGLE_NOTE } from './text';
+import { setProse } from '../kit/tex';
 
 const PLAY_SECONDS = 4;
 
@@ -86,16 +88,15 @@ export class HalfAngleView extends View2D<Figure> {
   readout(): void {
     const m = this.f.model;
     const { line, note } = this.lines;
-    line(0, 'half-angle: q = cos(θ/2) + i sin(θ/2)', `q = ${cx(m.q)},\\quad -q = ${cx(m.negq)}`);
+    line(0, 'half-angle: $q = \\cos(\\theta/2) + i\\sin(\\theta/2)$', `q = ${cx(m.q)},\\quad -q = ${cx(m.negq)}`);
     const same = Math.hypot(m.qpq.re - m.nqpnq.re, m.qpq.im - m.nqpnq.im) < 1e-12;
     line(
       1,
-      'p = 0.75 를 두 번 반씩 돌림',
+      `$p = ${fmtShort(m.p.re, DIGITS)}$ 를 두 번 반씩 돌림`,
       same ? `q\\,p\\,q = (-q)\\,p\\,(-q) = ${cx(m.qpq)}` : `q\\,p\\,q = ${cx(m.qpq)},\\ (-q)\\,p\\,(-q) = ${cx(m.nqpnq)}`,
     );
     line(2, '', `p\\,e^{i\\theta} = p\\,e^{i\\,${texAngle(this.f.kit.state.theta)}} = ${cx(m.rotated)}`);
-    note.textContent =
-      'q 와 −q 는 원 위에서 180° 떨어져 있지만 같은 회전입니다: θ 가 한 바퀴(360°) 도는 동안 q 는 반원(180°)만 갑니다. 재생해 보세요.';
+    setProse(note, HALF_ANGLE_NOTE);
   }
 
   play(): Animation {

@@ -9,8 +9,8 @@ import { ACCENT, PURPLE, TEAL } from '../kit/constants';
 import { fmtAngle, operand } from '../kit/format';
 import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
-import { multiplyLines } from './text';
-import { setRichText } from '../kit/rich-text';
+import { MULTIPLY_NOTE, multiplyLines } from './text';
+import { setProse } from '../kit/tex';
 
 export class MultiplyView extends View2D<Figure> {
   readonly controls = ['phi'];
@@ -62,6 +62,6 @@ export class MultiplyView extends View2D<Figure> {
     const { theta, phi } = this.f.kit.state;
     const { line, note } = this.lines;
     multiplyLines(m, theta, phi).forEach(([caption, tex], i) => line(i, caption, tex));
-    setRichText(note, '길이 1 인 복소수를 곱하면 각도가 더해지고 길이는 1 그대로입니다. 점을 끌어 보세요 (z₁z₂ 를 끌면 φ 가 바뀝니다).');
+    setProse(note, MULTIPLY_NOTE);
   }
 }

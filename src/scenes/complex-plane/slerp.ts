@@ -14,7 +14,7 @@ import { View2D } from '../kit/2d/view';
 import { turnCurves, tOnSlerpArc } from './logic';
 import type { Figure } from './figure';
 import { slerpText } from './text';
-import { setRichText } from '../kit/rich-text';
+import { setProse } from '../kit/tex';
 
 const SAMPLES = 65;
 
@@ -158,7 +158,7 @@ export class SlerpView extends View2D<Figure> {
   readout(): void {
     const { lines, note } = slerpText(this.f.model);
     lines.forEach(([caption, tex], i) => this.lines.line(i, caption, tex));
-    setRichText(this.lines.note, note);
+    setProse(this.lines.note, note);
   }
 
   hide(): void {
