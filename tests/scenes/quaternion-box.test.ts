@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { BOX_POSITION, P, negatedAngle, quaternionBoxModel } from '../../src/scenes/quaternion-box/logic';
-import { boxLabels, boxLines } from '../../src/scenes/quaternion-box/text';
+import { boxLabels, boxLines, DIGITS } from '../../src/scenes/quaternion-box/text';
 
 const close = (a: readonly number[], b: readonly number[], digits = 12) => a.forEach((x, i) => expect(x).toBeCloseTo(b[i], digits));
 const q4 = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
@@ -84,12 +84,26 @@ describe('quaternion-box text', () => {
     expect(labels.turned).toBe('p′ = (−q) p (−q)⁻¹');
     expect(labels.axis).toMatch(/^−r̂, [−-]270°$/);
     const caption = boxLines(m, s)[0].caption;
-    expect(caption).toContain('−2π − θ');
+    expect(caption).toContain('$\\phi = -2\\pi - \\theta$');
     expect(caption).toMatch(/[−-]270°/);
     expect(caption).not.toContain('450');
     expect(boxLines(m, s)[2].tex).toContain("p' = (-q)\\,p\\,(-q)^{-1}");
     const plus = box(90, false);
     expect(boxLabels(plus.m, plus.s)).toEqual({ axis: 'r̂, 90°', turned: 'p′ = q p q⁻¹', p: true });
+  });
+
+  it('labels and readout agree on angles and digits (θ = 45°: label "r̂, 45°", caption θ/2 = 22.5°); captions in TeX, p from the model', () => {
+    expect(DIGITS).toBe(3);
+    const { s, m } = box(45, false);
+    expect(boxLabels(m, s).axis).toBe('r̂, 45°');
+    const [q, mat, p] = boxLines(m, s);
+    expect(q.caption).toBe(
+      '$q = (\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\hat r)$, $\\frac{\\theta}{2} = 22.5^\\circ$, $\\hat r = (0,\\ 0,\\ 1)$',
+    );
+    expect(q.tex).toBe('q = (w, x, y, z) = (0.924,\\ 0,\\ 0,\\ 0.383)');
+    expect(mat.caption).toBe('$M =$ setOrientationAndPos($q$, $(0,\\ 3,\\ 0)$) $= [R_q \\mid \\text{위치}]$');
+    expect(p.caption).toBe(`$p = (${m.p.join(',\\ ')})$: 박스와 함께 돎`);
+    expect(p.caption).toBe('$p = (2.5,\\ 2.5,\\ 0)$: 박스와 함께 돎');
   });
 });
 

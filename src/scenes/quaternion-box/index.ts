@@ -7,12 +7,11 @@ import { defineScene } from '../kit/scene';
 import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { ACCENT, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
-import { texLines } from '../kit/tex';
+import { setProse, texLines } from '../kit/tex';
 import type { Vec3 } from '../../math';
 import { quaternionBoxModel, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
 import { boxLabels, boxLines } from './text';
 import { QuaternionBoxFigure } from './figure';
-import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [7, 6.2, 9.4], target: [0, 2.4, 0], grid: 12, axes: 1.5, minDistance: 5, maxDistance: 40 };
@@ -33,7 +32,7 @@ function boxReadout(parent: HTMLElement): (m: QuaternionBoxModel, s: QuaternionB
   lines.note.setAttribute('role', 'status');
   return (m, s) => {
     boxLines(m, s).forEach((l, i) => lines.line(i, l.caption, l.tex));
-    setRichText(lines.note, m.note);
+    setProse(lines.note, m.note);
     lines.note.hidden = !m.note;
   };
 }

@@ -1,7 +1,7 @@
 // What the `quaternion-box` scene says, as strings: the readout's captions and formulas (q or −q,
 // the matrix M, p′) and the labels of the axis arrow and of p′. Pure: tested without a browser.
-import { fmtDeg, fmtShort, texMatrix } from '../kit/format';
-import type { QuaternionBoxModel, QuaternionBoxState } from './logic';
+import { fmtAngle, fmtShort, texAngle, texMatrix } from '../kit/format';
+import { BOX_POSITION, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
 
 export interface BoxLabels {
   readonly axis: string;
@@ -20,18 +20,21 @@ export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
 /** Closer than this (world units), p and p′ share one label. */
 const SAME_SPOT = 0.15;
 
-const short = (x: number, d = 3): string => fmtShort(x, d);
+/** Decimals of the scene's numbers (components, M, p′); angles as fmtAngle, in labels and readout alike. */
+export const DIGITS = 3;
+
+const short = (x: number, d = DIGITS): string => fmtShort(x, d);
 const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(sep);
 
 /** The quaternion's line: its caption (how q or −q is made) and its components. */
 function quatLine(m: QuaternionBoxModel, { angle, negate }: QuaternionBoxState): ReadoutLine {
   const q = m.shown;
   const tex = `${negate ? '-q' : 'q'} = (w, x, y, z) = (${list([q.w, q.x, q.y, q.z], ',\\ ')})`;
-  if (m.zeroAxis) return { caption: negate ? `${NO_AXIS}: −q = −1 도 항등과 같은 회전` : `${NO_AXIS}: 항등 사원수 q = 1`, tex };
-  const phi = negate ? `φ = ${angle < 0 ? '−2π' : '2π'} − θ` : '';
+  if (m.zeroAxis) return { caption: negate ? `${NO_AXIS}: $-q = -1$ 도 항등과 같은 회전` : `${NO_AXIS}: 항등 사원수 $q = 1$`, tex };
+  const phi = negate ? `\\phi = ${angle < 0 ? '-2\\pi' : '2\\pi'} - \\theta` : '';
   const caption = negate
-    ? `−q = (cos φ/2, sin φ/2·(−r̂)), ${phi}: 축 −r̂ 으로 ${fmtDeg(m.negAngle, 0)}, 같은 회전`
-    : `q = (cos θ/2, sin θ/2·r̂), θ/2 = ${fmtDeg(angle / 2)}, r̂ = (${list(m.rHat, ', ')})`;
+    ? `$-q = (\\cos\\frac{\\phi}{2}, \\sin\\frac{\\phi}{2}\\,(-\\hat r))$, $${phi}$: 축 $-\\hat r$ 으로 ${fmtAngle(m.negAngle)}, 같은 회전`
+    : `$q = (\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\hat r)$, $\\frac{\\theta}{2} = ${texAngle(angle / 2)}$, $\\hat r = (${list(m.rHat, ',\\ ')})$`;
   return { caption, tex };
 }
 
@@ -42,11 +45,11 @@ export function boxLines(m: QuaternionBoxModel, s: QuaternionBoxState): readonly
     quatLine(m, s),
     {
       caption: s.negate
-        ? `R(−q) = R(q): 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`
-        : 'M = setOrientationAndPos(q, (0, 3, 0)) = [R_q | 위치]',
-      tex: `M = ${texMatrix(m.m, 4, 3)}`,
+        ? `$R(-q) = R(q)$: 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`
+        : `$M =$ setOrientationAndPos($q$, $(${list(BOX_POSITION, ',\\ ')})$) $= [R_q \\mid \\text{위치}]$`,
+      tex: `M = ${texMatrix(m.m, 4, DIGITS)}`,
     },
-    { caption: 'p = (2.5, 2.5, 0): 박스와 함께 돎', tex: `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})` },
+    { caption: `$p = (${list(m.p, ',\\ ')})$: 박스와 함께 돎`, tex: `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})` },
   ];
 }
 
@@ -55,7 +58,7 @@ export function boxLines(m: QuaternionBoxModel, s: QuaternionBoxState): readonly
  * where p′ = p (θ = 0 or 360°, a zero axis) p′'s label says so and p's is not shown (`p` false).
  */
 export function boxLabels(m: QuaternionBoxModel, { angle, negate }: QuaternionBoxState): BoxLabels {
-  const axis = negate ? `−r̂, ${fmtDeg(m.negAngle, 0)}` : `r̂, ${fmtDeg(angle, 0)}`;
+  const axis = negate ? `−r̂, ${fmtAngle(m.negAngle)}` : `r̂, ${fmtAngle(angle)}`;
   const turned = negate ? 'p′ = (−q) p (−q)⁻¹' : 'p′ = q p q⁻¹';
   const [x, y, z] = m.pRot;
   const p = Math.hypot(x - m.p[0], y - m.p[1], z - m.p[2]) >= SAME_SPOT;
