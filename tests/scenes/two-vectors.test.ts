@@ -35,9 +35,10 @@ describe('two-vectors scene model', () => {
     const robust = twoVectorsModel({ ...v, formula: 'robust' }).note;
     const stable = twoVectorsModel({ ...v, formula: 'stable' }).note;
     expect(robust).toContain('fromUnitVectors');
-    expect(robust).toContain('|v₁ + v₂|/2');
+    expect(robust).toContain('$\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$');
     expect(robust).not.toContain('s = ');
-    expect(stable).toContain('s = √(2(1 + v₁·v₂))');
+    expect(stable).toContain('$s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$');
+    expect(stable).not.toContain('√');
     expect(robust).not.toBe(stable);
     // Its claim holds: robust lands on v₂ to rounding, without acos.
     expect(twoVectorsModel({ ...v, formula: 'robust' }).chosen.error).toBeLessThan(1e-15);
@@ -115,13 +116,13 @@ describe('two-vectors readout text', () => {
     for (const formula of FORMULAS) {
       const m = twoVectorsModel({ v1: [0, 0, 0], v2: [0, 1, 0], formula });
       const t = twoVectorsText(m, formula);
-      expect(t.lines[0].caption).toBe('회전 없음 (v₁ 의 방향이 정의되지 않음)');
+      expect(t.lines[0].caption).toBe('회전 없음 ($v_1$ 의 방향이 정의되지 않음)');
       expect(t.lines[0].tex).toBe('|v_1| = 0');
       expect(t.lines[1].tex).toContain('q &= (1,\\ 0,\\ 0,\\ 0)');
       expect(t.check).toBe('');
     }
     const both = twoVectorsText(twoVectorsModel({ v1: [0, 0, 0], v2: [0, 0, 0], formula: 'basic' }), 'basic');
-    expect(both.lines[0].caption).toBe('회전 없음 (v₁, v₂ 의 방향이 정의되지 않음)');
+    expect(both.lines[0].caption).toBe('회전 없음 ($v_1, v_2$ 의 방향이 정의되지 않음)');
     expect(both.lines[0].tex).toBe('|v_1| = |v_2| = 0');
   });
 
@@ -134,5 +135,10 @@ describe('two-vectors readout text', () => {
     const general = twoVectorsText(twoVectorsModel({ v1: [1, 0, 0], v2: [0, 1, 0], formula: 'basic' }), 'basic');
     expect(general.lines[0].tex).toContain('\\hat r = (0,\\ 0,\\ 1)');
     expect(general.check).toContain('basic');
+    // The landing check is inline TeX, its small errors as 2.2 \times 10^{-16}, never a plain "10⁻¹⁶".
+    expect(general.check).toMatch(/^\$\|q v_1 q\^\{-1\} - v_2\|\$: basic \$/);
+    expect(general.check).not.toMatch(/[⁻¹⁰²³⁴⁵⁶⁷⁸⁹]/);
+    const stable = twoVectorsText(twoVectorsModel({ v1: [1, 0, 0], v2: [1, 0.05, 0], formula: 'stable' }), 'stable');
+    expect(stable.lines[0].caption).toContain('$s = \\sqrt{2(1 + v_1 \\cdot v_2)}$');
   });
 });

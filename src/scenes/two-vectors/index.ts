@@ -13,7 +13,7 @@ import type { Vec3 } from '../../math';
 import { twoVectorsModel } from './logic';
 import { TwoVectorsFigure } from './figure';
 import { twoVectorsText } from './text';
-import { texLines } from '../kit/tex';
+import { setProse, texLines } from '../kit/tex';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
 
 /** The camera's first view and its limits. */
@@ -35,9 +35,9 @@ function twoVectorsReadout(parent: HTMLElement): (m: TwoVectorsModel, f: TwoVect
   return (m, f) => {
     const text = twoVectorsText(m, f);
     text.lines.forEach((l, i) => lines.line(i, l.caption, l.tex));
-    check.textContent = text.check;
+    setProse(check, text.check);
     check.hidden = !text.check;
-    lines.note.textContent = text.note;
+    setProse(lines.note, text.note);
     lines.note.hidden = !text.note;
   };
 }

@@ -115,22 +115,22 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
     case 'zero':
       return '길이가 0 인 벡터는 방향이 없습니다: 항등 사원수 (1, 0, 0, 0) 를 씁니다.';
     case 'parallel':
-      return '두 벡터가 같은 방향: v₁ × v₂ = 0, 돌릴 필요가 없으므로 항등 사원수입니다.';
+      return '두 벡터가 같은 방향: $v_1 \\times v_2 = 0$, 돌릴 필요가 없으므로 항등 사원수입니다.';
     case 'antiparallel':
       if (f === 'basic')
-        return '정반대 방향: v₁ × v₂ = 0 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 v₁ 이 그대로 남습니다 (틀림).';
-      if (f === 'stable') return '정반대 방향: s = 0 이라 r/s 를 계산할 수 없어, v₁ 에 직각인 축으로 180° 회전 q = (0, â) 를 고릅니다.';
-      return '정반대 방향: 180° 회전축은 v₁ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.';
+        return '정반대 방향: $v_1 \\times v_2 = 0$ 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 $v_1$ 이 그대로 남습니다 (틀림).';
+      if (f === 'stable') return '정반대 방향: $s = 0$ 이라 $r/s$ 를 계산할 수 없어, $v_1$ 에 직각인 축으로 180° 회전 $q = (0, \\hat a)$ 를 고릅니다.';
+      return '정반대 방향: 180° 회전축은 $v_1$ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.';
     case 'near-parallel':
       if (f === 'basic')
-        return '거의 평행: v₁·v₂ 가 1 에 가까워 acos 가 자릿수를 잃습니다 (θ 의 오차 ≈ 반올림 / sin θ). stable 공식 (s/2, r/s) 은 acos 를 쓰지 않습니다.';
-      if (f === 'stable') return '거의 평행: s = √(2(1 + v₁·v₂)) ≈ 2 라 나눗셈이 안정적이고, acos 가 필요 없습니다.';
-      return '거의 평행: fromUnitVectors 는 cos(θ/2) = |v₁ + v₂|/2, sin(θ/2) = |v₁ − v₂|/2 를 acos 없이 구하고, 축은 v₁ × (v₂ − v₁) 로 정규화합니다: 작은 각도에서도 정확합니다.';
+        return '거의 평행: $v_1 \\cdot v_2$ 가 1 에 가까워 $\\arccos$ 가 자릿수를 잃습니다 ($\\theta$ 의 오차 $\\approx$ 반올림 $/ \\sin\\theta$). stable 공식 $(s/2, r/s)$ 은 $\\arccos$ 를 쓰지 않습니다.';
+      if (f === 'stable') return '거의 평행: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$ 라 나눗셈이 안정적이고, $\\arccos$ 가 필요 없습니다.';
+      return '거의 평행: fromUnitVectors 는 $\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$, $\\sin\\frac{\\theta}{2} = |v_1 - v_2|/2$ 를 $\\arccos$ 없이 구하고, 축은 $v_1 \\times (v_2 - v_1)$ 로 정규화합니다: 작은 각도에서도 정확합니다.';
     case 'near-antiparallel':
       if (f === 'stable')
-        return `거의 반대 방향: s → 0 이라 1 + v₁·v₂ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 v₂ 에서 벗어남)' : ''}. fromUnitVectors 는 |v₁ − v₂|, |v₁ + v₂| 로 정확하게 계산합니다.`;
-      if (f === 'basic') return '거의 반대 방향: v₁·v₂ ≈ −1 에서 acos 가 자릿수를 잃고, 작은 외적을 정규화합니다.';
-      return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 cos(θ/2), sin(θ/2) 를 구해 정확합니다.';
+        return `거의 반대 방향: $s \\to 0$ 이라 $1 + v_1 \\cdot v_2$ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 $v_2$ 에서 벗어남)' : ''}. fromUnitVectors 는 $|v_1 - v_2|$, $|v_1 + v_2|$ 로 정확하게 계산합니다.`;
+      if (f === 'basic') return '거의 반대 방향: $v_1 \\cdot v_2 \\approx -1$ 에서 $\\arccos$ 가 자릿수를 잃고, 작은 외적을 정규화합니다.';
+      return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 $\\cos\\frac{\\theta}{2}$, $\\sin\\frac{\\theta}{2}$ 를 구해 정확합니다.';
     case 'general':
       return '';
   }

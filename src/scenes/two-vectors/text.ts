@@ -28,17 +28,17 @@ const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).r
 /** Each formula's caption and its line of numbers. */
 const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m: TwoVectorsModel): string }>> = {
   basic: {
-    caption: 'basic (슬라이드, r 정규화): r̂ = (v₁ × v₂)/|v₁ × v₂|, θ = arccos(v₁·v₂), q = (cos θ/2, sin θ/2·r̂)',
+    caption: 'basic (슬라이드, $r$ 정규화): $\\hat r = \\frac{v_1 \\times v_2}{|v_1 \\times v_2|}$, $\\theta = \\arccos(v_1 \\cdot v_2)$, $q = (\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\hat r)$',
     // r̂ = r/|r| has no value when r = v₁ × v₂ = 0 (parallel or opposite): 0/0, not (0, 0, 0).
     tex: (m) =>
       `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${m.crossLength === 0 ? '\\mathbf 0/0' : tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
   },
   stable: {
-    caption: 'stable (Special cases, 정정): s = √(2(1 + v₁·v₂)), q = (s/2, r/s), r = v₁ × v₂ (정규화 안 함)',
+    caption: 'stable (Special cases, 정정): $s = \\sqrt{2(1 + v_1 \\cdot v_2)}$, $q = (s/2, r/s)$, $r = v_1 \\times v_2$ (정규화 안 함)',
     tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? fmtSci(m.s, true) : short(m.s, 4)}`,
   },
   robust: {
-    caption: 'robust: quat.fromUnitVectors (cos θ/2 = |v₁ + v₂|/2, sin θ/2 = |v₁ − v₂|/2, 반대 방향이면 직각 축)',
+    caption: 'robust: quat.fromUnitVectors ($\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$, $\\sin\\frac{\\theta}{2} = |v_1 - v_2|/2$, 반대 방향이면 직각 축)',
     tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`,
   },
 };
@@ -54,14 +54,14 @@ export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVec
   if (m.case === 'zero') {
     // Which inputs have no direction (zero length).
     const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
-    const names = ['v₁', 'v₂'].filter((_, i) => zero[i]).join(', ');
+    const names = ['v_1', 'v_2'].filter((_, i) => zero[i]).join(', ');
     const tex = `${['|v_1|', '|v_2|'].filter((_, i) => zero[i]).join(' = ')} = 0`;
-    return { lines: [{ caption: `회전 없음 (${names} 의 방향이 정의되지 않음)`, tex }, qLine], check: '', note: m.note };
+    return { lines: [{ caption: `회전 없음 ($${names}$ 의 방향이 정의되지 않음)`, tex }, qLine], check: '', note: m.note };
   }
   const r = m.results;
   return {
     lines: [{ caption: FORMULA_LINES[f].caption, tex: FORMULA_LINES[f].tex(m) }, qLine],
-    check: `|q v₁ q⁻¹ − v₂|: basic ${fmtSci(r.basic.error)} · stable ${fmtSci(r.stable.error)} · robust ${fmtSci(r.robust.error)}`,
+    check: `$|q v_1 q^{-1} - v_2|$: basic $${fmtSci(r.basic.error, true)}$ · stable $${fmtSci(r.stable.error, true)}$ · robust $${fmtSci(r.robust.error, true)}$`,
     note: m.note,
   };
 }
