@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { A_Q, C_Q, MODES, slerpMoversModel, type SlerpState } from '../../src/scenes/slerp-movers/logic';
+import { DIGITS, note, values } from '../../src/scenes/slerp-movers/text';
+import { fmt } from '../../src/scenes/kit/format';
 import { mat4, quat } from '../../src/math';
 
 const st = (t: number, over: Partial<SlerpState> = {}): SlerpState => ({ t, mode: 'slerp', flip: true, negate: false, ...over });
@@ -98,5 +100,29 @@ describe("slerp-movers scene model: the slides' initial values", () => {
           slerpMoversModel({ t: NaN, mode, flip, negate }).bMatrix.forEach((v) => expect(Number.isFinite(v)).toBe(true));
         }
     expect(slerpMoversModel(st(7)).t).toBe(1);
+  });
+});
+
+describe('slerp-movers readout text: inline TeX and one DIGITS', () => {
+  it('the note writes A·C as TeX with the readout’s DIGITS (3): "$A \\cdot C = 0.750 \\geq 0$" (@slide slerp, t = 0.5)', () => {
+    expect(DIGITS).toBe(3);
+    const s = st(0.5);
+    const m = slerpMoversModel(s);
+    expect(fmt(m.dot, DIGITS)).toBe('0.750');
+    expect(note(s, m)).toMatch(/^\$A \\cdot C = 0\.750 \\geq 0\$: /);
+    expect(note(s, m)).not.toMatch(/[·≥]/);
+    const far = st(0.5, { negate: true, flip: false });
+    expect(note(far, slerpMoversModel(far))).toMatch(/^\$A \\cdot \(-C\) = −0\.750 < 0\$ 인데 뒤집지 않음/);
+  });
+
+  it('matrix lerp: det M_B is the same number in the values line and in the note', () => {
+    const s = st(0.5, { mode: 'matrix-lerp' });
+    const m = slerpMoversModel(s);
+    expect(m.isRotation).toBe(false);
+    const det = fmt(m.det, DIGITS);
+    expect(det).toMatch(/^\d\.\d{3}$/);
+    expect(values(s, m)).toContain(`\\det M_B = ${det},`);
+    expect(note(s, m)).toContain(`$\\det = ${det} \\neq 1$`);
+    expect(values(s, m)).toContain('t = 0.500:');
   });
 });

@@ -7,12 +7,11 @@ import { defineScene } from '../kit/scene';
 import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { ACCENT, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
-import { texLines } from '../kit/tex';
+import { setProse, texLines } from '../kit/tex';
 import { fmt, fmtDeg } from '../kit/format';
 import type { Quat } from '../../math';
 import { CENTER, composeModel, type ComposeModel, type ComposeSide } from './logic';
 import { ComposeFigure } from './figure';
-import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -38,12 +37,12 @@ function texProduct(s: ComposeSide): string {
   return `${f(s.second.axis, s.second.deg)}\\,${f(s.first.axis, s.first.deg)}`;
 }
 
-/** The closing note for progress 0 … 2. */
+/** The closing note for progress 0 … 2 (prose, `$…$` inline TeX). */
 function noteFor(m: ComposeModel): string {
   if (m.progress === 0) return '단계 0: 두 박스 모두 항등 사원수 (1, 0, 0, 0), 아직 회전 없음.';
-  if (m.progress <= 1) return `단계 1: 첫 번째 회전만 적용 (왼쪽 q_y, 오른쪽 q_x). 두 박스 차이 ${fmtDeg(m.differenceDeg)}.`;
+  if (m.progress <= 1) return `단계 1: 첫 번째 회전만 적용 (왼쪽 $q_y$, 오른쪽 $q_x$). 두 박스 차이 ${fmtDeg(m.differenceDeg)}.`;
   if (m.progress < 2) return `단계 2 진행 중: 두 번째 회전을 왼쪽에 곱함 (먼저 적용한 것이 오른쪽). 차이 ${fmtDeg(m.differenceDeg)}.`;
-  return `q_x q_y ≠ q_y q_x: z 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${fmtDeg(m.differenceDeg)}). cyclone: q = qx; q *= qy;`;
+  return `$q_x q_y \\neq q_y q_x$: $z$ 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${fmtDeg(m.differenceDeg)}). cyclone: q = qx; q *= qy;`;
 }
 
 /** The readout: each side's product so far, and the note. */
@@ -57,7 +56,7 @@ function composeReadout(parent: HTMLElement): (m: ComposeModel) => void {
     lines.line(0, '왼쪽: Y축 45° 먼저, 그다음 X축 90° (고정된 월드 축)', `${texProduct(m.yThenX)} = ${texQuat(m.yThenX.q)}`);
     lines.line(1, '오른쪽: 반대 순서 (X축 90° 먼저, 그다음 Y축 45°)', `${texProduct(m.xThenY)} = ${texQuat(m.xThenY.q)}`);
     const text = noteFor(m);
-    setRichText(lines.note, text);
+    setProse(lines.note, text);
   };
 }
 

@@ -10,10 +10,9 @@ import { createStage3D } from '../kit/3d/stage';
 import { Mover, setObjectMatrix } from '../kit/3d/mover';
 import { ACCENT } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
-import { renderTex, texBlock } from '../kit/tex';
+import { renderTex, setProse, texBlock } from '../kit/tex';
 import { A_POS, C_POS, slerpMoversModel } from './logic';
 import { formula, note, values } from './text';
-import { setRichText } from '../kit/rich-text';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
@@ -76,11 +75,11 @@ export const mount: MountScene = defineScene('slerp-movers', (kit) => {
     },
     readout() {
       const f = formula(state, model);
-      setRichText(captionMain, f.caption);
+      setProse(captionMain, f.caption);
       renderTex(texMain, f.tex);
       renderTex(texValues, values(state, model));
       const text = note(state, model);
-      setRichText(noteEl, text);
+      setProse(noteEl, text);
     },
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
