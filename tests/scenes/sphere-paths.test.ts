@@ -18,7 +18,7 @@ import {
   tipPaths,
   type PathsInput,
 } from '../../src/scenes/sphere-paths/logic';
-import { detText, readingCells } from '../../src/scenes/sphere-paths/text';
+import { detText, readingCells, ROTATION_HEADING, summaryText } from '../../src/scenes/sphere-paths/text';
 import { SCENES } from '../../src/scenes/catalog';
 
 const P = SCENES['sphere-paths'].params;
@@ -121,7 +121,7 @@ describe('angular speed', () => {
     expect(det).toBeLessThan(0.5);
     expect(error).toBeGreaterThan(0.5);
     expect(matrixDefect(k, 0).error).toBeLessThan(EPSILON);
-    expect(readingCells(readings(k, 'XYZ', false, 0.5)[1], det)[0]).toMatch(/^회전 아님: det 0\.\d{3}$/);
+    expect(readingCells(readings(k, 'XYZ', false, 0.5)[1], det)[0]).toMatch(/^회전 아님: \$\\det = 0\.\d{3}\$$/);
   });
 
   // The matrix-lerp row says "회전 아님" only where M is none: at t = 0, t = 1 and between equal keys it is exactly a key.
@@ -137,7 +137,7 @@ describe('angular speed', () => {
     // Three keys: the middle key (t = 0.5) is a rotation again; between keys it is not.
     const three = keyQuats(input({ keys: 3 }));
     expect(matrixRow(three, 0.5)[0]).not.toMatch(/회전 아님/);
-    expect(matrixRow(three, 0.25)[0]).toMatch(/^회전 아님: det 0\.\d{3}$/);
+    expect(matrixRow(three, 0.25)[0]).toMatch(/^회전 아님: \$\\det = 0\.\d{3}\$$/);
   });
 
   it('caption: with equal keys the matrix lerp is that rotation at every t', () => {
@@ -157,7 +157,7 @@ describe('angular speed', () => {
     // det = 1 − 2u(1 − u)(1 − cos φ), φ = 127.28°: 0.99968 (as "1.000" at three decimals)
     const phi = (90 * Math.SQRT2 * Math.PI) / 180;
     expect(det).toBeCloseTo(1 - 2 * 0.0001 * 0.9999 * (1 - Math.cos(phi)), 12);
-    expect(matrixRow(k, 0.0001)[0]).toBe('회전 아님: det 0.9997');
+    expect(matrixRow(k, 0.0001)[0]).toBe("회전 아님: $\\det = 0.9997$");
     expect(detText(0.9999999)).toBe('0.9999999');
     expect(detText(0.25)).toBe('0.250');
   });
@@ -237,5 +237,13 @@ describe('oracle: three.js', () => {
       }),
       { numRuns: 200 },
     );
+  });
+});
+
+describe('sphere-paths summary line', () => {
+  it('t, |ω| and the per-t unit are inline TeX, never a plain "|ω|" (t = 0.5, slerp turns 127.3°, top speed 160°/t)', () => {
+    expect(summaryText(0.5, 127.34, false, 160.2)).toBe('$t = 0.50$ · slerp 가 도는 각 127.3° · 그래프: $|\\omega|$, 최대 160°/$t$');
+    expect(summaryText(0.4, 270.7, true, 382)).toContain('270.7° (먼 길)');
+    expect(ROTATION_HEADING).toBe('$t$ 의 회전 (각, 축)');
   });
 });

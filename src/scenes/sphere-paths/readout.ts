@@ -3,11 +3,10 @@
 import './sphere-paths.css';
 import type { SceneKit } from '../kit/scene';
 import { plotOverT, type Plot } from '../kit/plot';
-import { fmt } from '../kit/format';
 import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
-import { METHOD_COLORS, METHOD_NAMES, readingCells } from './text';
-import { setRichText } from '../kit/rich-text';
+import { METHOD_COLORS, METHOD_NAMES, readingCells, ROTATION_HEADING, summaryText } from './text';
+import { setProse } from '../kit/tex';
 
 /** Height of the plot in the readout, CSS px. */
 const PLOT_HEIGHT = 84;
@@ -28,7 +27,9 @@ export class PathsReadout {
   constructor(private readonly kit: SceneKit<'sphere-paths'>) {
     const table = document.createElement('table');
     table.className = 'paths-table';
-    table.createTHead().insertRow().append(cell('th', '방법'), cell('th', 't 의 회전 (각, 축)'), cell('th', 'slerp 와'));
+    const rotation = cell('th');
+    setProse(rotation, ROTATION_HEADING);
+    table.createTHead().insertRow().append(cell('th', '방법'), rotation, cell('th', 'slerp 와'));
     const body = table.createTBody();
     for (const m of METHODS) {
       const row = body.insertRow();
@@ -90,12 +91,11 @@ export class PathsReadout {
       const row = this.rows.get(r.method)!;
       row.hidden = !state[r.method];
       const [rotation, toSlerp] = readingCells(r, det);
-      setRichText(row.cells[1], rotation);
-      setRichText(row.cells[2], toSlerp);
+      setProse(row.cells[1], rotation);
+      setProse(row.cells[2], toSlerp);
     }
     const turn = slerpTurn(keys, state.long);
-    const text = `t = ${fmt(state.t, 2)} · slerp 가 도는 각 ${fmt(turn, 1)}°${state.long ? ' (먼 길)' : ''} · 그래프: |ω|, 최대 ${fmt(this.topSpeed, 0)}°/t`;
-    setRichText(this.summary, text);
+    setProse(this.summary, summaryText(state.t, turn, state.long, this.topSpeed));
   }
 
   /** Fits the plot to the readout's width (call before drawing a frame). */

@@ -1,5 +1,6 @@
-// What `sphere-paths` says: each method's name and colour, and the readout's rows (HTML, no TeX:
-// it changes on every frame of a drag). Numbers never NaN on screen (kit/format).
+// What `sphere-paths` says: each method's name and colour, the readout's rows (HTML numbers: they
+// change on every frame of a drag; a formula among them inline TeX, `$…$`) and its summary line.
+// Numbers never NaN on screen (kit/format).
 import { quat, toDegrees, type Quat } from '../../math';
 import { fmt } from '../kit/format';
 import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
@@ -39,12 +40,20 @@ export function detText(det: number): string {
   return fmt(det, 12);
 }
 
+/** The table's heading of the rotation column. */
+export const ROTATION_HEADING = '$t$ 의 회전 (각, 축)';
+
+/** The line above the table: t, slerp's whole turn, and the plot's highest |ω| (degrees per unit t). */
+export function summaryText(t: number, turnDeg: number, long: boolean, topSpeed: number): string {
+  return `$t = ${fmt(t, 2)}$ · slerp 가 도는 각 ${fmt(turnDeg, 1)}°${long ? ' (먼 길)' : ''} · 그래프: $|\\omega|$, 최대 ${fmt(topSpeed, 0)}°/$t$`;
+}
+
 /**
  * The readout cells of one method at t: its rotation, and its angle to slerp's. The matrix lerp is a
  * rotation only at a key or between equal keys (then shown as one); elsewhere it says "회전 아님" with its det.
  */
 export function readingCells(r: MethodReading, det: number): [string, string] {
-  if (r.method === 'matrix' && !r.q) return [`회전 아님: det ${detText(det)}`, '—'];
+  if (r.method === 'matrix' && !r.q) return [`회전 아님: $\\det = ${detText(det)}$`, '—'];
   if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
   return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmt(r.toSlerp, 1)}°`];
 }
