@@ -19,6 +19,7 @@ import {
   velocity,
 } from '../../src/scenes/spline-paths/logic';
 import { quat, spline, vec, type Vec3 } from '../../src/math';
+import { CAPTIONS, DIGITS } from '../../src/scenes/spline-paths/text';
 
 const P = DEFAULT_POINTS;
 const M = DEFAULT_TANGENTS;
@@ -179,5 +180,15 @@ describe('spline-paths scene model', () => {
       prof.t.forEach((t, i) => i > 0 && expect(t).toBeGreaterThanOrEqual(prof.t[i - 1]));
       expect(prof.speed.length).toBe(prof.t.length);
     });
+  });
+});
+
+describe('spline-paths captions', () => {
+  it('the formulas in the captions are inline TeX: B = C t + A(1 − t), m_i, C², never plain "mᵢ" or "C²"', () => {
+    expect(CAPTIONS.linear).toBe('linear: 키프레임을 직선으로 잇기 ($B = C\\,t + A(1 - t)$ 를 구간마다)');
+    expect(CAPTIONS.hermite).toContain('접선 $m_i$ 로');
+    expect(CAPTIONS.bspline).toContain('$C^2$ 로 매끄러움');
+    expect(Object.values(CAPTIONS).join(' ')).not.toMatch(/[ᵢ²·]/);
+    expect(DIGITS).toBe(2);
   });
 });

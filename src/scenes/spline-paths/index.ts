@@ -10,12 +10,11 @@ import { defineScene, type SceneKit } from '../kit/scene';
 import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { createDrag } from '../kit/3d/drag';
 import { refreshGui } from '../kit/gui';
-import { renderTex, texBlock } from '../kit/tex';
+import { renderTex, setProse, texBlock } from '../kit/tex';
 import { BOUNDS, clampPoint, pose, type Pose } from './logic';
 import { SplineFigure, type SplineShape } from './figure';
 import { SpeedPlot } from './speed-plot';
 import { CAPTIONS, FORMULAS, seamNote, texValues } from './text';
-import { setRichText } from '../kit/rich-text';
 
 type Kit = SceneKit<'spline-paths'>;
 type V3 = [number, number, number];
@@ -102,11 +101,11 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
       ro.plot.mark(current);
     },
     readout() {
-      setRichText(ro.caption, CAPTIONS[state.curve]);
+      setProse(ro.caption, CAPTIONS[state.curve]);
       renderTex(ro.formula, FORMULAS[state.curve]);
       renderTex(ro.values, texValues(current));
       const text = seamNote(state.curve, state.orient, keys.points, keys.tangents);
-      setRichText(ro.note, text);
+      setProse(ro.note, text);
     },
     render(renderer, w, h) {
       ro.plot.fit();

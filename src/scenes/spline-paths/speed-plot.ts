@@ -5,6 +5,7 @@ import { ACCENT, PURPLE } from '../kit/constants';
 import { plotOverT, type Plot } from '../kit/plot';
 import { fmt } from '../kit/format';
 import { innerKeys, joints, speedProfile, type Pose, type SpeedProfile } from './logic';
+import { DIGITS } from './text';
 import type { SplineShape } from './figure';
 import type { OrientKind } from './logic';
 
@@ -34,7 +35,7 @@ export class SpeedPlot {
     this.plot.setSeries('speed', scaled(p.speed, p.maxSpeed), p.t.length, p.t);
     this.plot.setSeries('angular', scaled(p.angular, p.maxAngular), p.t.length, p.t);
     this.plot.setXMarks([...new Set([...joints(s.curve, n), ...innerKeys(n)])]);
-    this.plot.setLegend('speed', `|dp/dt| 최대 ${fmt(p.maxSpeed, 1)}`);
+    this.plot.setLegend('speed', `|dp/dt| 최대 ${fmt(p.maxSpeed, DIGITS)}`);
     this.plot.setLegend('angular', `|ω| 최대 ${fmt(p.maxAngular, 0)}°/t`);
   }
 

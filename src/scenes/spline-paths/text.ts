@@ -3,11 +3,15 @@ import { fmt } from '../kit/format';
 import type { Vec3 } from '../../math';
 import { angularSpeedJumps, interpolates, kinks, KEY_QUATS, type CurveKind, type OrientKind, type Pose } from './logic';
 
+/** Decimals of speeds and positions (readout, note and plot legend alike); angular speeds in whole degrees per t. */
+export const DIGITS = 2;
+
+/** Each curve's caption (prose, `$…$` inline TeX). */
 export const CAPTIONS: Record<CurveKind, string> = {
-  linear: 'linear: 키프레임을 직선으로 잇기 (B = C·t + A(1 − t) 를 구간마다)',
-  hermite: 'Hermite: 위치와 접선 mᵢ 로 (보라색 화살표 끝을 드래그)',
+  linear: 'linear: 키프레임을 직선으로 잇기 ($B = C\\,t + A(1 - t)$ 를 구간마다)',
+  hermite: 'Hermite: 위치와 접선 $m_i$ 로 (보라색 화살표 끝을 드래그)',
   bezier: 'Bézier (de Casteljau): 양 끝만 지나고 안쪽 제어점은 끌어당기기만',
-  bspline: '균일 3차 B-spline: 제어점을 지나지 않지만 C² 로 매끄러움',
+  bspline: '균일 3차 B-spline: 제어점을 지나지 않지만 $C^2$ 로 매끄러움',
   'catmull-rom': 'Catmull-Rom: 이웃 점으로 접선을 자동으로 정한 Hermite (키프레임을 지남)',
 };
 
@@ -25,8 +29,8 @@ export function texValues(pose: Pose): string {
   const sides = (before: string, after: string) => (before === after ? after : `${before} \\to ${after}`);
   const w = (x: number) => `${fmt(x, 0)}^\\circ/t`;
   const omega = sides(w(pose.angularSpeedBefore), w(pose.angularSpeed));
-  const speed = sides(fmt(pose.speedBefore, 2), fmt(pose.speed, 2));
-  return `t = ${fmt(pose.t, 2)}:\\ p = (${pose.position.map((c) => fmt(c, 2)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${speed},\\ \\ |\\omega| = ${omega}`;
+  const speed = sides(fmt(pose.speedBefore, DIGITS), fmt(pose.speed, DIGITS));
+  return `t = ${fmt(pose.t, DIGITS)}:\\ p = (${pose.position.map((c) => fmt(c, DIGITS)).join(',\\ ')}) \\\\ |\\tfrac{dp}{dt}| = ${speed},\\ \\ |\\omega| = ${omega}`;
 }
 
 /** The note: where the position curve kinks or jumps at its joints, and what the orientation does at the keys. */
@@ -39,9 +43,9 @@ export function seamNote(curve: CurveKind, orient: OrientKind, points: readonly 
     curve === 'bezier'
       ? 'Bézier 는 한 조각이라 이음매가 없음.'
       : maxTurn > 0.5 || maxJump > 0.01
-        ? `키프레임에서 진행 방향이 최대 ${fmt(maxTurn, 1)}° 꺾이고 속도가 ${fmt(maxJump, 2)} 만큼 튐.`
+        ? `키프레임에서 진행 방향이 최대 ${fmt(maxTurn, 1)}° 꺾이고 속도가 ${fmt(maxJump, DIGITS)} 만큼 튐.`
         : `이음매에서 방향·속도 연속${interpolates(curve) ? ' (키프레임을 지남)' : ' (키프레임을 지나지 않음)'}.`;
   const oriText =
-    orient === 'slerp' ? ` 구간별 slerp: 키에서 각속도가 최대 ${fmt(aj, 0)}°/t 튐 → squad 로 바꿔 보세요.` : ' squad: 각속도도 연속.';
+    orient === 'slerp' ? ` 구간별 slerp: 키에서 각속도가 최대 ${fmt(aj, 0)}°/$t$ 튐 → squad 로 바꿔 보세요.` : ' squad: 각속도도 연속.';
   return posText + oriText;
 }
