@@ -44,8 +44,8 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
     labels.set('vv', 'Mv: 회전만', PURPLE);
   };
   colorLabels();
-  const texM = texBlock(host.readout, 'M = [R | d] (y축 회전 + 이동 d)');
-  const texPV = texBlock(host.readout, '점 p (h = 1): d 가 더해짐 · 벡터 v (h = 0): d 가 사라짐');
+  const texM = texBlock(host.readout, '$M = [R \\mid d]$ ($y$축 회전 + 이동 $d$)');
+  const texPV = texBlock(host.readout, '점 $p$ $(h = 1)$: $d$ 가 더해짐 · 벡터 $v$ $(h = 0)$: $d$ 가 사라짐');
   kit.controls('angle', 'translate');
 
   const o = new Vector3();

@@ -9,12 +9,11 @@ import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
 import { setObjectMatrix } from '../kit/3d/mover';
 import { ACCENT, PURPLE } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
-import { texLines } from '../kit/tex';
+import { setProse, texLines } from '../kit/tex';
 import { fmt, texMatrix } from '../kit/format';
 import { mat4, type Vec3 } from '../../math';
 import { rotateAboutPointModel, type RotateAboutPointModel } from './logic';
 import { CornerMarker, Way, ghostBox } from './way';
-import { setRichText } from '../kit/rich-text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -35,15 +34,15 @@ const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
 /** Each mode's caption and formula. */
 const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPointModel): string }>> = {
   composed: {
-    caption: 'm2 * m = R·T: 먼저 T (꼭짓점 → 원점), 그다음 원점 기준 R',
+    caption: 'm2 * m $= R\\,T$: 먼저 $T$ (꼭짓점 → 원점), 그다음 원점 기준 $R$',
     tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, 2)}`,
   },
   'at-once': {
-    caption: 'setOrientationAndPos(c, d) = [R | d] = T·R: 먼저 R (박스 중심), 그다음 T',
+    caption: 'setOrientationAndPos($c$, $\\mathbf d$) $= [R \\mid \\mathbf d] = T\\,R$: 먼저 $R$ (박스 중심), 그다음 $T$',
     tex: (m) => `[R \\mid \\mathbf d] = T\\,R = ${texMatrix(m.atOnce, 4, 2)}`,
   },
   both: {
-    caption: '회전 부분 R 은 같고, 마지막 열(이동)만 다름: R d 대 d',
+    caption: '회전 부분 $R$ 은 같고, 마지막 열(이동)만 다름: $R\\mathbf d$ 대 $\\mathbf d$',
     // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
     tex: (m) =>
       `R = ${texMatrix(mat4.getMat3(m.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf d] \\\\ T\\,R &= [R \\mid \\mathbf d] \\end{aligned} \\\\ R\\mathbf d = ${texVec(m.rotatedT)},\\ \\ \\mathbf d = ${texVec(mat4.getTranslation(m.atOnce))}`,
@@ -54,17 +53,15 @@ const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPoi
 function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mode) => void {
   const lines = texLines(parent, 1);
   lines.note.setAttribute('aria-live', 'polite');
-  const cyclone = Object.assign(document.createElement('p'), {
-    className: 'readout-caption',
-    textContent: '※ cyclone 원본 setOrientationAndPos 는 R 대신 Rᵀ 를 써서 반대로 돕니다. 이 장면은 올바른 R(q) 를 씁니다.',
-  });
+  const cyclone = Object.assign(document.createElement('p'), { className: 'readout-caption' });
+  setProse(cyclone, '※ cyclone 원본 setOrientationAndPos 는 $R$ 대신 $R^T$ 를 써서 반대로 돕니다. 이 장면은 올바른 $R(q)$ 를 씁니다.');
   parent.append(cyclone);
   return (m, mode) => {
     lines.line(0, MODE_LINES[mode].caption, MODE_LINES[mode].tex(m));
     const text = m.same
-      ? 'θ = 0 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
-      : 'R·T 는 꼭짓점이 원점에, T·R 은 중심이 d 에 남아 서로 다릅니다. 한 번에 하려면 위치에 R d 를 넣으세요: setOrientationAndPos(c, R d).';
-    setRichText(lines.note, text);
+      ? '$\\theta = 0$ 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
+      : '$R\\,T$ 는 꼭짓점이 원점에, $T\\,R$ 은 중심이 $\\mathbf d$ 에 남아 서로 다릅니다. 한 번에 하려면 위치에 $R\\mathbf d$ 를 넣으세요: setOrientationAndPos($c$, $R\\mathbf d$).';
+    setProse(lines.note, text);
   };
 }
 
