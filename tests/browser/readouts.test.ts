@@ -99,8 +99,7 @@ const SAME_QUANTITY: readonly { id: string; params: Record<string, unknown>; lab
 ];
 
 /** True when the slide's parameters include every entry of `want`. */
-const matches = (params: Record<string, unknown>, want: Record<string, unknown>) =>
-  Object.entries(want).every(([k, v]) => params[k] === v);
+const matches = (params: Record<string, unknown>, want: Record<string, unknown>) => Object.entries(want).every(([k, v]) => params[k] === v);
 
 describeBrowser('readout typesetting', () => {
   test('no readout or label on a scene slide writes math in plain text (√, U+0305, ^, _ outside KaTeX)', async ({ decks }) => {

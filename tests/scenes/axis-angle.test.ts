@@ -112,7 +112,9 @@ describe('axis-angle readout text', () => {
   it("an axis shows R = cos θ·p + (1 − cos θ)(p·r̂)·r̂ + sin θ·(r̂ × p) with the slide's numbers", () => {
     const m = axisAngleModel({ theta: 60, axis: [0, 1, 0], p: [1, 1, 0] });
     const t = axisAngleText(m, 60);
-    expect(t.lines[0].caption).toBe('$\\cos\\theta\\,p + (1 - \\cos\\theta)(p \\cdot \\hat r)\\,\\hat r + \\sin\\theta\\,(\\hat r \\times p)$');
+    expect(t.lines[0].caption).toBe(
+      '$\\cos\\theta\\,p + (1 - \\cos\\theta)(p \\cdot \\hat r)\\,\\hat r + \\sin\\theta\\,(\\hat r \\times p)$',
+    );
     expect(t.lines[2]!.caption).toBe('$a = (p \\cdot \\hat r)\\,\\hat r$ 는 그대로, $b = p - a$ 는 $\\theta$ 회전');
     // 0.5 p + 0.5 r̂ + 0.87 (r̂ × p) = (0.5, 1, −0.87)
     expect(t.lines[0].tex).toContain('R = {} & 0.5\\begin{bmatrix}1\\\\1\\\\0\\end{bmatrix} + 0.5');

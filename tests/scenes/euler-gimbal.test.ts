@@ -223,14 +223,14 @@ describe('euler-gimbal captions near the lock', () => {
     expect(m.lockNote).toBe(
       'gimbal lock 근접 ($|\\cos a_1| = 1.7 \\times 10^{-6}$, lock 은 $a_1 = \\pm 90^\\circ$): 바깥 링(z)과 안쪽 링(x)의 축이 거의 겹칩니다.',
     );
-    expect(productCaption('ZYX', 'euler', angles)).toBe(
-      'ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(89.9999^\\circ) R_x(20^\\circ)$',
-    );
+    expect(productCaption('ZYX', 'euler', angles)).toBe('ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(89.9999^\\circ) R_x(20^\\circ)$');
     // exactly at the lock: locked, and the caption says 90°
     const at = gimbalModel({ order: 'ZYX', kind: 'euler', angles: [30, 90, 20], demo: 'none' });
     expect(at.lock).toBe('locked');
     expect(at.lockNote).toMatch(/^gimbal lock \(\$\|\\cos a_1\| = 0\.000\$\)/);
-    expect(productCaption('ZYX', 'euler', [30, 90, 20])).toBe('ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(90^\\circ) R_x(20^\\circ)$');
+    expect(productCaption('ZYX', 'euler', [30, 90, 20])).toBe(
+      'ZYX Euler (moving axes): $R = R_z(30^\\circ) R_y(90^\\circ) R_x(20^\\circ)$',
+    );
     // proper orders: |sin a₁| near 0°
     const zxz = gimbalModel({ order: 'ZXZ', kind: 'euler', angles: [10, 0.0001, 20], demo: 'none' });
     expect(zxz.lock).toBe('near');

@@ -123,6 +123,6 @@ describe('slerp-movers readout text: inline TeX and one DIGITS', () => {
     expect(det).toMatch(/^\d\.\d{3}$/);
     expect(values(s, m)).toContain(`\\det M_B = ${det},`);
     expect(note(s, m)).toContain(`$\\det = ${det} \\neq 1$`);
-    expect(values(s, m)).toContain('t = 0.500:');
+    expect(values(s, m)).toContain('t = 0.5:');
   });
 });

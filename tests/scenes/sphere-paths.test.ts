@@ -121,7 +121,7 @@ describe('angular speed', () => {
     expect(det).toBeLessThan(0.5);
     expect(error).toBeGreaterThan(0.5);
     expect(matrixDefect(k, 0).error).toBeLessThan(EPSILON);
-    expect(readingCells(readings(k, 'XYZ', false, 0.5)[1], det)[0]).toMatch(/^회전 아님: \$\\det = 0\.\d{3}\$$/);
+    expect(readingCells(readings(k, 'XYZ', false, 0.5)[1], det)).toEqual([expect.stringMatching(/^\$\\det M = 0\.\d{3}\$$/), '회전 아님']);
   });
 
   // The matrix-lerp row says "회전 아님" only where M is none: at t = 0, t = 1 and between equal keys it is exactly a key.
@@ -136,8 +136,8 @@ describe('angular speed', () => {
     expect(matrixRow(k, 1)[0]).toBe(readingCells(readings(k, 'XYZ', false, 1)[4], 0)[0]); // slerp's row at t = 1
     // Three keys: the middle key (t = 0.5) is a rotation again; between keys it is not.
     const three = keyQuats(input({ keys: 3 }));
-    expect(matrixRow(three, 0.5)[0]).not.toMatch(/회전 아님/);
-    expect(matrixRow(three, 0.25)[0]).toMatch(/^회전 아님: \$\\det = 0\.\d{3}\$$/);
+    expect(matrixRow(three, 0.5)).not.toContain('회전 아님');
+    expect(matrixRow(three, 0.25)).toEqual([expect.stringMatching(/^\$\\det M = 0\.\d{3}\$$/), '회전 아님']);
   });
 
   it('caption: with equal keys the matrix lerp is that rotation at every t', () => {
@@ -157,7 +157,7 @@ describe('angular speed', () => {
     // det = 1 − 2u(1 − u)(1 − cos φ), φ = 127.28°: 0.99968 (as "1.000" at three decimals)
     const phi = (90 * Math.SQRT2 * Math.PI) / 180;
     expect(det).toBeCloseTo(1 - 2 * 0.0001 * 0.9999 * (1 - Math.cos(phi)), 12);
-    expect(matrixRow(k, 0.0001)[0]).toBe("회전 아님: $\\det = 0.9997$");
+    expect(matrixRow(k, 0.0001)[0]).toBe('$\\det M = 0.9997$');
     expect(detText(0.9999999)).toBe('0.9999999');
     expect(detText(0.25)).toBe('0.250');
   });

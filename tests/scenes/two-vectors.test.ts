@@ -35,7 +35,7 @@ describe('two-vectors scene model', () => {
     const robust = twoVectorsModel({ ...v, formula: 'robust' }).note;
     const stable = twoVectorsModel({ ...v, formula: 'stable' }).note;
     expect(robust).toContain('fromUnitVectors');
-    expect(robust).toContain('$\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$');
+    expect(robust).toContain('$\\cos(\\theta/2) = |v_1 + v_2|/2$');
     expect(robust).not.toContain('s = ');
     expect(stable).toContain('$s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$');
     expect(stable).not.toContain('√');

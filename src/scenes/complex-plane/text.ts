@@ -58,9 +58,9 @@ export function slerpText(m: ComplexModel): { lines: [caption: string, tex: stri
     ['', `q_t = \\cos(t\\alpha)q_0 + \\sin(t\\alpha)q_1' = ${cx(m.qt)}`],
   ];
   const note = m.same
-    ? '$\\alpha = 0$: $\\sin\\alpha$ 로 나눌 수 없어 $q_1\'$ 는 $q_0$ 를 $+90^\\circ$ 돌린 것으로 정합니다. $q_t$ 는 $q_0$ 에 머뭅니다.'
+    ? "$\\alpha = 0$: $\\sin\\alpha$ 로 나눌 수 없어 $q_1'$ 는 $q_0$ 를 $+90^\\circ$ 돌린 것으로 정합니다. $q_t$ 는 $q_0$ 에 머뭅니다."
     : m.opposite
-      ? '$\\alpha = 180^\\circ$: $q_1\'$ 는 약속으로 $i\\,q_0$, slerp 는 반시계 방향으로 돕니다. 현이 원점을 지나 정규화한 lerp 는 $t = 0.5$ 에서 정의되지 않습니다 (그래프가 튐).'
+      ? "$\\alpha = 180^\\circ$: $q_1'$ 는 약속으로 $i\\,q_0$, slerp 는 반시계 방향으로 돕니다. 현이 원점을 지나 정규화한 lerp 는 $t = 0.5$ 에서 정의되지 않습니다 (그래프가 튐)."
       : '$q_t$ 는 원 위를 일정한 속도로 갑니다 (그래프의 직선). 정규화한 lerp(회색)는 가운데서 빠릅니다. $\\alpha$ 가 작으면 $\\sin\\alpha$ 로 나누기가 불안정.';
   return { lines, note };
 }

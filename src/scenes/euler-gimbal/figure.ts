@@ -204,10 +204,7 @@ export class GimbalFigure {
     if (glow) {
       rodAlong(this.lockAxis.matrix, m.rings[0].axisWorld, 7);
       this.lockAxis.matrixWorldNeedsUpdate = true;
-      this.labels.set(
-        'lock',
-        m.lock === 'locked' ? lockLabel(m.rings[0].slider, m.rings[2].slider) : 'gimbal lock 근접',
-      );
+      this.labels.set('lock', m.lock === 'locked' ? lockLabel(m.rings[0].slider, m.rings[2].slider) : 'gimbal lock 근접');
     }
     this.labels.show('lock', glow);
   }

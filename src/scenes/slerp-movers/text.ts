@@ -1,10 +1,10 @@
 // What the `slerp-movers` readout says for each interpolation mode: a caption, the formula (TeX),
 // the live numbers and a note. One small function per mode; the numbers come from logic.ts.
-import { fmt, fmtDeg } from '../kit/format';
+import { fmt, fmtDeg, fmtShort } from '../kit/format';
 import { quat, type Quat } from '../../math';
 import type { SlerpMode, SlerpMoversModel, SlerpState } from './logic';
 
-/** Decimals of the scene's numbers (t, quaternions, positions, det, lengths); angles in degrees with one. */
+/** Decimals of the scene's numbers (quaternions, positions, det, lengths; t up to as many); angles in degrees with one. */
 export const DIGITS = 3;
 
 const texQuat = (q: Quat, d = DIGITS) => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, d)).join(',\\,')})`;
@@ -39,9 +39,9 @@ export const formula = (s: SlerpState, m: SlerpMoversModel) => FORMULA[s.mode](s
 /** The live numbers: B's quaternion (or the matrix diagnostics) and position at t. */
 export function values(s: SlerpState, m: SlerpMoversModel): string {
   const pos = `p_B = C\\,t + A(1-t) = (${m.bPos.map((x) => fmt(x, DIGITS)).join(',\\ ')})`;
-  if (s.mode !== 'matrix-lerp') return `t = ${fmt(m.t, DIGITS)}:\\ q_B = ${texQuat(m.bQuat ?? quat.identity())} \\\\ ${pos}`;
+  if (s.mode !== 'matrix-lerp') return `t = ${fmtShort(m.t, DIGITS)}:\\ q_B = ${texQuat(m.bQuat ?? quat.identity())} \\\\ ${pos}`;
   const l = m.columnLengths;
-  return `t = ${fmt(m.t, DIGITS)}:\\ \\det M_B = ${fmt(m.det, DIGITS)},\\ \\angle(x', y') = ${fmt(m.xyAngleDeg, 1)}^\\circ \\\\ (|x'|, |y'|, |z'|) = (${l.map((x) => fmt(x, DIGITS)).join(',\\ ')}) \\\\ ${pos}`;
+  return `t = ${fmtShort(m.t, DIGITS)}:\\ \\det M_B = ${fmt(m.det, DIGITS)},\\ \\angle(x', y') = ${fmt(m.xyAngleDeg, 1)}^\\circ \\\\ (|x'|, |y'|, |z'|) = (${l.map((x) => fmt(x, DIGITS)).join(',\\ ')}) \\\\ ${pos}`;
 }
 
 /** The note under the numbers: what to look at in this mode (prose, `$…$` inline TeX). */

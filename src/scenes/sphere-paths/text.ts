@@ -50,10 +50,11 @@ export function summaryText(t: number, turnDeg: number, long: boolean, topSpeed:
 
 /**
  * The readout cells of one method at t: its rotation, and its angle to slerp's. The matrix lerp is a
- * rotation only at a key or between equal keys (then shown as one); elsewhere it says "회전 아님" with its det.
+ * rotation only at a key or between equal keys (then shown as one); elsewhere it shows its det and "회전 아님".
  */
 export function readingCells(r: MethodReading, det: number): [string, string] {
-  if (r.method === 'matrix' && !r.q) return [`회전 아님: $\\det = ${detText(det)}$`, '—'];
+  // Its det where the rotation would be, and "회전 아님" where the angle to slerp would be: one line each at 16 px.
+  if (r.method === 'matrix' && !r.q) return [`$\\det M = ${detText(det)}$`, '회전 아님'];
   if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
   return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmt(r.toSlerp, 1)}°`];
 }

@@ -119,18 +119,20 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
     case 'antiparallel':
       if (f === 'basic')
         return '정반대 방향: $v_1 \\times v_2 = 0$ 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 $v_1$ 이 그대로 남습니다 (틀림).';
-      if (f === 'stable') return '정반대 방향: $s = 0$ 이라 $r/s$ 를 계산할 수 없어, $v_1$ 에 직각인 축으로 180° 회전 $q = (0, \\hat a)$ 를 고릅니다.';
+      if (f === 'stable')
+        return '정반대 방향: $s = 0$ 이라 $r/s$ 를 계산할 수 없어, $v_1$ 에 직각인 축으로 180° 회전 $q = (0, \\hat a)$ 를 고릅니다.';
       return '정반대 방향: 180° 회전축은 $v_1$ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.';
     case 'near-parallel':
       if (f === 'basic')
         return '거의 평행: $v_1 \\cdot v_2$ 가 1 에 가까워 $\\arccos$ 가 자릿수를 잃습니다 ($\\theta$ 의 오차 $\\approx$ 반올림 $/ \\sin\\theta$). stable 공식 $(s/2, r/s)$ 은 $\\arccos$ 를 쓰지 않습니다.';
-      if (f === 'stable') return '거의 평행: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$ 라 나눗셈이 안정적이고, $\\arccos$ 가 필요 없습니다.';
-      return '거의 평행: fromUnitVectors 는 $\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$, $\\sin\\frac{\\theta}{2} = |v_1 - v_2|/2$ 를 $\\arccos$ 없이 구하고, 축은 $v_1 \\times (v_2 - v_1)$ 로 정규화합니다: 작은 각도에서도 정확합니다.';
+      if (f === 'stable')
+        return '거의 평행: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$ 라 나눗셈이 안정적이고, $\\arccos$ 가 필요 없습니다.';
+      return '거의 평행: fromUnitVectors 는 $\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$ 를 $\\arccos$ 없이 구하고, 축은 $v_1 \\times (v_2 - v_1)$ 로 정규화합니다: 작은 각도에서도 정확합니다.';
     case 'near-antiparallel':
       if (f === 'stable')
         return `거의 반대 방향: $s \\to 0$ 이라 $1 + v_1 \\cdot v_2$ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 $v_2$ 에서 벗어남)' : ''}. fromUnitVectors 는 $|v_1 - v_2|$, $|v_1 + v_2|$ 로 정확하게 계산합니다.`;
       if (f === 'basic') return '거의 반대 방향: $v_1 \\cdot v_2 \\approx -1$ 에서 $\\arccos$ 가 자릿수를 잃고, 작은 외적을 정규화합니다.';
-      return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 $\\cos\\frac{\\theta}{2}$, $\\sin\\frac{\\theta}{2}$ 를 구해 정확합니다.';
+      return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 $\\cos(\\theta/2)$, $\\sin(\\theta/2)$ 를 구해 정확합니다.';
     case 'general':
       return '';
   }

@@ -28,7 +28,8 @@ const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).r
 /** Each formula's caption and its line of numbers. */
 const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m: TwoVectorsModel): string }>> = {
   basic: {
-    caption: 'basic (슬라이드, $r$ 정규화): $\\hat r = \\frac{v_1 \\times v_2}{|v_1 \\times v_2|}$, $\\theta = \\arccos(v_1 \\cdot v_2)$, $q = (\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\hat r)$',
+    caption:
+      'basic (슬라이드, $r$ 정규화): $\\hat r = \\frac{v_1 \\times v_2}{|v_1 \\times v_2|}$, $\\theta = \\arccos(v_1 \\cdot v_2)$, $q = (\\cos(\\theta/2), \\sin(\\theta/2)\\,\\hat r)$',
     // r̂ = r/|r| has no value when r = v₁ × v₂ = 0 (parallel or opposite): 0/0, not (0, 0, 0).
     tex: (m) =>
       `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${m.crossLength === 0 ? '\\mathbf 0/0' : tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
@@ -38,7 +39,7 @@ const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m
     tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? fmtSci(m.s, true) : short(m.s, 4)}`,
   },
   robust: {
-    caption: 'robust: quat.fromUnitVectors ($\\cos\\frac{\\theta}{2} = |v_1 + v_2|/2$, $\\sin\\frac{\\theta}{2} = |v_1 - v_2|/2$, 반대 방향이면 직각 축)',
+    caption: 'robust: quat.fromUnitVectors ($\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$, 반대 방향이면 직각 축)',
     tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`,
   },
 };
