@@ -1,6 +1,7 @@
 // Live formulas: KaTeX rendered into an element, only when the TeX actually changed.
 import katex from 'katex';
 import { setRichText } from './rich-text';
+import './tex.css';
 
 const last = new WeakMap<HTMLElement, string>();
 
