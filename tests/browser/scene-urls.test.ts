@@ -66,9 +66,10 @@ describeBrowser('scene URLs', () => {
     await settled(page);
     expect(await slider(page, 'a₁').inputValue()).toBe('90');
     expect(await slider(page, 'a₀').inputValue()).toBe('10');
-    const text = await readout(page);
-    expect(text).toContain('Rz(10°) Ry(90°)');
-    expect(text).toContain('gimbal lock (|cos a₁| = 0.000)');
+    // The caption and the lock note are typeset (KaTeX: R_z(10^\circ), |\cos a_1|): read without spaces.
+    const text = (await readout(page)).replace(/[\s\u200b]/g, '');
+    expect(text).toContain('Rz(10∘)Ry(90∘)');
+    expect(text).toContain('gimballock(∣cosa1∣=0.000)');
   });
 
   test('spline-paths: edited control points, Hermite tangents and "다른 곡선도 흐리게" are in the URL and survive a reload', async ({

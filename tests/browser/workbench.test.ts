@@ -242,7 +242,10 @@ describeBrowser('rotation workbench', () => {
     expect(start.matrix[1]).toBe('0° (회전 없음)');
     const end = await at('t=1&ortho=true&squad=true');
     for (const m of ['euler', 'matrix', 'ortho', 'nlerp', 'slerp', 'squad']) expect(end[m]?.[1], m).toBe('127.3° (0.0, 0.7, 0.7)');
-    expect((await at('t=0.5')).matrix[1]).toMatch(/^회전 아님: det 0\.\d{3}$/);
+    // Between the keys: its det (KaTeX, read without spaces) where the rotation would be, and "회전 아님".
+    const between = (await at('t=0.5')).matrix;
+    expect(between[1]).toMatch(/^detM=0\.\d{3}$/);
+    expect(between[2]).toBe('회전 아님');
     for (const m of ['euler', 'ortho', 'nlerp', 'squad']) expect(end[m]?.[2], m).toBe('0.0°');
     // Half turn about y between the keys (antiparallel x and z tips): the re-orthonormalised lerp has no answer at t = ½.
     const half = await at('t=0.5&ortho=true&k1=0,180,0');
