@@ -25,7 +25,9 @@ const notes = (page: Page, form: string, scope = '') =>
   page
     .locator(`${scope} [data-form="${form}"]`.trim())
     .first()
-    .evaluate((e) => document.getElementById(e.getAttribute('aria-describedby') ?? '')?.textContent ?? '');
+    .evaluate((e) => document.getElementById(e.getAttribute('aria-describedby') ?? '')?.textContent ?? '')
+    // Read without spaces: the formulas in the notes are KaTeX, whose text runs without them.
+    .then((t) => t.replace(/[\s\u200b]/g, ''));
 
 /** Types `text` into a form's field and presses Enter. */
 async function type(page: Page, form: string, text: string, scope = ''): Promise<void> {
@@ -70,14 +72,14 @@ describeBrowser('rotation workbench', () => {
     const { page } = await decks.page();
     await openConverter(page);
     const cases: [string, string, RegExp][] = [
-      ['quat-wxyz', '1, 1, 1, 1', /\|q\| = 2 ≠ 1: 단위 사원수가 아닙니다/],
-      ['quat-wxyz', '0, 0, 0, 0', /영 사원수/],
-      ['axis-angle', '0, 0, 0, 45', /회전축이 0 벡터/],
-      ['mat3', '2 0 0 0 2 0 0 0 2', /‖RᵀR − I‖ = 5\.19615, det = 8/],
+      ['quat-wxyz', '1, 1, 1, 1', /∣q∣=2.{0,2}=1:단위사원수가아닙니다/],
+      ['quat-wxyz', '0, 0, 0, 0', /영사원수/],
+      ['axis-angle', '0, 0, 0, 45', /회전축이0벡터/],
+      ['mat3', '2 0 0 0 2 0 0 0 2', /∥RTR−I∥=5\.19615,det=8\./],
       ['mat3', '-1 0 0 0 1 0 0 0 1', /반사\(reflection\)/],
-      ['euler', '30, abc, 1', /2번째 값 "abc"/],
-      ['quat-xyzw', '1, 2, 3', /숫자 3개를 읽었습니다: 이 칸에는 4개가 필요합니다/],
-      ['rotvec', '<img src=x onerror=alert(1)>', /1번째 값/],
+      ['euler', '30, abc, 1', /2번째값"abc"/],
+      ['quat-xyzw', '1, 2, 3', /숫자3개를읽었습니다:이칸에는4개가필요합니다/],
+      ['rotvec', '<img src=x onerror=alert(1)>', /1번째값/],
     ];
     for (const [form, text, message] of cases) {
       await type(page, form, text);
@@ -90,16 +92,14 @@ describeBrowser('rotation workbench', () => {
     expect(await field(page, 'quat-xyzw').inputValue()).toBe('0.5, 0.5, 0.5, 0.5');
     // Gimbal lock: a₁ = 90° in x-y-z Euler.
     await type(page, 'euler', '30, 90, 20');
-    expect(await notes(page, 'euler')).toMatch(
-      /gimbal lock \(a₁ = 90°\): 이 회전을 주는 \(a₀, a₁, a₂\) 는 무수히 많습니다\. 정해지는 것은 a₀ [+−] a₂ = /,
-    );
+    expect(await notes(page, 'euler')).toMatch(/gimballock\(a1=90∘\):이회전을주는\(a0,a1,a2\)는무수히많습니다\.정해지는것은a0[+−]a2=/);
     // q and −q: the same matrix, and each quaternion field names the other sign.
     await type(page, 'quat-wxyz', '√2/2, 0, 0, √2/2');
     const m = await field(page, 'mat3').inputValue();
-    expect(await notes(page, 'quat-wxyz')).toContain('−q = (−0.707107, 0, 0, −0.707107) 도 같은 회전입니다.');
+    expect(await notes(page, 'quat-wxyz')).toContain('−q=(−0.707107,0,0,−0.707107)도같은회전입니다.');
     await type(page, 'quat-wxyz', '-√2/2, 0, 0, -√2/2');
     expect(await field(page, 'mat3').inputValue()).toBe(m);
-    expect(await notes(page, 'quat-wxyz')).toContain('−q = (0.707107, 0, 0, 0.707107) 도 같은 회전입니다.');
+    expect(await notes(page, 'quat-wxyz')).toContain('−q=(0.707107,0,0,0.707107)도같은회전입니다.');
   });
 
   test('copy buttons put each library’s line on the clipboard; the state survives a reload', async ({ decks }) => {

@@ -93,7 +93,7 @@ describe('every form from one typed field', () => {
     expect(m.texts['axis-angle']).toBe('0, 0, 1, 90');
     expect(m.texts.rotvec).toBe('0, 0, 90');
     expect(m.texts.euler).toBe('0, 0, 90');
-    expect(texts(m, 'quat-wxyz')).toContain('−q = (−0.707107, 0, 0, −0.707107) 도 같은 회전');
+    expect(texts(m, 'quat-wxyz')).toContain('$-q = (−0.707107, 0, 0, −0.707107)$ 도 같은 회전');
     expect(texts(m, 'euler')).toContain('같은 회전: ZYX Fixed (90°, 0°, 0°)');
   });
 
@@ -136,18 +136,18 @@ describe('every form from one typed field', () => {
     const m = model({ value: '0, 0, 0, 1', layout: 'column' }); // z 180°
     expect(m.texts.mat3).toBe('-1,  0, 0\n 0, -1, 0\n 0,  0, 1');
     const t = model({ form: 'mat4', value: '1,0,0,0, 0,1,0,0, 0,0,1,0, 1,2,3,1', layout: 'column' });
-    expect(texts(t, 'mat4')).toContain('이동 부분 d = (1, 2, 3) 는');
+    expect(texts(t, 'mat4')).toContain('이동 부분 $\\mathbf d = (1, 2, 3)$ 는');
   });
 });
 
 describe('hostile input: a Korean message, never a silent fix, never NaN', () => {
   it('non-unit quaternion: its norm, q/|q| used, the corrected numbers offered', () => {
     const m = model({ value: '1, 1, 1, 1' });
-    expect(texts(m, 'quat-wxyz')).toContain('|q| = 2 ≠ 1: 단위 사원수가 아닙니다. 회전은 q/|q| 로 계산했습니다.');
+    expect(texts(m, 'quat-wxyz')).toContain('$|q| = 2 \\neq 1$: 단위 사원수가 아닙니다. 회전은 $q/|q|$ 로 계산했습니다.');
     expect(m.messages['quat-wxyz'][0].fix).toEqual({ label: 'q/|q| 로 바꾸기', text: '0.5, 0.5, 0.5, 0.5' });
     expect(m.texts['quat-xyzw']).toBe('0.5, 0.5, 0.5, 0.5');
     // six typed decimals are off unit by 3e-7: said, with enough digits to see it
-    expect(texts(model({ value: '0.707107, 0, 0, 0.707107' }), 'quat-wxyz')).toContain('|q| = 1.0000003094 ≠ 1');
+    expect(texts(model({ value: '0.707107, 0, 0, 0.707107' }), 'quat-wxyz')).toContain('$|q| = 1.0000003094 \\neq 1$');
   });
 
   it('zero quaternion and zero axis are refused; the other fields show the identity and say why', () => {
@@ -163,12 +163,12 @@ describe('hostile input: a Korean message, never a silent fix, never NaN', () =>
 
   it('non-orthonormal matrix: ‖RᵀR − I‖ and det, the nearest rotation used and offered; reflections and singular matrices refused', () => {
     const m = model({ form: 'mat3', value: '2, 0, 0; 0, 2, 0; 0, 0, 2' });
-    expect(texts(m, 'mat3')).toContain('회전 행렬이 아닙니다: ‖RᵀR − I‖ = 5.19615, det = 8.');
+    expect(texts(m, 'mat3')).toContain('회전 행렬이 아닙니다: $\\lVert R^TR - I \\rVert = 5.19615$, $\\det = 8$.');
     expect(m.messages.mat3[0].fix?.text).toBe('1, 0, 0\n0, 1, 0\n0, 0, 1');
     expect(m.texts['quat-wxyz']).toBe('1, 0, 0, 0');
     const refl = readField('mat3', '1, 0, 0, 0, 1, 0, 0, 0, -1', settingsOf(BASE));
     expect(refl.reading!.q).toBeNull();
-    expect(refl.messages[0].text).toContain('det = −1 < 0: 반사(reflection)가 섞인 행렬은 회전으로 바꾸지 않습니다');
+    expect(refl.messages[0].text).toContain('$\\det = −1 < 0$: 반사(reflection)가 섞인 행렬은 회전으로 바꾸지 않습니다');
     const sing = readField('mat3', '1, 2, 3, 4, 5, 6, 7, 8, 9', settingsOf(BASE));
     expect(sing.reading!.q).toBeNull();
     expect(sing.messages[0].text).toContain('역행렬이 없는 (특이) 행렬');
@@ -229,17 +229,17 @@ describe('gimbal lock', () => {
   it('says there are infinitely many triples and which sum or difference is fixed', () => {
     const m = model({ form: 'euler', value: '30, 90, 20' });
     expect(texts(m, 'euler')).toContain(
-      'gimbal lock (a₁ = 90°): 이 회전을 주는 (a₀, a₁, a₂) 는 무수히 많습니다. 정해지는 것은 a₀ + a₂ = 50° 뿐입니다.',
+      'gimbal lock ($a_1 = 90^\\circ$): 이 회전을 주는 $(a_0, a_1, a_2)$ 는 무수히 많습니다. 정해지는 것은 $a_0 + a_2 = 50^\\circ$ 뿐입니다.',
     );
     // the slide's z-y-x Euler (90, 90, 90) = (0, 90, 0): the difference, 0°
-    expect(texts(model({ form: 'euler', value: '90, 90, 90', order: 'ZYX' }), 'euler')).toContain('a₀ − a₂ = 0°');
+    expect(texts(model({ form: 'euler', value: '90, 90, 90', order: 'ZYX' }), 'euler')).toContain('$a_0 - a_2 = 0^\\circ$');
     // reached from another form: y 90° as a quaternion, read in XYZ
     expect(texts(model({ value: '√2/2, 0, √2/2, 0' }), 'euler')).toContain('무수히 많습니다');
     // near the lock: unique, but said to be sensitive
     expect(texts(model({ form: 'euler', value: '30, 89.99, 20' }), 'euler')).toContain('gimbal lock 에 가깝습니다');
     expect(texts(model({ form: 'euler', value: '30, 45, 20' }), 'euler')).not.toContain('gimbal');
     // proper orders lock at 0° and 180°
-    expect(texts(model({ form: 'euler', value: '10, 180, 20', order: 'ZXZ' }), 'euler')).toContain('a₀ − a₂ = −10°');
+    expect(texts(model({ form: 'euler', value: '10, 180, 20', order: 'ZXZ' }), 'euler')).toContain('$a_0 - a_2 = −10^\\circ$');
   });
 });
 

@@ -130,13 +130,15 @@ export function dependsOn(form: RotationForm, setting: 'order' | 'kind' | 'unit'
 }
 
 const deg = (rad: number): string => `${fieldNumber(toDegrees(rad)).replace('-', '−')}°`;
+/** The same for TeX: "90^\\circ". */
+const texDeg = (rad: number): string => deg(rad).replace('°', '^\\circ');
 
-/** Notes on a field that is not the source: q ≡ −q, gimbal lock, the other Euler kind, the identity's axis. */
+/** Notes on a field that is not the source: q ≡ −q, gimbal lock, the other Euler kind, the identity's axis (prose, `$…$` inline TeX). */
 function outputNotes(form: RotationForm, q: Quat, s: FormSettings): FieldMessage[] {
   const neg = quat.negate(q);
   switch (form) {
     case 'quat-wxyz':
-      return [{ level: 'note', text: `−q = (${inText(forms.write(neg, form, s))}) 도 같은 회전입니다.` }];
+      return [{ level: 'note', text: `$-q = (${inText(forms.write(neg, form, s))})$ 도 같은 회전입니다.` }];
     case 'quat-xyzw':
       return [{ level: 'note', text: `부호를 바꾼 (${inText(forms.write(neg, form, s))}) 도 같은 회전입니다.` }];
     case 'euler':
@@ -163,10 +165,13 @@ function eulerNotes(q: Quat, s: FormSettings): FieldMessage[] {
     const c = euler.lockCombination(a, s.order, s.kind);
     out.push({
       level: 'warn',
-      text: `gimbal lock (a₁ = ${deg(a[1])}): 이 회전을 주는 (a₀, a₁, a₂) 는 무수히 많습니다. 정해지는 것은 a₀ ${c.sign > 0 ? '+' : '−'} a₂ = ${deg(c.value)} 뿐입니다.`,
+      text: `gimbal lock ($a_1 = ${texDeg(a[1])}$): 이 회전을 주는 $(a_0, a_1, a_2)$ 는 무수히 많습니다. 정해지는 것은 $a_0 ${c.sign > 0 ? '+' : '-'} a_2 = ${texDeg(c.value)}$ 뿐입니다.`,
     });
   } else if (d < NEAR_LOCK) {
-    out.push({ level: 'warn', text: `gimbal lock 에 가깝습니다 (a₁ = ${deg(a[1])}): a₀ 와 a₂ 는 입력이 조금만 바뀌어도 크게 바뀝니다.` });
+    out.push({
+      level: 'warn',
+      text: `gimbal lock 에 가깝습니다 ($a_1 = ${texDeg(a[1])}$): $a_0$ 와 $a_2$ 는 입력이 조금만 바뀌어도 크게 바뀝니다.`,
+    });
   }
   const o = euler.convertKind(a, s.order, s.kind);
   const angles = s.degrees ? o.angles.map(deg).join(', ').replace(/-/g, '−') : inText(o.angles);

@@ -36,7 +36,10 @@ export function unitLabel(form: RotationForm, degrees: boolean): string {
 
 const vec = (v: readonly number[]): string => `(${v.map((c) => fmtShort(c, 4).replace('-', '−')).join(', ')})`;
 
-/** The message of one issue of a reading. */
+/** How far a matrix is from orthonormal, as TeX: ‖RᵀR − I‖. */
+const NORM = '\\lVert R^TR - I \\rVert';
+
+/** The message of one issue of a reading (prose, `$…$` inline TeX). */
 export function issueMessage(issue: Issue): Message {
   switch (issue.code) {
     case 'count':
@@ -44,30 +47,30 @@ export function issueMessage(issue: Issue): Message {
     case 'not-finite':
       return { level: 'error', text: '유한한 숫자만 읽을 수 있습니다.' };
     case 'zero-quaternion':
-      return { level: 'error', text: '영 사원수 (0, 0, 0, 0) 는 회전이 아닙니다: 길이가 0 이라 q/|q| 로 만들 수 없습니다.' };
+      return { level: 'error', text: '영 사원수 (0, 0, 0, 0) 는 회전이 아닙니다: 길이가 0 이라 $q/|q|$ 로 만들 수 없습니다.' };
     case 'non-unit':
-      return { level: 'warn', text: `|q| = ${num(issue.norm)} ≠ 1: 단위 사원수가 아닙니다. 회전은 q/|q| 로 계산했습니다.` };
+      return { level: 'warn', text: `$|q| = ${num(issue.norm)} \\neq 1$: 단위 사원수가 아닙니다. 회전은 $q/|q|$ 로 계산했습니다.` };
     case 'zero-axis':
       return { level: 'error', text: '회전축이 0 벡터라 축 방향을 정할 수 없습니다: 0 이 아닌 축을 입력하세요.' };
     case 'axis-length':
-      return { level: 'warn', text: `축의 길이가 ${num(issue.length)} ≠ 1 입니다: 축을 r/|r| 로 정규화해서 썼습니다.` };
+      return { level: 'warn', text: `축의 길이가 $${num(issue.length)} \\neq 1$ 입니다: 축을 $r/|r|$ 로 정규화해서 썼습니다.` };
     case 'not-orthonormal':
       return {
         level: 'warn',
-        text: `회전 행렬이 아닙니다: ‖RᵀR − I‖ = ${num(issue.error)}, det = ${num(issue.det)}. 다른 칸은 가장 가까운 회전 (polar decomposition) 으로 계산했습니다.`,
+        text: `회전 행렬이 아닙니다: $${NORM} = ${num(issue.error)}$, $\\det = ${num(issue.det)}$. 다른 칸은 가장 가까운 회전 (polar decomposition) 으로 계산했습니다.`,
       };
     case 'reflection':
       return {
         level: 'error',
-        text: `det = ${num(issue.det)} < 0: 반사(reflection)가 섞인 행렬은 회전으로 바꾸지 않습니다 (‖RᵀR − I‖ = ${num(issue.error)}).`,
+        text: `$\\det = ${num(issue.det)} < 0$: 반사(reflection)가 섞인 행렬은 회전으로 바꾸지 않습니다 ($${NORM} = ${num(issue.error)}$).`,
       };
     case 'singular':
       return {
         level: 'error',
-        text: `det = ${num(issue.det)}: 역행렬이 없는 (특이) 행렬이라 가장 가까운 회전이 하나로 정해지지 않습니다 (‖RᵀR − I‖ = ${num(issue.error)}).`,
+        text: `$\\det = ${num(issue.det)}$: 역행렬이 없는 (특이) 행렬이라 가장 가까운 회전이 하나로 정해지지 않습니다 ($${NORM} = ${num(issue.error)}$).`,
       };
     case 'translation':
-      return { level: 'note', text: `이동 부분 d = ${vec(issue.t)} 는 회전이 아니라서 읽지 않았습니다.` };
+      return { level: 'note', text: `이동 부분 $\\mathbf d = ${vec(issue.t)}$ 는 회전이 아니라서 읽지 않았습니다.` };
     case 'projective':
       return { level: 'note', text: `마지막 행이 (0, 0, 0, 1) 이 아니라 ${vec(issue.row)} 입니다: 왼쪽 위 3×3 만 읽었습니다.` };
   }

@@ -8,6 +8,7 @@ import type { RotationForm } from '../../math/forms';
 import type { ConverterModel, ConverterState, FieldMessage } from './logic';
 import { FORM_NAMES, unitLabel } from './messages';
 import { el, option } from './dom';
+import { setProse } from '../kit/tex';
 
 type Setting = 'order' | 'kind' | 'unit' | 'layout';
 
@@ -273,7 +274,8 @@ const label = (text: string): HTMLLabelElement => el('label', { className: 'cv-l
 
 /** One message line, with its fix button (which writes the corrected numbers into `form`'s field). */
 function messageLine(m: FieldMessage, form: RotationForm | null): HTMLElement {
-  const p = el('p', { className: `cv-msg cv-${m.level}`, textContent: m.text });
+  const p = el('p', { className: `cv-msg cv-${m.level}` });
+  setProse(p, m.text);
   if (m.fix && form) {
     const b = el('button', { type: 'button', className: 'cv-button', textContent: m.fix.label });
     b.dataset.fix = m.fix.text;
