@@ -1,4 +1,4 @@
-// A scene panel's static copy (src/scenes/print-copy.ts) as another window of the deck sends it
+// A scene panel's static copy (src/scenes/kit/panel-copy.ts) as another window of the deck sends it
 // for the presenter's preview: parsed in an inert document and kept only as plain elements, so
 // a message on the deck's channel can neither run script nor make the page fetch anything.
 

@@ -10,7 +10,7 @@ import type { SceneId, SceneParams } from './catalog';
 import { SCENES } from './catalog';
 import { loadScene } from './registry';
 import { throttlesPending } from './kit/throttle';
-import { copyPanel } from './print-copy';
+import { copyPanel } from './kit/panel-copy';
 import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
 
 /** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
@@ -258,7 +258,7 @@ export class SceneRuntime {
   }
 
   /**
-   * Draws `m` now and returns a static copy of its panel (./print-copy), for print and the
+   * Draws `m` now and returns a static copy of its panel (./kit/panel-copy), for print and the
    * presenter's preview: the picture at the viewport's size, the labels, charts and readout as they
    * are, once its readout is written (readouts are throttled). `classes`: the host's classes the
    * scene added, for the copy to keep once the scene is unmounted (or elsewhere). Null when it cannot draw.
@@ -391,7 +391,7 @@ export class SceneRuntime {
   }
 }
 
-/** The print copy in `element` (./print-copy): a scene mounted or unmounted there leaves it, for the print layout. */
+/** The print copy in `element` (./kit/panel-copy): a scene mounted or unmounted there leaves it, for the print layout. */
 function printCopies(element: HTMLElement): Element[] {
   return Array.from(element.querySelectorAll(':scope > .print-copy'));
 }

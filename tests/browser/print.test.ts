@@ -25,9 +25,6 @@ import {
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
-/** The readouts of the printed scene panels. */
-const PRINTED_READOUT = '.print-copy .scene-readout';
-
 /** Each print snapshot: its pixel size, its drawing area's size, and the spread of its luminance (0 = one flat colour). */
 async function snapshots(page: Page) {
   const shots = await page.evaluate(async () => {
@@ -272,14 +269,10 @@ describeBrowser('print', () => {
       await print.emulateMedia({ colorScheme: scheme });
       await print.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
       expect(await print.evaluate(() => document.documentElement.lang)).toBe('ko');
-      // The printed readouts' colour-coded numbers (the accent orange, the y axis's green, as on
-      // screen) are below 4.5:1 on white: a finding for the scenes' colours, left to them, so the
-      // readouts' contrast is not checked here; every other rule still runs over them.
-      const axe = new AxeBuilder({ page: print }).exclude(PRINTED_READOUT);
-      const readouts = new AxeBuilder({ page: print }).include(PRINTED_READOUT).disableRules(['color-contrast']);
+      // The printed readouts included: their colour-coded numbers are the colours' text shades (4.5:1).
+      const axe = new AxeBuilder({ page: print });
       if (scheme === 'dark') axe.withRules(['color-contrast']);
       expect(serious((await axe.analyze()).violations, scheme)).toEqual([]);
-      if (scheme === 'light') expect(serious((await readouts.analyze()).violations, 'readouts')).toEqual([]);
     });
 
   test('the deck and its print layout logged no problem', ({ printed: { problems } }) => {

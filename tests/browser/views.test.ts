@@ -59,7 +59,7 @@ describeBrowser('views', () => {
     // On a scene slide the presenter sees a picture of the audience's live scene (no WebGL of its own).
     const [first] = await sceneSlides(page);
     await page.evaluate((k) => (location.hash = `#/${k}`), first.slide);
-    await presenter.locator('.presenter-current .scene-placeholder img[src^="data:image/jpeg"]').waitFor({ timeout: 20_000 });
+    await presenter.locator('.presenter-current .print-copy img.print-snapshot[src^="data:image/jpeg"]').waitFor({ timeout: 20_000 });
     expect(await presenter.locator('canvas').count()).toBe(0);
   });
 

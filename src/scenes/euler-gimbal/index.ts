@@ -7,7 +7,7 @@ import type { Controller } from 'lil-gui';
 import type { MountScene } from '../types';
 import { defineScene, type Animation, type SceneKit } from '../kit/scene';
 import { createStage3D } from '../kit/3d/stage';
-import { ACCENT } from '../kit/constants';
+import { ACCENT, textColor } from '../kit/constants';
 import { renderTex, setProse, texBlock } from '../kit/tex';
 import { texMatrix } from '../kit/format';
 import { Views } from '../kit/views';
@@ -51,7 +51,7 @@ function mainReadout(kit: Kit, fig: GimbalFigure): () => void {
     setProse(caption, productCaption(s.order, s.kind, a));
     renderTex(texR, `R = ${texMatrix(m.R, 3, 3)}`);
     setProse(status, m.lockNote);
-    status.style.color = m.lock === 'free' ? '' : ACCENT;
+    status.style.color = m.lock === 'free' ? '' : textColor(ACCENT);
     status.style.fontWeight = m.lock === 'locked' ? '700' : '';
   };
 }

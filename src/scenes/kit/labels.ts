@@ -11,6 +11,7 @@
 // away from its anchor gets a thin leader line back to it. Sizes are read from the DOM only when a
 // label's text or the viewport's size changed, in one batch.
 import { setRichText } from './rich-text';
+import { textColor } from './constants';
 import { Vector3, type Camera, type Object3D } from 'three';
 import { Arrow } from './arrow';
 import { createObstacles, placeLabels, type PlacedLabel } from './label-placement';
@@ -208,7 +209,7 @@ export class LabelLayer implements ObstacleSink {
       setRichText(e.el, text);
       e.stale = true;
     }
-    if (color) e.el.style.color = color;
+    if (color) e.el.style.color = textColor(color);
     return e.el;
   }
 
@@ -366,7 +367,11 @@ export class LabelLayer implements ObstacleSink {
       if (e.stamp !== this.stamp) this.order.push(e); // not anchored this frame: stays where it was given
       e.active = !e.hidden && e.inView;
       if (e.el.style.display !== (e.inView ? '' : 'none')) e.el.style.display = e.inView ? '' : 'none';
-      if (resized) e.stale = true;
+      if (resized) {
+        // A new size is a new figure: placed afresh, so the same size always shows the same placement.
+        e.stale = true;
+        e.choice = 0;
+      }
     }
     this.measure(resized);
     for (const e of this.order) this.pushOut(e);

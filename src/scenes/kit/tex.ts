@@ -1,7 +1,17 @@
 // Live formulas: KaTeX rendered into an element, only when the TeX actually changed.
 import katex from 'katex';
 import { setRichText } from './rich-text';
+import { textColor } from './constants';
 import './tex.css';
+
+/** KaTeX's `\color{#rrggbb}` comes out as an inline colour: the text shade of it instead. */
+const COLOR = /color:\s*(#[0-9a-f]{6})/gi;
+
+/** KaTeX's HTML for `tex` in `el`, its colours as text shades (./constants textColor). */
+function typeset(el: HTMLElement, tex: string, displayMode: boolean): void {
+  const html = katex.renderToString(tex, { displayMode, throwOnError: false, strict: 'ignore', output: 'html' });
+  el.innerHTML = html.replace(COLOR, (_, hex: string) => `color:${textColor(hex)}`);
+}
 
 const last = new WeakMap<HTMLElement, string>();
 
@@ -9,7 +19,7 @@ const last = new WeakMap<HTMLElement, string>();
 export function renderTex(el: HTMLElement, tex: string, inline = false): void {
   if (last.get(el) === tex) return;
   last.set(el, tex);
-  katex.render(tex, el, { displayMode: !inline, throwOnError: false, strict: 'ignore', output: 'html' });
+  typeset(el, tex, !inline);
 }
 
 const prose = new WeakMap<HTMLElement, string>();
@@ -29,7 +39,7 @@ export function setProse(el: HTMLElement, text: string): void {
   for (const m of text.matchAll(INLINE)) {
     if (m.index > at) parts.push(plain(text.slice(at, m.index)));
     const math = Object.assign(document.createElement('span'), { className: 'readout-math' });
-    katex.render(m[1], math, { displayMode: false, throwOnError: false, strict: 'ignore', output: 'html' });
+    typeset(math, m[1], false);
     parts.push(math);
     at = m.index + m[0].length;
   }

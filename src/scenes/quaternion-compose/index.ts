@@ -5,7 +5,7 @@
 import type { MountScene } from '../types';
 import { defineScene } from '../kit/scene';
 import { createStage3D, type Stage3DOptions } from '../kit/3d/stage';
-import { ACCENT, PURPLE } from '../kit/constants';
+import { ACCENT, PURPLE, textColor } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
 import { setProse, texLines } from '../kit/tex';
 import { fmt, fmtDeg } from '../kit/format';
@@ -50,8 +50,8 @@ function composeReadout(parent: HTMLElement): (m: ComposeModel) => void {
   const lines = texLines(parent, 2);
   lines.note.setAttribute('aria-live', 'polite');
   const [capL, capR] = parent.querySelectorAll<HTMLElement>('.readout-caption');
-  capL.style.color = ACCENT;
-  capR.style.color = PURPLE;
+  capL.style.color = textColor(ACCENT);
+  capR.style.color = textColor(PURPLE);
   return (m) => {
     lines.line(0, '왼쪽: Y축 45° 먼저, 그다음 X축 90° (고정된 월드 축)', `${texProduct(m.yThenX)} = ${texQuat(m.yThenX.q)}`);
     lines.line(1, '오른쪽: 반대 순서 (X축 90° 먼저, 그다음 Y축 45°)', `${texProduct(m.xThenY)} = ${texQuat(m.xThenY.q)}`);

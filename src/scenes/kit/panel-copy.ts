@@ -1,13 +1,14 @@
-// A static copy of a drawn scene panel, for print: its layout as on screen, the canvas replaced by
+// A static copy of a drawn scene panel, for print and the presenter's preview: its layout as on screen, the canvas replaced by
 // a picture of its frame, the labels, charts and readout cloned as they are, the controls' area
 // left blank at its size. Nothing in it is live (no canvas, no listeners), so the scene can be
 // unmounted and its GPU memory freed while the copy stays on the page.
+import { TEXT_COLOR_PROPERTIES } from './constants';
 
 /** Attributes naming other elements by id: they follow the ids the copy renames. */
 const ID_REFS = ['for', 'aria-describedby', 'aria-labelledby', 'aria-controls'] as const;
 
 /** The scene colours the picture was drawn in: frozen on the copy's drawing area so its labels and charts match it in any theme. */
-const SCENE_COLOURS = ['--scene-bg', '--scene-fg', '--scene-grid', '--scene-muted'] as const;
+const SCENE_COLOURS = ['--scene-bg', '--scene-fg', '--scene-grid', '--scene-muted', ...TEXT_COLOR_PROPERTIES] as const;
 
 /**
  * A copy of `host`'s panel (its children), `picture` (a data URL of the canvas's frame) standing in
