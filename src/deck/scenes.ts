@@ -286,13 +286,9 @@ export class SceneController {
     const live = slot ? await slot.ready : null;
     if (!isSceneId(id) || (!live && el.querySelector(':scope > .print-copy'))) return;
     el.querySelector(':scope > .print-copy')?.remove(); // the panel laid out again, for the new copy
-    const before = new Set(el.classList);
     const m = live ?? (await runtime.mount(el, id, this.baseParams(el, id, url), () => {}));
     if (!m) return;
-    const copy = await runtime.panelCopy(
-      m,
-      Array.from(el.classList).filter((c) => !before.has(c)),
-    );
+    const copy = await runtime.panelCopy(m, hostClasses(el));
     if (!live) runtime.unmount(m);
     if (copy) el.append(copy);
   }

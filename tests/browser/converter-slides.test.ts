@@ -135,21 +135,21 @@ describeBrowser('the rotation converter on its slides', () => {
         expect(await field(page, 'mat3').inputValue()).toBe(['0, 0, 1', '1, 0, 0', '0, 1, 0'].join('\n'));
         expect(await field(page, 'mat4').inputValue()).toBe(['0, 0, 1, 0', '1, 0, 0, 0', '0, 1, 0, 0', '0, 0, 0, 1'].join('\n'));
         await type(page, 'mat3', '2 0 0 0 2 0 0 0 2');
-        expect(await page.locator(`${CUR} .cv-mat3 .cv-warn`).innerText()).toMatch(/‖RᵀR − I‖ = 5\.19615, det = 8/);
+        expect(await page.locator(`${CUR} .cv-mat3 .cv-warn`).innerText()).toMatch(/5\.19615,\s*det\s*=\s*8/);
       } else {
         await type(page, 'axis-angle', '0, 0, 1, 90');
         expect(await field(page, 'quat-wxyz').inputValue()).toBe(Z90_WXYZ);
         expect(await field(page, 'mat3').inputValue()).toBe(Z90_MAT3);
         expect(await field(page, 'euler').inputValue()).toBe('0, 0, 90');
         await type(page, 'quat-wxyz', '1, 1, 1, 1');
-        expect(await page.locator(`${CUR} .cv-quat-wxyz .cv-warn`).innerText()).toMatch(/\|q\| = 2 ≠ 1/);
+        expect(await page.locator(`${CUR} .cv-quat-wxyz .cv-warn`).innerText()).toMatch(/∣q∣\s*=\s*2[\s\S]{0,8}1: 단위 사원수가 아닙니다/); // |q| = 2 ≠ 1, in KaTeX
         expect(await field(page, 'quat-xyzw').inputValue()).toBe('0.5, 0.5, 0.5, 0.5');
         await expectFits(page, `#/${n} after a non-unit quaternion`, s.forms, s.unit);
         // A 4×4 with a translation and a projective last row: both said, under the whole-width matrix, still in the panel.
         await type(page, 'mat4', '1 0 0 5  0 1 0 6  0 0 1 7  0.1 0.2 0.3 1');
         const said = await page.locator(`${CUR} .cv-mat4 .cv-notes`).innerText();
-        expect(said).toMatch(/이동 부분 d = \(5, 6, 7\)/);
-        expect(said).toMatch(/마지막 행이 \(0, 0, 0, 1\) 이 아니라 \(0\.1, 0\.2, 0\.3, 1\)/);
+        expect(said).toMatch(/이동 부분 d\s*=\s*\(5,\s*6,\s*7\)/); // KaTeX's text: no spaces
+        expect(said).toMatch(/마지막 행이 \(0,\s*0,\s*0,\s*1\) 이 아니라 \(0\.1,\s*0\.2,\s*0\.3,\s*1\)/);
         expect(await field(page, 'mat3').inputValue()).toBe(['1, 0, 0', '0, 1, 0', '0, 0, 1'].join('\n'));
       }
       await expectFits(page, `#/${n} after typing`, s.forms, s.unit);

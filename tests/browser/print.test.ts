@@ -67,11 +67,17 @@ function panelSeen(n: number): PanelSeen {
   const section = document.querySelector(`section[data-slide="${n}"]`)!;
   const host = section.querySelector<HTMLElement>('[data-scene]')!;
   const norm = (t: string | null) => (t ?? '').replace(/\s+/g, ' ').trim();
+  // An element laid out as `display: contents` (the converter's every-form grid) has no box of its own: seen if a child is.
+  const seen = (el: Element): boolean =>
+    el.checkVisibility() || (getComputedStyle(el).display === 'contents' && Array.from(el.children).some(seen));
   const shown = <T extends Element>(sel: string) =>
-    Array.from(host.querySelectorAll<T>(sel)).filter((el) => (el as unknown as HTMLElement).checkVisibility() && norm(el.textContent));
+    Array.from(host.querySelectorAll<T>(sel)).filter((el) => seen(el) && norm(el.textContent));
   const page = section.getBoundingClientRect();
   const inside = (r: DOMRect) =>
     r.left >= page.left - 0.5 && r.right <= page.right + 0.5 && r.top >= page.top - 0.5 && r.bottom <= page.bottom + 0.5;
+  // Inside the page: the element's box, or for one laid out as its children (display: contents) each child's.
+  const within = (el: Element): boolean =>
+    getComputedStyle(el).display === 'contents' ? Array.from(el.children).filter(seen).every(within) : inside(el.getBoundingClientRect());
   const readout = shown<HTMLElement>('.scene-readout');
   const labels = shown<HTMLElement>('.scene-label');
   const charts = shown<SVGSVGElement>('svg.scene-plot');
@@ -84,9 +90,7 @@ function panelSeen(n: number): PanelSeen {
     charts: charts.map((el) => norm(el.textContent)),
     view: view ? { width: view.clientWidth, height: view.clientHeight } : null,
     picture: img && box ? { width: img.naturalWidth, height: img.naturalHeight, boxWidth: box.width, boxHeight: box.height } : null,
-    outside: [...readout, ...labels, ...charts]
-      .filter((el) => !inside(el.getBoundingClientRect()))
-      .map((el) => norm(el.textContent).slice(0, 30)),
+    outside: [...readout, ...labels, ...charts].filter((el) => !within(el)).map((el) => norm(el.textContent).slice(0, 30)),
     live: host.querySelectorAll('.print-copy canvas, .print-copy .lil-gui').length,
   };
 }

@@ -1,6 +1,7 @@
 // Presenter and audience windows over BroadcastChannel: they converge when both move at once, a
 // burst of moves does not flip the projector through slides, the presenter's memory stays bounded
-// whatever pictures arrive, and the picture stream stops when the presenter closes.
+// whatever pictures arrive, and the picture stream stops when the presenter closes; the preview
+// shows the scene's whole panel, and a panel sent on the channel can do no harm.
 import { expect } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { baseUrl, currentSlide, Decks, deckUrl, describeBrowser, sceneSettled, sceneSlides, test, waitSceneReady } from './harness';
@@ -17,6 +18,16 @@ async function openPresenter(decks: Decks, context: BrowserContext, hash: string
 }
 
 /** A page of the deck's origin that only listens to (and talks on) the deck's channel. */
+/** The audience on its first scene slide, a presenter following it, and a spy on the channel. */
+async function presenterOnScene(decks: Decks) {
+  const { page: audience, context } = await decks.open('#/1');
+  const [scene] = await sceneSlides(audience);
+  await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
+  const presenter = await openPresenter(decks, context, '#/1');
+  await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
+  return { audience, context, presenter, spy: await openSpy(context), scene };
+}
+
 async function openSpy(context: BrowserContext): Promise<Page> {
   const spy = await context.newPage();
   await spy.goto(`${baseUrl()}favicon.svg`);
@@ -105,12 +116,7 @@ describeBrowser('presenter ↔ audience sync', () => {
   });
 
   test('keeps the presenter’s memory bounded: 200 pictures of 1 MB, slides that do not exist', async ({ decks }) => {
-    const { page: audience, context } = await decks.open('#/1');
-    const [scene] = await sceneSlides(audience);
-    await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    const presenter = await openPresenter(decks, context, '#/1');
-    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
-    const spy = await openSpy(context);
+    const { audience, context, presenter, spy, scene } = await presenterOnScene(decks);
     const cdp = await context.newCDPSession(presenter);
     const heap = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
@@ -204,12 +210,7 @@ describeBrowser('the presenter’s preview', () => {
   });
 
   test('a panel sent on the channel runs no script and fetches nothing; one it cannot use leaves the picture', async ({ decks }) => {
-    const { page: audience, context } = await decks.open('#/1');
-    const [scene] = await sceneSlides(audience);
-    await audience.evaluate((k) => (location.hash = `#/${k}`), scene.slide);
-    const presenter = await openPresenter(decks, context, '#/1');
-    await expect.poll(() => presenterSlide(presenter), { timeout: 10_000 }).toBe(scene.slide);
-    const spy = await openSpy(context);
+    const { presenter, spy, scene } = await presenterOnScene(decks);
     const pic = 'data:image/jpeg;base64,/9j/4AAQ';
     const evil =
       `<div class="print-copy" onclick="window.__pwned=1"><div class="scene-viewport"><img class="print-snapshot" src="${pic}">` +

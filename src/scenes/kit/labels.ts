@@ -95,6 +95,11 @@ export function layoutLabels(viewport: HTMLElement): void {
   layers.get(viewport)?.layout();
 }
 
+/** Measures the labels of `viewport` again at its next layout (a font arrived). */
+export function remeasureLabels(viewport: HTMLElement): void {
+  layers.get(viewport)?.remeasure();
+}
+
 /** Registers obstacles the labels of `viewport` avoid (e.g. 3D drag handles); returns the removal. */
 export function addLabelObstacles(viewport: HTMLElement, source: ObstacleSource): () => void {
   let set = sources.get(viewport);
@@ -165,6 +170,11 @@ export class LabelLayer implements ObstacleSink {
     this.layer.append(this.leaders);
     viewport.append(this.layer);
     layers.set(viewport, this);
+  }
+
+  /** Measures every label again at the next layout (a font arrived: their widths changed). */
+  remeasure(): void {
+    for (const e of this.all) e.stale = true;
   }
 
   /** Sets label `key`'s text and colour (created on first use). */
@@ -309,6 +319,7 @@ export class LabelLayer implements ObstacleSink {
     v.by1 = y + h;
   }
 
+  /** An obstacle rectangle (layer px, corners) no label may cover this frame. */
   box(x0: number, y0: number, x1: number, y1: number): void {
     const o = this.obstacles;
     const i = o.rectCount++ * 4;
@@ -318,6 +329,7 @@ export class LabelLayer implements ObstacleSink {
     o.rects[i + 3] = y1;
   }
 
+  /** An obstacle line (layer px, ends) no label box may cross this frame. */
   segment(x0: number, y0: number, x1: number, y1: number): void {
     const o = this.obstacles;
     const i = o.segmentCount++ * 4;

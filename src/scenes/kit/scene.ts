@@ -27,7 +27,7 @@ import type { WebGLRenderer } from 'three';
 import { SCENES, onStep, type ParamSpec, type SceneId, type SceneParams, type SceneState } from '../catalog';
 import type { MountScene, SceneHandle, SceneHost } from '../types';
 import { addReset, createGui, refreshGui } from './gui';
-import { layoutLabels } from './labels';
+import { layoutLabels, remeasureLabels } from './labels';
 import { playFor } from './play';
 import { throttle } from './throttle';
 
@@ -177,6 +177,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     this.gui = createGui(host);
     this.parts = build(this);
     addReset(this.gui, () => this.reset());
+    document.fonts.addEventListener('loadingdone', this.onFonts);
     this.parts.update();
     this.parts.readout?.();
   }
@@ -266,6 +267,12 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     for (const x of this.owned) (x as Hooks)[name]?.call(x);
   }
 
+  /** A font arrived (the deck loads its cuts on demand): the labels are measured and placed again in it. */
+  private readonly onFonts = () => {
+    remeasureLabels(this.host.viewport);
+    this.host.requestRender();
+  };
+
   render(renderer: WebGLRenderer, w: number, h: number): boolean | void {
     const more = this.parts?.render(renderer, w, h);
     layoutLabels(this.host.viewport); // every scene's labels, placed clear of each other after its frame
@@ -279,6 +286,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
 
   dispose(): void {
     this.disposed = true;
+    document.fonts.removeEventListener('loadingdone', this.onFonts);
     this.stop();
     this.readoutSoon.cancel();
     this.gui.destroy();

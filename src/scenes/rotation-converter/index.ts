@@ -23,13 +23,13 @@ const UP = new Vector3(0, 1, 0);
 
 export const mount: MountScene = defineScene('rotation-converter', (kit) => {
   const { host, state } = kit;
-  host.element.classList.add('converter-host');
-  // Which forms a slide shows (converter.css lays out each set; focused and on converter.html: every form).
-  host.element.dataset.cvFocus = state.focus;
+  // Which forms a slide shows (converter.css lays out each set; focused and on converter.html: every
+  // form): classes, so the copy of the panel in print and in the presenter's preview keeps them.
+  const shown = `cv-focus-${state.focus}`;
+  host.element.classList.add('converter-host', shown);
   kit.gui.domElement.style.setProperty('--width', '150px'); // only Reset: a narrow panel over the view's corner
   kit.own(() => {
-    host.element.classList.remove('converter-host');
-    delete host.element.dataset.cvFocus;
+    host.element.classList.remove('converter-host', shown);
   });
   const stage = kit.own(
     createStage3D(host, { eye: [6, 5.4, 8.2], target: [0, 2.6, 0], grid: 10, axes: 1.5, minDistance: 5, maxDistance: 40 }),
