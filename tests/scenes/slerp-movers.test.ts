@@ -104,7 +104,7 @@ describe("slerp-movers scene model: the slides' initial values", () => {
 });
 
 describe('slerp-movers readout text: inline TeX and one DIGITS', () => {
-  it('the note writes A·C as TeX with the readout’s DIGITS (3): "$A \\cdot C = 0.750 \\geq 0$" (@slide slerp, t = 0.5)', () => {
+  it('the note writes A·C as TeX with the readout’s DIGITS (3): "$A \\cdot C = 0.750 \\geq 0$" (slerp view, t = 0.5)', () => {
     expect(DIGITS).toBe(3);
     const s = st(0.5);
     const m = slerpMoversModel(s);
