@@ -142,6 +142,7 @@ export class FitController {
   /** `section` as it was before it was fitted. */
   private unfit(section: HTMLElement): void {
     section.style.removeProperty('--fit');
+    if (!section.style.length) section.removeAttribute('style');
     section.classList.remove('is-sparse', 'is-tight');
   }
 

@@ -90,7 +90,13 @@ describeBrowser('navigation', () => {
       target,
     );
     await goTo(target);
-    const shown = () => page.evaluate(() => document.querySelectorAll('section[aria-current="page"] .step.is-shown').length);
+    // Steps shown (a 정정/추가 box comes in with the step before it: one step, two elements).
+    const shown = () =>
+      page.evaluate(
+        () =>
+          new Set(Array.from(document.querySelectorAll<HTMLElement>('section[aria-current="page"] .step.is-shown'), (e) => e.dataset.step))
+            .size,
+      );
     expect(await shown()).toBe(0);
     for (let i = 1; i <= steps; i++) {
       await page.keyboard.press('ArrowRight');

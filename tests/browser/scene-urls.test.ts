@@ -44,7 +44,7 @@ describeBrowser('scene URLs', () => {
     const { page } = await decks.open(`#/${n}?a1=45`);
     await settled(page);
     expect(await slider(page, 'a₁').inputValue()).toBe('45');
-    expect(await readout(page)).toContain('Ry(45°)');
+    expect((await readout(page)).replace(/[\s\u200b]/g, '')).toContain('Ry(45∘)'); // KaTeX's text: R, y, (45∘) (its degree sign is ∘)
     expect(page.url()).toContain('a1=45');
     // A change is saved; reloading that URL shows the same state again.
     await slider(page, 'a₀').fill('10');
@@ -55,7 +55,7 @@ describeBrowser('scene URLs', () => {
     await settled(page);
     expect(await slider(page, 'a₀').inputValue()).toBe('10');
     expect(await slider(page, 'a₁').inputValue()).toBe('45');
-    expect(await readout(page)).toContain('Rz(10°) Ry(45°)');
+    expect((await readout(page)).replace(/[\s\u200b]/g, '')).toContain('Rz(10∘)Ry(45∘)');
   });
 
   test('euler-gimbal: an angle in the URL is put on its slider’s step (a₁ = 89.6 is 90°: the lock its slider shows)', async ({ decks }) => {
