@@ -70,10 +70,11 @@ describeBrowser('views', () => {
     await page.keyboard.press('t');
     expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('dark');
     expect(await bg()).not.toBe(light);
+    // B before the shared session has loaded waits for it, so the cover may come a moment later.
     await page.keyboard.press('b');
-    expect(await page.locator('.blackout').isVisible()).toBe(true);
+    await expect.poll(() => page.locator('.blackout').isVisible()).toBe(true);
     await page.keyboard.press('b');
-    expect(await page.locator('.blackout').isVisible()).toBe(false);
+    await expect.poll(() => page.locator('.blackout').isVisible()).toBe(false);
     await page.reload();
     expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('dark');
   });
