@@ -14,7 +14,6 @@ import path from 'node:path';
 import { build } from 'vite';
 import type { Page } from 'playwright-core';
 import { allContent, currentSlide, deckReady, Decks, describeBrowser, test } from './harness';
-// @ts-expect-error plain ESM helper without types
 import { serve } from './server.mjs';
 import { strokeAt } from './pointer-input';
 

@@ -2,7 +2,6 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import type { TestProject } from 'vitest/node';
-// @ts-expect-error plain ESM helper without types
 import { serve } from './server.mjs';
 
 declare module 'vitest' {
