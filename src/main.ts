@@ -33,6 +33,8 @@ import { NoticeController } from './deck/notice';
 import { registerOffline } from './deck/offline';
 import { HallTools } from './deck/hall';
 import { setMode } from './deck/shell';
+import { ClassController } from './class/controller';
+import { syncScope } from './class/config';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -88,7 +90,7 @@ export function startDeck(): DeckHandle {
   };
 }
 
-function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
+function startPresenter({ params, deck, actions, keyboard, own }: Wiring): void {
   deck.show({ index: 0, step: 0 }, 'init');
   own(new NoticeController()); // the instructor sees storage and version notices here too
   const view = own(new PresenterView(deck, actions));
@@ -97,7 +99,8 @@ function startPresenter({ deck, actions, keyboard, own }: Wiring): void {
   own(new BlackoutController(actions, sync, false));
   own(new ThemeController(actions));
   own(new FullscreenController(actions));
-  own(new HallTools({ role: 'presenter', deck, actions, keyboard, sync, preview: view }));
+  const cls = own(new ClassController({ deck, actions, sync, hash: null, params, presenterWindow: true }));
+  own(new HallTools({ role: 'presenter', deck, actions, keyboard, sync, preview: view, classLink: () => cls.studentLink() }));
   own(new Toolbar(actions, ['fullscreen']));
 }
 
@@ -105,7 +108,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   own(new NoticeController());
   const interaction = own(new FirstInteraction());
   const hash = own(new HashController(deck));
-  const sync = own(new SyncController(deck, 'audience', hash));
+  const sync = own(new SyncController(deck, 'audience', hash, syncScope(params)));
   const layout = own(new LayoutController(deck, interaction));
   own(new ProgressController(deck, announcer));
   own(new TouchController(actions, root));
@@ -124,13 +127,14 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   exposeForTests({
     refusals: () => ({ refused: sync.session?.provider.refused ?? 0, slowest: sync.session?.provider.slowestRefusal ?? 0 }),
   });
-  const exercises = own(new ExerciseController(deck));
+  const cls = own(new ClassController({ deck, actions, sync, hash, params, presenterWindow: false }));
+  const exercises = own(new ExerciseController(deck, () => cls.answers));
   const fit = own(new FitController(deck, () => !layout.reading || params.has('print')));
   own(new ScaleController(root, () => fit.refit()));
   own(new BoxesController(deck, actions, () => !layout.reading));
   own(new BackgroundContent(deck, interaction));
   const slideBox = () => !layout.reading;
-  own(new HallTools({ role: 'audience', deck, actions, keyboard, sync, preview: null, slideBox }));
+  own(new HallTools({ role: 'audience', deck, actions, keyboard, sync, preview: null, slideBox, classLink: () => cls.studentLink() }));
   own(new PrintController(actions, deck, scenes, exercises, fit, params.has('print')));
   own(new Toolbar(actions));
   own(readyMark());

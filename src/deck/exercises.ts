@@ -4,6 +4,7 @@
 import type { Deck } from './deck';
 import { clearLoadError, showLoadError } from './retry';
 import { raiseNotice } from './notice';
+import type { AnswerSink } from '../class/poll';
 
 type ExercisesModule = typeof import('../exercises');
 
@@ -13,7 +14,11 @@ export class ExerciseController {
   private readonly off: () => void;
   private readonly onOnline = () => void this.mountCurrent();
 
-  constructor(private readonly deck: Deck) {
+  constructor(
+    private readonly deck: Deck,
+    /** A student's way to answer the class poll (src/class/poll.ts), while they are in a class. */
+    private readonly answers: () => AnswerSink | null = () => null,
+  ) {
     this.off = deck.onChange(() => void this.mountCurrent());
     window.addEventListener('online', this.onOnline);
     void this.mountCurrent();
@@ -40,7 +45,7 @@ export class ExerciseController {
     for (const el of cards) {
       if (this.mounted.has(el)) continue;
       clearLoadError(el);
-      this.mounted.set(el, mod.mountExercise(el, raiseNotice));
+      this.mounted.set(el, mod.mountExercise(el, raiseNotice, this.answers));
     }
   }
 

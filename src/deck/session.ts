@@ -59,12 +59,14 @@ export class Session {
     port: Port,
     /** Called when a presenter window of this version appears. */
     private readonly onPresenter: () => void,
+    /** Names this lecture apart (a student's class), for the stored ink. */
+    scope = '',
   ) {
     this.provider = new WindowProvider(port, { stage: this.stageDoc, ink: this.inkDoc }, this.stageDoc);
     const awareness = this.provider.awareness;
     awareness.setLocalState({ role, v: DECK_VERSION, opened: performance.timeOrigin } satisfies WindowState);
     this.ink = new InkDoc(this.inkDoc);
-    this.store = typeof indexedDB === 'object' ? new IndexeddbPersistence(`orientation-ink:${location.pathname}`, this.inkDoc) : null;
+    this.store = typeof indexedDB === 'object' ? new IndexeddbPersistence(`orientation-ink:${location.pathname}${scope}`, this.inkDoc) : null;
     this.stored = this.store ? this.store.whenSynced.then(() => this.watchStore()) : Promise.resolve();
     const onAwareness = () => this.watchPresenters();
     awareness.on('change', onAwareness);

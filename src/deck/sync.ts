@@ -84,8 +84,10 @@ export class SyncController {
     private readonly role: Role,
     /** Audience: the URL, whose scene state travels with the position. */
     hash: HashController | null = null,
+    /** Names this lecture apart from the deck's own (a student's class: `:class:<room>`), for its channel and stored ink. */
+    scope = '',
   ) {
-    this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}`) : null;
+    this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`orientation:${location.pathname}${scope}`) : null;
     this.channel?.addEventListener('message', this.onMessage);
     window.addEventListener('pagehide', this.onPageHide);
     this.ready = new Promise<Session>((resolve) => {
@@ -97,7 +99,7 @@ export class SyncController {
         if (this.destroyed || this.session) return;
         import('./session').then(({ Session }) => {
           if (this.destroyed) return;
-          const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()));
+          const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()), scope);
           this.session = session;
           for (const m of this.waiting ?? []) session.provider.receive(m);
           this.waiting = null;

@@ -15,6 +15,7 @@ import { ProgressView } from './card/progress-view';
 import { loadDraft, saveDraft, type Draft } from './drafts';
 import { defaultStorage, type Notify, type StorageLike } from './progress';
 import { SolutionPanel } from './card/solution';
+import type { AnswerSink } from '../class/poll';
 
 export { evaluate } from './expr';
 export { retryTypeset } from './card/math';
@@ -35,6 +36,9 @@ class Card {
   private readonly solution: SolutionPanel;
   private readonly newBtn = button('ex-btn', '새 문제');
   private readonly slideBtn = button('ex-btn ex-btn-quiet', '슬라이드 문제로');
+  /** In a class poll: sends this card's answer to the class (the presenter's histogram). */
+  private readonly classBtn = button('ex-btn ex-btn-class', '수업에 답 보내기');
+  private readonly classNote = h('p', 'ex-class-note');
   private readonly storage: StorageLike | null = defaultStorage();
   private problem: Problem;
   private views: GroupView[] = [];
@@ -42,6 +46,7 @@ class Card {
   constructor(
     private readonly ctx: CardContext,
     private readonly id: ExerciseId,
+    private readonly answers: AnswerSink | null,
   ) {
     // A reload shows what was on screen: the variant and the answers typed (drafts.ts).
     const draft = loadDraft(this.storage, id);
@@ -54,8 +59,10 @@ class Card {
     const head = h('div', 'ex-head');
     head.append(this.title, this.progress.counts);
     const actions = h('div', 'ex-actions');
-    actions.append(this.solution.button, this.newBtn, this.slideBtn);
-    this.el.append(head, this.body, this.progress.status, actions, this.solution.panel, ctx.live);
+    actions.append(this.classBtn, this.solution.button, this.newBtn, this.slideBtn);
+    this.classBtn.dataset.classAnswer = '';
+    this.el.append(head, this.body, this.progress.status, actions, this.classNote, this.solution.panel, ctx.live);
+    this.showClass();
     this.listen();
     this.buildBody();
     if (draft) this.restore(draft);
@@ -80,8 +87,29 @@ class Card {
       },
       { signal },
     );
+    this.classBtn.addEventListener('click', () => this.sendToClass(), { signal });
+    if (this.answers) {
+      const off = this.answers.onChange(() => this.showClass());
+      signal.addEventListener('abort', off);
+    }
     // A reload right after a keystroke (before its check ran) keeps it too.
     window.addEventListener('pagehide', () => this.keepDraft(), { signal });
+  }
+
+  /** The class button shows while the class answers this exercise. */
+  private showClass(): void {
+    const open = this.answers?.isOpen(this.id) ?? false;
+    this.classBtn.hidden = !open;
+    this.classNote.hidden = !open;
+    if (!open) this.classNote.textContent = '';
+    else if (!this.classNote.textContent) this.classNote.textContent = '수업에서 이 문제의 답을 모으고 있습니다. 답을 쓰고 "수업에 답 보내기"를 누르세요.';
+  }
+
+  private sendToClass(): void {
+    const fields = this.views.map((v) => v.fields.map((f) => f.input.value));
+    const sent = this.answers?.send(this.id, this.problem.seed, fields) ?? false;
+    this.classNote.textContent = sent ? '보냈습니다. 답을 고치면 다시 보내세요 (마지막 답만 셉니다).' : '답 모으기가 끝났습니다.';
+    this.ctx.announce(this.classNote.textContent);
   }
 
   private setProblem(seed: number): void {
@@ -149,10 +177,11 @@ class Card {
 
 /**
  * Renders the exercise card for `el` (`<div class="exercise" data-exercise="<id>">`) into it.
- * `notify` shows a message outside the card (the deck's notices). `dispose()` removes the card,
+ * `notify` shows a message outside the card (the deck's notices); `answers`, in a class, sends the
+ * card's answer to the class poll. `dispose()` removes the card,
  * its listeners and timers.
  */
-export function mountExercise(el: HTMLElement, notify: Notify): { dispose(): void } {
+export function mountExercise(el: HTMLElement, notify: Notify, answers: () => AnswerSink | null = () => null): { dispose(): void } {
   const id = el.dataset.exercise ?? '';
   const ctx = new CardContext(notify);
   if (!isExerciseId(id)) {
@@ -164,7 +193,7 @@ export function mountExercise(el: HTMLElement, notify: Notify): { dispose(): voi
     el.append(card);
     return { dispose: () => card.remove() };
   }
-  const card = new Card(ctx, id);
+  const card = new Card(ctx, id, answers());
   el.append(card.el);
   return {
     dispose(): void {

@@ -15,7 +15,7 @@ export interface Position {
 }
 
 /** The stage's keys. */
-export const STAGE = { position: 'position', focus: 'focus', black: 'black' } as const;
+export const STAGE = { position: 'position', focus: 'focus', black: 'black', poll: 'poll' } as const;
 
 const MAX_ID = 64;
 const MAX_QUERY = 4096;
@@ -35,4 +35,52 @@ export function parsePosition(x: unknown): Position | null {
 /** The focused slide's id from another window ('' for none), or null when it is not one. */
 export function parseSlideId(x: unknown): string | null {
   return typeof x === 'string' && x.length <= MAX_ID ? x : null;
+}
+
+/** The class poll on the stage: which exercise (and part) the class answers, and whether the result is shown. */
+export interface PollState {
+  /** A new id each time a poll opens (students' answers are kept per poll). */
+  readonly id: string;
+  readonly exercise: string;
+  /** The slide's id. */
+  readonly slide: string;
+  /** Which part of the exercise the histogram counts. */
+  readonly part: number;
+  /** The result is on the projector (and the students' screens). */
+  readonly shown: boolean;
+  /** The tally, written by the presenter's windows while shown. */
+  readonly result?: PollResult;
+}
+
+export interface PollResult {
+  readonly total: number;
+  readonly bins: readonly { readonly id: string; readonly label: string; readonly right: boolean; readonly count: number }[];
+}
+
+const MAX_BINS = 16;
+
+/** A poll from the stage, or null when it is not one. */
+export function parsePoll(x: unknown): PollState | null {
+  if (!x || typeof x !== 'object') return null;
+  const o = x as Record<string, unknown>;
+  const okString = (s: unknown): s is string => typeof s === 'string' && s.length > 0 && s.length <= MAX_ID;
+  if (!okString(o.id) || !okString(o.exercise) || !okString(o.slide) || typeof o.shown !== 'boolean') return null;
+  if (!Number.isInteger(o.part) || (o.part as number) < 0 || (o.part as number) > 16) return null;
+  const result = parseResult(o.result);
+  return { id: o.id, exercise: o.exercise, slide: o.slide, part: o.part as number, shown: o.shown, ...(result ? { result } : {}) };
+}
+
+function parseResult(x: unknown): PollResult | null {
+  if (!x || typeof x !== 'object') return null;
+  const o = x as Record<string, unknown>;
+  const count = (n: unknown): n is number => Number.isSafeInteger(n) && (n as number) >= 0;
+  if (!count(o.total) || !Array.isArray(o.bins) || o.bins.length > MAX_BINS) return null;
+  const bins: PollResult['bins'][number][] = [];
+  for (const b of o.bins as unknown[]) {
+    const e = (b ?? {}) as Record<string, unknown>;
+    if (typeof e.id !== 'string' || e.id.length > MAX_ID || typeof e.label !== 'string' || e.label.length > 40) return null;
+    if (typeof e.right !== 'boolean' || !count(e.count)) return null;
+    bins.push({ id: e.id, label: e.label, right: e.right, count: e.count });
+  }
+  return { total: o.total, bins };
 }

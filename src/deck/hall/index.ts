@@ -25,6 +25,8 @@ export interface HallContext {
   readonly preview: PresenterView | null;
   /** Audience window: false while the slides are not 16:9 frames (the phone reading layout). */
   slideBox?(): boolean;
+  /** The students' link while a class is open (Q shows its code), else null. */
+  classLink?(): string | null;
 }
 
 export class HallTools {
@@ -49,7 +51,7 @@ export class HallTools {
       overlay,
     });
     this.pointer = new PointerController(actions, sync, box, overlay);
-    this.qr = new QrController(ctx.role, actions, keyboard, sync);
+    this.qr = new QrController(ctx.role, actions, keyboard, sync, () => ctx.classLink?.() ?? null);
     this.focus = new FocusController(ctx.role, deck, actions, keyboard, sync, () => ctx.slideBox?.() !== false);
     this.wake = new WakeLockController(() => ctx.role === 'presenter' || sync.presenterConnected);
     this.cursor = ctx.role === 'audience' ? new IdleCursorController(deck.root) : null;

@@ -61,6 +61,7 @@ const TITLE = {
   short: '휴대폰 카메라로 스캔하면 이 슬라이드가 열립니다',
   none: '주소가 너무 길어 QR 코드로 만들 수 없습니다',
 } as const;
+const CLASS_TITLE = '휴대폰 카메라로 스캔하면 수업에 들어옵니다: 내 화면이 강의를 따라갑니다';
 const LABEL = { full: '지금 화면 주소의 QR 코드', short: '이 슬라이드 주소의 QR 코드' } as const;
 const count = (n: number): string => n.toLocaleString('ko-KR');
 
@@ -84,6 +85,8 @@ export class QrView {
   constructor(
     private readonly keyboard: KeyboardController,
     private readonly closed: () => void,
+    /** The students' link while a class is open, else null (the code is this window's address). */
+    private readonly classLink: () => string | null = () => null,
   ) {
     this.dialog = document.createElement('dialog');
     this.dialog.className = 'qr-dialog';
@@ -123,12 +126,14 @@ export class QrView {
 
   /** Encodes the address again if it has changed. */
   private update(): void {
-    const href = location.href;
+    const joinLink = this.classLink();
+    const href = joinLink ?? location.href;
     if (href === this.shownHref) return;
     this.shownHref = href;
     const c = qrContent(href);
     this.dialog.dataset.state = c.state;
-    this.title.textContent = TITLE[c.state];
+    this.dialog.toggleAttribute('data-qr-class', joinLink !== null);
+    this.title.textContent = joinLink !== null && c.state !== 'none' ? CLASS_TITLE : TITLE[c.state];
     this.note.textContent =
       c.state === 'short'
         ? '장면 상태가 길어 QR에는 슬라이드 주소만 담았습니다. 장면은 처음 상태로 열립니다.'

@@ -3,6 +3,7 @@
 // projected. The presenter window asks the audience window to show it (topic 'qr'). The encoder
 // and the picture (qr-view.ts) load on first use. Nothing sticks: Q while the code still loads
 // cancels it, and code that failed to load (or a dialog that failed to open) is tried afresh.
+// While a class is open (src/class/) the code is the students' link instead: it joins the class.
 import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
 import type { Role, SyncController } from '../sync';
@@ -20,6 +21,8 @@ export class QrController {
     private readonly actions: Actions,
     private readonly keyboard: KeyboardController,
     private readonly sync: SyncController,
+    /** The students' link while a class is open: the code holds it in place of this window's address. */
+    private readonly classLink: () => string | null = () => null,
   ) {
     this.offs = [
       actions.add({
@@ -49,7 +52,7 @@ export class QrController {
     }
     this.shown = true;
     this.loading ??= import('./qr-view').then(({ QrView }) => {
-      const view = new QrView(this.keyboard, () => this.changed(false));
+      const view = new QrView(this.keyboard, () => this.changed(false), this.classLink);
       if (this.destroyed) view.destroy();
       else this.view = view;
       return view;
