@@ -97,7 +97,7 @@ function binOfGroup(group: AnswerGroup, fields: unknown): PollBinId | null {
   if (!fields.every((s): s is string => typeof s === 'string')) return null;
   if (fields.some((s) => s.trim() === '')) return null;
   const { kind } = classify(group, fields);
-  if (kind === 'empty' || kind === 'incomplete') return null; // not reached: no field is blank
+  if (kind === 'empty' || kind === 'incomplete') return null; // a sparse array's holes: blank fields
   return BIN_OF_KIND[kind] ?? 'other';
 }
 

@@ -552,6 +552,7 @@ describe('poll: tally', () => {
       { seed: 0, fields: [[0.866, 0.354, 0, -0.354]] }, // numbers, not strings
       { seed: 0, fields: [[null, '0', '0', '0']] },
       { seed: 0, fields: [['', '', '', '']] }, // nothing typed
+      { seed: 0, fields: [Object.assign(new Array<string>(4), { 1: q[1], 2: q[2], 3: q[3] })] }, // a hole for a field: not typed
     ];
     const garbage = [
       { seed: 0, fields: [['<script>alert(1)</script>', '0', '0', '0']] },
