@@ -4,15 +4,13 @@
 import * as Y from 'yjs';
 import type { Session } from '../deck/session';
 import { DECK_VERSION } from '../deck/deck-version';
-import { parsePosition, parseSlideId, STAGE, type Position } from '../shared/stage';
+import { LECTURE_ORIGIN, parsePosition, parseSlideId, STAGE, type Position } from '../shared/stage';
 import { encodeStudentMessage, type CountMessage } from '../shared/class-protocol.js';
 import { studentId, type ClassRole } from './config';
 import { ClassLink, type LinkStatus } from './relay';
 import { PollController } from './poll';
 import type { ClassContext } from './controller';
 
-/** Marks the changes the class makes to a student's own documents. */
-const CLASS_ORIGIN = Symbol('class');
 
 export interface LiveHooks extends ClassContext {
   /** Student: whether they follow the lecture now. */
@@ -108,7 +106,7 @@ export class LiveClass {
           if ((local.get(STAGE.focus) ?? '') !== focus) local.set(STAGE.focus, focus);
           if ((local.get(STAGE.black) === true) !== black) local.set(STAGE.black, black);
         },
-        CLASS_ORIGIN,
+        LECTURE_ORIGIN,
         false,
       );
     } finally {
@@ -125,7 +123,7 @@ export class LiveClass {
       this.hooks.onStage();
     };
     stage.observe(onStage);
-    const onInk = (update: Uint8Array) => Y.applyUpdate(this.session.inkDoc, update, CLASS_ORIGIN);
+    const onInk = (update: Uint8Array) => Y.applyUpdate(this.session.inkDoc, update, LECTURE_ORIGIN);
     ink.on('update', onInk);
     this.offs.push(
       () => stage.unobserve(onStage),

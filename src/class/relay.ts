@@ -82,6 +82,9 @@ export class ClassLink {
     const token = o.who.role === 'presenter' ? presenterToken(o.who.secret) : studentToken(o.who.id);
     this.socket = new HocuspocusProviderWebsocket({ url: o.relay, delay: 500, maxDelay: 10_000, minDelay: 500 });
     this.answers = presenter ? new Y.Doc() : null;
+    // The relay provider's awareness has no state of its own (an Awareness starts with `{}`): it
+    // only carries the session's entries out (a presenter) and the others' in.
+    this.relayAwareness.setLocalState(null);
     const attach = (doc: string, document: Y.Doc, awareness: Awareness | null): RelayProvider => {
       const p = new RelayProvider({ websocketProvider: this.socket, name: docName(o.room, doc), document, token, awareness }, !presenter);
       p.attach();

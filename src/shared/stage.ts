@@ -14,6 +14,9 @@ export interface Position {
   readonly q: string;
 }
 
+/** The origin of the changes a class makes to a student's own documents: the lecture's, from the instructor's device. */
+export const LECTURE_ORIGIN = Symbol('lecture');
+
 /** The stage's keys. */
 export const STAGE = { position: 'position', focus: 'focus', black: 'black', poll: 'poll' } as const;
 

@@ -8,7 +8,7 @@ import type { Page } from 'playwright-core';
 import * as Y from 'yjs';
 import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
 import WebSocket from 'ws';
-import { currentSlide, deckReady, type Decks, describeBrowser, exerciseSlide, sceneSlides, slideReady, test } from './harness';
+import { currentSlide, deckReady, type Decks, describeBrowser, sceneSlides, slideReady, test } from './harness';
 import { strokeAt, inkCount } from './pointer-input';
 import { spawnRelay, tempData, type ChildRelay } from '../class/helpers';
 import { DOCS, docName, newId, studentToken } from '../../src/shared/class-protocol.js';
@@ -36,10 +36,13 @@ async function join(decks: Decks, link: string, phone = false, problemsExpected 
   url.searchParams.set('nosw', '');
   await page.goto(url.href, { waitUntil: 'load' });
   await deckReady(page);
-  await page.locator('body[data-class="student"][data-class-mode="follow"] .class-chip[data-status="connected"]').waitFor({ timeout: 20_000 });
+  await page
+    .locator('body[data-class="student"][data-class-mode="follow"] .class-chip[data-status="connected"]')
+    .waitFor({ timeout: 20_000 });
   return page;
 }
 
+const modeOf = (page: Page) => page.evaluate(() => document.body.dataset.classMode);
 const countOf = (page: Page) => page.locator('[data-class-count]').textContent().then(Number);
 
 describeBrowser('the class link', () => {
@@ -62,18 +65,20 @@ describeBrowser('the class link', () => {
       await teacher.keyboard.press('d');
       await strokeAt(teacher, Date.now() + 100, 0.5);
       await teacher.keyboard.press('d');
+      await expect.poll(() => inkCount(teacher, CUR), { timeout: 10_000 }).toBe(1);
       await expect.poll(() => inkCount(a, CUR), { timeout: 10_000 }).toBe(1);
       const b = await join(decks, link, true);
       expect(await currentSlide(b)).toBe(4);
       await expect.poll(() => inkCount(b, CUR), { timeout: 10_000 }).toBe(1);
       await expect.poll(() => countOf(teacher)).toBe(2);
       // The phone scrolled to the slide it follows.
-      const top = await b.evaluate((s) => document.querySelector(s)!.getBoundingClientRect().top, CUR);
-      expect(Math.abs(top)).toBeLessThan(40);
+      await expect
+        .poll(() => b.evaluate((s) => Math.round(Math.abs(document.querySelector(s)!.getBoundingClientRect().top)), CUR))
+        .toBeLessThanOrEqual(1);
 
       // A student's own move: browse, with the bar saying where the lecture is; it stays there.
       await a.keyboard.press('ArrowRight');
-      await a.locator('body[data-class-mode="browse"]').waitFor();
+      await expect.poll(() => modeOf(a)).toBe('browse');
       await teacher.keyboard.press('ArrowRight');
       const bar = a.locator('.class-bar');
       await expect.poll(() => bar.textContent()).toContain('강의는 5번 슬라이드');
@@ -84,7 +89,7 @@ describeBrowser('the class link', () => {
       await expect.poll(() => teacher.locator('[data-class-following]').textContent()).toContain('따라오는 학생 1명');
       await a.locator('[data-class-follow]').click();
       await expect.poll(() => currentSlide(a)).toBe(6);
-      expect(await a.locator('body').getAttribute('data-class-mode')).toBe('follow');
+      expect(await modeOf(a)).toBe('follow');
       expect(await bar.isVisible()).toBe(false);
       await expect.poll(() => currentSlide(b)).toBe(6);
 
@@ -102,7 +107,13 @@ describeBrowser('the class link', () => {
       const room = new URL(link).searchParams.get('class')!;
       const doc = new Y.Doc();
       const socket = new HocuspocusProviderWebsocket({ url: relay.url, WebSocketPolyfill: WebSocket });
-      const forger = new HocuspocusProvider({ websocketProvider: socket, name: docName(room, DOCS.stage), document: doc, token: studentToken(newId()) });
+      const forger = new HocuspocusProvider({
+        websocketProvider: socket,
+        name: docName(room, DOCS.stage),
+        document: doc,
+        token: studentToken(newId()),
+        awareness: null,
+      });
       forger.attach();
       await expect.poll(() => forger.isSynced, { timeout: 10_000 }).toBe(true);
       const pos = doc.getMap('stage').get('position') as { id: string };

@@ -14,6 +14,7 @@ import { framePoint } from '../frame';
 import type { Session } from '../session';
 import { legacyKeys, legacyVersion, migrateLegacyInk } from './legacy';
 import { raiseNotice } from '../notice';
+import { LECTURE_ORIGIN } from '../../shared/stage';
 import { InkTools, NO_PRESSURE, roundPoint, type ToolName } from './tools';
 import type { InkBoard } from './board';
 
@@ -69,9 +70,9 @@ export class InkController {
   private readonly onTouch = (e: TouchEvent) => {
     if (this.drawing && this.options.target(e.target)) e.stopPropagation();
   };
-  /** Another window's stroke (finished, or in progress) shows here too: the board loads for it. */
+  /** Another window's stroke (finished, or in progress), or the class lecture's, shows here too: the board loads for it. */
   private readonly onRemoteInk = (_u: Uint8Array, origin: unknown) => {
-    if (origin === this.sync.session?.provider) void this.load();
+    if (origin === this.sync.session?.provider || origin === LECTURE_ORIGIN) void this.load();
   };
   private readonly onAwareness = () => {
     if (this.board || !this.sync.session) return;
