@@ -396,7 +396,9 @@ export async function createRelay(options = {}) {
         const ok = await claimSerialized(name.room, hashSecret(who.secret));
         if (!ok) throw new Refusal('wrong secret');
         if (guard) {
-          guard.role = 'presenter';
+          // A presenter's first sync may carry up to a whole message of ink made offline.
+          if (guard.role !== 'presenter')
+            Object.assign(guard, { role: 'presenter', tokens: presenterBudget.burst, bytes: presenterBudget.byteBurst });
           guard.open.add(documentName);
         }
         /** @type {ClassContext} */
