@@ -51,6 +51,13 @@ const MAX_FRAME = MAX_PRESENTER_MESSAGE + 64 * 1024;
 const MAX_DOCS_PER_SOCKET = 6;
 /** Messages a socket may send for documents it has not (yet) opened: Hocuspocus queues them until authentication, even after a refusal. */
 const MAX_UNOPENED_MESSAGES = 64;
+/**
+ * Sync step 1 asks the relay for the whole document: a provider sends one per connection (and one
+ * per forced sync). More in a minute is an amplification attack (a 3 MB ink document each time).
+ */
+const MAX_STEP1_PER_MINUTE = 6;
+/** A socket whose outgoing buffer grows past this does not read what it asked for: closed. */
+const MAX_BUFFERED = 32 * 1024 * 1024;
 /** The transaction origin of the relay's own writes (answers): Hocuspocus stores the document, debounced. */
 const RELAY_ORIGIN = 'class-relay';
 
@@ -124,7 +131,8 @@ function peek(data) {
     const d = decoding.createDecoder(data);
     const name = decoding.readVarString(d);
     const type = decoding.readVarUint(d);
-    return { name, type };
+    const sub = type === MSG.Sync || type === MSG.SyncReply ? decoding.readVarUint(d) : -1;
+    return { name, type, sub };
   } catch {
     return null;
   }
@@ -203,6 +211,9 @@ export async function createRelay(options = {}) {
    * @type {Map<string, { students: Map<string, { id: string, follow: boolean }>, timer: NodeJS.Timeout | null }>}
    */
   const rooms = new Map();
+  /** Recent sync step 1 times per connection. */
+  /** @type {WeakMap<HConnection, number[]>} */
+  const step1s = new WeakMap();
   /** @type {Map<string, { dc: DirectConnection | null, ready: Promise<DirectConnection>, idle: NodeJS.Timeout | null }>} */
   const answerDocs = new Map();
 
@@ -432,17 +443,25 @@ export async function createRelay(options = {}) {
       }
     },
 
-    async beforeHandleMessage({ context, update }) {
+    async beforeHandleMessage({ context, update, connection }) {
       /** @type {ClassContext | undefined} */
       const who = context;
       const size = update.byteLength;
+      const m = peek(update);
+      if (!m) throw refuseMessage('malformed');
+      if (m.sub === 0) {
+        const now = Date.now();
+        const seen = (step1s.get(connection) ?? []).filter((at) => now - at < 60_000);
+        seen.push(now);
+        step1s.set(connection, seen);
+        if (seen.length > MAX_STEP1_PER_MINUTE) throw refuseMessage('too many sync requests');
+      }
       if (who?.role === 'presenter') {
         if (size > MAX_PRESENTER_MESSAGE) throw refuseMessage('message too large');
         return;
       }
       if (size > MAX_STUDENT_MESSAGE + STUDENT_FRAMING) throw refuseMessage('message too large');
-      const m = peek(update);
-      if (!m || !STUDENT_TYPES.has(m.type)) throw refuseMessage('not allowed');
+      if (!STUDENT_TYPES.has(m.type)) throw refuseMessage('not allowed');
     },
 
     async onStateless({ connection, documentName, payload }) {
@@ -513,7 +532,7 @@ export async function createRelay(options = {}) {
       g.tokens = Math.min(b.burst, g.tokens + dt * b.perSecond) - 1;
       g.bytes = Math.min(b.byteBurst, g.bytes + dt * b.bytesPerSecond) - raw.byteLength;
       const m = peek(raw);
-      let bad = g.tokens < 0 || g.bytes < 0 || !m;
+      let bad = g.tokens < 0 || g.bytes < 0 || !m || ws.bufferedAmount > MAX_BUFFERED;
       if (m && !g.names.has(m.name)) {
         if (g.names.size >= MAX_DOCS_PER_SOCKET) bad = true;
         else g.names.add(m.name);

@@ -15,6 +15,7 @@ declare module 'ws' {
     constructor(address: string, options?: object);
     binaryType: string;
     readonly readyState: number;
+    readonly bufferedAmount: number;
     send(data: Uint8Array | string, cb?: (err?: Error) => void): void;
     close(code?: number, reason?: string): void;
     terminate(): void;

@@ -208,6 +208,27 @@ describe('students write nothing', () => {
   });
 });
 
+describe('amplification', () => {
+  it('a socket asking again and again for the whole document (sync step 1) is cut off after a few', async () => {
+    const { room, p } = await roomWithStage();
+    const pi = track(connect(relay.url, room, DOCS.ink, p.provider.configuration.token as string));
+    await pi.synced;
+    pi.doc.getArray('strokes').push(['z'.repeat(50_000)]);
+    await until(() => !pi.provider.hasUnsyncedChanges);
+    const raw = await rawSocket(relay.url);
+    const name = docName(room, DOCS.ink);
+    raw.send(encodeAuth(name, newRoom().student()));
+    await until(() => authReply(raw.received, name));
+    // A different student token is a fine student of this room: rooms check only their owner.
+    expect(authReply(raw.received, name)).toBe('ok');
+    for (let i = 0; i < 30; i++) raw.send(encodeSync(name, 0, new Uint8Array([0])));
+    await until(() => raw.received.some((m) => m.name === name && m.type === 7 /* Close */), 3000, 'the connection to be closed');
+    const fullStates = raw.received.filter((m) => m.name === name && m.type === MSG.Sync && m.data.byteLength > 50_000).length;
+    expect(fullStates).toBeLessThanOrEqual(6);
+    raw.close();
+  });
+});
+
 describe('answers', () => {
   it('a student’s answer lands in answers for the presenter; a second replaces the first; a malformed one is ignored; the room holds a bounded number', async () => {
     const { room, p, student } = await roomWithStage();
