@@ -10,8 +10,10 @@
 // - a student (any random id) reads `stage` and `ink` (read-only connections), sends no awareness
 //   and speaks only in stateless `answer` and `follow` messages on `stage`, which the relay checks
 //   and turns into entries of `answers`; the relay tells presenters how many students there are.
-// Every socket has a message and byte budget and a bounded number of documents, on top of
-// Hocuspocus's own limits; ws refuses a frame over the largest presenter message before buffering it.
+// Anyone may create a room (up to maxRooms), so a presenter is trusted only with their own room.
+// Every socket has a message and byte budget (a student's far smaller), a bounded number of
+// documents and of messages before authentication, and a few requests for a whole document a
+// minute; ws refuses a frame over the largest presenter message before buffering it.
 //
 // Run as a script (`npm run class`): HOST (127.0.0.1), PORT (1234), DATA (class-data/rooms.sqlite),
 // REDIS_URL (optional: relays sharing one Redis serve the same rooms).

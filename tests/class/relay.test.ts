@@ -167,8 +167,15 @@ describe('students write nothing', () => {
       raw.send(encodeSync(name, 1, update));
       raw.send(encodeSync(name, 1, update, 4 /* SyncReply */));
     }
+    // Sent before authentication completes: Hocuspocus queues it and replays it on the read-only connection.
+    const eager = await rawSocket(relay.url);
+    const eagerDoc = new Y.Doc();
+    eagerDoc.getMap('stage').set(STAGE.position, position(98));
+    eager.send(encodeAuth(docName(room, DOCS.stage), student()));
+    eager.send(encodeSync(docName(room, DOCS.stage), 2, Y.encodeStateAsUpdate(eagerDoc)));
     await sleep(300);
     expect(stageIndex(p)).toBe(7);
+    eager.close();
     expect(pi.doc.getArray('strokes').toArray()).toEqual(['presenter stroke']);
     expect(watcher.doc.getArray('strokes').toArray()).toEqual(['presenter stroke']);
     // The relay answered each forged write with "not synced" (SyncStatus false), not an error that closed the socket.
