@@ -26,6 +26,8 @@ jobs:
           node-version: 20
           cache: npm
       - run: npm ci
+      # The class relay's tests start a redis-server of their own.
+      - run: sudo apt-get install -y redis-server
       - run: npm run test:unit
       - run: npm run build
       - uses: actions/upload-pages-artifact@v3
