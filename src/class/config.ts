@@ -11,7 +11,10 @@ export interface PresentedClass {
 }
 
 /** What this page is in a class: the presenter's browser, a student's, or neither. */
-export type ClassRole = { readonly role: 'presenter'; readonly cls: PresentedClass } | { readonly role: 'student'; readonly room: string; readonly relay: string } | null;
+export type ClassRole =
+  | { readonly role: 'presenter'; readonly cls: PresentedClass }
+  | { readonly role: 'student'; readonly room: string; readonly relay: string }
+  | null;
 
 const storeKey = (): string => `orientation-class:${location.pathname}`;
 

@@ -13,6 +13,7 @@ import type { Actions } from '../deck/actions';
 import type { HashController } from '../deck/hash';
 import type { SyncController } from '../deck/sync';
 import { raiseNotice } from '../deck/notice';
+import { setBodyData } from '../deck/shell';
 import type { CountMessage } from '../shared/class-protocol.js';
 import { classRole, closeClass, isClassStorageEvent, openClass, presentedClass, relayFrom, studentLink, type ClassRole } from './config';
 import type { LinkStatus } from './relay';
@@ -46,8 +47,9 @@ export class ClassController {
   private readonly onStorage = (e: StorageEvent) => {
     if (isClassStorageEvent(e) && this.role?.role !== 'student') this.setRole(presentedOrNull());
   };
-  private readonly onBarClick = (e: MouseEvent) => {
-    if ((e.target as Element).closest('[data-class-follow]')) this.follow(true);
+  private readonly onClick = (e: MouseEvent) => {
+    const action = (e.target as Element).closest<HTMLElement>('[data-class-action]')?.dataset.classAction;
+    if (action) this.ctx.actions.run(action, 'button');
   };
 
   constructor(private readonly ctx: ClassContext) {
@@ -58,15 +60,24 @@ export class ClassController {
     this.bar = document.createElement('div');
     this.bar.className = 'class-bar';
     this.bar.hidden = true;
-    this.bar.innerHTML = '<span class="class-bar-text"></span> <button type="button" class="btn" data-class-follow>따라가기</button>';
-    this.bar.addEventListener('click', this.onBarClick);
+    this.bar.innerHTML =
+      '<span class="class-bar-text"></span> <button type="button" class="btn" data-class-follow data-class-action="class">따라가기</button>';
+    this.bar.addEventListener('click', this.onClick);
+    this.chip.addEventListener('click', this.onClick);
     document.body.append(this.chip, this.bar);
     window.addEventListener('storage', this.onStorage);
     const student = this.role?.role === 'student';
     this.offs.push(
       ctx.actions.add(
         student
-          ? { name: 'class', keys: ['c', 'C'], keyLabel: 'C', label: '강의 따라가기', help: '강의 따라가기 (발표자가 보는 슬라이드로)', run: () => this.follow(true) }
+          ? {
+              name: 'class',
+              keys: ['c', 'C'],
+              keyLabel: 'C',
+              label: '강의 따라가기',
+              help: '강의 따라가기 (발표자가 보는 슬라이드로)',
+              run: () => this.follow(true),
+            }
           : {
               name: 'class',
               keys: ['c', 'C'],
@@ -80,10 +91,18 @@ export class ClassController {
       ),
     );
     if (!student)
-      this.offs.push(ctx.actions.add({ name: 'class-close', label: '수업 닫기', help: '수업 닫기 (학생 기기는 따라오지 않습니다)', run: () => this.close() }));
+      this.offs.push(
+        ctx.actions.add({
+          name: 'class-close',
+          label: '수업 닫기',
+          help: '수업 닫기 (학생 기기는 따라오지 않습니다)',
+          run: () => this.close(),
+        }),
+      );
     this.offs.push(
       ctx.deck.onChange((c) => {
-        if (this.role?.role === 'student' && !this.live?.applying && (c.source === 'user' || c.source === 'hash' || c.source === 'scroll')) this.follow(false);
+        if (this.role?.role === 'student' && !this.live?.applying && (c.source === 'user' || c.source === 'hash' || c.source === 'scroll'))
+          this.follow(false);
         this.renderBar();
       }),
     );
@@ -142,10 +161,8 @@ export class ClassController {
     if (same && this.live) return;
     this.unlink();
     this.role = role;
-    if (role) document.body.dataset.class = role.role;
-    else delete document.body.dataset.class;
-    if (role?.role === 'student') document.body.dataset.classMode = this.following ? 'follow' : 'browse';
-    else delete document.body.dataset.classMode;
+    setBodyData('class', role?.role ?? null);
+    setBodyData('classMode', role?.role === 'student' ? (this.following ? 'follow' : 'browse') : null);
     this.ctx.actions.refresh('class');
     this.renderChip();
     this.renderBar();
@@ -179,7 +196,7 @@ export class ClassController {
     if (this.role?.role !== 'student') return;
     const changed = this.following !== on;
     this.following = on;
-    document.body.dataset.classMode = on ? 'follow' : 'browse';
+    setBodyData('classMode', on ? 'follow' : 'browse');
     if (changed) this.live?.tellFollow();
     if (on) this.live?.applyStage();
     this.renderBar();
@@ -195,7 +212,10 @@ export class ClassController {
     if (s === 'refused')
       raiseNotice({
         id: 'class-refused',
-        text: this.role?.role === 'student' ? '이 수업을 찾을 수 없습니다. 링크를 다시 확인하세요 — 혼자 보기.' : '수업 서버가 이 수업을 받지 않습니다. 수업을 닫고 다시 여세요.',
+        text:
+          this.role?.role === 'student'
+            ? '이 수업을 찾을 수 없습니다. 링크를 다시 확인하세요 — 혼자 보기.'
+            : '수업 서버가 이 수업을 받지 않습니다. 수업을 닫고 다시 여세요.',
       });
   }
 
@@ -208,7 +228,13 @@ export class ClassController {
     const state = document.createElement('span');
     state.className = 'class-state';
     state.textContent =
-      status === 'connected' ? '수업 연결됨' : status === 'refused' ? '수업을 찾을 수 없음' : status === 'offline' ? '수업 서버 끊김 — 혼자 보기' : '수업 연결 중…';
+      status === 'connected'
+        ? '수업 연결됨'
+        : status === 'refused'
+          ? '수업을 찾을 수 없음'
+          : status === 'offline'
+            ? '수업 서버 끊김 — 혼자 보기'
+            : '수업 연결 중…';
     if (role.role === 'student') return this.chip.replaceChildren(state);
     const count = document.createElement('span');
     count.className = 'class-count';
@@ -218,7 +244,7 @@ export class ClassController {
     n.textContent = String(this.count?.students ?? 0);
     count.append(n, '명');
     const following = document.createElement('span');
-    following.className = 'class-following';
+    following.className = 'class-following class-detail';
     following.dataset.classFollowing = '';
     following.textContent = `따라오는 학생 ${this.count?.following ?? 0}명`;
     const a = document.createElement('a');
@@ -226,15 +252,19 @@ export class ClassController {
     a.href = studentLink(role.cls);
     a.target = '_blank';
     a.rel = 'noopener';
-    a.textContent = this.ctx.presenterWindow ? a.href : '학생 링크';
+    a.className = 'class-detail';
+    a.textContent = a.href;
     const parts: Node[] = [state, count, following, a];
     if (this.ctx.presenterWindow) {
-      const close = document.createElement('button');
-      close.type = 'button';
-      close.className = 'btn';
-      close.textContent = '수업 닫기';
-      close.addEventListener('click', () => this.close());
-      parts.push(close);
+      const button = (action: string, text: string) => {
+        const b = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: text });
+        b.dataset.classAction = action;
+        return b;
+      };
+      // On an exercise slide: the class answers it (the poll's own panel takes over once it runs).
+      const exercise = this.ctx.deck.section?.querySelector('[data-exercise]');
+      if (exercise && this.live) parts.push(button('poll', '답 모으기 (A)'));
+      parts.push(button('class-close', '수업 닫기'));
     }
     this.chip.replaceChildren(...parts);
   }
@@ -261,12 +291,13 @@ export class ClassController {
     this.unlink();
     for (const off of this.offs) off();
     window.removeEventListener('storage', this.onStorage);
-    this.bar.removeEventListener('click', this.onBarClick);
+    this.bar.removeEventListener('click', this.onClick);
+    this.chip.removeEventListener('click', this.onClick);
     this.pollListeners.clear();
     this.chip.remove();
     this.bar.remove();
-    delete document.body.dataset.class;
-    delete document.body.dataset.classMode;
+    setBodyData('class', null);
+    setBodyData('classMode', null);
   }
 }
 

@@ -11,7 +11,6 @@ import { ClassLink, type LinkStatus } from './relay';
 import { PollController } from './poll';
 import type { ClassContext } from './controller';
 
-
 export interface LiveHooks extends ClassContext {
   /** Student: whether they follow the lecture now. */
   following(): boolean;
@@ -65,6 +64,8 @@ export class LiveClass {
       onChange: () => hooks.onPoll(),
     });
     if (student) this.followLecture();
+    // The presenter's window says where the lecture is once the relay's copy is in (see Session.restate).
+    else this.offs.push(this.link.onSynced(() => session.restate()));
   }
 
   get status(): LinkStatus {

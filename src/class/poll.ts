@@ -176,8 +176,14 @@ export class PollController {
   private render(p: PollState, r: PollResult): void {
     const title = document.createElement('h2');
     title.className = 'class-poll-title';
-    title.textContent = `답 모으기 — 응답 ${r.total}명${p.shown ? '' : ' (학생들에게는 아직 숨김)'}`;
+    title.textContent = `답 모으기 — 응답 ${r.total}명`;
     const parts: Node[] = [title];
+    if (this.o.presenterWindow) {
+      const hint = document.createElement('p');
+      hint.className = 'class-poll-hint';
+      hint.textContent = p.shown ? '화면과 학생들에게 보이는 중' : '화면과 학생들에게는 아직 숨김 (R로 보이기)';
+      parts.push(hint);
+    }
     if (this.o.presenterWindow && isExerciseId(p.exercise)) {
       const groups = makeProblem(p.exercise, 0).groups;
       if (groups.length > 1) {

@@ -50,6 +50,9 @@ function encodeShared(aw: Awareness, clients: readonly number[]): Uint8Array {
   return encoding.toUint8Array(enc);
 }
 
+/** The most awareness updates a second a presenter's window sends the relay. */
+export const LASER_RATE = 30;
+
 /** Where the awareness entries that came through the bridge are marked from. */
 const BRIDGE = Symbol('class-bridge');
 
@@ -162,19 +165,33 @@ export class ClassLink {
     relay.on('update', fromRelay);
     this.offs.push(() => relay.off('update', fromRelay));
     if (!presenter) return;
+    // Out at most LASER_RATE times a second (the laser and a live stroke move once a frame): the
+    // latest entries of the windows that changed since the last send.
+    const pending = new Set<number>();
+    let last = 0;
+    const flush = () => {
+      this.bridgeTimer = 0;
+      last = performance.now();
+      const changed = [...pending];
+      pending.clear();
+      if (changed.length) applyAwarenessUpdate(relay, encodeShared(session, changed), BRIDGE);
+    };
     const toRelay = ({ added, updated, removed }: Record<'added' | 'updated' | 'removed', number[]>, origin: unknown) => {
       if (origin === BRIDGE) return;
-      const changed = [...added, ...updated, ...removed];
-      if (changed.length) applyAwarenessUpdate(relay, encodeShared(session, changed), BRIDGE);
+      for (const c of [...added, ...updated, ...removed]) pending.add(c);
+      if (!this.bridgeTimer) this.bridgeTimer = window.setTimeout(flush, Math.max(0, 1000 / LASER_RATE - (performance.now() - last)));
     };
     session.on('update', toRelay);
     this.offs.push(() => session.off('update', toRelay));
     // What this browser's windows already say goes out at once.
-    const known = [...session.getStates().keys()];
-    if (known.length) applyAwarenessUpdate(relay, encodeShared(session, known), BRIDGE);
+    for (const c of session.getStates().keys()) pending.add(c);
+    flush();
   }
 
+  private bridgeTimer = 0;
+
   destroy(): void {
+    window.clearTimeout(this.bridgeTimer);
     for (const off of this.offs) off();
     this.stageProvider.off('stateless', this.onStateless);
     this.stageProvider.off('synced', this.handleSynced);

@@ -66,7 +66,8 @@ export class Session {
     const awareness = this.provider.awareness;
     awareness.setLocalState({ role, v: DECK_VERSION, opened: performance.timeOrigin } satisfies WindowState);
     this.ink = new InkDoc(this.inkDoc);
-    this.store = typeof indexedDB === 'object' ? new IndexeddbPersistence(`orientation-ink:${location.pathname}${scope}`, this.inkDoc) : null;
+    this.store =
+      typeof indexedDB === 'object' ? new IndexeddbPersistence(`orientation-ink:${location.pathname}${scope}`, this.inkDoc) : null;
     this.stored = this.store ? this.store.whenSynced.then(() => this.watchStore()) : Promise.resolve();
     const onAwareness = () => this.watchPresenters();
     awareness.on('change', onAwareness);
@@ -101,15 +102,25 @@ export class Session {
     return this.presenters.size;
   }
 
+  /**
+   * Writes this window's position again, even if the document says the same: after a presenter's
+   * window (re)joins a class, its position is then the newest write, whatever the relay kept
+   * from before a reload (concurrent writes to one key are settled by client id, not by time).
+   */
+  restate(): void {
+    if (!this.joined) return;
+    this.write(true);
+  }
+
   /** Writes this window's position (slide, step, scene state) unless the document already says so. */
-  private write(): void {
+  private write(force = false): void {
     if (!this.joined) return;
     const { index, step } = this.deck.state;
     const id = this.deck.ids[index] ?? '';
     const cur = this.position;
     // The presenter runs no scenes: a step on the same slide keeps the audience's scene state.
     const q = this.hash ? this.hash.query : cur?.id === id ? cur.q : '';
-    if (cur && cur.v === DECK_VERSION && cur.id === id && cur.step === step && cur.q === q) return;
+    if (!force && cur && cur.v === DECK_VERSION && cur.id === id && cur.step === step && cur.q === q) return;
     this.stage.set(STAGE.position, { v: DECK_VERSION, id, index, step, q } satisfies Position);
   }
 

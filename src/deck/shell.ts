@@ -2,7 +2,8 @@
 // one typed table. Each mode is a class on <body>, `mode-<name>`, and this module is the only
 // writer of those classes (index.html's first-paint script sets `mode-read` before it runs). A
 // controller sets its own modes and clears them in its destroy(); tests/deck/shell.test.ts checks
-// that the stylesheets name no other mode and that every mode is read by something.
+// that the stylesheets name no other mode and that every mode is read by something. The few states
+// with more than two values are data attributes (BODY_DATA), written here too.
 
 export const MODES = {
   /** The deck's script runs (until then the stylesheet shows slide 1 alone). */
@@ -49,4 +50,18 @@ export function setMode(mode: Mode, on: boolean): void {
 export function onMode(fn: Listener): () => void {
   listeners.add(fn);
   return () => listeners.delete(fn);
+}
+
+/** <body>'s data attributes: states with one of several values, which stylesheets and tests read (`data-class="student"`). */
+export const BODY_DATA = {
+  /** The page's part in a class, 'presenter' or 'student' (src/class/). */
+  class: 'read by tests',
+  /** A student's: 'follow' (the lecture) or 'browse' (on their own). */
+  classMode: 'read by tests',
+} as const;
+
+/** Sets `<body data-…>` (null removes it). */
+export function setBodyData(name: keyof typeof BODY_DATA, value: string | null): void {
+  if (value === null) delete document.body.dataset[name];
+  else document.body.dataset[name] = value;
 }

@@ -99,7 +99,14 @@ export class SyncController {
         if (this.destroyed || this.session) return;
         import('./session').then(({ Session }) => {
           if (this.destroyed) return;
-          const session = new Session(deck, role, hash, { post: (m) => this.post(m) }, () => this.presenterListeners.forEach((fn) => fn()), scope);
+          const session = new Session(
+            deck,
+            role,
+            hash,
+            { post: (m) => this.post(m) },
+            () => this.presenterListeners.forEach((fn) => fn()),
+            scope,
+          );
           this.session = session;
           for (const m of this.waiting ?? []) session.provider.receive(m);
           this.waiting = null;

@@ -102,7 +102,8 @@ class Card {
     this.classBtn.hidden = !open;
     this.classNote.hidden = !open;
     if (!open) this.classNote.textContent = '';
-    else if (!this.classNote.textContent) this.classNote.textContent = '수업에서 이 문제의 답을 모으고 있습니다. 답을 쓰고 "수업에 답 보내기"를 누르세요.';
+    else if (!this.classNote.textContent)
+      this.classNote.textContent = '수업에서 이 문제의 답을 모으고 있습니다. 답을 쓰고 "수업에 답 보내기"를 누르세요.';
   }
 
   private sendToClass(): void {

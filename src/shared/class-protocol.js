@@ -27,8 +27,8 @@ const ID = /^[A-Za-z0-9_-]{22,64}$/;
 
 /** The largest stateless message a student may send (an answer of every field of a card). */
 export const MAX_STUDENT_MESSAGE = 4096;
-/** The largest message a presenter may send unasked (an import of a whole lecture's ink is larger: it is refused). */
-export const MAX_PRESENTER_MESSAGE = 1024 * 1024;
+/** The largest message a presenter may send: the first sync of a whole lecture's ink (300 strokes are 3.4 MB). */
+export const MAX_PRESENTER_MESSAGE = 8 * 1024 * 1024;
 /** Per answer: groups (a card's parts), fields per group, characters per field. */
 export const MAX_PARTS = 8;
 export const MAX_FIELDS = 4;

@@ -8,7 +8,9 @@ import type { Page } from 'playwright-core';
 import * as Y from 'yjs';
 import { HocuspocusProvider, HocuspocusProviderWebsocket } from '@hocuspocus/provider';
 import WebSocket from 'ws';
-import { currentSlide, deckReady, type Decks, describeBrowser, sceneSlides, slideReady, test } from './harness';
+import type { Locator } from 'playwright-core';
+import { currentSlide, deckReady, type Decks, describeBrowser, exerciseSlide, sceneSlides, slideReady, test } from './harness';
+import { makeProblem } from '../../src/exercises/problems';
 import { strokeAt, inkCount } from './pointer-input';
 import { spawnRelay, tempData, type ChildRelay } from '../class/helpers';
 import { DOCS, docName, newId, studentToken } from '../../src/shared/class-protocol.js';
@@ -28,7 +30,16 @@ async function openClass(decks: Decks, relay: ChildRelay, hash = '#/3'): Promise
 
 /** A student's device opening the link (its own browser profile), following once connected. */
 async function join(decks: Decks, link: string, phone = false, problemsExpected = false): Promise<Page> {
-  const { page } = await decks.page({
+  return (await joinWatched(decks, link, phone, problemsExpected)).page;
+}
+
+async function joinWatched(
+  decks: Decks,
+  link: string,
+  phone = false,
+  problemsExpected = false,
+): Promise<{ page: Page; problems: string[] }> {
+  const { page, problems } = await decks.page({
     problemsExpected,
     ...(phone ? { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } : {}),
   });
@@ -38,10 +49,18 @@ async function join(decks: Decks, link: string, phone = false, problemsExpected 
   await deckReady(page);
   await page
     .locator('body[data-class="student"][data-class-mode="follow"] .class-chip[data-status="connected"]')
-    .waitFor({ timeout: 20_000 });
-  return page;
+    .waitFor({ state: 'attached', timeout: 20_000 }); // a following phone shows no chip while all is well
+  return { page, problems };
 }
 
+/** The laser dot's centre on `page`, or null while it is hidden. */
+const laserAt = (page: Page) =>
+  page.evaluate(() => {
+    const el = document.querySelector<HTMLElement>('[data-laser]');
+    if (!el || el.hidden) return null;
+    const r = el.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  });
 const modeOf = (page: Page) => page.evaluate(() => document.body.dataset.classMode);
 const countOf = (page: Page) => page.locator('[data-class-count]').textContent().then(Number);
 
@@ -103,6 +122,39 @@ describeBrowser('the class link', () => {
       await teacher.keyboard.press('z');
       await expect.poll(() => a.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
 
+      // The black screen and the laser follow; the laser reaches students at most 30 times a second.
+      await teacher.keyboard.press('b');
+      await expect.poll(() => a.locator('.blackout').isVisible()).toBe(true);
+      await teacher.keyboard.press('b');
+      await expect.poll(() => a.locator('.blackout').isVisible()).toBe(false);
+      await teacher.keyboard.press('l');
+      const box = (await teacher.locator(CUR).boundingBox())!;
+      // Each update a student's screen takes moves its dot: count the dot's changes.
+      await a.evaluate(() => {
+        const w = window as unknown as { laserMoves: number };
+        w.laserMoves = 0;
+        new MutationObserver(() => w.laserMoves++).observe(document.querySelector('[data-laser]')!, { attributes: true });
+      });
+      const t0 = Date.now();
+      for (let i = 0; i <= 30; i++) await teacher.mouse.move(box.x + box.width * (0.2 + i * 0.02), box.y + box.height * 0.5);
+      const seconds = (Date.now() - t0) / 1000;
+      await expect.poll(() => laserAt(a)).not.toBeNull();
+      const at = (await laserAt(a))!;
+      const aBox = (await a.locator(CUR).boundingBox())!;
+      expect((at.x - aBox.x) / aBox.width).toBeCloseTo(0.8, 1);
+      const moves = await a.evaluate(() => (window as unknown as { laserMoves: number }).laserMoves);
+      console.log(`[class] 31 laser moves in ${seconds.toFixed(2)} s on the projector: ${moves} style changes on a student's screen`);
+      expect(moves).toBeLessThanOrEqual(Math.ceil(seconds * 30) + 4);
+      await teacher.keyboard.press('l');
+      await expect.poll(() => laserAt(a)).toBeNull();
+
+      // Q, while a class is open, is the students' link.
+      await teacher.keyboard.press('q');
+      const code = teacher.locator('[data-qr][data-qr-class] svg');
+      await code.waitFor();
+      expect(await code.getAttribute('data-text')).toBe(`${link}#/${scene.slide}`);
+      await teacher.keyboard.press('Escape');
+
       // A forged write from a student connection: the relay drops it; nobody moves.
       const room = new URL(link).searchParams.get('class')!;
       const doc = new Y.Doc();
@@ -125,6 +177,115 @@ describeBrowser('the class link', () => {
       expect(await currentSlide(a)).toBe(scene.slide);
       expect(await currentSlide(b)).toBe(scene.slide);
       expect(await a.locator('.blackout').isVisible()).toBe(false);
+    } finally {
+      await relay.stop();
+      data.remove();
+    }
+  });
+
+  test('the class answers together: one answer per student, binned by the checker, hidden until revealed', async ({ decks }) => {
+    const data = tempData();
+    const relay = await spawnRelay({ DATA: data.data });
+    try {
+      const probe = await decks.open('#/1');
+      const slide = await exerciseSlide(probe.page, 'quat-from-axis-angle');
+      await probe.context.close();
+      const { page: teacher, link } = await openClass(decks, relay, `#/${slide}`);
+      const { presenter } = await decks.openPresenter(teacher);
+      await presenter.locator('[data-class-link]').waitFor();
+      expect(await presenter.locator('[data-class-link]').textContent()).toContain('class=');
+      const a = await join(decks, link);
+      const b = await join(decks, link, true);
+      await expect.poll(() => countOf(presenter)).toBe(2);
+      const cardIn = (p: Page): Locator => p.locator(`section[data-slide="${slide}"] [data-exercise="quat-from-axis-angle"]`);
+      const send = cardIn(a).locator('[data-class-answer]');
+      expect(await send.isVisible()).toBe(false);
+
+      await presenter.keyboard.press('a');
+      await send.waitFor();
+      const q = makeProblem('quat-from-axis-angle', 0).groups[0].expected.map((v) => v.toFixed(4));
+      const answer = async (p: Page, values: readonly string[]) => {
+        const inputs = cardIn(p).locator('fieldset[data-group="q1"] input');
+        for (let i = 0; i < values.length; i++) await inputs.nth(i).fill(values[i]);
+        // Enter checks at once: the card's feedback lines are in before the button is pressed.
+        await inputs.nth(values.length - 1).press('Enter');
+        await cardIn(p).locator('[data-class-answer]').click();
+        await expect.poll(() => cardIn(p).locator('.ex-class-note').textContent()).toContain('보냈습니다');
+      };
+      const bins = (p: Page) =>
+        p.evaluate(() =>
+          Object.fromEntries(
+            [...document.querySelectorAll<HTMLElement>('[data-poll] [data-poll-bin]')].map((e) => [
+              e.dataset.pollBin,
+              Number(e.dataset.count),
+            ]),
+          ),
+        );
+      await answer(a, q);
+      await expect.poll(() => bins(presenter)).toEqual({ right: 1 });
+      // −q: the same rotation, said so in its own bin; and A changes their mind to (x, y, z, w) order.
+      await answer(
+        b,
+        q.map((v) => (v.startsWith('-') ? v.slice(1) : v === '0.0000' ? v : `-${v}`)),
+      );
+      await expect.poll(() => bins(presenter)).toEqual({ right: 1, negated: 1 });
+      await answer(a, [q[1], q[2], q[3], q[0]]);
+      await expect.poll(() => bins(presenter)).toEqual({ right: 0, negated: 1, 'scalar-last': 1 });
+      expect(await presenter.locator('[data-poll-bin="negated"] .class-poll-label').textContent()).toContain('같은 회전');
+
+      // Hidden on the projector and the students' screens until the presenter reveals it.
+      expect(await teacher.locator('[data-poll]').isVisible()).toBe(false);
+      expect(await a.locator('[data-poll]').isVisible()).toBe(false);
+      await presenter.keyboard.press('r');
+      for (const p of [teacher, a, b]) await expect.poll(() => bins(p)).toEqual({ right: 0, negated: 1, 'scalar-last': 1 });
+      await expect.poll(() => teacher.locator('[data-poll]').isVisible()).toBe(true);
+      // The poll ends: the students' button goes.
+      await presenter.keyboard.press('a');
+      await expect.poll(() => send.isVisible()).toBe(false);
+      await expect.poll(() => teacher.locator('[data-poll]').isVisible()).toBe(false);
+    } finally {
+      await relay.stop();
+      data.remove();
+    }
+  });
+
+  test('the relay killed and restarted: everyone works alone and says so, then resumes where the presenter is', async ({ decks }) => {
+    const data = tempData();
+    let relay = await spawnRelay({ DATA: data.data });
+    try {
+      const { page: teacher, problems: tp } = await decks.open('#/3', { query: `?relay=${relay.url}`, problemsExpected: true });
+      await teacher.keyboard.press('c');
+      await teacher.locator('.class-chip[data-status="connected"]').waitFor({ timeout: 20_000 });
+      const link = (await teacher.locator('[data-class-link]').getAttribute('href'))!;
+      const { page: s, problems: sp } = await joinWatched(decks, link, false, true);
+      await teacher.keyboard.press('ArrowRight');
+      await expect.poll(() => currentSlide(s)).toBe(4);
+      await new Promise((r) => setTimeout(r, 1500)); // the relay stores a room a second after its last change
+      await relay.stop('SIGKILL');
+
+      await s.locator('[data-notice="class-offline"]').waitFor({ timeout: 15_000 });
+      expect(await s.locator('[data-notice="class-offline"]').textContent()).toContain('수업 서버에 연결할 수 없습니다 — 혼자 보기');
+      await s.locator('.class-chip[data-status="offline"]').waitFor();
+      // Both decks go on working alone.
+      await teacher.keyboard.press('ArrowRight');
+      await teacher.keyboard.press('ArrowRight');
+      expect(await currentSlide(teacher)).toBe(6);
+      expect(await currentSlide(s)).toBe(4);
+
+      relay = await spawnRelay({ DATA: data.data, PORT: String(relay.port) });
+      await s.locator('.class-chip[data-status="connected"]').waitFor({ timeout: 30_000 });
+      await expect.poll(() => currentSlide(s), { timeout: 15_000 }).toBe(6);
+      await teacher.keyboard.press('ArrowRight');
+      await expect.poll(() => currentSlide(s)).toBe(7);
+      // The presenter reloads: the same room, and the students follow on.
+      await teacher.reload();
+      await deckReady(teacher);
+      await teacher.locator('.class-chip[data-status="connected"]').waitFor({ timeout: 20_000 });
+      expect(await teacher.locator('[data-class-link]').getAttribute('href')).toBe(link);
+      await teacher.evaluate(() => (location.hash = '#/9'));
+      await expect.poll(() => currentSlide(s)).toBe(9);
+      // What the pages said: only the browser's own words for a refused websocket, no error of the deck's.
+      for (const p of [...tp, ...sp]) expect(p).toMatch(/WebSocket connection to 'ws:\/\/127\.0\.0\.1:\d+\/' failed/);
     } finally {
       await relay.stop();
       data.remove();

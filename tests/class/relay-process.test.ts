@@ -160,14 +160,14 @@ describe('abuse', () => {
     expect(anonymous.closed).toBe(true);
     await stillServes();
 
-    // A presenter's big but allowed message (0.9 MB of ink at once, right after connecting) goes through.
+    // A presenter's big but allowed message (3 MB of ink at once, a heavily inked lecture's first sync) goes through.
     const pi = track(connect(relay.url, r.room, DOCS.ink, r.presenter));
-    pi.doc.getArray('strokes').push(['y'.repeat(900 * 1024)]);
+    pi.doc.getArray('strokes').push(['y'.repeat(3 * 1024 * 1024)]);
     const watcher = track(connect(relay.url, r.room, DOCS.ink, r.student()));
-    await until(() => watcher.doc.getArray('strokes').length === 1, 5000, 'the 0.9 MB stroke to reach a student');
+    await until(() => watcher.doc.getArray('strokes').length === 1, 10_000, 'the 3 MB stroke to reach a student');
 
-    // 10 MB in one frame: ws refuses it (1009) before buffering it all; so it does a 2 MB one.
-    for (const mb of [10, 2]) {
+    // 10 MB in one frame: ws refuses it (1009) before buffering it all; so it does a 9 MB one (over MAX_PRESENTER_MESSAGE).
+    for (const mb of [10, 9]) {
       const raw = await rawSocket(relay.url);
       raw.send(encodeAuth(stage, r.presenter));
       await until(() => authReply(raw.received, stage) === 'ok');
