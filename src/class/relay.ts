@@ -7,7 +7,7 @@
 // session's awareness (and, from a presenter's window, only this browser's windows' entries out).
 import * as Y from 'yjs';
 import * as encoding from 'lib0/encoding';
-import { Awareness, applyAwarenessUpdate, encodeAwarenessUpdate } from 'y-protocols/awareness';
+import { Awareness, applyAwarenessUpdate, encodeAwarenessUpdate, removeAwarenessStates } from 'y-protocols/awareness';
 import { HocuspocusProvider, HocuspocusProviderWebsocket, WebSocketStatus } from '@hocuspocus/provider';
 import { DOCS, docName, parseCount, presenterToken, studentToken, type CountMessage } from '../shared/class-protocol.js';
 
@@ -160,10 +160,23 @@ export class ClassLink {
     const fromRelay = ({ added, updated, removed }: Record<'added' | 'updated' | 'removed', number[]>, origin: unknown) => {
       if (origin === BRIDGE) return;
       const changed = [...added, ...updated, ...removed].filter((c) => c !== session.clientID);
+      for (const c of added) this.bridged.add(c);
       if (changed.length) applyAwarenessUpdate(session, encodeAwarenessUpdate(relay, changed), BRIDGE);
     };
     relay.on('update', fromRelay);
-    this.offs.push(() => relay.off('update', fromRelay));
+    this.offs.push(
+      () => relay.off('update', fromRelay),
+      // A student's class closed: what came from the lecture (a laser left on) goes with it. (A
+      // presenter's window took only its own browser's windows from the relay, which stay.)
+      () => {
+        if (!presenter)
+          removeAwarenessStates(
+            session,
+            [...this.bridged].filter((c) => c !== session.clientID),
+            BRIDGE,
+          );
+      },
+    );
     if (!presenter) return;
     // Out at most LASER_RATE times a second (the laser and a live stroke move once a frame): the
     // latest entries of the windows that changed since the last send.
@@ -189,6 +202,8 @@ export class ClassLink {
   }
 
   private bridgeTimer = 0;
+  /** Clients whose entries came from the relay into the session's awareness. */
+  private readonly bridged = new Set<number>();
 
   destroy(): void {
     window.clearTimeout(this.bridgeTimer);

@@ -226,7 +226,9 @@ async function afterLoad(): Promise<void> {
 
 /** Opens (or focuses) the presenter window for this deck. */
 export function openPresenter(): Window | null {
-  const url = `${location.pathname}?presenter${location.hash}`;
+  // The class relay's address comes along: the presenter window can open the class too.
+  const relay = new URLSearchParams(location.search).get('relay');
+  const url = `${location.pathname}?presenter${relay ? `&relay=${encodeURIComponent(relay)}` : ''}${location.hash}`;
   return window.open(url, 'orientation-presenter', 'popup,width=1280,height=800');
 }
 

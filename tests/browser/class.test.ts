@@ -111,6 +111,8 @@ describeBrowser('the class link', () => {
       expect(await modeOf(a)).toBe('follow');
       expect(await bar.isVisible()).toBe(false);
       await expect.poll(() => currentSlide(b)).toBe(6);
+      // The phone's own scrolling to the slides it followed was not a move of its reader's.
+      expect(await modeOf(b)).toBe('follow');
 
       // Scene focus follows (and its slide's scene state).
       const [scene] = await sceneSlides(teacher);

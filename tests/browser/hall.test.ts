@@ -55,6 +55,8 @@ describeBrowser('laser pointer and spotlight', () => {
     // The presenter window's preview drives it.
     const { presenter } = await decks.openPresenter(page);
     await presenter.bringToFront();
+    // Once its session is in, the presenter window knows the laser is on (before, its mouse moves point nowhere).
+    await presenter.locator('.toolbar [data-action="laser"][aria-pressed="true"]').waitFor({ timeout: 20_000 });
     const preview = await boxOf(presenter, '.presenter-current .presenter-frame');
     for (const p of path(preview.at(0.5, 0.5), preview.at(0.25, 0.7), 8)) await presenter.mouse.move(p.x, p.y);
     const want = slide.at(0.25, 0.7);

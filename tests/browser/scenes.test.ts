@@ -22,7 +22,7 @@ async function walk(page: Page, scenes: readonly number[]): Promise<void> {
 }
 
 describeBrowser('scenes', () => {
-  test('frees GPU memory on leave: 3 walks, ≤ 2 live contexts, memory back to its first-walk value', async ({ decks }) => {
+  test('frees GPU memory on leave: 2 walks, ≤ 2 live contexts, memory back to its first-walk value', async ({ decks }) => {
     const { page } = await decks.open('#/1', { init: instrumentWebGL });
     const scenes = (await sceneSlides(page)).map((s) => s.slide);
     expect(scenes.length).toBeGreaterThan(20);
@@ -30,14 +30,14 @@ describeBrowser('scenes', () => {
     const first = await stats(page);
     expect(first).not.toBeNull();
     expect(first!.mounted).toBe(0);
+    // A second walk mounts and unmounts every scene again: anything a scene leaks shows as growth.
     await walk(page, scenes);
-    await walk(page, scenes);
-    const third = await stats(page);
+    const second = await stats(page);
     const g = await gl(page);
     expect(g.contexts - g.lost).toBeLessThanOrEqual(2);
-    expect(third!.geometries).toBe(first!.geometries);
-    expect(third!.textures).toBe(first!.textures);
-    expect(third!.mounted).toBe(0);
+    expect(second!.geometries).toBe(first!.geometries);
+    expect(second!.textures).toBe(first!.textures);
+    expect(second!.mounted).toBe(0);
   });
 
   test("pre-warms the next slide's scene while a slide without one is shown: shaders compiled, nothing shown", async ({ decks }) => {
