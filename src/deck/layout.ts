@@ -46,7 +46,10 @@ export class LayoutController {
     this.media.addEventListener('change', this.onMedia);
     this.off = deck.onSlide((c) => {
       if (!this.reading || c.source === 'scroll') return;
-      void this.pin(c.state.index, c.source === 'init' || c.source === 'hash' ? 'auto' : 'smooth');
+      // A move to the next or previous slide scrolls smoothly; a jump (a link, the class's lecture
+      // far ahead) lands at once: a long smooth scroll would outlast the pin and read as the reader's own.
+      const near = c.previous !== null && Math.abs(c.state.index - c.previous.index) <= 1;
+      void this.pin(c.state.index, c.source === 'init' || c.source === 'hash' || !near ? 'auto' : 'smooth');
     });
     for (const type of USER_INPUT) window.addEventListener(type, this.letGo, { capture: true, passive: true });
     window.addEventListener('scroll', this.onScroll, { passive: true });

@@ -124,6 +124,14 @@ describeBrowser('the class link', () => {
       await teacher.keyboard.press('z');
       await expect.poll(() => a.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
 
+      // The scene's state follows (what the projector's URL carries after #/N?).
+      const paths = (await sceneSlides(teacher)).find((x) => x.id === 'sphere-paths')!.slide;
+      await teacher.evaluate((n) => (location.hash = `#/${n}?t=0.25`), paths);
+      await slideReady(teacher, paths);
+      await expect.poll(() => a.evaluate(() => location.hash)).toBe(`#/${paths}?t=0.25`);
+      await teacher.evaluate((n) => (location.hash = `#/${n}`), scene.slide);
+      await expect.poll(() => currentSlide(a)).toBe(scene.slide);
+
       // The black screen and the laser follow; the laser reaches students at most 30 times a second.
       await teacher.keyboard.press('b');
       await expect.poll(() => a.locator('.blackout').isVisible()).toBe(true);
