@@ -259,10 +259,20 @@ describeBrowser('the class link', () => {
     }
   });
 
-  test('the relay killed and restarted: everyone works alone and says so, then resumes where the presenter is', async ({ decks }) => {
+  test('an unknown room is refused; the relay killed and restarted: everyone works alone and says so, then resumes where the presenter is', async ({
+    decks,
+  }) => {
     const data = tempData();
     let relay = await spawnRelay({ DATA: data.data });
     try {
+      // A link to a room the relay does not know: refused, said so, and the deck works alone.
+      const { page: lost } = await decks.open('#/3', { query: `?class=${newId()}&relay=${relay.url}`, problemsExpected: true });
+      await lost.locator('[data-notice="class-refused"]').waitFor({ timeout: 15_000 });
+      expect(await lost.locator('[data-notice="class-refused"]').textContent()).toContain('이 수업을 찾을 수 없습니다');
+      await lost.keyboard.press('ArrowRight');
+      expect(await currentSlide(lost)).toBe(4);
+      await lost.close();
+
       const { page: teacher, problems: tp } = await decks.open('#/3', { query: `?relay=${relay.url}`, problemsExpected: true });
       await teacher.keyboard.press('c');
       await teacher.locator('.class-chip[data-status="connected"]').waitFor({ timeout: 20_000 });
