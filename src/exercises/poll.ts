@@ -16,9 +16,10 @@
 //   scalar-last, negated-scalar-last        → 'scalar-last'
 //   degrees-radians                         → 'degrees-radians'
 //   other-order                             → 'other-order'
+//   half-angle (θ where θ/2 belongs)        → 'half-angle' (the axis-angle cards' commonest slip)
 //   sign-error                              → 'sign-error'
 //   rounding                                → 'rounding' (a mistake, but its label says close)
-//   invalid (typed, does not parse), and every other kind (half-angle, unnormalized-axis,
+//   invalid (typed, does not parse), and every other kind (unnormalized-axis,
 //   not-unit, unreduced, wrapped, squared-norm, not-normalized, cross-order, printed-formula,
 //   unknown)                                → 'other'
 //
@@ -37,7 +38,16 @@ import { classify, type AnswerKind } from './classify';
 import { makeProblem, type Problem } from './problems';
 
 export type PollBinId =
-  'right' | 'negated' | 'conjugate' | 'scalar-last' | 'degrees-radians' | 'other-order' | 'sign-error' | 'rounding' | 'other';
+  | 'right'
+  | 'negated'
+  | 'conjugate'
+  | 'scalar-last'
+  | 'degrees-radians'
+  | 'other-order'
+  | 'half-angle'
+  | 'sign-error'
+  | 'rounding'
+  | 'other';
 
 export interface PollBinDef {
   readonly id: PollBinId;
@@ -56,6 +66,7 @@ export const POLL_BINS: readonly PollBinDef[] = [
   { id: 'scalar-last', label: '(x,y,z,w) 순서', right: false },
   { id: 'degrees-radians', label: '도·라디안 혼동', right: false },
   { id: 'other-order', label: '곱의 순서 반대', right: false },
+  { id: 'half-angle', label: '반각 대신 전체 각', right: false },
   { id: 'sign-error', label: '부호 하나', right: false },
   { id: 'rounding', label: '반올림 (거의 맞음)', right: false },
   { id: 'other', label: '기타', right: false },
@@ -78,6 +89,7 @@ const BIN_OF_KIND: Partial<Record<AnswerKind, PollBinId>> = {
   'negated-scalar-last': 'scalar-last',
   'degrees-radians': 'degrees-radians',
   'other-order': 'other-order',
+  'half-angle': 'half-angle',
   'sign-error': 'sign-error',
   rounding: 'rounding',
 };

@@ -77,7 +77,7 @@ function turnSlips(axis: readonly number[], theta: number): Slip[] {
   const u = R.unit(axis);
   const h = theta / 2;
   return [
-    { name: 'half-angle', bin: 'other', values: R.halfTurn(R.rad(theta), u) },
+    { name: 'half-angle', bin: 'half-angle', values: R.halfTurn(R.rad(theta), u) },
     { name: 'unnormalized-axis', bin: 'other', values: R.halfTurn(R.rad(h), axis) },
     { name: 'degrees-radians', bin: 'degrees-radians', values: R.halfTurn(h, u) }, // cos(45) in radian mode
     { name: 'degrees-radians', bin: 'degrees-radians', values: R.halfTurn(R.rad(R.rad(h)), u) }, // cos(0.785) in degree mode
@@ -257,6 +257,7 @@ describe('poll: the bins', () => {
       'scalar-last',
       'degrees-radians',
       'other-order',
+      'half-angle',
       'sign-error',
       'rounding',
       'other',
@@ -434,7 +435,7 @@ describe('poll: every part of every card, at seed 0 and seed 7', () => {
 const entry = (t: PollTally, id: PollBinId) => t.bins.find((b) => b.id === id);
 
 describe('poll: tally', () => {
-  it('a mixed class of 12 on two seeds: exact counts, the unfinished one left out', () => {
+  it('a mixed class of 13 on two seeds: exact counts, the unfinished one left out', () => {
     const at = (seed: number) => {
       const p = makeProblem('quat-rotate-vector', seed);
       if (p.data.id !== 'quat-rotate-vector') throw new Error('wrong problem');
@@ -457,19 +458,21 @@ describe('poll: tally', () => {
       answer(0, typed(R.halfTurn(h, R.unit(a.d.axis)))), // cos(30) on a calculator in radian mode
       answer(0, typed([w, -x, y, z])), // x's sign
       answer(0, ['0.87', '0.35', '0', '-0.35']), // two decimals
-      answer(7, typed(R.halfTurn(R.rad(b.d.angleDeg), R.unit(b.d.axis)))), // θ for θ/2: other
+      answer(7, typed(R.halfTurn(R.rad(b.d.angleDeg), R.unit(b.d.axis)))), // θ for θ/2
+      answer(0, ['1', '2', '3', 'x']), // garbage: other
       answer(0, ['0.866', '', '', '']), // unfinished: not counted
     ];
-    expect(answers).toHaveLength(12);
+    expect(answers).toHaveLength(13);
     const t = tally('quat-rotate-vector', 0, answers);
     expect(t).toEqual({
-      total: 11,
+      total: 12,
       bins: [
         { id: 'right', label: '정답', right: true, count: 3 },
         { id: 'negated', label: '정답 (−q, 같은 회전)', right: true, count: 2 },
         { id: 'conjugate', label: '켤레·역 (반대 회전)', right: false, count: 1 },
         { id: 'scalar-last', label: '(x,y,z,w) 순서', right: false, count: 1 },
         { id: 'degrees-radians', label: '도·라디안 혼동', right: false, count: 1 },
+        { id: 'half-angle', label: '반각 대신 전체 각', right: false, count: 1 },
         { id: 'sign-error', label: '부호 하나', right: false, count: 1 },
         { id: 'rounding', label: '반올림 (거의 맞음)', right: false, count: 1 },
         { id: 'other', label: '기타', right: false, count: 1 },
