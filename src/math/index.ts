@@ -8,6 +8,7 @@
  * - matrices are flat, row-major, readonly number arrays (Mat2: 4, Mat3: 9, Mat4: 16) acting on column vectors (v' = M v), so `m[r * n + c]` reads like the slides' M_rc;
  * - `quat.mul(a, b)` is the Hamilton product a⊗b: the rotation that applies b first, then a (the slides' right-to-left rule);
  * - Euler `kind: 'euler'` = intrinsic (moving axes): R = R_o0(a0)·R_o1(a1)·R_o2(a2); `kind: 'fixed'` = extrinsic (fixed axes): R = R_o2(a2)·R_o1(a1)·R_o0(a0), where `angles[i]` turns about axis `order[i]`. All 12 orders: XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ.
+ * - stereographic projection (stereo.ts) is from −1 onto the space through 0 orthogonal to the real axis: q ↦ (x, y, z)/(1 + w), −1 ↦ null (infinity);
  * - rotation vector = θ·r̂ (radians); the converter's forms (forms.ts) read and write lists of numbers, listing what is wrong instead of fixing it silently.
  *
  * Functions are small and pure (gl-matrix style, but returning new values); degenerate input has a
@@ -27,3 +28,4 @@ export * as quat from './quat';
 export * as spline from './spline';
 export * as rotationVector from './rotation-vector';
 export * as forms from './forms';
+export * as stereo from './stereo';

@@ -25,6 +25,7 @@ describe('src/math purity', () => {
       'quat.ts',
       'rotation-vector.ts',
       'spline.ts',
+      'stereo.ts',
       'types.ts',
       'vec.ts',
     ]);
@@ -48,7 +49,21 @@ describe('src/math purity', () => {
       Object.keys(math)
         .filter((k) => typeof (math as Record<string, unknown>)[k] === 'object')
         .sort(),
-    ).toEqual(['angle2d', 'axisAngle', 'complex', 'euler', 'forms', 'mat2', 'mat3', 'mat4', 'quat', 'rotationVector', 'spline', 'vec']);
+    ).toEqual([
+      'angle2d',
+      'axisAngle',
+      'complex',
+      'euler',
+      'forms',
+      'mat2',
+      'mat3',
+      'mat4',
+      'quat',
+      'rotationVector',
+      'spline',
+      'stereo',
+      'vec',
+    ]);
     expect(math.EPSILON).toBe(1e-9);
   });
 });
