@@ -1,4 +1,4 @@
-// Stereographic projection from −1 (@slide unit-quaternion, quat-negation): the unit
+// Stereographic projection from −1 (@slide quat-hypersphere, quat-double-cover, quat-short-path, belt-trick): the unit
 // circle onto a line, the unit sphere S² onto a plane and the unit quaternions S³ into 3D space.
 // A point is projected along the ray from −1 onto the plane through 0 orthogonal to the real axis:
 // the real part is the first coordinate (Complex re, S² point [w, x, y], Quat w), so 1 goes to the
@@ -52,7 +52,7 @@ export function liftS2(p: Vec2): Vec3 {
 }
 
 /**
- * @slide unit-quaternion: a unit quaternion q = (w, x, y, z) ↦ (x, y, z) / (1 + w) in 3D space;
+ * @slide quat-hypersphere: a unit quaternion q = (w, x, y, z) ↦ (x, y, z) / (1 + w) in 3D space;
  * −1 (w ≤ −1) ↦ null, the point at infinity. On the great circle (cos θ/2, sin θ/2·r̂) this is tan(θ/4)·r̂.
  */
 export function projectS3(q: Quat): Vec3 | null {

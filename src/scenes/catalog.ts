@@ -227,6 +227,36 @@ export const SCENES = {
       translate: vec3(['이동 d 의 x', '이동 d 의 y', '이동 d 의 z'], [2, 0, 1], [-4, -2, -4], [4, 4, 4], 0.1),
     },
   },
+  hypersphere: {
+    title: '4차원 단위 구: 입체 사영으로 본 단위 사원수',
+    params: {
+      view: choice(
+        '보기',
+        {
+          circle: '준비 1: 원 → 직선',
+          sphere: '준비 2: 구 → 평면',
+          s3: 'S³ → 3D 공간',
+          paths: '경로: slerp · nlerp',
+          multiply: '왼쪽 곱 · 오른쪽 곱',
+          belt: '벨트 트릭',
+        },
+        's3',
+      ),
+      theta: deg('회전각 θ (°)', -720, 720, 90),
+      // Any length in range is normalised; a zero axis is no rotation.
+      axis: vec3(['축 x', '축 y', '축 z'], [0, 0, 1], -1, 1, 0.01),
+      // A typed q (`?q=w,x,y,z`): normalised with a message when not unit; empty: axis and θ.
+      q: text('q 입력 (w, x, y, z)', '', 80),
+      both: flag('q와 −q 함께 보기'),
+      // The paths view: sphere-paths' first two keys, t and the long way (the same URL keys).
+      t: unit('t', 0.5, 0.005),
+      k0: vec3(['q₀ x (°)', 'q₀ y (°)', 'q₀ z (°)'], [0, 0, 0], -180, 180, 1),
+      k1: vec3(['q₁ x (°)', 'q₁ y (°)', 'q₁ z (°)'], [0, 90, 90], -180, 180, 1),
+      long: flag('먼 길 (q₁ → −q₁)'),
+      side: choice('곱하는 쪽 (p = 축, θ)', { left: 'p·q (왼쪽: 월드 축)', right: 'q·p (오른쪽: 로컬 축)', both: '둘 다' }, 'both'),
+      untwist: unit('풀기 u', 0),
+    },
+  },
   'rotation-converter': {
     title: '회전 변환기: 한 회전을 모든 표현으로',
     params: {

@@ -68,7 +68,7 @@ describe('scene state in the URL', () => {
         expect(onStep(spec, x as number)).toBe(x);
       }
     }
-    expect(degrees).toBe(14); // every deg() parameter of the catalog
+    expect(degrees).toBe(15); // every deg() parameter of the catalog
     // Numbers that are not angles keep their digits (a reload puts t where it was).
     expect(paramsFromQuery('slerp-movers', {}, { t: '0.1234' }).t).toBe(0.1234);
   });
