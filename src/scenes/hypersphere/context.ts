@@ -33,3 +33,8 @@ export function panel(kit: Kit, count: number): { el: HTMLElement; show(lines: r
 export function hideLabels(ctx: Ctx, keys: readonly string[]): void {
   for (const k of keys) ctx.labels.show(k, false);
 }
+
+/** Keeps the labels off a dot at world point `p` (null: none) this frame: a box of radius r px. */
+export function dotObstacle(ctx: Ctx, p: readonly [number, number, number] | null, r = 9): void {
+  if (p) ctx.labels.handle(ctx.stage.camera, p[0], p[1], p[2], r);
+}

@@ -20,7 +20,7 @@ type ViewName = 'circle' | 'sphere' | 's3' | 'paths' | 'multiply' | 'belt';
 /** Each view's camera: eye and target. */
 const CAMERAS: Readonly<Record<ViewName, readonly [readonly [number, number, number], readonly [number, number, number]]>> = {
   circle: [
-    [0.4, 0.6, 9],
+    [0.3, 0.5, 7.2],
     [0, 0, 0],
   ],
   sphere: [
@@ -28,15 +28,15 @@ const CAMERAS: Readonly<Record<ViewName, readonly [readonly [number, number, num
     [0, 0, 0],
   ],
   s3: [
-    [5.4, 3.6, 7.6],
+    [3.4, 2.4, 4.8],
     [0, 0.2, 0],
   ],
   paths: [
-    [5.4, 3.6, 7.6],
+    [3.4, 2.4, 4.8],
     [0, 0, 0],
   ],
   multiply: [
-    [5.4, 3.6, 7.6],
+    [3.6, 2.6, 5.2],
     [0, 0, 0],
   ],
   belt: [
@@ -83,7 +83,7 @@ export const mount: MountScene = defineScene('hypersphere', (kit) => {
   kit.control('theta', { before: toSliders });
   kit.control('axis', { before: toSliders });
   kit.controls('q', 'both', 'side', 'untwist', 't', 'long');
-  const keys = kit.gui.addFolder('키 q₀, q₁ (sphere-paths 와 같음)');
+  const keys = kit.gui.addFolder('키 q₀, q₁');
   keys.close();
   kit.control('k0', { parent: keys, before: stop });
   kit.control('k1', { parent: keys, before: stop });

@@ -11,7 +11,7 @@ import { quat, stereo, toRadians, vec, type Quat, type Vec3 } from '../../math';
 import { drawnPoint, multiplied, orbit, ORBIT_POINTS, type Side } from './logic';
 import { dot, ProjectedPath, SCALE, unitSphere } from './figure';
 import { hideLabels, panel, type Ctx } from './context';
-import { multiplyLines } from './text';
+import { MULTIPLY_NOTE, multiplyLines } from './text';
 
 const ORBIT_SAMPLES = 128;
 const SIDES: readonly Side[] = ['left', 'right'];
@@ -47,7 +47,7 @@ export class MultiplyView implements View {
     this.sphere = unitSphere(c.muted, c.grid);
     this.layer.add(this.sphere.group, this.families.left.group, this.families.right.group);
     ctx.stage.root.add(this.layer);
-    const p = panel(ctx.kit, 2);
+    const p = panel(ctx.kit, 1);
     this.panel = p.el;
     this.show = p.show;
   }
@@ -69,7 +69,7 @@ export class MultiplyView implements View {
   }
 
   readout(): void {
-    this.show(multiplyLines(this.p, this.ctx.kit.state.side), '');
+    this.show(multiplyLines(this.p, this.ctx.kit.state.side), MULTIPLY_NOTE);
   }
 
   placeLabels(): void {}

@@ -10,7 +10,7 @@ import { ACCENT, PURPLE, TEAL } from '../kit/constants';
 import { stereo, type Quat, type Vec3 } from '../../math';
 import { drawnPoint, greatCircle, nlerpAt, pathKeys, sampled, slerpAt, turnAngle } from './logic';
 import { dot, ProjectedPath, SCALE, SmallBox, unitSphere } from './figure';
-import { hideLabels, panel, type Ctx } from './context';
+import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { pathLines } from './text';
 
 const ARC_POINTS = 256;
@@ -44,7 +44,7 @@ export class PathsView implements View {
     this.layer.add(this.sphere.group, this.circle.line, this.arc.line, ...this.slerpTicks, ...this.nlerpTicks);
     this.layer.add(this.k0, this.k1, this.sNow, this.nNow, this.box.group);
     ctx.stage.root.add(this.layer);
-    const p = panel(ctx.kit, 3);
+    const p = panel(ctx.kit, 4);
     this.panel = p.el;
     this.show = p.show;
     this.keys = pathKeys(ctx.kit.state);
@@ -81,6 +81,8 @@ export class PathsView implements View {
   placeLabels(w: number, h: number): void {
     const { labels, stage } = this.ctx;
     labels.frame(stage.camera, w, h);
+    dotObstacle(this.ctx, this.k0At);
+    dotObstacle(this.ctx, this.k1At);
     labels.show('q0', this.k0At !== null);
     labels.show('q1', this.k1At !== null);
     labels.show('one', true);

@@ -7,10 +7,10 @@ import { Group, LineBasicMaterial } from 'three';
 import type { View } from '../kit/views';
 import type { Animation } from '../kit/scene';
 import { ACCENT, AXIS_COLORS, PURPLE } from '../kit/constants';
-import { quat, stereo, type Vec3 } from '../../math';
+import { quat, stereo, vec, type Vec3 } from '../../math';
 import { currentQuat, drawnPoint, trail, DRAW_LIMIT, type QReading } from './logic';
 import { dot, ProjectedPath, SCALE, SmallBox, unitSphere } from './figure';
-import { hideLabels, panel, type Ctx } from './context';
+import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { s3Lines, s3Note } from './text';
 
 const TRAIL_POINTS = 240;
@@ -25,7 +25,7 @@ export class S3View implements View {
   readonly controls = ['theta', 'axis', 'q', 'both'];
   private readonly show;
   private readonly sphere;
-  private readonly trail = new ProjectedPath(TRAIL_POINTS, new LineBasicMaterial({ color: ACCENT }));
+  private readonly trail = new ProjectedPath(TRAIL_POINTS, new LineBasicMaterial({ color: ACCENT, depthTest: false }));
   private readonly qDot = dot(ACCENT, 0.1);
   private readonly nDot = dot(PURPLE, 0.1);
   private readonly box = new SmallBox(0.55);
@@ -44,6 +44,7 @@ export class S3View implements View {
       line.set([end, [-end[0], -end[1], -end[2]]]);
       this.layer.add(line.line);
     });
+    this.trail.line.renderOrder = 1; // over the axis line it runs along
     ctx.stage.root.add(this.layer);
     const p = panel(ctx.kit, 3);
     this.panel = p.el;
@@ -62,7 +63,7 @@ export class S3View implements View {
     this.qDot.place(this.qAt);
     this.nAt = state.both ? drawnPoint(stereo.projectS3(quat.negate(r.q)), SCALE) : null;
     this.nDot.place(this.nAt);
-    const at = this.qAt ?? ([0, 0, DRAW_LIMIT] as Vec3);
+    const at = this.qAt ?? vec.scale(axis, DRAW_LIMIT); // q = −1: beside where the line leaves the picture
     const l = Math.hypot(...at);
     const k = l > BOX_RADIUS ? BOX_RADIUS / l : 1;
     this.box.set(r.q, [at[0] * k + BOX_OFFSET[0], at[1] * k + BOX_OFFSET[1], at[2] * k + BOX_OFFSET[2]]);
@@ -77,6 +78,8 @@ export class S3View implements View {
   placeLabels(w: number, h: number): void {
     const { labels, stage } = this.ctx;
     labels.frame(stage.camera, w, h);
+    dotObstacle(this.ctx, this.qAt);
+    dotObstacle(this.ctx, this.nAt);
     labels.show('q', this.qAt !== null);
     labels.show('nq', this.nAt !== null);
     for (const k of ['one', 'i', 'j', 'k']) labels.show(k, true);

@@ -34,7 +34,7 @@ export const texVec = (v: Vec3): string => `(${list(v)})`;
 /** The projection of q in TeX: (x, y, z)/(1 + w) = (…), or "at infinity". */
 export function texProjection(p: Vec3 | null, name = 'q'): string {
   if (p === null) return `${name} = -1 \\mapsto \\infty`;
-  return `\\frac{(x,\\,y,\\,z)}{1 + w} = ${texVec(p)}`;
+  return `${name} \\mapsto ${texVec(p)}`;
 }
 
 /** The S³ view's lines: q with θ and θ/2, its projection, and −q (when shown). */
@@ -54,8 +54,8 @@ export function s3Lines(r: QReading, both: boolean): Line[] {
   const neg = quat.negate(r.q);
   const np = negProjection(r.q);
   lines.push({
-    caption: '$-q$: 다른 점, 같은 회전 (박스는 하나)',
-    tex: both ? `-q = ${texQuat(neg)} \\mapsto ${np === null ? '\\infty' : texVec(np)}` : null,
+    caption: `$-q = ${texQuat(neg)}$: 다른 점, 같은 회전`,
+    tex: both ? `-q \\mapsto ${np === null ? '\\infty' : texVec(np)}` : null,
   });
   return lines;
 }
@@ -94,7 +94,7 @@ export function circleLines(thetaDeg: number, re: number, im: number, t: number 
         t === null
           ? `${AT_INFINITY}`
           : '$-1$ 에서 직선으로: $\\frac{\\operatorname{Im} z}{1 + \\operatorname{Re} z} = \\tan\\frac{\\theta}{4}$',
-      tex: t === null ? 'z = -1 \\mapsto \\infty' : `\\frac{${num(im)}}{1 + ${num(re)}} = ${num(t)}`,
+      tex: t === null ? 'z = -1 \\mapsto \\infty' : `z \\mapsto ${num(im)} / (1 + ${num(re)}) = ${num(t)}`,
     },
   ];
 }
@@ -113,23 +113,21 @@ export function sphereLines(thetaDeg: number, p: Vec3, plane: readonly [number, 
 /** The paths view's lines: the keys, slerp and nlerp at t, and the angle turned. */
 export function pathLines(a: Quat, b: Quat, s: Quat, n: Quat, t: number, turn: number, long: boolean): Line[] {
   return [
-    { caption: `키 (sphere-paths 와 같은 키)${long ? ', 먼 길: $-q_1$' : ''}`, tex: `q_0 = ${texQuat(a)},\\ q_1 = ${texQuat(b)}` },
-    { caption: `$t = ${fmt(t, 2)}$: slerp (청록) · nlerp (보라), 점은 같은 $t$ 간격`, tex: `\\text{slerp} = ${texQuat(s)}` },
-    { caption: `nlerp: 같은 호, 다른 속도 · 도는 각 ${fmt(turn, 1)}°`, tex: `\\text{nlerp} = ${texQuat(n)}` },
+    { caption: `키 (sphere-paths 와 같음) · 도는 각 ${fmt(turn, 1)}°${long ? ' (먼 길)' : ''}`, tex: `q_0 = ${texQuat(a)}` },
+    { caption: '', tex: `${long ? '-q_1' : 'q_1'} = ${texQuat(b)}` },
+    { caption: `$t = ${fmt(t, 2)}$: 같은 호, 점은 같은 $t$ 간격`, tex: `\\text{slerp} = ${texQuat(s)}` },
+    { caption: '', tex: `\\text{nlerp} = ${texQuat(n)}` },
   ];
 }
 
 /** The multiplication view's lines. */
 export function multiplyLines(p: Quat, side: string): Line[] {
   const which = side === 'left' ? '왼쪽 곱 $p\\,q$' : side === 'right' ? '오른쪽 곱 $q\\,p$' : '$p\\,q$ (청록) 과 $q\\,p$ (주황)';
-  return [
-    { caption: `${which}: 모든 점이 원을 따라 (Clifford 평행 원)`, tex: `p = ${texQuat(p)}` },
-    {
-      caption: '$p\\,q$ 는 $q$ 다음에 $p$: 월드 축으로 돌리기 · $q\\,p$ 는 $p$ 먼저: 박스 자신의 (로컬) 축으로 돌리기',
-      tex: null,
-    },
-  ];
+  return [{ caption: `${which}: 모든 점이 원을 따라 (Clifford 평행 원)`, tex: `p = ${texQuat(p)}` }];
 }
+
+/** What the two products mean for a rotated body (chapter 10's world vs local axes). */
+export const MULTIPLY_NOTE = '$p\\,q$ 는 $q$ 다음에 $p$: 월드 축으로 돌리기. $q\\,p$ 는 $p$ 먼저: 박스 자신의 (로컬) 축으로 돌리기.';
 
 /** The belt view's lines and note: the box's q, how far the ribbon is from flat, what 풀기 can do at θ. */
 export function beltLines(thetaDeg: number, box: Quat, twist: number, u: number): Line[] {

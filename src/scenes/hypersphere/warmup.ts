@@ -10,7 +10,7 @@ import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
 import type { Vec3 } from '../../math';
 import { circleWarmup, DRAW_LIMIT, drawnPoint, sphereWarmup } from './logic';
 import { circle, dot, ProjectedPath, SCALE } from './figure';
-import { hideLabels, panel, type Ctx } from './context';
+import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { circleLines, sphereLines } from './text';
 
 const CIRCLE_LABELS = ['c-minus', 'c-one', 'c-i', 'c-ni', 'c-z', 'c-t'] as const;
@@ -94,6 +94,9 @@ export class CircleView implements View {
   placeLabels(w: number, h: number): void {
     const { labels, stage } = this.ctx;
     labels.frame(stage.camera, w, h);
+    dotObstacle(this.ctx, this.z);
+    dotObstacle(this.ctx, this.t);
+    dotObstacle(this.ctx, [-SCALE, 0, 0]);
     for (const k of CIRCLE_LABELS) labels.show(k, true);
     labels.show('c-t', this.t !== null);
     labels.at('c-minus', -SCALE - 0.1, 0, 0);
@@ -180,6 +183,9 @@ export class SphereView implements View {
   placeLabels(w: number, h: number): void {
     const { labels, stage } = this.ctx;
     labels.frame(stage.camera, w, h);
+    dotObstacle(this.ctx, this.p);
+    dotObstacle(this.ctx, this.t);
+    dotObstacle(this.ctx, [0, -SCALE, 0]);
     for (const k of SPHERE_LABELS) labels.show(k, true);
     labels.show('s-t', this.t !== null);
     labels.at('s-minus', 0, -SCALE - 0.15, 0);
