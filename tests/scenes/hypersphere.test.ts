@@ -187,10 +187,10 @@ describe('hypersphere: left vs right multiplication', () => {
       expect(quat.approxEqual(l[0], q, 1e-15)).toBe(true);
       if (!quat.approxEqual(l[8], r[8], 1e-6)) differ++;
     }
-    expect(differ).toBeGreaterThan(4);
+    expect(differ).toBeGreaterThan(3);
     // left = about the world's axes (applied after q), right = about q's own axes (applied first)
     const p = quat.fromAxisAngle(axis, 1);
-    const q = ORBIT_POINTS[6];
+    const q = ORBIT_POINTS[3];
     expect(multiplied('left', p, q)).toEqual(quat.mul(p, q));
     expect(multiplied('right', p, q)).toEqual(quat.mul(q, p));
     for (const m of ORBIT_POINTS.map((x) => stereo.projectS3(x))) expect(m).not.toBeNull();

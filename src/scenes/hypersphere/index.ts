@@ -36,7 +36,7 @@ const CAMERAS: Readonly<Record<ViewName, readonly [readonly [number, number, num
     [0, 0, 0],
   ],
   multiply: [
-    [3.6, 2.6, 5.2],
+    [4.4, 3.2, 6.4],
     [0, 0, 0],
   ],
   belt: [

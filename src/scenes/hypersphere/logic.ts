@@ -1,4 +1,4 @@
-// State → what `hypersphere` draws (issue 26; @slide quat-hypersphere, quat-double-cover, quat-short-path, belt-trick):
+// State → what `hypersphere` draws (issue 26; @slide quat-hypersphere, quat-double-cover, quat-short-path, quat-left-right, belt-trick):
 // the unit quaternion q (from axis and θ, or typed as "w, x, y, z"), its stereographic projection from
 // −1 (src/math stereo: (x, y, z)/(1 + w)), the warm-ups (the unit circle onto a line, S² onto a plane),
 // the slerp/nlerp arcs between sphere-paths' keys, the orbits of left and right multiplication, and
@@ -165,14 +165,11 @@ const vecLen4 = (q: Quat) => Math.hypot(q.w, q.x, q.y, q.z);
 
 // ---- left and right multiplication ---------------------------------------------------------------
 
-/** The points of S³ that the multiplication view moves: ±i, ±j, ±k and four points off the unit sphere (w ≠ 0). */
+/** The points of S³ that the multiplication view moves: i, j, k and four points off the unit sphere (w ≠ 0). */
 export const ORBIT_POINTS: readonly Quat[] = [
   quat.create(0, 1, 0, 0),
-  quat.create(0, -1, 0, 0),
   quat.create(0, 0, 1, 0),
-  quat.create(0, 0, -1, 0),
   quat.create(0, 0, 0, 1),
-  quat.create(0, 0, 0, -1),
   quat.normalize(quat.create(1, 1, 1, 0)),
   quat.normalize(quat.create(1, -1, 0, 1)),
   quat.normalize(quat.create(-0.5, 0, 1, 1)),

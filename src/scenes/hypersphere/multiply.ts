@@ -1,4 +1,4 @@
-// The multiplication view (@slide quat-double-cover): every point q of a set on S³ multiplied by a fixed unit
+// The multiplication view (@slide quat-left-right): every point q of a set on S³ multiplied by a fixed unit
 // p = (cos θ/2, sin θ/2·r̂) on the left (p·q) and on the right (q·p). As θ runs through 720° each point
 // goes once round a circle; the left and the right products move the same points along two different
 // families of circles (Clifford parallels). p·q applies p after q, about the world's axes; q·p
