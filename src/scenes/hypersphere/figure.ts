@@ -20,10 +20,9 @@ import { Arrow } from '../kit/arrow';
 import { AXIS_COLORS } from '../kit/constants';
 import { setObjectMatrix } from '../kit/3d/mover';
 import { polyline, pointsOf, changed } from '../kit/3d/lines';
-import { DRAW_LIMIT } from './logic';
+import { DRAW_LIMIT, SCALE } from './logic';
 
-/** World units per unit of the projection: the unit sphere (w = 0) is this wide. */
-export const SCALE = 1.5;
+export { SCALE };
 
 /** A path of up to `capacity` points drawn as segments; a segment with an end at infinity or beyond DRAW_LIMIT is left out. */
 export class ProjectedPath {

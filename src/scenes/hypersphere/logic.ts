@@ -43,6 +43,9 @@ export interface QReading {
   readonly note: string;
 }
 
+/** World units per unit of the projection: the unit sphere (w = 0) is this wide. */
+export const SCALE = 1.5;
+
 /** Where the drawing stops: points farther out (world units of the projection) are drawn at this radius or not at all. */
 export const DRAW_LIMIT = 4;
 

@@ -2,7 +2,7 @@
 // TeX line) and its note. Numbers with DIGITS decimals (huge ones near −1 as a power of ten), never NaN.
 import { quat, type Quat, type Vec3 } from '../../math';
 import { fmt, texAngle } from '../kit/format';
-import { beltPhase, type QReading } from './logic';
+import { beltPhase, DRAW_LIMIT, SCALE, type QReading } from './logic';
 
 /** Decimals of the scene's numbers (readout and labels alike). */
 export const DIGITS = 3;
@@ -78,7 +78,7 @@ export function s3Note(r: QReading): string {
   if (!r.typed && a === 360) parts.push('박스는 제자리인데 $q = -1$: 한 바퀴로는 $q$ 가 돌아오지 않습니다.');
   else if (!r.typed && a === 720) parts.push('두 바퀴 (720°) 에서 $q = 1$ 로 돌아옴: 박스는 두 번 돎.');
   else if (!r.typed && a === 0) parts.push('$\\theta = 0$: $q = 1$ 은 원점.');
-  else if (r.projected && Math.hypot(...r.projected) * 1.5 > 4) parts.push('$-1$ 에 가까움: 점은 그림 가장자리에 그리고 수는 그대로.');
+  else if (r.projected && Math.hypot(...r.projected) * SCALE > DRAW_LIMIT) parts.push('$-1$ 에 가까움: 점은 그림 가장자리에 그리고 수는 그대로.');
   return parts.join(' ');
 }
 
