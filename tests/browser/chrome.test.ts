@@ -44,7 +44,7 @@ describeBrowser('chrome on a projector', () => {
         if (where === 'toolbar') await page.hover('.toolbar button:last-child');
         else await page.mouse.move(w / 2, h / 3);
         const c = await chrome(page);
-        expect(c.text, `${w}×${h}`).toBe('14 / 112');
+        expect(c.text, `${w}×${h}`).toBe('14 / 117');
         expect(c.onTop, `${w}×${h}, mouse ${where}`).toBe(true);
         expect(overlaps(c.counter, c.toolbar), `${w}×${h}: counter under the toolbar`).toBe(false);
         expect(overlaps(c.chapter, c.toolbar), `${w}×${h}: chapter name under the toolbar`).toBe(false);
