@@ -78,7 +78,8 @@ export function s3Note(r: QReading): string {
   if (!r.typed && a === 360) parts.push('박스는 제자리인데 $q = -1$: 한 바퀴로는 $q$ 가 돌아오지 않습니다.');
   else if (!r.typed && a === 720) parts.push('두 바퀴 (720°) 에서 $q = 1$ 로 돌아옴: 박스는 두 번 돎.');
   else if (!r.typed && a === 0) parts.push('$\\theta = 0$: $q = 1$ 은 원점.');
-  else if (r.projected && Math.hypot(...r.projected) * SCALE > DRAW_LIMIT) parts.push('$-1$ 에 가까움: 점은 그림 가장자리에 그리고 수는 그대로.');
+  else if (r.projected && Math.hypot(...r.projected) * SCALE > DRAW_LIMIT)
+    parts.push('$-1$ 에 가까움: 점은 그림 가장자리에 그리고 수는 그대로.');
   return parts.join(' ');
 }
 
