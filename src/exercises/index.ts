@@ -1,5 +1,6 @@
 // Exercise cards: the lecture's "다음을 계산하시오" problems, checked as the student types.
-// Everything runs in the page; progress stays in localStorage; nothing is sent anywhere.
+// Everything runs in the page; progress stays in localStorage; nothing is sent anywhere, but the
+// answer a student in a class chooses to send to the class poll (its button shows only then).
 // The card is put together here from its parts in card/: the answer fields, their feedback, the
 // progress line and the worked solution, all sharing one CardContext that dispose() tears down.
 import './exercise.css';
