@@ -30,6 +30,7 @@ import { BackgroundContent } from './deck/background';
 import { FirstInteraction } from './deck/interaction';
 import { exposeForTests } from './deck/test-hook';
 import { NoticeController } from './deck/notice';
+import { DocumentController } from './deck/document';
 import { registerOffline } from './deck/offline';
 import { HallTools } from './deck/hall';
 import { setMode } from './deck/shell';
@@ -94,6 +95,8 @@ function startPresenter({ params, deck, actions, keyboard, own }: Wiring): void 
   deck.show({ index: 0, step: 0 }, 'init');
   own(new NoticeController()); // the instructor sees storage and version notices here too
   const view = own(new PresenterView(deck, actions));
+  // The skip link lands on the notes (the previews are pictures, hidden from screen readers).
+  own(new DocumentController(deck, '발표자 보기 — ', () => document.querySelector<HTMLElement>('.presenter-notes')));
   const sync = own(new SyncController(deck, 'presenter'));
   own({ destroy: sync.onSnapshot((index, src, panel) => view.setSnapshot(index, src, panel)) });
   own(new BlackoutController(actions, sync, false));
@@ -111,6 +114,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   const sync = own(new SyncController(deck, 'audience', hash, syncScope(params)));
   const layout = own(new LayoutController(deck, interaction));
   own(new ProgressController(deck, announcer));
+  own(new DocumentController(deck));
   own(new TouchController(actions, root));
   own(new OverviewController(deck, actions, keyboard));
   own({ destroy: actions.add(presenterAction()) });

@@ -41,14 +41,11 @@ export class PresenterView {
     else if (action === 'reset') this.resetTimer();
   };
 
-  private readonly title = document.title;
-
   constructor(
     private readonly deck: Deck,
     private readonly actions: Actions,
   ) {
     setMode('presenter', true);
-    document.title = `발표자 보기 — ${document.title}`;
     this.root = document.createElement('div');
     this.root.className = 'presenter';
     this.root.innerHTML = `
@@ -177,6 +174,5 @@ export class PresenterView {
     this.root.removeEventListener('click', this.onClick);
     this.root.remove();
     setMode('presenter', false);
-    document.title = this.title;
   }
 }

@@ -1,6 +1,18 @@
 // Progress controller: the progress bar, "n / N", the chapter name, and the aria-live
-// announcement of each slide change.
+// announcement: once per slide change ("슬라이드 n / N: 제목"), and once per step revealed, with the
+// step's text ("단계 2 / 3: …"), since a step not yet shown is hidden from screen readers too
+// (visibility: hidden); a step taken back says only where the slide is ("단계 1 / 3").
 import type { Deck } from './deck';
+
+/** The most characters of a revealed step read out (the rest is there to read on). */
+const STEP_TEXT_MAX = 160;
+
+/** An element's text as a screen reader gets it: without what is aria-hidden (KaTeX's drawn copy) or a formula's TeX source. */
+function spokenText(el: HTMLElement): string {
+  const copy = el.cloneNode(true) as HTMLElement;
+  copy.querySelectorAll('[aria-hidden="true"], annotation').forEach((n) => n.remove());
+  return copy.textContent ?? '';
+}
 
 export class ProgressController {
   private readonly footer: HTMLElement;
@@ -22,7 +34,11 @@ export class ProgressController {
     this.chapter = this.footer.querySelector('.chapter-name')!;
     this.counter = this.footer.querySelector('.slide-counter')!;
     document.body.append(this.footer);
-    this.off = deck.onSlide((c) => this.update(c.state.index, c.source !== 'init'));
+    this.off = deck.onChange((c) => {
+      const announce = c.source !== 'init';
+      if (!c.previous || c.previous.index !== c.state.index) this.update(c.state.index, announce);
+      else if (announce) this.announceStep(c.state.index, c.state.step, c.state.step > c.previous.step);
+    });
     this.update(deck.state.index, false);
   }
 
@@ -34,6 +50,19 @@ export class ProgressController {
     if (this.chapter.textContent !== chapter) this.chapter.textContent = chapter; // unchanged text is not laid out again
     this.counter.textContent = `${n} / ${total}`;
     if (announce) this.announcer.textContent = `슬라이드 ${n} / ${total}: ${this.deck.title(index)}`;
+  }
+
+  private announceStep(index: number, step: number, revealed: boolean): void {
+    const where = `단계 ${step} / ${this.deck.shape.steps[index]}`;
+    const shown = revealed
+      ? Array.from(this.deck.sections[index].querySelectorAll<HTMLElement>(`.step[data-step="${step}"]`))
+          .map(spokenText)
+          .join(' ')
+          .replace(/\s+/g, ' ')
+          .trim()
+      : '';
+    const text = shown.length > STEP_TEXT_MAX ? `${shown.slice(0, STEP_TEXT_MAX)}…` : shown;
+    this.announcer.textContent = text ? `${where}: ${text}` : where;
   }
 
   destroy(): void {
