@@ -1,11 +1,16 @@
-// Overview (O or Esc): a grid of text-only slide thumbnails. Arrows move, Enter or click jumps.
+// Overview (O or Esc): a grid of text-only slide thumbnails in a modal <dialog> (the page behind
+// is inert, Tab stays in the grid). Arrows move, Enter or click jumps. Opening it puts the focus on
+// the current slide's item; closing it (Esc, O, a slide chosen) gives the focus back to where it
+// was — or to the deck, when that was nothing or is no longer shown (a field on the slide left).
 import type { Deck } from './deck';
 import type { Actions } from './actions';
 import type { KeyboardController } from './keyboard';
 import { slideThumbnail } from './thumbnail';
 
 export class OverviewController {
-  private readonly layer: HTMLElement;
+  private readonly layer: HTMLDialogElement;
+  /** What had the focus before the overview opened. */
+  private returnTo: Element | null = null;
   private readonly grid: HTMLElement;
   private built = false;
   private releaseKeys: (() => void) | null = null;
@@ -13,6 +18,11 @@ export class OverviewController {
   private readonly onClick = (e: MouseEvent) => {
     const btn = (e.target as Element).closest<HTMLButtonElement>('button[data-index]');
     if (btn) this.pick(Number(btn.dataset.index));
+  };
+  /** The dialog's own Esc (should the key reach it): closed as the deck closes it. */
+  private readonly onCancel = (e: Event) => {
+    e.preventDefault();
+    this.close();
   };
 
   constructor(
@@ -34,16 +44,15 @@ export class OverviewController {
       }),
       actions.add({ name: 'escape', keys: ['Escape'], keyLabel: 'Esc', label: '전체 보기 / 열린 창 닫기', run: () => this.toggle() }),
     ];
-    this.layer = document.createElement('div');
+    this.layer = document.createElement('dialog');
     this.layer.className = 'overview';
     this.layer.hidden = true;
-    this.layer.setAttribute('role', 'dialog');
-    this.layer.setAttribute('aria-modal', 'true');
     this.layer.setAttribute('aria-label', '전체 보기: 슬라이드 목록');
     this.grid = document.createElement('div');
     this.grid.className = 'overview-grid';
     this.layer.append(this.grid);
     this.layer.addEventListener('click', this.onClick);
+    this.layer.addEventListener('cancel', this.onCancel);
     document.body.append(this.layer);
   }
 
@@ -58,7 +67,9 @@ export class OverviewController {
 
   show(): void {
     if (!this.built) this.build();
+    this.returnTo = document.activeElement;
     this.layer.hidden = false;
+    if (!this.layer.open) this.layer.showModal();
     this.grid.querySelectorAll('[aria-current]').forEach((el) => el.removeAttribute('aria-current'));
     const cur = this.button(this.deck.state.index);
     cur.setAttribute('aria-current', 'true');
@@ -68,10 +79,15 @@ export class OverviewController {
   }
 
   close(): void {
+    if (this.layer.open) this.layer.close();
     this.layer.hidden = true;
     this.releaseKeys?.();
     this.releaseKeys = null;
-    (document.getElementById('deck') as HTMLElement | null)?.focus({ preventScroll: true });
+    const back = this.returnTo;
+    this.returnTo = null;
+    if (back instanceof HTMLElement && back !== document.body && back.isConnected && back.checkVisibility({ visibilityProperty: true }))
+      back.focus({ preventScroll: true });
+    else (document.getElementById('deck') as HTMLElement | null)?.focus({ preventScroll: true });
   }
 
   private build(): void {
@@ -97,9 +113,10 @@ export class OverviewController {
     return this.grid.children[i] as HTMLButtonElement;
   }
 
+  /** Goes to slide `i`, then closes (the focus goes back once the chosen slide is shown). */
   private pick(i: number): void {
-    this.close();
     this.deck.goTo(i, 'user');
+    this.close();
   }
 
   /** Grid navigation while open. */
@@ -130,8 +147,9 @@ export class OverviewController {
 
   destroy(): void {
     for (const off of this.offs) off();
-    this.close();
+    if (this.open) this.close();
     this.layer.removeEventListener('click', this.onClick);
+    this.layer.removeEventListener('cancel', this.onCancel);
     this.layer.remove();
   }
 }
