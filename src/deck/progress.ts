@@ -25,7 +25,7 @@ export class ProgressController {
     private readonly deck: Deck,
     private readonly announcer: HTMLElement,
   ) {
-    this.footer = document.createElement('div');
+    this.footer = document.createElement('footer'); // the page's contentinfo landmark: its chapter name is in a region
     this.footer.className = 'deck-footer';
     this.footer.innerHTML =
       '<div class="progress" aria-hidden="true"><div class="progress-bar"></div></div>' +

@@ -5,7 +5,7 @@
 import { expect } from 'vitest';
 import type { Locator, Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { currentSlide, describeBrowser, exerciseSlide, test } from './harness';
+import { AXE_TAGS, currentSlide, describeBrowser, exerciseSlide, test } from './harness';
 import { midWordBreaks } from './measure';
 
 async function openExercise(page: Page, id: string): Promise<number> {
@@ -153,7 +153,7 @@ describeBrowser('exercise cards', () => {
       await inputs.nth(1).press('Enter');
       await card.getByRole('button', { name: '풀이 보기' }).click();
       await card.locator('.ex-solution .katex').first().waitFor();
-      const res = await new AxeBuilder({ page }).include('[data-exercise="quat-basics"]').analyze();
+      const res = await new AxeBuilder({ page }).withTags(AXE_TAGS).include('[data-exercise="quat-basics"]').analyze();
       expect(
         res.violations.map(
           (v) =>

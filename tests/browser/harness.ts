@@ -7,6 +7,13 @@ import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
 
 export const IN_CI = process.env.CI === 'true';
 
+/**
+ * The axe rules every browser test runs (`new AxeBuilder({ page }).withTags(AXE_TAGS)`): WCAG 2.0,
+ * 2.1 and 2.2 at levels A and AA — target-size (2.5.8) is only run when asked for by its tag — and
+ * axe's best practices, which the runs checked before the tags were named.
+ */
+export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'];
+
 /** Chromium's own warnings under SwiftShader, and nothing else, are not the deck's problems. */
 const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;
 

@@ -8,6 +8,7 @@ import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
 import {
+  AXE_TAGS,
   deckReady,
   deckUrl,
   describeBrowser,
@@ -266,15 +267,16 @@ describeBrowser('print', () => {
   });
 
   // The print layout shows every slide at slide size with every step revealed: one axe pass over
-  // it checks every slide's text, formulas, listings, figures and exercise cards at once. In the
-  // dark theme only colours change: its pass runs the colour rule alone.
+  // it (the WCAG 2.2 A/AA rules and axe's best practices) checks every slide's text, formulas,
+  // listings, figures and exercise cards at once. In the dark theme only colours change: its pass
+  // runs the colour rule alone.
   for (const scheme of ['light', 'dark'] as const)
     test(`axe finds no serious or critical violation on any slide (${scheme})`, async ({ printed: { print } }) => {
       await print.emulateMedia({ colorScheme: scheme });
       await print.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
       expect(await print.evaluate(() => document.documentElement.lang)).toBe('ko');
       // The printed readouts included: their colour-coded numbers are the colours' text shades (4.5:1).
-      const axe = new AxeBuilder({ page: print });
+      const axe = new AxeBuilder({ page: print }).withTags(AXE_TAGS);
       if (scheme === 'dark') axe.withRules(['color-contrast']);
       expect(serious((await axe.analyze()).violations, scheme)).toEqual([]);
     });

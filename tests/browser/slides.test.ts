@@ -7,7 +7,18 @@
 import { expect } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { deckReady, deckUrl, describeBrowser, pixelSpread, sceneSettled, slideCount, slideReady, watch, test as base } from './harness';
+import {
+  AXE_TAGS,
+  deckReady,
+  deckUrl,
+  describeBrowser,
+  pixelSpread,
+  sceneSettled,
+  slideCount,
+  slideReady,
+  watch,
+  test as base,
+} from './harness';
 import {
   measureLayout,
   measurePanel,
@@ -137,7 +148,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
     readout = await page.evaluate(readoutCut);
     if (!axeScenes.has(id)) {
       axeScenes.add(id);
-      axe = serious((await new AxeBuilder({ page }).include(CUR).analyze()).violations);
+      axe = serious((await new AxeBuilder({ page }).withTags(AXE_TAGS).include(CUR).analyze()).violations);
     }
     // Focused (Z), the same panel larger: still nothing under the limit, nothing cut off.
     const width = () => page.evaluate((c) => document.querySelector<HTMLCanvasElement>(`${c} .scene-canvas`)?.width ?? 0, CUR);
