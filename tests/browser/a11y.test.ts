@@ -8,7 +8,7 @@
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { AXE_TAGS, allContent, currentSlide, describeBrowser, slideCount, slideReady, test } from './harness';
+import { AXE_TAGS, allContent, currentSlide, describeBrowser, differingPixels, imagePixels, slideCount, slideReady, test } from './harness';
 
 const CUR = 'section[aria-current="page"]';
 const phone = { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
@@ -95,7 +95,14 @@ describeBrowser('accessibility of the deck shell', () => {
     expect(await page.evaluate(() => document.activeElement?.className)).toBe('skip-link');
     const box = await page.locator('.skip-link').boundingBox();
     expect(box!.y).toBeGreaterThanOrEqual(0); // shown while focused
+    // The heading's box (and a little around it) as drawn before and after: the focus ring shows.
+    const heading = page.locator(`${CUR} :is(h1, h2)`).first();
+    const r = (await heading.boundingBox())!;
+    const clip = { x: r.x, y: r.y, width: r.width, height: r.height };
+    const before = await imagePixels(page, await page.screenshot({ clip }));
     await page.keyboard.press('Enter');
+    const after = await imagePixels(page, await page.screenshot({ clip }));
+    expect(differingPixels(before, after, 40), 'the focus ring is drawn').toBeGreaterThan(2 * (r.width + r.height));
     const f = await focused(page);
     expect(f).toMatchObject({ inCurrent: true, visible: true });
     expect(f.tag).toMatch(/^h[12]$/);
