@@ -108,7 +108,14 @@ describeBrowser('the slide frame: 16:9 or 4:3', () => {
     const readout = () => page.locator(`${CUR} .scene-readout`).innerText();
     const was = await readout();
     const track = page.locator(`${CUR} .scene-gui .lil-slider`).nth(2); // t
-    const r = (await track.boundingBox())!;
+    // Where the slider is once it stays put (on a loaded machine lil-gui's opening may still move it).
+    let r = (await track.boundingBox())!;
+    for (let same = 0; same < 2;) {
+      await page.waitForTimeout(100);
+      const b = (await track.boundingBox())!;
+      same = b.x === r.x && b.y === r.y && b.width === r.width ? same + 1 : 0;
+      r = b;
+    }
     await page.mouse.move(r.x + r.width * 0.5, r.y + r.height / 2);
     await page.mouse.down();
     await page.mouse.move(r.x + r.width * 0.9, r.y + r.height / 2, { steps: 4 });
