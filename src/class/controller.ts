@@ -274,8 +274,7 @@ export class ClassController {
     const show = this.role?.role === 'student' && !this.following && !!p;
     this.bar.hidden = !show;
     if (!show || !p) return;
-    const byId = this.ctx.deck.indexOf(p.id);
-    const n = (byId >= 0 ? byId : p.index) + 1;
+    const n = this.ctx.deck.indexFor(p.id, p.index) + 1;
     this.bar.querySelector('.class-bar-text')!.textContent = `강의는 ${n}번 슬라이드 —`;
   }
 

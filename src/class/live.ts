@@ -2,7 +2,7 @@
 // student's copies of the room's documents (the lecture's stage and ink, taken into the
 // student's own session while they follow), and the class poll.
 import * as Y from 'yjs';
-import type { Session } from '../deck/session';
+import { showPosition, type Session } from '../deck/session';
 import { DECK_VERSION } from '../deck/deck-version';
 import { LECTURE_ORIGIN, parsePosition, parseSlideId, STAGE, type Position } from '../shared/stage';
 import { encodeStudentMessage, type CountMessage } from '../shared/class-protocol.js';
@@ -91,11 +91,8 @@ export class LiveClass {
     this.applying = true;
     try {
       if (p && p.v === DECK_VERSION) {
-        const byId = deck.indexOf(p.id);
-        const index = byId >= 0 ? byId : Math.min(p.index, deck.count - 1);
-        if (deck.state.index !== index || deck.state.step !== p.step) deck.show({ index, step: p.step }, 'remote');
         this.followedQuery = p.q;
-        hash?.applyQuery(index, p.q);
+        showPosition(deck, hash, p);
       }
       const local = this.session.stage;
       const focus = parseSlideId(stage.get(STAGE.focus)) ?? '';

@@ -221,6 +221,11 @@ export class Deck {
     return this.byId.get(id) ?? -1;
   }
 
+  /** The slide another window or device means by `id` (its number `hint` there, kept in range when this deck has no such id). */
+  indexFor(id: string, hint: number): number {
+    return this.byId.get(id) ?? Math.min(hint, this.count - 1);
+  }
+
   /** Title of slide `index`. */
   title(index: number): string {
     return this.sections[index]?.dataset.title ?? '';

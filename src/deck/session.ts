@@ -130,11 +130,7 @@ export class Session {
     const p = this.position;
     if (!p) return;
     if (p.v !== DECK_VERSION) return this.otherVersion();
-    const byId = this.deck.indexOf(p.id);
-    const index = byId >= 0 ? byId : Math.min(p.index, this.deck.count - 1);
-    const { state } = this.deck;
-    if (state.index !== index || state.step !== p.step) this.deck.show({ index, step: p.step }, 'remote');
-    this.hash?.applyQuery(index, p.q);
+    showPosition(this.deck, this.hash, p);
   }
 
   private otherVersion(): void {
@@ -205,4 +201,11 @@ export class Session {
     this.stageDoc.destroy();
     this.inkDoc.destroy();
   }
+}
+
+/** Shows position `p` of another window (or the class's lecture) in `deck`: slide, step and, through the URL, scene state. */
+export function showPosition(deck: Deck, hash: HashController | null, p: Position): void {
+  const index = deck.indexFor(p.id, p.index);
+  if (deck.state.index !== index || deck.state.step !== p.step) deck.show({ index, step: p.step }, 'remote');
+  hash?.applyQuery(index, p.q);
 }
