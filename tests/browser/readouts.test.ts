@@ -1,13 +1,11 @@
 // One typesetting in the scenes' readouts and labels (issue 23, item 11), as the room sees them at
-// 1280×720: on every scene slide no visible readout or label text writes math in plain text (a
-// "√", a combining overline, "^" or "_" outside KaTeX), and where a label and the readout show
-// the same quantity they show it with the same digits (never 0.77 beside 0.766).
+// 1280×720: where a label and the readout show the same quantity they show it with the same digits
+// (never 0.77 beside 0.766). That no readout or label writes math in plain text is checked on every
+// scene slide by the walk in scene-walk.test.ts.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { allContent, describeBrowser, sceneSettled, test } from './harness';
-
-/** Plain-text math: a root sign, a combining overline (U+0305), a caret, an ASCII underscore. */
-const PLAIN_MATH = /√|\u0305|\^|_/;
+import { shownText } from './scene-checks';
 
 /** A scene slide: its number, scene id and the parameters the slide gives it. */
 interface SceneSlide {
@@ -26,45 +24,6 @@ async function sceneSlidesWithParams(page: Page): Promise<SceneSlide[]> {
       params: JSON.parse(el.dataset.params ?? '{}') as Record<string, unknown>,
     })),
   );
-}
-
-/** What the current slide's scene shows as text: visible readout text outside KaTeX, and each visible label. Runs in the page. */
-function shownText(): { readout: string[]; labels: string[]; readoutAll: string } {
-  const sec = document.querySelector('section[aria-current="page"]')!;
-  const readout = sec.querySelector<HTMLElement>('.scene-readout');
-  const visible = (el: Element) => !el.closest('[hidden]') && el.checkVisibility({ opacityProperty: true, visibilityProperty: true });
-  const plain: string[] = [];
-  if (readout) {
-    const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      const el = n.parentElement;
-      const text = n.textContent?.trim() ?? '';
-      // Typed values, menus and the converter's code to copy (API names such as from_quat) are not prose.
-      if (!el || !text || el.closest('.katex, code, input, textarea, select, option, .cv-code-list') || !visible(el)) continue;
-      plain.push(text);
-    }
-  }
-  const labels = Array.from(sec.querySelectorAll<HTMLElement>('.scene-label'))
-    .filter((el) => visible(el) && el.textContent?.trim())
-    .map((el) => el.textContent!.trim());
-  // The readout as read: text nodes that touch on one line run together ("3" "0" under a degree
-  // sign are 30), others get a space — KaTeX lays a matrix out column by column, and its
-  // textContent runs the entries together ("0.870.50").
-  let all = '';
-  let prev: DOMRect | null = null;
-  if (readout) {
-    const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
-    const range = document.createRange();
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      if (!n.parentElement || !n.textContent || !visible(n.parentElement)) continue;
-      range.selectNodeContents(n);
-      const r = range.getBoundingClientRect();
-      const touches = prev && Math.abs(r.left - prev.right) < 1.5 && Math.abs(r.bottom - prev.bottom) < r.height / 2;
-      all += (touches ? '' : ' ') + n.textContent;
-      prev = r;
-    }
-  }
-  return { readout: plain, labels, readoutAll: all.replace(/([−-])\s+(?=\d)/g, '$1') };
 }
 
 /** The numbers written in `text` ("0.766", "−0.50", "30"), with the minus sign they show. */
@@ -102,25 +61,6 @@ const SAME_QUANTITY: readonly { id: string; params: Record<string, unknown>; lab
 const matches = (params: Record<string, unknown>, want: Record<string, unknown>) => Object.entries(want).every(([k, v]) => params[k] === v);
 
 describeBrowser('readout typesetting', () => {
-  test('no readout or label on a scene slide writes math in plain text (√, U+0305, ^, _ outside KaTeX)', async ({ decks }) => {
-    const { page, goTo } = await decks.open('#/1');
-    const slides = await sceneSlidesWithParams(page);
-    expect(slides.length).toBeGreaterThanOrEqual(40);
-    const found: string[] = [];
-    let checked = 0;
-    for (const { slide, id } of slides) {
-      await goTo(slide);
-      await sceneSettled(page); // the readout's throttled first render
-      const { readout, labels } = await page.evaluate(shownText);
-      expect(readout.length, `#/${slide} ${id}: a readout with text`).toBeGreaterThan(0);
-      checked += readout.length + labels.length;
-      for (const t of readout) if (PLAIN_MATH.test(t)) found.push(`#/${slide} ${id} readout: "${t}"`);
-      for (const t of labels) if (PLAIN_MATH.test(t)) found.push(`#/${slide} ${id} label: "${t}"`);
-    }
-    expect(checked).toBeGreaterThan(300);
-    expect(found).toEqual([]);
-  });
-
   test('a number a label shows is in the readout with the same digits, where both show the same quantity', async ({ decks }) => {
     const { page, goTo } = await decks.open('#/1');
     const slides = await sceneSlidesWithParams(page);

@@ -1,0 +1,102 @@
+// What the scene checks look at on the current slide, shared by the walk through every scene
+// (scene-walk.test.ts) and the tests of one scene: its labels' collisions and its text's math.
+import type { Page } from 'playwright-core';
+import { sceneSettled } from './harness';
+
+/** Plain-text math: a root sign, a combining overline (U+0305), a caret, an ASCII underscore. */
+export const PLAIN_MATH = /√|\u0305|\^|_/;
+
+interface Box {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+/** What a person would object to in the current slide's labels: overlaps, covered handles or button, labels outside the viewport. */
+export function labelProblems(): string[] {
+  const sec = document.querySelector<HTMLElement>('section[aria-current="page"]')!;
+  const problems: string[] = [];
+  const overlap = (a: Box, b: Box, slack = 0.5) =>
+    Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) > slack && Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) > slack;
+  const show = (b: Box) => `[${[b.x0, b.y0, b.x1, b.y1].map(Math.round).join(',')}]`;
+  for (const vp of Array.from(sec.querySelectorAll<HTMLElement>('.scene-viewport'))) {
+    const v = vp.getBoundingClientRect();
+    const k = v.width / (vp.clientWidth || 1);
+    const local = (r: DOMRect): Box => ({
+      x0: (r.left - v.left) / k,
+      y0: (r.top - v.top) / k,
+      x1: (r.right - v.left) / k,
+      y1: (r.bottom - v.top) / k,
+    });
+    const labels = Array.from(vp.querySelectorAll<HTMLElement>('.scene-label'))
+      .filter((el) => el.checkVisibility() && el.textContent?.trim())
+      .map((el) => ({ text: el.textContent!, box: local(el.getBoundingClientRect()) }));
+    const layer = vp.querySelector<HTMLElement>('.scene-labels');
+    const nums = (layer?.dataset.obstacles ?? '').split(' ').filter(Boolean).map(Number);
+    const handles: Box[] = [];
+    for (let i = 0; i + 3 < nums.length; i += 4) handles.push({ x0: nums[i], y0: nums[i + 1], x1: nums[i + 2], y1: nums[i + 3] });
+    const button = sec.querySelector<HTMLElement>('.scene-focus');
+    if (button?.checkVisibility()) handles.push(local(button.getBoundingClientRect()));
+    labels.forEach((a, i) => {
+      const b = a.box;
+      if (b.x0 < -0.5 || b.y0 < -0.5 || b.x1 > vp.clientWidth + 0.5 || b.y1 > vp.clientHeight + 0.5)
+        problems.push(`"${a.text}" ${show(b)} outside the ${vp.clientWidth}×${vp.clientHeight} viewport`);
+      for (const c of labels.slice(0, i))
+        if (overlap(b, c.box)) problems.push(`"${a.text}" ${show(b)} overlaps "${c.text}" ${show(c.box)}`);
+      for (const h of handles) if (overlap(b, h)) problems.push(`"${a.text}" ${show(b)} covers a handle ${show(h)}`);
+    });
+  }
+  return problems;
+}
+
+/** The current slide's labels' problems, prefixed by where they were seen. */
+export async function problemsOn(page: Page, where: string): Promise<string[]> {
+  return (await page.evaluate(labelProblems)).map((p) => `${where}: ${p}`);
+}
+
+/** Presses Z and waits until focus mode is `on` and the scene has drawn at its new size. */
+export async function focus(page: Page, on: boolean): Promise<void> {
+  await page.keyboard.press('z');
+  await page.waitForFunction((x) => document.body.classList.contains('mode-focus') === x, on);
+  await sceneSettled(page);
+}
+
+/** What the current slide's scene shows as text: visible readout text outside KaTeX, and each visible label. Runs in the page. */
+export function shownText(): { readout: string[]; labels: string[]; readoutAll: string } {
+  const sec = document.querySelector('section[aria-current="page"]')!;
+  const readout = sec.querySelector<HTMLElement>('.scene-readout');
+  const visible = (el: Element) => !el.closest('[hidden]') && el.checkVisibility({ opacityProperty: true, visibilityProperty: true });
+  const plain: string[] = [];
+  if (readout) {
+    const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const el = n.parentElement;
+      const text = n.textContent?.trim() ?? '';
+      // Typed values, menus and the converter's code to copy (API names such as from_quat) are not prose.
+      if (!el || !text || el.closest('.katex, code, input, textarea, select, option, .cv-code-list') || !visible(el)) continue;
+      plain.push(text);
+    }
+  }
+  const labels = Array.from(sec.querySelectorAll<HTMLElement>('.scene-label'))
+    .filter((el) => visible(el) && el.textContent?.trim())
+    .map((el) => el.textContent!.trim());
+  // The readout as read: text nodes that touch on one line run together ("3" "0" under a degree
+  // sign are 30), others get a space — KaTeX lays a matrix out column by column, and its
+  // textContent runs the entries together ("0.870.50").
+  let all = '';
+  let prev: DOMRect | null = null;
+  if (readout) {
+    const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
+    const range = document.createRange();
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      if (!n.parentElement || !n.textContent || !visible(n.parentElement)) continue;
+      range.selectNodeContents(n);
+      const r = range.getBoundingClientRect();
+      const touches = prev && Math.abs(r.left - prev.right) < 1.5 && Math.abs(r.bottom - prev.bottom) < r.height / 2;
+      all += (touches ? '' : ' ') + n.textContent;
+      prev = r;
+    }
+  }
+  return { readout: plain, labels, readoutAll: all.replace(/([−-])\s+(?=\d)/g, '$1') };
+}
