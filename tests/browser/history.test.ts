@@ -16,11 +16,8 @@ function fastMoves(page: Page): Promise<void> {
   });
 }
 
-/**
- * Counts pushState/replaceState calls in `window.__historyCalls`; with `limit`, emulates Safari,
- * which throws SecurityError past 100 calls in 30 s.
- */
-function countCalls(this: void, limit: boolean): void {
+/** Counts pushState/replaceState calls in `window.__historyCalls`, emulating Safari, which throws SecurityError past 100 calls in 30 s. */
+function countCalls(this: void): void {
   const w = window as unknown as { __historyCalls: number };
   w.__historyCalls = 0;
   const recent: number[] = [];
@@ -31,7 +28,7 @@ function countCalls(this: void, limit: boolean): void {
       const now = Date.now();
       while (recent.length && now - recent[0] > 30_000) recent.shift();
       recent.push(now);
-      if (limit && recent.length > 100)
+      if (recent.length > 100)
         throw new DOMException('Attempt to use history.pushState() more than 100 times per 30 seconds', 'SecurityError');
       return orig.apply(this, args);
     };
@@ -41,50 +38,47 @@ function countCalls(this: void, limit: boolean): void {
 const counter = (page: Page) => page.evaluate(() => document.querySelector('.slide-counter')?.textContent ?? '');
 
 describeBrowser('history under fast navigation', () => {
-  for (const [name, limit] of [
-    ['Chromium', false],
-    ['a Safari-like limit', true],
-  ] as const) {
-    test(`500 fast moves: the URL follows the deck and Back leaves the burst (${name})`, async ({ decks }) => {
-      const { page } = await decks.open('#/1');
-      await page.addInitScript(countCalls, limit);
-      await page.reload();
-      await deckReady(page);
-      const length0 = await page.evaluate(() => history.length);
-      await fastMoves(page);
-      const shown = await currentSlide(page);
-      expect(shown).toBeGreaterThan(5);
-      // The URL catches up within a moment (writes are spaced; a scene mounting can hold the timer).
-      await expect.poll(() => page.evaluate(() => location.hash), { timeout: 10_000 }).toBe(`#/${shown}`);
-      // And stays so: no write still waiting (they are spaced by up to 400 ms) changes it. Time is the point here.
-      await page.waitForTimeout(500);
-      const hash = await page.evaluate(() => location.hash);
-      const entries = (await page.evaluate(() => history.length)) - length0;
-      const calls = await page.evaluate(() => (window as unknown as { __historyCalls: number }).__historyCalls);
-      console.log(`[history] ${name}: deck on ${shown}, URL ${hash}, ${calls} History API calls, ${entries} new entries`);
-      expect(hash).toBe(`#/${shown}`);
-      // Well under Safari's 100 calls; about one entry per burst (a main-thread stall over BURST_MS,
-      // as 500 slide changes on software WebGL cause, starts a new one; Chromium keeps 50 at most).
-      expect(calls).toBeLessThan(100);
-      expect(entries).toBeGreaterThanOrEqual(1);
-      expect(entries).toBeLessThan(25);
-      // The rest of the deck followed too (a throwing pushState used to stop the change listeners after it).
-      expect(await counter(page)).toBe(`${shown} / ${await page.evaluate(() => document.querySelectorAll('section[data-slide]').length)}`);
-      // Back walks the entries, the deck following each, to where the burst began.
-      for (let i = 0; i < entries; i++) {
-        await page.goBack();
-        await page.waitForFunction(
-          () => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === /^#\/(\d+)/.exec(location.hash)?.[1],
-        );
-      }
-      expect(await page.evaluate(() => location.hash)).toBe('#/1');
-      expect(await currentSlide(page)).toBe(1);
-      for (let i = 1; i < entries; i++) await page.goForward();
-      await page.goForward();
-      await page.waitForFunction((n) => location.hash === `#/${n}`, shown);
-      expect(await currentSlide(page)).toBe(shown);
-    });
-  }
+  // Under a Safari-like limit, the stricter of the two: a run that stays under its 100 calls never
+  // reaches Chromium's ~200 either, so it is the run without a limit too.
+  test('500 fast moves: the URL follows the deck and Back leaves the burst (a Safari-like limit)', async ({ decks }) => {
+    const { page } = await decks.open('#/1');
+    await page.addInitScript(countCalls);
+    await page.reload();
+    await deckReady(page);
+    const length0 = await page.evaluate(() => history.length);
+    await fastMoves(page);
+    const shown = await currentSlide(page);
+    expect(shown).toBeGreaterThan(5);
+    // The URL catches up within a moment (writes are spaced; a scene mounting can hold the timer).
+    await expect.poll(() => page.evaluate(() => location.hash), { timeout: 10_000 }).toBe(`#/${shown}`);
+    // And stays so: no write still waiting (they are spaced by up to 400 ms) changes it. Time is the point here.
+    await page.waitForTimeout(500);
+    const hash = await page.evaluate(() => location.hash);
+    const entries = (await page.evaluate(() => history.length)) - length0;
+    const calls = await page.evaluate(() => (window as unknown as { __historyCalls: number }).__historyCalls);
+    console.log(`[history] deck on ${shown}, URL ${hash}, ${calls} History API calls, ${entries} new entries`);
+    expect(hash).toBe(`#/${shown}`);
+    // Well under Safari's 100 calls; about one entry per burst (a main-thread stall over BURST_MS,
+    // as 500 slide changes on software WebGL cause, starts a new one; Chromium keeps 50 at most).
+    expect(calls).toBeLessThan(100);
+    expect(entries).toBeGreaterThanOrEqual(1);
+    expect(entries).toBeLessThan(25);
+    // The rest of the deck followed too (a throwing pushState used to stop the change listeners after it).
+    expect(await counter(page)).toBe(`${shown} / ${await page.evaluate(() => document.querySelectorAll('section[data-slide]').length)}`);
+    // Back walks the entries, the deck following each, to where the burst began.
+    for (let i = 0; i < entries; i++) {
+      await page.goBack();
+      await page.waitForFunction(
+        () => document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide') === /^#\/(\d+)/.exec(location.hash)?.[1],
+      );
+    }
+    expect(await page.evaluate(() => location.hash)).toBe('#/1');
+    expect(await currentSlide(page)).toBe(1);
+    for (let i = 1; i < entries; i++) await page.goForward();
+    await page.goForward();
+    await page.waitForFunction((n) => location.hash === `#/${n}`, shown);
+    expect(await currentSlide(page)).toBe(shown);
+  });
 
   test('a move writes its URL at once, before the new slide is drawn (a reload right after lands there)', async ({ decks }) => {
     const { page } = await decks.open('#/3');
