@@ -1,15 +1,20 @@
 // Help overlay (? or H): the action table's keys and what they do, then the inputs that are not
 // one key, in a modal <dialog> (focus trap and Esc built in). The list is read from the table
-// each time it opens, so every registered action is in it.
+// each time it opens, so every registered action is in it. Its switch turns the one-character
+// keys off for this device (the toolbar, the arrows and Esc still work).
 import type { Actions } from './actions';
 import type { KeyboardController } from './keyboard';
 
 export class HelpController {
   private readonly dialog: HTMLDialogElement;
   private readonly table: HTMLTableElement;
+  private readonly characterKeys: HTMLInputElement;
   private readonly offs: (() => void)[];
   private releaseKeys: (() => void) | null = null;
   private readonly onClose = () => this.dialog.close();
+  private readonly onCharacterKeys = () => {
+    this.keyboard.characterKeys = this.characterKeys.checked;
+  };
   private readonly onClosed = () => {
     this.releaseKeys?.();
     this.releaseKeys = null;
@@ -27,8 +32,13 @@ export class HelpController {
     const title = Object.assign(document.createElement('h2'), { id: 'help-title', textContent: '단축키', tabIndex: -1, autofocus: true });
     const close = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: '닫기' });
     close.addEventListener('click', this.onClose);
+    this.characterKeys = Object.assign(document.createElement('input'), { type: 'checkbox', id: 'help-character-keys' });
+    this.characterKeys.addEventListener('change', this.onCharacterKeys);
+    const toggle = document.createElement('label');
+    toggle.className = 'help-toggle';
+    toggle.append(this.characterKeys, ' 한 글자 단축키 사용 (끄면 화살표·PageUp·PageDown·Space·Home·End·Esc와 도구 막대만)');
     this.dialog.addEventListener('close', this.onClosed);
-    this.dialog.append(title, this.table, close);
+    this.dialog.append(title, toggle, this.table, close);
     document.body.append(this.dialog);
     this.offs = [
       actions.add({
@@ -45,6 +55,7 @@ export class HelpController {
   toggle(): void {
     if (this.dialog.open) return this.dialog.close();
     this.fill();
+    this.characterKeys.checked = this.keyboard.characterKeys;
     this.dialog.showModal();
     // While open, Esc is the dialog's (it closes itself); the deck's other keys still work behind it.
     this.releaseKeys = this.keyboard.intercept((e) => e.key === 'Escape');
@@ -71,6 +82,7 @@ export class HelpController {
     for (const off of this.offs) off();
     this.releaseKeys?.();
     this.dialog.querySelector('button')?.removeEventListener('click', this.onClose);
+    this.characterKeys.removeEventListener('change', this.onCharacterKeys);
     this.dialog.removeEventListener('close', this.onClosed);
     this.dialog.remove();
   }

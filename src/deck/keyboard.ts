@@ -1,8 +1,17 @@
 // Keyboard controller: runs the action table's keys (./actions), plus "a number, then Enter" to
 // jump. Keys typed into inputs or a scene's controls are left to them; an open overlay may take a
-// key first (`intercept`).
+// key first (`intercept`). The one-character keys (letters, digits, punctuation) can be turned
+// off for this device (WCAG 2.1.4: speech input types such characters); the arrows, PageUp/PageDown,
+// Space, Home/End, Esc and Ctrl combinations always work.
 import type { Deck } from './deck';
 import { keyName, type Actions } from './actions';
+
+/** Where the device's choice is kept: 'off' when one-character keys are turned off. */
+const CHARACTER_KEYS = 'orientation-character-keys';
+
+/** True for a key that types a character with no Ctrl/⌘/Alt: a letter, digit, punctuation or symbol (Space is not one). */
+export const isCharacterKey = (e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'altKey'>): boolean =>
+  [...e.key].length === 1 && e.key !== ' ' && !e.ctrlKey && !e.metaKey && !e.altKey;
 
 /** A handler that may take a key first (an open overlay); returns true when it did. */
 export type KeyInterceptor = (e: KeyboardEvent) => boolean;
@@ -19,6 +28,7 @@ export class KeyboardController {
   private readonly badge: HTMLElement;
   private readonly onKey = (e: KeyboardEvent) => this.handle(e);
   private readonly offHelp: () => void;
+  private characters = readCharacterKeys();
 
   constructor(
     private readonly deck: Deck,
@@ -31,6 +41,21 @@ export class KeyboardController {
     document.body.append(this.badge);
     this.offHelp = actions.describe({ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' });
     window.addEventListener('keydown', this.onKey);
+  }
+
+  /** Whether one-character keys run the deck's actions on this device (kept across visits). */
+  get characterKeys(): boolean {
+    return this.characters;
+  }
+
+  set characterKeys(on: boolean) {
+    this.characters = on;
+    try {
+      if (on) localStorage.removeItem(CHARACTER_KEYS);
+      else localStorage.setItem(CHARACTER_KEYS, 'off');
+    } catch {
+      /* storage refused: the choice lasts for this page */
+    }
   }
 
   /** Lets `fn` see keys before the table; returns the function that removes it. */
@@ -48,6 +73,7 @@ export class KeyboardController {
     // Other Ctrl/⌘ combinations (copy, find, reload…) stay the browser's.
     if (e.defaultPrevented || e.altKey || (combo && !action)) return;
     if (isTypingTarget(e.target) && !action?.whileTyping) return;
+    if (!this.characters && isCharacterKey(e)) return;
     // An open overlay takes plain keys; Ctrl/⌘ combinations (print, undo) still reach the table.
     if (!combo) for (const fn of this.interceptors) if (fn(e)) return;
     // A focused button or link keeps Space and Enter for itself.
@@ -89,5 +115,14 @@ export class KeyboardController {
     window.clearTimeout(this.digitsTimer);
     this.offHelp();
     this.badge.remove();
+  }
+}
+
+/** The device's choice: one-character keys are on unless turned off. */
+function readCharacterKeys(): boolean {
+  try {
+    return localStorage.getItem(CHARACTER_KEYS) !== 'off';
+  } catch {
+    return true;
   }
 }

@@ -186,6 +186,38 @@ describeBrowser('accessibility of the deck shell', () => {
     expect(await focused(page)).toMatchObject({ action: 'qr', inDialog: '' });
   });
 
+  test('one-character keys can be turned off in the help dialog (WCAG 2.1.4): B, O and 5 Enter then do nothing, the arrows and the toolbar still work, and the choice survives a reload', async ({
+    decks,
+  }) => {
+    const { page } = await decks.open('#/4');
+    const toggle = page.locator('#help-character-keys');
+    await page.keyboard.press('?');
+    expect(await toggle.isChecked()).toBe(true);
+    await toggle.uncheck();
+    await page.keyboard.press('Escape');
+    const state = () =>
+      page.evaluate(() => ({
+        slide: Number(document.querySelector('section[aria-current="page"]')?.getAttribute('data-slide')),
+        black: !!document.querySelector('.blackout:not([hidden])'),
+        overview: !!document.querySelector('dialog.overview[open]'),
+      }));
+    for (const k of ['b', 'o', '5', 'Enter']) await page.keyboard.press(k);
+    expect(await state()).toEqual({ slide: 4, black: false, overview: false });
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => currentSlide(page)).toBe(5);
+    await page.reload();
+    await slideReady(page, 5);
+    await page.keyboard.press('b');
+    expect(await state()).toEqual({ slide: 5, black: false, overview: false });
+    // The toolbar's help button opens the dialog, whose switch turns them on again.
+    await page.locator('nav.toolbar button[data-action="help"]').click();
+    expect(await toggle.isChecked()).toBe(false);
+    await toggle.check();
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('b');
+    await expect.poll(async () => (await state()).black).toBe(true);
+  });
+
   // Light: the WCAG 2.2 A/AA rules and best practices. Dark: only colours change, so the colour
   // rule alone (as print.test.ts does for the slides). The help dialog is checked before the
   // overview first opens (that loads every slide's content, which makes each pass slow); in the
