@@ -3,13 +3,16 @@
 // directives (scene, exercise: what they make is the caller's, through the env), a core rule that
 // numbers step-reveal items, KaTeX for `$…$` and `$$…$$`, highlight.js for fenced code. Math is cut
 // out before markdown-it sees it (so `_` and `\\` inside formulas survive) and pasted back as HTML
-// afterwards.
+// afterwards. With a text hook in the env, a core rule offers each translatable text to it between
+// block and inline parsing (the English deck: slides/README.md, "English"), so the translation is
+// rendered by this same path, formulas, code and directives as in the Korean.
 import MarkdownIt, { type StateBlock, type StateCore, type Token } from 'markdown-it';
 import container from 'markdown-it-container';
 import katex from 'katex';
 import hljs from 'highlight.js/lib/core';
 import cpp from 'highlight.js/lib/languages/cpp';
 import { SourceError } from './errors.ts';
+import { hasHangul, koPlain, koSpans, replaceHtmlTexts } from './i18n-text.ts';
 
 hljs.registerLanguage('cpp', cpp);
 
@@ -35,6 +38,22 @@ md.renderer.rules.link_open = (tokens, idx, options, env, self) => {
   return defaultLinkOpen(tokens, idx, options, env, self);
 };
 
+/** The language a slide is rendered in: Korean (the source) or English (its translation). */
+export type Lang = 'ko' | 'en';
+
+/** What a translatable text is: the chapter name, a slide title, body text, speaker notes, a figure caption, or text in an SVG. */
+export type UnitKind = 'chapter' | 'title' | 'text' | 'note' | 'caption' | 'svg';
+
+/** One translatable text: its Korean as written (inline `$…$` math as its source) and its line in the file. */
+export interface TextUnit {
+  readonly kind: UnitKind;
+  readonly msgid: string;
+  readonly line: number;
+}
+
+/** Offered every translatable text of a slide; returns its replacement (the English), or undefined to keep the Korean. */
+export type TextHook = (unit: TextUnit) => string | undefined;
+
 /** What rendering one slide's text is told, and counts. */
 export interface SlideEnv {
   readonly file: string;
@@ -47,28 +66,54 @@ export interface SlideEnv {
   directive?(name: string, args: string, line: number): string;
   /** Step-reveal items numbered so far on the slide. */
   steps: number;
+  /** The language of the deck's own words in the HTML (the boxes' tags); Korean when left out. */
+  readonly lang?: Lang;
+  /** Offered each translatable text (blocks with Hangul outside math, figure captions, SVG text and labels). */
+  readonly text?: TextHook;
+  /** The line (0-based, in the text) of the slide's title, which the caller offers to the hook itself. */
+  readonly titleAt?: number;
+}
+
+/** The env while rendering with a hook: the formulas cut out of the text, their sources and their HTML. */
+interface HookEnv extends Partial<SlideEnv> {
+  math?: { readonly tex: string[]; readonly html: string[] };
 }
 
 /** A box's class and attributes when it comes in with step `step` (null: always shown). */
 const stepped = (cls: string, step: string | null) => (step ? `class="${cls} step" data-step="${step}"` : `class="${cls}"`);
 
 /** The `:::` boxes: their opening HTML (with the step it comes in with) and closing HTML (a figure's caption is the rest of its opening line). */
-const BOXES: Record<string, { open: (step: string | null) => string; close: (info: string) => string }> = {
+const BOXES: Record<string, { open: (step: string | null, lang: Lang) => string; close: (info: string, lang: Lang) => string }> = {
   steps: { open: () => '<div class="steps">', close: () => '</div>\n' },
   // Their text is in a body of its own: on the projector the box shows its tag only (src/deck/boxes.ts).
   erratum: {
-    open: (step) =>
-      `<aside ${stepped('erratum', step)} role="note" aria-label="정정"><p class="erratum-tag">정정</p><div class="box-body">`,
+    open: (step, lang) => {
+      const tag = BOX_TAGS.erratum[lang];
+      return `<aside ${stepped('erratum', step)} role="note" aria-label="${tag}"><p class="erratum-tag">${tag}</p><div class="box-body">`;
+    },
     close: () => '</div></aside>\n',
   },
   added: {
-    open: (step) => `<aside ${stepped('added', step)} role="note" aria-label="추가"><p class="added-tag">추가</p><div class="box-body">`,
+    open: (step, lang) => {
+      const tag = BOX_TAGS.added[lang];
+      return `<aside ${stepped('added', step)} role="note" aria-label="${tag}"><p class="added-tag">${tag}</p><div class="box-body">`;
+    },
     close: () => '</div></aside>\n',
   },
   figure: {
     open: () => '<figure class="figure">',
-    close: (caption) => `${caption ? `<figcaption>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,
+    close: (caption, lang) => {
+      // A caption is plain text; in English it may keep a marked Korean term.
+      const html = lang === 'en' ? koSpans(md.utils.escapeHtml(caption)) : md.utils.escapeHtml(caption);
+      return `${caption ? `<figcaption>${html}</figcaption>` : ''}</figure>\n`;
+    },
   },
+};
+
+/** The tags of the 정정 and 추가 boxes, by language. */
+export const BOX_TAGS: Readonly<Record<'erratum' | 'added', Readonly<Record<Lang, string>>>> = {
+  erratum: { ko: '정정', en: 'Correction' },
+  added: { ko: '추가', en: 'Added' },
 };
 
 /** The names of the `:::` boxes. */
@@ -76,16 +121,17 @@ export const BOX_NAMES = Object.keys(BOXES);
 
 for (const [name, box] of Object.entries(BOXES))
   md.use(container, name, {
-    render(tokens: Token[], idx: number): string {
-      if (tokens[idx].nesting === 1) return box.open(tokens[idx].attrGet('data-step')?.toString() ?? null);
+    render(tokens: Token[], idx: number, _options: unknown, env: Partial<SlideEnv> | undefined): string {
+      const lang = env?.lang ?? 'ko';
+      if (tokens[idx].nesting === 1) return box.open(tokens[idx].attrGet('data-step')?.toString() ?? null, lang);
       // The caption is on the opening line: find this box's opening token.
       let depth = 0;
       for (let i = idx; i >= 0; i--) {
         if (tokens[i].type === `container_${name}_close`) depth++;
         else if (tokens[i].type === `container_${name}_open` && --depth === 0)
-          return box.close(tokens[i].info.trim().slice(name.length).trim());
+          return box.close(tokens[i].info.trim().slice(name.length).trim(), lang);
       }
-      return box.close('');
+      return box.close('', lang);
     },
   });
 
@@ -152,16 +198,25 @@ export function fillPlaceholders(html: string, kind: string, parts: readonly str
   );
 }
 
+/** A formula of a text: its source as written (`$…$` or `$$…$$`), its TeX, and where it starts. */
+export interface MathSpan {
+  readonly source: string;
+  readonly tex: string;
+  readonly display: boolean;
+  readonly at: number;
+}
+
+const lineAt = (text: string, pos: number, line0: number): number => line0 + text.slice(0, pos).split('\n').length - 1;
+
 /**
- * Cuts `$$…$$` and `$…$` out of `text` (outside code spans and fences), renders each with KaTeX
- * and returns the text with placeholders. `line0` is the text's first line in the file, for errors.
+ * `text` cut into prose and formulas: the `$$…$$` and `$…$` outside code spans and fences (in the
+ * prose a `\$` is a dollar sign, `$`). `line0` is the text's first line in the file, for errors.
  */
-export function extractMath(text: string, file: string, line0: number): { text: string; math: string[] } {
-  const math: string[] = [];
+export function scanMath(text: string, file: string, line0: number): (string | MathSpan)[] {
+  const pieces: (string | MathSpan)[] = [];
   let out = '';
   let i = 0;
   let inFence = false;
-  const lineAt = (pos: number): number => line0 + text.slice(0, pos).split('\n').length - 1;
   while (i < text.length) {
     const atLineStart = i === 0 || text[i - 1] === '\n';
     if (atLineStart && /^(```|~~~)/.test(text.slice(i, i + 3))) {
@@ -193,23 +248,137 @@ export function extractMath(text: string, file: string, line0: number): { text: 
       const delim = display ? '$$' : '$';
       const start = i + delim.length;
       const close = findClosing(text, start, delim);
-      if (close === -1) throw new SourceError(file, lineAt(i), `unclosed ${delim} math`);
+      if (close === -1) throw new SourceError(file, lineAt(text, i, line0), `unclosed ${delim} math`);
       const tex = text.slice(start, close);
-      if (!display && tex.includes('\n\n')) throw new SourceError(file, lineAt(i), 'inline $ math spans a blank line (unclosed $?)');
-      try {
-        math.push(katex.renderToString(tex, { displayMode: display, throwOnError: true, strict: 'ignore', output: 'htmlAndMathml' }));
-      } catch (e) {
-        throw new SourceError(file, lineAt(i), `KaTeX: ${(e as Error).message}`);
-      }
-      out += placeholder('math', math.length - 1, display);
+      if (!display && tex.includes('\n\n'))
+        throw new SourceError(file, lineAt(text, i, line0), 'inline $ math spans a blank line (unclosed $?)');
+      pieces.push(out, { source: text.slice(i, close + delim.length), tex, display, at: i });
+      out = '';
       i = close + delim.length;
       continue;
     }
     out += ch;
     i++;
   }
-  return { text: out, math };
+  pieces.push(out);
+  return pieces;
 }
+
+/** A formula's HTML (KaTeX); a bad formula fails with its line. */
+function renderMath(m: MathSpan, text: string, file: string, line0: number): string {
+  try {
+    return katex.renderToString(m.tex, { displayMode: m.display, throwOnError: true, strict: 'ignore', output: 'htmlAndMathml' });
+  } catch (e) {
+    throw new SourceError(file, lineAt(text, m.at, line0), `KaTeX: ${(e as Error).message}`);
+  }
+}
+
+/**
+ * Cuts `$$…$$` and `$…$` out of `text` (outside code spans and fences), renders each with KaTeX
+ * and returns the text with placeholders, the formulas' HTML and their sources. `line0` is the
+ * text's first line in the file, for errors.
+ */
+export function extractMath(text: string, file: string, line0: number): { text: string; math: string[]; tex: string[] } {
+  const math: string[] = [];
+  const tex: string[] = [];
+  let out = '';
+  for (const p of scanMath(text, file, line0)) {
+    if (typeof p === 'string') {
+      out += p;
+      continue;
+    }
+    math.push(renderMath(p, text, file, line0));
+    tex.push(p.source);
+    out += placeholder('math', math.length - 1, p.display);
+  }
+  return { text: out, math, tex };
+}
+
+/** The inline formulas of a text, as written (`$…$`; `$$…$$` inside a sentence too). */
+export const formulasOf = (text: string, file: string, line0: number): string[] =>
+  scanMath(text, file, line0).flatMap((p) => (typeof p === 'string' ? [] : [p.source]));
+
+/** Inline text with placeholders back to its source: formulas as written, a dollar sign outside code as `\$`. */
+function restoreMath(content: string, tex: readonly string[]): string {
+  let out = '';
+  for (let i = 0; i < content.length;) {
+    if (content[i] === '`') {
+      const run = /^`+/.exec(content.slice(i))![0];
+      const close = content.indexOf(run, i + run.length);
+      const end = close === -1 ? i + run.length : close + run.length;
+      out += content.slice(i, end);
+      i = end;
+    } else out += content[i++] === '$' ? '\\$' : content[i - 1];
+  }
+  return fillPlaceholders(out, 'math', tex);
+}
+
+/**
+ * A translation as the inline text markdown-it parses: its formulas as placeholders (the Korean's
+ * own when the same, rendered anew otherwise) and its prose through `prose` (the marked Korean terms).
+ */
+function translatedContent(
+  text: string,
+  m: NonNullable<HookEnv['math']>,
+  file: string,
+  line: number,
+  prose: (s: string) => string,
+): string {
+  let out = '';
+  for (const p of scanMath(text, file, line)) {
+    if (typeof p === 'string') {
+      out += prose(p);
+      continue;
+    }
+    let n = m.tex.indexOf(p.source);
+    if (n < 0) {
+      m.tex.push(p.source);
+      n = m.html.push(renderMath(p, text, file, line)) - 1;
+    }
+    out += placeholder('math', n, p.display);
+  }
+  return out;
+}
+
+/** Lines before `offset` in `text`. */
+const linesBefore = (text: string, offset: number): number => (text.slice(0, offset).match(/\n/g) ?? []).length;
+
+/** An attribute value or a label: the marked terms bare, quotes as entities. */
+const labelText = (s: string): string => koPlain(s).replace(/"/g, '&quot;');
+
+/**
+ * Translation: between block and inline parsing, each text with Hangul outside its formulas (the
+ * inline text of a paragraph, list item, table cell, heading; a figure's caption; an SVG's text and
+ * labels) is offered to the env's hook and replaced by what it returns. A formula, code or a
+ * directive alone holds no Hangul here and is never offered: it is shared.
+ */
+md.core.ruler.after('block', 'translate', (state: StateCore) => {
+  const env = state.env as HookEnv;
+  const { text: hook, math: m } = env;
+  if (!hook || !m) return;
+  const file = env.file ?? '';
+  const line0 = env.line0 ?? 1;
+  const offer = (kind: UnitKind, content: string, line: number, prose: (s: string) => string): string => {
+    if (!hasHangul(content)) return content;
+    const en = hook({ kind, msgid: restoreMath(content, m.tex), line });
+    return en === undefined ? content : translatedContent(en, m, file, line, prose);
+  };
+  let line = line0;
+  for (const t of state.tokens) {
+    if (t.map) line = line0 + t.map[0];
+    if (t.type === 'inline') t.content = offer(t.map?.[0] === env.titleAt ? 'title' : 'text', t.content, line, koSpans);
+    else if (t.type === 'container_figure_open') {
+      const caption = t.info.trim().slice('figure'.length).trim();
+      if (caption) t.info = `figure ${offer('caption', caption, line, (s) => s)}`;
+    } else if (t.type === 'html_block') {
+      const html = t.content;
+      const at = line;
+      t.content = replaceHtmlTexts(html, (text, offset, kind) =>
+        offer('svg', text, at + linesBefore(html, offset), kind === 'text' ? (s) => koSpans(s, 'tspan') : labelText),
+      );
+    }
+  }
+});
 
 /** Index of the closing delimiter (not escaped), or −1. */
 function findClosing(text: string, from: number, delim: string): number {
@@ -230,7 +399,9 @@ export function renderMarkdown(text: string, env: Partial<SlideEnv> = {}): strin
 
 /** Renders Markdown with math: the whole pipeline for one block of slide text (with `env`, its directives too). */
 export function renderRich(text: string, file: string, line0: number, env: Partial<SlideEnv> = { file, line0 }): string {
-  const { text: withoutMath, math } = extractMath(text, file, line0);
+  const { text: withoutMath, math, tex } = extractMath(text, file, line0);
+  // The translation's formulas are the Korean's (the same HTML) or join them.
+  if (env.text) (env as HookEnv).math = { tex, html: math };
   return fillPlaceholders(renderMarkdown(withoutMath, env), 'math', math);
 }
 

@@ -6,7 +6,8 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { SourceError } from './errors.ts';
-import { BOX_NAMES, escapeHtml, plainTitle, renderRich, type SlideEnv } from './markdown.ts';
+import { BOX_NAMES, escapeHtml, plainTitle, renderRich, type Lang, type SlideEnv, type TextUnit } from './markdown.ts';
+import { hasHangul, koPlain } from './i18n-text.ts';
 import type { DeckSource } from './deck.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
@@ -129,15 +130,37 @@ function exerciseDirective(rest: string, n: number, b: SlideBuild): string {
   return `<div class="exercise" data-exercise="${id}"></div>`;
 }
 
-/** Parses one chapter file into its slides. */
-export function parseChapter(src: SlideSource): Slide[] {
-  const chapterMatch = /^<!--\s*chapter:\s*(.+?)\s*-->/.exec(src.text.trimStart());
-  if (!chapterMatch) throw new SourceError(src.file, 1, 'the first line must be <!-- chapter: 이름 -->');
-  const chapter = chapterMatch[1];
-  return splitSlides(src.text).map((lines) => parseSlide(lines, src.file, chapter));
+/**
+ * A translatable text of a chapter (slides/README.md, "English"): its file and line, its slide's id
+ * (`msgctxt`; "chapter" for the chapter name) and its Korean as written.
+ */
+export interface TranslationUnit extends TextUnit {
+  readonly file: string;
+  readonly ctxt: string;
 }
 
-function parseSlide(all: Line[], file: string, chapter: string): Slide {
+/** Offered every translatable text of the chapters parsed: its replacement (the English), or undefined for the Korean. */
+export type Translate = (unit: TranslationUnit) => string | undefined;
+
+/** The parse in English: each unit offered to `translate`. */
+interface Translation {
+  readonly lang: Lang;
+  readonly translate: Translate;
+}
+
+/** Parses one chapter file into its slides (with `translation`, in its language). */
+export function parseChapter(src: SlideSource, translation?: Translation): Slide[] {
+  const trimmed = src.text.trimStart();
+  const chapterMatch = /^<!--\s*chapter:\s*(.+?)\s*-->/.exec(trimmed);
+  if (!chapterMatch) throw new SourceError(src.file, 1, 'the first line must be <!-- chapter: 이름 -->');
+  const line = 1 + (src.text.slice(0, src.text.length - trimmed.length).match(/\n/g) ?? []).length;
+  const korean = chapterMatch[1];
+  const unit = { file: src.file, ctxt: 'chapter', kind: 'chapter', msgid: korean, line } as const;
+  const chapter = translation && hasHangul(korean) ? koPlain(translation.translate(unit) ?? korean) : korean;
+  return splitSlides(src.text).map((lines) => parseSlide(lines, src.file, chapter, translation));
+}
+
+function parseSlide(all: Line[], file: string, chapter: string, translation?: Translation): Slide {
   const lines = all.filter((l) => !/^<!--\s*chapter:.*-->\s*$/.test(l.text));
   const first = lines.find((l) => l.text.trim() !== '') ?? lines[0];
   let inFence = false;
@@ -157,31 +180,54 @@ function parseSlide(all: Line[], file: string, chapter: string): Slide {
   if (noteAt < 0) throw new SourceError(file, first.n, 'slide has no speaker notes (add a "Note:" block)');
   const body = lines.slice(0, noteAt);
   const noteLines = [{ text: lines[noteAt].text.replace(/^Note:\s*/, ''), n: lines[noteAt].n }, ...lines.slice(noteAt + 1)];
-  const notesText = noteLines
-    .map((l) => l.text)
-    .join('\n')
-    .trim();
+  const notesJoined = noteLines.map((l) => l.text).join('\n');
+  const notesText = notesJoined.trim();
   if (!notesText) throw new SourceError(file, lines[noteAt].n, 'the "Note:" block is empty');
+  const notesLine0 = lines[noteAt].n + (/^\s*/.exec(notesJoined)![0].match(/\n/g) ?? []).length;
 
   const at = body.findIndex((l) => /^#{1,2}\s+\S/.test(l.text));
   if (at < 0) throw new SourceError(file, first.n, 'slide has no "#" or "##" title');
-  const { title, id } = headingId(body[at], file);
-  const heading = { text: title, n: body[at].n };
+  const { title: titleText, id } = headingId(body[at], file);
+  const heading = { text: titleText, n: body[at].n };
   checkBoxes(body, file);
   const b: SlideBuild = { file, scene: null, exercises: [] };
   const line0 = body[0]?.n ?? first.n;
-  const env: SlideEnv = { file, line0, steps: 0, directive: (name, args, n) => directive(name, args, n, b) };
+  // In a translation each text is offered with its slide's id; the title's English is the slide's title.
+  let title = heading.text;
+  const text = (notes: boolean) =>
+    translation &&
+    ((u: TextUnit): string | undefined => {
+      const en = translation.translate({ ...u, kind: notes && u.kind === 'text' ? 'note' : u.kind, file, ctxt: id });
+      if (u.kind === 'title' && en !== undefined) title = koPlain(en);
+      return en;
+    });
+  const lang = translation?.lang;
+  const env: SlideEnv = {
+    file,
+    line0,
+    steps: 0,
+    directive: (name, args, n) => directive(name, args, n, b),
+    lang,
+    text: text(false),
+    titleAt: at,
+  };
   const markdown = body.map((l, i) => (i === at ? heading : l).text).join('\n');
   const html = renderRich(markdown, file, line0, env);
+  const notesHtml = renderRich(
+    notesText,
+    file,
+    notesLine0,
+    translation ? { file, line0: notesLine0, steps: 0, lang, text: text(true) } : undefined,
+  );
   return {
     file,
     id,
     line: first.n,
     chapter,
-    title: plainTitle(heading.text),
+    title: plainTitle(title),
     level: heading.text.startsWith('##') ? 2 : 1,
     html,
-    notesHtml: renderRich(notesText, file, lines[noteAt].n),
+    notesHtml,
     scene: b.scene,
     exercises: b.exercises,
     steps: env.steps,
@@ -199,9 +245,9 @@ function headingId(line: Line, file: string): { title: string; id: string } {
   return { title: m[1], id: m[2] };
 }
 
-/** Parses every chapter, in the order given; a slide id used twice fails with both places. */
-export function parseDeck(sources: readonly SlideSource[]): Slide[] {
-  const slides = sources.flatMap(parseChapter);
+/** Parses every chapter, in the order given (with `translation`, in its language); a slide id used twice fails with both places. */
+export function parseDeck(sources: readonly SlideSource[], translation?: Translation): Slide[] {
+  const slides = sources.flatMap((src) => parseChapter(src, translation));
   const seen = new Map<string, Slide>();
   for (const s of slides) {
     const first = seen.get(s.id);
