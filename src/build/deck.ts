@@ -7,6 +7,8 @@ import path from 'node:path';
 import ts from 'typescript';
 import { formatFindings, lintDeck, lintSlideTags, type LintSource } from './lint.ts';
 import { EXTRA_SLIDE_ENV, parseDeck, readSlideSources, withExtraSlide, type Slide, type SlideSource } from './slides.ts';
+import { checkTranslations, renderSlides, translationUnits } from './i18n.ts';
+import { readCatalog, type Catalog } from './po.ts';
 
 /** Every file under `dir` whose name matches `pattern`, as root-relative paths with their text. */
 function filesUnder(root: string, dir: string, pattern: RegExp): LintSource[] {
@@ -44,6 +46,7 @@ export function stringLiterals(code: string): string {
 export class DeckSource {
   private parsed: { sources: SlideSource[]; slides: Slide[] } | null = null;
   private code: LintSource[] | null = null;
+  private english: { catalogs: Catalog[]; checked?: boolean; slides?: Slide[] } | null = null;
 
   /** `root`: the project folder, holding slides/, src/ and index.html. */
   constructor(readonly root: string) {}
@@ -82,10 +85,44 @@ export class DeckSource {
     return h.digest('hex').slice(0, 12);
   }
 
-  /** Forgets what was read (a slide or source file changed). */
+  /** The English catalogs, slides/en/*.po (a syntax error throws with its file and line). */
+  catalogs(): Catalog[] {
+    const dir = path.join(this.root, 'slides', 'en');
+    const files = fs.existsSync(dir)
+      ? fs
+          .readdirSync(dir)
+          .filter((f) => f.endsWith('.po'))
+          .sort()
+      : [];
+    this.english ??= { catalogs: files.map((f) => readCatalog(`slides/en/${f}`, fs.readFileSync(path.join(dir, f), 'utf8'))) };
+    return this.english.catalogs;
+  }
+
+  /**
+   * The slides, once every text of the instructor's files has its English (the deploy test's
+   * inserted slide is not theirs); a text without it, or an English that is wrong, throws with its file and line.
+   */
+  checkEnglish(): Slide[] {
+    const slides = this.slides();
+    if (this.english?.checked) return slides;
+    const units = readSlideSources(path.join(this.root, 'slides')).flatMap(translationUnits);
+    const found = checkTranslations(units, this.catalogs());
+    if (found.length) throw new Error(`English: ${found.length} finding(s)\n${formatFindings(found)}`);
+    this.english!.checked = true;
+    return slides;
+  }
+
+  /** The slides in English, in the order of `slides()`: each text's English, or its Korean where the catalog has none yet. */
+  englishSlides(): Slide[] {
+    const catalogs = this.catalogs();
+    return (this.english!.slides ??= renderSlides(this.load().sources, 'en', catalogs));
+  }
+
+  /** Forgets what was read (a slide, catalog or source file changed). */
   invalidate(): void {
     this.parsed = null;
     this.code = null;
+    this.english = null;
   }
 
   private load(): { sources: SlideSource[]; slides: Slide[] } {

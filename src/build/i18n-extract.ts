@@ -1,6 +1,6 @@
 // `npm run i18n:extract`: (re)writes slides/en/NN-name.po from the Korean slides, keeping every
 // English whose Korean is unchanged (format and workflow: slides/README.md, "English"). Run by
-// i18n-extract.mjs through Vite's module runner, as Node 20 runs no TypeScript itself.
+// i18n-extract-cli.mjs through Vite's module runner, as Node 20 runs no TypeScript itself.
 import fs from 'node:fs';
 import path from 'node:path';
 import { translationUnits } from './i18n.ts';

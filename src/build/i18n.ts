@@ -4,7 +4,8 @@
 // text is cut exactly where markdown-it sees a block), the check that names each text lacking its
 // English, and the deck rendered in either language.
 import { SourceError } from './errors.ts';
-import { formulasOf, scanMath, type Lang } from './markdown.ts';
+import type { Lang } from './markdown.ts';
+import { formulasOf, scanMath } from './slide-math.ts';
 import { hasHangul, withoutKo } from './i18n-text.ts';
 import { catalogFile, entryKey, type Catalog, type CatalogEntry } from './po.ts';
 import { parseChapter, parseDeck, type Slide, type SlideSource, type TranslationUnit } from './slides.ts';

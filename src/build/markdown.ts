@@ -2,16 +2,15 @@
 // for the `:::` boxes (steps, erratum, added, figure), a block rule for the one-line `:::`
 // directives (scene, exercise: what they make is the caller's, through the env), a core rule that
 // numbers step-reveal items, KaTeX for `$…$` and `$$…$$`, highlight.js for fenced code. Math is cut
-// out before markdown-it sees it (so `_` and `\\` inside formulas survive) and pasted back as HTML
-// afterwards. With a text hook in the env, a core rule offers each translatable text to it between
-// block and inline parsing (the English deck: slides/README.md, "English"), so the translation is
-// rendered by this same path, formulas, code and directives as in the Korean.
+// out before markdown-it sees it (slide-math.ts, so `_` and `\\` inside formulas survive) and pasted
+// back as HTML afterwards. With a text hook in the env, a core rule offers each translatable text
+// to it between block and inline parsing (the English deck: slides/README.md, "English"), so the
+// translation is rendered by this same path, formulas, code and directives as in the Korean.
 import MarkdownIt, { type StateBlock, type StateCore, type Token } from 'markdown-it';
 import container from 'markdown-it-container';
-import katex from 'katex';
 import hljs from 'highlight.js/lib/core';
 import cpp from 'highlight.js/lib/languages/cpp';
-import { SourceError } from './errors.ts';
+import { extractMath, fillPlaceholders, placeholder, renderMath, scanMath } from './slide-math.ts';
 import { hasHangul, koPlain, koSpans, replaceHtmlTexts } from './i18n-text.ts';
 
 hljs.registerLanguage('cpp', cpp);
@@ -182,122 +181,6 @@ md.core.ruler.after('block', 'steps', (state: StateCore) => {
   }
 });
 
-/**
- * A placeholder that markdown-it passes through untouched. Inline: plain text between two private-use
- * characters, so a line that starts with math is still a paragraph or list item whose **bold** and
- * `code` are parsed (an HTML comment there would make the whole line a raw HTML block). Display:
- * an HTML comment, a block of its own, as the math it stands for.
- */
-export const placeholder = (kind: string, n: number, block = false): string => (block ? `<!--${kind}:${n}-->` : `\uE000${kind}:${n}\uE001`);
-
-/** Replaces every placeholder of `kind` in `html` by its entry in `parts`. */
-export function fillPlaceholders(html: string, kind: string, parts: readonly string[]): string {
-  return html.replace(
-    new RegExp(`<!--${kind}:(\\d+)-->|\uE000${kind}:(\\d+)\uE001`, 'g'),
-    (_m, a: string, b: string) => parts[Number(a ?? b)],
-  );
-}
-
-/** A formula of a text: its source as written (`$…$` or `$$…$$`), its TeX, and where it starts. */
-export interface MathSpan {
-  readonly source: string;
-  readonly tex: string;
-  readonly display: boolean;
-  readonly at: number;
-}
-
-const lineAt = (text: string, pos: number, line0: number): number => line0 + text.slice(0, pos).split('\n').length - 1;
-
-/**
- * `text` cut into prose and formulas: the `$$…$$` and `$…$` outside code spans and fences (in the
- * prose a `\$` is a dollar sign, `$`). `line0` is the text's first line in the file, for errors.
- */
-export function scanMath(text: string, file: string, line0: number): (string | MathSpan)[] {
-  const pieces: (string | MathSpan)[] = [];
-  let out = '';
-  let i = 0;
-  let inFence = false;
-  while (i < text.length) {
-    const atLineStart = i === 0 || text[i - 1] === '\n';
-    if (atLineStart && /^(```|~~~)/.test(text.slice(i, i + 3))) {
-      inFence = !inFence;
-    }
-    if (inFence) {
-      const nl = text.indexOf('\n', i);
-      const end = nl === -1 ? text.length : nl + 1;
-      out += text.slice(i, end);
-      i = end;
-      continue;
-    }
-    const ch = text[i];
-    if (ch === '`') {
-      const run = /^`+/.exec(text.slice(i))![0];
-      const close = text.indexOf(run, i + run.length);
-      const end = close === -1 ? i + run.length : close + run.length;
-      out += text.slice(i, end);
-      i = end;
-      continue;
-    }
-    if (ch === '\\' && text[i + 1] === '$') {
-      out += '$';
-      i += 2;
-      continue;
-    }
-    if (ch === '$') {
-      const display = text[i + 1] === '$';
-      const delim = display ? '$$' : '$';
-      const start = i + delim.length;
-      const close = findClosing(text, start, delim);
-      if (close === -1) throw new SourceError(file, lineAt(text, i, line0), `unclosed ${delim} math`);
-      const tex = text.slice(start, close);
-      if (!display && tex.includes('\n\n'))
-        throw new SourceError(file, lineAt(text, i, line0), 'inline $ math spans a blank line (unclosed $?)');
-      pieces.push(out, { source: text.slice(i, close + delim.length), tex, display, at: i });
-      out = '';
-      i = close + delim.length;
-      continue;
-    }
-    out += ch;
-    i++;
-  }
-  pieces.push(out);
-  return pieces;
-}
-
-/** A formula's HTML (KaTeX); a bad formula fails with its line. */
-function renderMath(m: MathSpan, text: string, file: string, line0: number): string {
-  try {
-    return katex.renderToString(m.tex, { displayMode: m.display, throwOnError: true, strict: 'ignore', output: 'htmlAndMathml' });
-  } catch (e) {
-    throw new SourceError(file, lineAt(text, m.at, line0), `KaTeX: ${(e as Error).message}`);
-  }
-}
-
-/**
- * Cuts `$$…$$` and `$…$` out of `text` (outside code spans and fences), renders each with KaTeX
- * and returns the text with placeholders, the formulas' HTML and their sources. `line0` is the
- * text's first line in the file, for errors.
- */
-export function extractMath(text: string, file: string, line0: number): { text: string; math: string[]; tex: string[] } {
-  const math: string[] = [];
-  const tex: string[] = [];
-  let out = '';
-  for (const p of scanMath(text, file, line0)) {
-    if (typeof p === 'string') {
-      out += p;
-      continue;
-    }
-    math.push(renderMath(p, text, file, line0));
-    tex.push(p.source);
-    out += placeholder('math', math.length - 1, p.display);
-  }
-  return { text: out, math, tex };
-}
-
-/** The inline formulas of a text, as written (`$…$`; `$$…$$` inside a sentence too). */
-export const formulasOf = (text: string, file: string, line0: number): string[] =>
-  scanMath(text, file, line0).flatMap((p) => (typeof p === 'string' ? [] : [p.source]));
-
 /** Inline text with placeholders back to its source: formulas as written, a dollar sign outside code as `\$`. */
 function restoreMath(content: string, tex: readonly string[]): string {
   let out = '';
@@ -379,18 +262,6 @@ md.core.ruler.after('block', 'translate', (state: StateCore) => {
     }
   }
 });
-
-/** Index of the closing delimiter (not escaped), or −1. */
-function findClosing(text: string, from: number, delim: string): number {
-  for (let j = from; j < text.length; j++) {
-    if (text[j] === '\\') {
-      j++;
-      continue;
-    }
-    if (text.startsWith(delim, j)) return j;
-  }
-  return -1;
-}
 
 /** Renders Markdown (math already extracted) to HTML; `env` takes the slide's directives and counts its steps. */
 export function renderMarkdown(text: string, env: Partial<SlideEnv> = {}): string {

@@ -172,9 +172,11 @@ export function writeCatalog(chapterFile: string, units: readonly TranslationUni
     const e = fuzzyMatch(d, oldEntries, used);
     if (!e) continue;
     used.add(e);
-    // `#|` keeps the Korean the English was written for (the oldest, if it was fuzzy already).
+    // `#|` keeps the Korean the English was written for (the oldest, if it was fuzzy already);
+    // a Korean edited back to that text has its English as it was.
     const previous = (e.fuzzy && e.comments.previous) || `msgid "${poString(e.msgid)}"`;
-    Object.assign(d, { msgstr: e.msgstr, fuzzy: true, previous, translator: e.comments.translator });
+    const fuzzy = previous !== `msgid "${poString(d.msgid)}"`;
+    Object.assign(d, { msgstr: e.msgstr, fuzzy, previous: fuzzy ? previous : undefined, translator: e.comments.translator });
   }
   const entry = (d: Draft): GetTextTranslation => ({
     msgctxt: d.ctxt,

@@ -350,10 +350,12 @@ export function withExtraSlide(sources: readonly SlideSource[], value: string | 
 /**
  * Vite plugin: replaces `<!--slides-->` in index.html with the deck (every slide's section, the
  * first chapter's content inline) and serves the later chapters' content as lazily imported
- * chunks (src/build/content.ts).
+ * chunks (src/build/content.ts). `english: 'check'` fails the build, as a slide mistake does, on
+ * each text that lacks its English (slides/README.md, "English"); 'off' (the default) until the
+ * translation is complete. The English deck itself is DeckSource's `englishSlides()`.
  */
-export function slidesPlugin(deck: DeckSource): Plugin {
-  const slides = (): Slide[] => deck.slides();
+export function slidesPlugin(deck: DeckSource, { english = 'off' }: { english?: 'check' | 'off' } = {}): Plugin {
+  const slides = (): Slide[] => (english === 'check' ? deck.checkEnglish() : deck.slides());
   const dir = path.join(deck.root, 'slides');
   const stylesheet = fileURLToPath(new URL('../styles/content.ts', import.meta.url));
   return {
@@ -386,7 +388,7 @@ export function slidesPlugin(deck: DeckSource): Plugin {
     configureServer(server) {
       server.watcher.add(dir);
       server.watcher.on('change', (f) => {
-        if (!f.startsWith(dir) || !f.endsWith('.md')) return;
+        if (!f.startsWith(dir) || !/\.(md|po)$/.test(f)) return;
         deck.invalidate();
         server.moduleGraph.invalidateAll();
         server.ws.send({ type: 'full-reload' });
