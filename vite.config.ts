@@ -16,7 +16,7 @@ export default defineConfig({
   base: './',
   // Read by src/deck/deck-version.ts.
   define: { __DECK_VERSION__: JSON.stringify(deck.version()) },
-  plugins: [slidesPlugin(deck), sceneSlidesPlugin(deck), deckFontsPlugin(deck), versionPlugin(deck), offlinePlugin()],
+  plugins: [slidesPlugin(deck, { english: 'check' }), sceneSlidesPlugin(deck), deckFontsPlugin(deck), versionPlugin(deck), offlinePlugin()],
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 800,
