@@ -1,8 +1,10 @@
 // Keyboard controller: runs the action table's keys (./actions), plus "a number, then Enter" to
-// jump. Keys typed into inputs or a scene's controls are left to them; an open overlay may take a
-// key first (`intercept`).
+// jump. Keys typed into inputs or a scene's controls are left to them, and so are the keys of a
+// focused scene figure (its drawing area or a drag handle: arrows orbit or move, Esc gives the focus
+// back, src/scenes/kit/figure-keys.ts) but a clicker's, which still change slides; an open overlay
+// may take a key first (`intercept`).
 import type { Deck } from './deck';
-import { keyName, type Actions } from './actions';
+import { keyName, type Actions, type InputHelp } from './actions';
 
 /** A handler that may take a key first (an open overlay); returns true when it did. */
 export type KeyInterceptor = (e: KeyboardEvent) => boolean;
@@ -11,6 +13,24 @@ export type KeyInterceptor = (e: KeyboardEvent) => boolean;
 export function isTypingTarget(target: EventTarget | null): boolean {
   return target instanceof Element && !!target.closest('input, textarea, select, [contenteditable=""], [contenteditable="true"], .lil-gui');
 }
+
+/** True when a key event comes from a scene's figure: its drawing area or one of its drag handles. */
+export function isSceneTarget(target: EventTarget | null): boolean {
+  return target instanceof Element && !!target.closest('.scene-viewport');
+}
+
+/** The keys a focused scene figure lets through to the deck: a clicker's (PageDown/PageUp) and reveal.js's n/p. */
+const CLICKER_KEYS: ReadonlySet<string> = new Set(['PageUp', 'PageDown', 'n', 'p']);
+
+/** The help overlay's rows for the keys of a scene's figure (src/scenes/kit/figure-keys.ts). */
+const SCENE_KEYS: readonly InputHelp[] = [
+  { keyLabel: 'Tab', help: '장면 그림으로, 그다음 손잡이(벡터 끝, 키, 점)와 조작으로 (Shift+Tab: 거꾸로)' },
+  { keyLabel: '← → ↑ ↓', help: '3D 그림: 시점 돌리기 · 2D 그림과 손잡이: 손잡이 움직이기 (각도 손잡이는 돌리기)' },
+  { keyLabel: 'Shift+화살표', help: '조금씩 (시점·각도 1°씩)' },
+  { keyLabel: '+ −', help: '3D 장면 확대 / 축소' },
+  { keyLabel: 'Esc', help: '장면 그림에서: 포커스를 슬라이드로 돌려주기 (한 번 더 누르면 평소의 Esc)' },
+  { keyLabel: 'PageDown PageUp', help: '장면 그림에 포커스가 있어도 슬라이드 넘기기 (리모컨)' },
+];
 
 export class KeyboardController {
   private digits = '';
@@ -29,7 +49,8 @@ export class KeyboardController {
     this.badge.hidden = true;
     this.badge.setAttribute('aria-hidden', 'true');
     document.body.append(this.badge);
-    this.offHelp = actions.describe({ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' });
+    const offs = [{ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' }, ...SCENE_KEYS].map((row) => actions.describe(row));
+    this.offHelp = () => offs.forEach((off) => off());
     window.addEventListener('keydown', this.onKey);
   }
 
@@ -48,6 +69,8 @@ export class KeyboardController {
     // Other Ctrl/⌘ combinations (copy, find, reload…) stay the browser's.
     if (e.defaultPrevented || e.altKey || (combo && !action)) return;
     if (isTypingTarget(e.target) && !action?.whileTyping) return;
+    // A focused figure keeps its keys (arrows, +, −, Esc, letters too): only a clicker's and Ctrl/⌘ combinations (print) reach the deck.
+    if (isSceneTarget(e.target) && !combo && !CLICKER_KEYS.has(e.key)) return;
     // An open overlay takes plain keys; Ctrl/⌘ combinations (print, undo) still reach the table.
     if (!combo) for (const fn of this.interceptors) if (fn(e)) return;
     // A focused button or link keeps Space and Enter for itself.

@@ -7,6 +7,9 @@ import { TEXT_COLOR_PROPERTIES } from './constants';
 /** Attributes naming other elements by id: they follow the ids the copy renames. */
 const ID_REFS = ['for', 'aria-describedby', 'aria-labelledby', 'aria-controls'] as const;
 
+/** What makes the live figure a focusable, keyboard-operable region (kit/figure-keys.ts). */
+const FIGURE_ATTRIBUTES = ['tabindex', 'role', 'aria-roledescription', 'aria-label', 'aria-describedby'] as const;
+
 /** The scene colours the picture was drawn in: frozen on the copy's drawing area so its labels and charts match it in any theme. */
 const SCENE_COLOURS = ['--scene-bg', '--scene-fg', '--scene-grid', '--scene-muted', ...TEXT_COLOR_PROPERTIES] as const;
 
@@ -26,7 +29,12 @@ export function copyPanel(host: HTMLElement, viewport: HTMLElement, picture: str
     copy.append(clone);
   }
   for (const canvas of Array.from(copy.querySelectorAll('canvas'))) canvas.remove();
-  for (const area of Array.from(copy.querySelectorAll<HTMLElement>('.scene-viewport'))) freezeColours(host, area);
+  // A picture takes no keys: the figure's Tab stop and its handles' elements stay with the live scene.
+  for (const handles of Array.from(copy.querySelectorAll('.scene-handles'))) handles.remove();
+  for (const area of Array.from(copy.querySelectorAll<HTMLElement>('.scene-viewport'))) {
+    for (const name of FIGURE_ATTRIBUTES) area.removeAttribute(name);
+    freezeColours(host, area);
+  }
   blankControls(host, copy);
   renameIds(copy);
   for (const el of Array.from(copy.querySelectorAll('[aria-live]'))) el.removeAttribute('aria-live'); // nothing updates here

@@ -26,6 +26,7 @@ import type { Controller } from 'lil-gui';
 import type { WebGLRenderer } from 'three';
 import { SCENES, onStep, type ParamSpec, type SceneId, type SceneParams, type SceneState } from '../catalog';
 import type { MountScene, SceneHandle, SceneHost } from '../types';
+import { FigureKeys } from './figure-keys';
 import { addReset, createGui, refreshGui } from './gui';
 import { layoutLabels, remeasureLabels } from './labels';
 import { playFor } from './play';
@@ -154,6 +155,8 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
   readonly state: SceneState<Id>;
   readonly initial: Readonly<SceneState<Id>>;
   readonly gui: GUI;
+  /** The figure's keyboard: its Tab stop, the orbit's and the handles' keys (kit/figure-keys.ts). */
+  private readonly keys: FigureKeys;
   private readonly specs: Record<string, ParamSpec>;
   private readonly owned: Owned[] = [];
   private readonly built = new Map<string, Controller[]>();
@@ -175,6 +178,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     this.initial = copyState(params) as SceneState<Id>;
     this.state = copyState(this.initial);
     this.gui = createGui(host);
+    this.keys = new FigureKeys(host.viewport, host.element, SCENES[id].title); // before build: its stage and draggers join it
     this.parts = build(this);
     addReset(this.gui, () => this.reset());
     document.fonts.addEventListener('loadingdone', this.onFonts);
@@ -276,6 +280,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
   render(renderer: WebGLRenderer, w: number, h: number): boolean | void {
     const more = this.parts?.render(renderer, w, h);
     layoutLabels(this.host.viewport); // every scene's labels, placed clear of each other after its frame
+    this.keys.layout(w, h); // and the handles' focusable elements over the handles
     return more;
   }
 
@@ -292,6 +297,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     this.gui.destroy();
     for (const x of this.owned.reverse()) free(x);
     this.owned.length = 0;
+    this.keys.dispose();
     this.parts = null;
   }
 }

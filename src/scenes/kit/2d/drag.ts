@@ -2,10 +2,22 @@
 // in world coordinates; presses that hit no handle can go to a background (e.g. a plot). Handles
 // drawn on one spot (a stack) are all reachable: a press takes the first in the list (list the
 // one the slide talks about first), and a click (press and release without moving) on the stack
-// makes the next press take the next one.
+// makes the next press take the next one. The keyboard moves the same handles (kit/figure-keys.ts):
+// each press is a drag of its own, start, drag to the handle's next spot, end.
 import { angle2d, toDegrees, toRadians } from '../../../math';
 import type { SceneHost } from '../../types';
+import { figureKeysOf, type HandleSet, type HandleValue } from '../figure-keys';
+import { fmt } from '../format';
+import { arrowAmount, FINE_FACTOR, MOVE_STEP_2D, turnDeg, turnPoint } from '../keys';
 import type { Stage2D } from './stage';
+
+/**
+ * What an arrow press does to a handle: 'move' (the default) drags it one step in x or y; 'turn'
+ * drags it round the origin by one angle step (→ and ↑ counterclockwise), for handles that set an
+ * angle; a function does something else (t along a chord), given the arrow's direction (x right,
+ * y up) and whether Shift (a fine step) is held.
+ */
+export type KeyMove = 'move' | 'turn' | ((dx: number, dy: number, fine: boolean) => void);
 
 export interface DragHandle {
   /** Current world position of the handle. */
@@ -16,7 +28,25 @@ export interface DragHandle {
   enabled?(): boolean;
   start?(): void;
   end?(): void;
+  /** Its name for the keyboard and screen readers, in the slide's words ("벡터 p 의 끝"). */
+  name?: string;
+  /** Its value for screen readers (default: its position). */
+  value?(): HandleValue;
+  /** What the arrow keys do to it (default 'move'). */
+  key?: KeyMove;
 }
+
+/** A handle that sets angle `deg` (degrees), as screen readers hear it: "θ = 30°". */
+export const angleValue = (symbol: string, deg: number): HandleValue => ({ now: deg, text: `${symbol} = ${fmt(deg, 0)}°` });
+
+/**
+ * The arrows of a handle that sets one number (t along a path) rather than a place: → and ↑ add
+ * `step` to `get()`, ← and ↓ take it away (Shift: a fifth), kept in [min, max], and `set` it.
+ */
+export const stepKey =
+  (get: () => number, set: (v: number) => void, step: number, min = 0, max = 1): KeyMove =>
+  (dx, dy, fine) =>
+    set(Math.min(max, Math.max(min, get() + arrowAmount(dx, dy) * step * (fine ? FINE_FACTOR : 1))));
 
 /** Handles whose pixel positions are this close form a stack (drawn on one spot). */
 const STACK_PX = 3;
@@ -55,6 +85,8 @@ export interface DraggerOptions {
   readonly background?: (vx: number, vy: number, first: boolean) => boolean;
   /** After any drag ends. */
   readonly end?: () => void;
+  /** How far an arrow press moves a 'move' handle, world units (default MOVE_STEP_2D; Shift: a fifth). */
+  readonly keyStep?: number;
 }
 
 /** Pointer dragging on `host.viewport`: the nearest enabled handle within reach follows the pointer. */
@@ -74,6 +106,7 @@ export class Dragger {
   private readonly downAt = [0, 0];
   private moved = false;
   private lastClick: number | null = null;
+  private readonly offKeys: (() => void) | null;
 
   constructor(
     host: SceneHost,
@@ -90,6 +123,50 @@ export class Dragger {
     this.el.addEventListener('pointermove', this.move);
     this.el.addEventListener('pointerup', this.up);
     this.el.addEventListener('pointercancel', this.up);
+    this.offKeys = figureKeysOf(this.el)?.add(this.keySet()) ?? null;
+  }
+
+  /** The handles as the keyboard sees them (kit/figure-keys.ts). */
+  private keySet(): HandleSet {
+    return {
+      count: this.handles.length,
+      place: (i, w, h, out) => {
+        const handle = this.handles[i];
+        if (handle.enabled && !handle.enabled()) return false;
+        handle.pos(this.hp);
+        this.stage.toPixels(this.hp[0], this.hp[1], out);
+        return out[0] >= 0 && out[0] <= w && out[1] >= 0 && out[1] <= h;
+      },
+      name: (i) => this.handles[i].name ?? `손잡이 ${i + 1}`,
+      value: (i) => {
+        const handle = this.handles[i];
+        if (handle.value) return handle.value();
+        handle.pos(this.hp);
+        return { now: this.hp[0], text: `(${fmt(this.hp[0], 2)}, ${fmt(this.hp[1], 2)})` };
+      },
+      key: (i, dx, dy, fine) => this.keyMove(this.handles[i], dx, dy, fine),
+    };
+  }
+
+  /** One arrow press on handle `h`: a drag of its own to the handle's next spot (or its own key move). */
+  private keyMove(h: DragHandle, dx: number, dy: number, fine: boolean): void {
+    if (this.active) return; // the pointer has it
+    const { hp, w } = this;
+    h.start?.();
+    const how = h.key ?? 'move';
+    if (typeof how === 'function') how(dx, dy, fine);
+    else {
+      h.pos(hp);
+      if (how === 'turn') turnPoint(hp[0], hp[1], turnDeg(dx, dy, fine), w);
+      else {
+        const step = (this.opts.keyStep ?? MOVE_STEP_2D) * (fine ? FINE_FACTOR : 1);
+        w[0] = hp[0] + dx * step;
+        w[1] = hp[1] + dy * step;
+      }
+      h.drag(w[0], w[1]);
+    }
+    h.end?.();
+    this.opts.end?.();
   }
 
   /** True while a handle (or the background) is held. */
@@ -178,6 +255,7 @@ export class Dragger {
   };
 
   dispose(): void {
+    this.offKeys?.();
     this.el.removeEventListener('pointerdown', this.down);
     this.el.removeEventListener('pointermove', this.move);
     this.el.removeEventListener('pointerup', this.up);

@@ -19,10 +19,16 @@
 //   press that lands on a handle; a press elsewhere orbits as usual. Pointer capture keeps the drag
 //   alive outside the viewport. Touch works the same (the viewport has touch-action: none).
 // - The Vector3 passed to callbacks is a scratch object: copy it if you keep it.
-// - Keyboard users need slider equivalents: this helper is pointer-only by design.
+// - The keyboard moves the same handles (kit/figure-keys.ts; `names` are what it calls them): an
+//   arrow press is a drag of its own (onStart, onDrag, onEnd). A sphere handle goes one angle step
+//   along the sphere towards the camera's right or up (kit/keys.ts stepOnSphere), a plane handle
+//   one `keyStep` in its plane along the camera's right or up as seen on the plane.
 import { Plane, Ray, Raycaster, Sphere, Vector2, Vector3, type Camera, type Object3D } from 'three';
 import type { Orbit } from './orbit';
 import { addLabelObstacles, type ObstacleSink } from '../labels';
+import { figureKeysOf, type HandleSet, type HandleValue } from '../figure-keys';
+import { fmt } from '../format';
+import { arrowAmount, FINE_FACTOR, FINE_TURN_DEG, MOVE_STEP_3D, stepOnPlane, stepOnSphere, TURN_DEG } from '../keys';
 
 /** Half the size of the box around a handle that labels keep clear of, CSS px. */
 const HANDLE_PX = 12;
@@ -45,6 +51,12 @@ export interface DragOptions {
   readonly orbit?: Orbit;
   /** Screen-space pick tolerance around each handle's world position, CSS px (default 18). */
   readonly pickRadius?: number;
+  /** The handles' names for the keyboard and screen readers, in the slide's words ("벡터 v₁ 의 끝"), by index. */
+  readonly names?: readonly string[];
+  /** Handle i's value for screen readers (default: its position). */
+  readonly value?: (index: number) => HandleValue;
+  /** How far an arrow press moves a plane handle, world units (default MOVE_STEP_3D; Shift: a fifth). */
+  readonly keyStep?: number;
 }
 
 export interface Drag {
@@ -70,6 +82,12 @@ export class Drag3D implements Drag {
   private surface: DragSurface | null = null;
   private orbitWasEnabled = true;
   private readonly unobstacles: () => void;
+  private readonly offKeys: (() => void) | null;
+  /** The camera's right, up and forward for a key move. */
+  private readonly right = new Vector3();
+  private readonly up = new Vector3();
+  private readonly forward = new Vector3();
+  private readonly dir = new Vector3();
 
   constructor(
     host: SceneHost,
@@ -81,6 +99,55 @@ export class Drag3D implements Drag {
     this.el.addEventListener('pointerup', this.end, { capture: true });
     this.el.addEventListener('pointercancel', this.end, { capture: true });
     this.unobstacles = addLabelObstacles(this.el, this.handleObstacles);
+    this.offKeys = figureKeysOf(this.el)?.add(this.keySet()) ?? null;
+  }
+
+  /** The handles as the keyboard sees them (kit/figure-keys.ts). */
+  private keySet(): HandleSet {
+    const { tmp } = this;
+    return {
+      count: this.handles().length,
+      place: (i, w, h, out) => {
+        const handle = this.handles()[i];
+        if (!handle || !handle.parent || !visibleInWorld(handle)) return false;
+        handle.getWorldPosition(tmp).project(this.opts.camera);
+        if (tmp.z < -1 || tmp.z > 1) return false;
+        out[0] = ((tmp.x + 1) / 2) * w;
+        out[1] = ((1 - tmp.y) / 2) * h;
+        return out[0] >= 0 && out[0] <= w && out[1] >= 0 && out[1] <= h;
+      },
+      name: (i) => this.opts.names?.[i] ?? `손잡이 ${i + 1}`,
+      value: (i) => {
+        if (this.opts.value) return this.opts.value(i);
+        const p = this.handles()[i].getWorldPosition(tmp);
+        return { now: p.x, text: `(${fmt(p.x, 2)}, ${fmt(p.y, 2)}, ${fmt(p.z, 2)})` };
+      },
+      key: (i, dx, dy, fine) => this.keyMove(i, dx, dy, fine),
+    };
+  }
+
+  /** One arrow press on handle i: a drag of its own, from where it is to one step along its surface. */
+  private keyMove(i: number, dx: number, dy: number, fine: boolean): void {
+    if (this.activeIndex >= 0) return; // the pointer has it
+    const { opts, hit, out, right, up, forward, dir } = this;
+    const camera = opts.camera;
+    this.handles()[i].getWorldPosition(hit);
+    camera.updateMatrixWorld();
+    camera.matrixWorld.extractBasis(right, up, forward);
+    forward.negate(); // the camera looks down its −z
+    dir.copy(right).multiplyScalar(dx).addScaledVector(up, dy);
+    const surface = opts.surface(i, hit);
+    if (surface.kind === 'sphere') {
+      const angle = ((fine ? FINE_TURN_DEG : TURN_DEG) * Math.PI) / 180;
+      stepOnSphere(hit, surface.center, surface.radius, dir, forward, angle, out, this.tmp);
+    } else {
+      const n = surface.normal === 'camera' ? this.offset.copy(forward) : this.offset.copy(surface.normal).normalize();
+      forward.multiplyScalar(arrowAmount(dx, dy)); // edge-on, ↑ and → go away from the viewer
+      stepOnPlane(hit, n, dir, forward, (opts.keyStep ?? MOVE_STEP_3D) * (fine ? FINE_FACTOR : 1), out);
+    }
+    opts.onStart?.(i, out);
+    opts.onDrag(i, out);
+    opts.onEnd?.(i);
   }
 
   /** The visible handles as boxes the scene's labels keep clear of. */
@@ -238,6 +305,7 @@ export class Drag3D implements Drag {
   };
 
   dispose(): void {
+    this.offKeys?.();
     this.unobstacles();
     this.el.removeEventListener('pointerdown', this.onDown, { capture: true });
     this.el.removeEventListener('pointermove', this.onMove, { capture: true });
