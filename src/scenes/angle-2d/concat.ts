@@ -2,7 +2,7 @@
 // by φ (inner track) lands where φ then θ (outer track) lands; play runs both tracks.
 import { fmtAngle } from '../kit/format';
 import { ACCENT, AXIS_X, PURPLE, RAD } from '../kit/constants';
-import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { angleValue, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
@@ -39,6 +39,9 @@ export class ConcatView extends View2D<Figure> {
     const { f } = this;
     const state = f.kit.state;
     return {
+      name: 'θ 다음 φ 만큼 돈 좌표계의 x축 끝',
+      value: () => angleValue('φ', state.phi),
+      key: 'turn',
       pos: (o) => {
         o[0] = Math.cos(f.model.thetaThenPhi * RAD);
         o[1] = Math.sin(f.model.thetaThenPhi * RAD);

@@ -6,13 +6,15 @@
 import type { MountScene } from '../types';
 import { defineScene, PLAY } from '../kit/scene';
 import { createStage2D, wholeViewport } from '../kit/2d/stage';
-import { createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { angleValue, createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { RAD } from '../kit/constants';
 import { Views } from '../kit/views';
 import { angle2dModel } from './logic';
 import { Figure } from './figure';
 import { ConcatView } from './concat';
 import { LerpView } from './lerp';
+
+const SYMBOL = { theta: 'θ', phi: 'φ' } as const;
 
 export const mount: MountScene = defineScene('angle-2d', (kit) => {
   const { host, state } = kit;
@@ -30,8 +32,11 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
   kit.controls('theta', 'phi', 't', 'shortest');
   kit.playButton(PLAY, () => views.play());
 
-  /** A knob on the unit circle for angle `key`, dragged round and round (turns accumulate). */
+  /** A knob on the unit circle for angle `key`, dragged round and round (turns accumulate); the arrows turn it. */
   const angleHandle = (key: 'theta' | 'phi', enabled?: () => boolean): DragHandle => ({
+    name: `각도 ${SYMBOL[key]} 의 손잡이`,
+    value: () => angleValue(SYMBOL[key], state[key]),
+    key: 'turn',
     pos: (o) => {
       o[0] = Math.cos(state[key] * RAD);
       o[1] = Math.sin(state[key] * RAD);

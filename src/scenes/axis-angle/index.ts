@@ -10,6 +10,7 @@ import { createDrag, type Drag3D } from '../kit/3d/drag';
 import { DirectionSliders } from '../kit/3d/direction';
 import { LabelLayer } from '../kit/labels';
 import { setProse, texLines } from '../kit/tex';
+import { fmtVec } from '../kit/format';
 import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
 import { axisAngleText } from './text';
@@ -40,6 +41,9 @@ function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: Directi
     camera: stage.camera,
     orbit: stage.orbit,
     handles: [fig.axisHandle, fig.pHandle],
+    names: ['회전축 r̂ 의 끝', '벡터 p 의 끝'],
+    value: (i) =>
+      i === 0 ? { now: state.axis[0], text: `r̂ = ${fmtVec(state.axis, 2)}` } : { now: state.p[0], text: `p = ${fmtVec(state.p, 2)}` },
     surface: (i) => (i === 0 ? { kind: 'sphere', center: new Vector3(), radius: HANDLE_R } : { kind: 'plane', normal: 'camera' }),
     onDrag: (i, pt) => {
       kit.stop();

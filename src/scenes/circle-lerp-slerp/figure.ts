@@ -5,7 +5,8 @@ import type { Group } from 'three';
 import type { Stage2D } from '../kit/2d/stage';
 import type { Knob } from '../kit/2d/shapes';
 import { LabelSpots } from '../kit/2d/label-layout';
-import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { angleValue, dragAngleDeg, stepKey, type DragHandle } from '../kit/2d/drag';
+import { fmt } from '../kit/format';
 import { ACCENT } from '../kit/constants';
 import type { SceneKit } from '../kit/scene';
 import type { Mat2 } from '../../math';
@@ -97,6 +98,9 @@ export class Figure implements Canvas {
       o[1] = m()[2];
     };
     const angle = (key: 'a0' | 'a1', m: () => Mat2): DragHandle => ({
+      name: `${key === 'a0' ? 'M₀' : 'M₁'} 의 x축 끝`,
+      value: () => angleValue(key === 'a0' ? 'M₀ 의 각도' : 'M₁ 의 각도', state[key]),
+      key: 'turn',
       pos: xTip(m),
       drag: (x, y) => {
         state[key] = Math.round(dragAngleDeg(state[key], x, y, -180, 180));
@@ -104,14 +108,27 @@ export class Figure implements Canvas {
       },
       start: stop,
     });
+    // t's handles: the arrows step t (along the chord or the arc alike).
+    const tKey = stepKey(
+      () => state.t,
+      (t) => this.setT(t),
+      0.05,
+    );
+    const tValue = () => ({ now: state.t, text: `t = ${fmt(state.t, 2)}` });
     return [
       {
+        name: '현 위의 점 (t)',
+        value: tValue,
+        key: tKey,
         pos: xTip(() => this.model.mt),
         enabled: () => state.mode === 'lerp' || state.mode === 'chord',
         drag: (x, y) => this.setT(tOnChord(this.model, x, y)),
         start: stop,
       },
       {
+        name: '호 위의 점 (t)',
+        value: tValue,
+        key: tKey,
         pos: xTip(() => (state.mode === 'steps' ? this.model.result : this.model.slerp)),
         enabled: () => state.mode === 'slerp' || state.mode === 'steps',
         drag: (x, y) => this.setT(tOnArc(this.model, x, y)),

@@ -26,18 +26,28 @@ export class ConjugateView extends View2D<Figure> {
     this.mirror = f.dashed(GREY);
     this.knobs = [f.knob(ACCENT), f.knob(PURPLE)];
     this.layer.add(...this.arrows, ...this.arcs, this.mirror, ...this.knobs);
-    this.handles = [this.zHandle(), f.handle(this.knobs[1], (x, y) => f.setAngle('theta', -dragAngleDeg(-f.kit.state.theta, x, y)))];
+    this.handles = [
+      this.zHandle(),
+      f.handle(this.knobs[1], '켤레 z*', (x, y) => f.setAngle('theta', -dragAngleDeg(-f.kit.state.theta, x, y))),
+    ];
   }
 
   /** z: its direction sets θ, its distance r; the zoom waits until the drag ends. */
   private zHandle(): DragHandle {
     const { f } = this;
     const { kit } = f;
+    const { state } = kit;
     return {
-      ...f.handle(this.knobs[0], (x, y) => {
-        kit.state.r = Math.round(Math.min(2, Math.max(0.5, Math.hypot(x, y))) * 100) / 100;
-        f.setAngle('theta', dragAngleDeg(kit.state.theta, x, y));
-      }),
+      // The arrows move it in x and y, as the pointer does: its length and its angle change together.
+      ...f.handle(
+        this.knobs[0],
+        '복소수 z',
+        (x, y) => {
+          state.r = Math.round(Math.min(2, Math.max(0.5, Math.hypot(x, y))) * 100) / 100;
+          f.setAngle('theta', dragAngleDeg(state.theta, x, y));
+        },
+        { key: 'move', value: () => ({ now: state.theta, text: `r = ${fmt(state.r, 2)}, θ = ${fmt(state.theta, 0)}°` }) },
+      ),
       start: () => {
         kit.stop();
         f.holdZoom = true;

@@ -3,7 +3,7 @@
 import type { Stage2D } from '../kit/2d/stage';
 import { aim, Dot, Stroke, type Knob } from '../kit/2d/shapes';
 import { LabelSpots } from '../kit/2d/label-layout';
-import type { DragHandle } from '../kit/2d/drag';
+import { angleValue, type DragHandle } from '../kit/2d/drag';
 import { Arrow } from '../kit/arrow';
 import { RAD } from '../kit/constants';
 import type { SceneKit } from '../kit/scene';
@@ -99,8 +99,20 @@ export class Figure {
     this.kit.changed();
   }
 
-  /** A drag handle on `knob` (pressing it stops play). */
-  handle(knob: Knob, drag: (x: number, y: number) => void): DragHandle {
-    return { pos: (o) => knob.pos(o), drag, start: () => this.kit.stop() };
+  /**
+   * A drag handle on `knob` (pressing it stops play), called `name`; `keys` says what the arrows do
+   * and what a screen reader hears (default: they turn it, and it says θ).
+   */
+  handle(knob: Knob, name: string, drag: (x: number, y: number) => void, keys: Pick<DragHandle, 'key' | 'value'> = {}): DragHandle {
+    const state = this.kit.state;
+    return {
+      name,
+      key: 'turn',
+      value: () => angleValue('θ', state.theta),
+      ...keys,
+      pos: (o) => knob.pos(o),
+      drag,
+      start: () => this.kit.stop(),
+    };
   }
 }

@@ -39,9 +39,9 @@ export class HalfAngleView extends View2D<Figure> {
     const state = f.kit.state;
     const [k1, k2, k3] = this.knobs;
     this.handles = [
-      f.handle(k1, (x, y) => f.setAngle('theta', 2 * dragAngleDeg(state.theta / 2, x, y))),
-      f.handle(k2, (x, y) => f.setAngle('theta', 2 * (dragAngleDeg(state.theta / 2 + 180, x, y) - 180))),
-      f.handle(k3, (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
+      f.handle(k1, 'q (θ/2)', (x, y) => f.setAngle('theta', 2 * dragAngleDeg(state.theta / 2, x, y))),
+      f.handle(k2, '−q', (x, y) => f.setAngle('theta', 2 * (dragAngleDeg(state.theta / 2 + 180, x, y) - 180))),
+      f.handle(k3, 'qpq', (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
     ];
   }
 

@@ -4,7 +4,7 @@
 import type { Arrow } from '../kit/arrow';
 import type { Knob, Stroke } from '../kit/2d/shapes';
 import type { DragHandle } from '../kit/2d/drag';
-import { dragAngleDeg } from '../kit/2d/drag';
+import { angleValue, dragAngleDeg } from '../kit/2d/drag';
 import { ACCENT, PURPLE, TEAL } from '../kit/constants';
 import { fmtAngle, operand } from '../kit/format';
 import { View2D } from '../kit/2d/view';
@@ -27,11 +27,12 @@ export class MultiplyView extends View2D<Figure> {
     this.layer.add(...this.arrows, ...this.arcs, ...this.knobs);
     const state = f.kit.state;
     const [k1, k2, k3] = this.knobs;
+    const phi = () => angleValue('φ', state.phi);
     this.handles = [
-      f.handle(k1, (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
-      f.handle(k2, (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y))),
+      f.handle(k1, 'z₁', (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
+      f.handle(k2, 'z₂', (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y)), { value: phi }),
       // Dragging the product turns φ: θ + φ follows the pointer.
-      f.handle(k3, (x, y) => f.setAngle('phi', dragAngleDeg(state.theta + state.phi, x, y) - state.theta)),
+      f.handle(k3, '곱 z₁z₂', (x, y) => f.setAngle('phi', dragAngleDeg(state.theta + state.phi, x, y) - state.theta), { value: phi }),
     ];
   }
 

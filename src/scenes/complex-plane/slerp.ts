@@ -5,7 +5,7 @@
 // (φ) or along the plot (t).
 import type { Arrow } from '../kit/arrow';
 import type { Dot, Knob, Stroke } from '../kit/2d/shapes';
-import { dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { angleValue, dragAngleDeg, stepKey, type DragHandle } from '../kit/2d/drag';
 import { Plot, splitForPlot, type Rect } from '../kit/plot';
 import { ACCENT, GREY, PURPLE, RAD, TEAL } from '../kit/constants';
 import { fmt, fmtAngle } from '../kit/format';
@@ -65,9 +65,16 @@ export class SlerpView extends View2D<Figure> {
     const state = kit.state;
     const [k1, k2, k3] = this.knobs;
     this.handles = [
-      f.handle(k1, (x, y) => this.setT(tOnSlerpArc(f.model, x, y))),
-      f.handle(k2, (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
-      f.handle(k3, (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y))),
+      f.handle(k1, 'qₜ', (x, y) => this.setT(tOnSlerpArc(f.model, x, y)), {
+        key: stepKey(
+          () => state.t,
+          (t) => this.setT(t),
+          0.05,
+        ),
+        value: () => ({ now: state.t, text: `t = ${fmt(state.t, 2)}` }),
+      }),
+      f.handle(k2, 'q₀', (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
+      f.handle(k3, 'q₁', (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y)), { value: () => angleValue('φ', state.phi) }),
     ];
   }
 

@@ -5,7 +5,7 @@
 import type { MountScene } from '../types';
 import { defineScene, type SceneKit } from '../kit/scene';
 import { createStage2D } from '../kit/2d/stage';
-import { createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
+import { angleValue, createDragger, dragAngleDeg, type DragHandle } from '../kit/2d/drag';
 import { ACCENT, AXIS_X, AXIS_Y } from '../kit/constants';
 import { renderTex, setProse, texBlock } from '../kit/tex';
 import { fmt, texAngle, texMatrix } from '../kit/format';
@@ -49,8 +49,11 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
     state.theta = Math.round(Math.min(360, Math.max(-360, deg)));
     kit.changed();
   };
-  /** A handle on a tip at angle `offset` from θ (x′: 0°, y′: 90°, R p: p's angle) that turns θ. */
-  const turning = (tip: () => readonly number[], offset: () => number, enabled?: () => boolean): DragHandle => ({
+  /** A handle on a tip at angle `offset` from θ (x′: 0°, y′: 90°, R p: p's angle) that turns θ (so do the arrows). */
+  const turning = (name: string, tip: () => readonly number[], offset: () => number, enabled?: () => boolean): DragHandle => ({
+    name,
+    value: () => angleValue('θ', state.theta),
+    key: 'turn',
     pos: (o) => {
       o[0] = tip()[0];
       o[1] = tip()[1];
@@ -59,6 +62,8 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
     drag: (x, y) => setTheta(dragAngleDeg(state.theta + offset(), x, y) - offset()),
   });
   const handleP: DragHandle = {
+    name: '점 p',
+    value: () => ({ now: state.x, text: `p = (${fmt(state.x, 2)}, ${fmt(state.y, 2)})` }),
     pos: (o) => {
       o[0] = state.x;
       o[1] = state.y;
@@ -78,15 +83,18 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
     createDragger(host, stage, [
       handleP,
       turning(
+        '회전한 점 Rp',
         () => model.pOut,
         () => model.pAngle,
         () => !model.atOrigin,
       ),
       turning(
+        '회전한 x축의 끝 x′',
         () => model.ex,
         () => 0,
       ),
       turning(
+        '회전한 y축의 끝 y′',
         () => model.ey,
         () => 90,
       ),

@@ -18,6 +18,8 @@ type Kit = SceneKit<'sphere-paths'>;
 const KEYS = ['k0', 'k1', 'k2', 'k3'] as const;
 const PLAY_SECONDS = 4;
 const SPHERE = { kind: 'sphere', center: new Vector3(0, 0, 0), radius: R } as const;
+/** The drag handles' names: key k's axis a is handle 3k + a (figure.ts). */
+const HANDLE_NAMES = KEYS.flatMap((_, k) => ['x', 'y', 'z'].map((a) => `키 q${'₀₁₂₃'[k]} 의 ${a}축 끝`));
 
 /** Key k's quaternion as the state gives it (before the long way's sign change). */
 const stateQuat = (v: Vec3): Quat => rotationVector.toQuat([toRadians(v[0]), toRadians(v[1]), toRadians(v[2])]);
@@ -63,6 +65,7 @@ export const mount: MountScene = defineScene('sphere-paths', (kit) => {
       camera: stage.camera,
       orbit: stage.orbit,
       handles: () => fig.handles,
+      names: HANDLE_NAMES,
       surface: () => SPHERE,
       onDrag: (i, p) => {
         const v = state[KEYS[Math.floor(i / 3)]];

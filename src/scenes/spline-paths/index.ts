@@ -71,11 +71,13 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
   };
 
   const edit = addEditControls(kit, keys, edited);
+  const names = [...keys.points.map((_, i) => `키프레임 p${i}`), ...keys.points.map((_, i) => `p${i} 의 접선 끝`)];
   kit.own(
     createDrag(host, {
       camera: stage.camera,
       orbit: stage.orbit,
-      handles: () => [...fig.handles, ...fig.tips],
+      handles: [...fig.handles, ...fig.tips],
+      names,
       surface: () => HORIZONTAL,
       onStart: (i) => edit.select(i % n),
       onDrag: (i, p) => {

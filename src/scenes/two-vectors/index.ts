@@ -14,6 +14,7 @@ import { twoVectorsModel } from './logic';
 import { TwoVectorsFigure } from './figure';
 import { twoVectorsText } from './text';
 import { setProse, texLines } from '../kit/tex';
+import { fmtVec } from '../kit/format';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
 
 /** The camera's first view and its limits. */
@@ -81,6 +82,11 @@ export const mount: MountScene = defineScene('two-vectors', (kit) => {
       camera: stage.camera,
       orbit: stage.orbit,
       handles: fig.handles,
+      names: ['벡터 v₁ 의 끝', '벡터 v₂ 의 끝'],
+      value: (i) => {
+        const v = i === 0 ? state.v1 : state.v2;
+        return { now: v[0], text: `v${i === 0 ? '₁' : '₂'} = ${fmtVec(v, 2)}` };
+      },
       surface: () => ({ kind: 'sphere', center: new Vector3(), radius: 1 }),
       onDrag: (i, p) => {
         if (i === 0) state.v1 = [p.x, p.y, p.z];
