@@ -16,7 +16,8 @@
 //   `kit.initial` is what Reset goes back to.
 // - Every change — a control, a drag, a play frame — ends in `kit.changed()`: update() at once,
 //   readout() and the controls' display throttled (kit/throttle.ts), the state saved to the URL
-//   (not during play), one frame requested.
+//   (not during play), one frame requested, and describe()'s text announced to screen readers
+//   (kit/description.ts: at most once a second, not during play).
 // - Ownership: `kit.own(x)` frees x (dispose() or destroy(), or x itself if a function) when the
 //   scene is disposed, last in first out. Owned things with `applyTheme()` or `reset()` are also
 //   called on a theme change and by the Reset button (stages re-read colours, orbits go home).
@@ -30,6 +31,7 @@ import { addReset, createGui, refreshGui } from './gui';
 import { layoutLabels, remeasureLabels } from './labels';
 import { playFor } from './play';
 import { throttle } from './throttle';
+import { SceneDescription } from './description';
 
 /** Something the scene owns: freed on dispose, told about theme changes and Reset if it cares. */
 export type Owned = { dispose(): void } | { destroy(): void } | (() => void);
@@ -44,6 +46,12 @@ export interface SceneParts {
   update(): void;
   /** State → the readout's numbers; throttled while the state changes every frame. */
   readout?(): void;
+  /**
+   * State → what a student sees, in words (Korean, one or two sentences, the readout's numbers
+   * with the scene's DIGITS): the panel's description for screen readers (kit/description.ts),
+   * read after readout(). Build it in the scene's describe.ts, a pure function of state and model.
+   */
+  describe?(): string;
   /** Draws one frame (w × h CSS px); true asks for another (camera damping). */
   render(renderer: WebGLRenderer, w: number, h: number): boolean | void;
   /** The theme changed (after owned stages re-read their colours): recolour labels and the like. */
@@ -159,9 +167,13 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
   private readonly built = new Map<string, Controller[]>();
   private parts: SceneParts | null = null;
   private stopPlay: (() => void) | null = null;
+  /** True from a play's first frame to its end (stopPlay is set only once playFor has returned). */
+  private animating = false;
+  private description: SceneDescription | null = null;
   private disposed = false;
   private readonly readoutSoon = throttle(() => {
     this.parts?.readout?.();
+    this.description?.refresh();
     refreshGui(this.gui);
   });
 
@@ -180,6 +192,8 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     document.fonts.addEventListener('loadingdone', this.onFonts);
     this.parts.update();
     this.parts.readout?.();
+    const describe = this.parts.describe?.bind(this.parts);
+    if (describe) this.description = new SceneDescription(host, describe);
   }
 
   own<T extends Owned>(x: T): T {
@@ -209,6 +223,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     if (this.disposed || !this.parts) return;
     this.parts.update();
     this.readoutSoon();
+    if (!this.animating) this.description?.changed();
     if (save) this.host.saveState(this.state as SceneParams);
     this.host.requestRender();
   }
@@ -223,18 +238,23 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     const a = start();
     if (!a) return;
     btn.name(STOP);
+    this.animating = true;
+    this.description?.hold();
     const before = copyState(this.state);
     const frame = (p: number) => {
       a.frame(p);
       this.changed(false);
     };
-    this.stopPlay = playFor(this.host, Math.max(0.05, a.seconds), frame, () => {
+    const stop = playFor(this.host, Math.max(0.05, a.seconds), frame, () => {
+      this.animating = false;
       this.stopPlay = null;
       btn.name(name);
       a.end?.();
       this.snapPlayed(before);
       this.changed();
     });
+    // With reduced motion the play has ended already: nothing is left to stop.
+    if (this.animating) this.stopPlay = stop;
   }
 
   /** Numbers a play moved end at their slider's step (stopped midway, t is 0.43, not 0.42773422222232654). */
@@ -248,7 +268,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
   }
 
   get playing(): boolean {
-    return this.stopPlay !== null;
+    return this.animating;
   }
 
   stop(): void {
@@ -289,6 +309,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     document.fonts.removeEventListener('loadingdone', this.onFonts);
     this.stop();
     this.readoutSoon.cancel();
+    this.description?.dispose();
     this.gui.destroy();
     for (const x of this.owned.reverse()) free(x);
     this.owned.length = 0;

@@ -20,6 +20,8 @@ export interface View {
   update(): void;
   /** State → this view's readout (throttled). */
   readout(): void;
+  /** State → what this view shows, in words (SceneParts.describe). */
+  describe?(): string;
   /** Hides what is not in the layer or the panel (labels, a plot) while another view is current. */
   hide?(): void;
   /** The animation of the scene's play button in this view (null: nothing to play). */
@@ -61,6 +63,11 @@ export class Views<V extends string> {
 
   readout(): void {
     this.current.readout();
+  }
+
+  /** The current view's description ('' for a view without one). */
+  describe(): string {
+    return this.current.describe?.() ?? '';
   }
 
   /** The current view's play animation. */
