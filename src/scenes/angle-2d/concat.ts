@@ -9,6 +9,7 @@ import { View2D } from '../kit/2d/view';
 import { setProse } from '../kit/tex';
 import { concatPath } from './logic';
 import { concatLines, concatNote } from './text';
+import { describeConcat } from './describe';
 import type { Figure } from './figure';
 
 /** Radii where the two tracks start. */
@@ -84,6 +85,10 @@ export class ConcatView extends View2D<Figure> {
     this.lines.line(0, '', thetaPhi);
     this.lines.line(1, '', phiTheta);
     setProse(this.lines.note, concatNote(phi));
+  }
+
+  describe(): string {
+    return describeConcat(this.f.kit.state, this.f.model);
   }
 
   hide(): void {

@@ -54,6 +54,7 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
       views.update();
     },
     readout: () => views.readout(),
+    describe: () => views.describe(),
     render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
   };
 });

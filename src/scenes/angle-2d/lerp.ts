@@ -10,6 +10,7 @@ import type { Animation } from '../kit/scene';
 import { View2D } from '../kit/2d/view';
 import { angle2dModel, turns } from './logic';
 import { lerpLines, lerpNote } from './text';
+import { describeLerp } from './describe';
 import type { Figure } from './figure';
 import { setProse } from '../kit/tex';
 
@@ -139,6 +140,10 @@ export class LerpView extends View2D<Figure> {
     this.lines.line(1, '', wrapped);
     this.lines.line(2, '', shortest);
     setProse(this.lines.note, lerpNote(state, m));
+  }
+
+  describe(): string {
+    return describeLerp(this.f.kit.state, this.f.model);
   }
 
   hide(): void {

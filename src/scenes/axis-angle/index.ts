@@ -13,6 +13,7 @@ import { setProse, texLines } from '../kit/tex';
 import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
 import { axisAngleText } from './text';
+import { describeAxisAngle } from './describe';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
@@ -94,6 +95,7 @@ export const mount: MountScene = defineScene('axis-angle', (kit) => {
       if (drag.active < 0) stage.keepInView(fig.inView);
     },
     readout: () => readout(model, theta()),
+    describe: () => describeAxisAngle(model, theta()),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       fig.placeLabels(model, theta(), stage.camera, w, h);

@@ -22,10 +22,13 @@ export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
 const RODRIGUES = '$\\cos\\theta\\,p + (1 - \\cos\\theta)(p \\cdot \\hat r)\\,\\hat r + \\sin\\theta\\,(\\hat r \\times p)$';
 const PARTS = '$a = (p \\cdot \\hat r)\\,\\hat r$ 는 그대로, $b = p - a$ 는 $\\theta$ 회전';
 
-const short = (x: number, d = 2): string => fmtShort(x, d);
-const col = (v: Vec3, d = 2) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
-const sign = (x: number) => (fmt(x, 2).startsWith('−') ? '−' : '+');
-const tuple = (v: Vec3, d = 2) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
+/** Decimals of the scene's numbers (readout, labels and description alike). */
+export const DIGITS = 2;
+
+const short = (x: number, d = DIGITS): string => fmtShort(x, d);
+const col = (v: Vec3, d = DIGITS) => `\\begin{bmatrix}${v.map((x) => short(x, d)).join('\\\\')}\\end{bmatrix}`;
+const sign = (x: number) => (fmt(x, DIGITS).startsWith('−') ? '−' : '+');
+const tuple = (v: Vec3, d = DIGITS) => `(${v.map((x) => short(x, d)).join(',\\,')})`;
 
 export function axisAngleText(m: AxisAngleModel, thetaDeg: number): AxisAngleText {
   if (m.zeroAxis) return { lines: [{ caption: NO_AXIS, tex: `p' = p = ${tuple(m.p)}` }, null, null], note: m.note };

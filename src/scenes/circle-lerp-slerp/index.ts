@@ -46,6 +46,7 @@ export const mount: MountScene = defineScene('circle-lerp-slerp', (kit) => {
       views.update();
     },
     readout: () => views.readout(),
+    describe: () => views.describe(),
     render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
   };
 });

@@ -6,6 +6,7 @@ import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 import { setProse } from '../kit/tex';
 import { DIGITS, lengthLabel, lengthsLine, lerpNote } from './text';
+import { describeLerp } from './describe';
 
 export class LerpView extends View2D<Figure> {
   update(): void {
@@ -18,6 +19,10 @@ export class LerpView extends View2D<Figure> {
     f.basis.drawLengths(m);
     f.knobAt(m.xt[0], m.xt[1], !m.collapsed);
     f.plot.lengths(m);
+  }
+
+  describe(): string {
+    return describeLerp(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

@@ -8,6 +8,7 @@ import { View2D } from '../kit/2d/view';
 import type { Vec2 } from '../../math';
 import type { Figure } from './figure';
 import { runsOf } from './logic';
+import { describeParts } from './describe';
 
 /** What the chord and the slerp views share: both frames named, the n parts, the point at t on the circle, the angle plot, and the readout of both cuts. */
 export abstract class PartsView extends View2D<Figure> {
@@ -23,6 +24,10 @@ export abstract class PartsView extends View2D<Figure> {
     f.parts.draw(a0, Math.round(n), pts, parts, ghost);
     f.parts.point(a0, turn);
     f.plot.angles(f.model);
+  }
+
+  describe(): string {
+    return describeParts(this.f.kit.state, this.f.model, this.chord);
   }
 
   readout(): void {

@@ -5,6 +5,7 @@ import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 import { stepsText } from './text';
 import { setProse } from '../kit/tex';
+import { describeSteps } from './describe';
 
 export class StepsView extends View2D<Figure> {
   readonly controls = ['printed'];
@@ -20,6 +21,10 @@ export class StepsView extends View2D<Figure> {
     f.arcs.label(a0, m.theta, t);
     f.knobAt(m.slerp[0], m.slerp[2]);
     f.plot.hide();
+  }
+
+  describe(): string {
+    return describeSteps(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

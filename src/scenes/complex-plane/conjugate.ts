@@ -10,6 +10,7 @@ import { View2D } from '../kit/2d/view';
 import { cx, type Figure } from './figure';
 import { conjugateNote, DIGITS } from './text';
 import { setProse } from '../kit/tex';
+import { describeConjugate } from './describe';
 
 export class ConjugateView extends View2D<Figure> {
   readonly controls = ['r'];
@@ -76,6 +77,10 @@ export class ConjugateView extends View2D<Figure> {
     f.label('a', `z = ${cx(m.z)}`, ACCENT, m.z);
     f.label('b', unit ? `z* = z⁻¹ = ${cx(m.zc)}` : `z* = ${cx(m.zc)}`, PURPLE, m.zc);
     f.label('c', `z⁻¹ = ${cx(m.zinv)}`, TEAL, unit ? null : m.zinv);
+  }
+
+  describe(): string {
+    return describeConjugate(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

@@ -12,6 +12,7 @@ import { View2D } from '../kit/2d/view';
 import { cx, type Figure } from './figure';
 import { DIGITS, HALF_ANGLE_NOTE } from './text';
 import { setProse } from '../kit/tex';
+import { describeHalfAngle } from './describe';
 
 const PLAY_SECONDS = 4;
 
@@ -83,6 +84,10 @@ export class HalfAngleView extends View2D<Figure> {
     f.label('e', 'qp', ACCENT, m.qp, 4);
     f.label('f', '(−q)p', PURPLE, m.nqp, 4);
     f.label('g', 'θ: 0°→360° 일 때 q 의 반원', ACCENT, { re: Math.cos(2.1), im: Math.sin(2.1) }, 6);
+  }
+
+  describe(): string {
+    return describeHalfAngle(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

@@ -48,6 +48,7 @@ export const mount: MountScene = defineScene('complex-plane', (kit) => {
       play.show(views.current.play !== undefined);
     },
     readout: () => views.readout(),
+    describe: () => views.describe(),
     render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
   };
 });

@@ -11,6 +11,7 @@ import { View2D } from '../kit/2d/view';
 import type { Figure } from './figure';
 import { MULTIPLY_NOTE, multiplyLines } from './text';
 import { setProse } from '../kit/tex';
+import { describeMultiply } from './describe';
 
 export class MultiplyView extends View2D<Figure> {
   readonly controls = ['phi'];
@@ -55,6 +56,10 @@ export class MultiplyView extends View2D<Figure> {
     f.label('a', `z₁: ${fmtAngle(theta)}`, ACCENT, m.z1);
     f.label('b', `z₂: ${fmtAngle(phi)}`, PURPLE, m.z2);
     f.label('c', `z₁z₂: ${fmtAngle(theta)} + ${operand(fmtAngle(phi))}`, TEAL, m.prod);
+  }
+
+  describe(): string {
+    return describeMultiply(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

@@ -15,6 +15,7 @@ import { turnCurves, tOnSlerpArc } from './logic';
 import type { Figure } from './figure';
 import { slerpText } from './text';
 import { setProse } from '../kit/tex';
+import { describeSlerp } from './describe';
 
 const SAMPLES = 65;
 
@@ -153,6 +154,10 @@ export class SlerpView extends View2D<Figure> {
       plot.setSeries('nl', ys[1], SAMPLES);
     }
     plot.setMarker(state.t, { sl: m.slerpTurn, nl: m.nlerpTurn });
+  }
+
+  describe(): string {
+    return describeSlerp(this.f.kit.state, this.f.model);
   }
 
   readout(): void {

@@ -15,6 +15,7 @@ import { partialAngles } from './logic';
 import { GimbalFigure } from './figure';
 import { applyLockPose, EquivalenceView, FreeView, GhostPanel, KindGhostView, LockView, type DemoView } from './views';
 import { productCaption, sliderName } from './text';
+import { describeGimbal } from './describe';
 
 type Kit = SceneKit<'euler-gimbal'>;
 type Demo = Kit['state']['demo'];
@@ -115,6 +116,7 @@ export const mount: MountScene = defineScene('euler-gimbal', (kit) => {
       readout();
       views.readout();
     },
+    describe: () => describeGimbal({ order: state.order, kind: state.kind, angles: fig.sliderAngles(), demo: state.demo }, fig.model),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       fig.placeLabels(stage.camera, w, h);

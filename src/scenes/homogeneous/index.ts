@@ -12,6 +12,7 @@ import { LabelLayer } from '../kit/labels';
 import { renderTex, texBlock } from '../kit/tex';
 import { fmt, texMatrix } from '../kit/format';
 import type { Vec3 } from '../../math';
+import { DIGITS, describeHomogeneous } from './describe';
 
 /** Two columns, the point's (h = 1) and the vector's (h = 0), as a bmatrix; `color` paints each column. */
 function texColumns(p: Vec3, v: Vec3, digits: number, color?: readonly [string, string]): string {
@@ -22,7 +23,7 @@ function texColumns(p: Vec3, v: Vec3, digits: number, color?: readonly [string, 
 
 /** M [p v] = [Mp Mv]: both products in one block, so the h = 0 row is never cut off. */
 const texProducts = (m: HomogeneousModel): string =>
-  `M${texColumns(m.point, m.vector, 0)} = ${texColumns(m.pointOut, m.vectorOut, 2, [ACCENT, PURPLE])}`;
+  `M${texColumns(m.point, m.vector, 0)} = ${texColumns(m.pointOut, m.vectorOut, DIGITS, [ACCENT, PURPLE])}`;
 
 export const mount: MountScene = defineScene('homogeneous', (kit) => {
   const { host, state } = kit;
@@ -70,9 +71,10 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
       stage.keepInView(inView);
     },
     readout() {
-      renderTex(texM, `M = ${texMatrix(model.m, 4, 2)}`);
+      renderTex(texM, `M = ${texMatrix(model.m, 4, DIGITS)}`);
       renderTex(texPV, texProducts(model));
     },
+    describe: () => describeHomogeneous(state, model),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       const cam = stage.camera;

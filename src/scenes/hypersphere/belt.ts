@@ -24,6 +24,7 @@ import { beltPhase, ribbonFrames, ribbonTwist } from './logic';
 import { SmallBox } from './figure';
 import { hideLabels, panel, type Ctx } from './context';
 import { beltLines, beltNote } from './text';
+import { describeBelt } from './describe';
 
 /** The ribbon's direction: the box turns about it. */
 export const RIBBON_AXIS: Vec3 = [1, 0, 0];
@@ -95,6 +96,11 @@ export class BeltView implements View {
     this.ribbon.getAttribute('position').needsUpdate = true;
     this.ribLines.geometry.getAttribute('position').needsUpdate = true;
     this.box.set(frames[SAMPLES], [BOX_X, 0, 0]);
+  }
+
+  describe(): string {
+    const { state } = this.ctx.kit;
+    return describeBelt(state.theta, this.frames[SAMPLES] ?? quat.identity(), ribbonTwist(this.frames), state.untwist);
   }
 
   readout(): void {

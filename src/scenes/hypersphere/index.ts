@@ -109,6 +109,7 @@ export const mount: MountScene = defineScene('hypersphere', (kit) => {
       untwist.show(state.view === 'belt');
     },
     readout: () => views.readout(),
+    describe: () => views.describe(),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       (views.current as (typeof all)[ViewName]).placeLabels(w, h);

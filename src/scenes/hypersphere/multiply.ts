@@ -12,6 +12,7 @@ import { drawnPoint, multiplied, orbit, ORBIT_POINTS, type Side } from './logic'
 import { dot, ProjectedPath, SCALE, unitSphere } from './figure';
 import { hideLabels, panel, type Ctx } from './context';
 import { MULTIPLY_NOTE, multiplyLines } from './text';
+import { describeMultiply } from './describe';
 
 const ORBIT_SAMPLES = 128;
 const SIDES: readonly Side[] = ['left', 'right'];
@@ -66,6 +67,12 @@ export class MultiplyView implements View {
       ORBIT_POINTS.forEach((q, i) => f.dots[i].place(drawnPoint(stereo.projectS3(multiplied(side, this.p, q)), SCALE)));
     }
     this.drawnFor = key;
+  }
+
+  describe(): string {
+    const { state } = this.ctx.kit;
+    const axis: Vec3 = vec.length(state.axis) === 0 ? [0, 0, 1] : state.axis;
+    return describeMultiply(this.p, vec.normalize(axis), state.theta, state.side);
   }
 
   readout(): void {

@@ -12,6 +12,7 @@ import { drawnPoint, greatCircle, nlerpAt, pathKeys, sampled, slerpAt, turnAngle
 import { dot, ProjectedPath, SCALE, SmallBox, unitSphere } from './figure';
 import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { pathLines } from './text';
+import { describePaths } from './describe';
 
 const ARC_POINTS = 256;
 const CIRCLE_POINTS = 256;
@@ -69,6 +70,12 @@ export class PathsView implements View {
     this.sNow.place(sAt);
     this.nNow.place(drawnPoint(stereo.projectS3(nlerpAt(a, b, state.t)), SCALE));
     this.box.set(s, [-2.6, 1.9, 0]);
+  }
+
+  describe(): string {
+    const { state } = this.ctx.kit;
+    const [a, b] = this.keys;
+    return describePaths(a, b, slerpAt(a, b, state.t), nlerpAt(a, b, state.t), state.t, turnAngle(a, b), state.long);
   }
 
   readout(): void {

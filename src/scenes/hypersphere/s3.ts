@@ -12,6 +12,7 @@ import { currentQuat, drawnPoint, trail, DRAW_LIMIT, type QReading } from './log
 import { dot, ProjectedPath, SCALE, SmallBox, unitSphere } from './figure';
 import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { s3Lines, s3Note } from './text';
+import { describeS3 } from './describe';
 
 const TRAIL_POINTS = 240;
 const LABELS = ['one', 'i', 'j', 'k', 'q', 'nq'] as const;
@@ -67,6 +68,10 @@ export class S3View implements View {
     const l = Math.hypot(...at);
     const k = l > BOX_RADIUS ? BOX_RADIUS / l : 1;
     this.box.set(r.q, [at[0] * k + BOX_OFFSET[0], at[1] * k + BOX_OFFSET[1], at[2] * k + BOX_OFFSET[2]]);
+  }
+
+  describe(): string {
+    return describeS3(this.reading, this.ctx.kit.state.both);
   }
 
   readout(): void {

@@ -12,6 +12,7 @@ import { circleWarmup, DRAW_LIMIT, drawnPoint, sphereWarmup } from './logic';
 import { circle, dot, ProjectedPath, SCALE } from './figure';
 import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { circleLines, sphereLines } from './text';
+import { describeCircle, describeSphere } from './describe';
 
 const CIRCLE_LABELS = ['c-minus', 'c-one', 'c-i', 'c-ni', 'c-z', 'c-t'] as const;
 const SPHERE_LABELS = ['s-minus', 's-one', 's-p', 's-t'] as const;
@@ -83,6 +84,12 @@ export class CircleView implements View {
     this.zDot.place(this.z);
     this.tDot.place(this.t);
     ray(this.ray, [-SCALE, 0, 0], t === null ? null : this.z, this.t);
+  }
+
+  describe(): string {
+    const th = this.ctx.kit.state.theta;
+    const { z, t } = circleWarmup(th);
+    return describeCircle(th, z, t);
   }
 
   readout(): void {
@@ -172,6 +179,12 @@ export class SphereView implements View {
     this.pDot.place(this.p);
     this.tDot.place(this.t);
     ray(this.ray, [0, -SCALE, 0], plane === null ? null : this.p, this.t);
+  }
+
+  describe(): string {
+    const { state } = this.ctx.kit;
+    const { p, plane } = sphereWarmup(state.theta, state.axis);
+    return describeSphere(state.theta, p, plane);
   }
 
   readout(): void {

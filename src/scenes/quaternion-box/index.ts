@@ -12,6 +12,7 @@ import type { Vec3 } from '../../math';
 import { quaternionBoxModel, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
 import { boxLabels, boxLines } from './text';
 import { QuaternionBoxFigure } from './figure';
+import { describeBox } from './describe';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [7, 6.2, 9.4], target: [0, 2.4, 0], grid: 12, axes: 1.5, minDistance: 5, maxDistance: 40 };
@@ -74,6 +75,7 @@ export const mount: MountScene = defineScene('quaternion-box', (kit) => {
       readout(model, state);
       setLabels();
     },
+    describe: () => describeBox(model, state),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       fig.placeLabels(model, state.negate, stage.camera, w, h);

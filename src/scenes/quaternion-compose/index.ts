@@ -12,6 +12,7 @@ import { fmt, fmtDeg } from '../kit/format';
 import type { Quat } from '../../math';
 import { CENTER, composeModel, type ComposeModel, type ComposeSide } from './logic';
 import { ComposeFigure } from './figure';
+import { DIGITS, describeCompose } from './describe';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -27,7 +28,7 @@ const VIEW: Stage3DOptions = {
 const TURN_SECONDS = 1.6;
 const HOLD_SECONDS = 0.5;
 
-const texQuat = (q: Quat): string => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, 3)).join(',\\ ')})`;
+const texQuat = (q: Quat): string => `(${[q.w, q.x, q.y, q.z].map((c) => fmt(c, DIGITS)).join(',\\ ')})`;
 
 /** "q_x(90°) q_y(45°)" for the factors applied so far (right to left). */
 function texProduct(s: ComposeSide): string {
@@ -114,6 +115,7 @@ export const mount: MountScene = defineScene('quaternion-compose', (kit) => {
       fig.update(model);
     },
     readout: () => readout(model),
+    describe: () => describeCompose(model),
     render: (renderer, w, h) => fig.render(renderer, w, h),
     theme: () => fig.theme(),
     reset: () => show(state.step),

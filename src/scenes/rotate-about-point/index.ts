@@ -14,6 +14,7 @@ import { fmt, texMatrix } from '../kit/format';
 import { mat4, type Vec3 } from '../../math';
 import { rotateAboutPointModel, type RotateAboutPointModel } from './logic';
 import { CornerMarker, Way, ghostBox } from './way';
+import { DIGITS, describeRotateAboutPoint } from './describe';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -29,23 +30,23 @@ const VIEW: Stage3DOptions = {
 type Mode = 'composed' | 'at-once' | 'both';
 const PLAY_SECONDS = 2;
 
-const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, 2)).join(',\\ ')})`;
+const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, DIGITS)).join(',\\ ')})`;
 
 /** Each mode's caption and formula. */
 const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPointModel): string }>> = {
   composed: {
     caption: 'm2 * m $= R\\,T$: 먼저 $T$ (꼭짓점 → 원점), 그다음 원점 기준 $R$',
-    tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, 2)}`,
+    tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, DIGITS)}`,
   },
   'at-once': {
     caption: 'setOrientationAndPos($c$, $\\mathbf d$) $= [R \\mid \\mathbf d] = T\\,R$: 먼저 $R$ (박스 중심), 그다음 $T$',
-    tex: (m) => `[R \\mid \\mathbf d] = T\\,R = ${texMatrix(m.atOnce, 4, 2)}`,
+    tex: (m) => `[R \\mid \\mathbf d] = T\\,R = ${texMatrix(m.atOnce, 4, DIGITS)}`,
   },
   both: {
     caption: '회전 부분 $R$ 은 같고, 마지막 열(이동)만 다름: $R\\mathbf d$ 대 $\\mathbf d$',
     // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
     tex: (m) =>
-      `R = ${texMatrix(mat4.getMat3(m.m2), 3, 2)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf d] \\\\ T\\,R &= [R \\mid \\mathbf d] \\end{aligned} \\\\ R\\mathbf d = ${texVec(m.rotatedT)},\\ \\ \\mathbf d = ${texVec(mat4.getTranslation(m.atOnce))}`,
+      `R = ${texMatrix(mat4.getMat3(m.m2), 3, DIGITS)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf d] \\\\ T\\,R &= [R \\mid \\mathbf d] \\end{aligned} \\\\ R\\mathbf d = ${texVec(m.rotatedT)},\\ \\ \\mathbf d = ${texVec(mat4.getTranslation(m.atOnce))}`,
   },
 };
 
@@ -107,6 +108,7 @@ export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
       atOnce.show(state.mode !== 'composed');
     },
     readout: () => readout(model, state.mode),
+    describe: () => describeRotateAboutPoint(model, state.mode),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       labels.frame(stage.camera, w, h);

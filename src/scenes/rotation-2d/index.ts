@@ -12,6 +12,7 @@ import { fmt, texAngle, texMatrix } from '../kit/format';
 import { rotation2dModel, type Rotation2DModel } from './logic';
 import { extentFor, Figure } from './figure';
 import { DIGITS, rotation2dNote } from './text';
+import { describeRotation2D } from './describe';
 
 const LIMIT = 1.5;
 
@@ -100,6 +101,7 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
       fig.draw(state, model);
     },
     readout: () => show(kit, model),
+    describe: () => describeRotation2D(state, model),
     render: (renderer, w, h) => stage.render(renderer, w, h, fig.spots.list),
   };
 });

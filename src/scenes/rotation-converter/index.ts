@@ -18,6 +18,7 @@ import { ConverterPanel, rowOrder } from './panel';
 import { FORM_NAMES } from './messages';
 import { parseList, pastedOrder } from './parse';
 import { converterHref, sceneHref } from './link';
+import { describeConverter } from './describe';
 
 const UP = new Vector3(0, 1, 0);
 
@@ -108,6 +109,7 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
       axisLine.quaternion.copy(q3.setFromUnitVectors(UP, dir.set(axis[0], axis[1], axis[2])));
       panel.render(model, state, { page: converterHref(state), scene: sceneHref('quaternion-box', model.boxQuery) });
     },
+    describe: () => describeConverter(state, model),
     render: (renderer, w, h) => stage.render(renderer, w, h),
   };
 });

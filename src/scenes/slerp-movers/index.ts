@@ -13,6 +13,7 @@ import { LabelLayer } from '../kit/labels';
 import { renderTex, setProse, texBlock } from '../kit/tex';
 import { A_POS, C_POS, slerpMoversModel } from './logic';
 import { formula, note, values } from './text';
+import { describeSlerpMovers } from './describe';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
@@ -81,6 +82,7 @@ export const mount: MountScene = defineScene('slerp-movers', (kit) => {
       const text = note(state, model);
       setProse(noteEl, text);
     },
+    describe: () => describeSlerpMovers(state, model),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       const cam = stage.camera;

@@ -13,6 +13,7 @@ import { quat, rotationVector, toDegrees, toRadians, type Quat, type Vec3 } from
 import { keyQuats, matrixAt, METHODS, tipOf, tipPaths } from './logic';
 import { R, SphereFigure } from './figure';
 import { PathsReadout } from './readout';
+import { describeSpherePaths } from './describe';
 
 type Kit = SceneKit<'sphere-paths'>;
 const KEYS = ['k0', 'k1', 'k2', 'k3'] as const;
@@ -95,6 +96,7 @@ export const mount: MountScene = defineScene('sphere-paths', (kit) => {
       readout.mark();
     },
     readout: () => readout.show(keyQuats(state)),
+    describe: () => describeSpherePaths(state, keyQuats(state)),
     render(renderer, w, h) {
       readout.fit();
       const more = stage.render(renderer, w, h);

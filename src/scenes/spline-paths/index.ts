@@ -15,6 +15,7 @@ import { BOUNDS, clampPoint, pose, type Pose } from './logic';
 import { SplineFigure, type SplineShape } from './figure';
 import { SpeedPlot } from './speed-plot';
 import { CAPTIONS, FORMULAS, seamNote, texValues } from './text';
+import { describeSpline } from './describe';
 
 type Kit = SceneKit<'spline-paths'>;
 type V3 = [number, number, number];
@@ -107,6 +108,7 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
       const text = seamNote(state.curve, state.orient, keys.points, keys.tangents);
       setProse(ro.note, text);
     },
+    describe: () => describeSpline(state.curve, state.orient, current),
     render(renderer, w, h) {
       ro.plot.fit();
       const more = stage.render(renderer, w, h);

@@ -13,6 +13,7 @@ import type { Vec3 } from '../../math';
 import { twoVectorsModel } from './logic';
 import { TwoVectorsFigure } from './figure';
 import { twoVectorsText } from './text';
+import { describeTwoVectors } from './describe';
 import { setProse, texLines } from '../kit/tex';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
 
@@ -98,6 +99,7 @@ export const mount: MountScene = defineScene('two-vectors', (kit) => {
       fig.update(model);
     },
     readout: () => readout(model, state.formula),
+    describe: () => describeTwoVectors(model, state.formula),
     render(renderer, w, h) {
       const more = stage.render(renderer, w, h);
       fig.placeLabels(model, stage.camera, w, h);
