@@ -4,6 +4,7 @@
 // is replaced by a message. Offline once opened (the deck's service worker, src/build/offline.ts).
 import '@fontsource/jetbrains-mono/latin-400.css';
 import './page.css';
+import '../styles/content'; // KaTeX's stylesheet: the messages' formulas (and their MathML, hidden from sight)
 import { ThemeController } from '../deck/theme';
 import { NoticeController } from '../deck/notice';
 import { registerOffline } from '../deck/offline';

@@ -8,6 +8,16 @@ import type { Page } from 'playwright-core';
 import { describeBrowser, sceneSettled, slideNumber, test } from './harness';
 import { MIN_SCENE_PX, measurePanel, midWordBreaks } from './measure';
 
+/** An element's text as drawn: without KaTeX's MathML copy (for screen readers) of its formulas. */
+const drawn = (page: Page, selector: string) =>
+  page.locator(selector).evaluate((el: HTMLElement) => {
+    const copies = Array.from(el.querySelectorAll<HTMLElement>('.katex-mathml'));
+    for (const c of copies) c.style.display = 'none';
+    const text = el.innerText;
+    for (const c of copies) c.style.display = '';
+    return text;
+  });
+
 const CUR = 'section[aria-current="page"]';
 const ALL = ['quat-wxyz', 'quat-xyzw', 'mat3', 'mat4', 'axis-angle', 'rotvec', 'euler'];
 /** Each converter slide (by its id), the forms it shows, and whether its angle unit select is shown. */
@@ -49,7 +59,8 @@ function look(cur: string): Look {
   const name = (e: Element) => `<${e.tagName.toLowerCase()} class="${e.getAttribute('class') ?? ''}" ${e.getAttribute('data-form') ?? ''}>`;
   const scrolled: string[] = [];
   for (const e of [panel, ...panel.querySelectorAll<HTMLElement>('*')]) {
-    if (!seen(e) || e.closest('svg')) continue;
+    // Screen-reader copies (the description, KaTeX's MathML) are 1 px boxes that cut their text on purpose.
+    if (!seen(e) || e.closest('svg, .visually-hidden, .katex-mathml')) continue;
     const cs = getComputedStyle(e);
     const down = e.scrollHeight - e.clientHeight;
     const side = e.scrollWidth - e.clientWidth;
@@ -129,25 +140,25 @@ describeBrowser('the rotation converter on its slides', () => {
         await type(page, 'euler', '0, 0, 90');
         expect(await field(page, 'quat-wxyz').inputValue()).toBe(Z90_WXYZ);
         await type(page, 'euler', '30, abc, 1');
-        expect(await page.locator(`${CUR} .cv-euler .cv-error`).innerText()).toMatch(/2번째 값 "abc"/);
+        expect(await drawn(page, `${CUR} .cv-euler .cv-error`)).toMatch(/2번째 값 "abc"/);
       } else if (s.id === 'quat-to-matrix-converter') {
         await type(page, 'quat-wxyz', '0.5, 0.5, 0.5, 0.5');
         expect(await field(page, 'mat3').inputValue()).toBe(['0, 0, 1', '1, 0, 0', '0, 1, 0'].join('\n'));
         expect(await field(page, 'mat4').inputValue()).toBe(['0, 0, 1, 0', '1, 0, 0, 0', '0, 1, 0, 0', '0, 0, 0, 1'].join('\n'));
         await type(page, 'mat3', '2 0 0 0 2 0 0 0 2');
-        expect(await page.locator(`${CUR} .cv-mat3 .cv-warn`).innerText()).toMatch(/5\.19615,\s*det\s*=\s*8/);
+        expect(await drawn(page, `${CUR} .cv-mat3 .cv-warn`)).toMatch(/5\.19615,\s*det\s*=\s*8/);
       } else {
         await type(page, 'axis-angle', '0, 0, 1, 90');
         expect(await field(page, 'quat-wxyz').inputValue()).toBe(Z90_WXYZ);
         expect(await field(page, 'mat3').inputValue()).toBe(Z90_MAT3);
         expect(await field(page, 'euler').inputValue()).toBe('0, 0, 90');
         await type(page, 'quat-wxyz', '1, 1, 1, 1');
-        expect(await page.locator(`${CUR} .cv-quat-wxyz .cv-warn`).innerText()).toMatch(/∣q∣\s*=\s*2[\s\S]{0,8}1: 단위 사원수가 아닙니다/); // |q| = 2 ≠ 1, in KaTeX
+        expect(await drawn(page, `${CUR} .cv-quat-wxyz .cv-warn`)).toMatch(/∣q∣\s*=\s*2[\s\S]{0,8}1: 단위 사원수가 아닙니다/); // |q| = 2 ≠ 1, in KaTeX
         expect(await field(page, 'quat-xyzw').inputValue()).toBe('0.5, 0.5, 0.5, 0.5');
         await expectFits(page, `#/${n} after a non-unit quaternion`, s.forms, s.unit);
         // A 4×4 with a translation and a projective last row: both said, under the whole-width matrix, still in the panel.
         await type(page, 'mat4', '1 0 0 5  0 1 0 6  0 0 1 7  0.1 0.2 0.3 1');
-        const said = await page.locator(`${CUR} .cv-mat4 .cv-notes`).innerText();
+        const said = await drawn(page, `${CUR} .cv-mat4 .cv-notes`);
         expect(said).toMatch(/이동 부분 d\s*=\s*\(5,\s*6,\s*7\)/); // KaTeX's text: no spaces
         expect(said).toMatch(/마지막 행이 \(0,\s*0,\s*0,\s*1\) 이 아니라 \(0\.1,\s*0\.2,\s*0\.3,\s*1\)/);
         expect(await field(page, 'mat3').inputValue()).toBe(['1, 0, 0', '0, 1, 0', '0, 0, 1'].join('\n'));

@@ -129,7 +129,8 @@ export function measurePanel(limit: number): Sizes {
   const px = (el: Element) => parseFloat(getComputedStyle(el).fontSize);
   const words = (el: Element) => `"${(el.textContent || (el as HTMLInputElement).value || '').trim().replace(/\s+/g, ' ').slice(0, 40)}"`;
   const visible = (el: Element) => {
-    if (el.closest('.katex-mathml, .notes, [hidden]')) return false;
+    // Not on screen: KaTeX's MathML copy and the description for screen readers (1 px boxes that cut their text on purpose), notes, hidden parts.
+    if (el.closest('.katex-mathml, .visually-hidden, .notes, [hidden]')) return false;
     if (!el.checkVisibility({ opacityProperty: true, visibilityProperty: true })) return false;
     const r = el.getBoundingClientRect();
     return r.width > 0 && r.height > 0;

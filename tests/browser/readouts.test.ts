@@ -56,7 +56,9 @@ function shownText(): { readout: string[]; labels: string[]; readoutAll: string 
     const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
     const range = document.createRange();
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      if (!n.parentElement || !n.textContent || !visible(n.parentElement)) continue;
+      // What is drawn: not KaTeX's MathML copy or the description for screen readers (they say the same numbers again).
+      if (!n.parentElement || !n.textContent || !visible(n.parentElement) || n.parentElement.closest('.katex-mathml, .visually-hidden'))
+        continue;
       range.selectNodeContents(n);
       const r = range.getBoundingClientRect();
       const touches = prev && Math.abs(r.left - prev.right) < 1.5 && Math.abs(r.bottom - prev.bottom) < r.height / 2;

@@ -18,8 +18,16 @@ const slideWith = async (page: Page, id: string, params: string) => {
   );
 };
 
-/** The readout's text, with KaTeX's non-breaking spaces as plain ones. */
-const readout = async (page: Page) => (await page.locator('section[aria-current="page"] .scene-readout').innerText()).replace(/\s+/g, ' ');
+/** The readout's text as drawn (not KaTeX's MathML copy or the description for screen readers), KaTeX's non-breaking spaces as plain ones. */
+const readout = (page: Page) =>
+  page.evaluate(() => {
+    const el = document.querySelector<HTMLElement>('section[aria-current="page"] .scene-readout')!;
+    const unseen = Array.from(el.querySelectorAll<HTMLElement>('.katex-mathml, .visually-hidden'));
+    for (const u of unseen) u.style.display = 'none';
+    const text = el.innerText;
+    for (const u of unseen) u.style.display = '';
+    return text.replace(/\s+/g, ' ');
+  });
 const slider = (page: Page, name: string) =>
   page
     .locator('section[aria-current="page"] .lil-controller')

@@ -25,7 +25,12 @@ const notes = (page: Page, form: string, scope = '') =>
   page
     .locator(`${scope} [data-form="${form}"]`.trim())
     .first()
-    .evaluate((e) => document.getElementById(e.getAttribute('aria-describedby') ?? '')?.textContent ?? '')
+    .evaluate((e) => {
+      // The notes as drawn: without KaTeX's MathML copy of their formulas (for screen readers).
+      const copy = document.getElementById(e.getAttribute('aria-describedby') ?? '')?.cloneNode(true) as HTMLElement | undefined;
+      copy?.querySelectorAll('.katex-mathml').forEach((m) => m.remove());
+      return copy?.textContent ?? '';
+    })
     // Read without spaces: the formulas in the notes are KaTeX, whose text runs without them.
     .then((t) => t.replace(/[\s\u200b]/g, ''));
 
@@ -223,13 +228,19 @@ describeBrowser('rotation workbench', () => {
     const { page, visit } = await decks.open('#/1');
     const [slide] = (await sceneSlides(page)).filter((s) => s.id === 'sphere-paths').map((s) => s.slide);
     const rows = () =>
-      page
-        .locator(`${CURRENT} .paths-table tbody tr:not([hidden])`)
-        .evaluateAll((trs) =>
-          Object.fromEntries(
-            trs.map((tr) => [(tr as HTMLElement).dataset.method, Array.from((tr as HTMLTableRowElement).cells).map((c) => c.textContent)]),
-          ),
-        );
+      page.locator(`${CURRENT} .paths-table tbody tr:not([hidden])`).evaluateAll((trs) =>
+        Object.fromEntries(
+          trs.map((tr) => [
+            (tr as HTMLElement).dataset.method,
+            // Each cell as drawn: without KaTeX's MathML copy (for screen readers).
+            Array.from((tr as HTMLTableRowElement).cells).map((c) => {
+              const copy = c.cloneNode(true) as HTMLElement;
+              copy.querySelectorAll('.katex-mathml').forEach((m) => m.remove());
+              return copy.textContent;
+            }),
+          ]),
+        ),
+      );
     const at = async (query: string) => {
       // A fresh load of the slide with this scene state in its URL; the readout is throttled.
       await visit(`#/${slide}?${query}`);

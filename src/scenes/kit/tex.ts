@@ -1,4 +1,6 @@
-// Live formulas: KaTeX rendered into an element, only when the TeX actually changed.
+// Live formulas: KaTeX rendered into an element, only when the TeX actually changed. KaTeX writes
+// each formula twice: MathML for screen readers (visually hidden by its stylesheet) and the drawn
+// HTML, which it marks aria-hidden, so a formula is read once, as mathematics.
 import katex from 'katex';
 import { setRichText } from './rich-text';
 import { textColor } from './constants';
@@ -7,9 +9,9 @@ import './tex.css';
 /** KaTeX's `\color{#rrggbb}` comes out as an inline colour: the text shade of it instead. */
 const COLOR = /color:\s*(#[0-9a-f]{6})/gi;
 
-/** KaTeX's HTML for `tex` in `el`, its colours as text shades (./constants textColor). */
+/** KaTeX's MathML and HTML for `tex` in `el`, its colours as text shades (./constants textColor). */
 function typeset(el: HTMLElement, tex: string, displayMode: boolean): void {
-  const html = katex.renderToString(tex, { displayMode, throwOnError: false, strict: 'ignore', output: 'html' });
+  const html = katex.renderToString(tex, { displayMode, throwOnError: false, strict: 'ignore', output: 'htmlAndMathml' });
   el.innerHTML = html.replace(COLOR, (_, hex: string) => `color:${textColor(hex)}`);
 }
 
