@@ -52,8 +52,11 @@ export interface SlideEnv {
 /** A box's class and attributes when it comes in with step `step` (null: always shown). */
 const stepped = (cls: string, step: string | null) => (step ? `class="${cls} step" data-step="${step}"` : `class="${cls}"`);
 
-/** The `:::` boxes: their opening HTML (with the step it comes in with) and closing HTML (a figure's caption is the rest of its opening line). */
-const BOXES: Record<string, { open: (step: string | null) => string; close: (info: string) => string }> = {
+/**
+ * The `:::` boxes: their opening HTML (with the step it comes in with) and closing HTML (a figure's
+ * caption is the rest of its opening line; `id`, the caption's id when the figure's drawing is named by it).
+ */
+const BOXES: Record<string, { open: (step: string | null) => string; close: (info: string, id: string | null) => string }> = {
   steps: { open: () => '<div class="steps">', close: () => '</div>\n' },
   // Their text is in a body of its own: on the projector the box shows its tag only (src/deck/boxes.ts).
   erratum: {
@@ -67,7 +70,8 @@ const BOXES: Record<string, { open: (step: string | null) => string; close: (inf
   },
   figure: {
     open: () => '<figure class="figure">',
-    close: (caption) => `${caption ? `<figcaption>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,
+    close: (caption, id) =>
+      `${caption ? `<figcaption${id ? ` id="${id}"` : ''}>${md.utils.escapeHtml(caption)}</figcaption>` : ''}</figure>\n`,
   },
 };
 
@@ -83,11 +87,74 @@ for (const [name, box] of Object.entries(BOXES))
       for (let i = idx; i >= 0; i--) {
         if (tokens[i].type === `container_${name}_close`) depth++;
         else if (tokens[i].type === `container_${name}_open` && --depth === 0)
-          return box.close(tokens[i].info.trim().slice(name.length).trim());
+          return box.close(figureCaption(tokens[i]), tokens[i].attrGet('data-caption-id')?.toString() ?? null);
       }
-      return box.close('');
+      return box.close('', null);
     },
   });
+
+/** The rest of a box's opening line after its name (a figure's caption). */
+const figureCaption = (open: Token): string =>
+  open.info
+    .trim()
+    .replace(/^[a-z]+/, '')
+    .trim();
+
+/** An `<svg …>` opening tag, and whether an opening tag already has a name (aria-label, aria-labelledby) or the drawing a `<title>`. */
+const SVG_TAG = /<svg\b[^>]*>/g;
+const NAMED = /\saria-label(?:ledby)?="[^"]*\S[^"]*"/;
+const TITLE = /^\s*<title\b[^>]*>[^<]*\S[^<]*<\/title>/;
+
+/**
+ * A figure's drawings are images with a name, for screen readers: every `<svg>` in a `::: figure`
+ * gets role="img"; one without a name of its own (aria-label, aria-labelledby, a `<title>` first) is
+ * named by the figure's caption (aria-labelledby the figcaption, which gets an id from the file and
+ * line); with no caption either, the build fails at that line. Icons elsewhere are not figures.
+ */
+md.core.ruler.after('inline', 'figure-names', (state: StateCore) => {
+  const env = state.env as Partial<SlideEnv>;
+  const line0 = env.line0 ?? 1;
+  let open: Token | null = null;
+  for (const t of state.tokens) {
+    if (t.type === 'container_figure_open') open = t;
+    else if (t.type === 'container_figure_close') open = null;
+    else if (!open) continue;
+    else if (t.type === 'html_block') {
+      const fig = open;
+      t.content = t.content.replace(SVG_TAG, (tag, at: number, html: string) =>
+        nameDrawing(tag, html.slice(at + tag.length), line0 + (t.map?.[0] ?? 0) + lineCount(html.slice(0, at)), fig, env),
+      );
+    } else if (t.type === 'inline' && t.children) {
+      // A drawing on one line with its closing tag is a paragraph's inline HTML: a tag per child.
+      const kids = t.children;
+      kids.forEach((c, i) => {
+        if (c.type !== 'html_inline' || !/^<svg\b/.test(c.content)) return;
+        const before = kids.slice(0, i).map((k) => (k.type === 'softbreak' ? '\n' : k.content));
+        const rest = kids.slice(i + 1).map((k) => k.content);
+        c.content = nameDrawing(c.content, rest.join(''), line0 + (t.map?.[0] ?? 0) + lineCount(before.join('')), open!, env);
+      });
+    }
+  }
+});
+
+/** Line breaks in `text`. */
+const lineCount = (text: string): number => text.split('\n').length - 1;
+
+/** An `<svg …>` tag of a figure with role="img" and, where it has no name of its own, the figure's caption as its name (or a SourceError at `line`). */
+function nameDrawing(tag: string, after: string, line: number, open: Token, env: Partial<SlideEnv>): string {
+  const img = /\srole=/.test(tag) ? tag.replace(/\srole="[^"]*"/, ' role="img"') : tag.replace(/^<svg\b/, '<svg role="img"');
+  if (NAMED.test(tag) || TITLE.test(after)) return img;
+  const file = env.file ?? 'slide';
+  if (!figureCaption(open))
+    throw new SourceError(file, line, 'a figure’s <svg> needs a name: a caption on its "::: figure" line, a <title> or aria-label');
+  const stem = file
+    .replace(/^.*\//, '')
+    .replace(/\.md$/, '')
+    .replace(/[^\w-]/g, '-');
+  const id = `figure-${stem}-${(env.line0 ?? 1) + (open.map?.[0] ?? 0)}`;
+  open.attrSet('data-caption-id', id);
+  return img.replace(/^<svg\b/, `<svg aria-labelledby="${id}"`);
+}
 
 /** A tuple of numbers, `(0, 90, 0)` or `(−0.5, 0.5)`: kept on one line (a line break inside it reads as two values). */
 export const TUPLE = /\((?:[−-]?\d+(?:\.\d+)?°?,\s*)+[−-]?\d+(?:\.\d+)?°?\)/g;

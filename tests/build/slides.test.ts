@@ -77,9 +77,35 @@ describe('nesting and captions', () => {
     expect(s.html).toContain('class="erratum"');
     expect(s.steps).toBe(2);
   });
-  it('shows a figure caption', () => {
+  it('shows a figure caption, which names a drawing that has no name of its own', () => {
     const [s] = chapter('## t {#t}\n\n::: figure 빨간 축은 -45°\n<svg viewBox="0 0 1 1"></svg>\n:::\n\nNote: n');
-    expect(s.html).toContain('<figcaption>빨간 축은 -45°</figcaption>');
+    expect(s.html).toContain('<figcaption id="figure-99-test-4">빨간 축은 -45°</figcaption>');
+    expect(s.html).toContain('<svg aria-labelledby="figure-99-test-4" role="img" viewBox="0 0 1 1">');
+  });
+
+  it('a figure’s drawing is an image: its own aria-label or <title> is kept, over several lines too', () => {
+    const [s] = chapter(
+      '## t {#t}\n\n::: figure 캡션\n<svg viewBox="0 0 1 1" aria-label="긴 설명">\n<rect width="1" height="1"/>\n</svg>\n:::\n\n' +
+        '::: figure\n<svg viewBox="0 0 1 1" role="presentation">\n<title>제목</title>\n</svg>\n:::\n\nNote: n',
+    );
+    expect(s.html).toContain('<svg role="img" viewBox="0 0 1 1" aria-label="긴 설명">');
+    expect(s.html).toContain('<figcaption>캡션</figcaption>');
+    expect(s.html).toContain('<svg viewBox="0 0 1 1" role="img">\n<title>제목</title>');
+    expect(s.html).not.toContain('aria-labelledby');
+  });
+
+  it('every figure of the deck’s slides has a named drawing', () => {
+    const figures = readSlideSources(fileURLToPath(new URL('../../slides', import.meta.url)))
+      .flatMap((f) => parseChapter(f))
+      .flatMap((sl) => sl.html.match(/<figure class="figure">[\s\S]*?<\/figure>/g) ?? []);
+    expect(figures.length).toBeGreaterThanOrEqual(5);
+    for (const f of figures) {
+      const svg = /<svg\b[^>]*>/.exec(f)![0];
+      expect(svg).toContain('role="img"');
+      expect(svg).toMatch(/aria-label="[^"]+"|aria-labelledby="([^"]+)"/);
+      const by = /aria-labelledby="([^"]+)"/.exec(svg)?.[1];
+      if (by) expect(f).toContain(`<figcaption id="${by}">`);
+    }
   });
 });
 
@@ -98,6 +124,13 @@ describe('build errors name the file and line', () => {
     fails('## t {#t}\n::: steps\n- a\n::: erratum\nx\n:::\n:::\nNote: n', /:5: a box inside "::: steps" opens with fewer colons/));
   it('a ":::" that closes no box', () => fails('## t {#t}\n\ntext\n:::\nNote: n', /:5: ":::" closes no box/));
   it('missing notes', () => fails('## t {#t}\n\ntext', /:2: slide has no speaker notes/));
+  it('a figure’s drawing with no name and no caption', () =>
+    fails(
+      '## t {#t}\n\n::: figure\n<svg viewBox="0 0 1 1">\n<rect/>\n</svg>\n:::\n\nNote: n',
+      /slides\/99-test\.md:5: a figure’s <svg> needs a name/,
+    ));
+  it('a figure’s one-line drawing with no name and no caption', () =>
+    fails('## t {#t}\n\n::: figure\n\n<svg viewBox="0 0 1 1"></svg>\n:::\n\nNote: n', /:6: a figure’s <svg> needs a name/));
   it('missing title', () => fails('text\n\nNote: n', /:2: slide has no "#" or "##" title/));
   it('missing slide id', () => fails('## t\n\nNote: n', /:2: the title needs a slide id/));
   it('malformed slide id', () => fails('## t {#Quat_Two}\n\nNote: n', /:2: slide id "Quat_Two": use lower-case words/));
