@@ -74,7 +74,8 @@ export function shownText(): { readout: string[]; labels: string[]; readoutAll: 
       const el = n.parentElement;
       const text = n.textContent?.trim() ?? '';
       // Typed values, menus and the converter's code to copy (API names such as from_quat) are not prose.
-      if (!el || !text || el.closest('.katex, code, input, textarea, select, option, .cv-code-list') || !visible(el)) continue;
+      if (!el || !text || el.closest('.katex, code, input, textarea, select, option, .cv-code-list, .visually-hidden') || !visible(el))
+        continue;
       plain.push(text);
     }
   }
@@ -90,7 +91,9 @@ export function shownText(): { readout: string[]; labels: string[]; readoutAll: 
     const walker = document.createTreeWalker(readout, NodeFilter.SHOW_TEXT);
     const range = document.createRange();
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      if (!n.parentElement || !n.textContent || !visible(n.parentElement)) continue;
+      // What is drawn: not KaTeX's MathML copy or the description for screen readers (they say the same numbers again).
+      if (!n.parentElement || !n.textContent || !visible(n.parentElement) || n.parentElement.closest('.katex-mathml, .visually-hidden'))
+        continue;
       range.selectNodeContents(n);
       const r = range.getBoundingClientRect();
       const touches = prev && Math.abs(r.left - prev.right) < 1.5 && Math.abs(r.bottom - prev.bottom) < r.height / 2;
