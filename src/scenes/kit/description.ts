@@ -5,6 +5,7 @@
 // - a polite live region that speaks it after the user changes something: at most once a second,
 //   the final state always (a last call is never dropped), never while a play button's animation
 //   runs (the end state once it stops). It starts empty: mounting a scene announces nothing.
+import { addDescribedBy, removeDescribedBy } from './described-by';
 import type { SceneHost } from '../types';
 
 /** At most one announcement per this many ms while the state keeps changing (a slider dragged). */
@@ -33,7 +34,7 @@ export class SceneDescription {
     this.live.setAttribute('aria-live', 'polite');
     this.live.setAttribute('aria-atomic', 'true');
     host.readout.prepend(this.text, this.live);
-    host.viewport.setAttribute('aria-describedby', this.text.id);
+    addDescribedBy(host.viewport, this.text.id, true); // the state first, then the keys' hint
     this.told = this.refresh();
   }
 
@@ -70,6 +71,6 @@ export class SceneDescription {
     this.hold();
     this.text.remove();
     this.live.remove();
-    if (this.host.viewport.getAttribute('aria-describedby') === this.text.id) this.host.viewport.removeAttribute('aria-describedby');
+    removeDescribedBy(this.host.viewport, this.text.id);
   }
 }

@@ -14,6 +14,7 @@
 //   (src/deck/keyboard.ts). Nothing here holds the focus: Tab and Shift+Tab always leave.
 // - The pointer is unchanged: the handle elements take no pointer events, and a press that would
 //   focus the figure passes that focus on to where it went before the figure was focusable.
+import { addDescribedBy, removeDescribedBy } from './described-by';
 import { arrowOf, zoomOf } from './keys';
 
 /** What a handle's element tells assistive technology about where the handle is. */
@@ -101,7 +102,7 @@ export class FigureKeys {
     viewport.setAttribute('role', 'application');
     viewport.setAttribute('aria-roledescription', FIGURE_ROLE);
     viewport.setAttribute('aria-label', name);
-    viewport.setAttribute('aria-describedby', `${id}-hint`);
+    addDescribedBy(viewport, `${id}-hint`);
     this.hint = Object.assign(document.createElement('span'), { id: `${id}-hint`, hidden: true });
     this.handleHint = Object.assign(document.createElement('span'), { id: `${id}-handle`, hidden: true, textContent: HANDLE_HINT });
     this.layer = document.createElement('div');
@@ -270,7 +271,8 @@ export class FigureKeys {
     this.viewport.removeEventListener('focusin', this.onFocusIn);
     this.giveBack();
     if (figures.get(this.viewport) === this) figures.delete(this.viewport);
-    for (const name of ['tabindex', 'role', 'aria-roledescription', 'aria-label', 'aria-describedby']) this.viewport.removeAttribute(name);
+    for (const name of ['tabindex', 'role', 'aria-roledescription', 'aria-label']) this.viewport.removeAttribute(name);
+    removeDescribedBy(this.viewport, this.hint.id);
     this.layer.remove();
     this.entries.length = 0;
     this.byElement.clear();
