@@ -36,6 +36,10 @@ import { HallTools } from './deck/hall';
 import { setMode } from './deck/shell';
 import { ClassController } from './class/controller';
 import { syncScope } from './class/config';
+import { lang } from './i18n/lang';
+import { englishContent } from './i18n/english-deck';
+import { LanguageSwitch } from './i18n/switch';
+import type { ContentSource } from './deck/deck';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -66,7 +70,7 @@ interface Wiring {
 }
 
 /** Starts the deck on the page's `#deck`: the audience view, or the presenter view with `?presenter`. */
-export function startDeck(): DeckHandle {
+export function startDeck(content: ContentSource = chunkContent()): DeckHandle {
   const root = document.getElementById('deck');
   const announcer = document.getElementById('announcer');
   if (!root || !announcer) throw new Error('index.html lacks #deck or #announcer');
@@ -75,7 +79,7 @@ export function startDeck(): DeckHandle {
     owned.push(c);
     return c;
   };
-  const deck = own(new Deck(root, chunkContent()));
+  const deck = own(new Deck(root, content));
   const actions = new Actions();
   own({ destroy: addMoves(actions, deck) });
   const keyboard = own(new KeyboardController(deck, actions));
@@ -101,6 +105,7 @@ function startPresenter({ params, deck, actions, keyboard, own }: Wiring): void 
   own({ destroy: sync.onSnapshot((index, src, panel) => view.setSnapshot(index, src, panel)) });
   own(new BlackoutController(actions, sync, false));
   own(new ThemeController(actions));
+  own(new LanguageSwitch(deck, actions, null));
   own(new FullscreenController(actions));
   const cls = own(new ClassController({ deck, actions, sync, hash: null, params, presenterWindow: true }));
   own(new HallTools({ role: 'presenter', deck, actions, keyboard, sync, preview: view, classLink: () => cls.studentLink() }));
@@ -119,6 +124,7 @@ function startAudience({ root, announcer, params, deck, actions, keyboard, own }
   own(new OverviewController(deck, actions, keyboard));
   own({ destroy: actions.add(presenterAction()) });
   const theme = own(new ThemeController(actions));
+  own(new LanguageSwitch(deck, actions, () => hash.query));
   own(new FullscreenController(actions));
   own(new BlackoutController(actions, sync, true));
   const scenes = own(
@@ -151,5 +157,11 @@ function readyMark(): Destroyable {
   return { destroy: () => setMode('ready', false) };
 }
 
-const handle = startDeck();
-exposeForTests({ destroy: () => handle.destroy(), ensureAll: () => handle.deck.ensureAll() });
+function start(content?: ContentSource): void {
+  const handle = startDeck(content);
+  exposeForTests({ destroy: () => handle.destroy(), ensureAll: () => handle.deck.ensureAll() });
+}
+
+// In English the sections get their English first (src/i18n/english-deck.ts); Korean starts at once.
+if (lang() === 'en') void englishContent(document.getElementById('deck')!).then(start);
+else start();

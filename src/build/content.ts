@@ -8,6 +8,12 @@ import type { Slide } from './slides.ts';
 
 /** The module the deck imports: which chunk holds which slides, and how to load it. */
 export const CONTENT_INDEX = 'virtual:orientation-content';
+/**
+ * The English deck's index (issue 28): loaded only by a window in English. Every slide's content
+ * is a chunk there (the first chapter's too: the page carries only the Korean), and the index
+ * carries each slide's English shell text, which the deck puts on the sections before it starts.
+ */
+export const CONTENT_INDEX_EN = 'virtual:orientation-content-en';
 const PART_PREFIX = `${CONTENT_INDEX}/`;
 
 /** Slides [from, to) (0-based) whose content one chunk holds: one chapter file. */
@@ -41,14 +47,31 @@ export function contentIndexSource(parts: readonly Part[], stylesheet: string | 
   return `${css}export const parts = [\n${rows.join('\n')}\n];\n`;
 }
 
+/** A slide's English shell text: what the section's data-title, data-chapter and aria-label say in Korean. */
+export interface ShellText {
+  readonly title: string;
+  readonly chapter: string;
+}
+
+/** Source of the English index: every slide's shell text (`slides`) and `parts` covering every slide. */
+export function englishIndexSource(parts: readonly Part[], shells: readonly ShellText[]): string {
+  const rows = parts.map((p) => `  { from: ${p.from}, to: ${p.to}, load: () => import(${JSON.stringify(partId(p, 'en'))}) },`);
+  return `export const slides = ${JSON.stringify(shells.map((s) => [s.title, s.chapter]))};\nexport const parts = [\n${rows.join('\n')}\n];\n`;
+}
+
 /** Source of one part's chunk: its slides' content HTML, in order, and the stylesheet content needs. */
 export function partSource(contents: readonly string[], stylesheet: string): string {
   return `import ${JSON.stringify(stylesheet)};\nexport default ${JSON.stringify(contents)};\n`;
 }
 
-/** The module id of a part's chunk (its last segment names the chunk file: slides-04-matrix-2d-<hash>.js). */
-export function partId(p: Part): string {
-  return `${PART_PREFIX}slides-${p.name}`;
+/** The module id of a part's chunk (its last segment names the chunk file: slides-04-matrix-2d-<hash>.js; in English slides-en-04-…). */
+export function partId(p: Part, lang: 'ko' | 'en' = 'ko'): string {
+  return `${PART_PREFIX}slides-${lang === 'en' ? 'en-' : ''}${p.name}`;
+}
+
+/** Whether `id` names an English part's chunk. */
+export function isEnglishPartId(id: string): boolean {
+  return id.startsWith(`${PART_PREFIX}slides-en-`);
 }
 
 /** Whether `id` names a part's chunk. */

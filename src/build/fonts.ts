@@ -117,7 +117,27 @@ export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string
               l.href = href;
               document.head.appendChild(l);
             }
-      })(Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]), ${JSON.stringify(fonts)});
+      })(document.documentElement.dataset.lang === 'en' ? 0 : Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]), ${JSON.stringify(fonts)});
+    </script>`;
+}
+
+/**
+ * An inline script for the page's head: the first screen's fonts preloaded, unless the window is
+ * in English (index.html's guard, before it, set `data-lang`), whose text never uses them.
+ */
+export function firstScreenPreload(hrefs: readonly string[]): string {
+  return `<script>
+      // The first screen's fonts, for a window in Korean (src/build/fonts.ts; the English deck draws none of them).
+      if (document.documentElement.dataset.lang !== 'en')
+        ${JSON.stringify(hrefs)}.forEach(function (href) {
+          var l = document.createElement('link');
+          l.rel = 'preload';
+          l.as = 'font';
+          l.type = 'font/woff2';
+          l.crossOrigin = '';
+          l.href = href;
+          document.head.appendChild(l);
+        });
     </script>`;
 }
 
@@ -162,7 +182,7 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
           [...(weight === 700 ? t.bold : t.regular)].some((c) => inRest.has(c.codePointAt(0)!));
         deepLinkFonts[write('text-deck', weight, rest)] = slides.map((t) => (uses(t) ? '1' : '0')).join('');
       }
-      const links = preloads.map((href) => `<link rel="preload" as="font" type="font/woff2" crossorigin href="${href}">`);
+      const links = [firstScreenPreload(preloads)];
       // Every page (the converter too) draws its text from these fonts; the deck preloads its first screen's.
       const style = `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`;
       page.source = html.replace('</title>', `</title>\n    ${[...links, deepLinkPreload(deepLinkFonts)].join('\n    ')}`);

@@ -11,7 +11,17 @@ import { hasHangul, koPlain } from './i18n-text.ts';
 import type { DeckSource } from './deck.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
-import { CONTENT_INDEX, contentIndexSource, isPartId, partId, partSource, splitParts } from './content.ts';
+import {
+  CONTENT_INDEX,
+  CONTENT_INDEX_EN,
+  contentIndexSource,
+  englishIndexSource,
+  isEnglishPartId,
+  isPartId,
+  partId,
+  partSource,
+  splitParts,
+} from './content.ts';
 
 export interface SlideSource {
   readonly file: string;
@@ -259,8 +269,17 @@ export function parseDeck(sources: readonly SlideSource[], translation?: Transla
 
 /** The content of a slide's section: its body (text, scene panel) and its speaker notes. */
 export function renderContent(s: Slide): string {
+  return contentOf(s, '라이브 장면');
+}
+
+/** The content of a slide of the English deck (the scene's title is the catalog's: Korean until the scenes are translated). */
+export function renderEnglishContent(s: Slide): string {
+  return contentOf(s, 'Live scene');
+}
+
+function contentOf(s: Slide, live: string): string {
   const scene = s.scene
-    ? `<div class="slide-scene"><div class="scene-host" data-scene="${s.scene.id}" data-params="${escapeHtml(JSON.stringify(s.scene.params))}" role="group" aria-label="${escapeHtml(`라이브 장면: ${SCENES[s.scene.id].title}`)}"></div></div>`
+    ? `<div class="slide-scene"><div class="scene-host" data-scene="${s.scene.id}" data-params="${escapeHtml(JSON.stringify(s.scene.params))}" role="group" aria-label="${escapeHtml(`${live}: ${SCENES[s.scene.id].title}`)}"></div></div>`
     : '';
   return `<div class="slide-body"><div class="slide-text">${s.html}</div>${scene}</div><aside class="notes" hidden>${s.notesHtml}</aside>`;
 }
@@ -358,13 +377,24 @@ export function slidesPlugin(deck: DeckSource, { english = 'off' }: { english?: 
   const slides = (): Slide[] => (english === 'check' ? deck.checkEnglish() : deck.slides());
   const dir = path.join(deck.root, 'slides');
   const stylesheet = fileURLToPath(new URL('../styles/content.ts', import.meta.url));
+  /** The English index (every slide a chunk's, the first chapter's too) or one of its chunks. */
+  const englishModule = (id: string): string | null => {
+    slides(); // the Korean checked first (and the English with 'check')
+    const en = deck.englishSlides();
+    const { inline, parts } = splitParts(en);
+    const all = [{ from: 0, to: inline, name: en[0].file.replace(/^.*\//, '').replace(/\.md$/, '') }, ...parts];
+    if (id === CONTENT_INDEX_EN) return englishIndexSource(all, en);
+    const part = all.find((p) => partId(p, 'en') === id);
+    return part ? partSource(en.slice(part.from, part.to).map(renderEnglishContent), stylesheet) : null;
+  };
   return {
     name: 'orientation-slides',
     resolveId(id) {
-      return id === CONTENT_INDEX || isPartId(id) ? `\0${id}` : null;
+      return id === CONTENT_INDEX || id === CONTENT_INDEX_EN || isPartId(id) ? `\0${id}` : null;
     },
     load(id) {
       if (!id.startsWith('\0')) return null;
+      if (id === `\0${CONTENT_INDEX_EN}` || isEnglishPartId(id.slice(1))) return englishModule(id.slice(1));
       const { inline, parts } = splitParts(slides());
       if (id === `\0${CONTENT_INDEX}`) {
         // Inline slides that show formulas or code need the content stylesheet before the first paint.

@@ -1,10 +1,13 @@
 // The content source of the built deck: slide content the page does not carry comes from the
 // build's chapter chunks (src/build/content.ts), each imported once. A failed import (offline, a
 // blip) is not remembered, so the next request tries again.
-import { parts } from 'virtual:orientation-content';
+import { parts as koreanParts } from 'virtual:orientation-content';
 import type { ContentSource } from './deck';
 
-export function chunkContent(): ContentSource {
+/** The chunks of an index: slides [from, to) and the import of their content. */
+type Parts = readonly { from: number; to: number; load(): Promise<{ default: readonly string[] }> }[];
+
+export function chunkContent(parts: Parts = koreanParts): ContentSource {
   const loaded = new Map<number, Promise<readonly string[]>>();
   return async (index) => {
     const at = parts.findIndex((p) => index >= p.from && index < p.to);

@@ -6,7 +6,17 @@ import { describe, expect, it } from 'vitest';
 import vm from 'node:vm';
 import { Blob, Buffer as HbBuffer, Face, Font, shape } from 'harfbuzzjs';
 import { woff2 } from 'fonteditor-core';
-import { deckFace, deepLinkPreload, firstScreenText, fontPoints, fullFont, slideText, subset, unicodeRange } from '../../src/build/fonts';
+import {
+  deckFace,
+  deepLinkPreload,
+  firstScreenPreload,
+  firstScreenText,
+  fontPoints,
+  fullFont,
+  slideText,
+  subset,
+  unicodeRange,
+} from '../../src/build/fonts';
 
 /** The glyph advances and offsets (font units) of `text` as harfbuzz shapes it with `font` (an sfnt), in `language`. */
 function shaped(font: Uint8Array, text: string, language?: string): number[][] {
@@ -80,14 +90,10 @@ describe('the deck’s fonts', () => {
   });
 
   it("a deep link preloads the deck's fonts its own slide is drawn with, and a link into the first screen none", () => {
-    const preloaded = (hash: string) => {
+    const preloaded = (hash: string, lang = 'ko') => {
       const appended: { rel: string; href: string; as: string; crossOrigin: string | null }[] = [];
-      const document = {
-        createElement: () => ({ crossOrigin: null }),
-        head: { appendChild: (l: (typeof appended)[0]) => appended.push(l) },
-      };
       const script = /<script>([\s\S]*)<\/script>/.exec(deepLinkPreload({ './a.woff2': '0000110', './b.woff2': '0000010' }))![1];
-      vm.runInNewContext(script, { document, location: { hash } });
+      vm.runInNewContext(script, { document: fakeDocument(appended, lang), location: { hash } });
       return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' '));
     };
     expect(preloaded('#/5')).toEqual(['preload font  ./a.woff2']);
@@ -96,5 +102,26 @@ describe('the deck’s fonts', () => {
     expect(preloaded('#/2')).toEqual([]); // the first screen's own font is preloaded already
     expect(preloaded('')).toEqual([]);
     expect(preloaded('#/9999')).toEqual([]);
+    expect(preloaded('#/6', 'en')).toEqual([]); // the English deck's text uses none of them
+  });
+
+  it("the first screen's fonts are preloaded in a Korean window only", () => {
+    const preloaded = (lang: string) => {
+      const appended: { rel: string; href: string; as: string; crossOrigin: string | null }[] = [];
+      const script = /<script>([\s\S]*)<\/script>/.exec(firstScreenPreload(['./f-400.woff2', './f-700.woff2']))![1];
+      vm.runInNewContext(script, { document: fakeDocument(appended, lang) });
+      return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' '));
+    };
+    expect(preloaded('ko')).toEqual(['preload font  ./f-400.woff2', 'preload font  ./f-700.woff2']);
+    expect(preloaded('en')).toEqual([]);
   });
 });
+
+/** The little of `document` the head's font scripts use; links they append go to `appended`. */
+function fakeDocument(appended: unknown[], lang: string) {
+  return {
+    documentElement: { dataset: { lang } },
+    createElement: () => ({ crossOrigin: null }),
+    head: { appendChild: (l: unknown) => appended.push(l) },
+  };
+}
