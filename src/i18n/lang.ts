@@ -69,9 +69,3 @@ export function lang(): Lang {
   document.documentElement.dataset.lang = current;
   return current;
 }
-
-/** Stores `next` as this window's choice and reloads the page in it (same address, slide and step). */
-export function switchLang(next: Lang): void {
-  store(langKey(new URLSearchParams(location.search)), next);
-  location.replace(withoutLang(location.href));
-}

@@ -1,0 +1,132 @@
+// The English deck in the page (issue 28): `?lang=en` shows every slide's English and the shell in
+// English, lays out no Hangul and asks for none of the deck's Korean font files; E switches and
+// keeps slide, step, scene state and ink; the presenter window keeps its own language; the Korean
+// page is the build's as it was.
+import { expect } from 'vitest';
+import type { Page } from 'playwright-core';
+import { deckReady, deckUrl, describeBrowser, slideNumber, slideReady, test } from './harness';
+import { boxOf, drag, inkCount, path } from './pointer-input';
+
+const CUR = 'section[aria-current="page"]';
+const HANGUL = /[\u1100-\u11ff\u3130-\u318f\uac00-\ud7a3]/;
+/** The deck's own text fonts (src/build/fonts.ts), cut from Noto Sans KR. */
+const KOREAN_FONT = /^text-(?:first-screen|deck)-(400|700)-/;
+
+/**
+ * The shell's visible text with Hangul in it, outside what is not translated yet: live scenes
+ * (`.slide-scene`, src/scenes) and exercise cards (`.exercise`, src/exercises), which a later step
+ * translates, and text marked `lang="ko"` on purpose (a Korean term the English keeps).
+ */
+function hangulShown(page: Page): Promise<string[]> {
+  return page.evaluate((re) => {
+    const hangul = new RegExp(re);
+    const out: string[] = [];
+    const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+      const el = n.parentElement!;
+      if (!hangul.test(n.textContent ?? '') || el.closest('.slide-scene, .exercise, [lang="ko"], script, style')) continue;
+      if (!el.checkVisibility({ visibilityProperty: true, opacityProperty: false })) continue;
+      out.push(`${el.tagName.toLowerCase()}.${el.className}: ${n.textContent!.trim().slice(0, 60)}`);
+    }
+    return out;
+  }, HANGUL.source);
+}
+
+const title = (page: Page) => page.locator(`${CUR} h1, ${CUR} h2`).first().textContent();
+
+describeBrowser('the English deck', () => {
+  test('?lang=en shows the English slides and shell, lays out no Hangul and asks for no Korean font', async ({ decks }) => {
+    const { page } = await decks.page();
+    const fonts: string[] = [];
+    page.on('request', (r) => {
+      if (r.url().endsWith('.woff2')) fonts.push(r.url().split('/').pop()!);
+    });
+    await page.goto(deckUrl('#/1', '?lang=en'), { waitUntil: 'load' });
+    await deckReady(page);
+    await slideReady(page, 1);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
+    expect(await title(page)).toBe('About the Immersive Media Program');
+    // The address keeps no lang: a link made from it leaves each device its own choice.
+    expect(new URL(page.url()).searchParams.has('lang')).toBe(false);
+    expect(await page.title()).toBe('1 / 117 · About the Immersive Media Program — Representing orientation in 3D');
+    expect(await page.locator('footer, .progress').first().textContent()).not.toMatch(HANGUL);
+    expect(await hangulShown(page)).toEqual([]);
+    // Known slides, their titles as the PO gives them (slide shells too: the overview and title use them).
+    for (const [id, en] of [
+      ['matrix-2d', 'Matrix representation'],
+      ['axis-angle-rotate-vector', 'Rotating a vector with axis–angle'],
+      ['quat-multiply', 'Quaternion multiplication (concatenation)'],
+    ]) {
+      const n = await slideNumber(page, id);
+      expect(await page.locator(`section[data-id="${id}"]`).getAttribute('data-title')).toBe(en);
+      expect(await page.locator(`section[data-id="${id}"]`).getAttribute('aria-label')).toBe(`${n} / 117: ${en}`);
+      await page.evaluate((h) => (location.hash = h), `#/${n}`);
+      await slideReady(page, n);
+      expect(await title(page)).toBe(en);
+      expect(await hangulShown(page)).toEqual([]);
+    }
+    // The help list and the toolbar speak English.
+    await page.keyboard.press('?');
+    await page.locator('.help-dialog').waitFor();
+    expect(await page.locator('.help-dialog').textContent()).toContain('View in Korean');
+    expect(await hangulShown(page)).toEqual([]);
+    await page.keyboard.press('Escape');
+    const labels = await page.locator('.toolbar button').evaluateAll((bs) => bs.map((b) => b.getAttribute('aria-label') ?? ''));
+    expect(labels.filter((l) => HANGUL.test(l) && l !== '한국어 (E)')).toEqual([]);
+    expect(labels).toContain('한국어 (E)'); // the other language, by its own name
+    expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]);
+  });
+
+  test('E switches the language and keeps the slide, the step, the scene state and the ink', async ({ decks }) => {
+    const { page, context } = await decks.open('#/1');
+    const n = await slideNumber(page, 'axis-angle-rotate-vector');
+    await page.evaluate((h) => (location.hash = h), `#/${n}?theta=45`);
+    await slideReady(page, n);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('d');
+    const slide = await boxOf(page, CUR);
+    await drag(context, page, 'mouse', path(slide.at(0.1, 0.8), slide.at(0.4, 0.85)));
+    await expect.poll(() => inkCount(page, CUR)).toBe(1);
+    await page.keyboard.press('Escape');
+    const korean = await title(page);
+    await Promise.all([page.waitForEvent('load'), page.keyboard.press('e')]);
+    await deckReady(page);
+    await slideReady(page, n);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
+    expect(await title(page)).toBe('Rotating a vector with axis–angle');
+    expect(await page.evaluate(() => location.hash)).toBe(`#/${n}?theta=45`);
+    expect(await page.locator(`${CUR} .step.is-shown`).count()).toBe(2);
+    await expect.poll(() => inkCount(page, CUR)).toBe(1);
+    // And back.
+    await Promise.all([page.waitForEvent('load'), page.keyboard.press('e')]);
+    await deckReady(page);
+    await slideReady(page, n);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('ko');
+    expect(await title(page)).toBe(korean);
+    expect(await page.locator(`${CUR} .step.is-shown`).count()).toBe(2);
+    await expect.poll(() => inkCount(page, CUR)).toBe(1);
+  });
+
+  test('the presenter window keeps its own language; ?lang=ko brings the Korean back', async ({ decks }) => {
+    const { page } = await decks.open('#/1', { query: '?lang=en' });
+    expect(await title(page)).toBe('About the Immersive Media Program');
+    const { presenter } = await decks.openPresenter(page);
+    expect(await presenter.evaluate(() => document.documentElement.lang)).toBe('ko');
+    await Promise.all([presenter.waitForEvent('load'), presenter.keyboard.press('e')]);
+    await presenter.locator('.presenter').waitFor();
+    expect(await presenter.evaluate(() => document.documentElement.lang)).toBe('en');
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
+    // The presenter's E switched only itself: back to Korean there leaves the audience in English.
+    await Promise.all([presenter.waitForEvent('load'), presenter.keyboard.press('e')]);
+    await presenter.locator('.presenter').waitFor();
+    expect(await presenter.evaluate(() => document.documentElement.lang)).toBe('ko');
+    await page.reload();
+    await deckReady(page);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
+    await page.goto(deckUrl('#/1', '?lang=ko'), { waitUntil: 'load' });
+    await deckReady(page);
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('ko');
+    expect(await title(page)).toBe('실감사업단 소개');
+  });
+});
