@@ -40,6 +40,7 @@ import { lang } from './i18n/lang';
 import { englishContent } from './i18n/english-deck';
 import { LanguageSwitch } from './i18n/switch';
 import type { ContentSource } from './deck/deck';
+import { tr } from './i18n/text';
 
 /** Anything that adds listeners or DOM and takes them away again. */
 interface Destroyable {
@@ -100,7 +101,9 @@ function startPresenter({ params, deck, actions, keyboard, own }: Wiring): void 
   own(new NoticeController()); // the instructor sees storage and version notices here too
   const view = own(new PresenterView(deck, actions));
   // The skip link lands on the notes (the previews are pictures, hidden from screen readers).
-  own(new DocumentController(deck, '발표자 보기 — ', () => document.querySelector<HTMLElement>('.presenter-notes')));
+  own(
+    new DocumentController(deck, tr('발표자 보기 — ', 'Presenter view — '), () => document.querySelector<HTMLElement>('.presenter-notes')),
+  );
   const sync = own(new SyncController(deck, 'presenter'));
   own({ destroy: sync.onSnapshot((index, src, panel) => view.setSnapshot(index, src, panel)) });
   own(new BlackoutController(actions, sync, false));

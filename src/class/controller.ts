@@ -19,6 +19,7 @@ import { classRole, closeClass, isClassStorageEvent, openClass, presentedClass, 
 import type { LinkStatus } from './relay';
 import type { AnswerSink } from './poll';
 import type { LiveClass } from './live';
+import { tr } from '../i18n/text';
 
 export interface ClassContext {
   readonly deck: Deck;
@@ -60,8 +61,7 @@ export class ClassController {
     this.bar = document.createElement('div');
     this.bar.className = 'class-bar';
     this.bar.hidden = true;
-    this.bar.innerHTML =
-      '<span class="class-bar-text"></span> <button type="button" class="btn" data-class-follow data-class-action="class">따라가기</button>';
+    this.bar.innerHTML = `<span class="class-bar-text"></span> <button type="button" class="btn" data-class-follow data-class-action="class">${tr('따라가기', 'Follow')}</button>`;
     this.bar.addEventListener('click', this.onClick);
     this.chip.addEventListener('click', this.onClick);
     document.body.append(this.chip, this.bar);
@@ -74,16 +74,19 @@ export class ClassController {
               name: 'class',
               keys: ['c', 'C'],
               keyLabel: 'C',
-              label: '강의 따라가기',
-              help: '강의 따라가기 (발표자가 보는 슬라이드로)',
+              label: tr('강의 따라가기', 'Follow the lecture'),
+              help: tr('강의 따라가기 (발표자가 보는 슬라이드로)', 'Follow the lecture (back to the presenter’s slide)'),
               run: () => this.follow(true),
             }
           : {
               name: 'class',
               keys: ['c', 'C'],
               keyLabel: 'C',
-              label: '수업 열기',
-              help: '수업 열기: 학생들의 기기가 이 강의를 따라옵니다 (열려 있으면 학생 링크의 QR)',
+              label: tr('수업 열기', 'Open a class'),
+              help: tr(
+                '수업 열기: 학생들의 기기가 이 강의를 따라옵니다 (열려 있으면 학생 링크의 QR)',
+                'Open a class: students’ devices follow this lecture (while open: the students’ link as a QR code)',
+              ),
               icon: '<circle cx="7" cy="7" r="2.5"/><circle cx="14" cy="8" r="2"/><path d="M2.5 16c.5-3 2.3-4.5 4.5-4.5s4 1.5 4.5 4.5M11.5 12.5c.8-.8 1.6-1.2 2.5-1.2 1.8 0 3.2 1.3 3.5 4"/>',
               pressed: () => this.role?.role === 'presenter',
               run: () => this.openOrShow(),
@@ -94,8 +97,8 @@ export class ClassController {
       this.offs.push(
         ctx.actions.add({
           name: 'class-close',
-          label: '수업 닫기',
-          help: '수업 닫기 (학생 기기는 따라오지 않습니다)',
+          label: tr('수업 닫기', 'Close the class'),
+          help: tr('수업 닫기 (학생 기기는 따라오지 않습니다)', 'Close the class (students’ devices stop following)'),
           run: () => this.close(),
         }),
       );
@@ -145,7 +148,10 @@ export class ClassController {
     if (!relay)
       return raiseNotice({
         id: 'class-no-relay',
-        text: '수업 서버 주소가 없습니다. 주소에 ?relay=ws://서버:1234 를 붙여 여세요 (README의 "수업 열기").',
+        text: tr(
+          '수업 서버 주소가 없습니다. 주소에 ?relay=ws://서버:1234 를 붙여 여세요 (README의 "수업 열기").',
+          'No class server address. Open the deck with ?relay=ws://server:1234 (README, “A class on every device”).',
+        ),
       });
     this.setRole({ role: 'presenter', cls: openClass(relay) });
   }
@@ -206,7 +212,13 @@ export class ClassController {
     this.renderChip();
     if (s === 'offline' && !this.warnedOffline) {
       this.warnedOffline = true;
-      raiseNotice({ id: 'class-offline', text: '수업 서버에 연결할 수 없습니다 — 혼자 보기. 연결되면 저절로 다시 따라갑니다.' });
+      raiseNotice({
+        id: 'class-offline',
+        text: tr(
+          '수업 서버에 연결할 수 없습니다 — 혼자 보기. 연결되면 저절로 다시 따라갑니다.',
+          'Cannot reach the class server — viewing alone. It follows again by itself once connected.',
+        ),
+      });
     }
     if (s === 'connected') this.warnedOffline = false;
     if (s === 'refused')
@@ -214,8 +226,14 @@ export class ClassController {
         id: 'class-refused',
         text:
           this.role?.role === 'student'
-            ? '이 수업을 찾을 수 없습니다. 링크를 다시 확인하세요 — 혼자 보기.'
-            : '수업 서버가 이 수업을 받지 않습니다. 수업을 닫고 다시 여세요.',
+            ? tr(
+                '이 수업을 찾을 수 없습니다. 링크를 다시 확인하세요 — 혼자 보기.',
+                'This class was not found. Check the link — viewing alone.',
+              )
+            : tr(
+                '수업 서버가 이 수업을 받지 않습니다. 수업을 닫고 다시 여세요.',
+                'The class server refuses this class. Close the class and open it again.',
+              ),
       });
   }
 
@@ -229,24 +247,24 @@ export class ClassController {
     state.className = 'class-state';
     state.textContent =
       status === 'connected'
-        ? '수업 연결됨'
+        ? tr('수업 연결됨', 'Class connected')
         : status === 'refused'
-          ? '수업을 찾을 수 없음'
+          ? tr('수업을 찾을 수 없음', 'Class not found')
           : status === 'offline'
-            ? '수업 서버 끊김 — 혼자 보기'
-            : '수업 연결 중…';
+            ? tr('수업 서버 끊김 — 혼자 보기', 'Class server lost — viewing alone')
+            : tr('수업 연결 중…', 'Connecting to the class…');
     if (role.role === 'student') return this.chip.replaceChildren(state);
     const count = document.createElement('span');
     count.className = 'class-count';
-    count.append('학생 ');
+    count.append(tr('학생 ', 'Students: '));
     const n = document.createElement('b');
     n.dataset.classCount = '';
     n.textContent = String(this.count?.students ?? 0);
-    count.append(n, '명');
+    count.append(n, tr('명', ''));
     const following = document.createElement('span');
     following.className = 'class-following class-detail';
     following.dataset.classFollowing = '';
-    following.textContent = `따라오는 학생 ${this.count?.following ?? 0}명`;
+    following.textContent = tr(`따라오는 학생 ${this.count?.following ?? 0}명`, `${this.count?.following ?? 0} following`);
     const a = document.createElement('a');
     a.dataset.classLink = '';
     a.href = studentLink(role.cls);
@@ -263,8 +281,8 @@ export class ClassController {
       };
       // On an exercise slide: the class answers it (the poll's own panel takes over once it runs).
       const exercise = this.ctx.deck.section?.querySelector('[data-exercise]');
-      if (exercise && this.live) parts.push(button('poll', '답 모으기 (A)'));
-      parts.push(button('class-close', '수업 닫기'));
+      if (exercise && this.live) parts.push(button('poll', tr('답 모으기 (A)', 'Collect answers (A)')));
+      parts.push(button('class-close', tr('수업 닫기', 'Close the class')));
     }
     this.chip.replaceChildren(...parts);
   }
@@ -275,7 +293,7 @@ export class ClassController {
     this.bar.hidden = !show;
     if (!show || !p) return;
     const n = this.ctx.deck.indexFor(p.id, p.index) + 1;
-    this.bar.querySelector('.class-bar-text')!.textContent = `강의는 ${n}번 슬라이드 —`;
+    this.bar.querySelector('.class-bar-text')!.textContent = tr(`강의는 ${n}번 슬라이드 —`, `The lecture is on slide ${n} —`);
   }
 
   private unlink(): void {

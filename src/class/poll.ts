@@ -16,6 +16,7 @@ import { tally } from '../exercises/poll';
 import { makeProblem } from '../exercises/problems';
 import { plainText } from '../exercises/classify';
 import type { ClassLink } from './relay';
+import { tr } from '../i18n/text';
 
 /** What an exercise card needs to answer the class poll. */
 export interface AnswerSink {
@@ -58,7 +59,7 @@ export class PollController {
     this.view = document.createElement('section');
     this.view.className = 'class-poll';
     this.view.dataset.poll = '';
-    this.view.setAttribute('aria-label', '수업 답 모으기');
+    this.view.setAttribute('aria-label', tr('수업 답 모으기', 'Class answers'));
     this.view.hidden = true;
     this.view.addEventListener('click', this.onClick);
     document.body.append(this.view);
@@ -76,8 +77,11 @@ export class PollController {
           name: 'poll',
           keys: ['a', 'A'],
           keyLabel: 'A',
-          label: '답 모으기',
-          help: '답 모으기: 연습 문제 슬라이드에서 학생들의 답을 모아 셉니다 (다시 누르면 끝냄)',
+          label: tr('답 모으기', 'Collect answers'),
+          help: tr(
+            '답 모으기: 연습 문제 슬라이드에서 학생들의 답을 모아 셉니다 (다시 누르면 끝냄)',
+            'Collect answers: count the students’ answers on an exercise slide (press again to end)',
+          ),
           pressed: () => this.poll() !== null,
           run: () => this.toggle(),
         }),
@@ -85,8 +89,11 @@ export class PollController {
           name: 'poll-reveal',
           keys: ['r', 'R'],
           keyLabel: 'R',
-          label: '결과 보이기',
-          help: '답 모으기 결과를 화면과 학생들에게 보이기 / 숨기기',
+          label: tr('결과 보이기', 'Show results'),
+          help: tr(
+            '답 모으기 결과를 화면과 학생들에게 보이기 / 숨기기',
+            'Show or hide the answers on the screen and the students’ devices',
+          ),
           pressed: () => this.poll()?.shown === true,
           run: () => this.reveal(),
         }),
@@ -176,12 +183,14 @@ export class PollController {
   private render(p: PollState, r: PollResult): void {
     const title = document.createElement('h2');
     title.className = 'class-poll-title';
-    title.textContent = `답 모으기 — 응답 ${r.total}명`;
+    title.textContent = tr(`답 모으기 — 응답 ${r.total}명`, `Answers — ${r.total} responses`);
     const parts: Node[] = [title];
     if (this.o.presenterWindow) {
       const hint = document.createElement('p');
       hint.className = 'class-poll-hint';
-      hint.textContent = p.shown ? '화면과 학생들에게 보이는 중' : '화면과 학생들에게는 아직 숨김 (R로 보이기)';
+      hint.textContent = p.shown
+        ? tr('화면과 학생들에게 보이는 중', 'Shown on the screen and to the students')
+        : tr('화면과 학생들에게는 아직 숨김 (R로 보이기)', 'Not shown on the screen or to the students yet (R to show)');
       parts.push(hint);
     }
     if (this.o.presenterWindow && isExerciseId(p.exercise)) {
@@ -229,12 +238,12 @@ export class PollController {
       reveal.type = 'button';
       reveal.className = 'btn';
       reveal.dataset.pollAction = 'poll-reveal';
-      reveal.textContent = p.shown ? '결과 숨기기 (R)' : '결과 보이기 (R)';
+      reveal.textContent = p.shown ? tr('결과 숨기기 (R)', 'Hide results (R)') : tr('결과 보이기 (R)', 'Show results (R)');
       const end = document.createElement('button');
       end.type = 'button';
       end.className = 'btn';
       end.dataset.pollAction = 'poll';
-      end.textContent = '답 모으기 끝내기 (A)';
+      end.textContent = tr('답 모으기 끝내기 (A)', 'Stop collecting (A)');
       actions.append(reveal, end);
       parts.push(actions);
     }

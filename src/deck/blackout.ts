@@ -6,6 +6,7 @@ import type * as Y from 'yjs';
 import type { Actions } from './actions';
 import type { SyncController } from './sync';
 import { STAGE } from '../shared/stage';
+import { tr } from '../i18n/text';
 
 export class BlackoutController {
   private readonly cover: HTMLElement | null;
@@ -28,7 +29,7 @@ export class BlackoutController {
     if (this.cover) {
       this.cover.className = 'blackout';
       this.cover.hidden = true;
-      this.cover.setAttribute('aria-label', '화면 가림 (B 키로 해제)');
+      this.cover.setAttribute('aria-label', tr('화면 가림 (B 키로 해제)', 'Screen blacked out (press B to restore)'));
       this.cover.addEventListener('click', this.onClick);
       document.body.append(this.cover);
     }
@@ -37,8 +38,8 @@ export class BlackoutController {
         name: 'blackout',
         keys: ['b', 'B', '.'],
         keyLabel: 'B',
-        label: '화면 가리기',
-        help: '화면 가리기 (검은 화면)',
+        label: tr('화면 가리기', 'Black screen'),
+        help: tr('화면 가리기 (검은 화면)', 'Black out the screen'),
         pressed: () => this.active,
         run: () => this.toggle(),
       }),

@@ -4,6 +4,7 @@
 // slide left closes its boxes again. The box's text is in `.box-body` (src/build/markdown.ts).
 import type { Deck } from './deck';
 import type { Actions } from './actions';
+import { tr } from '../i18n/text';
 
 const BOXES = '.erratum, .added';
 
@@ -26,8 +27,8 @@ export class BoxesController {
         name: 'boxes',
         keys: ['i', 'I'],
         keyLabel: 'I',
-        label: '정정·추가 상자',
-        help: '정정·추가 상자 펼치기/접기 (현재 슬라이드)',
+        label: tr('정정·추가 상자', 'Corrections and additions'),
+        help: tr('정정·추가 상자 펼치기/접기 (현재 슬라이드)', 'Open or close the corrections and additions (this slide)'),
         run: () => this.toggleAll(),
       }),
       deck.onContent((i) => this.addChips(deck.sections[i])),

@@ -5,6 +5,7 @@
 import * as nav from './state';
 import type { DeckShape, DeckState } from './state';
 import { onIdle } from './idle';
+import { tr } from '../i18n/text';
 
 /**
  * Slide content, which may arrive after the page (src/build/content.ts). The contract every
@@ -23,7 +24,10 @@ import { onIdle } from './idle';
  */
 export type ContentSource = (index: number) => Promise<string>;
 
-const LOAD_FAILED = '이 슬라이드를 불러오지 못했습니다. 네트워크 연결을 확인해 주세요 — 다시 연결되면 자동으로 불러옵니다.';
+const LOAD_FAILED = tr(
+  '이 슬라이드를 불러오지 못했습니다. 네트워크 연결을 확인해 주세요 — 다시 연결되면 자동으로 불러옵니다.',
+  'This slide could not be loaded. Check your network connection — it loads by itself once you are back online.',
+);
 
 /**
  * Why the deck moved: controllers use it to avoid echoing a move back to where it came from.

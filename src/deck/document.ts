@@ -5,9 +5,10 @@
 // the link's own jump to `#deck`, which the hash controller would read as a bad slide address.
 import type { Deck } from './deck';
 import { hasMode, onMode } from './shell';
+import { tr } from '../i18n/text';
 
 /** The deck's short name after each slide's title in `document.title`. */
-export const DECK_NAME = '3차원 오리엔테이션';
+export const DECK_NAME = tr('3차원 오리엔테이션', 'Representing orientation in 3D');
 
 /** The window's title on slide `index` (0-based). */
 export function slideDocumentTitle(deck: Deck, index: number, prefix = ''): string {

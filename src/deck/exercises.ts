@@ -5,6 +5,7 @@ import type { Deck } from './deck';
 import { clearLoadError, showLoadError } from './retry';
 import { raiseNotice } from './notice';
 import type { AnswerSink } from '../class/poll';
+import { tr } from '../i18n/text';
 
 type ExercisesModule = typeof import('../exercises');
 
@@ -39,7 +40,7 @@ export class ExerciseController {
       mod = await (this.module ??= Promise.all([import('../exercises'), import('../styles/content')]).then(([m]) => m));
     } catch {
       this.module = null; // not remembered: the next visit tries again
-      for (const el of cards) showLoadError(el, '연습 문제를', () => void this.mountCurrent(all));
+      for (const el of cards) showLoadError(el, tr('연습 문제를', 'The exercise'), () => void this.mountCurrent(all));
       return;
     }
     for (const el of cards) {

@@ -8,6 +8,7 @@
 // (16:9 or 4:3, src/deck/scale.ts).
 import type { Deck } from './deck';
 import { onIdle } from './idle';
+import { tr } from '../i18n/text';
 
 const MIN_FIT = 0.7;
 /** A text slide whose content fills less than GROW_BELOW of its frame gets larger type, up to MAX_GROW, filling at most GROW_TO. */
@@ -84,7 +85,7 @@ export class FitController {
       if (scrolls && !el.hasAttribute('tabindex')) {
         el.tabIndex = 0;
         el.setAttribute('role', 'region');
-        el.setAttribute('aria-label', '스크롤 영역');
+        el.setAttribute('aria-label', tr('스크롤 영역', 'Scrollable area'));
         this.regions.add(el);
       }
     });

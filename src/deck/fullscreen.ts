@@ -1,5 +1,6 @@
 // Fullscreen controller (F, or the toolbar): the whole page fullscreen, and back.
 import type { Actions } from './actions';
+import { tr } from '../i18n/text';
 
 export class FullscreenController {
   private readonly offAction: () => void;
@@ -10,7 +11,7 @@ export class FullscreenController {
       name: 'fullscreen',
       keys: ['f', 'F'],
       keyLabel: 'F',
-      label: '전체 화면',
+      label: tr('전체 화면', 'Fullscreen'),
       icon: '<path d="M3 8V3h5M12 3h5v5M17 12v5h-5M8 17H3v-5"/>',
       pressed: () => !!document.fullscreenElement,
       run: () => this.toggle(),

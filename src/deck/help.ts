@@ -4,6 +4,7 @@
 // keys off for this device (the toolbar, the arrows and Esc still work).
 import type { Actions } from './actions';
 import type { KeyboardController } from './keyboard';
+import { tr } from '../i18n/text';
 
 export class HelpController {
   private readonly dialog: HTMLDialogElement;
@@ -29,14 +30,25 @@ export class HelpController {
     this.dialog.setAttribute('aria-labelledby', 'help-title');
     this.table = document.createElement('table');
     // The title takes the focus when it opens (not the 닫기 button at the end: the list would open scrolled to its bottom).
-    const title = Object.assign(document.createElement('h2'), { id: 'help-title', textContent: '단축키', tabIndex: -1, autofocus: true });
-    const close = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: '닫기' });
+    const title = Object.assign(document.createElement('h2'), {
+      id: 'help-title',
+      textContent: tr('단축키', 'Keyboard shortcuts'),
+      tabIndex: -1,
+      autofocus: true,
+    });
+    const close = Object.assign(document.createElement('button'), { type: 'button', className: 'btn', textContent: tr('닫기', 'Close') });
     close.addEventListener('click', this.onClose);
     this.characterKeys = Object.assign(document.createElement('input'), { type: 'checkbox', id: 'help-character-keys' });
     this.characterKeys.addEventListener('change', this.onCharacterKeys);
     const toggle = document.createElement('label');
     toggle.className = 'help-toggle';
-    toggle.append(this.characterKeys, ' 한 글자 단축키 사용 (끄면 화살표·PageUp·PageDown·Space·Home·End·Esc와 도구 막대만)');
+    toggle.append(
+      this.characterKeys,
+      tr(
+        ' 한 글자 단축키 사용 (끄면 화살표·PageUp·PageDown·Space·Home·End·Esc와 도구 막대만)',
+        ' Single-character shortcuts (when off: only the arrows, PageUp, PageDown, Space, Home, End, Esc and the toolbar)',
+      ),
+    );
     this.dialog.addEventListener('close', this.onClosed);
     this.dialog.append(title, toggle, this.table, close);
     document.body.append(this.dialog);
@@ -45,7 +57,7 @@ export class HelpController {
         name: 'help',
         keys: ['?', 'h', 'H'],
         keyLabel: '? H',
-        label: '단축키 도움말',
+        label: tr('단축키 도움말', 'Keyboard shortcuts'),
         icon: '<circle cx="10" cy="10" r="7.5"/><path d="M7.8 7.6a2.3 2.3 0 1 1 3.3 2.1c-.7.4-1.1.9-1.1 1.7v.4"/><circle cx="10" cy="14.6" r=".6" fill="currentColor"/>',
         run: () => this.toggle(),
       }),
@@ -69,12 +81,12 @@ export class HelpController {
     ];
     this.table.replaceChildren();
     for (const r of rows) {
-      const tr = this.table.insertRow();
+      const row = this.table.insertRow();
       const k = document.createElement('th');
       k.scope = 'row';
       k.append(...r.keyLabel.split(' ').map((p) => Object.assign(document.createElement('kbd'), { textContent: p })));
-      tr.append(k);
-      tr.insertCell().textContent = r.help;
+      row.append(k);
+      row.insertCell().textContent = r.help;
     }
   }
 

@@ -5,6 +5,7 @@
 // Space, Home/End, Esc and Ctrl combinations always work.
 import type { Deck } from './deck';
 import { keyName, type Actions } from './actions';
+import { tr } from '../i18n/text';
 
 /** Where the device's choice is kept: 'off' when one-character keys are turned off. */
 const CHARACTER_KEYS = 'orientation-character-keys';
@@ -39,7 +40,10 @@ export class KeyboardController {
     this.badge.hidden = true;
     this.badge.setAttribute('aria-hidden', 'true');
     document.body.append(this.badge);
-    this.offHelp = actions.describe({ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' });
+    this.offHelp = actions.describe({
+      keyLabel: tr('숫자 + Enter', 'Number + Enter'),
+      help: tr('해당 번호의 슬라이드로 이동', 'Go to that slide'),
+    });
     window.addEventListener('keydown', this.onKey);
   }
 

@@ -4,6 +4,7 @@
 // `deck-notice` event on document, which the NoticeController (created by main.ts) shows. A
 // notice id is shown once at a time; raising it again while it is open changes nothing.
 import './status.css';
+import { tr } from '../i18n/text';
 
 export interface Notice {
   /** Identifies the notice: the same id is never shown twice at once. */
@@ -46,7 +47,7 @@ export class NoticeController {
       const run = n.action.run;
       el.append(button(n.action.label, 'btn deck-notice-action', () => run()));
     }
-    el.append(button('닫기', 'btn deck-notice-close', () => this.dismiss(n.id)));
+    el.append(button(tr('닫기', 'Close'), 'btn deck-notice-close', () => this.dismiss(n.id)));
     this.shown.set(n.id, el);
     this.root.append(el);
   }

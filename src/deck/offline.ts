@@ -14,6 +14,7 @@
 import { raiseNotice } from './notice';
 import { whenIdle } from './idle';
 import { DECK_VERSION } from './deck-version';
+import { tr } from '../i18n/text';
 
 /** Longest wait for the current slide's scene before registering anyway. */
 const SETTLE_MAX_MS = 15_000;
@@ -93,8 +94,11 @@ function versionCheck(signal: AbortSignal): () => void {
         offered = server.version;
         raiseNotice({
           id: 'new-version',
-          text: '새 버전이 있습니다. 새로 고침하면 이 슬라이드에서 새 버전이 열립니다.',
-          action: { label: '새로 고침', run: () => reloadOnto(server.slides) },
+          text: tr(
+            '새 버전이 있습니다. 새로 고침하면 이 슬라이드에서 새 버전이 열립니다.',
+            'A new version is available. Reload to open it on this slide.',
+          ),
+          action: { label: tr('새로 고침', 'Reload'), run: () => reloadOnto(server.slides) },
         });
       }
     } while (again);

@@ -6,6 +6,7 @@ import type { Deck } from './deck';
 import type { Actions } from './actions';
 import type { KeyboardController } from './keyboard';
 import { slideThumbnail } from './thumbnail';
+import { tr } from '../i18n/text';
 
 export class OverviewController {
   private readonly layer: HTMLDialogElement;
@@ -37,17 +38,23 @@ export class OverviewController {
         name: 'overview',
         keys: ['o', 'O'],
         keyLabel: 'O',
-        label: '전체 보기',
-        help: '전체 보기 (슬라이드 목록)',
+        label: tr('전체 보기', 'Overview'),
+        help: tr('전체 보기 (슬라이드 목록)', 'Overview (all slides)'),
         icon: grid,
         run: () => this.toggle(),
       }),
-      actions.add({ name: 'escape', keys: ['Escape'], keyLabel: 'Esc', label: '전체 보기 / 열린 창 닫기', run: () => this.toggle() }),
+      actions.add({
+        name: 'escape',
+        keys: ['Escape'],
+        keyLabel: 'Esc',
+        label: tr('전체 보기 / 열린 창 닫기', 'Overview / close what is open'),
+        run: () => this.toggle(),
+      }),
     ];
     this.layer = document.createElement('dialog');
     this.layer.className = 'overview';
     this.layer.hidden = true;
-    this.layer.setAttribute('aria-label', '전체 보기: 슬라이드 목록');
+    this.layer.setAttribute('aria-label', tr('전체 보기: 슬라이드 목록', 'Overview: all slides'));
     this.grid = document.createElement('div');
     this.grid.className = 'overview-grid';
     this.layer.append(this.grid);

@@ -6,6 +6,7 @@ import type { Actions } from './actions';
 import { setMode } from './shell';
 import { slideThumbnail, type SceneSnapshot } from './thumbnail';
 import { SLIDE_WIDTH } from './scale';
+import { tr } from '../i18n/text';
 
 const pad = (n: number): string => String(n).padStart(2, '0');
 /** Scene pictures kept: enough for going back a few slides; each is bounded by the sync controller. */
@@ -51,16 +52,16 @@ export class PresenterView {
     this.root.innerHTML = `
       <header class="presenter-bar">
         <span class="presenter-counter" aria-live="polite"></span>
-        <span class="presenter-timer" role="timer" aria-label="경과 시간">00:00:00</span>
-        <button type="button" class="btn" data-action="pause">일시정지</button>
-        <button type="button" class="btn" data-action="reset">타이머 초기화</button>
-        <span class="presenter-clock" aria-label="현재 시각"></span>
-        <button type="button" class="btn" data-action="prev" aria-label="이전">◀</button>
-        <button type="button" class="btn" data-action="next" aria-label="다음">▶</button>
+        <span class="presenter-timer" role="timer" aria-label="${tr('경과 시간', 'Elapsed time')}">00:00:00</span>
+        <button type="button" class="btn" data-action="pause">${tr('일시정지', 'Pause')}</button>
+        <button type="button" class="btn" data-action="reset">${tr('타이머 초기화', 'Reset timer')}</button>
+        <span class="presenter-clock" aria-label="${tr('현재 시각', 'Current time')}"></span>
+        <button type="button" class="btn" data-action="prev" aria-label="${tr('이전', 'Previous')}">◀</button>
+        <button type="button" class="btn" data-action="next" aria-label="${tr('다음', 'Next')}">▶</button>
       </header>
-      <section class="presenter-current" aria-label="현재 슬라이드"><h2 class="presenter-label">현재</h2><div class="presenter-frame"></div></section>
-      <section class="presenter-next" aria-label="다음 슬라이드"><h2 class="presenter-label">다음</h2><div class="presenter-frame"></div></section>
-      <section class="presenter-notes" aria-label="발표자 노트"><h2 class="presenter-label">노트</h2><div class="presenter-notes-body"></div></section>`;
+      <section class="presenter-current" aria-label="${tr('현재 슬라이드', 'Current slide')}"><h2 class="presenter-label">${tr('현재', 'Current')}</h2><div class="presenter-frame"></div></section>
+      <section class="presenter-next" aria-label="${tr('다음 슬라이드', 'Next slide')}"><h2 class="presenter-label">${tr('다음', 'Next')}</h2><div class="presenter-frame"></div></section>
+      <section class="presenter-notes" aria-label="${tr('발표자 노트', 'Speaker notes')}"><h2 class="presenter-label">${tr('노트', 'Notes')}</h2><div class="presenter-notes-body"></div></section>`;
     const q = <T extends HTMLElement>(s: string) => this.root.querySelector<T>(s)!;
     this.current = q('.presenter-current .presenter-frame');
     this.upcoming = q('.presenter-next .presenter-frame');
@@ -87,7 +88,7 @@ export class PresenterView {
     void this.deck.ensureContent(index + 1);
     const total = this.deck.count;
     this.counter.textContent =
-      `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · 단계 ${step}/${this.deck.shape.steps[index]}` : '');
+      `${index + 1} / ${total}` + (this.deck.shape.steps[index] ? ` · ${tr('단계', 'step')} ${step}/${this.deck.shape.steps[index]}` : '');
     const cur = slideThumbnail(this.deck.sections[index], this.snapshots.get(index));
     cur.querySelectorAll<HTMLElement>('.step').forEach((el) => el.classList.toggle('is-shown', Number(el.dataset.step) <= step));
     // The overlays stay attached (a pen drawing on the preview keeps its pointer capture).
@@ -96,17 +97,24 @@ export class PresenterView {
     this.upcoming.replaceChildren(
       index + 1 < total
         ? slideThumbnail(this.deck.sections[index + 1], this.snapshots.get(index + 1))
-        : Object.assign(document.createElement('p'), { className: 'presenter-end', textContent: '마지막 슬라이드입니다' }),
+        : Object.assign(document.createElement('p'), {
+            className: 'presenter-end',
+            textContent: tr('마지막 슬라이드입니다', 'This is the last slide'),
+          }),
     );
     const section = this.deck.sections[index];
     const notes = section.querySelector('aside.notes');
-    this.notes.innerHTML = notes ? notes.innerHTML : this.deck.hasContent(index) ? '<p>노트 없음</p>' : '';
+    this.notes.innerHTML = notes ? notes.innerHTML : this.deck.hasContent(index) ? tr('<p>노트 없음</p>', '<p>No notes</p>') : '';
     // The room sees a 정정/추가 box as its tag: its whole text is here, after the notes.
     for (const box of Array.from(section.querySelectorAll('.erratum, .added'))) {
       const body = box.querySelector('.box-body');
       if (!body) continue;
       const copy = Object.assign(document.createElement('div'), { className: `presenter-box ${box.className}` });
-      copy.append(Object.assign(document.createElement('strong'), { textContent: box.classList.contains('erratum') ? '정정' : '추가' }));
+      copy.append(
+        Object.assign(document.createElement('strong'), {
+          textContent: box.classList.contains('erratum') ? tr('정정', 'Correction') : tr('추가', 'Addition'),
+        }),
+      );
       copy.insertAdjacentHTML('beforeend', body.innerHTML);
       this.notes.append(copy);
     }
@@ -156,7 +164,7 @@ export class PresenterView {
       this.started += performance.now() - this.pausedAt;
       this.pausedAt = null;
     }
-    this.pauseBtn.textContent = this.pausedAt === null ? '일시정지' : '계속';
+    this.pauseBtn.textContent = this.pausedAt === null ? tr('일시정지', 'Pause') : tr('계속', 'Resume');
     this.updateClock();
   }
 

@@ -8,6 +8,7 @@ import { setMode } from './shell';
 import type { SceneController } from './scenes';
 import type { ExerciseController } from './exercises';
 import type { FitController } from './fit';
+import { tr } from '../i18n/text';
 
 export class PrintController {
   private readonly offAction: () => void;
@@ -31,8 +32,8 @@ export class PrintController {
       name: 'print',
       keys: ['Ctrl+p', 'Ctrl+P'],
       keyLabel: 'Ctrl+P',
-      label: '인쇄 / PDF',
-      help: '인쇄 / PDF (슬라이드당 한 쪽)',
+      label: tr('인쇄 / PDF', 'Print / PDF'),
+      help: tr('인쇄 / PDF (슬라이드당 한 쪽)', 'Print / PDF (one page per slide)'),
       whileTyping: true,
       run: () => void this.print(),
     });

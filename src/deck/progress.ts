@@ -3,6 +3,7 @@
 // step's text ("단계 2 / 3: …"), since a step not yet shown is hidden from screen readers too
 // (visibility: hidden); a step taken back says only where the slide is ("단계 1 / 3").
 import type { Deck } from './deck';
+import { tr } from '../i18n/text';
 
 /** The most characters of a revealed step read out (the rest is there to read on). */
 const STEP_TEXT_MAX = 160;
@@ -49,11 +50,15 @@ export class ProgressController {
     const chapter = this.deck.sections[index].dataset.chapter ?? '';
     if (this.chapter.textContent !== chapter) this.chapter.textContent = chapter; // unchanged text is not laid out again
     this.counter.textContent = `${n} / ${total}`;
-    if (announce) this.announcer.textContent = `슬라이드 ${n} / ${total}: ${this.deck.title(index)}`;
+    if (announce)
+      this.announcer.textContent = tr(
+        `슬라이드 ${n} / ${total}: ${this.deck.title(index)}`,
+        `Slide ${n} / ${total}: ${this.deck.title(index)}`,
+      );
   }
 
   private announceStep(index: number, step: number, revealed: boolean): void {
-    const where = `단계 ${step} / ${this.deck.shape.steps[index]}`;
+    const where = tr(`단계 ${step} / ${this.deck.shape.steps[index]}`, `Step ${step} / ${this.deck.shape.steps[index]}`);
     const shown = revealed
       ? Array.from(this.deck.sections[index].querySelectorAll<HTMLElement>(`.step[data-step="${step}"]`))
           .map(spokenText)

@@ -10,6 +10,7 @@ import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
 import { exposeForTests } from './test-hook';
 import type { FirstInteraction } from './interaction';
 import { whenIdle } from './idle';
+import { tr } from '../i18n/text';
 
 type RuntimeModule = typeof import('../scenes/runtime');
 type UrlStateModule = typeof import('../scenes/url-state');
@@ -209,7 +210,7 @@ export class SceneController {
       const btn = Object.assign(document.createElement('button'), {
         type: 'button',
         className: 'btn scene-start',
-        textContent: '▶ 장면 시작',
+        textContent: tr('▶ 장면 시작', '▶ Start the scene'),
       });
       btn.addEventListener('click', () => gate.fire());
       el.append(btn);
@@ -242,7 +243,7 @@ export class SceneController {
 
   /** The scene of `el` could not be loaded: say so, with a retry. */
   private failed(el: HTMLElement): void {
-    showLoadError(el, '장면을', () => this.schedule());
+    showLoadError(el, tr('장면을', 'The scene'), () => this.schedule());
   }
 
   private baseParams(el: HTMLElement, id: SceneId, url: UrlStateModule): SceneParams {

@@ -24,6 +24,7 @@ import { DECK_VERSION } from './deck-version';
 import { InkDoc } from './ink/doc';
 import { WindowProvider, type Port } from '../shared/provider';
 import { parsePosition, STAGE, type Position } from '../shared/stage';
+import { tr } from '../i18n/text';
 
 /** What each window says of itself in the awareness (tools add their own fields: `ink`, `pointer`). */
 export interface WindowState {
@@ -138,8 +139,11 @@ export class Session {
     this.warnedVersion = true;
     raiseNotice({
       id: 'other-version',
-      text: '다른 창에 이 덱의 다른 버전이 열려 있어 그 창을 따라가지 않습니다. 새로 고침하면 같은 버전이 됩니다.',
-      action: { label: '새로 고침', run: () => location.reload() },
+      text: tr(
+        '다른 창에 이 덱의 다른 버전이 열려 있어 그 창을 따라가지 않습니다. 새로 고침하면 같은 버전이 됩니다.',
+        'Another window has a different version of this deck open, so this one does not follow it. Reload to get the same version.',
+      ),
+      action: { label: tr('새로 고침', 'Reload'), run: () => location.reload() },
     });
   }
 

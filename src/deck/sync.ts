@@ -13,6 +13,7 @@ import type { HashController } from './hash';
 import type { Session } from './session';
 import type { YMessage } from '../shared/provider';
 import { whenIdle } from './idle';
+import { tr } from '../i18n/text';
 
 /** Delivers the latest pushed value once per animation frame (or after `fallbackMs` where frames stop, e.g. a hidden tab). */
 export class Coalescer<T> {
@@ -238,8 +239,8 @@ export function presenterAction(): Action {
     name: 'presenter',
     keys: ['s', 'S'],
     keyLabel: 'S',
-    label: '발표자 창',
-    help: '발표자 창 열기',
+    label: tr('발표자 창', 'Presenter window'),
+    help: tr('발표자 창 열기', 'Open the presenter window'),
     icon: '<rect x="2" y="3" width="16" height="10" rx="1"/><path d="M10 13v4M6 17h8"/>',
     run: () => void openPresenter(),
   };

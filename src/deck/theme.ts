@@ -3,6 +3,7 @@
 // the choice is kept. Whoever draws with the theme's colours (the scene runtime) subscribes with
 // `onChange`. The converter page uses it too, without an action table.
 import type { Actions } from './actions';
+import { tr } from '../i18n/text';
 
 const KEY = 'orientation:theme';
 
@@ -36,8 +37,8 @@ export class ThemeController {
         name: 'theme',
         keys: ['t', 'T'],
         keyLabel: 'T',
-        label: '테마 전환',
-        help: '밝은/어두운 테마 전환',
+        label: tr('테마 전환', 'Switch theme'),
+        help: tr('밝은/어두운 테마 전환', 'Switch between light and dark theme'),
         icon: '<circle cx="10" cy="10" r="7"/><path d="M10 3a7 7 0 0 1 0 14z" fill="currentColor"/>',
         run: () => this.toggle(),
       }) ?? (() => {});

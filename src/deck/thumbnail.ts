@@ -2,6 +2,7 @@
 // placeholder (or their last snapshot, or the copy of their whole panel the audience sent),
 // exercises and ids are stripped so nothing is duplicated.
 import { panelFromHtml } from './panel-html';
+import { tr } from '../i18n/text';
 
 /** What the audience window last sent of a slide's scene: its picture, and the copy of its panel (HTML). */
 export interface SceneSnapshot {
@@ -35,13 +36,13 @@ export function slideThumbnail(section: HTMLElement, snapshot?: SceneSnapshot): 
     ph.className = 'scene-placeholder';
     const src = snapshot?.src ?? host.querySelector<HTMLImageElement>('img.scene-snapshot')?.src;
     if (src) ph.append(Object.assign(document.createElement('img'), { src, alt: '' }));
-    else ph.textContent = host.getAttribute('aria-label') ?? '라이브 장면';
+    else ph.textContent = host.getAttribute('aria-label') ?? tr('라이브 장면', 'Live scene');
     host.replaceWith(ph);
   });
   body.querySelectorAll('[data-exercise]').forEach((el) => {
     const ph = document.createElement('div');
     ph.className = 'exercise-placeholder';
-    ph.textContent = '연습 문제';
+    ph.textContent = tr('연습 문제', 'Exercise');
     el.replaceWith(ph);
   });
   body.setAttribute('aria-hidden', 'true');

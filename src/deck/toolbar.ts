@@ -3,6 +3,7 @@
 // width is the page's `--toolbar-width`, so the footer's counter sits beside it, never under it;
 // the room it takes at the window's bottom is `--toolbar-height` (the presenter's notes end above it).
 import { titleOf, type Action, type Actions } from './actions';
+import { tr } from '../i18n/text';
 
 /** A 20×20 line icon (no icon font, no emoji: it must render with the bundled fonts alone). */
 const svg = (paths: string): string =>
@@ -29,7 +30,7 @@ export class Toolbar {
   ) {
     this.nav = document.createElement('nav');
     this.nav.className = 'toolbar';
-    this.nav.setAttribute('aria-label', '슬라이드 조작');
+    this.nav.setAttribute('aria-label', tr('슬라이드 조작', 'Slide controls'));
     this.nav.addEventListener('click', this.onClick);
     this.offChange = actions.onChange((name) => {
       const btn = this.buttons.get(name);

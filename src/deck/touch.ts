@@ -1,6 +1,7 @@
 // Touch controller: a horizontal swipe runs the next or previous action. Drags that start inside
 // a scene, an exercise or a form control belong to them, not to the deck.
 import type { Actions } from './actions';
+import { tr } from '../i18n/text';
 
 const MIN_DISTANCE = 50;
 const NO_SWIPE = '.scene-host, .exercise, input, textarea, select, button, .lil-gui, pre';
@@ -29,7 +30,10 @@ export class TouchController {
   ) {
     root.addEventListener('touchstart', this.onStart, { passive: true });
     root.addEventListener('touchend', this.onEnd, { passive: true });
-    this.offHelp = actions.describe({ keyLabel: '스와이프', help: '터치 화면에서 이전/다음' });
+    this.offHelp = actions.describe({
+      keyLabel: tr('스와이프', 'Swipe'),
+      help: tr('터치 화면에서 이전/다음', 'Previous / next on a touch screen'),
+    });
   }
 
   destroy(): void {

@@ -58,6 +58,7 @@ let current: Lang | null = null;
  */
 export function lang(): Lang {
   if (current) return current;
+  if (typeof location === 'undefined') return 'ko'; // no page (a unit test in Node): the source language
   const search = new URLSearchParams(location.search);
   const key = langKey(search);
   current = decideLang(search, readStored(key));

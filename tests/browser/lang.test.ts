@@ -4,7 +4,7 @@
 // page is the build's as it was.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { deckReady, deckUrl, describeBrowser, slideNumber, slideReady, test } from './harness';
+import { deckReady, deckUrl, describeBrowser, sceneSlides, slideNumber, slideReady, test } from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -51,6 +51,27 @@ describeBrowser('the English deck', () => {
     expect(await page.title()).toBe('1 / 117 · About the Immersive Media Program — Representing orientation in 3D');
     expect(await page.locator('footer, .progress').first().textContent()).not.toMatch(HANGUL);
     expect(await hangulShown(page)).toEqual([]);
+    // The help list and the toolbar speak English.
+    await page.keyboard.press('?');
+    await page.locator('.help-dialog').waitFor();
+    expect(await page.locator('.help-dialog').textContent()).toContain('View in Korean');
+    expect(await hangulShown(page)).toEqual([]);
+    await page.keyboard.press('Escape');
+    const labels = await page.locator('.toolbar button').evaluateAll((bs) => bs.map((b) => b.getAttribute('aria-label') ?? ''));
+    expect(labels.filter((l) => HANGUL.test(l) && l !== '한국어 (E)')).toEqual([]);
+    expect(labels).toContain('한국어 (E)'); // the other language, by its own name
+    // Every slide before the first live scene, and not its neighbour (which lays the scene's slide out
+    // ahead, src/deck/deck.ts is-near): English text, none of the deck's Korean fonts. A scene's Korean
+    // labels still need them, until the scenes are translated.
+    const firstScene = Math.min(...(await sceneSlides(page)).map((s) => s.slide));
+    for (let n = 2; n < firstScene - 1; n++) {
+      await page.evaluate((h) => (location.hash = h), `#/${n}`);
+      await slideReady(page, n);
+      expect(await hangulShown(page), `slide ${n}`).toEqual([]);
+    }
+    await page.evaluate(() => document.fonts.ready);
+    expect(firstScene).toBeGreaterThan(10);
+    expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]);
     // Known slides, their titles as the PO gives them (slide shells too: the overview and title use them).
     for (const [id, en] of [
       ['matrix-2d', 'Matrix representation'],
@@ -65,16 +86,6 @@ describeBrowser('the English deck', () => {
       expect(await title(page)).toBe(en);
       expect(await hangulShown(page)).toEqual([]);
     }
-    // The help list and the toolbar speak English.
-    await page.keyboard.press('?');
-    await page.locator('.help-dialog').waitFor();
-    expect(await page.locator('.help-dialog').textContent()).toContain('View in Korean');
-    expect(await hangulShown(page)).toEqual([]);
-    await page.keyboard.press('Escape');
-    const labels = await page.locator('.toolbar button').evaluateAll((bs) => bs.map((b) => b.getAttribute('aria-label') ?? ''));
-    expect(labels.filter((l) => HANGUL.test(l) && l !== '한국어 (E)')).toEqual([]);
-    expect(labels).toContain('한국어 (E)'); // the other language, by its own name
-    expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]);
   });
 
   test('E switches the language and keeps the slide, the step, the scene state and the ink', async ({ decks }) => {

@@ -13,10 +13,11 @@ import type { Role, SyncController } from '../sync';
 import { setMode } from '../shell';
 import { parseSlideId, STAGE } from '../../shared/stage';
 import type * as Y from 'yjs';
+import { tr } from '../../i18n/text';
 
 /** The button's name stays; aria-pressed says whether it is on (the tooltip says what a press does). */
-const LABEL = '장면 크게 보기 (Z)';
-const TITLE_OFF = '장면 원래 크기로 (Z 또는 Esc)';
+const LABEL = tr('장면 크게 보기 (Z)', 'Enlarge the scene (Z)');
+const TITLE_OFF = tr('장면 원래 크기로 (Z 또는 Esc)', 'Scene back to its size (Z or Esc)');
 // A 20×20 line icon like the toolbar's: four corners out, or in.
 const ICON_ON = '<path d="M3 8V3h5M12 3h5v5M17 12v5h-5M8 17H3v-5"/>';
 const ICON_OFF = '<path d="M8 3v5H3M17 8h-5V3M12 17v-5h5M3 12h5v5"/>';
@@ -51,8 +52,11 @@ export class FocusController {
         name: 'focus',
         keys: ['z', 'Z'],
         keyLabel: 'Z',
-        label: '장면 크게 보기',
-        help: '장면 크게 보기: 장면이 슬라이드 전체를 채움 (Esc 또는 Z 로 돌아오기)',
+        label: tr('장면 크게 보기', 'Enlarge the scene'),
+        help: tr(
+          '장면 크게 보기: 장면이 슬라이드 전체를 채움 (Esc 또는 Z 로 돌아오기)',
+          'Enlarge the scene: it fills the whole slide (Esc or Z to return)',
+        ),
         pressed: () => this.on,
         run: () => this.toggle(),
       }),

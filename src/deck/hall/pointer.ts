@@ -10,6 +10,7 @@ import type { Awareness } from 'y-protocols/awareness';
 import type { SyncController } from '../sync';
 import { framePoint } from '../frame';
 import type { PointerView } from './pointer-view';
+import { tr } from '../../i18n/text';
 
 export interface PointerState {
   laser: boolean;
@@ -73,8 +74,8 @@ export class PointerController {
         name: 'laser',
         keys: ['l', 'L'],
         keyLabel: 'L',
-        label: '레이저 포인터',
-        help: '레이저 포인터 (발표자 창의 현재 슬라이드 위에서도)',
+        label: tr('레이저 포인터', 'Laser pointer'),
+        help: tr('레이저 포인터 (발표자 창의 현재 슬라이드 위에서도)', 'Laser pointer (also over the presenter window’s current slide)'),
         icon: '<circle cx="7" cy="13" r="3" fill="currentColor"/><path d="M11 9l5-5M12 13h5M7 8V3"/>',
         pressed: () => this.state.laser,
         run: () => this.toggleLaser(),
@@ -84,8 +85,8 @@ export class PointerController {
         name: 'spotlight',
         keys: SPOT_KEYS,
         keyLabel: 'X',
-        label: '스포트라이트',
-        help: '스포트라이트: 누르고 있는 동안 포인터 주변만 밝게',
+        label: tr('스포트라이트', 'Spotlight'),
+        help: tr('스포트라이트: 누르고 있는 동안 포인터 주변만 밝게', 'Spotlight: while held, only the area around the pointer stays lit'),
         run: () => this.spotlight(true),
       }),
       sync.withSession(({ provider: { awareness } }) => {

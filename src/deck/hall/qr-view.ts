@@ -7,6 +7,7 @@
 import './qr.css';
 import { encode } from 'uqr';
 import type { KeyboardController } from '../keyboard';
+import { tr } from '../../i18n/text';
 
 /**
  * The most UTF-8 bytes a code holds: uqr at error-correction level M, version 40, in byte mode
@@ -57,12 +58,18 @@ export function qrContent(href: string): QrContent {
 }
 
 const TITLE = {
-  full: '휴대폰 카메라로 스캔하면 지금 화면이 열립니다',
-  short: '휴대폰 카메라로 스캔하면 이 슬라이드가 열립니다',
-  none: '주소가 너무 길어 QR 코드로 만들 수 없습니다',
+  full: tr('휴대폰 카메라로 스캔하면 지금 화면이 열립니다', 'Scan with a phone camera to open this view'),
+  short: tr('휴대폰 카메라로 스캔하면 이 슬라이드가 열립니다', 'Scan with a phone camera to open this slide'),
+  none: tr('주소가 너무 길어 QR 코드로 만들 수 없습니다', 'The address is too long for a QR code'),
 } as const;
-const CLASS_TITLE = '휴대폰 카메라로 스캔하면 수업에 들어옵니다: 내 화면이 강의를 따라갑니다';
-const LABEL = { full: '지금 화면 주소의 QR 코드', short: '이 슬라이드 주소의 QR 코드' } as const;
+const CLASS_TITLE = tr(
+  '휴대폰 카메라로 스캔하면 수업에 들어옵니다: 내 화면이 강의를 따라갑니다',
+  'Scan with a phone camera to join the class: your screen follows the lecture',
+);
+const LABEL = {
+  full: tr('지금 화면 주소의 QR 코드', 'QR code of this view’s address'),
+  short: tr('이 슬라이드 주소의 QR 코드', 'QR code of this slide’s address'),
+} as const;
 const count = (n: number): string => n.toLocaleString('ko-KR');
 
 export class QrView {
@@ -136,9 +143,15 @@ export class QrView {
     this.title.textContent = joinLink !== null && c.state !== 'none' ? CLASS_TITLE : TITLE[c.state];
     this.note.textContent =
       c.state === 'short'
-        ? '장면 상태가 길어 QR에는 슬라이드 주소만 담았습니다. 장면은 처음 상태로 열립니다.'
+        ? tr(
+            '장면 상태가 길어 QR에는 슬라이드 주소만 담았습니다. 장면은 처음 상태로 열립니다.',
+            'The scene’s state is too long: the QR code holds the slide’s address only, and the scene opens as it starts.',
+          )
         : c.state === 'none'
-          ? `QR 코드에는 ${count(QR_MAX_BYTES)}바이트까지 담기는데 이 주소는 ${count(c.bytes)}바이트입니다.`
+          ? tr(
+              `QR 코드에는 ${count(QR_MAX_BYTES)}바이트까지 담기는데 이 주소는 ${count(c.bytes)}바이트입니다.`,
+              `A QR code holds up to ${count(QR_MAX_BYTES)} bytes; this address has ${count(c.bytes)}.`,
+            )
           : '';
     this.note.hidden = c.state === 'full';
     const path = this.svg.querySelector('path')!;

@@ -8,6 +8,7 @@ import type { Actions } from '../actions';
 import type { KeyboardController } from '../keyboard';
 import type { Role, SyncController } from '../sync';
 import type { QrView } from './qr-view';
+import { tr } from '../../i18n/text';
 
 export class QrController {
   private view: QrView | null = null;
@@ -29,8 +30,8 @@ export class QrController {
         name: 'qr',
         keys: ['q', 'Q'],
         keyLabel: 'Q',
-        label: 'QR 코드',
-        help: '지금 화면의 QR 코드 (학생 휴대폰으로 열기)',
+        label: tr('QR 코드', 'QR code'),
+        help: tr('지금 화면의 QR 코드 (학생 휴대폰으로 열기)', 'QR code of this view (for students’ phones)'),
         icon: '<rect x="3" y="3" width="5" height="5"/><rect x="12" y="3" width="5" height="5"/><rect x="3" y="12" width="5" height="5"/><path d="M12 12h2v2h-2zM15 15h2v2h-2zM12 16v1M16 12h1"/>',
         pressed: () => this.shown,
         run: () => this.toggle(),

@@ -13,6 +13,7 @@ import type { InkDoc } from './doc';
 import { raiseNotice } from '../notice';
 import { DECK_VERSION } from '../deck-version';
 import * as ink from './model';
+import { tr } from '../../i18n/text';
 
 /** A stroke in progress: the slide it is on (1-based) and its points so far. */
 interface Live {
@@ -99,7 +100,8 @@ export class InkBoard {
   }
 
   undo(slide: number): void {
-    if (!this.doc.undo(this.id(slide))) this.palette.say('이 창에서 이 슬라이드에 되돌릴 잉크가 없습니다.');
+    if (!this.doc.undo(this.id(slide)))
+      this.palette.say(tr('이 창에서 이 슬라이드에 되돌릴 잉크가 없습니다.', 'Nothing to undo on this slide in this window.'));
   }
 
   clear(slide: number): void {
@@ -127,7 +129,12 @@ export class InkBoard {
     const { id, tool, color, size } = live.stroke;
     if (g.cancelled || !g.pts.length) return;
     if (this.doc.add(this.id(g.slide), { id, tool, color, size, pts: g.pts.slice() }) === 'full')
-      this.palette.say(`이 슬라이드에는 잉크를 ${ink.MAX_STROKES}획까지 둘 수 있습니다. 지우고 다시 그리세요.`);
+      this.palette.say(
+        tr(
+          `이 슬라이드에는 잉크를 ${ink.MAX_STROKES}획까지 둘 수 있습니다. 지우고 다시 그리세요.`,
+          `A slide holds up to ${ink.MAX_STROKES} strokes. Erase some and draw again.`,
+        ),
+      );
   }
 
   private erase(g: Gesture): void {
@@ -210,7 +217,10 @@ export class InkBoard {
     if (kept)
       raiseNotice({
         id: 'ink-kept',
-        text: `지금 덱에 없는 슬라이드 ${kept}장의 잉크를 보관하고 있습니다. 잉크 팔레트의 내보내기로 받을 수 있습니다.`,
+        text: tr(
+          `지금 덱에 없는 슬라이드 ${kept}장의 잉크를 보관하고 있습니다. 잉크 팔레트의 내보내기로 받을 수 있습니다.`,
+          `Ink of ${kept} slide(s) no longer in the deck is kept. Export from the ink palette to get it.`,
+        ),
       });
   }
 
@@ -225,8 +235,10 @@ export class InkBoard {
     });
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-    const extra = kept ? ` (지금 덱에 없는 슬라이드 ${kept}장 포함)` : '';
-    this.palette.say(`슬라이드 ${slides.size}장의 잉크를 내보냈습니다${extra}.`);
+    const extra = kept ? tr(` (지금 덱에 없는 슬라이드 ${kept}장 포함)`, ` (including ${kept} slide(s) no longer in the deck)`) : '';
+    this.palette.say(
+      tr(`슬라이드 ${slides.size}장의 잉크를 내보냈습니다${extra}.`, `Exported the ink of ${slides.size} slide(s)${extra}.`),
+    );
   }
 
   private importFile(text: string): void {
@@ -234,9 +246,22 @@ export class InkBoard {
     if ('error' in parsed) return this.palette.say(parsed.error);
     for (const [slide, strokes] of parsed.slides) this.doc.replace(slide, strokes);
     const missing = [...parsed.slides.keys()].filter((id) => !this.number(id)).length;
-    const other = parsed.deck && parsed.deck !== DECK_VERSION ? ' (다른 버전의 덱에서 내보낸 파일입니다)' : '';
-    const kept = missing ? ` 지금 덱에 없는 슬라이드 ${missing}장의 잉크는 보관만 합니다.` : '';
-    this.palette.say(`슬라이드 ${parsed.slides.size - missing}장의 잉크를 가져왔습니다${other}.${kept}`);
+    const other =
+      parsed.deck && parsed.deck !== DECK_VERSION
+        ? tr(' (다른 버전의 덱에서 내보낸 파일입니다)', ' (exported from another version of the deck)')
+        : '';
+    const kept = missing
+      ? tr(
+          ` 지금 덱에 없는 슬라이드 ${missing}장의 잉크는 보관만 합니다.`,
+          ` The ink of ${missing} slide(s) not in this deck is kept only.`,
+        )
+      : '';
+    this.palette.say(
+      tr(
+        `슬라이드 ${parsed.slides.size - missing}장의 잉크를 가져왔습니다${other}.${kept}`,
+        `Imported the ink of ${parsed.slides.size - missing} slide(s)${other}.${kept}`,
+      ),
+    );
   }
 
   destroy(): void {

@@ -17,6 +17,7 @@ import { raiseNotice } from '../notice';
 import { LECTURE_ORIGIN } from '../../shared/stage';
 import { InkTools, NO_PRESSURE, roundPoint, type ToolName } from './tools';
 import type { InkBoard } from './board';
+import { tr } from '../../i18n/text';
 
 /** Where a press lands: the box that is the slide's 1280×720 frame, and the 1-based slide number. */
 export interface InkTarget {
@@ -117,14 +118,26 @@ export class InkController {
         name: 'draw',
         keys: ['d', 'D'],
         keyLabel: 'D',
-        label: '그리기 모드',
-        help: '그리기 모드 (펜 · 형광펜 · 지우개, Esc 로 끝내기)',
+        label: tr('그리기 모드', 'Draw'),
+        help: tr('그리기 모드 (펜 · 형광펜 · 지우개, Esc 로 끝내기)', 'Draw (pen, highlighter, eraser; Esc to stop)'),
         icon: '<path d="M4 16l1-4 8.5-8.5a2.1 2.1 0 0 1 3 3L8 15z"/><path d="M12 5l3 3"/>',
         pressed: () => this.drawing,
         run: () => this.toggleDraw(),
       }),
-      actions.add({ name: 'undo', keys: ['Ctrl+z', 'Ctrl+Z'], keyLabel: 'Ctrl+Z', label: '잉크 되돌리기', run: () => this.undo() }),
-      actions.describe({ keyLabel: '스타일러스', help: '모드 전환 없이 바로 그리기 (손가락과 마우스는 장면 조작)' }),
+      actions.add({
+        name: 'undo',
+        keys: ['Ctrl+z', 'Ctrl+Z'],
+        keyLabel: 'Ctrl+Z',
+        label: tr('잉크 되돌리기', 'Undo ink'),
+        run: () => this.undo(),
+      }),
+      actions.describe({
+        keyLabel: tr('스타일러스', 'Stylus'),
+        help: tr(
+          '모드 전환 없이 바로 그리기 (손가락과 마우스는 장면 조작)',
+          'Draws at any time, no mode switch (fingers and the mouse keep working the scenes)',
+        ),
+      }),
       sync.withSession((s) => this.start(s)),
     ];
   }
@@ -155,12 +168,18 @@ export class InkController {
     if (done.damaged)
       raiseNotice({
         id: 'ink-damaged',
-        text: `이전 버전의 잉크 ${done.damaged}장은 읽을 수 없어 옮기지 않았습니다 (브라우저에 그대로 남아 있습니다).`,
+        text: tr(
+          `이전 버전의 잉크 ${done.damaged}장은 읽을 수 없어 옮기지 않았습니다 (브라우저에 그대로 남아 있습니다).`,
+          `The ink of ${done.damaged} slide(s) from the earlier version could not be read and was not moved (it stays in the browser).`,
+        ),
       });
   }
 
   private storageFull(): void {
-    const text = '저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.';
+    const text = tr(
+      '저장 공간이 부족해 잉크를 이 브라우저에 저장하지 못했습니다. 내보내기로 보관하세요.',
+      'Not enough storage to save the ink in this browser. Export it to keep it.',
+    );
     raiseNotice({ id: 'ink-storage-full', text });
     this.board?.say(text);
   }

@@ -1,6 +1,7 @@
 // Ink model: pure data, no DOM. A stroke is a list of points in the slide's 1280×720 logical
 // frame; a slide's ink is its strokes, kept in the shared ink document (./doc.ts) by slide id.
 // Everything that comes from outside (another window, the stored document, a file) is checked here.
+import { tr } from '../../i18n/text';
 
 export type InkTool = 'pen' | 'highlighter';
 export const INK_TOOLS: readonly InkTool[] = ['pen', 'highlighter'];
@@ -118,21 +119,29 @@ export function parseInkFile(text: string, ids: readonly string[]): ParsedFile {
   try {
     data = JSON.parse(text);
   } catch {
-    return { error: '잉크 파일이 아닙니다 (JSON 형식 오류).' };
+    return { error: tr('잉크 파일이 아닙니다 (JSON 형식 오류).', 'Not an ink file (invalid JSON).') };
   }
   const o = (data ?? {}) as Record<string, unknown>;
   if (o.format !== FILE_FORMAT || (o.version !== 1 && o.version !== 2) || !o.slides || typeof o.slides !== 'object')
-    return { error: '이 덱에서 내보낸 잉크 파일이 아닙니다.' };
+    return { error: tr('이 덱에서 내보낸 잉크 파일이 아닙니다.', 'Not an ink file exported from this deck.') };
   const slides = new Map<string, Stroke[]>();
   for (const [key, value] of Object.entries(o.slides as Record<string, unknown>)) {
     let id = key;
     if (o.version === 1) {
       const n = Number(key);
-      if (!Number.isInteger(n) || n < 1 || n > ids.length) return { error: `슬라이드 번호 ${key} 는 이 덱에 없습니다 (1–${ids.length}).` };
+      if (!Number.isInteger(n) || n < 1 || n > ids.length)
+        return {
+          error: tr(
+            `슬라이드 번호 ${key} 는 이 덱에 없습니다 (1–${ids.length}).`,
+            `This deck has no slide number ${key} (1–${ids.length}).`,
+          ),
+        };
       id = ids[n - 1];
-    } else if (!SLIDE_ID.test(key)) return { error: `슬라이드 이름 ${key.slice(0, 40)} 이 올바르지 않습니다.` };
+    } else if (!SLIDE_ID.test(key))
+      return { error: tr(`슬라이드 이름 ${key.slice(0, 40)} 이 올바르지 않습니다.`, `The slide name ${key.slice(0, 40)} is not valid.`) };
     const strokes = parseStrokes(value);
-    if (!strokes) return { error: `슬라이드 ${key.slice(0, 40)} 의 잉크가 손상되었습니다.` };
+    if (!strokes)
+      return { error: tr(`슬라이드 ${key.slice(0, 40)} 의 잉크가 손상되었습니다.`, `The ink of slide ${key.slice(0, 40)} is damaged.`) };
     slides.set(id, strokes);
   }
   return { slides, deck: typeof o.deck === 'string' ? o.deck : '' };

@@ -2,6 +2,7 @@
 // the theme's colours, three widths, undo, clear-slide, export and import, and "done".
 import { INK_COLORS, type InkColor, type InkTool } from './model';
 import type { InkTools, ToolName } from './tools';
+import { tr } from '../../i18n/text';
 
 export interface PaletteActions {
   undo(): void;
@@ -12,20 +13,34 @@ export interface PaletteActions {
 }
 
 const TOOLS: readonly { tool: ToolName; label: string; icon: string }[] = [
-  { tool: 'pen', label: '펜', icon: '<path d="M4 16l1-4 8.5-8.5a2.1 2.1 0 0 1 3 3L8 15z"/>' },
-  { tool: 'highlighter', label: '형광펜', icon: '<path d="M6 14l-2 3h5l1-1M6 14l7-10 4 3-7 10-4-3z"/>' },
-  { tool: 'eraser', label: '지우개 (획 단위)', icon: '<path d="M8 17h9M3.5 12.5l7-7 5 5-6.5 6.5H8z"/><path d="M7 9l5 5"/>' },
+  { tool: 'pen', label: tr('펜', 'Pen'), icon: '<path d="M4 16l1-4 8.5-8.5a2.1 2.1 0 0 1 3 3L8 15z"/>' },
+  { tool: 'highlighter', label: tr('형광펜', 'Highlighter'), icon: '<path d="M6 14l-2 3h5l1-1M6 14l7-10 4 3-7 10-4-3z"/>' },
+  {
+    tool: 'eraser',
+    label: tr('지우개 (획 단위)', 'Eraser (whole strokes)'),
+    icon: '<path d="M8 17h9M3.5 12.5l7-7 5 5-6.5 6.5H8z"/><path d="M7 9l5 5"/>',
+  },
 ];
 
-const COLOR_NAMES: Record<InkColor, string> = { fg: '글자색', accent: '파랑', bad: '빨강', ok: '초록', highlight: '노랑' };
-const SIZE_NAMES = ['가늘게', '보통', '굵게'] as const;
+const COLOR_NAMES: Record<InkColor, string> = {
+  fg: tr('글자색', 'Text colour'),
+  accent: tr('파랑', 'Blue'),
+  bad: tr('빨강', 'Red'),
+  ok: tr('초록', 'Green'),
+  highlight: tr('노랑', 'Yellow'),
+};
+const SIZE_NAMES = [tr('가늘게', 'Thin'), tr('보통', 'Medium'), tr('굵게', 'Thick')] as const;
 
 const ACTIONS: readonly { act: keyof PaletteActions | 'import'; label: string; icon: string }[] = [
-  { act: 'undo', label: '되돌리기 (Ctrl+Z)', icon: '<path d="M7 5L3 9l4 4"/><path d="M3 9h9a5 5 0 0 1 0 10H9"/>' },
-  { act: 'clear', label: '이 슬라이드의 잉크 모두 지우기', icon: '<path d="M4 6h12M8 6V4h4v2M6 6l1 11h6l1-11"/>' },
-  { act: 'exportFile', label: '내보내기 (JSON 파일)', icon: '<path d="M10 3v10M6 9l4 4 4-4M4 16h12"/>' },
-  { act: 'import', label: '가져오기 (JSON 파일)', icon: '<path d="M10 13V3M6 7l4-4 4 4M4 16h12"/>' },
-  { act: 'done', label: '그리기 끝내기 (Esc)', icon: '<path d="M4 10l4 4 8-8"/>' },
+  { act: 'undo', label: tr('되돌리기 (Ctrl+Z)', 'Undo (Ctrl+Z)'), icon: '<path d="M7 5L3 9l4 4"/><path d="M3 9h9a5 5 0 0 1 0 10H9"/>' },
+  {
+    act: 'clear',
+    label: tr('이 슬라이드의 잉크 모두 지우기', 'Clear this slide’s ink'),
+    icon: '<path d="M4 6h12M8 6V4h4v2M6 6l1 11h6l1-11"/>',
+  },
+  { act: 'exportFile', label: tr('내보내기 (JSON 파일)', 'Export (JSON file)'), icon: '<path d="M10 3v10M6 9l4 4 4-4M4 16h12"/>' },
+  { act: 'import', label: tr('가져오기 (JSON 파일)', 'Import (JSON file)'), icon: '<path d="M10 13V3M6 7l4-4 4 4M4 16h12"/>' },
+  { act: 'done', label: tr('그리기 끝내기 (Esc)', 'Stop drawing (Esc)'), icon: '<path d="M4 10l4 4 8-8"/>' },
 ];
 
 const icon = (body: string): string =>
@@ -53,7 +68,7 @@ export class InkPalette {
     this.root = document.createElement('div');
     this.root.className = 'ink-palette';
     this.root.setAttribute('role', 'toolbar');
-    this.root.setAttribute('aria-label', '잉크 도구');
+    this.root.setAttribute('aria-label', tr('잉크 도구', 'Ink tools'));
     this.root.hidden = true;
     const group = (label: string, items: HTMLElement[]) => {
       const g = Object.assign(document.createElement('div'), { className: 'ink-group' });
@@ -64,21 +79,21 @@ export class InkPalette {
     };
     this.root.append(
       group(
-        '도구',
+        tr('도구', 'Tool'),
         TOOLS.map((t) => button(t.label, icon(t.icon), { tool: t.tool })),
       ),
       group(
-        '색',
+        tr('색', 'Colour'),
         INK_COLORS.map((c) => button(COLOR_NAMES[c], '<span class="ink-swatch" aria-hidden="true"></span>', { color: c })),
       ),
       group(
-        '굵기',
+        tr('굵기', 'Width'),
         SIZE_NAMES.map((n, i) =>
           button(n, `<span class="ink-width" style="--w:${2 + i * 3}px" aria-hidden="true"></span>`, { size: String(i) }),
         ),
       ),
       group(
-        '편집',
+        tr('편집', 'Edit'),
         ACTIONS.map((a) => button(a.label, icon(a.icon), { act: a.act })),
       ),
     );
@@ -122,7 +137,7 @@ export class InkPalette {
     const f = this.file.files?.[0];
     this.file.value = '';
     if (!f) return;
-    if (f.size > 20 * 1024 * 1024) return this.say('파일이 너무 큽니다 (20 MB 이하).');
+    if (f.size > 20 * 1024 * 1024) return this.say(tr('파일이 너무 큽니다 (20 MB 이하).', 'The file is too large (20 MB at most).'));
     this.actions.importFile(await f.text());
   }
 
