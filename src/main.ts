@@ -166,5 +166,11 @@ function start(content?: ContentSource): void {
 }
 
 // In English the sections get their English first (src/i18n/english-deck.ts); Korean starts at once.
-if (lang() === 'en') void englishContent(document.getElementById('deck')!).then(start);
+// Should the English index not load (offline before the worker has it), the deck runs on the
+// Korean the page carries rather than stay hidden.
+if (lang() === 'en')
+  englishContent(document.getElementById('deck')!).then(start, () => {
+    document.documentElement.dataset.langIn = '';
+    start();
+  });
 else start();

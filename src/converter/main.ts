@@ -12,6 +12,8 @@ import { NO_WEBGL_MESSAGE, SceneRuntime } from '../scenes/runtime';
 import { paramsFromQuery, queryFromParams } from '../scenes/url-state';
 import { resolveSceneParams, type SceneParams } from '../scenes/catalog';
 import type { SceneHost } from '../scenes/types';
+import { lang } from '../i18n/lang';
+import { tr } from '../i18n/text';
 
 const ID = 'rotation-converter';
 
@@ -34,7 +36,7 @@ async function mountWithoutGL(element: HTMLElement, params: SceneParams): Promis
   const { mount } = await import('../scenes/rotation-converter/index');
   const part = (cls: string) => Object.assign(document.createElement('div'), { className: cls });
   const viewport = part('scene-fallback-view');
-  viewport.textContent = `3D 보기: ${NO_WEBGL_MESSAGE}`;
+  viewport.textContent = `${tr('3D 보기', '3D view')}: ${NO_WEBGL_MESSAGE}`;
   viewport.setAttribute('role', 'status');
   const panel = part('scene-panel');
   const readout = part('scene-readout');
@@ -55,7 +57,32 @@ async function mountWithoutGL(element: HTMLElement, params: SceneParams): Promis
   mount(host, params);
 }
 
+/**
+ * The page's own text in English, for a device that chose it in the deck (src/i18n/lang.ts); the
+ * page carries the Korean (the converter's panel is the scene's, translated with the scenes).
+ */
+function englishPage(): void {
+  const text: [string, string][] = [
+    ['.skip-link', 'Skip to content'],
+    ['.cv-page-header h1', 'Rotation converter'],
+    [
+      '.cv-page-lead',
+      'One rotation as a quaternion, a matrix, axis–angle, a rotation vector and Euler angles (12 orders × Euler/Fixed). Edit any field and press Enter.',
+    ],
+    ['.cv-page-nav a', 'Back to the lecture slides'],
+    ['[data-theme-toggle]', 'Switch theme'],
+  ];
+  for (const [selector, en] of text) {
+    const el = document.querySelector(selector);
+    if (el) el.textContent = en;
+  }
+  document.querySelector('.cv-page-nav')?.setAttribute('aria-label', 'Page');
+  document.querySelector(`[data-scene="${ID}"]`)?.setAttribute('aria-label', 'Rotation converter');
+  document.title = 'Rotation converter — Representing orientation in 3D';
+}
+
 async function start(): Promise<void> {
+  if (lang() === 'en') englishPage();
   const element = document.querySelector<HTMLElement>(`[data-scene="${ID}"]`);
   if (!element) throw new Error('converter.html lacks its scene host');
   const theme = new ThemeController();
