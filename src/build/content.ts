@@ -26,6 +26,12 @@ export interface Part {
 
 /** How many leading slides go inline (the first chapter), and one part per later chapter. */
 export function splitParts(slides: readonly Slide[]): { inline: number; parts: Part[] } {
+  const [first, ...rest] = chapterParts(slides);
+  return { inline: first?.to ?? 0, parts: rest };
+}
+
+/** One part per chapter, the first included (the English deck's: the page carries no English inline). */
+export function chapterParts(slides: readonly Slide[]): Part[] {
   const parts: Part[] = [];
   for (let i = 0; i < slides.length; i++) {
     const name = slides[i].file.replace(/^.*\//, '').replace(/\.md$/, '');
@@ -33,8 +39,7 @@ export function splitParts(slides: readonly Slide[]): { inline: number; parts: P
     if (last && last.name === name) parts[parts.length - 1] = { ...last, to: i + 1 };
     else parts.push({ from: i, to: i + 1, name });
   }
-  const [first, ...rest] = parts;
-  return { inline: first?.to ?? 0, parts: rest };
+  return parts;
 }
 
 /**

@@ -12,6 +12,7 @@ import type { DeckSource } from './deck.ts';
 import { SCENES, validateSceneParams, type SceneId } from '../scenes/catalog.ts';
 import { isExerciseId } from '../exercises/catalog.ts';
 import {
+  chapterParts,
   CONTENT_INDEX,
   CONTENT_INDEX_EN,
   contentIndexSource,
@@ -381,8 +382,7 @@ export function slidesPlugin(deck: DeckSource, { english = 'off' }: { english?: 
   const englishModule = (id: string): string | null => {
     slides(); // the Korean checked first (and the English with 'check')
     const en = deck.englishSlides();
-    const { inline, parts } = splitParts(en);
-    const all = [{ from: 0, to: inline, name: en[0].file.replace(/^.*\//, '').replace(/\.md$/, '') }, ...parts];
+    const all = chapterParts(en);
     if (id === CONTENT_INDEX_EN) return englishIndexSource(all, en);
     const part = all.find((p) => partId(p, 'en') === id);
     return part ? partSource(en.slice(part.from, part.to).map(renderEnglishContent), stylesheet) : null;

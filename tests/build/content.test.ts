@@ -2,7 +2,17 @@
 import { describe, expect, it } from 'vitest';
 import vm from 'node:vm';
 import { fileURLToPath } from 'node:url';
-import { contentIndexSource, isPartId, partId, partSource, splitParts } from '../../src/build/content';
+import {
+  chapterParts,
+  contentIndexSource,
+  englishIndexSource,
+  isEnglishPartId,
+  isPartId,
+  partId,
+  partSource,
+  splitParts,
+} from '../../src/build/content';
+import { DeckSource } from '../../src/build/deck';
 import { parseDeck, readSlideSources, renderContent, renderDeck, type Slide } from '../../src/build/slides';
 
 const slide = (file: string, title: string): Slide => ({
@@ -74,5 +84,30 @@ describe('content split', () => {
     }
     expect(next).toBe(deck.length);
     expect(deck.slice(0, inline).map(renderContent).join('')).toContain('class="slide-body"');
+  });
+});
+
+describe('the English deck’s content', () => {
+  it('is one chunk per chapter, the first too, and an index with every slide’s English title and chapter', () => {
+    const deck = new DeckSource(fileURLToPath(new URL('../..', import.meta.url)));
+    const korean = deck.slides();
+    const english = deck.englishSlides();
+    const parts = chapterParts(english);
+    expect(parts[0]).toEqual({ from: 0, to: splitParts(korean).inline, name: '01-intro' });
+    expect(parts.slice(1)).toEqual(splitParts(korean).parts);
+    const src = englishIndexSource(parts, english);
+    const index = vm.runInNewContext(`${src.replace(/export const /g, 'var ')}; ({ slides, parts })`) as {
+      slides: [string, string][];
+      parts: { from: number; to: number; load: () => unknown }[];
+    };
+    expect(index.slides.length).toBe(korean.length);
+    expect(index.slides[0]).toEqual(['About the Immersive Media Program', 'Course information and introduction']);
+    expect(index.slides[korean.findIndex((s) => s.id === 'quat-multiply')][0]).toBe('Quaternion multiplication (concatenation)');
+    expect(index.slides.filter(([title, chapter]) => /[\uac00-\ud7a3]/.test(title + chapter))).toEqual([]);
+    expect(index.parts.map((p) => [p.from, p.to])).toEqual(parts.map((p) => [p.from, p.to]));
+    expect(src).toContain(JSON.stringify(partId(parts[0], 'en')));
+    expect(isEnglishPartId(partId(parts[0], 'en'))).toBe(true);
+    expect(isEnglishPartId(partId(parts[0]))).toBe(false);
+    expect(isPartId(partId(parts[0], 'en'))).toBe(true);
   });
 });
