@@ -7,6 +7,7 @@
 // PageUp/PageDown, Space, Home/End, Esc and Ctrl combinations always work.
 import type { Deck } from './deck';
 import { keyName, type Actions, type InputHelp } from './actions';
+import { tr } from '../i18n/text';
 
 /** Where the device's choice is kept: 'off' when one-character keys are turned off. */
 const CHARACTER_KEYS = 'orientation-character-keys';
@@ -32,13 +33,34 @@ export function isSceneTarget(target: EventTarget | null): boolean {
 const CLICKER_KEYS: ReadonlySet<string> = new Set(['PageUp', 'PageDown', 'n', 'p']);
 
 /** The help overlay's rows for the keys of a scene's figure (src/scenes/kit/figure-keys.ts). */
-const SCENE_KEYS: readonly InputHelp[] = [
-  { keyLabel: 'Tab', help: '장면 그림으로, 그다음 손잡이(벡터 끝, 키, 점)와 조작으로 (Shift+Tab: 거꾸로)' },
-  { keyLabel: '← → ↑ ↓', help: '3D 그림: 시점 돌리기 · 2D 그림과 손잡이: 손잡이 움직이기 (각도 손잡이는 돌리기)' },
-  { keyLabel: 'Shift+화살표', help: '조금씩 (시점·각도 1°씩)' },
-  { keyLabel: '+ −', help: '3D 장면 확대 / 축소' },
-  { keyLabel: 'Esc', help: '장면 그림에서: 포커스를 슬라이드로 돌려주기 (한 번 더 누르면 평소의 Esc)' },
-  { keyLabel: 'PageDown PageUp', help: '장면 그림에 포커스가 있어도 슬라이드 넘기기 (리모컨)' },
+const sceneKeys = (): InputHelp[] => [
+  {
+    keyLabel: 'Tab',
+    help: tr(
+      '장면 그림으로, 그다음 손잡이(벡터 끝, 키, 점)와 조작으로 (Shift+Tab: 거꾸로)',
+      'To the scene’s figure, then its handles (vector tips, keys, points) and controls (Shift+Tab: back)',
+    ),
+  },
+  {
+    keyLabel: '← → ↑ ↓',
+    help: tr(
+      '3D 그림: 시점 돌리기 · 2D 그림과 손잡이: 손잡이 움직이기 (각도 손잡이는 돌리기)',
+      '3D figure: orbit the view · 2D figure and handles: move the handle (an angle handle turns)',
+    ),
+  },
+  { keyLabel: tr('Shift+화살표', 'Shift+arrows'), help: tr('조금씩 (시점·각도 1°씩)', 'Fine steps (1° for the view and angles)') },
+  { keyLabel: '+ −', help: tr('3D 장면 확대 / 축소', 'Zoom a 3D scene in / out') },
+  {
+    keyLabel: 'Esc',
+    help: tr(
+      '장면 그림에서: 포커스를 슬라이드로 돌려주기 (한 번 더 누르면 평소의 Esc)',
+      'In a scene’s figure: give the focus back to the slide (press again for the usual Esc)',
+    ),
+  },
+  {
+    keyLabel: 'PageDown PageUp',
+    help: tr('장면 그림에 포커스가 있어도 슬라이드 넘기기 (리모컨)', 'Change slides even from a focused figure (a clicker)'),
+  },
 ];
 
 export class KeyboardController {
@@ -59,7 +81,8 @@ export class KeyboardController {
     this.badge.hidden = true;
     this.badge.setAttribute('aria-hidden', 'true');
     document.body.append(this.badge);
-    const offs = [{ keyLabel: '숫자 + Enter', help: '해당 번호의 슬라이드로 이동' }, ...SCENE_KEYS].map((row) => actions.describe(row));
+    const jump = { keyLabel: tr('숫자 + Enter', 'Number + Enter'), help: tr('해당 번호의 슬라이드로 이동', 'Go to that slide') };
+    const offs = [jump, ...sceneKeys()].map((row) => actions.describe(row));
     this.offHelp = () => offs.forEach((off) => off());
     window.addEventListener('keydown', this.onKey);
   }
