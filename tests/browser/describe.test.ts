@@ -1,12 +1,12 @@
-// Scenes described to screen readers (issue 27): every scene panel keeps a description of its state as
-// text (the viewport is described by it), and a polite live region says the new state after the user
-// changes something: the readout's numbers, at most once a second while a slider is dragged, nothing
-// during a play and the end state after it, nothing when a slide's scene mounts.
+// Scenes described to screen readers (issue 27): a polite live region says the new state after the
+// user changes something: the readout's numbers, at most once a second while a slider is dragged,
+// nothing during a play and the end state after it, nothing when a slide's scene mounts. That every
+// scene panel keeps a description of its state as text, its viewport described by it, is checked on
+// every scene slide by the walk in scene-walk.test.ts (and axe looks at each panel in slides.test.ts).
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
 import { quat, toRadians } from '../../src/math';
-import { allContent, AXE_TAGS, describeBrowser, sceneSlides, sceneSettled, test, waitSceneReady } from './harness';
+import { allContent, describeBrowser, sceneSettled, test, waitSceneReady } from './harness';
 import { ANNOUNCE_INTERVAL_MS } from '../../src/scenes/kit/description';
 
 const CUR = 'section[aria-current="page"]';
@@ -44,7 +44,8 @@ const texts = (page: Page) =>
       description: text?.textContent ?? '',
       live: live?.textContent ?? '',
       polite: live?.getAttribute('aria-live') === 'polite',
-      describedBy: host.querySelector('.scene-viewport')?.getAttribute('aria-describedby') === text?.id && !!text?.id,
+      describedBy:
+        !!text?.id && (host.querySelector('.scene-viewport')?.getAttribute('aria-describedby') ?? '').split(' ').includes(text.id),
     };
   }, CUR);
 
@@ -78,34 +79,6 @@ const readoutTex = (page: Page) =>
   page.evaluate((cur) => Array.from(document.querySelectorAll(`${cur} .scene-readout annotation`)).map((a) => a.textContent ?? ''), CUR);
 
 describeBrowser('scene descriptions for screen readers', () => {
-  test('every scene slide: a description in the page, the viewport described by it, no NaN; mounting announces nothing; axe on each scene’s first panel', async ({
-    decks,
-  }) => {
-    const { page, goTo } = await decks.open('#/1');
-    const slides = await sceneSlides(page);
-    expect(slides.length).toBeGreaterThanOrEqual(40);
-    const seen = new Set<string>();
-    const problems: string[] = [];
-    for (const { slide, id } of slides) {
-      await goTo(slide);
-      await sceneSettled(page);
-      const t = await texts(page);
-      expect(t.description.length, `#/${slide} ${id}: a description`).toBeGreaterThan(20);
-      expect(t.description, `#/${slide} ${id}`).not.toMatch(/NaN|undefined|Infinity|—/);
-      expect(t.describedBy && t.polite, `#/${slide} ${id}: described viewport, polite live region`).toBe(true);
-      expect(t.live, `#/${slide} ${id}: nothing announced at mount`).toBe('');
-      if (!seen.has(id)) {
-        // The panel's new text, live region and MathML readouts: nothing serious for axe (WCAG 2.2 A/AA).
-        const found = (await new AxeBuilder({ page }).withTags(AXE_TAGS).include(`${CUR} [data-scene]`).analyze()).violations;
-        for (const v of found.filter((x) => x.impact === 'serious' || x.impact === 'critical'))
-          problems.push(`#/${slide} ${id}: ${v.id} ${v.nodes.map((x) => x.target.join(' ')).join(' | ')}`);
-      }
-      seen.add(id);
-    }
-    expect(problems).toEqual([]);
-    expect(seen.size).toBeGreaterThanOrEqual(16);
-  });
-
   test('quaternion-box: a typed angle is announced with the readout’s q; a slider dragged for 2 s is announced at most once a second, its end state last', async ({
     decks,
   }) => {

@@ -103,3 +103,17 @@ export function shownText(): { readout: string[]; labels: string[]; readoutAll: 
   }
   return { readout: plain, labels, readoutAll: all.replace(/([−-])\s+(?=\d)/g, '$1') };
 }
+
+/** What a screen reader has of the current slide's scene: its description, live region, and whether the viewport is described by it. Runs in the page. */
+export function sceneDescription(): { description: string; live: string; polite: boolean; describedBy: boolean } {
+  const host = document.querySelector('section[aria-current="page"] [data-scene]')!;
+  const text = host.querySelector('.scene-description');
+  const live = host.querySelector('.scene-announcer');
+  const refs = (host.querySelector('.scene-viewport')?.getAttribute('aria-describedby') ?? '').split(' ');
+  return {
+    description: text?.textContent ?? '',
+    live: live?.textContent ?? '',
+    polite: live?.getAttribute('aria-live') === 'polite',
+    describedBy: !!text?.id && refs.includes(text.id),
+  };
+}

@@ -3,6 +3,8 @@
 // - labels never collide (issue 23): at 1280×720 and focused (Z), no two visible labels overlap, none
 //   covers a drag handle (data-obstacles in test builds) or the focus button, all lie inside the view;
 // - one typesetting: no readout or label writes math in plain text (√, U+0305, ^, _ outside KaTeX);
+// - described (issue 27): a description of the scene's state in the page, the viewport described by
+//   it, a polite live region, no NaN, and nothing announced when the slide's scene mounts;
 // - render on demand: on every third scene slide, no draw call in a second without input;
 // - GPU memory is freed on leave: a second walk leaves geometries and textures at the first walk's
 //   values, with at most 2 live WebGL contexts.
@@ -20,7 +22,7 @@ import {
   watch,
   test as base,
 } from './harness';
-import { focus, PLAIN_MATH, problemsOn, shownText } from './scene-checks';
+import { focus, PLAIN_MATH, problemsOn, sceneDescription, shownText } from './scene-checks';
 import type { Page } from 'playwright-core';
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
@@ -35,6 +37,10 @@ interface SceneWalk {
   readonly labels: string[];
   /** Plain-text math in readouts and labels, and readouts without text. */
   readonly plainMath: string[];
+  /** Scenes without a description, a described viewport or a polite live region, with NaN in it, or announcing at mount. */
+  readonly descriptions: string[];
+  /** Scene ids seen with a description. */
+  readonly described: number;
   /** How many readout and label texts were looked at. */
   readonly texts: number;
   /** Scenes that drew while idle. */
@@ -72,6 +78,8 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
   const labels: string[] = [];
   const plainMath: string[] = [];
   const idle: string[] = [];
+  const descriptions: string[] = [];
+  const described = new Set<string>();
   let texts = 0;
   let k = 0;
   for (const n of stopsFor([...idOf.keys()])) {
@@ -86,6 +94,12 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     texts += readout.length + labelTexts.length;
     for (const t of readout) if (PLAIN_MATH.test(t)) plainMath.push(`${where} readout: "${t}"`);
     for (const t of labelTexts) if (PLAIN_MATH.test(t)) plainMath.push(`${where} label: "${t}"`);
+    const d = await page.evaluate(sceneDescription);
+    if (d.description.length < 20) descriptions.push(`${where}: description "${d.description}"`);
+    else described.add(id);
+    if (/NaN|undefined|Infinity/.test(d.description)) descriptions.push(`${where}: "${d.description}"`);
+    if (!d.describedBy || !d.polite) descriptions.push(`${where}: viewport described ${d.describedBy}, live region polite ${d.polite}`);
+    if (d.live) descriptions.push(`${where}: announced at mount: "${d.live}"`);
     await focus(page, true);
     labels.push(...(await problemsOn(page, `${where} focused`)));
     await focus(page, false); // settled again at its slide size
@@ -108,6 +122,8 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     scenes: idOf.size,
     labels,
     plainMath,
+    descriptions,
+    described: described.size,
     texts,
     idle,
     idleSampled: Math.ceil(idOf.size / 3),
@@ -127,6 +143,13 @@ describeBrowser('a walk through every scene', () => {
   test('no readout or label writes math in plain text (√, U+0305, ^, _ outside KaTeX)', ({ walk }) => {
     expect(walk.texts).toBeGreaterThan(300);
     expect(walk.plainMath).toEqual([]);
+  });
+
+  test('every scene is described: its state in words in the page, the viewport described by it, no NaN; mounting announces nothing', ({
+    walk,
+  }) => {
+    expect(walk.described).toBeGreaterThanOrEqual(16);
+    expect(walk.descriptions).toEqual([]);
   });
 
   test('draws nothing while idle on a scene slide', ({ walk }) => {
