@@ -42,7 +42,7 @@ md.renderer.rules.link_open = (tokens, idx, options, env, self) => {
 export type Lang = 'ko' | 'en';
 
 /** What a translatable text is: the chapter name, a slide title, body text, speaker notes, a figure caption, or text in an SVG. */
-export type UnitKind = 'chapter' | 'title' | 'text' | 'note' | 'caption' | 'svg';
+export type UnitKind = 'chapter' | 'title' | 'text' | 'note' | 'caption' | 'svg' | 'comment';
 
 /** One translatable text: its Korean as written (inline `$…$` math as its source) and its line in the file. */
 export interface TextUnit {
@@ -296,14 +296,17 @@ function translatedContent(
 /** Lines before `offset` in `text`. */
 const linesBefore = (text: string, offset: number): number => (text.slice(0, offset).match(/\n/g) ?? []).length;
 
+/** A listing's `//` comment: the slashes with the spaces after them, and its text to the end of the line. */
+const CODE_COMMENT = /(\/\/[ \t]*)([^\n]*)/g;
+
 /** An attribute value or a label: the marked terms bare, quotes as entities. */
 const labelText = (s: string): string => koPlain(s).replace(/"/g, '&quot;');
 
 /**
  * Translation: between block and inline parsing, each text with Hangul outside its formulas (the
  * inline text of a paragraph, list item, table cell, heading; a figure's caption; an SVG's text and
- * labels) is offered to the env's hook and replaced by what it returns. A formula, code or a
- * directive alone holds no Hangul here and is never offered: it is shared.
+ * labels; a listing's `//` comment) is offered to the env's hook and replaced by what it returns.
+ * A formula, code or a directive alone holds no Hangul here and is never offered: it is shared.
  */
 md.core.ruler.after('block', 'translate', (state: StateCore) => {
   const env = state.env as HookEnv;
@@ -323,6 +326,13 @@ md.core.ruler.after('block', 'translate', (state: StateCore) => {
     else if (t.type === 'container_figure_open') {
       const caption = t.info.trim().slice('figure'.length).trim();
       if (caption) t.info = `figure ${offer('caption', caption, line, (s) => s)}`;
+    } else if (t.type === 'fence') {
+      // A listing is shared, but not the Korean in its `//` comments: each is a text of its own.
+      const code = t.content;
+      const first = line + 1;
+      t.content = code.replace(CODE_COMMENT, (whole: string, mark: string, body: string, offset: number) =>
+        hasHangul(body) ? `${mark}${offer('comment', body, first + linesBefore(code, offset), koPlain)}` : whole,
+      );
     } else if (t.type === 'html_block') {
       const html = t.content;
       const at = line;
