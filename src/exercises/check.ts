@@ -3,6 +3,7 @@
 // is classify.ts's job. Pure: no DOM.
 import { evaluate, type EvaluateOptions } from './expr';
 import type { AnswerKind } from './classify';
+import { tr } from '../i18n/text';
 
 /** Absolute tolerance for answers computed directly (what a hand calculation to 3 decimals gives). */
 export const TOLERANCE = 2e-3;
@@ -60,13 +61,21 @@ export interface FieldCheck {
   readonly position?: number;
 }
 
-export const SIGN_NOTE =
-  '−q 도 정답입니다: q 와 −q 는 같은 회전입니다. −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라집니다.';
+export const SIGN_NOTE = tr(
+  '−q 도 정답입니다: q 와 −q 는 같은 회전입니다. −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라집니다.',
+  '−q is right too: q and −q are the same rotation. −q turns by 360° − θ about the opposite axis −r̂, and in q p q⁻¹ its sign appears twice and cancels.',
+);
 
-export const MSG_FIELD_CORRECT = '정답';
-export const MSG_CLOSE = '거의 맞습니다: 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요';
-export const MSG_WRONG = '다시 계산해 보세요';
-export const MSG_RADIANS = '라디안 값 같습니다: 도(°) 단위로 입력하세요 (π 를 쓰면 라디안으로 읽습니다)';
+export const MSG_FIELD_CORRECT = tr('정답', 'Right');
+export const MSG_CLOSE = tr(
+  '거의 맞습니다: 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요',
+  'Almost: give three exact decimal places, or an expression such as √3/2',
+);
+export const MSG_WRONG = tr('다시 계산해 보세요', 'Check your calculation again');
+export const MSG_RADIANS = tr(
+  '라디안 값 같습니다: 도(°) 단위로 입력하세요 (π 를 쓰면 라디안으로 읽습니다)',
+  'That looks like radians: enter degrees (°) (an expression with π is read as radians)',
+);
 
 /** Signed difference a − b of two angles in degrees, in (−180, 180]. */
 export function angleDiffDeg(a: number, b: number): number {

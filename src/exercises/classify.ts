@@ -41,6 +41,7 @@ import {
   type FieldStatus,
 } from './check';
 import { decimal } from './format';
+import { tr } from '../i18n/text';
 
 /** What an answer is. The classifier's output; a class poll bins by it. */
 export type AnswerKind =
@@ -92,29 +93,29 @@ export type AnswerKind =
 
 /** A short Korean name per kind (a poll's bins). */
 export const KIND_LABELS: { readonly [K in AnswerKind]: string } = {
-  empty: '입력 없음',
-  invalid: '식 오류',
-  incomplete: '입력 중',
-  right: '정답',
+  empty: tr('입력 없음', 'Nothing typed'),
+  invalid: tr('식 오류', 'Invalid expression'),
+  incomplete: tr('입력 중', 'Still typing'),
+  right: tr('정답', 'Right'),
   negated: '−q',
-  rounding: '반올림',
-  conjugate: '켤레 (반대 회전)',
-  'negated-conjugate': '−켤레',
-  'scalar-last': '(x, y, z, w) 순서',
-  'negated-scalar-last': '(x, y, z, w) 순서의 −q',
-  'half-angle': '반각 대신 전체 각',
-  'degrees-radians': '도와 라디안 혼동',
-  'unnormalized-axis': '축 정규화 안 함',
-  'not-unit': '단위 사원수 아님',
-  'other-order': '곱의 순서 반대',
-  'sign-error': '한 성분의 부호',
-  unreduced: '줄이지 않은 각',
-  wrapped: '줄인 φ 로 보간',
-  'squared-norm': '제곱근 빠짐',
-  'not-normalized': '정규화 안 함',
-  'cross-order': '외적 순서 반대',
-  'printed-formula': '인쇄된 식 (오타)',
-  unknown: '기타 오답',
+  rounding: tr('반올림', 'Rounding'),
+  conjugate: tr('켤레 (반대 회전)', 'Conjugate (reverse rotation)'),
+  'negated-conjugate': tr('−켤레', '−conjugate'),
+  'scalar-last': tr('(x, y, z, w) 순서', '(x, y, z, w) order'),
+  'negated-scalar-last': tr('(x, y, z, w) 순서의 −q', '−q in (x, y, z, w) order'),
+  'half-angle': tr('반각 대신 전체 각', 'Full angle for half'),
+  'degrees-radians': tr('도와 라디안 혼동', 'Degrees/radians mixed up'),
+  'unnormalized-axis': tr('축 정규화 안 함', 'Axis not normalized'),
+  'not-unit': tr('단위 사원수 아님', 'Not a unit quaternion'),
+  'other-order': tr('곱의 순서 반대', 'Product in the other order'),
+  'sign-error': tr('한 성분의 부호', 'One sign wrong'),
+  unreduced: tr('줄이지 않은 각', 'Angle not reduced'),
+  wrapped: tr('줄인 φ 로 보간', 'Interpolated the reduced φ'),
+  'squared-norm': tr('제곱근 빠짐', 'Square root missing'),
+  'not-normalized': tr('정규화 안 함', 'Not normalized'),
+  'cross-order': tr('외적 순서 반대', 'Cross product reversed'),
+  'printed-formula': tr('인쇄된 식 (오타)', 'Misprinted formula'),
+  unknown: tr('기타 오답', 'Other wrong answer'),
 };
 
 export type GroupStatus = 'empty' | 'partial' | 'invalid' | 'correct' | 'wrong';
@@ -134,9 +135,14 @@ export interface GroupCheck {
 // ---------------------------------------------------------------------------------------------
 // The kinds' usual lines
 
-export const MSG_TRIG_RADIANS =
-  '삼각함수 안의 숫자는 도(°)로 읽습니다: 라디안이면 cos(π/4) 처럼 π 를 넣어 쓰거나, cos(45) 처럼 도로 쓰세요';
-const MSG_ROUNDING = '거의 맞습니다: 반올림 오차입니다. 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요';
+export const MSG_TRIG_RADIANS = tr(
+  '삼각함수 안의 숫자는 도(°)로 읽습니다: 라디안이면 cos(π/4) 처럼 π 를 넣어 쓰거나, cos(45) 처럼 도로 쓰세요',
+  'A number inside a trig function is read in degrees (°): for radians write π in it, as in cos(π/4), or use degrees, as in cos(45)',
+);
+const MSG_ROUNDING = tr(
+  '거의 맞습니다: 반올림 오차입니다. 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요',
+  'Almost: a rounding error. Give three exact decimal places, or an expression such as √3/2',
+);
 
 /** The usual line of `kind` for `group` (its own `messages` come first). */
 function usualMessage(group: AnswerGroup, kind: AnswerKind, field = -1): string {
@@ -145,49 +151,91 @@ function usualMessage(group: AnswerGroup, kind: AnswerKind, field = -1): string 
   switch (kind) {
     case 'negated':
       return rotation
-        ? `정답입니다. ${SIGN_NOTE}`
-        : '부호가 모두 반대입니다: −q 는 같은 회전을 나타내지만, 여기서는 이 사원수 그 자체를 구합니다';
+        ? tr(`정답입니다. ${SIGN_NOTE}`, `Right. ${SIGN_NOTE}`)
+        : tr(
+            '부호가 모두 반대입니다: −q 는 같은 회전을 나타내지만, 여기서는 이 사원수 그 자체를 구합니다',
+            'Every sign is flipped: −q stands for the same rotation, but here the quaternion itself is asked for',
+          );
     case 'conjugate':
-      if (group.kind === 'vector') return '반대 방향으로 돌렸습니다';
+      if (group.kind === 'vector') return tr('반대 방향으로 돌렸습니다', 'Turned the other way');
       return rotation
-        ? '벡터 부분 (x, y, z) 의 부호가 반대입니다: 그것은 켤레 q* = q⁻¹, 곧 반대 방향으로 도는 회전입니다'
-        : '벡터 부분 (x, y, z) 의 부호가 반대입니다: 그것은 켤레입니다';
+        ? tr(
+            '벡터 부분 (x, y, z) 의 부호가 반대입니다: 그것은 켤레 q* = q⁻¹, 곧 반대 방향으로 도는 회전입니다',
+            'The vector part (x, y, z) has the wrong sign: that is the conjugate q* = q⁻¹, the rotation the other way',
+          )
+        : tr(
+            '벡터 부분 (x, y, z) 의 부호가 반대입니다: 그것은 켤레입니다',
+            'The vector part (x, y, z) has the wrong sign: that is the conjugate',
+          );
     case 'negated-conjugate':
-      return rotation ? 'w 의 부호가 반대입니다: (−w, x, y, z) 는 −q* 로, 켤레 q* 와 같은 반대 방향 회전입니다' : 'w 의 부호가 반대입니다';
+      return rotation
+        ? tr(
+            'w 의 부호가 반대입니다: (−w, x, y, z) 는 −q* 로, 켤레 q* 와 같은 반대 방향 회전입니다',
+            'w has the wrong sign: (−w, x, y, z) is −q*, the same reverse rotation as the conjugate q*',
+          )
+        : tr('w 의 부호가 반대입니다', 'w has the wrong sign');
     case 'scalar-last':
-      return '(x, y, z, w) 순서로 썼습니다: 여기서는 (w, x, y, z) 순서이므로 스칼라 w 를 첫 칸에 쓰세요';
+      return tr(
+        '(x, y, z, w) 순서로 썼습니다: 여기서는 (w, x, y, z) 순서이므로 스칼라 w 를 첫 칸에 쓰세요',
+        'Written in (x, y, z, w) order: here the order is (w, x, y, z), so the scalar w goes in the first field',
+      );
     case 'negated-scalar-last':
       return rotation
-        ? '(x, y, z, w) 순서로, 부호를 모두 바꾼 −q 를 썼습니다: 여기서는 (w, x, y, z) 순서이므로 스칼라 w 를 첫 칸에 쓰세요'
-        : '(x, y, z, w) 순서로, 부호도 모두 반대로 썼습니다: 스칼라 w 를 첫 칸에 쓰고 부호는 그대로 두세요';
+        ? tr(
+            '(x, y, z, w) 순서로, 부호를 모두 바꾼 −q 를 썼습니다: 여기서는 (w, x, y, z) 순서이므로 스칼라 w 를 첫 칸에 쓰세요',
+            'Written as −q (every sign flipped) in (x, y, z, w) order: here the order is (w, x, y, z), so the scalar w goes in the first field',
+          )
+        : tr(
+            '(x, y, z, w) 순서로, 부호도 모두 반대로 썼습니다: 스칼라 w 를 첫 칸에 쓰고 부호는 그대로 두세요',
+            'Written in (x, y, z, w) order with every sign flipped: put the scalar w in the first field and keep the signs',
+          );
     case 'half-angle':
-      return 'θ 가 아니라 반각 θ/2 를 씁니다: w = cos(θ/2), v = sin(θ/2)·r̂';
+      return tr(
+        'θ 가 아니라 반각 θ/2 를 씁니다: w = cos(θ/2), v = sin(θ/2)·r̂',
+        'Use the half-angle θ/2, not θ: w = cos(θ/2), v = sin(θ/2)·r̂',
+      );
     case 'degrees-radians':
-      return group.kind === 'angle' ? MSG_RADIANS : '도와 라디안이 섞였습니다: 계산기가 도(DEG) 모드인지 라디안(RAD) 모드인지 확인하세요';
+      return group.kind === 'angle'
+        ? MSG_RADIANS
+        : tr(
+            '도와 라디안이 섞였습니다: 계산기가 도(DEG) 모드인지 라디안(RAD) 모드인지 확인하세요',
+            'Degrees and radians are mixed up: check whether your calculator is in degree (DEG) or radian (RAD) mode',
+          );
     case 'unnormalized-axis':
-      return '회전축을 먼저 정규화하세요: r̂ = r / |r|';
+      return tr('회전축을 먼저 정규화하세요: r̂ = r / |r|', 'Normalize the rotation axis first: r̂ = r / |r|');
     case 'other-order':
-      return '곱하는 순서가 반대입니다: 월드 축 기준과 박스의 로컬 축 기준은 곱의 순서가 다릅니다';
+      return tr(
+        '곱하는 순서가 반대입니다: 월드 축 기준과 박스의 로컬 축 기준은 곱의 순서가 다릅니다',
+        "The product is in the other order: turning about a world axis and about the box's local axis multiply in different orders",
+      );
     case 'sign-error':
-      return label ? `${label} 의 부호가 반대입니다: 그 칸만 다시 확인하세요` : '부호가 반대입니다';
+      return label
+        ? tr(`${label} 의 부호가 반대입니다: 그 칸만 다시 확인하세요`, `${label} has the wrong sign: check just that field again`)
+        : tr('부호가 반대입니다', 'The sign is wrong');
     case 'unreduced':
-      return '같은 각이지만 0° 이상 360° 미만으로 줄이세요';
+      return tr('같은 각이지만 0° 이상 360° 미만으로 줄이세요', 'The same angle, but reduce it to at least 0° and below 360°');
     case 'wrapped':
-      return '그것은 φ 를 [0°, 360°) 로 줄인 뒤의 값입니다: 여기서는 주어진 φ 그대로 계산합니다';
+      return tr(
+        '그것은 φ 를 [0°, 360°) 로 줄인 뒤의 값입니다: 여기서는 주어진 φ 그대로 계산합니다',
+        'That is the value after reducing φ to [0°, 360°): here, compute with φ as given',
+      );
     case 'squared-norm':
-      return '제곱근을 씌우세요';
+      return tr('제곱근을 씌우세요', 'Take the square root');
     case 'not-normalized':
-      return '먼저 정규화하세요';
+      return tr('먼저 정규화하세요', 'Normalize first');
     case 'cross-order':
-      return '외적 순서가 반대입니다';
+      return tr('외적 순서가 반대입니다', 'The cross product is in the wrong order');
     case 'printed-formula':
-      return '슬라이드에 인쇄된 식 (오타) 을 쓴 것 같습니다: 풀이의 정정된 식을 보세요';
+      return tr(
+        '슬라이드에 인쇄된 식 (오타) 을 쓴 것 같습니다: 풀이의 정정된 식을 보세요',
+        'This looks like the formula printed on the slide (a typo): see the corrected formula in the solution',
+      );
     case 'rounding':
       return MSG_ROUNDING;
     case 'right':
-      return '정답입니다';
+      return tr('정답입니다', 'Right');
     case 'incomplete':
-      return '지금까지 맞습니다';
+      return tr('지금까지 맞습니다', 'Right so far');
     case 'not-unit':
     case 'empty':
     case 'invalid':
@@ -340,13 +388,18 @@ function lineFor(group: AnswerGroup, v: Verdict, reads: readonly FieldRead[]): s
     const values = reads.map((r) => (r.ok ? r.value : NaN));
     const len = Math.hypot(...values);
     if (group.kind === 'quat' && group.unit && values.every(Number.isFinite) && Math.abs(len - 1) > group.tolerance) {
-      return `거의 맞습니다: 반올림 오차입니다 (|q| ≈ ${len.toFixed(3)} 인 것도 반올림 때문입니다). 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요`;
+      return tr(
+        `거의 맞습니다: 반올림 오차입니다 (|q| ≈ ${len.toFixed(3)} 인 것도 반올림 때문입니다). 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요`,
+        `Almost: a rounding error (|q| ≈ ${len.toFixed(3)} is off because of rounding too). Give three exact decimal places, or an expression such as √3/2`,
+      );
     }
   }
-  if (v.kind === 'incomplete' && v.sign < 0) return '지금까지 맞습니다 (−q 로 확인 중)';
+  if (v.kind === 'incomplete' && v.sign < 0) return tr('지금까지 맞습니다 (−q 로 확인 중)', 'Right so far (checked as −q)');
   if (v.kind === 'unknown') {
     if (group.expected.length === 1) return MSG_WRONG;
-    return reads.every((r) => r.ok) ? '틀린 성분이 있습니다: 표시된 칸을 다시 계산해 보세요' : '표시된 칸을 다시 계산해 보세요';
+    return reads.every((r) => r.ok)
+      ? tr('틀린 성분이 있습니다: 표시된 칸을 다시 계산해 보세요', 'Some components are wrong: check the marked fields again')
+      : tr('표시된 칸을 다시 계산해 보세요', 'Check the marked fields again');
   }
   return usualMessage(group, v.kind, v.field ?? -1);
 }
@@ -422,7 +475,10 @@ export function classify(group: AnswerGroup, inputs: readonly string[]): GroupCh
       const scaled = values.map((v) => v / len);
       for (const s of signs) {
         if (within(scaled, answer(s), close)) {
-          const message = `방향은 맞지만 단위 사원수가 아닙니다 (|q| ≈ ${decimal(len, 3)}): 크기로 나누어 |q| = 1 로 만드세요`;
+          const message = tr(
+            `방향은 맞지만 단위 사원수가 아닙니다 (|q| ≈ ${decimal(len, 3)}): 크기로 나누어 |q| = 1 로 만드세요`,
+            `The direction is right, but it is not a unit quaternion (|q| ≈ ${decimal(len, 3)}): divide by its norm to make |q| = 1`,
+          );
           return result(group, reads, { kind: 'not-unit', sign: s, message }, 'wrong');
         }
       }

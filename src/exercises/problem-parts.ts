@@ -5,14 +5,17 @@ import { TOLERANCE, TOLERANCE_DEG, type AnswerGroup, type Mistake } from './chec
 import type { AnswerKind } from './classify';
 import { decimal, eq, eqQuat, eqVec, quatValues, tex, texInts } from './format';
 import type { Step, Turn } from './problem-types';
+import { tr } from '../i18n/text';
 
 export const QUAT_LABELS = ['w', 'x', 'y', 'z'] as const;
 export const VEC_LABELS = ['x', 'y', 'z'] as const;
 export const ANGLES = [30, 45, 60, 90, 120, 180] as const;
 export const AXIS_NAMES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const satisfies Record<string, Vec3>;
 
-export const SIGN_NOTE_SHORT =
-  '사원수 답은 부호를 바꾼 −q 도 정답으로 받습니다: −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 같은 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라지기 때문입니다.';
+export const SIGN_NOTE_SHORT = tr(
+  '사원수 답은 부호를 바꾼 −q 도 정답으로 받습니다: −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 같은 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라지기 때문입니다.',
+  'A quaternion answer is also accepted as −q, with every sign flipped: −q turns by 360° − θ about the opposite axis −r̂, the same rotation, because in q p q⁻¹ its sign appears twice and cancels.',
+);
 
 // ---------------------------------------------------------------------------------------------
 // Small helpers
@@ -53,14 +56,18 @@ export function angleGroup(id: string, legend: string, deg: number, periodic: bo
   return { id, legend, kind: 'angle', labels: [''], expected: [deg], tolerance: TOLERANCE_DEG, periodic, mistakes };
 }
 
-/** "z축" (or "Z축") for a named axis, else "축 $(1, 1, 0)$" (prompt text with inline KaTeX). */
+/** "z축" (or "Z축") for a named axis, else "축 $(1, 1, 0)$" (prompt text with inline KaTeX); in English "the z axis", "the axis $(1, 1, 0)$". */
 export function axisText(t: Turn, upper = false): string {
-  return t.name ? `${upper ? t.name.toUpperCase() : t.name}축` : `축 $${texInts(t.axis)}$`;
+  if (t.name) {
+    const n = upper ? t.name.toUpperCase() : t.name;
+    return tr(`${n}축`, `the ${n} axis`);
+  }
+  return tr(`축 $${texInts(t.axis)}$`, `the axis $${texInts(t.axis)}$`);
 }
 
-/** Plain-text axis name: "z축" or "축 (1, 1, 0)". */
+/** Plain-text axis name: "z축" or "축 (1, 1, 0)" ("z axis", "axis (1, 1, 0)"). */
 export function axisPlain(t: Turn): string {
-  return t.name ? `${t.name}축` : `축 ${plain3(t.axis)}`;
+  return t.name ? tr(`${t.name}축`, `${t.name} axis`) : tr(`축 ${plain3(t.axis)}`, `axis ${plain3(t.axis)}`);
 }
 
 /** KaTeX for an angle in degrees. */
@@ -79,17 +86,20 @@ export function axisAngleSteps(t: Turn, sym: string): Step[] {
   const len = vec.length(t.axis);
   if (Math.abs(len - 1) > 1e-12) {
     steps.push({
-      text: '회전축을 먼저 정규화합니다.',
+      text: tr('회전축을 먼저 정규화합니다.', 'First normalize the rotation axis.'),
       tex: `\\hat{\\mathbf r} = \\frac{${texInts(t.axis)}}{${tex(len)}} ${eqVec(rhat)}`,
     });
   } else {
-    steps.push({ text: '회전축은 이미 단위 벡터입니다.', tex: `\\hat{\\mathbf r} = ${texInts(t.axis)}` });
+    steps.push({
+      text: tr('회전축은 이미 단위 벡터입니다.', 'The rotation axis is already a unit vector.'),
+      tex: `\\hat{\\mathbf r} = ${texInts(t.axis)}`,
+    });
   }
   steps.push({
-    text: `반각 θ/2 = ${decimal(half)}° 를 씁니다.`,
+    text: tr(`반각 θ/2 = ${decimal(half)}° 를 씁니다.`, `Use the half-angle θ/2 = ${decimal(half)}°.`),
     tex: `w = \\cos(${texDeg(half)}) ${eq(q.w)},\\quad \\mathbf v = \\sin(${texDeg(half)})\\,\\hat{\\mathbf r} ${eqVec([q.x, q.y, q.z])}`,
   });
-  steps.push({ text: '따라서', tex: `${sym} ${eqQuat(q)}` });
+  steps.push({ text: tr('따라서', 'So'), tex: `${sym} ${eqQuat(q)}` });
   return steps;
 }
 
@@ -106,7 +116,12 @@ export function axisAngleMistakes(t: Turn): Mistake[] {
   const rhat = vec.normalize(t.axis);
   const s = Math.sin(rad / 2);
   const half = t.angleDeg / 2;
-  const mixed = `도와 라디안이 섞였습니다: 반각 ${minus(decimal(half))}° 는 ${minus(decimal(toRadians(half), 4))} 라디안입니다. 계산기가 도(DEG) 모드인지 라디안(RAD) 모드인지 확인하세요`;
+  const halfDeg = minus(decimal(half));
+  const halfRad = minus(decimal(toRadians(half), 4));
+  const mixed = tr(
+    `도와 라디안이 섞였습니다: 반각 ${halfDeg}° 는 ${halfRad} 라디안입니다. 계산기가 도(DEG) 모드인지 라디안(RAD) 모드인지 확인하세요`,
+    `Degrees and radians are mixed up: the half-angle ${halfDeg}° is ${halfRad} radians. Check whether your calculator is in degree (DEG) or radian (RAD) mode`,
+  );
   return [
     { kind: 'half-angle', values: halfTurn(rad, rhat) },
     { kind: 'unnormalized-axis', values: [Math.cos(rad / 2), s * t.axis[0], s * t.axis[1], s * t.axis[2]] },
