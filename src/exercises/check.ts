@@ -66,7 +66,7 @@ export const SIGN_NOTE = tr(
   '−q is right too: q and −q are the same rotation. −q turns by 360° − θ about the opposite axis −r̂, and in q p q⁻¹ its sign appears twice and cancels.',
 );
 
-export const MSG_FIELD_CORRECT = tr('정답', 'Right');
+export const MSG_FIELD_CORRECT = tr('정답', 'Correct');
 export const MSG_CLOSE = tr(
   '거의 맞습니다: 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요',
   'Almost: give three exact decimal places, or an expression such as √3/2',

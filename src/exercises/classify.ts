@@ -96,7 +96,7 @@ export const KIND_LABELS: { readonly [K in AnswerKind]: string } = {
   empty: tr('입력 없음', 'Nothing typed'),
   invalid: tr('식 오류', 'Invalid expression'),
   incomplete: tr('입력 중', 'Still typing'),
-  right: tr('정답', 'Right'),
+  right: tr('정답', 'Correct'),
   negated: '−q',
   rounding: tr('반올림', 'Rounding'),
   conjugate: tr('켤레 (반대 회전)', 'Conjugate (reverse rotation)'),
@@ -151,7 +151,7 @@ function usualMessage(group: AnswerGroup, kind: AnswerKind, field = -1): string 
   switch (kind) {
     case 'negated':
       return rotation
-        ? tr(`정답입니다. ${SIGN_NOTE}`, `Right. ${SIGN_NOTE}`)
+        ? tr(`정답입니다. ${SIGN_NOTE}`, `Correct. ${SIGN_NOTE}`)
         : tr(
             '부호가 모두 반대입니다: −q 는 같은 회전을 나타내지만, 여기서는 이 사원수 그 자체를 구합니다',
             'Every sign is flipped: −q stands for the same rotation, but here the quaternion itself is asked for',
@@ -233,7 +233,7 @@ function usualMessage(group: AnswerGroup, kind: AnswerKind, field = -1): string 
     case 'rounding':
       return MSG_ROUNDING;
     case 'right':
-      return tr('정답입니다', 'Right');
+      return tr('정답입니다', 'Correct');
     case 'incomplete':
       return tr('지금까지 맞습니다', 'Right so far');
     case 'not-unit':

@@ -1,5 +1,6 @@
 // The lexer of the answer evaluator (expr.ts): normalizes full-width and Unicode operator
 // characters and cuts the input into tokens, reporting errors with their position.
+import { tr } from '../i18n/text';
 
 export type ExprErrorCode =
   | 'empty'
@@ -17,7 +18,10 @@ export type ExprErrorCode =
 /** Results beyond this magnitude are reported as too large (a hand calculation never needs them). */
 export const MAX_MAGNITUDE = 1e12;
 /** What an answer beyond MAX_MAGNITUDE is told. */
-export const MSG_TOO_LARGE = '값이 너무 큽니다 (절댓값 10¹² 이하만 받습니다)';
+export const MSG_TOO_LARGE = tr(
+  '값이 너무 큽니다 (절댓값 10¹² 이하만 받습니다)',
+  'The value is too large (only absolute values up to 10¹² are accepted)',
+);
 
 export type TokKind = 'num' | 'name' | 'op' | 'lparen' | 'rparen' | 'sqrt' | 'deg' | 'pi' | 'end';
 export interface Token {
@@ -100,7 +104,7 @@ function readNumber(s: readonly string[], i: number): { tok: Token; end: number 
     i++;
     while (isDigit(s[i] ?? '')) i++;
   }
-  if (s[i] === '.') throw new ExprError('syntax', '소수점이 두 번 있습니다', i);
+  if (s[i] === '.') throw new ExprError('syntax', tr('소수점이 두 번 있습니다', 'Two decimal points'), i);
   // Exponent: only when digits follow, so "2e" stays a (bad) name rather than a half number.
   if ((s[i] === 'e' || s[i] === 'E') && (isDigit(s[i + 1] ?? '') || ((s[i + 1] === '+' || s[i + 1] === '-') && isDigit(s[i + 2] ?? '')))) {
     i += 2;
@@ -137,11 +141,26 @@ function readName(s: readonly string[], i: number, isFunction: (name: string) =>
   if (lower === 'deg') return { tok: { kind: 'deg', text, pos: start }, end: i };
   if (isFunction(lower)) return { tok: { kind: 'name', text: lower, pos: start }, end: i };
   if (lower === 'x') {
-    if (endsValue(prev) && startsValue(s, i)) throw new ExprError('syntax', '곱하기는 * 또는 × 로 쓰세요', start);
-    throw new ExprError('unknown-name', `${text} 는 값이 아닙니다: 이 칸의 값을 숫자나 식으로 입력하세요 (예: 0.5, √2/2)`, start);
+    if (endsValue(prev) && startsValue(s, i))
+      throw new ExprError('syntax', tr('곱하기는 * 또는 × 로 쓰세요', 'Write multiplication as * or ×'), start);
+    throw new ExprError(
+      'unknown-name',
+      tr(
+        `${text} 는 값이 아닙니다: 이 칸의 값을 숫자나 식으로 입력하세요 (예: 0.5, √2/2)`,
+        `${text} is not a value: enter this field's value as a number or an expression (e.g. 0.5, √2/2)`,
+      ),
+      start,
+    );
   }
   const shown = text.length > 12 ? `${text.slice(0, 12)}…` : text;
-  throw new ExprError('unknown-name', `알 수 없는 이름: ${shown} (쓸 수 있는 것: sqrt, cos, sin, tan, acos, pi 등)`, start);
+  throw new ExprError(
+    'unknown-name',
+    tr(
+      `알 수 없는 이름: ${shown} (쓸 수 있는 것: sqrt, cos, sin, tan, acos, pi 등)`,
+      `Unknown name: ${shown} (you can use sqrt, cos, sin, tan, acos, pi, …)`,
+    ),
+    start,
+  );
 }
 
 /** The tokens of one operator or bracket character at `pos` (², ³ become ^2, ^3); null if none. */
@@ -170,7 +189,14 @@ function symbolTokens(c: string, pos: number): Token[] | null {
     case '°':
       return [{ kind: 'deg', text: c, pos }];
     case ',':
-      throw new ExprError('syntax', '쉼표는 쓸 수 없습니다: 소수점은 . 을 쓰고, 성분은 칸마다 따로 입력하세요', pos);
+      throw new ExprError(
+        'syntax',
+        tr(
+          '쉼표는 쓸 수 없습니다: 소수점은 . 을 쓰고, 성분은 칸마다 따로 입력하세요',
+          'No commas: write the decimal point as . and enter each component in its own field',
+        ),
+        pos,
+      );
   }
   return null;
 }
@@ -179,7 +205,8 @@ function symbolTokens(c: string, pos: number): Token[] | null {
 function shownChar(code: number): string {
   const c = String.fromCodePoint(code);
   if (!/[\p{C}\p{Z}]/u.test(c)) return c;
-  return `보이지 않는 문자 U+${code.toString(16).toUpperCase().padStart(4, '0')}`;
+  const hex = code.toString(16).toUpperCase().padStart(4, '0');
+  return tr(`보이지 않는 문자 U+${hex}`, `an invisible character U+${hex}`);
 }
 
 /** Cuts `src` into tokens, ending with an `end` token. */
@@ -205,9 +232,12 @@ export function tokenize(src: string, isFunction: (name: string) => boolean): To
       i = read.end;
       continue;
     }
-    if (c === '.') throw new ExprError('syntax', "'.' 뒤에 숫자가 있어야 합니다", i);
+    if (c === '.') throw new ExprError('syntax', tr("'.' 뒤에 숫자가 있어야 합니다", "A digit must follow '.'"), i);
     const sym = symbolTokens(c, i);
-    if (!sym) throw new ExprError('unknown-char', `쓸 수 없는 문자: ${shownChar(src.codePointAt(i) ?? 0xfffd)}`, i);
+    if (!sym) {
+      const shown = shownChar(src.codePointAt(i) ?? 0xfffd);
+      throw new ExprError('unknown-char', tr(`쓸 수 없는 문자: ${shown}`, `Character not allowed: ${shown}`), i);
+    }
     toks.push(...sym);
     i++;
   }

@@ -24,6 +24,7 @@
 // another factor follows it ("cos π/6": cos(π/6) or cos(π)/6?), it asks for parentheses too.
 
 import { ExprError, MAX_MAGNITUDE, MSG_TOO_LARGE, tokenize, type ExprErrorCode, type Token } from './expr-lex';
+import { tr } from '../i18n/text';
 
 export type { ExprErrorCode } from './expr-lex';
 
@@ -40,7 +41,10 @@ export type ExprResult =
 export const MAX_INPUT_LENGTH = 200;
 /** Deepest nesting of parentheses, roots and function calls. */
 export const MAX_DEPTH = 40;
-const MSG_TOO_DEEP = `식이 너무 깊게 중첩되어 있습니다 (괄호, √, 함수는 ${MAX_DEPTH}겹까지 쓸 수 있습니다)`;
+const MSG_TOO_DEEP = tr(
+  `식이 너무 깊게 중첩되어 있습니다 (괄호, √, 함수는 ${MAX_DEPTH}겹까지 쓸 수 있습니다)`,
+  `The expression is nested too deeply (parentheses, √ and functions may be nested ${MAX_DEPTH} deep)`,
+);
 
 export interface EvaluateOptions {
   /** Read a plain number in a trig function's argument as radians (default: degrees). */
@@ -64,7 +68,7 @@ const trigArg = (a: Val, radians: boolean): number => (a.deg ? a.v * DEG : a.pi 
 function inverseTrig(name: string, f: (x: number) => number): Fn {
   return (a, pos) => {
     if (name !== 'atan' && (a.v < -1 - 1e-12 || a.v > 1 + 1e-12)) {
-      throw new ExprError('domain', `${name} 의 값은 −1 과 1 사이여야 합니다`, pos);
+      throw new ExprError('domain', tr(`${name} 의 값은 −1 과 1 사이여야 합니다`, `The value of ${name} must be between −1 and 1`), pos);
     }
     const x = name === 'atan' ? a.v : Math.min(1, Math.max(-1, a.v));
     return f(x) / DEG;
@@ -82,7 +86,12 @@ const FUNCTIONS: ReadonlyMap<string, Fn> = new Map<string, Fn>([
     'tan',
     (a, pos, radians) => {
       const r = trigArg(a, radians);
-      if (Math.abs(Math.cos(r)) < 1e-12) throw new ExprError('domain', 'tan 이 정의되지 않는 각입니다 (90° + 180°·n)', pos);
+      if (Math.abs(Math.cos(r)) < 1e-12)
+        throw new ExprError(
+          'domain',
+          tr('tan 이 정의되지 않는 각입니다 (90° + 180°·n)', 'tan is undefined at this angle (90° + 180°·n)'),
+          pos,
+        );
       return snapTiny(Math.tan(r));
     },
   ],
@@ -95,7 +104,7 @@ const FUNCTIONS: ReadonlyMap<string, Fn> = new Map<string, Fn>([
   [
     'sqrt',
     (a, pos) => {
-      if (a.v < 0) throw new ExprError('domain', '음수의 제곱근은 구할 수 없습니다', pos);
+      if (a.v < 0) throw new ExprError('domain', tr('음수의 제곱근은 구할 수 없습니다', 'A negative number has no square root'), pos);
       return Math.sqrt(a.v);
     },
   ],
@@ -138,13 +147,18 @@ class Parser {
 
   parseAll(): Val {
     const first = this.peek();
-    if (first.kind === 'end') throw new ExprError('empty', '값을 입력하세요', 0);
+    if (first.kind === 'end') throw new ExprError('empty', tr('값을 입력하세요', 'Enter a value'), 0);
     const v = this.expr();
     const t = this.peek();
-    if (t.kind === 'rparen') throw new ExprError('parens', "여는 괄호 '(' 없이 ')' 가 있습니다", t.pos);
+    if (t.kind === 'rparen') throw new ExprError('parens', tr("여는 괄호 '(' 없이 ')' 가 있습니다", "')' without an opening '('"), t.pos);
     if (t.kind !== 'end') {
-      if (t.kind === 'num') throw new ExprError('syntax', '숫자 사이에 연산자가 필요합니다 (예: 2*3)', t.pos);
-      throw new ExprError('syntax', `여기서 '${t.text}' 는 올 수 없습니다`, t.pos);
+      if (t.kind === 'num')
+        throw new ExprError(
+          'syntax',
+          tr('숫자 사이에 연산자가 필요합니다 (예: 2*3)', 'An operator is needed between numbers (e.g. 2*3)'),
+          t.pos,
+        );
+      throw new ExprError('syntax', tr(`여기서 '${t.text}' 는 올 수 없습니다`, `'${t.text}' cannot come here`), t.pos);
     }
     return v;
   }
@@ -172,7 +186,7 @@ class Parser {
         this.next();
         const right = this.unary();
         if (t.text === '/') {
-          if (right.v === 0) throw new ExprError('div-zero', '0으로 나눌 수 없습니다', t.pos);
+          if (right.v === 0) throw new ExprError('div-zero', tr('0으로 나눌 수 없습니다', 'Cannot divide by 0'), t.pos);
           left = combine(left.v / right.v, left, right);
           division = at;
         } else {
@@ -217,7 +231,8 @@ class Parser {
       const exp = this.unary();
       this.leave();
       const v = Math.pow(base.v, exp.v);
-      if (Number.isNaN(v)) throw new ExprError('domain', '음수의 분수 거듭제곱은 구할 수 없습니다', t.pos);
+      if (Number.isNaN(v))
+        throw new ExprError('domain', tr('음수의 분수 거듭제곱은 구할 수 없습니다', 'A negative number has no fractional power'), t.pos);
       if (!Number.isFinite(v) || Math.abs(v) > MAX_MAGNITUDE) throw new ExprError('overflow', MSG_TOO_LARGE, t.pos);
       return combine(v, base, exp);
     }
@@ -233,7 +248,7 @@ class Parser {
       const n = this.peek();
       const arg = n.kind === 'op' && (n.text === '-' || n.text === '+') ? this.unary() : this.root();
       this.leave();
-      if (arg.v < 0) throw new ExprError('domain', '음수의 제곱근은 구할 수 없습니다', t.pos);
+      if (arg.v < 0) throw new ExprError('domain', tr('음수의 제곱근은 구할 수 없습니다', 'A negative number has no square root'), t.pos);
       return { ...arg, v: Math.sqrt(arg.v) };
     }
     return this.postfix();
@@ -258,14 +273,20 @@ class Parser {
         return { v: Math.PI, pi: true, deg: false };
       case 'lparen': {
         this.enter(t.pos);
-        if (this.peek().kind === 'rparen') throw new ExprError('syntax', '괄호 안이 비어 있습니다', this.peek().pos);
+        if (this.peek().kind === 'rparen')
+          throw new ExprError('syntax', tr('괄호 안이 비어 있습니다', 'The parentheses are empty'), this.peek().pos);
         const v = this.expr();
         this.leave();
         const close = this.next();
         if (close.kind !== 'rparen') {
-          if (close.kind === 'end') throw new ExprError('parens', "닫는 괄호 ')' 가 없습니다", t.pos);
-          if (close.kind === 'num') throw new ExprError('syntax', '숫자 사이에 연산자가 필요합니다 (예: 2*3)', close.pos);
-          throw new ExprError('syntax', `여기서 '${close.text}' 는 올 수 없습니다`, close.pos);
+          if (close.kind === 'end') throw new ExprError('parens', tr("닫는 괄호 ')' 가 없습니다", "The closing ')' is missing"), t.pos);
+          if (close.kind === 'num')
+            throw new ExprError(
+              'syntax',
+              tr('숫자 사이에 연산자가 필요합니다 (예: 2*3)', 'An operator is needed between numbers (e.g. 2*3)'),
+              close.pos,
+            );
+          throw new ExprError('syntax', tr(`여기서 '${close.text}' 는 올 수 없습니다`, `'${close.text}' cannot come here`), close.pos);
         }
         return v;
       }
@@ -279,7 +300,11 @@ class Parser {
           arg = this.primary();
           // A degree mark right after the closing parenthesis belongs to the argument: cos(30)°.
         } else if (this.peek().kind === 'end') {
-          throw new ExprError('syntax', `${t.text} 뒤에 값이 필요합니다 (예: ${t.text}(30))`, t.pos);
+          throw new ExprError(
+            'syntax',
+            tr(`${t.text} 뒤에 값이 필요합니다 (예: ${t.text}(30))`, `${t.text} needs a value after it (e.g. ${t.text}(30))`),
+            t.pos,
+          );
         } else {
           arg = this.root();
         }
@@ -293,16 +318,20 @@ class Parser {
         return { v, pi: false, deg: RETURNS_DEGREES.has(t.text) };
       }
       case 'end':
-        throw new ExprError('syntax', '식이 끝나지 않았습니다: 마지막에 값이 필요합니다', t.pos);
+        throw new ExprError(
+          'syntax',
+          tr('식이 끝나지 않았습니다: 마지막에 값이 필요합니다', 'The expression is unfinished: a value is needed at the end'),
+          t.pos,
+        );
       case 'rparen':
-        throw new ExprError('syntax', "')' 앞에 값이 필요합니다", t.pos);
+        throw new ExprError('syntax', tr("')' 앞에 값이 필요합니다", "A value is needed before ')'"), t.pos);
       case 'op':
-        throw new ExprError('syntax', `'${t.text}' 앞에 값이 필요합니다`, t.pos);
+        throw new ExprError('syntax', tr(`'${t.text}' 앞에 값이 필요합니다`, `A value is needed before '${t.text}'`), t.pos);
       case 'deg':
-        throw new ExprError('syntax', "'°' 앞에 각도 값이 필요합니다", t.pos);
+        throw new ExprError('syntax', tr("'°' 앞에 각도 값이 필요합니다", "An angle is needed before '°'"), t.pos);
       case 'sqrt':
         // unreachable: root() consumes '√'
-        throw new ExprError('syntax', "'√' 뒤에 값이 필요합니다", t.pos);
+        throw new ExprError('syntax', tr("'√' 뒤에 값이 필요합니다", "A value is needed after '√'"), t.pos);
     }
   }
 
@@ -330,7 +359,10 @@ class Parser {
 /** "모호한 식입니다: A 인지 B 인지 …" with the student's own pieces, or `example` when they are too long to quote. */
 function ambiguous(a: string, b: string, example: readonly [string, string]): string {
   const [x, y] = a.length + b.length > 40 ? example : [a, b];
-  return `모호한 식입니다: ${x} 인지 ${y} 인지 괄호로 밝혀 쓰세요`;
+  return tr(
+    `모호한 식입니다: ${x} 인지 ${y} 인지 괄호로 밝혀 쓰세요`,
+    `Ambiguous expression: add parentheses to say whether you mean ${x} or ${y}`,
+  );
 }
 
 function combine(v: number, a: Val, b: Val): Val {
@@ -342,14 +374,21 @@ function combine(v: number, a: Val, b: Val): Val {
  * Errors carry a Korean message and the 0-based position (in UTF-16 code units) where it went wrong.
  */
 export function evaluate(input: string, options: EvaluateOptions = {}): ExprResult {
-  if (typeof input !== 'string') return fail('syntax', '값을 입력하세요', 0);
+  if (typeof input !== 'string') return fail('syntax', tr('값을 입력하세요', 'Enter a value'), 0);
   if (input.length > MAX_INPUT_LENGTH) {
-    return fail('too-long', `식이 너무 깁니다: ${MAX_INPUT_LENGTH}자까지 입력할 수 있습니다 (지금 ${input.length}자)`, MAX_INPUT_LENGTH);
+    return fail(
+      'too-long',
+      tr(
+        `식이 너무 깁니다: ${MAX_INPUT_LENGTH}자까지 입력할 수 있습니다 (지금 ${input.length}자)`,
+        `The expression is too long: up to ${MAX_INPUT_LENGTH} characters (now ${input.length})`,
+      ),
+      MAX_INPUT_LENGTH,
+    );
   }
   try {
     const toks = tokenize(input, (name) => FUNCTIONS.has(name));
     const v = new Parser(toks, input, options.trigRadians === true).parseAll();
-    if (Number.isNaN(v.v)) return fail('domain', '값을 계산할 수 없습니다', 0);
+    if (Number.isNaN(v.v)) return fail('domain', tr('값을 계산할 수 없습니다', 'The value cannot be computed'), 0);
     if (!Number.isFinite(v.v) || Math.abs(v.v) > MAX_MAGNITUDE) return fail('overflow', MSG_TOO_LARGE, 0);
     const value = v.v === 0 ? 0 : v.v; // no −0
     return { ok: true, value, angleUnit: v.deg ? 'deg' : v.pi ? 'rad' : 'none' };

@@ -17,6 +17,7 @@ import { loadDraft, saveDraft, type Draft } from './drafts';
 import { defaultStorage, type Notify, type StorageLike } from './progress';
 import { SolutionPanel } from './card/solution';
 import type { AnswerSink } from '../class/poll';
+import { tr } from '../i18n/text';
 
 export { evaluate } from './expr';
 export { retryTypeset } from './card/math';
@@ -25,7 +26,11 @@ export { makeProblem, generate } from './problems';
 export type { Problem } from './problems';
 export { CHECK_DELAY_MS } from './card/fields';
 
-const HINT = '식으로 입력해도 됩니다: 0.866, √3/2, sqrt(3)/2, 1/3, cos(30) (각도는 도), pi/3';
+const HINT = (): string =>
+  tr(
+    '식으로 입력해도 됩니다: 0.866, √3/2, sqrt(3)/2, 1/3, cos(30) (각도는 도), pi/3',
+    'Expressions are fine too: 0.866, √3/2, sqrt(3)/2, 1/3, cos(30) (angles in degrees), pi/3',
+  );
 
 /** One mounted card: the problem shown, its answer groups, and the parts that change with it. */
 class Card {
@@ -35,10 +40,10 @@ class Card {
   private readonly pending: PendingChecks;
   private readonly progress: ProgressView;
   private readonly solution: SolutionPanel;
-  private readonly newBtn = button('ex-btn', '새 문제');
-  private readonly slideBtn = button('ex-btn ex-btn-quiet', '슬라이드 문제로');
+  private readonly newBtn = button('ex-btn', tr('새 문제', 'New problem'));
+  private readonly slideBtn = button('ex-btn ex-btn-quiet', tr('슬라이드 문제로', "Back to the slide's problem"));
   /** In a class poll: sends this card's answer to the class (the presenter's histogram). */
-  private readonly classBtn = button('ex-btn ex-btn-class', '수업에 답 보내기');
+  private readonly classBtn = button('ex-btn ex-btn-class', tr('수업에 답 보내기', 'Send answer to class'));
   private readonly classNote = h('p', 'ex-class-note');
   private readonly storage: StorageLike | null = defaultStorage();
   private problem: Problem;
@@ -75,7 +80,7 @@ class Card {
       'click',
       () => {
         this.setProblem(freshSeed(this.problem.seed));
-        this.ctx.announce('새 문제를 만들었습니다. 답을 다시 입력하세요.');
+        this.ctx.announce(tr('새 문제를 만들었습니다. 답을 다시 입력하세요.', 'A new problem. Enter your answers again.'));
       },
       { signal },
     );
@@ -83,7 +88,7 @@ class Card {
       'click',
       () => {
         this.setProblem(0);
-        this.ctx.announce('슬라이드의 원래 문제로 돌아왔습니다');
+        this.ctx.announce(tr('슬라이드의 원래 문제로 돌아왔습니다', "Back to the slide's own problem"));
         this.newBtn.focus();
       },
       { signal },
@@ -104,13 +109,21 @@ class Card {
     this.classNote.hidden = !open;
     if (!open) this.classNote.textContent = '';
     else if (!this.classNote.textContent)
-      this.classNote.textContent = '수업에서 이 문제의 답을 모으고 있습니다. 답을 쓰고 "수업에 답 보내기"를 누르세요.';
+      this.classNote.textContent = tr(
+        '수업에서 이 문제의 답을 모으고 있습니다. 답을 쓰고 "수업에 답 보내기"를 누르세요.',
+        'The class is collecting answers to this problem. Write your answer and press "Send answer to class".',
+      );
   }
 
   private sendToClass(): void {
     const fields = this.views.map((v) => v.fields.map((f) => f.input.value));
     const sent = this.answers?.send(this.id, this.problem.seed, fields) ?? false;
-    this.classNote.textContent = sent ? '보냈습니다. 답을 고치면 다시 보내세요 (마지막 답만 셉니다).' : '답 모으기가 끝났습니다.';
+    this.classNote.textContent = sent
+      ? tr(
+          '보냈습니다. 답을 고치면 다시 보내세요 (마지막 답만 셉니다).',
+          'Sent. If you change your answer, send it again (only the last one counts).',
+        )
+      : tr('답 모으기가 끝났습니다.', 'Answer collection has ended.');
     this.ctx.announce(this.classNote.textContent);
   }
 
@@ -148,13 +161,13 @@ class Card {
     const p = this.problem;
     this.body.replaceChildren();
     this.progress.reset();
-    this.title.textContent = `${p.extra ? '추가 연습' : '연습'}: ${p.title}`;
+    this.title.textContent = `${p.extra ? tr('추가 연습', 'Extra exercise') : tr('연습', 'Exercise')}: ${p.title}`;
     this.slideBtn.hidden = p.seed === 0;
     const prompt = h('p', 'ex-prompt');
     renderRich(prompt, p.prompt);
     this.body.append(prompt);
     if (p.note) this.body.append(h('p', 'ex-note', p.note));
-    const hint = h('p', 'ex-hint', HINT);
+    const hint = h('p', 'ex-hint', HINT());
     hint.id = this.ctx.id('hint');
     this.body.append(hint);
     const groups = h('div', 'ex-groups');
@@ -189,7 +202,7 @@ export function mountExercise(el: HTMLElement, notify: Notify, answers: () => An
   if (!isExerciseId(id)) {
     const card = h('section', 'ex-card');
     card.setAttribute('aria-labelledby', ctx.id('title'));
-    const title = h('p', 'ex-title', '연습 문제를 찾을 수 없습니다');
+    const title = h('p', 'ex-title', tr('연습 문제를 찾을 수 없습니다', 'Exercise not found'));
     title.id = ctx.id('title');
     card.append(title);
     el.append(card);

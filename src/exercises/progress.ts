@@ -7,10 +7,11 @@
 // know survive. Progress only grows (sets of seeds), so two tabs merge by union: a tab re-saves
 // what it recorded when another tab's save, made at the same moment, dropped it.
 import { isExerciseId, type ExerciseId } from './catalog';
+import { tr } from '../i18n/text';
 
 export const STORAGE_KEY = 'orientation:exercises:v1';
 /** Said once per visit when a save fails (full or blocked storage). */
-export const PROGRESS_UNSAVED = '진도를 저장할 수 없습니다';
+export const PROGRESS_UNSAVED = tr('진도를 저장할 수 없습니다', 'Progress cannot be saved');
 /** At most this many variant seeds are remembered per exercise and list. */
 const MAX_SEEDS = 200;
 
@@ -149,8 +150,16 @@ export function reportUnsaved(e: unknown, notify: Notify): void {
   if (warned) return;
   warned = true;
   const full = e instanceof Error && /quota/i.test(`${e.name} ${e.message}`);
-  const why = full ? '브라우저 저장 공간이 가득 찼습니다' : '이 브라우저가 저장을 막았습니다';
-  notify({ id: 'progress-unsaved', text: `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록과 입력한 답은 사라집니다.` });
+  const why = full
+    ? tr('브라우저 저장 공간이 가득 찼습니다', "the browser's storage is full")
+    : tr('이 브라우저가 저장을 막았습니다', 'this browser blocked storage');
+  notify({
+    id: 'progress-unsaved',
+    text: tr(
+      `${PROGRESS_UNSAVED}: ${why}. 이 탭을 닫으면 이번에 푼 기록과 입력한 답은 사라집니다.`,
+      `${PROGRESS_UNSAVED}: ${why}. When you close this tab, this session's record and the answers you typed are lost.`,
+    ),
+  });
 }
 
 /**

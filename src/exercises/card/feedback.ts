@@ -6,13 +6,14 @@ import type { FieldCheck } from '../check';
 import { h } from './dom';
 import type { FieldView, GroupView } from './fields';
 import { renderRich } from './math';
+import { tr } from '../../i18n/text';
 
 const FIELD_TEXT: Record<FieldCheck['status'], string> = {
   empty: '',
-  invalid: '식 오류',
-  correct: '정답',
-  close: '거의 맞음',
-  wrong: '틀림',
+  invalid: tr('식 오류', 'Invalid expression'),
+  correct: tr('정답', 'Correct'),
+  close: tr('거의 맞음', 'Almost'),
+  wrong: tr('틀림', 'Wrong'),
 };
 
 const FIELD_MARK: Record<FieldCheck['status'], string> = {

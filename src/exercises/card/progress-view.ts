@@ -5,6 +5,7 @@ import { defaultStorage, loadProgress, progressOf, record, type ExerciseProgress
 import type { CardContext } from './context';
 import { h } from './dom';
 import type { GroupView } from './fields';
+import { tr } from '../../i18n/text';
 
 function union(a: readonly number[], b: readonly number[]): number[] {
   return Array.from(new Set([...a, ...b]));
@@ -46,19 +47,24 @@ export class ProgressView {
     }
     const done = views.filter((v) => v.last?.status === 'correct').length;
     if (solved) {
-      this.status.textContent = '모두 정답입니다! 풀이 보기로 풀이를 비교하거나, 새 문제로 다시 연습해 보세요.';
+      this.status.textContent = tr(
+        '모두 정답입니다! 풀이 보기로 풀이를 비교하거나, 새 문제로 다시 연습해 보세요.',
+        'All correct! Compare your work with the solution (Show solution), or practice again with New problem.',
+      );
       this.status.dataset.status = 'correct';
       if (!this.solvedShown) {
         this.solvedShown = true;
-        if (!quiet) this.ctx.announce('모두 정답입니다!');
+        if (!quiet) this.ctx.announce(tr('모두 정답입니다!', 'All correct!'));
       }
     } else {
-      this.status.textContent = attempted ? `정답 ${done} / ${views.length}` : '';
+      this.status.textContent = attempted ? tr(`정답 ${done} / ${views.length}`, `Correct: ${done} / ${views.length}`) : '';
       this.status.dataset.status = '';
     }
   }
 
   private showCounts(): void {
-    this.counts.textContent = `푼 문제 ${this.progress.solved.length} / 시도 ${this.progress.attempted.length}`;
+    const solved = this.progress.solved.length,
+      tried = this.progress.attempted.length;
+    this.counts.textContent = tr(`푼 문제 ${solved} / 시도 ${tried}`, `Solved ${solved} / tried ${tried}`);
   }
 }

@@ -3,6 +3,7 @@ import type { Problem } from '../problems';
 import type { CardContext } from './context';
 import { button, h } from './dom';
 import { loadKatex, renderRich, typeset } from './math';
+import { tr } from '../../i18n/text';
 
 /** Scrolls the nearest scrolling ancestor (the slide's text column, or the page) so `el`'s top shows. */
 function revealBelow(el: HTMLElement): void {
@@ -19,7 +20,7 @@ function revealBelow(el: HTMLElement): void {
 }
 
 export class SolutionPanel {
-  readonly button = button('ex-btn', '풀이 보기');
+  readonly button = button('ex-btn', tr('풀이 보기', 'Show solution'));
   readonly panel = h('div', 'ex-solution');
   private rendered = false;
   private resizeTimer = 0;
@@ -39,7 +40,7 @@ export class SolutionPanel {
   set(open: boolean): void {
     this.panel.hidden = !open;
     this.button.setAttribute('aria-expanded', String(open));
-    this.button.textContent = open ? '풀이 숨기기' : '풀이 보기';
+    this.button.textContent = open ? tr('풀이 숨기기', 'Hide solution') : tr('풀이 보기', 'Show solution');
     if (open) {
       if (this.rendered) this.markScrollable();
       void this.render();
@@ -57,7 +58,7 @@ export class SolutionPanel {
     if (this.rendered) return;
     this.rendered = true;
     const forProblem = this.problem();
-    this.panel.replaceChildren(h('p', 'ex-loading', '풀이를 불러오는 중…'));
+    this.panel.replaceChildren(h('p', 'ex-loading', tr('풀이를 불러오는 중…', 'Loading the solution…')));
     await loadKatex();
     if (this.ctx.isDisposed || forProblem !== this.problem()) return;
     const list = h('ol', 'ex-steps');
@@ -85,7 +86,7 @@ export class SolutionPanel {
       }
       list.append(li);
     }
-    this.panel.replaceChildren(h('p', 'ex-solution-title', '풀이'), list);
+    this.panel.replaceChildren(h('p', 'ex-solution-title', tr('풀이', 'Solution')), list);
     this.markScrollable();
     revealBelow(this.panel);
   }
@@ -102,7 +103,7 @@ export class SolutionPanel {
       if (m.scrollWidth > m.clientWidth + 1) {
         m.tabIndex = 0;
         m.setAttribute('role', 'group');
-        m.setAttribute('aria-label', '풀이 식 (좌우로 스크롤)');
+        m.setAttribute('aria-label', tr('풀이 식 (좌우로 스크롤)', 'Solution formula (scrolls sideways)'));
       } else {
         m.removeAttribute('tabindex');
         m.removeAttribute('role');
