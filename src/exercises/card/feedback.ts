@@ -6,11 +6,12 @@ import type { FieldCheck } from '../check';
 import { h } from './dom';
 import type { FieldView, GroupView } from './fields';
 import { renderRich } from './math';
+import { lang } from '../../i18n/lang';
 import { tr } from '../../i18n/text';
 
 const FIELD_TEXT: Record<FieldCheck['status'], string> = {
   empty: '',
-  invalid: tr('식 오류', 'Invalid expression'),
+  invalid: tr('식 오류', 'Invalid'),
   correct: tr('정답', 'Correct'),
   close: tr('거의 맞음', 'Almost'),
   wrong: tr('틀림', 'Wrong'),
@@ -31,8 +32,14 @@ export function setRich(el: HTMLElement, text: string): void {
   else el.textContent = text;
 }
 
-/** `detailed`: show the full message (a lone field: the group's line), not just the verdict word. */
-function paintField(f: FieldView, fc: FieldCheck, detailed: boolean): void {
+/**
+ * English words are longer than a field four to a row is wide ("expression" would break inside):
+ * there a parse error's words go to the group's line, full width, and the field keeps its mark.
+ */
+const errorsInGroupLine = (single: boolean): boolean => !single && lang() === 'en';
+
+/** `detailed`: show the full message (a lone field: the group's line), not just the verdict word; `brief`: a parse error's words are on the group's line. */
+function paintField(f: FieldView, fc: FieldCheck, detailed: boolean, brief: boolean): void {
   f.input.dataset.status = fc.status;
   if (fc.status === 'empty') f.input.removeAttribute('aria-invalid');
   else f.input.setAttribute('aria-invalid', fc.status === 'correct' ? 'false' : 'true');
@@ -41,7 +48,10 @@ function paintField(f: FieldView, fc: FieldCheck, detailed: boolean): void {
   if (fc.status === 'empty') return;
   const mark = h('span', 'ex-mark', FIELD_MARK[fc.status]);
   mark.setAttribute('aria-hidden', 'true');
-  const text = fc.status === 'invalid' || (detailed && fc.status !== 'correct') ? fc.message : FIELD_TEXT[fc.status];
+  const text =
+    (fc.status === 'invalid' && !brief) || (detailed && fc.status !== 'correct' && fc.status !== 'invalid')
+      ? fc.message
+      : FIELD_TEXT[fc.status];
   // A correct field shows only its check mark; the word stays for screen readers.
   const words = h('span', fc.status === 'correct' ? 'ex-sr' : 'ex-feedback-text');
   // A parse error may quote what the student typed: always plain text.
@@ -68,8 +78,12 @@ export function judgeGroup(view: GroupView, fieldIndex: number): string | null {
   );
   view.last = res;
   const single = view.fields.length === 1;
-  res.fields.forEach((fc, i) => paintField(view.fields[i], fc, single));
-  setRich(view.message, groupLine(res, single));
+  const brief = errorsInGroupLine(single);
+  res.fields.forEach((fc, i) => paintField(view.fields[i], fc, single, brief));
+  const bad = res.status === 'invalid' && brief ? res.fields.findIndex((f) => f.status === 'invalid') : -1;
+  // A parse error may quote what the student typed: plain text, like the field's own.
+  if (bad >= 0) view.message.textContent = `⚠ ${view.group.labels[bad]}: ${res.fields[bad].message}`;
+  else setRich(view.message, groupLine(res, single));
   view.message.dataset.status = res.status;
   view.message.dataset.kind = res.kind;
 
