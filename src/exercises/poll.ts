@@ -52,7 +52,7 @@ export type PollBinId =
 
 export interface PollBinDef {
   readonly id: PollBinId;
-  /** Short: at most 14 characters in Korean, 22 in English (a histogram bar's label). */
+  /** Short: at most 14 characters in Korean, 18 in English (a histogram bar's label). */
   readonly label: string;
   /** The bin counts as a right answer. */
   readonly right: boolean;
@@ -61,20 +61,20 @@ export interface PollBinDef {
 /** The bins in display order (right first, other last), as for a rotation part (−q right). */
 export const POLL_BINS: readonly PollBinDef[] = [
   { id: 'right', label: tr('정답', 'Correct'), right: true },
-  { id: 'negated', label: tr('정답 (−q, 같은 회전)', 'Correct (−q, same)'), right: true },
-  { id: 'conjugate', label: tr('켤레·역 (반대 회전)', 'Conjugate (reversed)'), right: false },
+  { id: 'negated', label: tr('정답 (−q, 같은 회전)', 'Correct (as −q)'), right: true },
+  { id: 'conjugate', label: tr('켤레·역 (반대 회전)', 'Conjugate/inverse'), right: false },
   // "(x, y, z, w) 순서" is 15 characters: the tuple without its spaces keeps the label at 12.
   { id: 'scalar-last', label: tr('(x,y,z,w) 순서', '(x,y,z,w) order'), right: false },
   { id: 'degrees-radians', label: tr('도·라디안 혼동', 'Degrees/radians'), right: false },
-  { id: 'other-order', label: tr('곱의 순서 반대', 'Other product order'), right: false },
-  { id: 'half-angle', label: tr('반각 대신 전체 각', 'Full angle for half'), right: false },
-  { id: 'sign-error', label: tr('부호 하나', 'One sign'), right: false },
+  { id: 'other-order', label: tr('곱의 순서 반대', 'Order reversed'), right: false },
+  { id: 'half-angle', label: tr('반각 대신 전체 각', 'θ instead of θ/2'), right: false },
+  { id: 'sign-error', label: tr('부호 하나', 'One sign wrong'), right: false },
   { id: 'rounding', label: tr('반올림 (거의 맞음)', 'Rounding (almost)'), right: false },
   { id: 'other', label: tr('기타', 'Other'), right: false },
 ];
 
 /** The 'negated' bin of a part where q itself is asked (not a rotation): −q is a mistake there. */
-export const NEGATED_MISTAKE: PollBinDef = { id: 'negated', label: tr('−q (부호 모두 반대)', '−q (all signs flipped)'), right: false };
+export const NEGATED_MISTAKE: PollBinDef = { id: 'negated', label: tr('−q (부호 모두 반대)', '−q (signs flipped)'), right: false };
 
 /** The bins of one part in display order: POLL_BINS, with −q a mistake where the part is not a rotation. */
 export function pollBins(group: AnswerGroup): readonly PollBinDef[] {

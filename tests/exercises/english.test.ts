@@ -111,7 +111,7 @@ describe('the exercise cards in English', () => {
   it('names the poll bins in English, short enough for a histogram bar', () => {
     for (const b of [...m.poll.POLL_BINS, m.poll.NEGATED_MISTAKE]) {
       expect(b.label).not.toMatch(HANGUL);
-      expect([...b.label].length, b.label).toBeLessThanOrEqual(22);
+      expect([...b.label].length, b.label).toBeLessThanOrEqual(18);
     }
     expect(m.poll.POLL_BINS[0].label).toBe('Correct');
   });
