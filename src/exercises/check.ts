@@ -18,7 +18,7 @@ export const TOLERANCE_RAD = 6e-3;
 
 /**
  * A slip a problem knows how to make from its own numbers (the classifier adds the generic ones:
- * −q, the conjugate, the (x, y, z, w) order, one sign, rounding). `message` is the Korean line
+ * −q, the conjugate, the (x, y, z, w) order, one sign, rounding). `message` is the line
  * the group shows when the typed answer is this one; without it, the kind's usual line.
  */
 export interface Mistake {
@@ -30,7 +30,7 @@ export interface Mistake {
 /** One answer of a problem: a scalar, an angle (degrees), a vector or a quaternion. */
 export interface AnswerGroup {
   readonly id: string;
-  /** Korean legend, e.g. "정규화 q′ = q / |q|" (`$…$` marks inline TeX). */
+  /** Legend, e.g. "q′ = q / |q| (정규화)" (`$…$` marks inline TeX). */
   readonly legend: string;
   readonly kind: 'scalar' | 'angle' | 'vector' | 'quat';
   /** One label per input field: 'w', 'x', 'y', 'z' for a quaternion, '' for a lone scalar. */
@@ -53,7 +53,7 @@ export type FieldStatus = 'empty' | 'invalid' | 'correct' | 'close' | 'wrong';
 
 export interface FieldCheck {
   readonly status: FieldStatus;
-  /** Korean message for the field (empty when there is nothing to say). */
+  /** Message for the field (empty when there is nothing to say). */
   readonly message: string;
   /** The parsed value (degrees for angle fields), when the input parsed. */
   readonly value?: number;

@@ -91,7 +91,7 @@ export type AnswerKind =
   /** Wrong, and none of the above. */
   | 'unknown';
 
-/** A short Korean name per kind (a poll's bins). */
+/** A short name per kind (a poll's bins). */
 export const KIND_LABELS: { readonly [K in AnswerKind]: string } = {
   empty: tr('입력 없음', 'Nothing typed'),
   invalid: tr('식 오류', 'Invalid expression'),
@@ -126,7 +126,7 @@ export interface GroupCheck {
   readonly kind: AnswerKind;
   /** One mark per field, judged against the answer with the sign the verdict names. */
   readonly fields: readonly FieldCheck[];
-  /** The group's Korean line (`$…$` marks inline TeX: render it, or read it through plainText). */
+  /** The group's line (`$…$` marks inline TeX: render it, or read it through plainText). */
   readonly message: string;
   /** The fields were judged against −q. */
   readonly negated: boolean;
@@ -406,7 +406,7 @@ function lineFor(group: AnswerGroup, v: Verdict, reads: readonly FieldRead[]): s
 
 /**
  * Classifies one group's typed answer (one string per field; numbers may be given as strings).
- * Never throws; bad input is an 'invalid' verdict with the parser's Korean message.
+ * Never throws; bad input is an 'invalid' verdict with the parser's message.
  */
 export function classify(group: AnswerGroup, inputs: readonly string[]): GroupCheck {
   const texts = group.expected.map((_, i) => String(inputs[i] ?? ''));

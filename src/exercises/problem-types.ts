@@ -4,7 +4,7 @@ import type { AnswerGroup } from './check';
 import type { ExerciseId } from './catalog';
 
 /**
- * One step of a worked solution: a Korean sentence (`$…$` marks inline TeX) and a display formula
+ * One step of a worked solution: a sentence in the window's language (`$…$` marks inline TeX) and a display formula
  * (KaTeX source). A heading names the steps after it (which rotation they build) and has no number.
  */
 export interface Step {
@@ -35,11 +35,11 @@ export interface Problem {
   readonly seed: number;
   /** The numbers are not the lecture's own (a "새 문제" variant, or an exercise the deck added): "추가 연습". */
   readonly extra: boolean;
-  /** Short Korean heading of the card. */
+  /** Short heading of the card, in the window's language (as every text here: `tr`). */
   readonly title: string;
-  /** Korean prompt; `$…$` marks inline KaTeX. */
+  /** The prompt; `$…$` marks inline KaTeX (shared by both languages). */
   readonly prompt: string;
-  /** Extra Korean note shown under the prompt (e.g. why −q is accepted). */
+  /** Extra note shown under the prompt (e.g. why −q is accepted). */
   readonly note?: string;
   readonly groups: readonly AnswerGroup[];
   readonly steps: readonly Step[];
