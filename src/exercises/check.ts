@@ -3,6 +3,7 @@
 // is classify.ts's job. Pure: no DOM.
 import { evaluate, type EvaluateOptions } from './expr';
 import type { AnswerKind } from './classify';
+import { tr } from '../i18n/text';
 
 /** Absolute tolerance for answers computed directly (what a hand calculation to 3 decimals gives). */
 export const TOLERANCE = 2e-3;
@@ -17,7 +18,7 @@ export const TOLERANCE_RAD = 6e-3;
 
 /**
  * A slip a problem knows how to make from its own numbers (the classifier adds the generic ones:
- * −q, the conjugate, the (x, y, z, w) order, one sign, rounding). `message` is the Korean line
+ * −q, the conjugate, the (x, y, z, w) order, one sign, rounding). `message` is the line
  * the group shows when the typed answer is this one; without it, the kind's usual line.
  */
 export interface Mistake {
@@ -29,7 +30,7 @@ export interface Mistake {
 /** One answer of a problem: a scalar, an angle (degrees), a vector or a quaternion. */
 export interface AnswerGroup {
   readonly id: string;
-  /** Korean legend, e.g. "정규화 q′ = q / |q|" (`$…$` marks inline TeX). */
+  /** Legend, e.g. "q′ = q / |q| (정규화)" (`$…$` marks inline TeX). */
   readonly legend: string;
   readonly kind: 'scalar' | 'angle' | 'vector' | 'quat';
   /** One label per input field: 'w', 'x', 'y', 'z' for a quaternion, '' for a lone scalar. */
@@ -52,7 +53,7 @@ export type FieldStatus = 'empty' | 'invalid' | 'correct' | 'close' | 'wrong';
 
 export interface FieldCheck {
   readonly status: FieldStatus;
-  /** Korean message for the field (empty when there is nothing to say). */
+  /** Message for the field (empty when there is nothing to say). */
   readonly message: string;
   /** The parsed value (degrees for angle fields), when the input parsed. */
   readonly value?: number;
@@ -60,13 +61,21 @@ export interface FieldCheck {
   readonly position?: number;
 }
 
-export const SIGN_NOTE =
-  '−q 도 정답입니다: q 와 −q 는 같은 회전입니다. −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라집니다.';
+export const SIGN_NOTE = tr(
+  '−q 도 정답입니다: q 와 −q 는 같은 회전입니다. −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라집니다.',
+  '−q is right too: q and −q are the same rotation. −q turns by 360° − θ about the opposite axis −r̂, and in q p q⁻¹ its sign appears twice and cancels.',
+);
 
-export const MSG_FIELD_CORRECT = '정답';
-export const MSG_CLOSE = '거의 맞습니다: 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요';
-export const MSG_WRONG = '다시 계산해 보세요';
-export const MSG_RADIANS = '라디안 값 같습니다: 도(°) 단위로 입력하세요 (π 를 쓰면 라디안으로 읽습니다)';
+export const MSG_FIELD_CORRECT = tr('정답', 'Correct');
+export const MSG_CLOSE = tr(
+  '거의 맞습니다: 소수 셋째 자리까지 정확히, 또는 √ 같은 식으로 입력하세요',
+  'Almost: give three exact decimal places, or an expression such as √3/2',
+);
+export const MSG_WRONG = tr('다시 계산해 보세요', 'Check your calculation again');
+export const MSG_RADIANS = tr(
+  '라디안 값 같습니다: 도(°) 단위로 입력하세요 (π 를 쓰면 라디안으로 읽습니다)',
+  'That looks like radians: enter degrees (°) (an expression with π is read as radians)',
+);
 
 /** Signed difference a − b of two angles in degrees, in (−180, 180]. */
 export function angleDiffDeg(a: number, b: number): number {
