@@ -13,18 +13,19 @@ import { quaternionBoxModel, type QuaternionBoxModel, type QuaternionBoxState } 
 import { boxLabels, boxLines } from './text';
 import { QuaternionBoxFigure } from './figure';
 import { describeBox } from './describe';
+import { tr } from '../../i18n/text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [7, 6.2, 9.4], target: [0, 2.4, 0], grid: 12, axes: 1.5, minDistance: 5, maxDistance: 40 };
 
 /** Examples from the slides (axis, angle). */
 const PRESETS: Record<string, { axis: Vec3; angle: number }> = {
-  'z축 90°': { axis: [0, 0, 1], angle: 90 },
-  'y축 45°': { axis: [0, 1, 0], angle: 45 },
-  'y축 60°': { axis: [0, 1, 0], angle: 60 },
-  'z축 120°': { axis: [0, 0, 1], angle: 120 },
-  'x축 180°': { axis: [1, 0, 0], angle: 180 },
-  '(1, 0, −1) 60°': { axis: [1, 0, -1], angle: 60 },
+  [tr('z축 90°', '90° about z')]: { axis: [0, 0, 1], angle: 90 },
+  [tr('y축 45°', '45° about y')]: { axis: [0, 1, 0], angle: 45 },
+  [tr('y축 60°', '60° about y')]: { axis: [0, 1, 0], angle: 60 },
+  [tr('z축 120°', '120° about z')]: { axis: [0, 0, 1], angle: 120 },
+  [tr('x축 180°', '180° about x')]: { axis: [1, 0, 0], angle: 180 },
+  [tr('(1, 0, −1) 60°', '60° about (1, 0, −1)')]: { axis: [1, 0, -1], angle: 60 },
 };
 
 /** The readout: q (or −q), the matrix M, p′ (text.ts), and a note for a zero axis. */
@@ -57,7 +58,7 @@ export const mount: MountScene = defineScene('quaternion-box', (kit) => {
   const ui = { preset: '' };
   kit.gui
     .add(ui, 'preset', ['', ...Object.keys(PRESETS)])
-    .name('슬라이드 예제')
+    .name(tr('슬라이드 예제', 'Examples from the slides'))
     .onChange((key: string) => {
       const p = PRESETS[key];
       if (!p) return;

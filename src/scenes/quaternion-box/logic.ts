@@ -2,6 +2,7 @@
 // cyclone's Mover): a unit quaternion from axis + angle, its 4×4
 // matrix (setOrientationAndPos done right), q vs −q, and a vector p turned by q p q⁻¹. Pure.
 import { mat4, quat, toRadians, vec, type Mat4, type Quat, type Vec3 } from '../../math';
+import { tr } from '../../i18n/text';
 
 export interface QuaternionBoxState {
   /** Degrees. */
@@ -76,6 +77,11 @@ export function quaternionBoxModel(s: QuaternionBoxState): QuaternionBoxModel {
     p: P,
     pRot: quat.rotate(shown, P),
     pRotClosedForm: quat.rotateClosedForm(shown, P),
-    note: zeroAxis ? '축의 길이가 0 입니다: 축을 정할 수 없어 항등 사원수 (1, 0, 0, 0) 를 씁니다 (회전 없음).' : '',
+    note: zeroAxis
+      ? tr(
+          '축의 길이가 0 입니다: 축을 정할 수 없어 항등 사원수 (1, 0, 0, 0) 를 씁니다 (회전 없음).',
+          'The axis has length 0: with no axis to turn about, the identity quaternion (1, 0, 0, 0) is used (no rotation).',
+        )
+      : '',
   };
 }

@@ -2,6 +2,7 @@
 // the matrix M, p′) and the labels of the axis arrow and of p′. Pure: tested without a browser.
 import { fmtAngle, fmtShort, texAngle, texMatrix } from '../kit/format';
 import { BOX_POSITION, type QuaternionBoxModel, type QuaternionBoxState } from './logic';
+import { tr } from '../../i18n/text';
 
 export interface BoxLabels {
   readonly axis: string;
@@ -16,7 +17,7 @@ export interface ReadoutLine {
 }
 
 /** The caption of a zero axis: no rotation (q is the identity). */
-export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
+export const noAxis = (): string => tr('회전 없음 (축이 정의되지 않음)', 'No rotation (the axis is undefined)');
 /** Closer than this (world units), p and p′ share one label. */
 const SAME_SPOT = 0.15;
 
@@ -30,10 +31,16 @@ const list = (v: readonly number[], sep: string) => v.map((x) => short(x)).join(
 function quatLine(m: QuaternionBoxModel, { angle, negate }: QuaternionBoxState): ReadoutLine {
   const q = m.shown;
   const tex = `${negate ? '-q' : 'q'} = (w, x, y, z) = (${list([q.w, q.x, q.y, q.z], ',\\ ')})`;
-  if (m.zeroAxis) return { caption: negate ? `${NO_AXIS}: $-q = -1$ 도 항등과 같은 회전` : `${NO_AXIS}: 항등 사원수 $q = 1$`, tex };
+  if (m.zeroAxis) {
+    const caption = negate
+      ? tr(`${noAxis()}: $-q = -1$ 도 항등과 같은 회전`, `${noAxis()}: $-q = -1$ is the same rotation as the identity`)
+      : tr(`${noAxis()}: 항등 사원수 $q = 1$`, `${noAxis()}: the identity quaternion $q = 1$`);
+    return { caption, tex };
+  }
   const phi = negate ? `\\phi = ${angle < 0 ? '-2\\pi' : '2\\pi'} - \\theta` : '';
   const caption = negate
-    ? `$-q = (\\cos\\frac{\\phi}{2}, \\sin\\frac{\\phi}{2}\\,(-\\hat r))$, $${phi}$: 축 $-\\hat r$ 으로 ${fmtAngle(m.negAngle)}, 같은 회전`
+    ? `$-q = (\\cos\\frac{\\phi}{2}, \\sin\\frac{\\phi}{2}\\,(-\\hat r))$, $${phi}$: ` +
+      tr(`축 $-\\hat r$ 으로 ${fmtAngle(m.negAngle)}, 같은 회전`, `${fmtAngle(m.negAngle)} about $-\\hat r$, the same rotation`)
     : `$q = (\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\hat r)$, $\\frac{\\theta}{2} = ${texAngle(angle / 2)}$, $\\hat r = (${list(m.rHat, ',\\ ')})$`;
   return { caption, tex };
 }
@@ -45,11 +52,17 @@ export function boxLines(m: QuaternionBoxModel, s: QuaternionBoxState): readonly
     quatLine(m, s),
     {
       caption: s.negate
-        ? `$R(-q) = R(q)$: 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`
-        : `$M =$ setOrientationAndPos($q$, $(${list(BOX_POSITION, ',\\ ')})$) $= [R_q \\mid \\text{위치}]$`,
+        ? tr(
+            `$R(-q) = R(q)$: 최대 차이 ${short(m.negateDifference)} (모든 항이 2차식)`,
+            `$R(-q) = R(q)$: largest difference ${short(m.negateDifference)} (every entry is quadratic in q)`,
+          )
+        : `$M =$ setOrientationAndPos($q$, $(${list(BOX_POSITION, ',\\ ')})$) $= [R_q \\mid \\text{${tr('위치', 'position')}}]$`,
       tex: `M = ${texMatrix(m.m, 4, DIGITS)}`,
     },
-    { caption: `$p = (${list(m.p, ',\\ ')})$: 박스와 함께 돎`, tex: `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})` },
+    {
+      caption: `$p = (${list(m.p, ',\\ ')})$: ${tr('박스와 함께 돎', 'turns with the box')}`,
+      tex: `p' = ${name}\\,p\\,${name}^{-1} = (${list(m.pRot, ',\\ ')})`,
+    },
   ];
 }
 

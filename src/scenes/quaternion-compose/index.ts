@@ -13,6 +13,7 @@ import type { Quat } from '../../math';
 import { CENTER, composeModel, type ComposeModel, type ComposeSide } from './logic';
 import { ComposeFigure } from './figure';
 import { DIGITS, describeCompose } from './describe';
+import { tr } from '../../i18n/text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -40,10 +41,26 @@ function texProduct(s: ComposeSide): string {
 
 /** The closing note for progress 0 … 2 (prose, `$…$` inline TeX). */
 function noteFor(m: ComposeModel): string {
-  if (m.progress === 0) return '단계 0: 두 박스 모두 항등 사원수 (1, 0, 0, 0), 아직 회전 없음.';
-  if (m.progress <= 1) return `단계 1: 첫 번째 회전만 적용 (왼쪽 $q_y$, 오른쪽 $q_x$). 두 박스 차이 ${fmtDeg(m.differenceDeg)}.`;
-  if (m.progress < 2) return `단계 2 진행 중: 두 번째 회전을 왼쪽에 곱함 (먼저 적용한 것이 오른쪽). 차이 ${fmtDeg(m.differenceDeg)}.`;
-  return `$q_x q_y \\neq q_y q_x$: $z$ 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${fmtDeg(m.differenceDeg)}). cyclone: q = qx; q *= qy;`;
+  const diff = fmtDeg(m.differenceDeg);
+  if (m.progress === 0)
+    return tr(
+      '단계 0: 두 박스 모두 항등 사원수 (1, 0, 0, 0), 아직 회전 없음.',
+      'Step 0: both boxes are the identity quaternion (1, 0, 0, 0), not rotated yet.',
+    );
+  if (m.progress <= 1)
+    return tr(
+      `단계 1: 첫 번째 회전만 적용 (왼쪽 $q_y$, 오른쪽 $q_x$). 두 박스 차이 ${diff}.`,
+      `Step 1: only the first rotation applied ($q_y$ on the left, $q_x$ on the right). The boxes differ by ${diff}.`,
+    );
+  if (m.progress < 2)
+    return tr(
+      `단계 2 진행 중: 두 번째 회전을 왼쪽에 곱함 (먼저 적용한 것이 오른쪽). 차이 ${diff}.`,
+      `Step 2 in progress: the second rotation is multiplied on the left (the one applied first stays on the right). Difference ${diff}.`,
+    );
+  return tr(
+    `$q_x q_y \\neq q_y q_x$: $z$ 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${diff}). cyclone: q = qx; q *= qy;`,
+    `$q_x q_y \\neq q_y q_x$: only the sign of the $z$ component differs, but they are different rotations (the boxes are ${diff} apart). cyclone: q = qx; q *= qy;`,
+  );
 }
 
 /** The readout: each side's product so far, and the note. */
@@ -54,8 +71,16 @@ function composeReadout(parent: HTMLElement): (m: ComposeModel) => void {
   capL.style.color = textColor(ACCENT);
   capR.style.color = textColor(PURPLE);
   return (m) => {
-    lines.line(0, '왼쪽: Y축 45° 먼저, 그다음 X축 90° (고정된 월드 축)', `${texProduct(m.yThenX)} = ${texQuat(m.yThenX.q)}`);
-    lines.line(1, '오른쪽: 반대 순서 (X축 90° 먼저, 그다음 Y축 45°)', `${texProduct(m.xThenY)} = ${texQuat(m.xThenY.q)}`);
+    lines.line(
+      0,
+      tr('왼쪽: Y축 45° 먼저, 그다음 X축 90° (고정된 월드 축)', 'Left: Y 45° first, then X 90° (fixed world axes)'),
+      `${texProduct(m.yThenX)} = ${texQuat(m.yThenX.q)}`,
+    );
+    lines.line(
+      1,
+      tr('오른쪽: 반대 순서 (X축 90° 먼저, 그다음 Y축 45°)', 'Right: the reverse order (X 90° first, then Y 45°)'),
+      `${texProduct(m.xThenY)} = ${texQuat(m.xThenY.q)}`,
+    );
     const text = noteFor(m);
     setProse(lines.note, text);
   };
@@ -89,8 +114,8 @@ export const mount: MountScene = defineScene('quaternion-compose', (kit) => {
       },
       'next',
     )
-    .name('다음 단계 ▸');
-  kit.playButton('▶ 재생 (0 → 1 → 2)', () => {
+    .name(tr('다음 단계 ▸', 'Next step ▸'));
+  kit.playButton(tr('▶ 재생 (0 → 1 → 2)', '▶ Play (0 → 1 → 2)'), () => {
     state.step = 2;
     const total = 2 * TURN_SECONDS + HOLD_SECONDS;
     return {

@@ -18,6 +18,7 @@ import { polyline, setPoints } from '../kit/3d/lines';
 import { AXIS_X, AXIS_Y } from '../kit/constants';
 import { fmtDeg } from '../kit/format';
 import { ARC_POINTS, stepArc, type ComposeSide } from './logic';
+import { tr } from '../../i18n/text';
 
 const UP = new Vector3(0, 1, 0);
 const BOX_COLORS = ['#f3b27a', '#c4b0f0'] as const;
@@ -59,7 +60,7 @@ export class BoxSide {
     this.mover.setMatrix(s.matrix);
     setObjectMatrix(this.ghost, s.beforeMatrix);
     const a = s.active;
-    this.label = a ? `${a.axis.toUpperCase()}축 ${fmtDeg(a.deg, a.deg % 1 ? 1 : 0)}` : '';
+    this.label = a ? tr(`${a.axis.toUpperCase()}축 `, `${a.axis.toUpperCase()} `) + fmtDeg(a.deg, a.deg % 1 ? 1 : 0) : '';
     this.labelColor = a?.axis === 'x' ? AXIS_X : AXIS_Y;
     if (!a || a.deg <= 0.01) return;
     const arc = stepArc(a.axis, a.deg);

@@ -4,15 +4,25 @@
 import { fmtAngle } from '../kit/format';
 import { tuple } from '../kit/words';
 import type { RotateAboutPointModel } from './logic';
+import { tr } from '../../i18n/text';
 
 /** Decimals of the scene's numbers (readout and description alike). */
 export const DIGITS = 2;
 
 export function describeRotateAboutPoint(m: RotateAboutPointModel, mode: 'composed' | 'at-once' | 'both'): string {
-  const head = `y축 회전 θ = ${fmtAngle(m.angleDeg)}`;
-  const composed = `R·T는 원점을 지나는 축 둘레로 돌림, 박스 중심 ${tuple(m.centerGhost, DIGITS)} → ${tuple(m.centerComposed, DIGITS)}`;
-  const atOnce = `T·R은 박스 중심 둘레로 돌림, 중심은 d = ${tuple(m.centerAtOnce, DIGITS)} 그대로`;
+  const head = tr(`y축 회전 θ = ${fmtAngle(m.angleDeg)}`, `Rotation about y, θ = ${fmtAngle(m.angleDeg)}`);
+  const from = tuple(m.centerGhost, DIGITS);
+  const to = tuple(m.centerComposed, DIGITS);
+  const composed = tr(
+    `R·T는 원점을 지나는 축 둘레로 돌림, 박스 중심 ${from} → ${to}`,
+    `R·T turns the box about an axis through the origin, its center ${from} → ${to}`,
+  );
+  const d = tuple(m.centerAtOnce, DIGITS);
+  const atOnce = tr(`T·R은 박스 중심 둘레로 돌림, 중심은 d = ${d} 그대로`, `T·R turns it about its own center, which stays at d = ${d}`);
   if (mode === 'composed') return `${head}: ${composed}.`;
   if (mode === 'at-once') return `${head}: ${atOnce}.`;
-  return `${head}: ${composed}; ${atOnce}. ${m.same ? '회전이 없어 두 결과가 같음.' : '회전 부분은 같고 위치만 다름.'}`;
+  const same = m.same
+    ? tr('회전이 없어 두 결과가 같음.', 'With no rotation the two results are the same.')
+    : tr('회전 부분은 같고 위치만 다름.', 'The rotation parts are the same; only the positions differ.');
+  return `${head}: ${composed}; ${atOnce}. ${same}`;
 }

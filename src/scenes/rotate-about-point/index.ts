@@ -15,6 +15,7 @@ import { mat4, type Vec3 } from '../../math';
 import { rotateAboutPointModel, type RotateAboutPointModel } from './logic';
 import { CornerMarker, Way, ghostBox } from './way';
 import { DIGITS, describeRotateAboutPoint } from './describe';
+import { say, tr, type Text } from '../../i18n/text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = {
@@ -33,17 +34,26 @@ const PLAY_SECONDS = 2;
 const texVec = (v: Vec3) => `(${v.map((c) => fmt(c, DIGITS)).join(',\\ ')})`;
 
 /** Each mode's caption and formula. */
-const MODE_LINES: Readonly<Record<Mode, { caption: string; tex(m: RotateAboutPointModel): string }>> = {
+const MODE_LINES: Readonly<Record<Mode, { caption: Text; tex(m: RotateAboutPointModel): string }>> = {
   composed: {
-    caption: 'm2 * m $= R\\,T$: 먼저 $T$ (꼭짓점 → 원점), 그다음 원점 기준 $R$',
+    caption: {
+      ko: 'm2 * m $= R\\,T$: 먼저 $T$ (꼭짓점 → 원점), 그다음 원점 기준 $R$',
+      en: 'm2 * m $= R\\,T$: first $T$ (corner → origin), then $R$ about the origin',
+    },
     tex: (m) => `m_2\\,m = R\\,T = ${texMatrix(m.composed, 4, DIGITS)}`,
   },
   'at-once': {
-    caption: 'setOrientationAndPos($c$, $\\mathbf d$) $= [R \\mid \\mathbf d] = T\\,R$: 먼저 $R$ (박스 중심), 그다음 $T$',
+    caption: {
+      ko: 'setOrientationAndPos($c$, $\\mathbf d$) $= [R \\mid \\mathbf d] = T\\,R$: 먼저 $R$ (박스 중심), 그다음 $T$',
+      en: "setOrientationAndPos($c$, $\\mathbf d$) $= [R \\mid \\mathbf d] = T\\,R$: first $R$ (about the box's center), then $T$",
+    },
     tex: (m) => `[R \\mid \\mathbf d] = T\\,R = ${texMatrix(m.atOnce, 4, DIGITS)}`,
   },
   both: {
-    caption: '회전 부분 $R$ 은 같고, 마지막 열(이동)만 다름: $R\\mathbf d$ 대 $\\mathbf d$',
+    caption: {
+      ko: '회전 부분 $R$ 은 같고, 마지막 열(이동)만 다름: $R\\mathbf d$ 대 $\\mathbf d$',
+      en: 'The same rotation part $R$; only the last column (the translation) differs: $R\\mathbf d$ against $\\mathbf d$',
+    },
     // Two full 4×4 matrices do not fit the panel: they share R, so show the columns that differ.
     tex: (m) =>
       `R = ${texMatrix(mat4.getMat3(m.m2), 3, DIGITS)} \\quad \\begin{aligned} R\\,T &= [R \\mid R\\mathbf d] \\\\ T\\,R &= [R \\mid \\mathbf d] \\end{aligned} \\\\ R\\mathbf d = ${texVec(m.rotatedT)},\\ \\ \\mathbf d = ${texVec(mat4.getTranslation(m.atOnce))}`,
@@ -55,13 +65,25 @@ function rotateReadout(parent: HTMLElement): (m: RotateAboutPointModel, mode: Mo
   const lines = texLines(parent, 1);
   lines.note.setAttribute('aria-live', 'polite');
   const cyclone = Object.assign(document.createElement('p'), { className: 'readout-caption' });
-  setProse(cyclone, '※ cyclone 원본 setOrientationAndPos 는 $R$ 대신 $R^T$ 를 써서 반대로 돕니다. 이 장면은 올바른 $R(q)$ 를 씁니다.');
+  setProse(
+    cyclone,
+    tr(
+      '※ cyclone 원본 setOrientationAndPos 는 $R$ 대신 $R^T$ 를 써서 반대로 돕니다. 이 장면은 올바른 $R(q)$ 를 씁니다.',
+      "※ cyclone's original setOrientationAndPos uses $R^T$ instead of $R$, so it turns the other way. This scene uses the correct $R(q)$.",
+    ),
+  );
   parent.append(cyclone);
   return (m, mode) => {
-    lines.line(0, MODE_LINES[mode].caption, MODE_LINES[mode].tex(m));
+    lines.line(0, say(MODE_LINES[mode].caption), MODE_LINES[mode].tex(m));
     const text = m.same
-      ? '$\\theta = 0$ 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.'
-      : '$R\\,T$ 는 꼭짓점이 원점에, $T\\,R$ 은 중심이 $\\mathbf d$ 에 남아 서로 다릅니다. 한 번에 하려면 위치에 $R\\mathbf d$ 를 넣으세요: setOrientationAndPos($c$, $R\\mathbf d$).';
+      ? tr(
+          '$\\theta = 0$ 이면 회전이 없으므로 두 결과가 같습니다. 각도를 바꿔 보세요.',
+          'At $\\theta = 0$ there is no rotation, so the two results are the same. Change the angle.',
+        )
+      : tr(
+          '$R\\,T$ 는 꼭짓점이 원점에, $T\\,R$ 은 중심이 $\\mathbf d$ 에 남아 서로 다릅니다. 한 번에 하려면 위치에 $R\\mathbf d$ 를 넣으세요: setOrientationAndPos($c$, $R\\mathbf d$).',
+          '$R\\,T$ keeps the corner at the origin, $T\\,R$ keeps the center at $\\mathbf d$: they differ. To do it in one go, put $R\\mathbf d$ in the position: setOrientationAndPos($c$, $R\\mathbf d$).',
+        );
     setProse(lines.note, text);
   };
 }
@@ -78,10 +100,10 @@ export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
   atOnce.mover.addTo(stage.root);
   stage.root.add(ghost.group, composed.arc, atOnce.arc, composed.pivot, atOnce.pivot);
   const setLabels = () => {
-    labels.set('ghost', 'm (이동만)', host.colors().muted);
+    labels.set('ghost', tr('m (이동만)', 'm (translation only)'), host.colors().muted);
     labels.set('rt', 'm2·m = R·T', ACCENT);
     labels.set('tr', '[R | d] = T·R', PURPLE);
-    labels.set('pivot', '회전축 (원점)', ACCENT);
+    labels.set('pivot', tr('회전축 (원점)', 'Rotation axis (origin)'), ACCENT);
   };
   setLabels();
   const readout = rotateReadout(host.readout);
@@ -90,7 +112,7 @@ export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
   let playing: number | null = null;
   kit.control('angle', { before: () => kit.stop() });
   kit.control('mode');
-  kit.playButton('▶ 재생 (0° → θ)', () => {
+  kit.playButton(tr('▶ 재생 (0° → θ)', '▶ Play (0° → θ)'), () => {
     const target = state.angle;
     return { seconds: PLAY_SECONDS, frame: (u) => (playing = target * (u * u * (3 - 2 * u))), end: () => (playing = null) };
   });
@@ -114,10 +136,10 @@ export const mount: MountScene = defineScene('rotate-about-point', (kit) => {
       labels.frame(stage.camera, w, h);
       const g = model.centerGhost;
       const rt = model.centerComposed;
-      const tr = model.centerAtOnce;
+      const tR = model.centerAtOnce;
       labels.at('ghost', g[0] + 0.3, g[1] + 2.1, g[2] + 1.4);
       labels.at('rt', rt[0], rt[1] + 2.5, rt[2]);
-      labels.at('tr', tr[0] + 0.6, tr[1] + 2.5, tr[2] - 0.6);
+      labels.at('tr', tR[0] + 0.6, tR[1] + 2.5, tR[2] - 0.6);
       labels.at('pivot', -0.2, 3.1, 0);
       return more;
     },

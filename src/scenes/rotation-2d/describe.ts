@@ -4,9 +4,16 @@ import { fmtAngle } from '../kit/format';
 import { tuple } from '../kit/words';
 import type { Rotation2DModel, Rotation2DState } from './logic';
 import { DIGITS } from './text';
+import { tr } from '../../i18n/text';
 
 export function describeRotation2D(s: Rotation2DState, m: Rotation2DModel): string {
-  const basis = `돌아간 basis x′ = ${tuple(m.ex, DIGITS)}, y′ = ${tuple(m.ey, DIGITS)} (R의 열).`;
-  if (m.atOrigin) return `θ = ${fmtAngle(s.theta)}: p가 원점이라 돌려도 원점. ${basis}`;
+  const ex = tuple(m.ex, DIGITS);
+  const ey = tuple(m.ey, DIGITS);
+  const basis = tr(`돌아간 basis x′ = ${ex}, y′ = ${ey} (R의 열).`, `Rotated basis x′ = ${ex}, y′ = ${ey} (the columns of R).`);
+  if (m.atOrigin)
+    return tr(
+      `θ = ${fmtAngle(s.theta)}: p가 원점이라 돌려도 원점. ${basis}`,
+      `θ = ${fmtAngle(s.theta)}: p is the origin and stays there. ${basis}`,
+    );
   return `θ = ${fmtAngle(s.theta)}: p = ${tuple(m.p, DIGITS)} → Rp = ${tuple(m.pOut, DIGITS)}. ${basis}`;
 }

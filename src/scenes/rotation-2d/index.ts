@@ -13,6 +13,7 @@ import { rotation2dModel, type Rotation2DModel } from './logic';
 import { extentFor, Figure } from './figure';
 import { DIGITS, rotation2dNote } from './text';
 import { describeRotation2D } from './describe';
+import { tr } from '../../i18n/text';
 
 const LIMIT = 1.5;
 
@@ -63,7 +64,7 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
     drag: (x, y) => setTheta(dragAngleDeg(state.theta + offset(), x, y) - offset()),
   });
   const handleP: DragHandle = {
-    name: '점 p',
+    name: tr('점 p', 'Point p'),
     value: () => ({ now: state.x, text: `p = (${fmt(state.x, 2)}, ${fmt(state.y, 2)})` }),
     pos: (o) => {
       o[0] = state.x;
@@ -84,18 +85,18 @@ export const mount: MountScene = defineScene('rotation-2d', (kit) => {
     createDragger(host, stage, [
       handleP,
       turning(
-        '회전한 점 Rp',
+        tr('회전한 점 Rp', 'Rotated point Rp'),
         () => model.pOut,
         () => model.pAngle,
         () => !model.atOrigin,
       ),
       turning(
-        '회전한 x축의 끝 x′',
+        tr('회전한 x축의 끝 x′', 'Tip of the rotated x axis, x′'),
         () => model.ex,
         () => 0,
       ),
       turning(
-        '회전한 y축의 끝 y′',
+        tr('회전한 y축의 끝 y′', 'Tip of the rotated y axis, y′'),
         () => model.ey,
         () => 90,
       ),

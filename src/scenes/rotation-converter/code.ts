@@ -2,6 +2,7 @@
 // cyclone Quaternion(r, i, j, k), three.js Quaternion(x, y, z, w) and Euler(x, y, z, order), glm
 // quat(w, x, y, z), SciPy Rotation.from_quat([x, y, z, w]). Pure.
 import { euler, type EulerKind, type EulerOrder, type Quat, type Vec3 } from '../../math';
+import { tr } from '../../i18n/text';
 
 export interface Snippet {
   readonly id: 'cyclone' | 'three-quaternion' | 'three-euler' | 'glm' | 'scipy';
@@ -27,10 +28,19 @@ export function threeEuler(q: Quat, order: EulerOrder, kind: EulerKind): { angle
   const a = euler.fromQuat(q, intrinsic, 'euler');
   const perAxis = [0, 0, 0];
   for (let i = 0; i < 3; i++) perAxis['XYZ'.indexOf(intrinsic[i])] = a[i];
-  const same = `이 변환기의 ${intrinsic} euler (= ${euler.reverseOrder(intrinsic)} fixed)`;
+  const same = tr(
+    `이 변환기의 ${intrinsic} euler (= ${euler.reverseOrder(intrinsic)} fixed)`,
+    `this converter's ${intrinsic} euler (= ${euler.reverseOrder(intrinsic)} fixed)`,
+  );
   const note = euler.isProper(order)
-    ? `three.js 에는 ${order} 같은 proper Euler 순서가 없어 '${intrinsic}' 로 적었습니다: ${same}, 라디안.`
-    : `three.js '${intrinsic}' = ${same}: 지금 고른 ${order} ${kind} (= ${euler.reverseOrder(order)} ${other}), 라디안.`;
+    ? tr(
+        `three.js 에는 ${order} 같은 proper Euler 순서가 없어 '${intrinsic}' 로 적었습니다: ${same}, 라디안.`,
+        `three.js has no proper Euler order such as ${order}, so it is written as '${intrinsic}': ${same}, radians.`,
+      )
+    : tr(
+        `three.js '${intrinsic}' = ${same}: 지금 고른 ${order} ${kind} (= ${euler.reverseOrder(order)} ${other}), 라디안.`,
+        `three.js '${intrinsic}' = ${same}: the ${order} ${kind} chosen now (= ${euler.reverseOrder(order)} ${other}), radians.`,
+      );
   return { angles: [perAxis[0], perAxis[1], perAxis[2]], order: intrinsic, note };
 }
 
@@ -46,17 +56,22 @@ export function snippets(q: Quat, order: EulerOrder, kind: EulerKind): Snippet[]
     },
     {
       id: 'three-quaternion',
-      label: 'three.js 사원수',
+      label: tr('three.js 사원수', 'three.js Quaternion'),
       code: `new THREE.Quaternion(${list([q.x, q.y, q.z, q.w])})`,
-      note: 'three.js: (x, y, z, w) 순서, w 가 마지막',
+      note: tr('three.js: (x, y, z, w) 순서, w 가 마지막', 'three.js: (x, y, z, w) order, w last'),
     },
     { id: 'three-euler', label: 'three.js Euler', code: `new THREE.Euler(${list(e.angles)}, '${e.order}')`, note: e.note },
-    { id: 'glm', label: 'glm', code: `glm::quat(${list([q.w, q.x, q.y, q.z])})`, note: 'glm: quat(w, x, y, z), w 가 먼저' },
+    {
+      id: 'glm',
+      label: 'glm',
+      code: `glm::quat(${list([q.w, q.x, q.y, q.z])})`,
+      note: tr('glm: quat(w, x, y, z), w 가 먼저', 'glm: quat(w, x, y, z), w first'),
+    },
     {
       id: 'scipy',
       label: 'SciPy',
       code: `Rotation.from_quat([${list([q.x, q.y, q.z, q.w])}])`,
-      note: 'SciPy: from_quat 은 (x, y, z, w) 순서 (scalar-last)',
+      note: tr('SciPy: from_quat 은 (x, y, z, w) 순서 (scalar-last)', 'SciPy: from_quat takes (x, y, z, w) order (scalar-last)'),
     },
   ];
 }

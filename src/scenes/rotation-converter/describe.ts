@@ -5,16 +5,24 @@ import { num, quatTuple, rotationWords } from '../kit/words';
 import { forms } from '../../math';
 import { settingsOf, type ConverterModel, type ConverterState } from './logic';
 import { FORM_NAMES } from './messages';
+import { tr } from '../../i18n/text';
 
 /** Decimals of the description's numbers (the fields keep six: too many to listen to). */
 export const DIGITS = 3;
 
 export function describeConverter(s: ConverterState & { readonly focus: string }, m: ConverterModel): string {
-  if (!m.ok) return `${FORM_NAMES[s.form]} 칸을 읽지 못해 항등 회전을 보여 줌.`;
+  const name = FORM_NAMES[s.form];
+  if (!m.ok) return tr(`${name} 칸을 읽지 못해 항등 회전을 보여 줌.`, `The ${name} field could not be read, so the identity is shown.`);
   const turn = rotationWords(m.q, DIGITS);
-  const text = `${FORM_NAMES[s.form]} 입력: 박스는 ${turn === '회전 없음' ? '회전하지 않음' : turn}, q = ${quatTuple(m.q, DIGITS)}.`;
+  const q = quatTuple(m.q, DIGITS);
+  // English: words.ts's phrase as it is ("no rotation" included); Korean says the box does not turn.
+  const text = tr(
+    `${name} 입력: 박스는 ${turn === '회전 없음' ? '회전하지 않음' : turn}, q = ${q}.`,
+    `Typed as ${name}. Box: ${turn}, q = ${q}.`,
+  );
   if (s.focus !== 'euler') return text;
   const unit = s.unit === 'deg' ? '°' : ' rad';
   const angles = forms.write(m.q, 'euler', settingsOf(s)).map((x) => `${num(x, DIGITS)}${unit}`);
-  return `${text} ${s.order} ${s.kind === 'euler' ? 'Euler' : 'Fixed'} 각 (${angles.join(', ')}).`;
+  const kind = s.kind === 'euler' ? 'Euler' : 'Fixed';
+  return tr(`${text} ${s.order} ${kind} 각 (${angles.join(', ')}).`, `${text} ${s.order} ${kind} angles (${angles.join(', ')}).`);
 }

@@ -19,6 +19,7 @@ import { FORM_NAMES } from './messages';
 import { parseList, pastedOrder } from './parse';
 import { converterHref, sceneHref } from './link';
 import { describeConverter } from './describe';
+import { tr } from '../../i18n/text';
 
 const UP = new Vector3(0, 1, 0);
 
@@ -79,15 +80,28 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
     const form = as ?? (detected?.form === 'quat-wxyz' && named ? named : detected?.form);
     if (!form || !detected) {
       return panel.showPaste(
-        [{ level: 'error', text: `숫자 ${n}개: 3 (Euler 또는 회전 벡터), 4 (사원수 또는 axis-angle), 9 (3×3), 16 (4×4) 개여야 합니다.` }],
+        [
+          {
+            level: 'error',
+            text: tr(
+              `숫자 ${n}개: 3 (Euler 또는 회전 벡터), 4 (사원수 또는 axis-angle), 9 (3×3), 16 (4×4) 개여야 합니다.`,
+              `${n} ${n === 1 ? 'number' : 'numbers'}: it takes 3 (Euler angles or a rotation vector), 4 (a quaternion or axis–angle), 9 (3×3) or 16 (4×4).`,
+            ),
+          },
+        ],
         [],
       );
     }
-    const how = form === 'euler' ? ` (${state.order} ${state.kind}, ${state.unit === 'deg' ? '도' : '라디안'})` : '';
-    const why = !as && named === form ? ' (코드의 순서)' : '';
+    const unit = state.unit === 'deg' ? tr('도', 'degrees') : tr('라디안', 'radians');
+    const how = form === 'euler' ? ` (${state.order} ${state.kind}, ${unit})` : '';
+    const why = !as && named === form ? tr(' (코드의 순서)', " (the code's order)") : '';
     commit(form, parsed.text, false);
     const others = [detected.form, ...detected.alternatives].filter((f) => f !== form);
-    panel.showPaste([{ level: 'note', text: `숫자 ${n}개: ${FORM_NAMES[form]}${how}${why} 로 읽었습니다.` }], others);
+    const read = `${FORM_NAMES[form]}${how}${why}`;
+    panel.showPaste(
+      [{ level: 'note', text: tr(`숫자 ${n}개: ${read} 로 읽었습니다.`, `${n} ${n === 1 ? 'number' : 'numbers'}: read as ${read}.`) }],
+      others,
+    );
   }
 
   /** "모든 표现 보기" on a slide: the deck's focus view, where the panel shows every form (false where the deck has none: a phone's reading layout, the page). */

@@ -20,6 +20,7 @@ import { SCENES, onStep } from '../catalog';
 import { snippets, type Snippet } from './code';
 import { FORM_NAMES, fixLabel, issueMessage, type Message } from './messages';
 import { parseList, type Item } from './parse';
+import { tr } from '../../i18n/text';
 
 export interface ConverterState {
   readonly form: RotationForm;
@@ -138,14 +139,35 @@ function outputNotes(form: RotationForm, q: Quat, s: FormSettings): FieldMessage
   const neg = quat.negate(q);
   switch (form) {
     case 'quat-wxyz':
-      return [{ level: 'note', text: `$-q = (${inText(forms.write(neg, form, s))})$ 도 같은 회전입니다.` }];
+      return [
+        {
+          level: 'note',
+          text: tr(
+            `$-q = (${inText(forms.write(neg, form, s))})$ 도 같은 회전입니다.`,
+            `$-q = (${inText(forms.write(neg, form, s))})$ is the same rotation.`,
+          ),
+        },
+      ];
     case 'quat-xyzw':
-      return [{ level: 'note', text: `부호를 바꾼 (${inText(forms.write(neg, form, s))}) 도 같은 회전입니다.` }];
+      return [
+        {
+          level: 'note',
+          text: tr(
+            `부호를 바꾼 (${inText(forms.write(neg, form, s))}) 도 같은 회전입니다.`,
+            `With the signs flipped, (${inText(forms.write(neg, form, s))}) is the same rotation.`,
+          ),
+        },
+      ];
     case 'euler':
       return eulerNotes(q, s);
     case 'axis-angle':
       return q.x === 0 && q.y === 0 && q.z === 0
-        ? [{ level: 'note', text: '회전이 없습니다: 축은 아무 방향이나 됩니다 (여기서는 x 축).' }]
+        ? [
+            {
+              level: 'note',
+              text: tr('회전이 없습니다: 축은 아무 방향이나 됩니다 (여기서는 x 축).', 'No rotation: any axis will do (here the x axis).'),
+            },
+          ]
         : [];
     default:
       return [];
@@ -165,17 +187,24 @@ function eulerNotes(q: Quat, s: FormSettings): FieldMessage[] {
     const c = euler.lockCombination(a, s.order, s.kind);
     out.push({
       level: 'warn',
-      text: `gimbal lock ($a_1 = ${texDeg(a[1])}$): 이 회전을 주는 $(a_0, a_1, a_2)$ 는 무수히 많습니다. 정해지는 것은 $a_0 ${c.sign > 0 ? '+' : '-'} a_2 = ${texDeg(c.value)}$ 뿐입니다.`,
+      text: tr(
+        `gimbal lock ($a_1 = ${texDeg(a[1])}$): 이 회전을 주는 $(a_0, a_1, a_2)$ 는 무수히 많습니다. 정해지는 것은 $a_0 ${c.sign > 0 ? '+' : '-'} a_2 = ${texDeg(c.value)}$ 뿐입니다.`,
+        `Gimbal lock ($a_1 = ${texDeg(a[1])}$): infinitely many $(a_0, a_1, a_2)$ give this rotation. Only $a_0 ${c.sign > 0 ? '+' : '-'} a_2 = ${texDeg(c.value)}$ is determined.`,
+      ),
     });
   } else if (d < NEAR_LOCK) {
     out.push({
       level: 'warn',
-      text: `gimbal lock 에 가깝습니다 ($a_1 = ${texDeg(a[1])}$): $a_0$ 와 $a_2$ 는 입력이 조금만 바뀌어도 크게 바뀝니다.`,
+      text: tr(
+        `gimbal lock 에 가깝습니다 ($a_1 = ${texDeg(a[1])}$): $a_0$ 와 $a_2$ 는 입력이 조금만 바뀌어도 크게 바뀝니다.`,
+        `Close to gimbal lock ($a_1 = ${texDeg(a[1])}$): $a_0$ and $a_2$ change a lot with the smallest change of the input.`,
+      ),
     });
   }
   const o = euler.convertKind(a, s.order, s.kind);
   const angles = s.degrees ? o.angles.map(deg).join(', ').replace(/-/g, '−') : inText(o.angles);
-  out.push({ level: 'note', text: `같은 회전: ${o.order} ${o.kind === 'euler' ? 'Euler' : 'Fixed'} (${angles})` });
+  const other = `${o.order} ${o.kind === 'euler' ? 'Euler' : 'Fixed'} (${angles})`;
+  out.push({ level: 'note', text: tr(`같은 회전: ${other}`, `The same rotation: ${other}`) });
   return out;
 }
 
@@ -195,7 +224,10 @@ function boxLink(q: Quat): { query: Record<string, string>; label: string } {
   const rounded = Math.abs(shown - degrees) > 1e-6;
   return {
     query: { angle: String(shown + 0), axis: axis.map(r).join(','), negate: 'false' },
-    label: `이 회전을 장면에서 보기 (quaternion-box${rounded ? `, 각도는 1° 단위: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
+    label: tr(
+      `이 회전을 장면에서 보기 (quaternion-box${rounded ? `, 각도는 1° 단위: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
+      `Show this rotation in the scene (quaternion-box${rounded ? `, the angle in steps of 1°: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
+    ),
   };
 }
 
@@ -210,7 +242,11 @@ export function converterModel(state: ConverterState): ConverterModel {
     f === state.form ? [...source.messages, ...outputNotes(f, q, s)] : outputNotes(f, q, s),
   );
   if (!ok) {
-    const why: FieldMessage = { level: 'note', text: `${FORM_NAMES[state.form]} 칸을 읽지 못해 항등 회전을 보여 줍니다.` };
+    const name = FORM_NAMES[state.form];
+    const why: FieldMessage = {
+      level: 'note',
+      text: tr(`${name} 칸을 읽지 못해 항등 회전을 보여 줍니다.`, `The ${name} field could not be read, so the identity is shown.`),
+    };
     for (const f of forms.FORMS) messages[f] = f === state.form ? source.messages : [why];
   }
   const matrix = mat4.fromOrientationAndPos(q, BOX_POSITION);

@@ -11,6 +11,7 @@ import type { ConverterModel, ConverterState, FieldMessage } from './logic';
 import { FORM_NAMES, unitLabel } from './messages';
 import { el, option } from './dom';
 import { setProse } from '../kit/tex';
+import { tr } from '../../i18n/text';
 
 type Setting = 'order' | 'kind' | 'unit' | 'layout';
 
@@ -73,7 +74,10 @@ export class ConverterPanel {
     rows: Rows,
   ) {
     this.root = el('div', { className: 'converter' });
-    const unit = el('select', { className: 'cv-select' }, [option('deg', '도 (°)'), option('rad', '라디안 (rad)')]);
+    const unit = el('select', { className: 'cv-select' }, [
+      option('deg', tr('도 (°)', 'Degrees (°)')),
+      option('rad', tr('라디안 (rad)', 'Radians (rad)')),
+    ]);
     unit.dataset.angleUnit = '';
     const order = el(
       'select',
@@ -81,14 +85,17 @@ export class ConverterPanel {
       euler.ORDERS.map((o) => option(o, o)),
     );
     order.dataset.eulerOrder = '';
-    order.setAttribute('aria-label', 'Euler 순서');
-    const kind = el('select', { className: 'cv-select' }, [option('euler', 'Euler (움직이는 축)'), option('fixed', 'Fixed (고정 축)')]);
+    order.setAttribute('aria-label', tr('Euler 순서', 'Euler order'));
+    const kind = el('select', { className: 'cv-select' }, [
+      option('euler', tr('Euler (움직이는 축)', 'Euler (moving axes)')),
+      option('fixed', tr('Fixed (고정 축)', 'Fixed (fixed axes)')),
+    ]);
     kind.dataset.eulerKind = '';
-    kind.setAttribute('aria-label', 'Euler 종류');
+    kind.setAttribute('aria-label', tr('Euler 종류', 'Euler kind'));
     const layout = el('input', { type: 'checkbox' });
     layout.dataset.matrixLayout = '';
     this.selects = { order, kind, unit, layout };
-    const settings = this.labelled('각도 단위', unit, 'cv-settings');
+    const settings = this.labelled(tr('각도 단위', 'Angle unit'), unit, 'cv-settings');
     settings.classList.toggle('cv-aside', !ANGLE_FORMS.some((f) => rows.onSlide.has(f)));
     this.root.append(settings);
     for (const f of rows.first) this.root.append(this.row(f, rows.onSlide));
@@ -97,27 +104,45 @@ export class ConverterPanel {
       type: 'text',
       spellcheck: false,
       autocomplete: 'off',
-      placeholder: '숫자 3, 4, 9, 16개 또는 코드 한 줄',
+      placeholder: tr('숫자 3, 4, 9, 16개 또는 코드 한 줄', '3, 4, 9 or 16 numbers, or a line of code'),
     });
     this.pasteField.dataset.paste = '';
     this.pasteNote = el('div', { className: 'cv-notes', id: `${this.id}-paste-note` });
     this.pasteNote.setAttribute('aria-live', 'polite');
     this.pasteField.setAttribute('aria-describedby', this.pasteNote.id);
-    const pasteRow = this.fieldRow(label('붙여넣기 (개수로 판단)'), this.pasteField, this.pasteNote, 'cv-paste');
+    const pasteRow = this.fieldRow(
+      label(tr('붙여넣기 (개수로 판단)', 'Paste (read by the count)')),
+      this.pasteField,
+      this.pasteNote,
+      'cv-paste',
+    );
     pasteRow.classList.add('cv-tool');
     this.root.append(pasteRow);
     for (const f of rows.rest) this.root.append(this.row(f, rows.onSlide));
     this.codes = el('div', { className: 'cv-code-list' });
     const details = el('details', { className: 'cv-codes cv-tool' }, [
-      el('summary', { textContent: '코드로 복사 (cyclone, three.js, glm, SciPy)' }),
+      el('summary', { textContent: tr('코드로 복사 (cyclone, three.js, glm, SciPy)', 'Copy as code (cyclone, three.js, glm, SciPy)') }),
       this.codes,
     ]);
-    this.link = el('a', { className: 'cv-link', textContent: '이 회전을 장면에서 보기 (quaternion-box)' });
+    this.link = el('a', {
+      className: 'cv-link',
+      textContent: tr('이 회전을 장면에서 보기 (quaternion-box)', 'Show this rotation in the scene (quaternion-box)'),
+    });
     this.link.dataset.openScene = '';
     // On a slide: the way to the forms it leaves out; focused: to the page's paste box and code lines.
-    const all = el('a', { className: 'cv-all', textContent: '모든 표현 보기 ▸', target: '_blank', rel: 'noopener' });
+    const all = el('a', {
+      className: 'cv-all',
+      textContent: tr('모든 표현 보기 ▸', 'Show every form ▸'),
+      target: '_blank',
+      rel: 'noopener',
+    });
     all.dataset.showAll = '';
-    const page = el('a', { className: 'cv-page', textContent: '변환기 페이지 (붙여넣기, 코드 복사) ↗', target: '_blank', rel: 'noopener' });
+    const page = el('a', {
+      className: 'cv-page',
+      textContent: tr('변환기 페이지 (붙여넣기, 코드 복사) ↗', 'Converter page (paste, copy as code) ↗'),
+      target: '_blank',
+      rel: 'noopener',
+    });
     this.pageLinks = [all, page];
     this.root.append(details, el('div', { className: 'cv-links' }, [all, page, this.link]));
     parent.append(this.root);
@@ -168,7 +193,7 @@ export class ConverterPanel {
     if (form === 'mat3') {
       const toggle = el('label', { className: 'cv-toggle' }, [
         this.selects.layout,
-        document.createTextNode(' 열 우선으로 읽기 (OpenGL, fillGLArray)'),
+        document.createTextNode(tr(' 열 우선으로 읽기 (OpenGL, fillGLArray)', ' Read column-major (OpenGL, fillGLArray)')),
       ]);
       extra.push(toggle);
     }
@@ -234,10 +259,13 @@ export class ConverterPanel {
     if (!code || !status) return;
     try {
       await navigator.clipboard.writeText(code.textContent ?? '');
-      status.textContent = '복사했습니다';
+      status.textContent = tr('복사했습니다', 'Copied');
     } catch {
       getSelection()?.selectAllChildren(code);
-      status.textContent = '복사하지 못했습니다: 선택된 코드를 Ctrl+C 로 복사하세요';
+      status.textContent = tr(
+        '복사하지 못했습니다: 선택된 코드를 Ctrl+C 로 복사하세요',
+        'Could not copy: the code is selected, press Ctrl+C to copy it',
+      );
     }
   }
 
@@ -279,7 +307,11 @@ export class ConverterPanel {
   /** What the paste box read and the other readings of the same numbers (buttons). */
   showPaste(messages: readonly FieldMessage[], alternatives: readonly RotationForm[]): void {
     const buttons = alternatives.map((f) => {
-      const b = el('button', { type: 'button', className: 'cv-button', textContent: `${FORM_NAMES[f]} 로 읽기` });
+      const b = el('button', {
+        type: 'button',
+        className: 'cv-button',
+        textContent: tr(`${FORM_NAMES[f]} 로 읽기`, `Read as ${FORM_NAMES[f]}`),
+      });
       b.dataset.pasteAs = f;
       return b;
     });
@@ -290,7 +322,7 @@ export class ConverterPanel {
     if (this.codes.childElementCount !== model.code.length) {
       this.codes.replaceChildren(
         ...model.code.map(() => {
-          const b = el('button', { type: 'button', className: 'cv-button', textContent: '복사' });
+          const b = el('button', { type: 'button', className: 'cv-button', textContent: tr('복사', 'Copy') });
           b.dataset.copy = '';
           return el('div', { className: 'cv-code' }, [
             b,

@@ -1,8 +1,9 @@
 // A field's text → a list of numbers, with the exercise parser's expressions (√2/2, sqrt(3)/2,
-// cos(30), pi/4) and its own Korean messages. Numbers are separated by commas, semicolons,
+// cos(30), pi/4) and its own messages (Korean or English). Numbers are separated by commas, semicolons,
 // newlines or spaces; brackets around a pasted list ([…], {…}, Quaternion(…)) are dropped. Pure.
 import { evaluate } from '../../exercises/expr';
 import { SCENES } from '../catalog';
+import { tr } from '../../i18n/text';
 
 /** A typed number and the unit its expression names: 'deg' (°, acos…), 'rad' (π without °) or 'none'. */
 export interface Item {
@@ -69,15 +70,19 @@ export function splitList(text: string): string[] {
 
 /** Parses every number of a field's text; the first bad one gives the parser's message, with its place in the list. */
 export function parseList(text: string): ParsedList {
-  if (text.length > MAX_FIELD_LENGTH) return { ok: false, message: `입력이 너무 깁니다 (최대 ${MAX_FIELD_LENGTH}자)` };
+  if (text.length > MAX_FIELD_LENGTH)
+    return {
+      ok: false,
+      message: tr(`입력이 너무 깁니다 (최대 ${MAX_FIELD_LENGTH}자)`, `The input is too long (at most ${MAX_FIELD_LENGTH} characters)`),
+    };
   const parts = splitList(text);
-  if (parts.length === 0) return { ok: false, message: '값을 입력하세요' };
+  if (parts.length === 0) return { ok: false, message: tr('값을 입력하세요', 'Enter a value') };
   const items: Item[] = [];
   for (let i = 0; i < parts.length; i++) {
     const r = evaluate(parts[i]);
     if (!r.ok) {
       const shown = parts[i].length > 24 ? `${parts[i].slice(0, 24)}…` : parts[i];
-      return { ok: false, message: `${i + 1}번째 값 "${shown}": ${r.message}` };
+      return { ok: false, message: tr(`${i + 1}번째 값 "${shown}": ${r.message}`, `Value ${i + 1}, "${shown}": ${r.message}`) };
     }
     items.push({ value: r.value, unit: r.angleUnit });
   }

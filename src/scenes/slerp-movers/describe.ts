@@ -5,25 +5,38 @@ import { fmt, fmtDeg, fmtShort } from '../kit/format';
 import { quatTuple, tuple } from '../kit/words';
 import type { SlerpMoversModel, SlerpState } from './logic';
 import { DIGITS } from './text';
+import { tr } from '../../i18n/text';
 
 const MODE_NAMES: Readonly<Record<SlerpState['mode'], string>> = {
   slerp: 'slerp',
   nlerp: 'nlerp',
-  'matrix-lerp': '행렬 lerp',
-  'euler-lerp': 'Euler 각 lerp',
+  'matrix-lerp': tr('행렬 lerp', 'Matrix lerp'),
+  'euler-lerp': tr('Euler 각 lerp', 'Euler angle lerp'),
 };
 
 export function describeSlerpMovers(s: SlerpState, m: SlerpMoversModel): string {
-  const where = `${MODE_NAMES[s.mode]}, v = ${fmtShort(m.t, DIGITS)}: B는 위치 ${tuple(m.bPos, DIGITS)}`;
+  const pos = tuple(m.bPos, DIGITS);
+  const where = tr(
+    `${MODE_NAMES[s.mode]}, v = ${fmtShort(m.t, DIGITS)}: B는 위치 ${pos}`,
+    `${MODE_NAMES[s.mode]}, v = ${fmtShort(m.t, DIGITS)}: B at ${pos}`,
+  );
   if (s.mode === 'matrix-lerp') {
+    const lengths = tuple(m.columnLengths, DIGITS);
     const shape = m.isRotation
-      ? '양 끝이라 회전 행렬 (박스 모양 그대로).'
-      : `회전 행렬이 아님: det = ${fmt(m.det, DIGITS)}, 축 길이 ${tuple(m.columnLengths, DIGITS)}, 박스가 줄고 찌그러짐.`;
+      ? tr('양 끝이라 회전 행렬 (박스 모양 그대로).', 'a rotation matrix at either end (the box keeps its shape).')
+      : tr(
+          `회전 행렬이 아님: det = ${fmt(m.det, DIGITS)}, 축 길이 ${lengths}, 박스가 줄고 찌그러짐.`,
+          `not a rotation matrix: det = ${fmt(m.det, DIGITS)}, axis lengths ${lengths}; the box shrinks and skews.`,
+        );
     return `${where}, ${shape}`;
   }
-  const q = `B의 사원수 ${quatTuple(m.bQuat!, DIGITS)}`;
-  const path = `A에서 ${fmtDeg(m.travelledDeg)} 돌았음 (전체 ${fmtDeg(m.pathDeg)}${m.longWay ? ', 먼 길' : ''})`;
-  if (s.mode === 'euler-lerp') return `${where}, ${q}: slerp의 B와 ${fmtDeg(m.vsSlerpDeg)} 차이.`;
-  if (s.mode === 'nlerp') return `${where}, ${q}, ${path}: slerp와 ${fmtDeg(m.vsSlerpDeg)} 차이.`;
+  const q = tr(`B의 사원수 ${quatTuple(m.bQuat!, DIGITS)}`, `B's quaternion ${quatTuple(m.bQuat!, DIGITS)}`);
+  const path = tr(
+    `A에서 ${fmtDeg(m.travelledDeg)} 돌았음 (전체 ${fmtDeg(m.pathDeg)}${m.longWay ? ', 먼 길' : ''})`,
+    `turned ${fmtDeg(m.travelledDeg)} from A (of ${fmtDeg(m.pathDeg)}${m.longWay ? ', the long way' : ''})`,
+  );
+  const vs = fmtDeg(m.vsSlerpDeg);
+  if (s.mode === 'euler-lerp') return tr(`${where}, ${q}: slerp의 B와 ${vs} 차이.`, `${where}, ${q}: ${vs} from slerp's B.`);
+  if (s.mode === 'nlerp') return tr(`${where}, ${q}, ${path}: slerp와 ${vs} 차이.`, `${where}, ${q}, ${path}: ${vs} from slerp.`);
   return `${where}, ${q}, ${path}.`;
 }

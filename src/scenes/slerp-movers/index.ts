@@ -14,6 +14,7 @@ import { renderTex, setProse, texBlock } from '../kit/tex';
 import { A_POS, C_POS, slerpMoversModel } from './logic';
 import { formula, note, values } from './text';
 import { describeSlerpMovers } from './describe';
+import { tr } from '../../i18n/text';
 
 const FIXED_BOX = '#b9c1cb';
 const B_BOX = '#f3b27a';
@@ -47,8 +48,8 @@ export const mount: MountScene = defineScene('slerp-movers', (kit) => {
   const colorLabels = () => {
     const col = host.colors();
     (outline.material as LineBasicMaterial).color.set(col.muted);
-    labels.set('A', 'A (고정)', col.foreground);
-    labels.set('C', 'C (고정)', col.foreground);
+    labels.set('A', tr('A (고정)', 'A (fixed)'), col.foreground);
+    labels.set('C', tr('C (고정)', 'C (fixed)'), col.foreground);
   };
   colorLabels();
   labels.set('B', 'B', ACCENT);
@@ -62,7 +63,7 @@ export const mount: MountScene = defineScene('slerp-movers', (kit) => {
 
   kit.control('t', { before: () => kit.stop() });
   kit.controls('mode', 'flip', 'negate');
-  kit.playButton('▶ 재생 (v: 0 → 1)', () => ({ seconds: PLAY_SECONDS, frame: (p) => (state.t = p) }));
+  kit.playButton(tr('▶ 재생 (v: 0 → 1)', '▶ Play (v: 0 → 1)'), () => ({ seconds: PLAY_SECONDS, frame: (p) => (state.t = p) }));
 
   let model = slerpMoversModel(state);
   return {

@@ -6,6 +6,7 @@ import { rotationWords } from '../kit/words';
 import type { Quat } from '../../math';
 import { METHODS, matrixDefect, readings, slerpTurn, type Method, type PathsInput } from './logic';
 import { detText, METHOD_NAMES } from './text';
+import { tr } from '../../i18n/text';
 
 /** Decimals of the axis in the description (the table's: one). */
 const AXIS_DIGITS = 1;
@@ -16,12 +17,18 @@ export function describeSpherePaths(
 ): string {
   const rs = readings(keys, s.order, s.long, s.t);
   const slerp = rs.find((r) => r.method === 'slerp')!;
-  const turn = `${fmt(slerpTurn(keys, s.long), 1)}°${s.long ? ' (먼 길)' : ''}`;
-  const head = `키 ${keys.length}개, t = ${fmt(s.t, 2)}: 물체는 ${rotationWords(slerp.q!, AXIS_DIGITS)} (slerp, 전체 ${turn}).`;
+  const turn = `${fmt(slerpTurn(keys, s.long), 1)}°${s.long ? tr(' (먼 길)', ' (the long way)') : ''}`;
+  const body = rotationWords(slerp.q!, AXIS_DIGITS);
+  const head = tr(
+    `키 ${keys.length}개, t = ${fmt(s.t, 2)}: 물체는 ${body} (slerp, 전체 ${turn}).`,
+    `${keys.length} keys, t = ${fmt(s.t, 2)}. Body: ${body} (slerp, ${turn} in all).`,
+  );
   const others = METHODS.filter((m) => m !== 'slerp' && s[m]).map((m) => {
     const r = rs.find((x) => x.method === m)!;
     if (r.q && r.toSlerp !== null) return `${METHOD_NAMES[m]} ${fmt(r.toSlerp, 1)}°`;
-    return m === 'matrix' ? `${METHOD_NAMES[m]} 회전 아님 (det ${detText(matrixDefect(keys, s.t).det)})` : `${METHOD_NAMES[m]} 특이 행렬`;
+    return m === 'matrix'
+      ? tr(`${METHOD_NAMES[m]} 회전 아님`, `${METHOD_NAMES[m]} not a rotation`) + ` (det ${detText(matrixDefect(keys, s.t).det)})`
+      : tr(`${METHOD_NAMES[m]} 특이 행렬`, `${METHOD_NAMES[m]} singular matrix`);
   });
-  return others.length ? `${head} slerp 와의 차이: ${others.join(', ')}.` : head;
+  return others.length ? tr(`${head} slerp 와의 차이: ${others.join(', ')}.`, `${head} Off slerp by: ${others.join(', ')}.`) : head;
 }

@@ -14,13 +14,16 @@ import { keyQuats, matrixAt, METHODS, tipOf, tipPaths } from './logic';
 import { R, SphereFigure } from './figure';
 import { PathsReadout } from './readout';
 import { describeSpherePaths } from './describe';
+import { tr } from '../../i18n/text';
 
 type Kit = SceneKit<'sphere-paths'>;
 const KEYS = ['k0', 'k1', 'k2', 'k3'] as const;
 const PLAY_SECONDS = 4;
 const SPHERE = { kind: 'sphere', center: new Vector3(0, 0, 0), radius: R } as const;
 /** The drag handles' names: key k's axis a is handle 3k + a (figure.ts). */
-const HANDLE_NAMES = KEYS.flatMap((_, k) => ['x', 'y', 'z'].map((a) => `키 q${'₀₁₂₃'[k]} 의 ${a}축 끝`));
+const HANDLE_NAMES = KEYS.flatMap((_, k) =>
+  ['x', 'y', 'z'].map((a) => tr(`키 q${'₀₁₂₃'[k]} 의 ${a}축 끝`, `Tip of key q${'₀₁₂₃'[k]}'s ${a} axis`)),
+);
 
 /** Key k's quaternion as the state gives it (before the long way's sign change). */
 const stateQuat = (v: Vec3): Quat => rotationVector.toQuat([toRadians(v[0]), toRadians(v[1]), toRadians(v[2])]);
@@ -28,7 +31,7 @@ const stateQuat = (v: Vec3): Quat => rotationVector.toQuat([toRadians(v[0]), toR
 /** The controls: t and play, the method toggles, then (a closed folder) re-orthonormalised lerp, the long way, the Euler order and the keys. */
 function addControls(kit: Kit, edited: () => void): () => void {
   kit.control('t', { before: () => kit.stop() });
-  kit.playButton('▶ 재생 (t: 0 → 1)', () => ({
+  kit.playButton(tr('▶ 재생 (t: 0 → 1)', '▶ Play (t: 0 → 1)'), () => ({
     seconds: PLAY_SECONDS,
     frame: (p) => {
       kit.state.t = p;
@@ -36,7 +39,7 @@ function addControls(kit: Kit, edited: () => void): () => void {
   }));
   for (const m of METHODS) if (m !== 'ortho') kit.control(m)[0].onFinishChange(edited);
   // The rest in a closed folder, so the panel's controls fit at 16 px.
-  const folder = kit.gui.addFolder('직교화 · 먼 길 · 순서 · 키');
+  const folder = kit.gui.addFolder(tr('직교화 · 먼 길 · 순서 · 키', 'Orthonormalize · long way · order · keys'));
   folder.close();
   for (const k of ['ortho', 'long', 'order'] as const) kit.control(k, { parent: folder })[0].onFinishChange(edited);
   kit.control('keys', { parent: folder })[0].onFinishChange(edited);

@@ -7,6 +7,7 @@ import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
 import { METHOD_COLORS, METHOD_NAMES, readingCells, ROTATION_HEADING, summaryText } from './text';
 import { setProse } from '../kit/tex';
+import { tr } from '../../i18n/text';
 
 /** Height of the plot in the readout, CSS px. */
 const PLOT_HEIGHT = 84;
@@ -29,7 +30,10 @@ export class PathsReadout {
     table.className = 'paths-table';
     const rotation = cell('th');
     setProse(rotation, ROTATION_HEADING);
-    table.createTHead().insertRow().append(cell('th', '방법'), rotation, cell('th', 'slerp 와'));
+    table
+      .createTHead()
+      .insertRow()
+      .append(cell('th', tr('방법', 'Method')), rotation, cell('th', tr('slerp 와', 'To slerp')));
     const body = table.createTBody();
     for (const m of METHODS) {
       const row = body.insertRow();

@@ -5,6 +5,7 @@ import { quat, toDegrees, type Quat } from '../../math';
 import { fmt } from '../kit/format';
 import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
 import type { Method, MethodReading } from './logic';
+import { tr } from '../../i18n/text';
 
 /** One colour per method (paths, dots, plot lines and the readout's swatches). */
 export const METHOD_COLORS: Readonly<Record<Method, string>> = {
@@ -19,8 +20,8 @@ export const METHOD_COLORS: Readonly<Record<Method, string>> = {
 /** Each method's name in the readout (the catalog's toggle labels say the same, longer). */
 export const METHOD_NAMES: Readonly<Record<Method, string>> = {
   euler: 'Euler lerp',
-  matrix: '행렬 lerp',
-  ortho: '행렬 + 직교화',
+  matrix: tr('행렬 lerp', 'matrix lerp'),
+  ortho: tr('행렬 + 직교화', 'matrix + orthonormalize'),
   nlerp: 'nlerp',
   slerp: 'slerp',
   squad: 'squad',
@@ -30,7 +31,7 @@ export const METHOD_NAMES: Readonly<Record<Method, string>> = {
 export function rotationText(q: Quat): string {
   const { axis, angle } = quat.toAxisAngle(q);
   const deg = toDegrees(angle);
-  if (deg < 0.05) return '0° (회전 없음)';
+  if (deg < 0.05) return tr('0° (회전 없음)', '0° (no rotation)');
   return `${fmt(deg, 1)}° (${axis.map((c) => fmt(c, 1)).join(', ')})`;
 }
 
@@ -41,11 +42,16 @@ export function detText(det: number): string {
 }
 
 /** The table's heading of the rotation column. */
-export const ROTATION_HEADING = '$t$ 의 회전 (각, 축)';
+export const ROTATION_HEADING = tr('$t$ 의 회전 (각, 축)', 'Rotation at $t$ (angle, axis)');
 
 /** The line above the table: t, slerp's whole turn, and the plot's highest |ω| (degrees per unit t). */
 export function summaryText(t: number, turnDeg: number, long: boolean, topSpeed: number): string {
-  return `$t = ${fmt(t, 2)}$ · slerp 가 도는 각 ${fmt(turnDeg, 1)}°${long ? ' (먼 길)' : ''} · 그래프: $|\\omega|$, 최대 ${fmt(topSpeed, 0)}°/$t$`;
+  const turn = `${fmt(turnDeg, 1)}°${long ? tr(' (먼 길)', ' (the long way)') : ''}`;
+  const top = `${fmt(topSpeed, 0)}°/$t$`;
+  return tr(
+    `$t = ${fmt(t, 2)}$ · slerp 가 도는 각 ${turn} · 그래프: $|\\omega|$, 최대 ${top}`,
+    `$t = ${fmt(t, 2)}$ · slerp turns ${turn} · plot: $|\\omega|$, at most ${top}`,
+  );
 }
 
 /**
@@ -54,7 +60,7 @@ export function summaryText(t: number, turnDeg: number, long: boolean, topSpeed:
  */
 export function readingCells(r: MethodReading, det: number): [string, string] {
   // Its det where the rotation would be, and "회전 아님" where the angle to slerp would be: one line each at 16 px.
-  if (r.method === 'matrix' && !r.q) return [`$\\det M = ${detText(det)}$`, '회전 아님'];
-  if (!r.q || r.toSlerp === null) return ['특이 행렬: 직교화 불가', '—'];
-  return [rotationText(r.q), r.method === 'slerp' ? '기준' : `${fmt(r.toSlerp, 1)}°`];
+  if (r.method === 'matrix' && !r.q) return [`$\\det M = ${detText(det)}$`, tr('회전 아님', 'Not a rotation')];
+  if (!r.q || r.toSlerp === null) return [tr('특이 행렬: 직교화 불가', 'Singular: cannot orthonormalize'), '—'];
+  return [rotationText(r.q), r.method === 'slerp' ? tr('기준', 'Reference') : `${fmt(r.toSlerp, 1)}°`];
 }

@@ -5,20 +5,26 @@ import { fmt } from '../kit/format';
 import { rotationWords, tuple } from '../kit/words';
 import type { CurveKind, OrientKind, Pose } from './logic';
 import { DIGITS } from './text';
+import { tr } from '../../i18n/text';
 
 const CURVE_NAMES: Readonly<Record<CurveKind, string>> = {
-  linear: '직선 (linear)',
+  linear: tr('직선 (linear)', 'Linear'),
   hermite: 'Hermite',
   bezier: 'Bézier',
-  bspline: '균일 3차 B-spline',
+  bspline: tr('균일 3차 B-spline', 'Uniform cubic B-spline'),
   'catmull-rom': 'Catmull-Rom',
 };
 
 export function describeSpline(curve: CurveKind, orient: OrientKind, pose: Pose): string {
-  const how = orient === 'slerp' ? '구간별 slerp' : 'squad';
+  const how = orient === 'slerp' ? tr('구간별 slerp', 'piecewise slerp') : 'squad';
   const turn = rotationWords(pose.orientation, DIGITS);
-  return (
-    `${CURVE_NAMES[curve]} 곡선, ${how}, t = ${fmt(pose.t, DIGITS)}: 박스는 ${tuple(pose.position, DIGITS)}에서 ` +
-    `속력 ${fmt(pose.speed, DIGITS)}, 각속도 ${fmt(pose.angularSpeed, 0)}°/t, ${turn === '회전 없음' ? '회전하지 않은 자세' : `자세는 ${turn}`}.`
+  const at = tuple(pose.position, DIGITS);
+  const speed = fmt(pose.speed, DIGITS);
+  const omega = `${fmt(pose.angularSpeed, 0)}°/t`;
+  return tr(
+    `${CURVE_NAMES[curve]} 곡선, ${how}, t = ${fmt(pose.t, DIGITS)}: 박스는 ${at}에서 ` +
+      `속력 ${speed}, 각속도 ${omega}, ${turn === '회전 없음' ? '회전하지 않은 자세' : `자세는 ${turn}`}.`,
+    `${CURVE_NAMES[curve]} curve, ${how}, t = ${fmt(pose.t, DIGITS)}: the box is at ${at}, ` +
+      `speed ${speed}, angular speed ${omega}. Orientation: ${turn}.`,
   );
 }

@@ -16,6 +16,7 @@ import { SplineFigure, type SplineShape } from './figure';
 import { SpeedPlot } from './speed-plot';
 import { CAPTIONS, FORMULAS, seamNote, texValues } from './text';
 import { describeSpline } from './describe';
+import { tr } from '../../i18n/text';
 
 type Kit = SceneKit<'spline-paths'>;
 type V3 = [number, number, number];
@@ -72,7 +73,10 @@ export const mount: MountScene = defineScene('spline-paths', (kit) => {
   };
 
   const edit = addEditControls(kit, keys, edited);
-  const names = [...keys.points.map((_, i) => `키프레임 p${i}`), ...keys.points.map((_, i) => `p${i} 의 접선 끝`)];
+  const names = [
+    ...keys.points.map((_, i) => tr(`키프레임 p${i}`, `Keyframe p${i}`)),
+    ...keys.points.map((_, i) => tr(`p${i} 의 접선 끝`, `Tip of p${i}'s tangent`)),
+  ];
   kit.own(
     createDrag(host, {
       camera: stage.camera,
@@ -137,7 +141,7 @@ function dragTangent(keys: Keyframes, k: number, x: number, z: number): void {
 function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   kit.controls('curve', 'orient');
   kit.control('t', { before: () => kit.stop() });
-  kit.playButton('▶ 재생 (t: 0 → 1)', () => ({
+  kit.playButton(tr('▶ 재생 (t: 0 → 1)', '▶ Play (t: 0 → 1)'), () => ({
     seconds: PLAY_SECONDS,
     frame: (p) => {
       kit.state.t = p;
@@ -145,7 +149,7 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   }));
   kit.control('others')[0].onChange(edited);
   const e = { index: 0, x: 0, y: 0, z: 0, mx: 0, mz: 0 };
-  const folder = kit.gui.addFolder('제어점 (키보드로 이동)');
+  const folder = kit.gui.addFolder(tr('제어점 (키보드로 이동)', 'Control points (move by keyboard)'));
   folder.close();
   const sync = () => {
     const i = (e.index = keys.selected);
@@ -166,13 +170,13 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   };
   folder
     .add(e, 'index', 0, keys.points.length - 1, 1)
-    .name('점 pᵢ 의 i')
+    .name(tr('점 pᵢ 의 i', 'Point pᵢ: i'))
     .onChange((i: number) => select(i));
   folder.add(e, 'x', BOUNDS.x[0], BOUNDS.x[1], 0.1).name('x').onChange(fromEdit);
-  folder.add(e, 'y', BOUNDS.y[0], BOUNDS.y[1], 0.1).name('y (높이)').onChange(fromEdit);
+  folder.add(e, 'y', BOUNDS.y[0], BOUNDS.y[1], 0.1).name(tr('y (높이)', 'y (height)')).onChange(fromEdit);
   folder.add(e, 'z', BOUNDS.z[0], BOUNDS.z[1], 0.1).name('z').onChange(fromEdit);
-  folder.add(e, 'mx', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m 의 x').onChange(fromEdit);
-  folder.add(e, 'mz', -TANGENT_MAX, TANGENT_MAX, 0.1).name('Hermite 접선 m 의 z').onChange(fromEdit);
+  folder.add(e, 'mx', -TANGENT_MAX, TANGENT_MAX, 0.1).name(tr('Hermite 접선 m 의 x', 'Hermite tangent m: x')).onChange(fromEdit);
+  folder.add(e, 'mz', -TANGENT_MAX, TANGENT_MAX, 0.1).name(tr('Hermite 접선 m 의 z', 'Hermite tangent m: z')).onChange(fromEdit);
   sync();
   return { sync, select };
 }

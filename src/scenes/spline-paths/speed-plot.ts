@@ -8,6 +8,7 @@ import { innerKeys, joints, speedProfile, type Pose, type SpeedProfile } from '.
 import { DIGITS } from './text';
 import type { SplineShape } from './figure';
 import type { OrientKind } from './logic';
+import { tr } from '../../i18n/text';
 
 /** Height of the plot in the readout, CSS px. */
 const HEIGHT = 88;
@@ -35,8 +36,8 @@ export class SpeedPlot {
     this.plot.setSeries('speed', scaled(p.speed, p.maxSpeed), p.t.length, p.t);
     this.plot.setSeries('angular', scaled(p.angular, p.maxAngular), p.t.length, p.t);
     this.plot.setXMarks([...new Set([...joints(s.curve, n), ...innerKeys(n)])]);
-    this.plot.setLegend('speed', `|dp/dt| 최대 ${fmt(p.maxSpeed, DIGITS)}`);
-    this.plot.setLegend('angular', `|ω| 최대 ${fmt(p.maxAngular, 0)}°/t`);
+    this.plot.setLegend('speed', tr(`|dp/dt| 최대 ${fmt(p.maxSpeed, DIGITS)}`, `|dp/dt| max ${fmt(p.maxSpeed, DIGITS)}`));
+    this.plot.setLegend('angular', tr(`|ω| 최대 ${fmt(p.maxAngular, 0)}°/t`, `|ω| max ${fmt(p.maxAngular, 0)}°/t`));
   }
 
   /** The marker and the dots at the box's t. */

@@ -21,6 +21,7 @@ import type { LabelLayer } from '../kit/labels';
 import type { SceneHost } from '../types';
 import { axisAngle } from '../../math';
 import type { TwoVectorsModel } from './logic';
+import { tr } from '../../i18n/text';
 
 const GOLD = '#bf8700';
 const ARC_POINTS = 64;
@@ -82,7 +83,7 @@ export class TwoVectorsFigure {
     labels.set('v2', 'v₂', PURPLE);
     labels.set('r', 'r = v₁ × v₂', GOLD);
     labels.set('land', 'q v₁ q⁻¹', c.foreground);
-    labels.set('axis', 'q 의 회전축', GOLD);
+    labels.set('axis', tr('q 의 회전축', 'Rotation axis of q'), GOLD);
     this.landedArrow.material.color.set(c.foreground);
     this.arcMaterial.color.set(c.foreground);
   }

@@ -17,15 +17,16 @@ import { describeTwoVectors } from './describe';
 import { setProse, texLines } from '../kit/tex';
 import { fmtVec } from '../kit/format';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
+import { tr } from '../../i18n/text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.2, 1.9, 3.1], target: [0, 0.15, 0], grid: 4, axes: 0, minDistance: 1.8, maxDistance: 12 };
 
 /** The presets' buttons: the nearly parallel, the antiparallel and the nearly antiparallel case. */
 const PRESETS: readonly { name: string; v1: Vec3; v2: Vec3 }[] = [
-  { name: '거의 평행 (0.0057°)', v1: [1, 0, 0], v2: [1, 0.0001, 0] },
-  { name: '반대 방향', v1: [1, 0, 0], v2: [-1, 0, 0] },
-  { name: '거의 반대', v1: [1, 0, 0], v2: [-1, 0.0001, 0] },
+  { name: tr('거의 평행 (0.0057°)', 'Nearly parallel (0.0057°)'), v1: [1, 0, 0], v2: [1, 0.0001, 0] },
+  { name: tr('반대 방향', 'Opposite'), v1: [1, 0, 0], v2: [-1, 0, 0] },
+  { name: tr('거의 반대', 'Nearly opposite'), v1: [1, 0, 0], v2: [-1, 0.0001, 0] },
 ];
 
 /** The readout in `parent` (text.ts); returns the function that shows model `m` computed by formula `f`. */
@@ -53,8 +54,8 @@ export const mount: MountScene = defineScene('two-vectors', (kit) => {
 
   kit.control('formula');
   const SLIDERS = [
-    ['v1', ['v₁ 방위각 (°)', 'v₁ 고도 (°)']],
-    ['v2', ['v₂ 방위각 (°)', 'v₂ 고도 (°)']],
+    ['v1', [tr('v₁ 방위각 (°)', 'v₁ azimuth (°)'), tr('v₁ 고도 (°)', 'v₁ elevation (°)')]],
+    ['v2', [tr('v₂ 방위각 (°)', 'v₂ azimuth (°)'), tr('v₂ 고도 (°)', 'v₂ elevation (°)')]],
   ] as const;
   const sliders = SLIDERS.map(
     ([key, names]) =>
@@ -83,7 +84,7 @@ export const mount: MountScene = defineScene('two-vectors', (kit) => {
       camera: stage.camera,
       orbit: stage.orbit,
       handles: fig.handles,
-      names: ['벡터 v₁ 의 끝', '벡터 v₂ 의 끝'],
+      names: [tr('벡터 v₁ 의 끝', 'Tip of vector v₁'), tr('벡터 v₂ 의 끝', 'Tip of vector v₂')],
       value: (i) => {
         const v = i === 0 ? state.v1 : state.v2;
         return { now: v[0], text: `v${i === 0 ? '₁' : '₂'} = ${fmtVec(v, 2)}` };

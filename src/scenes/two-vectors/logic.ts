@@ -2,6 +2,7 @@
 // the quaternion that turns v1 onto v2 by the chosen formula, the axis
 // r = v1 × v2, the angle θ = acos(v1·v2), and how well q v1 q⁻¹ lands on v2. Pure.
 import { quat, toDegrees, vec, type Quat, type Vec3 } from '../../math';
+import { tr } from '../../i18n/text';
 
 /** basic: r̂ = v1×v2/|v1×v2|, θ = acos(v1·v2) (slide, fixed); stable: q = (s/2, r/s); robust: quat.fromUnitVectors. */
 export type TwoVectorsFormula = 'basic' | 'stable' | 'robust';
@@ -113,26 +114,60 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
   const failed = r.error > 1e-6;
   switch (c) {
     case 'zero':
-      return '길이가 0 인 벡터는 방향이 없습니다: 항등 사원수 (1, 0, 0, 0) 를 씁니다.';
+      return tr(
+        '길이가 0 인 벡터는 방향이 없습니다: 항등 사원수 (1, 0, 0, 0) 를 씁니다.',
+        'A vector of length 0 has no direction: the identity quaternion (1, 0, 0, 0) is used.',
+      );
     case 'parallel':
-      return '두 벡터가 같은 방향: $v_1 \\times v_2 = 0$, 돌릴 필요가 없으므로 항등 사원수입니다.';
+      return tr(
+        '두 벡터가 같은 방향: $v_1 \\times v_2 = 0$, 돌릴 필요가 없으므로 항등 사원수입니다.',
+        'The two vectors point the same way: $v_1 \\times v_2 = 0$, and with nothing to turn, q is the identity.',
+      );
     case 'antiparallel':
       if (f === 'basic')
-        return '정반대 방향: $v_1 \\times v_2 = 0$ 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 $v_1$ 이 그대로 남습니다 (틀림).';
+        return tr(
+          '정반대 방향: $v_1 \\times v_2 = 0$ 이라 축을 정규화할 수 없습니다. basic 공식은 항등 사원수를 내놓아 $v_1$ 이 그대로 남습니다 (틀림).',
+          'Exactly opposite: $v_1 \\times v_2 = 0$, so the axis cannot be normalized. The basic formula gives the identity and $v_1$ stays where it is (wrong).',
+        );
       if (f === 'stable')
-        return '정반대 방향: $s = 0$ 이라 $r/s$ 를 계산할 수 없어, $v_1$ 에 직각인 축으로 180° 회전 $q = (0, \\hat a)$ 를 고릅니다.';
-      return '정반대 방향: 180° 회전축은 $v_1$ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.';
+        return tr(
+          '정반대 방향: $s = 0$ 이라 $r/s$ 를 계산할 수 없어, $v_1$ 에 직각인 축으로 180° 회전 $q = (0, \\hat a)$ 를 고릅니다.',
+          'Exactly opposite: $s = 0$, so $r/s$ cannot be computed; it picks the 180° rotation $q = (0, \\hat a)$ about an axis perpendicular to $v_1$.',
+        );
+      return tr(
+        '정반대 방향: 180° 회전축은 $v_1$ 에 직각인 아무 축이나 됩니다. fromUnitVectors 는 그중 하나를 고릅니다.',
+        'Exactly opposite: any axis perpendicular to $v_1$ will do for the 180° rotation. fromUnitVectors picks one of them.',
+      );
     case 'near-parallel':
       if (f === 'basic')
-        return '거의 평행: $v_1 \\cdot v_2$ 가 1 에 가까워 $\\arccos$ 가 자릿수를 잃습니다 ($\\theta$ 의 오차 $\\approx$ 반올림 $/ \\sin\\theta$). stable 공식 $(s/2, r/s)$ 은 $\\arccos$ 를 쓰지 않습니다.';
+        return tr(
+          '거의 평행: $v_1 \\cdot v_2$ 가 1 에 가까워 $\\arccos$ 가 자릿수를 잃습니다 ($\\theta$ 의 오차 $\\approx$ 반올림 $/ \\sin\\theta$). stable 공식 $(s/2, r/s)$ 은 $\\arccos$ 를 쓰지 않습니다.',
+          'Nearly parallel: $v_1 \\cdot v_2$ is close to 1, so $\\arccos$ loses digits (the error in $\\theta$ $\\approx$ rounding $/ \\sin\\theta$). The stable formula $(s/2, r/s)$ does not use $\\arccos$.',
+        );
       if (f === 'stable')
-        return '거의 평행: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$ 라 나눗셈이 안정적이고, $\\arccos$ 가 필요 없습니다.';
-      return '거의 평행: fromUnitVectors 는 $\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$ 를 $\\arccos$ 없이 구하고, 축은 $v_1 \\times (v_2 - v_1)$ 로 정규화합니다: 작은 각도에서도 정확합니다.';
+        return tr(
+          '거의 평행: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$ 라 나눗셈이 안정적이고, $\\arccos$ 가 필요 없습니다.',
+          'Nearly parallel: $s = \\sqrt{2(1 + v_1 \\cdot v_2)} \\approx 2$, so the division is stable, and no $\\arccos$ is needed.',
+        );
+      return tr(
+        '거의 평행: fromUnitVectors 는 $\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$ 를 $\\arccos$ 없이 구하고, 축은 $v_1 \\times (v_2 - v_1)$ 로 정규화합니다: 작은 각도에서도 정확합니다.',
+        'Nearly parallel: fromUnitVectors finds $\\cos(\\theta/2) = |v_1 + v_2|/2$ and $\\sin(\\theta/2) = |v_1 - v_2|/2$ without $\\arccos$, and normalizes the axis $v_1 \\times (v_2 - v_1)$: accurate even for small angles.',
+      );
     case 'near-antiparallel':
       if (f === 'stable')
-        return `거의 반대 방향: $s \\to 0$ 이라 $1 + v_1 \\cdot v_2$ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 $v_2$ 에서 벗어남)' : ''}. fromUnitVectors 는 $|v_1 - v_2|$, $|v_1 + v_2|$ 로 정확하게 계산합니다.`;
-      if (f === 'basic') return '거의 반대 방향: $v_1 \\cdot v_2 \\approx -1$ 에서 $\\arccos$ 가 자릿수를 잃고, 작은 외적을 정규화합니다.';
-      return '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 $\\cos(\\theta/2)$, $\\sin(\\theta/2)$ 를 구해 정확합니다.';
+        return tr(
+          `거의 반대 방향: $s \\to 0$ 이라 $1 + v_1 \\cdot v_2$ 의 뺄셈에서 자릿수를 잃습니다${failed ? ' (결과가 $v_2$ 에서 벗어남)' : ''}. fromUnitVectors 는 $|v_1 - v_2|$, $|v_1 + v_2|$ 로 정확하게 계산합니다.`,
+          `Nearly opposite: $s \\to 0$, so the subtraction in $1 + v_1 \\cdot v_2$ loses digits${failed ? ' (the result misses $v_2$)' : ''}. fromUnitVectors computes it accurately from $|v_1 - v_2|$ and $|v_1 + v_2|$.`,
+        );
+      if (f === 'basic')
+        return tr(
+          '거의 반대 방향: $v_1 \\cdot v_2 \\approx -1$ 에서 $\\arccos$ 가 자릿수를 잃고, 작은 외적을 정규화합니다.',
+          'Nearly opposite: at $v_1 \\cdot v_2 \\approx -1$, $\\arccos$ loses digits, and a tiny cross product is normalized.',
+        );
+      return tr(
+        '거의 반대 방향: fromUnitVectors 는 뺄셈 없이 $\\cos(\\theta/2)$, $\\sin(\\theta/2)$ 를 구해 정확합니다.',
+        'Nearly opposite: fromUnitVectors finds $\\cos(\\theta/2)$ and $\\sin(\\theta/2)$ without a subtraction, so it is accurate.',
+      );
     case 'general':
       return '';
   }

@@ -3,6 +3,7 @@
 // far q v1 q⁻¹ lands from v2 for all three formulas, and a note for the special cases. Pure.
 import { fmt, fmtSci, fmtShort } from '../kit/format';
 import type { TwoVectorsFormula, TwoVectorsModel } from './logic';
+import { tr } from '../../i18n/text';
 
 export interface ReadoutLine {
   readonly caption: string;
@@ -29,18 +30,25 @@ const dotText = (d: number): string => (1 - Math.abs(d) < 1e-3 ? d.toFixed(12).r
 const FORMULA_LINES: Readonly<Record<TwoVectorsFormula, { caption: string; tex(m: TwoVectorsModel): string }>> = {
   basic: {
     caption:
-      'basic (슬라이드, $r$ 정규화): $\\hat r = \\frac{v_1 \\times v_2}{|v_1 \\times v_2|}$, $\\theta = \\arccos(v_1 \\cdot v_2)$, $q = (\\cos(\\theta/2), \\sin(\\theta/2)\\,\\hat r)$',
+      tr('basic (슬라이드, $r$ 정규화)', 'basic (the slide, $r$ normalized)') +
+      ': $\\hat r = \\frac{v_1 \\times v_2}{|v_1 \\times v_2|}$, $\\theta = \\arccos(v_1 \\cdot v_2)$, $q = (\\cos(\\theta/2), \\sin(\\theta/2)\\,\\hat r)$',
     // r̂ = r/|r| has no value when r = v₁ × v₂ = 0 (parallel or opposite): 0/0, not (0, 0, 0).
     tex: (m) =>
       `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\hat r = ${m.crossLength === 0 ? '\\mathbf 0/0' : tuple(m.rHat)},\\ \\theta = ${short(m.thetaDeg, 4)}^\\circ`,
   },
   stable: {
-    caption: 'stable (Special cases, 정정): $s = \\sqrt{2(1 + v_1 \\cdot v_2)}$, $q = (s/2, r/s)$, $r = v_1 \\times v_2$ (정규화 안 함)',
+    caption: tr(
+      'stable (Special cases, 정정): $s = \\sqrt{2(1 + v_1 \\cdot v_2)}$, $q = (s/2, r/s)$, $r = v_1 \\times v_2$ (정규화 안 함)',
+      'stable (Special cases, corrected): $s = \\sqrt{2(1 + v_1 \\cdot v_2)}$, $q = (s/2, r/s)$, $r = v_1 \\times v_2$ (not normalized)',
+    ),
     tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ s = ${m.s < 1e-3 ? fmtSci(m.s, true) : short(m.s, 4)}`,
   },
   robust: {
-    caption: 'robust: quat.fromUnitVectors ($\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$, 반대 방향이면 직각 축)',
-    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{축} = ${tuple(m.qAxis)}`,
+    caption: tr(
+      'robust: quat.fromUnitVectors ($\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$, 반대 방향이면 직각 축)',
+      'robust: quat.fromUnitVectors ($\\cos(\\theta/2) = |v_1 + v_2|/2$, $\\sin(\\theta/2) = |v_1 - v_2|/2$, a perpendicular axis when opposite)',
+    ),
+    tex: (m) => `v_1\\cdot v_2 = ${dotText(m.dot)},\\ \\text{${tr('축', 'axis')}} = ${tuple(m.qAxis)}`,
   },
 };
 
@@ -57,7 +65,8 @@ export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVec
     const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
     const names = ['v_1', 'v_2'].filter((_, i) => zero[i]).join(', ');
     const tex = `${['|v_1|', '|v_2|'].filter((_, i) => zero[i]).join(' = ')} = 0`;
-    return { lines: [{ caption: `회전 없음 ($${names}$ 의 방향이 정의되지 않음)`, tex }, qLine], check: '', note: m.note };
+    const caption = tr(`회전 없음 ($${names}$ 의 방향이 정의되지 않음)`, `No rotation ($${names}$ has no direction)`);
+    return { lines: [{ caption, tex }, qLine], check: '', note: m.note };
   }
   const r = m.results;
   return {
