@@ -59,7 +59,7 @@ function noteFor(m: ComposeModel): string {
     );
   return tr(
     `$q_x q_y \\neq q_y q_x$: $z$ 성분의 부호만 다르지만 다른 회전 (두 박스 사이 ${diff}). cyclone: q = qx; q *= qy;`,
-    `$q_x q_y \\neq q_y q_x$: only the sign of the $z$ component differs, but they are different rotations (the boxes are ${diff} apart). cyclone: q = qx; q *= qy;`,
+    `$q_x q_y \\neq q_y q_x$: only the sign of $z$ differs, yet they are different rotations (${diff} apart). cyclone: q = qx; q *= qy;`,
   );
 }
 

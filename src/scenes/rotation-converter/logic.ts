@@ -226,7 +226,9 @@ function boxLink(q: Quat): { query: Record<string, string>; label: string } {
     query: { angle: String(shown + 0), axis: axis.map(r).join(','), negate: 'false' },
     label: tr(
       `이 회전을 장면에서 보기 (quaternion-box${rounded ? `, 각도는 1° 단위: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
-      `Show this rotation in the scene (quaternion-box${rounded ? `, the angle in steps of 1°: ${fieldNumber(degrees)}° → ${shown}°` : ''})`,
+      rounded
+        ? `Show in quaternion-box (angle rounded to 1°: ${fieldNumber(degrees)}° → ${shown}°)`
+        : 'Show this rotation in the scene (quaternion-box)',
     ),
   };
 }

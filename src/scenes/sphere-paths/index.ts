@@ -39,7 +39,7 @@ function addControls(kit: Kit, edited: () => void): () => void {
   }));
   for (const m of METHODS) if (m !== 'ortho') kit.control(m)[0].onFinishChange(edited);
   // The rest in a closed folder, so the panel's controls fit at 16 px.
-  const folder = kit.gui.addFolder(tr('직교화 · 먼 길 · 순서 · 키', 'Orthonormalize · long way · order · keys'));
+  const folder = kit.gui.addFolder(tr('직교화 · 먼 길 · 순서 · 키', 'Long way, order, keys'));
   folder.close();
   for (const k of ['ortho', 'long', 'order'] as const) kit.control(k, { parent: folder })[0].onFinishChange(edited);
   kit.control('keys', { parent: folder })[0].onFinishChange(edited);

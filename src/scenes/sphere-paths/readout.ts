@@ -5,7 +5,7 @@ import type { SceneKit } from '../kit/scene';
 import { plotOverT, type Plot } from '../kit/plot';
 import type { Quat } from '../../math';
 import { matrixDefect, METHODS, readings, slerpTurn, speedProfile, type Method, type SpeedProfile } from './logic';
-import { METHOD_COLORS, METHOD_NAMES, readingCells, ROTATION_HEADING, summaryText } from './text';
+import { METHOD_COLORS, METHOD_NAMES, readingCells, ROTATION_HEADING, ROW_NAMES, summaryText } from './text';
 import { setProse } from '../kit/tex';
 import { tr } from '../../i18n/text';
 
@@ -33,12 +33,12 @@ export class PathsReadout {
     table
       .createTHead()
       .insertRow()
-      .append(cell('th', tr('방법', 'Method')), rotation, cell('th', tr('slerp 와', 'To slerp')));
+      .append(cell('th', tr('방법', 'Method')), rotation, cell('th', tr('slerp 와', 'vs slerp')));
     const body = table.createTBody();
     for (const m of METHODS) {
       const row = body.insertRow();
       row.dataset.method = m;
-      const name = cell('th', METHOD_NAMES[m]);
+      const name = cell('th', ROW_NAMES[m]);
       name.style.setProperty('--swatch', METHOD_COLORS[m]);
       name.scope = 'row';
       row.append(name, cell('td'), cell('td'));

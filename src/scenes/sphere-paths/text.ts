@@ -27,6 +27,17 @@ export const METHOD_NAMES: Readonly<Record<Method, string>> = {
   squad: 'squad',
 };
 
+/**
+ * The table's row names: METHOD_NAMES, but the English without "lerp" where the column would
+ * push the angle to slerp out of the panel (the header says "Method"; the plot's legend names them in full).
+ */
+export const ROW_NAMES: Readonly<Record<Method, string>> = {
+  ...METHOD_NAMES,
+  euler: tr(METHOD_NAMES.euler, 'Euler'),
+  matrix: tr(METHOD_NAMES.matrix, 'matrix'),
+  ortho: tr(METHOD_NAMES.ortho, 'matrix + ortho'),
+};
+
 /** A rotation as its angle and axis: "73.4° (0.6, 0.6, 0.6)" (the axis to one decimal: the table fits the panel at 16 px). */
 export function rotationText(q: Quat): string {
   const { axis, angle } = quat.toAxisAngle(q);
@@ -42,7 +53,7 @@ export function detText(det: number): string {
 }
 
 /** The table's heading of the rotation column. */
-export const ROTATION_HEADING = tr('$t$ 의 회전 (각, 축)', 'Rotation at $t$ (angle, axis)');
+export const ROTATION_HEADING = tr('$t$ 의 회전 (각, 축)', 'At $t$ (angle, axis)');
 
 /** The line above the table: t, slerp's whole turn, and the plot's highest |ω| (degrees per unit t). */
 export function summaryText(t: number, turnDeg: number, long: boolean, topSpeed: number): string {
@@ -62,5 +73,5 @@ export function readingCells(r: MethodReading, det: number): [string, string] {
   // Its det where the rotation would be, and "회전 아님" where the angle to slerp would be: one line each at 16 px.
   if (r.method === 'matrix' && !r.q) return [`$\\det M = ${detText(det)}$`, tr('회전 아님', 'Not a rotation')];
   if (!r.q || r.toSlerp === null) return [tr('특이 행렬: 직교화 불가', 'Singular: cannot orthonormalize'), '—'];
-  return [rotationText(r.q), r.method === 'slerp' ? tr('기준', 'Reference') : `${fmt(r.toSlerp, 1)}°`];
+  return [rotationText(r.q), r.method === 'slerp' ? tr('기준', 'ref.') : `${fmt(r.toSlerp, 1)}°`];
 }

@@ -149,7 +149,7 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   }));
   kit.control('others')[0].onChange(edited);
   const e = { index: 0, x: 0, y: 0, z: 0, mx: 0, mz: 0 };
-  const folder = kit.gui.addFolder(tr('제어점 (키보드로 이동)', 'Control points (move by keyboard)'));
+  const folder = kit.gui.addFolder(tr('제어점 (키보드로 이동)', 'Move control points'));
   folder.close();
   const sync = () => {
     const i = (e.index = keys.selected);
