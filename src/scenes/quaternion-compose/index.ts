@@ -50,7 +50,7 @@ function noteFor(m: ComposeModel): string {
   if (m.progress <= 1)
     return tr(
       `단계 1: 첫 번째 회전만 적용 (왼쪽 $q_y$, 오른쪽 $q_x$). 두 박스 차이 ${diff}.`,
-      `Step 1: only the first rotation applied ($q_y$ on the left, $q_x$ on the right). The boxes differ by ${diff}.`,
+      `Step 1: only the first rotation is applied ($q_y$ on the left, $q_x$ on the right). The boxes differ by ${diff}.`,
     );
   if (m.progress < 2)
     return tr(

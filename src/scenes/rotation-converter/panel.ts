@@ -264,7 +264,7 @@ export class ConverterPanel {
       getSelection()?.selectAllChildren(code);
       status.textContent = tr(
         '복사하지 못했습니다: 선택된 코드를 Ctrl+C 로 복사하세요',
-        'Could not copy: the code is selected, press Ctrl+C to copy it',
+        'Could not copy: the code is selected; press Ctrl+C to copy it',
       );
     }
   }

@@ -170,7 +170,7 @@ function addEditControls(kit: Kit, keys: Keyframes, edited: () => void) {
   };
   folder
     .add(e, 'index', 0, keys.points.length - 1, 1)
-    .name(tr('점 pᵢ 의 i', 'Point pᵢ: i'))
+    .name(tr('점 pᵢ 의 i', 'Point index i (pᵢ)'))
     .onChange((i: number) => select(i));
   folder.add(e, 'x', BOUNDS.x[0], BOUNDS.x[1], 0.1).name('x').onChange(fromEdit);
   folder.add(e, 'y', BOUNDS.y[0], BOUNDS.y[1], 0.1).name(tr('y (높이)', 'y (height)')).onChange(fromEdit);

@@ -121,7 +121,7 @@ function noteFor(c: TwoVectorsCase, f: TwoVectorsFormula, r: FormulaResult): str
     case 'parallel':
       return tr(
         '두 벡터가 같은 방향: $v_1 \\times v_2 = 0$, 돌릴 필요가 없으므로 항등 사원수입니다.',
-        'The two vectors point the same way: $v_1 \\times v_2 = 0$, and with nothing to turn, q is the identity.',
+        'The two vectors point the same way: $v_1 \\times v_2 = 0$, and with nothing to turn, $q$ is the identity.',
       );
     case 'antiparallel':
       if (f === 'basic')

@@ -65,7 +65,10 @@ export function twoVectorsText(m: TwoVectorsModel, f: TwoVectorsFormula): TwoVec
     const zero = [m.u1, m.u2].map((u) => u.every((c) => c === 0));
     const names = ['v_1', 'v_2'].filter((_, i) => zero[i]).join(', ');
     const tex = `${['|v_1|', '|v_2|'].filter((_, i) => zero[i]).join(' = ')} = 0`;
-    const caption = tr(`회전 없음 ($${names}$ 의 방향이 정의되지 않음)`, `No rotation ($${names}$ has no direction)`);
+    const caption = tr(
+      `회전 없음 ($${names}$ 의 방향이 정의되지 않음)`,
+      `No rotation ($${names}$ ${zero[0] && zero[1] ? 'have' : 'has'} no direction)`,
+    );
     return { lines: [{ caption, tex }, qLine], check: '', note: m.note };
   }
   const r = m.results;
