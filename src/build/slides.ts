@@ -270,17 +270,17 @@ export function parseDeck(sources: readonly SlideSource[], translation?: Transla
 
 /** The content of a slide's section: its body (text, scene panel) and its speaker notes. */
 export function renderContent(s: Slide): string {
-  return contentOf(s, '라이브 장면');
+  return contentOf(s, '라이브 장면', 'ko');
 }
 
-/** The content of a slide of the English deck (the scene's title is the catalog's: Korean until the scenes are translated). */
+/** The content of a slide of the English deck (the scene's title is the catalog's English one). */
 export function renderEnglishContent(s: Slide): string {
-  return contentOf(s, 'Live scene');
+  return contentOf(s, 'Live scene', 'en');
 }
 
-function contentOf(s: Slide, live: string): string {
+function contentOf(s: Slide, live: string, lang: 'ko' | 'en'): string {
   const scene = s.scene
-    ? `<div class="slide-scene"><div class="scene-host" data-scene="${s.scene.id}" data-params="${escapeHtml(JSON.stringify(s.scene.params))}" role="group" aria-label="${escapeHtml(`${live}: ${SCENES[s.scene.id].title}`)}"></div></div>`
+    ? `<div class="slide-scene"><div class="scene-host" data-scene="${s.scene.id}" data-params="${escapeHtml(JSON.stringify(s.scene.params))}" role="group" aria-label="${escapeHtml(`${live}: ${SCENES[s.scene.id].title[lang]}`)}"></div></div>`
     : '';
   return `<div class="slide-body"><div class="slide-text">${s.html}</div>${scene}</div><aside class="notes" hidden>${s.notesHtml}</aside>`;
 }

@@ -70,3 +70,8 @@ export function lang(): Lang {
   document.documentElement.dataset.lang = current;
   return current;
 }
+
+/** Tests only: sets the language `lang()` answers (null: decided again on the next call), so unit tests can read the English text. */
+export function setLangForTests(l: Lang | null): void {
+  current = l;
+}

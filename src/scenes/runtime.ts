@@ -12,6 +12,7 @@ import { loadScene } from './registry';
 import { throttlesPending } from './kit/throttle';
 import { copyPanel } from './kit/panel-copy';
 import type { SceneColors, SceneHandle, SceneHost, SceneModule } from './types';
+import { tr } from '../i18n/text';
 
 /** Subscribes to the deck's theme changes (ThemeController.onChange); returns the unsubscribe. */
 export type OnThemeChange = (listener: () => void) => () => void;
@@ -24,8 +25,10 @@ const CONTEXT_RETURN_MS = 3000;
 /** How long a print copy waits at most for a throttled readout to be written. */
 const READOUT_WAIT_MS = 1000;
 
-export const NO_WEBGL_MESSAGE =
-  '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.';
+export const NO_WEBGL_MESSAGE = tr(
+  '이 장면은 WebGL 이 필요합니다. 이 브라우저에서는 WebGL 을 쓸 수 없어 장면 대신 이 안내가 보입니다. 슬라이드의 본문과 수식은 그대로 읽을 수 있습니다.',
+  'This scene needs WebGL, which this browser cannot use, so this notice is shown instead. The slide’s text and formulas can still be read.',
+);
 
 /** A scene mounted in its host element. */
 export class MountedScene implements SceneHost {
@@ -57,7 +60,7 @@ export class MountedScene implements SceneHost {
     // It may scroll when formulas are tall: keyboard users must reach it too.
     this.readout.tabIndex = 0;
     this.readout.setAttribute('role', 'region');
-    this.readout.setAttribute('aria-label', '실시간 수치와 수식');
+    this.readout.setAttribute('aria-label', tr('실시간 수치와 수식', 'Live values and formulas'));
     this.controls = document.createElement('div');
     this.controls.className = 'scene-controls';
     panel.append(this.readout, this.controls);
@@ -189,7 +192,8 @@ export class SceneRuntime {
     }
     const module = await loadScene(id);
     if (!module) {
-      showFallback(element, `장면 "${SCENES[id].title}" 을(를) 불러오지 못했습니다.`);
+      const { ko, en } = SCENES[id].title;
+      showFallback(element, tr(`장면 "${ko}" 을(를) 불러오지 못했습니다.`, `The scene “${en}” could not be loaded.`));
       return null;
     }
     const m = new MountedScene(id, element, this, onState, module, params);

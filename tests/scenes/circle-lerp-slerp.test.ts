@@ -183,8 +183,15 @@ describe('circle-lerp-slerp, the chord of opposite frames cut into n parts', () 
 
 describe('circle-lerp-slerp state in the URL', () => {
   it('"인쇄된 atan2 보기" is a catalog parameter: a link keeps it (#/29?printed=true)', () => {
-    const spec = SCENES['circle-lerp-slerp'].params as Record<string, { type: string; label?: string; default?: unknown }>;
-    expect(spec.printed).toMatchObject({ type: 'boolean', label: '인쇄된 atan2 보기', default: false });
+    const spec = SCENES['circle-lerp-slerp'].params as Record<
+      string,
+      { type: string; label?: { ko: string; en: string }; default?: unknown }
+    >;
+    expect(spec.printed).toMatchObject({
+      type: 'boolean',
+      label: { ko: '인쇄된 atan2 보기', en: 'Show the printed atan2' },
+      default: false,
+    });
     const directive = { mode: 'steps', t: 0.5 };
     const state = paramsFromQuery('circle-lerp-slerp', directive, { printed: 'true' });
     expect(state.printed).toBe(true);

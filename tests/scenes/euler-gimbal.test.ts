@@ -241,6 +241,6 @@ describe('euler-gimbal captions near the lock', () => {
   it('the sliders are named a₀, a₁, a₂ as on the slides and in the converter', () => {
     expect(sliderName('ZYX', 'euler', 1)).toBe('a₁: y′ 축 (°)');
     expect(sliderName('XYZ', 'fixed', 0)).toBe('a₀: 고정 X 축 (°)');
-    expect(SCENES['euler-gimbal'].params.a0.label).toBe('a₀ (°)');
+    expect(SCENES['euler-gimbal'].params.a0.label).toEqual({ ko: 'a₀ (°)', en: 'a₀ (°)' });
   });
 });

@@ -16,6 +16,7 @@
 //   focus the figure passes that focus on to where it went before the figure was focusable.
 import { addDescribedBy, removeDescribedBy } from './described-by';
 import { arrowOf, zoomOf } from './keys';
+import { tr } from '../../i18n/text';
 
 /** What a handle's element tells assistive technology about where the handle is. */
 export interface HandleValue {
@@ -59,13 +60,16 @@ interface Entry {
 }
 
 /** The role description and the hints read with the figure and its handles. */
-const FIGURE_ROLE = '조작할 수 있는 그림';
-const HANDLE_ROLE = '손잡이';
-const ORBIT_HINT = '화살표 키: 시점 돌리기 (Shift: 1°씩).';
-const ZOOM_HINT = '+ −: 확대·축소.';
-const MOVE_HINT = '화살표 키: 손잡이 움직이기 (Shift: 조금씩).';
-const TAB_HINT = 'Tab: 손잡이와 조작으로. Esc: 슬라이드로 돌아가기.';
-const HANDLE_HINT = '화살표 키: 움직이기 (Shift: 조금씩). Esc: 슬라이드로 돌아가기.';
+const FIGURE_ROLE = tr('조작할 수 있는 그림', 'interactive figure');
+const HANDLE_ROLE = tr('손잡이', 'handle');
+const ORBIT_HINT = tr('화살표 키: 시점 돌리기 (Shift: 1°씩).', 'Arrow keys: turn the view (Shift: 1° at a time).');
+const ZOOM_HINT = tr('+ −: 확대·축소.', '+ −: zoom in and out.');
+const MOVE_HINT = tr('화살표 키: 손잡이 움직이기 (Shift: 조금씩).', 'Arrow keys: move the handle (Shift: in small steps).');
+const TAB_HINT = tr('Tab: 손잡이와 조작으로. Esc: 슬라이드로 돌아가기.', 'Tab: to the handles and controls. Esc: back to the slide.');
+const HANDLE_HINT = tr(
+  '화살표 키: 움직이기 (Shift: 조금씩). Esc: 슬라이드로 돌아가기.',
+  'Arrow keys: move (Shift: in small steps). Esc: back to the slide.',
+);
 
 const figures = new WeakMap<HTMLElement, FigureKeys>();
 let serial = 0;

@@ -33,6 +33,7 @@ import { layoutLabels, remeasureLabels } from './labels';
 import { playFor } from './play';
 import { throttle } from './throttle';
 import { SceneDescription } from './description';
+import { say, tr } from '../../i18n/text';
 
 /** Something the scene owns: freed on dispose, told about theme changes and Reset if it cares. */
 export type Owned = { dispose(): void } | { destroy(): void } | (() => void);
@@ -101,8 +102,8 @@ export interface SceneKit<Id extends SceneId> {
 }
 
 /** The usual play button's name; while playing, any play button reads STOP. */
-export const PLAY = '▶ 재생';
-const STOP = '■ 정지';
+export const PLAY = tr('▶ 재생', '▶ Play');
+const STOP = tr('■ 정지', '■ Stop');
 
 /** A deep copy of a value: vec3 entries are arrays, point lists arrays of arrays. */
 const copyValue = (v: unknown): unknown => (Array.isArray(v) ? v.map(copyValue) : v);
@@ -129,13 +130,13 @@ function addParamControls(gui: GUI, state: Record<string, unknown>, key: string,
   switch (spec.type) {
     case 'number':
     case 'integer':
-      return [gui.add(state, key, spec.min, spec.max, spec.step).name(spec.label).onChange(onChange)];
+      return [gui.add(state, key, spec.min, spec.max, spec.step).name(say(spec.label)).onChange(onChange)];
     case 'boolean':
     case 'text':
-      return [gui.add(state, key).name(spec.label).onChange(onChange)];
+      return [gui.add(state, key).name(say(spec.label)).onChange(onChange)];
     case 'enum': {
-      const options = Object.fromEntries(spec.values.map((v) => [spec.labels[v] ?? v, v]));
-      return [gui.add(state, key, options).name(spec.label).onChange(onChange)];
+      const options = Object.fromEntries(spec.values.map((v) => [spec.labels[v] ? say(spec.labels[v]) : v, v]));
+      return [gui.add(state, key, options).name(say(spec.label)).onChange(onChange)];
     }
     case 'points':
       return []; // edited in the scene, by its drag handles (and its own keyboard controls)
@@ -144,7 +145,7 @@ function addParamControls(gui: GUI, state: Record<string, unknown>, key: string,
       return [0, 1, 2].map((i) =>
         gui
           .add(v as unknown as Record<string, number>, String(i), spec.min[i], spec.max[i], spec.step)
-          .name(spec.labels[i])
+          .name(say(spec.labels[i]))
           .onChange(onChange),
       );
     }
@@ -190,7 +191,7 @@ class Skeleton<Id extends SceneId> implements SceneKit<Id>, SceneHandle {
     this.initial = copyState(params) as SceneState<Id>;
     this.state = copyState(this.initial);
     this.gui = createGui(host);
-    this.keys = new FigureKeys(host.viewport, host.element, SCENES[id].title); // before build: its stage and draggers join it
+    this.keys = new FigureKeys(host.viewport, host.element, say(SCENES[id].title)); // before build: its stage and draggers join it
     this.parts = build(this);
     addReset(this.gui, () => this.reset());
     document.fonts.addEventListener('loadingdone', this.onFonts);

@@ -10,6 +10,7 @@ import { figureKeysOf, type HandleSet, type HandleValue } from '../figure-keys';
 import { fmt } from '../format';
 import { arrowAmount, FINE_FACTOR, MOVE_STEP_2D, turnDeg, turnPoint } from '../keys';
 import type { Stage2D } from './stage';
+import { tr } from '../../../i18n/text';
 
 /**
  * What an arrow press does to a handle: 'move' (the default) drags it one step in x or y; 'turn'
@@ -137,7 +138,7 @@ export class Dragger {
         this.stage.toPixels(this.hp[0], this.hp[1], out);
         return out[0] >= 0 && out[0] <= w && out[1] >= 0 && out[1] <= h;
       },
-      name: (i) => this.handles[i].name ?? `손잡이 ${i + 1}`,
+      name: (i) => this.handles[i].name ?? tr(`손잡이 ${i + 1}`, `Handle ${i + 1}`),
       value: (i) => {
         const handle = this.handles[i];
         if (handle.value) return handle.value();
@@ -238,7 +239,13 @@ export class Dragger {
   private hover(e: PointerEvent): void {
     const { index, size } = this.pick(e);
     this.el.style.cursor = index === -1 ? 'default' : 'grab';
-    const hint = size > 1 ? `손잡이 ${size}개가 겹쳐 있습니다: 한 번 눌렀다 떼면 다음 손잡이를 잡습니다.` : this.prevTitle;
+    const hint =
+      size > 1
+        ? tr(
+            `손잡이 ${size}개가 겹쳐 있습니다: 한 번 눌렀다 떼면 다음 손잡이를 잡습니다.`,
+            `${size} handles lie on top of each other: press and release once to take the next one.`,
+          )
+        : this.prevTitle;
     if (this.el.title !== hint) this.el.title = hint;
   }
 

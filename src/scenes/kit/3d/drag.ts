@@ -33,6 +33,7 @@ import { arrowAmount, FINE_FACTOR, FINE_TURN_DEG, MOVE_STEP_3D, stepOnPlane, ste
 /** Half the size of the box around a handle that labels keep clear of, CSS px. */
 const HANDLE_PX = 12;
 import type { SceneHost } from '../../types';
+import { tr } from '../../../i18n/text';
 
 export type DragSurface =
   | { readonly kind: 'sphere'; readonly center: Vector3; readonly radius: number }
@@ -116,7 +117,7 @@ export class Drag3D implements Drag {
         out[1] = ((1 - tmp.y) / 2) * h;
         return out[0] >= 0 && out[0] <= w && out[1] >= 0 && out[1] <= h;
       },
-      name: (i) => this.opts.names?.[i] ?? `손잡이 ${i + 1}`,
+      name: (i) => this.opts.names?.[i] ?? tr(`손잡이 ${i + 1}`, `Handle ${i + 1}`),
       value: (i) => {
         if (this.opts.value) return this.opts.value(i);
         const p = this.handles()[i].getWorldPosition(tmp);
