@@ -11,6 +11,7 @@ import { concatPath } from './logic';
 import { concatLines, concatNote } from './text';
 import { describeConcat } from './describe';
 import type { Figure } from './figure';
+import { tr } from '../../i18n/text';
 
 /** Radii where the two tracks start. */
 const TRACK1 = 0.36;
@@ -30,8 +31,8 @@ export class ConcatView extends View2D<Figure> {
     this.tracks = [f.trailStroke(ACCENT), f.trailStroke(PURPLE), f.trailStroke(PURPLE), f.trailStroke(ACCENT)];
     this.knobEnd = f.knob(AXIS_X);
     this.layer.add(...this.tracks, this.knobEnd);
-    f.stage.label('t1', 'θ 다음 φ', 'var(--scene-muted)');
-    f.stage.label('t2', 'φ 다음 θ', 'var(--scene-muted)');
+    f.stage.label('t1', tr('θ 다음 φ', 'θ then φ'), 'var(--scene-muted)');
+    f.stage.label('t2', tr('φ 다음 θ', 'φ then θ'), 'var(--scene-muted)');
     this.handles = [this.endHandle()];
   }
 
@@ -40,7 +41,7 @@ export class ConcatView extends View2D<Figure> {
     const { f } = this;
     const state = f.kit.state;
     return {
-      name: 'θ 다음 φ 만큼 돈 좌표계의 x축 끝',
+      name: tr('θ 다음 φ 만큼 돈 좌표계의 x축 끝', 'Tip of the x axis of the frame turned by θ then φ'),
       value: () => angleValue('φ', state.phi),
       key: 'turn',
       pos: (o) => {

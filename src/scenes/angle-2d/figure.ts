@@ -8,6 +8,7 @@ import { aim, type Knob, Stroke } from '../kit/2d/shapes';
 import { LabelSpots } from '../kit/2d/label-layout';
 import { ACCENT, AXIS_X, AXIS_Y, GREY, PURPLE, RAD } from '../kit/constants';
 import { angle2dModel, frameAxes, turns, type Angle2DModel } from './logic';
+import { tr } from '../../i18n/text';
 
 /** Trail points per stroke, and how much a trail's radius grows per turn. */
 const CAP = 400;
@@ -46,7 +47,7 @@ export class Figure {
     aim(refX, 0, 0, 1, 0, 0);
     aim(refY, 0, 0, 0, 1, 0);
     for (const key of LABELS) stage.label(key, '', key === 'phi' ? PURPLE : ACCENT);
-    stage.label('ref', '기준 0°', 'var(--scene-muted)');
+    stage.label('ref', tr('기준 0°', 'Reference 0°'), 'var(--scene-muted)');
     stage.label('x', 'x', AXIS_X);
     stage.label('y', 'y', AXIS_Y);
     this.setAt('ref', 0, 1.02, 8);

@@ -13,6 +13,7 @@ import { angle2dModel } from './logic';
 import { Figure } from './figure';
 import { ConcatView } from './concat';
 import { LerpView } from './lerp';
+import { tr } from '../../i18n/text';
 
 const SYMBOL = { theta: 'θ', phi: 'φ' } as const;
 
@@ -34,7 +35,7 @@ export const mount: MountScene = defineScene('angle-2d', (kit) => {
 
   /** A knob on the unit circle for angle `key`, dragged round and round (turns accumulate); the arrows turn it. */
   const angleHandle = (key: 'theta' | 'phi', enabled?: () => boolean): DragHandle => ({
-    name: `각도 ${SYMBOL[key]} 의 손잡이`,
+    name: tr(`각도 ${SYMBOL[key]} 의 손잡이`, `Handle of the angle ${SYMBOL[key]}`),
     value: () => angleValue(SYMBOL[key], state[key]),
     key: 'turn',
     pos: (o) => {

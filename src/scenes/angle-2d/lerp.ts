@@ -13,6 +13,7 @@ import { lerpLines, lerpNote } from './text';
 import { describeLerp } from './describe';
 import type { Figure } from './figure';
 import { setProse } from '../kit/tex';
+import { tr } from '../../i18n/text';
 
 /** Radii of the three trails. */
 const NAIVE = 0.3;
@@ -45,10 +46,10 @@ export class LerpView extends View2D<Figure> {
     stage.label('wrap', '', PURPLE);
     stage.label('short', '', TEAL);
     this.plot = kit.own(
-      new Plot(kit.host.viewport, '각도와 t', 't', '', [
+      new Plot(kit.host.viewport, tr('각도와 t', 'Angle and t'), 't', '', [
         { key: 'naive', color: ACCENT, label: 'lerp (1−t)θ + tφ' },
-        { key: 'wrap', color: PURPLE, label: '[0°, 360°) 로 감싼 lerp', dash: '6 3' },
-        { key: 'short', color: TEAL, label: '짧은 쪽 (−180°, 180°]', dash: '2 3' },
+        { key: 'wrap', color: PURPLE, label: tr('[0°, 360°) 로 감싼 lerp', 'lerp wrapped into [0°, 360°)'), dash: '6 3' },
+        { key: 'short', color: TEAL, label: tr('짧은 쪽 (−180°, 180°]', 'Short way (−180°, 180°]'), dash: '2 3' },
       ]),
     );
   }
@@ -82,7 +83,7 @@ export class LerpView extends View2D<Figure> {
     stage.label('phi', `φ = ${fmtAngle(phi)} (t=1)`);
     stage.label('final', `lerp ${fmtAngle(m.naive)}`, ACCENT);
     stage.label('wrap', `wrap ${fmtAngle(m.wrapped)}`);
-    stage.label('short', `짧은 쪽 ${fmtAngle(m.shortest)}`);
+    stage.label('short', tr(`짧은 쪽 ${fmtAngle(m.shortest)}`, `short ${fmtAngle(m.shortest)}`));
     stage.showLabel('final', true);
     stage.showLabel('wrap', m.wrapChanges);
     stage.showLabel('short', shortest);

@@ -4,6 +4,7 @@
 import { fmtAngle, fmtShort, operand, texAngle } from '../kit/format';
 import { ACCENT, PURPLE, TEAL } from '../kit/constants';
 import type { Angle2DModel, Angle2DState } from './logic';
+import { tr } from '../../i18n/text';
 
 /** The "결합" lines: θ + φ (with its value in [0°, 360°) when that is another number) and φ + θ. */
 export function concatLines(s: Pick<Angle2DState, 'theta' | 'phi'>, m: Angle2DModel): [string, string] {
@@ -45,15 +46,30 @@ export function lerpLines(s: Angle2DState, m: Angle2DModel): [string, string, st
 /** The "보간" view's note. */
 export function lerpNote(s: Angle2DState, m: Angle2DModel): string {
   if (m.sameOrientation && Math.abs(s.phi - s.theta) > 1e-9)
-    return `${fmtAngle(s.theta)} 와 ${fmtAngle(s.phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(s.phi - s.theta))} 를 돕니다 (재생해 보세요).`;
+    return tr(
+      `${fmtAngle(s.theta)} 와 ${fmtAngle(s.phi)} 는 같은 orientation 인데, lerp 는 ${fmtAngle(Math.abs(s.phi - s.theta))} 를 돕니다 (재생해 보세요).`,
+      `${fmtAngle(s.theta)} and ${fmtAngle(s.phi)} are the same orientation, yet lerp turns through ${fmtAngle(Math.abs(s.phi - s.theta))} (press play).`,
+    );
   if (Math.abs(m.wrapTo - m.wrapFrom) > 180)
-    return `$[0^\\circ, 360^\\circ)$ 로 감싸도 먼 쪽(${fmtAngle(Math.abs(m.wrapTo - m.wrapFrom))})으로 돕니다. 차이를 $(-180^\\circ, 180^\\circ]$ 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(m.delta))}.`;
-  return '$t$ 를 끌거나 재생: 프레임이 $\\theta$ 에서 $\\phi$ 로 돕니다. 손잡이로 $\\theta$, $\\phi$ 를 바꿀 수 있습니다.';
+    return tr(
+      `$[0^\\circ, 360^\\circ)$ 로 감싸도 먼 쪽(${fmtAngle(Math.abs(m.wrapTo - m.wrapFrom))})으로 돕니다. 차이를 $(-180^\\circ, 180^\\circ]$ 로 맞추면 짧은 쪽 ${fmtAngle(Math.abs(m.delta))}.`,
+      `Wrapped into $[0^\\circ, 360^\\circ)$, it still turns the long way (${fmtAngle(Math.abs(m.wrapTo - m.wrapFrom))}). With the difference brought into $(-180^\\circ, 180^\\circ]$: the short way, ${fmtAngle(Math.abs(m.delta))}.`,
+    );
+  return tr(
+    '$t$ 를 끌거나 재생: 프레임이 $\\theta$ 에서 $\\phi$ 로 돕니다. 손잡이로 $\\theta$, $\\phi$ 를 바꿀 수 있습니다.',
+    'Drag $t$ or press play: the frame turns from $\\theta$ to $\\phi$. The handles change $\\theta$ and $\\phi$.',
+  );
 }
 
 /** The "결합" view's note ($…$: inline TeX). */
 export function concatNote(phi: number): string {
   return phi === 0
-    ? '좌표계 전체가 기준(회색)에서 $\\theta$ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 $\\theta$ 를 바꿔 보세요.'
-    : '안쪽 호: $\\theta$ 다음 $\\phi$, 바깥 호: $\\phi$ 다음 $\\theta$. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: $\\theta$(주황), $\\phi$(보라), 끝 프레임(빨강).';
+    ? tr(
+        '좌표계 전체가 기준(회색)에서 $\\theta$ 만큼 돌아갑니다. 원 위의 손잡이를 끌어 $\\theta$ 를 바꿔 보세요.',
+        'The whole frame turns by $\\theta$ from the reference (grey). Drag the handle on the circle to change $\\theta$.',
+      )
+    : tr(
+        '안쪽 호: $\\theta$ 다음 $\\phi$, 바깥 호: $\\phi$ 다음 $\\theta$. 두 순서가 같은 자리에 옵니다 (2D 회전은 교환 법칙 성립). 손잡이: $\\theta$(주황), $\\phi$(보라), 끝 프레임(빨강).',
+        'Inner arc: $\\theta$ then $\\phi$; outer arc: $\\phi$ then $\\theta$. Both orders end in the same place (2D rotations commute). Handles: $\\theta$ (orange), $\\phi$ (purple), the end frame (red).',
+      );
 }

@@ -15,6 +15,7 @@ import { axisAngleModel, type AxisAngleModel } from './logic';
 import { AxisAngleFigure, HANDLE_R } from './figure';
 import { axisAngleText } from './text';
 import { describeAxisAngle } from './describe';
+import { tr } from '../../i18n/text';
 
 /** The camera's first view and its limits. */
 const VIEW: Stage3DOptions = { eye: [2.3, 2.1, 3.2], target: [0.25, 0.6, 0], grid: 4, axes: 0.7, minDistance: 1.5, maxDistance: 14 };
@@ -42,7 +43,7 @@ function addDrag(kit: SceneKit<'axis-angle'>, fig: AxisAngleFigure, dir: Directi
     camera: stage.camera,
     orbit: stage.orbit,
     handles: [fig.axisHandle, fig.pHandle],
-    names: ['회전축 r̂ 의 끝', '벡터 p 의 끝'],
+    names: [tr('회전축 r̂ 의 끝', 'Tip of the rotation axis r̂'), tr('벡터 p 의 끝', 'Tip of the vector p')],
     value: (i) =>
       i === 0 ? { now: state.axis[0], text: `r̂ = ${fmtVec(state.axis, 2)}` } : { now: state.p[0], text: `p = ${fmtVec(state.p, 2)}` },
     surface: (i) => (i === 0 ? { kind: 'sphere', center: new Vector3(), radius: HANDLE_R } : { kind: 'plane', normal: 'camera' }),
@@ -74,7 +75,7 @@ export const mount: MountScene = defineScene('axis-angle', (kit) => {
   kit.control('theta', { before: stop });
   const dir = new DirectionSliders(
     kit.gui,
-    ['축 방위각 (°)', '축 고도 (°)'],
+    [tr('축 방위각 (°)', 'Axis azimuth (°)'), tr('축 고도 (°)', 'Axis elevation (°)')],
     1,
     () => state.axis,
     (d) => {
@@ -84,7 +85,7 @@ export const mount: MountScene = defineScene('axis-angle', (kit) => {
     },
   );
   kit.control('p', { before: stop });
-  kit.playButton('재생: θ 를 0° 부터', () => {
+  kit.playButton(tr('재생: θ 를 0° 부터', 'Play: θ from 0°'), () => {
     const target = state.theta;
     return { seconds: PLAY_SECONDS, frame: (p) => (playing = target * p), end: () => (playing = null) };
   });

@@ -2,6 +2,7 @@
 // p split into a (along r̂) and b (across), the circle b sweeps in the plane ⟂ r̂, the
 // rotated result, and the three terms of Rodrigues' formula. Pure: numbers only from src/math.
 import { axisAngle, toRadians, vec, type Vec3 } from '../../math';
+import { tr } from '../../i18n/text';
 
 export interface AxisAngleState {
   /** Degrees, counter-clockwise about the axis (right-hand rule). */
@@ -50,9 +51,18 @@ export function axisAngleModel(s: AxisAngleState): AxisAngleModel {
   const bRot = vec.add(vec.scale(b, cos), vec.scale(rxb, sin));
   const radius = zeroAxis ? 0 : vec.length(b);
   let note = '';
-  if (zeroAxis) note = '축의 길이가 0 입니다: 회전축이 없으므로 $p$ 는 그대로 남습니다.';
-  else if (vec.length(s.p) === 0) note = '$p = 0$: 원점은 어떤 축으로 돌려도 그대로입니다.';
-  else if (radius < 1e-9 * Math.max(1, vec.length(s.p))) note = '$p$ 가 축과 평행합니다: $b = 0$ 이라 회전해도 $p$ 는 그대로입니다.';
+  if (zeroAxis)
+    note = tr(
+      '축의 길이가 0 입니다: 회전축이 없으므로 $p$ 는 그대로 남습니다.',
+      'The axis has length 0: there is no rotation axis, so $p$ stays as it is.',
+    );
+  else if (vec.length(s.p) === 0)
+    note = tr('$p = 0$: 원점은 어떤 축으로 돌려도 그대로입니다.', '$p = 0$: the origin stays put whatever the axis.');
+  else if (radius < 1e-9 * Math.max(1, vec.length(s.p)))
+    note = tr(
+      '$p$ 가 축과 평행합니다: $b = 0$ 이라 회전해도 $p$ 는 그대로입니다.',
+      '$p$ is parallel to the axis: $b = 0$, so $p$ stays as it is under the rotation.',
+    );
   return {
     r,
     zeroAxis,

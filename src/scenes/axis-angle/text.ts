@@ -3,6 +3,7 @@
 import { fmt, fmtShort } from '../kit/format';
 import type { Vec3 } from '../../math';
 import type { AxisAngleModel } from './logic';
+import { tr } from '../../i18n/text';
 
 /** One readout line: a caption (prose, `$…$` inline TeX) and a KaTeX formula. */
 export interface ReadoutLine {
@@ -17,10 +18,13 @@ export interface AxisAngleText {
 }
 
 /** The caption of a zero axis: nothing turns, and there is no formula to fill in. */
-export const NO_AXIS = '회전 없음 (축이 정의되지 않음)';
+export const NO_AXIS = tr('회전 없음 (축이 정의되지 않음)', 'No rotation (the axis is undefined)');
 // One line each at the panel's 16 px (the formula under the first names R).
 const RODRIGUES = '$\\cos\\theta\\,p + (1 - \\cos\\theta)(p \\cdot \\hat r)\\,\\hat r + \\sin\\theta\\,(\\hat r \\times p)$';
-const PARTS = '$a = (p \\cdot \\hat r)\\,\\hat r$ 는 그대로, $b = p - a$ 는 $\\theta$ 회전';
+const PARTS = tr(
+  '$a = (p \\cdot \\hat r)\\,\\hat r$ 는 그대로, $b = p - a$ 는 $\\theta$ 회전',
+  '$a = (p \\cdot \\hat r)\\,\\hat r$ stays, $b = p - a$ turns by $\\theta$',
+);
 
 /** Decimals of the scene's numbers (readout, labels and description alike). */
 export const DIGITS = 2;

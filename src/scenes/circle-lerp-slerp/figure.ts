@@ -13,6 +13,7 @@ import type { Mat2 } from '../../math';
 import { circleModel, tOnArc, tOnChord, type CircleModel } from './logic';
 import { Arcs, Basis, Chords, Frames, MAX_N, Parts, type Canvas } from './layers';
 import { CirclePlot } from './plot';
+import { tr } from '../../i18n/text';
 
 /** Label keys, in placement priority. */
 const LABELS = [
@@ -98,8 +99,8 @@ export class Figure implements Canvas {
       o[1] = m()[2];
     };
     const angle = (key: 'a0' | 'a1', m: () => Mat2): DragHandle => ({
-      name: `${key === 'a0' ? 'M₀' : 'M₁'} 의 x축 끝`,
-      value: () => angleValue(key === 'a0' ? 'M₀ 의 각도' : 'M₁ 의 각도', state[key]),
+      name: tr(`${key === 'a0' ? 'M₀' : 'M₁'} 의 x축 끝`, `Tip of the x axis of ${key === 'a0' ? 'M₀' : 'M₁'}`),
+      value: () => angleValue(key === 'a0' ? tr('M₀ 의 각도', 'Angle of M₀') : tr('M₁ 의 각도', 'Angle of M₁'), state[key]),
       key: 'turn',
       pos: xTip(m),
       drag: (x, y) => {
@@ -117,7 +118,7 @@ export class Figure implements Canvas {
     const tValue = () => ({ now: state.t, text: `t = ${fmt(state.t, 2)}` });
     return [
       {
-        name: '현 위의 점 (t)',
+        name: tr('현 위의 점 (t)', 'Point on the chord (t)'),
         value: tValue,
         key: tKey,
         pos: xTip(() => this.model.mt),
@@ -126,7 +127,7 @@ export class Figure implements Canvas {
         start: stop,
       },
       {
-        name: '호 위의 점 (t)',
+        name: tr('호 위의 점 (t)', 'Point on the arc (t)'),
         value: tValue,
         key: tKey,
         pos: xTip(() => (state.mode === 'steps' ? this.model.result : this.model.slerp)),

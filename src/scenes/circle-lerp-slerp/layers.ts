@@ -13,6 +13,7 @@ import { fmtAngle } from '../kit/format';
 import type { Mat2, Vec2 } from '../../math';
 import type { CircleModel } from './logic';
 import { lengthLabel } from './text';
+import { tr } from '../../i18n/text';
 
 /** M₀ is "빨간 축", M₁ "파란 축" on the slides. */
 export const COL0 = AXIS_X;
@@ -288,7 +289,7 @@ export class Arcs {
     this.arcPrinted.visible = true;
     this.arcPrinted.setArc(0, 0, 0.3, a0 * RAD, d, 199);
     aim(this.ghost, 0, 0, Math.cos(d), Math.sin(d), 0.35);
-    stage.label('printed', `인쇄된 식: ${fmtAngle(thetaPrinted)}`, 'var(--scene-muted)');
+    stage.label('printed', tr(`인쇄된 식: ${fmtAngle(thetaPrinted)}`, `Printed formula: ${fmtAngle(thetaPrinted)}`), 'var(--scene-muted)');
     spots.tip('printed', Math.cos(d), Math.sin(d), 6);
     stage.showLabel('printed', true);
   }

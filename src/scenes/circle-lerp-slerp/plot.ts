@@ -6,6 +6,7 @@ import { ACCENT, PURPLE } from '../kit/constants';
 import { fmtAngle } from '../kit/format';
 import type { SceneKit } from '../kit/scene';
 import { circleModel, type CircleModel } from './logic';
+import { tr } from '../../i18n/text';
 
 const SAMPLES = 65;
 
@@ -48,15 +49,15 @@ export class CirclePlot {
     const { plot } = this;
     plot.show(true);
     if (!this.drawn('lerp')) {
-      plot.setTitle('축 길이 |x_t| 와 t');
+      plot.setTitle(tr('축 길이 |x_t| 와 t', 'Axis length |x_t| and t'));
       plot.setY(0, 1.05, [
         { value: 1, label: '1' },
         { value: 0.5, label: '0.5' },
         { value: 0, label: '0' },
       ]);
       this.sample((mk) => [mk.lenX, 1]);
-      plot.setLegend('a', 'lerp: |x_t| (줄어듦)');
-      plot.setLegend('b', 'slerp: 늘 1');
+      plot.setLegend('a', tr('lerp: |x_t| (줄어듦)', 'lerp: |x_t| (shrinks)'));
+      plot.setLegend('b', tr('slerp: 늘 1', 'slerp: always 1'));
     }
     plot.setMarker(this.kit.state.t, { a: m.lenX, b: 1 });
   }
@@ -66,7 +67,7 @@ export class CirclePlot {
     const { plot } = this;
     plot.show(true);
     if (!this.drawn('angles')) {
-      plot.setTitle('M₀ 에서 돈 각도와 t');
+      plot.setTitle(tr('M₀ 에서 돈 각도와 t', 'Angle turned from M₀ and t'));
       const lo = Math.min(0, m.theta),
         hi = Math.max(0, m.theta);
       plot.setY(lo, hi === lo ? lo + 1 : hi, [
@@ -75,8 +76,8 @@ export class CirclePlot {
         { value: 0, label: '0°' },
       ]);
       this.sample((mk) => [mk.chordTurn, mk.slerpTurn]);
-      plot.setLegend('a', '현(lerp) 정규화: 가운데 빠름');
-      plot.setLegend('b', 'slerp: 등속 (직선)');
+      plot.setLegend('a', tr('현(lerp) 정규화: 가운데 빠름', 'Chord (lerp), normalized: fast in the middle'));
+      plot.setLegend('b', tr('slerp: 등속 (직선)', 'slerp: constant speed (a line)'));
     }
     plot.setMarker(this.kit.state.t, { a: m.chordTurn, b: m.slerpTurn });
   }

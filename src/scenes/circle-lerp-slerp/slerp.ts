@@ -9,6 +9,7 @@ import type { Vec2 } from '../../math';
 import type { Figure } from './figure';
 import { runsOf } from './logic';
 import { describeParts } from './describe';
+import { tr } from '../../i18n/text';
 
 /** What the chord and the slerp views share: both frames named, the n parts, the point at t on the circle, the angle plot, and the readout of both cuts. */
 export abstract class PartsView extends View2D<Figure> {
@@ -39,8 +40,12 @@ export abstract class PartsView extends View2D<Figure> {
       runsOf(a)
         .map(([d, k]) => (k > 1 ? `${texAngle(d)} \\times ${k}` : texAngle(d)))
         .join(',\\ ');
-    line(0, `현(chord)을 ${n} 등분한 각도`, `${list(m.chordParts)}`);
-    line(1, `호(arc)를 slerp 로 ${n} 등분한 각도`, `${list(m.arcParts)}\\ \\ (${texAngle(m.theta)} / ${n})`);
+    line(0, tr(`현(chord)을 ${n} 등분한 각도`, `Angles of the chord cut into ${n} equal parts`), `${list(m.chordParts)}`);
+    line(
+      1,
+      tr(`호(arc)를 slerp 로 ${n} 등분한 각도`, `Angles of the arc cut into ${n} by slerp`),
+      `${list(m.arcParts)}\\ \\ (${texAngle(m.theta)} / ${n})`,
+    );
     line(2, '', null);
     setProse(note, partsNote(m, this.chord));
   }

@@ -13,6 +13,7 @@ import { renderTex, texBlock } from '../kit/tex';
 import { fmt, texMatrix } from '../kit/format';
 import type { Vec3 } from '../../math';
 import { DIGITS, describeHomogeneous } from './describe';
+import { tr } from '../../i18n/text';
 
 /** Two columns, the point's (h = 1) and the vector's (h = 0), as a bmatrix; `color` paints each column. */
 function texColumns(p: Vec3, v: Vec3, digits: number, color?: readonly [string, string]): string {
@@ -40,13 +41,22 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
   const colorLabels = () => {
     const muted = host.colors().muted;
     labels.set('p', 'p (h=1)', muted);
-    labels.set('pp', 'Mp: 이동 + 회전', ACCENT);
+    labels.set('pp', tr('Mp: 이동 + 회전', 'Mp: translated + rotated'), ACCENT);
     labels.set('v', 'v (h=0)', muted);
-    labels.set('vv', 'Mv: 회전만', PURPLE);
+    labels.set('vv', tr('Mv: 회전만', 'Mv: rotated only'), PURPLE);
   };
   colorLabels();
-  const texM = texBlock(host.readout, '$M = [R \\mid d]$ ($y$축 회전 + 이동 $d$)');
-  const texPV = texBlock(host.readout, '점 $p$ $(h = 1)$: $d$ 가 더해짐 · 벡터 $v$ $(h = 0)$: $d$ 가 사라짐');
+  const texM = texBlock(
+    host.readout,
+    tr('$M = [R \\mid d]$ ($y$축 회전 + 이동 $d$)', '$M = [R \\mid d]$ (rotation about $y$ + translation $d$)'),
+  );
+  const texPV = texBlock(
+    host.readout,
+    tr(
+      '점 $p$ $(h = 1)$: $d$ 가 더해짐 · 벡터 $v$ $(h = 0)$: $d$ 가 사라짐',
+      'Point $p$ $(h = 1)$: $d$ is added · vector $v$ $(h = 0)$: $d$ drops out',
+    ),
+  );
   kit.controls('angle', 'translate');
 
   const o = new Vector3();

@@ -75,3 +75,6 @@ export function rotationWords(q: Quat, digits: number): string {
   const { axis, angle } = quat.toAxisAngle(c);
   return turnWords(axis, toDegrees(angle), digits);
 }
+
+/** `s` with its first letter a capital (an English sentence that starts with a phrase above); Korean is unchanged. */
+export const capital = (s: string): string => s.charAt(0).toUpperCase() + s.slice(1);
