@@ -11,6 +11,7 @@ import { cx, type Figure } from './figure';
 import { conjugateNote, DIGITS } from './text';
 import { setProse } from '../kit/tex';
 import { describeConjugate } from './describe';
+import { tr } from '../../i18n/text';
 
 export class ConjugateView extends View2D<Figure> {
   readonly controls = ['r'];
@@ -29,7 +30,7 @@ export class ConjugateView extends View2D<Figure> {
     this.layer.add(...this.arrows, ...this.arcs, this.mirror, ...this.knobs);
     this.handles = [
       this.zHandle(),
-      f.handle(this.knobs[1], '켤레 z*', (x, y) => f.setAngle('theta', -dragAngleDeg(-f.kit.state.theta, x, y))),
+      f.handle(this.knobs[1], tr('켤레 z*', 'Conjugate z*'), (x, y) => f.setAngle('theta', -dragAngleDeg(-f.kit.state.theta, x, y))),
     ];
   }
 
@@ -42,7 +43,7 @@ export class ConjugateView extends View2D<Figure> {
       // The arrows move it in x and y, as the pointer does: its length and its angle change together.
       ...f.handle(
         this.knobs[0],
-        '복소수 z',
+        tr('복소수 z', 'Complex number z'),
         (x, y) => {
           state.r = Math.round(Math.min(2, Math.max(0.5, Math.hypot(x, y))) * 100) / 100;
           f.setAngle('theta', dragAngleDeg(state.theta, x, y));

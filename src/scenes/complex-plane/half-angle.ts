@@ -13,6 +13,7 @@ import { cx, type Figure } from './figure';
 import { DIGITS, HALF_ANGLE_NOTE } from './text';
 import { setProse } from '../kit/tex';
 import { describeHalfAngle } from './describe';
+import { tr } from '../../i18n/text';
 
 const PLAY_SECONDS = 4;
 
@@ -83,7 +84,7 @@ export class HalfAngleView extends View2D<Figure> {
     f.label('d', 'p', 'var(--scene-muted)', m.p, 4, 0, 10);
     f.label('e', 'qp', ACCENT, m.qp, 4);
     f.label('f', '(−q)p', PURPLE, m.nqp, 4);
-    f.label('g', 'θ: 0°→360° 일 때 q 의 반원', ACCENT, { re: Math.cos(2.1), im: Math.sin(2.1) }, 6);
+    f.label('g', tr('θ: 0°→360° 일 때 q 의 반원', 'q’s half circle for θ: 0°→360°'), ACCENT, { re: Math.cos(2.1), im: Math.sin(2.1) }, 6);
   }
 
   describe(): string {
@@ -97,7 +98,7 @@ export class HalfAngleView extends View2D<Figure> {
     const same = Math.hypot(m.qpq.re - m.nqpnq.re, m.qpq.im - m.nqpnq.im) < 1e-12;
     line(
       1,
-      `$p = ${fmtShort(m.p.re, DIGITS)}$ 를 두 번 반씩 돌림`,
+      tr(`$p = ${fmtShort(m.p.re, DIGITS)}$ 를 두 번 반씩 돌림`, `$p = ${fmtShort(m.p.re, DIGITS)}$ turned twice by half`),
       same ? `q\\,p\\,q = (-q)\\,p\\,(-q) = ${cx(m.qpq)}` : `q\\,p\\,q = ${cx(m.qpq)},\\ (-q)\\,p\\,(-q) = ${cx(m.nqpnq)}`,
     );
     line(2, '', `p\\,e^{i\\theta} = p\\,e^{i\\,${texAngle(this.f.kit.state.theta)}} = ${cx(m.rotated)}`);

@@ -12,6 +12,7 @@ import type { Figure } from './figure';
 import { MULTIPLY_NOTE, multiplyLines } from './text';
 import { setProse } from '../kit/tex';
 import { describeMultiply } from './describe';
+import { tr } from '../../i18n/text';
 
 export class MultiplyView extends View2D<Figure> {
   readonly controls = ['phi'];
@@ -33,7 +34,9 @@ export class MultiplyView extends View2D<Figure> {
       f.handle(k1, 'z₁', (x, y) => f.setAngle('theta', dragAngleDeg(state.theta, x, y))),
       f.handle(k2, 'z₂', (x, y) => f.setAngle('phi', dragAngleDeg(state.phi, x, y)), { value: phi }),
       // Dragging the product turns φ: θ + φ follows the pointer.
-      f.handle(k3, '곱 z₁z₂', (x, y) => f.setAngle('phi', dragAngleDeg(state.theta + state.phi, x, y) - state.theta), { value: phi }),
+      f.handle(k3, tr('곱 z₁z₂', 'Product z₁z₂'), (x, y) => f.setAngle('phi', dragAngleDeg(state.theta + state.phi, x, y) - state.theta), {
+        value: phi,
+      }),
     ];
   }
 

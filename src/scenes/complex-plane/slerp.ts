@@ -16,6 +16,7 @@ import type { Figure } from './figure';
 import { slerpText } from './text';
 import { setProse } from '../kit/tex';
 import { describeSlerp } from './describe';
+import { tr } from '../../i18n/text';
 
 const SAMPLES = 65;
 
@@ -58,9 +59,9 @@ export class SlerpView extends View2D<Figure> {
     this.layer.add(...this.arrows, this.path, this.alphaArc, this.rest, this.toNlerp, this.side0, this.side1, this.chord);
     this.layer.add(this.projDot, this.chordDot, ...this.knobs);
     this.plot = kit.own(
-      new Plot(kit.host.viewport, 'q₀ 에서 돈 각도와 t', 't', '', [
-        { key: 'sl', color: ACCENT, label: 'slerp: 등속 (직선)' },
-        { key: 'nl', color: GREY, label: '정규화한 lerp: 가운데 빠름', dash: '5 3' },
+      new Plot(kit.host.viewport, tr('q₀ 에서 돈 각도와 t', 'Angle turned from q₀ and t'), 't', '', [
+        { key: 'sl', color: ACCENT, label: tr('slerp: 등속 (직선)', 'slerp: constant speed (a line)') },
+        { key: 'nl', color: GREY, label: tr('정규화한 lerp: 가운데 빠름', 'Normalized lerp: fast in the middle'), dash: '5 3' },
       ]),
     );
     const state = kit.state;
@@ -135,7 +136,7 @@ export class SlerpView extends View2D<Figure> {
     f.label('c', 'q₁', TEAL, m.q1);
     // q1′ = ±i·q0: the sign is the turning direction from q0 to q1 (the slide's question).
     f.label('d', `q₁′ = ${m.alphaSigned < 0 ? '−' : ''}i·q₀ ⟂ q₀`, PURPLE, m.q1p);
-    f.label('e', '정규화 lerp', 'var(--scene-muted)', m.nlerpDefined ? m.nlerp : null, 6);
+    f.label('e', tr('정규화 lerp', 'normalized lerp'), 'var(--scene-muted)', m.nlerpDefined ? m.nlerp : null, 6);
     const mid = (theta + m.alphaSigned / 2) * RAD;
     f.label('f', `α = ${fmtAngle(m.alpha)}`, TEAL, m.same ? null : { re: 0.24 * Math.cos(mid), im: 0.24 * Math.sin(mid) }, 4);
   }
