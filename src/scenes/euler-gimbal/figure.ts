@@ -25,6 +25,7 @@ import { LabelLayer } from '../kit/labels';
 import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { gimbalModel, ringsOf, type GimbalModel } from './logic';
 import { anglesText, kindName, lockLabel, ringLabel, ringLetter } from './text';
+import { tr } from '../../i18n/text';
 
 export const CENTER: Vec3 = [0, 2.5, 0];
 const RADII = [2.25, 1.9, 1.55] as const;
@@ -207,7 +208,10 @@ export class GimbalFigure {
     if (glow) {
       rodAlong(this.lockAxis.matrix, m.rings[0].axisWorld, 7);
       this.lockAxis.matrixWorldNeedsUpdate = true;
-      this.labels.set('lock', m.lock === 'locked' ? lockLabel(m.rings[0].slider, m.rings[2].slider) : 'gimbal lock 근접');
+      this.labels.set(
+        'lock',
+        m.lock === 'locked' ? lockLabel(m.rings[0].slider, m.rings[2].slider) : tr('gimbal lock 근접', 'near gimbal lock'),
+      );
     }
     this.labels.show('lock', glow);
   }

@@ -9,6 +9,7 @@
 // by a2 about o2 and their inner ring by a0 about o0: the last fixed-axis turn is the outermost.
 import { euler, mat3, toDegrees, toRadians, vec, type EulerKind, type EulerOrder, type Mat3, type Vec3 } from '../../math';
 import { fmtSci } from '../kit/format';
+import { tr } from '../../i18n/text';
 
 export type GimbalDemo = 'none' | 'lock' | 'equivalence' | 'ghost';
 
@@ -184,14 +185,21 @@ function lockNote(s: GimbalState, rings: readonly Ring[], d: number, lock: LockL
   const proper = euler.isProper(s.order);
   // The note is prose with inline TeX ($…$).
   const measure = `$${proper ? '|\\sin a_1|' : '|\\cos a_1|'} = ${lockMeasureText(d, lock)}$`;
-  const singular = proper ? '$a_1 = 0^\\circ$ 또는 $180^\\circ$' : '$a_1 = \\pm 90^\\circ$';
-  if (lock === 'free') return `gimbal lock 아님 (${measure}; lock 은 ${singular}).`;
+  const singular = proper ? tr('$a_1 = 0^\\circ$ 또는 $180^\\circ$', '$a_1 = 0^\\circ$ or $180^\\circ$') : '$a_1 = \\pm 90^\\circ$';
+  if (lock === 'free')
+    return tr(`gimbal lock 아님 (${measure}; lock 은 ${singular}).`, `No gimbal lock (${measure}; the lock is at ${singular}).`);
   const outer = AXIS_NAMES[rings[0].axis];
   const inner = AXIS_NAMES[rings[2].axis];
   const i0 = `a_${rings[0].slider}`,
     i2 = `a_${rings[2].slider}`;
   const combo = sign > 0 ? `$${i0} + ${i2}$` : `$${i0} - ${i2}$`;
   if (lock === 'near')
-    return `gimbal lock 근접 (${measure}, lock 은 ${singular}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 거의 겹칩니다.`;
-  return `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → $${i0}, ${i2}$ 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`;
+    return tr(
+      `gimbal lock 근접 (${measure}, lock 은 ${singular}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 거의 겹칩니다.`,
+      `Near gimbal lock (${measure}, the lock is at ${singular}): the axes of the outer ring (${outer}) and the inner ring (${inner}) nearly coincide.`,
+    );
+  return tr(
+    `gimbal lock (${measure}): 바깥 링(${outer})과 안쪽 링(${inner})의 축이 겹침 → $${i0}, ${i2}$ 가 같은 축으로 돌림 (${combo} 만 의미, 자유도 하나 잃음).`,
+    `Gimbal lock (${measure}): the axes of the outer ring (${outer}) and the inner ring (${inner}) coincide → $${i0}, ${i2}$ turn about the same axis (only ${combo} matters: one degree of freedom is lost).`,
+  );
 }

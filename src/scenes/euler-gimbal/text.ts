@@ -2,6 +2,7 @@
 // three angles are a₀, a₁, a₂ in the order they are applied, as on the slides and in the converter.
 import { fmtShort } from '../kit/format';
 import type { EulerKind, EulerOrder, Vec3 } from '../../math';
+import { tr } from '../../i18n/text';
 
 const PRIMES = ['', '′', '″'];
 /** The angles' names: a₀, a₁, a₂. */
@@ -19,21 +20,24 @@ export const ringLetter = (kind: EulerKind, axis: number, slider: number): strin
 /** The label of slider i: "a₀: x 축 (°)", "a₁: y′ 축 (°)" (moving axes) or "a₀: 고정 X 축 (°)". */
 export function sliderName(order: EulerOrder, kind: EulerKind, i: number): string {
   const a = order[i];
-  return kind === 'euler' ? `${ANGLE_NAMES[i]}: ${a.toLowerCase()}${PRIMES[i]} 축 (°)` : `${ANGLE_NAMES[i]}: 고정 ${a} 축 (°)`;
+  return kind === 'euler'
+    ? tr(`${ANGLE_NAMES[i]}: ${a.toLowerCase()}${PRIMES[i]} 축 (°)`, `${ANGLE_NAMES[i]}: ${a.toLowerCase()}${PRIMES[i]} axis (°)`)
+    : tr(`${ANGLE_NAMES[i]}: 고정 ${a} 축 (°)`, `${ANGLE_NAMES[i]}: fixed ${a} axis (°)`);
 }
 
 /** "XYZ Euler (moving axes): $R = R_x(30^\circ) R_y(45^\circ) R_z(60^\circ)$", the product in the kind's order. */
 export function productCaption(order: EulerOrder, kind: EulerKind, a: Vec3): string {
   const f = (i: number) => `R_${order[i].toLowerCase()}(${angleText(a[i])}^\\circ)`;
   const product = kind === 'euler' ? `${f(0)} ${f(1)} ${f(2)}` : `${f(2)} ${f(1)} ${f(0)}`;
-  return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : 'Fixed (고정 축)'}: $R = ${product}$`;
+  return `${order} ${kind === 'euler' ? 'Euler (moving axes)' : tr('Fixed (고정 축)', 'Fixed (fixed axes)')}: $R = ${product}$`;
 }
 
 /** A ring's label: "a₀ (x)", "a₁ (y′)" (rich text: the index is lowered, as a_1 in the readout). */
 export const ringLabel = (slider: number, letter: string): string => `a_${slider} (${letter})`;
 
 /** The lock label: "gimbal lock: a₀, a₂ → 같은 축" (rich text). */
-export const lockLabel = (outer: number, inner: number): string => `gimbal lock: a_${outer}, a_${inner} → 같은 축`;
+export const lockLabel = (outer: number, inner: number): string =>
+  tr(`gimbal lock: a_${outer}, a_${inner} → 같은 축`, `gimbal lock: a_${outer}, a_${inner} → one axis`);
 
 /** "(60, −45, 30)" for plain text. */
 export const anglesText = (v: Vec3): string => `(${v.map(angleText).join(', ')})`;

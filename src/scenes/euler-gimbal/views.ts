@@ -10,6 +10,7 @@ import { euler, toRadians, type Mat3, type Vec3 } from '../../math';
 import { demoAngles, EQUIVALENCE, lockPose, sameOrientationPairs, type Ghost } from './logic';
 import type { GimbalFigure } from './figure';
 import { anglesText, kindName, texSide } from './text';
+import { tr } from '../../i18n/text';
 
 type Kit = SceneKit<'euler-gimbal'>;
 
@@ -112,8 +113,11 @@ abstract class GhostView extends FreeView {
 
   /** "ghost = XYZ Fixed (…): 같은 행렬 ✓" (or how far apart they still are). */
   protected ghostCaption(g: Ghost, diff: number, playing: boolean): string {
-    const verdict = diff <= 1e-9 ? '같은 행렬 ✓' : `아직 다름 (최대 차이 ${fmt(diff, 3)})`;
-    return `ghost = ${g.order} ${kindName(g.kind)} ${anglesText(g.angles)}${playing ? ', 단계별 재생 중' : ''}: ${verdict}`;
+    const verdict =
+      diff <= 1e-9
+        ? tr('같은 행렬 ✓', 'the same matrix ✓')
+        : tr(`아직 다름 (최대 차이 ${fmt(diff, 3)})`, `still different (largest difference ${fmt(diff, 3)})`);
+    return `ghost = ${g.order} ${kindName(g.kind)} ${anglesText(g.angles)}${playing ? tr(', 단계별 재생 중', ', playing step by step') : ''}: ${verdict}`;
   }
 }
 
@@ -134,8 +138,14 @@ export class EquivalenceView extends GhostView {
     const s = this.kit.state;
     const name = `${s.order} ${kindName(s.kind)}`;
     return diff <= 1e-9
-      ? `${name}: 두 각도가 같은 orientation (최대 차이 ${fmt(diff, 3)}) ✓`
-      : `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). $(90^\\circ, 90^\\circ, 90^\\circ) = (0^\\circ, 90^\\circ, 0^\\circ)$ 이 성립하는 것: ${EQUIVALENT_IN}`;
+      ? tr(
+          `${name}: 두 각도가 같은 orientation (최대 차이 ${fmt(diff, 3)}) ✓`,
+          `${name}: both angle triples give the same orientation (largest difference ${fmt(diff, 3)}) ✓`,
+        )
+      : tr(
+          `${name}: 다른 orientation (최대 차이 ${fmt(diff, 3)}). $(90^\\circ, 90^\\circ, 90^\\circ) = (0^\\circ, 90^\\circ, 0^\\circ)$ 이 성립하는 것: ${EQUIVALENT_IN}`,
+          `${name}: a different orientation (largest difference ${fmt(diff, 3)}). $(90^\\circ, 90^\\circ, 90^\\circ) = (0^\\circ, 90^\\circ, 0^\\circ)$ holds for: ${EQUIVALENT_IN}`,
+        );
   }
 }
 
