@@ -25,6 +25,7 @@ import { SmallBox } from './figure';
 import { hideLabels, panel, type Ctx } from './context';
 import { beltLines, beltNote } from './text';
 import { describeBelt } from './describe';
+import { tr } from '../../i18n/text';
 
 /** The ribbon's direction: the box turns about it. */
 export const RIBBON_AXIS: Vec3 = [1, 0, 0];
@@ -149,7 +150,7 @@ export class BeltView implements View {
   theme(): void {
     const c = this.ctx.kit.host.colors();
     this.edges.color.set(c.foreground);
-    this.ctx.labels.set('wall', '벽', c.foreground);
-    this.ctx.labels.set('box', '박스', c.foreground);
+    this.ctx.labels.set('wall', tr('벽', 'wall'), c.foreground);
+    this.ctx.labels.set('box', tr('박스', 'box'), c.foreground);
   }
 }

@@ -14,6 +14,7 @@ import { PathsView } from './paths';
 import { CircleView, SphereView } from './warmup';
 import { MultiplyView } from './multiply';
 import { BeltView } from './belt';
+import { tr } from '../../i18n/text';
 
 type ViewName = 'circle' | 'sphere' | 's3' | 'paths' | 'multiply' | 'belt';
 
@@ -83,12 +84,12 @@ export const mount: MountScene = defineScene('hypersphere', (kit) => {
   kit.control('theta', { before: toSliders });
   kit.control('axis', { before: toSliders });
   kit.controls('q', 'both', 'side', 'untwist', 't', 'long');
-  const keys = kit.gui.addFolder('키 q₀, q₁');
+  const keys = kit.gui.addFolder(tr('키 q₀, q₁', 'Keys q₀, q₁'));
   keys.close();
   kit.control('k0', { parent: keys, before: stop });
   kit.control('k1', { parent: keys, before: stop });
   kit.playButton(PLAY, () => views.play());
-  const untwist = kit.playButton('풀기 (θ = ±360°, ±720°)', () => belt.untwist());
+  const untwist = kit.playButton(tr('풀기 (θ = ±360°, ±720°)', 'Untwist (θ = ±360°, ±720°)'), () => belt.untwist());
 
   let cameraFor: ViewName | null = null;
   /** A new view gets its own camera (and Reset puts it back). */

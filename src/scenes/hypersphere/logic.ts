@@ -16,6 +16,7 @@ import {
   type Vec2,
   type Vec3,
 } from '../../math';
+import { tr } from '../../i18n/text';
 
 /** What the logic reads of the scene's state. */
 export interface HyperInput {
@@ -56,7 +57,10 @@ export function parseQuat(text: string): Quat | null | string {
   const parts = t.split(/[\s,;]+/).filter((p) => p !== '');
   const nums = parts.map((p) => Number(p.replace('−', '-')));
   if (parts.length !== 4 || !nums.every(Number.isFinite))
-    return `"${text.trim().slice(0, 24)}" 를 읽을 수 없습니다: w, x, y, z 네 수를 쉼표로 구분해 쓰세요. 축과 θ 를 씁니다.`;
+    return tr(
+      `"${text.trim().slice(0, 24)}" 를 읽을 수 없습니다: w, x, y, z 네 수를 쉼표로 구분해 쓰세요. 축과 θ 를 씁니다.`,
+      `Cannot read "${text.trim().slice(0, 24)}": type four numbers w, x, y, z separated by commas. Using the axis and θ.`,
+    );
   return quat.create(nums[0], nums[1], nums[2], nums[3]);
 }
 
@@ -69,15 +73,27 @@ export function currentQuat(s: HyperInput): QReading {
   let note = typeof typed === 'string' ? typed : '';
   if (typed !== null && typeof typed !== 'string') {
     const n = quat.norm(typed);
-    if (n === 0) note = '$q = 0$ 은 길이가 0 이라 방향이 없습니다: 항등 사원수 $q = 1$ 을 씁니다.';
-    else if (Math.abs(n - 1) > 1e-9) note = `$|q| = ${fmtNorm(n)} \\ne 1$: $q/|q|$ 로 정규화했습니다 (단위 사원수만 회전).`;
+    if (n === 0)
+      note = tr(
+        '$q = 0$ 은 길이가 0 이라 방향이 없습니다: 항등 사원수 $q = 1$ 을 씁니다.',
+        '$q = 0$ has length 0 and no direction: using the identity quaternion $q = 1$.',
+      );
+    else if (Math.abs(n - 1) > 1e-9)
+      note = tr(
+        `$|q| = ${fmtNorm(n)} \\ne 1$: $q/|q|$ 로 정규화했습니다 (단위 사원수만 회전).`,
+        `$|q| = ${fmtNorm(n)} \\ne 1$: normalized to $q/|q|$ (only unit quaternions are rotations).`,
+      );
     const q = quat.normalize(typed);
     const { axis, angle } = quat.toAxisAngle(q);
     const hasAxis = q.x !== 0 || q.y !== 0 || q.z !== 0;
     return { q, theta: toDegrees(angle), axis: hasAxis ? axis : [0, 0, 0], projected: stereo.projectS3(q), typed: true, note };
   }
   const axis = unitOrZero(s.axis);
-  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0) note = '축의 길이가 0 입니다: 축을 정할 수 없어 $q = 1$ (회전 없음) 을 씁니다.';
+  if (axis[0] === 0 && axis[1] === 0 && axis[2] === 0)
+    note = tr(
+      '축의 길이가 0 입니다: 축을 정할 수 없어 $q = 1$ (회전 없음) 을 씁니다.',
+      'The axis has length 0: with no axis to turn about, using $q = 1$ (no rotation).',
+    );
   const q = quat.fromAxisAngle(s.axis, toRadians(s.theta));
   return { q, theta: s.theta, axis, projected: stereo.projectS3(q), typed: false, note };
 }

@@ -13,6 +13,7 @@ import { circle, dot, ProjectedPath, SCALE } from './figure';
 import { dotObstacle, hideLabels, panel, type Ctx } from './context';
 import { circleLines, sphereLines } from './text';
 import { describeCircle, describeSphere } from './describe';
+import { tr } from '../../i18n/text';
 
 const CIRCLE_LABELS = ['c-minus', 'c-one', 'c-i', 'c-ni', 'c-z', 'c-t'] as const;
 const SPHERE_LABELS = ['s-minus', 's-one', 's-p', 's-t'] as const;
@@ -95,7 +96,13 @@ export class CircleView implements View {
   readout(): void {
     const th = this.ctx.kit.state.theta;
     const { z, t } = circleWarmup(th);
-    this.show(circleLines(th, z.re, z.im, t), '1 은 원점으로, $\\pm i$ 는 $\\pm 1$ 로 (제자리), $-1$ 은 무한히 먼 곳으로.');
+    this.show(
+      circleLines(th, z.re, z.im, t),
+      tr(
+        '1 은 원점으로, $\\pm i$ 는 $\\pm 1$ 로 (제자리), $-1$ 은 무한히 먼 곳으로.',
+        '1 goes to the origin, $\\pm i$ to $\\pm 1$ (where they are), $-1$ infinitely far away.',
+      ),
+    );
   }
 
   placeLabels(w: number, h: number): void {
@@ -131,7 +138,7 @@ export class CircleView implements View {
     labels.set('c-i', 'i', c.foreground);
     labels.set('c-ni', '−i', c.foreground);
     labels.set('c-z', 'z', ACCENT);
-    labels.set('c-t', 'z 의 사영', TEAL);
+    labels.set('c-t', tr('z 의 사영', 'projection of z'), TEAL);
   }
 }
 
@@ -190,7 +197,13 @@ export class SphereView implements View {
   readout(): void {
     const { state } = this.ctx.kit;
     const { p, plane } = sphereWarmup(state.theta, state.axis);
-    this.show(sphereLines(state.theta, p, plane), '1 (위) 은 원점으로, 적도 (순허수) 는 단위 원 그대로, $-1$ (아래) 은 무한히 먼 곳으로.');
+    this.show(
+      sphereLines(state.theta, p, plane),
+      tr(
+        '1 (위) 은 원점으로, 적도 (순허수) 는 단위 원 그대로, $-1$ (아래) 은 무한히 먼 곳으로.',
+        '1 (top) goes to the origin, the equator (pure imaginary) stays the unit circle, $-1$ (bottom) goes infinitely far away.',
+      ),
+    );
   }
 
   placeLabels(w: number, h: number): void {
@@ -222,6 +235,6 @@ export class SphereView implements View {
     labels.set('s-minus', '−1', PURPLE);
     labels.set('s-one', '1', c.foreground);
     labels.set('s-p', 'p', ACCENT);
-    labels.set('s-t', 'p 의 사영', TEAL);
+    labels.set('s-t', tr('p 의 사영', 'projection of p'), TEAL);
   }
 }
