@@ -96,7 +96,7 @@ const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'XZX', 'Y
 const same = <const V extends string>(values: readonly V[]) => Object.fromEntries(values.map((v) => [v, sym(v)])) as Record<V, Text>;
 const VIEW = L('보기', 'View');
 const LONG_WAY = L('먼 길 (q₁ → −q₁)', 'Long way (q₁ → −q₁)');
-const ROT_Y = L('y축 회전 θ (°)', 'Rotation about y, θ (°)');
+const ROT_Y = L('y축 회전 θ (°)', 'y rotation θ (°)');
 const AXIS = xyz(
   (c) => `축 ${c}`,
   (c) => `Axis ${c}`,
@@ -192,7 +192,7 @@ export const SCENES = {
   'axis-angle': {
     title: L('Axis-angle: Rodrigues 회전', "Axis–angle: Rodrigues' rotation"),
     params: {
-      theta: deg(L('회전각 θ (°)', 'Rotation angle θ (°)'), -360, 360, 60),
+      theta: deg(L('회전각 θ (°)', 'Rotation θ (°)'), -360, 360, 60),
       // The axis is set by azimuth and elevation (a direction); any length in range is normalised.
       axis: vec3(AXIS, [0, 1, 0], -10, 10, 0.01),
       p: vec3(P_XYZ, [1, 1, 0], -2, 2, 0.05),
@@ -353,7 +353,7 @@ export const SCENES = {
         },
         's3',
       ),
-      theta: deg(L('회전각 θ (°)', 'Rotation angle θ (°)'), -720, 720, 90),
+      theta: deg(L('회전각 θ (°)', 'Rotation θ (°)'), -720, 720, 90),
       // Any length in range is normalised; a zero axis is no rotation.
       axis: vec3(AXIS, [0, 0, 1], -1, 1, 0.01),
       // A typed q (`?q=w,x,y,z`): normalised with a message when not unit; empty: axis and θ.

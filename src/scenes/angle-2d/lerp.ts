@@ -48,8 +48,8 @@ export class LerpView extends View2D<Figure> {
     this.plot = kit.own(
       new Plot(kit.host.viewport, tr('각도와 t', 'Angle and t'), 't', '', [
         { key: 'naive', color: ACCENT, label: 'lerp (1−t)θ + tφ' },
-        { key: 'wrap', color: PURPLE, label: tr('[0°, 360°) 로 감싼 lerp', 'lerp wrapped into [0°, 360°)'), dash: '6 3' },
-        { key: 'short', color: TEAL, label: tr('짧은 쪽 (−180°, 180°]', 'Short way (−180°, 180°]'), dash: '2 3' },
+        { key: 'wrap', color: PURPLE, label: tr('[0°, 360°) 로 감싼 lerp', 'lerp in [0°, 360°)'), dash: '6 3' },
+        { key: 'short', color: TEAL, label: tr('짧은 쪽 (−180°, 180°]', 'short way (−180°, 180°]'), dash: '2 3' },
       ]),
     );
   }

@@ -49,7 +49,7 @@ export class CirclePlot {
     const { plot } = this;
     plot.show(true);
     if (!this.drawn('lerp')) {
-      plot.setTitle(tr('축 길이 |x_t| 와 t', 'Axis length |x_t| and t'));
+      plot.setTitle(tr('축 길이 |x_t| 와 t', 'Axis length |x_t|'));
       plot.setY(0, 1.05, [
         { value: 1, label: '1' },
         { value: 0.5, label: '0.5' },
@@ -67,7 +67,7 @@ export class CirclePlot {
     const { plot } = this;
     plot.show(true);
     if (!this.drawn('angles')) {
-      plot.setTitle(tr('M₀ 에서 돈 각도와 t', 'Angle turned from M₀ and t'));
+      plot.setTitle(tr('M₀ 에서 돈 각도와 t', 'Angle from M₀'));
       const lo = Math.min(0, m.theta),
         hi = Math.max(0, m.theta);
       plot.setY(lo, hi === lo ? lo + 1 : hi, [
@@ -76,8 +76,8 @@ export class CirclePlot {
         { value: 0, label: '0°' },
       ]);
       this.sample((mk) => [mk.chordTurn, mk.slerpTurn]);
-      plot.setLegend('a', tr('현(lerp) 정규화: 가운데 빠름', 'Chord (lerp), normalized: fast in the middle'));
-      plot.setLegend('b', tr('slerp: 등속 (직선)', 'slerp: constant speed (a line)'));
+      plot.setLegend('a', tr('현(lerp) 정규화: 가운데 빠름', 'chord: fast in the middle'));
+      plot.setLegend('b', tr('slerp: 등속 (직선)', 'slerp: constant speed'));
     }
     plot.setMarker(this.kit.state.t, { a: m.chordTurn, b: m.slerpTurn });
   }

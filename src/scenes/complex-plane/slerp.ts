@@ -59,9 +59,9 @@ export class SlerpView extends View2D<Figure> {
     this.layer.add(...this.arrows, this.path, this.alphaArc, this.rest, this.toNlerp, this.side0, this.side1, this.chord);
     this.layer.add(this.projDot, this.chordDot, ...this.knobs);
     this.plot = kit.own(
-      new Plot(kit.host.viewport, tr('q₀ 에서 돈 각도와 t', 'Angle turned from q₀ and t'), 't', '', [
-        { key: 'sl', color: ACCENT, label: tr('slerp: 등속 (직선)', 'slerp: constant speed (a line)') },
-        { key: 'nl', color: GREY, label: tr('정규화한 lerp: 가운데 빠름', 'Normalized lerp: fast in the middle'), dash: '5 3' },
+      new Plot(kit.host.viewport, tr('q₀ 에서 돈 각도와 t', 'Angle from q₀'), 't', '', [
+        { key: 'sl', color: ACCENT, label: tr('slerp: 등속 (직선)', 'slerp: constant speed') },
+        { key: 'nl', color: GREY, label: tr('정규화한 lerp: 가운데 빠름', 'nlerp: fast in the middle'), dash: '5 3' },
       ]),
     );
     const state = kit.state;

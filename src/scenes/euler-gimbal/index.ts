@@ -73,13 +73,13 @@ function addControls(kit: Kit, fig: GimbalFigure, current: () => DemoView): Cont
     kit.stop();
     current().enter();
   });
-  const play = kit.playButton(tr('단계별 재생 (a₀ → a₁ → a₂)', 'Play step by step (a₀ → a₁ → a₂)'), () => stepThrough(fig));
+  const play = kit.playButton(tr('단계별 재생 (a₀ → a₁ → a₂)', 'Play a₀ → a₁ → a₂'), () => stepThrough(fig));
   const equal = () => {
     kit.stop();
     Object.assign(state, { order: 'ZYX', kind: 'euler', a0: 90, a1: 90, a2: 90, demo: 'equivalence' });
     current().enter();
   };
-  kit.gui.add({ equal }, 'equal').name(tr('ZYX (90, 90, 90) = (0, 90, 0) 보기', 'Show ZYX (90, 90, 90) = (0, 90, 0)'));
+  kit.gui.add({ equal }, 'equal').name(tr('ZYX (90, 90, 90) = (0, 90, 0) 보기', 'Show ZYX 90,90,90 = 0,90,0'));
   return play;
 }
 
