@@ -190,7 +190,7 @@ export const SCENES = {
     },
   },
   'axis-angle': {
-    title: L('Axis-angle: Rodrigues 회전', "Axis–angle: Rodrigues' rotation"),
+    title: L('Axis-angle: Rodrigues 회전', 'Axis–angle: Rodrigues’ rotation'),
     params: {
       theta: deg(L('회전각 θ (°)', 'Rotation θ (°)'), -360, 360, 60),
       // The axis is set by azimuth and elevation (a direction); any length in range is normalised.
