@@ -349,6 +349,9 @@ export class SceneRuntime {
     const zoom = rect.width > 0 ? rect.width / cssW : 1; // the slide's CSS scale
     let ratio = Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1) * zoom;
     ratio = Math.min(ratio, Math.sqrt(MAX_PIXELS / (cssW * cssH)));
+    // Whole device pixels across: a canvas a fraction of a pixel short of its box (a layout width of
+    // 615.99 px) is stretched to it, and every line of the drawing blurs and pales.
+    ratio = (Math.round(cssW * ratio) + 1e-3) / cssW;
     if (renderer.getPixelRatio() !== ratio) renderer.setPixelRatio(ratio);
     const size = renderer.domElement;
     if (size.width !== Math.floor(cssW * ratio) || size.height !== Math.floor(cssH * ratio) || size.style.width !== `${cssW}px`) {
