@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { ACCENT, AXIS_Y, TEXT_COLOR_PROPERTIES, textColor } from '../../src/scenes/kit/constants';
+import { ACCENT, AXIS_Y, PALETTE, TEXT_COLOR_PROPERTIES, textColor } from '../../src/scenes/kit/constants';
 
 /** WCAG's contrast ratio of two #rrggbb colours. */
 function contrast(a: string, b: string): number {
@@ -28,14 +28,37 @@ describe('scene colours as text', () => {
     expect(textColor('')).toBe('');
   });
 
-  it('every shade reads at 4.5:1 or more on the scene background, in the light and the dark theme', () => {
+  // Light: 6:1, so that a label keeps 4.5:1 over the light tints drawn under it (measured as drawn
+  // by tests/browser/canvas-contrast.test.ts). Dark: 4.5:1.
+  it('every shade reads on the scene background: 6:1 light, 4.5:1 dark', () => {
     const css = readFileSync('src/styles/base.css', 'utf8');
-    for (const theme of [block(css, /:root/), block(css, /:root\[data-theme='dark'\]/)]) {
-      expect(theme['--scene-bg']).toMatch(/^#/);
-      for (const name of TEXT_COLOR_PROPERTIES) {
-        expect(theme[name], name).toMatch(/^#/);
-        expect(contrast(theme[name], theme['--scene-bg']), `${name} ${theme[name]} on ${theme['--scene-bg']}`).toBeGreaterThanOrEqual(4.5);
+    const light = block(css, /:root/);
+    const dark = { ...light, ...block(css, /:root\[data-theme='dark'\]/) };
+    const themes = [
+      { name: 'light', theme: light, min: 6 },
+      { name: 'dark', theme: dark, min: 4.5 },
+    ];
+    for (const { name, theme, min } of themes) {
+      expect(theme['--scene-bg'], name).toMatch(/^#/);
+      for (const prop of TEXT_COLOR_PROPERTIES) {
+        expect(theme[prop], `${name} ${prop}`).toMatch(/^#/);
+        expect(
+          contrast(theme[prop], theme['--scene-bg']),
+          `${name}: ${prop} ${theme[prop]} on ${theme['--scene-bg']}`,
+        ).toBeGreaterThanOrEqual(min);
       }
+    }
+  });
+
+  it('every palette colour has a text shade, and reads at 3:1 as a line on both backgrounds', () => {
+    const css = readFileSync('src/styles/base.css', 'utf8');
+    const light = block(css, /:root/);
+    const dark = { ...light, ...block(css, /:root\[data-theme='dark'\]/) };
+    expect(TEXT_COLOR_PROPERTIES).toHaveLength(Object.keys(PALETTE).length);
+    for (const [name, hex] of Object.entries(PALETTE)) {
+      expect(textColor(hex), name).toBe(`var(--tx-${name})`);
+      for (const bg of [light['--scene-bg'], dark['--scene-bg']])
+        expect(contrast(hex, bg), `${name} ${hex} on ${bg}`).toBeGreaterThanOrEqual(3);
     }
   });
 });

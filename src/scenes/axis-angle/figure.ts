@@ -3,15 +3,13 @@
 // circle b sweeps and the swept sector, and their labels.
 import { Mesh, MeshBasicMaterial, MeshLambertMaterial, SphereGeometry, Vector3, type Camera, type Group } from 'three';
 import { Arrow } from '../kit/arrow';
-import { ACCENT, GREY, PURPLE, RAD } from '../kit/constants';
+import { ACCENT, GOLD, GREY, PURPLE, RAD } from '../kit/constants';
 import { LabelLayer } from '../kit/labels';
 import type { SceneHost } from '../types';
 import type { Vec3 } from '../../math';
 import type { AxisAngleModel } from './logic';
 import { Sweep } from './sweep';
 
-/** b and the circle it sweeps. */
-const GOLD = '#bf8700';
 /** Distance of the axis handle from the origin (the axis is drawn from −AXIS_LEN to +AXIS_LEN). */
 export const HANDLE_R = 1.6;
 const AXIS_LEN = 2.2;
@@ -46,8 +44,6 @@ export class AxisAngleFigure {
     const handleGeo = new SphereGeometry(0.075, 16, 12);
     this.axisHandle = new Mesh(handleGeo, new MeshLambertMaterial({ color: PURPLE }));
     this.pHandle = new Mesh(handleGeo, new MeshLambertMaterial({ color: GREY }));
-    this.rxbArrow.material.transparent = true;
-    this.rxbArrow.material.opacity = 0.55;
     root.add(this.axisArrow, this.axisHandle, this.pArrow, this.pHandle, this.aArrow, this.bArrow, this.rxbArrow);
     root.add(this.bRotArrow, this.pRotArrow, this.pRotDot);
     this.sweep = new Sweep(GOLD, ACCENT, root);

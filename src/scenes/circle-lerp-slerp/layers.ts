@@ -143,30 +143,31 @@ export class Basis {
   }
 }
 
-/** The chord between the frames' x tips (faded behind the arc in the slerp view), and between their y tips. */
+/**
+ * The chord between the frames' x tips (thinner behind the arc in the slerp view: a paler one
+ * would read under 3:1), and between their y tips.
+ */
 export class Chords {
   private readonly chordX: Stroke;
   private readonly chordY: Stroke;
+  private readonly width: number;
 
   constructor(c: Canvas) {
     const u = c.stage.u;
-    this.chordX = new Stroke(2, GREY, u * 1.5, { z: 0.1 });
+    this.width = u * 1.5;
+    this.chordX = new Stroke(2, GREY, this.width, { z: 0.1 });
     this.chordY = new Stroke(2, GREY, u * 1.2, { dash: [u * 5, u * 4], maxQuads: 80, z: 0.1 });
     c.root.add(this.chordX, this.chordY);
   }
 
-  /** Hidden, and opaque again (as every view but slerp draws it: three.js keeps state from a transparent frame otherwise). */
   hide(): void {
     this.chordX.visible = this.chordY.visible = false;
-    this.chordX.material.opacity = 1;
-    this.chordX.material.transparent = false;
   }
 
   draw(m: CircleModel, faded: boolean, withY: boolean): void {
     this.chordX.visible = true;
+    this.chordX.width = faded ? this.width * 0.6 : this.width;
     this.chordX.setLine(m.m0[0], m.m0[2], m.m1[0], m.m1[2]);
-    this.chordX.material.opacity = faded ? 0.5 : 1;
-    this.chordX.material.transparent = faded;
     this.chordY.visible = withY;
     this.chordY.setLine(m.m0[1], m.m0[3], m.m1[1], m.m1[3]);
   }

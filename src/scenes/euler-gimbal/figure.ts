@@ -6,7 +6,10 @@ import {
   BoxGeometry,
   ConeGeometry,
   CylinderGeometry,
+  EdgesGeometry,
   Group,
+  LineBasicMaterial,
+  LineSegments,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
@@ -113,11 +116,14 @@ function makePlanes(): { plane: Group; ghost: Group } {
     [new BoxGeometry(0.32, 0.04, 0.85), wingMat, [-0.82, 0.02, 0]],
     [new BoxGeometry(0.36, 0.5, 0.05), accentMat, [-0.84, 0.38, 0]],
   ];
+  // The ghost's faint body alone reads under 3:1: its edges are drawn in the colour itself.
+  const ghostEdgeMat = new LineBasicMaterial({ color: PURPLE });
   const make = (ghost: boolean): Group => {
     const g = new Group();
     for (const [geo, mat, pos] of parts) {
       const mesh = new Mesh(geo, ghost ? ghostMat : mat);
       mesh.position.set(...pos);
+      if (ghost) mesh.add(new LineSegments(new EdgesGeometry(geo), ghostEdgeMat));
       g.add(mesh);
     }
     g.matrixAutoUpdate = false;

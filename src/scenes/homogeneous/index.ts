@@ -32,18 +32,20 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
   const pointAfter = new Mesh(sphere, new MeshLambertMaterial({ color: ACCENT }));
   const vectorBefore = new Arrow(GREY, 0.035, 0.22);
   const vectorAfter = new Arrow(PURPLE, 0.045, 0.26);
-  const translation = new Arrow('#57606a', 0.02, 0.16);
+  // The translation d in the theme's muted ink (3:1 or more on either background, unlike one fixed grey).
+  const translation = new Arrow(host.colors().muted, 0.02, 0.16);
   stage.root.add(pointBefore, pointAfter, vectorBefore, vectorAfter, translation);
 
   const labels = kit.own(new LabelLayer(host.viewport));
-  const colorLabels = () => {
+  const themed = () => {
     const muted = host.colors().muted;
+    translation.material.color.set(muted);
     labels.set('p', 'p (h=1)', muted);
     labels.set('pp', 'Mp: 이동 + 회전', ACCENT);
     labels.set('v', 'v (h=0)', muted);
     labels.set('vv', 'Mv: 회전만', PURPLE);
   };
-  colorLabels();
+  themed();
   const texM = texBlock(host.readout, '$M = [R \\mid d]$ ($y$축 회전 + 이동 $d$)');
   const texPV = texBlock(host.readout, '점 $p$ $(h = 1)$: $d$ 가 더해짐 · 벡터 $v$ $(h = 0)$: $d$ 가 사라짐');
   kit.controls('angle', 'translate');
@@ -84,6 +86,6 @@ export const mount: MountScene = defineScene('homogeneous', (kit) => {
       labels.place('vv', vx * 1.1, vy + 0.35, vz * 1.1, cam, w, h);
       return more;
     },
-    theme: colorLabels,
+    theme: themed,
   };
 });

@@ -24,7 +24,7 @@ class Family {
   readonly dots;
 
   constructor(color: string) {
-    const material = new LineBasicMaterial({ color, transparent: true, opacity: 0.75 });
+    const material = new LineBasicMaterial({ color });
     this.paths = ORBIT_POINTS.map(() => new ProjectedPath(ORBIT_SAMPLES, material));
     this.dots = ORBIT_POINTS.map(() => dot(color, 0.075));
     this.group.add(...this.paths.map((p) => p.line), ...this.dots);

@@ -37,7 +37,7 @@ function fixedAxes(): LineSegments {
   });
   geometry.setAttribute('position', new Float32BufferAttribute(pos, 3));
   geometry.setAttribute('color', new Float32BufferAttribute(col, 3));
-  return new LineSegments(geometry, new LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.75 }));
+  return new LineSegments(geometry, new LineBasicMaterial({ vertexColors: true }));
 }
 
 /** One half's rectangle: CSS px from the top left (left, top) and GL's bottom-up y. */

@@ -37,7 +37,7 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
   const mover = new Mover('#e5534b').addTo(stage.root);
   const axisLine = new Mesh(
     new CylinderGeometry(0.03, 0.03, 9, 8),
-    new MeshBasicMaterial({ color: PURPLE, transparent: true, opacity: 0.6 }),
+    new MeshBasicMaterial({ color: PURPLE }),
   );
   axisLine.position.set(...BOX_POSITION);
   stage.root.add(axisLine);

@@ -27,7 +27,7 @@ function guides(muted: string): { outline: LineSegments; path: Line } {
   outline.matrixAutoUpdate = false;
   const pathGeometry = new BufferGeometry();
   pathGeometry.setAttribute('position', new BufferAttribute(new Float32Array([...A_POS, ...C_POS]), 3));
-  const path = new Line(pathGeometry, new LineBasicMaterial({ color: ACCENT, transparent: true, opacity: 0.6 }));
+  const path = new Line(pathGeometry, new LineBasicMaterial({ color: ACCENT }));
   return { outline, path };
 }
 

@@ -3,17 +3,17 @@
 // Numbers never NaN on screen (kit/format).
 import { quat, toDegrees, type Quat } from '../../math';
 import { fmt } from '../kit/format';
-import { ACCENT, GREY, PURPLE, TEAL } from '../kit/constants';
+import { ACCENT, GREY, OCHRE, PINK, PURPLE, TEAL } from '../kit/constants';
 import type { Method, MethodReading } from './logic';
 
 /** One colour per method (paths, dots, plot lines and the readout's swatches). */
 export const METHOD_COLORS: Readonly<Record<Method, string>> = {
   euler: ACCENT,
   matrix: GREY,
-  ortho: '#9a6700',
+  ortho: OCHRE,
   nlerp: PURPLE,
   slerp: TEAL,
-  squad: '#bf3989',
+  squad: PINK,
 };
 
 /** Each method's name in the readout (the catalog's toggle labels say the same, longer). */

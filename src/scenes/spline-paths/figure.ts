@@ -24,7 +24,6 @@ import { quat, type Vec3 } from '../../math';
 import { CURVES, CURVE_SAMPLES, KEY_QUATS, sampleCurve, type CurveKind, type Pose } from './logic';
 
 const TRIAD = 0.9;
-const POINT_COLOR = '#57606a';
 
 /** A line strip with a fixed number of points, updated in place. */
 class Strip {
@@ -66,7 +65,8 @@ export class SplineFigure {
   private readonly curveMaterial = new LineBasicMaterial({ color: ACCENT });
   private readonly otherMaterial: LineBasicMaterial;
   private readonly polygonMaterial: LineDashedMaterial;
-  private readonly handleMaterial = new MeshLambertMaterial({ color: POINT_COLOR });
+  /** The keyframe handles, in the theme's muted ink (theme()). */
+  private readonly handleMaterial = new MeshLambertMaterial();
   private readonly activeMaterial = new MeshLambertMaterial({ color: ACCENT });
   private readonly curves = new Map<CurveKind, Strip>();
   private readonly polygon: Strip;
@@ -164,6 +164,7 @@ export class SplineFigure {
     this.otherMaterial.color.set(c.muted);
     this.velocityArrow.material.color.set(c.foreground);
     this.polygonMaterial.color.set(c.muted);
+    this.handleMaterial.color.set(c.muted);
     this.handles.forEach((_, i) => this.labels.set(`p${i}`, `p${i}`, c.foreground));
   }
 }

@@ -15,14 +15,13 @@ import {
   type Line,
 } from 'three';
 import { Arrow } from '../kit/arrow';
-import { ACCENT, PURPLE } from '../kit/constants';
+import { ACCENT, GOLD, PURPLE } from '../kit/constants';
 import { polyline, pointsOf, changed } from '../kit/3d/lines';
 import type { LabelLayer } from '../kit/labels';
 import type { SceneHost } from '../types';
 import { axisAngle } from '../../math';
 import type { TwoVectorsModel } from './logic';
 
-const GOLD = '#bf8700';
 const ARC_POINTS = 64;
 const UP = new Vector3(0, 1, 0);
 
@@ -52,7 +51,7 @@ export class TwoVectorsFigure {
   /** The axis the chosen q turns about, through the origin. */
   private readonly qAxisLine = new Mesh(
     new CylinderGeometry(0.008, 0.008, 3, 6),
-    new MeshBasicMaterial({ color: GOLD, transparent: true, opacity: 0.7 }),
+    new MeshBasicMaterial({ color: GOLD }),
   );
   private readonly arcMaterial = new LineBasicMaterial({ color: '#24292f' });
   private readonly arc: Line = polyline(ARC_POINTS + 1, this.arcMaterial);

@@ -1,7 +1,17 @@
 // The cyclone practice's "Mover": a 3×3×3 box with its own axis lines, placed by a 4×4 matrix
 // from src/math, and its shadow drawn the way the cyclone code does it: the same box squashed
 // flat onto the ground plane (no shadow map: cheap on any GPU).
-import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation, type Object3D } from 'three';
+import {
+  BoxGeometry,
+  CustomBlending,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  type ColorRepresentation,
+  type Object3D,
+} from 'three';
 import type { Mat4 } from '../../../math';
 import { mat4 } from '../../../math';
 import { Arrow } from '../arrow';
@@ -33,7 +43,11 @@ export class Mover {
       this.body.add(a);
     });
     this.body.matrixAutoUpdate = false;
-    this.shadow = new Mesh(geometry, new MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.22, depthWrite: false }));
+    // Blended in the opaque pass, before it (renderOrder −1): it darkens the ground and not the lines
+    // that pass behind it, which on the dark background it would sink under 3:1.
+    const shade = new MeshBasicMaterial({ color: 0x000000, opacity: 0.22, blending: CustomBlending, depthWrite: false });
+    this.shadow = new Mesh(geometry, shade);
+    this.shadow.renderOrder = -1;
     this.shadow.matrixAutoUpdate = false;
   }
 
