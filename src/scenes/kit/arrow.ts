@@ -16,6 +16,8 @@ export class Arrow extends Group {
   /** Where it was last aimed, in its parent's space (labels keep off the line between). */
   readonly from = new Vector3();
   readonly to = new Vector3();
+  /** An axis's letter ('x', 'y′'…: its colour is the letter's), shown at its tip by the 3D stage: colour is not the only cue. */
+  letter = '';
 
   constructor(
     color: ColorRepresentation,

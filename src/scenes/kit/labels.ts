@@ -67,6 +67,9 @@ interface Entry extends PlacedLabel {
   /** The layout in which it was last given an anchor. */
   stamp: number;
   leader: SVGLineElement | null;
+  /** It gives way (makeOptional): not shown where it would cover another label; `crowded` while so. */
+  optional: boolean;
+  crowded: boolean;
 }
 
 /** Where obstacles are added for a layout: boxes and segments in the layer's px. */
@@ -89,10 +92,27 @@ export type ObstacleSource = (sink: ObstacleSink) => void;
 
 const layers = new WeakMap<HTMLElement, LabelLayer>();
 const sources = new WeakMap<HTMLElement, Set<ObstacleSource>>();
+const lateSources = new WeakMap<HTMLElement, Set<(layer: LabelLayer) => void>>();
 
 /** Lays out the labels of `viewport` (the skeleton calls it after every render). */
 export function layoutLabels(viewport: HTMLElement): void {
   layers.get(viewport)?.layout();
+}
+
+/** The label layer of `viewport`, if it has one. */
+export function labelLayerOf(viewport: HTMLElement): LabelLayer | undefined {
+  return layers.get(viewport);
+}
+
+/**
+ * Labels that `source` gives their anchors at each layout of `viewport`, after the scene's own
+ * (so last in priority: the 3D stage's axis letters give way to what the scene names); returns the removal.
+ */
+export function addLateLabels(viewport: HTMLElement, source: (layer: LabelLayer) => void): () => void {
+  let set = lateSources.get(viewport);
+  if (!set) lateSources.set(viewport, (set = new Set()));
+  set.add(source);
+  return () => set.delete(source);
 }
 
 /** Measures the labels of `viewport` again at its next layout (a font arrived). */
@@ -147,6 +167,9 @@ export class LabelLayer implements ObstacleSink {
   /** Every label in creation order, and this layout's labels in the order they were given anchors. */
   private readonly all: Entry[] = [];
   private readonly order: Entry[] = [];
+  /** This layout's labels that give way (makeOptional), placed after the others, and what they keep clear of. */
+  private readonly optional: Entry[] = [];
+  private readonly clearOf = createObstacles();
   private readonly view: Frame = { camera: null, w: 0, h: 0, left: 0, top: 0, edge: Infinity, bx0: 0, by0: 0, bx1: 0, by1: 0 };
   private readonly obstacles = createObstacles();
   private readonly focusBox = [0, 0, 0, 0];
@@ -196,6 +219,8 @@ export class LabelLayer implements ObstacleSink {
         stale: true,
         stamp: 0,
         leader: null,
+        optional: false,
+        crowded: false,
         ax: 0,
         ay: 0,
         px: 0,
@@ -301,6 +326,67 @@ export class LabelLayer implements ObstacleSink {
     e.push = -1;
   }
 
+  /** Makes label `key` give way: where the layout can place it only over another label, it is not shown. */
+  makeOptional(key: string): void {
+    const e = this.labels.get(key);
+    if (e) e.optional = true;
+  }
+
+  /**
+   * Places this layout's labels: the scene's own as if the optional ones were not there, then the
+   * optional ones clear of those; an optional label that can only lie over another is not shown.
+   */
+  private placeAll(): void {
+    const opt = this.optional;
+    opt.length = 0;
+    let n = 0;
+    for (const e of this.order) {
+      if (e.optional) opt.push(e);
+      else this.order[n++] = e;
+    }
+    this.order.length = n;
+    placeLabels(this.order, n, this.obstacles);
+    if (opt.length) {
+      const o = this.obstacles;
+      const c = this.clearOf;
+      for (let i = 0; i < o.rectCount * 4; i++) c.rects[i] = o.rects[i];
+      for (let i = 0; i < o.segmentCount * 4; i++) c.segments[i] = o.segments[i];
+      c.rectCount = o.rectCount;
+      c.segmentCount = o.segmentCount;
+      for (const e of this.order) {
+        if (!e.active) continue;
+        const i = c.rectCount++ * 4;
+        c.rects[i] = e.x - e.w / 2;
+        c.rects[i + 1] = e.y - e.h / 2;
+        c.rects[i + 2] = e.x + e.w / 2;
+        c.rects[i + 3] = e.y + e.h / 2;
+      }
+      placeLabels(opt, opt.length, c);
+      for (const e of opt) {
+        e.crowded = this.crowds(e);
+        if (!e.crowded) continue;
+        e.el.style.display = 'none';
+        e.active = false;
+      }
+      for (const e of opt) this.order.push(e);
+    }
+  }
+
+  /** Whether optional label `e`, as placed, covers a label shown before it: the scene's, or an optional one placed earlier. */
+  private crowds(e: Entry): boolean {
+    if (!e.active) return false;
+    for (const o of this.order) if (o.active && this.covers(o, e)) return true;
+    for (const o of this.optional) {
+      if (o === e) break;
+      if (o.active && this.covers(o, e)) return true;
+    }
+    return false;
+  }
+
+  private covers(a: Entry, b: Entry): boolean {
+    return Math.abs(a.x - b.x) * 2 < a.w + b.w && Math.abs(a.y - b.y) * 2 < a.h + b.h;
+  }
+
   /** Shows or hides label `key`. */
   show(key: string, on: boolean): void {
     const e = this.labels.get(key);
@@ -368,6 +454,8 @@ export class LabelLayer implements ObstacleSink {
 
   /** Places every label of this frame clear of the others and of the obstacles, then starts the next frame. */
   layout(): void {
+    const late = lateSources.get(this.viewport);
+    if (late) for (const source of late) source(this);
     if (this.width === 0) {
       this.width = this.lastW; // no frame this time: the last one's size
       this.height = this.lastH;
@@ -388,7 +476,7 @@ export class LabelLayer implements ObstacleSink {
     this.measure(resized);
     for (const e of this.order) this.pushOut(e);
     this.addObstacles();
-    placeLabels(this.order, this.order.length, this.obstacles);
+    this.placeAll();
     for (const e of this.order) this.draw(e);
     if (TEST_BUILD) this.showObstacles();
     this.order.length = 0;

@@ -36,9 +36,11 @@ export class Mover {
   constructor(color: ColorRepresentation = '#e5534b', size = 3, axisLength = 3.2, opacity = 1) {
     const geometry = new BoxGeometry(size, size, size);
     this.box = new Mesh(geometry, new MeshLambertMaterial({ color, transparent: opacity < 1, opacity }));
+    this.box.userData.hidesLetters = true; // an axis letter behind it is not shown (3d/stage.ts)
     this.body.add(this.box);
     AXIS_COLORS.forEach((c, i) => {
       const a = new Arrow(c, 0.05, 0.3);
+      a.letter = `${'xyz'[i]}′`; // the box's own axes, primed as a rotated frame's are
       a.setXYZ(0, 0, 0, i === 0 ? axisLength : 0, i === 1 ? axisLength : 0, i === 2 ? axisLength : 0);
       this.body.add(a);
     });

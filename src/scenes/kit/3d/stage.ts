@@ -1,11 +1,26 @@
 // A 3D stage shared by the 3D scenes: y-up world, a ground grid, world axes (x red, y green,
 // z blue), cheap lighting (Lambert-friendly), a perspective camera with OrbitControls, and
 // framing: `keepInView(points)` backs the camera off when what is drawn would leave the frame.
-import { AmbientLight, Color, DirectionalLight, GridHelper, Group, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from 'three';
+import {
+  AmbientLight,
+  Box3,
+  Color,
+  DirectionalLight,
+  GridHelper,
+  Group,
+  Matrix4,
+  Mesh,
+  PerspectiveCamera,
+  Ray,
+  Scene,
+  Vector3,
+  type Object3D,
+  type WebGLRenderer,
+} from 'three';
 import { Arrow } from '../arrow';
 import { AXIS_COLORS } from '../constants';
 import { disposeObject } from '../dispose';
-import { avoidArrows } from '../labels';
+import { LabelLayer, addLateLabels, avoidArrows, labelLayerOf } from '../labels';
 import { createOrbit, type Orbit } from './orbit';
 import { fitDistance } from './fit';
 import type { SceneHost } from '../../types';
@@ -95,6 +110,110 @@ class Framing {
   }
 }
 
+const tip = new Vector3();
+const local = new Ray();
+const toTip = new Ray();
+const inverse = new Matrix4();
+const hit = new Vector3();
+const BOX = new Box3();
+
+/**
+ * The letters of the axes drawn under a stage's root (its world axes, a Mover's own: each Arrow with
+ * a `letter`) at their tips, in their text shades: colour is not the only cue. They are the last
+ * labels placed (kit/labels.ts addLateLabels), giving way to the scene's own; a letter whose tip a
+ * box hides (a mesh with `userData.hidesLetters`, its geometry's bounds) is not shown; a scene
+ * without a label layer gets one.
+ */
+class AxisLetters {
+  private width = 0;
+  private height = 0;
+  private layer: LabelLayer | null = null;
+  private own: LabelLayer | null = null;
+  /** The lettered arrows met so far; each one's label is `__axis<index>`, shown while it is drawn. */
+  private readonly arrows: Arrow[] = [];
+  private readonly keys: string[] = [];
+  private readonly seen: boolean[] = [];
+  private readonly shown: boolean[] = [];
+  private readonly off: () => void;
+  /** The boxes that hide letters behind them, gathered at each layout. */
+  private readonly hiders: Mesh[] = [];
+  private readonly gather = (o: Object3D) => {
+    if (o.userData.hidesLetters && o instanceof Mesh) this.hiders.push(o);
+  };
+  private readonly visit = (o: Object3D) => {
+    if (!(o instanceof Arrow) || !o.letter || !o.parent || !this.layer) return;
+    let i = this.arrows.indexOf(o);
+    if (i < 0) {
+      i = this.arrows.push(o) - 1;
+      this.keys.push(`__axis${i}`);
+      this.seen.push(false);
+      this.shown.push(false);
+      // On a plate of the background: a tip often lies over a box, its shadow or the grid.
+      this.layer.set(this.keys[i], o.letter, AXIS_COLORS['xyz'.indexOf(o.letter[0])]).classList.add('scene-axis-letter');
+      this.layer.makeOptional(this.keys[i]);
+    }
+    tip.copy(o.to).applyMatrix4(o.parent.matrixWorld);
+    if (this.hidden(tip)) return;
+    this.layer.at(this.keys[i], tip.x, tip.y, tip.z);
+    this.seen[i] = true;
+  };
+
+  constructor(
+    private readonly host: SceneHost,
+    private readonly root: Object3D,
+    private readonly camera: PerspectiveCamera,
+  ) {
+    this.off = addLateLabels(host.viewport, (layer) => this.place(layer));
+  }
+
+  /** Whether a box lies between the camera and world point `p`. */
+  private hidden(p: Vector3): boolean {
+    toTip.origin.copy(this.camera.position);
+    toTip.direction.subVectors(p, this.camera.position);
+    const far = toTip.direction.length();
+    toTip.direction.divideScalar(far || 1);
+    for (const m of this.hiders) {
+      m.geometry.computeBoundingBox();
+      BOX.copy(m.geometry.boundingBox!);
+      local.copy(toTip).applyMatrix4(inverse.copy(m.matrixWorld).invert());
+      // The distance along the ray in the box's space, back in world units.
+      if (local.intersectBox(BOX, hit) && hit.applyMatrix4(m.matrixWorld).distanceTo(toTip.origin) < far - 1e-3) return true;
+    }
+    return false;
+  }
+
+  /** The stage drew a frame of this size (a scene with no labels of its own gets a layer now). */
+  drawn(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+    if (!labelLayerOf(this.host.viewport)) this.own = new LabelLayer(this.host.viewport);
+  }
+
+  private place(layer: LabelLayer): void {
+    if (!this.width) return;
+    if (layer !== this.layer) {
+      // Another layer (the scene made its own): its labels are made again.
+      this.layer = layer;
+      this.arrows.length = this.keys.length = this.seen.length = this.shown.length = 0;
+    }
+    layer.frame(this.camera, this.width, this.height);
+    this.seen.fill(false);
+    this.hiders.length = 0;
+    this.root.traverseVisible(this.gather);
+    this.root.traverseVisible(this.visit);
+    for (let i = 0; i < this.keys.length; i++) {
+      if (this.seen[i] === this.shown[i]) continue;
+      layer.show(this.keys[i], this.seen[i]);
+      this.shown[i] = this.seen[i];
+    }
+  }
+
+  dispose(): void {
+    this.off();
+    this.own?.dispose();
+  }
+}
+
 export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage3D {
   const scene = new Scene();
   const camera = new PerspectiveCamera(BASE_FOV, 1, 0.1, 500);
@@ -124,6 +243,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     AXIS_COLORS.forEach((color, i) => {
       const a = new Arrow(color, 0.03, 0.18);
       a.setXYZ(0, 0, 0, i === 0 ? axesLen : 0, i === 1 ? axesLen : 0, i === 2 ? axesLen : 0);
+      a.letter = 'xyz'[i];
       root.add(a);
     });
   }
@@ -139,6 +259,8 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     drawn = false;
     return was;
   });
+
+  const letters = new AxisLetters(host, root, camera);
 
   const applyTheme = () => {
     scene.background = new Color(host.colors().background);
@@ -167,6 +289,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
       const moving = orbit.update();
       renderer.render(scene, camera);
       drawn = true;
+      letters.drawn(width, height);
       return moving;
     },
     applyTheme,
@@ -177,6 +300,7 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     keepInView: (points) => framing.keep(points),
     dispose() {
       unobstacles();
+      letters.dispose();
       orbit.dispose();
       if (grid) disposeObject(grid);
       disposeObject(root);
