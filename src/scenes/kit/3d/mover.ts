@@ -1,7 +1,17 @@
 // The cyclone practice's "Mover": a 3×3×3 box with its own axis lines, placed by a 4×4 matrix
 // from src/math, and its shadow drawn the way the cyclone code does it: the same box squashed
 // flat onto the ground plane (no shadow map: cheap on any GPU).
-import { BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, type ColorRepresentation, type Object3D } from 'three';
+import {
+  BoxGeometry,
+  CustomBlending,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  type ColorRepresentation,
+  type Object3D,
+} from 'three';
 import type { Mat4 } from '../../../math';
 import { mat4 } from '../../../math';
 import { Arrow } from '../arrow';
@@ -26,14 +36,20 @@ export class Mover {
   constructor(color: ColorRepresentation = '#e5534b', size = 3, axisLength = 3.2, opacity = 1) {
     const geometry = new BoxGeometry(size, size, size);
     this.box = new Mesh(geometry, new MeshLambertMaterial({ color, transparent: opacity < 1, opacity }));
+    this.box.userData.hidesLetters = true; // an axis letter behind it is not shown (3d/stage.ts)
     this.body.add(this.box);
     AXIS_COLORS.forEach((c, i) => {
       const a = new Arrow(c, 0.05, 0.3);
+      a.letter = `${'xyz'[i]}′`; // the box's own axes, primed as a rotated frame's are
       a.setXYZ(0, 0, 0, i === 0 ? axisLength : 0, i === 1 ? axisLength : 0, i === 2 ? axisLength : 0);
       this.body.add(a);
     });
     this.body.matrixAutoUpdate = false;
-    this.shadow = new Mesh(geometry, new MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.22, depthWrite: false }));
+    // Blended in the opaque pass, before it (renderOrder −1): it darkens the ground and not the lines
+    // that pass behind it, which on the dark background it would sink under 3:1.
+    const shade = new MeshBasicMaterial({ color: 0x000000, opacity: 0.22, blending: CustomBlending, depthWrite: false });
+    this.shadow = new Mesh(geometry, shade);
+    this.shadow.renderOrder = -1;
     this.shadow.matrixAutoUpdate = false;
   }
 
