@@ -4,6 +4,7 @@
 import { expect } from 'vitest';
 import type { Locator, Page } from 'playwright-core';
 import { describeBrowser, exerciseSlide, test } from './harness';
+import { midWordBreaks } from './measure';
 
 async function cardOf(page: Page, id: string): Promise<Locator> {
   const n = await exerciseSlide(page, id);
@@ -17,40 +18,6 @@ async function typeInto(card: Locator, gid: string, values: readonly string[]): 
   const inputs = card.locator(`fieldset[data-group="${gid}"] input`);
   for (let i = 0; i < values.length; i++) await inputs.nth(i).fill(values[i]);
   await inputs.nth(values.length - 1).press('Enter');
-}
-
-/** Latin words whose letters land on two lines (a break inside the word), in `selector`'s text. */
-function latinMidWordBreaks(selector: string): string[] {
-  const out: string[] = [];
-  for (const el of Array.from(document.querySelectorAll(selector))) {
-    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
-      acceptNode: (n) =>
-        n.parentElement?.closest('.katex, .ex-sr, .sr-only, [hidden], pre, code, input')
-          ? NodeFilter.FILTER_REJECT
-          : NodeFilter.FILTER_ACCEPT,
-    });
-    const letter = /[A-Za-z]/;
-    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-      const t = n.textContent ?? '';
-      let prev: { top: number; c: string } | null = null;
-      for (let i = 0; i < t.length; i++) {
-        const c = t[i];
-        if (/\s/.test(c)) {
-          prev = null;
-          continue;
-        }
-        const r = document.createRange();
-        r.setStart(n, i);
-        r.setEnd(n, i + 1);
-        const box = r.getClientRects()[0];
-        if (!box || !box.width) continue;
-        if (prev && letter.test(prev.c) && letter.test(c) && box.top > prev.top + box.height / 2)
-          out.push(t.slice(Math.max(0, i - 6), i + 6));
-        prev = { top: box.top, c };
-      }
-    }
-  }
-  return out;
 }
 
 describeBrowser('exercise cards in English', () => {
@@ -76,7 +43,7 @@ describeBrowser('exercise cards in English', () => {
         await card.getByRole('button', { name: 'Show solution' }).click();
         await card.locator('.ex-solution .ex-step').first().waitFor();
         expect(await card.innerText(), id).not.toMatch(/[\uac00-\ud7a3]/);
-        expect(await page.evaluate(latinMidWordBreaks, `[data-exercise="${id}"]`), id).toEqual([]);
+        expect(await page.evaluate(midWordBreaks, { selector: `[data-exercise="${id}"]`, latin: true }), id).toEqual([]);
       }
     });
   }

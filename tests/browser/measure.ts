@@ -233,18 +233,21 @@ export function readoutCut(): { el: string; w: number; h: number }[] {
 }
 
 /**
- * Korean words broken across two lines inside `selector` (two Hangul letters with no space between
- * them on different lines), with the text around each break; math, code, hidden and
- * screen-reader-only text skipped. For page.evaluate.
+ * Words broken across two lines inside `selector` (two letters with no space between them on
+ * different lines): Korean words, or with `{ selector, latin: true }` English ones; with the text
+ * around each break; math, code, inputs, hidden and screen-reader-only text skipped. For page.evaluate.
  */
-export function midWordBreaks(selector: string): string[] {
+export function midWordBreaks(arg: string | { selector: string; latin: boolean }): string[] {
+  const { selector, latin } = typeof arg === 'string' ? { selector: arg, latin: false } : arg;
   const out: string[] = [];
   for (const el of Array.from(document.querySelectorAll(selector))) {
     const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, {
       acceptNode: (n) =>
-        n.parentElement?.closest('.katex, .ex-sr, .sr-only, [hidden], pre, code') ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT,
+        n.parentElement?.closest('.katex, .ex-sr, .sr-only, [hidden], pre, code, input')
+          ? NodeFilter.FILTER_REJECT
+          : NodeFilter.FILTER_ACCEPT,
     });
-    const hangul = /[\uac00-\ud7a3]/;
+    const letter = latin ? /[A-Za-z]/ : /[\uac00-\ud7a3]/;
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
       const t = n.textContent ?? '';
       let prev: { top: number; c: string } | null = null;
@@ -259,7 +262,7 @@ export function midWordBreaks(selector: string): string[] {
         r.setEnd(n, i + 1);
         const box = r.getClientRects()[0];
         if (!box || !box.width) continue;
-        if (prev && hangul.test(prev.c) && hangul.test(c) && box.top > prev.top + box.height / 2)
+        if (prev && letter.test(prev.c) && letter.test(c) && box.top > prev.top + box.height / 2)
           out.push(t.slice(Math.max(0, i - 6), i + 6));
         prev = { top: box.top, c };
       }

@@ -44,7 +44,8 @@ export const texAngle = (deg: number): string => fmtAngle(deg).replace('°', '^\
 /** A formatted number written after an operator: a negative one in parentheses ("30° + (−90°)", never "+ −90°"). */
 export const operand = (s: string): string => (s.startsWith('−') ? `(${s})` : s);
 
-const SUPERSCRIPT: Readonly<Record<string, string>> = {
+/** Superscript digits and minus, for a power of ten written in text. */
+export const SUPERSCRIPT: Readonly<Record<string, string>> = {
   '-': '⁻',
   '0': '⁰',
   '1': '¹',

@@ -3,32 +3,17 @@
 // axes by name and a rotation as its axis and angle, in this window's language. Pure: tested
 // without a browser.
 import { quat, toDegrees, type Quat, type Vec3 } from '../../math';
-import { fmtAngle, fmtShort } from './format';
+import { fmtAngle, fmtShort, SUPERSCRIPT } from './format';
 import { tr } from '../../i18n/text';
 
 /** A number with at most `digits` decimals: "0.707", "1", "−0.5". */
 export const num = (x: number, digits: number): string => fmtShort(x, digits);
 
-const SUPERSCRIPT: Readonly<Record<string, string>> = {
-  '-': '⁻',
-  '+': '',
-  '0': '⁰',
-  '1': '¹',
-  '2': '²',
-  '3': '³',
-  '4': '⁴',
-  '5': '⁵',
-  '6': '⁶',
-  '7': '⁷',
-  '8': '⁸',
-  '9': '⁹',
-};
-
 /** As num, but a huge number (from 10⁴ up: a point projected from near −1) as "1.23×10⁵". */
 export function big(x: number, digits: number): string {
   if (!(Math.abs(x) >= 1e4) || !Number.isFinite(x)) return num(x, digits);
   const [m, e] = x.toExponential(2).split('e');
-  return `${m.replace('-', '−')}×10${[...e].map((c) => SUPERSCRIPT[c] ?? c).join('')}`;
+  return `${m.replace('-', '−')}×10${[...e].map((c) => SUPERSCRIPT[c] ?? (c === '+' ? '' : c)).join('')}`;
 }
 
 /** "(0.707, 0, −0.707)"; `bigs`: huge entries as powers of ten (big). */
