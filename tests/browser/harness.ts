@@ -3,6 +3,7 @@
 import fs from 'node:fs';
 import { describe, inject, it, test as base } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
+import { AxeBuilder } from '@axe-core/playwright';
 import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
 
 export const IN_CI = process.env.CI === 'true';
@@ -13,6 +14,16 @@ export const IN_CI = process.env.CI === 'true';
  * axe's best practices, which the runs checked before the tags were named.
  */
 export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'];
+
+/** axe's serious and critical findings (AXE_TAGS) in `include` (default: the whole page), one line each. */
+export async function axeSerious(page: Page, include?: string): Promise<string[]> {
+  const axe = new AxeBuilder({ page }).withTags(AXE_TAGS);
+  if (include) axe.include(include);
+  const { violations } = await axe.analyze();
+  return violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+}
 
 /** Chromium's own warnings under SwiftShader, and nothing else, are not the deck's problems. */
 const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;

@@ -29,14 +29,17 @@ describe('scene colours as text', () => {
   });
 
   // Light: 6:1, so that a label keeps 4.5:1 over the light tints drawn under it (measured as drawn
-  // by tests/browser/canvas-contrast.test.ts). Dark: 4.5:1.
-  it('every shade reads on the scene background: 6:1 light, 4.5:1 dark', () => {
+  // by tests/browser/canvas-contrast.test.ts). Dark: 4.5:1. More contrast asked for: 7:1 in both.
+  it('every shade reads on the scene background: 6:1 light, 4.5:1 dark, 7:1 with prefers-contrast: more', () => {
     const css = readFileSync('src/styles/base.css', 'utf8');
+    const more = css.slice(css.indexOf('@media (prefers-contrast: more)'));
     const light = block(css, /:root/);
     const dark = { ...light, ...block(css, /:root\[data-theme='dark'\]/) };
     const themes = [
       { name: 'light', theme: light, min: 6 },
       { name: 'dark', theme: dark, min: 4.5 },
+      { name: 'light, more contrast', theme: { ...light, ...block(more, /:root/) }, min: 7 },
+      { name: 'dark, more contrast', theme: { ...dark, ...block(more, /:root\[data-theme='dark'\]/) }, min: 7 },
     ];
     for (const { name, theme, min } of themes) {
       expect(theme['--scene-bg'], name).toMatch(/^#/);
@@ -48,6 +51,9 @@ describe('scene colours as text', () => {
         ).toBeGreaterThanOrEqual(min);
       }
     }
+    // More contrast: the text black on white, white on black.
+    expect(themes[2].theme['--fg']).toBe('#000000');
+    expect(themes[3].theme['--fg']).toBe('#ffffff');
   });
 
   it('every palette colour has a text shade, and reads at 3:1 as a line on both backgrounds', () => {

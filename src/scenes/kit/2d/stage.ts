@@ -4,6 +4,7 @@
 // figure and HTML labels over it (kit/2d/label-layout.ts). The pieces drawn on it are in
 // kit/2d/shapes.ts, dragging in kit/2d/drag.ts.
 import { Color, Group, OrthographicCamera, Scene, type ColorRepresentation, type Object3D, type WebGLRenderer } from 'three';
+import { ContrastInks } from '../contrast';
 import { disposeObject } from '../dispose';
 import { LabelLayer, addLabelObstacles, arrowLines, type ObstacleSink } from '../labels';
 import type { Rect } from '../plot';
@@ -80,6 +81,7 @@ export class Stage2D {
   /** Drawn since the last label layout (its arrows and knobs are where labels must not go). */
   private drawn = false;
   private readonly unobstacles: () => void;
+  private readonly inks: ContrastInks;
 
   constructor(
     private readonly host: SceneHost,
@@ -95,6 +97,8 @@ export class Stage2D {
     this.decor = new Decor(opts, Math.max(opts.extent.hw, opts.extent.hh), this.u, this.zoom, this.labels);
     this.scene.add(this.decor.group, this.root);
     this.decor.draw();
+    this.inks = new ContrastInks(host.viewport);
+    if (this.inks.on) this.scene.onBeforeRender = () => this.inks.apply(this.scene);
     this.applyTheme();
   }
 
@@ -235,6 +239,7 @@ export class Stage2D {
     this.scene.background = this.colors.background;
     this.decor.applyTheme(this.colors.grid, this.colors.muted);
     for (const k of this.knobs) k.setBackground(this.colors.background);
+    this.inks.refresh();
   }
 
   dispose(): void {

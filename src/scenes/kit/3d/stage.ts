@@ -19,6 +19,7 @@ import {
 } from 'three';
 import { Arrow } from '../arrow';
 import { AXIS_COLORS } from '../constants';
+import { ContrastInks } from '../contrast';
 import { disposeObject } from '../dispose';
 import { LabelLayer, addLateLabels, avoidArrows, labelLayerOf } from '../labels';
 import { createOrbit, type Orbit } from './orbit';
@@ -260,11 +261,16 @@ export function createStage3D(host: SceneHost, opts: Stage3DOptions = {}): Stage
     return was;
   });
 
+  // More contrast asked for: the palette's colours in their strong shades, set before each draw.
+  const inks = new ContrastInks(host.viewport);
+  if (inks.on) scene.onBeforeRender = () => inks.apply(scene);
+
   const letters = new AxisLetters(host, root, camera);
 
   const applyTheme = () => {
     scene.background = new Color(host.colors().background);
     makeGrid();
+    inks.refresh();
   };
   applyTheme();
 
