@@ -8,7 +8,19 @@
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AxeBuilder } from '@axe-core/playwright';
-import { AXE_TAGS, allContent, currentSlide, describeBrowser, differingPixels, imagePixels, slideCount, slideReady, test } from './harness';
+import {
+  AXE_TAGS,
+  allContent,
+  currentSlide,
+  describeBrowser,
+  differingPixels,
+  goTo,
+  imagePixels,
+  slideCount,
+  slideNumber,
+  slideReady,
+  test,
+} from './harness';
 
 const CUR = 'section[aria-current="page"]';
 const phone = { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
@@ -277,7 +289,9 @@ describeBrowser('accessibility of the deck shell', () => {
     expect(await scrollsOfMove(smooth.page)).toContain('smooth'); // the control: without the preference the move is smooth
   });
 
-  test('targets are at least 24 × 24 px: toolbar, dialogs, notices, overview, presenter, scene controls', async ({ decks }) => {
+  test('targets are at least 24 × 24 px: toolbar, dialogs, notices, overview, presenter, scene controls, exercise cards', async ({
+    decks,
+  }) => {
     const { page } = await decks.open('#/12');
     await page.locator(`${CUR} .lil-gui`).first().waitFor();
     await page.evaluate(() =>
@@ -285,8 +299,22 @@ describeBrowser('accessibility of the deck shell', () => {
         new CustomEvent('deck-notice', { detail: { id: 'a11y', text: '알림', action: { label: '새로 고침', run: () => undefined } } }),
       ),
     );
-    const everywhere = 'nav.toolbar button, .deck-notice button, section[aria-current="page"] :is(button, input, select, .lil-title)';
-    expect(await page.evaluate(smallTargets, everywhere)).toEqual([]);
+    // On the slide: the scene's controls (lil-gui's rows, sliders, tick boxes, play and Reset), its
+    // focus button, the readout's links, an exercise card's fields and buttons.
+    const onSlide = `${CUR} :is(a[href], button, input, select, textarea, summary, .lil-title, .lil-slider)`;
+    expect(await page.evaluate(smallTargets, `nav.toolbar button, .deck-notice button, ${onSlide}`)).toEqual([]);
+    // A slide with a tick box, the converter's links, an exercise card: each kind is there, and big enough.
+    const kinds = [
+      ['angle-lerp-setup', 'input[type="checkbox"]'],
+      ['euler-fixed-converter', 'a.cv-all'],
+      ['angle-lerp-exercise', '.ex-card input'],
+    ] as const;
+    for (const [id, kind] of kinds) {
+      const n = await slideNumber(page, id);
+      await goTo(page, n);
+      await page.locator(`${CUR} ${kind}`).first().waitFor();
+      expect(await page.evaluate(smallTargets, onSlide), `#/${n} ${id}`).toEqual([]);
+    }
     await page.keyboard.press('?');
     expect(await page.evaluate(smallTargets, 'dialog.help-dialog button')).toEqual([]);
     await page.keyboard.press('Escape');
