@@ -13,10 +13,7 @@ const CENTER = new Vector3(...BOX_POSITION);
 
 export class QuaternionBoxFigure {
   private readonly mover: Mover;
-  private readonly axisLine = new Mesh(
-    new CylinderGeometry(0.025, 0.025, 1, 8),
-    new MeshBasicMaterial({ color: PURPLE }),
-  );
+  private readonly axisLine = new Mesh(new CylinderGeometry(0.025, 0.025, 1, 8), new MeshBasicMaterial({ color: PURPLE }));
   private readonly rArrow = new Arrow(PURPLE, 0.045, 0.3);
   private readonly pBefore = new Arrow(GREY, 0.045, 0.3);
   private readonly pAfter = new Arrow(ACCENT, 0.06, 0.34);

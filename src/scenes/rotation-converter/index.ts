@@ -35,10 +35,7 @@ export const mount: MountScene = defineScene('rotation-converter', (kit) => {
     createStage3D(host, { eye: [6, 5.4, 8.2], target: [0, 2.6, 0], grid: 10, axes: 1.5, minDistance: 5, maxDistance: 40 }),
   );
   const mover = new Mover('#e5534b').addTo(stage.root);
-  const axisLine = new Mesh(
-    new CylinderGeometry(0.03, 0.03, 9, 8),
-    new MeshBasicMaterial({ color: PURPLE }),
-  );
+  const axisLine = new Mesh(new CylinderGeometry(0.03, 0.03, 9, 8), new MeshBasicMaterial({ color: PURPLE }));
   axisLine.position.set(...BOX_POSITION);
   stage.root.add(axisLine);
   const dir = new Vector3();

@@ -49,10 +49,7 @@ export class TwoVectorsFigure {
   private readonly landedArrow = new Arrow('#24292f', 0.011, 0.08);
   private readonly crossArrow = new Arrow(GOLD, 0.02, 0.1);
   /** The axis the chosen q turns about, through the origin. */
-  private readonly qAxisLine = new Mesh(
-    new CylinderGeometry(0.008, 0.008, 3, 6),
-    new MeshBasicMaterial({ color: GOLD }),
-  );
+  private readonly qAxisLine = new Mesh(new CylinderGeometry(0.008, 0.008, 3, 6), new MeshBasicMaterial({ color: GOLD }));
   private readonly arcMaterial = new LineBasicMaterial({ color: '#24292f' });
   private readonly arc: Line = polyline(ARC_POINTS + 1, this.arcMaterial);
   private readonly q3 = new Quaternion();
