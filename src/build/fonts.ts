@@ -4,7 +4,9 @@
 // chapter, the page's own text and the footer's counter: preloaded) and one with every other
 // character of the deck's text (fetched when a slide needs it). hb-subset keeps every glyph, its
 // advance and the layout tables horizontal text uses (kerning, so Latin needs no separate font),
-// and each face is declared with a unicode-range of exactly the code points its file holds.
+// and each face is declared with a unicode-range of exactly the code points its file holds. The
+// English deck draws from a third cut per weight, the font's Latin (LATIN_RANGES), under its own
+// family name, so an English window downloads no Hangul and lays out in the same face as Korean.
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Plugin } from 'vite';
@@ -91,45 +93,65 @@ export async function subset(font: Buffer, text: string, has = fontPoints(font))
   return { woff2: new Uint8Array(woff2), points };
 }
 
+/** The family of the Korean deck's fonts, and of the English deck's Latin cut of the same font. */
+export const FAMILY = { ko: 'Noto Sans KR', en: 'Noto Sans KR Latin' } as const;
+
 /** The @font-face rule of one of the deck's fonts. */
-export function deckFace(weight: Weight, href: string, points: readonly number[]): string {
-  return `@font-face{font-family:"Noto Sans KR";font-style:normal;font-display:swap;font-weight:${weight};src:url(${href}) format("woff2");unicode-range:${unicodeRange(points)}}`;
+export function deckFace(weight: Weight, href: string, points: readonly number[], family: string = FAMILY.ko): string {
+  return `@font-face{font-family:"${family}";font-style:normal;font-display:swap;font-weight:${weight};src:url(${href}) format("woff2");unicode-range:${unicodeRange(points)}}`;
 }
 
 /**
- * An inline script for the page's head: a link to a slide past the first screen preloads those of
- * the deck's fonts that this slide's own text is drawn with (`fonts`: href → which slides, a
- * '0'/'1' per slide), so its text is laid out once, in its font, not again when the font arrives
- * after it — and no preload goes unused (Chromium warns of those).
+ * The characters the English deck's Latin font holds (those of them Noto Sans KR draws): Latin,
+ * Greek, punctuation, super- and subscripts, arrows, math operators and shapes — a fixed set, as
+ * the English also comes from the shell's and the scenes' code, not only from the slides.
  */
-export function deepLinkPreload(fonts: Readonly<Record<string, string>>): string {
-  return `<script>
-      // A deep link: the deck's fonts its slide needs come with the page (src/build/fonts.ts).
-      (function (n, fonts) {
-        if (n > ${FIRST_SCREEN_SLIDES})
-          for (var href in fonts)
-            if (fonts[href][n - 1] === '1') {
-              var l = document.createElement('link');
-              l.rel = 'preload';
-              l.as = 'font';
-              l.type = 'font/woff2';
-              l.crossOrigin = '';
-              l.href = href;
-              document.head.appendChild(l);
-            }
-      })(document.documentElement.dataset.lang === 'en' ? 0 : Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]), ${JSON.stringify(fonts)});
-    </script>`;
+export const LATIN_RANGES: readonly (readonly [number, number])[] = [
+  [0x20, 0x7e], // ASCII
+  [0xa0, 0xff], // Latin-1: accents, ° ± × ÷ ·
+  [0x131, 0x131],
+  [0x152, 0x153],
+  [0x2c6, 0x2dd], // spacing accents: ˆ ˚ ˜
+  [0x300, 0x30f], // combining accents (a hat)
+  [0x391, 0x3c9], // Greek letters
+  [0x3d1, 0x3d5], // ϑ ϕ
+  [0x1d2c, 0x1d6a], // modifier letters: ᵀ ᵗ ᵢ
+  [0x2010, 0x2044], // dashes, quotes, primes, ※
+  [0x2070, 0x209f], // super- and subscripts
+  [0x2190, 0x21ff], // arrows
+  [0x2200, 0x22ff], // math operators
+  [0x2318, 0x2318], // ⌘
+  [0x2460, 0x2473], // ① ②
+  [0x25a0, 0x25ff], // shapes: ■ ▶ ◀
+  [0x26a0, 0x26a0], // ⚠
+  [0x2713, 0x2717], // ✓ ✗
+  [0x27c2, 0x27c2], // ⟂
+];
+
+/** The text of every character in LATIN_RANGES. */
+export function latinText(): string {
+  let text = '';
+  for (const [from, to] of LATIN_RANGES) for (let p = from; p <= to; p++) text += String.fromCodePoint(p);
+  return text;
 }
 
 /**
- * An inline script for the page's head: the first screen's fonts preloaded, unless the window is
- * in English (index.html's guard, before it, set `data-lang`), whose text never uses them.
+ * An inline script for the page's head (after index.html's guard has set `data-lang`): preloads
+ * the fonts this window's first slide is drawn with, so its text is laid out once, in its font, not
+ * again when the font arrives — and no preload goes unused (Chromium warns of those). In Korean,
+ * the first screen's fonts (`first`) and, for a link past the first screen, the deck's fonts its
+ * slide's own text uses (`deep`: href → a '0'/'1' per slide); in English only the Latin fonts
+ * (`english`), as the English text draws no Korean font.
  */
-export function firstScreenPreload(hrefs: readonly string[]): string {
+export function fontPreload(first: readonly string[], english: readonly string[], deep: Readonly<Record<string, string>>): string {
   return `<script>
-      // The first screen's fonts, for a window in Korean (src/build/fonts.ts; the English deck draws none of them).
-      if (document.documentElement.dataset.lang !== 'en')
-        ${JSON.stringify(hrefs)}.forEach(function (href) {
+      // The fonts this window's first slide is drawn with come with the page (src/build/fonts.ts).
+      (function (first, english, deep) {
+        var n = Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]);
+        var hrefs = document.documentElement.dataset.lang === 'en' ? english : first.slice();
+        if (hrefs !== english && n > ${FIRST_SCREEN_SLIDES})
+          for (var href in deep) if (deep[href][n - 1] === '1') hrefs.push(href);
+        hrefs.forEach(function (href) {
           var l = document.createElement('link');
           l.rel = 'preload';
           l.as = 'font';
@@ -138,6 +160,7 @@ export function firstScreenPreload(hrefs: readonly string[]): string {
           l.href = href;
           document.head.appendChild(l);
         });
+      })(${JSON.stringify(first)}, ${JSON.stringify(english)}, ${JSON.stringify(deep)});
     </script>`;
 }
 
@@ -161,9 +184,10 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
       const preloads: string[] = [];
       const deepLinkFonts: Record<string, string> = {};
       const faces: string[] = [];
-      const write = (name: string, weight: Weight, font: { woff2: Uint8Array; points: number[] }) => {
+      const english: string[] = [];
+      const write = (name: string, weight: Weight, font: { woff2: Uint8Array; points: number[] }, family: string = FAMILY.ko) => {
         const href = `./${this.getFileName(this.emitFile({ type: 'asset', name: `${name}-${weight}.woff2`, source: font.woff2 }))}`;
-        faces.push(deckFace(weight, href, font.points));
+        faces.push(deckFace(weight, href, font.points, family));
         return href;
       };
       for (const [weight, firstText] of [
@@ -172,6 +196,8 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
       ] as const) {
         const full = fullFont(weight);
         const has = fontPoints(full);
+        const latin = await subset(full, latinText(), has);
+        if (latin) english.push(write('text-latin', weight, latin, FAMILY.en));
         const firstFont = await subset(full, firstText, has);
         if (firstFont) preloads.push(write('text-first-screen', weight, firstFont));
         const taken = new Set(firstFont?.points);
@@ -182,10 +208,9 @@ export function deckFontsPlugin(deck: DeckSource): Plugin {
           [...(weight === 700 ? t.bold : t.regular)].some((c) => inRest.has(c.codePointAt(0)!));
         deepLinkFonts[write('text-deck', weight, rest)] = slides.map((t) => (uses(t) ? '1' : '0')).join('');
       }
-      const links = [firstScreenPreload(preloads)];
       // Every page (the converter too) draws its text from these fonts; the deck preloads its first screen's.
       const style = `  <style>\n      ${faces.join('\n      ')}\n    </style>\n  </head>`;
-      page.source = html.replace('</title>', `</title>\n    ${[...links, deepLinkPreload(deepLinkFonts)].join('\n    ')}`);
+      page.source = html.replace('</title>', `</title>\n    ${fontPreload(preloads, english, deepLinkFonts)}`);
       for (const other of Object.values(bundle))
         if (other.type === 'asset' && other.fileName.endsWith('.html')) other.source = String(other.source).replace('</head>', style);
     },

@@ -14,7 +14,7 @@ export const AXIS_NAMES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] } as const 
 
 export const SIGN_NOTE_SHORT = tr(
   '사원수 답은 부호를 바꾼 −q 도 정답으로 받습니다: −q 는 반대 축 −r̂ 으로 360° − θ 만큼 도는 같은 회전이고, q p q⁻¹ 에서 부호가 두 번 곱해져 사라지기 때문입니다.',
-  'A quaternion answer is also accepted as −q, with every sign flipped: −q turns by 360° − θ about the opposite axis −r̂, the same rotation, because in q p q⁻¹ its sign appears twice and cancels.',
+  '−q (every sign flipped) is accepted too: it turns by 360° − θ about −r̂, the same rotation, as its sign appears twice in q p q⁻¹ and cancels.',
 );
 
 // ---------------------------------------------------------------------------------------------

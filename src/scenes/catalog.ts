@@ -239,7 +239,7 @@ export const SCENES = {
     params: {
       t: unit(sym('v (testValue)'), 0.5),
       mode: choice(
-        L('보간 방법', 'Interpolation method'),
+        L('보간 방법', 'Method'),
         {
           slerp: L('slerp (구면 선형)', 'slerp (spherical linear)'),
           nlerp: L('nlerp (lerp 후 정규화)', 'nlerp (lerp, then normalize)'),
@@ -249,7 +249,7 @@ export const SCENES = {
         'slerp',
       ),
       flip: flag(L('내적 < 0 이면 −q (flip)', '−q if the dot product < 0 (flip)'), true),
-      negate: flag(L('C 대신 −C (같은 방향)', '−C instead of C (the same orientation)')),
+      negate: flag(L('C 대신 −C (같은 방향)', 'Use −C (same orientation)')),
     },
   },
   'two-vectors': {

@@ -4,19 +4,40 @@
 // page is the build's as it was.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { deckReady, deckUrl, describeBrowser, sceneSlides, slideNumber, slideReady, test } from './harness';
+import {
+  allContent,
+  deckReady,
+  deckUrl,
+  describeBrowser,
+  goTo,
+  sceneSettled,
+  sceneSlides,
+  slideCount,
+  slideNumber,
+  slideReady,
+  test,
+} from './harness';
+import {
+  measureLayout,
+  measurePanel,
+  midWordBreaks,
+  MIN_BODY_PX,
+  MIN_READ_PX,
+  MIN_SCENE_PX,
+  rawMarkup,
+  readoutCut,
+  svgTextCut,
+} from './measure';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
 const HANGUL = /[\u1100-\u11ff\u3130-\u318f\uac00-\ud7a3]/;
 /** The deck's own text fonts (src/build/fonts.ts), cut from Noto Sans KR. */
 const KOREAN_FONT = /^text-(?:first-screen|deck)-(400|700)-/;
+/** The Latin cut of the same font, which the English deck is drawn with. */
+const LATIN_FONT = /^text-latin-(400|700)-/;
 
-/**
- * The shell's visible text with Hangul in it, outside what is not translated yet: live scenes
- * (`.slide-scene`, src/scenes) and exercise cards (`.exercise`, src/exercises), which a later step
- * translates, and text marked `lang="ko"` on purpose (a Korean term the English keeps).
- */
+/** The page's visible text with Hangul in it, but for text marked `lang="ko"` on purpose (a Korean term the English quotes). */
 function hangulShown(page: Page): Promise<string[]> {
   return page.evaluate((re) => {
     const hangul = new RegExp(re);
@@ -24,7 +45,7 @@ function hangulShown(page: Page): Promise<string[]> {
     const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
     for (let n = walk.nextNode(); n; n = walk.nextNode()) {
       const el = n.parentElement!;
-      if (!hangul.test(n.textContent ?? '') || el.closest('.slide-scene, .exercise, [lang="ko"], script, style')) continue;
+      if (!hangul.test(n.textContent ?? '') || el.closest('[lang="ko"], script, style')) continue;
       if (!el.checkVisibility({ visibilityProperty: true, opacityProperty: false })) continue;
       out.push(`${el.tagName.toLowerCase()}.${el.className}: ${n.textContent!.trim().slice(0, 60)}`);
     }
@@ -61,8 +82,8 @@ describeBrowser('the English deck', () => {
     expect(labels.filter((l) => HANGUL.test(l) && l !== '한국어 (E)')).toEqual([]);
     expect(labels).toContain('한국어 (E)'); // the other language, by its own name
     // Every slide before the first live scene, and not its neighbour (which lays the scene's slide out
-    // ahead, src/deck/deck.ts is-near): English text, none of the deck's Korean fonts. A scene's Korean
-    // labels still need them, until the scenes are translated.
+    // ahead, src/deck/deck.ts is-near): English text, none of the deck's Korean fonts (the walk below
+    // goes through all of them).
     const firstScene = Math.min(...(await sceneSlides(page)).map((s) => s.slide));
     for (let n = 2; n < firstScene - 1; n++) {
       await page.evaluate((h) => (location.hash = h), `#/${n}`);
@@ -72,6 +93,8 @@ describeBrowser('the English deck', () => {
     await page.evaluate(() => document.fonts.ready);
     expect(firstScene).toBeGreaterThan(10);
     expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]);
+    // Its text is drawn from the Latin cut of the deck's font, both weights, preloaded with the page.
+    expect(fonts.filter((f) => LATIN_FONT.test(f)).length).toBe(2);
     // Known slides, their titles as the PO gives them (slide shells too: the overview and title use them).
     for (const [id, en] of [
       ['matrix-2d', 'Matrix representation'],
@@ -139,5 +162,72 @@ describeBrowser('the English deck', () => {
     await deckReady(page);
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('ko');
     expect(await title(page)).toBe('실감사업단 소개');
+  });
+  test('every slide in English, at 1280×720 and on a 4:3 projector, every step and box shown: no Hangul but marked terms, titles unique, nothing overflows or is under 20 px body / 16 px text, scene panels too', async ({
+    decks,
+  }) => {
+    const { page, problems } = await decks.open('#/1', { query: '?lang=en' });
+    const fonts: string[] = [];
+    page.on('request', (r) => {
+      if (r.url().endsWith('.woff2')) fonts.push(r.url().split('/').pop()!);
+    });
+    await allContent(page);
+    const count = await slideCount(page);
+    const titles = await page.evaluate(() =>
+      Array.from(document.querySelectorAll('section[data-slide]')).map((s) => s.getAttribute('data-title') ?? ''),
+    );
+    expect(titles.filter((t) => HANGUL.test(t))).toEqual([]);
+    expect(titles.filter((t, i) => titles.indexOf(t) !== i)).toEqual([]);
+    const findings: string[] = [];
+    const min = { body: Infinity, read: Infinity, scene: Infinity };
+    // The 16:9 frame, then the 1024×768 one (4:3: body text may go below 20 px there, nothing read below 16).
+    for (const [frame, body] of [
+      ['16:9', MIN_BODY_PX],
+      ['4:3', MIN_READ_PX],
+    ] as const) {
+      if (frame === '4:3') {
+        await page.setViewportSize({ width: 1024, height: 768 });
+        await page.waitForFunction(() => document.documentElement.dataset.frame === 'tall');
+      }
+      for (let n = 1; n <= count; n++) {
+        await goTo(page, n);
+        await page.waitForFunction(() =>
+          Array.from(document.querySelectorAll('section[aria-current="page"] [data-exercise]')).every((el) =>
+            el.querySelector('.ex-card input'),
+          ),
+        );
+        await sceneSettled(page);
+        const steps = Number(await page.locator(CUR).getAttribute('data-steps')) || 0;
+        for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowRight');
+        await page.keyboard.press('i'); // its 정정/추가 boxes open, as the instructor opens them
+        await page.evaluate(() =>
+          Promise.all([document.fonts.ready, new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))]),
+        );
+        const layout = await page.evaluate(measureLayout, { body, read: MIN_READ_PX });
+        if (frame === '16:9') min.body = Math.min(min.body, layout.minBody);
+        min.read = Math.min(min.read, layout.minRead);
+        const at = `${frame} #/${n} "${layout.title}"`;
+        findings.push(...layout.findings.map((f) => `${at}: ${f}`));
+        if (await page.locator(`${CUR} [data-scene]`).count()) {
+          const panel = await page.evaluate(measurePanel, MIN_SCENE_PX);
+          min.scene = Math.min(min.scene, panel.html, panel.svg, panel.gui);
+          findings.push(...panel.findings.map((f) => `${at}: scene ${f}`));
+          findings.push(...(await page.evaluate(readoutCut)).map((r) => `${at}: readout cut ${r.el} by ${r.w}×${r.h} px`));
+        }
+        if (frame === '16:9') {
+          findings.push(...(await page.evaluate(rawMarkup, CUR)).map((f) => `${at}: markup ${f}`));
+          findings.push(...(await page.evaluate(svgTextCut, CUR)).map((f) => `${at}: figure text cut ${f}`));
+          findings.push(...(await page.evaluate(midWordBreaks, { selector: CUR, latin: true })).map((f) => `${at}: word broken ${f}`));
+          findings.push(...(await hangulShown(page)).map((h) => `${at}: Hangul ${h}`));
+        }
+        await page.keyboard.press('i');
+      }
+    }
+    console.log(
+      `[english] ${count} slides at 16:9 and 4:3: smallest body text ${min.body.toFixed(1)} px (16:9), read text ${min.read.toFixed(1)} px, scene text ${min.scene.toFixed(1)} px`,
+    );
+    expect(findings).toEqual([]);
+    expect(problems).toEqual([]);
+    expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]); // no slide quotes Korean: no Korean font
   });
 });

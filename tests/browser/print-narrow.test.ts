@@ -1,12 +1,14 @@
-// Print / PDF from a window 600 px or narrower (a phone, a narrow browser): the same one page per
-// slide as from a wide one, laid out as slides, not as the phone's reading layout, each scene
-// printed as a copy of its panel.
+// Print / PDF from a window 600 px or narrower (a phone, a narrow browser), in English: the same
+// one page per slide as from a wide one, laid out as slides, not as the phone's reading layout,
+// each scene printed as a copy of its panel — and every page in English (no Hangul), axe clean.
+// (The wide window's print, in Korean with ink and both themes: print.test.ts.)
 import { expect } from 'vitest';
-import { describeBrowser, pdfPages, slideCount, test } from './harness';
+import { AxeBuilder } from '@axe-core/playwright';
+import { AXE_TAGS, describeBrowser, pdfPages, slideCount, test } from './harness';
 
-describeBrowser('print from a narrow window', () => {
-  test('a window 600 px or narrower prints one page per slide too', async ({ decks }) => {
-    const { page } = await decks.open('#/3', { query: '?print', viewport: { width: 400, height: 800 } });
+describeBrowser('print from a narrow window, in English', () => {
+  test('a window 600 px or narrower prints one page per slide too, every page in English, axe clean', async ({ decks }) => {
+    const { page, problems } = await decks.open('#/3', { query: '?print&lang=en', viewport: { width: 400, height: 800 } });
     await page.waitForFunction(() => document.body.classList.contains('mode-print-ready'), undefined, { timeout: 170_000 });
     expect(await pdfPages(page)).toBe(await slideCount(page));
     // The pages are slides, not the phone's reading layout: the print layout's heading sizes hold.
@@ -21,5 +23,34 @@ describeBrowser('print from a narrow window', () => {
     );
     expect(pictures.length).toBeGreaterThan(10);
     expect(pictures.filter((r) => Math.abs(r - 1) > 0.01)).toEqual([]);
+    // English on every page: titles, text, boxes, scene copies, cards — no Hangul but text marked lang="ko".
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
+    const hangul = await page.evaluate(() => {
+      const out: string[] = [];
+      const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+        const el = n.parentElement!;
+        if (!/[\u1100-\u11ff\u3130-\u318f\uac00-\ud7a3]/.test(n.textContent ?? '') || el.closest('[lang="ko"], script, style')) continue;
+        if (el.checkVisibility({ visibilityProperty: true }))
+          out.push(`${el.closest('section')?.getAttribute('data-slide')}: ${n.textContent!.trim().slice(0, 50)}`);
+      }
+      return out;
+    });
+    expect(hangul).toEqual([]);
+    // axe over every page at once (each slide with every step shown). Its colour-contrast rule is left
+    // to print.test.ts: the English pages are the Korean ones' elements in the same colours.
+    const { violations } = await new AxeBuilder({ page }).withTags(AXE_TAGS).disableRules(['color-contrast']).analyze();
+    expect(
+      violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map(
+          (v) =>
+            `${v.id}: ${v.nodes
+              .slice(0, 4)
+              .map((x) => x.target.join(' '))
+              .join(' | ')}`,
+        ),
+    ).toEqual([]);
+    expect(problems).toEqual([]);
   });
 });

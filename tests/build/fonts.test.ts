@@ -8,8 +8,9 @@ import { Blob, Buffer as HbBuffer, Face, Font, shape } from 'harfbuzzjs';
 import { woff2 } from 'fonteditor-core';
 import {
   deckFace,
-  deepLinkPreload,
-  firstScreenPreload,
+  fontPreload,
+  latinText,
+  FAMILY,
   firstScreenText,
   fontPoints,
   fullFont,
@@ -89,31 +90,37 @@ describe('the deck’s fonts', () => {
     });
   });
 
-  it("a deep link preloads the deck's fonts its own slide is drawn with, and a link into the first screen none", () => {
+  it("preloads a Korean window's first-screen fonts and its deep link's, an English window's Latin fonts only", () => {
     const preloaded = (hash: string, lang = 'ko') => {
       const appended: { rel: string; href: string; as: string; crossOrigin: string | null }[] = [];
-      const script = /<script>([\s\S]*)<\/script>/.exec(deepLinkPreload({ './a.woff2': '0000110', './b.woff2': '0000010' }))![1];
+      const script = /<script>([\s\S]*)<\/script>/.exec(
+        fontPreload(['./f-400.woff2', './f-700.woff2'], ['./l-400.woff2', './l-700.woff2'], {
+          './a.woff2': '0000110',
+          './b.woff2': '0000010',
+        }),
+      )![1];
       vm.runInNewContext(script, { document: fakeDocument(appended, lang), location: { hash } });
-      return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' '));
+      return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' ').replace('preload font  ./', ''));
     };
-    expect(preloaded('#/5')).toEqual(['preload font  ./a.woff2']);
-    expect(preloaded('#/6?x=1')).toEqual(['preload font  ./a.woff2', 'preload font  ./b.woff2']);
-    expect(preloaded('#/7')).toEqual([]); // its slide needs neither
-    expect(preloaded('#/2')).toEqual([]); // the first screen's own font is preloaded already
-    expect(preloaded('')).toEqual([]);
-    expect(preloaded('#/9999')).toEqual([]);
-    expect(preloaded('#/6', 'en')).toEqual([]); // the English deck's text uses none of them
+    const first = ['f-400.woff2', 'f-700.woff2'];
+    expect(preloaded('#/5')).toEqual([...first, 'a.woff2']);
+    expect(preloaded('#/6?x=1')).toEqual([...first, 'a.woff2', 'b.woff2']);
+    expect(preloaded('#/7')).toEqual(first); // its slide needs neither
+    expect(preloaded('#/2')).toEqual(first); // the first screen's own fonts only
+    expect(preloaded('')).toEqual(first);
+    expect(preloaded('#/9999')).toEqual(first);
+    expect(preloaded('#/6', 'en')).toEqual(['l-400.woff2', 'l-700.woff2']); // the English deck's text uses none of the Korean cuts
+    expect(preloaded('', 'en')).toEqual(['l-400.woff2', 'l-700.woff2']);
   });
 
-  it("the first screen's fonts are preloaded in a Korean window only", () => {
-    const preloaded = (lang: string) => {
-      const appended: { rel: string; href: string; as: string; crossOrigin: string | null }[] = [];
-      const script = /<script>([\s\S]*)<\/script>/.exec(firstScreenPreload(['./f-400.woff2', './f-700.woff2']))![1];
-      vm.runInNewContext(script, { document: fakeDocument(appended, lang) });
-      return appended.map((l) => [l.rel, l.as, l.crossOrigin, l.href].join(' '));
-    };
-    expect(preloaded('ko')).toEqual(['preload font  ./f-400.woff2', 'preload font  ./f-700.woff2']);
-    expect(preloaded('en')).toEqual([]);
+  it('cuts the Latin font from the same font: ASCII, accents, Greek, arrows and math signs; no Hangul', async () => {
+    const latin = (await subset(full, latinText()))!;
+    const points = new Set(latin.points);
+    for (const c of 'Az09 .,;:!?()[]{}éüß×÷±−–—’“”…°′″θφψωπ→⇒↔≈≠≤≥∞√∑·•✓') expect(points.has(c.codePointAt(0)!), c).toBe(true);
+    expect([...points].some((p) => p >= 0xac00 && p <= 0xd7a3)).toBe(false);
+    console.log(`[fonts] Latin cut: ${points.size} characters, ${latin.woff2.byteLength} bytes (400)`);
+    expect(latin.woff2.byteLength).toBeLessThan(40_000);
+    expect(deckFace(700, './l.woff2', [0x41], FAMILY.en)).toContain('font-family:"Noto Sans KR Latin";');
   });
 });
 
