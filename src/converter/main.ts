@@ -80,6 +80,14 @@ function englishPage(): void {
   document.querySelector('.cv-page-nav')?.setAttribute('aria-label', 'Page');
   document.querySelector(`[data-scene="${ID}"]`)?.setAttribute('aria-label', 'Rotation converter');
   document.title = 'Rotation converter — Representing orientation in 3D';
+  document
+    .querySelector('meta[name="description"]')
+    ?.setAttribute(
+      'content',
+      'Rotation converter: turn one rotation into a quaternion, a rotation matrix, axis–angle, a rotation vector and Euler angles (12 orders, Euler/Fixed)',
+    );
+  // The head's guard shows the page from here on.
+  document.documentElement.dataset.langIn = '';
 }
 
 async function start(): Promise<void> {

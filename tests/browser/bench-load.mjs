@@ -8,8 +8,8 @@ import zlib from 'node:zlib';
 import { serve } from './server.mjs';
 import { lighthouseMedian } from './lighthouse.mjs';
 
-/** The pages of the table: the first slide and a deep link to a scene slide. */
-export const LOAD_PAGES = ['#/1', '#/35'];
+/** The pages of the table: the first slide, a deep link to a scene slide, and the first slide in English (issue 28). */
+export const LOAD_PAGES = ['#/1', '#/35', '?lang=en#/1'];
 
 /** Lighthouse's mobile screen (Moto G Power), for the element counts. */
 const PHONE = { viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true };
@@ -74,15 +74,27 @@ const ms = (x) => (Number.isFinite(x) ? `${(x / 1000).toFixed(2)} s` : '—');
 /** Issue 14's table with this run's figures; `change` holds the slide-change p95s measured by bench.mjs. */
 export function loadTable(f, change) {
   const ok = (c) => (c ? '✓' : '✗');
-  const [a, b] = LOAD_PAGES.map((h) => f.lighthouse[h]);
+  const [a, b, en] = LOAD_PAGES.map((h) => f.lighthouse[h]);
   const maxProcessed = Math.max(...Object.values(f.elements).map((e) => e.processed));
   const rows = [
     ['Lighthouse mobile performance, `#/1`', `${a.score} (runs ${a.scores.join(', ')})`, '≥ 95', a.score >= 95],
     ['same, deep link to a scene slide (`#/35`)', `${b.score} (runs ${b.scores.join(', ')})`, '≥ 90', b.score >= 90],
+    ['same, in English (`?lang=en#/1`)', `${en.score} (runs ${en.scores.join(', ')})`, '≥ 95', en.score >= 95],
     ['FCP / LCP `#/1`', `${ms(a.fcp)} / ${ms(a.lcp)}`, '≤ 1.8 s / ≤ 2.5 s', a.fcp <= 1800 && a.lcp <= 2500],
     ['FCP / LCP `#/35`', `${ms(b.fcp)} / ${ms(b.lcp)}`, '≤ 1.8 s / ≤ 2.5 s', b.fcp <= 1800 && b.lcp <= 2500],
-    ['TBT `#/1` / `#/35`', `${Math.round(a.tbt)} ms / ${Math.round(b.tbt)} ms`, '≤ 200 ms', a.tbt <= 200 && b.tbt <= 200],
-    ['CLS `#/1` / `#/35`', `${a.cls.toFixed(3)} / ${b.cls.toFixed(3)}`, '≤ 0.05', a.cls <= 0.05 && b.cls <= 0.05],
+    ['FCP / LCP `?lang=en#/1`', `${ms(en.fcp)} / ${ms(en.lcp)}`, '≤ 1.8 s / ≤ 2.5 s', en.fcp <= 1800 && en.lcp <= 2500],
+    [
+      'TBT `#/1` / `#/35` / English',
+      `${Math.round(a.tbt)} ms / ${Math.round(b.tbt)} ms / ${Math.round(en.tbt)} ms`,
+      '≤ 200 ms',
+      a.tbt <= 200 && b.tbt <= 200 && en.tbt <= 200,
+    ],
+    [
+      'CLS `#/1` / `#/35` / English',
+      `${a.cls.toFixed(3)} / ${b.cls.toFixed(3)} / ${en.cls.toFixed(3)}`,
+      '≤ 0.05',
+      a.cls <= 0.05 && b.cls <= 0.05 && en.cls <= 0.05,
+    ],
     [
       'elements style and layout process at load (of all in the document)',
       Object.entries(f.elements)

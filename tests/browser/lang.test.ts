@@ -6,6 +6,7 @@ import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import {
   allContent,
+  baseUrl,
   deckReady,
   deckUrl,
   describeBrowser,
@@ -109,6 +110,25 @@ describeBrowser('the English deck', () => {
       expect(await title(page)).toBe(en);
       expect(await hangulShown(page)).toEqual([]);
     }
+  });
+
+  test('converter.html in English: its own text, title and description, the panel, no Hangul and no Korean font', async ({ decks }) => {
+    const { page } = await decks.page();
+    const fonts: string[] = [];
+    page.on('request', (r) => {
+      if (r.url().endsWith('.woff2')) fonts.push(r.url().split('/').pop()!);
+    });
+    await page.goto(`${baseUrl()}converter.html?nosw&lang=en#form=axis-angle&value=0%2C%200%2C%201%2C%2090`, { waitUntil: 'load' });
+    await page.waitForFunction(() => document.querySelector('[data-scene="rotation-converter"]')?.getAttribute('data-ready') === 'true');
+    expect(await page.evaluate(() => [document.documentElement.lang, document.documentElement.dataset.lang])).toEqual(['en', 'en']);
+    expect(await page.locator('h1').textContent()).toBe('Rotation converter');
+    expect(await page.title()).toBe('Rotation converter — Representing orientation in 3D');
+    expect(await page.locator('meta[name="description"]').getAttribute('content')).toMatch(/^Rotation converter: /);
+    // The page is shown (the head's guard let it be laid out once in English), the panel in English too.
+    expect(await page.locator('.cv-page-header').isVisible()).toBe(true);
+    expect(await hangulShown(page)).toEqual([]);
+    await page.evaluate(() => document.fonts.ready);
+    expect(fonts.filter((f) => KOREAN_FONT.test(f))).toEqual([]);
   });
 
   test('E switches the language and keeps the slide, the step, the scene state and the ink', async ({ decks }) => {
