@@ -7,9 +7,8 @@
 // least 24 × 24 px; the reading layout reflows at 320 px and the deck fits a window zoomed to 200 %.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
 import {
-  AXE_TAGS,
+  axeSerious,
   allContent,
   currentSlide,
   describeBrowser,
@@ -64,16 +63,8 @@ async function listen(page: Page): Promise<void> {
 const said = (page: Page) => page.evaluate(() => (globalThis as unknown as { __said: string[] }).__said.slice());
 
 /** axe's serious and critical findings (light: WCAG 2.2 A/AA and best practices; dark: contrast), in `include` less `exclude`. */
-async function axeSerious(page: Page, scheme: 'light' | 'dark', include?: string, exclude?: string): Promise<string[]> {
-  const axe = new AxeBuilder({ page });
-  if (scheme === 'light') axe.withTags(AXE_TAGS);
-  else axe.withRules(['color-contrast']);
-  if (include) axe.include(include);
-  if (exclude) axe.exclude(exclude);
-  const { violations } = await axe.analyze();
-  return violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+function axeIn(page: Page, scheme: 'light' | 'dark', include?: string, exclude?: string): Promise<string[]> {
+  return axeSerious(page, { include, exclude, rules: scheme === 'dark' ? ['color-contrast'] : undefined });
 }
 
 /** Visible targets of `selector` smaller than 24 × 24 CSS px. For page.evaluate. */
@@ -247,9 +238,9 @@ describeBrowser('accessibility of the deck shell', () => {
       for (const p of [page, presenter]) await p.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
       await page.keyboard.press('?');
       await page.locator('dialog.help-dialog[open]').waitFor();
-      expect(await axeSerious(page, scheme, 'dialog.help-dialog'), `help (${scheme})`).toEqual([]);
+      expect(await axeIn(page, scheme, 'dialog.help-dialog'), `help (${scheme})`).toEqual([]);
       await page.keyboard.press('Escape');
-      expect(await axeSerious(presenter, scheme), `presenter (${scheme})`).toEqual([]);
+      expect(await axeIn(presenter, scheme), `presenter (${scheme})`).toEqual([]);
     }
     // The overview in the light theme (its dark colours are the theme's tokens, checked above and
     // by print.test.ts; a pass over the overview is slow, for it holds every slide).
@@ -257,7 +248,7 @@ describeBrowser('accessibility of the deck shell', () => {
     await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
     await page.keyboard.press('o');
     await page.locator('dialog.overview[open]').waitFor();
-    expect(await axeSerious(page, 'light', 'dialog.overview', '.overview-frame'), 'overview (light)').toEqual([]);
+    expect(await axeIn(page, 'light', 'dialog.overview', '.overview-frame'), 'overview (light)').toEqual([]);
     await page.keyboard.press('Escape');
   });
 

@@ -4,8 +4,7 @@
 // audit's inputs (issue 29) each named, with marks that agree; Korean never broken mid-word.
 import { expect } from 'vitest';
 import type { Locator, Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
-import { AXE_TAGS, currentSlide, describeBrowser, exerciseSlide, test } from './harness';
+import { axeSerious, currentSlide, describeBrowser, exerciseSlide, test } from './harness';
 import { midWordBreaks } from './measure';
 
 async function openExercise(page: Page, id: string): Promise<number> {
@@ -153,16 +152,7 @@ describeBrowser('exercise cards', () => {
       await inputs.nth(1).press('Enter');
       await card.getByRole('button', { name: '풀이 보기' }).click();
       await card.locator('.ex-solution .katex').first().waitFor();
-      const res = await new AxeBuilder({ page }).withTags(AXE_TAGS).include('[data-exercise="quat-basics"]').analyze();
-      expect(
-        res.violations.map(
-          (v) =>
-            `${v.id} (${v.impact}): ${v.nodes
-              .slice(0, 2)
-              .map((x) => x.target.join(' '))
-              .join(' | ')}`,
-        ),
-      ).toEqual([]);
+      expect(await axeSerious(page, { include: '[data-exercise="quat-basics"]', everyImpact: true })).toEqual([]);
       expect(await page.evaluate(() => document.scrollingElement!.scrollWidth - window.innerWidth)).toBeLessThanOrEqual(0);
     });
   }

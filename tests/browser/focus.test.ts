@@ -5,8 +5,7 @@
 // axe finds nothing serious in focus mode.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
-import { deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, test } from './harness';
+import { axeSerious, deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, test } from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -146,9 +145,6 @@ describeBrowser('focus a scene', () => {
     await page.keyboard.press('z');
     await expect.poll(() => page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
     await sceneSettled(page); // drawn again at its focused size
-    const res = await new AxeBuilder({ page }).include(CUR).include('.toolbar').analyze();
-    expect(
-      res.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes[0]?.target}`),
-    ).toEqual([]);
+    expect(await axeSerious(page, { include: [CUR, '.toolbar'] })).toEqual([]);
   });
 });

@@ -5,8 +5,7 @@
 // change, so the colour rule (as print.test.ts and a11y.test.ts do). One page, both themes a slide.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
-import { AXE_TAGS, allContent, deckQuiet, describeBrowser, goTo, test } from './harness';
+import { axeSerious, allContent, deckQuiet, describeBrowser, goTo, test } from './harness';
 
 const CUR = 'section[aria-current="page"]';
 const SCENE = `${CUR} .slide-scene`;
@@ -26,14 +25,8 @@ function firstSlides(): { slide: number; name: string }[] {
   return out;
 }
 
-async function findings(page: Page, scheme: Scheme): Promise<string[]> {
-  const axe = new AxeBuilder({ page }).options({ resultTypes: ['violations'] }).include(SCENE);
-  if (scheme === 'light') axe.withTags(AXE_TAGS);
-  else axe.withRules(['color-contrast']);
-  const { violations } = await axe.analyze();
-  return violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+function findings(page: Page, scheme: Scheme): Promise<string[]> {
+  return axeSerious(page, { include: SCENE, rules: scheme === 'dark' ? ['color-contrast'] : undefined });
 }
 
 describeBrowser('axe with each scene focused', () => {

@@ -3,26 +3,67 @@
 import fs from 'node:fs';
 import { describe, inject, it, test as base } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
+import axeCore from 'axe-core';
 import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
 
 export const IN_CI = process.env.CI === 'true';
 
 /**
- * The axe rules every browser test runs (`new AxeBuilder({ page }).withTags(AXE_TAGS)`): WCAG 2.0,
- * 2.1 and 2.2 at levels A and AA — target-size (2.5.8) is only run when asked for by its tag — and
- * axe's best practices, which the runs checked before the tags were named.
+ * The axe rules every browser test runs: WCAG 2.0, 2.1 and 2.2 at levels A and AA — target-size
+ * (2.5.8) is only run when asked for by its tag — and axe's best practices, which the runs checked
+ * before the tags were named.
  */
 export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'];
 
-/** axe's serious and critical findings (AXE_TAGS) in `include` (default: the whole page), one line each. */
-export async function axeSerious(page: Page, include?: string): Promise<string[]> {
-  const axe = new AxeBuilder({ page }).withTags(AXE_TAGS);
-  if (include) axe.include(include);
-  const { violations } = await axe.analyze();
-  return violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+/** What an axe pass checks: where (default: the whole page), which rules (default: AXE_TAGS') and which findings count (serious and critical). */
+export interface AxeScope {
+  readonly include?: string | readonly string[];
+  readonly exclude?: string | readonly string[];
+  /** Only these rules. */
+  readonly rules?: readonly string[];
+  /** AXE_TAGS' rules but these. */
+  readonly disable?: readonly string[];
+  /** Every finding, the moderate and minor too. */
+  readonly everyImpact?: boolean;
+}
+
+/**
+ * axe's serious and critical findings on `page` within `scope`, one line each. axe-core is put in
+ * each document once and run there directly: @axe-core/playwright's AxeBuilder injects it again on
+ * every call, which made a pass several times slower (0.8 s against 0.13 s on a scene slide).
+ */
+export async function axeSerious(page: Page, scope: AxeScope = {}): Promise<string[]> {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(axeCore.source);
+  const list = (s: string | readonly string[] | undefined) => (s === undefined ? [] : typeof s === 'string' ? [s] : [...s]);
+  const args = {
+    include: list(scope.include),
+    exclude: list(scope.exclude),
+    rules: list(scope.rules),
+    disable: list(scope.disable),
+    tags: AXE_TAGS,
+    every: !!scope.everyImpact,
+  };
+  return page.evaluate(async ({ include, exclude, rules, disable, tags, every }) => {
+    const axe = (window as unknown as { axe: typeof import('axe-core') }).axe;
+    const context = {
+      ...(include.length ? { include: include.map((sel) => [sel]) } : {}),
+      ...(exclude.length ? { exclude: exclude.map((sel) => [sel]) } : {}),
+    };
+    const { violations } = await axe.run(include.length || exclude.length ? (context as import('axe-core').ElementContext) : document, {
+      runOnly: rules.length ? { type: 'rule', values: rules } : { type: 'tag', values: tags },
+      rules: Object.fromEntries(disable.map((r) => [r, { enabled: false }])),
+      resultTypes: ['violations'],
+    });
+    return violations
+      .filter((v) => every || v.impact === 'serious' || v.impact === 'critical')
+      .map(
+        (v) =>
+          `${v.id} (${v.impact}): ${v.nodes
+            .slice(0, 4)
+            .map((n) => n.target.join(' '))
+            .join(' | ')}`,
+      );
+  }, args);
 }
 
 /** Chromium's own warnings under SwiftShader, and nothing else, are not the deck's problems. */

@@ -85,16 +85,16 @@ describeBrowser('high contrast', () => {
       expect(plain.levels.filter((l) => l.alpha > 0.95)).toEqual([]);
       expect(labels.length).toBeGreaterThan(3);
       for (const l of labels) expect(labelContrast(pixels, l.box)?.ratio, `label "${l.text}"`).toBeGreaterThanOrEqual(7);
-      expect(await axeSerious(page, CUR), 'the slide').toEqual([]);
-      expect(await axeSerious(page, 'nav.toolbar'), 'the toolbar').toEqual([]);
+      expect(await axeSerious(page, { include: CUR }), 'the slide').toEqual([]);
+      expect(await axeSerious(page, { include: 'nav.toolbar' }), 'the toolbar').toEqual([]);
     });
 
     test(`forced colours (${scheme}): axe clean, the chrome drawn in system colours, the drawing in its own`, async ({ decks }) => {
       const { page } = await decks.open('#/1', { colorScheme: scheme, forcedColors: 'active' });
       await gotoScene(page, 'rotation-2d');
       expect(await page.evaluate(() => matchMedia('(forced-colors: active)').matches)).toBe(true);
-      expect(await axeSerious(page, CUR), 'the slide').toEqual([]);
-      expect(await axeSerious(page, 'nav.toolbar'), 'the toolbar').toEqual([]);
+      expect(await axeSerious(page, { include: CUR }), 'the slide').toEqual([]);
+      expect(await axeSerious(page, { include: 'nav.toolbar' }), 'the toolbar').toEqual([]);
       // Every toolbar button shows its icon or its text.
       const buttons = page.locator('nav.toolbar button');
       await page.locator('nav.toolbar').hover();

@@ -4,8 +4,7 @@
 import fs from 'node:fs';
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
-import { describeBrowser, gotoScene, instrumentWebGL, sceneSettled, test } from './harness';
+import { axeSerious, describeBrowser, gotoScene, instrumentWebGL, sceneSettled, test } from './harness';
 import { boxOf, drag, eventAt, inkChangedAt, inkCount, inkMark, path, stampEvents, watchInk } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -56,8 +55,7 @@ describeBrowser('ink', () => {
     await drag(context, page, 'mouse', path(view.at(0.2, 0.8), view.at(0.6, 0.8)));
     await expect.poll(() => inkCount(page, CUR)).toBe(2);
     // axe, with ink and the palette on screen (the slide, the palette and the toolbar).
-    const res = await new AxeBuilder({ page }).include(CUR).include('.ink-palette').include('.toolbar').analyze();
-    expect(res.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
+    expect(await axeSerious(page, { include: [CUR, '.ink-palette', '.toolbar'] })).toEqual([]);
     await page.keyboard.press('Escape');
     expect(await page.evaluate(() => document.body.classList.contains('mode-drawing'))).toBe(false);
     expect(await page.locator('.overview').isHidden()).toBe(true);

@@ -9,9 +9,8 @@
 // focusing a handle by the figure's edge does not scroll the picture.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
 import {
-  AXE_TAGS,
+  axeSerious,
   currentSlide,
   describeBrowser,
   differingPixels,
@@ -347,12 +346,7 @@ describeBrowser('keyboard-operable scenes', () => {
       await toFigure(page);
       await page.keyboard.press('Tab'); // a handle: the handles' elements are shown
       expect((await focused(page)).cls).toBe('scene-handle');
-      const { violations } = await new AxeBuilder({ page }).withTags(AXE_TAGS).include(`${CUR} .scene-host`).analyze();
-      const serious = violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-      expect(
-        serious.map((v) => `${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`),
-        id,
-      ).toEqual([]);
+      expect(await axeSerious(page, { include: `${CUR} .scene-host` }), id).toEqual([]);
     }
     // A handle's element by the figure's corner, focused, must not scroll the picture (the figure clips, it does not scroll).
     const scrolled = await page.evaluate(() => {

@@ -3,8 +3,7 @@
 // each scene printed as a copy of its panel — and every page in English (no Hangul), axe clean.
 // (The wide window's print, in Korean with ink and both themes: print.test.ts.)
 import { expect } from 'vitest';
-import { AxeBuilder } from '@axe-core/playwright';
-import { AXE_TAGS, describeBrowser, pdfPages, slideCount, test } from './harness';
+import { axeSerious, describeBrowser, pdfPages, slideCount, test } from './harness';
 
 describeBrowser('print from a narrow window, in English', () => {
   test('a window 600 px or narrower prints one page per slide too, every page in English, axe clean', async ({ decks }) => {
@@ -39,18 +38,7 @@ describeBrowser('print from a narrow window, in English', () => {
     expect(hangul).toEqual([]);
     // axe over every page at once (each slide with every step shown). Its colour-contrast rule is left
     // to print.test.ts: the English pages are the Korean ones' elements in the same colours.
-    const { violations } = await new AxeBuilder({ page }).withTags(AXE_TAGS).disableRules(['color-contrast']).analyze();
-    expect(
-      violations
-        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-        .map(
-          (v) =>
-            `${v.id}: ${v.nodes
-              .slice(0, 4)
-              .map((x) => x.target.join(' '))
-              .join(' | ')}`,
-        ),
-    ).toEqual([]);
+    expect(await axeSerious(page, { disable: ['color-contrast'] })).toEqual([]);
     expect(problems).toEqual([]);
   });
 });

@@ -6,9 +6,8 @@
 // narrower: print-narrow.test.ts.)
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
 import {
-  AXE_TAGS,
+  axeSerious,
   deckReady,
   deckUrl,
   describeBrowser,
@@ -102,17 +101,6 @@ function firstDifference(a: string, b: string): string {
   while (i < a.length && a[i] === b[i]) i++;
   return `at ${i}: «${a.slice(Math.max(0, i - 20), i + 40)}» ≠ «${b.slice(Math.max(0, i - 20), i + 40)}»`;
 }
-
-const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[], where: string) =>
-  violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map(
-      (v) =>
-        `${where} ${v.id} (${v.impact}): ${v.nodes
-          .slice(0, 4)
-          .map((x) => x.target.join(' '))
-          .join(' | ')}`,
-    );
 
 interface Printed {
   /** The print layout, ready. */
@@ -276,9 +264,7 @@ describeBrowser('print', () => {
       await print.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
       expect(await print.evaluate(() => document.documentElement.lang)).toBe('ko');
       // The printed readouts included: their colour-coded numbers are the colours' text shades (4.5:1).
-      const axe = new AxeBuilder({ page: print }).withTags(AXE_TAGS);
-      if (scheme === 'dark') axe.withRules(['color-contrast']);
-      expect(serious((await axe.analyze()).violations, scheme)).toEqual([]);
+      expect(await axeSerious(print, { rules: scheme === 'dark' ? ['color-contrast'] : undefined }), scheme).toEqual([]);
     });
 
   test('the deck and its print layout logged no problem', ({ printed: { problems } }) => {

@@ -1,19 +1,20 @@
-// Every slide, as a student's link opens it (#/N in a fresh document) at 1280×720, walked once
-// for several checks: it loads clean (console, requests) with its scene ready and drawn; it fits
-// its frame without being shrunk below the projector sizes (20 px body, 16 px text); its scene
-// panel is readable from the back row (16 px, nothing scrolled or cut off), focused too; its
-// readout's results are in view; and axe finds nothing serious in the first panel of each scene.
-// Two pages walk the deck's slides between them, side by side.
+// Every slide at 1280×720, walked once for several checks: it shows clean (console, requests) with
+// its scene ready and drawn; it fits its frame without being shrunk below the projector sizes
+// (20 px body, 16 px text); its scene panel is readable from the back row (16 px, nothing scrolled
+// or cut off), focused too; its readout's results are in view; and axe finds nothing serious in
+// the first panel of each scene. Two pages walk the deck's slides between them, side by side, each
+// moving slide to slide in the deck as a class does; the first slide of each chapter and of each
+// scene is opened instead as a student's link opens it (#/N in a fresh document).
 import { expect } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { AxeBuilder } from '@axe-core/playwright';
 import {
-  AXE_TAGS,
+  axeSerious,
   deckReady,
   deckUrl,
   describeBrowser,
   pixelSpread,
   sceneSettled,
+  sceneSlides,
   slideCount,
   slideReady,
   watch,
@@ -75,23 +76,17 @@ interface SlideVisit {
 
 interface Walk {
   readonly count: number;
+  /** How many slides were opened as a link (#/N in a fresh document). */
+  readonly fresh: number;
   readonly scale: string;
   readonly visits: SlideVisit[];
 }
 
-const serious = (violations: { id: string; impact?: string | null; nodes: { target: unknown[] }[] }[]) =>
-  violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map(
-      (v) =>
-        `${v.id} (${v.impact}): ${v.nodes
-          .slice(0, 4)
-          .map((x) => x.target.join(' '))
-          .join(' | ')}`,
-    );
-
-/** Opens slide `n` in a fresh document and looks at it; `axeScenes` holds the scene ids already checked by axe. */
-async function visit(page: Page, problems: string[], n: number, axeScenes: Set<string>): Promise<SlideVisit> {
+/**
+ * Goes to slide `n` (in a fresh document when `fresh`, else in the deck) and looks at it;
+ * `axeScenes` holds the scene ids already checked by axe.
+ */
+async function visit(page: Page, problems: string[], n: number, fresh: boolean, axeScenes: Set<string>): Promise<SlideVisit> {
   problems.length = 0;
   // Requests still in flight (a pre-warmed scene's chunk) must finish before the slide is left, or
   // leaving would abort them and count as failures a student never sees.
@@ -101,9 +96,11 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   page.on('request', add);
   page.on('requestfinished', done);
   page.on('requestfailed', done);
-  await page.goto('about:blank');
-  await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
-  await deckReady(page);
+  if (fresh) {
+    await page.goto('about:blank');
+    await page.goto(deckUrl(`#/${n}`), { waitUntil: 'load' });
+    await deckReady(page);
+  } else await page.evaluate((h) => (location.hash = h), `#/${n}`);
   await slideReady(page, n).catch(() => undefined); // a scene that never draws is a finding below, not a timeout
   // An exercise card mounts asynchronously; the readouts are throttled; the fonts come on demand.
   await page.waitForFunction(() =>
@@ -148,7 +145,7 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
     readout = await page.evaluate(readoutCut);
     if (!axeScenes.has(id)) {
       axeScenes.add(id);
-      axe = serious((await new AxeBuilder({ page }).withTags(AXE_TAGS).include(CUR).analyze()).violations);
+      axe = await axeSerious(page, { include: CUR });
     }
     // Focused (Z), the same panel larger: still nothing under the limit, nothing cut off.
     const width = () => page.evaluate((c) => document.querySelector<HTMLCanvasElement>(`${c} .scene-canvas`)?.width ?? 0, CUR);
@@ -199,15 +196,20 @@ async function visit(page: Page, problems: string[], n: number, axeScenes: Set<s
   };
 }
 
-/** Walks slides `numbers` in one page of its own. */
-async function walkSlides(browser: Browser, numbers: readonly number[], axeScenes: Set<string>): Promise<SlideVisit[]> {
+/** Walks slides `numbers` in one page of its own, opening those in `fresh` (and the first) in a fresh document. */
+async function walkSlides(
+  browser: Browser,
+  numbers: readonly number[],
+  fresh: ReadonlySet<number>,
+  axeScenes: Set<string>,
+): Promise<SlideVisit[]> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   try {
     const page = await context.newPage();
     const problems: string[] = [];
     watch(page, problems);
     const visits: SlideVisit[] = [];
-    for (const n of numbers) visits.push(await visit(page, problems, n, axeScenes));
+    for (const n of numbers) visits.push(await visit(page, problems, n, !visits.length || fresh.has(n), axeScenes));
     return visits;
   } finally {
     await context.close();
@@ -223,6 +225,17 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }): Promise
   const count = await slideCount(page);
   // One logical frame: at this window size the stage is not scaled.
   const scale = await page.evaluate(() => getComputedStyle(document.documentElement).getPropertyValue('--slide-scale').trim());
+  // Opened as a link: the first slide of each chapter (its content chunk) and of each scene.
+  const chapterFirsts = await page.evaluate(() => {
+    const firsts = new Map<string, number>();
+    for (const s of Array.from(document.querySelectorAll('section[data-slide]')))
+      if (!firsts.has(s.getAttribute('data-chapter') ?? ''))
+        firsts.set(s.getAttribute('data-chapter') ?? '', Number(s.getAttribute('data-slide')));
+    return [...firsts.values()];
+  });
+  const sceneFirsts = new Map<string, number>();
+  for (const { slide, id } of await sceneSlides(page)) if (!sceneFirsts.has(id)) sceneFirsts.set(id, slide);
+  const fresh = new Set([...chapterFirsts, ...sceneFirsts.values()]);
   await context.close();
   const all = Array.from({ length: count }, (_, i) => i + 1);
   const axeScenes = new Set<string>();
@@ -231,18 +244,20 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }): Promise
       walkSlides(
         browser,
         all.filter((n) => n % 2 === h),
+        fresh,
         axeScenes,
       ),
     ),
   );
-  return { count, scale, visits: halves.flat().sort((a, b) => a.slide - b.slide) };
+  return { count, scale, fresh: fresh.size, visits: halves.flat().sort((a, b) => a.slide - b.slide) };
 });
 
 const fmt = (v: number) => (Number.isFinite(v) ? v.toFixed(1).padStart(5) : '    –');
 
-describeBrowser('every slide, deep-linked', () => {
-  test('loads each #/N clean, with its scene ready and not blank', ({ walk }) => {
+describeBrowser('every slide', () => {
+  test('shows each slide clean, with its scene ready and not blank; each chapter and scene opened as a link (#/N) too', ({ walk }) => {
     expect(walk.count).toBeGreaterThan(50);
+    expect(walk.fresh).toBeGreaterThan(20);
     const failures = walk.visits.flatMap((v) => [
       ...(v.shown !== v.slide ? [`#/${v.slide}: shows slide ${v.shown}`] : []),
       ...(v.scene && !v.scene.ready ? [`#/${v.slide}: scene ${v.scene.id} never drew a frame`] : []),
