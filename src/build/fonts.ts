@@ -148,8 +148,9 @@ export function fontPreload(first: readonly string[], english: readonly string[]
       // The fonts this window's first slide is drawn with come with the page (src/build/fonts.ts).
       (function (first, english, deep) {
         var n = Number((/^#\\/(\\d+)/.exec(location.hash) || [])[1]);
-        var hrefs = document.documentElement.dataset.lang === 'en' ? english : first.slice();
-        if (hrefs !== english && n > ${FIRST_SCREEN_SLIDES})
+        var inEnglish = document.documentElement.dataset.lang === 'en';
+        var hrefs = (inEnglish ? english : first).slice();
+        if (!inEnglish && n > ${FIRST_SCREEN_SLIDES})
           for (var href in deep) if (deep[href][n - 1] === '1') hrefs.push(href);
         hrefs.forEach(function (href) {
           var l = document.createElement('link');
