@@ -112,6 +112,30 @@ describeBrowser('the English deck', () => {
     }
   });
 
+  test('a phone opening the English link reads its first chapter before any touch, as in Korean', async ({ decks }) => {
+    const phone = { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2 } as const;
+    for (const query of ['?lang=en', '?lang=ko']) {
+      const { page, context } = await decks.open('#/1', { query, ...phone });
+      await slideReady(page, 1);
+      // Slides 1–4 (the first chapter) have their text in the reading layout, no input yet; slide 3 is on the first screen.
+      const shown = await page.evaluate(() =>
+        [1, 2, 3, 4].map((n) => {
+          const body = document.querySelector(`section[data-slide="${n}"] > .slide-body`);
+          return body ? (body.querySelector('h1, h2')?.textContent ?? '').trim() : '';
+        }),
+      );
+      expect(
+        shown.filter((t) => !t),
+        query,
+      ).toEqual([]);
+      if (query === '?lang=en') expect(shown.filter((t) => HANGUL.test(t))).toEqual([]);
+      expect(await page.evaluate(() => document.querySelector('section[data-slide="3"]')!.getBoundingClientRect().top < innerHeight)).toBe(
+        true,
+      );
+      await context.close();
+    }
+  });
+
   test('converter.html in English: its own text, title and description, the panel, no Hangul and no Korean font', async ({ decks }) => {
     const { page } = await decks.page();
     const fonts: string[] = [];
