@@ -5,7 +5,7 @@
 // axe finds nothing serious in focus mode.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { axeSerious, deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, test } from './harness';
+import { axeSerious, deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, slideReady, test } from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -105,6 +105,31 @@ describeBrowser('focus a scene', () => {
     await page.evaluate(() => (location.hash = '#/2'));
     await page.keyboard.press('z');
     expect(await page.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(false);
+  });
+
+  test("a scene focused before the windows' session is in stays focused when it comes, and the presenter window sees it", async ({
+    decks,
+  }) => {
+    const { page } = await decks.page({ viewport: { width: 1280, height: 720 } });
+    // The session's code (src/deck/session.ts, loaded after start) held back until Z is pressed.
+    let release = () => {};
+    const held = new Promise<void>((r) => (release = r));
+    await page.route(/\/session-[^/]*\.js$/, async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.goto(deckUrl('#/14'), { waitUntil: 'load' });
+    await slideReady(page, 14);
+    await page.keyboard.press('z');
+    const focused = () => page.evaluate(() => document.body.classList.contains('mode-focus'));
+    expect(await focused()).toBe(true);
+    const loaded = page.waitForResponse(/\/session-[^/]*\.js$/);
+    release();
+    await loaded;
+    // The presenter window, opened now, is told of the focus (the session carries it); the window keeps it.
+    const { presenter } = await decks.openPresenter(page);
+    await expect.poll(() => presenter.evaluate(() => document.body.classList.contains('mode-focus'))).toBe(true);
+    expect(await focused()).toBe(true);
   });
 
   test('the presenter window follows: its preview shows the focused scene filling the slide, and its Z toggles it', async ({ decks }) => {

@@ -4,7 +4,7 @@
 // 16:9 page; a phone's reading layout has no frame; the overview's thumbnails take the frame's shape.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { describeBrowser, imagePixels, differingPixels, sceneSettled, test } from './harness';
+import { describeBrowser, imagePixels, differingPixels, sceneSettled, slideReady, test } from './harness';
 
 const CUR = 'section[aria-current="page"]';
 
@@ -68,6 +68,7 @@ describeBrowser('the slide frame: 16:9 or 4:3', () => {
     decks,
   }) => {
     const { page } = await decks.open('#/14', { viewport: { width: 1024, height: 768 } });
+    await slideReady(page, 14); // its scene mounted (settled alone may come before the mount under load)
     await sceneSettled(page);
     const boxes = () =>
       page.evaluate((cur) => {

@@ -4,7 +4,7 @@
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import jsQR from 'jsqr';
-import { describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, test } from './harness';
+import { deckReady, deckUrl, describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, test } from './harness';
 import { boxOf, drag, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -37,6 +37,24 @@ const meanLuminance = async (page: Page, clip: { x: number; y: number; width: nu
   luminance(await imagePixels(page, await page.screenshot({ clip }))).mean;
 
 describeBrowser('laser pointer and spotlight', () => {
+  test("a laser turned on before the windows' session is in reaches the presenter window once it is", async ({ decks }) => {
+    const { page } = await decks.page({ viewport: { width: 1280, height: 720 } });
+    // The session's code (src/deck/session.ts, loaded after start) held back until the laser is on.
+    let release = () => {};
+    const held = new Promise<void>((r) => (release = r));
+    await page.route(/\/session-[^/]*\.js$/, async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.goto(deckUrl('#/4'), { waitUntil: 'load' });
+    await deckReady(page);
+    await page.keyboard.press('l');
+    expect(await page.locator('.toolbar [data-action="laser"]').getAttribute('aria-pressed')).toBe('true');
+    release();
+    const { presenter } = await decks.openPresenter(page);
+    await presenter.locator('.toolbar [data-action="laser"][aria-pressed="true"]').waitFor({ timeout: 10_000 });
+  });
+
   test('L: a dot with a fading trail follows the mouse, and the mouse over the presenter preview moves it to the same spot', async ({
     decks,
   }) => {

@@ -74,7 +74,9 @@ export class FocusController {
       sync.withSession(({ stage }) => {
         this.stage = stage;
         stage.observe(this.onStage);
-        this.follow();
+        // A scene focused before the session was in stays focused, and is shared, unless the lecture already has one.
+        if (this.on && !stage.get(STAGE.focus)) this.publish();
+        else this.follow();
         return () => stage.unobserve(this.onStage);
       }),
     ];

@@ -92,6 +92,8 @@ export class PointerController {
       sync.withSession(({ provider: { awareness } }) => {
         this.awareness = awareness;
         awareness.on('change', this.onAwareness);
+        // A laser turned on (or the spotlight held) before the session was in: the other windows learn it now.
+        if (this.state.laser || this.held.here) this.publish();
         this.receive();
         return () => awareness.off('change', this.onAwareness);
       }),
