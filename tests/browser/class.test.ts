@@ -29,8 +29,8 @@ async function openClass(decks: Decks, relay: ChildRelay, hash = '#/3'): Promise
 }
 
 /** A student's device opening the link (its own browser profile), following once connected. */
-async function join(decks: Decks, link: string, phone = false, problemsExpected = false): Promise<Page> {
-  return (await joinWatched(decks, link, phone, problemsExpected)).page;
+async function join(decks: Decks, link: string, phone = false, problemsExpected = false, lang = ''): Promise<Page> {
+  return (await joinWatched(decks, link, phone, problemsExpected, lang)).page;
 }
 
 async function joinWatched(
@@ -38,6 +38,8 @@ async function joinWatched(
   link: string,
   phone = false,
   problemsExpected = false,
+  /** The device's own language (`?lang=en` on its first visit): the link carries none. */
+  lang = '',
 ): Promise<{ page: Page; problems: string[] }> {
   const { page, problems } = await decks.page({
     problemsExpected,
@@ -45,6 +47,7 @@ async function joinWatched(
   });
   const url = new URL(link);
   url.searchParams.set('nosw', '');
+  if (lang) url.searchParams.set('lang', lang);
   await page.goto(url.href, { waitUntil: 'load' });
   await deckReady(page);
   await page
@@ -86,8 +89,12 @@ describeBrowser('the class link', () => {
       await teacher.keyboard.press('d');
       await expect.poll(() => inkCount(teacher, CUR), { timeout: 10_000 }).toBe(1);
       await expect.poll(() => inkCount(a, CUR), { timeout: 10_000 }).toBe(1);
-      const b = await join(decks, link, true);
+      // (An exchange student's phone, in English: the lecture's slide, in the phone's own language.)
+      const b = await join(decks, link, true, false, 'en');
       expect(await currentSlide(b)).toBe(4);
+      expect(await b.evaluate(() => document.documentElement.lang)).toBe('en');
+      expect(await b.locator(`${CUR} h1, ${CUR} h2`).first().textContent()).not.toMatch(/[\uac00-\ud7a3]/);
+      expect(await teacher.evaluate(() => document.documentElement.lang)).toBe('ko');
       await expect.poll(() => inkCount(b, CUR), { timeout: 10_000 }).toBe(1);
       await expect.poll(() => countOf(teacher)).toBe(2);
       // The phone scrolled to the slide it follows.
