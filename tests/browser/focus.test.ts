@@ -5,7 +5,18 @@
 // axe finds nothing serious in focus mode.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { axeSerious, deckUrl, describeBrowser, gotoScene, pixelSpread, sceneSettled, slideReady, test } from './harness';
+import {
+  axeSerious,
+  deckUrl,
+  describeBrowser,
+  gotoScene,
+  holdSession,
+  pixelSpread,
+  sceneSettled,
+  SESSION_CHUNK,
+  slideReady,
+  test,
+} from './harness';
 import { boxOf, drag, inkCount, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -111,19 +122,13 @@ describeBrowser('focus a scene', () => {
     decks,
   }) => {
     const { page } = await decks.page({ viewport: { width: 1280, height: 720 } });
-    // The session's code (src/deck/session.ts, loaded after start) held back until Z is pressed.
-    let release = () => {};
-    const held = new Promise<void>((r) => (release = r));
-    await page.route(/\/session-[^/]*\.js$/, async (route) => {
-      await held;
-      await route.continue();
-    });
+    const release = await holdSession(page); // until Z is pressed
     await page.goto(deckUrl('#/14'), { waitUntil: 'load' });
     await slideReady(page, 14);
     await page.keyboard.press('z');
     const focused = () => page.evaluate(() => document.body.classList.contains('mode-focus'));
     expect(await focused()).toBe(true);
-    const loaded = page.waitForResponse(/\/session-[^/]*\.js$/);
+    const loaded = page.waitForResponse(SESSION_CHUNK);
     release();
     await loaded;
     // The presenter window, opened now, is told of the focus (the session carries it); the window keeps it.

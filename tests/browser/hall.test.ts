@@ -4,7 +4,7 @@
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import jsQR from 'jsqr';
-import { deckReady, deckUrl, describeBrowser, gotoScene, imagePixels, instrumentWebGL, luminance, test } from './harness';
+import { deckReady, deckUrl, describeBrowser, gotoScene, holdSession, imagePixels, instrumentWebGL, luminance, test } from './harness';
 import { boxOf, drag, path } from './pointer-input';
 
 const CUR = 'section[aria-current="page"]';
@@ -39,13 +39,7 @@ const meanLuminance = async (page: Page, clip: { x: number; y: number; width: nu
 describeBrowser('laser pointer and spotlight', () => {
   test("a laser turned on before the windows' session is in reaches the presenter window once it is", async ({ decks }) => {
     const { page } = await decks.page({ viewport: { width: 1280, height: 720 } });
-    // The session's code (src/deck/session.ts, loaded after start) held back until the laser is on.
-    let release = () => {};
-    const held = new Promise<void>((r) => (release = r));
-    await page.route(/\/session-[^/]*\.js$/, async (route) => {
-      await held;
-      await route.continue();
-    });
+    const release = await holdSession(page); // until the laser is on
     await page.goto(deckUrl('#/4'), { waitUntil: 'load' });
     await deckReady(page);
     await page.keyboard.press('l');

@@ -159,6 +159,23 @@ export async function deckReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.body.classList.contains('mode-ready') || document.body.classList.contains('mode-presenter'));
 }
 
+/**
+ * Holds back the windows' session code (src/deck/session.ts, which the deck loads after start) in
+ * `page`, so a test can act before the session is in; resolves to the function that lets it load.
+ */
+export async function holdSession(page: Page): Promise<() => void> {
+  let release = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  await page.route(SESSION_CHUNK, async (route) => {
+    await held;
+    await route.continue();
+  });
+  return release;
+}
+
+/** The session code's file in the build. */
+export const SESSION_CHUNK = /\/session-[^/]*\.js$/;
+
 /** Waits until slide `n` is current, its content is in and its scene (if any) has drawn its first frame. */
 export async function slideReady(page: Page, n: number, timeout = 30_000): Promise<void> {
   await page.waitForFunction(
