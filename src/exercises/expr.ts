@@ -113,6 +113,17 @@ const FUNCTIONS: ReadonlyMap<string, Fn> = new Map<string, Fn>([
 /** Functions whose result is an angle in degrees. */
 const RETURNS_DEGREES: ReadonlySet<string> = new Set(['asin', 'acos', 'atan', 'arcsin', 'arccos', 'arctan']);
 
+/** The error for a token where an expression has ended: a number needs an operator before it, anything else cannot come there. */
+function unexpected(t: Token): ExprError {
+  if (t.kind === 'num')
+    return new ExprError(
+      'syntax',
+      tr('숫자 사이에 연산자가 필요합니다 (예: 2*3)', 'An operator is needed between numbers (e.g. 2*3)'),
+      t.pos,
+    );
+  return new ExprError('syntax', tr(`여기서 '${t.text}' 는 올 수 없습니다`, `'${t.text}' cannot come here`), t.pos);
+}
+
 class Parser {
   private i = 0;
   private depth = 0;
@@ -151,15 +162,7 @@ class Parser {
     const v = this.expr();
     const t = this.peek();
     if (t.kind === 'rparen') throw new ExprError('parens', tr("여는 괄호 '(' 없이 ')' 가 있습니다", "')' without an opening '('"), t.pos);
-    if (t.kind !== 'end') {
-      if (t.kind === 'num')
-        throw new ExprError(
-          'syntax',
-          tr('숫자 사이에 연산자가 필요합니다 (예: 2*3)', 'An operator is needed between numbers (e.g. 2*3)'),
-          t.pos,
-        );
-      throw new ExprError('syntax', tr(`여기서 '${t.text}' 는 올 수 없습니다`, `'${t.text}' cannot come here`), t.pos);
-    }
+    if (t.kind !== 'end') throw unexpected(t);
     return v;
   }
 
@@ -280,13 +283,7 @@ class Parser {
         const close = this.next();
         if (close.kind !== 'rparen') {
           if (close.kind === 'end') throw new ExprError('parens', tr("닫는 괄호 ')' 가 없습니다", "The closing ')' is missing"), t.pos);
-          if (close.kind === 'num')
-            throw new ExprError(
-              'syntax',
-              tr('숫자 사이에 연산자가 필요합니다 (예: 2*3)', 'An operator is needed between numbers (e.g. 2*3)'),
-              close.pos,
-            );
-          throw new ExprError('syntax', tr(`여기서 '${close.text}' 는 올 수 없습니다`, `'${close.text}' cannot come here`), close.pos);
+          throw unexpected(close);
         }
         return v;
       }
