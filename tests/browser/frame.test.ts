@@ -26,6 +26,7 @@ const settle = (page: Page) => page.evaluate(() => new Promise((r) => requestAni
 describeBrowser('the slide frame: 16:9 or 4:3', () => {
   test('a 4:3 window lays the slide out in 1024×768 at full size; back at 16:9 the slide is what it was', async ({ decks }) => {
     const { page } = await decks.open('#/45');
+    await slideReady(page, 45);
     await sceneSettled(page);
     expect(await frame(page)).toMatchObject({ frame: 'wide', box: { w: 1280, h: 720 }, layout: { w: 1280, h: 720 } });
     const before = await imagePixels(page, await page.locator(CUR).screenshot());
@@ -51,6 +52,8 @@ describeBrowser('the slide frame: 16:9 or 4:3', () => {
 
   test('a dense slide is measured again for the 4:3 frame: its text fits there without shrinking below 20 px', async ({ decks }) => {
     const { page } = await decks.open('#/45', { viewport: { width: 1024, height: 768 } });
+    await slideReady(page, 45); // its content in (a deep link's chunk may come after the deck is ready)
+    await settle(page);
     const sizes = await page.evaluate((cur) => {
       const s = document.querySelector<HTMLElement>(cur)!;
       const text = s.querySelector<HTMLElement>('.slide-text')!;
