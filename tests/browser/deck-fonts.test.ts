@@ -88,7 +88,10 @@ describeBrowser('the deck’s own text fonts', () => {
       // subset of the deck's characters lacks, so with it the same outlines may fall a pixel apart
       // (as they did from fontsource's slices). Without it the page shows whether the outlines,
       // advances and kerning are the full fonts'.
-      const browser = await decks.launch([], { FONTCONFIG_FILE: fileURLToPath(new URL('./unhinted-fonts.conf', import.meta.url)) });
+      // The headless shell takes its hinting from its flag (the last one given wins), the browser from fontconfig.
+      const browser = await decks.launch(['--font-render-hinting=none'], {
+        FONTCONFIG_FILE: fileURLToPath(new URL('./unhinted-fonts.conf', import.meta.url)),
+      });
       const mine = await render(decks, hash, { ...options, browser });
       const whole = await render(decks, hash, { ...options, browser }, true);
       expect(mine.fonts.some((f) => own.test(f))).toBe(true);

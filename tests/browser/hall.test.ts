@@ -296,7 +296,9 @@ describeBrowser('QR code and presenting aids', () => {
         return s;
       };
     };
-    const { page, context } = await decks.open('#/4', { init: countLocks });
+    // A browser grants a screen wake lock to a visible page without asking; the headless shell has no
+    // screen and refuses it unless told.
+    const { page, context } = await decks.open('#/4', { init: countLocks, permissions: ['screen-wake-lock'] });
     const locks = (p: Page) => p.evaluate(() => (window as unknown as { __locks: number }).__locks);
     expect(await locks(page)).toBe(0);
     await page.keyboard.press('f');

@@ -4,7 +4,7 @@ import fs from 'node:fs';
 import { describe, inject, it, test as base } from 'vitest';
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page, type Request } from 'playwright-core';
 import axeCore from 'axe-core';
-import { CHROMIUM_FLAGS, CHROMIUM_PATH as CHROMIUM } from './chromium.mjs';
+import { CHROMIUM_FLAGS, HEADLESS_SHELL_PATH } from './chromium.mjs';
 
 export const IN_CI = process.env.CI === 'true';
 
@@ -71,25 +71,32 @@ const BROWSER_NOISE = /^\[?.*GL Driver Message .*GPU stall due to ReadPixels/;
 
 /** `describe` when Chromium is here; otherwise a skip that says why — and a failure in CI. */
 export function describeBrowser(name: string, fn: () => void): void {
-  if (fs.existsSync(CHROMIUM)) {
+  if (fs.existsSync(HEADLESS_SHELL_PATH)) {
     describe(name, fn);
     return;
   }
   if (IN_CI) {
     describe(name, () => {
       it('needs Chromium', () => {
-        throw new Error(`Chromium not found at ${CHROMIUM}: install it (apt-get install -y chromium); CI=true makes this a failure`);
+        throw new Error(
+          `Chromium's headless shell not found at ${HEADLESS_SHELL_PATH}: install it (apt-get install -y chromium-headless-shell); CI=true makes this a failure`,
+        );
       });
     });
     return;
   }
-  console.warn(`[browser tests] SKIPPED "${name}": Chromium not found at ${CHROMIUM} (apt-get install -y chromium)`);
+  console.warn(
+    `[browser tests] SKIPPED "${name}": Chromium's headless shell not found at ${HEADLESS_SHELL_PATH} (apt-get install -y chromium-headless-shell)`,
+  );
   describe.skip(name, fn);
 }
 
-/** Launches Chromium headless with the project's flags (and a fresh profile, as playwright does), and `env` added to its environment. */
-export function launch(extraArgs: string[] = [], env: Record<string, string> = {}): Promise<Browser> {
-  return chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_FLAGS, ...extraArgs], env: { ...process.env, ...env } });
+/**
+ * Launches Chromium's headless shell (or the browser at `executablePath`) with the project's flags
+ * (and a fresh profile, as playwright does), and `env` added to its environment.
+ */
+export function launch(extraArgs: string[] = [], env: Record<string, string> = {}, executablePath = HEADLESS_SHELL_PATH): Promise<Browser> {
+  return chromium.launch({ executablePath, args: [...CHROMIUM_FLAGS, ...extraArgs], env: { ...process.env, ...env } });
 }
 
 /** The deck's URL under its sub-path, e.g. http://127.0.0.1:PORT/course/orientation/. */
