@@ -1,13 +1,28 @@
+import fs from 'node:fs';
 import { defineConfig } from 'vitest/config';
 
 // Unit tests run in Node; the real-browser suite (tests/browser) has its own config.
+const UNIT = ['tests/**/*.test.ts'];
+const NOT_UNIT = ['tests/browser/**', 'node_modules/**'];
+
+// Test files that mock modules, stub globals or load modules afresh need a module cache of their
+// own (a module an earlier file loaded would keep its real import). The others share one per
+// worker: a fresh one per file cost more than half the run here (63 s against 35 s).
+const OWN_MODULES = /\bvi\.(mock|doMock|stubGlobal|stubEnv|resetModules)\(|\bsetLangForTests\(/;
+const isolated = fs
+  .readdirSync('tests', { recursive: true, encoding: 'utf8' })
+  .map((f) => `tests/${f}`)
+  .filter((f) => f.endsWith('.test.ts') && !f.startsWith('tests/browser/') && OWN_MODULES.test(fs.readFileSync(f, 'utf8')));
+
 export default defineConfig({
   test: {
-    include: ['tests/**/*.test.ts'],
-    exclude: ['tests/browser/**', 'node_modules/**'],
     environment: 'node',
     // Property tests and whole-deck builds take a few seconds alone; more on a busy shared machine.
     testTimeout: 30_000,
     benchmark: { include: ['tests/**/*.bench.ts'] },
+    projects: [
+      { extends: true, test: { name: 'unit', include: UNIT, exclude: [...NOT_UNIT, ...isolated], isolate: false } },
+      { extends: true, test: { name: 'unit (own modules)', include: isolated, exclude: NOT_UNIT } },
+    ],
   },
 });
