@@ -13,13 +13,17 @@ const DESKTOP: BrowserContextOptions = { viewport: { width: 1280, height: 720 } 
 const TALL: BrowserContextOptions = { viewport: { width: 1024, height: 768 } };
 const PHONE: BrowserContextOptions = { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2 };
 
-/** Every element of the current slide (its section on a phone) with its box, rounded to 1/64 px as layout is. */
+/**
+ * Every element of the current slide (its section on a phone) with its box relative to the slide's,
+ * rounded to 1/64 px as layout is (a phone's scroll position may differ by a fraction of a pixel).
+ */
 function boxes(cur: string): string[] {
   const root = document.querySelector(cur) ?? document.querySelector('section[data-slide]')!;
+  const o = root.getBoundingClientRect();
+  const q = (v: number) => Math.round(v * 64) / 64;
   return [root, ...Array.from(root.querySelectorAll('*'))].map((el) => {
     const r = el.getBoundingClientRect();
-    const q = (v: number) => Math.round(v * 64) / 64;
-    return `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''} ${q(r.x)},${q(r.y)} ${q(r.width)}×${q(r.height)}`;
+    return `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''} ${q(r.x - o.x)},${q(r.y - o.y)} ${q(r.width)}×${q(r.height)}`;
   });
 }
 
@@ -31,6 +35,14 @@ async function look(decks: Decks, browser: Browser, hash: string, options: Brows
     return !!document.querySelector(`${cur} > .slide-body`) && (!host || host.getAttribute('data-ready') === 'true');
   }, CUR);
   await sceneSettled(page);
+  // The same scroll position in both (a phone scrolls to the slide, to a fraction of a pixel that may differ).
+  await page.evaluate((cur) => {
+    const top = document.querySelector(cur)!.getBoundingClientRect().top;
+    window.scrollTo(0, Math.round(window.scrollY + top));
+  }, CUR);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // The toolbar over the slide fades on its own clock: not the slide, left out (as deck-fonts.test.ts does).
+  await page.addStyleTag({ content: '.toolbar { visibility: hidden; }' });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const layout = await page.evaluate(boxes, CUR);
   const shot = await imagePixels(page, await page.locator(CUR).first().screenshot());
