@@ -1,5 +1,5 @@
 // Contrast measured from a screenshot's pixels, as a person sees the canvas (pure: used by
-// canvas-contrast.test.ts and high-contrast.test.ts on a scene viewport's pixels, and unit-tested
+// scene-walk.test.ts and high-contrast.test.ts on a scene viewport's pixels, and unit-tested
 // on drawn pictures in tests/scenes/pixel-contrast.test.ts).
 //
 // - labelContrast: a label's text as drawn (the pixels inside its box farthest from the background)

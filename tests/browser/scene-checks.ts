@@ -1,7 +1,11 @@
 // What the scene checks look at on the current slide, shared by the walk through every scene
-// (scene-walk.test.ts) and the tests of one scene: its labels' collisions and its text's math.
+// (scene-walk.test.ts) and the tests of one scene: its labels' collisions, its text's math, its
+// description, and the contrast of its canvas's pixels.
 import type { Page } from 'playwright-core';
+import { PALETTE } from '../../src/scenes/kit/constants';
 import { sceneSettled } from './harness';
+import { hexRgb, inkContrast, labelContrast, rgbHex, type Box as PixelBox, type Ink } from './contrast';
+import { decodePng } from './png';
 
 /** Plain-text math: a root sign, a combining overline (U+0305), a caret, an ASCII underscore. */
 export const PLAIN_MATH = /√|\u0305|\^|_/;
@@ -116,4 +120,75 @@ export function sceneDescription(): { description: string; live: string; polite:
     polite: live?.getAttribute('aria-live') === 'polite',
     describedBy: !!text?.id && refs.includes(text.id),
   };
+}
+
+/** Labels are 17 px bold, the plots' text 16 px: not "large text", so 4.5:1; the palette's lines 3:1 (WCAG 1.4.11). */
+export const TEXT_MIN = 4.5;
+export const LINE_MIN = 3;
+const INKS: readonly Ink[] = Object.entries(PALETTE).map(([name, hex]) => ({ name, color: hexRgb(hex) }));
+
+/** What a walk found on the canvases in one theme: the ratios under the limits, and the worst label and line seen (and where). */
+export interface CanvasContrast {
+  readonly findings: string[];
+  label: { ratio: number; at: string };
+  line: { ratio: number; at: string };
+}
+
+export const noContrastYet = (): CanvasContrast => ({
+  findings: [],
+  label: { ratio: Infinity, at: '' },
+  line: { ratio: Infinity, at: '' },
+});
+
+/** The viewport's rectangle, its labels' boxes and the buttons over the drawing, in viewport px. For page.evaluate. */
+function viewportLayout() {
+  const vp = document.querySelector<HTMLElement>('section[aria-current="page"] .scene-viewport')!;
+  const v = vp.getBoundingClientRect();
+  const inside = (r: DOMRect) => r.width > 0 && r.right > v.left && r.left < v.right && r.bottom > v.top && r.top < v.bottom;
+  const box = (r: DOMRect) => ({
+    x: Math.round(r.left - v.left),
+    y: Math.round(r.top - v.top),
+    w: Math.round(r.width),
+    h: Math.round(r.height),
+  });
+  const shown = (el: Element) => el.checkVisibility({ opacityProperty: true, visibilityProperty: true });
+  const labels = Array.from(vp.querySelectorAll('.scene-label, svg text'))
+    .filter((el) => el.textContent?.trim() && shown(el) && inside(el.getBoundingClientRect()))
+    .map((el) => ({ text: el.textContent!.trim(), box: box(el.getBoundingClientRect()) }));
+  const other = Array.from(vp.querySelectorAll('button'))
+    .filter((el) => shown(el) && inside(el.getBoundingClientRect()))
+    .map((el) => box(el.getBoundingClientRect()));
+  return { clip: { x: v.left, y: v.top, width: v.width, height: v.height }, labels, other };
+}
+
+const grow = (b: PixelBox, m: number): PixelBox => ({ x: b.x - m, y: b.y - m, w: b.w + 2 * m, h: b.h + 2 * m });
+
+/**
+ * Measures the current slide's scene from a screenshot of its viewport into `into`: each visible
+ * label's text as drawn (scene labels and plot text) against the background drawn around it, and,
+ * labels aside, every palette colour at every strength it is drawn at against the canvas's
+ * background (the analysis: contrast.ts).
+ */
+export async function canvasContrast(page: Page, where: string, into: CanvasContrast): Promise<void> {
+  await sceneSettled(page);
+  const { clip, labels, other } = await page.evaluate(viewportLayout);
+  const pixels = decodePng(await page.screenshot({ clip }));
+  for (const l of labels) {
+    const r = labelContrast(pixels, l.box);
+    if (!r) continue;
+    if (r.ratio < into.label.ratio) into.label = { ratio: r.ratio, at: `${where} "${l.text}"` };
+    if (r.ratio < TEXT_MIN)
+      into.findings.push(`${where}: label "${l.text}" ${r.ratio.toFixed(2)} (${rgbHex(r.text)} on ${rgbHex(r.around)})`);
+  }
+  // The labels with their halo, and the buttons over the drawing, are not its lines (the leader
+  // lines are the scene's ink, which no palette colour is).
+  const skip = [...labels.map((l) => grow(l.box, 4)), ...other.map((b) => grow(b, 2))];
+  const { background, levels } = inkContrast(pixels, INKS, skip);
+  for (const lv of levels) {
+    if (lv.ratio < into.line.ratio) into.line = { ratio: lv.ratio, at: `${where} ${lv.name}` };
+    if (lv.ratio < LINE_MIN)
+      into.findings.push(
+        `${where}: ${lv.name} at α ${lv.alpha.toFixed(2)} (${lv.pixels} px) ${lv.ratio.toFixed(2)} (${rgbHex(lv.drawn)} on ${rgbHex(background)})`,
+      );
+  }
 }

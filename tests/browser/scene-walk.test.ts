@@ -5,12 +5,19 @@
 // - one typesetting: no readout or label writes math in plain text (√, U+0305, ^, _ outside KaTeX);
 // - described (issue 27): a description of the scene's state in the page, the viewport described by
 //   it, a polite live region, no NaN, and nothing announced when the slide's scene mounts;
+// - contrast on the canvas, from its pixels (issue 27), in the light and the dark theme: each label's
+//   text at 4.5:1 against what is drawn around it, each palette colour at 3:1 against the background;
+// - axe with the scene focused, on the first slide of each scene: nothing serious or critical (light:
+//   the WCAG 2.2 A/AA rules and best practices; dark: only colours change, so the colour rule);
 // - render on demand: on every third scene slide, no draw call in a second without input;
 // - GPU memory is freed on leave: a second walk leaves geometries and textures at the first walk's
 //   values, with at most 2 live WebGL contexts.
-// One walk serves them all because each scene's mount costs seconds under SwiftShader.
+// One walk serves them all because each scene's mount costs seconds under SwiftShader; a theme
+// change only recolours, so each slide is seen in both themes, the theme already set first.
 import { expect } from 'vitest';
 import {
+  axeSerious,
+  deckQuiet,
   deckReady,
   deckUrl,
   describeBrowser,
@@ -22,8 +29,27 @@ import {
   watch,
   test as base,
 } from './harness';
-import { focus, PLAIN_MATH, problemsOn, sceneDescription, shownText } from './scene-checks';
+import {
+  canvasContrast,
+  focus,
+  LINE_MIN,
+  noContrastYet,
+  PLAIN_MATH,
+  problemsOn,
+  sceneDescription,
+  shownText,
+  TEXT_MIN,
+  type CanvasContrast,
+} from './scene-checks';
 import type { Page } from 'playwright-core';
+
+type Scheme = 'light' | 'dark';
+const other = (s: Scheme): Scheme => (s === 'light' ? 'dark' : 'light');
+
+async function setScheme(page: Page, scheme: Scheme): Promise<void> {
+  await page.emulateMedia({ colorScheme: scheme });
+  await page.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
+}
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
 const stats = (page: Page) =>
@@ -43,6 +69,12 @@ interface SceneWalk {
   readonly described: number;
   /** How many readout and label texts were looked at. */
   readonly texts: number;
+  /** Contrast on the canvas of every scene slide, per theme. */
+  readonly contrast: Record<Scheme, CanvasContrast>;
+  /** axe's serious and critical findings with each scene focused (its first slide), both themes. */
+  readonly axe: string[];
+  /** How many scenes axe looked at. */
+  readonly axed: number;
   /** Scenes that drew while idle. */
   readonly idle: string[];
   /** How many scenes the idle check sampled. */
@@ -65,7 +97,7 @@ async function leaveScenes(page: Page): Promise<void> {
 }
 
 const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onCleanup }): Promise<SceneWalk> => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, colorScheme: 'light' });
   onCleanup(() => context.close());
   const page = await context.newPage();
   const problems: string[] = [];
@@ -80,6 +112,10 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
   const idle: string[] = [];
   const descriptions: string[] = [];
   const described = new Set<string>();
+  const contrast: Record<Scheme, CanvasContrast> = { light: noContrastYet(), dark: noContrastYet() };
+  const axe: string[] = [];
+  const axed = new Set<string>();
+  let scheme: Scheme = 'light';
   let texts = 0;
   let k = 0;
   for (const n of stopsFor([...idOf.keys()])) {
@@ -100,8 +136,23 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     if (/NaN|undefined|Infinity/.test(d.description)) descriptions.push(`${where}: "${d.description}"`);
     if (!d.describedBy || !d.polite) descriptions.push(`${where}: viewport described ${d.describedBy}, live region polite ${d.polite}`);
     if (d.live) descriptions.push(`${where}: announced at mount: "${d.live}"`);
+    const order: Scheme[] = [scheme, other(scheme)];
+    for (const s of order) {
+      if (s !== scheme) await setScheme(page, (scheme = s));
+      await canvasContrast(page, where, contrast[s]);
+    }
     await focus(page, true);
     labels.push(...(await problemsOn(page, `${where} focused`)));
+    if (!axed.has(id)) {
+      axed.add(id);
+      const themes: Scheme[] = [scheme, other(scheme)];
+      for (const s of themes) {
+        if (s !== scheme) await setScheme(page, (scheme = s));
+        await deckQuiet(page);
+        const scope = { include: `section[aria-current="page"] .slide-scene`, rules: s === 'dark' ? ['color-contrast'] : undefined };
+        for (const f of await axeSerious(page, scope)) axe.push(`${where} focused (${s}): ${f}`);
+      }
+    }
     await focus(page, false); // settled again at its slide size
     if (k++ % 3 === 0) {
       const before = (await gl(page)).draws;
@@ -125,6 +176,9 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     descriptions,
     described: described.size,
     texts,
+    contrast,
+    axe,
+    axed: axed.size,
     idle,
     idleSampled: Math.ceil(idOf.size / 3),
     first,
@@ -150,6 +204,22 @@ describeBrowser('a walk through every scene', () => {
   }) => {
     expect(walk.described).toBeGreaterThanOrEqual(16);
     expect(walk.descriptions).toEqual([]);
+  });
+
+  test(`labels read at ${TEXT_MIN}:1 and the palette’s lines at ${LINE_MIN}:1 on every scene slide’s canvas, light and dark`, ({
+    walk,
+  }) => {
+    const row = (s: Scheme) =>
+      `  ${s.padEnd(6)} labels ${walk.contrast[s].label.ratio.toFixed(2)} (${walk.contrast[s].label.at})   lines ${walk.contrast[s].line.ratio.toFixed(2)} (${walk.contrast[s].line.at})`;
+    console.log([`worst contrast on the canvas (limits: labels ${TEXT_MIN}, lines ${LINE_MIN})`, row('light'), row('dark')].join('\n'));
+    expect(walk.contrast.light.label.ratio).toBeLessThan(Infinity); // labels were measured
+    expect(walk.contrast.light.findings, 'light').toEqual([]);
+    expect(walk.contrast.dark.findings, 'dark').toEqual([]);
+  });
+
+  test('axe finds nothing serious in any scene focused, light and dark', ({ walk }) => {
+    expect(walk.axed).toBeGreaterThan(12);
+    expect(walk.axe).toEqual([]);
   });
 
   test('draws nothing while idle on a scene slide', ({ walk }) => {

@@ -29,7 +29,7 @@ describe('scene colours as text', () => {
   });
 
   // Light: 6:1, so that a label keeps 4.5:1 over the light tints drawn under it (measured as drawn
-  // by tests/browser/canvas-contrast.test.ts). Dark: 4.5:1. More contrast asked for: 7:1 in both.
+  // by tests/browser/scene-walk.test.ts). Dark: 4.5:1. More contrast asked for: 7:1 in both.
   it('every shade reads on the scene background: 6:1 light, 4.5:1 dark, 7:1 with prefers-contrast: more', () => {
     const css = readFileSync('src/styles/base.css', 'utf8');
     const more = css.slice(css.indexOf('@media (prefers-contrast: more)'));

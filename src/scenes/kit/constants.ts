@@ -20,7 +20,7 @@ export const PINK = '#bf3989';
 
 /**
  * The colours the scenes draw lines, arrows and paths in, by name. Each reads at 3:1 or more on the
- * scene's background in both themes (WCAG 1.4.11; tests/browser/canvas-contrast.test.ts measures
+ * scene's background in both themes (WCAG 1.4.11; tests/browser/scene-walk.test.ts measures
  * them as drawn); with prefers-contrast: more the kit draws them in their text shades (kit/contrast.ts).
  */
 export const PALETTE: Readonly<Record<string, string>> = {
