@@ -140,9 +140,9 @@ describeBrowser('exercise cards', () => {
   for (const scheme of ['light', 'dark'] as const) {
     test(`axe: a filled card with its solution open has no violation on a phone (${scheme})`, async ({ decks }) => {
       const phone = { colorScheme: scheme, viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true } as const;
-      const { page } = await decks.open('#/1', phone);
+      const { page, visit } = await decks.open('#/1', phone);
       const n = await exerciseSlide(page, 'quat-basics');
-      await page.evaluate((k) => (location.hash = `#/${k}`), n); // a link to the slide, as a student follows one
+      await visit(`#/${n}`); // a link to the slide, as a student follows one: a fresh page holding that chapter
       const card = page.locator('[data-exercise="quat-basics"] .ex-card');
       const inputs = card.locator('input');
       await inputs.first().waitFor();
