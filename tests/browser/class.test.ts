@@ -76,7 +76,7 @@ describeBrowser('the class link', () => {
     try {
       const { page: teacher, link } = await openClass(decks, relay);
       const a = await join(decks, link);
-      expect(await currentSlide(a)).toBe(3);
+      await expect.poll(() => currentSlide(a)).toBe(3); // connected first, then the room's state arrives
       await expect.poll(() => countOf(teacher)).toBe(1);
 
       // The instructor moves: the student follows.
@@ -91,7 +91,7 @@ describeBrowser('the class link', () => {
       await expect.poll(() => inkCount(a, CUR), { timeout: 10_000 }).toBe(1);
       // (An exchange student's phone, in English: the lecture's slide, in the phone's own language.)
       const b = await join(decks, link, true, false, 'en');
-      expect(await currentSlide(b)).toBe(4);
+      await expect.poll(() => currentSlide(b)).toBe(4);
       expect(await b.evaluate(() => document.documentElement.lang)).toBe('en');
       expect(await b.locator(`${CUR} h1, ${CUR} h2`).first().textContent()).not.toMatch(/[\uac00-\ud7a3]/);
       expect(await teacher.evaluate(() => document.documentElement.lang)).toBe('ko');

@@ -82,9 +82,10 @@ describeBrowser('the headless shell draws what the browser draws', () => {
         expect(moved.length, moved.slice(0, 5).join('\n')).toBe(0);
         expect(ours.layout.length).toBe(theirs.layout.length);
         expect([ours.shot.width, ours.shot.height]).toEqual([theirs.shot.width, theirs.shot.height]);
-        // A few pixels of an SVG chart's edge jitter from one drawing to the next (#/76: up to 12 in the
-        // browser against itself); text a pixel apart would differ in hundreds.
-        expect(differingPixels(ours.shot, theirs.shot)).toBeLessThanOrEqual(32);
+        // Drawings jitter by a few pixels from one frame to the next (a chart's edge: 12, the browser
+        // against itself; a scene under CI's load: 66 of 786,432); glyphs hinted otherwise differ in
+        // 4–10 % of the pixels (35,089 to 95,460 on these slides with the shell's own hinting).
+        expect(differingPixels(ours.shot, theirs.shot)).toBeLessThanOrEqual(ours.shot.width * ours.shot.height * 0.001);
       },
     );
   }
