@@ -286,10 +286,16 @@ export async function goTo(page: Page, n: number, query = ''): Promise<void> {
   await slideReady(page, n);
 }
 
-/** Goes to the first slide showing scene `id` (with `query`, e.g. '?t=0.5') and waits for its first frame; the slide's number. */
-export async function gotoScene(page: Page, id: string, query = ''): Promise<number> {
+/** The number of the first slide showing scene `id` (after asking the deck for every slide's content). */
+export async function sceneSlide(page: Page, id: string): Promise<number> {
   const slide = (await sceneSlides(page)).find((s) => s.id === id)?.slide;
   if (!slide) throw new Error(`no slide shows scene ${id}`);
+  return slide;
+}
+
+/** Goes to the first slide showing scene `id` (with `query`, e.g. '?t=0.5') and waits for its first frame; the slide's number. */
+export async function gotoScene(page: Page, id: string, query = ''): Promise<number> {
+  const slide = await sceneSlide(page, id);
   await goTo(page, slide, query);
   return slide;
 }

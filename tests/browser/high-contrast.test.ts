@@ -7,7 +7,7 @@
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import { AXIS_X, AXIS_Y, PALETTE } from '../../src/scenes/kit/constants';
-import { axeSerious, deckQuiet, describeBrowser, gotoScene, type Pixels, test } from './harness';
+import { axeSerious, deckQuiet, describeBrowser, sceneSlide, type Pixels, test } from './harness';
 import { hexRgb, inkContrast, labelContrast, rgbHex, type Ink, type Rgb } from './contrast';
 import { decodePng } from './png';
 
@@ -54,8 +54,8 @@ const rgbOf = (css: string): Rgb => (css.match(/\d+/g) ?? []).slice(0, 3).map(Nu
 describeBrowser('high contrast', () => {
   for (const scheme of ['light', 'dark'] as const) {
     test(`prefers-contrast: more (${scheme}): pure text, the scene's lines and labels at 7:1, axe clean`, async ({ decks }) => {
-      const { page } = await decks.open('#/1', { colorScheme: scheme, contrast: 'more' });
-      await gotoScene(page, 'rotation-2d');
+      const { page, visit } = await decks.open('#/1', { colorScheme: scheme, contrast: 'more' });
+      await visit(`#/${await sceneSlide(page, 'rotation-2d')}`); // as its link opens it: the page holds that chapter
       const text = await page.evaluate((cur) => getComputedStyle(document.querySelector(`${cur} .slide-text li`)!).color, CUR);
       expect(text).toBe(scheme === 'light' ? 'rgb(0, 0, 0)' : 'rgb(255, 255, 255)');
       // The strong shades, as base.css gives them for this theme.
@@ -90,8 +90,8 @@ describeBrowser('high contrast', () => {
     });
 
     test(`forced colours (${scheme}): axe clean, the chrome drawn in system colours, the drawing in its own`, async ({ decks }) => {
-      const { page } = await decks.open('#/1', { colorScheme: scheme, forcedColors: 'active' });
-      await gotoScene(page, 'rotation-2d');
+      const { page, visit } = await decks.open('#/1', { colorScheme: scheme, forcedColors: 'active' });
+      await visit(`#/${await sceneSlide(page, 'rotation-2d')}`); // as its link opens it: the page holds that chapter
       expect(await page.evaluate(() => matchMedia('(forced-colors: active)').matches)).toBe(true);
       expect(await axeSerious(page, { include: CUR }), 'the slide').toEqual([]);
       expect(await axeSerious(page, { include: 'nav.toolbar' }), 'the toolbar').toEqual([]);
