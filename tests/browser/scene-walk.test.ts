@@ -7,8 +7,9 @@
 //   it, a polite live region, no NaN, and nothing announced when the slide's scene mounts;
 // - contrast on the canvas, from its pixels (issue 27), in the light and the dark theme: each label's
 //   text at 4.5:1 against what is drawn around it, each palette colour at 3:1 against the background;
-// - axe with the scene focused, on the first slide of each scene: nothing serious or critical (light:
-//   the WCAG 2.2 A/AA rules and best practices; dark: only colours change, so the colour rule);
+// - axe's colour rule with the scene focused in the dark theme, on the first slide of each scene:
+//   nothing serious (all its rules run focused in the light theme in slides.test.ts, on the same
+//   slide opened as a link: there the page holds one chapter, and axe costs a quarter of it here);
 // - render on demand: on every third scene slide, no draw call in a second without input;
 // - GPU memory is freed on leave: a second walk leaves geometries and textures at the first walk's
 //   values, with at most 2 live WebGL contexts.
@@ -71,7 +72,7 @@ interface SceneWalk {
   readonly texts: number;
   /** Contrast on the canvas of every scene slide, per theme. */
   readonly contrast: Record<Scheme, CanvasContrast>;
-  /** axe's serious and critical findings with each scene focused (its first slide), both themes. */
+  /** axe's serious and critical colour findings with each scene focused (its first slide), dark theme. */
   readonly axe: string[];
   /** How many scenes axe looked at. */
   readonly axed: number;
@@ -145,13 +146,10 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     labels.push(...(await problemsOn(page, `${where} focused`)));
     if (!axed.has(id)) {
       axed.add(id);
-      const themes: Scheme[] = [scheme, other(scheme)];
-      for (const s of themes) {
-        if (s !== scheme) await setScheme(page, (scheme = s));
-        await deckQuiet(page);
-        const scope = { include: `section[aria-current="page"] .slide-scene`, rules: s === 'dark' ? ['color-contrast'] : undefined };
-        for (const f of await axeSerious(page, scope)) axe.push(`${where} focused (${s}): ${f}`);
-      }
+      if (scheme !== 'dark') await setScheme(page, (scheme = 'dark'));
+      await deckQuiet(page);
+      const scope = { include: `section[aria-current="page"] .slide-scene`, rules: ['color-contrast'] };
+      for (const f of await axeSerious(page, scope)) axe.push(`${where} focused (dark): ${f}`);
     }
     await focus(page, false); // settled again at its slide size
     if (k++ % 3 === 0) {
@@ -217,7 +215,7 @@ describeBrowser('a walk through every scene', () => {
     expect(walk.contrast.dark.findings, 'dark').toEqual([]);
   });
 
-  test('axe finds nothing serious in any scene focused, light and dark', ({ walk }) => {
+  test('axe finds no colour contrast problem in any scene focused in the dark theme', ({ walk }) => {
     expect(walk.axed).toBeGreaterThan(12);
     expect(walk.axe).toEqual([]);
   });

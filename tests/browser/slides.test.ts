@@ -2,7 +2,7 @@
 // its scene ready and drawn; it fits its frame without being shrunk below the projector sizes
 // (20 px body, 16 px text); its scene panel is readable from the back row (16 px, nothing scrolled
 // or cut off), focused too; its readout's results are in view; and axe finds nothing serious in
-// the first panel of each scene. Two pages walk the deck's slides between them, side by side, each
+// the first panel of each scene, as the slide shows it and focused (Z). Two pages walk the deck's slides between them, side by side, each
 // moving slide to slide in the deck as a class does; the first slide of each chapter and of each
 // scene is opened instead as a student's link opens it (#/N in a fresh document).
 import { expect } from 'vitest';
@@ -54,7 +54,10 @@ interface SlideVisit {
   readonly focused: Sizes | null;
   /** What the readout has beyond its box. */
   readonly readout: { el: string; w: number; h: number }[];
-  /** axe's serious and critical findings in the scene panel (the first slide of each scene only). */
+  /**
+   * axe's serious and critical findings on the first slide of each scene (opened as a link): the
+   * slide, then its scene focused (Z).
+   */
   readonly axe: string[] | null;
   /** Korean words broken across lines (titles, text, boxes, scene labels and readouts), with every step shown. */
   readonly breaks: string[];
@@ -84,9 +87,10 @@ interface Walk {
 
 /**
  * Goes to slide `n` (in a fresh document when `fresh`, else in the deck) and looks at it;
- * `axeScenes` holds the scene ids already checked by axe.
+ * and runs axe there when `axe` (the first slide of a scene, opened as a link: a page holding one
+ * chapter, where axe's target-size rule lays out 4× fewer elements than in a deck holding them all).
  */
-async function visit(page: Page, problems: string[], n: number, fresh: boolean, axeScenes: Set<string>): Promise<SlideVisit> {
+async function visit(page: Page, problems: string[], n: number, fresh: boolean, withAxe: boolean): Promise<SlideVisit> {
   problems.length = 0;
   // Requests still in flight (a pre-warmed scene's chunk) must finish before the slide is left, or
   // leaving would abort them and count as failures a student never sees.
@@ -143,10 +147,7 @@ async function visit(page: Page, problems: string[], n: number, fresh: boolean, 
     const ready = (await host.getAttribute('data-ready')) === 'true';
     scene = { id, ready, spread: ready ? await pixelSpread(page, `${CUR} .scene-viewport`) : 0 };
     readout = await page.evaluate(readoutCut);
-    if (!axeScenes.has(id)) {
-      axeScenes.add(id);
-      axe = await axeSerious(page, { include: CUR });
-    }
+    if (withAxe) axe = await axeSerious(page, { include: CUR });
     // Focused (Z), the same panel larger: still nothing under the limit, nothing cut off.
     const width = () => page.evaluate((c) => document.querySelector<HTMLCanvasElement>(`${c} .scene-canvas`)?.width ?? 0, CUR);
     const small = await width();
@@ -154,6 +155,7 @@ async function visit(page: Page, problems: string[], n: number, fresh: boolean, 
     await expect.poll(width).toBeGreaterThan(small);
     await sceneSettled(page);
     focused = await page.evaluate(measurePanel, MIN_SCENE_PX);
+    if (axe !== null) for (const f of await axeSerious(page, { include: `${CUR} .slide-scene` })) axe.push(`focused: ${f}`);
     await page.keyboard.press('z');
   }
   // A 4:3 projector: the same slide laid out in the 1024×768 frame, at scale 1 (nothing shrinks).
@@ -196,12 +198,15 @@ async function visit(page: Page, problems: string[], n: number, fresh: boolean, 
   };
 }
 
-/** Walks slides `numbers` in one page of its own, opening those in `fresh` (and the first) in a fresh document. */
+/**
+ * Walks slides `numbers` in one page of its own, opening those in `fresh` (and the first) in a fresh
+ * document; axe runs on those in `axeAt`, which are opened fresh.
+ */
 async function walkSlides(
   browser: Browser,
   numbers: readonly number[],
   fresh: ReadonlySet<number>,
-  axeScenes: Set<string>,
+  axeAt: ReadonlySet<number>,
 ): Promise<SlideVisit[]> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   try {
@@ -209,7 +214,7 @@ async function walkSlides(
     const problems: string[] = [];
     watch(page, problems);
     const visits: SlideVisit[] = [];
-    for (const n of numbers) visits.push(await visit(page, problems, n, !visits.length || fresh.has(n), axeScenes));
+    for (const n of numbers) visits.push(await visit(page, problems, n, !visits.length || fresh.has(n), axeAt.has(n)));
     return visits;
   } finally {
     await context.close();
@@ -235,17 +240,17 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }): Promise
   });
   const sceneFirsts = new Map<string, number>();
   for (const { slide, id } of await sceneSlides(page)) if (!sceneFirsts.has(id)) sceneFirsts.set(id, slide);
-  const fresh = new Set([...chapterFirsts, ...sceneFirsts.values()]);
+  const axeAt = new Set(sceneFirsts.values());
+  const fresh = new Set([...chapterFirsts, ...axeAt]);
   await context.close();
   const all = Array.from({ length: count }, (_, i) => i + 1);
-  const axeScenes = new Set<string>();
   const halves = await Promise.all(
     [0, 1].map((h) =>
       walkSlides(
         browser,
         all.filter((n) => n % 2 === h),
         fresh,
-        axeScenes,
+        axeAt,
       ),
     ),
   );
@@ -377,7 +382,7 @@ describeBrowser('every slide', () => {
     ).toEqual([]);
   });
 
-  test('axe finds no serious or critical violation in any live scene panel', ({ walk }) => {
+  test('axe finds no serious or critical violation in any live scene panel, as its slide shows it and focused', ({ walk }) => {
     const checked = walk.visits.filter((v) => v.axe);
     expect(checked.length).toBe(new Set(walk.visits.flatMap((v) => (v.scene ? [v.scene.id] : []))).size);
     expect(checked.flatMap((v) => v.axe!.map((f) => `#/${v.slide} ${v.scene!.id} ${f}`))).toEqual([]);
