@@ -112,9 +112,14 @@ describe('rooms and reading', () => {
     const t = tempData();
     const small = await createRelay({ port: 0, data: t.data, quiet: true, throttle: { attempts: 0 }, maxRooms: 2 });
     try {
-      const made = [newRoom(), newRoom(), newRoom()].map((r) => connect(small.url, r.room, DOCS.stage, r.presenter));
-      await made[0].synced;
-      await made[1].synced;
+      // One after another: connected at once, which of the three arrives last (and is refused) is the network's choice.
+      const made = [];
+      for (const r of [newRoom(), newRoom()]) {
+        made.push(connect(small.url, r.room, DOCS.stage, r.presenter));
+        await made.at(-1)!.synced;
+      }
+      const third = newRoom();
+      made.push(connect(small.url, third.room, DOCS.stage, third.presenter));
       expect(await made[2].denied).toBe('room limit reached');
       for (const c of made) c.destroy();
     } finally {
