@@ -5,6 +5,7 @@
 import * as nav from './state';
 import type { DeckShape, DeckState } from './state';
 import { onIdle } from './idle';
+import { onNetworkBack } from './network-back';
 import { tr } from '../i18n/text';
 
 /**
@@ -62,7 +63,7 @@ export class Deck {
   private destroyed = false;
   /** Slides whose content this deck put in (destroy takes it out again). */
   private readonly inflated = new Set<number>();
-  private readonly onOnline = () => void this.ensureContent(this.state.index);
+  private readonly offNetworkBack: () => void;
 
   constructor(
     readonly root: HTMLElement,
@@ -73,7 +74,7 @@ export class Deck {
     this.ids = this.sections.map((s) => s.dataset.id ?? '');
     this.byId = new Map(this.ids.map((id, i) => [id, i]));
     this.shape = { steps: this.sections.map((s) => Number(s.dataset.steps) || 0) };
-    window.addEventListener('online', this.onOnline);
+    this.offNetworkBack = onNetworkBack(() => void this.ensureContent(this.state.index));
   }
 
   get count(): number {
@@ -242,7 +243,7 @@ export class Deck {
     this.slideListeners.clear();
     this.beforeRenderListeners.clear();
     this.contentListeners.clear();
-    window.removeEventListener('online', this.onOnline);
+    this.offNetworkBack();
     for (const i of this.inflated)
       this.sections[i].querySelectorAll(':scope > .slide-body, :scope > aside.notes').forEach((el) => el.remove());
     this.inflated.clear();

@@ -3,6 +3,7 @@
 // load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
 import { clearLoadError, showLoadError } from './retry';
+import { onNetworkBack } from './network-back';
 import { raiseNotice } from './notice';
 import type { AnswerSink } from '../class/poll';
 import { tr } from '../i18n/text';
@@ -13,7 +14,7 @@ export class ExerciseController {
   private module: Promise<ExercisesModule> | null = null;
   private readonly mounted = new Map<HTMLElement, { dispose(): void }>();
   private readonly off: () => void;
-  private readonly onOnline = () => void this.mountCurrent();
+  private readonly offNetworkBack: () => void;
 
   constructor(
     private readonly deck: Deck,
@@ -21,7 +22,7 @@ export class ExerciseController {
     private readonly answers: () => AnswerSink | null = () => null,
   ) {
     this.off = deck.onChange(() => void this.mountCurrent());
-    window.addEventListener('online', this.onOnline);
+    this.offNetworkBack = onNetworkBack(() => void this.mountCurrent());
     void this.mountCurrent();
   }
 
@@ -52,7 +53,7 @@ export class ExerciseController {
 
   destroy(): void {
     this.off();
-    window.removeEventListener('online', this.onOnline);
+    this.offNetworkBack();
     for (const m of this.mounted.values()) m.dispose();
     this.mounted.clear();
   }

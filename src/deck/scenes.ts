@@ -4,6 +4,7 @@
 // failed load shows a retry message (./retry) and is tried again on the next visit or when online.
 import type { Deck } from './deck';
 import { clearLoadError, showLoadError } from './retry';
+import { onNetworkBack } from './network-back';
 import type { HashController } from './hash';
 import type { MountedScene, OnThemeChange, SceneRuntime } from '../scenes/runtime';
 import { isSceneId, type SceneId, type SceneParams } from '../scenes/catalog';
@@ -57,7 +58,6 @@ export class SceneController {
   /** Syncs in progress (a mount, a pre-warm): the test hook's `settled` waits for none. */
   private syncing = 0;
   private destroyed = false;
-  private readonly onOnline = () => this.schedule();
 
   constructor(
     private readonly deck: Deck,
@@ -82,7 +82,7 @@ export class SceneController {
           this.schedule();
         }),
       );
-    window.addEventListener('online', this.onOnline);
+    this.offs.push(onNetworkBack(() => this.schedule()));
     this.schedule();
   }
 
@@ -296,7 +296,6 @@ export class SceneController {
 
   destroy(): void {
     for (const off of this.offs.splice(0)) off();
-    window.removeEventListener('online', this.onOnline);
     cancelAnimationFrame(this.frame);
     window.clearTimeout(this.timer);
     window.clearTimeout(this.feedTimer);

@@ -80,6 +80,37 @@ describeBrowser('failed lazy loads', () => {
     expect(unexpected(problems)).toEqual([]);
   });
 
+  test('a load begun offline that fails just after the network is back is tried again a moment later: the cards mount, and a scene', async ({
+    decks,
+  }) => {
+    const { page, context, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
+    const [first] = await exerciseSlides(page);
+    // A scene far from the card, whose module nothing has loaded or pre-warmed yet.
+    const scenes = await sceneSlides(page);
+    const near = new Set(scenes.filter((s) => s.slide <= first + 1).map((s) => s.id));
+    const far = [...scenes].reverse().find((s) => !near.has(s.id))!;
+    // The module's first request is held while offline and refused only after the browser says the
+    // network is back: the controller's retry on `online` joined that load, still under way.
+    const heldWhileOffline = async (pattern: RegExp, slide: number) => {
+      let release: (() => void) | null = null;
+      await page.route(pattern, (route) => new Promise<void>((r) => (release = r)).then(() => route.abort('internetdisconnected')), {
+        times: 1,
+      });
+      await context.setOffline(true);
+      await go(page, slide);
+      await expect.poll(() => release !== null).toBe(true);
+      await context.setOffline(false);
+      await page.evaluate(() => new Promise((r) => setTimeout(r, 50))); // the `online` event handled
+      release!();
+    };
+    await heldWhileOffline(/\/assets\/exercises-[\w-]+\.js$/, first);
+    await page.locator(`section[data-slide="${first}"] [data-exercise] .ex-card input`).first().waitFor({ timeout: 10_000 });
+    await heldWhileOffline(new RegExp(`/assets/${far.id}-[\\w-]+\\.js$`), far.slide);
+    await waitSceneReady(page);
+    expect(await page.locator('.load-error').count()).toBe(0);
+    expect(unexpected(problems)).toEqual([]);
+  });
+
   test('KaTeX that failed to load typesets the card’s formulas once the network is back', async ({ decks }) => {
     const { page, context, problems } = await decks.open('#/1', { problemsExpected: true }); // failed loads are the point: read below
     const [first] = await exerciseSlides(page);
