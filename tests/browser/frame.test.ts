@@ -4,7 +4,7 @@
 // 16:9 page; a phone's reading layout has no frame; the overview's thumbnails take the frame's shape.
 import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
-import { deckQuiet, describeBrowser, imagePixels, differingPixels, sceneSettled, SESSION_CHUNK, slideReady, test } from './harness';
+import { describeBrowser, imagePixels, differingPixels, sceneSettled, slideReady, test } from './harness';
 
 const CUR = 'section[aria-current="page"]';
 
@@ -95,15 +95,11 @@ describeBrowser('the slide frame: 16:9 or 4:3', () => {
     expect(overlaps(closed.gui, closed.focus)).toBe(false);
     // The readout has the panel's width, the controls out of its way.
     expect(closed.readout.width).toBeGreaterThan(closed.host.width * 0.85);
-    // The windows' session comes in after start and may hand the scene its state, which remounts it
-    // with its controls closed again: open them once that is done (a click before it was lost under load).
-    await page.waitForFunction(
-      (re) => performance.getEntriesByType('resource').some((e) => new RegExp(re).test(e.name)),
-      SESSION_CHUNK.source,
-    );
-    await deckQuiet(page);
     await page.locator(`${CUR} .scene-gui .lil-title`).first().click();
-    // lil-gui animates its opening (its children clip meanwhile): settled, nothing scrolls or is cut.
+    // lil-gui opens at the next frame (its class changes there; until then the closed controls
+    // scroll nothing), then animates the opening (its children clip meanwhile): settled, nothing
+    // scrolls or is cut.
+    await expect.poll(async () => (await boxes()).closed).toBe(false);
     const scrolls = () =>
       page.evaluate(
         (cur) =>
