@@ -16,14 +16,18 @@ const PHONE: BrowserContextOptions = { viewport: { width: 390, height: 844 }, is
 /**
  * Every element of the current slide (its section on a phone) with its box relative to the slide's,
  * rounded to 1/64 px as layout is (a phone's scroll position may differ by a fraction of a pixel).
+ * An element that is not rendered (KaTeX's MathML annotation) has no box: its zero rectangle sits at
+ * the window's corner, not in the slide, so only its absence of a box is compared.
  */
 function boxes(cur: string): string[] {
   const root = document.querySelector(cur) ?? document.querySelector('section[data-slide]')!;
   const o = root.getBoundingClientRect();
   const q = (v: number) => Math.round(v * 64) / 64;
   return [root, ...Array.from(root.querySelectorAll('*'))].map((el) => {
+    const name = `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''}`;
+    if (!el.getClientRects().length) return `${name} (no box)`;
     const r = el.getBoundingClientRect();
-    return `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''} ${q(r.x - o.x)},${q(r.y - o.y)} ${q(r.width)}×${q(r.height)}`;
+    return `${name} ${q(r.x - o.x)},${q(r.y - o.y)} ${q(r.width)}×${q(r.height)}`;
   });
 }
 
