@@ -310,6 +310,11 @@ export interface DeckPage {
   goTo(n: number, query?: string): Promise<void>;
   /** Opens `hash` in a fresh document (as a link does) and waits until its slide is ready. */
   visit(hash: string, query?: string): Promise<void>;
+  /**
+   * Follows a link to slide `n` with a scene query in the open deck, from slide 1 (no scene mounted
+   * there or next), so the scene mounts with its state as from a link: cheaper than `visit`.
+   */
+  follow(n: number, query: string): Promise<void>;
   /** The 1-based number of the slide shown. */
   current(): Promise<number>;
 }
@@ -358,6 +363,10 @@ export class Decks {
         await page.goto(deckUrl(h, q, offline), { waitUntil: 'load' });
         await deckReady(page);
         await waitSceneReady(page);
+      },
+      follow: async (n, q) => {
+        await goTo(page, 1);
+        await goTo(page, n, q);
       },
       current: () => currentSlide(page),
     };

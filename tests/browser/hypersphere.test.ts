@@ -35,13 +35,11 @@ describeBrowser('hypersphere', () => {
   ];
 
   test('edges: the message, no NaN, nothing cut, a picture', async ({ decks }) => {
-    const { page, goTo } = await decks.open('#/1');
+    const { page, follow } = await decks.open('#/1');
     const slide = await slideNumber(page, 'quat-hypersphere');
     const wrong: string[] = [];
     for (const [q, must] of EDGES) {
-      // Each edge as a link followed in the open deck: from slide 1 (no scene mounted) to its address, so the scene mounts with it.
-      await goTo(1);
-      await goTo(slide, `?${q}`);
+      await follow(slide, `?${q}`);
       await sceneSettled(page);
       const text = await page.locator(`${CUR} .scene-readout`).innerText();
       if (!text.includes(must)) wrong.push(`${q}: readout lacks "${must}": ${text.replace(/\s+/g, ' ').slice(0, 160)}`);

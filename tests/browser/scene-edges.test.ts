@@ -22,13 +22,12 @@ describeBrowser('scene edges', () => {
   ];
 
   test('the readout fits its box at the edges: nothing to scroll to, the results in view', async ({ decks }) => {
-    const { page, goTo } = await decks.open('#/1');
+    const { page, follow } = await decks.open('#/1');
     const slides = await sceneSlides(page);
     const over: string[] = [];
     for (const [id, q] of EDGES) {
       const slide = slides.find((s) => s.id === id)!.slide;
-      await goTo(1); // each edge as a link followed in the open deck: from no scene mounted to its address
-      await goTo(slide, `?${q}`);
+      await follow(slide, `?${q}`);
       await sceneSettled(page); // the readout's throttled first render
       for (const c of await page.evaluate(readoutCut))
         over.push(`${id}?${q}: ${c.el} content ${c.w}px wider, ${c.h}px taller than its box`);
@@ -45,13 +44,12 @@ describeBrowser('scene edges', () => {
   ];
 
   test('the camera frames what is drawn when p or the translation is large: every label inside the view', async ({ decks }) => {
-    const { page, goTo } = await decks.open('#/1');
+    const { page, follow } = await decks.open('#/1');
     const slides = await sceneSlides(page);
     const out: string[] = [];
     for (const [id, q] of FAR) {
       const slide = slides.find((s) => s.id === id)!.slide;
-      await goTo(1); // each edge as a link followed in the open deck: from no scene mounted to its address
-      await goTo(slide, `?${q}`);
+      await follow(slide, `?${q}`);
       await sceneSettled(page); // the framing applies at the next frame
       const outside = await page.evaluate(() => {
         const vp = document.querySelector('section[aria-current="page"] .scene-viewport')!.getBoundingClientRect();
