@@ -10,28 +10,15 @@ import { AXIS_X, AXIS_Y, PALETTE } from '../../src/scenes/kit/constants';
 import { axeSerious, deckQuiet, describeBrowser, sceneSlide, type Pixels, test } from './harness';
 import { hexRgb, inkContrast, labelContrast, rgbHex, type Ink, type Rgb } from './contrast';
 import { decodePng } from './png';
+import { viewportShot, type ShownLabel } from './scene-checks';
 
 const CUR = 'section[aria-current="page"]';
 const VIEWPORT = `${CUR} .scene-viewport`;
 
-/** The scene viewport's pixels, and its labels' boxes in them. */
-async function viewport(
-  page: Page,
-): Promise<{ pixels: Pixels; labels: { text: string; box: { x: number; y: number; w: number; h: number } }[] }> {
+/** The scene viewport's pixels and its labels' boxes in them, once the deck is quiet. */
+async function viewport(page: Page): Promise<{ pixels: Pixels; labels: ShownLabel[] }> {
   await deckQuiet(page);
-  const labels = await page.evaluate((sel) => {
-    const v = document.querySelector(sel)!.getBoundingClientRect();
-    return Array.from(document.querySelectorAll<HTMLElement>(`${sel} .scene-label`))
-      .filter((el) => el.textContent?.trim() && el.checkVisibility())
-      .map((el) => {
-        const r = el.getBoundingClientRect();
-        return {
-          text: el.textContent!.trim(),
-          box: { x: Math.round(r.left - v.left), y: Math.round(r.top - v.top), w: Math.round(r.width), h: Math.round(r.height) },
-        };
-      });
-  }, VIEWPORT);
-  return { pixels: decodePng(await page.locator(VIEWPORT).screenshot()), labels };
+  return viewportShot(page);
 }
 
 /** How many pixels of `p` differ from its most common colour by more than `tolerance` in a channel. */

@@ -3,7 +3,7 @@
 // description, and the contrast of its canvas's pixels.
 import type { Page } from 'playwright-core';
 import { PALETTE } from '../../src/scenes/kit/constants';
-import { sceneSettled } from './harness';
+import { sceneSettled, type Pixels } from './harness';
 import { hexRgb, inkContrast, labelContrast, rgbHex, type Box as PixelBox, type Ink } from './contrast';
 import { decodePng } from './png';
 
@@ -161,6 +161,18 @@ function viewportLayout() {
   return { clip: { x: v.left, y: v.top, width: v.width, height: v.height }, labels, other };
 }
 
+/** A text drawn over the scene (a label, a plot's text) and its box in the viewport's pixels. */
+export interface ShownLabel {
+  text: string;
+  box: PixelBox;
+}
+
+/** The current slide's scene viewport as drawn: its pixels, its labels' boxes in them, and the buttons over it. */
+export async function viewportShot(page: Page): Promise<{ pixels: Pixels; labels: ShownLabel[]; other: PixelBox[] }> {
+  const { clip, labels, other } = await page.evaluate(viewportLayout);
+  return { pixels: decodePng(await page.screenshot({ clip })), labels, other };
+}
+
 const grow = (b: PixelBox, m: number): PixelBox => ({ x: b.x - m, y: b.y - m, w: b.w + 2 * m, h: b.h + 2 * m });
 
 /**
@@ -171,8 +183,7 @@ const grow = (b: PixelBox, m: number): PixelBox => ({ x: b.x - m, y: b.y - m, w:
  */
 export async function canvasContrast(page: Page, where: string, into: CanvasContrast): Promise<void> {
   await sceneSettled(page);
-  const { clip, labels, other } = await page.evaluate(viewportLayout);
-  const pixels = decodePng(await page.screenshot({ clip }));
+  const { pixels, labels, other } = await viewportShot(page);
   for (const l of labels) {
     const r = labelContrast(pixels, l.box);
     if (!r) continue;
