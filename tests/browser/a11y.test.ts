@@ -243,12 +243,15 @@ describeBrowser('accessibility of the deck shell', () => {
       expect(await axeIn(presenter, scheme), `presenter (${scheme})`).toEqual([]);
     }
     // The overview in the light theme (its dark colours are the theme's tokens, checked above and
-    // by print.test.ts; a pass over the overview is slow, for it holds every slide).
+    // by print.test.ts; a pass over the overview is slow, for it holds every slide). Its items'
+    // size is measured by the target-size test below (24 × 24 px each, stricter than axe's rule,
+    // which lays out all of the overview's 69,000 elements to find their neighbours).
     await page.emulateMedia({ colorScheme: 'light' });
     await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
     await page.keyboard.press('o');
     await page.locator('dialog.overview[open]').waitFor();
-    expect(await axeIn(page, 'light', 'dialog.overview', '.overview-frame'), 'overview (light)').toEqual([]);
+    const overview = { include: 'dialog.overview', exclude: '.overview-frame', disable: ['target-size'] };
+    expect(await axeSerious(page, overview), 'overview (light)').toEqual([]);
     await page.keyboard.press('Escape');
   });
 

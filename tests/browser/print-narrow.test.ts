@@ -37,8 +37,9 @@ describeBrowser('print from a narrow window, in English', () => {
     });
     expect(hangul).toEqual([]);
     // axe over every page at once (each slide with every step shown). Its colour-contrast rule is left
-    // to print.test.ts: the English pages are the Korean ones' elements in the same colours.
-    expect(await axeSerious(page, { disable: ['color-contrast'] })).toEqual([]);
+    // to print.test.ts, the English pages being the Korean ones' elements in the same colours; so is
+    // target-size: the pages are laid out as the wide window's (above), whose pass runs it.
+    expect(await axeSerious(page, { disable: ['color-contrast', 'target-size'] })).toEqual([]);
     expect(problems).toEqual([]);
   });
 });
