@@ -132,7 +132,10 @@ describe('abuse', () => {
     }
     await stillServes();
 
-    // 1,000 messages a second from one socket, for a student (answers), a presenter (awareness) and a socket that never authenticates.
+    // A flood from one socket, for a student (answers), a presenter (awareness) and a socket that never
+    // authenticates: 40 messages every 10 ms, 4,000 a second, and over 1,000 when a busy machine
+    // stretches each pause to 30 ms (the presenter's budget, 400 a second after a burst of 1,500,
+    // outlasted 10 every 10 ms under load).
     const flood = async (auth: string | null, message: (i: number) => Uint8Array) => {
       const raw = await rawSocket(relay.url);
       if (auth) {
@@ -142,7 +145,7 @@ describe('abuse', () => {
       const started = Date.now();
       let i = 0;
       while (!raw.isClosed() && Date.now() - started < 4000) {
-        for (let k = 0; k < 10; k++) raw.send(message(i++));
+        for (let k = 0; k < 40; k++) raw.send(message(i++));
         await sleep(10);
       }
       const closed = raw.isClosed();
