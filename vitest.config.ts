@@ -21,6 +21,9 @@ export default defineConfig({
     environment: 'node',
     // Property tests and whole-deck builds take a few seconds alone; more on a busy shared machine.
     testTimeout: 30_000,
+    // One worker per core: vitest's default leaves one core to its main process, which waits, and
+    // on this 2-core machine that ran the files one at a time (38 s against 26 s alone).
+    maxWorkers: '100%',
     projects: [
       {
         extends: true,
