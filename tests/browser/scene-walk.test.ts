@@ -9,7 +9,7 @@
 //   text at 4.5:1 against what is drawn around it, each palette colour at 3:1 against the background;
 // - axe's colour rule with the scene focused in the dark theme, on the first slide of each scene:
 //   nothing serious (all its rules run focused in the light theme in slides.test.ts, on the same
-//   slide opened as a link: there the page holds one chapter, and axe costs a quarter of it here);
+//   slide opened as a link, where a pass costs a quarter of what it does in this walk's deck);
 // - render on demand: on every third scene slide, no draw call in a second without input;
 // - GPU memory is freed on leave: a second walk leaves geometries and textures at the first walk's
 //   values, with at most 2 live WebGL contexts.

@@ -2,9 +2,10 @@
 // its scene ready and drawn; it fits its frame without being shrunk below the projector sizes
 // (20 px body, 16 px text); its scene panel is readable from the back row (16 px, nothing scrolled
 // or cut off), focused too; its readout's results are in view; and axe finds nothing serious in
-// the first panel of each scene, as the slide shows it and focused (Z). Two pages walk the deck's slides between them, side by side, each
-// moving slide to slide in the deck as a class does; the first slide of each chapter and of each
-// scene is opened instead as a student's link opens it (#/N in a fresh document).
+// the first panel of each scene, as the slide shows it and focused (Z). Two pages walk the deck's
+// slides between them, side by side, each moving slide to slide in the deck as a class does; the
+// first slide of each chapter and of each scene is opened instead as a student's link opens it
+// (#/N in a fresh document).
 import { expect } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import {
@@ -86,9 +87,10 @@ interface Walk {
 }
 
 /**
- * Goes to slide `n` (in a fresh document when `fresh`, else in the deck) and looks at it;
- * and runs axe there when `axe` (the first slide of a scene, opened as a link: a page holding one
- * chapter, where axe's target-size rule lays out 4× fewer elements than in a deck holding them all).
+ * Goes to slide `n` (in a fresh document when `fresh`, else in the deck) and looks at it, with axe
+ * too when `withAxe` (the first slide of a scene, opened as a link: the page has not yet filled in
+ * every chapter's content, and a pass costs 0.5 s there against 2.3 s in a deck holding it all,
+ * for axe's target-size rule lays out the whole document).
  */
 async function visit(page: Page, problems: string[], n: number, fresh: boolean, withAxe: boolean): Promise<SlideVisit> {
   problems.length = 0;
