@@ -17,6 +17,7 @@ import {
   imagePixels,
   slideCount,
   slideNumber,
+  setColorScheme,
   slideReady,
   test,
 } from './harness';
@@ -233,9 +234,7 @@ describeBrowser('accessibility of the deck shell', () => {
     const { presenter } = await decks.openPresenter(page);
     await expect.poll(() => presenter.locator('.presenter-counter').innerText(), { timeout: 10_000 }).toMatch(/^12 \//);
     for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await presenter.emulateMedia({ colorScheme: scheme });
-      for (const p of [page, presenter]) await p.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
+      for (const p of [page, presenter]) await setColorScheme(p, scheme);
       await page.keyboard.press('?');
       await page.locator('dialog.help-dialog[open]').waitFor();
       expect(await axeIn(page, scheme, 'dialog.help-dialog'), `help (${scheme})`).toEqual([]);
@@ -246,8 +245,7 @@ describeBrowser('accessibility of the deck shell', () => {
     // by print.test.ts; a pass over the overview is slow, for it holds every slide). Its items'
     // size is measured by the target-size test below (24 × 24 px each, stricter than axe's rule,
     // which lays out all of the overview's 69,000 elements to find their neighbours).
-    await page.emulateMedia({ colorScheme: 'light' });
-    await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
+    await setColorScheme(page, 'light');
     await page.keyboard.press('o');
     await page.locator('dialog.overview[open]').waitFor();
     const overview = { include: 'dialog.overview', exclude: '.overview-frame', disable: ['target-size'] };

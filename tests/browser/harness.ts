@@ -161,6 +161,12 @@ export function slideCount(page: Page): Promise<number> {
   return page.evaluate(() => document.querySelectorAll('section[data-slide]').length);
 }
 
+/** Emulates the system's light or dark preference in `page` and waits until the deck's theme follows it. */
+export async function setColorScheme(page: Page, scheme: 'light' | 'dark'): Promise<void> {
+  await page.emulateMedia({ colorScheme: scheme });
+  await page.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
+}
+
 /** Waits until the deck (or the presenter view) runs in `page`. */
 export async function deckReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.body.classList.contains('mode-ready') || document.body.classList.contains('mode-presenter'));

@@ -17,6 +17,7 @@ import {
   pdfPages,
   sceneSettled,
   sceneSlides,
+  setColorScheme,
   slideCount,
   slideReady,
   test as base,
@@ -260,8 +261,7 @@ describeBrowser('print', () => {
   // runs the colour rule alone.
   for (const scheme of ['light', 'dark'] as const)
     test(`axe finds no serious or critical violation on any slide (${scheme})`, async ({ printed: { print } }) => {
-      await print.emulateMedia({ colorScheme: scheme });
-      await print.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
+      await setColorScheme(print, scheme);
       expect(await print.evaluate(() => document.documentElement.lang)).toBe('ko');
       // The printed readouts included: their colour-coded numbers are the colours' text shades (4.5:1).
       expect(await axeSerious(print, { rules: scheme === 'dark' ? ['color-contrast'] : undefined }), scheme).toEqual([]);

@@ -27,6 +27,7 @@ import {
   mountedScenes,
   sceneSettled,
   sceneSlides,
+  setColorScheme,
   watch,
   test as base,
 } from './harness';
@@ -46,11 +47,6 @@ import type { Page } from 'playwright-core';
 
 type Scheme = 'light' | 'dark';
 const other = (s: Scheme): Scheme => (s === 'light' ? 'dark' : 'light');
-
-async function setScheme(page: Page, scheme: Scheme): Promise<void> {
-  await page.emulateMedia({ colorScheme: scheme });
-  await page.waitForFunction((t) => document.documentElement.dataset.theme === t, scheme);
-}
 
 type Stats = { geometries: number; textures: number; programs: number; calls: number; mounted: number };
 const stats = (page: Page) =>
@@ -139,14 +135,14 @@ const test = base.extend('walk', { scope: 'file' }, async ({ browser }, { onClea
     if (d.live) descriptions.push(`${where}: announced at mount: "${d.live}"`);
     const order: Scheme[] = [scheme, other(scheme)];
     for (const s of order) {
-      if (s !== scheme) await setScheme(page, (scheme = s));
+      if (s !== scheme) await setColorScheme(page, (scheme = s));
       await canvasContrast(page, where, contrast[s]);
     }
     await focus(page, true);
     labels.push(...(await problemsOn(page, `${where} focused`)));
     if (!axed.has(id)) {
       axed.add(id);
-      if (scheme !== 'dark') await setScheme(page, (scheme = 'dark'));
+      if (scheme !== 'dark') await setColorScheme(page, (scheme = 'dark'));
       await deckQuiet(page);
       const scope = { include: `section[aria-current="page"] .slide-scene`, rules: ['color-contrast'] };
       for (const f of await axeSerious(page, scope)) axe.push(`${where} focused (dark): ${f}`);
