@@ -10,7 +10,7 @@ import { AXIS_X, AXIS_Y, PALETTE } from '../../src/scenes/kit/constants';
 import { axeSerious, deckQuiet, describeBrowser, sceneSlide, type Pixels, test } from './harness';
 import { hexRgb, inkContrast, labelContrast, rgbHex, type Ink, type Rgb } from './contrast';
 import { decodePng } from './png';
-import { viewportShot, type ShownLabel } from './scene-checks';
+import { grow, viewportShot, type ShownLabel } from './scene-checks';
 
 const CUR = 'section[aria-current="page"]';
 const VIEWPORT = `${CUR} .scene-viewport`;
@@ -52,7 +52,7 @@ describeBrowser('high contrast', () => {
       );
       const strong: Ink[] = Object.keys(PALETTE).map((name, i) => ({ name, color: hexRgb(shades[i]) }));
       const { pixels, labels } = await viewport(page);
-      const skip = labels.map((l) => ({ x: l.box.x - 4, y: l.box.y - 4, w: l.box.w + 8, h: l.box.h + 8 }));
+      const skip = labels.map((l) => grow(l.box, 4));
       const drawn = inkContrast(pixels, strong, skip);
       const full = (name: string) => drawn.levels.filter((l) => l.name === name && l.alpha > 0.95);
       // x and y (the frame's axes), the accent (Rp): drawn in their strong shades, at 7:1 or more.

@@ -173,7 +173,8 @@ export async function viewportShot(page: Page): Promise<{ pixels: Pixels; labels
   return { pixels: decodePng(await page.screenshot({ clip })), labels, other };
 }
 
-const grow = (b: PixelBox, m: number): PixelBox => ({ x: b.x - m, y: b.y - m, w: b.w + 2 * m, h: b.h + 2 * m });
+/** `b` grown by `m` px on every side. */
+export const grow = (b: PixelBox, m: number): PixelBox => ({ x: b.x - m, y: b.y - m, w: b.w + 2 * m, h: b.h + 2 * m });
 
 /**
  * Measures the current slide's scene from a screenshot of its viewport into `into`: each visible
