@@ -49,7 +49,13 @@ async function look(decks: Decks, browser: Browser, hash: string, options: Brows
   await page.addStyleTag({ content: '.toolbar { visibility: hidden; }' });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const layout = await page.evaluate(boxes, CUR);
-  const shot = await imagePixels(page, await page.locator(CUR).first().screenshot());
+  // The slide's own size from a whole-pixel corner: an element's screenshot rounds its box outward,
+  // so a slide at a fraction of a pixel (a phone's, by what lies above it) came out a row taller.
+  const clip = await page.evaluate((cur) => {
+    const r = document.querySelector(cur)!.getBoundingClientRect();
+    return { x: Math.round(r.x), y: Math.round(r.y), width: Math.round(r.width), height: Math.round(r.height) };
+  }, CUR);
+  const shot = await imagePixels(page, await page.screenshot({ clip }));
   return { layout, shot };
 }
 
